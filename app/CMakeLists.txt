@@ -1,0 +1,14 @@
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
+# Everything but main() is a library so tests can drive the commands in-process.
+add_library(app_lib OBJECT ${APP_SOURCES})
+target_link_libraries(app_lib PUBLIC controller sim yaml-cpp CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+foreach(module analysis planner)
+  if(TARGET ${module})
+    target_link_libraries(app_lib PUBLIC ${module})
+  endif()
+endforeach()
+add_executable(unthrottled main.cc)
+target_link_libraries(unthrottled PRIVATE app_lib)
+set_target_properties(unthrottled PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

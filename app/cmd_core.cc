@@ -1,0 +1,129 @@
+// The core commands: `lqr` (hover gains and averaged closed-loop eigenvalues, Table 2)
+// and `simulate` (closed-loop flights with the full, averaged or actuator model).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/errors.h"
+#include "app/flight_report.h"
+#include "app/output.h"
+#include "app/scenario.h"
+#include "app/setup.h"
+
+namespace unthrottled {
+namespace {
+
+nlohmann::ordered_json lqr_json(const LqrResult& lqr) {
+  nlohmann::ordered_json j;
+  std::vector<double> k_delta, k_dT;
+  for (int i = 0; i < kStateDim; ++i) {
+    k_delta.push_back(lqr.K(input::kDeltaBar, i));
+    k_dT.push_back(lqr.K(input::kThrustIncrement, i));
+  }
+  j["K_delta"] = k_delta;
+  j["K_dT"] = k_dT;
+  nlohmann::ordered_json eigenvalues = nlohmann::ordered_json::array();
+  for (const auto& ev : lqr.closed_loop_eigenvalues)
+    eigenvalues.push_back({{"re", ev.real()},
+                           {"im", ev.imag()},
+                           {"damping", damping_ratio(ev)},
+                           {"frequency", natural_frequency(ev)}});
+  j["eigenvalues"] = eigenvalues;
+  j["care_residual"] = lqr.care_residual;
+  return j;
+}
+
+void print_lqr(const Scenario& s, const LqrResult& lqr) {
+  std::printf("Hover LQR for %s (Q = diag(%g, %g, %g, %g, %g, %g), R = diag(%g, %g))\n",
+              s.name.c_str(), s.controller.q_diag[0], s.controller.q_diag[1],
+              s.controller.q_diag[2], s.controller.q_diag[3], s.controller.q_diag[4],
+              s.controller.q_diag[5], s.controller.r_diag[0], s.controller.r_diag[1]);
+  std::printf("%-9s", "");
+  for (const char* name : kStateNames) std::printf("%10s", name);
+  std::printf("\n");
+  const char* rows[] = {"K_delta", "K_dT"};
+  for (int r = 0; r < kInputDim; ++r) {
+    std::printf("%-9s", rows[r]);
+    for (int i = 0; i < kStateDim; ++i) std::printf("%10.4f", lqr.K(r, i));
+    std::printf("\n");
+  }
+  std::printf("\nAveraged closed-loop eigenvalues (eig(A0 - B0 K), Table 2):\n");
+  std::printf("%-24s %14s %18s\n", "eigenvalue", "damping [-]", "frequency [rad/s]");
+  const auto& ev = lqr.closed_loop_eigenvalues;
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    char text[64];
+    if (ev[i].imag() > 0.0 && i + 1 < ev.size() && std::abs(ev[i + 1] - std::conj(ev[i])) < 1e-9) {
+      std::snprintf(text, sizeof text, "%.4g +/- %.4gi", ev[i].real(), ev[i].imag());
+      ++i;
+    } else {
+      std::snprintf(text, sizeof text, "%.4g", ev[i].real());
+    }
+    std::printf("%-24s %14.3f %18.4g\n", text, damping_ratio(ev[i]), natural_frequency(ev[i]));
+  }
+  std::printf("\nCARE relative residual: %.2e\n", lqr.care_residual);
+}
+
+struct LqrOptions {
+  std::string scenario;
+  bool json = false;
+};
+
+struct SimulateOptions {
+  std::string scenario;
+  std::string model;
+  std::string out;
+};
+
+void run_simulate(const SimulateOptions& o) {
+  const Scenario s = load_scenario(o.scenario);
+  std::vector<PlantModel> models = s.models;
+  if (!o.model.empty()) {
+    PlantModel m;
+    if (!parse_plant_model(o.model, &m))
+      throw CliError("--model: '" + o.model + "' is not one of full, averaged, actuator");
+    models = {m};
+  }
+  const OscillatoryLaw law = scenario_law(s, gain_matrix(scenario_lqr(s)));
+  // Fly everything before writing anything, so a failure leaves no files.
+  std::vector<FlightRecord> flights;
+  for (PlantModel m : models) flights.push_back(fly(scenario_flight(s, m, law)));
+  for (const FlightRecord& flight : flights) {
+    std::string dir;
+    if (o.out.empty()) dir = "out/" + s.name + "/" + to_string(flight.model);
+    else dir = models.size() == 1 ? o.out : o.out + "/" + to_string(flight.model);
+    write_flight(dir, s, flight);
+    const State& x = flight.x.back();
+    std::printf("%-8s %-9s t = %7.3f s  px = %+.4f m  pz = %+.4f m  vx = %+.4f m/s  vz = %+.4f m/s  -> %s\n",
+                to_string(flight.model), to_string(flight.stop_reason), flight.t.back(),
+                x[state::kPx], x[state::kPz], x[state::kVx], x[state::kVz], dir.c_str());
+  }
+}
+
+const CommandRegistration kLqr(10, [](CLI::App& app) {
+  auto o = std::make_shared<LqrOptions>();
+  CLI::App* cmd = app.add_subcommand("lqr", "Hover LQR gains and averaged closed-loop eigenvalues");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML file")->required();
+  cmd->add_flag("--json", o->json, "Print JSON instead of a table");
+  cmd->callback([o] {
+    const Scenario s = load_scenario(o->scenario);
+    const LqrResult lqr = scenario_lqr(s);
+    if (o->json) std::cout << json_text(lqr_json(lqr));
+    else print_lqr(s, lqr);
+  });
+});
+
+const CommandRegistration kSimulate(20, [](CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Fly the closed loop until touchdown or t_max; write trajectory.csv and summary.json");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--model", o->model,
+                  "full | averaged | actuator (default: the scenario's simulation.models)");
+  cmd->add_option("--out", o->out,
+                  "Output directory (default out/<scenario>/<model>; with several models, DIR/<model>)");
+  cmd->callback([o] { run_simulate(*o); });
+});
+
+}  // namespace
+}  // namespace unthrottled

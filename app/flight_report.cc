@@ -1,0 +1,79 @@
+#include "app/flight_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "app/output.h"
+
+namespace unthrottled {
+namespace {
+constexpr double kToDeg = 180.0 / std::numbers::pi;
+
+void append(std::string* out, double value) {
+  *out += number_text(value);
+}
+}  // namespace
+
+std::string trajectory_csv(const FlightRecord& flight) {
+  std::string out = "t,px,pz,vx,vz,theta,q,delta,delta_bar,dT,A\n";
+  out.reserve(out.size() + flight.t.size() * 12 * 20);
+  for (std::size_t i = 0; i < flight.t.size(); ++i) {
+    append(&out, flight.t[i]);
+    for (int k = 0; k < kStateDim; ++k) {
+      out += ',';
+      append(&out, flight.x[i][k]);
+    }
+    const ControlSample& c = flight.control[i];
+    for (double v : {c.delta, c.delta_bar, c.thrust_increment, c.amplitude}) {
+      out += ',';
+      append(&out, v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightRecord& flight) {
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario.name;
+  j["model"] = to_string(flight.model);
+  j["nu_hz"] = scenario.controller.nu_hz;
+  j["step_s"] = scenario.step;
+  j["stop_reason"] = to_string(flight.stop_reason);
+  const State& last = flight.x.back();
+  if (flight.stop_reason == StopReason::kTouchdown) {
+    j["touchdown"] = {{"t", flight.t.back()},
+                      {"px", last[state::kPx]},
+                      {"vx", last[state::kVx]},
+                      {"vz", last[state::kVz]},
+                      {"theta_deg", last[state::kTheta] * kToDeg}};
+  } else {
+    j["touchdown"] = nullptr;
+  }
+  nlohmann::ordered_json final_state;
+  final_state["t"] = flight.t.back();
+  for (int k = 0; k < kStateDim; ++k) final_state[kStateNames[k]] = last[k];
+  j["final_state"] = final_state;
+  double theta = 0, q = 0, delta = 0;
+  for (std::size_t i = 0; i < flight.x.size(); ++i) {
+    theta = std::max(theta, std::abs(flight.x[i][state::kTheta]));
+    q = std::max(q, std::abs(flight.x[i][state::kQ]));
+    delta = std::max(delta, std::abs(flight.control[i].delta));
+  }
+  j["max_abs_theta_deg"] = theta * kToDeg;
+  j["max_abs_q_deg_s"] = q * kToDeg;
+  j["max_abs_delta_deg"] = delta * kToDeg;
+  j["steps"] = flight.steps;
+  return j;
+}
+
+void write_flight(const std::string& dir, const Scenario& scenario, const FlightRecord& flight) {
+  const std::string csv = trajectory_csv(flight);
+  const std::string summary = json_text(flight_summary(scenario, flight));
+  make_directories(dir);
+  write_file_atomic(dir + "/trajectory.csv", csv);
+  write_file_atomic(dir + "/summary.json", summary);
+}
+
+}  // namespace unthrottled

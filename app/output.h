@@ -1,0 +1,23 @@
+// Writing result files safely: whole contents go to a temporary file beside the target,
+// then a rename, so an interrupted or failed run leaves no partial file.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace unthrottled {
+
+/// Creates `dir` and its parents; throws CliError naming it on failure.
+void make_directories(const std::string& dir);
+
+/// Writes `contents` to `path` through `path.tmp.<pid>` and a rename.
+void write_file_atomic(const std::string& path, const std::string& contents);
+
+/// JSON text with 2-space indent and a final newline.
+std::string json_text(const nlohmann::ordered_json& j);
+
+/// Shortest decimal text that reads back to the same double (std::to_chars).
+std::string number_text(double value);
+
+}  // namespace unthrottled

@@ -1,0 +1,150 @@
+#include "app/scenario.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "app/errors.h"
+#include "app/yaml_reader.h"
+
+namespace unthrottled {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+State read_state(YamlReader reader) {
+  State x;
+  x[state::kPx] = reader.number("px");
+  x[state::kPz] = reader.number("pz");
+  x[state::kVx] = reader.number("vx");
+  x[state::kVz] = reader.number("vz");
+  x[state::kTheta] = reader.number("theta_deg") * kDeg;
+  x[state::kQ] = reader.number("q_deg_s") * kDeg;
+  reader.finish();
+  return x;
+}
+
+ControllerSettings read_controller(YamlReader reader) {
+  ControllerSettings c;
+  c.nu_hz = reader.number("nu_hz");
+  reader.require_above("nu_hz", c.nu_hz, 0.0);
+  const std::string factor = reader.text("thrust_factor", "paper");
+  if (factor == "paper") c.thrust_factor_model = ThrustFactorModel::kPaper;
+  else if (factor == "bessel") c.thrust_factor_model = ThrustFactorModel::kBessel;
+  else reader.fail("thrust_factor", "'" + factor + "' is not one of paper, bessel");
+  if (reader.has("Q")) {
+    const auto q = reader.numbers("Q", kStateDim);
+    for (int i = 0; i < kStateDim; ++i) {
+      if (!(q[i] >= 0.0)) reader.fail("Q", "weights must be >= 0, got " + format_number(q[i]));
+      c.q_diag[i] = q[i];
+    }
+  }
+  if (reader.has("R")) {
+    const auto r = reader.numbers("R", kInputDim);
+    for (int i = 0; i < kInputDim; ++i) {
+      if (!(r[i] > 0.0)) reader.fail("R", "weights must be > 0, got " + format_number(r[i]));
+      c.r_diag[i] = r[i];
+    }
+  }
+  reader.finish();
+  return c;
+}
+
+// The vehicle's thrust bound depends on the controller's thrust-factor model (eq. 29).
+Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor) {
+  Vehicle v;
+  v.mass = reader.number("mass");
+  reader.require_above("mass", v.mass, 0.0);
+  v.inertia = reader.number("inertia");
+  reader.require_above("inertia", v.inertia, 0.0);
+  v.lever_arm = reader.number("lever_arm");
+  reader.require_above("lever_arm", v.lever_arm, 0.0);
+  v.gravity = reader.number("gravity", 9.81);
+  reader.require_above("gravity", v.gravity, 0.0);
+  const double delta_max_deg = reader.number("delta_max_deg");
+  reader.require_in_open("delta_max_deg", delta_max_deg, 0.0, 90.0);
+  v.delta_max = delta_max_deg * kDeg;
+  const double tw_max = max_thrust_to_weight(v.delta_max, factor);
+  if (reader.has("thrust") == reader.has("thrust_to_weight"))
+    reader.fail("thrust_to_weight", "give exactly one of thrust (N) and thrust_to_weight");
+  if (reader.has("thrust")) {
+    v.thrust = reader.number("thrust");
+    const double tw = v.thrust / v.weight();
+    if (!(tw > 1.0 && tw < tw_max))
+      reader.fail("thrust", "= " + format_number(v.thrust) + " N gives T/W = " +
+                                format_number(tw) + ", outside (1, " + format_number(tw_max) +
+                                ") where oscillation can hold hover (eq. 29)");
+  } else {
+    const double tw = reader.number("thrust_to_weight");
+    if (!(tw > 1.0 && tw < tw_max))
+      reader.fail("thrust_to_weight", "= " + format_number(tw) + " is outside (1, " +
+                                          format_number(tw_max) +
+                                          ") where oscillation can hold hover (eq. 29)");
+    v.thrust = tw * v.weight();
+  }
+  reader.finish();
+  return v;
+}
+
+Actuator read_actuator(YamlReader reader) {
+  Actuator a;
+  a.natural_frequency = reader.number("natural_frequency_rad_s");
+  reader.require_above("natural_frequency_rad_s", a.natural_frequency, 0.0);
+  a.damping = reader.number("damping");
+  reader.require_above("damping", a.damping, 0.0);
+  reader.finish();
+  return a;
+}
+
+void read_simulation(YamlReader reader, Scenario* s) {
+  const double period = s->period();
+  if (reader.has("step_s") && reader.has("steps_per_period"))
+    reader.fail("step_s", "give at most one of step_s and steps_per_period");
+  if (reader.has("step_s")) {
+    s->step = reader.number("step_s");
+    if (!(s->step > 0.0 && s->step <= period / 8.0))
+      reader.fail("step_s", "= " + format_number(s->step) + " is outside (0, " +
+                                format_number(period / 8.0) + "], period/8 at nu = " +
+                                format_number(s->controller.nu_hz) + " Hz");
+  } else {
+    const double n = reader.number("steps_per_period", 200.0);
+    if (!(n >= 8.0 && n == std::floor(n) && n <= 1e6))
+      reader.fail("steps_per_period", "= " + format_number(n) + " must be a whole number in [8, 1e6]");
+    s->step = period / n;
+  }
+  s->t_max = reader.number("t_max_s");
+  reader.require_in_open("t_max_s", s->t_max, 0.0, 1e5);
+  s->stop_at_touchdown = reader.boolean("stop_at_touchdown", true);
+  s->models.clear();
+  for (const std::string& word : reader.words("models", {"full"})) {
+    PlantModel m;
+    if (!parse_plant_model(word, &m))
+      reader.fail("models", "'" + word + "' is not one of full, averaged, actuator");
+    s->models.push_back(m);
+  }
+  reader.finish();
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& file) {
+  YamlReader top(file, load_yaml_file(file), "");
+  Scenario s;
+  s.file = file;
+  s.name = top.text("name");
+  if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
+    top.fail("name", "must be a non-empty word without '/', '\\' or spaces (it names out/ folders)");
+  s.description = top.text("description", "");
+  s.controller = read_controller(top.section("controller"));
+  s.vehicle = read_vehicle(top.section("vehicle"), s.controller.thrust_factor_model);
+  s.initial_state = read_state(top.section("initial_state"));
+  s.setpoint = read_state(top.section("setpoint"));
+  if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
+  read_simulation(top.section("simulation"), &s);
+  for (PlantModel m : s.models)
+    if (m == PlantModel::kActuator && !s.actuator)
+      top.fail("simulation", "models lists 'actuator' but the scenario has no actuator section");
+  top.finish();
+  return s;
+}
+
+}  // namespace unthrottled

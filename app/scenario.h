@@ -1,0 +1,45 @@
+// A scenario: everything a user edits to describe one flight (vehicle, controller,
+// initial state, setpoint, simulation settings, optional actuator), read from YAML and
+// validated once. Angles are degrees in the file and radians here.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/closed_loop.h"
+#include "sim/actuator.h"
+#include "sim/state.h"
+#include "sim/thrust_factor.h"
+#include "sim/vehicle.h"
+
+namespace unthrottled {
+
+struct ControllerSettings {
+  double nu_hz = 3.0;  ///< oscillation frequency, Hz
+  ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
+  State q_diag = (State() << 1, 1, 1, 100, 1, 0.1).finished();  ///< LQR state weights
+  Input r_diag = Input(10, 1);                                   ///< LQR input weights
+};
+
+struct Scenario {
+  std::string file;  ///< path it was read from
+  std::string name;
+  std::string description;
+  Vehicle vehicle;
+  ControllerSettings controller;
+  State initial_state = State::Zero();
+  State setpoint = State::Zero();
+  double step = 1.0 / 600.0;  ///< RK4 step h, s
+  double t_max = 20.0;        ///< s
+  bool stop_at_touchdown = true;
+  std::vector<PlantModel> models{PlantModel::kFull};  ///< what `simulate` runs by default
+  std::optional<Actuator> actuator;
+
+  double period() const { return 1.0 / controller.nu_hz; }
+};
+
+/// Reads and validates a scenario; throws CliError `FILE:LINE: key: what is wrong`.
+Scenario load_scenario(const std::string& file);
+
+}  // namespace unthrottled

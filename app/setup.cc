@@ -1,0 +1,38 @@
+#include "app/setup.h"
+
+#include <numbers>
+
+#include "app/errors.h"
+
+namespace unthrottled {
+
+LqrResult scenario_lqr(const Scenario& s) {
+  return hover_lqr(s.vehicle, s.controller.q_diag, s.controller.r_diag);
+}
+
+OscillatoryLaw scenario_law(const Scenario& s, const GainMatrix& gains) {
+  OscillatoryLaw law;
+  law.vehicle = s.vehicle;
+  law.gains = gains;
+  law.omega = 2.0 * std::numbers::pi * s.controller.nu_hz;
+  law.thrust_factor_model = s.controller.thrust_factor_model;
+  return law;
+}
+
+FlightSetup scenario_flight(const Scenario& s, PlantModel model, const OscillatoryLaw& law) {
+  if (model == PlantModel::kActuator && !s.actuator)
+    throw CliError(s.file + ": --model actuator needs an 'actuator' section in the scenario");
+  FlightSetup f;
+  f.model = model;
+  f.plant = s.vehicle;
+  f.law = law;
+  f.reference = hover_reference(s.vehicle, s.setpoint);
+  f.actuator = s.actuator;
+  f.initial_state = s.initial_state;
+  f.options.step = s.step;
+  f.options.t_max = s.t_max;
+  f.options.stop_at_touchdown = s.stop_at_touchdown;
+  return f;
+}
+
+}  // namespace unthrottled

@@ -1,0 +1,21 @@
+// From a validated scenario to the objects the libraries work on: the hover LQR design,
+// the oscillatory law, and the setup of a closed-loop flight.
+#pragma once
+
+#include "app/scenario.h"
+#include "controller/flight.h"
+#include "controller/lqr.h"
+#include "controller/oscillatory_law.h"
+
+namespace unthrottled {
+
+/// Hover LQR of the scenario's vehicle and weights (eqs. 49-53).
+LqrResult scenario_lqr(const Scenario& s);
+
+/// The law with the scenario's frequency, thrust-factor model and the given gains.
+OscillatoryLaw scenario_law(const Scenario& s, const GainMatrix& gains);
+
+/// Setpoint regulation flight of the scenario with `model` (hover feed-forward).
+FlightSetup scenario_flight(const Scenario& s, PlantModel model, const OscillatoryLaw& law);
+
+}  // namespace unthrottled

@@ -1,0 +1,6 @@
+add_library(controller
+  lqr.cc
+  oscillatory_law.cc
+  closed_loop.cc
+  flight.cc)
+target_link_libraries(controller PUBLIC sim)

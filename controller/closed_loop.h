@@ -1,0 +1,78 @@
+// Closed loops of the oscillatory-TVC law with the three plant models of the paper
+// (Sec. 3.2): full dynamics, averaged dynamics (eq. 47), and full dynamics behind the
+// second-order gimbal actuator. Each is a system for sim/simulate.h and sim/rk4.h, with
+// the exact Jacobian of its vector field for variational equations.
+#pragma once
+
+#include <string>
+
+#include "controller/oscillatory_law.h"
+#include "sim/actuator.h"
+#include "sim/state.h"
+#include "sim/vehicle.h"
+
+namespace unthrottled {
+
+/// The three plant models a flight can use.
+enum class PlantModel { kFull, kAveraged, kActuator };
+
+const char* to_string(PlantModel model);
+/// Parses "full" | "averaged" | "actuator"; returns false on anything else.
+bool parse_plant_model(const std::string& word, PlantModel* model);
+
+/// Logged quantities of one evaluation of a closed loop.
+struct ControlSample {
+  double delta = 0.0;             ///< gimbal angle applied to the body, rad
+  double delta_bar = 0.0;         ///< mean angle from the law, rad
+  double thrust_increment = 0.0;  ///< dT, N
+  double amplitude = 0.0;         ///< A, rad
+};
+
+/// Full dynamics (eq. 12) under the law (eq. 46). `plant` is the truth vehicle.
+struct FullClosedLoop {
+  static constexpr int kDim = 6;
+  using Vector = Eigen::Matrix<double, kDim, 1>;
+  using Matrix = Eigen::Matrix<double, kDim, kDim>;
+
+  Vehicle plant;
+  OscillatoryLaw law;
+  Reference reference;
+
+  Vector derivative(double t, const Vector& x) const;
+  Matrix jacobian(double t, const Vector& x) const;
+  ControlSample sample(double t, const Vector& x) const;
+};
+
+/// Averaged dynamics (eq. 35) under the averaged law (eq. 47).
+struct AveragedClosedLoop {
+  static constexpr int kDim = 6;
+  using Vector = Eigen::Matrix<double, kDim, 1>;
+  using Matrix = Eigen::Matrix<double, kDim, kDim>;
+
+  Vehicle plant;
+  OscillatoryLaw law;
+  Reference reference;
+
+  Vector derivative(double t, const Vector& x) const;
+  Matrix jacobian(double t, const Vector& x) const;
+  ControlSample sample(double t, const Vector& x) const;
+};
+
+/// Full dynamics with the gimbal behind a second-order actuator; state
+/// [x (6), delta_act, delta_act'] (state::kDeltaAct, state::kDeltaActRate).
+struct ActuatorClosedLoop {
+  static constexpr int kDim = 8;
+  using Vector = Eigen::Matrix<double, kDim, 1>;
+  using Matrix = Eigen::Matrix<double, kDim, kDim>;
+
+  Vehicle plant;
+  OscillatoryLaw law;
+  Reference reference;
+  Actuator actuator;
+
+  Vector derivative(double t, const Vector& x) const;
+  Matrix jacobian(double t, const Vector& x) const;
+  ControlSample sample(double t, const Vector& x) const;
+};
+
+}  // namespace unthrottled

@@ -1,0 +1,36 @@
+// One closed-loop flight: the oscillatory law with a chosen plant model, integrated by
+// fixed-step RK4 until touchdown or t_max, with the law's outputs logged at every step.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "controller/closed_loop.h"
+#include "sim/simulate.h"
+
+namespace unthrottled {
+
+struct FlightSetup {
+  PlantModel model = PlantModel::kFull;
+  Vehicle plant;                    ///< truth vehicle
+  OscillatoryLaw law;
+  Reference reference;
+  std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator
+  State initial_state = State::Zero();
+  SimulationOptions options;
+};
+
+struct FlightRecord {
+  PlantModel model = PlantModel::kFull;
+  std::vector<double> t;              ///< s
+  std::vector<State> x;               ///< body state at t
+  std::vector<ControlSample> control;  ///< law outputs at t (applied angle for the actuator)
+  StopReason stop_reason = StopReason::kTMax;
+  long steps = 0;
+};
+
+/// Flies `setup`; the actuator starts at rest at the law's first command.
+/// Throws std::invalid_argument for kActuator without an actuator.
+FlightRecord fly(const FlightSetup& setup);
+
+}  // namespace unthrottled

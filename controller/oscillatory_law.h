@@ -1,0 +1,58 @@
+// The oscillatory-TVC control law (paper eqs. 41-46): state feedback on the averaged model
+// picks a mean gimbal angle and a mean thrust increment; the increment is realized by a
+// sinusoidal gimbal oscillation of amplitude A(dT) at frequency nu around the mean angle.
+#pragma once
+
+#include "sim/state.h"
+#include "sim/thrust_factor.h"
+#include "sim/vehicle.h"
+
+namespace unthrottled {
+
+/// Parameters of the law. `vehicle` is the law's nominal model (thrust, limits).
+struct OscillatoryLaw {
+  Vehicle vehicle;
+  GainMatrix gains = GainMatrix::Zero();  ///< row input::kDeltaBar: K_delta, row kThrustIncrement: K_dT
+  double omega = 2.0 * 3.141592653589793 * 3.0;  ///< w = 2 pi nu, rad/s
+  ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
+};
+
+/// What the law tracks: a state and the feed-forward averaged input [delta_bar, dT].
+struct Reference {
+  State x = State::Zero();
+  Input u = Input::Zero();
+};
+
+/// Regulation to a setpoint with the hover feed-forward u = [0, m g - T] (eq. 43).
+Reference hover_reference(const Vehicle& v, const State& setpoint);
+
+/// One evaluation of the law.
+struct GimbalCommand {
+  double delta = 0.0;             ///< gimbal angle, rad, within +/- delta_max (eq. 46)
+  double delta_bar = 0.0;         ///< state-feedback mean angle delta_sf, rad (eq. 45)
+  double thrust_increment = 0.0;  ///< dT_cmd, N, saturated to [dT_min, 0] (eq. 43)
+  double amplitude = 0.0;         ///< A(dT_cmd), rad (eq. 44)
+  bool delta_limited = false;     ///< delta was clipped to +/- delta_max
+  bool thrust_increment_saturated = false;
+};
+
+/// The law at time t (s) and state x: e = x_ref - x, dT_cmd = sat(dT_ref + K_dT e),
+/// A = A(dT_cmd), delta = clip(A sin(w t) + delta_bar_ref + K_delta e, +/- delta_max).
+GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& x,
+                              const Reference& ref);
+
+/// d(delta)/dx of oscillatory_tvc (zero where delta is clipped; saturated dT contributes 0).
+State oscillatory_tvc_gradient(const OscillatoryLaw& law, double t, const State& x,
+                               const Reference& ref, const GimbalCommand& command);
+
+/// The averaged law (eq. 47): u = [clip(delta_bar_ref + K_delta e), sat(dT_ref + K_dT e)].
+Input averaged_command(const OscillatoryLaw& law, const State& x, const Reference& ref);
+
+/// du/dx of averaged_command (rows zeroed where saturated).
+GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const State& x,
+                                     const Reference& ref);
+
+/// dT_min of the law's vehicle (eq. 27): the amplitude may use all of delta_max.
+double law_thrust_increment_min(const OscillatoryLaw& law);
+
+}  // namespace unthrottled

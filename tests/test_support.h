@@ -1,0 +1,55 @@
+// Shared test helpers: a central-difference derivative checker and a way to run the
+// program and capture its exit code and output.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace unthrottled::testing {
+
+/// Central-difference Jacobian of f: R^n -> R^m at x, with step h * max(1, |x_i|).
+inline Eigen::MatrixXd numerical_jacobian(
+    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& x,
+    double h = 1e-6) {
+  const Eigen::VectorXd f0 = f(x);
+  Eigen::MatrixXd j(f0.size(), x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double step = h * std::max(1.0, std::abs(x[i]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[i] += step;
+    xm[i] -= step;
+    j.col(i) = (f(xp) - f(xm)) / (2.0 * step);
+  }
+  return j;
+}
+
+/// max |a - b| / max(1, max |b|): the relative error used by derivative checks.
+inline double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs `unthrottled ARGS` from the source directory, capturing stdout+stderr.
+inline CommandResult run_unthrottled(const std::string& args) {
+  const std::string command = std::string("cd '") + UNTHROTTLED_SOURCE_DIR + "' && '" +
+                              UNTHROTTLED_BINARY + "' " + args + " 2>&1";
+  CommandResult r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace unthrottled::testing
