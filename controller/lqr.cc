@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <stdexcept>
 #include <vector>
@@ -61,7 +62,11 @@ LqrResult linear_quadratic_regulator(const Eigen::MatrixXd& A, const Eigen::Matr
         "((A, B) not stabilizable or (A, Q) not detectable)");
   Eigen::MatrixXcd X(2 * n, n);
   for (Eigen::Index k = 0; k < n; ++k) X.col(k) = eig.eigenvectors().col(stable[k]);
-  const Eigen::MatrixXcd Pc = X.bottomRows(n) * X.topRows(n).inverse();
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> x1(X.topRows(n));
+  if (!(std::abs(x1.determinant()) > 1e-12 * std::pow(X.topRows(n).norm(), double(n))))
+    throw std::runtime_error(
+        "linear_quadratic_regulator: no stabilizing solution ((A, B) not stabilizable)");
+  const Eigen::MatrixXcd Pc = X.bottomRows(n) * x1.inverse();
   Eigen::MatrixXd P = 0.5 * (Pc.real() + Pc.real().transpose());
 
   // Newton-Kleinman refinement: (A - G P)^T P+ + P+ (A - G P) + Q + P G P = 0.
@@ -86,6 +91,9 @@ LqrResult linear_quadratic_regulator(const Eigen::MatrixXd& A, const Eigen::Matr
     return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
   });
   result.closed_loop_eigenvalues = Eigen::Map<Eigen::VectorXcd>(ev.data(), n);
+  if (!(ev.front().real() < 0.0))
+    throw std::runtime_error(
+        "linear_quadratic_regulator: closed loop not stable ((A, B) not stabilizable)");
   return result;
 }
 

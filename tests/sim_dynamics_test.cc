@@ -1,0 +1,157 @@
+// Dynamics: analytic Jacobians of the full and averaged models and of the three closed
+// loops against central finite differences, the hover equilibrium, and RK4's order.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "controller/closed_loop.h"
+#include "controller/lqr.h"
+#include "sim/dynamics.h"
+#include "sim/rk4.h"
+#include "sim/simulate.h"
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+using testing::numerical_jacobian;
+using testing::relative_error;
+
+// Central differences with h = 1e-6 on O(1..100) smooth functions: truncation h^2 f''' ~ 1e-10,
+// rounding eps |f| / h ~ 1e-8 for |f| ~ 100; 1e-6 relative leaves two orders of margin.
+constexpr double kJacobianTolerance = 1e-6;
+
+std::vector<State> sample_states() {
+  std::vector<State> xs;
+  xs.push_back(State::Zero());
+  xs.push_back((State() << -2, 2, 0.3, -0.4, 0.2, -1.5).finished());
+  xs.push_back((State() << 1.5, 0.3, -1.0, 0.5, -0.35, 2.0).finished());
+  return xs;
+}
+
+TEST(Dynamics, FullJacobianMatchesFiniteDifferences) {
+  const Vehicle v = paper_vehicle();
+  for (const State& x : sample_states()) {
+    for (double delta : {0.0, 0.3, -0.45}) {
+      StateMatrix a;
+      State b;
+      full_dynamics_jacobian(x, delta, v, &a, &b);
+      Eigen::VectorXd z(7);
+      z << x, delta;
+      const auto fd = numerical_jacobian(
+          [&](const Eigen::VectorXd& z) {
+            return Eigen::VectorXd(full_dynamics<double>(z.head<6>(), z[6], v));
+          },
+          z);
+      Eigen::MatrixXd analytic(6, 7);
+      analytic << a, b;
+      EXPECT_LT(relative_error(analytic, fd), kJacobianTolerance);
+    }
+  }
+}
+
+TEST(Dynamics, AveragedJacobianMatchesFiniteDifferences) {
+  const Vehicle v = paper_vehicle();
+  for (const State& x : sample_states()) {
+    for (const Input& u : {Input(0.0, -0.883), Input(0.2, -1.9), Input(-0.4, -0.1)}) {
+      StateMatrix a;
+      InputMatrix b;
+      averaged_dynamics_jacobian(x, u, v, &a, &b);
+      Eigen::VectorXd z(8);
+      z << x, u;
+      const auto fd = numerical_jacobian(
+          [&](const Eigen::VectorXd& z) {
+            return Eigen::VectorXd(averaged_dynamics<double>(z.head<6>(), z.tail<2>(), v));
+          },
+          z);
+      Eigen::MatrixXd analytic(6, 8);
+      analytic << a, b;
+      EXPECT_LT(relative_error(analytic, fd), kJacobianTolerance);
+    }
+  }
+}
+
+TEST(Dynamics, HoverIsAnEquilibriumOfTheAveragedModel) {
+  const Vehicle v = paper_vehicle();
+  EXPECT_LT(averaged_dynamics<double>(State::Zero(), hover_input(v), v).norm(), 1e-14);
+}
+
+OscillatoryLaw paper_law() {
+  const Vehicle v = paper_vehicle();
+  OscillatoryLaw law;
+  law.vehicle = v;
+  law.gains = gain_matrix(hover_lqr(v, (State() << 1, 1, 1, 100, 1, 0.1).finished(), Input(10, 1)));
+  law.omega = 2 * std::numbers::pi * 3.0;
+  return law;
+}
+
+template <class System>
+void expect_closed_loop_jacobian(const System& system, const typename System::Vector& x,
+                                 double t) {
+  const auto fd = numerical_jacobian(
+      [&](const Eigen::VectorXd& z) {
+        return Eigen::VectorXd(system.derivative(t, typename System::Vector(z)));
+      },
+      Eigen::VectorXd(x));
+  EXPECT_LT(relative_error(system.jacobian(t, x), fd), kJacobianTolerance);
+}
+
+TEST(Dynamics, ClosedLoopJacobiansMatchFiniteDifferences) {
+  // States near hover so neither saturation is active (where the law is smooth).
+  const Vehicle v = paper_vehicle();
+  const OscillatoryLaw law = paper_law();
+  const Reference ref = hover_reference(v, (State() << 0, 1, 0, 0, 0, 0).finished());
+  const State x = (State() << 0.05, 0.97, -0.02, 0.03, 0.01, -0.05).finished();
+  for (double t : {0.01, 0.1, 0.27}) {
+    expect_closed_loop_jacobian(FullClosedLoop{v, law, ref}, x, t);
+    expect_closed_loop_jacobian(AveragedClosedLoop{v, law, ref}, x, t);
+    ActuatorClosedLoop::Vector xa;
+    xa << x, 0.1, 1.5;
+    expect_closed_loop_jacobian(ActuatorClosedLoop{v, law, ref, Actuator{}}, xa, t);
+  }
+}
+
+struct Cubic {
+  // x' = 4 t^3 + 3 t^2 has the quartic solution t^4 + t^3, which RK4 integrates exactly.
+  static constexpr int kDim = 1;
+  using Vector = Eigen::Matrix<double, 1, 1>;
+  Vector derivative(double t, const Vector&) const { return Vector(4 * t * t * t + 3 * t * t); }
+};
+
+TEST(Rk4, IntegratesAQuarticExactlyInOneStep) {
+  const double t0 = 0.3, h = 0.7, t1 = t0 + h;
+  const auto x1 = rk4_step(Cubic{}, t0, Cubic::Vector(t0 * t0 * t0 * t0 + t0 * t0 * t0), h);
+  EXPECT_NEAR(x1[0], t1 * t1 * t1 * t1 + t1 * t1 * t1, 1e-14);
+}
+
+// Final state after `duration` s with step h.
+template <class System>
+State integrate(const System& system, const State& x0, double duration, double h) {
+  SimulationOptions o;
+  o.step = h;
+  o.t_max = duration;
+  o.stop_at_touchdown = false;
+  o.keep_trajectory = false;
+  return simulate(system, 0.0, x0, o).final_state;
+}
+
+TEST(Rk4, FourthOrderConvergenceOnTheFullClosedLoop) {
+  // The hover scenario's transient (no saturation is reached, so the vector field is smooth):
+  // the error ratio when h halves is 2^4 = 16; the issue allows 16 +/- 2.
+  const Vehicle v = paper_vehicle();
+  const FullClosedLoop system{v, paper_law(),
+                              hover_reference(v, (State() << 0, 1, 0, 0, 0, 0).finished())};
+  const State x0 = (State() << 0.2, 0.8, 0, 0, 0, 0).finished();
+  const double period = 1.0 / 3.0, duration = 6 * period;
+  const State reference = integrate(system, x0, duration, period / 3200);
+  const double e1 = (integrate(system, x0, duration, period / 50) - reference).norm();
+  const double e2 = (integrate(system, x0, duration, period / 100) - reference).norm();
+  const double e3 = (integrate(system, x0, duration, period / 200) - reference).norm();
+  std::printf("RK4 errors %.3e %.3e %.3e, ratios %.2f %.2f\n", e1, e2, e3, e1 / e2, e2 / e3);
+  EXPECT_NEAR(e1 / e2, 16.0, 2.0) << e1 << " " << e2;
+  EXPECT_NEAR(e2 / e3, 16.0, 2.0) << e2 << " " << e3;
+}
+
+}  // namespace
+}  // namespace unthrottled

@@ -1,0 +1,88 @@
+// Thrust factor a(A) of the oscillation (eqs. 25-27): paper approximation vs exact J0,
+// the amplitude inversion, and the case-study numbers of model.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/thrust_factor.h"
+#include "sim/vehicle.h"
+
+namespace unthrottled {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TEST(ThrustFactor, PaperApproximationWithinFiveHundredthsOfAPercentUpTo30Deg) {
+  double worst = 0.0;
+  for (double deg = 0.0; deg <= 30.0; deg += 0.25) {
+    const double exact = thrust_factor(deg * kDeg, ThrustFactorModel::kBessel);
+    const double paper = thrust_factor(deg * kDeg, ThrustFactorModel::kPaper);
+    worst = std::max(worst, std::abs(paper - exact) / exact);
+  }
+  EXPECT_LT(worst, 5e-4);
+  // The paper quotes the relative error as 4.1e-4 at 30 deg and 7.9e-5 at 20 deg;
+  // two printed digits -> tolerance half a unit of the last digit.
+  auto rel = [](double deg) {
+    const double exact = std::cyl_bessel_j(0.0, deg * kDeg);
+    return std::abs(0.5 * (1 + std::cos(deg * kDeg)) - exact) / exact;
+  };
+  EXPECT_NEAR(rel(30.0), 4.1e-4, 0.05e-4);
+  EXPECT_NEAR(rel(20.0), 7.9e-5, 0.05e-5);
+}
+
+TEST(ThrustFactor, BesselIsTheMeanOfCosOverOnePeriod) {
+  // Independent check of J0: the period mean of cos(A sin(wt)) by the trapezoidal rule,
+  // which is spectrally accurate for periodic integrands (2000 points -> ~1e-15).
+  for (double deg : {5.0, 19.65, 30.0}) {
+    const double a = deg * kDeg;
+    const int n = 2000;
+    double mean = 0.0;
+    for (int k = 0; k < n; ++k) mean += std::cos(a * std::sin(2 * std::numbers::pi * k / n));
+    mean /= n;
+    EXPECT_NEAR(thrust_factor(a, ThrustFactorModel::kBessel), mean, 1e-14) << deg;
+  }
+}
+
+TEST(ThrustFactor, AmplitudeInversionRoundTripsTo1e12) {
+  const double thrust = 30.3129;
+  for (auto model : {ThrustFactorModel::kPaper, ThrustFactorModel::kBessel}) {
+    for (double deg = 0.5; deg <= 30.0; deg += 0.5) {
+      const double a = deg * kDeg;
+      const double dT = thrust * (thrust_factor(a, model) - 1.0);
+      EXPECT_NEAR(oscillation_amplitude(dT, thrust, model), a, 1e-12) << deg;
+    }
+    EXPECT_EQ(oscillation_amplitude(0.0, thrust, model), 0.0);
+    EXPECT_EQ(oscillation_amplitude(0.5, thrust, model), 0.0);
+  }
+}
+
+TEST(ThrustFactor, AmplitudeDerivativeMatchesCentralDifferences) {
+  const double thrust = 30.3129;
+  for (auto model : {ThrustFactorModel::kPaper, ThrustFactorModel::kBessel}) {
+    for (double dT : {-1.9, -0.883, -0.2}) {
+      const double h = 1e-6;
+      const double fd = (oscillation_amplitude(dT + h, thrust, model) -
+                         oscillation_amplitude(dT - h, thrust, model)) / (2 * h);
+      // Central-difference truncation ~h^2 A''' plus rounding 1e-16/h: ~1e-9 relative.
+      EXPECT_NEAR(oscillation_amplitude_derivative(dT, thrust, model), fd, 1e-7 * std::abs(fd));
+    }
+  }
+}
+
+TEST(ThrustFactor, CaseStudyNumbers) {
+  // model.md: T = 30.313 N, hover dT = -0.883 N, hover A = 19.65 deg, dT_min = -2.031 N,
+  // T/W interval (1, 1.0718) for 30 deg; all printed to the last digit shown.
+  const Vehicle v = paper_vehicle();
+  EXPECT_NEAR(v.thrust, 30.313, 0.0005);
+  const double dT_hover = v.weight() - v.thrust;
+  EXPECT_NEAR(dT_hover, -0.883, 0.0005);
+  EXPECT_NEAR(oscillation_amplitude(dT_hover, v.thrust, ThrustFactorModel::kPaper) / kDeg, 19.65,
+              0.005);
+  EXPECT_NEAR(thrust_increment_min(v.thrust, v.delta_max, ThrustFactorModel::kPaper), -2.031,
+              0.0005);
+  EXPECT_NEAR(max_thrust_to_weight(v.delta_max, ThrustFactorModel::kPaper), 1.0718, 0.00005);
+}
+
+}  // namespace
+}  // namespace unthrottled
