@@ -1,5 +1,12 @@
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
+# A module's commands are built only with the module (see UNTHROTTLED_SKIP_MODULES).
+if(NOT TARGET analysis)
+  list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_analysis.cc)
+endif()
+if(NOT TARGET planner)
+  list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_plan.cc)
+endif()
 # Everything but main() is a library so tests can drive the commands in-process.
 add_library(app_lib OBJECT ${APP_SOURCES})
 target_link_libraries(app_lib PUBLIC controller sim yaml-cpp CLI11::CLI11
