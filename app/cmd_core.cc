@@ -86,13 +86,18 @@ void run_simulate(const SimulateOptions& o) {
   }
   const OscillatoryLaw law = scenario_law(s, gain_matrix(scenario_lqr(s)));
   // Fly everything before writing anything, so a failure leaves no files.
+  std::vector<FlightSetup> setups;
   std::vector<FlightRecord> flights;
-  for (PlantModel m : models) flights.push_back(fly(scenario_flight(s, m, law)));
-  for (const FlightRecord& flight : flights) {
+  for (PlantModel m : models) {
+    setups.push_back(scenario_flight(s, m, law));
+    flights.push_back(fly(setups.back()));
+  }
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    const FlightRecord& flight = flights[i];
     std::string dir;
     if (o.out.empty()) dir = "out/" + s.name + "/" + to_string(flight.model);
     else dir = models.size() == 1 ? o.out : o.out + "/" + to_string(flight.model);
-    write_flight(dir, s, flight);
+    write_flight(dir, s, setups[i], flight);
     const State& x = flight.x.back();
     std::printf("%-8s %-9s t = %7.3f s  px = %+.4f m  pz = %+.4f m  vx = %+.4f m/s  vz = %+.4f m/s  -> %s\n",
                 to_string(flight.model), to_string(flight.stop_reason), flight.t.back(),

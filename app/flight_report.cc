@@ -34,7 +34,8 @@ std::string trajectory_csv(const FlightRecord& flight) {
   return out;
 }
 
-nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightRecord& flight) {
+nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightSetup& setup,
+                                      const FlightRecord& flight) {
   nlohmann::ordered_json j;
   j["scenario"] = scenario.name;
   j["model"] = to_string(flight.model);
@@ -65,12 +66,28 @@ nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightReco
   j["max_abs_q_deg_s"] = q * kToDeg;
   j["max_abs_delta_deg"] = delta * kToDeg;
   j["steps"] = flight.steps;
+  nlohmann::ordered_json law;
+  std::vector<double> k_delta, k_dT, setpoint;
+  for (int k = 0; k < kStateDim; ++k) {
+    k_delta.push_back(setup.law.gains(input::kDeltaBar, k));
+    k_dT.push_back(setup.law.gains(input::kThrustIncrement, k));
+    setpoint.push_back(setup.reference.x[k]);
+  }
+  law["K_delta"] = k_delta;
+  law["K_dT"] = k_dT;
+  law["setpoint"] = setpoint;
+  law["delta_bar_feedforward"] = setup.reference.u[input::kDeltaBar];
+  law["dT_feedforward"] = setup.reference.u[input::kThrustIncrement];
+  law["thrust_n"] = setup.law.vehicle.thrust;
+  law["delta_max_deg"] = setup.law.vehicle.delta_max * kToDeg;
+  j["law"] = law;
   return j;
 }
 
-void write_flight(const std::string& dir, const Scenario& scenario, const FlightRecord& flight) {
+void write_flight(const std::string& dir, const Scenario& scenario, const FlightSetup& setup,
+                  const FlightRecord& flight) {
   const std::string csv = trajectory_csv(flight);
-  const std::string summary = json_text(flight_summary(scenario, flight));
+  const std::string summary = json_text(flight_summary(scenario, setup, flight));
   make_directories(dir);
   write_file_atomic(dir + "/trajectory.csv", csv);
   write_file_atomic(dir + "/summary.json", summary);

@@ -14,10 +14,13 @@ namespace unthrottled {
 std::string trajectory_csv(const FlightRecord& flight);
 
 /// Summary: model, stop_reason, touchdown {t, px, vx, vz, theta_deg} (null without
-/// touchdown), final state, peaks of |theta|, |q|, |delta| in degrees, steps.
-nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightRecord& flight);
+/// touchdown), final state, peaks of |theta|, |q|, |delta| in degrees, steps, and the law
+/// (gains, setpoint, feed-forward) so plots can split the inputs into their parts.
+nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightSetup& setup,
+                                      const FlightRecord& flight);
 
 /// Writes both files into `dir` (created if needed).
-void write_flight(const std::string& dir, const Scenario& scenario, const FlightRecord& flight);
+void write_flight(const std::string& dir, const Scenario& scenario, const FlightSetup& setup,
+                  const FlightRecord& flight);
 
 }  // namespace unthrottled

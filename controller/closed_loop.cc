@@ -1,6 +1,9 @@
 #include "controller/closed_loop.h"
 
+#include <cmath>
+
 #include "sim/dynamics.h"
+#include "sim/rk4.h"
 
 namespace unthrottled {
 
@@ -23,9 +26,22 @@ bool parse_plant_model(const std::string& word, PlantModel* model) {
 
 // --- full ---------------------------------------------------------------------------------
 
-FullClosedLoop::Vector FullClosedLoop::derivative(double t, const Vector& x) const {
-  const GimbalCommand c = oscillatory_tvc(law, t, x, reference);
+FullClosedLoop::Vector FullClosedLoop::derivative_at_phase(double sin_phase,
+                                                           const Vector& x) const {
+  const GimbalCommand c = oscillatory_tvc_at_phase(law, sin_phase, x, reference);
   return full_dynamics<double>(x, c.delta, plant);
+}
+
+FullClosedLoop::Vector FullClosedLoop::derivative(double t, const Vector& x) const {
+  return derivative_at_phase(oscillation_phase_sin(law, t), x);
+}
+
+FullClosedLoop::Vector FullClosedLoop::rk4_step(double t, const Vector& x, double h,
+                                                const Vector& k1) const {
+  const double s_mid = oscillation_phase_sin(law, t + 0.5 * h), s_end = oscillation_phase_sin(law, t + h);
+  return rk4_combine(
+      x, h, k1, [&](const Vector& y) { return derivative_at_phase(s_mid, y); },
+      [&](const Vector& y) { return derivative_at_phase(s_end, y); });
 }
 
 FullClosedLoop::Matrix FullClosedLoop::jacobian(double t, const Vector& x) const {
@@ -65,8 +81,21 @@ ControlSample AveragedClosedLoop::sample(double /*t*/, const Vector& x) const {
 // --- actuator -----------------------------------------------------------------------------
 
 ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative(double t, const Vector& x) const {
+  return derivative_at_phase(oscillation_phase_sin(law, t), x);
+}
+
+ActuatorClosedLoop::Vector ActuatorClosedLoop::rk4_step(double t, const Vector& x, double h,
+                                                        const Vector& k1) const {
+  const double s_mid = oscillation_phase_sin(law, t + 0.5 * h), s_end = oscillation_phase_sin(law, t + h);
+  return rk4_combine(
+      x, h, k1, [&](const Vector& y) { return derivative_at_phase(s_mid, y); },
+      [&](const Vector& y) { return derivative_at_phase(s_end, y); });
+}
+
+ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double sin_phase,
+                                                                   const Vector& x) const {
   const State body = x.head<kStateDim>();
-  const GimbalCommand c = oscillatory_tvc(law, t, body, reference);
+  const GimbalCommand c = oscillatory_tvc_at_phase(law, sin_phase, body, reference);
   Vector dx;
   dx.head<kStateDim>() = full_dynamics<double>(body, x[state::kDeltaAct], plant);
   dx[state::kDeltaAct] = x[state::kDeltaActRate];

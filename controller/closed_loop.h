@@ -41,6 +41,10 @@ struct FullClosedLoop {
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
+  /// f with sin(w t) given; derivative(t, x) = derivative_at_phase(sin(w t), x).
+  Vector derivative_at_phase(double sin_phase, const Vector& x) const;
+  /// RK4 step sharing sin(w t) between the two middle stages (see sim/rk4.h).
+  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const;
 };
 
 /// Averaged dynamics (eq. 35) under the averaged law (eq. 47).
@@ -73,6 +77,8 @@ struct ActuatorClosedLoop {
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
+  Vector derivative_at_phase(double sin_phase, const Vector& x) const;
+  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const;
 };
 
 }  // namespace unthrottled

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "sim/dynamics.h"
 
@@ -11,13 +12,35 @@ Reference hover_reference(const Vehicle& v, const State& setpoint) {
   return Reference{setpoint, hover_input(v)};
 }
 
+OscillatoryLaw make_oscillatory_law(const Vehicle& vehicle, const GainMatrix& gains, double nu_hz,
+                                    ThrustFactorModel model) {
+  OscillatoryLaw law;
+  law.vehicle = vehicle;
+  law.gains = gains;
+  law.omega = 2.0 * std::numbers::pi * nu_hz;
+  law.thrust_factor_model = model;
+  law.thrust_increment_min = thrust_increment_min(vehicle.thrust, vehicle.delta_max, model);
+  return law;
+}
+
 double law_thrust_increment_min(const OscillatoryLaw& law) {
+  if (!std::isnan(law.thrust_increment_min)) return law.thrust_increment_min;
   return thrust_increment_min(law.vehicle.thrust, law.vehicle.delta_max,
                               law.thrust_factor_model);
 }
 
+double oscillation_phase_sin(const OscillatoryLaw& law, double t) {
+  const double cycles = t * (law.omega / (2.0 * std::numbers::pi));
+  return std::sin((2.0 * std::numbers::pi) * (cycles - std::floor(cycles)));
+}
+
 GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& x,
                               const Reference& ref) {
+  return oscillatory_tvc_at_phase(law, oscillation_phase_sin(law, t), x, ref);
+}
+
+GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, double sin_phase,
+                                       const State& x, const Reference& ref) {
   const State e = ref.x - x;
   GimbalCommand c;
   const double dT_raw = ref.u[input::kThrustIncrement] + law.gains.row(input::kThrustIncrement).dot(e);
@@ -27,7 +50,7 @@ GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& 
   c.amplitude = oscillation_amplitude(c.thrust_increment, law.vehicle.thrust,
                                       law.thrust_factor_model);
   c.delta_bar = ref.u[input::kDeltaBar] + law.gains.row(input::kDeltaBar).dot(e);
-  const double raw = c.amplitude * std::sin(law.omega * t) + c.delta_bar;
+  const double raw = c.amplitude * sin_phase + c.delta_bar;
   const double limit = law.vehicle.delta_max;
   c.delta = std::clamp(raw, -limit, limit);
   c.delta_limited = c.delta != raw;
@@ -43,7 +66,7 @@ State oscillatory_tvc_gradient(const OscillatoryLaw& law, double t, const State&
     const double dA = oscillation_amplitude_derivative(command.thrust_increment,
                                                        law.vehicle.thrust,
                                                        law.thrust_factor_model);
-    grad -= (dA * std::sin(law.omega * t)) * law.gains.row(input::kThrustIncrement).transpose();
+    grad -= (dA * oscillation_phase_sin(law, t)) * law.gains.row(input::kThrustIncrement).transpose();
   }
   return grad;
 }

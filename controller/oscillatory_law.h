@@ -3,6 +3,8 @@
 // sinusoidal gimbal oscillation of amplitude A(dT) at frequency nu around the mean angle.
 #pragma once
 
+#include <limits>
+
 #include "sim/state.h"
 #include "sim/thrust_factor.h"
 #include "sim/vehicle.h"
@@ -15,7 +17,13 @@ struct OscillatoryLaw {
   GainMatrix gains = GainMatrix::Zero();  ///< row input::kDeltaBar: K_delta, row kThrustIncrement: K_dT
   double omega = 2.0 * 3.141592653589793 * 3.0;  ///< w = 2 pi nu, rad/s
   ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
+  /// dT_min (eq. 27) cached by make_oscillatory_law; NaN means "compute when needed".
+  double thrust_increment_min = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// The law for `vehicle` at nu_hz (Hz) with gains K, its dT_min precomputed.
+OscillatoryLaw make_oscillatory_law(const Vehicle& vehicle, const GainMatrix& gains, double nu_hz,
+                                    ThrustFactorModel model);
 
 /// What the law tracks: a state and the feed-forward averaged input [delta_bar, dT].
 struct Reference {
@@ -40,6 +48,13 @@ struct GimbalCommand {
 /// A = A(dT_cmd), delta = clip(A sin(w t) + delta_bar_ref + K_delta e, +/- delta_max).
 GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& x,
                               const Reference& ref);
+
+/// sin(w t), with w t reduced to one period first (cheaper and as accurate for long t).
+double oscillation_phase_sin(const OscillatoryLaw& law, double t);
+
+/// The same law given sin(w t) instead of t (for integrators that share the phase).
+GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, double sin_phase,
+                                       const State& x, const Reference& ref);
 
 /// d(delta)/dx of oscillatory_tvc (zero where delta is clipped; saturated dT contributes 0).
 State oscillatory_tvc_gradient(const OscillatoryLaw& law, double t, const State& x,

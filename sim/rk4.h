@@ -4,17 +4,32 @@
 
 namespace unthrottled {
 
-/// One RK4 step from (t, x) with step h; `k1` may be supplied when already known (f(t, x)).
+/// The RK4 combination from k1 = f(t, x), with `f_mid` evaluating f at t + h/2 and `f_end`
+/// at t + h (so a system can share what the two middle stages have in common).
+template <class Vector, class Mid, class End>
+Vector rk4_combine(const Vector& x, double h, const Vector& k1, const Mid& f_mid,
+                   const End& f_end) {
+  const double half = 0.5 * h;
+  const Vector k2 = f_mid(Vector(x + half * k1));
+  const Vector k3 = f_mid(Vector(x + half * k2));
+  const Vector k4 = f_end(Vector(x + h * k3));
+  return x + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+}
+
+/// One RK4 step from (t, x) with step h; `k1` = f(t, x) is supplied when already known.
+/// A system with a member `rk4_step(t, x, h, k1)` (same contract) is stepped by it.
 template <class System>
 typename System::Vector rk4_step(const System& system, double t,
                                  const typename System::Vector& x, double h,
                                  const typename System::Vector& k1) {
   using Vector = typename System::Vector;
-  const double half = 0.5 * h;
-  const Vector k2 = system.derivative(t + half, x + half * k1);
-  const Vector k3 = system.derivative(t + half, x + half * k2);
-  const Vector k4 = system.derivative(t + h, x + h * k3);
-  return x + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+  if constexpr (requires { system.rk4_step(t, x, h, k1); }) {
+    return system.rk4_step(t, x, h, k1);
+  } else {
+    return rk4_combine(
+        x, h, k1, [&](const Vector& y) { return system.derivative(t + 0.5 * h, y); },
+        [&](const Vector& y) { return system.derivative(t + h, y); });
+  }
 }
 
 template <class System>

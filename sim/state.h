@@ -19,7 +19,7 @@ using State = StateT<double>;
 using Input = InputT<double>;
 using StateMatrix = Eigen::Matrix<double, kStateDim, kStateDim>;
 using InputMatrix = Eigen::Matrix<double, kStateDim, kInputDim>;
-using GainMatrix = Eigen::Matrix<double, kInputDim, kStateDim>;
+using GainMatrix = Eigen::Matrix<double, kInputDim, kStateDim, Eigen::RowMajor>;  // rows: inputs
 
 /// Indices into State.
 namespace state {

@@ -79,11 +79,9 @@ TEST(Dynamics, HoverIsAnEquilibriumOfTheAveragedModel) {
 
 OscillatoryLaw paper_law() {
   const Vehicle v = paper_vehicle();
-  OscillatoryLaw law;
-  law.vehicle = v;
-  law.gains = gain_matrix(hover_lqr(v, (State() << 1, 1, 1, 100, 1, 0.1).finished(), Input(10, 1)));
-  law.omega = 2 * std::numbers::pi * 3.0;
-  return law;
+  return make_oscillatory_law(
+      v, gain_matrix(hover_lqr(v, (State() << 1, 1, 1, 100, 1, 0.1).finished(), Input(10, 1))),
+      3.0, ThrustFactorModel::kPaper);
 }
 
 template <class System>

@@ -1,0 +1,57 @@
+// Core speed: one closed-loop RK4 step of the full model, the whole paper landing with the
+// trajectory kept, and the averaged and actuator loops for comparison.
+#include <benchmark/benchmark.h>
+
+#include "app/scenario.h"
+#include "app/setup.h"
+#include "controller/flight.h"
+#include "sim/rk4.h"
+
+namespace unthrottled {
+namespace {
+
+const Scenario& paper() {
+  static const Scenario s =
+      load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml");
+  return s;
+}
+
+FlightSetup paper_setup(PlantModel model) {
+  const Scenario& s = paper();
+  return scenario_flight(s, model, scenario_law(s, gain_matrix(scenario_lqr(s))));
+}
+
+void BM_FullClosedLoopRk4Step(benchmark::State& st) {
+  const FlightSetup f = paper_setup(PlantModel::kFull);
+  const FullClosedLoop system{f.plant, f.law, f.reference};
+  State x = f.initial_state;
+  double t = 0.0;
+  const double h = f.options.step;
+  for (auto _ : st) {
+    x = rk4_step(system, t, x, h);
+    t += h;
+    if (t > 5.0) {  // stay on the flight's own states
+      t = 0.0;
+      x = f.initial_state;
+    }
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_FullClosedLoopRk4Step);
+
+void BM_PaperLanding(benchmark::State& st) {
+  const FlightSetup f = paper_setup(static_cast<PlantModel>(st.range(0)));
+  for (auto _ : st) {
+    FlightRecord r = fly(f);
+    benchmark::DoNotOptimize(r);
+  }
+  st.SetLabel(to_string(f.model));
+}
+BENCHMARK(BM_PaperLanding)
+    ->Arg(static_cast<int>(PlantModel::kFull))
+    ->Arg(static_cast<int>(PlantModel::kAveraged))
+    ->Arg(static_cast<int>(PlantModel::kActuator))
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace unthrottled
