@@ -11,12 +11,8 @@ LqrResult scenario_lqr(const Scenario& s) {
 }
 
 OscillatoryLaw scenario_law(const Scenario& s, const GainMatrix& gains) {
-  OscillatoryLaw law;
-  law.vehicle = s.vehicle;
-  law.gains = gains;
-  law.omega = 2.0 * std::numbers::pi * s.controller.nu_hz;
-  law.thrust_factor_model = s.controller.thrust_factor_model;
-  return law;
+  return make_oscillatory_law(s.vehicle, gains, s.controller.nu_hz,
+                              s.controller.thrust_factor_model);
 }
 
 FlightSetup scenario_flight(const Scenario& s, PlantModel model, const OscillatoryLaw& law) {
