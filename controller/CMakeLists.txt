@@ -2,5 +2,7 @@ add_library(controller
   lqr.cc
   oscillatory_law.cc
   closed_loop.cc
-  flight.cc)
+  flight.cc
+  reference_trajectory.cc
+  tvlqr.cc)
 target_link_libraries(controller PUBLIC sim)

@@ -24,55 +24,89 @@ bool parse_plant_model(const std::string& word, PlantModel* model) {
   return true;
 }
 
+Guidance guidance_at(const OscillatoryLaw& law, const Reference& reference,
+                     const Tracking* tracking, double t) {
+  if (!tracking) return Guidance{reference, law.gains};
+  return Guidance{reference_at(tracking->reference, t), gains_at(tracking->gains, t)};
+}
+
+namespace {
+
+// The law's command for a loop with sin(w t) given.
+template <class Loop>
+GimbalCommand command(const Loop& loop, double t, double sin_phase, const State& body) {
+  if (!loop.tracking)  // the regulation path, kept free of interpolation
+    return oscillatory_tvc_at_phase(loop.law, loop.law.gains, sin_phase, body, loop.reference);
+  const Guidance g = guidance_at(loop.law, loop.reference, loop.tracking.get(), t);
+  return oscillatory_tvc_at_phase(loop.law, g.gains, sin_phase, body, g.reference);
+}
+
+// An RK4 step that evaluates sin(w t) once per distinct stage time.
+template <class Loop>
+typename Loop::Vector shared_phase_rk4_step(const Loop& loop, double t,
+                                            const typename Loop::Vector& x, double h,
+                                            const typename Loop::Vector& k1) {
+  using Vector = typename Loop::Vector;
+  const double t_mid = t + 0.5 * h, t_end = t + h;
+  const double s_mid = oscillation_phase_sin(loop.law, t_mid);
+  const double s_end = oscillation_phase_sin(loop.law, t_end);
+  return rk4_combine(
+      x, h, k1, [&](const Vector& y) { return loop.derivative_at_phase(t_mid, s_mid, y); },
+      [&](const Vector& y) { return loop.derivative_at_phase(t_end, s_end, y); });
+}
+
+}  // namespace
+
 // --- full ---------------------------------------------------------------------------------
 
-FullClosedLoop::Vector FullClosedLoop::derivative_at_phase(double sin_phase,
+FullClosedLoop::Vector FullClosedLoop::derivative_at_phase(double t, double sin_phase,
                                                            const Vector& x) const {
-  const GimbalCommand c = oscillatory_tvc_at_phase(law, sin_phase, x, reference);
-  return full_dynamics<double>(x, c.delta, plant);
+  return full_dynamics<double>(x, command(*this, t, sin_phase, x).delta, plant);
 }
 
 FullClosedLoop::Vector FullClosedLoop::derivative(double t, const Vector& x) const {
-  return derivative_at_phase(oscillation_phase_sin(law, t), x);
+  return derivative_at_phase(t, oscillation_phase_sin(law, t), x);
 }
 
 FullClosedLoop::Vector FullClosedLoop::rk4_step(double t, const Vector& x, double h,
                                                 const Vector& k1) const {
-  const double s_mid = oscillation_phase_sin(law, t + 0.5 * h), s_end = oscillation_phase_sin(law, t + h);
-  return rk4_combine(
-      x, h, k1, [&](const Vector& y) { return derivative_at_phase(s_mid, y); },
-      [&](const Vector& y) { return derivative_at_phase(s_end, y); });
+  return shared_phase_rk4_step(*this, t, x, h, k1);
 }
 
 FullClosedLoop::Matrix FullClosedLoop::jacobian(double t, const Vector& x) const {
-  const GimbalCommand c = oscillatory_tvc(law, t, x, reference);
+  const Guidance g = guidance_at(law, reference, tracking.get(), t);
+  const GimbalCommand c =
+      oscillatory_tvc_at_phase(law, g.gains, oscillation_phase_sin(law, t), x, g.reference);
   Matrix a;
   State b;
   full_dynamics_jacobian(x, c.delta, plant, &a, &b);
-  return a + b * oscillatory_tvc_gradient(law, t, x, reference, c).transpose();
+  return a + b * oscillatory_tvc_gradient(law, g.gains, t, c).transpose();
 }
 
 ControlSample FullClosedLoop::sample(double t, const Vector& x) const {
-  const GimbalCommand c = oscillatory_tvc(law, t, x, reference);
+  const GimbalCommand c = command(*this, t, oscillation_phase_sin(law, t), x);
   return {c.delta, c.delta_bar, c.thrust_increment, c.amplitude};
 }
 
 // --- averaged -----------------------------------------------------------------------------
 
-AveragedClosedLoop::Vector AveragedClosedLoop::derivative(double /*t*/, const Vector& x) const {
-  return averaged_dynamics<double>(x, averaged_command(law, x, reference), plant);
+AveragedClosedLoop::Vector AveragedClosedLoop::derivative(double t, const Vector& x) const {
+  const Guidance g = guidance_at(law, reference, tracking.get(), t);
+  return averaged_dynamics<double>(x, averaged_command(law, g.gains, x, g.reference), plant);
 }
 
-AveragedClosedLoop::Matrix AveragedClosedLoop::jacobian(double /*t*/, const Vector& x) const {
-  const Input u = averaged_command(law, x, reference);
+AveragedClosedLoop::Matrix AveragedClosedLoop::jacobian(double t, const Vector& x) const {
+  const Guidance g = guidance_at(law, reference, tracking.get(), t);
+  const Input u = averaged_command(law, g.gains, x, g.reference);
   StateMatrix a;
   InputMatrix b;
   averaged_dynamics_jacobian(x, u, plant, &a, &b);
-  return a + b * averaged_command_jacobian(law, x, reference);
+  return a + b * averaged_command_jacobian(law, g.gains, x, g.reference);
 }
 
-ControlSample AveragedClosedLoop::sample(double /*t*/, const Vector& x) const {
-  const Input u = averaged_command(law, x, reference);
+ControlSample AveragedClosedLoop::sample(double t, const Vector& x) const {
+  const Guidance g = guidance_at(law, reference, tracking.get(), t);
+  const Input u = averaged_command(law, g.gains, x, g.reference);
   const double amplitude = oscillation_amplitude(u[input::kThrustIncrement], law.vehicle.thrust,
                                                  law.thrust_factor_model);
   return {u[input::kDeltaBar], u[input::kDeltaBar], u[input::kThrustIncrement], amplitude};
@@ -80,22 +114,10 @@ ControlSample AveragedClosedLoop::sample(double /*t*/, const Vector& x) const {
 
 // --- actuator -----------------------------------------------------------------------------
 
-ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative(double t, const Vector& x) const {
-  return derivative_at_phase(oscillation_phase_sin(law, t), x);
-}
-
-ActuatorClosedLoop::Vector ActuatorClosedLoop::rk4_step(double t, const Vector& x, double h,
-                                                        const Vector& k1) const {
-  const double s_mid = oscillation_phase_sin(law, t + 0.5 * h), s_end = oscillation_phase_sin(law, t + h);
-  return rk4_combine(
-      x, h, k1, [&](const Vector& y) { return derivative_at_phase(s_mid, y); },
-      [&](const Vector& y) { return derivative_at_phase(s_end, y); });
-}
-
-ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double sin_phase,
+ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double t, double sin_phase,
                                                                    const Vector& x) const {
   const State body = x.head<kStateDim>();
-  const GimbalCommand c = oscillatory_tvc_at_phase(law, sin_phase, body, reference);
+  const GimbalCommand c = command(*this, t, sin_phase, body);
   Vector dx;
   dx.head<kStateDim>() = full_dynamics<double>(body, x[state::kDeltaAct], plant);
   dx[state::kDeltaAct] = x[state::kDeltaActRate];
@@ -104,9 +126,20 @@ ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double sin_ph
   return dx;
 }
 
+ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative(double t, const Vector& x) const {
+  return derivative_at_phase(t, oscillation_phase_sin(law, t), x);
+}
+
+ActuatorClosedLoop::Vector ActuatorClosedLoop::rk4_step(double t, const Vector& x, double h,
+                                                        const Vector& k1) const {
+  return shared_phase_rk4_step(*this, t, x, h, k1);
+}
+
 ActuatorClosedLoop::Matrix ActuatorClosedLoop::jacobian(double t, const Vector& x) const {
   const State body = x.head<kStateDim>();
-  const GimbalCommand c = oscillatory_tvc(law, t, body, reference);
+  const Guidance g = guidance_at(law, reference, tracking.get(), t);
+  const GimbalCommand c =
+      oscillatory_tvc_at_phase(law, g.gains, oscillation_phase_sin(law, t), body, g.reference);
   StateMatrix a;
   State b;
   full_dynamics_jacobian(body, x[state::kDeltaAct], plant, &a, &b);
@@ -116,14 +149,14 @@ ActuatorClosedLoop::Matrix ActuatorClosedLoop::jacobian(double t, const Vector& 
   j.block<kStateDim, 1>(0, state::kDeltaAct) = b;
   j(state::kDeltaAct, state::kDeltaActRate) = 1.0;
   j.block<1, kStateDim>(state::kDeltaActRate, 0) =
-      wn * wn * oscillatory_tvc_gradient(law, t, body, reference, c).transpose();
+      wn * wn * oscillatory_tvc_gradient(law, g.gains, t, c).transpose();
   j(state::kDeltaActRate, state::kDeltaAct) = -wn * wn;
   j(state::kDeltaActRate, state::kDeltaActRate) = -2.0 * actuator.damping * wn;
   return j;
 }
 
 ControlSample ActuatorClosedLoop::sample(double t, const Vector& x) const {
-  const GimbalCommand c = oscillatory_tvc(law, t, x.head<kStateDim>(), reference);
+  const GimbalCommand c = command(*this, t, oscillation_phase_sin(law, t), x.head<kStateDim>());
   return {x[state::kDeltaAct], c.delta_bar, c.thrust_increment, c.amplitude};
 }
 

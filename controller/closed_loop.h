@@ -1,12 +1,17 @@
 // Closed loops of the oscillatory-TVC law with the three plant models of the paper
 // (Sec. 3.2): full dynamics, averaged dynamics (eq. 47), and full dynamics behind the
 // second-order gimbal actuator. Each is a system for sim/simulate.h and sim/rk4.h, with
-// the exact Jacobian of its vector field for variational equations.
+// the exact Jacobian of its vector field for variational equations. The law regulates to
+// `reference` with law.gains, or, when `tracking` is set, follows a planned reference with
+// a gain schedule.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "controller/oscillatory_law.h"
+#include "controller/reference_trajectory.h"
+#include "controller/tvlqr.h"
 #include "sim/actuator.h"
 #include "sim/state.h"
 #include "sim/vehicle.h"
@@ -20,6 +25,12 @@ const char* to_string(PlantModel model);
 /// Parses "full" | "averaged" | "actuator"; returns false on anything else.
 bool parse_plant_model(const std::string& word, PlantModel* model);
 
+/// A planned reference with its gain schedule, for tracking.
+struct Tracking {
+  ReferenceTrajectory reference;
+  GainSchedule gains;
+};
+
 /// Logged quantities of one evaluation of a closed loop.
 struct ControlSample {
   double delta = 0.0;             ///< gimbal angle applied to the body, rad
@@ -27,6 +38,16 @@ struct ControlSample {
   double thrust_increment = 0.0;  ///< dT, N
   double amplitude = 0.0;         ///< A, rad
 };
+
+/// What the law follows at time t: the reference and the gains.
+struct Guidance {
+  Reference reference;
+  GainMatrix gains;
+};
+
+/// Guidance at t: `tracking` when set, else (reference, law.gains).
+Guidance guidance_at(const OscillatoryLaw& law, const Reference& reference,
+                     const Tracking* tracking, double t);
 
 /// Full dynamics (eq. 12) under the law (eq. 46). `plant` is the truth vehicle.
 struct FullClosedLoop {
@@ -37,12 +58,13 @@ struct FullClosedLoop {
   Vehicle plant;
   OscillatoryLaw law;
   Reference reference;
+  std::shared_ptr<const Tracking> tracking;
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
-  /// f with sin(w t) given; derivative(t, x) = derivative_at_phase(sin(w t), x).
-  Vector derivative_at_phase(double sin_phase, const Vector& x) const;
+  /// f at t with sin(w t) given; derivative(t, x) = derivative_at_phase(t, sin(w t), x).
+  Vector derivative_at_phase(double t, double sin_phase, const Vector& x) const;
   /// RK4 step sharing sin(w t) between the two middle stages (see sim/rk4.h).
   Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const;
 };
@@ -56,6 +78,7 @@ struct AveragedClosedLoop {
   Vehicle plant;
   OscillatoryLaw law;
   Reference reference;
+  std::shared_ptr<const Tracking> tracking;
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
@@ -73,11 +96,12 @@ struct ActuatorClosedLoop {
   OscillatoryLaw law;
   Reference reference;
   Actuator actuator;
+  std::shared_ptr<const Tracking> tracking;
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
-  Vector derivative_at_phase(double sin_phase, const Vector& x) const;
+  Vector derivative_at_phase(double t, double sin_phase, const Vector& x) const;
   Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const;
 };
 

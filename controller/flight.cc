@@ -28,17 +28,22 @@ FlightRecord record(const System& system, const typename System::Vector& x0,
 FlightRecord fly(const FlightSetup& setup) {
   switch (setup.model) {
     case PlantModel::kFull:
-      return record(FullClosedLoop{setup.plant, setup.law, setup.reference},
+      return record(FullClosedLoop{setup.plant, setup.law, setup.reference, setup.tracking},
                     setup.initial_state, setup);
     case PlantModel::kAveraged:
-      return record(AveragedClosedLoop{setup.plant, setup.law, setup.reference},
+      return record(AveragedClosedLoop{setup.plant, setup.law, setup.reference, setup.tracking},
                     setup.initial_state, setup);
     case PlantModel::kActuator: {
       if (!setup.actuator) throw std::invalid_argument("fly: the actuator model needs an actuator");
-      const ActuatorClosedLoop system{setup.plant, setup.law, setup.reference, *setup.actuator};
+      const ActuatorClosedLoop system{setup.plant, setup.law, setup.reference, *setup.actuator,
+                                      setup.tracking};
       ActuatorClosedLoop::Vector x0;
       x0.head<kStateDim>() = setup.initial_state;
-      x0[state::kDeltaAct] = oscillatory_tvc(setup.law, 0.0, setup.initial_state, setup.reference).delta;
+      const Guidance g = guidance_at(setup.law, setup.reference, setup.tracking.get(), 0.0);
+      x0[state::kDeltaAct] = oscillatory_tvc_at_phase(setup.law, g.gains,
+                                                      oscillation_phase_sin(setup.law, 0.0),
+                                                      setup.initial_state, g.reference)
+                                 .delta;
       x0[state::kDeltaActRate] = 0.0;
       return record(system, x0, setup);
     }

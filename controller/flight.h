@@ -16,6 +16,7 @@ struct FlightSetup {
   OscillatoryLaw law;
   Reference reference;
   std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator
+  std::shared_ptr<const Tracking> tracking;  ///< set: follow a planned reference
   State initial_state = State::Zero();
   SimulationOptions options;
 };

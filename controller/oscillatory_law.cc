@@ -36,20 +36,20 @@ double oscillation_phase_sin(const OscillatoryLaw& law, double t) {
 
 GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& x,
                               const Reference& ref) {
-  return oscillatory_tvc_at_phase(law, oscillation_phase_sin(law, t), x, ref);
+  return oscillatory_tvc_at_phase(law, law.gains, oscillation_phase_sin(law, t), x, ref);
 }
 
-GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, double sin_phase,
-                                       const State& x, const Reference& ref) {
+GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, const GainMatrix& K,
+                                       double sin_phase, const State& x, const Reference& ref) {
   const State e = ref.x - x;
   GimbalCommand c;
-  const double dT_raw = ref.u[input::kThrustIncrement] + law.gains.row(input::kThrustIncrement).dot(e);
+  const double dT_raw = ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e);
   const double dT_min = law_thrust_increment_min(law);
   c.thrust_increment = std::clamp(dT_raw, dT_min, 0.0);
   c.thrust_increment_saturated = c.thrust_increment != dT_raw;
   c.amplitude = oscillation_amplitude(c.thrust_increment, law.vehicle.thrust,
                                       law.thrust_factor_model);
-  c.delta_bar = ref.u[input::kDeltaBar] + law.gains.row(input::kDeltaBar).dot(e);
+  c.delta_bar = ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e);
   const double raw = c.amplitude * sin_phase + c.delta_bar;
   const double limit = law.vehicle.delta_max;
   c.delta = std::clamp(raw, -limit, limit);
@@ -57,40 +57,41 @@ GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, double sin_pha
   return c;
 }
 
-State oscillatory_tvc_gradient(const OscillatoryLaw& law, double t, const State& /*x*/,
-                               const Reference& /*ref*/, const GimbalCommand& command) {
+State oscillatory_tvc_gradient(const OscillatoryLaw& law, const GainMatrix& K, double t,
+                               const GimbalCommand& command) {
   if (command.delta_limited) return State::Zero();
   // de/dx = -I.
-  State grad = -law.gains.row(input::kDeltaBar).transpose();
+  State grad = -K.row(input::kDeltaBar).transpose();
   if (!command.thrust_increment_saturated) {
     const double dA = oscillation_amplitude_derivative(command.thrust_increment,
                                                        law.vehicle.thrust,
                                                        law.thrust_factor_model);
-    grad -= (dA * oscillation_phase_sin(law, t)) * law.gains.row(input::kThrustIncrement).transpose();
+    grad -= (dA * oscillation_phase_sin(law, t)) * K.row(input::kThrustIncrement).transpose();
   }
   return grad;
 }
 
-Input averaged_command(const OscillatoryLaw& law, const State& x, const Reference& ref) {
+Input averaged_command(const OscillatoryLaw& law, const GainMatrix& K, const State& x,
+                       const Reference& ref) {
   const State e = ref.x - x;
   const double limit = law.vehicle.delta_max;
   Input u;
-  u[input::kDeltaBar] = std::clamp(ref.u[input::kDeltaBar] + law.gains.row(input::kDeltaBar).dot(e),
+  u[input::kDeltaBar] = std::clamp(ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e),
                                    -limit, limit);
   u[input::kThrustIncrement] =
-      std::clamp(ref.u[input::kThrustIncrement] + law.gains.row(input::kThrustIncrement).dot(e),
+      std::clamp(ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e),
                  law_thrust_increment_min(law), 0.0);
   return u;
 }
 
-GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const State& x,
-                                     const Reference& ref) {
+GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const GainMatrix& K,
+                                     const State& x, const Reference& ref) {
   const State e = ref.x - x;
   const double limit = law.vehicle.delta_max;
-  GainMatrix j = -law.gains;
-  const double db = ref.u[input::kDeltaBar] + law.gains.row(input::kDeltaBar).dot(e);
+  GainMatrix j = -K;
+  const double db = ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e);
   if (db < -limit || db > limit) j.row(input::kDeltaBar).setZero();
-  const double dT = ref.u[input::kThrustIncrement] + law.gains.row(input::kThrustIncrement).dot(e);
+  const double dT = ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e);
   if (dT < law_thrust_increment_min(law) || dT > 0.0) j.row(input::kThrustIncrement).setZero();
   return j;
 }

@@ -52,20 +52,24 @@ GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& 
 /// sin(w t), with w t reduced to one period first (cheaper and as accurate for long t).
 double oscillation_phase_sin(const OscillatoryLaw& law, double t);
 
-/// The same law given sin(w t) instead of t (for integrators that share the phase).
-GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, double sin_phase,
-                                       const State& x, const Reference& ref);
+/// The same law given sin(w t) instead of t (for integrators that share the phase), with
+/// gains K in place of law.gains (a time-varying schedule).
+GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, const GainMatrix& K,
+                                       double sin_phase, const State& x, const Reference& ref);
 
-/// d(delta)/dx of oscillatory_tvc (zero where delta is clipped; saturated dT contributes 0).
-State oscillatory_tvc_gradient(const OscillatoryLaw& law, double t, const State& x,
-                               const Reference& ref, const GimbalCommand& command);
+/// d(delta)/dx of oscillatory_tvc with gains K (zero where delta is clipped; a
+/// saturated dT contributes 0).
+State oscillatory_tvc_gradient(const OscillatoryLaw& law, const GainMatrix& K, double t,
+                               const GimbalCommand& command);
 
-/// The averaged law (eq. 47): u = [clip(delta_bar_ref + K_delta e), sat(dT_ref + K_dT e)].
-Input averaged_command(const OscillatoryLaw& law, const State& x, const Reference& ref);
+/// The averaged law (eq. 47) with gains K:
+/// u = [clip(delta_bar_ref + K_delta e), sat(dT_ref + K_dT e)].
+Input averaged_command(const OscillatoryLaw& law, const GainMatrix& K, const State& x,
+                       const Reference& ref);
 
 /// du/dx of averaged_command (rows zeroed where saturated).
-GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const State& x,
-                                     const Reference& ref);
+GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const GainMatrix& K,
+                                     const State& x, const Reference& ref);
 
 /// dT_min of the law's vehicle (eq. 27): the amplitude may use all of delta_max.
 double law_thrust_increment_min(const OscillatoryLaw& law);
