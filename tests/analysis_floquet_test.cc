@@ -1,22 +1,320 @@
+// Floquet analysis of the hover orbit: the orbit search, the three monodromy methods against
+// each other and against exp(A Pi) for a constant-coefficient system, the paper's claims
+// (stable at 3 Hz, no orbit below ~0.37 Hz, exponents -> averaged eigenvalues as nu grows),
+// the 8-state actuator loop, and the `floquet` command.
 #include <gtest/gtest.h>
-#include <cstdio>
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <algorithm>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "analysis/floquet.h"
+#include "analysis/monodromy.h"
+#include "analysis/periodic_orbit.h"
 #include "app/scenario.h"
 #include "app/setup.h"
-using namespace unthrottled;
-TEST(Explore, Print) {
-  Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml");
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+const std::string kPaperScenario = std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml";
+
+/// The paper scenario regulated to its hover setpoint at nu (Hz) with `model`.
+FlightSetup paper_hover(double nu_hz, PlantModel model = PlantModel::kFull) {
+  Scenario s = load_scenario(kPaperScenario);
   s.setpoint = hover_setpoint(s.setpoint);
-  const LqrResult lqr = scenario_lqr(s);
-  std::cout << lqr.closed_loop_eigenvalues.transpose() << "\n";
-  for (double nu : {0.3, 0.33, 0.35, 0.36, 0.37, 0.38, 0.4, 0.5, 1.0, 3.0, 10.0}) {
-    s.controller.nu_hz = nu;
-    FlightSetup f = scenario_flight(s, PlantModel::kFull, scenario_law(s, gain_matrix(lqr)));
-    for (auto m : {MonodromyMethod::kVariational, MonodromyMethod::kCentral, MonodromyMethod::kPaper}) {
-      FloquetOptions o; o.method = m;
-      FloquetResult r = floquet_analysis(f, o);
-      printf("nu %.3f %s %s it %d res %.2e maxmu %.6f pz %.3e\n", nu, to_string(m), to_string(r.status), r.newton_iterations, r.residual, r.max_abs_multiplier, r.hover_pz_offset);
-      if (r.orbit_exists) { std::cout << r.multipliers.transpose() << "\n" << r.exponents.transpose() << "\n p2p " << r.peak_to_peak.transpose() << "\n"; }
+  s.controller.nu_hz = nu_hz;
+  if (model == PlantModel::kActuator && !s.actuator) s.actuator = Actuator{};
+  return scenario_flight(s, model, scenario_law(s, gain_matrix(scenario_lqr(s))));
+}
+
+FloquetResult analyze(double nu_hz, MonodromyMethod method, PlantModel model = PlantModel::kFull) {
+  FloquetOptions options;  // 200 steps per period, as the scenario
+  options.method = method;
+  return floquet_analysis(paper_hover(nu_hz, model), options);
+}
+
+/// max over i of |a_i - b_i| after sorting both by (|mu| desc, im desc), as
+/// floquet_multipliers does; a conjugate pair stays a pair under small perturbations.
+double multiplier_difference(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double d = 0.0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+/// Worst over exponents of min over eigenvalues of |exponent - eigenvalue| / |eigenvalue|.
+double worst_relative_match(const Eigen::VectorXcd& exponents, const Eigen::VectorXcd& eigenvalues) {
+  double worst = 0.0;
+  for (const auto& e : exponents) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& l : eigenvalues) best = std::min(best, std::abs(e - l) / std::abs(l));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+// --- a constant-coefficient linear system: M = exp(A Pi) -----------------------------------
+
+struct LinearSystem {
+  static constexpr int kDim = 6;
+  using Vector = Eigen::Matrix<double, kDim, 1>;
+  using Matrix = Eigen::Matrix<double, kDim, kDim>;
+  Matrix a;
+  Vector derivative(double /*t*/, const Vector& x) const { return a * x; }
+  Matrix jacobian(double /*t*/, const Vector& /*x*/) const { return a; }
+};
+
+LinearSystem linear_system() {
+  LinearSystem s;
+  // Damped oscillator pair, a real stable mode, an unstable mode, a 2x2 Jordan-like block.
+  s.a << -0.3, 2.0, 0.0, 0.0, 0.0, 0.0,
+         -2.0, -0.3, 0.5, 0.0, 0.0, 0.0,
+          0.0, 0.0, -1.5, 0.0, 0.0, 0.0,
+          0.0, 0.0, 0.0, 0.4, 0.0, 0.0,
+          0.0, 0.0, 0.0, 0.0, -0.8, 1.0,
+          0.0, 0.0, 0.0, 0.0, 0.0, -0.8;
+  return s;
+}
+
+TEST(LinearSystem, AllThreeMethodsRecoverMatrixExponential) {
+  const LinearSystem s = linear_system();
+  const PeriodGrid grid{1.0, 200};
+  const Eigen::MatrixXd expected = (s.a * grid.period).exp();
+  const LinearSystem::Vector origin = LinearSystem::Vector::Zero();  // the periodic orbit
+  const LinearSystem::Vector no_spread = LinearSystem::Vector::Zero();  // p2p of an equilibrium
+  // RK4's one-step matrix is the degree-4 Taylor polynomial of exp(hA): per-period error
+  // ~ n ||hA||^5 / 120 = 200 (0.01 * 2.1)^5 / 120 ~ 7e-9 at most; 1e-7 leaves margin.
+  // Finite differences of a linear map are exact up to rounding (~1e-16 / 1e-4 for paper's
+  // fallback step, ~1e-16 / 1e-5 for central), far below 1e-7.
+  constexpr double kTol = 1e-7;
+  EXPECT_LT(testing::relative_error(monodromy_variational(s, grid, origin), expected), kTol);
+  EXPECT_LT(testing::relative_error(monodromy_central(s, grid, origin), expected), kTol);
+  EXPECT_LT(testing::relative_error(monodromy_paper(s, grid, origin, no_spread), expected), kTol);
+  // The variational map is exactly the RK4 step matrix to the n-th power (rounding only).
+  const Eigen::MatrixXd ha = s.a * grid.step();
+  const Eigen::MatrixXd step = Eigen::MatrixXd::Identity(6, 6) + ha + ha * ha / 2.0 +
+                               ha * ha * ha / 6.0 + ha * ha * ha * ha / 24.0;
+  Eigen::MatrixXd power = Eigen::MatrixXd::Identity(6, 6);
+  for (int k = 0; k < grid.steps; ++k) power = step * power;
+  EXPECT_LT(testing::relative_error(monodromy_variational(s, grid, origin), power), 1e-13);
+  // Multipliers exp(lambda Pi).
+  const Eigen::VectorXcd mu = floquet_multipliers(monodromy_variational(s, grid, origin));
+  EXPECT_NEAR(std::abs(mu[0]), std::exp(0.4), 1e-7);
+  const Eigen::VectorXcd exponents = floquet_exponents(mu, grid.period);
+  EXPECT_NEAR(exponents[0].real(), 0.4, 1e-7);
+}
+
+TEST(LinearSystem, NewtonFindsTheOriginInOneStep) {
+  const LinearSystem s = linear_system();
+  const PeriodGrid grid{1.0, 200};
+  LinearSystem::Vector start;
+  start << 0.5, -0.2, 0.1, 0.3, -0.4, 0.2;
+  OrbitOptions o;
+  o.warmup_time = 0.0;
+  o.min_warmup_periods = 0;
+  const auto orbit = newton_orbit(s, grid, start, State::Zero(), o);
+  ASSERT_EQ(orbit.status, OrbitStatus::kFound);
+  // A linear map's fixed point is one exact Newton step away; the second iterate only
+  // checks the residual.
+  EXPECT_LE(orbit.iterations, 2);
+  EXPECT_LT(orbit.point.cwiseAbs().maxCoeff(), 1e-12);
+  // The paper's way cannot converge with the unstable mode (|mu| = e^0.4): it blows up.
+  o.max_transient_time = 200.0;
+  EXPECT_EQ(transient_orbit(s, grid, start, State::Zero(), o).status, OrbitStatus::kDiverged);
+}
+
+// --- the paper's lander ---------------------------------------------------------------------
+
+TEST(PaperHover, StableAtThreeHertz) {
+  const FloquetResult r = analyze(3.0, MonodromyMethod::kVariational);
+  ASSERT_TRUE(r.orbit_exists) << to_string(r.status);
+  EXPECT_LT(r.residual, 1e-10);  // the issue's fixed-point residual
+  ASSERT_EQ(r.multipliers.size(), 6);
+  for (const auto& mu : r.multipliers) EXPECT_LT(std::abs(mu), 1.0) << mu;
+  EXPECT_TRUE(r.stable);
+  // The paper notes a small static pz error at hover; it is a fraction of a metre.
+  EXPECT_LT(std::abs(r.hover_pz_offset), 0.5);
+}
+
+TEST(PaperHover, CentralAndVariationalMultipliersAgree) {
+  const FloquetResult v = analyze(3.0, MonodromyMethod::kVariational);
+  const FloquetResult c = analyze(3.0, MonodromyMethod::kCentral);
+  const FloquetResult p = analyze(3.0, MonodromyMethod::kPaper);
+  ASSERT_TRUE(v.orbit_exists && c.orbit_exists && p.orbit_exists);
+  // Issue: 1e-6. Central differences with d = 1e-5 (1 + |x|) carry ~1e-10 truncation and
+  // ~1e-11 rounding error in M; eigenvalues of this well-separated spectrum move alike.
+  EXPECT_LT(multiplier_difference(c.multipliers, v.multipliers), 1e-6);
+  // The paper's forward differences with d = 0.1 peak-to-peak are first order in d
+  // (q's peak-to-peak is 3.4 rad/s): "to the accuracy its eps allows", measured 1.5e-2.
+  EXPECT_LT(multiplier_difference(p.multipliers, v.multipliers), 5e-2);
+  EXPECT_TRUE(p.stable);
+}
+
+TEST(PaperHover, VariationalMonodromyIsTheJacobianOfTheMap) {
+  const FlightSetup setup = paper_hover(3.0);
+  const FullClosedLoop loop = full_closed_loop(setup);
+  const FloquetResult r = analyze(3.0, MonodromyMethod::kVariational);
+  ASSERT_TRUE(r.orbit_exists);
+  const PeriodGrid grid{r.period, 200};
+  const auto map = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+    return stroboscopic_map(loop, grid, FullClosedLoop::Vector(x));
+  };
+  // test_support's central differences (h = 1e-6): error ~1e-9 relative.
+  EXPECT_LT(testing::relative_error(r.monodromy, testing::numerical_jacobian(map, r.orbit_point)), 1e-7);
+}
+
+TEST(PaperHover, TransientIntegrationReachesTheNewtonOrbit) {
+  const FlightSetup setup = paper_hover(3.0);
+  const FullClosedLoop loop = full_closed_loop(setup);
+  const PeriodGrid grid{1.0 / 3.0, 200};
+  OrbitOptions o;
+  const auto newton = newton_orbit(loop, grid, setup.reference.x, setup.reference.x, o);
+  const auto transient = transient_orbit(loop, grid, setup.reference.x, setup.reference.x, o);
+  ASSERT_EQ(newton.status, OrbitStatus::kFound);
+  ASSERT_EQ(transient.status, OrbitStatus::kFound);
+  // Stopping at a per-period change below 1e-9 with the slowest multiplier 0.967 leaves
+  // the iterate ~1e-9 / (1 - 0.967) = 3e-8 from the fixed point.
+  EXPECT_LT((newton.point - transient.point).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT(transient.iterations, 100);  // the slow pz mode (-0.1 1/s) takes minutes
+}
+
+TEST(PaperHover, NoOrbitIsAStatusNotNumbers) {
+  const FloquetResult r = analyze(0.3, MonodromyMethod::kVariational);
+  EXPECT_FALSE(r.orbit_exists);
+  EXPECT_NE(r.status, OrbitStatus::kFound);
+  EXPECT_EQ(r.multipliers.size(), 0);
+  EXPECT_EQ(r.monodromy.size(), 0);
+  EXPECT_FALSE(r.stable);
+}
+
+TEST(PaperHover, LowestFrequencyWithAnOrbitIsNearPaperValue) {
+  std::vector<double> nu;
+  for (int k = 30; k <= 45; ++k) nu.push_back(k / 100.0);  // step 0.01 Hz
+  const auto results = floquet_sweep(paper_hover(3.0), nu, FloquetOptions{}, 2);
+  ASSERT_EQ(results.size(), nu.size());
+  double lowest = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& r : results)
+    if (r.orbit_exists) {
+      lowest = r.nu_hz;
+      break;
+    }
+  ASSERT_FALSE(std::isnan(lowest));
+  EXPECT_NEAR(lowest, 0.37, 0.05);  // the paper's 0.37 Hz, tolerance from the issue
+  // Above the boundary every frequency has a stable orbit (paper Fig. 10).
+  for (const auto& r : results) {
+    if (r.nu_hz >= lowest) {
+      EXPECT_TRUE(r.orbit_exists && r.stable) << r.nu_hz;
     }
   }
 }
+
+TEST(PaperHover, ExponentsApproachAveragedEigenvalues) {
+  const LqrResult lqr = scenario_lqr(load_scenario(kPaperScenario));
+  const FloquetResult high = analyze(10.0, MonodromyMethod::kVariational);
+  const FloquetResult low = analyze(3.0, MonodromyMethod::kVariational);
+  ASSERT_TRUE(high.orbit_exists && low.orbit_exists);
+  // Issue: |exponent - eigenvalue| <= 0.05 |eigenvalue| at 10 Hz for each exponent.
+  const double at_10 = worst_relative_match(high.exponents, lqr.closed_loop_eigenvalues);
+  const double at_3 = worst_relative_match(low.exponents, lqr.closed_loop_eigenvalues);
+  EXPECT_LE(at_10, 0.05);
+  EXPECT_GT(at_3, at_10);  // the averaging limit: worse at the lower frequency
+  // Every eigenvalue is matched too (no two exponents on one eigenvalue).
+  EXPECT_LE(worst_relative_match(lqr.closed_loop_eigenvalues, high.exponents), 0.05 / 0.95);
+}
+
+TEST(PaperHover, AveragedModelExponentsAreTheEigenvalues) {
+  // The averaged loop is autonomous: its "orbit" is the equilibrium and M = exp(A_cl Pi)
+  // up to RK4's error (~n (h |lambda|)^5/120 = 200 (0.021)^5 / 120 ~ 7e-9 relative).
+  const LqrResult lqr = scenario_lqr(load_scenario(kPaperScenario));
+  const FloquetResult r = analyze(3.0, MonodromyMethod::kVariational, PlantModel::kAveraged);
+  ASSERT_TRUE(r.orbit_exists);
+  EXPECT_LT(worst_relative_match(r.exponents, lqr.closed_loop_eigenvalues), 1e-6);
+}
+
+TEST(ActuatorHover, EightStateMonodromyWorks) {
+  const FloquetResult v = analyze(3.0, MonodromyMethod::kVariational, PlantModel::kActuator);
+  const FloquetResult c = analyze(3.0, MonodromyMethod::kCentral, PlantModel::kActuator);
+  ASSERT_TRUE(v.orbit_exists && c.orbit_exists);
+  EXPECT_EQ(v.monodromy.rows(), 8);
+  EXPECT_EQ(v.multipliers.size(), 8);
+  EXPECT_EQ(v.orbit_point.size(), 8);
+  // Same 1e-6 as the 6-state loop; the actuator's fast poles (wn = 50 rad/s) only add
+  // tiny multipliers.
+  EXPECT_LT(multiplier_difference(c.multipliers, v.multipliers), 1e-6);
+  EXPECT_TRUE(v.stable);
+}
+
+// --- the command ------------------------------------------------------------------------
+
+TEST(FloquetCommand, JsonHasTheIssueKeys) {
+  const auto r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  for (const char* key : {"nu_hz", "orbit_exists", "multipliers", "max_abs_multiplier", "stable",
+                          "hover_pz_offset_m"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_DOUBLE_EQ(j["nu_hz"].get<double>(), 3.0);
+  EXPECT_TRUE(j["orbit_exists"].get<bool>());
+  EXPECT_TRUE(j["stable"].get<bool>());
+  ASSERT_EQ(j["multipliers"].size(), 6u);
+  for (const auto& mu : j["multipliers"]) {
+    EXPECT_TRUE(mu.contains("re") && mu.contains("im") && mu.contains("abs"));
+    EXPECT_LT(mu["abs"].get<double>(), 1.0);
+  }
+}
+
+TEST(FloquetCommand, ActuatorModelGivesEightMultipliers) {
+  const auto r = testing::run_unthrottled(
+      "floquet scenarios/paper_landing.yaml --model actuator --method central --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(r.output)["multipliers"].size(), 8u);
+}
+
+TEST(FloquetCommand, NoOrbitExitsWithStatus) {
+  const auto r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --nu 0.3 --json");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("\"orbit_exists\": false"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no periodic orbit at nu = 0.3 Hz"), std::string::npos) << r.output;
+}
+
+TEST(FloquetCommand, BadInputIsOneLineAndExitTwo) {
+  auto r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --method exact");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--method: 'exact' is not one of paper, central, variational"),
+            std::string::npos) << r.output;
+  r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --sweep 1:0.5:0.1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("needs HI >= LO"), std::string::npos) << r.output;
+  r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --nu -1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--nu: must be a frequency > 0 Hz"), std::string::npos) << r.output;
+  r = testing::run_unthrottled("floquet scenarios/hover.yaml --model actuator");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("needs an 'actuator' section"), std::string::npos) << r.output;
+}
+
+TEST(FloquetCommand, SweepWritesCsvAndPrintsLowestFrequency) {
+  const std::string out = (std::filesystem::temp_directory_path() / "analysis_floquet_sweep.csv").string();
+  std::filesystem::remove(out);
+  const auto r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --sweep 0.35:0.40:0.01 --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("lowest nu with a periodic orbit: 0.38 Hz"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("nu_hz,orbit_exists,status,max_abs_multiplier,stable,hover_pz_offset_m,mu1_re", 0), 0u)
+      << header;
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 6);
+  std::filesystem::remove(out);
+}
+
+}  // namespace
+}  // namespace unthrottled

@@ -1,0 +1,356 @@
+// The analysis commands: `floquet` (multipliers of the hover periodic orbit, one frequency
+// or a parallel sweep, paper Sec. 3.3, Fig. 9-11) and `controllability` (Kalman and
+// Lie-bracket ranks of the extended system, Sec. 2.2).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/controllability.h"
+#include "analysis/floquet.h"
+#include "app/commands.h"
+#include "app/errors.h"
+#include "app/output.h"
+#include "app/scenario.h"
+#include "app/setup.h"
+
+namespace unthrottled {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.141592653589793;
+
+struct FloquetCliOptions {
+  std::string scenario;
+  double nu_hz = 0.0;
+  bool nu_given = false;
+  std::string method = "variational";
+  std::string model = "full";
+  bool json = false;
+  std::string sweep;
+  std::string out;
+  int threads = 0;
+};
+
+/// Names of the coordinates of a 6- or 8-component closed-loop state.
+std::string coordinate_name(Eigen::Index i) {
+  if (i < kStateDim) return kStateNames[i];
+  if (i == state::kDeltaAct) return "delta_act";
+  if (i == state::kDeltaActRate) return "delta_act_rate";
+  return "x" + std::to_string(i);
+}
+
+nlohmann::ordered_json named_vector(const Eigen::VectorXd& v) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (Eigen::Index i = 0; i < v.size(); ++i) j[coordinate_name(i)] = v[i];
+  return j;
+}
+
+nlohmann::ordered_json floquet_json(const FloquetResult& r) {
+  nlohmann::ordered_json j;
+  j["nu_hz"] = r.nu_hz;
+  j["period_s"] = r.period;
+  j["model"] = to_string(r.model);
+  j["method"] = to_string(r.method);
+  j["orbit_exists"] = r.orbit_exists;
+  j["status"] = to_string(r.status);
+  j["newton_iterations"] = r.newton_iterations;
+  j["fixed_point_residual"] = r.residual;
+  nlohmann::ordered_json multipliers = nlohmann::ordered_json::array();
+  nlohmann::ordered_json exponents = nlohmann::ordered_json::array();
+  if (r.orbit_exists) {
+    j["orbit_point"] = named_vector(r.orbit_point);
+    j["peak_to_peak"] = named_vector(r.peak_to_peak);
+    for (Eigen::Index i = 0; i < r.multipliers.size(); ++i) {
+      multipliers.push_back({{"re", r.multipliers[i].real()},
+                             {"im", r.multipliers[i].imag()},
+                             {"abs", std::abs(r.multipliers[i])}});
+      exponents.push_back({{"re", r.exponents[i].real()}, {"im", r.exponents[i].imag()}});
+    }
+  } else {
+    j["orbit_point"] = nullptr;
+    j["peak_to_peak"] = nullptr;
+  }
+  j["multipliers"] = multipliers;
+  j["floquet_exponents"] = exponents;
+  j["max_abs_multiplier"] = r.orbit_exists ? nlohmann::ordered_json(r.max_abs_multiplier) : nullptr;
+  j["stable"] = r.orbit_exists && r.stable;
+  j["hover_pz_offset_m"] = r.orbit_exists ? nlohmann::ordered_json(r.hover_pz_offset) : nullptr;
+  return j;
+}
+
+void print_floquet(const Scenario& s, const FloquetResult& r, int steps) {
+  std::printf("Floquet analysis of %s (%s model) at nu = %g Hz: period %.6g s, %d RK4 steps per period\n",
+              s.name.c_str(), to_string(r.model), r.nu_hz, r.period, steps);
+  std::printf("hover setpoint: px = %g m, pz = %g m, theta = %g deg (velocities and q zero)\n",
+              s.setpoint[state::kPx], s.setpoint[state::kPz], s.setpoint[state::kTheta] * kRadToDeg);
+  if (!r.orbit_exists) {
+    std::printf("no periodic orbit: %s (after %d Newton iterations, residual %.3g)\n",
+                to_string(r.status), r.newton_iterations, r.residual);
+    return;
+  }
+  std::printf("periodic orbit found by Newton shooting: %d iterations, fixed-point residual %.2e\n\n",
+              r.newton_iterations, r.residual);
+  std::printf("%-15s %16s %16s %16s\n", "coordinate", "x_Pi(0)", "peak-to-peak", "mean");
+  for (Eigen::Index i = 0; i < r.orbit_point.size(); ++i)
+    std::printf("%-15s %16.8g %16.8g %16.8g\n", coordinate_name(i).c_str(), r.orbit_point[i],
+                r.peak_to_peak[i], r.orbit_mean[i]);
+  std::printf("\nhover pz offset (mean pz over the orbit - setpoint): %+.6g m\n", r.hover_pz_offset);
+  std::printf("\nFloquet multipliers (monodromy by %s) and exponents ln(mu)/Pi:\n", to_string(r.method));
+  std::printf("%14s %14s %12s %14s %14s\n", "re(mu)", "im(mu)", "|mu|", "re [1/s]", "im [1/s]");
+  for (Eigen::Index i = 0; i < r.multipliers.size(); ++i)
+    std::printf("%14.8f %14.8f %12.8f %14.6f %14.6f\n", r.multipliers[i].real(),
+                r.multipliers[i].imag(), std::abs(r.multipliers[i]), r.exponents[i].real(),
+                r.exponents[i].imag());
+  std::printf("\nmax |mu| = %.8f: %s\n", r.max_abs_multiplier,
+              r.stable ? "stable (all multipliers inside the unit circle)" : "NOT stable");
+}
+
+/// LO:HI:STEP -> LO, LO + STEP, ..., up to HI (inclusive within 1e-9 STEP).
+std::vector<double> parse_sweep(const std::string& text) {
+  const std::string what = "--sweep: '" + text + "' ";
+  std::vector<double> parts;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ':')) {
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(value))
+      throw CliError(what + "is not LO:HI:STEP (numbers in Hz)");
+    parts.push_back(value);
+  }
+  if (parts.size() != 3) throw CliError(what + "is not LO:HI:STEP (numbers in Hz)");
+  const double lo = parts[0], hi = parts[1], step = parts[2];
+  if (!(lo > 0.0)) throw CliError(what + "needs LO > 0 Hz");
+  if (!(hi >= lo)) throw CliError(what + "needs HI >= LO");
+  if (!(step > 0.0)) throw CliError(what + "needs STEP > 0 Hz");
+  const double count = std::floor((hi - lo) / step + 1e-9) + 1.0;
+  if (count > 1e5) throw CliError(what + "gives more than 100000 frequencies");
+  std::vector<double> nu;
+  for (long k = 0; k < static_cast<long>(count); ++k) {
+    // Round to 12 significant digits so 0.3 + 7 * 0.01 prints as 0.37.
+    char text_nu[32];
+    std::snprintf(text_nu, sizeof text_nu, "%.12g", lo + k * step);
+    nu.push_back(std::stod(text_nu));
+  }
+  return nu;
+}
+
+std::string sweep_csv(const std::vector<FloquetResult>& results) {
+  Eigen::Index n = 0;
+  for (const auto& r : results) n = std::max(n, r.multipliers.size());
+  std::string csv = "nu_hz,orbit_exists,status,max_abs_multiplier,stable,hover_pz_offset_m";
+  for (Eigen::Index i = 1; i <= n; ++i) {
+    const std::string k = std::to_string(i);
+    csv += ",mu" + k + "_re,mu" + k + "_im,mu" + k + "_abs";
+  }
+  csv += "\n";
+  for (const auto& r : results) {
+    csv += number_text(r.nu_hz) + "," + (r.orbit_exists ? "1" : "0") + "," + to_string(r.status);
+    if (r.orbit_exists) {
+      csv += "," + number_text(r.max_abs_multiplier) + "," + (r.stable ? "1" : "0") + "," +
+             number_text(r.hover_pz_offset);
+      for (Eigen::Index i = 0; i < n; ++i)
+        csv += "," + number_text(r.multipliers[i].real()) + "," +
+               number_text(r.multipliers[i].imag()) + "," + number_text(std::abs(r.multipliers[i]));
+    } else {
+      csv += ",,,";
+      for (Eigen::Index i = 0; i < n; ++i) csv += ",,,";
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+void run_floquet(const FloquetCliOptions& o) {
+  Scenario s = load_scenario(o.scenario);
+  FloquetOptions options;
+  if (!parse_monodromy_method(o.method, &options.method))
+    throw CliError("--method: '" + o.method + "' is not one of paper, central, variational");
+  PlantModel model;
+  if (!parse_plant_model(o.model, &model))
+    throw CliError("--model: '" + o.model + "' is not one of full, averaged, actuator");
+  if (o.nu_given && !(o.nu_hz > 0.0 && std::isfinite(o.nu_hz)))
+    throw CliError("--nu: must be a frequency > 0 Hz, got " + number_text(o.nu_hz));
+  if (o.nu_given && !o.sweep.empty()) throw CliError("--nu: give either --nu or --sweep, not both");
+  if (!o.out.empty() && o.sweep.empty()) throw CliError("--out: only with --sweep");
+  if (o.threads < 0) throw CliError("--threads: must be >= 0 (0: all cores)");
+  // The scenario fixes the RK4 steps per period; --nu and --sweep keep that count.
+  options.steps_per_period = std::max(8, static_cast<int>(std::lround(s.period() / s.step)));
+  s.setpoint = hover_setpoint(s.setpoint);
+  if (o.nu_given) s.controller.nu_hz = o.nu_hz;
+  const OscillatoryLaw law = scenario_law(s, gain_matrix(scenario_lqr(s)));
+  const FlightSetup setup = scenario_flight(s, model, law);
+
+  if (o.sweep.empty()) {
+    const FloquetResult r = floquet_analysis(setup, options);
+    if (o.json) std::cout << json_text(floquet_json(r));
+    else print_floquet(s, r, options.steps_per_period);
+    std::cout.flush();
+    if (!r.orbit_exists)
+      throw CliError("no periodic orbit at nu = " + number_text(r.nu_hz) + " Hz (" +
+                         to_string(r.status) + ")",
+                     3);
+    return;
+  }
+
+  const std::vector<double> nu = parse_sweep(o.sweep);
+  const std::vector<FloquetResult> results = floquet_sweep(setup, nu, options, o.threads);
+  if (!o.out.empty()) write_file_atomic(o.out, sweep_csv(results));
+  double lowest = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& r : results)
+    if (r.orbit_exists && !(r.nu_hz >= lowest)) lowest = r.nu_hz;
+  // The lowest nu above which every swept frequency has an orbit.
+  double threshold = std::numeric_limits<double>::quiet_NaN();
+  for (auto it = results.rbegin(); it != results.rend() && it->orbit_exists; ++it)
+    threshold = it->nu_hz;
+  int stable = 0, exists = 0;
+  for (const auto& r : results) {
+    exists += r.orbit_exists;
+    stable += r.orbit_exists && r.stable;
+  }
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["scenario"] = s.name;
+    j["model"] = to_string(model);
+    j["method"] = to_string(options.method);
+    j["steps_per_period"] = options.steps_per_period;
+    j["lowest_nu_with_orbit_hz"] = std::isnan(lowest) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(lowest);
+    j["orbit_for_all_nu_from_hz"] = std::isnan(threshold) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(threshold);
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const auto& r : results) rows.push_back(floquet_json(r));
+    j["sweep"] = rows;
+    std::cout << json_text(j);
+    return;
+  }
+  std::printf("Floquet sweep of %s (%s model, monodromy by %s), %zu frequencies %g..%g Hz, %d RK4 steps per period\n",
+              s.name.c_str(), to_string(model), to_string(options.method), nu.size(), nu.front(),
+              nu.back(), options.steps_per_period);
+  std::printf("%10s %-15s %14s %8s %16s\n", "nu [Hz]", "orbit", "max |mu|", "stable", "pz offset [m]");
+  for (const auto& r : results) {
+    if (r.orbit_exists)
+      std::printf("%10.4g %-15s %14.8f %8s %+16.6g\n", r.nu_hz, "found", r.max_abs_multiplier,
+                  r.stable ? "yes" : "no", r.hover_pz_offset);
+    else
+      std::printf("%10.4g %-15s %14s %8s %16s\n", r.nu_hz, to_string(r.status), "-", "-", "-");
+  }
+  std::printf("\n%d of %zu frequencies have a periodic orbit, %d of them stable\n", exists,
+              nu.size(), stable);
+  if (std::isnan(lowest)) std::printf("no swept frequency has a periodic orbit\n");
+  else std::printf("lowest nu with a periodic orbit: %g Hz\n", lowest);
+  if (!std::isnan(threshold) && threshold != lowest)
+    std::printf("every swept nu from %g Hz up has a periodic orbit\n", threshold);
+  if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
+}
+
+nlohmann::ordered_json point_json(const ControllabilityPoint& p) {
+  nlohmann::ordered_json j;
+  j["label"] = p.label;
+  nlohmann::ordered_json s;
+  for (int i = 0; i < kExtendedDim; ++i) s[kExtendedNames[i]] = p.s[i];
+  j["state"] = s;
+  j["thrust_n"] = p.thrust;
+  j["kalman_rank"] = p.kalman_rank;
+  j["lie_rank"] = p.lie_rank;
+  j["kalman_singular_values"] =
+      std::vector<double>(p.kalman_singular_values.begin(), p.kalman_singular_values.end());
+  j["lie_singular_values"] =
+      std::vector<double>(p.lie_singular_values.begin(), p.lie_singular_values.end());
+  return j;
+}
+
+void print_point(const ControllabilityPoint& p) {
+  std::printf("%-30s T = %7.3f N  vx = %+.2f  vz = %+.2f  theta = %+6.1f deg  q = %+.2f  delta = %+6.1f deg"
+              "   Kalman rank %d, Lie rank %d\n",
+              p.label.c_str(), p.thrust, p.s[extended::kVx], p.s[extended::kVz],
+              p.s[extended::kTheta] * kRadToDeg, p.s[extended::kQ],
+              p.s[extended::kDelta] * kRadToDeg, p.kalman_rank, p.lie_rank);
+}
+
+struct ControllabilityCliOptions {
+  std::string scenario;
+  bool json = false;
+};
+
+void run_controllability(const ControllabilityCliOptions& o) {
+  const Scenario s = load_scenario(o.scenario);
+  const ControllabilityReport r = controllability_report(s.vehicle, s.controller.thrust_factor_model);
+  const ControllabilityPoint& hover = r.points.front();
+  const bool drops = r.zero_thrust.lie_rank < hover.lie_rank;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["scenario"] = s.name;
+    j["state_dim"] = r.state_dim;
+    j["state"] = std::vector<std::string>(std::begin(kExtendedNames), std::end(kExtendedNames));
+    j["input"] = "delta_rate";
+    j["kalman_rank"] = hover.kalman_rank;
+    j["lie_rank"] = hover.lie_rank;
+    j["thrust_n"] = s.vehicle.thrust;
+    j["thrust_to_weight"] = r.thrust_to_weight;
+    j["admissible_thrust_to_weight"] = {{"min", r.min_thrust_to_weight},
+                                        {"max", r.max_thrust_to_weight}};
+    j["hover_capable"] = r.hover_capable;
+    nlohmann::ordered_json points = nlohmann::ordered_json::array();
+    for (const auto& p : r.points) points.push_back(point_json(p));
+    j["points"] = points;
+    j["zero_thrust"] = point_json(r.zero_thrust);
+    j["rank_drops_at_zero_thrust"] = drops;
+    std::cout << json_text(j);
+    return;
+  }
+  std::printf("Controllability of %s: extended state s = [vx, vz, theta, q, delta], input delta'\n",
+              s.name.c_str());
+  std::printf("Kalman matrix [B, AB, ..., A^4 B] of the linearization; Lie-bracket matrix\n"
+              "[g, [f,g], [f,[f,g]], [f,[f,[f,g]]], [[f,g],g]] (full rank %d = locally accessible)\n\n",
+              r.state_dim);
+  for (const auto& p : r.points) print_point(p);
+  print_point(r.zero_thrust);
+  std::printf("\nat hover: Kalman rank %d (the linearization cannot move vz), Lie rank %d%s\n",
+              hover.kalman_rank, hover.lie_rank,
+              hover.lie_rank == r.state_dim ? " ([[f,g],g] moves vz)" : "");
+  std::printf("at T = 0: Lie rank %d: %s\n", r.zero_thrust.lie_rank,
+              drops ? "the rank drops, as the theory says (no thrust, no authority)"
+                    : "no drop (unexpected)");
+  std::printf("T/W = %.6g; admissible interval for hover by oscillation (eq. 29): (%g, %.6g): %s\n",
+              r.thrust_to_weight, r.min_thrust_to_weight, r.max_thrust_to_weight,
+              r.hover_capable ? "inside" : "OUTSIDE");
+}
+
+const CommandRegistration kFloquet(30, [](CLI::App& app) {
+  auto o = std::make_shared<FloquetCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "floquet", "Floquet multipliers of the hover periodic orbit (one nu, or a sweep)");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML file (its setpoint, held at constant altitude)")
+      ->required();
+  CLI::Option* nu = cmd->add_option("--nu", o->nu_hz, "Oscillation frequency, Hz (default: the scenario's)");
+  cmd->add_option("--method", o->method, "Monodromy: paper | central | variational (default variational)");
+  cmd->add_option("--model", o->model, "full | averaged | actuator (default full)");
+  cmd->add_flag("--json", o->json, "Print JSON instead of a table");
+  cmd->add_option("--sweep", o->sweep, "LO:HI:STEP in Hz: sweep nu on all cores");
+  cmd->add_option("--out", o->out, "With --sweep: write one CSV row per nu to FILE");
+  cmd->add_option("--threads", o->threads, "With --sweep: worker threads (default 0: all cores)");
+  cmd->callback([o, nu] {
+    o->nu_given = nu->count() > 0;
+    run_floquet(*o);
+  });
+});
+
+const CommandRegistration kControllability(40, [](CLI::App& app) {
+  auto o = std::make_shared<ControllabilityCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "controllability", "Kalman and Lie-bracket ranks of the extended system (delta as a state)");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML file (its vehicle)")->required();
+  cmd->add_flag("--json", o->json, "Print JSON instead of a table");
+  cmd->callback([o] { run_controllability(*o); });
+});
+
+}  // namespace
+}  // namespace unthrottled
