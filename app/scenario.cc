@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "app/errors.h"
+#include "app/scenario_planner.h"
 #include "app/yaml_reader.h"
 
 namespace unthrottled {
@@ -140,6 +141,7 @@ Scenario load_scenario(const std::string& file) {
   s.setpoint = read_state(top.section("setpoint"));
   if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
   read_simulation(top.section("simulation"), &s);
+  if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
   for (PlantModel m : s.models)
     if (m == PlantModel::kActuator && !s.actuator)
       top.fail("simulation", "models lists 'actuator' but the scenario has no actuator section");

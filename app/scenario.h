@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controller/closed_loop.h"
+#include "planner/plan_problem.h"
 #include "sim/actuator.h"
 #include "sim/state.h"
 #include "sim/thrust_factor.h"
@@ -35,6 +36,7 @@ struct Scenario {
   bool stop_at_touchdown = true;
   std::vector<PlantModel> models{PlantModel::kFull};  ///< what `simulate` runs by default
   std::optional<Actuator> actuator;
+  std::optional<PlannerSettings> planner;  ///< the `planner:` section (app/scenario_planner.h)
 
   double period() const { return 1.0 / controller.nu_hz; }
 };

@@ -23,3 +23,12 @@ simulation:
   steps_per_period: 200  # RK4 step h = period / 200 (1.67 ms at 3 Hz)
   t_max_s: 30
   models: [full, averaged]
+planner:                 # `unthrottled plan` (direct collocation on the averaged dynamics)
+  transcription: hermite_simpson
+  segments: 60
+  objective: min_time
+  tf_min_s: 1
+  tf_max_s: 30
+  touchdown_vz_m_s: [-0.5, -0.1]
+  theta_max_deg: 30
+  initial_guess: lqr     # the averaged closed-loop LQR flight

@@ -1,0 +1,6 @@
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+add_library(planner
+  transcription.cc
+  planner.cc
+  ipopt_solver.cc)
+target_link_libraries(planner PUBLIC sim PRIVATE PkgConfig::IPOPT)

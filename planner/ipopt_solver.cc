@@ -1,0 +1,235 @@
+// The only file that knows Ipopt: the Transcription as an Ipopt::TNLP, and solve_plan().
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/planner.h"
+#include "planner/transcription.h"
+
+namespace unthrottled {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+using Clock = std::chrono::steady_clock;
+
+const char* solver_return_name(Ipopt::SolverReturn status) {
+  switch (status) {
+    case Ipopt::SUCCESS: return "SUCCESS";
+    case Ipopt::MAXITER_EXCEEDED: return "MAXITER_EXCEEDED";
+    case Ipopt::CPUTIME_EXCEEDED: return "CPUTIME_EXCEEDED";
+    case Ipopt::STOP_AT_TINY_STEP: return "STOP_AT_TINY_STEP";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "STOP_AT_ACCEPTABLE_POINT";
+    case Ipopt::LOCAL_INFEASIBILITY: return "LOCAL_INFEASIBILITY";
+    case Ipopt::USER_REQUESTED_STOP: return "USER_REQUESTED_STOP";
+    case Ipopt::FEASIBLE_POINT_FOUND: return "FEASIBLE_POINT_FOUND";
+    case Ipopt::DIVERGING_ITERATES: return "DIVERGING_ITERATES";
+    case Ipopt::RESTORATION_FAILURE: return "RESTORATION_FAILURE";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "ERROR_IN_STEP_COMPUTATION";
+    case Ipopt::INVALID_NUMBER_DETECTED: return "INVALID_NUMBER_DETECTED";
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "TOO_FEW_DEGREES_OF_FREEDOM";
+    case Ipopt::INVALID_OPTION: return "INVALID_OPTION";
+    case Ipopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
+    case Ipopt::INTERNAL_ERROR: return "INTERNAL_ERROR";
+    default: return "UNASSIGNED";
+  }
+}
+
+PlanStatus plan_status(Ipopt::SolverReturn status) {
+  switch (status) {
+    case Ipopt::SUCCESS: return PlanStatus::kSolved;
+    case Ipopt::LOCAL_INFEASIBILITY: return PlanStatus::kInfeasible;
+    case Ipopt::MAXITER_EXCEEDED:
+    case Ipopt::CPUTIME_EXCEEDED: return PlanStatus::kIterationLimit;
+    default: return PlanStatus::kFailed;
+  }
+}
+
+class LandingNlp : public Ipopt::TNLP {
+ public:
+  LandingNlp(const Transcription& transcription, const GuessTrajectory& guess, PlanResult* result)
+      : tr_(transcription), guess_(guess), result_(result) {
+    start_ = tr_.initial_point(guess);
+    tr_.variable_bounds(&z_lower_, &z_upper_);
+    tr_.constraint_bounds(&g_lower_, &g_upper_);
+    // A start outside the bounds would only be pushed in by Ipopt; clip it here so the
+    // derivative checker and the first iterate see a point the model is meant for.
+    start_ = start_.cwiseMax(z_lower_).cwiseMin(z_upper_);
+  }
+
+  bool has_duals() const {
+    return guess_.z.size() == tr_.variables() && guess_.z_lower.size() == tr_.variables() &&
+           guess_.z_upper.size() == tr_.variables() && guess_.lambda.size() == tr_.constraints();
+  }
+  double callback_seconds() const { return callback_seconds_; }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = tr_.variables();
+    m = tr_.constraints();
+    nnz_jac_g = tr_.jacobian_nonzeros();
+    nnz_h_lag = tr_.hessian_nonzeros();
+    index_style = TNLP::C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    std::copy_n(z_lower_.data(), n, x_l);
+    std::copy_n(z_upper_.data(), n, x_u);
+    std::copy_n(g_lower_.data(), m, g_l);
+    std::copy_n(g_upper_.data(), m, g_u);
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
+                          Index m, bool init_lambda, Number* lambda) override {
+    if (init_x) std::copy_n(start_.data(), n, x);
+    if (init_z) {
+      if (!has_duals()) return false;
+      std::copy_n(guess_.z_lower.data(), n, z_L);
+      std::copy_n(guess_.z_upper.data(), n, z_U);
+    }
+    if (init_lambda) {
+      if (!has_duals()) return false;
+      std::copy_n(guess_.lambda.data(), m, lambda);
+    }
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
+    const Timer timer(&callback_seconds_);
+    obj_value = tr_.objective(x);
+    return std::isfinite(obj_value);
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
+    const Timer timer(&callback_seconds_);
+    tr_.objective_gradient(x, grad_f);
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    const Timer timer(&callback_seconds_);
+    tr_.constraint_values(x, g);
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
+                  Number* values) override {
+    const Timer timer(&callback_seconds_);
+    if (values == nullptr) tr_.jacobian_structure(iRow, jCol);
+    else tr_.jacobian_values(x, values);
+    return true;
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* iRow, Index* jCol, Number* values) override {
+    const Timer timer(&callback_seconds_);
+    if (values == nullptr) tr_.hessian_structure(iRow, jCol);
+    else tr_.hessian_values(x, obj_factor, lambda, values);
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda,
+                         Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    result_->status = plan_status(status);
+    result_->ipopt_status = solver_return_name(status);
+    result_->objective = obj_value;
+    result_->z = Eigen::Map<const Eigen::VectorXd>(x, n);
+    result_->z_lower = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+    result_->z_upper = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+    result_->lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+  }
+
+ private:
+  struct Timer {
+    explicit Timer(double* total) : total_(total), start_(Clock::now()) {}
+    ~Timer() { *total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+    double* total_;
+    Clock::time_point start_;
+  };
+
+  const Transcription& tr_;
+  const GuessTrajectory& guess_;
+  PlanResult* result_;
+  Eigen::VectorXd start_, z_lower_, z_upper_, g_lower_, g_upper_;
+  double callback_seconds_ = 0.0;
+};
+
+}  // namespace
+
+PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
+                      const SolverOptions& options) {
+  const Transcription transcription(problem);
+  PlanResult result;
+  result.variables = transcription.variables();
+  result.constraints = transcription.constraints();
+  Ipopt::SmartPtr<LandingNlp> nlp = new LandingNlp(transcription, guess, &result);
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->RethrowNonIpoptException(true);
+  Ipopt::OptionsList& o = *app->Options();
+  const PlannerSettings& s = problem.settings;
+  o.SetStringValue("sb", "yes");
+  o.SetIntegerValue("print_level", options.verbose ? 5 : 0);
+  if (!options.output_file.empty()) {
+    o.SetStringValue("output_file", options.output_file);
+    o.SetIntegerValue("file_print_level", options.file_print_level);
+  }
+  o.SetIntegerValue("max_iter", s.max_iterations);
+  o.SetNumericValue("tol", s.tolerance);
+  o.SetNumericValue("constr_viol_tol", 1e-10);
+  // Ipopt relaxes bounds by this factor; 1e-10 keeps every inequality within 1e-8.
+  o.SetNumericValue("bound_relax_factor", 1e-10);
+  o.SetStringValue("mu_strategy", "adaptive");
+  if (s.limited_memory_hessian) o.SetStringValue("hessian_approximation", "limited-memory");
+  if (nlp->has_duals()) {
+    o.SetStringValue("warm_start_init_point", "yes");
+    o.SetNumericValue("warm_start_bound_push", 1e-9);
+    o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    o.SetNumericValue("mu_init", 1e-6);
+  }
+  for (const auto& [name, value] : options.string_options) o.SetStringValue(name, value);
+  for (const auto& [name, value] : options.numeric_options) o.SetNumericValue(name, value);
+  for (const auto& [name, value] : options.integer_options) o.SetIntegerValue(name, value);
+
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    result.ipopt_status = "INVALID_OPTION";
+    return result;
+  }
+  const Clock::time_point start = Clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+  result.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
+  result.function_time_ms = 1e3 * nlp->callback_seconds();
+  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats))
+    result.iterations = stats->IterationCount();
+  if (Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject(); Ipopt::IsValid(data)) {
+    Ipopt::TimingStatistics& timing = data->TimingStats();
+    result.linear_solver_time_ms =
+        1e3 * (timing.LinearSystemFactorization().TotalWallclockTime() +
+               timing.LinearSystemBackSolve().TotalWallclockTime() +
+               timing.LinearSystemSymbolicFactorization().TotalWallclockTime());
+  }
+  if (result.z.size() != transcription.variables()) {
+    // Ipopt stopped before it had an iterate (e.g. an invalid number at the start).
+    if (result.ipopt_status.empty())
+      result.ipopt_status = "application status " + std::to_string(static_cast<int>(status));
+    result.status = PlanStatus::kFailed;
+    result.z = transcription.initial_point(guess);
+  }
+  result.trajectory = transcription.trajectory(result.z.data());
+  result.max_defect = transcription.max_defect(result.z.data());
+  result.max_violation = transcription.max_violation(result.z.data(), &result.most_violated);
+  return result;
+}
+
+}  // namespace unthrottled

@@ -1,0 +1,114 @@
+// Direct collocation of the landing problem (plan_problem.h) on sim's averaged dynamics,
+// as a sparse NLP  min J(z)  s.t.  g_lo <= g(z) <= g_hi,  z_lo <= z <= z_hi.
+//
+// Decision vector z (n = 8 M + 1): for each collocation point j = 0..M-1 in time order
+// [px, pz, vx, vz, theta, q, delta_bar, dT], then tf. Hermite-Simpson has M = 2N + 1
+// points (nodes and segment midpoints, separated form), trapezoidal M = N + 1; points are
+// equally spaced in time, t_j = tf j / (M - 1).
+//
+// Constraint rows g, in this order:
+//  - defects, per segment k (h = tf / N):
+//      Hermite-Simpson  x_{k+1} - x_k - h/6 (f_k + 4 f_m + f_{k+1})        (6, Simpson)
+//                       x_m - (x_k + x_{k+1})/2 - h/8 (f_k - f_{k+1})        (6, Hermite)
+//      trapezoidal      x_{k+1} - x_k - h/2 (f_k + f_{k+1})                   (6)
+//  - amplitude coupling, per point: T a(delta_max -/+ delta_bar) - T - dT <= 0 (2), i.e.
+//    the amplitude A(dT) fits beside |delta_bar| under delta_max (paper: cos(delta_max -/+
+//    delta_bar) <= 1 + 2 dT / T; bessel: J0(...) <= 1 + dT / T), smooth where arccos is not;
+//  - input rates, per pair of neighbouring points and input:
+//      u_{j+1} - u_j -/+ rate_max tf / (M - 1)  <= 0 / >= 0                   (4)
+//  - glide slope (optional), per point: pz -/+ tan(gamma) (px - target_px) >= 0 (2).
+// Bounds: pz >= 0, |theta| <= theta_max, |delta_bar| <= delta_max, dT in [dT_min, 0],
+// x(0) fixed, the touchdown conditions on the last point, tf in [tf_min, tf_max].
+// Derivatives are exact: the dynamics Jacobian from sim's averaged_dynamics_jacobian, the
+// Hessian of the Lagrangian with a second-order forward jet through averaged_dynamics.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/plan_problem.h"
+
+namespace unthrottled {
+
+class Transcription {
+ public:
+  static constexpr int kStride = kStateDim + kInputDim;
+  static constexpr double kInfinity = 1e20;
+
+  /// Throws std::invalid_argument for settings that cannot define a problem (N < 1,
+  /// tf_min > tf_max, ...); the scenario loader reports these first with file:line.
+  explicit Transcription(const PlanProblem& problem);
+
+  int segments() const { return segments_; }
+  int points() const { return points_; }
+  int variables() const { return kStride * points_ + 1; }
+  int constraints() const { return constraints_; }
+  int tf_index() const { return kStride * points_; }
+  int defect_rows() const { return coupling_row0_; }
+  bool hermite_simpson() const { return hermite_simpson_; }
+  const PlanProblem& problem() const { return problem_; }
+  double thrust_increment_min() const { return thrust_increment_min_; }
+
+  void variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
+  void constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
+
+  double objective(const double* z) const;
+  void objective_gradient(const double* z, double* gradient) const;
+  void constraint_values(const double* z, double* g) const;
+
+  int jacobian_nonzeros() const { return jacobian_nonzeros_; }
+  void jacobian_structure(int* rows, int* cols) const;
+  void jacobian_values(const double* z, double* values) const;
+
+  /// Lower triangle of the Hessian of sigma J + lambda^T g.
+  int hessian_nonzeros() const { return hessian_nonzeros_; }
+  void hessian_structure(int* rows, int* cols) const;
+  void hessian_values(const double* z, double sigma, const double* lambda,
+                      double* values) const;
+
+  /// Starting point from a guess: its raw iterate if it has one of this size, otherwise the
+  /// samples interpolated at the points (time scaled to tf clamped into its bounds).
+  Eigen::VectorXd initial_point(const GuessTrajectory& guess) const;
+
+  PlannedTrajectory trajectory(const double* z) const;
+  double max_defect(const double* z) const;
+  /// Largest violation of a bound or constraint at z, and a readable name for it.
+  double max_violation(const double* z, std::string* name) const;
+
+  std::string variable_name(int index, const double* z) const;
+  std::string constraint_name(int row, const double* z) const;
+
+ private:
+  template <class Emit>
+  void walk_jacobian(const double* z, Emit&& emit) const;
+  template <class Emit>
+  void walk_hessian(const double* z, double sigma, const double* lambda, Emit&& emit) const;
+  void point_dynamics(const double* z, std::vector<State>* f,
+                      std::vector<Eigen::Matrix<double, kStateDim, kStride>>* jac) const;
+  double quadrature_weight(int point) const;  ///< c_j: J_effort = tf/N sum c_j L_j
+  double time_weight() const;
+  double effort_weight() const;
+
+  PlanProblem problem_;
+  bool hermite_simpson_ = true;
+  int segments_ = 0;
+  int points_ = 0;
+  int constraints_ = 0;
+  int coupling_row0_ = 0, rate_row0_ = 0, glide_row0_ = 0;
+  double thrust_increment_min_ = 0.0;
+  Eigen::Vector2d rate_max_;
+  double glide_tan_ = 0.0;
+  Input hover_;  ///< effort is measured from the hover input [0, m g - T]
+  Eigen::Matrix<bool, kStateDim, kStride> jacobian_mask_;
+  Eigen::Matrix<bool, kStride, kStride> hessian_mask_;  ///< lower triangle used
+  Eigen::Matrix<bool, kStride, 1> tf_row_mask_;
+  int jacobian_nonzeros_ = 0;
+  int hessian_nonzeros_ = 0;
+};
+
+/// Second derivative of the thrust factor a(A) (sim/thrust_factor.h gives a and a').
+double thrust_factor_second_derivative(double amplitude, ThrustFactorModel model);
+
+}  // namespace unthrottled

@@ -1,0 +1,173 @@
+// The planner's solutions against independent checks: defects and bounds at the solution,
+// re-integration of the averaged dynamics under the planned inputs, the transcriptions'
+// convergence orders, and the analytic bang-bang minimum-time vertical descent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "app/scenario.h"
+#include "app/scenario_planner.h"
+#include "planner/planner.h"
+#include "planner/transcription.h"
+#include "sim/dynamics.h"
+#include "sim/rk4.h"
+
+namespace unthrottled {
+namespace {
+
+const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+
+PlanProblem paper_problem() {
+  return scenario_plan_problem(load_scenario(kSource + "/scenarios/paper_landing.yaml"));
+}
+
+// The averaged dynamics driven by the plan's interpolated inputs.
+struct PlannedInputSystem {
+  using Vector = State;
+  const PlannedTrajectory* plan;
+  Vehicle vehicle;
+  Vector derivative(double t, const Vector& x) const {
+    return averaged_dynamics<double>(x, plan->input_at(t), vehicle);
+  }
+};
+
+// RK4 from x(0) over [0, tf] with `steps` steps: 200 steps per segment makes RK4's own
+// error (O(h^4), h ~ 0.25 ms) far below the transcription's, so the difference to the
+// plan's final state measures the transcription alone.
+State reintegrate(const PlanResult& r, const Vehicle& vehicle, int steps_per_segment = 200) {
+  const PlannedTrajectory& p = r.trajectory;
+  PlannedInputSystem system{&p, vehicle};
+  const int steps = p.segments * steps_per_segment;
+  const double h = p.tf / steps;
+  State x = p.x.front();
+  for (int i = 0; i < steps; ++i) x = rk4_step(system, i * h, x, h);
+  return x;
+}
+
+// Position and velocity error of the re-integration at tf: max over px, pz (m) and vx,
+// vz (m/s).
+double final_error(const PlanResult& r, const Vehicle& vehicle) {
+  const State e = reintegrate(r, vehicle) - r.trajectory.x.back();
+  return std::max({std::abs(e[state::kPx]), std::abs(e[state::kPz]), std::abs(e[state::kVx]),
+                   std::abs(e[state::kVz])});
+}
+
+TEST(PlannerSolve, PaperLandingMeetsDefectsAndBounds) {
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  const PlanProblem problem = scenario_plan_problem(s);
+  const PlanResult r = solve_plan(problem, scenario_lqr_guess(s));
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status;
+  std::printf("paper landing HS N=60: tf = %.6f s, %d iterations, max defect %.3e, max "
+              "violation %.3e (%s)\n",
+              r.trajectory.tf, r.iterations, r.max_defect, r.max_violation,
+              r.most_violated.c_str());
+  EXPECT_LT(r.max_defect, 1e-8);
+  EXPECT_LT(r.max_violation, 1e-8) << r.most_violated;
+  // Sanity of the profile: it lands at the target inside the touchdown window.
+  const State& xf = r.trajectory.x.back();
+  EXPECT_NEAR(xf[state::kPx], 0.0, problem.settings.px_tolerance + 1e-8);
+  EXPECT_GE(xf[state::kVz], -0.5 - 1e-8);
+  EXPECT_LE(xf[state::kVz], -0.1 + 1e-8);
+  EXPECT_GT(r.trajectory.tf, 1.0);
+  EXPECT_LT(r.trajectory.tf, 10.0);
+}
+
+// The threshold is for the default transcription (Hermite-Simpson). Trapezoidal at
+// N = 60 is only second order and misses it on this problem (the fast attitude mode,
+// q' = T l / J sin(delta_bar) ~ 130 rad/s^2 per rad, makes its h^2 error ~0.5 m); its
+// numbers are printed, and its order is checked in ConvergenceOrders.
+TEST(PlannerSolve, ReintegrationLandsWithinTwoCentimetres) {
+  const PlanProblem problem = paper_problem();
+  {
+    PlanProblem p = problem;
+    p.settings.transcription = TranscriptionMethod::kTrapezoidal;
+    const PlanResult r = solve_plan(p, straight_line_guess(p));
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status;
+    const State e = reintegrate(r, p.vehicle) - r.trajectory.x.back();
+    std::printf("trapezoidal N=60 (not asserted) re-integration error at tf: px %.2e pz %.2e m, "
+                "vx %.2e vz %.2e m/s\n", e[0], e[1], e[2], e[3]);
+  }
+  for (TranscriptionMethod method : {TranscriptionMethod::kHermiteSimpson}) {
+    PlanProblem p = problem;
+    p.settings.transcription = method;
+    const PlanResult r = solve_plan(p, straight_line_guess(p));
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(method) << " " << r.ipopt_status;
+    const State e = reintegrate(r, p.vehicle) - r.trajectory.x.back();
+    std::printf("%s N=60 re-integration error at tf: px %.2e pz %.2e m, vx %.2e vz %.2e m/s\n",
+                to_string(method), e[0], e[1], e[2], e[3]);
+    // The transcription-accuracy threshold: 2 cm and 2 cm/s.
+    EXPECT_LT(std::abs(e[state::kPx]), 0.02) << to_string(method);
+    EXPECT_LT(std::abs(e[state::kPz]), 0.02) << to_string(method);
+    EXPECT_LT(std::abs(e[state::kVx]), 0.02) << to_string(method);
+    EXPECT_LT(std::abs(e[state::kVz]), 0.02) << to_string(method);
+  }
+}
+
+// A smooth problem for the order test: fixed tf, minimum effort, input rates unbounded
+// and no inequality active on an arc, so the optimal inputs are smooth and the
+// transcription error is the method's own: O(h^4) for Hermite-Simpson (Lobatto IIIA),
+// O(h^2) for trapezoidal.
+PlanProblem smooth_problem(TranscriptionMethod method, int segments) {
+  PlanProblem p = paper_problem();
+  p.settings.transcription = method;
+  p.settings.segments = segments;
+  p.settings.objective = PlanObjective::kMinEffort;
+  p.settings.tf_min = p.settings.tf_max = 6.0;
+  p.settings.delta_bar_rate_max = 1e3;
+  p.settings.thrust_increment_rate_max = 1e3;
+  p.settings.theta_max = 1.5;
+  return p;
+}
+
+TEST(PlannerSolve, ConvergenceOrders) {
+  struct Case {
+    TranscriptionMethod method;
+    double min_ratio;  // error(N) / error(2N)
+  };
+  // Hermite-Simpson: >= 8 (16 ideal); trapezoidal: "~4x", taken as >= 3.5.
+  for (const Case& c : {Case{TranscriptionMethod::kHermiteSimpson, 8.0},
+                        Case{TranscriptionMethod::kTrapezoidal, 3.5}}) {
+    double previous = 0.0;
+    for (int n : {10, 20, 40}) {
+      const PlanProblem p = smooth_problem(c.method, n);
+      const PlanResult r = solve_plan(p, straight_line_guess(p));
+      ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(c.method) << " N=" << n;
+      const double e = final_error(r, p.vehicle);
+      std::printf("%s N=%d: re-integration error %.3e", to_string(c.method), n, e);
+      if (previous > 0.0) std::printf(", ratio %.2f", previous / e);
+      std::printf("\n");
+      if (previous > 0.0) EXPECT_GE(previous / e, c.min_ratio) << to_string(c.method) << " N=" << n;
+      previous = e;
+    }
+  }
+}
+
+// Pure vertical descent: delta_bar = 0 keeps theta = q = 0 and vz' = (T + dT)/m - g with
+// dT in [dT_min, 0] is a double integrator with acceleration in [-a_down, a_up]. From rest
+// at height H to pz = 0 with vz = -v_f (the fastest end of the touchdown window), the
+// minimum time is bang-bang with one switch: fall at -a_down to peak speed v, brake at
+// a_up to v_f, with H = v^2 / (2 a_down) + (v^2 - v_f^2) / (2 a_up), tf = v / a_down + (v -
+// v_f) / a_up. Input rates are unbounded here, as in the analytic problem.
+TEST(PlannerSolve, VerticalMinimumTimeMatchesBangBang) {
+  const Scenario s = load_scenario(kSource + "/scenarios/vertical.yaml");
+  PlanProblem p = scenario_plan_problem(s);
+  p.settings.thrust_increment_rate_max = 1e4;
+  p.settings.delta_bar_rate_max = 1e4;
+  const PlanResult r = solve_plan(p, scenario_lqr_guess(s));
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status;
+  const Vehicle& v = p.vehicle;
+  const double dT_min = thrust_increment_min(v.thrust, v.delta_max, p.thrust_factor_model);
+  const double a_down = v.gravity - (v.thrust + dT_min) / v.mass;
+  const double a_up = v.thrust / v.mass - v.gravity;
+  const double height = p.initial_state[state::kPz];
+  const double v_f = -p.settings.touchdown_vz_min;
+  const double peak = std::sqrt((height + v_f * v_f / (2 * a_up)) / (1 / (2 * a_down) + 1 / (2 * a_up)));
+  const double tf = peak / a_down + (peak - v_f) / a_up;
+  std::printf("vertical min-time: planned tf = %.6f s, analytic %.6f s, relative error %.2e\n",
+              r.trajectory.tf, tf, r.trajectory.tf / tf - 1);
+  EXPECT_NEAR(r.trajectory.tf / tf, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace unthrottled
