@@ -94,8 +94,10 @@ const char* to_string(OrbitStatus status);
 struct OrbitOptions {
   double warmup_time = 5.0;         ///< s of plain integration before Newton shooting
   int min_warmup_periods = 2;
+  double retry_interval = 20.0;     ///< s of further integration after a failed attempt
+  double max_search_time = 600.0;   ///< s of integration in all before giving up
   double tolerance = 1e-10;         ///< fixed-point residual max|P(x) - x| (state units)
-  int max_newton_iterations = 30;
+  int max_newton_iterations = 20;  ///< per attempt
   double transient_tolerance = 1e-9;  ///< paper's way: stop when max|P(x) - x| is below
   double max_transient_time = 2000.0;  ///< s, paper's way
   double position_limit = 100.0;    ///< m, |px - px_sp|, |pz - pz_sp|
@@ -106,11 +108,11 @@ struct OrbitOptions {
 template <class Vector>
 struct PeriodicOrbit {
   OrbitStatus status = OrbitStatus::kNoConvergence;
-  Vector point;                 ///< x_Pi(0), state at phase 0 (valid when kFound)
+  Vector point = Vector::Zero();  ///< x_Pi(0), state at phase 0 (valid when kFound)
   std::vector<Vector> samples;  ///< x_Pi(k h), k = 0..steps-1 (valid when kFound)
   double residual = 0.0;        ///< max |P(point) - point|
   int iterations = 0;           ///< Newton iterations, or periods for the paper's way
-  double warmup_periods = 0;    ///< periods integrated before Newton
+  int warmup_periods = 0;       ///< periods integrated before the last Newton attempt
 };
 
 namespace detail {
@@ -174,48 +176,27 @@ PeriodicOrbit<typename System::Vector> transient_orbit(const System& system,
   return orbit;
 }
 
-/// Newton shooting on F(x) = P(x) - x with the exact Jacobian of the RK4 map
-/// (variational_map), after options.warmup_time of plain integration from x_start (at
-/// phase 0). Each step solves (dP/dx - I) dx = -F and backtracks until max|F| decreases.
-/// kFound when max|F| < options.tolerance; kDiverged when the motion leaves the limits
-/// during warm-up or at an accepted iterate (every sample of the final period is checked
-/// too); kNoConvergence when the iteration budget runs out, dP/dx - I is singular, or no
-/// backtracking step decreases the residual.
+namespace detail {
+/// One Newton-shooting attempt from x (see newton_orbit); kDiverged is not used here.
 template <class System>
-PeriodicOrbit<typename System::Vector> newton_orbit(const System& system, const PeriodGrid& grid,
-                                                    const typename System::Vector& x_start,
-                                                    const State& setpoint,
-                                                    const OrbitOptions& options) {
+PeriodicOrbit<typename System::Vector> newton_shooting(const System& system,
+                                                       const PeriodGrid& grid,
+                                                       typename System::Vector x,
+                                                       const State& setpoint,
+                                                       const OrbitOptions& options) {
   using Vector = typename System::Vector;
   using Matrix = typename System::Matrix;
   PeriodicOrbit<Vector> orbit;
-  Vector x = x_start;
-  const int warmup = std::max(options.min_warmup_periods,
-                              static_cast<int>(std::ceil(options.warmup_time / grid.period)));
-  for (int n = 0; n < warmup; ++n) {
-    x = stroboscopic_map(system, grid, x);
-    if (!detail::within_limits(x, setpoint, options)) {
-      orbit.status = OrbitStatus::kDiverged;
-      return orbit;
-    }
-  }
-  orbit.warmup_periods = warmup;
   Matrix jac;
   Vector fx = variational_map(system, grid, x, &jac) - x;
   double r = fx.cwiseAbs().maxCoeff();
-  for (int it = 0; it <= options.max_newton_iterations; ++it) {
+  for (int it = 0;; ++it) {
     orbit.iterations = it;
     orbit.residual = r;
-    if (!std::isfinite(r)) {
-      orbit.status = OrbitStatus::kDiverged;
-      return orbit;
-    }
+    if (!std::isfinite(r)) break;
     if (r < options.tolerance) {
       Vector end;
-      if (!detail::period_within_limits(system, grid, x, setpoint, options, &end)) {
-        orbit.status = OrbitStatus::kDiverged;
-        return orbit;
-      }
+      if (!period_within_limits(system, grid, x, setpoint, options, &end)) break;
       orbit.status = OrbitStatus::kFound;
       orbit.point = x;
       stroboscopic_map(system, grid, x, &orbit.samples);
@@ -227,14 +208,13 @@ PeriodicOrbit<typename System::Vector> newton_orbit(const System& system, const 
     const Vector dx = lu.solve(-fx);
     if (!dx.allFinite()) break;
     bool accepted = false;
-    for (double alpha = 1.0; alpha > 1e-3; alpha *= 0.5) {
+    for (double alpha = 1.0; alpha > 1.0 / 100.0; alpha *= 0.5) {
       const Vector trial = x + alpha * dx;
+      if (!within_limits(trial, setpoint, options)) continue;
       Matrix trial_jac;
-      const Vector trial_end = variational_map(system, grid, trial, &trial_jac);
-      const Vector trial_f = trial_end - trial;
+      const Vector trial_f = variational_map(system, grid, trial, &trial_jac) - trial;
       const double trial_r = trial_f.cwiseAbs().maxCoeff();
-      if (std::isfinite(trial_r) && trial_r < r &&
-          detail::within_limits(trial, setpoint, options)) {
+      if (std::isfinite(trial_r) && trial_r < r) {
         x = trial;
         fx = trial_f;
         jac = trial_jac;
@@ -247,6 +227,48 @@ PeriodicOrbit<typename System::Vector> newton_orbit(const System& system, const 
   }
   orbit.status = OrbitStatus::kNoConvergence;
   return orbit;
+}
+}  // namespace detail
+
+/// Newton shooting on F(x) = P(x) - x with the exact Jacobian of the RK4 map
+/// (variational_map), started after plain integration from x_start (at phase 0): first
+/// options.warmup_time (at least min_warmup_periods periods), then, while Newton fails,
+/// another options.retry_interval of integration before the next attempt, up to
+/// options.max_search_time in all. Each Newton step solves (dP/dx - I) dx = -F and
+/// backtracks until max|F| decreases.
+///   kFound: max|F| < options.tolerance, every sample of the period within the limits;
+///   kDiverged: the integrated motion left the limits (no orbit: the lander flies away,
+///     falls, tumbles or spins up);
+///   kNoConvergence: bounded, but no attempt converged within max_search_time.
+/// `iterations` are those of the last attempt, `warmup_periods` the periods integrated.
+template <class System>
+PeriodicOrbit<typename System::Vector> newton_orbit(const System& system, const PeriodGrid& grid,
+                                                    const typename System::Vector& x_start,
+                                                    const State& setpoint,
+                                                    const OrbitOptions& options) {
+  using Vector = typename System::Vector;
+  Vector x = x_start;
+  int periods = 0;
+  int segment = std::max(options.min_warmup_periods,
+                         static_cast<int>(std::ceil(options.warmup_time / grid.period - 1e-9)));
+  const int retry = std::max(1, static_cast<int>(std::ceil(options.retry_interval / grid.period - 1e-9)));
+  const int budget = std::max(segment, static_cast<int>(std::ceil(options.max_search_time / grid.period - 1e-9)));
+  while (true) {
+    for (int k = 0; k < segment; ++k) {
+      x = stroboscopic_map(system, grid, x);
+      ++periods;
+      if (!detail::within_limits(x, setpoint, options)) {
+        PeriodicOrbit<Vector> orbit;
+        orbit.status = OrbitStatus::kDiverged;
+        orbit.warmup_periods = periods;
+        return orbit;
+      }
+    }
+    PeriodicOrbit<Vector> orbit = detail::newton_shooting(system, grid, x, setpoint, options);
+    orbit.warmup_periods = periods;
+    if (orbit.status == OrbitStatus::kFound || periods >= budget) return orbit;
+    segment = std::min(retry, budget - periods);
+  }
 }
 
 inline const char* to_string(OrbitStatus status) {

@@ -187,7 +187,9 @@ TEST(PaperHover, TransientIntegrationReachesTheNewtonOrbit) {
 TEST(PaperHover, NoOrbitIsAStatusNotNumbers) {
   const FloquetResult r = analyze(0.3, MonodromyMethod::kVariational);
   EXPECT_FALSE(r.orbit_exists);
-  EXPECT_NE(r.status, OrbitStatus::kFound);
+  // Below ~0.37 Hz the oscillation cannot lower the mean vertical thrust enough: the
+  // lander climbs away (pz passes the 100 m limit), which is reported as divergence.
+  EXPECT_EQ(r.status, OrbitStatus::kDiverged);
   EXPECT_EQ(r.multipliers.size(), 0);
   EXPECT_EQ(r.monodromy.size(), 0);
   EXPECT_FALSE(r.stable);
@@ -304,7 +306,7 @@ TEST(FloquetCommand, SweepWritesCsvAndPrintsLowestFrequency) {
   std::filesystem::remove(out);
   const auto r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --sweep 0.35:0.40:0.01 --out '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("lowest nu with a periodic orbit: 0.38 Hz"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lowest nu with a periodic orbit: 0.37 Hz"), std::string::npos) << r.output;
   std::ifstream in(out);
   std::string header;
   std::getline(in, header);
