@@ -26,6 +26,17 @@ bool parse_monodromy_method(const std::string& word, MonodromyMethod* method) {
   return true;
 }
 
+const char* to_string(OrbitSearch search) {
+  return search == OrbitSearch::kTransient ? "transient" : "newton";
+}
+
+bool parse_orbit_search(const std::string& word, OrbitSearch* search) {
+  if (word == "newton") *search = OrbitSearch::kNewton;
+  else if (word == "transient") *search = OrbitSearch::kTransient;
+  else return false;
+  return true;
+}
+
 Eigen::VectorXcd floquet_multipliers(const Eigen::MatrixXd& monodromy) {
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(monodromy, false);
   std::vector<std::complex<double>> mu(solver.eigenvalues().begin(), solver.eigenvalues().end());
@@ -73,9 +84,18 @@ FloquetResult analyze(const System& system, const typename System::Vector& start
   r.period = grid.period;
   r.nu_hz = 1.0 / grid.period;
   const State& setpoint = setup.reference.x;
-  const PeriodicOrbit<Vector> orbit = newton_orbit(system, grid, start, setpoint, options.orbit);
+  r.orbit_search = options.orbit_search;
+  const PeriodicOrbit<Vector> orbit =
+      options.orbit_search == OrbitSearch::kTransient
+          ? transient_orbit(system, grid, start, setpoint, options.orbit)
+          : newton_orbit(system, grid, start, setpoint, options.orbit);
   r.status = orbit.status;
-  r.newton_iterations = orbit.iterations;
+  if (options.orbit_search == OrbitSearch::kTransient) {
+    r.periods_integrated = orbit.iterations;
+  } else {
+    r.newton_iterations = orbit.iterations;
+    r.periods_integrated = orbit.warmup_periods;
+  }
   r.residual = orbit.residual;
   if (orbit.status != OrbitStatus::kFound) return r;
   r.orbit_exists = true;

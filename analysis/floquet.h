@@ -16,8 +16,19 @@
 
 namespace unthrottled {
 
+/// How the periodic orbit is found (periodic_orbit.h).
+enum class OrbitSearch {
+  kNewton,     ///< newton_orbit: Newton shooting after a short warm-up (default)
+  kTransient,  ///< transient_orbit: the paper's way, integrate until the transient has gone
+};
+
+const char* to_string(OrbitSearch search);
+/// Parses "newton" | "transient"; returns false on anything else.
+bool parse_orbit_search(const std::string& word, OrbitSearch* search);
+
 struct FloquetOptions {
   int steps_per_period = 200;  ///< RK4 steps per period Pi = 1/nu
+  OrbitSearch orbit_search = OrbitSearch::kNewton;
   MonodromyMethod method = MonodromyMethod::kVariational;
   OrbitOptions orbit;
 };
@@ -31,7 +42,9 @@ struct FloquetResult {
   MonodromyMethod method = MonodromyMethod::kVariational;
   OrbitStatus status = OrbitStatus::kNoConvergence;
   bool orbit_exists = false;
-  int newton_iterations = 0;
+  OrbitSearch orbit_search = OrbitSearch::kNewton;
+  int newton_iterations = 0;            ///< of the last attempt (kNewton)
+  int periods_integrated = 0;           ///< plain integration before/instead of Newton
   double residual = 0.0;                ///< max |P(x) - x| at the last iterate
   Eigen::VectorXd orbit_point;          ///< x_Pi(0) (6 or 8 components)
   Eigen::VectorXd peak_to_peak;         ///< per coordinate over one period
@@ -45,7 +58,8 @@ struct FloquetResult {
 };
 
 /// Floquet analysis of `setup` regulated to setup.reference (a constant-altitude
-/// setpoint), at the frequency of setup.law.omega. The orbit search starts at the
+/// setpoint), at the frequency of setup.law.omega. The orbit search (options.orbit_search)
+/// starts at the
 /// setpoint itself (actuator at rest at the law's first command) at phase t = 0; the
 /// setup's initial_state, simulation options and tracking are not used (no touchdown here).
 /// Never throws for numerical outcomes: no orbit is status kDiverged / kNoConvergence.

@@ -29,6 +29,7 @@ struct FloquetCliOptions {
   bool nu_given = false;
   std::string method = "variational";
   std::string model = "full";
+  std::string orbit = "newton";
   bool json = false;
   std::string sweep;
   std::string out;
@@ -57,7 +58,9 @@ nlohmann::ordered_json floquet_json(const FloquetResult& r) {
   j["method"] = to_string(r.method);
   j["orbit_exists"] = r.orbit_exists;
   j["status"] = to_string(r.status);
+  j["orbit_search"] = to_string(r.orbit_search);
   j["newton_iterations"] = r.newton_iterations;
+  j["periods_integrated"] = r.periods_integrated;
   j["fixed_point_residual"] = r.residual;
   nlohmann::ordered_json multipliers = nlohmann::ordered_json::array();
   nlohmann::ordered_json exponents = nlohmann::ordered_json::array();
@@ -88,12 +91,18 @@ void print_floquet(const Scenario& s, const FloquetResult& r, int steps) {
   std::printf("hover setpoint: px = %g m, pz = %g m, theta = %g deg (velocities and q zero)\n",
               s.setpoint[state::kPx], s.setpoint[state::kPz], s.setpoint[state::kTheta] * kRadToDeg);
   if (!r.orbit_exists) {
-    std::printf("no periodic orbit: %s (after %d Newton iterations, residual %.3g)\n",
-                to_string(r.status), r.newton_iterations, r.residual);
+    std::printf("no periodic orbit: %s (%s search, %d periods integrated, last residual %.3g)\n",
+                to_string(r.status), to_string(r.orbit_search), r.periods_integrated, r.residual);
     return;
   }
-  std::printf("periodic orbit found by Newton shooting: %d iterations, fixed-point residual %.2e\n\n",
-              r.newton_iterations, r.residual);
+  if (r.orbit_search == OrbitSearch::kNewton)
+    std::printf("periodic orbit found by Newton shooting after %d periods of integration: "
+                "%d iterations, fixed-point residual %.2e\n\n",
+                r.periods_integrated, r.newton_iterations, r.residual);
+  else
+    std::printf("periodic orbit found by integrating %d periods (the paper's way): "
+                "change over the last period %.2e\n\n",
+                r.periods_integrated, r.residual);
   std::printf("%-15s %16s %16s %16s\n", "coordinate", "x_Pi(0)", "peak-to-peak", "mean");
   for (Eigen::Index i = 0; i < r.orbit_point.size(); ++i)
     std::printf("%-15s %16.8g %16.8g %16.8g\n", coordinate_name(i).c_str(), r.orbit_point[i],
@@ -175,6 +184,8 @@ void run_floquet(const FloquetCliOptions& o) {
   FloquetOptions options;
   if (!parse_monodromy_method(o.method, &options.method))
     throw CliError("--method: '" + o.method + "' is not one of paper, central, variational");
+  if (!parse_orbit_search(o.orbit, &options.orbit_search))
+    throw CliError("--orbit: '" + o.orbit + "' is not one of newton, transient");
   PlantModel model;
   if (!parse_plant_model(o.model, &model))
     throw CliError("--model: '" + o.model + "' is not one of full, averaged, actuator");
@@ -333,6 +344,8 @@ const CommandRegistration kFloquet(30, [](CLI::App& app) {
   CLI::Option* nu = cmd->add_option("--nu", o->nu_hz, "Oscillation frequency, Hz (default: the scenario's)");
   cmd->add_option("--method", o->method, "Monodromy: paper | central | variational (default variational)");
   cmd->add_option("--model", o->model, "full | averaged | actuator (default full)");
+  cmd->add_option("--orbit", o->orbit,
+                  "Orbit search: newton (shooting, default) | transient (the paper's: integrate until the transient has gone)");
   cmd->add_flag("--json", o->json, "Print JSON instead of a table");
   cmd->add_option("--sweep", o->sweep, "LO:HI:STEP in Hz: sweep nu on all cores");
   cmd->add_option("--out", o->out, "With --sweep: write one CSV row per nu to FILE");

@@ -96,19 +96,22 @@ def fig10(rows, out):
 
 
 def fig11(rows, out):
-    fig, ax = plt.subplots(figsize=(7, 4))
+    """Every |mu| against nu: linear scale (as the paper) above, log scale below."""
+    fig, axes = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True)
     n = max((len(r[3]) for r in rows), default=0)
-    for i in range(n):
-        nu = [r[0] for r in rows if r[1] and len(r[3]) > i]
-        mag = [abs(r[3][i]) for r in rows if r[1] and len(r[3]) > i]
-        ax.plot(nu, mag, ".", ms=2.5, label=f"|mu_{i + 1}|")
-    ax.axhline(1.0, color="k", ls="--", lw=0.8)
-    ax.set_yscale("log")
-    ax.set_xlabel("oscillation frequency nu [Hz]")
-    ax.set_ylabel("|mu| (sorted, descending)")
-    ax.set_title("Fig. 11: all Floquet multipliers against nu")
-    ax.legend(fontsize=7, ncol=4, markerscale=3)
-    ax.grid(alpha=0.3, which="both")
+    for ax, log in zip(axes, (False, True)):
+        for i in range(n):
+            nu = [r[0] for r in rows if r[1] and len(r[3]) > i]
+            mag = [abs(r[3][i]) for r in rows if r[1] and len(r[3]) > i]
+            ax.plot(nu, mag, ".", ms=2.5, label=f"|mu_{i + 1}|")
+        ax.axhline(1.0, color="k", ls="--", lw=0.8)
+        if log:
+            ax.set_yscale("log")
+        ax.set_ylabel("|mu| (sorted, descending)")
+        ax.grid(alpha=0.3, which="both")
+    axes[0].set_title("Fig. 11: all Floquet multipliers against nu")
+    axes[0].legend(fontsize=7, ncol=4, markerscale=3)
+    axes[1].set_xlabel("oscillation frequency nu [Hz]")
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)

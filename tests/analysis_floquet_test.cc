@@ -278,6 +278,18 @@ TEST(FloquetCommand, ActuatorModelGivesEightMultipliers) {
   EXPECT_EQ(nlohmann::json::parse(r.output)["multipliers"].size(), 8u);
 }
 
+TEST(FloquetCommand, PaperWayOrbitAndMonodromy) {
+  const auto r = testing::run_unthrottled(
+      "floquet scenarios/paper_landing.yaml --orbit transient --method paper --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["orbit_search"], "transient");
+  EXPECT_EQ(j["method"], "paper");
+  EXPECT_TRUE(j["stable"].get<bool>());
+  // The slow pz mode (multiplier 0.967 per period) needs hundreds of periods to settle.
+  EXPECT_GT(j["periods_integrated"].get<int>(), 100);
+}
+
 TEST(FloquetCommand, NoOrbitExitsWithStatus) {
   const auto r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --nu 0.3 --json");
   EXPECT_EQ(r.exit_code, 3);
@@ -293,6 +305,10 @@ TEST(FloquetCommand, BadInputIsOneLineAndExitTwo) {
   r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --sweep 1:0.5:0.1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("needs HI >= LO"), std::string::npos) << r.output;
+  r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --orbit guess");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--orbit: 'guess' is not one of newton, transient"), std::string::npos)
+      << r.output;
   r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --nu -1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--nu: must be a frequency > 0 Hz"), std::string::npos) << r.output;
