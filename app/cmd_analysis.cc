@@ -67,6 +67,13 @@ nlohmann::ordered_json floquet_json(const FloquetResult& r) {
   if (r.orbit_exists) {
     j["orbit_point"] = named_vector(r.orbit_point);
     j["peak_to_peak"] = named_vector(r.peak_to_peak);
+    nlohmann::ordered_json m = nlohmann::ordered_json::array();
+    for (Eigen::Index i = 0; i < r.monodromy.rows(); ++i) {
+      std::vector<double> row(r.monodromy.cols());
+      for (Eigen::Index k = 0; k < r.monodromy.cols(); ++k) row[k] = r.monodromy(i, k);
+      m.push_back(row);
+    }
+    j["monodromy"] = m;
     for (Eigen::Index i = 0; i < r.multipliers.size(); ++i) {
       multipliers.push_back({{"re", r.multipliers[i].real()},
                              {"im", r.multipliers[i].imag()},
@@ -76,6 +83,7 @@ nlohmann::ordered_json floquet_json(const FloquetResult& r) {
   } else {
     j["orbit_point"] = nullptr;
     j["peak_to_peak"] = nullptr;
+    j["monodromy"] = nullptr;
   }
   j["multipliers"] = multipliers;
   j["floquet_exponents"] = exponents;

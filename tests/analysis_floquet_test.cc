@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <complex>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -127,6 +128,37 @@ TEST(LinearSystem, NewtonFindsTheOriginInOneStep) {
   // The paper's way cannot converge with the unstable mode (|mu| = e^0.4): it blows up.
   o.max_transient_time = 200.0;
   EXPECT_EQ(transient_orbit(s, grid, start, State::Zero(), o).status, OrbitStatus::kDiverged);
+}
+
+/// x' = A x + b sin(w t): the unique periodic solution is Im(c e^{i w t}) with
+/// c = (i w I - A)^-1 b, so x_Pi(0) = Im(c) (phase 0 is t = 0).
+struct ForcedLinearSystem {
+  static constexpr int kDim = 6;
+  using Vector = Eigen::Matrix<double, kDim, 1>;
+  using Matrix = Eigen::Matrix<double, kDim, kDim>;
+  Matrix a;
+  Vector b;
+  double omega = 0.0;
+  Vector derivative(double t, const Vector& x) const { return a * x + b * std::sin(omega * t); }
+  Matrix jacobian(double /*t*/, const Vector& /*x*/) const { return a; }
+};
+
+TEST(LinearSystem, NewtonFindsTheForcedPeriodicSolution) {
+  ForcedLinearSystem s;
+  s.a = linear_system().a;
+  s.b << 1.0, -0.5, 0.3, 0.2, 0.0, 0.7;
+  s.omega = 2.0 * std::numbers::pi * 1.5;
+  const PeriodGrid grid{1.0 / 1.5, 200};
+  const Eigen::VectorXcd c =
+      (std::complex<double>(0.0, s.omega) * Eigen::MatrixXcd::Identity(6, 6) - s.a.cast<std::complex<double>>())
+          .partialPivLu()
+          .solve(s.b.cast<std::complex<double>>());
+  const Eigen::VectorXd expected = c.imag();
+  const auto orbit = newton_orbit(s, grid, ForcedLinearSystem::Vector::Zero(), State::Zero(), OrbitOptions{});
+  ASSERT_EQ(orbit.status, OrbitStatus::kFound);
+  EXPECT_LT(orbit.residual, 1e-10);
+  // RK4 with h w = 2 pi / 200 has a relative phase/amplitude error ~(h w)^4 / 120 ~ 2e-9.
+  EXPECT_LT((orbit.point - expected).cwiseAbs().maxCoeff(), 1e-7);
 }
 
 // --- the paper's lander ---------------------------------------------------------------------
