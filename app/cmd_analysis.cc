@@ -310,6 +310,7 @@ void run_controllability(const ControllabilityCliOptions& o) {
     j["state_dim"] = r.state_dim;
     j["state"] = std::vector<std::string>(std::begin(kExtendedNames), std::end(kExtendedNames));
     j["input"] = "delta_rate";
+    j["units"] = "states m/s, m/s, rad, rad/s, rad; input rad/s";
     j["kalman_rank"] = hover.kalman_rank;
     j["lie_rank"] = hover.lie_rank;
     j["thrust_n"] = s.vehicle.thrust;
