@@ -96,6 +96,38 @@ Actuator read_actuator(YamlReader reader) {
   return a;
 }
 
+std::vector<PlantModel> read_models(YamlReader& reader, const std::string& key,
+                                    const std::vector<std::string>& fallback) {
+  std::vector<PlantModel> models;
+  for (const std::string& word : reader.words(key, fallback)) {
+    PlantModel m;
+    if (!parse_plant_model(word, &m))
+      reader.fail(key, "'" + word + "' is not one of full, averaged, actuator");
+    models.push_back(m);
+  }
+  return models;
+}
+
+TrackingSettings read_tracking(YamlReader reader) {
+  TrackingSettings t;
+  const std::string gains = reader.text("gains", "constant");
+  if (gains == "constant") t.gains = TrackingSettings::Gains::kConstant;
+  else if (gains == "tvlqr") t.gains = TrackingSettings::Gains::kTvlqr;
+  else reader.fail("gains", "'" + gains + "' is not one of constant, tvlqr");
+  if (reader.has("terminal_weight")) {
+    t.terminal_weight = reader.numbers("terminal_weight", kStateDim);
+    for (double w : t.terminal_weight)
+      if (!(w >= 0.0)) reader.fail("terminal_weight", "weights must be >= 0, got " + format_number(w));
+  }
+  const double substeps = reader.number("riccati_substeps", 4);
+  if (!(substeps >= 1 && substeps <= 1000 && substeps == std::floor(substeps)))
+    reader.fail("riccati_substeps", "= " + format_number(substeps) + " must be a whole number in [1, 1000]");
+  t.riccati_substeps = static_cast<int>(substeps);
+  t.models = read_models(reader, "models", {"full", "averaged"});
+  reader.finish();
+  return t;
+}
+
 void read_simulation(YamlReader reader, Scenario* s) {
   const double period = s->period();
   if (reader.has("step_s") && reader.has("steps_per_period"))
@@ -115,13 +147,7 @@ void read_simulation(YamlReader reader, Scenario* s) {
   s->t_max = reader.number("t_max_s");
   reader.require_in_open("t_max_s", s->t_max, 0.0, 1e5);
   s->stop_at_touchdown = reader.boolean("stop_at_touchdown", true);
-  s->models.clear();
-  for (const std::string& word : reader.words("models", {"full"})) {
-    PlantModel m;
-    if (!parse_plant_model(word, &m))
-      reader.fail("models", "'" + word + "' is not one of full, averaged, actuator");
-    s->models.push_back(m);
-  }
+  s->models = read_models(reader, "models", {"full"});
   reader.finish();
 }
 
@@ -141,10 +167,14 @@ Scenario load_scenario(const std::string& file) {
   s.setpoint = read_state(top.section("setpoint"));
   if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
   read_simulation(top.section("simulation"), &s);
+  if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);
   if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
   for (PlantModel m : s.models)
     if (m == PlantModel::kActuator && !s.actuator)
       top.fail("simulation", "models lists 'actuator' but the scenario has no actuator section");
+  for (PlantModel m : s.tracking.models)
+    if (m == PlantModel::kActuator && !s.actuator)
+      top.fail("tracking", "models lists 'actuator' but the scenario has no actuator section");
   top.finish();
   return s;
 }

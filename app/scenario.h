@@ -23,6 +23,16 @@ struct ControllerSettings {
   Input r_diag = Input(10, 1);                                   ///< LQR input weights
 };
 
+/// The `tracking:` section: how `track` and `fly` follow a planned reference.
+struct TrackingSettings {
+  enum class Gains { kConstant, kTvlqr };
+  Gains gains = Gains::kConstant;
+  /// Diagonal of the TVLQR terminal weight; empty: the hover CARE solution P.
+  std::vector<double> terminal_weight;
+  int riccati_substeps = 4;  ///< RK4 steps per reference segment for the Riccati equation
+  std::vector<PlantModel> models{PlantModel::kFull, PlantModel::kAveraged};  ///< `fly` flies these
+};
+
 struct Scenario {
   std::string file;  ///< path it was read from
   std::string name;
@@ -36,6 +46,7 @@ struct Scenario {
   bool stop_at_touchdown = true;
   std::vector<PlantModel> models{PlantModel::kFull};  ///< what `simulate` runs by default
   std::optional<Actuator> actuator;
+  TrackingSettings tracking;
   std::optional<PlannerSettings> planner;  ///< the `planner:` section (app/scenario_planner.h)
 
   double period() const { return 1.0 / controller.nu_hz; }

@@ -15,6 +15,22 @@ OscillatoryLaw scenario_law(const Scenario& s, const GainMatrix& gains) {
                               s.controller.thrust_factor_model);
 }
 
+std::shared_ptr<const Tracking> scenario_tracking(const Scenario& s, const LqrResult& hover,
+                                                  ReferenceTrajectory reference) {
+  auto tracking = std::make_shared<Tracking>();
+  if (s.tracking.gains == TrackingSettings::Gains::kConstant) {
+    tracking->gains = constant_gain_schedule(gain_matrix(hover));
+  } else {
+    StateMatrix terminal = hover.P;
+    if (!s.tracking.terminal_weight.empty())
+      terminal = Eigen::Map<const State>(s.tracking.terminal_weight.data()).asDiagonal();
+    tracking->gains = time_varying_lqr(reference, s.controller.q_diag, s.controller.r_diag,
+                                       terminal, s.tracking.riccati_substeps);
+  }
+  tracking->reference = std::move(reference);
+  return tracking;
+}
+
 FlightSetup scenario_flight(const Scenario& s, PlantModel model, const OscillatoryLaw& law) {
   if (model == PlantModel::kActuator && !s.actuator)
     throw CliError(s.file + ": --model actuator needs an 'actuator' section in the scenario");

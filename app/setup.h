@@ -15,6 +15,11 @@ LqrResult scenario_lqr(const Scenario& s);
 /// The law with the scenario's frequency, thrust-factor model and the given gains.
 OscillatoryLaw scenario_law(const Scenario& s, const GainMatrix& gains);
 
+/// The tracking guidance of the scenario for `reference`: the hover gains (`constant`) or
+/// TVLQR along it (`tvlqr`, terminal weight the hover CARE solution unless given).
+std::shared_ptr<const Tracking> scenario_tracking(const Scenario& s, const LqrResult& hover,
+                                                  ReferenceTrajectory reference);
+
 /// Setpoint regulation flight of the scenario with `model` (hover feed-forward).
 FlightSetup scenario_flight(const Scenario& s, PlantModel model, const OscillatoryLaw& law);
 

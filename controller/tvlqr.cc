@@ -1,6 +1,8 @@
 #include "controller/tvlqr.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "sim/dynamics.h"
@@ -54,16 +56,24 @@ GainSchedule time_varying_lqr(const ReferenceTrajectory& ref, const State& q_dia
   // side strictly inside each segment so every RK4 stage sees that segment's data.
   for (std::size_t k = n - 1; k > 0; --k) {
     const double t1 = ref.t[k], t0 = ref.t[k - 1];
-    const double h = (t0 - t1) / substeps;  // negative
+    // The Riccati flow is stiff where P is large (a heavy terminal weight): its fastest rate
+    // is about |A| + |B R^-1 B^T P|. Take enough RK4 substeps to keep h times that below 1
+    // (RK4's real stability limit is 2.8), and at least `substeps`.
+    StateMatrix A;
+    InputMatrix B;
+    averaged_dynamics_jacobian(ref.x[k], ref.u[k], ref.vehicle, &A, &B);
+    const double rate = A.norm() + (B * R_inv * B.transpose() * P).norm();
+    const int n_sub = std::clamp(static_cast<int>(std::ceil((t1 - t0) * rate)), substeps, 100000);
+    const double h = (t0 - t1) / n_sub;  // negative
     double t = t1;
-    for (int i = 0; i < substeps; ++i) {
+    for (int i = 0; i < n_sub; ++i) {
       const double guard = 1e-9 * std::abs(h);
       const StateMatrix k1 = riccati(t - guard, P);
       const StateMatrix k2 = riccati(t + 0.5 * h, P + 0.5 * h * k1);
       const StateMatrix k3 = riccati(t + 0.5 * h, P + 0.5 * h * k2);
       const StateMatrix k4 = riccati(t + h + guard, P + h * k3);
       P += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
-      t = (i + 1 == substeps) ? t0 : t + h;
+      t = (i + 1 == n_sub) ? t0 : t + h;
     }
     s.P[k - 1] = P;
   }

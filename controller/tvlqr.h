@@ -23,7 +23,8 @@ GainSchedule constant_gain_schedule(const GainMatrix& K);
 GainMatrix gains_at(const GainSchedule& schedule, double time);
 
 /// TVLQR along `ref`: the Riccati equation above integrated backward from P(tf) =
-/// terminal_weight with classical RK4, `substeps` steps per reference segment; A(t), B(t)
+/// terminal_weight with classical RK4, at least `substeps` steps per reference segment (more
+/// where the flow is stiff, so a heavy terminal weight stays stable); A(t), B(t)
 /// are the averaged-dynamics Jacobians at the interpolated reference. Knots at the
 /// reference's sample times.
 GainSchedule time_varying_lqr(const ReferenceTrajectory& ref, const State& q_diag,

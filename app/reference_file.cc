@@ -1,0 +1,62 @@
+#include "app/reference_file.h"
+
+#include <cmath>
+
+#include "app/csv_table.h"
+#include "app/errors.h"
+#include "app/yaml_reader.h"
+#include "sim/thrust_factor.h"
+
+namespace unthrottled {
+
+ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
+  const CsvTable table = read_csv(file);
+  const char* names[] = {"t", "px", "pz", "vx", "vz", "theta", "q", "delta_bar", "dT", "A"};
+  std::vector<const std::vector<double>*> col;
+  for (const char* name : names) col.push_back(&table.column(name));
+  if (table.rows() < 2) throw CliError(file + ": needs at least 2 rows of samples, has " +
+                                       std::to_string(table.rows()));
+  const Vehicle& v = s.vehicle;
+  const ThrustFactorModel model = s.controller.thrust_factor_model;
+  const double dT_min = thrust_increment_min(v.thrust, v.delta_max, model);
+  // Tolerances: the planner satisfies its bounds to ~1e-8; values are written with
+  // round-trip precision, so 1e-6 (N, rad) only lets through what solver tolerance explains.
+  constexpr double kTolerance = 1e-6;
+  std::vector<double> t;
+  std::vector<State> x;
+  std::vector<Input> u;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const std::string where = file + ":" + std::to_string(table.lines[r]) + ": ";
+    const double time = (*col[0])[r];
+    if (r > 0 && !(time > t.back()))
+      throw CliError(where + "t = " + format_number(time, 10) +
+                     " is not after the previous row's t = " + format_number(t.back(), 10));
+    State xs;
+    for (int k = 0; k < kStateDim; ++k) xs[k] = (*col[1 + k])[r];
+    const double delta_bar = (*col[7])[r], dT = (*col[8])[r], amplitude = (*col[9])[r];
+    if (dT < dT_min - kTolerance || dT > kTolerance)
+      throw CliError(where + "dT = " + format_number(dT) + " N is outside [" +
+                     format_number(dT_min) + ", 0] for this scenario's vehicle (T = " +
+                     format_number(v.thrust) + " N)");
+    const double expected = oscillation_amplitude(std::min(dT, 0.0), v.thrust, model);
+    if (std::abs(amplitude - expected) > kTolerance)
+      throw CliError(where + "A = " + format_number(amplitude) + " rad disagrees with A(dT = " +
+                     format_number(dT) + " N) = " + format_number(expected) +
+                     " rad for this scenario's thrust T = " + format_number(v.thrust) +
+                     " N: the reference was planned for another vehicle or thrust-factor model");
+    // The planner enforces |delta_bar| + A <= delta_max at its collocation points only; its
+    // quadratic input interpolant can exceed it a little between them (3.1e-3 rad measured
+    // on the paper landing, N = 60), and the law clips delta anyway. 0.05 rad (~3 deg) still
+    // catches a reference planned with another gimbal limit.
+    constexpr double kCouplingSlack = 0.05;
+    if (std::abs(delta_bar) + amplitude > v.delta_max + kCouplingSlack)
+      throw CliError(where + "|delta_bar| + A = " + format_number(std::abs(delta_bar) + amplitude) +
+                     " rad exceeds delta_max = " + format_number(v.delta_max) + " rad");
+    t.push_back(time);
+    x.push_back(xs);
+    u.push_back(Input(delta_bar, std::min(dT, 0.0)));
+  }
+  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), v);
+}
+
+}  // namespace unthrottled

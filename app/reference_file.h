@@ -1,0 +1,19 @@
+// Loading a planned reference (the planner's reference.csv) for the tracking law, checked
+// against the scenario's vehicle.
+#pragma once
+
+#include <string>
+
+#include "app/scenario.h"
+#include "controller/reference_trajectory.h"
+
+namespace unthrottled {
+
+/// Reads `file` (columns t,px,pz,vx,vz,theta,q,delta_bar,dT,A, SI, angles in rad; more
+/// columns are ignored). Fails with `FILE:LINE: what` (CliError, exit 2) on a missing
+/// column, fewer than 2 rows, time not strictly increasing, non-finite values, dT outside
+/// [dT_min, 0] or |delta_bar| + A well above delta_max for this vehicle, or an A column that
+/// disagrees with A(dT) for this scenario's thrust (a reference for another vehicle).
+ReferenceTrajectory load_reference(const std::string& file, const Scenario& scenario);
+
+}  // namespace unthrottled
