@@ -1,0 +1,140 @@
+// `unthrottled plan` end to end: the files it writes, warm start from its own output, the
+// failure path (exit 3, nothing left behind) and the validation of the planner section
+// (exit 2 with FILE:LINE: planner.key: what).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_unthrottled;
+
+const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("planner_cli_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(PlannerCli, PlanWritesReferenceAndSummary) {
+  const fs::path dir = fresh_dir("paper");
+  const auto r = run_unthrottled("plan scenarios/paper_landing.yaml --json --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = read_text(dir / "reference.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,px,pz,vx,vz,theta,q,delta_bar,dT,A");
+  // 60 segments x 10 samples + 1, plus the header.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 602);
+  const auto j = nlohmann::json::parse(read_text(dir / "plan.json"));
+  for (const char* key : {"status", "iterations", "objective", "tf", "solve_time_ms",
+                          "max_defect", "nodes"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["nodes"], 61);
+  EXPECT_LT(j["max_defect"].get<double>(), 1e-8);
+  // --json prints the same summary.
+  EXPECT_NE(r.output.find("\"max_defect\""), std::string::npos);
+
+  // Warm start from the file just written lands on the same optimum.
+  const fs::path warm = fresh_dir("paper_warm");
+  const auto w = run_unthrottled("plan scenarios/paper_landing.yaml --json --out " +
+                                 warm.string() + " --warm-start " + (dir / "reference.csv").string());
+  ASSERT_EQ(w.exit_code, 0) << w.output;
+  const auto jw = nlohmann::json::parse(read_text(warm / "plan.json"));
+  EXPECT_EQ(jw["initial_guess"], "file");
+  EXPECT_NEAR(jw["tf"].get<double>(), j["tf"].get<double>(), 1e-6);
+  EXPECT_LE(jw["iterations"].get<int>(), j["iterations"].get<int>());
+  fs::remove_all(dir);
+  fs::remove_all(warm);
+}
+
+TEST(PlannerCli, OtherScenariosSolve) {
+  for (const char* name : {"divert", "vertical", "paper_landing_actuator"}) {
+    const fs::path dir = fresh_dir(name);
+    const auto r = run_unthrottled(std::string("plan scenarios/") + name + ".yaml --out " + dir.string());
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.output;
+    EXPECT_TRUE(fs::exists(dir / "reference.csv")) << name;
+    fs::remove_all(dir);
+  }
+}
+
+TEST(PlannerCli, InfeasibleExitsThreeAndLeavesNoFile) {
+  const fs::path dir = fresh_dir("infeasible");
+  // A stale reference from an earlier run must not survive either.
+  fs::create_directories(dir);
+  std::ofstream(dir / "reference.csv") << "stale\n";
+  const auto r = run_unthrottled("plan scenarios/infeasible.yaml --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("Ipopt status"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("most violated:"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  EXPECT_FALSE(fs::exists(dir / "reference.csv"));
+  EXPECT_FALSE(fs::exists(dir / "plan.json"));
+  fs::remove_all(dir);
+}
+
+// The paper scenario with its planner section replaced by `planner` (one key per line,
+// starting on the line after "planner:"); returns the file path.
+fs::path scenario_with_planner(const std::string& name, const std::string& planner, int* first_line) {
+  std::string text = read_text(kSource + "/scenarios/paper_landing.yaml");
+  text = text.substr(0, text.find("\nplanner:") + 1);
+  *first_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
+  const fs::path path = fs::temp_directory_path() / ("planner_cli_" + name + ".yaml");
+  std::ofstream(path) << text << "planner:\n" << planner;
+  return path;
+}
+
+TEST(PlannerCli, BadPlannerKeysGiveFileLineErrors) {
+  struct Case {
+    std::string name, planner;
+    int line_offset;  // line of the offending key after "planner:", 0-based
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"unknown", "  segments: 60\n  segmnts: 60\n", 1, "planner.segmnts: unknown key"},
+      {"transcription", "  transcription: euler\n", 0,
+       "planner.transcription: 'euler' is not one of hermite_simpson, trapezoidal"},
+      {"segments", "  objective: min_time\n  segments: 1.5\n", 1,
+       "planner.segments: = 1.5 must be a whole number in [2, 2000]"},
+      {"objective", "  objective: fastest\n", 0,
+       "planner.objective: 'fastest' is not one of min_time, min_effort, weighted_sum"},
+      {"tf_order", "  tf_min_s: 5\n  tf_max_s: 2\n", 1,
+       "planner.tf_max_s: tf_min_s = 5 exceeds tf_max_s = 2"},
+      {"window", "  touchdown_vz_m_s: [0.1, 0.5]\n", 0,
+       "planner.touchdown_vz_m_s: needs [min, max] with min <= max <= 0"},
+      {"cone", "  glide_slope_deg: 80\n", 0,
+       "planner.glide_slope_deg: the initial state lies outside the cone"},
+      {"weight", "  objective: min_time\n  time_weight: 2\n", 1,
+       "planner.time_weight: is only used with objective: weighted_sum"},
+      {"guess", "  initial_guess: file\n", 0, "planner.initial_guess: 'file' needs initial_guess_file"},
+      {"number", "  tf_max_s: soon\n", 0, "planner.tf_max_s: expected a number, got 'soon'"},
+  };
+  for (const Case& c : cases) {
+    int first_line = 0;
+    const fs::path path = scenario_with_planner(c.name, c.planner, &first_line);
+    const auto r = run_unthrottled("plan " + path.string() + " --out " + fresh_dir(c.name).string());
+    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
+    const std::string where = path.string() + ":" + std::to_string(first_line + c.line_offset) + ": ";
+    EXPECT_NE(r.output.find(where + c.message), std::string::npos)
+        << c.name << ": expected '" << where << c.message << "' in\n" << r.output;
+    fs::remove(path);
+  }
+}
+
+}  // namespace
+}  // namespace unthrottled
