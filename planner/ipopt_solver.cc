@@ -214,10 +214,9 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
     result.iterations = stats->IterationCount();
   if (Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject(); Ipopt::IsValid(data)) {
     Ipopt::TimingStatistics& timing = data->TimingStats();
-    result.linear_solver_time_ms =
-        1e3 * (timing.LinearSystemFactorization().TotalWallclockTime() +
-               timing.LinearSystemBackSolve().TotalWallclockTime() +
-               timing.LinearSystemSymbolicFactorization().TotalWallclockTime());
+    // The primal-dual (KKT) system solves: MUMPS factorizations, inertia corrections and
+    // back solves (Ipopt 3.11 books MUMPS's numeric factorization under this task only).
+    result.linear_solver_time_ms = 1e3 * timing.PDSystemSolverTotal().TotalWallclockTime();
   }
   if (result.z.size() != transcription.variables()) {
     // Ipopt stopped before it had an iterate (e.g. an invalid number at the start).

@@ -111,7 +111,7 @@ struct PlanResult {
   double objective = 0.0;
   double solve_time_ms = 0.0;      ///< wall time of Ipopt's OptimizeTNLP
   double function_time_ms = 0.0;   ///< wall time inside our callbacks
-  double linear_solver_time_ms = 0.0;  ///< factorization + back solves (Ipopt timing)
+  double linear_solver_time_ms = 0.0;  ///< KKT solves (Ipopt's PDSystemSolverTotal timer)
   double max_defect = 0.0;         ///< max |collocation defect|
   double max_violation = 0.0;      ///< max violation of any constraint or bound
   std::string most_violated;       ///< name of that constraint

@@ -1,0 +1,84 @@
+// Planner speed (issue 4): paper landing, Hermite-Simpson, N = 60 from the LQR-flight guess
+// (cold) and from the previous solution with its multipliers (warm), and N = 200 cold.
+// Counters: Ipopt iterations, ms per iteration, and where the time goes: our callbacks
+// (function, Jacobian, Hessian evaluations), the KKT solves (MUMPS) and the rest of Ipopt.
+// Issue targets on this machine: median <= 30 ms cold, <= 10 ms warm, <= 150 ms at N = 200.
+#include <benchmark/benchmark.h>
+
+#include <stdexcept>
+
+#include "app/scenario.h"
+#include "app/scenario_planner.h"
+#include "planner/planner.h"
+
+namespace unthrottled {
+namespace {
+
+struct PaperCase {
+  PlanProblem problem;
+  GuessTrajectory lqr_guess;
+};
+
+PaperCase paper_case(int segments) {
+  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml");
+  PaperCase c{scenario_plan_problem(s), scenario_lqr_guess(s)};
+  c.problem.settings.segments = segments;
+  return c;
+}
+
+SolverOptions timed_options() {
+  SolverOptions o;
+  o.string_options = {{"print_timing_statistics", "yes"}};
+  return o;
+}
+
+void report(benchmark::State& state, const PlanResult& r) {
+  if (r.status != PlanStatus::kSolved) state.SkipWithError(("not solved: " + r.ipopt_status).c_str());
+  state.counters["iterations"] = r.iterations;
+  state.counters["solve_ms"] = r.solve_time_ms;
+  state.counters["ms_per_iter"] = r.solve_time_ms / std::max(1, r.iterations);
+  state.counters["callbacks_ms"] = r.function_time_ms;
+  state.counters["kkt_solve_ms"] = r.linear_solver_time_ms;
+  state.counters["ipopt_other_ms"] = r.solve_time_ms - r.function_time_ms - r.linear_solver_time_ms;
+}
+
+void run_cold(benchmark::State& state, int segments) {
+  const PaperCase c = paper_case(segments);
+  const SolverOptions options = timed_options();
+  PlanResult r;
+  for (auto _ : state) {
+    r = solve_plan(c.problem, c.lqr_guess, options);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r);
+}
+
+void BM_PaperLandingHS60Cold(benchmark::State& state) { run_cold(state, 60); }
+void BM_PaperLandingHS200Cold(benchmark::State& state) { run_cold(state, 200); }
+
+void BM_PaperLandingHS60Warm(benchmark::State& state) {
+  const PaperCase c = paper_case(60);
+  const SolverOptions options = timed_options();
+  const PlanResult previous = solve_plan(c.problem, c.lqr_guess, options);
+  const GuessTrajectory warm = warm_start_guess(previous);
+  PlanResult r;
+  for (auto _ : state) {
+    r = solve_plan(c.problem, warm, options);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r);
+}
+
+// The LQR-flight guess itself (not part of the solve times above).
+void BM_LqrFlightGuess(benchmark::State& state) {
+  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml");
+  for (auto _ : state) benchmark::DoNotOptimize(scenario_lqr_guess(s).t.size());
+}
+
+BENCHMARK(BM_PaperLandingHS60Cold)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60Warm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS200Cold)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_LqrFlightGuess)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace unthrottled
