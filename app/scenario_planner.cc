@@ -58,6 +58,7 @@ PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
       reader.fail("effort_weights", "weights must be >= 0 and not both 0");
     p.effort_weights = Input(w[0], w[1]);
   }
+  p.attitude_weight = read_nonnegative(reader, "attitude_weight", p.attitude_weight);
 
   if (reader.has("final_time_s") && (reader.has("tf_min_s") || reader.has("tf_max_s")))
     reader.fail("final_time_s", "give either final_time_s (fixed) or tf_min_s/tf_max_s (free)");

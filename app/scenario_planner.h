@@ -5,7 +5,7 @@
 //   transcription: hermite_simpson | trapezoidal     segments: N (2..2000)
 //   objective: min_time | min_effort | weighted_sum
 //   time_weight, effort_weight (weighted_sum only)    regularization (min_time only, >= 0)
-//   effort_weights: [w_delta_bar (1/rad^2), w_dT (1/N^2)]
+//   effort_weights: [w_delta_bar (1/rad^2), w_dT (1/N^2)], attitude_weight (1/rad^2)
 //   final_time_s (fixes tf) | tf_min_s, tf_max_s      tf_guess_s (straight-line guess)
 //   target_px_m, touchdown_vz_m_s: [min, max]
 //   px_tolerance_m, vx_tolerance_m_s, theta_tolerance_deg, q_tolerance_deg_s

@@ -24,11 +24,14 @@ const char* to_string(PlanObjective objective);
 const char* to_string(InitialGuessKind kind);
 
 /// Everything the `planner:` section of a scenario sets. Objective:
-///   J = time_weight * tf + effort_weight * integral_0^tf (w_db delta_bar^2 + w_dT dT~^2) dt
+///   J = time_weight * tf
+///     + effort_weight * integral_0^tf (w_db delta_bar^2 + w_dT dT~^2 + w_theta theta^2) dt
 /// with dT~ = dT - (m g - T) the thrust increment measured from hover (so hovering costs
 /// nothing; plain dT^2 would reward full thrust, dT = 0, which this vehicle can only burn
 /// off by tilting), and (time_weight, effort_weight) = (1, regularization) for kMinTime,
-/// (0, 1) for kMinEffort and the given pair for kWeightedSum.
+/// (0, 1) for kMinEffort and the given pair for kWeightedSum. The attitude term keeps the
+/// effort optimum from descending by tilting (a cos(theta) loss of lift reached with an
+/// almost free delta_bar), which sends the vehicle on wide lateral excursions.
 struct PlannerSettings {
   TranscriptionMethod transcription = TranscriptionMethod::kHermiteSimpson;
   int segments = 60;                 ///< N
@@ -37,6 +40,7 @@ struct PlannerSettings {
   double effort_weight = 1.0;        ///< kWeightedSum only
   double regularization = 0.0;       ///< effort weight added to kMinTime
   Input effort_weights = Input(10.0, 1.0);  ///< on delta_bar^2 (1/rad^2), dT~^2 (1/N^2), as R
+  double attitude_weight = 10.0;           ///< w_theta on theta^2 (1/rad^2)
   double tf_min = 0.5;               ///< s; tf_min == tf_max fixes the final time
   double tf_max = 30.0;              ///< s
   double target_px = 0.0;            ///< m

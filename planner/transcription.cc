@@ -93,6 +93,7 @@ Transcription::Transcription(const PlanProblem& problem) : problem_(problem) {
   }
   hessian_mask_(kDb, kDb) = true;  // effort objective and coupling
   hessian_mask_(kDt, kDt) = true;  // effort objective
+  hessian_mask_(state::kTheta, state::kTheta) = true;  // attitude term of the effort
   for (int j = 0; j < kStride; ++j)
     tf_row_mask_[j] = jacobian_mask_.col(j).any() || j >= kStateDim;
 
@@ -190,9 +191,12 @@ double Transcription::objective(const double* z) const {
   double effort = 0.0;
   if (we != 0.0) {
     const Input& w = problem_.settings.effort_weights;
+    const double wa = problem_.settings.attitude_weight;
     for (int j = 0; j < points_; ++j) {
       const Input u = input_of(z, j) - hover_;
-      effort += quadrature_weight(j) * (w[0] * u[0] * u[0] + w[1] * u[1] * u[1]);
+      const double theta = z[kStride * j + state::kTheta];
+      effort += quadrature_weight(j) *
+                (w[0] * u[0] * u[0] + w[1] * u[1] * u[1] + wa * theta * theta);
     }
     effort *= tf / segments_;
   }
@@ -206,12 +210,15 @@ void Transcription::objective_gradient(const double* z, double* gradient) const 
   double d_tf = time_weight();
   if (we != 0.0) {
     const Input& w = problem_.settings.effort_weights;
+    const double wa = problem_.settings.attitude_weight;
     for (int j = 0; j < points_; ++j) {
       const Input u = input_of(z, j) - hover_;
+      const double theta = z[kStride * j + state::kTheta];
       const double c = quadrature_weight(j) / segments_;
-      d_tf += we * c * (w[0] * u[0] * u[0] + w[1] * u[1] * u[1]);
+      d_tf += we * c * (w[0] * u[0] * u[0] + w[1] * u[1] * u[1] + wa * theta * theta);
       gradient[kStride * j + kDb] = we * c * tf * 2.0 * w[0] * u[0];
       gradient[kStride * j + kDt] = we * c * tf * 2.0 * w[1] * u[1];
+      gradient[kStride * j + state::kTheta] = we * c * tf * 2.0 * wa * theta;
     }
   }
   gradient[tf_index()] = d_tf;
@@ -411,6 +418,7 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
   const double tf = values ? z[tf_index()] : 1.0;
   const double we = effort_weight() * sigma;
   const Input& w = problem_.settings.effort_weights;
+  const double wa = problem_.settings.attitude_weight;
   for (int j = 0; j < points_; ++j) {
     Jet2::Hessian block = Jet2::Hessian::Zero();
     Jet2::Gradient tf_row = Jet2::Gradient::Zero();
@@ -428,6 +436,8 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
         const double c = quadrature_weight(j) / n;
         block(kDb, kDb) += we * c * tf * 2.0 * w[0];
         block(kDt, kDt) += we * c * tf * 2.0 * w[1];
+        block(state::kTheta, state::kTheta) += we * c * tf * 2.0 * wa;
+        tf_row[state::kTheta] += we * c * 2.0 * wa * x[state::kTheta];
         tf_row[kDb] += we * c * 2.0 * w[0] * du[0];
         tf_row[kDt] += we * c * 2.0 * w[1] * du[1];
       }

@@ -104,6 +104,38 @@ TEST(PlannerSolve, ReintegrationLandsWithinTwoCentimetres) {
   }
 }
 
+// All three objectives on the paper landing: solved, feasible, and a profile a pilot
+// would call sane: no lateral excursion beyond 0.5 m outside [start, target], no climb
+// above 0.5 m over the start, and the final times ordered min_time < weighted < effort.
+TEST(PlannerSolve, EveryObjectiveGivesASaneProfile) {
+  const PlanProblem base = paper_problem();
+  double previous_tf = 0.0;
+  for (PlanObjective objective :
+       {PlanObjective::kMinTime, PlanObjective::kWeightedSum, PlanObjective::kMinEffort}) {
+    PlanProblem p = base;
+    p.settings.objective = objective;
+    p.settings.time_weight = 0.1;
+    p.settings.effort_weight = 1.0;
+    const PlanResult r = solve_plan(p, straight_line_guess(p));
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(objective) << " " << r.ipopt_status;
+    EXPECT_LT(r.max_violation, 1e-8) << to_string(objective) << ": " << r.most_violated;
+    double px_min = 1e9, px_max = -1e9, pz_max = -1e9;
+    for (const State& x : r.trajectory.x) {
+      px_min = std::min(px_min, x[state::kPx]);
+      px_max = std::max(px_max, x[state::kPx]);
+      pz_max = std::max(pz_max, x[state::kPz]);
+    }
+    std::printf("%s: tf = %.3f s, objective %.5g, px in [%.3f, %.3f], max pz %.3f, %d iterations\n",
+                to_string(objective), r.trajectory.tf, r.objective, px_min, px_max, pz_max,
+                r.iterations);
+    EXPECT_GE(px_min, p.initial_state[state::kPx] - 0.5) << to_string(objective);
+    EXPECT_LE(px_max, p.settings.target_px + 0.5) << to_string(objective);
+    EXPECT_LE(pz_max, p.initial_state[state::kPz] + 0.5) << to_string(objective);
+    EXPECT_GT(r.trajectory.tf, previous_tf) << to_string(objective);
+    previous_tf = r.trajectory.tf;
+  }
+}
+
 // A smooth problem for the order test: fixed tf, minimum effort, input rates unbounded
 // and no inequality active on an arc, so the optimal inputs are smooth and the
 // transcription error is the method's own: O(h^4) for Hermite-Simpson (Lobatto IIIA),
@@ -117,6 +149,9 @@ PlanProblem smooth_problem(TranscriptionMethod method, int segments) {
   p.settings.delta_bar_rate_max = 1e3;
   p.settings.thrust_increment_rate_max = 1e3;
   p.settings.theta_max = 1.5;
+  // Without the attitude term: with it the optimum has thin boundary layers in q at both
+  // ends (a stiff regulator), and N = 10..40 would not be in the asymptotic regime.
+  p.settings.attitude_weight = 0.0;
   return p;
 }
 
