@@ -5,7 +5,8 @@ if(NOT TARGET analysis)
   list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_analysis.cc)
 endif()
 if(NOT TARGET planner)
-  list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_plan.cc)
+  list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_plan.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/plan_run.cc ${CMAKE_CURRENT_SOURCE_DIR}/cmd_fly.cc)
 endif()
 # Everything but main() is a library so tests can drive the commands in-process.
 add_library(app_lib OBJECT ${APP_SOURCES})

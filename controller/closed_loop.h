@@ -58,7 +58,7 @@ struct FullClosedLoop {
   Vehicle plant;
   OscillatoryLaw law;
   Reference reference;
-  std::shared_ptr<const Tracking> tracking;
+  std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
@@ -78,7 +78,7 @@ struct AveragedClosedLoop {
   Vehicle plant;
   OscillatoryLaw law;
   Reference reference;
-  std::shared_ptr<const Tracking> tracking;
+  std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
@@ -96,7 +96,7 @@ struct ActuatorClosedLoop {
   OscillatoryLaw law;
   Reference reference;
   Actuator actuator;
-  std::shared_ptr<const Tracking> tracking;
+  std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;

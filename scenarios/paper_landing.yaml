@@ -32,3 +32,6 @@ planner:                 # `unthrottled plan` (direct collocation on the average
   touchdown_vz_m_s: [-0.5, -0.1]
   theta_max_deg: 30
   initial_guess: lqr     # the averaged closed-loop LQR flight
+tracking:                # `unthrottled track` / `fly`: follow the plan
+  gains: constant        # constant: the hover LQR; tvlqr: time-varying LQR along the plan
+  models: [full, averaged, actuator]

@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# The main job on the default scenario: builds, flies the paper landing with the full,
-# averaged and actuator models, and draws the plots into out/.
+# The main job on the default scenario: build, plan the paper landing, fly the plan with the
+# full, averaged and actuator models, compare planned with flown, and draw the plots into
+# out/. Also reproduces the paper's own regulation run (Fig. 6 and 7).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh unthrottled
 scenario=${1:-scenarios/paper_landing.yaml}
-build/unthrottled lqr "$scenario"
+name=$(sed -n 's/^name: *//p' "$scenario")
+build/unthrottled fly "$scenario" --out "out/$name/fly"
+/usr/bin/python3 scripts/plot_compare.py "out/$name/fly"
 echo
-build/unthrottled simulate "$scenario" --model full --out out/paper_landing/full
-build/unthrottled simulate "$scenario" --model averaged --out out/paper_landing/averaged
-build/unthrottled simulate "$scenario" --model actuator --out out/paper_landing/actuator
-/usr/bin/python3 scripts/plot_simulation.py out/paper_landing/full out/paper_landing/averaged \
-  out/paper_landing/actuator --out out/paper_landing
-echo "plots: out/paper_landing/states.png out/paper_landing/inputs.png"
+for model in full averaged actuator; do
+  build/unthrottled simulate "$scenario" --model "$model" --out "out/$name/regulate/$model"
+done
+/usr/bin/python3 scripts/plot_simulation.py "out/$name/regulate/full" "out/$name/regulate/averaged" \
+  "out/$name/regulate/actuator" --out "out/$name/regulate"
+echo
+echo "plots: out/$name/fly/{path,states,inputs}.png  out/$name/regulate/{states,inputs}.png"

@@ -1,0 +1,93 @@
+// `fly`: the whole job in one command: plan the landing, fly the plan with every model the
+// scenario's tracking section lists, and compare planned with flown.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/compare.h"
+#include "app/csv_table.h"
+#include "app/errors.h"
+#include "app/flight_report.h"
+#include "app/output.h"
+#include "app/plan_run.h"
+#include "app/scenario.h"
+#include "app/setup.h"
+
+namespace unthrottled {
+namespace {
+
+struct FlyOptions {
+  std::string scenario, out;
+  bool json = false, verbose = false;
+};
+
+void run_fly(const FlyOptions& o) {
+  const Scenario s = load_scenario(o.scenario);
+  const std::string dir = o.out.empty() ? "out/" + s.name + "/fly" : o.out;
+  const PlanRun run = plan_scenario(s, "", o.verbose);
+  require_solved(s, run, dir + "/plan");
+
+  const LqrResult hover = scenario_lqr(s);
+  const OscillatoryLaw law = scenario_law(s, gain_matrix(hover));
+  const auto tracking = scenario_tracking(s, hover, planned_reference(s, run));
+  std::vector<FlightSetup> setups;
+  std::vector<FlightRecord> flights;
+  for (PlantModel model : s.tracking.models) {
+    FlightSetup setup = scenario_flight(s, model, law);
+    setup.tracking = tracking;
+    flights.push_back(fly(setup));
+    setups.push_back(std::move(setup));
+  }
+
+  write_plan(dir + "/plan", s, run);
+  nlohmann::ordered_json comparisons;
+  const CsvTable planned = read_csv(dir + "/plan/reference.csv");
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    const std::string model_dir = dir + "/" + to_string(flights[i].model);
+    write_flight(model_dir, s, setups[i], flights[i]);
+    const Comparison c = compare_trajectories(planned, read_csv(model_dir + "/trajectory.csv"));
+    comparisons[to_string(flights[i].model)] = comparison_json(c);
+  }
+  nlohmann::ordered_json summary;
+  summary["scenario"] = s.name;
+  summary["plan"] = plan_json(s, run);
+  summary["gains"] = s.tracking.gains == TrackingSettings::Gains::kTvlqr ? "tvlqr" : "constant";
+  summary["compare"] = comparisons;
+  write_file_atomic(dir + "/compare.json", json_text(summary));
+
+  if (o.json) {
+    std::cout << json_text(summary);
+    return;
+  }
+  const PlanResult& r = run.result;
+  std::printf("plan: %s in %d iterations (%.0f ms), tf = %.3f s, touchdown px = %+.4f m, vz = %+.4f m/s\n",
+              r.ipopt_status.c_str(), r.iterations, r.solve_time_ms, r.trajectory.tf,
+              r.trajectory.x.back()[state::kPx], r.trajectory.x.back()[state::kVz]);
+  std::printf("%-9s %-10s %9s %10s %12s %10s %10s %10s\n", "model", "stop", "t [s]", "dt [s]",
+              "dpos_td [m]", "vz [m/s]", "max dev [m]", "rms px,pz");
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    const auto& c = comparisons[to_string(flights[i].model)];
+    std::printf("%-9s %-10s %9.3f %+10.4f %12.4f %+10.4f %10.4f %6.4f,%.4f\n",
+                to_string(flights[i].model), to_string(flights[i].stop_reason),
+                flights[i].t.back(), c["touchdown_time_error_s"].get<double>(),
+                c["touchdown_position_error_m"].get<double>(), c["touchdown_vz_mps"].get<double>(),
+                c["max_position_deviation_m"].get<double>(), c["rms"]["px"].get<double>(),
+                c["rms"]["pz"].get<double>());
+  }
+  std::printf("-> %s (plan/, one folder per model, compare.json)\n", dir.c_str());
+}
+
+const CommandRegistration kFly(55, [](CLI::App& app) {
+  auto o = std::make_shared<FlyOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "fly", "Plan, fly the plan with every model of tracking.models, compare planned vs flown");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML file with a planner: section")->required();
+  cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/fly)");
+  cmd->add_flag("--json", o->json, "Print compare.json instead of a table");
+  cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration log");
+  cmd->callback([o] { run_fly(*o); });
+});
+
+}  // namespace
+}  // namespace unthrottled

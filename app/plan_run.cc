@@ -1,0 +1,158 @@
+#include "app/plan_run.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "app/csv_table.h"
+#include "app/errors.h"
+#include "app/output.h"
+#include "app/scenario_planner.h"
+#include "sim/thrust_factor.h"
+
+namespace unthrottled {
+namespace {
+
+// A previous plan's reference.csv as an initial guess (t must start at 0).
+GuessTrajectory guess_from_file(const std::string& path) {
+  const CsvTable table = read_csv(path);
+  const char* names[] = {"t", "px", "pz", "vx", "vz", "theta", "q", "delta_bar", "dT"};
+  std::vector<const std::vector<double>*> col;
+  for (const char* name : names) col.push_back(&table.column(name));
+  if (table.rows() < 2) throw CliError(path + ": needs at least two samples");
+  GuessTrajectory g;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const double t = (*col[0])[r];
+    if (r == 0 && t != 0.0) throw CliError(path + ":" + std::to_string(table.lines[r]) + ": t must start at 0");
+    if (r > 0 && !(t > g.t.back()))
+      throw CliError(path + ":" + std::to_string(table.lines[r]) + ": t must increase");
+    State x;
+    for (int k = 0; k < kStateDim; ++k) x[k] = (*col[1 + k])[r];
+    g.t.push_back(t);
+    g.x.push_back(x);
+    g.u.push_back(Input((*col[7])[r], (*col[8])[r]));
+  }
+  return g;
+}
+
+struct Sample {
+  double t;
+  State x;
+  Input u;
+};
+
+std::vector<Sample> reference_samples(const PlanRun& run) {
+  const PlannedTrajectory& p = run.result.trajectory;
+  const int rows = p.segments * run.problem.settings.samples_per_segment;
+  std::vector<Sample> out;
+  out.reserve(rows + 1);
+  for (int i = 0; i <= rows; ++i) {
+    const double t = p.tf * i / rows;
+    out.push_back({t, p.state_at(t), p.input_at(t)});
+  }
+  return out;
+}
+
+}  // namespace
+
+PlanRun plan_scenario(const Scenario& s, const std::string& warm_start, bool verbose) {
+  PlanRun run;
+  run.problem = scenario_plan_problem(s);
+  run.guess = run.problem.settings.initial_guess;
+  std::string guess_file = run.problem.settings.initial_guess_file;
+  if (!warm_start.empty()) {
+    run.guess = InitialGuessKind::kFile;
+    guess_file = warm_start;
+  }
+  GuessTrajectory guess;
+  switch (run.guess) {
+    case InitialGuessKind::kLqrFlight: guess = scenario_lqr_guess(s); break;
+    case InitialGuessKind::kStraightLine: guess = straight_line_guess(run.problem); break;
+    case InitialGuessKind::kFile: guess = guess_from_file(guess_file); break;
+  }
+  SolverOptions solver;
+  solver.verbose = verbose;
+  run.result = solve_plan(run.problem, guess, solver);
+  return run;
+}
+
+void require_solved(const Scenario& s, const PlanRun& run, const std::string& dir) {
+  const PlanResult& r = run.result;
+  if (r.status == PlanStatus::kSolved) return;
+  // No reference may survive a failed solve, not even one from an earlier run.
+  std::error_code ec;
+  std::filesystem::remove(dir + "/reference.csv", ec);
+  std::filesystem::remove(dir + "/plan.json", ec);
+  char what[64];
+  std::snprintf(what, sizeof what, "%.3g", r.max_violation);
+  throw CliError("plan: " + s.name + ": Ipopt status " + r.ipopt_status + " after " +
+                     std::to_string(r.iterations) + " iterations; most violated: " +
+                     r.most_violated + " (by " + what + ")",
+                 3);
+}
+
+std::string reference_csv(const PlanRun& run) {
+  std::string out = "t,px,pz,vx,vz,theta,q,delta_bar,dT,A\n";
+  for (const Sample& s : reference_samples(run)) {
+    out += number_text(s.t);
+    for (int k = 0; k < kStateDim; ++k) out += "," + number_text(s.x[k]);
+    out += "," + number_text(s.u[input::kDeltaBar]);
+    out += "," + number_text(s.u[input::kThrustIncrement]);
+    out += "," + number_text(oscillation_amplitude(s.u[input::kThrustIncrement],
+                                                   run.problem.vehicle.thrust,
+                                                   run.problem.thrust_factor_model));
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run) {
+  const PlanProblem& problem = run.problem;
+  const PlanResult& r = run.result;
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["status"] = to_string(r.status);
+  j["ipopt_status"] = r.ipopt_status;
+  j["iterations"] = r.iterations;
+  j["objective"] = r.objective;
+  j["objective_kind"] = to_string(problem.settings.objective);
+  j["tf"] = r.trajectory.tf;
+  j["solve_time_ms"] = r.solve_time_ms;
+  j["function_time_ms"] = r.function_time_ms;
+  j["linear_solver_time_ms"] = r.linear_solver_time_ms;
+  j["max_defect"] = r.max_defect;
+  j["max_violation"] = r.max_violation;
+  j["transcription"] = to_string(problem.settings.transcription);
+  j["segments"] = problem.settings.segments;
+  j["nodes"] = problem.settings.segments + 1;
+  j["collocation_points"] = r.trajectory.t.size();
+  j["variables"] = r.variables;
+  j["constraints"] = r.constraints;
+  j["initial_guess"] = to_string(run.guess);
+  j["thrust_factor"] = problem.thrust_factor_model == ThrustFactorModel::kBessel ? "bessel" : "paper";
+  nlohmann::ordered_json final_state;
+  for (int k = 0; k < kStateDim; ++k) final_state[kStateNames[k]] = r.trajectory.x.back()[k];
+  j["final_state"] = final_state;
+  return j;
+}
+
+void write_plan(const std::string& dir, const Scenario& s, const PlanRun& run) {
+  const std::string csv = reference_csv(run);
+  const std::string summary = json_text(plan_json(s, run));
+  make_directories(dir);
+  write_file_atomic(dir + "/reference.csv", csv);
+  write_file_atomic(dir + "/plan.json", summary);
+}
+
+ReferenceTrajectory planned_reference(const Scenario& s, const PlanRun& run) {
+  std::vector<double> t;
+  std::vector<State> x;
+  std::vector<Input> u;
+  for (const Sample& sample : reference_samples(run)) {
+    t.push_back(sample.t);
+    x.push_back(sample.x);
+    u.push_back(Input(sample.u[input::kDeltaBar], std::min(sample.u[input::kThrustIncrement], 0.0)));
+  }
+  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), s.vehicle);
+}
+
+}  // namespace unthrottled

@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Planned versus flown, from the folder `unthrottled fly` writes.
+
+    scripts/plot_compare.py DIR [--out OUTDIR]
+
+DIR holds plan/reference.csv and one folder per flown model (full/, averaged/, actuator/)
+with trajectory.csv. Writes OUTDIR/path.png (the x-z path with the vehicle's attitude every
+~0.5 s), OUTDIR/states.png and OUTDIR/inputs.png (planned mean angle vs flown gimbal angle
+with its oscillation, planned vs achieved dT). OUTDIR defaults to DIR.
+"""
+import argparse
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+DEG = 180 / math.pi
+STATES = [("px", "p_x [m]", 1.0), ("pz", "p_z [m]", 1.0), ("vx", "v_x [m/s]", 1.0),
+          ("vz", "v_z [m/s]", 1.0), ("theta", "theta [deg]", DEG), ("q", "q [deg/s]", DEG)]
+MODELS = [("full", dict(color="C0", lw=1.0)), ("averaged", dict(color="C2", lw=1.0, ls="--")),
+          ("actuator", dict(color="C3", lw=0.9, alpha=0.8))]
+PLANNED = dict(color="k", lw=2.0, alpha=0.6)
+
+
+def read(path):
+    return np.genfromtxt(path, delimiter=",", names=True)
+
+
+def write(fig, path):
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=120)
+    os.replace(tmp, path)
+    plt.close(fig)
+
+
+def draw_attitude(ax, data, style, every_s=0.5, length=0.25):
+    """Body axis every `every_s` seconds: theta > 0 tilts the nose toward -x (eq. 12)."""
+    next_t = data["t"][0]
+    for i in range(len(data)):
+        if data["t"][i] + 1e-9 < next_t:
+            continue
+        next_t += every_s
+        th = data["theta"][i]
+        x, z = data["px"][i], data["pz"][i]
+        dx, dz = -math.sin(th) * length, math.cos(th) * length
+        ax.plot([x - dx / 2, x + dx / 2], [z - dz / 2, z + dz / 2], color=style["color"], lw=2.5,
+                solid_capstyle="round")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("dir")
+    parser.add_argument("--out")
+    args = parser.parse_args()
+    ref_path = os.path.join(args.dir, "plan", "reference.csv")
+    if not os.path.exists(ref_path):
+        sys.exit(f"plot_compare.py: {ref_path}: not found (run `unthrottled fly` first)")
+    ref = read(ref_path)
+    flights = []
+    for name, style in MODELS:
+        path = os.path.join(args.dir, name, "trajectory.csv")
+        if os.path.exists(path):
+            flights.append((name, style, read(path)))
+    out = args.out or args.dir
+    os.makedirs(out, exist_ok=True)
+
+    fig, ax = plt.subplots(figsize=(10, 6))
+    ax.plot(ref["px"], ref["pz"], label="planned", **PLANNED)
+    draw_attitude(ax, ref, PLANNED)
+    for name, style, data in flights:
+        ax.plot(data["px"], data["pz"], label=f"flown ({name})", **style)
+        draw_attitude(ax, data, style)
+    ax.set_xlabel("p_x [m]")
+    ax.set_ylabel("p_z [m]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("path in the x-z plane, body axis every 0.5 s")
+    fig.tight_layout()
+    write(fig, os.path.join(out, "path.png"))
+
+    fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
+    for a, (col, ylabel, scale) in zip(axes.flat, STATES):
+        a.plot(ref["t"], ref[col] * scale, label="planned", **PLANNED)
+        for name, style, data in flights:
+            a.plot(data["t"], data[col] * scale, label=name, **style)
+        a.set_ylabel(ylabel)
+        a.grid(alpha=0.3)
+    for a in axes[-1]:
+        a.set_xlabel("t [s]")
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle("planned vs flown: states")
+    fig.tight_layout()
+    write(fig, os.path.join(out, "states.png"))
+
+    fig, axes = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
+    for name, style, data in flights:
+        axes[0].plot(data["t"], data["delta"] * DEG, label=f"delta flown ({name})", **style)
+    axes[0].plot(ref["t"], ref["delta_bar"] * DEG, label="delta_bar planned", **PLANNED)
+    axes[0].set_ylabel("gimbal angle [deg]")
+    axes[1].plot(ref["t"], ref["dT"], label="dT planned", **PLANNED)
+    for name, style, data in flights:
+        axes[1].plot(data["t"], data["dT"], label=f"dT commanded ({name})", **style)
+    axes[1].set_ylabel("dT [N]")
+    axes[1].set_xlabel("t [s]")
+    for a in axes:
+        a.grid(alpha=0.3)
+        a.legend(fontsize=8, loc="upper right")
+    fig.suptitle("planned vs flown: inputs")
+    fig.tight_layout()
+    write(fig, os.path.join(out, "inputs.png"))
+
+
+if __name__ == "__main__":
+    main()
