@@ -22,8 +22,8 @@ add_subdirectory(sim)
 add_subdirectory(controller)
 # Optional modules are added when present, so each can land on its own;
 # UNTHROTTLED_SKIP_MODULES leaves some out (e.g. while one is being written).
-set(UNTHROTTLED_SKIP_MODULES "" CACHE STRING "Modules not to build (analysis;planner)")
-foreach(module analysis planner)
+set(UNTHROTTLED_SKIP_MODULES "" CACHE STRING "Modules not to build (analysis;planner;campaign)")
+foreach(module analysis planner campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND
      NOT module IN_LIST UNTHROTTLED_SKIP_MODULES)
     add_subdirectory(${module})

@@ -4,7 +4,8 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 foreach(source ${BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   if((name STREQUAL "bench_floquet" AND NOT TARGET analysis) OR
-     (name STREQUAL "bench_planner" AND NOT TARGET planner))
+     (name STREQUAL "bench_planner" AND NOT TARGET planner) OR
+     (name STREQUAL "bench_campaign" AND NOT TARGET campaign))
     continue()
   endif()
   add_executable(${name} ${source})

@@ -72,10 +72,8 @@ SimulationResult<typename System::Vector> simulate(const System& system, double 
     const Vector x_next = rk4_step(system, t, x, step, f);
     const double t_next = t0 + (k + 1 == n_max ? options.t_max - t0 : (k + 1) * h);
     ++result.steps;
-    if (!x_next.allFinite()) {
+    if (!x_next.allFinite()) {  // stop at the last finite state; never record NaNs
       result.stop_reason = StopReason::kDiverged;
-      t = t_next;
-      x = x_next;
       break;
     }
     const Vector f_next = system.derivative(t_next, x_next);
@@ -109,7 +107,7 @@ SimulationResult<typename System::Vector> simulate(const System& system, double 
       result.x.push_back(x);
     }
   }
-  if (result.stop_reason != StopReason::kTMax && options.keep_trajectory) {
+  if (result.stop_reason == StopReason::kTouchdown && options.keep_trajectory) {
     result.t.push_back(t);
     result.x.push_back(x);
   }

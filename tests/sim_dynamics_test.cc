@@ -153,3 +153,28 @@ TEST(Rk4, FourthOrderConvergenceOnTheFullClosedLoop) {
 
 }  // namespace
 }  // namespace unthrottled
+
+namespace unthrottled {
+namespace {
+
+struct BlowUp {
+  // x' = x^2 from x(0) = 1 reaches infinity at t = 1: RK4 overflows shortly after.
+  static constexpr int kDim = 6;
+  using Vector = Eigen::Matrix<double, 6, 1>;
+  Vector derivative(double, const Vector& x) const { return x.cwiseProduct(x) * 1e3; }
+};
+
+TEST(Simulate, StopsAsDivergedAtTheLastFiniteState) {
+  SimulationOptions o;
+  o.step = 0.01;
+  o.t_max = 10.0;
+  const auto r = simulate(BlowUp{}, 0.0, BlowUp::Vector::Constant(1.0), o);
+  EXPECT_EQ(r.stop_reason, StopReason::kDiverged);
+  EXPECT_STREQ(to_string(r.stop_reason), "diverged");
+  EXPECT_TRUE(r.final_state.allFinite());
+  for (const auto& x : r.x) EXPECT_TRUE(x.allFinite());
+  EXPECT_LT(r.stop_time, 1.0);
+}
+
+}  // namespace
+}  // namespace unthrottled
