@@ -76,7 +76,7 @@ Transcription::Transcription(const PlanProblem& problem) : problem_(problem) {
 
   coupling_row0_ = segments_ * (hermite_simpson_ ? 2 * kStateDim : kStateDim);
   rate_row0_ = coupling_row0_ + 2 * points_;
-  glide_row0_ = rate_row0_ + 2 * kInputDim * (points_ - 1);
+  glide_row0_ = rate_row0_ + kInputDim * (points_ - 1);
   constraints_ = glide_row0_ + (s.glide_slope ? 2 * points_ : 0);
 
   StateMatrix a;
@@ -179,8 +179,9 @@ void Transcription::constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* u
   upper->setZero(constraints_);
   for (int r = coupling_row0_; r < rate_row0_; ++r) (*lower)[r] = -kInfinity;
   for (int r = rate_row0_; r < glide_row0_; ++r) {
-    if ((r - rate_row0_) % 2 == 0) (*lower)[r] = -kInfinity;
-    else (*upper)[r] = kInfinity;
+    const double bound = rate_max_[(r - rate_row0_) % kInputDim] / (points_ - 1);
+    (*lower)[r] = -bound;
+    (*upper)[r] = bound;
   }
   for (int r = glide_row0_; r < constraints_; ++r) (*upper)[r] = kInfinity;
 }
@@ -269,14 +270,9 @@ void Transcription::constraint_values(const double* z, double* g) const {
     g[coupling_row0_ + 2 * j + 1] =
         v.thrust * thrust_factor(v.delta_max + u[0], model) - v.thrust - u[1];
   }
-  const double spacing = tf / (points_ - 1);
   for (int j = 0; j + 1 < points_; ++j) {
     const Input du = input_of(z, j + 1) - input_of(z, j);
-    for (int i = 0; i < kInputDim; ++i) {
-      const int r = rate_row0_ + 4 * j + 2 * i;
-      g[r] = du[i] - rate_max_[i] * spacing;
-      g[r + 1] = du[i] + rate_max_[i] * spacing;
-    }
+    for (int i = 0; i < kInputDim; ++i) g[rate_row0_ + kInputDim * j + i] = du[i] / tf;
   }
   if (problem_.settings.glide_slope) {
     for (int j = 0; j < points_; ++j) {
@@ -352,16 +348,14 @@ void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
     emit(r + 1, kStride * j + kDb, v.thrust * thrust_factor_derivative(v.delta_max + db, model));
     emit(r + 1, kStride * j + kDt, -1.0);
   }
-  const double d_spacing = 1.0 / (points_ - 1);
   for (int j = 0; j + 1 < points_; ++j) {
     for (int i = 0; i < kInputDim; ++i) {
-      const int r = rate_row0_ + 4 * j + 2 * i;
+      const int r = rate_row0_ + kInputDim * j + i;
       const int col = kStateDim + i;
-      for (int side = 0; side < 2; ++side) {
-        emit(r + side, kStride * j + col, -1.0);
-        emit(r + side, kStride * (j + 1) + col, 1.0);
-        emit(r + side, n_tf, (side == 0 ? -1.0 : 1.0) * rate_max_[i] * d_spacing);
-      }
+      const double du = values ? z[kStride * (j + 1) + col] - z[kStride * j + col] : 0.0;
+      emit(r, kStride * j + col, -1.0 / tf);
+      emit(r, kStride * (j + 1) + col, 1.0 / tf);
+      emit(r, n_tf, -du / (tf * tf));
     }
   }
   if (problem_.settings.glide_slope) {
@@ -417,6 +411,21 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
   const ThrustFactorModel model = problem_.thrust_factor_model;
   const double tf = values ? z[tf_index()] : 1.0;
   const double we = effort_weight() * sigma;
+  // Rate rows mu (u_{j+1} - u_j) / tf: d2/du_{j+1} dtf = -mu / tf^2, d2/du_j dtf = +mu / tf^2,
+  // d2/dtf^2 = 2 mu (u_{j+1} - u_j) / tf^3.
+  std::vector<Input> rate_tf_row(points_, Input::Zero());
+  double tf_tf = 0.0;
+  if (values) {
+    for (int j = 0; j + 1 < points_; ++j) {
+      for (int i = 0; i < kInputDim; ++i) {
+        const double mu = lambda[rate_row0_ + kInputDim * j + i];
+        const double du = z[kStride * (j + 1) + kStateDim + i] - z[kStride * j + kStateDim + i];
+        rate_tf_row[j + 1][i] -= mu / (tf * tf);
+        rate_tf_row[j][i] += mu / (tf * tf);
+        tf_tf += 2.0 * mu * du / (tf * tf * tf);
+      }
+    }
+  }
   const Input& w = problem_.settings.effort_weights;
   const double wa = problem_.settings.attitude_weight;
   for (int j = 0; j < points_; ++j) {
@@ -429,6 +438,7 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
       const Jet2 wf = weighted_dynamics(x, u, weights[j], v);
       block = tf * wf.h;
       tf_row = wf.g;
+      tf_row.tail<kInputDim>() += rate_tf_row[j];
       const double mu0 = lambda[coupling_row0_ + 2 * j], mu1 = lambda[coupling_row0_ + 2 * j + 1];
       block(kDb, kDb) += v.thrust * (mu0 * thrust_factor_second_derivative(v.delta_max - u[0], model) +
                                      mu1 * thrust_factor_second_derivative(v.delta_max + u[0], model));
@@ -448,7 +458,7 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
     for (int c = 0; c < kStride; ++c)
       if (tf_row_mask_[c]) emit(tf_index(), kStride * j + c, tf_row[c]);
   }
-  emit(tf_index(), tf_index(), 0.0);
+  emit(tf_index(), tf_index(), tf_tf);
 }
 
 void Transcription::hessian_structure(int* rows, int* cols) const {
@@ -565,7 +575,7 @@ std::string Transcription::constraint_name(int row, const double* z) const {
            format(" at t = %.3f s", tf * j / (points_ - 1.0));
   }
   if (row < glide_row0_) {
-    const int j = (row - rate_row0_) / 4, i = ((row - rate_row0_) / 2) % 2;
+    const int j = (row - rate_row0_) / kInputDim, i = (row - rate_row0_) % kInputDim;
     return std::string(i == 0 ? "delta_bar" : "dT") + " rate bound" +
            format(" at t = %.3f s", tf * j / (points_ - 1.0));
   }

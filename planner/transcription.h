@@ -14,8 +14,8 @@
 //  - amplitude coupling, per point: T a(delta_max -/+ delta_bar) - T - dT <= 0 (2), i.e.
 //    the amplitude A(dT) fits beside |delta_bar| under delta_max (paper: cos(delta_max -/+
 //    delta_bar) <= 1 + 2 dT / T; bessel: J0(...) <= 1 + dT / T), smooth where arccos is not;
-//  - input rates, per pair of neighbouring points and input:
-//      u_{j+1} - u_j -/+ rate_max tf / (M - 1)  <= 0 / >= 0                   (4)
+//  - input rates, per pair of neighbouring points and input (one ranged row each):
+//      -rate_max / (M - 1) <= (u_{j+1} - u_j) / tf <= rate_max / (M - 1)       (2)
 //  - glide slope (optional), per point: pz -/+ tan(gamma) (px - target_px) >= 0 (2).
 // Bounds: pz >= 0, |theta| <= theta_max, |delta_bar| <= delta_max, dT in [dT_min, 0],
 // x(0) fixed, the touchdown conditions on the last point, tf in [tf_min, tf_max].
