@@ -1,5 +1,6 @@
 #include "app/reference_file.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/csv_table.h"
@@ -34,7 +35,11 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
     State xs;
     for (int k = 0; k < kStateDim; ++k) xs[k] = (*col[1 + k])[r];
     const double delta_bar = (*col[7])[r], dT = (*col[8])[r], amplitude = (*col[9])[r];
-    if (dT < dT_min - kTolerance || dT > kTolerance)
+    // Like the coupling below, the bounds on dT hold at the collocation points; between
+    // them the quadratic interpolant can overshoot (0.0225 N above 0 measured on divert.yaml).
+    // 5 % of the range still catches a reference for a vehicle with another thrust.
+    const double slack = kTolerance + 0.05 * std::abs(dT_min);
+    if (dT < dT_min - slack || dT > slack)
       throw CliError(where + "dT = " + format_number(dT) + " N is outside [" +
                      format_number(dT_min) + ", 0] for this scenario's vehicle (T = " +
                      format_number(v.thrust) + " N)");
@@ -54,7 +59,7 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
                      " rad exceeds delta_max = " + format_number(v.delta_max) + " rad");
     t.push_back(time);
     x.push_back(xs);
-    u.push_back(Input(delta_bar, std::min(dT, 0.0)));
+    u.push_back(Input(delta_bar, std::clamp(dT, dT_min, 0.0)));
   }
   return make_reference_trajectory(std::move(t), std::move(x), std::move(u), v);
 }
