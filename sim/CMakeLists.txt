@@ -1,6 +1,7 @@
 add_library(sim
   thrust_factor.cc
   dynamics.cc
-  vehicle.cc)
+  vehicle.cc
+  motor.cc)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC Eigen3::Eigen)

@@ -1,0 +1,255 @@
+// The RASP .eng loader on the three real files of ../shared/data/motors and on a table of
+// malformed variants, and the `motor` command's output.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <nlohmann/json.hpp>
+
+#include "app/errors.h"
+#include "app/motor_file.h"
+#include "sim/motor.h"
+#include "sim/thrust_factor.h"
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+using unthrottled::testing::run_unthrottled;
+
+std::string shared_motor(const std::string& file) {
+  return std::string(UNTHROTTLED_SHARED_DIR) + "/data/motors/" + file;
+}
+
+std::string temp_dir() {
+  static const std::string dir = [] {
+    const auto d = std::filesystem::temp_directory_path() /
+                   ("unthrottled_motor_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d.string();
+  }();
+  return dir;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = temp_dir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// Stated values: the README of the shared folder (G25 ~117 N s over 5.3 s, G35 ~124 N s
+// over 4.0 s) and the F27 file's ThrustCurveTool metadata (@TI 49.5446 N s, @Tb 2.049 s,
+// @ThAvg 24.1799 N, @ThMax 36.2491 N). All are compared within 1 % as the issue asks: the
+// README values are rounded to 3 digits, and the F27 metadata describe the 1001-point
+// measurement of which the file is a 32-point, smoothed (@Sm 5) reduction, so its peak is
+// 0.8 % lower than @ThMax.
+TEST(MotorFile, SharedFilesLoadWithStatedImpulseAndBurnTime) {
+  const ThrustCurve g25 = load_motor(shared_motor("AeroTech_G25.eng"));
+  EXPECT_EQ(g25.name, "G25");
+  EXPECT_EQ(g25.manufacturer, "AeroTech");
+  EXPECT_DOUBLE_EQ(g25.diameter, 0.029);
+  EXPECT_DOUBLE_EQ(g25.length, 0.124);
+  EXPECT_EQ(g25.delays, (std::vector<double>{5, 10, 15}));
+  EXPECT_EQ(g25.points.size(), 32u);
+  EXPECT_DOUBLE_EQ(g25.propellant_mass, 0.0625);
+  EXPECT_DOUBLE_EQ(g25.loaded_mass, 0.1197);
+  EXPECT_NEAR(total_impulse(g25), 117.0, 0.01 * 117.0);
+  EXPECT_NEAR(burn_time(g25), 5.3, 0.01 * 5.3);
+  EXPECT_EQ(impulse_class(total_impulse(g25)), 'G');
+
+  const ThrustCurve g35 = load_motor(shared_motor("Ellis_G35.eng"));
+  EXPECT_EQ(g35.name, "G35EM");
+  EXPECT_EQ(g35.manufacturer, "Ellis_Mountain");
+  EXPECT_EQ(g35.delays, (std::vector<double>{6, 10}));
+  EXPECT_EQ(g35.points.size(), 7u);
+  EXPECT_NEAR(total_impulse(g35), 124.0, 0.01 * 124.0);
+  EXPECT_NEAR(burn_time(g35), 4.0, 0.01 * 4.0);
+  EXPECT_NEAR(peak_thrust(g35).thrust, 57.55, 1e-12);
+  EXPECT_EQ(impulse_class(total_impulse(g35)), 'G');
+
+  const ThrustCurve f27 = load_motor(shared_motor("AeroTech_F27.eng"));
+  EXPECT_EQ(f27.name, "F27");
+  EXPECT_EQ(f27.delays, (std::vector<double>{4, 8}));  // written "4,8"
+  EXPECT_EQ(f27.points.size(), 32u);
+  EXPECT_EQ(f27.points.front().time, 0.0);  // explicit first point, no implicit one
+  EXPECT_EQ(curve_knots(f27).size(), 32u);
+  EXPECT_NEAR(total_impulse(f27), 49.5446, 0.01 * 49.5446);
+  // @Tb is the certification burn time (thrust >= 5 % of peak), not the last point (2.425 s).
+  const TimeInterval burn = thrust_above_fraction_of_peak(f27, 0.05);
+  EXPECT_NEAR(burn.duration(), 2.049, 0.01 * 2.049);
+  EXPECT_NEAR((impulse_at(f27, burn.end) - impulse_at(f27, burn.start)) / burn.duration(),
+              24.1799, 0.01 * 24.1799);
+  EXPECT_NEAR(peak_thrust(f27).thrust, 36.2491, 0.01 * 36.2491);
+  EXPECT_EQ(impulse_class(total_impulse(f27)), 'F');
+}
+
+TEST(MotorFile, MassAtBurnoutIsLoadedMinusPropellant) {
+  for (const char* file : {"AeroTech_G25.eng", "Ellis_G35.eng", "AeroTech_F27.eng"}) {
+    const ThrustCurve c = load_motor(shared_motor(file));
+    EXPECT_NEAR(mass_at(c, c.loaded_mass, burn_time(c)), c.loaded_mass - c.propellant_mass, 1e-9)
+        << file;
+    EXPECT_NEAR(mass_at(c, 3.0, burn_time(c)), 3.0 - c.propellant_mass, 1e-9) << file;
+  }
+}
+
+TEST(MotorFile, ShippedMotorIsTheSharedG25) {
+  const ThrustCurve shipped =
+      load_motor(std::string(UNTHROTTLED_SOURCE_DIR) + "/data/motors/AeroTech_G25.eng");
+  const ThrustCurve shared = load_motor(shared_motor("AeroTech_G25.eng"));
+  EXPECT_EQ(shipped.points.size(), shared.points.size());
+  EXPECT_EQ(total_impulse(shipped), total_impulse(shared));
+}
+
+TEST(MotorFile, LenientWhereRealFilesAre) {
+  // Several motors, CRLF, tabs, blanks, a comment after data, `P` and `0` delays.
+  const std::string text =
+      "; two motors\r\n"
+      "A1 18 70 0 0.003 0.010 Maker\r\n"
+      "  0.1\t5.0 \r\n"
+      "0.2 0 ; burnout\r\n"
+      "\r\n"
+      "B2 24 95 P 0.012 0.030 Other \r\n"
+      "0.0 3\r\n"
+      "0.5 8\r\n"
+      "1.0 0\r\n";
+  const std::string path = write_temp("two.eng", text);
+  const std::vector<ThrustCurve> motors = read_motor_file(path);
+  ASSERT_EQ(motors.size(), 2u);
+  EXPECT_EQ(motors[0].delays, (std::vector<double>{0}));
+  EXPECT_FALSE(motors[0].plugged);
+  EXPECT_TRUE(motors[1].plugged);
+  EXPECT_TRUE(motors[1].delays.empty());
+  EXPECT_EQ(motors[1].manufacturer, "Other");
+  EXPECT_EQ(load_motor(path).name, "A1");
+  EXPECT_EQ(load_motor(path, "B2").name, "B2");
+  EXPECT_EQ(load_motor(path, "b2").name, "B2");
+  EXPECT_NEAR(total_impulse(load_motor(path, "B2")), 0.5 * (3 + 8) * 0.5 + 0.5 * 8 * 0.5, 1e-12);
+  try {
+    load_motor(path, "C3");
+    FAIL() << "unknown motor accepted";
+  } catch (const CliError& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+    EXPECT_NE(std::string(e.what()).find("A1, B2"), std::string::npos) << e.what();
+  }
+}
+
+struct Malformed {
+  const char* name;
+  const char* text;
+  int line;
+  const char* what;
+};
+
+TEST(MotorFile, MalformedVariantsAreRejectedWithTheirLine) {
+  const std::vector<Malformed> table = {
+      {"missing_header", "; no header\n0.1 10\n0.2 0\n", 2, "before a motor header"},
+      {"empty", "; only a comment\n", 1, "no motor header"},
+      {"six_header_fields", "G99 29 124 5-10 0.06 0.12\n0.1 10\n0.2 0\n", 1, "6 fields"},
+      {"eight_header_fields", "G99 29 124 5-10 0.06 0.12 Maker Extra\n0.1 10\n0.2 0\n", 1,
+       "8 fields"},
+      {"non_numeric_length", "G99 29 12x4 5-10 0.06 0.12 Maker\n0.1 10\n0.2 0\n", 1,
+       "length '12x4' is not a number"},
+      {"non_numeric_mass", "G99 29 124 5-10 0.06 heavy Maker\n0.1 10\n0.2 0\n", 1,
+       "total mass 'heavy'"},
+      {"non_numeric_delay", "G99 29 124 5-x 0.06 0.12 Maker\n0.1 10\n0.2 0\n", 1, "delay 'x'"},
+      {"propellant_over_total", "G99 29 124 5 0.2 0.12 Maker\n0.1 10\n0.2 0\n", 1,
+       "exceeds the total mass"},
+      {"non_numeric_thrust", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\n0.2 1O\n0.3 0\n", 3,
+       "thrust '1O' is not a number"},
+      {"three_fields_point", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10 3\n0.2 0\n", 2,
+       "expected 'time thrust'"},
+      {"repeated_time", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\n0.1 12\n0.3 0\n", 3,
+       "not after the previous"},
+      {"decreasing_time", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\n0.2 12\n0.15 8\n0.3 0\n", 4,
+       "not after the previous"},
+      {"negative_time", "G99 29 124 5-10 0.06 0.12 Maker\n-0.1 10\n0.3 0\n", 2, "negative"},
+      {"negative_thrust", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\n0.2 -1\n0.3 0\n", 3,
+       "thrust -1 N is negative"},
+      {"last_thrust_not_zero", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\n0.2 12\n0.3 1.5\n", 4,
+       "must be 0 (burnout), found 1.5 N"},
+      {"first_of_two_not_burnt_out",
+       "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\n0.3 1.5\n; next\nH1 29 124 5 0.06 0.12 M\n"
+       "0.1 10\n0.2 0\n",
+       3, "motor 'G99' must be 0"},
+      {"header_without_points", "G99 29 124 5-10 0.06 0.12 Maker\nH1 29 124 5 0.06 0.12 M\n0.1 1\n"
+       "0.2 0\n", 1, "has no thrust points"},
+      {"crlf_error_line", "; c\r\n;\r\nG99 29 124 5 0.06 0.12 Maker\r\n0.1 10\r\n0.2 -3\r\n0.3 0\r\n",
+       5, "negative"},
+  };
+  for (const Malformed& m : table) {
+    const std::string path = write_temp(std::string(m.name) + ".eng", m.text);
+    const std::string prefix = path + ":" + std::to_string(m.line) + ": ";
+    try {
+      read_motor_file(path);
+      ADD_FAILURE() << m.name << " was accepted";
+    } catch (const CliError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.exit_code(), 2) << m.name;
+      EXPECT_EQ(what.rfind(prefix, 0), 0u) << m.name << ": " << what;
+      EXPECT_NE(what.find(m.what), std::string::npos) << m.name << ": " << what;
+    }
+    // The CLI turns it into one line and exit code 2.
+    const auto r = run_unthrottled("motor '" + path + "'");
+    EXPECT_EQ(r.exit_code, 2) << m.name << ": " << r.output;
+    EXPECT_NE(r.output.find(prefix), std::string::npos) << m.name << ": " << r.output;
+  }
+}
+
+TEST(MotorCommand, JsonKeysAndValues) {
+  const std::string file = shared_motor("AeroTech_G25.eng");
+  const auto r = run_unthrottled("motor '" + file + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  const ThrustCurve c = load_motor(file);
+  for (const char* key : {"name", "total_impulse_ns", "burn_time_s", "average_thrust_n",
+                          "peak_thrust_n", "burn_time_5pct_s", "curve", "samples"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j.contains("hover_intervals"));  // only with a scenario
+  // Doubles are printed to round-trip, so the values are the in-process ones exactly.
+  EXPECT_EQ(j["total_impulse_ns"].get<double>(), total_impulse(c));
+  EXPECT_EQ(j["burn_time_s"].get<double>(), 5.3);
+  EXPECT_EQ(j["peak_thrust_n"].get<double>(), 41.18);
+  EXPECT_EQ(j["average_thrust_n"].get<double>(), average_thrust(c));
+  EXPECT_EQ(j["curve"].size(), 33u);  // implicit (0, 0) + 32 points
+}
+
+TEST(MotorCommand, ScenarioGivesThrustToWeightAndHoverIntervals) {
+  const std::string file = shared_motor("AeroTech_G25.eng");
+  const auto r = run_unthrottled("motor '" + file + "' --scenario scenarios/paper_landing.yaml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  for (const char* key : {"thrust_to_weight_min", "thrust_to_weight_max", "hover_intervals",
+                          "loaded_mass_kg", "burnout_mass_kg", "hover_thrust_to_weight_max"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  // The paper vehicle: 3 kg loaded, g = 9.81, delta_max = 30 deg, a(A) = (1 + cos A)/2.
+  const ThrustCurve c = load_motor(file);
+  const double r_max = max_thrust_to_weight(30.0 * std::numbers::pi / 180.0, ThrustFactorModel::kPaper);
+  const auto hover = thrust_to_weight_intervals(c, 3.0, 9.81, 1.0, r_max);
+  ASSERT_FALSE(hover.empty());
+  ASSERT_EQ(j["hover_intervals"].size(), hover.size());
+  for (std::size_t i = 0; i < hover.size(); ++i) {
+    EXPECT_EQ(j["hover_intervals"][i]["start_s"].get<double>(), hover[i].start);
+    EXPECT_EQ(j["hover_intervals"][i]["end_s"].get<double>(), hover[i].end);
+    // At each end the ratio is one of the bounds (1e-12: rounding of the root formula).
+    for (double t : {hover[i].start, hover[i].end}) {
+      const double tw = thrust_to_weight_at(c, 3.0, 9.81, t);
+      EXPECT_TRUE(std::abs(tw - 1.0) < 1e-12 || std::abs(tw - r_max) < 1e-12) << t << " " << tw;
+    }
+  }
+  EXPECT_NEAR(j["burnout_mass_kg"].get<double>(), 3.0 - 0.0625, 1e-9);
+  EXPECT_GT(j["thrust_to_weight_max"].get<double>(), 1.3);  // 41.18 N / (3 kg g) = 1.40
+  EXPECT_LT(j["thrust_to_weight_min"].get<double>(), 0.1);  // at 5 % of the peak
+}
+
+TEST(MotorCommand, UnknownNameAndMissingFileExit2) {
+  auto r = run_unthrottled("motor '" + shared_motor("AeroTech_G25.eng") + "' --name G80");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no motor named 'G80'"), std::string::npos) << r.output;
+  r = run_unthrottled("motor /nonexistent/x.eng");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+}  // namespace
+}  // namespace unthrottled
