@@ -124,7 +124,8 @@ std::vector<ThrustCurve> parse_motor_text(const std::string& text, const std::st
     const std::vector<std::string> fields = split_fields(line);  // drops \r and blanks
     if (fields.empty()) continue;
     double ignored;
-    if (parse_number(fields[0], &ignored)) {
+    // A pair whose time is garbled (`O.5 10`) is a bad point, not a 2-field header.
+    if (parse_number(fields[0], &ignored) || (fields.size() == 2 && !motors.empty())) {
       if (motors.empty())
         parser.fail(line_number,
                     "thrust data before a motor header (name diameter_mm length_mm delays "

@@ -114,14 +114,23 @@ double total_impulse(const ThrustCurve& curve) {
 }
 
 double impulse_at(const ThrustCurve& curve, double t) {
-  if (t <= 0.0) return 0.0;
+  // No allocation: the dynamics call this (through mass_at) at every integrator stage.
+  const std::vector<ThrustPoint>& p = curve.points;
+  if (t <= 0.0 || p.empty()) return 0.0;
   double impulse = 0.0;
-  for (const Piece& p : pieces(curve)) {
-    if (t >= p.end) {
-      impulse = p.impulse0 + 0.5 * (p.thrust0 + p.thrust0 + p.slope * p.h) * p.h;
+  ThrustPoint prev{0.0, 0.0};  // the implicit start; replaced by an explicit (0, T0)
+  for (const ThrustPoint& next : p) {
+    if (next.time == 0.0) {
+      prev = next;
       continue;
     }
-    return piece_impulse(p, t - p.start);
+    if (t < next.time) {
+      const double tau = t - prev.time;
+      const double slope = (next.thrust - prev.thrust) / (next.time - prev.time);
+      return impulse + prev.thrust * tau + 0.5 * slope * tau * tau;
+    }
+    impulse += 0.5 * (prev.thrust + next.thrust) * (next.time - prev.time);
+    prev = next;
   }
   return impulse;
 }

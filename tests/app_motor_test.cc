@@ -158,6 +158,8 @@ TEST(MotorFile, MalformedVariantsAreRejectedWithTheirLine) {
        "exceeds the total mass"},
       {"non_numeric_thrust", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\n0.2 1O\n0.3 0\n", 3,
        "thrust '1O' is not a number"},
+      {"non_numeric_time", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\nO.2 8\n0.3 0\n", 3,
+       "time 'O.2' is not a number"},
       {"three_fields_point", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10 3\n0.2 0\n", 2,
        "expected 'time thrust'"},
       {"repeated_time", "G99 29 124 5-10 0.06 0.12 Maker\n0.1 10\n0.1 12\n0.3 0\n", 3,

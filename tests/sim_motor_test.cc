@@ -93,6 +93,18 @@ TEST(MotorCurve, ImpulseOfSampledParabolaMatchesTrapezoidErrorFormula) {
   EXPECT_NEAR(impulse_at(c, 1.0), expected, kRel * expected);
 }
 
+TEST(MotorCurve, ImpulseRateIsThrust) {
+  // dI/dt = T(t): central differences of I against the interpolated thrust, away from knots
+  // (I is quadratic on a piece, so the central difference is exact but for rounding:
+  // ~1e-14 N s / 2e-4 s = 5e-11 N; 1e-8 N leaves margin).
+  ThrustCurve c;
+  c.points = {{0.0, 4.0}, {0.1, 30.0}, {0.5, 28.0}, {2.0, 10.0}, {2.4, 0.0}};
+  for (double t : {0.05, 0.3, 1.234, 2.2}) {
+    const double h = 1e-4;
+    EXPECT_NEAR((impulse_at(c, t + h) - impulse_at(c, t - h)) / (2 * h), thrust_at(c, t), 1e-8) << t;
+  }
+}
+
 TEST(MotorMass, DepletesWithImpulse) {
   ThrustCurve c = triangle(40.0);
   c.propellant_mass = 0.06;
