@@ -125,6 +125,11 @@ FloquetResult floquet_analysis(const FlightSetup& setup, const FloquetOptions& o
   const State& sp = setup.reference.x;
   switch (setup.model) {
     case PlantModel::kFull:
+      if (setup.integral) {  // the augmented orbit [x, xi_px, xi_pz]
+        IntegralClosedLoop::Vector start = IntegralClosedLoop::Vector::Zero();
+        start.head<kStateDim>() = sp;
+        return analyze(IntegralClosedLoop{setup.plant, setup.law, setup.reference, *setup.integral}, start, setup, options);
+      }
       return analyze(full_closed_loop(setup), sp, setup, options);
     case PlantModel::kAveraged: {
       AveragedClosedLoop loop;

@@ -4,8 +4,10 @@
 #include <numbers>
 
 #include "app/errors.h"
+#include "app/scenario_dispersions.h"
 #include "app/scenario_planner.h"
 #include "app/yaml_reader.h"
+#include "controller/integral_action.h"
 
 namespace unthrottled {
 namespace {
@@ -45,6 +47,15 @@ ControllerSettings read_controller(YamlReader reader) {
       if (!(r[i] > 0.0)) reader.fail("R", "weights must be > 0, got " + format_number(r[i]));
       c.r_diag[i] = r[i];
     }
+  }
+  if (auto integral = reader.optional_section("integral")) {  // integral action (issue 6)
+    const bool enabled = integral->boolean("enabled", true);
+    const auto w = integral->numbers("weights", kIntegralDim);
+    for (double v : w)
+      if (!(v > 0.0 && std::isfinite(v)))
+        integral->fail("weights", "weights must be finite and > 0, got " + format_number(v));
+    integral->finish();
+    if (enabled) c.integral_weights = Eigen::Vector2d(w[0], w[1]);
   }
   reader.finish();
   return c;
@@ -169,6 +180,7 @@ Scenario load_scenario(const std::string& file) {
   read_simulation(top.section("simulation"), &s);
   if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);
   if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
+  if (auto d = top.optional_section("dispersions")) s.dispersions = read_dispersions(*d, s);
   for (PlantModel m : s.models)
     if (m == PlantModel::kActuator && !s.actuator)
       top.fail("simulation", "models lists 'actuator' but the scenario has no actuator section");

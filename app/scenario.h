@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/dispersions.h"
 #include "controller/closed_loop.h"
 #include "planner/plan_problem.h"
 #include "sim/actuator.h"
@@ -21,6 +22,8 @@ struct ControllerSettings {
   ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
   State q_diag = (State() << 1, 1, 1, 100, 1, 0.1).finished();  ///< LQR state weights
   Input r_diag = Input(10, 1);                                   ///< LQR input weights
+  /// `integral: {enabled, weights: [q_xi_px, q_xi_pz]}`: set when enabled (controller/integral_action.h)
+  std::optional<Eigen::Vector2d> integral_weights;
 };
 
 /// The `tracking:` section: how `track` and `fly` follow a planned reference.
@@ -48,6 +51,7 @@ struct Scenario {
   std::optional<Actuator> actuator;
   TrackingSettings tracking;
   std::optional<PlannerSettings> planner;  ///< the `planner:` section (app/scenario_planner.h)
+  std::optional<Dispersions> dispersions;  ///< the `dispersions:` section (app/scenario_dispersions.h)
 
   double period() const { return 1.0 / controller.nu_hz; }
 };

@@ -40,6 +40,9 @@ FlightSetup scenario_flight(const Scenario& s, PlantModel model, const Oscillato
   f.law = law;
   f.reference = hover_reference(s.vehicle, s.setpoint);
   f.actuator = s.actuator;
+  if (s.controller.integral_weights && model == PlantModel::kFull)
+    f.integral = std::make_shared<const IntegralAction>(integral_action_lqr(
+        s.vehicle, s.controller.q_diag, s.controller.r_diag, *s.controller.integral_weights));
   f.initial_state = s.initial_state;
   f.options.step = s.step;
   f.options.t_max = s.t_max;

@@ -4,5 +4,6 @@ add_library(controller
   closed_loop.cc
   flight.cc
   reference_trajectory.cc
-  tvlqr.cc)
+  tvlqr.cc
+  integral_action.cc)
 target_link_libraries(controller PUBLIC sim)

@@ -28,6 +28,11 @@ FlightRecord record(const System& system, const typename System::Vector& x0,
 FlightRecord fly(const FlightSetup& setup) {
   switch (setup.model) {
     case PlantModel::kFull:
+      if (setup.integral && !setup.tracking) {  // integrators start at 0
+        IntegralClosedLoop::Vector x0 = IntegralClosedLoop::Vector::Zero();
+        x0.head<kStateDim>() = setup.initial_state;
+        return record(IntegralClosedLoop{setup.plant, setup.law, setup.reference, *setup.integral}, x0, setup);
+      }
       return record(FullClosedLoop{setup.plant, setup.law, setup.reference, setup.tracking},
                     setup.initial_state, setup);
     case PlantModel::kAveraged:

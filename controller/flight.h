@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "controller/closed_loop.h"
+#include "controller/integral_action.h"
 #include "sim/simulate.h"
 
 namespace unthrottled {
@@ -17,6 +18,7 @@ struct FlightSetup {
   Reference reference;
   std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator
   std::shared_ptr<const Tracking> tracking;  ///< set: follow a planned reference
+  std::shared_ptr<const IntegralAction> integral;  ///< set (kFull, no tracking): IntegralClosedLoop
   State initial_state = State::Zero();
   SimulationOptions options;
 };

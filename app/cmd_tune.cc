@@ -1,0 +1,159 @@
+// `tune`: choose the oscillation frequency nu (issue 6) by a coarse sweep and NLopt BOBYQA
+// (campaign/tuner.h), within [nu_min, nu_max] where nu_max is set by the actuator bandwidth
+// (half its natural frequency, in Hz) when the scenario has one.
+//   --objective floquet: the largest Floquet multiplier |mu| of the hover orbit (actuator
+//                        model when the scenario has an actuator, else full), as `floquet`.
+//   --objective landing: p95 of the touchdown position error over a Monte Carlo campaign
+//                        with common random numbers (same seed and runs at every nu).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "analysis/floquet.h"
+#include "app/commands.h"
+#include "app/errors.h"
+#include "app/output.h"
+#include "app/scenario.h"
+#include "app/scenario_dispersions.h"
+#include "app/setup.h"
+#include "campaign/monte_carlo.h"
+#include "campaign/tuner.h"
+
+namespace unthrottled {
+namespace {
+
+struct TuneOptions {
+  std::string scenario;
+  std::string objective = "floquet";
+  double nu_min = 0.5;
+  double nu_max = 0.0;  ///< 0: from the actuator bandwidth (or 10 Hz without actuator)
+  int sweep_points = 19;
+  int runs = 100;
+  std::uint64_t seed = 1;
+  int threads = 2;
+  bool json = false;
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The scenario's RK4 steps per period, kept at every nu (as `floquet --nu` does).
+int steps_per_period(const Scenario& s) {
+  return std::max(8, static_cast<int>(std::lround(s.period() / s.step)));
+}
+
+double floquet_objective(const Scenario& base, double nu) {
+  Scenario s = base;
+  s.controller.nu_hz = nu;
+  s.setpoint = hover_setpoint(s.setpoint);
+  FloquetOptions options;
+  options.steps_per_period = steps_per_period(base);
+  const PlantModel model = s.actuator ? PlantModel::kActuator : PlantModel::kFull;
+  const FloquetResult r =
+      floquet_analysis(scenario_flight(s, model, scenario_law(s, gain_matrix(scenario_lqr(s)))), options);
+  return r.orbit_exists ? r.max_abs_multiplier : kInf;
+}
+
+double landing_objective(const Scenario& base, double nu, int runs, std::uint64_t seed,
+                         int threads) {
+  Scenario s = base;
+  s.controller.nu_hz = nu;
+  s.step = s.period() / steps_per_period(base);
+  CampaignSetup setup;
+  setup.vehicle = s.vehicle;
+  setup.law = scenario_law(s, gain_matrix(scenario_lqr(s)));
+  setup.reference = hover_reference(s.vehicle, s.setpoint);
+  setup.actuator = s.actuator;
+  setup.initial_state = s.initial_state;
+  setup.options.step = s.step;
+  setup.options.t_max = s.t_max;
+  setup.options.stop_at_touchdown = s.stop_at_touchdown;
+  setup.dispersions = scenario_dispersions(s);
+  setup.target_px = s.setpoint[state::kPx];
+  const auto outcomes = run_campaign(setup, seed, runs, threads);
+  const CampaignSummary c = summarize(outcomes);
+  if (c.touchdowns < c.runs) return kInf;  // a run that does not land is not a candidate
+  return c.position_error_p[1];
+}
+
+void run_tune(const TuneOptions& o) {
+  const Scenario s = load_scenario(o.scenario);
+  if (o.objective != "floquet" && o.objective != "landing")
+    throw CliError("--objective: '" + o.objective + "' is not one of floquet, landing");
+  if (o.threads < 1) throw CliError("--threads: must be >= 1");
+  if (o.runs < 1) throw CliError("--runs: must be >= 1");
+  if (o.sweep_points < 2 || o.sweep_points > 1000) throw CliError("--sweep-points: must be in [2, 1000]");
+  const double bandwidth_hz =
+      s.actuator ? s.actuator->natural_frequency / (2.0 * std::numbers::pi) : kInf;
+  TunerOptions t;
+  t.nu_min = o.nu_min;
+  t.nu_max = o.nu_max > 0.0 ? o.nu_max : (s.actuator ? 0.5 * bandwidth_hz : 10.0);
+  if (!(t.nu_min > 0.0)) throw CliError("--nu-min: must be > 0 Hz");
+  if (!(t.nu_max > t.nu_min)) throw CliError("--nu-max: must be above --nu-min = " + number_text(t.nu_min));
+  if (t.nu_max > bandwidth_hz)
+    throw CliError("--nu-max: " + number_text(t.nu_max) + " Hz is above the actuator's natural frequency " +
+                   number_text(bandwidth_hz) + " Hz");
+  t.sweep_points = o.sweep_points;
+  const bool floquet = o.objective == "floquet";
+  t.threads = floquet ? o.threads : 1;  // a campaign uses the threads itself
+  auto objective = [&](double nu) {
+    return floquet ? floquet_objective(s, nu) : landing_objective(s, nu, o.runs, o.seed, o.threads);
+  };
+  const TunerResult r = tune_frequency(objective, t);
+  const double own = objective(s.controller.nu_hz);
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["objective"] = floquet ? "max_abs_multiplier" : "touchdown_position_error_p95_m";
+  j["model"] = floquet ? (s.actuator ? "actuator" : "full")
+                       : (scenario_dispersions(s).model == DispersedModel::kActuator ? "actuator" : "full");
+  j["nu_min_hz"] = t.nu_min;
+  j["nu_max_hz"] = t.nu_max;
+  j["found"] = r.found;
+  j["best_nu_hz"] = r.nu_hz;
+  j["best_value"] = num(r.value);
+  j["scenario_nu_hz"] = s.controller.nu_hz;
+  j["scenario_value"] = num(own);
+  j["improvement"] = num(own - r.value);
+  j["evaluations"] = r.evaluations + 1;
+  j["nlopt_status"] = r.nlopt_status;
+  if (!floquet) {
+    j["runs"] = o.runs;
+    j["seed"] = o.seed;
+  }
+  nlohmann::ordered_json sweep = nlohmann::ordered_json::array();
+  for (const auto& p : r.sweep) sweep.push_back({{"nu_hz", p.nu_hz}, {"value", num(p.value)}});
+  j["sweep"] = sweep;
+  if (o.json) {
+    std::cout << json_text(j);
+  } else {
+    std::printf("tune %s (%s) over nu in [%g, %g] Hz: %d sweep points, then BOBYQA\n", s.name.c_str(),
+                j["objective"].get<std::string>().c_str(), t.nu_min, t.nu_max, t.sweep_points);
+    std::printf("%10s %16s\n", "nu [Hz]", "value");
+    for (const auto& p : r.sweep) std::printf("%10.4f %16.8g\n", p.nu_hz, p.value);
+    std::printf("best nu = %.5f Hz: %.8g (%s, %d evaluations)\n", r.nu_hz, r.value,
+                r.nlopt_status.c_str(), r.evaluations);
+    std::printf("scenario nu = %g Hz: %.8g\n", s.controller.nu_hz, own);
+  }
+  if (!r.found) throw CliError("tune: no nu in the bounds gave a finite objective", 3);
+}
+
+const CommandRegistration kTune(90, [](CLI::App& app) {
+  auto o = std::make_shared<TuneOptions>();
+  CLI::App* cmd = app.add_subcommand("tune", "Choose the oscillation frequency nu (sweep + NLopt BOBYQA)");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--objective", o->objective, "floquet (largest multiplier) | landing (Monte Carlo p95)");
+  cmd->add_option("--nu-min", o->nu_min, "Lower bound on nu, Hz");
+  cmd->add_option("--nu-max", o->nu_max, "Upper bound on nu, Hz (default half the actuator bandwidth, or 10)");
+  cmd->add_option("--sweep-points", o->sweep_points, "Points of the coarse sweep");
+  cmd->add_option("--runs", o->runs, "Monte Carlo runs per evaluation (landing)");
+  cmd->add_option("--seed", o->seed, "Seed of the common random numbers (landing)");
+  cmd->add_option("--threads", o->threads, "Threads");
+  cmd->add_flag("--json", o->json, "Print the result as JSON");
+  cmd->callback([o] { run_tune(*o); });
+});
+
+}  // namespace
+}  // namespace unthrottled

@@ -1,0 +1,7 @@
+find_package(NLopt REQUIRED)
+add_library(campaign
+  random.cc
+  dispersed_closed_loop.cc
+  monte_carlo.cc
+  tuner.cc)
+target_link_libraries(campaign PUBLIC controller sim Eigen3::Eigen PRIVATE NLopt::nlopt)
