@@ -94,6 +94,38 @@ TEST(MotorFile, MassAtBurnoutIsLoadedMinusPropellant) {
   }
 }
 
+TEST(MotorFile, HoverIntervalsOfRealCurvesAgreeWithDenseSampling) {
+  // Independent of the root solve: on a 1e-5 s grid, a sample is inside an interval exactly
+  // when 1 < T/W < r there. Samples within 1e-9 s of an interval end are skipped (the ratio
+  // there equals a bound to rounding); 3.0 and 3.72 kg are the paper vehicle and one sized
+  // so the G25 plateau sits in the band.
+  const double r = max_thrust_to_weight(30.0 * std::numbers::pi / 180.0, ThrustFactorModel::kPaper);
+  for (const char* file : {"AeroTech_G25.eng", "Ellis_G35.eng", "AeroTech_F27.eng"}) {
+    const ThrustCurve c = load_motor(shared_motor(file));
+    for (double mass : {3.0, 3.72}) {
+      const auto hover = thrust_to_weight_intervals(c, mass, 9.81, 1.0, r);
+      const int n = static_cast<int>(burn_time(c) / 1e-5);
+      int mismatches = 0;
+      for (int i = 0; i <= n; ++i) {
+        const double t = burn_time(c) * i / n;
+        bool inside = false, near_end = false;
+        for (const TimeInterval& h : hover) {
+          inside = inside || (t > h.start && t < h.end);
+          near_end = near_end || std::abs(t - h.start) < 1e-9 || std::abs(t - h.end) < 1e-9;
+        }
+        if (near_end) continue;
+        const double tw = thrust_to_weight_at(c, mass, 9.81, t);
+        if (inside != (tw > 1.0 && tw < r)) ++mismatches;
+      }
+      EXPECT_EQ(mismatches, 0) << file << " at " << mass << " kg";
+      const RatioRange range = thrust_to_weight_range(c, mass, 9.81, {0.0, burn_time(c)});
+      EXPECT_EQ(range.min, 0.0);  // burnout
+      EXPECT_NEAR(range.max, peak_thrust(c).thrust / (mass_at(c, mass, peak_thrust(c).time) * 9.81),
+                  1e-12);  // at the peak knot: the mass falls < 2 % over these burns
+    }
+  }
+}
+
 TEST(MotorFile, ShippedMotorIsTheSharedG25) {
   const ThrustCurve shipped =
       load_motor(std::string(UNTHROTTLED_SOURCE_DIR) + "/data/motors/AeroTech_G25.eng");
@@ -243,6 +275,14 @@ TEST(MotorCommand, ScenarioGivesThrustToWeightAndHoverIntervals) {
   EXPECT_NEAR(j["burnout_mass_kg"].get<double>(), 3.0 - 0.0625, 1e-9);
   EXPECT_GT(j["thrust_to_weight_max"].get<double>(), 1.3);  // 41.18 N / (3 kg g) = 1.40
   EXPECT_LT(j["thrust_to_weight_min"].get<double>(), 0.1);  // at 5 % of the peak
+}
+
+TEST(MotorCommand, TextOutput) {
+  const auto r = run_unthrottled("motor data/motors/AeroTech_G25.eng --scenario scenarios/paper_landing.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* text : {"total impulse", "117.499 N s (class G)", "5.300 s", "41.180 N",
+                           "hover possible where 1 < T/W < 1.07180"})
+    EXPECT_NE(r.output.find(text), std::string::npos) << text << "\n" << r.output;
 }
 
 TEST(MotorCommand, UnknownNameAndMissingFileExit2) {
