@@ -3,6 +3,9 @@
 // (half its natural frequency, in Hz) when the scenario has one.
 //   --objective floquet: the largest Floquet multiplier |mu| of the hover orbit (actuator
 //                        model when the scenario has an actuator, else full), as `floquet`.
+//   --objective floquet_rate: the largest real part of the Floquet exponents ln(mu)/Pi (1/s):
+//                        decay per second rather than per period (max |mu| alone favours
+//                        long periods, mu ~ exp(lambda / nu)).
 //   --objective landing: p95 of the touchdown position error over a Monte Carlo campaign
 //                        with common random numbers (same seed and runs at every nu).
 #include <cmath>
@@ -44,7 +47,8 @@ int steps_per_period(const Scenario& s) {
   return std::max(8, static_cast<int>(std::lround(s.period() / s.step)));
 }
 
-double floquet_objective(const Scenario& base, double nu) {
+// max |mu| (rate = false) or the largest real part of the Floquet exponents ln(mu)/Pi, 1/s.
+double floquet_objective(const Scenario& base, double nu, bool rate) {
   Scenario s = base;
   s.controller.nu_hz = nu;
   s.setpoint = hover_setpoint(s.setpoint);
@@ -53,7 +57,8 @@ double floquet_objective(const Scenario& base, double nu) {
   const PlantModel model = s.actuator ? PlantModel::kActuator : PlantModel::kFull;
   const FloquetResult r =
       floquet_analysis(scenario_flight(s, model, scenario_law(s, gain_matrix(scenario_lqr(s)))), options);
-  return r.orbit_exists ? r.max_abs_multiplier : kInf;
+  if (!r.orbit_exists) return kInf;
+  return rate ? r.exponents.real().maxCoeff() : r.max_abs_multiplier;
 }
 
 double landing_objective(const Scenario& base, double nu, int runs, std::uint64_t seed,
@@ -80,8 +85,8 @@ double landing_objective(const Scenario& base, double nu, int runs, std::uint64_
 
 void run_tune(const TuneOptions& o) {
   const Scenario s = load_scenario(o.scenario);
-  if (o.objective != "floquet" && o.objective != "landing")
-    throw CliError("--objective: '" + o.objective + "' is not one of floquet, landing");
+  if (o.objective != "floquet" && o.objective != "floquet_rate" && o.objective != "landing")
+    throw CliError("--objective: '" + o.objective + "' is not one of floquet, floquet_rate, landing");
   if (o.threads < 1) throw CliError("--threads: must be >= 1");
   if (o.runs < 1) throw CliError("--runs: must be >= 1");
   if (o.sweep_points < 2 || o.sweep_points > 1000) throw CliError("--sweep-points: must be in [2, 1000]");
@@ -96,17 +101,19 @@ void run_tune(const TuneOptions& o) {
     throw CliError("--nu-max: " + number_text(t.nu_max) + " Hz is above the actuator's natural frequency " +
                    number_text(bandwidth_hz) + " Hz");
   t.sweep_points = o.sweep_points;
-  const bool floquet = o.objective == "floquet";
+  const bool rate = o.objective == "floquet_rate";
+  const bool floquet = o.objective == "floquet" || rate;
   t.threads = floquet ? o.threads : 1;  // a campaign uses the threads itself
   auto objective = [&](double nu) {
-    return floquet ? floquet_objective(s, nu) : landing_objective(s, nu, o.runs, o.seed, o.threads);
+    return floquet ? floquet_objective(s, nu, rate) : landing_objective(s, nu, o.runs, o.seed, o.threads);
   };
   const TunerResult r = tune_frequency(objective, t);
   const double own = objective(s.controller.nu_hz);
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
-  j["objective"] = floquet ? "max_abs_multiplier" : "touchdown_position_error_p95_m";
+  j["objective"] = rate ? "max_floquet_exponent_real_1_s"
+                        : (floquet ? "max_abs_multiplier" : "touchdown_position_error_p95_m");
   j["model"] = floquet ? (s.actuator ? "actuator" : "full")
                        : (scenario_dispersions(s).model == DispersedModel::kActuator ? "actuator" : "full");
   j["nu_min_hz"] = t.nu_min;
@@ -144,7 +151,7 @@ const CommandRegistration kTune(90, [](CLI::App& app) {
   auto o = std::make_shared<TuneOptions>();
   CLI::App* cmd = app.add_subcommand("tune", "Choose the oscillation frequency nu (sweep + NLopt BOBYQA)");
   cmd->add_option("scenario", o->scenario, "Scenario YAML file")->required();
-  cmd->add_option("--objective", o->objective, "floquet (largest multiplier) | landing (Monte Carlo p95)");
+  cmd->add_option("--objective", o->objective, "floquet (largest multiplier) | floquet_rate (largest exponent) | landing (Monte Carlo p95)");
   cmd->add_option("--nu-min", o->nu_min, "Lower bound on nu, Hz");
   cmd->add_option("--nu-max", o->nu_max, "Upper bound on nu, Hz (default half the actuator bandwidth, or 10)");
   cmd->add_option("--sweep-points", o->sweep_points, "Points of the coarse sweep");
