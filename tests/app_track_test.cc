@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "test_support.h"
@@ -29,7 +31,8 @@ std::string slurp(const fs::path& p) {
 class TrackPaperLanding : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "unthrottled_track_test";
+    // ctest runs each test in its own process, several at once: one folder per process.
+    dir_ = fs::temp_directory_path() / ("unthrottled_track_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     const auto r = run_unthrottled("plan scenarios/paper_landing.yaml --out '" + plan_dir() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;
