@@ -172,7 +172,9 @@ TEST(PlannerSolve, ConvergenceOrders) {
       std::printf("%s N=%d: re-integration error %.3e", to_string(c.method), n, e);
       if (previous > 0.0) std::printf(", ratio %.2f", previous / e);
       std::printf("\n");
-      if (previous > 0.0) EXPECT_GE(previous / e, c.min_ratio) << to_string(c.method) << " N=" << n;
+      if (previous > 0.0) {
+        EXPECT_GE(previous / e, c.min_ratio) << to_string(c.method) << " N=" << n;
+      }
       previous = e;
     }
   }
