@@ -21,18 +21,22 @@ FlightSetup paper_setup(PlantModel model) {
   return scenario_flight(s, model, scenario_law(s, gain_matrix(scenario_lqr(s))));
 }
 
+// One step as the simulation loop takes it: four evaluations of law + dynamics (k2, k3, k4
+// and f at the step's end, which is the next step's k1).
 void BM_FullClosedLoopRk4Step(benchmark::State& st) {
   const FlightSetup f = paper_setup(PlantModel::kFull);
   const FullClosedLoop system{f.plant, f.law, f.reference};
   State x = f.initial_state;
   double t = 0.0;
   const double h = f.options.step;
+  State k1 = system.derivative(t, x);
   for (auto _ : st) {
-    x = rk4_step(system, t, x, h);
+    x = rk4_step_with_end(system, t, x, h, k1, &k1);
     t += h;
     if (t > 5.0) {  // stay on the flight's own states
       t = 0.0;
       x = f.initial_state;
+      k1 = system.derivative(t, x);
     }
     benchmark::DoNotOptimize(x);
   }

@@ -67,6 +67,8 @@ struct FullClosedLoop {
   Vector derivative_at_phase(double t, double sin_phase, const Vector& x) const;
   /// RK4 step sharing sin(w t) between the two middle stages (see sim/rk4.h).
   Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const;
+  /// The same, also returning f(t + h, x_next) with the last stage's phase.
+  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1, Vector* f_end) const;
 };
 
 /// Averaged dynamics (eq. 35) under the averaged law (eq. 47).
@@ -103,6 +105,7 @@ struct ActuatorClosedLoop {
   ControlSample sample(double t, const Vector& x) const;
   Vector derivative_at_phase(double t, double sin_phase, const Vector& x) const;
   Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const;
+  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1, Vector* f_end) const;
 };
 
 }  // namespace unthrottled

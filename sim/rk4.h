@@ -32,6 +32,23 @@ typename System::Vector rk4_step(const System& system, double t,
   }
 }
 
+/// An RK4 step that also returns f(t + h, x_next) in `f_end` (the next step's k1). A
+/// system with a member `rk4_step(t, x, h, k1, &f_end)` shares what that evaluation has in
+/// common with the step's last stage (e.g. the oscillation phase).
+template <class System>
+typename System::Vector rk4_step_with_end(const System& system, double t,
+                                          const typename System::Vector& x, double h,
+                                          const typename System::Vector& k1,
+                                          typename System::Vector* f_end) {
+  if constexpr (requires { system.rk4_step(t, x, h, k1, f_end); }) {
+    return system.rk4_step(t, x, h, k1, f_end);
+  } else {
+    typename System::Vector x_next = rk4_step(system, t, x, h, k1);
+    *f_end = system.derivative(t + h, x_next);
+    return x_next;
+  }
+}
+
 template <class System>
 typename System::Vector rk4_step(const System& system, double t,
                                  const typename System::Vector& x, double h) {

@@ -68,15 +68,16 @@ SimulationResult<typename System::Vector> simulate(const System& system, double 
   }
   Vector f = system.derivative(t, x);
   for (long k = 0; k < n_max; ++k) {
-    const double step = std::min(h, options.t_max - t);
-    const Vector x_next = rk4_step(system, t, x, step, f);
     const double t_next = t0 + (k + 1 == n_max ? options.t_max - t0 : (k + 1) * h);
+    // Exact difference (Sterbenz), so the last stage is evaluated at t_next itself.
+    const double step = t_next - t;
+    Vector f_next;
+    const Vector x_next = rk4_step_with_end(system, t, x, step, f, &f_next);
     ++result.steps;
     if (!x_next.allFinite()) {  // stop at the last finite state; never record NaNs
       result.stop_reason = StopReason::kDiverged;
       break;
     }
-    const Vector f_next = system.derivative(t_next, x_next);
     if (options.stop_at_touchdown && x[state::kPz] > 0.0 && x_next[state::kPz] <= 0.0) {
       // Root of the cubic pz(s) on [0, 1] by safeguarded Newton (bisection fallback).
       double lo = 0.0, hi = 1.0, s = x[state::kPz] / (x[state::kPz] - x_next[state::kPz]);
