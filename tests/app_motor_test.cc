@@ -33,6 +33,16 @@ std::string temp_dir() {
   return dir;
 }
 
+// Removes this process's temporary folder after the last test.
+struct RemoveTempDir : ::testing::Environment {
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(temp_dir(), ec);
+  }
+};
+::testing::Environment* const kRemoveTempDir =
+    ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
+
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = temp_dir() + "/" + name;
   std::ofstream(path, std::ios::binary) << text;
