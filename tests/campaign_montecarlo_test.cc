@@ -150,6 +150,16 @@ TEST(MonteCarloCli, BytesDoNotDependOnTheThreadCount) {
   }
 }
 
+// With a planner section the landing is planned once and every run tracks that plan.
+TEST(MonteCarloCli, PlannerScenarioFliesThePlannedReference) {
+  const std::string dir = scratch("planned");
+  const auto r = testing::run_unthrottled("montecarlo scenarios/paper_landing.yaml --runs 20 --seed 3 --out '" +
+                                          dir + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"reference\": \"planned\""), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"touchdowns\": 20"), std::string::npos) << r.output;
+}
+
 TEST(MonteCarloCli, BadDispersionKeyNamesFileAndLine) {
   const std::string dir = scratch("bad");
   std::string text = read_text(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_dispersed.yaml");
