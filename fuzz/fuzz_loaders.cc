@@ -1,0 +1,52 @@
+// libFuzzer target for the two user-file loaders (issue 6): the scenario loader
+// (app/scenario.h) and the reference.csv loader (app/reference_file.h). The first input byte
+// picks the loader; the rest is the file. Bad input must end as a CliError (the loaders'
+// documented channel) or std::exception from a library -- never a crash, a hang or a
+// sanitizer report. Built by scripts/fuzz.sh.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "app/errors.h"
+#include "app/reference_file.h"
+#include "app/scenario.h"
+
+namespace {
+
+std::string scratch_file(const char* ext) {
+  return "/tmp/unthrottled_fuzz_" + std::to_string(getpid()) + ext;
+}
+
+bool write(const std::string& path, const uint8_t* data, size_t size) {
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  const bool ok = std::fwrite(data, 1, size, f) == size;
+  std::fclose(f);
+  return ok;
+}
+
+// The paper scenario the reference loader checks against (loaded once).
+const unthrottled::Scenario& reference_scenario() {
+  static const unthrottled::Scenario s = unthrottled::load_scenario(FUZZ_SOURCE_DIR "/scenarios/paper_landing.yaml");
+  return s;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 1 || size > 65536) return 0;
+  const bool reference = data[0] & 1;
+  const std::string path = scratch_file(reference ? ".csv" : ".yaml");
+  if (!write(path, data + 1, size - 1)) return 0;
+  try {
+    if (reference) unthrottled::load_reference(path, reference_scenario());
+    else unthrottled::load_scenario(path);
+  } catch (const unthrottled::CliError&) {
+  } catch (const std::exception&) {
+  }
+  std::remove(path.c_str());
+  return 0;
+}
