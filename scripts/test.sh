@@ -2,7 +2,7 @@
 # The test command: installs missing Debian packages (as root), builds, runs every test.
 #   scripts/test.sh             Release build in build/, the whole ctest suite
 #   scripts/test.sh --sanitize  AddressSanitizer + UndefinedBehaviorSanitizer build in
-#                               build-sanitize/ (RelWithDebInfo, no benchmarks), the whole suite;
+#                               build-sanitize/ (RelWithDebInfo at -O1 -g1 with assertions, no benchmarks), the whole suite;
 #                               any sanitizer report fails its test
 # JOBS=N limits the parallel jobs of the sanitize build and its ctest (default: nproc).
 set -euo pipefail
@@ -12,7 +12,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   mkdir -p build-sanitize
   log=build-sanitize/build.log
+  # -O1 -g1: quicker to build than -O2 -g, line tables for the reports, assertions on.
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DUNTHROTTLED_BUILD_BENCH=OFF \
     > "$log" 2>&1 || { cat "$log" >&2; exit 1; }
   cmake --build build-sanitize -j"${JOBS:-$(nproc)}" >> "$log" 2>&1 || { tail -60 "$log" >&2; exit 1; }
