@@ -13,6 +13,7 @@
 #include "analysis/controllability.h"
 #include "analysis/floquet.h"
 #include "app/commands.h"
+#include "controller/integral_action.h"
 #include "app/errors.h"
 #include "app/output.h"
 #include "app/scenario.h"
@@ -37,16 +38,23 @@ struct FloquetCliOptions {
 };
 
 /// Names of the coordinates of a 6- or 8-component closed-loop state.
-std::string coordinate_name(Eigen::Index i) {
+// Name of coordinate i of an orbit of `model`: the actuator's two states, or the two
+// integrators of the integral-action loop (full model with 8 states).
+std::string coordinate_name(Eigen::Index i, PlantModel model) {
   if (i < kStateDim) return kStateNames[i];
-  if (i == state::kDeltaAct) return "delta_act";
-  if (i == state::kDeltaActRate) return "delta_act_rate";
+  if (model == PlantModel::kActuator) {
+    if (i == state::kDeltaAct) return "delta_act";
+    if (i == state::kDeltaActRate) return "delta_act_rate";
+  } else {
+    if (i == state::kIntegralPx) return "xi_px";
+    if (i == state::kIntegralPz) return "xi_pz";
+  }
   return "x" + std::to_string(i);
 }
 
-nlohmann::ordered_json named_vector(const Eigen::VectorXd& v) {
+nlohmann::ordered_json named_vector(const Eigen::VectorXd& v, PlantModel model) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (Eigen::Index i = 0; i < v.size(); ++i) j[coordinate_name(i)] = v[i];
+  for (Eigen::Index i = 0; i < v.size(); ++i) j[coordinate_name(i, model)] = v[i];
   return j;
 }
 
@@ -65,8 +73,8 @@ nlohmann::ordered_json floquet_json(const FloquetResult& r) {
   nlohmann::ordered_json multipliers = nlohmann::ordered_json::array();
   nlohmann::ordered_json exponents = nlohmann::ordered_json::array();
   if (r.orbit_exists) {
-    j["orbit_point"] = named_vector(r.orbit_point);
-    j["peak_to_peak"] = named_vector(r.peak_to_peak);
+    j["orbit_point"] = named_vector(r.orbit_point, r.model);
+    j["peak_to_peak"] = named_vector(r.peak_to_peak, r.model);
     nlohmann::ordered_json m = nlohmann::ordered_json::array();
     for (Eigen::Index i = 0; i < r.monodromy.rows(); ++i) {
       std::vector<double> row(r.monodromy.cols());
@@ -113,7 +121,7 @@ void print_floquet(const Scenario& s, const FloquetResult& r, int steps) {
                 r.periods_integrated, r.residual);
   std::printf("%-15s %16s %16s %16s\n", "coordinate", "x_Pi(0)", "peak-to-peak", "mean");
   for (Eigen::Index i = 0; i < r.orbit_point.size(); ++i)
-    std::printf("%-15s %16.8g %16.8g %16.8g\n", coordinate_name(i).c_str(), r.orbit_point[i],
+    std::printf("%-15s %16.8g %16.8g %16.8g\n", coordinate_name(i, r.model).c_str(), r.orbit_point[i],
                 r.peak_to_peak[i], r.orbit_mean[i]);
   std::printf("\nhover pz offset (mean pz over the orbit - setpoint): %+.6g m\n", r.hover_pz_offset);
   std::printf("\nFloquet multipliers (monodromy by %s) and exponents ln(mu)/Pi:\n", to_string(r.method));
