@@ -11,6 +11,9 @@ endif()
 # the same scenario gives the same bytes on every machine of this kind.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
+# libm calls need not set errno (nothing reads it): GCC may then use its builtins in the
+# RK4 hot loop. Values are bit-identical (checked on the paper landing's trajectory.csv).
+add_compile_options(-fno-math-errno)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

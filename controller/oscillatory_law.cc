@@ -39,24 +39,6 @@ GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& 
   return oscillatory_tvc_at_phase(law, law.gains, oscillation_phase_sin(law, t), x, ref);
 }
 
-GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, const GainMatrix& K,
-                                       double sin_phase, const State& x, const Reference& ref) {
-  const State e = ref.x - x;
-  GimbalCommand c;
-  const double dT_raw = ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e);
-  const double dT_min = law_thrust_increment_min(law);
-  c.thrust_increment = std::clamp(dT_raw, dT_min, 0.0);
-  c.thrust_increment_saturated = c.thrust_increment != dT_raw;
-  c.amplitude = oscillation_amplitude(c.thrust_increment, law.vehicle.thrust,
-                                      law.thrust_factor_model);
-  c.delta_bar = ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e);
-  const double raw = c.amplitude * sin_phase + c.delta_bar;
-  const double limit = law.vehicle.delta_max;
-  c.delta = std::clamp(raw, -limit, limit);
-  c.delta_limited = c.delta != raw;
-  return c;
-}
-
 State oscillatory_tvc_gradient(const OscillatoryLaw& law, const GainMatrix& K, double t,
                                const GimbalCommand& command) {
   if (command.delta_limited) return State::Zero();

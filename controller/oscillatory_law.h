@@ -3,6 +3,8 @@
 // sinusoidal gimbal oscillation of amplitude A(dT) at frequency nu around the mean angle.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "sim/state.h"
@@ -53,9 +55,11 @@ GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& 
 double oscillation_phase_sin(const OscillatoryLaw& law, double t);
 
 /// The same law given sin(w t) instead of t (for integrators that share the phase), with
-/// gains K in place of law.gains (a time-varying schedule).
-GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, const GainMatrix& K,
-                                       double sin_phase, const State& x, const Reference& ref);
+/// gains K in place of law.gains (a time-varying schedule). Defined below, inline: it runs
+/// in every RK4 stage, and inlining lets a step share the vehicle's constant factors.
+inline GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, const GainMatrix& K,
+                                              double sin_phase, const State& x,
+                                              const Reference& ref);
 
 /// d(delta)/dx of oscillatory_tvc with gains K (zero where delta is clipped; a
 /// saturated dT contributes 0).
@@ -73,5 +77,25 @@ GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const GainMatrix
 
 /// dT_min of the law's vehicle (eq. 27): the amplitude may use all of delta_max.
 double law_thrust_increment_min(const OscillatoryLaw& law);
+
+[[gnu::always_inline]] inline GimbalCommand oscillatory_tvc_at_phase(
+    const OscillatoryLaw& law, const GainMatrix& K, double sin_phase, const State& x,
+    const Reference& ref) {
+  const State e = ref.x - x;
+  GimbalCommand c;
+  const double dT_raw = ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e);
+  const double dT_min = std::isnan(law.thrust_increment_min) ? law_thrust_increment_min(law)
+                                                             : law.thrust_increment_min;
+  c.thrust_increment = std::clamp(dT_raw, dT_min, 0.0);
+  c.thrust_increment_saturated = c.thrust_increment != dT_raw;
+  c.amplitude = oscillation_amplitude(c.thrust_increment, law.vehicle.thrust,
+                                      law.thrust_factor_model);
+  c.delta_bar = ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e);
+  const double raw = c.amplitude * sin_phase + c.delta_bar;
+  const double limit = law.vehicle.delta_max;
+  c.delta = std::clamp(raw, -limit, limit);
+  c.delta_limited = c.delta != raw;
+  return c;
+}
 
 }  // namespace unthrottled
