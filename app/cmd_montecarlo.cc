@@ -112,17 +112,7 @@ void run_montecarlo(const MonteCarloOptions& o) {
   const Scenario s = load_scenario(o.scenario);
   const std::string dir = o.out.empty() ? "out/" + s.name + "/montecarlo" : o.out;
   const LqrResult hover = scenario_lqr(s);
-  CampaignSetup setup;
-  setup.vehicle = s.vehicle;
-  setup.law = scenario_law(s, gain_matrix(hover));
-  setup.reference = hover_reference(s.vehicle, s.setpoint);
-  setup.actuator = s.actuator;
-  setup.initial_state = s.initial_state;
-  setup.options.step = s.step;
-  setup.options.t_max = s.t_max;
-  setup.options.stop_at_touchdown = s.stop_at_touchdown;
-  setup.dispersions = scenario_dispersions(s);
-  setup.target_px = s.setpoint[state::kPx];
+  CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
   if (s.planner) {
     const PlanRun plan = plan_scenario(s);
     require_solved(s, plan, dir + "/plan");

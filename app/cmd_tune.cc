@@ -66,17 +66,7 @@ double landing_objective(const Scenario& base, double nu, int runs, std::uint64_
   Scenario s = base;
   s.controller.nu_hz = nu;
   s.step = s.period() / steps_per_period(base);
-  CampaignSetup setup;
-  setup.vehicle = s.vehicle;
-  setup.law = scenario_law(s, gain_matrix(scenario_lqr(s)));
-  setup.reference = hover_reference(s.vehicle, s.setpoint);
-  setup.actuator = s.actuator;
-  setup.initial_state = s.initial_state;
-  setup.options.step = s.step;
-  setup.options.t_max = s.t_max;
-  setup.options.stop_at_touchdown = s.stop_at_touchdown;
-  setup.dispersions = scenario_dispersions(s);
-  setup.target_px = s.setpoint[state::kPx];
+  const CampaignSetup setup = scenario_campaign(s, gain_matrix(scenario_lqr(s)));
   const auto outcomes = run_campaign(setup, seed, runs, threads);
   const CampaignSummary c = summarize(outcomes);
   if (c.touchdowns < c.runs) return kInf;  // a run that does not land is not a candidate

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/scenario.h"
+#include "app/setup.h"
 
 namespace unthrottled {
 namespace {
@@ -98,6 +99,21 @@ Dispersions read_dispersions(YamlReader reader, const Scenario& s) {
 
 Dispersions scenario_dispersions(const Scenario& s) {
   return s.dispersions ? *s.dispersions : defaults_for(s);
+}
+
+CampaignSetup scenario_campaign(const Scenario& s, const GainMatrix& gains) {
+  CampaignSetup setup;
+  setup.vehicle = s.vehicle;
+  setup.law = scenario_law(s, gains);
+  setup.reference = hover_reference(s.vehicle, s.setpoint);
+  setup.actuator = s.actuator;
+  setup.initial_state = s.initial_state;
+  setup.options.step = s.step;
+  setup.options.t_max = s.t_max;
+  setup.options.stop_at_touchdown = s.stop_at_touchdown;
+  setup.dispersions = scenario_dispersions(s);
+  setup.target_px = s.setpoint[state::kPx];
+  return setup;
 }
 
 }  // namespace unthrottled

@@ -13,6 +13,7 @@
 
 #include "app/yaml_reader.h"
 #include "campaign/dispersions.h"
+#include "campaign/monte_carlo.h"
 
 namespace unthrottled {
 
@@ -24,5 +25,10 @@ Dispersions read_dispersions(YamlReader reader, const Scenario& s);
 
 /// The scenario's dispersions, or the defaults (model as above) when it has no section.
 Dispersions scenario_dispersions(const Scenario& s);
+
+/// The scenario's campaign: setpoint regulation by the oscillatory law with `gains` (the
+/// hover LQR), the scenario's actuator, initial state, RK4 settings and dispersions, the
+/// setpoint's px as the touchdown target.
+CampaignSetup scenario_campaign(const Scenario& s, const GainMatrix& gains);
 
 }  // namespace unthrottled

@@ -15,18 +15,7 @@ namespace {
 CampaignSetup dispersed_landing() {
   const Scenario s =
       load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_dispersed.yaml");
-  CampaignSetup setup;
-  setup.vehicle = s.vehicle;
-  setup.law = scenario_law(s, gain_matrix(scenario_lqr(s)));
-  setup.reference = hover_reference(s.vehicle, s.setpoint);
-  setup.actuator = s.actuator;
-  setup.initial_state = s.initial_state;
-  setup.options.step = s.step;
-  setup.options.t_max = s.t_max;
-  setup.options.stop_at_touchdown = s.stop_at_touchdown;
-  setup.dispersions = scenario_dispersions(s);
-  setup.target_px = s.setpoint[0];
-  return setup;
+  return scenario_campaign(s, gain_matrix(scenario_lqr(s)));
 }
 
 void BM_DispersedLandingsTwoThreads(benchmark::State& state) {

@@ -102,15 +102,7 @@ TEST(DispersedClosedLoop, WithoutDispersionsLandsLikeTheNominalLoop) {
 TEST(DispersedClosedLoop, DelayAndNoiseAreDeterministicPerRun) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
                                    "/scenarios/paper_landing_dispersed.yaml");
-  CampaignSetup setup;
-  setup.vehicle = s.vehicle;
-  setup.law = scenario_law(s, gain_matrix(scenario_lqr(s)));
-  setup.reference = hover_reference(s.vehicle, s.setpoint);
-  setup.actuator = s.actuator;
-  setup.initial_state = s.initial_state;
-  setup.options.step = s.step;
-  setup.options.t_max = s.t_max;
-  setup.dispersions = scenario_dispersions(s);
+  const CampaignSetup setup = scenario_campaign(s, gain_matrix(scenario_lqr(s)));
   const RunOutcome a = fly_run(setup, 5, 17), b = fly_run(setup, 5, 17);
   EXPECT_EQ(a.flight.stop_time, b.flight.stop_time);
   EXPECT_EQ(a.flight.final_state, b.flight.final_state);
