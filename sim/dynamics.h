@@ -28,24 +28,42 @@ StateT<Scalar> full_dynamics(const StateT<Scalar>& x, const Scalar& delta, const
   return dx;
 }
 
+/// The parts of the vehicle a solid motor makes time-varying, at one instant: thrust (N),
+/// mass (kg) and pitch inertia (kg m^2). `Param` is double, or a differentiable scalar when
+/// a planner differentiates through T(t), m(t), J(t) (sim/propulsion.h).
+template <typename Param>
+struct InstantPropulsion {
+  Param thrust;
+  Param mass;
+  Param inertia;
+};
+
+/// Averaged dynamics (eq. 35) with thrust, mass and inertia given as `p` (the rest of `v`:
+/// lever arm, gravity). Param is double or Scalar.
+template <typename Scalar, typename Param>
+StateT<Scalar> averaged_dynamics(const StateT<Scalar>& x, const InputT<Scalar>& u,
+                                 const Vehicle& v, const InstantPropulsion<Param>& p) {
+  using std::cos;
+  using std::sin;
+  const Scalar& delta_bar = u[input::kDeltaBar];
+  const Scalar mean_thrust = p.thrust + u[input::kThrustIncrement];
+  const Scalar angle = delta_bar - x[state::kTheta];
+  StateT<Scalar> dx;
+  dx[state::kPx] = x[state::kVx];
+  dx[state::kPz] = x[state::kVz];
+  dx[state::kVx] = (mean_thrust / p.mass) * sin(angle);
+  dx[state::kVz] = (mean_thrust / p.mass) * cos(angle) - v.gravity;
+  dx[state::kTheta] = x[state::kQ];
+  dx[state::kQ] = (mean_thrust * v.lever_arm / p.inertia) * sin(delta_bar);
+  return dx;
+}
+
 /// Averaged dynamics x' = f_bar(x, u) (eq. 35), u = [delta_bar (rad), dT (N)]: the full
 /// dynamics with delta -> delta_bar and T -> T + dT.
 template <typename Scalar>
 StateT<Scalar> averaged_dynamics(const StateT<Scalar>& x, const InputT<Scalar>& u,
                                  const Vehicle& v) {
-  using std::cos;
-  using std::sin;
-  const Scalar& delta_bar = u[input::kDeltaBar];
-  const Scalar mean_thrust = v.thrust + u[input::kThrustIncrement];
-  const Scalar angle = delta_bar - x[state::kTheta];
-  StateT<Scalar> dx;
-  dx[state::kPx] = x[state::kVx];
-  dx[state::kPz] = x[state::kVz];
-  dx[state::kVx] = (mean_thrust / v.mass) * sin(angle);
-  dx[state::kVz] = (mean_thrust / v.mass) * cos(angle) - v.gravity;
-  dx[state::kTheta] = x[state::kQ];
-  dx[state::kQ] = (mean_thrust * v.lever_arm / v.inertia) * sin(delta_bar);
-  return dx;
+  return averaged_dynamics(x, u, v, InstantPropulsion<double>{v.thrust, v.mass, v.inertia});
 }
 
 /// Analytic Jacobians of full_dynamics: a = df/dx (6x6), b = df/d(delta) (6).

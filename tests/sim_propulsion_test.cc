@@ -1,0 +1,90 @@
+// The installed motor (sim/propulsion.h) against the curve functions of sim/motor.h (an
+// independent, linear-scan implementation), finite differences for the rates, and the
+// closed form of the mass at burnout. Tolerances: the two implementations evaluate the same
+// piecewise-linear/quadratic formulas in a different order, so 1e-12 relative; the rates are
+// exact slopes, checked by central differences with h = 1e-6 s inside a piece (truncation
+// zero for linear thrust, O(h^2 T') for the quadratic mass, rounding ~1e-10).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/dynamics.h"
+#include "sim/propulsion.h"
+
+namespace unthrottled {
+namespace {
+
+ThrustCurve g_like() {
+  ThrustCurve c;
+  c.name = "G-LIKE";
+  c.propellant_mass = 0.0625;
+  c.loaded_mass = 0.1197;
+  c.points = {{0.035, 30.5}, {0.13, 40.7}, {1.8, 35.3}, {2.6, 24.3}, {3.8, 7.6}, {4.8, 0.0}};
+  return c;
+}
+
+Vehicle loaded_vehicle() {
+  Vehicle v = paper_vehicle();
+  v.mass = 2.9;
+  v.inertia = 0.11;
+  return v;
+}
+
+TEST(Motor, ThrustAndImpulseMatchTheCurveFunctions) {
+  const ThrustCurve c = g_like();
+  const double t_ign = 1.7;
+  const Motor motor(c, t_ign);
+  EXPECT_NEAR(motor.total_impulse(), total_impulse(c), 1e-12 * total_impulse(c));
+  EXPECT_DOUBLE_EQ(motor.burnout_time(), t_ign + burn_time(c));
+  for (double t = 0.0; t < 8.0; t += 0.0137) {
+    EXPECT_NEAR(motor.thrust(t), thrust_at(c, t - t_ign), 1e-12 * 41.0) << t;
+    EXPECT_NEAR(motor.impulse(t), impulse_at(c, t - t_ign), 1e-12 * total_impulse(c)) << t;
+  }
+  EXPECT_EQ(motor.thrust(t_ign - 1e-9), 0.0);
+  EXPECT_EQ(motor.thrust(motor.burnout_time()), 0.0);
+}
+
+TEST(Motor, MassAtBurnoutIsLoadedMinusPropellant) {
+  const Vehicle v = loaded_vehicle();
+  const Motor motor(g_like(), 0.4);
+  EXPECT_NEAR(motor.sample(v, motor.burnout_time()).mass, v.mass - 0.0625, 1e-9);
+  EXPECT_NEAR(motor.sample(v, 100.0).mass, v.mass - 0.0625, 1e-9);
+  EXPECT_EQ(motor.sample(v, 0.0).mass, v.mass);
+  EXPECT_NEAR(motor.sample(v, 2.0).mass, mass_at(g_like(), v.mass, 1.6), 1e-12);
+  const Vehicle at = motor.vehicle_at(v, 2.0);
+  EXPECT_NEAR(at.inertia, v.inertia * at.mass / v.mass, 1e-15);
+  EXPECT_EQ(Motor(g_like(), 0.4, false).vehicle_at(v, 2.0).inertia, v.inertia);
+}
+
+TEST(Motor, RatesMatchCentralDifferences) {
+  const Vehicle v = loaded_vehicle();
+  const Motor motor(g_like(), 0.4);
+  const double h = 1e-6;
+  for (double t : {0.5, 1.0, 2.9, 3.5, 4.9}) {
+    const MotorSample s = motor.sample(v, t);
+    const MotorSample lo = motor.sample(v, t - h), hi = motor.sample(v, t + h);
+    EXPECT_NEAR(s.thrust_rate, (hi.thrust - lo.thrust) / (2 * h), 1e-6) << t;
+    EXPECT_NEAR(s.mass_rate, (hi.mass - lo.mass) / (2 * h), 1e-9) << t;
+    EXPECT_NEAR(s.inertia_rate, (hi.inertia - lo.inertia) / (2 * h), 1e-9) << t;
+  }
+}
+
+TEST(Motor, RejectsAnInvalidCurve) {
+  ThrustCurve c = g_like();
+  c.points.back().thrust = 1.0;  // last thrust must be 0
+  EXPECT_THROW(Motor(c, 0.0), std::invalid_argument);
+}
+
+TEST(Motor, AveragedDynamicsWithInstantPropulsionEqualTheVehicleForm) {
+  // The InstantPropulsion overload must be the same function as the Vehicle form.
+  const Vehicle v = Motor(g_like(), 0.0).vehicle_at(loaded_vehicle(), 1.0);
+  const State x = (State() << 0.3, 5.0, -0.2, -3.0, 0.05, -0.1).finished();
+  const Input u(0.02, -1.5);
+  const State a = averaged_dynamics<double>(x, u, v);
+  const State b = averaged_dynamics<double, double>(
+      x, u, v, InstantPropulsion<double>{v.thrust, v.mass, v.inertia});
+  EXPECT_EQ((a - b).norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace unthrottled
