@@ -35,10 +35,11 @@ namespace {
 // The law's command for a loop with sin(w t) given.
 template <class Loop>
 GimbalCommand command(const Loop& loop, double t, double sin_phase, const State& body) {
-  if (!loop.tracking)  // the regulation path, kept free of interpolation
+  if (!loop.tracking && !loop.law.motor)  // the regulation path, kept free of interpolation
     return oscillatory_tvc_at_phase(loop.law, loop.law.gains, sin_phase, body, loop.reference);
   const Guidance g = guidance_at(loop.law, loop.reference, loop.tracking.get(), t);
-  return oscillatory_tvc_at_phase(loop.law, g.gains, sin_phase, body, g.reference);
+  return oscillatory_tvc_at_phase(loop.law, g.gains, sin_phase, body, g.reference,
+                                  law_thrust_at(loop.law, t));
 }
 
 // An RK4 step that evaluates sin(w t) once per distinct stage time.
@@ -65,6 +66,8 @@ typename Loop::Vector shared_phase_rk4_step(const Loop& loop, double t,
 
 FullClosedLoop::Vector FullClosedLoop::derivative_at_phase(double t, double sin_phase,
                                                            const Vector& x) const {
+  if (plant_motor)
+    return full_dynamics<double>(x, command(*this, t, sin_phase, x).delta, plant_at(t));
   return full_dynamics<double>(x, command(*this, t, sin_phase, x).delta, plant);
 }
 
@@ -84,11 +87,11 @@ FullClosedLoop::Vector FullClosedLoop::rk4_step(double t, const Vector& x, doubl
 
 FullClosedLoop::Matrix FullClosedLoop::jacobian(double t, const Vector& x) const {
   const Guidance g = guidance_at(law, reference, tracking.get(), t);
-  const GimbalCommand c =
-      oscillatory_tvc_at_phase(law, g.gains, oscillation_phase_sin(law, t), x, g.reference);
+  const GimbalCommand c = oscillatory_tvc_at_phase(law, g.gains, oscillation_phase_sin(law, t), x,
+                                                   g.reference, law_thrust_at(law, t));
   Matrix a;
   State b;
-  full_dynamics_jacobian(x, c.delta, plant, &a, &b);
+  full_dynamics_jacobian(x, c.delta, plant_at(t), &a, &b);
   return a + b * oscillatory_tvc_gradient(law, g.gains, t, c).transpose();
 }
 
@@ -101,23 +104,24 @@ ControlSample FullClosedLoop::sample(double t, const Vector& x) const {
 
 AveragedClosedLoop::Vector AveragedClosedLoop::derivative(double t, const Vector& x) const {
   const Guidance g = guidance_at(law, reference, tracking.get(), t);
-  return averaged_dynamics<double>(x, averaged_command(law, g.gains, x, g.reference), plant);
+  return averaged_dynamics<double>(x, averaged_command(law, g.gains, t, x, g.reference),
+                                   plant_at(t));
 }
 
 AveragedClosedLoop::Matrix AveragedClosedLoop::jacobian(double t, const Vector& x) const {
   const Guidance g = guidance_at(law, reference, tracking.get(), t);
-  const Input u = averaged_command(law, g.gains, x, g.reference);
+  const Input u = averaged_command(law, g.gains, t, x, g.reference);
   StateMatrix a;
   InputMatrix b;
-  averaged_dynamics_jacobian(x, u, plant, &a, &b);
-  return a + b * averaged_command_jacobian(law, g.gains, x, g.reference);
+  averaged_dynamics_jacobian(x, u, plant_at(t), &a, &b);
+  return a + b * averaged_command_jacobian(law, g.gains, t, x, g.reference);
 }
 
 ControlSample AveragedClosedLoop::sample(double t, const Vector& x) const {
   const Guidance g = guidance_at(law, reference, tracking.get(), t);
-  const Input u = averaged_command(law, g.gains, x, g.reference);
-  const double amplitude = oscillation_amplitude(u[input::kThrustIncrement], law.vehicle.thrust,
-                                                 law.thrust_factor_model);
+  const Input u = averaged_command(law, g.gains, t, x, g.reference);
+  const double amplitude = oscillation_amplitude(
+      u[input::kThrustIncrement], law_thrust_at(law, t).thrust, law.thrust_factor_model);
   return {u[input::kDeltaBar], u[input::kDeltaBar], u[input::kThrustIncrement], amplitude};
 }
 
@@ -128,7 +132,8 @@ ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double t, dou
   const State body = x.head<kStateDim>();
   const GimbalCommand c = command(*this, t, sin_phase, body);
   Vector dx;
-  dx.head<kStateDim>() = full_dynamics<double>(body, x[state::kDeltaAct], plant);
+  dx.head<kStateDim>() = plant_motor ? full_dynamics<double>(body, x[state::kDeltaAct], plant_at(t))
+                                     : full_dynamics<double>(body, x[state::kDeltaAct], plant);
   dx[state::kDeltaAct] = x[state::kDeltaActRate];
   dx[state::kDeltaActRate] =
       actuator_acceleration(actuator, c.delta, x[state::kDeltaAct], x[state::kDeltaActRate]);
@@ -152,11 +157,11 @@ ActuatorClosedLoop::Vector ActuatorClosedLoop::rk4_step(double t, const Vector& 
 ActuatorClosedLoop::Matrix ActuatorClosedLoop::jacobian(double t, const Vector& x) const {
   const State body = x.head<kStateDim>();
   const Guidance g = guidance_at(law, reference, tracking.get(), t);
-  const GimbalCommand c =
-      oscillatory_tvc_at_phase(law, g.gains, oscillation_phase_sin(law, t), body, g.reference);
+  const GimbalCommand c = oscillatory_tvc_at_phase(law, g.gains, oscillation_phase_sin(law, t),
+                                                   body, g.reference, law_thrust_at(law, t));
   StateMatrix a;
   State b;
-  full_dynamics_jacobian(body, x[state::kDeltaAct], plant, &a, &b);
+  full_dynamics_jacobian(body, x[state::kDeltaAct], plant_at(t), &a, &b);
   const double wn = actuator.natural_frequency;
   Matrix j = Matrix::Zero();
   j.topLeftCorner<kStateDim, kStateDim>() = a;

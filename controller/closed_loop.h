@@ -3,7 +3,8 @@
 // second-order gimbal actuator. Each is a system for sim/simulate.h and sim/rk4.h, with
 // the exact Jacobian of its vector field for variational equations. The law regulates to
 // `reference` with law.gains, or, when `tracking` is set, follows a planned reference with
-// a gain schedule.
+// a gain schedule. With `plant_motor` the truth thrust, mass and inertia follow a solid
+// motor (T(t), m(t), J(t); `plant` holds the loaded vehicle).
 #pragma once
 
 #include <memory>
@@ -59,6 +60,10 @@ struct FullClosedLoop {
   OscillatoryLaw law;
   Reference reference;
   std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
+  std::shared_ptr<const Motor> plant_motor = nullptr;  ///< set: truth T(t), m(t), J(t)
+
+  /// The truth vehicle at time t.
+  Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
@@ -81,6 +86,10 @@ struct AveragedClosedLoop {
   OscillatoryLaw law;
   Reference reference;
   std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
+  std::shared_ptr<const Motor> plant_motor = nullptr;  ///< set: truth T(t), m(t), J(t)
+
+  /// The truth vehicle at time t.
+  Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
@@ -99,6 +108,10 @@ struct ActuatorClosedLoop {
   Reference reference;
   Actuator actuator;
   std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
+  std::shared_ptr<const Motor> plant_motor = nullptr;  ///< set: truth T(t), m(t), J(t)
+
+  /// The truth vehicle at time t.
+  Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;

@@ -13,7 +13,8 @@ namespace unthrottled {
 
 struct FlightSetup {
   PlantModel model = PlantModel::kFull;
-  Vehicle plant;                    ///< truth vehicle
+  Vehicle plant;                    ///< truth vehicle (loaded, with a motor)
+  std::shared_ptr<const Motor> plant_motor;  ///< set: truth T(t), m(t), J(t) of a solid motor
   OscillatoryLaw law;
   Reference reference;
   std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator

@@ -29,6 +29,15 @@ double law_thrust_increment_min(const OscillatoryLaw& law) {
                               law.thrust_factor_model);
 }
 
+LawThrust law_thrust_at(const OscillatoryLaw& law, double t) {
+  if (!law.motor) {
+    return {law.vehicle.thrust, law.thrust_modulation ? law_thrust_increment_min(law) : 0.0};
+  }
+  const double thrust = law.motor->thrust(t);
+  if (!law.thrust_modulation) return {thrust, 0.0};
+  return {thrust, thrust_increment_min(thrust, law.vehicle.delta_max, law.thrust_factor_model)};
+}
+
 double oscillation_phase_sin(const OscillatoryLaw& law, double t) {
   const double cycles = t * (law.omega / (2.0 * std::numbers::pi));
   return std::sin((2.0 * std::numbers::pi) * (cycles - std::floor(cycles)));
@@ -36,7 +45,8 @@ double oscillation_phase_sin(const OscillatoryLaw& law, double t) {
 
 GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& x,
                               const Reference& ref) {
-  return oscillatory_tvc_at_phase(law, law.gains, oscillation_phase_sin(law, t), x, ref);
+  return oscillatory_tvc_at_phase(law, law.gains, oscillation_phase_sin(law, t), x, ref,
+                                  law_thrust_at(law, t));
 }
 
 State oscillatory_tvc_gradient(const OscillatoryLaw& law, const GainMatrix& K, double t,
@@ -45,15 +55,14 @@ State oscillatory_tvc_gradient(const OscillatoryLaw& law, const GainMatrix& K, d
   // de/dx = -I.
   State grad = -K.row(input::kDeltaBar).transpose();
   if (!command.thrust_increment_saturated) {
-    const double dA = oscillation_amplitude_derivative(command.thrust_increment,
-                                                       law.vehicle.thrust,
-                                                       law.thrust_factor_model);
+    const double dA = oscillation_amplitude_derivative(
+        command.thrust_increment, law_thrust_at(law, t).thrust, law.thrust_factor_model);
     grad -= (dA * oscillation_phase_sin(law, t)) * K.row(input::kThrustIncrement).transpose();
   }
   return grad;
 }
 
-Input averaged_command(const OscillatoryLaw& law, const GainMatrix& K, const State& x,
+Input averaged_command(const OscillatoryLaw& law, const GainMatrix& K, double t, const State& x,
                        const Reference& ref) {
   const State e = ref.x - x;
   const double limit = law.vehicle.delta_max;
@@ -62,11 +71,11 @@ Input averaged_command(const OscillatoryLaw& law, const GainMatrix& K, const Sta
                                    -limit, limit);
   u[input::kThrustIncrement] =
       std::clamp(ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e),
-                 law_thrust_increment_min(law), 0.0);
+                 law_thrust_at(law, t).thrust_increment_min, 0.0);
   return u;
 }
 
-GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const GainMatrix& K,
+GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const GainMatrix& K, double t,
                                      const State& x, const Reference& ref) {
   const State e = ref.x - x;
   const double limit = law.vehicle.delta_max;
@@ -74,7 +83,8 @@ GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const GainMatrix
   const double db = ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e);
   if (db < -limit || db > limit) j.row(input::kDeltaBar).setZero();
   const double dT = ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e);
-  if (dT < law_thrust_increment_min(law) || dT > 0.0) j.row(input::kThrustIncrement).setZero();
+  if (dT < law_thrust_at(law, t).thrust_increment_min || dT > 0.0)
+    j.row(input::kThrustIncrement).setZero();
   return j;
 }
 

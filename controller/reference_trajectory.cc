@@ -8,7 +8,8 @@
 namespace unthrottled {
 
 ReferenceTrajectory make_reference_trajectory(std::vector<double> t, std::vector<State> x,
-                                              std::vector<Input> u, const Vehicle& vehicle) {
+                                              std::vector<Input> u, const Vehicle& vehicle,
+                                              std::shared_ptr<const Motor> motor) {
   if (t.size() != x.size() || t.size() != u.size())
     throw std::invalid_argument("reference: t, x and u have different lengths");
   if (t.size() < 2) throw std::invalid_argument("reference: needs at least 2 samples");
@@ -21,9 +22,10 @@ ReferenceTrajectory make_reference_trajectory(std::vector<double> t, std::vector
   r.x = std::move(x);
   r.u = std::move(u);
   r.vehicle = vehicle;
+  r.motor = std::move(motor);
   r.xdot.reserve(r.t.size());
   for (std::size_t k = 0; k < r.t.size(); ++k)
-    r.xdot.push_back(averaged_dynamics<double>(r.x[k], r.u[k], vehicle));
+    r.xdot.push_back(averaged_dynamics<double>(r.x[k], r.u[k], r.vehicle_at(r.t[k])));
   return r;
 }
 
@@ -35,7 +37,7 @@ std::size_t segment_index(const std::vector<double>& t, double time) {
 
 Reference reference_at(const ReferenceTrajectory& ref, double time) {
   if (time <= ref.t.front()) return Reference{ref.x.front(), ref.u.front()};
-  if (time >= ref.t.back()) return hover_reference(ref.vehicle, ref.x.back());
+  if (time >= ref.t.back()) return hover_reference(ref.vehicle_at(time), ref.x.back());
   const std::size_t k = segment_index(ref.t, time);
   const double h = ref.t[k + 1] - ref.t[k];
   const double s = (time - ref.t[k]) / h, s2 = s * s, s3 = s2 * s;

@@ -35,14 +35,14 @@ GainSchedule time_varying_lqr(const ReferenceTrajectory& ref, const State& q_dia
     const Reference r = reference_at(ref, t);
     StateMatrix A;
     InputMatrix B;
-    averaged_dynamics_jacobian(r.x, r.u, ref.vehicle, &A, &B);
+    averaged_dynamics_jacobian(r.x, r.u, ref.vehicle_at(t), &A, &B);
     const StateMatrix dP = -(A.transpose() * P + P * A - P * B * R_inv * B.transpose() * P + Q);
     return StateMatrix(0.5 * (dP + dP.transpose()));
   };
   auto gain = [&](std::size_t k, const StateMatrix& P) {
     StateMatrix A;
     InputMatrix B;
-    averaged_dynamics_jacobian(ref.x[k], ref.u[k], ref.vehicle, &A, &B);
+    averaged_dynamics_jacobian(ref.x[k], ref.u[k], ref.vehicle_at(ref.t[k]), &A, &B);
     return GainMatrix(R_inv * B.transpose() * P);
   };
   const std::size_t n = ref.t.size();
@@ -61,7 +61,7 @@ GainSchedule time_varying_lqr(const ReferenceTrajectory& ref, const State& q_dia
     // (RK4's real stability limit is 2.8), and at least `substeps`.
     StateMatrix A;
     InputMatrix B;
-    averaged_dynamics_jacobian(ref.x[k], ref.u[k], ref.vehicle, &A, &B);
+    averaged_dynamics_jacobian(ref.x[k], ref.u[k], ref.vehicle_at(t1), &A, &B);
     const double rate = A.norm() + (B * R_inv * B.transpose() * P).norm();
     const int n_sub = std::clamp(static_cast<int>(std::ceil((t1 - t0) * rate)), substeps, 100000);
     const double h = (t0 - t1) / n_sub;  // negative
