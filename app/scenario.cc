@@ -1,9 +1,12 @@
 #include "app/scenario.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "app/errors.h"
+#include "app/motor_file.h"
 #include "app/scenario_dispersions.h"
 #include "app/scenario_planner.h"
 #include "app/yaml_reader.h"
@@ -62,7 +65,8 @@ ControllerSettings read_controller(YamlReader reader) {
 }
 
 // The vehicle's thrust bound depends on the controller's thrust-factor model (eq. 29).
-Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor) {
+// With a motor the thrust comes from the motor section (read_motor), not from here.
+Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor, bool has_motor) {
   Vehicle v;
   v.mass = reader.number("mass");
   reader.require_above("mass", v.mass, 0.0);
@@ -76,6 +80,13 @@ Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor) {
   reader.require_in_open("delta_max_deg", delta_max_deg, 0.0, 90.0);
   v.delta_max = delta_max_deg * kDeg;
   const double tw_max = max_thrust_to_weight(v.delta_max, factor);
+  if (has_motor) {
+    for (const char* key : {"thrust", "thrust_to_weight"})
+      if (reader.has(key))
+        reader.fail(key, "is not used with a motor section: the motor's curve sets the thrust");
+    reader.finish();
+    return v;
+  }
   if (reader.has("thrust") == reader.has("thrust_to_weight"))
     reader.fail("thrust_to_weight", "give exactly one of thrust (N) and thrust_to_weight");
   if (reader.has("thrust")) {
@@ -95,6 +106,34 @@ Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor) {
   }
   reader.finish();
   return v;
+}
+
+// The `motor:` section: a `.eng` file (relative to the scenario's folder), the motor's
+// name in it, the ignition time of flights without a plan, and whether J scales with m.
+// The vehicle's mass and inertia are the loaded values, motor included; its `thrust`
+// becomes the motor's average thrust, the design point of the constant (hover) LQR gains.
+Motor read_motor(YamlReader reader, Vehicle* v) {
+  const std::string file = reader.text("file");
+  std::filesystem::path path(file);
+  if (path.is_relative()) path = std::filesystem::path(reader.file()).parent_path() / path;
+  if (!std::ifstream(path)) reader.fail("file", "cannot open '" + path.string() + "'");
+  const std::string name = reader.text("name", "");
+  const ThrustCurve curve = load_motor(path.string(), name);
+  const double ignition_time = reader.number("ignition_time_s", 0.0);
+  reader.require_in_closed("ignition_time_s", ignition_time, 0.0, 1e5);
+  const bool scale_inertia = reader.boolean("scale_inertia", true);
+  if (!(v->mass > curve.propellant_mass))
+    reader.fail("file", "motor " + curve.name + " burns " + format_number(curve.propellant_mass) +
+                            " kg of propellant, more than vehicle.mass = " + format_number(v->mass) + " kg");
+  const RatioRange tw =
+      thrust_to_weight_range(curve, v->mass, v->gravity, TimeInterval{0.0, burn_time(curve)});
+  if (!(tw.max > 1.0))
+    reader.fail("file", "motor " + curve.name + " gives T/W at most " + format_number(tw.max) +
+                            " for vehicle.mass = " + format_number(v->mass) +
+                            " kg: it can never lift or brake the vehicle (needs T/W > 1)");
+  reader.finish();
+  v->thrust = average_thrust(curve);
+  return Motor(curve, ignition_time, scale_inertia);
 }
 
 Actuator read_actuator(YamlReader reader) {
@@ -173,7 +212,9 @@ Scenario load_scenario(const std::string& file) {
     top.fail("name", "must be a non-empty word without '/', '\\' or spaces (it names out/ folders)");
   s.description = top.text("description", "");
   s.controller = read_controller(top.section("controller"));
-  s.vehicle = read_vehicle(top.section("vehicle"), s.controller.thrust_factor_model);
+  s.vehicle = read_vehicle(top.section("vehicle"), s.controller.thrust_factor_model,
+                           top.has("motor"));
+  if (auto motor = top.optional_section("motor")) s.motor = read_motor(*motor, &s.vehicle);
   s.initial_state = read_state(top.section("initial_state"));
   s.setpoint = read_state(top.section("setpoint"));
   if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
@@ -181,6 +222,8 @@ Scenario load_scenario(const std::string& file) {
   if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);
   if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
   if (auto d = top.optional_section("dispersions")) s.dispersions = read_dispersions(*d, s);
+  if (s.motor && s.controller.integral_weights)
+    top.fail("controller", "integral action is not available with a motor section");
   for (PlantModel m : s.models)
     if (m == PlantModel::kActuator && !s.actuator)
       top.fail("simulation", "models lists 'actuator' but the scenario has no actuator section");

@@ -11,6 +11,7 @@
 #include "controller/closed_loop.h"
 #include "planner/plan_problem.h"
 #include "sim/actuator.h"
+#include "sim/propulsion.h"
 #include "sim/state.h"
 #include "sim/thrust_factor.h"
 #include "sim/vehicle.h"
@@ -40,7 +41,8 @@ struct Scenario {
   std::string file;  ///< path it was read from
   std::string name;
   std::string description;
-  Vehicle vehicle;
+  Vehicle vehicle;  ///< with a motor: loaded mass/inertia, thrust = the motor's average thrust
+  std::optional<Motor> motor;  ///< the `motor:` section: a solid motor sets T(t), m(t), J(t)
   ControllerSettings controller;
   State initial_state = State::Zero();
   State setpoint = State::Zero();

@@ -10,9 +10,15 @@ LqrResult scenario_lqr(const Scenario& s) {
   return hover_lqr(s.vehicle, s.controller.q_diag, s.controller.r_diag);
 }
 
+std::shared_ptr<const Motor> scenario_motor(const Scenario& s) {
+  return s.motor ? std::make_shared<const Motor>(*s.motor) : nullptr;
+}
+
 OscillatoryLaw scenario_law(const Scenario& s, const GainMatrix& gains) {
-  return make_oscillatory_law(s.vehicle, gains, s.controller.nu_hz,
-                              s.controller.thrust_factor_model);
+  OscillatoryLaw law = make_oscillatory_law(s.vehicle, gains, s.controller.nu_hz,
+                                            s.controller.thrust_factor_model);
+  law.motor = scenario_motor(s);
+  return law;
 }
 
 std::shared_ptr<const Tracking> scenario_tracking(const Scenario& s, const LqrResult& hover,
@@ -37,6 +43,7 @@ FlightSetup scenario_flight(const Scenario& s, PlantModel model, const Oscillato
   FlightSetup f;
   f.model = model;
   f.plant = s.vehicle;
+  f.plant_motor = law.motor;
   f.law = law;
   f.reference = hover_reference(s.vehicle, s.setpoint);
   f.actuator = s.actuator;
