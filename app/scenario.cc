@@ -222,6 +222,7 @@ Scenario load_scenario(const std::string& file) {
   if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);
   if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
   if (auto d = top.optional_section("dispersions")) s.dispersions = read_dispersions(*d, s);
+  if (auto w = top.optional_section("window")) s.window = read_window_settings(*w);
   if (s.motor && s.controller.integral_weights)
     top.fail("controller", "integral action is not available with a motor section");
   for (PlantModel m : s.models)

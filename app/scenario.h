@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/scenario_window.h"
 #include "campaign/dispersions.h"
 #include "controller/closed_loop.h"
 #include "planner/plan_problem.h"
@@ -54,6 +55,7 @@ struct Scenario {
   TrackingSettings tracking;
   std::optional<PlannerSettings> planner;  ///< the `planner:` section (app/scenario_planner.h)
   std::optional<Dispersions> dispersions;  ///< the `dispersions:` section (app/scenario_dispersions.h)
+  std::optional<WindowSettings> window;    ///< the `window:` section (app/scenario_window.h)
 
   double period() const { return 1.0 / controller.nu_hz; }
 };

@@ -87,14 +87,18 @@ Dispersions read_dispersions(YamlReader reader, const Scenario& s) {
   }
   d.delay_max = non_negative(reader, "delay_max_s", d.delay_max);
   if (!(d.delay_max <= 1.0)) reader.fail("delay_max_s", "= " + format_number(d.delay_max) + " must be <= 1 s");
-  if (auto t = reader.optional_section("touchdown")) {
-    d.touchdown.position_error_max = positive(*t, "position_error_max_m", d.touchdown.position_error_max);
-    d.touchdown.speed_max = positive(*t, "speed_max_m_s", d.touchdown.speed_max);
-    d.touchdown.tilt_max = positive(*t, "tilt_max_deg", d.touchdown.tilt_max / kDeg) * kDeg;
-    t->finish();
-  }
+  if (auto t = reader.optional_section("touchdown")) d.touchdown = read_touchdown_criteria(*t);
   reader.finish();
   return d;
+}
+
+TouchdownCriteria read_touchdown_criteria(YamlReader reader) {
+  TouchdownCriteria c;
+  c.position_error_max = positive(reader, "position_error_max_m", c.position_error_max);
+  c.speed_max = positive(reader, "speed_max_m_s", c.speed_max);
+  c.tilt_max = positive(reader, "tilt_max_deg", c.tilt_max / kDeg) * kDeg;
+  reader.finish();
+  return c;
 }
 
 Dispersions scenario_dispersions(const Scenario& s) {

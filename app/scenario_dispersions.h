@@ -23,6 +23,10 @@ struct Scenario;
 /// `FILE:LINE: dispersions.key: what` (exit 2).
 Dispersions read_dispersions(YamlReader reader, const Scenario& s);
 
+/// A `touchdown: {position_error_max_m, speed_max_m_s, tilt_max_deg}` mapping (each > 0,
+/// defaults in TouchdownCriteria).
+TouchdownCriteria read_touchdown_criteria(YamlReader reader);
+
 /// The scenario's dispersions, or the defaults (model as above) when it has no section.
 Dispersions scenario_dispersions(const Scenario& s);
 
