@@ -23,6 +23,8 @@ find_package(PkgConfig REQUIRED)
 
 add_subdirectory(sim)
 add_subdirectory(controller)
+# Work items over MPI ranks and threads (find_package(MPI COMPONENTS C) inside).
+add_subdirectory(parallel)
 # Optional modules are added when present, so each can land on its own;
 # UNTHROTTLED_SKIP_MODULES leaves some out (e.g. while one is being written).
 set(UNTHROTTLED_SKIP_MODULES "" CACHE STRING "Modules not to build (analysis;planner;campaign)")

@@ -6,15 +6,16 @@ if(NOT TARGET analysis)
 endif()
 if(NOT TARGET campaign)
   list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_montecarlo.cc
-       ${CMAKE_CURRENT_SOURCE_DIR}/cmd_tune.cc)
+       ${CMAKE_CURRENT_SOURCE_DIR}/cmd_tune.cc ${CMAKE_CURRENT_SOURCE_DIR}/cmd_window.cc)
 endif()
 if(NOT TARGET planner)
   list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_plan.cc
-       ${CMAKE_CURRENT_SOURCE_DIR}/plan_run.cc ${CMAKE_CURRENT_SOURCE_DIR}/cmd_fly.cc)
+       ${CMAKE_CURRENT_SOURCE_DIR}/plan_run.cc ${CMAKE_CURRENT_SOURCE_DIR}/cmd_fly.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/cmd_window.cc)
 endif()
 # Everything but main() is a library so tests can drive the commands in-process.
 add_library(app_lib OBJECT ${APP_SOURCES})
-target_link_libraries(app_lib PUBLIC controller sim yaml-cpp CLI11::CLI11
+target_link_libraries(app_lib PUBLIC controller sim parallel yaml-cpp CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 foreach(module analysis planner campaign)
   if(TARGET ${module})

@@ -3,17 +3,20 @@
 // `dispersions:` section (app/scenario_dispersions.h); the law keeps the nominal vehicle.
 // With a planner section the landing is planned once and every run flies that reference.
 // Writes DIR/runs.csv (draws and outcome per run) and DIR/summary.json; the bytes depend
-// only on the scenario, N and the seed, not on --threads.
+// only on the scenario, N and the seed, not on --threads or the number of MPI ranks (runs
+// are parallel::run_items items; chunks are committed to DIR/chunks, --resume DIR goes on).
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
-#include <mutex>
 #include <numbers>
 #include <string>
 
 #include "app/commands.h"
+#include "app/distributed_command.h"
 #include "app/errors.h"
 #include "app/output.h"
 #include "app/plan_run.h"
@@ -21,6 +24,8 @@
 #include "app/scenario_dispersions.h"
 #include "app/setup.h"
 #include "campaign/monte_carlo.h"
+#include "parallel/item_runner.h"
+#include "parallel/record.h"
 
 namespace unthrottled {
 namespace {
@@ -33,45 +38,84 @@ struct MonteCarloOptions {
   std::uint64_t seed = 1;
   int threads = 0;
   bool json = false;
+  std::string resume;   ///< output directory of the campaign to continue
+  bool progress = false;
+  std::int64_t chunk = 0;
 };
 
 nlohmann::ordered_json optional_number(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
-std::string runs_csv(const std::vector<RunOutcome>& outcomes) {
-  std::string csv =
-      "run,thrust_scale,mass_scale,inertia_scale,lever_arm_scale,px0,pz0,vx0,vz0,theta0_deg,"
-      "q0_deg_s,actuator_wn_rad_s,actuator_damping,misalignment_deg,wind_x_n,wind_z_n,delay_s,"
-      "stop_reason,stop_time_s,px,pz,vx,vz,theta_deg,position_error_m,speed_m_s,tilt_deg,"
-      "max_tilt_deg,success\n";
-  for (const RunOutcome& o : outcomes) {
-    const RunDraw& d = o.draw;
-    const State& x = o.flight.final_state;
-    auto add = [&csv](double v) { csv += number_text(v) + ","; };
-    csv += std::to_string(o.run) + ",";
-    add(d.thrust_scale);
-    add(d.mass_scale);
-    add(d.inertia_scale);
-    add(d.lever_arm_scale);
-    for (int i = 0; i < kStateDim; ++i)
-      add(i >= state::kTheta ? d.initial_state[i] * kRadToDeg : d.initial_state[i]);
-    add(d.actuator_natural_frequency);
-    add(d.actuator_damping);
-    add(d.misalignment * kRadToDeg);
-    add(d.wind_force[0]);
-    add(d.wind_force[1]);
-    add(d.delay);
-    csv += std::string(to_string(o.flight.stop_reason)) + ",";
-    add(o.flight.stop_time);
-    for (int i = 0; i < state::kQ; ++i) add(i == state::kTheta ? x[i] * kRadToDeg : x[i]);
-    add(o.position_error);
-    add(o.speed);
-    add(o.tilt * kRadToDeg);
-    add(o.flight.max_tilt * kRadToDeg);
-    csv += o.success ? "1\n" : "0\n";
-  }
+constexpr const char* kRunsHeader =
+    "run,thrust_scale,mass_scale,inertia_scale,lever_arm_scale,px0,pz0,vx0,vz0,theta0_deg,"
+    "q0_deg_s,actuator_wn_rad_s,actuator_damping,misalignment_deg,wind_x_n,wind_z_n,delay_s,"
+    "stop_reason,stop_time_s,px,pz,vx,vz,theta_deg,position_error_m,speed_m_s,tilt_deg,"
+    "max_tilt_deg,success\n";
+
+// One line of runs.csv: the run's draws and outcome.
+std::string runs_row(const RunOutcome& o) {
+  std::string csv;
+  const RunDraw& d = o.draw;
+  const State& x = o.flight.final_state;
+  auto add = [&csv](double v) { csv += number_text(v) + ","; };
+  csv += std::to_string(o.run) + ",";
+  add(d.thrust_scale);
+  add(d.mass_scale);
+  add(d.inertia_scale);
+  add(d.lever_arm_scale);
+  for (int i = 0; i < kStateDim; ++i)
+    add(i >= state::kTheta ? d.initial_state[i] * kRadToDeg : d.initial_state[i]);
+  add(d.actuator_natural_frequency);
+  add(d.actuator_damping);
+  add(d.misalignment * kRadToDeg);
+  add(d.wind_force[0]);
+  add(d.wind_force[1]);
+  add(d.delay);
+  csv += std::string(to_string(o.flight.stop_reason)) + ",";
+  add(o.flight.stop_time);
+  for (int i = 0; i < state::kQ; ++i) add(i == state::kTheta ? x[i] * kRadToDeg : x[i]);
+  add(o.position_error);
+  add(o.speed);
+  add(o.tilt * kRadToDeg);
+  add(o.flight.max_tilt * kRadToDeg);
+  csv += o.success ? "1\n" : "0\n";
   return csv;
+}
+
+// A run's record: its runs.csv line and, bit for bit, what the summary needs.
+std::string run_record(const RunOutcome& o) {
+  parallel::RecordWriter w;
+  w.text(runs_row(o)).i64(static_cast<int>(o.flight.stop_reason)).f64(o.position_error);
+  w.f64(o.speed).f64(o.flight.max_tilt).boolean(o.success);
+  return w.take();
+}
+
+// Streams runs.csv through a temporary file and a rename (the campaign may not fit in memory).
+CampaignSummary write_runs(const parallel::Records& records, const std::string& path) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  CampaignTally tally;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << kRunsHeader;
+    records.for_each([&](std::int64_t, std::string_view record) {
+      parallel::RecordReader r(record);
+      const std::string_view row = r.text();
+      out.write(row.data(), static_cast<std::streamsize>(row.size()));
+      const auto stop = static_cast<StopReason>(r.i64());
+      const double position_error = r.f64(), speed = r.f64(), max_tilt = r.f64();
+      tally.add(stop, position_error, speed, max_tilt, r.boolean());
+    });
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(tmp);
+      throw CliError(path + ": cannot write output file");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw CliError(path + ": cannot rename temporary file: " + ec.message());
+  return tally.summary();
 }
 
 nlohmann::ordered_json summary_json(const Scenario& s, const CampaignSetup& setup,
@@ -109,8 +153,11 @@ nlohmann::ordered_json summary_json(const Scenario& s, const CampaignSetup& setu
 void run_montecarlo(const MonteCarloOptions& o) {
   if (o.runs < 1 || o.runs > 10000000) throw CliError("--runs: must be in [1, 1e7], got " + std::to_string(o.runs));
   if (o.threads < 0) throw CliError("--threads: must be >= 0 (0: all cores)");
+  if (o.chunk < 0) throw CliError("--chunk: must be >= 0 (0: runs / 100 within [1, 1000])");
+  if (!o.resume.empty() && !o.out.empty() && o.out != o.resume)
+    throw CliError("--resume " + o.resume + ": the campaign's output directory; --out must be the same or left out");
   const Scenario s = load_scenario(o.scenario);
-  const std::string dir = o.out.empty() ? "out/" + s.name + "/montecarlo" : o.out;
+  const std::string dir = !o.resume.empty() ? o.resume : o.out.empty() ? "out/" + s.name + "/montecarlo" : o.out;
   const LqrResult hover = scenario_lqr(s);
   CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
   if (s.planner) {
@@ -120,27 +167,24 @@ void run_montecarlo(const MonteCarloOptions& o) {
     setup.target_px = s.planner->target_px;
   }
 
-  const bool bar = isatty(STDERR_FILENO) != 0;
-  std::mutex print;
-  int shown = -1;
-  auto progress = [&](int done) {
-    if (!bar) return;
-    const int percent = static_cast<int>(100LL * done / o.runs);
-    std::lock_guard lock(print);
-    if (percent == shown) return;
-    shown = percent;
-    const int width = 40, filled = width * percent / 100;
-    std::fprintf(stderr, "\r[%s%s] %3d%% %d/%d", std::string(filled, '#').c_str(),
-                 std::string(width - filled, '.').c_str(), percent, done, o.runs);
-    if (done == o.runs) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  };
-  const std::vector<RunOutcome> outcomes = run_campaign(setup, o.seed, o.runs, o.threads, progress);
-  const CampaignSummary c = summarize(outcomes);
-  const nlohmann::ordered_json j = summary_json(s, setup, o.seed, static_cast<bool>(s.planner), c);
+  parallel::ItemJob job;
+  job.name = "montecarlo";
+  job.items = o.runs;
+  job.identity = {{"scenario", parallel::file_hash(o.scenario)}, {"seed", std::to_string(o.seed)}};
+  job.run = [&](std::int64_t run) { return run_record(fly_run(setup, o.seed, static_cast<int>(run))); };
+  parallel::RunOptions run;
+  run.threads = o.threads;
+  run.chunk_items = o.chunk;
+  run.checkpoint_dir = dir;
+  run.resume = !o.resume.empty();
+  run.progress = o.progress;
+  const std::optional<parallel::Records> records = parallel::run_items(job, run);
+  if (!records) return;  // rank 0 writes the files
   make_directories(dir);
-  write_file_atomic(dir + "/runs.csv", runs_csv(outcomes));
+  const CampaignSummary c = write_runs(*records, dir + "/runs.csv");
+  const nlohmann::ordered_json j = summary_json(s, setup, o.seed, static_cast<bool>(s.planner), c);
   write_file_atomic(dir + "/summary.json", json_text(j));
+  records->discard();
   if (o.json) {
     std::cout << json_text(j);
     return;
@@ -168,7 +212,10 @@ const CommandRegistration kMonteCarlo(80, [](CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it");
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/montecarlo)");
   cmd->add_flag("--json", o->json, "Print summary.json instead of the text report");
-  cmd->callback([o] { run_montecarlo(*o); });
+  cmd->add_option("--resume", o->resume, "Continue the interrupted campaign whose output directory is DIR");
+  cmd->add_option("--chunk", o->chunk, "Runs per committed chunk (0: runs / 100 within [1, 1000])");
+  cmd->add_flag("--progress", o->progress, "Progress lines on stderr even when it is not a terminal");
+  cmd->callback([o] { run_distributed([&] { run_montecarlo(*o); }); });
 });
 
 }  // namespace

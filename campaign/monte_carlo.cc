@@ -102,29 +102,36 @@ double percentile(std::vector<double> values, double p) {
   return values[lo] + (rank - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
-CampaignSummary summarize(const std::vector<RunOutcome>& outcomes) {
-  CampaignSummary s;
-  s.runs = static_cast<int>(outcomes.size());
-  std::vector<double> position, speed, tilt;
-  for (const RunOutcome& o : outcomes) {
-    if (o.flight.stop_reason == StopReason::kTouchdown) {
-      ++s.touchdowns;
-      position.push_back(o.position_error);
-      speed.push_back(o.speed);
-    }
-    if (o.flight.stop_reason == StopReason::kDiverged) ++s.diverged;
-    s.successes += o.success;
-    s.max_tilt = std::max(s.max_tilt, o.flight.max_tilt);
-    tilt.push_back(o.flight.max_tilt);
+void CampaignTally::add(StopReason stop, double position_error, double speed, double max_tilt,
+                        bool success) {
+  ++s_.runs;
+  if (stop == StopReason::kTouchdown) {
+    ++s_.touchdowns;
+    position_.push_back(position_error);
+    speed_.push_back(speed);
   }
+  if (stop == StopReason::kDiverged) ++s_.diverged;
+  s_.successes += success;
+  s_.max_tilt = std::max(s_.max_tilt, max_tilt);
+  tilt_.push_back(max_tilt);
+}
+
+CampaignSummary CampaignTally::summary() const {
+  CampaignSummary s = s_;
   s.success_rate = s.runs > 0 ? static_cast<double>(s.successes) / s.runs : 0.0;
   const double levels[3] = {50.0, 95.0, 99.0};
   for (int i = 0; i < 3; ++i) {
-    s.position_error_p[i] = percentile(position, levels[i]);
-    s.speed_p[i] = percentile(speed, levels[i]);
+    s.position_error_p[i] = percentile(position_, levels[i]);
+    s.speed_p[i] = percentile(speed_, levels[i]);
   }
-  s.max_tilt_p99 = percentile(tilt, 99.0);
+  s.max_tilt_p99 = percentile(tilt_, 99.0);
   return s;
+}
+
+CampaignSummary summarize(const std::vector<RunOutcome>& outcomes) {
+  CampaignTally tally;
+  for (const RunOutcome& o : outcomes) tally.add(o);
+  return tally.summary();
 }
 
 }  // namespace unthrottled

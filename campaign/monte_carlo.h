@@ -83,4 +83,19 @@ struct CampaignSummary {
 
 CampaignSummary summarize(const std::vector<RunOutcome>& outcomes);
 
+/// The same summary built one run at a time (a campaign too large to hold its outcomes):
+/// add every run, in any order, then summary() equals summarize() of all of them.
+class CampaignTally {
+ public:
+  void add(StopReason stop, double position_error, double speed, double max_tilt, bool success);
+  void add(const RunOutcome& o) {
+    add(o.flight.stop_reason, o.position_error, o.speed, o.flight.max_tilt, o.success);
+  }
+  CampaignSummary summary() const;
+
+ private:
+  CampaignSummary s_;
+  std::vector<double> position_, speed_, tilt_;
+};
+
 }  // namespace unthrottled

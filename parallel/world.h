@@ -1,0 +1,36 @@
+// The MPI world of one run of the program. The same binary runs plainly (one process, no
+// MPI call at all) or as one rank of a job started by mpirun or srun, detected from the
+// launcher's environment. Rank 0 is the root: it alone prints and writes files.
+#pragma once
+
+#include <string>
+
+namespace unthrottled::parallel {
+
+/// True when a launcher (mpirun, srun) started this process as an MPI rank: one of
+/// OMPI_COMM_WORLD_SIZE, PMIX_RANK, PMI_RANK or PMI_SIZE is set. UNTHROTTLED_MPI=0 or 1
+/// overrides the detection.
+bool launched_as_rank();
+
+/// Initializes MPI once (MPI_THREAD_FUNNELED: only the main thread communicates) when
+/// launched as a rank, and registers MPI_Finalize at exit; does nothing in a plain run.
+void init_world();
+
+/// This process's rank (0 in a plain run) and the number of ranks (1 in a plain run).
+int world_rank();
+int world_size();
+inline bool is_root() { return world_rank() == 0; }
+/// True when MPI is initialized with more than one rank.
+inline bool distributed() { return world_size() > 1; }
+
+/// The CPUs this process may run on (its affinity mask: a rank bound to one core sees 1).
+int usable_cpus();
+
+/// Kills the whole job with exit code `code` (MPI_Abort), after flushing stdout and stderr;
+/// in a plain run std::exit(code).
+[[noreturn]] void abort_job(int code);
+
+/// Ends this rank quietly with `code` (MPI_Finalize through exit handlers, then exit).
+[[noreturn]] void exit_rank(int code);
+
+}  // namespace unthrottled::parallel
