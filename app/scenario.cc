@@ -1,5 +1,6 @@
 #include "app/scenario.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -118,7 +119,21 @@ Motor read_motor(YamlReader reader, Vehicle* v) {
   if (path.is_relative()) path = std::filesystem::path(reader.file()).parent_path() / path;
   if (!std::ifstream(path)) reader.fail("file", "cannot open '" + path.string() + "'");
   const std::string name = reader.text("name", "");
-  const ThrustCurve curve = load_motor(path.string(), name);
+  // A malformed .eng is reported at its own file and line; an unknown name here.
+  const std::vector<ThrustCurve> motors = read_motor_file(path.string());
+  auto lower = [](std::string w) {
+    for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return w;
+  };
+  const ThrustCurve* found = name.empty() ? &motors.front() : nullptr;
+  std::string names;
+  for (const ThrustCurve& m : motors) {
+    if (!found && lower(m.name) == lower(name)) found = &m;
+    names += (names.empty() ? "" : ", ") + m.name;
+  }
+  if (!found)
+    reader.fail("name", "no motor named '" + name + "' in " + path.string() + " (it has: " + names + ")");
+  const ThrustCurve curve = *found;
   const double ignition_time = reader.number("ignition_time_s", 0.0);
   reader.require_in_closed("ignition_time_s", ignition_time, 0.0, 1e5);
   const bool scale_inertia = reader.boolean("scale_inertia", true);
