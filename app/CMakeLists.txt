@@ -2,7 +2,8 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 # A module's commands are built only with the module (see UNTHROTTLED_SKIP_MODULES).
 if(NOT TARGET analysis)
-  list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_analysis.cc)
+  list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_analysis.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/floquet_record.cc)
 endif()
 if(NOT TARGET campaign)
   list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_montecarlo.cc

@@ -1,7 +1,9 @@
 // The analysis commands: `floquet` (multipliers of the hover periodic orbit, one frequency
 // or a parallel sweep, paper Sec. 3.3, Fig. 9-11) and `controllability` (Kalman and
-// Lie-bracket ranks of the extended system, Sec. 2.2).
+// Lie-bracket ranks of the extended system, Sec. 2.2). The sweep's frequencies are
+// parallel::run_items items: threads, and MPI ranks under mpirun or srun.
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -13,11 +15,14 @@
 #include "analysis/controllability.h"
 #include "analysis/floquet.h"
 #include "app/commands.h"
+#include "app/distributed_command.h"
+#include "app/floquet_record.h"
 #include "controller/integral_action.h"
 #include "app/errors.h"
 #include "app/output.h"
 #include "app/scenario.h"
 #include "app/setup.h"
+#include "parallel/item_runner.h"
 
 namespace unthrottled {
 namespace {
@@ -230,7 +235,25 @@ void run_floquet(const FloquetCliOptions& o) {
   }
 
   const std::vector<double> nu = parse_sweep(o.sweep);
-  const std::vector<FloquetResult> results = floquet_sweep(setup, nu, options, o.threads);
+  parallel::ItemJob job;
+  job.name = "floquet";
+  job.items = static_cast<std::int64_t>(nu.size());
+  job.identity = {{"scenario", parallel::file_hash(o.scenario)}, {"sweep", o.sweep},
+                  {"model", o.model}, {"method", o.method}, {"orbit", o.orbit}};
+  job.run = [&](std::int64_t i) {  // as floquet_sweep does it
+    FlightSetup at = setup;
+    at.law.omega = 2.0 * std::numbers::pi * nu[static_cast<std::size_t>(i)];
+    FloquetResult r = floquet_analysis(at, options);
+    r.nu_hz = nu[static_cast<std::size_t>(i)];
+    return floquet_record(r);
+  };
+  parallel::RunOptions run;
+  run.threads = o.threads;
+  const std::optional<parallel::Records> records = parallel::run_items(job, run);
+  if (!records) return;  // rank 0 reports
+  std::vector<FloquetResult> results;
+  results.reserve(nu.size());
+  records->for_each([&](std::int64_t, std::string_view r) { results.push_back(floquet_from_record(r)); });
   if (!o.out.empty()) write_file_atomic(o.out, sweep_csv(results));
   double lowest = std::numeric_limits<double>::quiet_NaN();
   for (const auto& r : results)
@@ -369,7 +392,7 @@ const CommandRegistration kFloquet(30, [](CLI::App& app) {
   cmd->add_option("--threads", o->threads, "With --sweep: worker threads (default 0: all cores)");
   cmd->callback([o, nu] {
     o->nu_given = nu->count() > 0;
-    run_floquet(*o);
+    run_distributed([&] { run_floquet(*o); });
   });
 });
 
