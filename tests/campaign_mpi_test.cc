@@ -1,0 +1,214 @@
+// Campaigns under mpirun (issue 8): Monte Carlo and a Floquet sweep give the same bytes for
+// -n 1, 2, 3 (any --threads) as the plain single-thread run; a campaign stopped by SIGTERM
+// part-way (plain, and every rank of an MPI job) resumes to the same files with no chunk
+// lost or counted twice; a failing rank ends the job non-zero with its message, no hang.
+// Every mpirun is bounded by `timeout`, so a hang fails the test instead of blocking CI.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+
+const std::string kBinary = UNTHROTTLED_BINARY;
+const std::string kDispersed = "scenarios/paper_landing_dispersed.yaml";
+
+std::string scratch(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / ("unthrottled_mpi_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string mpirun(int ranks) {
+  return "timeout -k 5 120 mpirun --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " ";
+}
+
+// Runs a shell command from the source directory, capturing stdout and stderr.
+CommandResult run(const std::string& command) {
+  CommandResult r;
+  FILE* pipe = popen(("cd '" UNTHROTTLED_SOURCE_DIR "' && " + command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+int chunk_files(const std::string& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir + "/chunks", ec))
+    n += e.path().filename().string().rfind("chunk_", 0) == 0 &&
+         e.path().filename().string().find(".tmp.") == std::string::npos;
+  return n;
+}
+
+// Starts `command` (exec'd by sh, so the pid is the command's), waits until DIR holds
+// `chunks` chunk files, sends SIGTERM to it (or to its children: the ranks of mpirun) and
+// returns its exit status; its output goes to `log`.
+int stop_after_chunks(const std::string& command, const std::string& dir, int chunks, bool children,
+                      const std::string& log) {
+  const std::string shell = "cd '" UNTHROTTLED_SOURCE_DIR "' && exec " + command + " > '" + log + "' 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", shell.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int status = 0;
+  while (chunk_files(dir) < chunks && std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return -2;  // ended before it could be stopped
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (children) {
+    std::ifstream list("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+    for (pid_t child; list >> child;) kill(child, SIGTERM);
+  } else {
+    kill(pid, SIGTERM);
+  }
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+TEST(CampaignMpi, MonteCarloSameBytesForAnyRankAndThreadCount) {
+  const std::string dir = scratch("montecarlo");
+  const std::string args = " montecarlo " + kDispersed + " --runs 240 --seed 3 --chunk 16 --out ";
+  const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const std::string csv = read_text(dir + "/plain/runs.csv");
+  const std::string summary = read_text(dir + "/plain/summary.json");
+  ASSERT_NE(csv.find("\n239,"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir + "/plain/chunks"));  // removed once the files are in place
+  for (int ranks : {1, 2, 3}) {
+    const std::string out = dir + "/n" + std::to_string(ranks);
+    const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --threads " +
+                                std::to_string(ranks == 3 ? 2 : 1));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(read_text(out + "/runs.csv"), csv) << ranks << " ranks";
+    EXPECT_EQ(read_text(out + "/summary.json"), summary) << ranks << " ranks";
+    EXPECT_EQ(r.output, plain.output.substr(0, plain.output.find("-> ")) + "-> " + out +
+                            " (runs.csv, summary.json)\n")
+        << "rank 0 alone reports";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
+  const std::string dir = scratch("sweep");
+  const std::string args = " floquet scenarios/paper_landing.yaml --sweep 0.5:3:0.25 --json --out ";
+  const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain.csv --threads 1");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const std::string csv = read_text(dir + "/plain.csv");
+  ASSERT_NE(csv.find("\n3,1,"), std::string::npos) << csv;
+  for (int ranks : {1, 2, 3}) {
+    const std::string out = dir + "/n" + std::to_string(ranks) + ".csv";
+    const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(read_text(out), csv) << ranks << " ranks";
+    EXPECT_EQ(r.output, plain.output) << ranks << " ranks";
+  }
+  fs::remove_all(dir);
+}
+
+// Kills a campaign after a few chunks, resumes it, compares with the uninterrupted files.
+void stop_and_resume(const std::string& name, const std::string& launcher, bool children,
+                     const std::string& resume_launcher) {
+  const std::string dir = scratch(name);
+  const std::string args = " montecarlo " + kDispersed + " --runs 3000 --seed 5 --chunk 50 ";
+  const CommandResult whole = run("'" + kBinary + "'" + args + "--out " + dir + "/whole --threads 2");
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const std::string out = dir + "/stopped";
+  const int code = stop_after_chunks(launcher + "'" + kBinary + "'" + args + "--threads 1 --out " + out,
+                                     out, 3, children, dir + "/stopped.log");
+  const std::string log = read_text(dir + "/stopped.log");
+  ASSERT_NE(code, 0) << log;
+  ASSERT_NE(code, -2) << "finished before SIGTERM: " << log;
+  if (!children) EXPECT_EQ(code, 128 + SIGTERM) << log;
+  const int committed = chunk_files(out);
+  EXPECT_GE(committed, 3);
+  EXPECT_LT(committed, 60) << "stopped part-way";
+  EXPECT_NE(log.find("stopped by SIGTERM after committing " + std::to_string(50 * committed) +
+                     " of 3000 items; continue with --resume " + out),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(out + "/runs.csv"));
+  const CommandResult resumed = run(resume_launcher + "'" + kBinary + "'" + args + "--resume " + out);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(read_text(out + "/runs.csv"), read_text(dir + "/whole/runs.csv"));
+  EXPECT_EQ(read_text(out + "/summary.json"), read_text(dir + "/whole/summary.json"));
+  EXPECT_FALSE(fs::exists(out + "/chunks"));
+  fs::remove_all(dir);
+}
+
+TEST(CampaignMpi, PlainRunStoppedBySigtermResumesToTheSameFiles) {
+  stop_and_resume("stop_plain", "", false, mpirun(2));
+}
+
+TEST(CampaignMpi, RanksStoppedBySigtermResumeToTheSameFiles) {
+  stop_and_resume("stop_ranks", mpirun(2), true, mpirun(3));
+}
+
+TEST(CampaignMpi, ResumeRefusesAnotherCampaign) {
+  const std::string dir = scratch("refuse");
+  fs::create_directories(dir + "/chunks");
+  std::ofstream(dir + "/chunks/manifest.json")
+      << R"({"format": 1, "job": "montecarlo", "fields": {"scenario": "0123456789abcdef", "seed": "1"},)"
+      << R"( "items": 100, "chunk_items": 10})" << "\n";
+  const CommandResult r =
+      run(mpirun(2) + "'" + kBinary + "' montecarlo " + kDispersed + " --runs 100 --resume " + dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unthrottled: --resume " + dir + ": the campaign there has scenario "
+                          "0123456789abcdef"),
+            std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(CampaignMpi, FailingRankEndsTheJobWithItsMessage) {
+  const std::string dir = scratch("failing");
+  const auto t0 = std::chrono::steady_clock::now();
+  const CommandResult r = run(mpirun(1) + "'" + kBinary + "' montecarlo " + kDispersed +
+                              " --runs 200 --out " + dir + " : -n 1 '" + kBinary +
+                              "' montecarlo " + dir + "/missing.yaml --runs 200 --out " + dir);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.exit_code, 124) << "timed out: " << r.output;
+  EXPECT_NE(r.output.find("unthrottled: rank 1 of 2: " + dir + "/missing.yaml"), std::string::npos)
+      << r.output;
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60));
+  EXPECT_FALSE(fs::exists(dir + "/runs.csv"));
+  // Ranks given different campaigns (another seed) are refused by every rank alike.
+  const CommandResult mixed = run(mpirun(1) + "'" + kBinary + "' montecarlo " + kDispersed +
+                                  " --runs 200 --out " + dir + " : -n 1 '" + kBinary + "' montecarlo " +
+                                  kDispersed + " --runs 200 --seed 9 --out " + dir);
+  EXPECT_NE(mixed.exit_code, 0) << mixed.output;
+  EXPECT_NE(mixed.output.find("rank 1 runs another campaign than rank 0"), std::string::npos)
+      << mixed.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace unthrottled
