@@ -73,6 +73,9 @@ Dispersions read_dispersions(YamlReader reader, const Scenario& s) {
                                                 d.actuator_natural_frequency_scale, cut);
   d.actuator_damping_scale =
       relative(reader, "actuator_damping_scale", d.actuator_damping_scale, cut);
+  d.motor_thrust_scale = relative(reader, "motor_thrust_scale", d.motor_thrust_scale, cut);
+  d.burn_time_stretch = relative(reader, "burn_time_stretch", d.burn_time_stretch, cut);
+  d.ignition_delay = non_negative(reader, "ignition_delay_s", d.ignition_delay);
   if (auto x = reader.optional_section("initial_state"))
     d.initial_state = read_spreads(*x, d.initial_state);
   if (auto x = reader.optional_section("sensor_noise"))

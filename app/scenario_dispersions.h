@@ -8,6 +8,8 @@
 //   initial_state: {px, pz, vx, vz, theta_deg, q_deg_s}           absolute 1-sigma (>= 0)
 //   sensor_noise:  {px, pz, vx, vz, theta_deg, q_deg_s}           1-sigma per control step
 //   misalignment_deg, wind_force_n: [x, z], delay_max_s            (>= 0)
+//   motor_thrust_scale, burn_time_stretch  relative 1-sigma; ignition_delay_s  1-sigma, s
+//                                          (a solid motor's, used with a motor section)
 //   touchdown: {position_error_max_m, speed_max_m_s, tilt_max_deg}  (> 0)
 #pragma once
 

@@ -11,12 +11,14 @@ namespace unthrottled {
 HeldCommand DispersedClosedLoop::command(double t, const State& measured) const {
   const Guidance g = guidance_at(law, reference, tracking.get(), t);
   // At sin(w t) = 0 the law returns A and delta_sf without the oscillation.
-  const GimbalCommand c = oscillatory_tvc_at_phase(law, g.gains, 0.0, measured, g.reference);
+  const GimbalCommand c = oscillatory_tvc_at_phase(law, g.gains, 0.0, measured, g.reference,
+                                                   law_thrust_at(law, t));
   return HeldCommand{c.amplitude, c.delta_bar};
 }
 
 DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double sin_phase, const Vector& x,
-                                                            const HeldCommand& c) const {
+                                                            const HeldCommand& c,
+                                                            const Vehicle& plant_now) const {
   const double limit = law.vehicle.delta_max;
   const double delta_cmd = std::clamp(c.amplitude * sin_phase + c.delta_bar, -limit, limit);
   const State body = x.head<kStateDim>();
@@ -32,9 +34,9 @@ DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double sin_phase, co
     dx[state::kDeltaAct] = 0.0;
     dx[state::kDeltaActRate] = 0.0;
   }
-  dx.head<kStateDim>() = full_dynamics<double>(body, delta_body, plant);
-  dx[state::kVx] += wind_force[0] / plant.mass;
-  dx[state::kVz] += wind_force[1] / plant.mass;
+  dx.head<kStateDim>() = full_dynamics<double>(body, delta_body, plant_now);
+  dx[state::kVx] += wind_force[0] / plant_now.mass;
+  dx[state::kVz] += wind_force[1] / plant_now.mass;
   return dx;
 }
 
@@ -43,10 +45,17 @@ DispersedClosedLoop::Vector DispersedClosedLoop::step(double t, const Vector& x,
   const double s0 = oscillation_phase_sin(law, t);
   const double s_mid = oscillation_phase_sin(law, t + 0.5 * h);
   const double s_end = oscillation_phase_sin(law, t + h);
-  const Vector k1 = derivative(s0, x, c);
+  if (!plant_motor) {
+    const Vector k1 = derivative(s0, x, c, plant);
+    return rk4_combine(
+        x, h, k1, [&](const Vector& y) { return derivative(s_mid, y, c, plant); },
+        [&](const Vector& y) { return derivative(s_end, y, c, plant); });
+  }
+  const Vehicle v0 = plant_at(t), v_mid = plant_at(t + 0.5 * h), v_end = plant_at(t + h);
+  const Vector k1 = derivative(s0, x, c, v0);
   return rk4_combine(
-      x, h, k1, [&](const Vector& y) { return derivative(s_mid, y, c); },
-      [&](const Vector& y) { return derivative(s_end, y, c); });
+      x, h, k1, [&](const Vector& y) { return derivative(s_mid, y, c, v_mid); },
+      [&](const Vector& y) { return derivative(s_end, y, c, v_end); });
 }
 
 DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
@@ -92,8 +101,9 @@ DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
     if (options.stop_at_touchdown && x[state::kPz] > 0.0 && x_next[state::kPz] <= 0.0) {
       // Root of the step's cubic Hermite interpolant of pz, by bisection-safeguarded
       // secant iterations; end derivatives under the same held command.
-      const Vector f0 = loop.derivative(oscillation_phase_sin(loop.law, t), x, c);
-      const Vector f1 = loop.derivative(oscillation_phase_sin(loop.law, t_next), x_next, c);
+      const Vector f0 = loop.derivative(oscillation_phase_sin(loop.law, t), x, c, loop.plant_at(t));
+      const Vector f1 = loop.derivative(oscillation_phase_sin(loop.law, t_next), x_next, c,
+                                        loop.plant_at(t_next));
       double lo = 0.0, hi = 1.0;
       double s = x[state::kPz] / (x[state::kPz] - x_next[state::kPz]);
       for (int i = 0; i < 60 && hi - lo > 1e-13; ++i) {

@@ -38,11 +38,15 @@ struct DispersedClosedLoop {
   std::optional<Actuator> actuator;          ///< truth actuator; empty: ideal gimbal
   double misalignment = 0.0;                 ///< rad, added to the commanded angle
   Eigen::Vector2d wind_force = Eigen::Vector2d::Zero();  ///< N along x, z
+  std::shared_ptr<const Motor> plant_motor;  ///< set: truth T(t), m(t), J(t) of a solid motor
 
+  /// The truth vehicle at time t.
+  Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
   /// The law's held command from the measured state at sample time t.
   HeldCommand command(double t, const State& measured) const;
-  /// x' at t with sin(w t) given, under the held command.
-  Vector derivative(double sin_phase, const Vector& x, const HeldCommand& c) const;
+  /// x' with sin(w t) given, under the held command, for the truth vehicle plant_at(t).
+  Vector derivative(double sin_phase, const Vector& x, const HeldCommand& c,
+                    const Vehicle& plant_now) const;
   /// One RK4 step of h from (t, x) under c (the oscillation phase advances inside).
   Vector step(double t, const Vector& x, double h, const HeldCommand& c) const;
 };

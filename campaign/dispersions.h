@@ -39,6 +39,10 @@ struct Dispersions {
                         0.0087266462599716477).finished();
   double delay_max = 0.01;        ///< s, control delay drawn uniformly in [0, delay_max]
   double truncation_sigma = 3.0;  ///< normal draws are clipped to +/- this many sigma
+  // A solid motor's (used only when the law has a motor; sim/motor.h `disperse`):
+  double motor_thrust_scale = 0.02;   ///< relative 1-sigma of T(t) (the impulse scales with it)
+  double burn_time_stretch = 0.02;    ///< relative 1-sigma of the burn time, same impulse
+  double ignition_delay = 0.02;       ///< s, 1-sigma of (actual - commanded) ignition time
   DispersedModel model = DispersedModel::kFull;  ///< kActuator needs the scenario's actuator
   TouchdownCriteria touchdown;
 };

@@ -34,6 +34,11 @@ RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
   const double delay = r->uniform(0.0, d.delay_max);
   w.delay_steps = static_cast<int>(std::lround(delay / setup.options.step));
   w.delay = w.delay_steps * setup.options.step;
+  if (setup.law.motor) {  // after every other draw, so campaigns without a motor are unchanged
+    w.motor.thrust_scale = relative(d.motor_thrust_scale);
+    w.motor.burn_time_stretch = relative(d.burn_time_stretch);
+    w.motor.ignition_delay = d.ignition_delay * r->truncated_normal(cut);
+  }
   return w;
 }
 
@@ -53,6 +58,10 @@ RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
   loop.plant.lever_arm *= w.lever_arm_scale;
   loop.law = setup.law;
   loop.reference = setup.reference;
+  if (const auto& nominal = setup.law.motor)
+    loop.plant_motor = std::make_shared<const Motor>(
+        disperse(nominal->curve(), w.motor), nominal->ignition_time() + w.motor.ignition_delay,
+        nominal->scale_inertia());
   loop.tracking = setup.tracking;
   if (setup.dispersions.model == DispersedModel::kActuator && setup.actuator)
     loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};

@@ -21,7 +21,7 @@ namespace unthrottled {
 /// Everything nominal a campaign starts from.
 struct CampaignSetup {
   Vehicle vehicle;                   ///< nominal vehicle (the law's)
-  OscillatoryLaw law;
+  OscillatoryLaw law;                ///< law.motor set: the nominal motor, dispersed per run
   Reference reference;               ///< regulation setpoint with feed-forward
   std::shared_ptr<const Tracking> tracking;  ///< set: fly a planned reference
   std::optional<Actuator> actuator;  ///< nominal actuator (DispersedModel::kActuator)
@@ -44,6 +44,7 @@ struct RunDraw {
   Eigen::Vector2d wind_force = Eigen::Vector2d::Zero();  ///< N
   double delay = 0.0;             ///< s, as flown (whole steps)
   int delay_steps = 0;
+  MotorDispersion motor;          ///< drawn only when the law has a motor
 };
 
 struct RunOutcome {
