@@ -1,6 +1,8 @@
 // The landing optimal-control problem on the averaged dynamics (eq. 35) and its result:
 // options as plain structs with their defaults beside the fields, results as data.
 // SI units and radians throughout (the scenario file's degrees are converted on reading).
+// With a solid motor (issue 7) the flight is a ballistic coast from the initial state, then
+// the powered descent with T(t - t_ign); the ignition time t_ign is a decision variable.
 #pragma once
 
 #include <optional>
@@ -9,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "sim/propulsion.h"
 #include "sim/state.h"
 #include "sim/thrust_factor.h"
 #include "sim/vehicle.h"
@@ -16,7 +19,7 @@
 namespace unthrottled {
 
 enum class TranscriptionMethod { kHermiteSimpson, kTrapezoidal };
-enum class PlanObjective { kMinTime, kMinEffort, kWeightedSum };
+enum class PlanObjective { kMinTime, kMinEffort, kWeightedSum, kCentered };
 enum class InitialGuessKind { kLqrFlight, kStraightLine, kFile };
 
 const char* to_string(TranscriptionMethod method);
@@ -32,6 +35,13 @@ const char* to_string(InitialGuessKind kind);
 /// (0, 1) for kMinEffort and the given pair for kWeightedSum. The attitude term keeps the
 /// effort optimum from descending by tilting (a cos(theta) loss of lift reached with an
 /// almost free delta_bar), which sends the vehicle on wide lateral excursions.
+/// kCentered keeps dT in the middle of its range [dT_min(t), 0], where the law has as much
+/// authority to add thrust as to take it away: time_weight 0, effort_weight 1, and dT~^2
+/// replaced by centering_weight ((dT - dT_min/2) / (|dT_min,ref| / 2))^2, the distance from
+/// mid-range in half-ranges at the reference thrust (the vehicle's; a motor's average).
+/// With a motor, tf in the time term is the touchdown time t_ign + t_p, the integral runs
+/// over the powered phase, T and m are T(t - t_ign), m(t - t_ign), and [tf_min, tf_max]
+/// bound the powered duration t_p.
 struct PlannerSettings {
   TranscriptionMethod transcription = TranscriptionMethod::kHermiteSimpson;
   int segments = 60;                 ///< N
@@ -43,6 +53,11 @@ struct PlannerSettings {
   double attitude_weight = 10.0;           ///< w_theta on theta^2 (1/rad^2)
   double tf_min = 0.5;               ///< s; tf_min == tf_max fixes the final time
   double tf_max = 30.0;              ///< s
+  double centering_weight = 1.0;     ///< kCentered: weight of the squared half-range distance
+  double ignition_time_min = 0.0;    ///< s, motor only: earliest ignition (flight time)
+  double ignition_time_max = 1e4;    ///< s, motor only; the coast's ground contact bounds it too
+  double burnout_margin = 0.2;       ///< s, motor only: touch down at least this before burnout
+  double thrust_smoothing = 0.02;    ///< s, motor only: knots of T(t) rounded over +/- this
   double target_px = 0.0;            ///< m
   double touchdown_vz_min = -0.5;    ///< m/s, final vz window
   double touchdown_vz_max = -0.1;    ///< m/s
@@ -63,11 +78,17 @@ struct PlannerSettings {
   double tolerance = 1e-9;            ///< Ipopt tol; constraints are held to 1e-10
   bool limited_memory_hessian = false;  ///< L-BFGS instead of the exact Hessian
   int samples_per_segment = 10;       ///< reference.csv rows per segment
+  /// KKT solver inside Ipopt: "ldl" (planner/kkt: AMD + sparse LDL^T) or "mumps".
+  std::string linear_solver = "ldl";
 };
 
-/// One problem instance: vehicle, thrust-factor model, start state, oscillation frequency.
+/// One problem instance: vehicle, thrust-factor model, start state, oscillation frequency,
+/// and optionally a solid motor. With a motor, `vehicle` holds the loaded mass and inertia
+/// at ignition (its thrust is only the reference for defaults), and the motor's own
+/// ignition_time is ignored: the planner chooses it.
 struct PlanProblem {
   Vehicle vehicle;
+  std::optional<Motor> motor;
   ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
   double nu_hz = 3.0;  ///< oscillation frequency; sets the default input-rate bounds
   State initial_state = State::Zero();
@@ -78,9 +99,12 @@ struct PlanProblem {
 };
 
 /// A time series used as initial guess (LQR flight, straight line, previous plan). Samples
-/// are interpolated linearly; t must increase and start at 0.
+/// are interpolated linearly; t must increase and start at 0. For a motor problem t is
+/// flight time, the samples cover the coast and the powered phase, and ignition_time says
+/// where the powered phase starts.
 struct GuessTrajectory {
   std::vector<double> t;
+  double ignition_time = 0.0;  ///< s, motor problems only
   std::vector<State> x;
   std::vector<Input> u;
   /// Optional raw Ipopt iterate of a previous solve of the same layout (warm start).
@@ -88,19 +112,26 @@ struct GuessTrajectory {
 };
 
 /// The planned trajectory at the collocation points (nodes, and midpoints for
-/// Hermite-Simpson, in time order).
+/// Hermite-Simpson, in time order). Times are flight times: with a motor the points cover
+/// the powered phase [ignition_time, tf], preceded by the ballistic coast from t = 0.
 struct PlannedTrajectory {
   TranscriptionMethod transcription = TranscriptionMethod::kHermiteSimpson;
   int segments = 0;
-  double tf = 0.0;
+  double tf = 0.0;             ///< s, touchdown
+  double ignition_time = 0.0;  ///< s, start of the powered phase (0 without a motor)
+  double gravity = 9.81;       ///< m/s^2, for the coast
   std::vector<double> t;
   std::vector<State> x;
   std::vector<Input> u;
-  std::vector<State> xdot;  ///< averaged dynamics at the points
+  std::vector<State> xdot;      ///< averaged dynamics at the points
+  std::vector<double> thrust;   ///< T at the points, N (the constant thrust without a motor)
+  std::vector<double> mass;     ///< m at the points, kg
 
-  /// The transcription's own interpolant at time t in [0, tf]: Hermite-Simpson cubic
-  /// Hermite state and quadratic control per segment; trapezoidal quadratic state
-  /// (integral of the linear derivative) and linear control.
+  double powered_duration() const { return tf - ignition_time; }
+  /// The transcription's own interpolant at time t in [ignition_time, tf]: Hermite-Simpson
+  /// cubic Hermite state and quadratic control per segment; trapezoidal quadratic state
+  /// (integral of the linear derivative) and linear control. Before ignition: the ballistic
+  /// coast that ends in the first point, with zero inputs.
   State state_at(double t) const;
   Input input_at(double t) const;
 };
@@ -122,6 +153,8 @@ struct PlanResult {
   int variables = 0, constraints = 0;
   PlannedTrajectory trajectory;
   Eigen::VectorXd z, z_lower, z_upper, lambda;  ///< final iterate, for warm starts
+
+  double ignition_time() const { return trajectory.ignition_time; }  ///< s, 0 without a motor
 };
 
 }  // namespace unthrottled

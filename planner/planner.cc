@@ -13,6 +13,7 @@ const char* to_string(PlanObjective objective) {
     case PlanObjective::kMinTime: return "min_time";
     case PlanObjective::kMinEffort: return "min_effort";
     case PlanObjective::kWeightedSum: return "weighted_sum";
+    case PlanObjective::kCentered: return "centered";
   }
   return "?";
 }
@@ -62,6 +63,7 @@ GuessTrajectory straight_line_guess(const PlanProblem& problem) {
 GuessTrajectory warm_start_guess(const PlanResult& previous) {
   GuessTrajectory g;
   g.t = previous.trajectory.t;
+  g.ignition_time = previous.trajectory.ignition_time;
   g.x = previous.trajectory.x;
   g.u = previous.trajectory.u;
   g.z = previous.z;

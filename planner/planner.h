@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/motor_phase.h"
 #include "planner/plan_problem.h"
 
 namespace unthrottled {
@@ -30,6 +31,7 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
 
 /// x linear in time from x(0) to the touchdown target (position), constant velocity,
 /// hover inputs; duration settings.tf_guess, or the middle of [tf_min, tf_max] if 0.
+/// Constant-thrust problems; a motor problem starts from ignition_guess (motor_phase.h).
 GuessTrajectory straight_line_guess(const PlanProblem& problem);
 
 /// A previous result as a warm start: its samples and its raw iterate and multipliers

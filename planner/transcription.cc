@@ -12,6 +12,7 @@ namespace unthrottled {
 namespace {
 
 using planner_detail::Jet2;
+using planner_detail::MotorJet;
 using JacobianBlock = Eigen::Matrix<double, kStateDim, Transcription::kStride>;
 
 constexpr int kDb = kStateDim + input::kDeltaBar;        // local index of delta_bar
@@ -47,6 +48,43 @@ Jet2 weighted_dynamics(const State& x, const Input& u, const State& w, const Veh
   return sum;
 }
 
+constexpr int kTau = planner_detail::kJetDim;  // jet seed of the time since ignition
+
+// f(x, u, P(tau)) as jets over [x, u, tau]: each component's value, gradient and Hessian.
+StateT<MotorJet> motor_dynamics(const State& x, const Input& u, const Vehicle& v,
+                                const PropulsionDerivatives& p) {
+  StateT<MotorJet> xj;
+  InputT<MotorJet> uj;
+  for (int i = 0; i < kStateDim; ++i) xj[i] = MotorJet::variable(x[i], i);
+  for (int i = 0; i < kInputDim; ++i) uj[i] = MotorJet::variable(u[i], kStateDim + i);
+  const InstantPropulsion<MotorJet> pj{
+      MotorJet::of_seed(kTau, p.thrust, p.thrust_rate, p.thrust_curvature),
+      MotorJet::of_seed(kTau, p.mass, p.mass_rate, p.mass_curvature),
+      MotorJet::of_seed(kTau, p.inertia, p.inertia_rate, p.inertia_curvature)};
+  return averaged_dynamics<MotorJet, MotorJet>(xj, uj, v, pj);
+}
+
+MotorJet weighted_motor_dynamics(const State& x, const Input& u, const State& w,
+                                 const Vehicle& v, const PropulsionDerivatives& p) {
+  const StateT<MotorJet> f = motor_dynamics(x, u, v, p);
+  MotorJet sum;
+  for (int i = 0; i < kStateDim; ++i)
+    if (w[i] != 0.0) sum = sum + f[i] * w[i];
+  return sum;
+}
+
+// Generic propulsion values (no special zeros) for the sparsity patterns.
+PropulsionDerivatives generic_propulsion() {
+  PropulsionDerivatives p;
+  p.thrust = 30.7, p.thrust_rate = -1.3, p.thrust_curvature = 0.7;
+  p.mass = 2.9, p.mass_rate = -0.011, p.mass_curvature = 0.003;
+  p.inertia = 0.11, p.inertia_rate = -0.0004, p.inertia_curvature = 0.0002;
+  return p;
+}
+
+// Ballistic coast rows x_0 - coast(x(0), t_ign): the components that depend on t_ign.
+constexpr int kCoastTimeRows[] = {state::kPx, state::kPz, state::kVz, state::kTheta};
+
 }  // namespace
 
 double thrust_factor_second_derivative(double amplitude, ThrustFactorModel model) {
@@ -68,16 +106,45 @@ Transcription::Transcription(const PlanProblem& problem) : problem_(problem) {
   hermite_simpson_ = s.transcription == TranscriptionMethod::kHermiteSimpson;
   segments_ = s.segments;
   points_ = hermite_simpson_ ? 2 * segments_ + 1 : segments_ + 1;
-  thrust_increment_min_ = unthrottled::thrust_increment_min(
-      problem_.vehicle.thrust, problem_.vehicle.delta_max, problem_.thrust_factor_model);
+  const Vehicle& vehicle = problem_.vehicle;
+  range_fraction_ = -unthrottled::thrust_increment_min(1.0, vehicle.delta_max,
+                                                       problem_.thrust_factor_model);
+  duration_min_ = s.tf_min;
+  duration_max_ = s.tf_max;
+  double reference_thrust = vehicle.thrust;
+  if (problem_.motor) {
+    if (!(s.burnout_margin >= 0.0)) throw std::invalid_argument("planner: burnout_margin must be >= 0");
+    if (!(s.thrust_smoothing >= 0.0)) throw std::invalid_argument("planner: thrust_smoothing must be >= 0");
+    motor_.emplace(*problem_.motor, vehicle, s.thrust_smoothing);
+    duration_max_ = powered_duration_max(problem_);
+    if (!(duration_min_ <= duration_max_))
+      throw std::invalid_argument(format(
+          "planner: the motor burns %.3f s: no powered duration >= tf_min ends burnout_margin "
+          "before burnout (latest %.3f s)", motor_->burn_time(), duration_max_));
+    ignition_window_ = ignition_window(problem_);
+    if (!(problem_.initial_state[state::kPz] >= 0.0))
+      throw std::invalid_argument("planner: the initial altitude must be >= 0");
+    if (!(ignition_window_.lower >= 0.0 && ignition_window_.lower <= ignition_window_.upper))
+      throw std::invalid_argument(format(
+          "planner: no ignition time in [%.3f, %.3f] s (the coast reaches the ground at the "
+          "upper end)", ignition_window_.lower, ignition_window_.upper));
+    reference_thrust = motor_->average_thrust();
+    thrust_increment_min_ = -range_fraction_ * motor_->peak_thrust();
+  } else {
+    thrust_increment_min_ = unthrottled::thrust_increment_min(
+        vehicle.thrust, vehicle.delta_max, problem_.thrust_factor_model);
+  }
+  centering_scale_ = 0.5 * range_fraction_ * reference_thrust;
+  if (s.objective == PlanObjective::kCentered && !(centering_scale_ > 0.0))
+    throw std::invalid_argument("planner: the centered objective needs a positive thrust");
   rate_max_ = Eigen::Vector2d(problem_.delta_bar_rate_max(), problem_.thrust_increment_rate_max());
   if (s.glide_slope) glide_tan_ = std::tan(*s.glide_slope);
-  hover_ = hover_input(problem_.vehicle);
 
   coupling_row0_ = segments_ * (hermite_simpson_ ? 2 * kStateDim : kStateDim);
   rate_row0_ = coupling_row0_ + 2 * points_;
   glide_row0_ = rate_row0_ + kInputDim * (points_ - 1);
-  constraints_ = glide_row0_ + (s.glide_slope ? 2 * points_ : 0);
+  coast_row0_ = glide_row0_ + (s.glide_slope ? 2 * points_ : 0);
+  constraints_ = coast_row0_ + (motor_ ? kStateDim : 0);
 
   StateMatrix a;
   InputMatrix b;
@@ -96,6 +163,15 @@ Transcription::Transcription(const PlanProblem& problem) : problem_(problem) {
   hessian_mask_(state::kTheta, state::kTheta) = true;  // attitude term of the effort
   for (int j = 0; j < kStride; ++j)
     tf_row_mask_[j] = jacobian_mask_.col(j).any() || j >= kStateDim;
+  if (motor_) {  // d2 f / dtau d[x, u]: through T, m, J
+    for (int i = 0; i < kStateDim; ++i) {
+      State w = State::Zero();
+      w[i] = 1.0;
+      const MotorJet j = weighted_motor_dynamics(generic_state(), generic_input(), w,
+                                                 problem_.vehicle, generic_propulsion());
+      for (int c = 0; c < kStride; ++c) tf_row_mask_[c] = tf_row_mask_[c] || j.h(kTau, c) != 0.0;
+    }
+  }
 
   jacobian_nonzeros_ = 0;
   walk_jacobian(nullptr, [this](int, int, double) { ++jacobian_nonzeros_; });
@@ -110,8 +186,8 @@ double PlanProblem::delta_bar_rate_max() const {
 
 double PlanProblem::thrust_increment_rate_max() const {
   if (settings.thrust_increment_rate_max) return *settings.thrust_increment_rate_max;
-  return -unthrottled::thrust_increment_min(vehicle.thrust, vehicle.delta_max,
-                                            thrust_factor_model) * nu_hz;
+  const double thrust = motor ? motor->total_impulse() / motor->burn_time() : vehicle.thrust;
+  return -unthrottled::thrust_increment_min(thrust, vehicle.delta_max, thrust_factor_model) * nu_hz;
 }
 
 double Transcription::time_weight() const {
@@ -120,6 +196,7 @@ double Transcription::time_weight() const {
     case PlanObjective::kMinTime: return 1.0;
     case PlanObjective::kMinEffort: return 0.0;
     case PlanObjective::kWeightedSum: return s.time_weight;
+    case PlanObjective::kCentered: return 0.0;
   }
   return 1.0;
 }
@@ -130,8 +207,40 @@ double Transcription::effort_weight() const {
     case PlanObjective::kMinTime: return s.regularization;
     case PlanObjective::kMinEffort: return 1.0;
     case PlanObjective::kWeightedSum: return s.effort_weight;
+    case PlanObjective::kCentered: return 1.0;
   }
   return 0.0;
+}
+
+Transcription::ThrustTarget Transcription::thrust_target(const PropulsionDerivatives& p) const {
+  if (problem_.settings.objective == PlanObjective::kCentered) {
+    const double k = -0.5 * range_fraction_;  // dT_min / 2 = -k T / 2
+    return {k * p.thrust, k * p.thrust_rate, k * p.thrust_curvature};
+  }
+  const double g = problem_.vehicle.gravity;  // hover: m g - T
+  return {p.mass * g - p.thrust, p.mass_rate * g - p.thrust_rate,
+          p.mass_curvature * g - p.thrust_curvature};
+}
+
+double Transcription::thrust_weight() const {
+  const PlannerSettings& s = problem_.settings;
+  if (s.objective == PlanObjective::kCentered)
+    return s.centering_weight / (centering_scale_ * centering_scale_);
+  return s.effort_weights[1];
+}
+
+std::vector<PropulsionDerivatives> Transcription::point_propulsion(double tf) const {
+  if (!motor_) return std::vector<PropulsionDerivatives>(points_, constant_propulsion(problem_.vehicle));
+  std::vector<PropulsionDerivatives> p(points_);
+  for (int j = 0; j < points_; ++j)
+    p[j] = motor_->at(tf * point_fraction(j));
+  return p;
+}
+
+double Transcription::point_time(const double* z, int j) const {
+  if (!z) return 0.0;
+  const double t0 = motor_ ? z[ignition_index()] : 0.0;
+  return t0 + z[tf_index()] * j / (points_ - 1.0);
 }
 
 double Transcription::quadrature_weight(int j) const {
@@ -157,7 +266,9 @@ void Transcription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upp
     (*lower)[o + kDt] = thrust_increment_min_;
     (*upper)[o + kDt] = 0.0;
   }
-  for (int i = 0; i < kStateDim; ++i) (*lower)[i] = (*upper)[i] = problem_.initial_state[i];
+  // Without a motor x(0) is the initial state; with one it is the end of the coast (rows).
+  if (!motor_)
+    for (int i = 0; i < kStateDim; ++i) (*lower)[i] = (*upper)[i] = problem_.initial_state[i];
   const int f = kStride * (points_ - 1);
   (*lower)[f + state::kPx] = s.target_px - s.px_tolerance;
   (*upper)[f + state::kPx] = s.target_px + s.px_tolerance;
@@ -170,8 +281,12 @@ void Transcription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upp
   (*upper)[f + state::kTheta] = s.theta_tolerance;
   (*lower)[f + state::kQ] = -s.q_tolerance;
   (*upper)[f + state::kQ] = s.q_tolerance;
-  (*lower)[tf_index()] = s.tf_min;
-  (*upper)[tf_index()] = s.tf_max;
+  (*lower)[tf_index()] = duration_min_;
+  (*upper)[tf_index()] = duration_max_;
+  if (motor_) {
+    (*lower)[ignition_index()] = ignition_window_.lower;
+    (*upper)[ignition_index()] = ignition_window_.upper;
+  }
 }
 
 void Transcription::constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -183,7 +298,7 @@ void Transcription::constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* u
     (*lower)[r] = -bound;
     (*upper)[r] = bound;
   }
-  for (int r = glide_row0_; r < constraints_; ++r) (*upper)[r] = kInfinity;
+  for (int r = glide_row0_; r < coast_row0_; ++r) (*upper)[r] = kInfinity;
 }
 
 double Transcription::objective(const double* z) const {
@@ -191,17 +306,19 @@ double Transcription::objective(const double* z) const {
   const double we = effort_weight();
   double effort = 0.0;
   if (we != 0.0) {
-    const Input& w = problem_.settings.effort_weights;
+    const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
+    const double w0 = problem_.settings.effort_weights[0], w1 = thrust_weight();
     const double wa = problem_.settings.attitude_weight;
     for (int j = 0; j < points_; ++j) {
-      const Input u = input_of(z, j) - hover_;
+      const Input u(z[kStride * j + kDb], z[kStride * j + kDt] - thrust_target(propulsion[j]).value);
       const double theta = z[kStride * j + state::kTheta];
       effort += quadrature_weight(j) *
-                (w[0] * u[0] * u[0] + w[1] * u[1] * u[1] + wa * theta * theta);
+                (w0 * u[0] * u[0] + w1 * u[1] * u[1] + wa * theta * theta);
     }
     effort *= tf / segments_;
   }
-  return time_weight() * tf + we * effort;
+  const double touchdown_time = motor_ ? z[ignition_index()] + tf : tf;
+  return time_weight() * touchdown_time + we * effort;
 }
 
 void Transcription::objective_gradient(const double* z, double* gradient) const {
@@ -210,28 +327,45 @@ void Transcription::objective_gradient(const double* z, double* gradient) const 
   const double we = effort_weight();
   double d_tf = time_weight();
   if (we != 0.0) {
-    const Input& w = problem_.settings.effort_weights;
+    const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
+    const double w0 = problem_.settings.effort_weights[0], w1 = thrust_weight();
     const double wa = problem_.settings.attitude_weight;
     for (int j = 0; j < points_; ++j) {
-      const Input u = input_of(z, j) - hover_;
+      const ThrustTarget target = thrust_target(propulsion[j]);
+      const Input u(z[kStride * j + kDb], z[kStride * j + kDt] - target.value);
       const double theta = z[kStride * j + state::kTheta];
       const double c = quadrature_weight(j) / segments_;
-      d_tf += we * c * (w[0] * u[0] * u[0] + w[1] * u[1] * u[1] + wa * theta * theta);
-      gradient[kStride * j + kDb] = we * c * tf * 2.0 * w[0] * u[0];
-      gradient[kStride * j + kDt] = we * c * tf * 2.0 * w[1] * u[1];
+      d_tf += we * c * (w0 * u[0] * u[0] + w1 * u[1] * u[1] + wa * theta * theta);
+      // The target moves with tau_j = tf s_j: d(dT - r)/dtf = -r' s_j.
+      if (motor_) d_tf += we * c * tf * 2.0 * w1 * u[1] * (-target.rate * point_fraction(j));
+      gradient[kStride * j + kDb] = we * c * tf * 2.0 * w0 * u[0];
+      gradient[kStride * j + kDt] = we * c * tf * 2.0 * w1 * u[1];
       gradient[kStride * j + state::kTheta] = we * c * tf * 2.0 * wa * theta;
     }
   }
   gradient[tf_index()] = d_tf;
+  if (motor_) gradient[ignition_index()] = time_weight();
 }
 
-void Transcription::point_dynamics(const double* z, std::vector<State>* f,
-                                   std::vector<JacobianBlock>* jac) const {
+void Transcription::point_dynamics(const double* z,
+                                   const std::vector<PropulsionDerivatives>& propulsion,
+                                   std::vector<State>* f, std::vector<JacobianBlock>* jac,
+                                   std::vector<State>* f_tau) const {
   f->resize(points_);
   if (jac) jac->resize(points_);
+  if (f_tau) f_tau->resize(points_);
   for (int j = 0; j < points_; ++j) {
     const State x = state_of(z, j);
     const Input u = input_of(z, j);
+    if (motor_) {
+      const StateT<MotorJet> fj = motor_dynamics(x, u, problem_.vehicle, propulsion[j]);
+      for (int i = 0; i < kStateDim; ++i) {
+        (*f)[j][i] = fj[i].v;
+        if (jac) (*jac)[j].row(i) = fj[i].g.head<kStride>().transpose();
+        if (f_tau) (*f_tau)[j][i] = fj[i].g[kTau];
+      }
+      continue;
+    }
     (*f)[j] = averaged_dynamics<double>(x, u, problem_.vehicle);
     if (jac) {
       StateMatrix a;
@@ -245,8 +379,9 @@ void Transcription::point_dynamics(const double* z, std::vector<State>* f,
 
 void Transcription::constraint_values(const double* z, double* g) const {
   std::vector<State> f;
-  point_dynamics(z, &f, nullptr);
   const double tf = z[tf_index()];
+  const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
+  point_dynamics(z, propulsion, &f, nullptr);
   const double h = tf / segments_;
   for (int k = 0; k < segments_; ++k) {
     if (hermite_simpson_) {
@@ -265,10 +400,11 @@ void Transcription::constraint_values(const double* z, double* g) const {
   const ThrustFactorModel model = problem_.thrust_factor_model;
   for (int j = 0; j < points_; ++j) {
     const Input u = input_of(z, j);
+    const double thrust = propulsion[j].thrust;
     g[coupling_row0_ + 2 * j] =
-        v.thrust * thrust_factor(v.delta_max - u[0], model) - v.thrust - u[1];
+        thrust * thrust_factor(v.delta_max - u[0], model) - thrust - u[1];
     g[coupling_row0_ + 2 * j + 1] =
-        v.thrust * thrust_factor(v.delta_max + u[0], model) - v.thrust - u[1];
+        thrust * thrust_factor(v.delta_max + u[0], model) - thrust - u[1];
   }
   for (int j = 0; j + 1 < points_; ++j) {
     const Input du = input_of(z, j + 1) - input_of(z, j);
@@ -282,22 +418,30 @@ void Transcription::constraint_values(const double* z, double* g) const {
       g[glide_row0_ + 2 * j + 1] = x[state::kPz] + glide_tan_ * dx;
     }
   }
+  if (motor_) {
+    const State coast = ballistic_state(problem_.initial_state, z[ignition_index()], v.gravity);
+    Eigen::Map<State>(g + coast_row0_) = state_of(z, 0) - coast;
+  }
 }
 
 // Visits every Jacobian entry in a fixed order, emit(row, col, value). With z == nullptr
 // only the structure is wanted and values are 0.
 template <class Emit>
 void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
-  std::vector<State> f;
+  std::vector<State> f, f_tau;
   std::vector<JacobianBlock> jac;
+  std::vector<PropulsionDerivatives> propulsion;
   const bool values = z != nullptr;
   double tf = 1.0;
   if (values) {
-    point_dynamics(z, &f, &jac);
     tf = z[tf_index()];
+    propulsion = point_propulsion(tf);
+    point_dynamics(z, propulsion, &f, &jac, motor_ ? &f_tau : nullptr);
   } else {
     f.assign(points_, State::Zero());
+    f_tau.assign(points_, State::Zero());
     jac.assign(points_, JacobianBlock::Zero());
+    propulsion.assign(points_, PropulsionDerivatives{});
   }
   const double h = tf / segments_;
   const int n_tf = tf_index();
@@ -318,6 +462,11 @@ void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
         if (on_identity) value += term.identity;
         emit(row, kStride * term.point + j, value);
       }
+    }
+    if (motor_) {  // f_p depends on tf through tau_p = tf s_p
+      for (int t = 0; t < count; ++t)
+        tf_derivative += terms[t].f_coefficient * h * point_fraction(terms[t].point) *
+                         f_tau[terms[t].point][i];
     }
     emit(row, n_tf, tf_derivative);
   };
@@ -342,11 +491,17 @@ void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
   const ThrustFactorModel model = problem_.thrust_factor_model;
   for (int j = 0; j < points_; ++j) {
     const double db = values ? z[kStride * j + kDb] : 0.0;
+    const double thrust = propulsion[j].thrust;
     const int r = coupling_row0_ + 2 * j;
-    emit(r, kStride * j + kDb, -v.thrust * thrust_factor_derivative(v.delta_max - db, model));
+    emit(r, kStride * j + kDb, -thrust * thrust_factor_derivative(v.delta_max - db, model));
     emit(r, kStride * j + kDt, -1.0);
-    emit(r + 1, kStride * j + kDb, v.thrust * thrust_factor_derivative(v.delta_max + db, model));
+    emit(r + 1, kStride * j + kDb, thrust * thrust_factor_derivative(v.delta_max + db, model));
     emit(r + 1, kStride * j + kDt, -1.0);
+    if (motor_) {  // T(tau_j) (a - 1) with tau_j = tf s_j
+      const double dthrust = propulsion[j].thrust_rate * point_fraction(j);
+      emit(r, n_tf, dthrust * (thrust_factor(v.delta_max - db, model) - 1.0));
+      emit(r + 1, n_tf, dthrust * (thrust_factor(v.delta_max + db, model) - 1.0));
+    }
   }
   for (int j = 0; j + 1 < points_; ++j) {
     for (int i = 0; i < kInputDim; ++i) {
@@ -366,6 +521,12 @@ void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
       emit(r + 1, kStride * j + state::kPx, glide_tan_);
       emit(r + 1, kStride * j + state::kPz, 1.0);
     }
+  }
+  if (motor_) {
+    for (int i = 0; i < kStateDim; ++i) emit(coast_row0_ + i, i, 1.0);
+    const State rate = values ? ballistic_rate(problem_.initial_state, z[ignition_index()], v.gravity)
+                              : State::Zero();
+    for (int i : kCoastTimeRows) emit(coast_row0_ + i, ignition_index(), -rate[i]);
   }
 }
 
@@ -426,30 +587,58 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
       }
     }
   }
-  const Input& w = problem_.settings.effort_weights;
+  const double w0 = problem_.settings.effort_weights[0], w1 = thrust_weight();
   const double wa = problem_.settings.attitude_weight;
+  const std::vector<PropulsionDerivatives> propulsion =
+      values ? point_propulsion(tf) : std::vector<PropulsionDerivatives>();
   for (int j = 0; j < points_; ++j) {
     Jet2::Hessian block = Jet2::Hessian::Zero();
     Jet2::Gradient tf_row = Jet2::Gradient::Zero();
     if (values) {
       const State x = state_of(z, j);
       const Input u = input_of(z, j);
-      const Input du = u - hover_;
-      const Jet2 wf = weighted_dynamics(x, u, weights[j], v);
-      block = tf * wf.h;
-      tf_row = wf.g;
+      const PropulsionDerivatives& p = propulsion[j];
+      const ThrustTarget target = thrust_target(p);
+      const Input du(u[0], u[1] - target.value);
+      const double s = point_fraction(j);  // tau_j = tf s
+      if (motor_) {
+        // tf W.f(z, P(tf s)): d2/dz2 = tf H_zz, d2/dz dtf = g_z + tf s H_z,tau,
+        // d2/dtf2 = 2 s g_tau + tf s^2 H_tau,tau.
+        const MotorJet wf = weighted_motor_dynamics(x, u, weights[j], v, p);
+        block = tf * wf.h.topLeftCorner<kStride, kStride>();
+        tf_row = wf.g.head<kStride>() + tf * s * wf.h.row(kTau).head<kStride>().transpose();
+        tf_tf += 2.0 * s * wf.g[kTau] + tf * s * s * wf.h(kTau, kTau);
+      } else {
+        const Jet2 wf = weighted_dynamics(x, u, weights[j], v);
+        block = tf * wf.h;
+        tf_row = wf.g;
+      }
       tf_row.tail<kInputDim>() += rate_tf_row[j];
       const double mu0 = lambda[coupling_row0_ + 2 * j], mu1 = lambda[coupling_row0_ + 2 * j + 1];
-      block(kDb, kDb) += v.thrust * (mu0 * thrust_factor_second_derivative(v.delta_max - u[0], model) +
+      block(kDb, kDb) += p.thrust * (mu0 * thrust_factor_second_derivative(v.delta_max - u[0], model) +
                                      mu1 * thrust_factor_second_derivative(v.delta_max + u[0], model));
+      if (motor_) {  // coupling T(tf s) (a(delta_max -/+ delta_bar) - 1) - dT
+        tf_row[kDb] += p.thrust_rate * s *
+                       (-mu0 * thrust_factor_derivative(v.delta_max - u[0], model) +
+                        mu1 * thrust_factor_derivative(v.delta_max + u[0], model));
+        tf_tf += p.thrust_curvature * s * s *
+                 (mu0 * (thrust_factor(v.delta_max - u[0], model) - 1.0) +
+                  mu1 * (thrust_factor(v.delta_max + u[0], model) - 1.0));
+      }
       if (we != 0.0) {
         const double c = quadrature_weight(j) / n;
-        block(kDb, kDb) += we * c * tf * 2.0 * w[0];
-        block(kDt, kDt) += we * c * tf * 2.0 * w[1];
+        block(kDb, kDb) += we * c * tf * 2.0 * w0;
+        block(kDt, kDt) += we * c * tf * 2.0 * w1;
         block(state::kTheta, state::kTheta) += we * c * tf * 2.0 * wa;
         tf_row[state::kTheta] += we * c * 2.0 * wa * x[state::kTheta];
-        tf_row[kDb] += we * c * 2.0 * w[0] * du[0];
-        tf_row[kDt] += we * c * 2.0 * w[1] * du[1];
+        tf_row[kDb] += we * c * 2.0 * w0 * du[0];
+        tf_row[kDt] += we * c * 2.0 * w1 * du[1];
+        if (motor_) {
+          // tf c w1 e^2 with e = dT - r(tf s): e' = -r' s, e'' = -r'' s^2.
+          const double e1 = -target.rate * s, e2 = -target.curvature * s * s;
+          tf_row[kDt] += we * c * tf * 2.0 * w1 * e1;
+          tf_tf += we * c * 2.0 * w1 * (2.0 * du[1] * e1 + tf * (e1 * e1 + du[1] * e2));
+        }
       }
     }
     for (int r = 0; r < kStride; ++r)
@@ -459,6 +648,10 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
       if (tf_row_mask_[c]) emit(tf_index(), kStride * j + c, tf_row[c]);
   }
   emit(tf_index(), tf_index(), tf_tf);
+  if (motor_) {  // coast row on pz: -(pz + vz t - g t^2 / 2), second derivative +g
+    emit(ignition_index(), ignition_index(),
+         values ? lambda[coast_row0_ + state::kPz] * v.gravity : 0.0);
+  }
 }
 
 void Transcription::hessian_structure(int* rows, int* cols) const {
@@ -483,23 +676,31 @@ Input lerp(const Input& a, const Input& b, double s) { return a + s * (b - a); }
 
 Eigen::VectorXd Transcription::initial_point(const GuessTrajectory& guess) const {
   if (guess.z.size() == variables()) return guess.z;
-  const PlannerSettings& s = problem_.settings;
   if (guess.t.size() < 2 || guess.x.size() != guess.t.size() || guess.u.size() != guess.t.size())
     throw std::invalid_argument("initial guess needs at least 2 samples of t, x and u");
-  const double duration = guess.t.back() - guess.t.front();
-  const double tf = std::clamp(duration, s.tf_min, s.tf_max);
+  // With a motor the guess's powered phase starts at its ignition time.
+  const double start = motor_ ? std::clamp(guess.ignition_time, guess.t.front(), guess.t.back())
+                              : guess.t.front();
+  const double duration = guess.t.back() - start;
+  const double tf = std::clamp(duration, duration_min_, duration_max_);
   Eigen::VectorXd z(variables());
   std::size_t i = 0;
   for (int j = 0; j < points_; ++j) {
-    const double t = guess.t.front() + duration * j / (points_ - 1.0);
+    const double t = start + duration * j / (points_ - 1.0);
     while (i + 2 < guess.t.size() && guess.t[i + 1] < t) ++i;
     const double span = guess.t[i + 1] - guess.t[i];
     const double frac = span > 0.0 ? std::clamp((t - guess.t[i]) / span, 0.0, 1.0) : 0.0;
     z.segment<kStateDim>(kStride * j) = lerp(guess.x[i], guess.x[i + 1], frac);
     z.segment<kInputDim>(kStride * j + kStateDim) = lerp(guess.u[i], guess.u[i + 1], frac);
   }
-  z.head<kStateDim>() = problem_.initial_state;
   z[tf_index()] = tf;
+  if (motor_) {
+    const double t_ign = std::clamp(guess.ignition_time, ignition_window_.lower, ignition_window_.upper);
+    z[ignition_index()] = t_ign;
+    z.head<kStateDim>() = ballistic_state(problem_.initial_state, t_ign, problem_.vehicle.gravity);
+  } else {
+    z.head<kStateDim>() = problem_.initial_state;
+  }
   return z;
 }
 
@@ -507,12 +708,25 @@ PlannedTrajectory Transcription::trajectory(const double* z) const {
   PlannedTrajectory p;
   p.transcription = problem_.settings.transcription;
   p.segments = segments_;
-  p.tf = z[tf_index()];
+  p.gravity = problem_.vehicle.gravity;
+  const double duration = z[tf_index()];
+  const std::vector<PropulsionDerivatives> propulsion = point_propulsion(duration);
+  std::vector<State> f;
+  point_dynamics(z, propulsion, &f, nullptr);
+  if (motor_) {
+    p.ignition_time = z[ignition_index()];
+    p.tf = p.ignition_time + duration;
+  } else {
+    p.tf = duration;
+  }
   for (int j = 0; j < points_; ++j) {
-    p.t.push_back(p.tf * j / (points_ - 1.0));
+    p.t.push_back(motor_ ? p.ignition_time + duration * j / (points_ - 1.0)
+                         : duration * j / (points_ - 1.0));
     p.x.push_back(state_of(z, j));
     p.u.push_back(input_of(z, j));
-    p.xdot.push_back(averaged_dynamics<double>(p.x.back(), p.u.back(), problem_.vehicle));
+    p.xdot.push_back(f[j]);
+    p.thrust.push_back(propulsion[j].thrust);
+    p.mass.push_back(propulsion[j].mass);
   }
   return p;
 }
@@ -550,76 +764,46 @@ double Transcription::max_violation(const double* z, std::string* name) const {
 }
 
 std::string Transcription::variable_name(int index, const double* z) const {
-  if (index == tf_index()) return "final time tf in [tf_min, tf_max]";
+  if (index == tf_index())
+    return motor_ ? "powered duration in [tf_min, min(tf_max, burn time - burnout_margin)]"
+                  : "final time tf in [tf_min, tf_max]";
+  if (motor_ && index == ignition_index())
+    return "ignition time in [ignition_time_min, ignition_time_max] before the coast lands";
   static const char* kInputNames[kInputDim] = {"delta_bar", "dT"};
   const int j = index / kStride, c = index % kStride;
   const std::string what = c < kStateDim ? kStateNames[c] : kInputNames[c - kStateDim];
-  const double t = z ? z[tf_index()] * j / (points_ - 1.0) : 0.0;
+  const double t = point_time(z, j);
   if (j == points_ - 1 && c < kStateDim) return "touchdown condition on " + what;
-  if (j == 0 && c < kStateDim) return "initial " + what;
+  if (j == 0 && c < kStateDim) return (motor_ ? "bound on ignition " : "initial ") + what;
   return "bound on " + what + format(" at t = %.3f s", t);
 }
 
 std::string Transcription::constraint_name(int row, const double* z) const {
-  const double tf = z ? z[tf_index()] : 0.0;
   if (row < coupling_row0_) {
     const int per_segment = hermite_simpson_ ? 12 : 6;
     const int k = row / per_segment, i = row % per_segment;
     const char* kind = !hermite_simpson_ ? "trapezoidal" : (i < 6 ? "Simpson" : "Hermite");
+    const int node = hermite_simpson_ ? 2 * k : k;
     return std::string(kind) + " dynamics defect on " + kStateNames[i % 6] +
-           format(" in segment %.0f (t = %.3f s)", k, tf * k / segments_);
+           format(" in segment %.0f (t = %.3f s)", k, point_time(z, node));
   }
   if (row < rate_row0_) {
     const int j = (row - coupling_row0_) / 2;
-    return "amplitude coupling A(dT) + |delta_bar| <= delta_max" +
-           format(" at t = %.3f s", tf * j / (points_ - 1.0));
+    return (motor_ ? "amplitude coupling A(dT) + |delta_bar| <= delta_max (and dT >= dT_min(t))"
+                   : "amplitude coupling A(dT) + |delta_bar| <= delta_max") +
+           format(" at t = %.3f s", point_time(z, j));
   }
   if (row < glide_row0_) {
     const int j = (row - rate_row0_) / kInputDim, i = (row - rate_row0_) % kInputDim;
     return std::string(i == 0 ? "delta_bar" : "dT") + " rate bound" +
-           format(" at t = %.3f s", tf * j / (points_ - 1.0));
+           format(" at t = %.3f s", point_time(z, j));
   }
-  const int j = (row - glide_row0_) / 2;
-  return "glide-slope cone" + format(" at t = %.3f s", tf * j / (points_ - 1.0));
-}
-
-// -- PlannedTrajectory -------------------------------------------------------------------
-
-namespace {
-// Segment index k and fraction s in [0, 1] of time t.
-void locate(const PlannedTrajectory& p, double t, int* k, double* s) {
-  const double h = p.tf / p.segments;
-  *k = std::clamp(static_cast<int>(std::floor(t / h)), 0, p.segments - 1);
-  *s = std::clamp((t - *k * h) / h, 0.0, 1.0);
-}
-}  // namespace
-
-State PlannedTrajectory::state_at(double time) const {
-  int k;
-  double s;
-  locate(*this, time, &k, &s);
-  const double h = tf / segments;
-  const int a = transcription == TranscriptionMethod::kHermiteSimpson ? 2 * k : k;
-  const int b = transcription == TranscriptionMethod::kHermiteSimpson ? a + 2 : a + 1;
-  if (transcription == TranscriptionMethod::kHermiteSimpson) {
-    const double s2 = s * s, s3 = s2 * s;
-    return (2 * s3 - 3 * s2 + 1) * x[a] + (s3 - 2 * s2 + s) * h * xdot[a] +
-           (-2 * s3 + 3 * s2) * x[b] + (s3 - s2) * h * xdot[b];
+  if (row < coast_row0_) {
+    const int j = (row - glide_row0_) / 2;
+    return "glide-slope cone" + format(" at t = %.3f s", point_time(z, j));
   }
-  const double tau = s * h;
-  return x[a] + tau * xdot[a] + tau * tau / (2.0 * h) * (xdot[b] - xdot[a]);
-}
-
-Input PlannedTrajectory::input_at(double time) const {
-  int k;
-  double s;
-  locate(*this, time, &k, &s);
-  if (transcription == TranscriptionMethod::kHermiteSimpson) {
-    const int a = 2 * k;
-    return 2.0 * (s - 0.5) * (s - 1.0) * u[a] - 4.0 * s * (s - 1.0) * u[a + 1] +
-           2.0 * s * (s - 0.5) * u[a + 2];
-  }
-  return (1.0 - s) * u[k] + s * u[k + 1];
+  return std::string("ignition state on ") + kStateNames[row - coast_row0_] +
+         " = the coast from the initial state";
 }
 
 }  // namespace unthrottled

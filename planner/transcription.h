@@ -21,13 +21,24 @@
 // x(0) fixed, the touchdown conditions on the last point, tf in [tf_min, tf_max].
 // Derivatives are exact: the dynamics Jacobian from sim's averaged_dynamics_jacobian, the
 // Hessian of the Lagrangian with a second-order forward jet through averaged_dynamics.
+//
+// With a motor (planner/motor_phase.h) z gains t_ign (n = 8 M + 2) and the tf variable is
+// the powered duration t_p: point j lies tau_j = t_p j / (M - 1) after ignition, where the
+// dynamics use T(tau_j), m(tau_j), J(tau_j) (so every point depends on t_p; the jets seed
+// tau). The first point is no longer fixed: 6 rows at the end, x_0 - coast(x(0), t_ign) = 0.
+// The coupling rows carry T(tau_j), which also makes them the time-varying lower bound
+// dT >= dT_min(tau_j) (the variable bound is only the loose dT >= dT_min(peak thrust)).
+// t_p <= burn time - burnout_margin; t_ign in [ignition_time_min, ignition_time_max], cut at
+// the coast's ground contact (pz >= 0 on the first point keeps the concave coast above 0).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "planner/motor_phase.h"
 #include "planner/plan_problem.h"
 
 namespace unthrottled {
@@ -43,12 +54,16 @@ class Transcription {
 
   int segments() const { return segments_; }
   int points() const { return points_; }
-  int variables() const { return kStride * points_ + 1; }
+  int variables() const { return kStride * points_ + (motor_ ? 2 : 1); }
   int constraints() const { return constraints_; }
+  /// tf, or with a motor the powered duration t_p.
   int tf_index() const { return kStride * points_; }
+  int ignition_index() const { return kStride * points_ + 1; }  ///< motor problems only
+  bool has_motor() const { return motor_.has_value(); }
   int defect_rows() const { return coupling_row0_; }
   bool hermite_simpson() const { return hermite_simpson_; }
   const PlanProblem& problem() const { return problem_; }
+  /// dT_min, the variable bound (with a motor, that of the peak thrust).
   double thrust_increment_min() const { return thrust_increment_min_; }
 
   void variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
@@ -85,22 +100,39 @@ class Transcription {
   void walk_jacobian(const double* z, Emit&& emit) const;
   template <class Emit>
   void walk_hessian(const double* z, double sigma, const double* lambda, Emit&& emit) const;
-  void point_dynamics(const double* z, std::vector<State>* f,
-                      std::vector<Eigen::Matrix<double, kStateDim, kStride>>* jac) const;
+  /// f at the points, and optionally df/d[x, u] and (motor) df/dtau.
+  void point_dynamics(const double* z, const std::vector<PropulsionDerivatives>& propulsion,
+                      std::vector<State>* f,
+                      std::vector<Eigen::Matrix<double, kStateDim, kStride>>* jac,
+                      std::vector<State>* f_tau = nullptr) const;
+  /// T, m, J at the points for duration tf (constant without a motor).
+  std::vector<PropulsionDerivatives> point_propulsion(double tf) const;
+  double point_fraction(int point) const { return point / (points_ - 1.0); }  ///< tau_j / t_p
   double quadrature_weight(int point) const;  ///< c_j: J_effort = tf/N sum c_j L_j
   double time_weight() const;
   double effort_weight() const;
+  /// The integrand's thrust term is thrust_weight() (dT - r)^2: r and its tau derivatives.
+  struct ThrustTarget {
+    double value, rate, curvature;
+  };
+  ThrustTarget thrust_target(const PropulsionDerivatives& p) const;
+  double thrust_weight() const;
+  double point_time(const double* z, int point) const;  ///< flight time of a point
 
   PlanProblem problem_;
   bool hermite_simpson_ = true;
   int segments_ = 0;
   int points_ = 0;
   int constraints_ = 0;
-  int coupling_row0_ = 0, rate_row0_ = 0, glide_row0_ = 0;
+  int coupling_row0_ = 0, rate_row0_ = 0, glide_row0_ = 0, coast_row0_ = 0;
   double thrust_increment_min_ = 0.0;
+  std::optional<PlanningMotor> motor_;  ///< T, m, J at the time since ignition
+  double duration_min_ = 0.0, duration_max_ = 0.0;  ///< bounds of tf (t_p)
+  IgnitionWindow ignition_window_;
+  double range_fraction_ = 0.0;  ///< k in dT_min = -k T
+  double centering_scale_ = 1.0;  ///< N, half-range k T_ref / 2 of the centered objective
   Eigen::Vector2d rate_max_;
   double glide_tan_ = 0.0;
-  Input hover_;  ///< effort is measured from the hover input [0, m g - T]
   Eigen::Matrix<bool, kStateDim, kStride> jacobian_mask_;
   Eigen::Matrix<bool, kStride, kStride> hessian_mask_;  ///< lower triangle used
   Eigen::Matrix<bool, kStride, 1> tf_row_mask_;
