@@ -121,6 +121,11 @@ struct Comm {
                   MPI_CHAR, 0, MPI_COMM_WORLD);
     seconds += seconds_since(t0);
   }
+  std::vector<long long> allgather(long long v) {
+    std::vector<long long> all(static_cast<std::size_t>(size), v);
+    if (mpi()) MPI_Allgather(&v, 1, MPI_LONG_LONG, all.data(), 1, MPI_LONG_LONG, MPI_COMM_WORLD);
+    return all;
+  }
   double min_over_ranks(double v) {
     if (!mpi()) return v;
     double out = v;
@@ -137,20 +142,30 @@ void append_record(std::string* blob, const std::string& record) {
   blob->append(record);
 }
 
-// The chunk's records, framed; on failure *error names the first item that threw.
-std::string compute_chunk(const ItemJob& job, std::int64_t first, std::int64_t count, int threads,
-                          std::string* error) {
+// The framed records of `chunks` (items computed together on `threads` threads, so a rank
+// with small chunks keeps every thread busy); on failure *error names the first item that threw.
+std::vector<std::string> compute_chunks(const ItemJob& job, const CampaignIdentity& id,
+                                        const std::vector<std::int64_t>& chunks, int threads,
+                                        std::string* error) {
+  std::vector<std::int64_t> starts{0};  // position of each chunk's first item in `records`
+  for (std::int64_t c : chunks)
+    starts.push_back(starts.back() + std::min(id.chunk_items, id.items - c * id.chunk_items));
+  const std::int64_t count = starts.back();
   std::vector<std::string> records(static_cast<std::size_t>(count));
+  auto item_at = [&](std::int64_t k) {
+    const auto c = static_cast<std::size_t>(std::upper_bound(starts.begin(), starts.end(), k) - starts.begin() - 1);
+    return chunks[c] * id.chunk_items + (k - starts[c]);
+  };
   std::atomic<std::int64_t> next{0};
   std::atomic<bool> failed{false};
   std::mutex error_lock;
   auto work = [&] {
     for (std::int64_t k = next++; k < count && !failed; k = next++) {
       try {
-        records[static_cast<std::size_t>(k)] = job.run(first + k);
+        records[static_cast<std::size_t>(k)] = job.run(item_at(k));
       } catch (const std::exception& e) {
         std::lock_guard lock(error_lock);
-        if (!failed) *error = "item " + std::to_string(first + k) + ": " + e.what();
+        if (!failed) *error = "item " + std::to_string(item_at(k)) + ": " + e.what();
         failed = true;
       }
     }
@@ -160,16 +175,42 @@ std::string compute_chunk(const ItemJob& job, std::int64_t first, std::int64_t c
   for (int t = 1; t < n; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
-  if (failed) return {};
-  std::size_t bytes = 0;
-  for (const auto& r : records) bytes += r.size() + sizeof(std::int64_t);
-  std::string blob;
-  blob.reserve(bytes);
-  for (const auto& r : records) append_record(&blob, r);
-  return blob;
+  std::vector<std::string> blobs(chunks.size());
+  if (failed) return blobs;
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    std::size_t bytes = 0;
+    for (std::int64_t k = starts[c]; k < starts[c + 1]; ++k) bytes += records[k].size() + sizeof(std::int64_t);
+    blobs[c].reserve(bytes);
+    for (std::int64_t k = starts[c]; k < starts[c + 1]; ++k) append_record(&blobs[c], records[k]);
+  }
+  return blobs;
 }
 
-enum Status { kBytes, kFailed, kSignal, kChunk };
+// What a rank sends for a round: the chunk count, each chunk's size, then the chunks.
+std::string pack(const std::vector<std::string>& blobs) {
+  std::string packed;
+  auto put = [&packed](std::int64_t v) { packed.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(static_cast<std::int64_t>(blobs.size()));
+  for (const auto& b : blobs) put(static_cast<std::int64_t>(b.size()));
+  for (const auto& b : blobs) packed += b;
+  return packed;
+}
+
+std::vector<std::string_view> unpack(std::string_view packed) {
+  std::int64_t n = 0;
+  std::memcpy(&n, packed.data(), sizeof n);
+  std::vector<std::string_view> blobs;
+  std::size_t at = sizeof n * static_cast<std::size_t>(n + 1);
+  for (std::int64_t c = 0; c < n; ++c) {
+    std::int64_t size = 0;
+    std::memcpy(&size, packed.data() + sizeof n * static_cast<std::size_t>(c + 1), sizeof size);
+    blobs.push_back(packed.substr(at, static_cast<std::size_t>(size)));
+    at += static_cast<std::size_t>(size);
+  }
+  return blobs;
+}
+
+enum Status { kBytes, kFailed, kSignal, kUnused };
 
 }  // namespace
 
@@ -277,25 +318,31 @@ std::optional<Records> run_items(const ItemJob& job, const RunOptions& options) 
   stats.threads = threads;
   stats.resumed_items = setup[2];
   std::int64_t done = setup[2];
-  const std::int64_t ranks = comm.size;
-  const std::int64_t rounds = (static_cast<std::int64_t>(pending.size()) + ranks - 1) / ranks;
+  // Each round, every rank takes `group` consecutive pending chunks: enough items to keep
+  // its threads busy (8 per thread) when chunks are small. Ranks may have different counts.
+  const long long my_group = std::max<long long>(1, (8LL * threads + identity.chunk_items - 1) / identity.chunk_items);
+  const std::vector<long long> groups = comm.allgather(my_group);
+  long long per_round = 0, my_offset = 0;
+  for (int r = 0; r < comm.size; ++r) {
+    if (r < comm.rank) my_offset += groups[r];
+    per_round += groups[r];
+  }
+  const auto pending_count = static_cast<std::int64_t>(pending.size());
+  const std::int64_t rounds = (pending_count + per_round - 1) / per_round;
   std::vector<long long> statuses;
   std::string blobs;
   for (std::int64_t round = 0; round < rounds; ++round) {
-    const std::int64_t slot = round * ranks + comm.rank;
-    long long status[4] = {0, 0, 0, -1};
-    std::string blob;
-    if (slot < static_cast<std::int64_t>(pending.size())) {
-      const std::int64_t chunk = pending[static_cast<std::size_t>(slot)];
-      const std::int64_t first = chunk * identity.chunk_items;
-      const std::int64_t count = std::min(identity.chunk_items, identity.items - first);
-      std::string error;
-      blob = compute_chunk(job, first, count, threads, &error);
-      if (!error.empty()) {
-        blob = error;
-        status[kFailed] = 1;
-      }
-      status[kChunk] = chunk;
+    long long status[4] = {0, 0, 0, 0};
+    std::vector<std::int64_t> mine;
+    for (long long k = 0; k < my_group; ++k) {
+      const std::int64_t slot = round * per_round + my_offset + k;
+      if (slot < pending_count) mine.push_back(pending[static_cast<std::size_t>(slot)]);
+    }
+    std::string error;
+    std::string blob = pack(compute_chunks(job, identity, mine, threads, &error));
+    if (!error.empty()) {
+      blob = error;
+      status[kFailed] = 1;
     }
     status[kBytes] = static_cast<long long>(blob.size());
     status[kSignal] = g_stop_signal;
@@ -307,28 +354,32 @@ std::optional<Records> run_items(const ItemJob& job, const RunOptions& options) 
     if (root || options.all_ranks) {
       std::size_t at = 0;
       for (int r = 0; r < comm.size && decision[0] == 0; ++r) {
-        const long long* s = &statuses[4 * static_cast<std::size_t>(r)];
-        if (s[kFailed]) {
-          message = job.name + ": rank " + std::to_string(r) + ", " + blobs.substr(at, s[kBytes]);
+        const long long* st = &statuses[4 * static_cast<std::size_t>(r)];
+        if (st[kFailed]) {
+          message = job.name + ": rank " + std::to_string(r) + ", " + blobs.substr(at, st[kBytes]);
           decision[0] = 1;
         }
-        at += static_cast<std::size_t>(s[kBytes]);
+        at += static_cast<std::size_t>(st[kBytes]);
       }
       const auto commit_start = Clock::now();
       at = 0;
+      std::int64_t slot = round * per_round;
       for (int r = 0; r < comm.size && decision[0] == 0; ++r) {
-        const long long* s = &statuses[4 * static_cast<std::size_t>(r)];
-        if (s[kChunk] >= 0) {
+        const long long* st = &statuses[4 * static_cast<std::size_t>(r)];
+        const auto theirs = unpack(std::string_view(blobs).substr(at, static_cast<std::size_t>(st[kBytes])));
+        for (std::size_t c = 0; c < theirs.size() && decision[0] == 0; ++c) {
+          const std::int64_t chunk = pending[static_cast<std::size_t>(slot + static_cast<std::int64_t>(c))];
           try {
-            store->commit(s[kChunk], blobs.substr(at, static_cast<std::size_t>(s[kBytes])));
+            store->commit(chunk, std::string(theirs[c]));
           } catch (const JobError& e) {
             message = e.what();
             decision[0] = e.exit_code();
           }
-          done += std::min<std::int64_t>(identity.chunk_items, identity.items - s[kChunk] * identity.chunk_items);
+          done += std::min<std::int64_t>(identity.chunk_items, identity.items - chunk * identity.chunk_items);
         }
-        at += static_cast<std::size_t>(s[kBytes]);
-        decision[1] = std::max(decision[1], s[kSignal]);
+        slot += groups[r];
+        at += static_cast<std::size_t>(st[kBytes]);
+        decision[1] = std::max(decision[1], st[kSignal]);
       }
       stats.commit_seconds += seconds_since(commit_start);
       if (root) progress.update(done, round + 1 == rounds);

@@ -69,7 +69,7 @@ int chunk_files(const std::string& dir) {
 
 // Starts `command` (exec'd by sh, so the pid is the command's), waits until DIR holds
 // `chunks` chunk files, sends SIGTERM to it (or to its children: the ranks of mpirun) and
-// returns its exit status; its output goes to `log`.
+// returns its exit status (-2: it ended first, -3: nothing to signal); output goes to `log`.
 int stop_after_chunks(const std::string& command, const std::string& dir, int chunks, bool children,
                       const std::string& log) {
   const std::string shell = "cd '" UNTHROTTLED_SOURCE_DIR "' && exec " + command + " > '" + log + "' 2>&1";
@@ -84,13 +84,18 @@ int stop_after_chunks(const std::string& command, const std::string& dir, int ch
     if (waitpid(pid, &status, WNOHANG) == pid) return -2;  // ended before it could be stopped
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  if (children) {
-    std::ifstream list("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
-    for (pid_t child; list >> child;) kill(child, SIGTERM);
+  int signalled = 0;
+  if (children) {  // children of any of mpirun's threads
+    std::error_code ec;
+    for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+      std::ifstream list(task.path() / "children");
+      for (pid_t child; list >> child;) signalled += kill(child, SIGTERM) == 0;
+    }
   } else {
-    kill(pid, SIGTERM);
+    signalled += kill(pid, SIGTERM) == 0;
   }
   waitpid(pid, &status, 0);
+  if (signalled == 0) return -3;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -147,6 +152,7 @@ void stop_and_resume(const std::string& name, const std::string& launcher, bool 
   const std::string log = read_text(dir + "/stopped.log");
   ASSERT_NE(code, 0) << log;
   ASSERT_NE(code, -2) << "finished before SIGTERM: " << log;
+  ASSERT_NE(code, -3) << "no process to send SIGTERM to: " << log;
   if (!children) EXPECT_EQ(code, 128 + SIGTERM) << log;
   const int committed = chunk_files(out);
   EXPECT_GE(committed, 3);
