@@ -1,6 +1,7 @@
 // `plan`: a direct-collocation landing trajectory on the averaged dynamics, solved with
 // Ipopt (issue 4). Writes DIR/reference.csv (the transcription's own interpolant, sampled
 // finely, for the tracker) and DIR/plan.json; a failed solve exits 3 and writes nothing.
+// With a solid motor the plan includes the ignition time (issue 7).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -38,6 +39,14 @@ void run_plan(const PlanOptions& o) {
                 s.name.c_str(), to_string(r.status), r.ipopt_status.c_str(), r.iterations,
                 r.solve_time_ms, r.trajectory.tf, r.objective, r.max_defect, x[state::kPx],
                 x[state::kVz], dir.c_str());
+    if (run.problem.motor) {
+      const State& ignition = r.trajectory.x.front();
+      std::printf("  ignition at t = %.4f s, pz = %.3f m, vz = %+.3f m/s; powered %.4f s, "
+                  "touchdown %.3f s before burnout\n",
+                  r.ignition_time(), ignition[state::kPz], ignition[state::kVz],
+                  r.trajectory.powered_duration(),
+                  r.ignition_time() + run.problem.motor->burn_time() - r.trajectory.tf);
+    }
   }
 }
 

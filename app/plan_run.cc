@@ -1,7 +1,9 @@
 #include "app/plan_run.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "app/csv_table.h"
 #include "app/errors.h"
@@ -12,7 +14,8 @@
 namespace unthrottled {
 namespace {
 
-// A previous plan's reference.csv as an initial guess (t must start at 0).
+// A previous plan's reference.csv as an initial guess (t must start at 0). A motor plan's
+// file has a tau column (time since ignition), which gives its ignition time.
 GuessTrajectory guess_from_file(const std::string& path) {
   const CsvTable table = read_csv(path);
   const char* names[] = {"t", "px", "pz", "vx", "vz", "theta", "q", "delta_bar", "dT"};
@@ -31,6 +34,7 @@ GuessTrajectory guess_from_file(const std::string& path) {
     g.x.push_back(x);
     g.u.push_back(Input((*col[7])[r], (*col[8])[r]));
   }
+  if (table.has("tau")) g.ignition_time = -table.column("tau").front();
   return g;
 }
 
@@ -40,16 +44,32 @@ struct Sample {
   Input u;
 };
 
+// samples_per_segment rows per segment on the powered phase; with a motor preceded by the
+// coast from t = 0 at about the same spacing (ballistic states, zero inputs).
 std::vector<Sample> reference_samples(const PlanRun& run) {
   const PlannedTrajectory& p = run.result.trajectory;
   const int rows = p.segments * run.problem.settings.samples_per_segment;
   std::vector<Sample> out;
-  out.reserve(rows + 1);
+  if (p.ignition_time > 0.0) {
+    const int coast_rows =
+        static_cast<int>(std::ceil(p.ignition_time / (p.powered_duration() / rows)));
+    for (int i = 0; i < coast_rows; ++i) {
+      const double t = p.ignition_time * i / coast_rows;
+      out.push_back({t, p.state_at(t), p.input_at(t)});
+    }
+  }
   for (int i = 0; i <= rows; ++i) {
-    const double t = p.tf * i / rows;
+    const double t = p.ignition_time == 0.0 ? p.tf * i / rows
+                                            : p.ignition_time + p.powered_duration() * i / rows;
     out.push_back({t, p.state_at(t), p.input_at(t)});
   }
   return out;
+}
+
+// The motor lit at the plan's ignition time (flight time), or null without a motor.
+std::shared_ptr<const Motor> planned_motor(const PlanRun& run) {
+  if (!run.problem.motor) return nullptr;
+  return std::make_shared<const Motor>(run.problem.motor->with_ignition_time(run.result.ignition_time()));
 }
 
 }  // namespace
@@ -64,10 +84,14 @@ PlanRun plan_scenario(const Scenario& s, const std::string& warm_start, bool ver
     guess_file = warm_start;
   }
   GuessTrajectory guess;
-  switch (run.guess) {
-    case InitialGuessKind::kLqrFlight: guess = scenario_lqr_guess(s); break;
-    case InitialGuessKind::kStraightLine: guess = straight_line_guess(run.problem); break;
-    case InitialGuessKind::kFile: guess = guess_from_file(guess_file); break;
+  if (run.problem.motor && run.guess != InitialGuessKind::kFile) {
+    guess = ignition_guess(run.problem);  // the LQR flight and the straight line know no coast
+  } else {
+    switch (run.guess) {
+      case InitialGuessKind::kLqrFlight: guess = scenario_lqr_guess(s); break;
+      case InitialGuessKind::kStraightLine: guess = straight_line_guess(run.problem); break;
+      case InitialGuessKind::kFile: guess = guess_from_file(guess_file); break;
+    }
   }
   SolverOptions solver;
   solver.verbose = verbose;
@@ -91,15 +115,24 @@ void require_solved(const Scenario& s, const PlanRun& run, const std::string& di
 }
 
 std::string reference_csv(const PlanRun& run) {
-  std::string out = "t,px,pz,vx,vz,theta,q,delta_bar,dT,A\n";
+  const std::shared_ptr<const Motor> motor = planned_motor(run);
+  std::string out = "t,px,pz,vx,vz,theta,q,delta_bar,dT,A";
+  out += motor ? ",tau,T,m\n" : "\n";
   for (const Sample& s : reference_samples(run)) {
+    const Vehicle v = motor ? motor->vehicle_at(run.problem.vehicle, s.t) : run.problem.vehicle;
     out += number_text(s.t);
     for (int k = 0; k < kStateDim; ++k) out += "," + number_text(s.x[k]);
     out += "," + number_text(s.u[input::kDeltaBar]);
     out += "," + number_text(s.u[input::kThrustIncrement]);
-    out += "," + number_text(oscillation_amplitude(s.u[input::kThrustIncrement],
-                                                   run.problem.vehicle.thrust,
-                                                   run.problem.thrust_factor_model));
+    out += "," + number_text(v.thrust > 0.0 ? oscillation_amplitude(s.u[input::kThrustIncrement],
+                                                                     v.thrust,
+                                                                     run.problem.thrust_factor_model)
+                                            : 0.0);
+    if (motor) {
+      out += "," + number_text(s.t - motor->ignition_time());
+      out += "," + number_text(v.thrust);
+      out += "," + number_text(v.mass);
+    }
     out += "\n";
   }
   return out;
@@ -132,6 +165,21 @@ nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run) {
   nlohmann::ordered_json final_state;
   for (int k = 0; k < kStateDim; ++k) final_state[kStateNames[k]] = r.trajectory.x.back()[k];
   j["final_state"] = final_state;
+  if (problem.motor) {
+    const State& ignition = r.trajectory.x.front();
+    j["motor"] = problem.motor->curve().name;
+    j["ignition_time"] = r.ignition_time();
+    j["powered_duration"] = r.trajectory.powered_duration();
+    j["touchdown_time"] = r.trajectory.tf;
+    j["burnout_time"] = r.ignition_time() + problem.motor->burn_time();
+    j["ignition_altitude"] = ignition[state::kPz];
+    j["ignition_speed"] = std::hypot(ignition[state::kVx], ignition[state::kVz]);
+    nlohmann::ordered_json ignition_state;
+    for (int k = 0; k < kStateDim; ++k) ignition_state[kStateNames[k]] = ignition[k];
+    j["ignition_state"] = ignition_state;
+    j["touchdown_thrust"] = r.trajectory.thrust.back();
+    j["touchdown_mass"] = r.trajectory.mass.back();
+  }
   return j;
 }
 
@@ -152,7 +200,8 @@ ReferenceTrajectory planned_reference(const Scenario& s, const PlanRun& run) {
     x.push_back(sample.x);
     u.push_back(Input(sample.u[input::kDeltaBar], std::min(sample.u[input::kThrustIncrement], 0.0)));
   }
-  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), s.vehicle);
+  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), s.vehicle,
+                                   planned_motor(run));
 }
 
 }  // namespace unthrottled

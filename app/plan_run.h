@@ -28,16 +28,22 @@ PlanRun plan_scenario(const Scenario& s, const std::string& warm_start = "", boo
 void require_solved(const Scenario& s, const PlanRun& run, const std::string& dir);
 
 /// The reference samples: samples_per_segment rows per segment on [0, tf], from the
-/// transcription's own interpolant; columns t,px,pz,vx,vz,theta,q,delta_bar,dT,A.
+/// transcription's own interpolant; columns t,px,pz,vx,vz,theta,q,delta_bar,dT,A. With a
+/// motor, t is flight time from 0: the coast (ballistic, inputs and A 0) up to the planned
+/// ignition, then the powered phase; extra columns tau (t - ignition time), T and m (the
+/// motor lit at the planned ignition; A from T(t)).
 std::string reference_csv(const PlanRun& run);
 
-/// plan.json: status, iterations, objective, tf, timings, defects, sizes, final state.
+/// plan.json: status, iterations, objective, tf, timings, defects, sizes, final state; with
+/// a motor also ignition_time, powered_duration, touchdown_time, burnout_time,
+/// ignition_altitude, ignition_speed, ignition_state, touchdown_thrust and touchdown_mass.
 nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run);
 
 /// Writes DIR/reference.csv and DIR/plan.json (atomically).
 void write_plan(const std::string& dir, const Scenario& s, const PlanRun& run);
 
-/// The same samples as reference_csv, as a tracking reference for the scenario's vehicle.
+/// The same samples as reference_csv, as a tracking reference for the scenario's vehicle
+/// (with a motor: the motor lit at the planned ignition time).
 ReferenceTrajectory planned_reference(const Scenario& s, const PlanRun& run);
 
 }  // namespace unthrottled

@@ -41,7 +41,8 @@ PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
   if (objective == "min_time") p.objective = PlanObjective::kMinTime;
   else if (objective == "min_effort") p.objective = PlanObjective::kMinEffort;
   else if (objective == "weighted_sum") p.objective = PlanObjective::kWeightedSum;
-  else reader.fail("objective", "'" + objective + "' is not one of min_time, min_effort, weighted_sum");
+  else if (objective == "centered") p.objective = PlanObjective::kCentered;
+  else reader.fail("objective", "'" + objective + "' is not one of min_time, min_effort, weighted_sum, centered");
   for (const char* key : {"time_weight", "effort_weight"})
     if (reader.has(key) && p.objective != PlanObjective::kWeightedSum)
       reader.fail(key, "is only used with objective: weighted_sum");
@@ -52,6 +53,12 @@ PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
   if (p.objective == PlanObjective::kWeightedSum && p.time_weight == 0.0 && p.effort_weight == 0.0)
     reader.fail("time_weight", "time_weight and effort_weight cannot both be 0");
   p.regularization = read_nonnegative(reader, "regularization", p.regularization);
+  if (reader.has("centering_weight")) {
+    if (p.objective != PlanObjective::kCentered)
+      reader.fail("centering_weight", "is only used with objective: centered");
+    p.centering_weight = reader.number("centering_weight");
+    reader.require_above("centering_weight", p.centering_weight, 0.0);
+  }
   if (reader.has("effort_weights")) {
     const auto w = reader.numbers("effort_weights", kInputDim);
     if (!(w[0] >= 0.0 && w[1] >= 0.0 && w[0] + w[1] > 0.0))
@@ -74,6 +81,28 @@ PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
       reader.fail(reader.has("tf_max_s") ? "tf_max_s" : "tf_min_s",
                   "tf_min_s = " + format_number(p.tf_min) + " exceeds tf_max_s = " +
                       format_number(p.tf_max));
+  }
+  for (const char* key :
+       {"ignition_time_min_s", "ignition_time_max_s", "burnout_margin_s", "thrust_smoothing_s"})
+    if (reader.has(key) && !s.motor) reader.fail(key, "is only used with a motor: section");
+  if (s.motor) {
+    const double burn = s.motor->burn_time();
+    p.ignition_time_min = read_nonnegative(reader, "ignition_time_min_s", p.ignition_time_min);
+    if (reader.has("ignition_time_max_s")) {
+      p.ignition_time_max = reader.number("ignition_time_max_s");
+      if (!(p.ignition_time_max >= p.ignition_time_min))
+        reader.fail("ignition_time_max_s", "= " + format_number(p.ignition_time_max) +
+                                               " is below ignition_time_min_s = " +
+                                               format_number(p.ignition_time_min));
+    }
+    p.burnout_margin = read_nonnegative(reader, "burnout_margin_s", p.burnout_margin);
+    if (!(p.tf_min <= burn - p.burnout_margin))
+      reader.fail(reader.has("burnout_margin_s") ? "burnout_margin_s" : "tf_min_s",
+                  "the motor burns " + format_number(burn) + " s: a powered phase of at least " +
+                      format_number(p.tf_min) + " s cannot end burnout_margin_s = " +
+                      format_number(p.burnout_margin) + " s before burnout");
+    p.thrust_smoothing = reader.number("thrust_smoothing_s", p.thrust_smoothing);
+    reader.require_in_closed("thrust_smoothing_s", p.thrust_smoothing, 0.0, 0.1);
   }
   p.tf_guess = reader.number("tf_guess_s", 0.0);
   if (p.tf_guess != 0.0) reader.require_in_open("tf_guess_s", p.tf_guess, 0.0, 1e4);
@@ -147,6 +176,7 @@ PlanProblem scenario_plan_problem(const Scenario& s) {
   if (!s.planner) throw CliError(s.file + ": the scenario has no 'planner' section");
   PlanProblem p;
   p.vehicle = s.vehicle;
+  p.motor = s.motor;
   p.thrust_factor_model = s.controller.thrust_factor_model;
   p.nu_hz = s.controller.nu_hz;
   p.initial_state = s.initial_state;

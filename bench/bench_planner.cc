@@ -1,7 +1,9 @@
 // Planner speed (issue 4): paper landing, Hermite-Simpson, N = 60 from the LQR-flight guess
 // (cold) and from the previous solution with its multipliers (warm), and N = 200 cold.
 // Counters: Ipopt iterations, ms per iteration, and where the time goes: our callbacks
-// (function, Jacobian, Hessian evaluations), the KKT solves (MUMPS) and the rest of Ipopt.
+// (function, Jacobian, Hessian evaluations), the KKT solves and the rest of Ipopt; with the
+// default KKT solver (ldl, planner/kkt) also factorizations, zero pivots (each one costs
+// Ipopt a regularized refactorization), factor and back-solve ms. *Mumps: the same with MUMPS.
 // Issue targets on this machine: median <= 30 ms cold, <= 10 ms warm, <= 150 ms at N = 200.
 #include <benchmark/benchmark.h>
 
@@ -9,6 +11,7 @@
 
 #include "app/scenario.h"
 #include "app/scenario_planner.h"
+#include "planner/kkt/ma27_abi.h"
 #include "planner/planner.h"
 
 namespace unthrottled {
@@ -19,10 +22,11 @@ struct PaperCase {
   GuessTrajectory lqr_guess;
 };
 
-PaperCase paper_case(int segments) {
+PaperCase paper_case(int segments, const char* linear_solver) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml");
   PaperCase c{scenario_plan_problem(s), scenario_lqr_guess(s)};
   c.problem.settings.segments = segments;
+  c.problem.settings.linear_solver = linear_solver;
   return c;
 }
 
@@ -32,7 +36,16 @@ SolverOptions timed_options() {
   return o;
 }
 
-void report(benchmark::State& state, const PlanResult& r) {
+// Solves once more, counting what the MA27 entry points of planner/kkt do (ldl only).
+PlanResult counted_solve(const PaperCase& c, const GuessTrajectory& guess,
+                         const SolverOptions& options, kkt::Ma27Counters* counters) {
+  kkt::ma27_counters() = {};
+  PlanResult r = solve_plan(c.problem, guess, options);
+  *counters = kkt::ma27_counters();
+  return r;
+}
+
+void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counters& k) {
   if (r.status != PlanStatus::kSolved) state.SkipWithError(("not solved: " + r.ipopt_status).c_str());
   state.counters["iterations"] = r.iterations;
   state.counters["solve_ms"] = r.solve_time_ms;
@@ -40,24 +53,29 @@ void report(benchmark::State& state, const PlanResult& r) {
   state.counters["callbacks_ms"] = r.function_time_ms;
   state.counters["kkt_solve_ms"] = r.linear_solver_time_ms;
   state.counters["ipopt_other_ms"] = r.solve_time_ms - r.function_time_ms - r.linear_solver_time_ms;
+  if (k.factorizations > 0) {
+    state.counters["factorizations"] = k.factorizations;
+    state.counters["zero_pivots"] = k.zero_pivots;
+    state.counters["factor_ms"] = 1e3 * k.factor_seconds;
+    state.counters["backsolve_ms"] = 1e3 * k.solve_seconds;
+    state.counters["L_nonzeros"] = k.factor_nonzeros;
+  }
 }
 
-void run_cold(benchmark::State& state, int segments) {
-  const PaperCase c = paper_case(segments);
+void run_cold(benchmark::State& state, int segments, const char* linear_solver) {
+  const PaperCase c = paper_case(segments, linear_solver);
   const SolverOptions options = timed_options();
   PlanResult r;
   for (auto _ : state) {
     r = solve_plan(c.problem, c.lqr_guess, options);
     benchmark::DoNotOptimize(r.objective);
   }
-  report(state, r);
+  kkt::Ma27Counters k;
+  report(state, counted_solve(c, c.lqr_guess, options, &k), k);
 }
 
-void BM_PaperLandingHS60Cold(benchmark::State& state) { run_cold(state, 60); }
-void BM_PaperLandingHS200Cold(benchmark::State& state) { run_cold(state, 200); }
-
-void BM_PaperLandingHS60Warm(benchmark::State& state) {
-  const PaperCase c = paper_case(60);
+void run_warm(benchmark::State& state, const char* linear_solver) {
+  const PaperCase c = paper_case(60, linear_solver);
   const SolverOptions options = timed_options();
   const PlanResult previous = solve_plan(c.problem, c.lqr_guess, options);
   const GuessTrajectory warm = warm_start_guess(previous);
@@ -66,8 +84,16 @@ void BM_PaperLandingHS60Warm(benchmark::State& state) {
     r = solve_plan(c.problem, warm, options);
     benchmark::DoNotOptimize(r.objective);
   }
-  report(state, r);
+  kkt::Ma27Counters k;
+  report(state, counted_solve(c, warm, options, &k), k);
 }
+
+void BM_PaperLandingHS60Cold(benchmark::State& state) { run_cold(state, 60, "ldl"); }
+void BM_PaperLandingHS60Warm(benchmark::State& state) { run_warm(state, "ldl"); }
+void BM_PaperLandingHS200Cold(benchmark::State& state) { run_cold(state, 200, "ldl"); }
+void BM_PaperLandingHS60ColdMumps(benchmark::State& state) { run_cold(state, 60, "mumps"); }
+void BM_PaperLandingHS60WarmMumps(benchmark::State& state) { run_warm(state, "mumps"); }
+void BM_PaperLandingHS200ColdMumps(benchmark::State& state) { run_cold(state, 200, "mumps"); }
 
 // The LQR-flight guess itself (not part of the solve times above).
 void BM_LqrFlightGuess(benchmark::State& state) {
@@ -77,7 +103,10 @@ void BM_LqrFlightGuess(benchmark::State& state) {
 
 BENCHMARK(BM_PaperLandingHS60Cold)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PaperLandingHS60Warm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_PaperLandingHS200Cold)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS200Cold)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60ColdMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60WarmMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS200ColdMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_LqrFlightGuess)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,8 +1,9 @@
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+add_subdirectory(kkt)
 add_library(planner
   transcription.cc
   motor_phase.cc
   planned_trajectory.cc
   planner.cc
   ipopt_solver.cc)
-target_link_libraries(planner PUBLIC sim PRIVATE PkgConfig::IPOPT)
+target_link_libraries(planner PUBLIC sim PRIVATE PkgConfig::IPOPT kkt)

@@ -1,4 +1,5 @@
 // The only file that knows Ipopt: the Transcription as an Ipopt::TNLP, and solve_plan().
+#include <HSLLoader.h>
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
@@ -7,8 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
+#include "planner/kkt/ma27_abi.h"
 #include "planner/planner.h"
 #include "planner/transcription.h"
 
@@ -49,6 +52,15 @@ PlanStatus plan_status(Ipopt::SolverReturn status) {
     case Ipopt::CPUTIME_EXCEEDED: return PlanStatus::kIterationLimit;
     default: return PlanStatus::kFailed;
   }
+}
+
+// Ipopt's MA27 interface calls MA27 through its HSL loader; give the loader the entry points
+// of planner/kkt (AMD + sparse LDL^T) instead of letting it look for a libhsl.so.
+void use_kkt_ldl_as_ma27() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    LSL_setMA27(unthrottled_ma27ad, unthrottled_ma27bd, unthrottled_ma27cd, unthrottled_ma27id);
+  });
 }
 
 class LandingNlp : public Ipopt::TNLP {
@@ -197,6 +209,23 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
     o.SetNumericValue("warm_start_bound_push", 1e-9);
     o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
     o.SetNumericValue("mu_init", 1e-6);
+  }
+  if (s.linear_solver == "ldl") {
+    use_kkt_ldl_as_ma27();
+    o.SetStringValue("linear_solver", "ma27");
+    o.SetStringValue("linear_system_scaling", "none");  // MC19 would need the HSL itself
+    // The LDL^T does not pivot: a row with a zero diagonal that AMD orders before all of its
+    // neighbours (defect rows, Hessian-free states) is a zero pivot, reported as singular,
+    // and Ipopt refactorizes with a regularization delta_x. Any tiny one removes these
+    // structural zeros; Ipopt's first try, 1e-4, damps the steps for several iterations (a
+    // warm start took 10 instead of MUMPS's 2). A permanent delta_c (perturb_always_cd)
+    // would avoid most zero pivots but moves the solution of flat problems by up to 1e-2.
+    o.SetNumericValue("first_hessian_perturbation", 1e-8);
+  } else if (s.linear_solver == "mumps") {
+    o.SetStringValue("linear_solver", "mumps");
+  } else {
+    result.ipopt_status = "INVALID_OPTION";
+    return result;
   }
   for (const auto& [name, value] : options.string_options) o.SetStringValue(name, value);
   for (const auto& [name, value] : options.numeric_options) o.SetNumericValue(name, value);

@@ -4,7 +4,10 @@
 Usage: scripts/plot_plan.py DIR [--out FILE]
 
 Panels: the path (pz against px), the states against time and the inputs (delta_bar,
-dT and the oscillation amplitude A). Angles are shown in degrees.
+dT and the oscillation amplitude A). Angles are shown in degrees. A solid-motor plan
+(columns tau, T, m) also shows its range [dT_min(t), 0] = [-(T - T a(A_max)), 0], taken from
+the amplitude coupling with delta_bar = 0 as -T (1 - cos(delta_max))/2 with plan.json's
+delta_max if given (else 30 deg), and marks the ignition on every time panel.
 """
 import argparse
 import csv
@@ -93,10 +96,20 @@ def main():
 
     ax = fig.add_subplot(3, 2, 6)
     ax.plot(t, d["dT"], label="dT")
+    if "T" in d:
+        delta_max = info.get("delta_max", math.radians(30.0))
+        ax.plot(t, [-v * (1.0 - math.cos(delta_max)) / 2.0 for v in d["T"]], "k:",
+                label="dT_min(t) (paper a)")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("thrust increment [N]")
     ax.grid(True)
     ax.legend()
+
+    if "ignition_time" in info:
+        for axis in fig.axes[1:]:
+            axis.axvline(info["ignition_time"], color="r", linestyle="--", linewidth=0.8)
+        title += f"; ignition {info['ignition_time']:.3f} s at {info['ignition_altitude']:.2f} m"
+        fig.suptitle(title)
 
     fig.tight_layout()
     out = args.out or os.path.join(args.dir, "plan.png")

@@ -1,0 +1,34 @@
+// MA27's Fortran calling convention (MA27ID/AD/BD/CD) over the sparse LDL^T of sparse_ldl.h,
+// so Ipopt's MA27 interface (linear_solver ma27, fed through its HSL loader) factors its KKT
+// systems with it. All state lives in the caller's IKEEP, IW and A arrays, as with MA27.
+#pragma once
+
+namespace unthrottled::kkt {
+/// What the MA27 entry points did on this thread since the last reset (for benchmarks).
+struct Ma27Counters {
+  long analyses = 0, factorizations = 0, zero_pivots = 0, solves = 0;
+  double factor_seconds = 0.0, solve_seconds = 0.0;
+  long factor_nonzeros = 0;  ///< strictly lower entries of L in the last factorization
+};
+Ma27Counters& ma27_counters();
+}  // namespace unthrottled::kkt
+
+extern "C" {
+
+/// Defaults: ICNTL(1..30), CNTL(1..5). None is used: there is no pivoting, so MA27's pivot
+/// threshold CNTL(1) (Ipopt's ma27_pivtol) has no effect.
+void unthrottled_ma27id(int* icntl, double* cntl);
+/// Analysis: AMD order into IKEEP; INFO(5), INFO(6) = the A and IW lengths MA27BD will need.
+void unthrottled_ma27ad(int* n, int* nz, const int* irn, const int* icn, int* iw, int* liw,
+                        int* ikeep, int* iw1, int* nsteps, int* iflag, int* icntl, double* cntl,
+                        int* info, double* ops);
+/// Factorization of the values in A(1..NZ) in the order of IKEEP; the factor goes to A and
+/// IW. INFO(1): 0 ok, -3/-4 IW/A too short (INFO(2) = length needed), -5 singular: a zero
+/// pivot (INFO(2) = its step); INFO(15) = number of negative eigenvalues.
+void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la,
+                        int* iw, int* liw, int* ikeep, int* nsteps, int* maxfrt, int* iw1,
+                        int* icntl, double* cntl, int* info);
+/// Solve with the factor in A and IW: RHS in, solution out; W holds MAXFRT (= N) doubles.
+void unthrottled_ma27cd(int* n, double* a, int* la, int* iw, int* liw, double* w, int* maxfrt,
+                        double* rhs, int* iw1, int* nsteps, int* icntl, double* cntl);
+}

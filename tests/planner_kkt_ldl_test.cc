@@ -1,0 +1,199 @@
+// planner/kkt's sparse LDL^T and its MA27 calling convention against dense Eigen: solutions
+// against a dense LU solve, inertia (INFO(15)) against dense eigenvalues, on random
+// KKT-like matrices given as MA27 triplets (either triangle, duplicates); zero pivots.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+#include <vector>
+
+#include "planner/kkt/ma27_abi.h"
+#include "planner/kkt/sparse_ldl.h"
+
+namespace unthrottled::kkt {
+namespace {
+
+// A symmetric matrix as MA27 triplets (1-based), plus the dense matrix they stand for.
+struct Triplets {
+  int n = 0;
+  std::vector<int> irn, jcn;
+  std::vector<double> a;
+  Eigen::MatrixXd dense;
+  int nz() const { return static_cast<int>(a.size()); }
+  // Adds v at (i, j) and (j, i) of the dense matrix, listed in a random triangle, and
+  // sometimes split into two duplicate triplets.
+  void add(int i, int j, double v, std::mt19937& rng) {
+    const bool upper = std::bernoulli_distribution(0.5)(rng);
+    const bool split = std::bernoulli_distribution(0.2)(rng);
+    const int r = upper ? std::min(i, j) : std::max(i, j), c = i + j - r;
+    for (double part : split ? std::vector<double>{0.3 * v, 0.7 * v} : std::vector<double>{v}) {
+      irn.push_back(r + 1);
+      jcn.push_back(c + 1);
+      a.push_back(part);
+    }
+    dense(i, j) += v;
+    if (i != j) dense(j, i) += v;
+  }
+};
+
+// [H + sigma I, J^T; J, -delta I] with a sparse random H (indefinite unless sigma is large)
+// and a sparse J whose every row has a coupling to a distinct variable (full row rank).
+Triplets random_kkt(int nx, int m, double sigma, double delta, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> var(0, nx - 1);
+  Triplets t;
+  t.n = nx + m;
+  t.dense = Eigen::MatrixXd::Zero(t.n, t.n);
+  for (int i = 0; i < nx; ++i) {
+    t.add(i, i, sigma + u(rng), rng);
+    for (int k = 0; k < 2; ++k) {
+      const int j = var(rng);
+      if (j != i) t.add(i, j, u(rng), rng);
+    }
+  }
+  for (int r = 0; r < m; ++r) {
+    t.add(nx + r, r, 1.0 + std::abs(u(rng)), rng);
+    for (int k = 0; k < 3; ++k) t.add(nx + r, var(rng), u(rng), rng);
+    t.add(nx + r, nx + r, -delta, rng);  // the (2,2) block, present even if zero, as in Ipopt
+  }
+  return t;
+}
+
+int dense_negative_eigenvalues(const Eigen::MatrixXd& a) {
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+  return static_cast<int>((ev.array() < 0.0).count());
+}
+
+TEST(KktLdl, TripletsAssembleBothTrianglesAndDuplicates) {
+  std::mt19937 rng(1);
+  const Triplets t = random_kkt(30, 12, 2.0, 1e-3, rng);
+  const SymmetricCsc csc(t.n, t.nz(), t.irn.data(), t.jcn.data());
+  std::vector<double> ax;
+  csc.values(t.a.data(), &ax);
+  Eigen::MatrixXd assembled = Eigen::MatrixXd::Zero(t.n, t.n);
+  for (int c = 0; c < t.n; ++c)
+    for (int p = csc.ap()[c]; p < csc.ap()[c + 1]; ++p) assembled(csc.ai()[p], c) += ax[p];
+  EXPECT_LE((assembled - t.dense).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(csc.ignored(), 0);
+}
+
+TEST(KktLdl, OutOfRangeTripletsAreIgnoredAndCounted) {
+  const std::vector<int> irn = {1, 2, 3, 0}, jcn = {1, 2, 1, 1};
+  const SymmetricCsc csc(2, 4, irn.data(), jcn.data());
+  EXPECT_EQ(csc.ignored(), 2);
+  EXPECT_EQ(csc.nonzeros(), 2);
+}
+
+TEST(KktLdl, SolvesAndCountsInertiaOfRandomKktMatrices) {
+  std::mt19937 rng(7);
+  int factored = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int nx = 20 + trial, m = 5 + trial / 2;
+    // Quasi-definite (sigma large, delta > 0) every other trial, else indefinite H.
+    const bool quasi_definite = trial % 2 == 0;
+    const Triplets t = random_kkt(nx, m, quasi_definite ? 4.0 : 0.3, quasi_definite ? 1e-2 : 1e-3, rng);
+    SparseLdl ldl(t.n, t.nz(), t.irn.data(), t.jcn.data());
+    const FactorStatus status = ldl.factorize(t.a.data());
+    if (quasi_definite) ASSERT_TRUE(status.ok) << "trial " << trial;  // never a zero pivot
+    if (!status.ok) continue;
+    ++factored;
+    EXPECT_EQ(status.negative_pivots, dense_negative_eigenvalues(t.dense)) << "trial " << trial;
+    if (quasi_definite) EXPECT_EQ(status.negative_pivots, m);
+    Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(t.n, [&] { return std::normal_distribution<double>()(rng); });
+    const Eigen::VectorXd expected = t.dense.fullPivLu().solve(b);
+    ldl.solve(b.data());
+    EXPECT_LE((b - expected).norm(), 1e-9 * (1.0 + expected.norm())) << "trial " << trial;
+  }
+  EXPECT_GE(factored, 30);
+}
+
+TEST(KktLdl, StructuralZeroPivotIsReported) {
+  // [0 1; 1 0]: whichever row comes first meets a zero pivot (no pivoting here).
+  const std::vector<int> irn = {1, 2, 2}, jcn = {1, 1, 2};
+  const std::vector<double> a = {0.0, 1.0, 0.0};
+  SparseLdl ldl(2, 3, irn.data(), jcn.data());
+  const FactorStatus status = ldl.factorize(a.data());
+  EXPECT_FALSE(status.ok);
+  EXPECT_EQ(status.zero_pivot, 0);
+}
+
+// Calls the MA27 entry points the way Ipopt's Ma27TSolverInterface does: MA27AD with IKEEP
+// of 3N, then arrays sized from INFO(5)/INFO(6), MA27BD, and MA27CD per right-hand side.
+struct Ma27Run {
+  explicit Ma27Run(const Triplets& t, double size_factor = 1.0) : t_(t) {
+    unthrottled_ma27id(icntl, cntl);
+    int n = t.n, nz = t.nz(), liw0 = 2 * (2 * nz + 3 * n + 1), iflag = 0;
+    std::vector<int> iw0(liw0), iw1(2 * n);
+    ikeep.resize(3 * n);
+    double ops = 0.0;
+    unthrottled_ma27ad(&n, &nz, t.irn.data(), t.jcn.data(), iw0.data(), &liw0, ikeep.data(),
+                       iw1.data(), &nsteps, &iflag, icntl, cntl, info, &ops);
+    liw = static_cast<int>(size_factor * info[5]);
+    la = std::max(nz, static_cast<int>(size_factor * info[4]));
+  }
+  int factorize() {
+    int n = t_.n, nz = t_.nz();
+    iw.assign(liw, 0);
+    a.assign(la, 0.0);
+    std::copy(t_.a.begin(), t_.a.end(), a.begin());
+    std::vector<int> iw1(2 * n);
+    unthrottled_ma27bd(&n, &nz, t_.irn.data(), t_.jcn.data(), a.data(), &la, iw.data(), &liw,
+                       ikeep.data(), &nsteps, &maxfrt, iw1.data(), icntl, cntl, info);
+    return info[0];
+  }
+  void solve(double* rhs) {
+    int n = t_.n;
+    std::vector<double> w(maxfrt);
+    std::vector<int> iw1(nsteps);
+    unthrottled_ma27cd(&n, a.data(), &la, iw.data(), &liw, w.data(), &maxfrt, rhs, iw1.data(),
+                       &nsteps, icntl, cntl);
+  }
+  const Triplets& t_;
+  int icntl[30], info[20], nsteps = 0, maxfrt = 0, liw = 0, la = 0;
+  double cntl[5];
+  std::vector<int> ikeep, iw;
+  std::vector<double> a;
+};
+
+TEST(KktMa27Abi, FactorsSolvesAndReportsInertiaLikeMa27) {
+  std::mt19937 rng(3);
+  const Triplets t = random_kkt(60, 25, 3.0, 1e-4, rng);
+  Ma27Run run(t);
+  ASSERT_EQ(run.factorize(), 0);
+  EXPECT_EQ(run.info[14], dense_negative_eigenvalues(t.dense));
+  EXPECT_EQ(run.maxfrt, t.n);
+  for (int k = 0; k < 3; ++k) {
+    Eigen::VectorXd b = Eigen::VectorXd::Random(t.n);
+    const Eigen::VectorXd expected = t.dense.fullPivLu().solve(b);
+    run.solve(b.data());
+    EXPECT_LE((b - expected).norm(), 1e-10 * (1.0 + expected.norm()));
+  }
+}
+
+TEST(KktMa27Abi, AsksForLongerArraysAndZeroPivotsAsMa27Does) {
+  std::mt19937 rng(4);
+  const Triplets t = random_kkt(40, 15, 3.0, 1e-4, rng);
+  Ma27Run run(t);
+  const int la = run.la, liw = run.liw;
+  run.la = la - 1;
+  EXPECT_EQ(run.factorize(), -4);
+  EXPECT_EQ(run.info[1], la);
+  run.la = la;
+  run.liw = liw - 1;
+  EXPECT_EQ(run.factorize(), -3);
+  EXPECT_EQ(run.info[1], liw);
+  run.liw = liw;
+  EXPECT_EQ(run.factorize(), 0);
+
+  const std::vector<int> irn = {1, 2, 2}, jcn = {1, 1, 2};
+  Triplets swap;
+  swap.n = 2;
+  swap.irn = irn;
+  swap.jcn = jcn;
+  swap.a = {0.0, 1.0, 0.0};
+  Ma27Run singular(swap);
+  EXPECT_EQ(singular.factorize(), -5);  // Ipopt's Ma27TSolverInterface: SYMSOLVER_SINGULAR
+}
+
+}  // namespace
+}  // namespace unthrottled::kkt

@@ -1,0 +1,98 @@
+// Plans solved with planner/kkt's LDL^T (the default KKT solver) against the same plans
+// solved with MUMPS: same status, final time, objective and trajectory to tight tolerances
+// on the paper landing (both transcriptions, N = 60 and 200) and the vertical descent. The
+// divert is nonconvex enough that the two solvers' iterates reach different local minima.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "app/scenario.h"
+#include "app/scenario_planner.h"
+#include "planner/planner.h"
+
+namespace unthrottled {
+namespace {
+
+const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+
+struct Case {
+  const char* name;
+  const char* scenario;
+  TranscriptionMethod method;
+  int segments;
+};
+
+struct Pair {
+  PlanResult ldl, mumps;
+};
+
+Pair solve_both(const Case& c) {
+  const Scenario s = load_scenario(kSource + "/scenarios/" + c.scenario);
+  PlanProblem problem = scenario_plan_problem(s);
+  problem.settings.transcription = c.method;
+  problem.settings.segments = c.segments;
+  const GuessTrajectory guess = scenario_lqr_guess(s);
+  EXPECT_EQ(problem.settings.linear_solver, "ldl");  // the default
+  Pair p;
+  p.ldl = solve_plan(problem, guess);
+  problem.settings.linear_solver = "mumps";
+  p.mumps = solve_plan(problem, guess);
+  return p;
+}
+
+class KktAgainstMumps : public ::testing::TestWithParam<Case> {};
+
+TEST_P(KktAgainstMumps, SamePlan) {
+  const Case c = GetParam();
+  const auto [ldl, mumps] = solve_both(c);
+  ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
+  ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
+  double dx = 0.0, du = 0.0;
+  for (std::size_t i = 0; i < ldl.trajectory.x.size(); ++i) {
+    dx = std::max(dx, (ldl.trajectory.x[i] - mumps.trajectory.x[i]).cwiseAbs().maxCoeff());
+    du = std::max(du, (ldl.trajectory.u[i] - mumps.trajectory.u[i]).cwiseAbs().maxCoeff());
+  }
+  std::printf("%s N=%d: iterations ldl %d mumps %d, |dtf| %.1e, |dobjective| %.1e, max|dx| %.1e, max|du| %.1e\n",
+              c.scenario, c.segments, ldl.iterations, mumps.iterations,
+              std::abs(ldl.trajectory.tf - mumps.trajectory.tf), std::abs(ldl.objective - mumps.objective), dx, du);
+  EXPECT_NEAR(ldl.trajectory.tf, mumps.trajectory.tf, 1e-6);
+  EXPECT_NEAR(ldl.objective, mumps.objective, 1e-6 * (1.0 + std::abs(mumps.objective)));
+  EXPECT_LE(dx, 1e-5);
+  EXPECT_LE(du, 1e-4);  // dT is in newtons
+  EXPECT_LE(ldl.max_defect, 1e-8);
+  EXPECT_LE(ldl.max_violation, 1e-8);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, KktAgainstMumps,
+    ::testing::Values(Case{"PaperHS60", "paper_landing.yaml", TranscriptionMethod::kHermiteSimpson, 60},
+                      Case{"PaperTrapezoidal60", "paper_landing.yaml", TranscriptionMethod::kTrapezoidal, 60},
+                      Case{"PaperHS200", "paper_landing.yaml", TranscriptionMethod::kHermiteSimpson, 200},
+                      Case{"VerticalHS60", "vertical.yaml", TranscriptionMethod::kHermiteSimpson, 60}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+// The divert: both are feasible local minima (defects and bounds hold); measured tf 6.88 s
+// with ldl and 6.72 s with MUMPS, so the ldl plan is up to 2.4 % slower here.
+TEST(KktSolve, DivertIsALocalMinimumNearMumps) {
+  const auto [ldl, mumps] = solve_both({"Divert", "divert.yaml", TranscriptionMethod::kHermiteSimpson, 60});
+  ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
+  ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
+  std::printf("divert: tf ldl %.6f s (%d iterations), mumps %.6f s (%d iterations)\n",
+              ldl.trajectory.tf, ldl.iterations, mumps.trajectory.tf, mumps.iterations);
+  EXPECT_LE(ldl.max_defect, 1e-8);
+  EXPECT_LE(ldl.max_violation, 1e-8);
+  EXPECT_NEAR(ldl.trajectory.tf, mumps.trajectory.tf, 0.03 * mumps.trajectory.tf);
+}
+
+TEST(KktSolve, UnknownLinearSolverIsRejected) {
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  PlanProblem problem = scenario_plan_problem(s);
+  problem.settings.linear_solver = "ma57";
+  const PlanResult r = solve_plan(problem, scenario_lqr_guess(s));
+  EXPECT_EQ(r.status, PlanStatus::kFailed);
+  EXPECT_EQ(r.ipopt_status, "INVALID_OPTION");
+}
+
+}  // namespace
+}  // namespace unthrottled
