@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "test_support.h"
 
@@ -67,8 +68,22 @@ int chunk_files(const std::string& dir) {
   return n;
 }
 
+// Every process below `pid` (children of any of its threads, recursively).
+std::vector<pid_t> descendants(pid_t pid) {
+  std::vector<pid_t> all;
+  std::error_code ec;
+  for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    std::ifstream list(task.path() / "children");
+    for (pid_t child; list >> child;) {
+      all.push_back(child);
+      for (pid_t below : descendants(child)) all.push_back(below);
+    }
+  }
+  return all;
+}
+
 // Starts `command` (exec'd by sh, so the pid is the command's), waits until DIR holds
-// `chunks` chunk files, sends SIGTERM to it (or to its children: the ranks of mpirun) and
+// `chunks` chunk files, sends SIGTERM to it (or to the ranks below timeout and mpirun) and
 // returns its exit status (-2: it ended first, -3: nothing to signal); output goes to `log`.
 int stop_after_chunks(const std::string& command, const std::string& dir, int chunks, bool children,
                       const std::string& log) {
@@ -85,11 +100,11 @@ int stop_after_chunks(const std::string& command, const std::string& dir, int ch
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   int signalled = 0;
-  if (children) {  // children of any of mpirun's threads
-    std::error_code ec;
-    for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
-      std::ifstream list(task.path() / "children");
-      for (pid_t child; list >> child;) signalled += kill(child, SIGTERM) == 0;
+  if (children) {  // the ranks: every unthrottled process below timeout and mpirun
+    for (pid_t rank : descendants(pid)) {
+      std::ifstream comm("/proc/" + std::to_string(rank) + "/comm");
+      std::string name;
+      if (comm >> name && name == "unthrottled") signalled += kill(rank, SIGTERM) == 0;
     }
   } else {
     signalled += kill(pid, SIGTERM) == 0;
