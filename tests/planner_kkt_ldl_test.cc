@@ -94,11 +94,15 @@ TEST(KktLdl, SolvesAndCountsInertiaOfRandomKktMatrices) {
     const Triplets t = random_kkt(nx, m, quasi_definite ? 4.0 : 0.3, quasi_definite ? 1e-2 : 1e-3, rng);
     SparseLdl ldl(t.n, t.nz(), t.irn.data(), t.jcn.data());
     const FactorStatus status = ldl.factorize(t.a.data());
-    if (quasi_definite) ASSERT_TRUE(status.ok) << "trial " << trial;  // never a zero pivot
+    if (quasi_definite) {
+      ASSERT_TRUE(status.ok) << "trial " << trial;  // never a zero pivot
+    }
     if (!status.ok) continue;
     ++factored;
     EXPECT_EQ(status.negative_pivots, dense_negative_eigenvalues(t.dense)) << "trial " << trial;
-    if (quasi_definite) EXPECT_EQ(status.negative_pivots, m);
+    if (quasi_definite) {
+      EXPECT_EQ(status.negative_pivots, m);
+    }
     Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(t.n, [&] { return std::normal_distribution<double>()(rng); });
     const Eigen::VectorXd expected = t.dense.fullPivLu().solve(b);
     ldl.solve(b.data());
