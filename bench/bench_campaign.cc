@@ -1,5 +1,8 @@
 // Monte Carlo campaign speed (issue 6): 10,000 dispersed paper landings on 2 threads
-// (target < 10 s), and one dispersed landing on one thread.
+// (target < 10 s), and one dispersed landing on one thread. Issue 8: the cost per item of
+// parallel::run_items itself (items that only make a runs.csv-sized record), in one process
+// or under `mpirun -n K build/bench/bench_campaign --benchmark_filter=Runner` (every rank
+// runs the same fixed iterations; rank 0's figure counts).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -8,6 +11,8 @@
 #include "app/scenario_dispersions.h"
 #include "app/setup.h"
 #include "campaign/monte_carlo.h"
+#include "parallel/item_runner.h"
+#include "parallel/world.h"
 
 namespace unthrottled {
 namespace {
@@ -44,6 +49,30 @@ void BM_OneDispersedLanding(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(fly_run(setup, 42, run++));
 }
 BENCHMARK(BM_OneDispersedLanding)->Unit(benchmark::kMillisecond);
+
+// 200,000 trivial items of 330 bytes, 1000 per chunk, one thread per rank, in memory.
+void BM_RunnerOverheadPerItem(benchmark::State& state) {
+  parallel::ItemJob job;
+  job.name = "bench";
+  job.items = 200000;
+  job.run = [](std::int64_t i) { return std::string(330, static_cast<char>('a' + i % 26)); };
+  parallel::RunOptions options;
+  options.threads = 1;
+  options.chunk_items = 1000;
+  double communication = 0.0, seconds = 0.0;
+  for (auto _ : state) {
+    const auto records = parallel::run_items(job, options);
+    if (records) {
+      communication += records->stats().communication_seconds;
+      seconds += records->stats().seconds;
+    }
+  }
+  const double items = static_cast<double>(job.items) * static_cast<double>(state.iterations());
+  state.counters["ranks"] = parallel::world_size();
+  state.counters["us_per_item"] = 1e6 * seconds / items;
+  state.counters["communication_us_per_item"] = 1e6 * communication / items;
+}
+BENCHMARK(BM_RunnerOverheadPerItem)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace unthrottled
