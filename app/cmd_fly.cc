@@ -29,8 +29,9 @@ void run_fly(const FlyOptions& o) {
   require_solved(s, run, dir + "/plan");
 
   const LqrResult hover = scenario_lqr(s);
-  const OscillatoryLaw law = scenario_law(s, gain_matrix(hover));
   const auto tracking = scenario_tracking(s, hover, planned_reference(s, run));
+  OscillatoryLaw law = scenario_law(s, gain_matrix(hover));
+  if (s.motor) law.motor = tracking->reference.motor;  // lit at the planned ignition time
   std::vector<FlightSetup> setups;
   std::vector<FlightRecord> flights;
   for (PlantModel model : s.tracking.models) {

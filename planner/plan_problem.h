@@ -78,6 +78,9 @@ struct PlannerSettings {
   double tolerance = 1e-9;            ///< Ipopt tol; constraints are held to 1e-10
   bool limited_memory_hessian = false;  ///< L-BFGS instead of the exact Hessian
   int samples_per_segment = 10;       ///< reference.csv rows per segment
+  /// false: dT = 0 throughout, the plan of a plain TVC vehicle that cannot modulate thrust
+  /// (the `window` command's comparison law).
+  bool thrust_modulation = true;
   /// KKT solver inside Ipopt: "ldl" (planner/kkt: AMD + sparse LDL^T) or "mumps".
   std::string linear_solver = "ldl";
 };

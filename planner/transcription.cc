@@ -263,7 +263,7 @@ void Transcription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upp
     (*upper)[o + state::kTheta] = s.theta_max;
     (*lower)[o + kDb] = -v.delta_max;
     (*upper)[o + kDb] = v.delta_max;
-    (*lower)[o + kDt] = thrust_increment_min_;
+    (*lower)[o + kDt] = s.thrust_modulation ? thrust_increment_min_ : 0.0;
     (*upper)[o + kDt] = 0.0;
   }
   // Without a motor x(0) is the initial state; with one it is the end of the coast (rows).

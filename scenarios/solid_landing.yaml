@@ -31,7 +31,7 @@ simulation:
 planner:
   transcription: hermite_simpson
   segments: 60
-  objective: min_time
+  objective: centered    # keep dT mid-range: thrust authority both ways against motor errors
   tf_min_s: 0.5
   tf_max_s: 5
   touchdown_vz_m_s: [-0.5, -0.1]
@@ -39,3 +39,9 @@ planner:
 tracking:
   gains: tvlqr           # the motor's T(t), m(t) make the linearization time-varying
   models: [full]
+window:                  # `unthrottled window`: fly the plan over motor errors
+  ignition_error_s: [-0.1, 0.1]   # truth ignition minus planned
+  ignition_points: 41
+  thrust_scale: [0.96, 1.04]      # truth thrust / nominal (impulse scales with it)
+  thrust_points: 41
+  touchdown: {position_error_max_m: 0.5, speed_max_m_s: 1.0, tilt_max_deg: 10}

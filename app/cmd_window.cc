@@ -1,0 +1,166 @@
+// `window`: the landing window of a solid-motor scenario (issue 7). Plans the landing
+// twice, for the oscillatory law and for a plain TVC law that cannot modulate thrust (its
+// plan holds dT = 0), flies both plans in the full model over the scenario's grid of
+// ignition-time and thrust-scale errors, and reports where each lands.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/errors.h"
+#include "app/output.h"
+#include "app/plan_run.h"
+#include "app/scenario.h"
+#include "app/setup.h"
+#include "campaign/landing_window.h"
+
+namespace unthrottled {
+namespace {
+
+struct WindowOptions {
+  std::string scenario, out;
+  int threads = 0;
+  bool json = false, verbose = false;
+};
+
+struct LawWindow {
+  const char* name;
+  PlanRun plan;
+  WindowLaw law;
+  std::vector<WindowCell> cells;
+  WindowArea area;
+};
+
+// The law and tracking guidance for one plan: the nominal motor lit at the plan's ignition.
+WindowLaw window_law(const Scenario& s, const PlanRun& run, bool thrust_modulation) {
+  const LqrResult hover = scenario_lqr(s);
+  WindowLaw w;
+  w.tracking = scenario_tracking(s, hover, planned_reference(s, run));
+  w.law = scenario_law(s, gain_matrix(hover));
+  w.law.motor = w.tracking->reference.motor;
+  w.law.thrust_modulation = thrust_modulation;
+  return w;
+}
+
+std::string window_csv(const std::vector<LawWindow>& laws) {
+  std::ostringstream out;
+  out << "law,ignition_error_s,thrust_scale,landed,stop,t_stop,px,vx,vz,theta,position_error,"
+         "speed,tilt\n";
+  for (const LawWindow& l : laws)
+    for (const WindowCell& c : l.cells) {
+      const State& x = c.final_state;
+      out << l.name << ',' << number_text(c.ignition_error) << ',' << number_text(c.thrust_scale)
+          << ',' << (c.landed ? 1 : 0) << ',' << to_string(c.stop_reason) << ','
+          << number_text(c.stop_time) << ',' << number_text(x[state::kPx]) << ','
+          << number_text(x[state::kVx]) << ',' << number_text(x[state::kVz]) << ','
+          << number_text(x[state::kTheta]) << ',' << number_text(c.position_error) << ','
+          << number_text(c.speed) << ',' << number_text(c.tilt) << '\n';
+    }
+  return out.str();
+}
+
+nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
+                                   const std::vector<LawWindow>& laws) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["motor"] = s.motor->curve().name;
+  const WindowGrid& g = w.grid;
+  j["grid"] = {{"ignition_error_s", {g.ignition_error_min, g.ignition_error_max}},
+               {"ignition_points", g.ignition_points},
+               {"thrust_scale", {g.thrust_scale_min, g.thrust_scale_max}},
+               {"thrust_points", g.thrust_points},
+               {"cell_area_s", g.cell_area()}};
+  j["touchdown"] = {{"position_error_max_m", w.criteria.position_error_max},
+                    {"speed_max_m_s", w.criteria.speed_max},
+                    {"tilt_max_deg", w.criteria.tilt_max * 180.0 / M_PI}};
+  for (const LawWindow& l : laws) {
+    const PlannedTrajectory& p = l.plan.result.trajectory;
+    j["laws"][l.name] = {{"plan_ignition_time_s", p.ignition_time},
+                         {"plan_touchdown_time_s", p.t.back()},
+                         {"plan_objective", l.plan.result.objective},
+                         {"landed_cells", l.area.landed},
+                         {"cells", g.cells()},
+                         {"area_s", l.area.area}};
+  }
+  const double plain = laws[1].area.area, osc = laws[0].area.area;
+  if (plain > 0.0) j["area_ratio"] = osc / plain;
+  else j["area_ratio"] = nullptr;  // the plain law lands nowhere on the grid
+  return j;
+}
+
+void run_window(const WindowOptions& o) {
+  const Scenario s = load_scenario(o.scenario);
+  if (!s.motor)
+    throw CliError(s.file + ": window needs a motor section: it maps ignition-time and thrust "
+                            "errors of a solid motor");
+  const WindowSettings settings = s.window ? *s.window : WindowSettings{};
+  const std::string dir = o.out.empty() ? "out/" + s.name + "/window" : o.out;
+
+  Scenario plain_scenario = s;
+  plain_scenario.planner->thrust_modulation = false;
+  std::vector<LawWindow> laws(2);
+  laws[0].name = "oscillatory";
+  laws[0].plan = plan_scenario(s, "", o.verbose);
+  require_solved(s, laws[0].plan, dir + "/plan_oscillatory");
+  laws[0].law = window_law(s, laws[0].plan, true);
+  laws[1].name = "plain";
+  laws[1].plan = plan_scenario(plain_scenario, "", o.verbose);
+  require_solved(plain_scenario, laws[1].plan, dir + "/plan_plain");
+  laws[1].law = window_law(plain_scenario, laws[1].plan, false);
+
+  WindowSetup setup;
+  setup.vehicle = s.vehicle;
+  setup.initial_state = s.initial_state;
+  setup.options.step = s.step;
+  setup.options.t_max = s.t_max;
+  setup.criteria = settings.criteria;
+  setup.target_px = s.planner->target_px;
+  for (LawWindow& l : laws) {
+    l.cells = landing_window(setup, l.law, settings.grid, o.threads);
+    l.area = window_area(settings.grid, l.cells);
+  }
+
+  make_directories(dir);
+  write_plan(dir + "/plan_oscillatory", s, laws[0].plan);
+  write_plan(dir + "/plan_plain", plain_scenario, laws[1].plan);
+  write_file_atomic(dir + "/window.csv", window_csv(laws));
+  const nlohmann::ordered_json j = window_json(s, settings, laws);
+  write_file_atomic(dir + "/window.json", json_text(j));
+  if (o.json) {
+    std::cout << json_text(j);
+    return;
+  }
+  const WindowGrid& g = settings.grid;
+  std::printf("grid: ignition error [%+.3f, %+.3f] s x %d, thrust scale [%.3f, %.3f] x %d\n",
+              g.ignition_error_min, g.ignition_error_max, g.ignition_points, g.thrust_scale_min,
+              g.thrust_scale_max, g.thrust_points);
+  for (const LawWindow& l : laws)
+    std::printf("%-12s plan ignition t = %.3f s: lands in %4d of %d cells, area %.5f s\n", l.name,
+                l.plan.result.trajectory.ignition_time, l.area.landed, g.cells(), l.area.area);
+  if (laws[1].area.area > 0.0)
+    std::printf("area ratio oscillatory / plain = %.2f\n", laws[0].area.area / laws[1].area.area);
+  else
+    std::printf("area ratio: the plain TVC law lands nowhere on this grid\n");
+  std::printf("-> %s (window.csv, window.json, plan_oscillatory/, plan_plain/)\n", dir.c_str());
+}
+
+const CommandRegistration kWindow(58, [](CLI::App& app) {
+  auto o = std::make_shared<WindowOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "window", "Landing window of a solid-motor scenario over ignition-time and thrust errors, "
+                "oscillatory law vs. plain TVC");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML file with motor: and planner: sections")
+      ->required();
+  cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/window)");
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", o->json, "Print window.json instead of a table");
+  cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration logs");
+  cmd->callback([o] { run_window(*o); });
+});
+
+}  // namespace
+}  // namespace unthrottled
