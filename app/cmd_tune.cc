@@ -7,7 +7,9 @@
 //                        decay per second rather than per period (max |mu| alone favours
 //                        long periods, mu ~ exp(lambda / nu)).
 //   --objective landing: p95 of the touchdown position error over a Monte Carlo campaign
-//                        with common random numbers (same seed and runs at every nu).
+//                        with common random numbers (same seed and runs at every nu);
+//                        its runs are parallel::run_items items shared by every MPI rank,
+//                        which all follow the same optimizer path (rank 0 prints).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +19,7 @@
 
 #include "analysis/floquet.h"
 #include "app/commands.h"
+#include "app/distributed_command.h"
 #include "app/errors.h"
 #include "app/output.h"
 #include "app/scenario.h"
@@ -24,6 +27,9 @@
 #include "app/setup.h"
 #include "campaign/monte_carlo.h"
 #include "campaign/tuner.h"
+#include "parallel/item_runner.h"
+#include "parallel/record.h"
+#include "parallel/world.h"
 
 namespace unthrottled {
 namespace {
@@ -67,8 +73,28 @@ double landing_objective(const Scenario& base, double nu, int runs, std::uint64_
   s.controller.nu_hz = nu;
   s.step = s.period() / steps_per_period(base);
   const CampaignSetup setup = scenario_campaign(s, gain_matrix(scenario_lqr(s)));
-  const auto outcomes = run_campaign(setup, seed, runs, threads);
-  const CampaignSummary c = summarize(outcomes);
+  parallel::ItemJob job;
+  job.name = "tune";
+  job.items = runs;
+  job.identity = {{"nu_hz", number_text(nu)}, {"seed", std::to_string(seed)}};
+  job.run = [&](std::int64_t i) {
+    const RunOutcome o = fly_run(setup, seed, static_cast<int>(i));
+    parallel::RecordWriter w;
+    w.i64(static_cast<int>(o.flight.stop_reason)).f64(o.position_error).f64(o.speed);
+    w.f64(o.flight.max_tilt).boolean(o.success);
+    return w.take();
+  };
+  parallel::RunOptions run;
+  run.threads = threads;
+  run.all_ranks = true;  // every rank's optimizer needs the value
+  CampaignTally tally;
+  parallel::run_items(job, run)->for_each([&](std::int64_t, std::string_view record) {
+    parallel::RecordReader r(record);
+    const auto stop = static_cast<StopReason>(r.i64());
+    const double position_error = r.f64(), speed = r.f64(), max_tilt = r.f64();
+    tally.add(stop, position_error, speed, max_tilt, r.boolean());
+  });
+  const CampaignSummary c = tally.summary();
   if (c.touchdowns < c.runs) return kInf;  // a run that does not land is not a candidate
   return c.position_error_p[1];
 }
@@ -123,6 +149,10 @@ void run_tune(const TuneOptions& o) {
   nlohmann::ordered_json sweep = nlohmann::ordered_json::array();
   for (const auto& p : r.sweep) sweep.push_back({{"nu_hz", p.nu_hz}, {"value", num(p.value)}});
   j["sweep"] = sweep;
+  if (!parallel::is_root()) {  // every rank took the same path; rank 0 reports
+    if (!r.found) throw parallel::JobError("", 3);  // rank 0 says why
+    return;
+  }
   if (o.json) {
     std::cout << json_text(j);
   } else {
@@ -134,7 +164,7 @@ void run_tune(const TuneOptions& o) {
                 r.nlopt_status.c_str(), r.evaluations);
     std::printf("scenario nu = %g Hz: %.8g\n", s.controller.nu_hz, own);
   }
-  if (!r.found) throw CliError("tune: no nu in the bounds gave a finite objective", 3);
+  if (!r.found) throw parallel::JobError("tune: no nu in the bounds gave a finite objective", 3);
 }
 
 const CommandRegistration kTune(90, [](CLI::App& app) {
@@ -149,7 +179,7 @@ const CommandRegistration kTune(90, [](CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the common random numbers (landing)");
   cmd->add_option("--threads", o->threads, "Threads");
   cmd->add_flag("--json", o->json, "Print the result as JSON");
-  cmd->callback([o] { run_tune(*o); });
+  cmd->callback([o] { run_distributed([&] { run_tune(*o); }); });
 });
 
 }  // namespace
