@@ -1,7 +1,9 @@
 #include "planner/kkt/ma27_abi.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <memory>
 #include <vector>
 
 #include "planner/kkt/sparse_ldl.h"
@@ -11,8 +13,8 @@ namespace {
 using unthrottled::kkt::SymbolicLdl;
 using unthrottled::kkt::SymmetricCsc;
 
-// IKEEP after MA27AD: the order (n). IW after MA27BD: a header, the order (n), Lp (n + 1),
-// Li (factor nonzeros). A after MA27BD: the NZ input values, D (n), Lx (factor nonzeros).
+// IKEEP after MA27AD: the order (n), then a stamp (2 ints) naming this analysis. IW after
+// MA27BD: a header, the order (n), Lp (n + 1), Li (factor nonzeros). A after MA27BD: the NZ input values, D (n), Lx (factor nonzeros).
 constexpr int kMagic = 0x4c444c54;  // "LDLT"
 constexpr int kHeader = 4;          // magic, n, factor nonzeros, offset of D in A
 
@@ -27,6 +29,35 @@ struct Timer {
   double* total_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// The pattern and symbolic factorization of an analysis, kept per thread between MA27BD
+// calls (building them is half the cost of a factorization): a cache found by the stamp
+// MA27AD leaves in IKEEP, never the only copy of anything.
+struct Analysis {
+  long long stamp;
+  SymmetricCsc pattern;
+  SymbolicLdl symbolic;
+};
+
+long long read_stamp(const int* ikeep, int n) {
+  return static_cast<long long>(static_cast<unsigned>(ikeep[n])) << 32 |
+         static_cast<unsigned>(ikeep[n + 1]);
+}
+
+const Analysis& analysis(int n, int nz, const int* irn, const int* icn, const int* ikeep) {
+  constexpr std::size_t kKept = 4;  // e.g. the main and the restoration phase's systems
+  thread_local std::vector<std::unique_ptr<Analysis>> kept;
+  const long long stamp = read_stamp(ikeep, n);
+  for (const auto& a : kept) {
+    if (a->stamp == stamp) return *a;
+  }
+  SymmetricCsc pattern(n, nz, irn, icn);
+  SymbolicLdl symbolic(pattern, ikeep);
+  if (kept.size() == kKept) kept.erase(kept.begin());
+  kept.push_back(
+      std::make_unique<Analysis>(Analysis{stamp, std::move(pattern), std::move(symbolic)}));
+  return *kept.back();
+}
 
 }  // namespace
 
@@ -61,6 +92,10 @@ void unthrottled_ma27ad(int* n, int* nz, const int* irn, const int* icn, int*, i
     info[0] = -1;
     return;
   }
+  static std::atomic<long long> analyses{0};
+  const long long stamp = ++analyses;
+  ikeep[*n] = static_cast<int>(static_cast<unsigned long long>(stamp) >> 32);
+  ikeep[*n + 1] = static_cast<int>(stamp & 0xffffffff);
   const SymbolicLdl symbolic(a, ikeep);
   const int lnz = symbolic.factor_nonzeros();
   info[4] = static_cast<int>(a_needed(*n, *nz, lnz));  // NRLNEC
@@ -79,9 +114,10 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   ++counters.factorizations;
   const Timer timer(&counters.factor_seconds);
   std::fill_n(info, 20, 0);
-  const SymmetricCsc pattern(*n, *nz, irn, icn);
+  const Analysis& kept = analysis(*n, *nz, irn, icn, ikeep);
+  const SymmetricCsc& pattern = kept.pattern;
+  const SymbolicLdl& symbolic = kept.symbolic;
   const int* perm = ikeep;
-  const SymbolicLdl symbolic(pattern, perm);
   const int lnz = symbolic.factor_nonzeros();
   counters.factor_nonzeros = lnz;
   iw[0] = 0;  // no usable factor unless this call succeeds

@@ -1,6 +1,7 @@
 // MA27's Fortran calling convention (MA27ID/AD/BD/CD) over the sparse LDL^T of sparse_ldl.h,
 // so Ipopt's MA27 interface (linear_solver ma27, fed through its HSL loader) factors its KKT
-// systems with it. All state lives in the caller's IKEEP, IW and A arrays, as with MA27.
+// systems with it. The state lives in the caller's IKEEP, IW and A arrays, as with MA27
+// (a per-thread cache spares MA27BD rebuilding the pattern it analysed).
 #pragma once
 
 namespace unthrottled::kkt {
