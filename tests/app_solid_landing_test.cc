@@ -1,0 +1,129 @@
+// The solid-motor landing end to end (issue 7): the planned ignition and landing of
+// scenarios/solid_landing.yaml flown in the full model with the nominal motor, and the
+// landing window of the oscillatory law against plain TVC.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/csv_table.h"
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_unthrottled;
+
+class SolidLanding : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("unthrottled_solid_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // solid_landing.yaml with its motor file made absolute and a 21 x 21 window grid over the
+  // same ranges (a quarter of the cells, to keep the test short).
+  std::string small_window_scenario() {
+    std::ifstream in(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = std::regex_replace(text.str(), std::regex("file: \\.\\./data"),
+                                       "file: " UNTHROTTLED_SOURCE_DIR "/data");
+    s = std::regex_replace(s, std::regex("_points: 41"), "_points: 21");
+    const std::string path = (dir_ / "solid.yaml").string();
+    std::ofstream(path) << s;
+    return path;
+  }
+
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  fs::path dir_;
+};
+
+// The issue's bound: the flown touchdown within 10 cm and 0.3 m/s of the planned one.
+// Measured: 0.5 mm and 1e-3 m/s (TVLQR on the time-varying linearization; the plan's
+// knot rounding of T(t) is the main model difference).
+TEST_F(SolidLanding, FlownPlanTouchesDownNearThePlan) {
+  const std::string out = (dir_ / "fly").string();
+  const auto r = run_unthrottled("fly scenarios/solid_landing.yaml --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const CsvTable plan = read_csv(out + "/plan/reference.csv");
+  const CsvTable flown = read_csv(out + "/full/trajectory.csv");
+  const std::size_t p = plan.rows() - 1, f = flown.rows() - 1;
+  EXPECT_NEAR(flown.column("pz")[f], 0.0, 1e-9);  // stopped at touchdown
+  const double dpx = flown.column("px")[f] - plan.column("px")[p];
+  const double dvx = flown.column("vx")[f] - plan.column("vx")[p];
+  const double dvz = flown.column("vz")[f] - plan.column("vz")[p];
+  EXPECT_LT(std::abs(dpx), 0.10);
+  EXPECT_LT(std::hypot(dvx, dvz), 0.3);
+  EXPECT_NEAR(flown.column("t")[f], plan.column("t")[p], 0.05);
+  // The plan ignites in flight: coast rows first, then thrust.
+  EXPECT_EQ(plan.column("T")[0], 0.0);
+  EXPECT_GT(plan.column("T")[p], 0.0);
+}
+
+TEST_F(SolidLanding, OscillatoryWindowIsLargerThanPlainTvcAndThreadIndependent) {
+  const std::string scenario = small_window_scenario();
+  const auto a = run_unthrottled("window " + scenario + " --threads 1 --out " + (dir_ / "a").string());
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto b = run_unthrottled("window " + scenario + " --threads 2 --out " + (dir_ / "b").string());
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(slurp(dir_ / "a/window.csv"), slurp(dir_ / "b/window.csv"));
+  EXPECT_EQ(slurp(dir_ / "a/window.json"), slurp(dir_ / "b/window.json"));
+
+  const auto j = nlohmann::json::parse(slurp(dir_ / "a/window.json"));
+  const int osc = j["laws"]["oscillatory"]["landed_cells"], plain = j["laws"]["plain"]["landed_cells"];
+  EXPECT_EQ(j["laws"]["oscillatory"]["cells"].get<int>(), 21 * 21);
+  EXPECT_GT(plain, 0);
+  EXPECT_GT(osc, 2 * plain) << "oscillatory " << osc << " vs plain " << plain << " cells";
+  EXPECT_NEAR(j["area_ratio"].get<double>(), static_cast<double>(osc) / plain, 1e-12);
+  EXPECT_NEAR(j["laws"]["oscillatory"]["area_s"].get<double>(),
+              osc * (0.2 / 20) * (0.08 / 20), 1e-12);
+
+  // The nominal cell (no error) is the flight `fly` makes: both laws land there, and the
+  // oscillatory one touches down where fly's full-model flight does.
+  std::istringstream csv(slurp(dir_ / "a/window.csv"));
+  std::string line, nominal_osc, nominal_plain;
+  while (std::getline(csv, line)) {
+    if (line.rfind("oscillatory,0,1,", 0) == 0) nominal_osc = line;
+    if (line.rfind("plain,0,1,", 0) == 0) nominal_plain = line;
+  }
+  ASSERT_FALSE(nominal_osc.empty());
+  EXPECT_EQ(nominal_osc.substr(0, 27), "oscillatory,0,1,1,touchdown");
+  EXPECT_EQ(nominal_plain.substr(0, 21), "plain,0,1,1,touchdown");
+  const auto f = run_unthrottled("fly " + scenario + " --out " + (dir_ / "fly").string());
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  const CsvTable flown = read_csv((dir_ / "fly/full/trajectory.csv").string());
+  std::vector<std::string> fields;
+  std::stringstream row(nominal_osc);
+  for (std::string cell; std::getline(row, cell, ',');) fields.push_back(cell);
+  // t_stop, px: the same closed loop and step, so equal up to rounding of the CSV text.
+  EXPECT_NEAR(std::stod(fields[5]), flown.column("t").back(), 1e-12);
+  EXPECT_NEAR(std::stod(fields[6]), flown.column("px").back(), 1e-12);
+}
+
+TEST_F(SolidLanding, WindowNeedsAMotor) {
+  const std::string out = (dir_ / "w").string();
+  const auto r = run_unthrottled("window scenarios/paper_landing.yaml --out " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("paper_landing.yaml: window needs a motor section"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace unthrottled
