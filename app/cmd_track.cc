@@ -39,7 +39,8 @@ void run_track(const TrackOptions& o) {
     std::fprintf(stderr, "unthrottled: note: %s starts away from the scenario's initial_state; "
                  "the flight starts at initial_state\n", o.reference.c_str());
   const LqrResult hover = scenario_lqr(s);
-  const OscillatoryLaw law = scenario_law(s, gain_matrix(hover));
+  OscillatoryLaw law = scenario_law(s, gain_matrix(hover));
+  if (s.motor) law.motor = reference.motor;  // lit when the plan lights it
   FlightSetup setup = scenario_flight(s, model, law);
   setup.tracking = scenario_tracking(s, hover, std::move(reference));
   const FlightRecord flight = fly(setup);

@@ -19,10 +19,28 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
                                        std::to_string(table.rows()));
   const Vehicle& v = s.vehicle;
   const ThrustFactorModel model = s.controller.thrust_factor_model;
-  const double dT_min = thrust_increment_min(v.thrust, v.delta_max, model);
   // Tolerances: the planner satisfies its bounds to ~1e-8; values are written with
   // round-trip precision, so 1e-6 (N, rad) only lets through what solver tolerance explains.
   constexpr double kTolerance = 1e-6;
+  // A motor plan says when it lights the motor: tau = t - t_ign in every row.
+  std::shared_ptr<const Motor> motor;
+  if (s.motor) {
+    if (!table.has("tau"))
+      throw CliError(file + ":1: missing column 'tau' (time since ignition): the scenario has a "
+                            "motor, so the reference must come from a motor plan");
+    const double ignition = table.column("t")[0] - table.column("tau")[0];
+    for (std::size_t r = 0; r < table.rows(); ++r)
+      if (std::abs(table.column("t")[r] - table.column("tau")[r] - ignition) > kTolerance)
+        throw CliError(file + ":" + std::to_string(table.lines[r]) +
+                       ": t - tau differs from the first row's ignition time " +
+                       format_number(ignition, 10) + " s");
+    motor = std::make_shared<const Motor>(s.motor->with_ignition_time(ignition));
+  }
+  // The nominal thrust at a row: the motor's T(t), or the constant thrust.
+  auto thrust_at = [&](double time) { return motor ? motor->thrust(time) : v.thrust; };
+  // dT's scale for the slack below: the largest range it has.
+  const double dT_scale = std::abs(thrust_increment_min(
+      motor ? peak_thrust(motor->curve()).thrust : v.thrust, v.delta_max, model));
   std::vector<double> t;
   std::vector<State> x;
   std::vector<Input> u;
@@ -35,19 +53,22 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
     State xs;
     for (int k = 0; k < kStateDim; ++k) xs[k] = (*col[1 + k])[r];
     const double delta_bar = (*col[7])[r], dT = (*col[8])[r], amplitude = (*col[9])[r];
+    const double thrust = thrust_at(time);
+    const double dT_min = thrust_increment_min(thrust, v.delta_max, model);
     // Like the coupling below, the bounds on dT hold at the collocation points; between
-    // them the quadratic interpolant can overshoot (0.0225 N above 0 measured on divert.yaml).
+    // them the quadratic interpolant can overshoot (0.0225 N above 0 measured on divert.yaml;
+    // a motor plan is also optimized on T(t) with rounded knots, 0.03 N off near them).
     // 5 % of the range still catches a reference for a vehicle with another thrust.
-    const double slack = kTolerance + 0.05 * std::abs(dT_min);
+    const double slack = kTolerance + 0.05 * dT_scale;
     if (dT < dT_min - slack || dT > slack)
       throw CliError(where + "dT = " + format_number(dT) + " N is outside [" +
                      format_number(dT_min) + ", 0] for this scenario's vehicle (T = " +
-                     format_number(v.thrust) + " N)");
-    const double expected = oscillation_amplitude(std::min(dT, 0.0), v.thrust, model);
+                     format_number(thrust) + " N)");
+    const double expected = oscillation_amplitude(std::min(dT, 0.0), thrust, model);
     if (std::abs(amplitude - expected) > kTolerance)
       throw CliError(where + "A = " + format_number(amplitude) + " rad disagrees with A(dT = " +
                      format_number(dT) + " N) = " + format_number(expected) +
-                     " rad for this scenario's thrust T = " + format_number(v.thrust) +
+                     " rad for this scenario's thrust T = " + format_number(thrust) +
                      " N: the reference was planned for another vehicle or thrust-factor model");
     // The planner enforces |delta_bar| + A <= delta_max at its collocation points only; its
     // quadratic input interpolant can exceed it a little between them (3.1e-3 rad measured
@@ -61,7 +82,7 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
     x.push_back(xs);
     u.push_back(Input(delta_bar, std::clamp(dT, dT_min, 0.0)));
   }
-  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), v);
+  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), v, motor);
 }
 
 }  // namespace unthrottled

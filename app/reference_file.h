@@ -13,7 +13,9 @@ namespace unthrottled {
 /// columns are ignored). Fails with `FILE:LINE: what` (CliError, exit 2) on a missing
 /// column, fewer than 2 rows, time not strictly increasing, non-finite values, dT outside
 /// [dT_min, 0] or |delta_bar| + A well above delta_max for this vehicle, or an A column that
-/// disagrees with A(dT) for this scenario's thrust (a reference for another vehicle).
+/// disagrees with A(dT) for this scenario's thrust (a reference for another vehicle). With
+/// a motor in the scenario the file must have the motor plan's `tau` column (t - t_ign):
+/// the reference gets the motor lit at that ignition time, and T(t) replaces T above.
 ReferenceTrajectory load_reference(const std::string& file, const Scenario& scenario);
 
 }  // namespace unthrottled

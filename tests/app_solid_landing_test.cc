@@ -116,6 +116,25 @@ TEST_F(SolidLanding, OscillatoryWindowIsLargerThanPlainTvcAndThreadIndependent) 
   EXPECT_NEAR(std::stod(fields[6]), flown.column("px").back(), 1e-12);
 }
 
+// `track` with the plan's reference.csv lights the motor where the plan does (the tau
+// column): the same flight as `fly`'s; a reference without tau is refused for a motor.
+TEST_F(SolidLanding, TrackingAMotorPlanFromItsFileIsTheFlyFlight) {
+  const std::string out = (dir_ / "fly").string();
+  ASSERT_EQ(run_unthrottled("fly scenarios/solid_landing.yaml --out " + out).exit_code, 0);
+  const auto r = run_unthrottled("track scenarios/solid_landing.yaml --reference " + out +
+                                 "/plan/reference.csv --out " + (dir_ / "track").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(slurp(dir_ / "track/trajectory.csv"), slurp(dir_ / "fly/full/trajectory.csv"));
+
+  const std::string paper = (dir_ / "paper").string();
+  ASSERT_EQ(run_unthrottled("plan scenarios/paper_landing.yaml --out " + paper).exit_code, 0);
+  const auto bad = run_unthrottled("track scenarios/solid_landing.yaml --reference " + paper +
+                                   "/reference.csv --out " + (dir_ / "bad").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("reference.csv:1: missing column 'tau'"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 TEST_F(SolidLanding, WindowNeedsAMotor) {
   const std::string out = (dir_ / "w").string();
   const auto r = run_unthrottled("window scenarios/paper_landing.yaml --out " + out);
