@@ -47,4 +47,29 @@ void BM_SimulatePaperLanding(benchmark::State& st) {
 }
 BENCHMARK(BM_SimulatePaperLanding)->Unit(benchmark::kMillisecond);
 
+// The solid-motor jobs (issue 7): `fly` of solid_landing (ignition plan, TVLQR along T(t),
+// m(t), full-model flight) and `window` (two plans, 2 x 1681 full-model flights).
+void BM_FlySolidLanding(benchmark::State& st) {
+  const std::string out = (std::filesystem::temp_directory_path() / "unthrottled_bench_solid").string();
+  const std::string scenario = std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing.yaml";
+  for (auto _ : st) {
+    if (run_quietly({"unthrottled", "fly", scenario, "--out", out}) != 0) st.SkipWithError("fly failed");
+  }
+  std::filesystem::remove_all(out);
+}
+BENCHMARK(BM_FlySolidLanding)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_WindowSolidLanding(benchmark::State& st) {
+  const std::string out = (std::filesystem::temp_directory_path() / "unthrottled_bench_window").string();
+  const std::string scenario = std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing.yaml";
+  const std::string threads = std::to_string(st.range(0));
+  for (auto _ : st) {
+    if (run_quietly({"unthrottled", "window", scenario, "--threads", threads, "--out", out}) != 0)
+      st.SkipWithError("window failed");
+  }
+  st.counters["cells_per_s"] = benchmark::Counter(2 * 1681.0 * st.iterations(), benchmark::Counter::kIsRate);
+  std::filesystem::remove_all(out);
+}
+BENCHMARK(BM_WindowSolidLanding)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
