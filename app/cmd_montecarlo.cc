@@ -164,6 +164,7 @@ void run_montecarlo(const MonteCarloOptions& o) {
     const PlanRun plan = plan_scenario(s);
     require_solved(s, plan, dir + "/plan");
     setup.tracking = scenario_tracking(s, hover, planned_reference(s, plan));
+    if (s.motor) setup.law.motor = setup.tracking->reference.motor;  // lit at the plan's ignition
     setup.target_px = s.planner->target_px;
   }
 
