@@ -10,6 +10,7 @@
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "planner/kkt/ma27_abi.h"
 #include "planner/planner.h"
@@ -177,10 +178,8 @@ class LandingNlp : public Ipopt::TNLP {
   double callback_seconds_ = 0.0;
 };
 
-}  // namespace
-
-PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
-                      const SolverOptions& options) {
+PlanResult solve_with(const PlanProblem& problem, const GuessTrajectory& guess,
+                      const SolverOptions& options, const std::string& linear_solver) {
   const Transcription transcription(problem);
   PlanResult result;
   result.variables = transcription.variables();
@@ -210,7 +209,7 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
     o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
     o.SetNumericValue("mu_init", 1e-6);
   }
-  if (s.linear_solver == "ldl") {
+  if (linear_solver == "ldl") {
     use_kkt_ldl_as_ma27();
     o.SetStringValue("linear_solver", "ma27");
     o.SetStringValue("linear_system_scaling", "none");  // MC19 would need the HSL itself
@@ -221,7 +220,7 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
     // warm start took 10 instead of MUMPS's 2). A permanent delta_c (perturb_always_cd)
     // would avoid most zero pivots but moves the solution of flat problems by up to 1e-2.
     o.SetNumericValue("first_hessian_perturbation", 1e-8);
-  } else if (s.linear_solver == "mumps") {
+  } else if (linear_solver == "mumps") {
     o.SetStringValue("linear_solver", "mumps");
   } else {
     result.ipopt_status = "INVALID_OPTION";
@@ -258,6 +257,32 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
   result.max_defect = transcription.max_defect(result.z.data());
   result.max_violation = transcription.max_violation(result.z.data(), &result.most_violated);
   return result;
+}
+
+}  // namespace
+
+PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
+                      const SolverOptions& options) {
+  const std::string& linear_solver = problem.settings.linear_solver;
+  PlanResult r = solve_with(problem, guess, options, linear_solver);
+  // Statuses the linear solver cannot have caused: success, options, the caller's own
+  // bounds on the work, and a start Ipopt could not even evaluate.
+  const bool ldl_may_be_at_fault =
+      linear_solver == "ldl" && r.iterations > 0 && r.ipopt_status != "SUCCESS" &&
+      r.status != PlanStatus::kIterationLimit && r.ipopt_status != "INVALID_OPTION";
+  if (!ldl_may_be_at_fault) return r;
+  // Without pivoting the LDL^T can misjudge the inertia near a solution, and Ipopt then
+  // regularizes until it stalls (seen: a vertical motor descent ended at an acceptable
+  // point, inf_du 6e-9 with delta_x ~ 1e-5, where MUMPS converges with no regularization).
+  // Then MUMPS solves the problem again from the same guess; the times and iterations of
+  // both runs are reported.
+  ++kkt::ma27_counters().mumps_fallbacks;
+  PlanResult m = solve_with(problem, guess, options, "mumps");
+  m.iterations += r.iterations;
+  m.solve_time_ms += r.solve_time_ms;
+  m.function_time_ms += r.function_time_ms;
+  m.linear_solver_time_ms += r.linear_solver_time_ms;
+  return m;
 }
 
 }  // namespace unthrottled

@@ -9,6 +9,7 @@
 
 #include "app/scenario.h"
 #include "app/scenario_planner.h"
+#include "planner/kkt/ma27_abi.h"
 #include "planner/planner.h"
 
 namespace unthrottled {
@@ -25,6 +26,7 @@ struct Case {
 
 struct Pair {
   PlanResult ldl, mumps;
+  long fallbacks = 0;  ///< of the ldl solve: it must succeed on its own
 };
 
 Pair solve_both(const Case& c) {
@@ -35,7 +37,9 @@ Pair solve_both(const Case& c) {
   const GuessTrajectory guess = scenario_lqr_guess(s);
   EXPECT_EQ(problem.settings.linear_solver, "ldl");  // the default
   Pair p;
+  kkt::ma27_counters() = {};
   p.ldl = solve_plan(problem, guess);
+  p.fallbacks = kkt::ma27_counters().mumps_fallbacks;
   problem.settings.linear_solver = "mumps";
   p.mumps = solve_plan(problem, guess);
   return p;
@@ -45,9 +49,10 @@ class KktAgainstMumps : public ::testing::TestWithParam<Case> {};
 
 TEST_P(KktAgainstMumps, SamePlan) {
   const Case c = GetParam();
-  const auto [ldl, mumps] = solve_both(c);
+  const auto [ldl, mumps, fallbacks] = solve_both(c);
   ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
   ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
+  EXPECT_EQ(fallbacks, 0);
   double dx = 0.0, du = 0.0;
   for (std::size_t i = 0; i < ldl.trajectory.x.size(); ++i) {
     dx = std::max(dx, (ldl.trajectory.x[i] - mumps.trajectory.x[i]).cwiseAbs().maxCoeff());
@@ -75,14 +80,39 @@ INSTANTIATE_TEST_SUITE_P(
 // The divert: both are feasible local minima (defects and bounds hold); measured tf 6.88 s
 // with ldl and 6.72 s with MUMPS, so the ldl plan is up to 2.4 % slower here.
 TEST(KktSolve, DivertIsALocalMinimumNearMumps) {
-  const auto [ldl, mumps] = solve_both({"Divert", "divert.yaml", TranscriptionMethod::kHermiteSimpson, 60});
+  const auto [ldl, mumps, fallbacks] =
+      solve_both({"Divert", "divert.yaml", TranscriptionMethod::kHermiteSimpson, 60});
   ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
   ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
+  EXPECT_EQ(fallbacks, 0);
   std::printf("divert: tf ldl %.6f s (%d iterations), mumps %.6f s (%d iterations)\n",
               ldl.trajectory.tf, ldl.iterations, mumps.trajectory.tf, mumps.iterations);
   EXPECT_LE(ldl.max_defect, 1e-8);
   EXPECT_LE(ldl.max_violation, 1e-8);
   EXPECT_NEAR(ldl.trajectory.tf, mumps.trajectory.tf, 0.03 * mumps.trajectory.tf);
+}
+
+// A plan the LDL^T alone cannot finish (Ipopt misled by a wrong inertia: see
+// ipopt_solver.cc) is solved again with MUMPS. Forcing a failure: a tolerance no solver
+// meets, so Ipopt stops at an acceptable point; an iteration limit is the caller's, no
+// reason to solve again.
+TEST(KktSolve, FailedLdlSolveFallsBackToMumps) {
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  PlanProblem problem = scenario_plan_problem(s);
+  SolverOptions unreachable;
+  unreachable.numeric_options = {{"tol", 1e-30}};
+  unreachable.integer_options = {{"acceptable_iter", 2}};
+  kkt::ma27_counters() = {};
+  const PlanResult r = solve_plan(problem, scenario_lqr_guess(s), unreachable);
+  EXPECT_EQ(kkt::ma27_counters().mumps_fallbacks, 1);
+  EXPECT_EQ(r.ipopt_status, "STOP_AT_ACCEPTABLE_POINT");
+
+  problem.settings.max_iterations = 3;
+  kkt::ma27_counters() = {};
+  const PlanResult limited = solve_plan(problem, scenario_lqr_guess(s));
+  EXPECT_EQ(kkt::ma27_counters().mumps_fallbacks, 0);
+  EXPECT_EQ(limited.status, PlanStatus::kIterationLimit);
+  EXPECT_EQ(limited.iterations, 3);
 }
 
 TEST(KktSolve, UnknownLinearSolverIsRejected) {

@@ -10,6 +10,7 @@ struct Ma27Counters {
   long analyses = 0, factorizations = 0, zero_pivots = 0, solves = 0;
   double factor_seconds = 0.0, solve_seconds = 0.0;
   long factor_nonzeros = 0;  ///< strictly lower entries of L in the last factorization
+  long mumps_fallbacks = 0;  ///< plans solve_plan solved again with MUMPS (ipopt_solver.cc)
 };
 Ma27Counters& ma27_counters();
 }  // namespace unthrottled::kkt
