@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the default scenario: build, plan the paper landing, fly the plan with the
 # full, averaged and actuator models, compare planned with flown, and draw the plots into
-# out/. Also reproduces the paper's own regulation run (Fig. 6 and 7).
+# out/. Also reproduces the paper's own regulation run (Fig. 6 and 7) and, with the default
+# scenario, the solid-motor landing and its landing window (issue 7).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh unthrottled
@@ -17,3 +18,10 @@ done
   "out/$name/regulate/actuator" --out "out/$name/regulate"
 echo
 echo "plots: out/$name/fly/{path,states,inputs}.png  out/$name/regulate/{states,inputs}.png"
+if [ $# -eq 0 ]; then
+  echo
+  build/unthrottled fly scenarios/solid_landing.yaml --out out/solid_landing/fly
+  /usr/bin/python3 scripts/plot_compare.py out/solid_landing/fly
+  build/unthrottled window scenarios/solid_landing.yaml --out out/solid_landing/window
+  /usr/bin/python3 scripts/plot_window.py out/solid_landing/window
+fi
