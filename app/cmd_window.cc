@@ -1,7 +1,8 @@
 // `window`: the landing window of a solid-motor scenario (issue 7). Plans the landing
 // twice, for the oscillatory law and for a plain TVC law that cannot modulate thrust (its
 // plan holds dT = 0), flies both plans in the full model over the scenario's grid of
-// ignition-time and thrust-scale errors, and reports where each lands.
+// ignition-time and thrust-scale errors, and reports where each lands. The cells of both
+// laws are parallel::run_items items (MPI ranks x threads, chunked, resumable).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,20 +11,24 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/distributed_command.h"
 #include "app/errors.h"
 #include "app/output.h"
 #include "app/plan_run.h"
 #include "app/scenario.h"
 #include "app/setup.h"
 #include "campaign/landing_window.h"
+#include "parallel/item_runner.h"
+#include "parallel/record.h"
 
 namespace unthrottled {
 namespace {
 
 struct WindowOptions {
-  std::string scenario, out;
+  std::string scenario, out, resume;
   int threads = 0;
-  bool json = false, verbose = false;
+  std::int64_t chunk = 0;
+  bool json = false, verbose = false, progress = false;
 };
 
 struct LawWindow {
@@ -43,6 +48,31 @@ WindowLaw window_law(const Scenario& s, const PlanRun& run, bool thrust_modulati
   w.law.motor = w.tracking->reference.motor;
   w.law.thrust_modulation = thrust_modulation;
   return w;
+}
+
+// A cell's outcome as a record (every bit of the doubles), and back.
+std::string cell_record(const WindowCell& c) {
+  parallel::RecordWriter w;
+  w.i64(static_cast<std::int64_t>(c.stop_reason)).f64(c.stop_time);
+  for (int i = 0; i < kStateDim; ++i) w.f64(c.final_state[i]);
+  w.f64(c.position_error).f64(c.speed).f64(c.tilt).boolean(c.landed);
+  return w.take();
+}
+
+WindowCell read_cell(std::string_view record, const WindowGrid& grid, int cell) {
+  parallel::RecordReader r(record);
+  WindowCell c;
+  c.cell = cell;
+  c.ignition_error = grid.ignition_error(cell);
+  c.thrust_scale = grid.thrust_scale(cell);
+  c.stop_reason = static_cast<StopReason>(r.i64());
+  c.stop_time = r.f64();
+  for (int i = 0; i < kStateDim; ++i) c.final_state[i] = r.f64();
+  c.position_error = r.f64();
+  c.speed = r.f64();
+  c.tilt = r.f64();
+  c.landed = r.boolean();
+  return c;
 }
 
 std::string window_csv(const std::vector<LawWindow>& laws) {
@@ -92,12 +122,16 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
 }
 
 void run_window(const WindowOptions& o) {
+  if (o.threads < 0) throw CliError("--threads: must be >= 0 (0: all cores)");
+  if (o.chunk < 0) throw CliError("--chunk: must be >= 0 (0: cells / 100 within [1, 1000])");
+  if (!o.resume.empty() && !o.out.empty() && o.out != o.resume)
+    throw CliError("--resume " + o.resume + ": the campaign's output directory; --out must be the same or left out");
   const Scenario s = load_scenario(o.scenario);
   if (!s.motor)
     throw CliError(s.file + ": window needs a motor section: it maps ignition-time and thrust "
                             "errors of a solid motor");
   const WindowSettings settings = s.window ? *s.window : WindowSettings{};
-  const std::string dir = o.out.empty() ? "out/" + s.name + "/window" : o.out;
+  const std::string dir = !o.resume.empty() ? o.resume : o.out.empty() ? "out/" + s.name + "/window" : o.out;
 
   Scenario plain_scenario = s;
   plain_scenario.planner->thrust_modulation = false;
@@ -118,10 +152,32 @@ void run_window(const WindowOptions& o) {
   setup.options.t_max = s.t_max;
   setup.criteria = settings.criteria;
   setup.target_px = s.planner->target_px;
-  for (LawWindow& l : laws) {
-    l.cells = landing_window(setup, l.law, settings.grid, o.threads);
-    l.area = window_area(settings.grid, l.cells);
-  }
+  const WindowGrid& grid = settings.grid;
+  const int cells = grid.cells();
+
+  // Items: the cells of the oscillatory law, then those of the plain law.
+  parallel::ItemJob job;
+  job.name = "window";
+  job.items = 2 * static_cast<std::int64_t>(cells);
+  job.identity = {{"scenario", parallel::file_hash(o.scenario)}};
+  job.run = [&](std::int64_t item) {
+    const int law = static_cast<int>(item / cells), cell = static_cast<int>(item % cells);
+    return cell_record(fly_window_cell(setup, laws[law].law, grid, cell));
+  };
+  parallel::RunOptions run;
+  run.threads = o.threads;
+  run.chunk_items = o.chunk;
+  run.checkpoint_dir = dir;
+  run.resume = !o.resume.empty();
+  run.progress = o.progress;
+  const std::optional<parallel::Records> records = parallel::run_items(job, run);
+  if (!records) return;  // rank 0 writes the files
+  for (LawWindow& l : laws) l.cells.reserve(cells);
+  records->for_each([&](std::int64_t item, std::string_view record) {
+    const int law = static_cast<int>(item / cells), cell = static_cast<int>(item % cells);
+    laws[law].cells.push_back(read_cell(record, grid, cell));
+  });
+  for (LawWindow& l : laws) l.area = window_area(grid, l.cells);
 
   make_directories(dir);
   write_plan(dir + "/plan_oscillatory", s, laws[0].plan);
@@ -129,6 +185,7 @@ void run_window(const WindowOptions& o) {
   write_file_atomic(dir + "/window.csv", window_csv(laws));
   const nlohmann::ordered_json j = window_json(s, settings, laws);
   write_file_atomic(dir + "/window.json", json_text(j));
+  records->discard();
   if (o.json) {
     std::cout << json_text(j);
     return;
@@ -155,11 +212,13 @@ const CommandRegistration kWindow(58, [](CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "Scenario YAML file with motor: and planner: sections")
       ->required();
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/window)");
-  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o->threads, "Worker threads per rank (0: all cores); results do not depend on it");
   cmd->add_flag("--json", o->json, "Print window.json instead of a table");
   cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration logs");
-  cmd->callback([o] { run_window(*o); });
+  cmd->add_option("--resume", o->resume, "Continue the interrupted window campaign whose output directory is DIR");
+  cmd->add_option("--chunk", o->chunk, "Cells per committed chunk (0: cells / 100 within [1, 1000])");
+  cmd->add_flag("--progress", o->progress, "Progress lines on stderr even when it is not a terminal");
+  cmd->callback([o] { run_distributed([&] { run_window(*o); }); });
 });
 
 }  // namespace
