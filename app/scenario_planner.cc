@@ -168,6 +168,9 @@ PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
   else if (hessian == "limited_memory") p.limited_memory_hessian = true;
   else reader.fail("hessian", "'" + hessian + "' is not one of exact, limited_memory");
   p.samples_per_segment = read_count(reader, "samples_per_segment", p.samples_per_segment, 1, 1000);
+  p.linear_solver = reader.text("linear_solver", p.linear_solver);
+  if (p.linear_solver != "ldl" && p.linear_solver != "mumps")
+    reader.fail("linear_solver", "'" + p.linear_solver + "' is not one of ldl, mumps");
   reader.finish();
   return p;
 }
