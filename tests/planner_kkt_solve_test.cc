@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "app/scenario.h"
@@ -113,6 +116,33 @@ TEST(KktSolve, FailedLdlSolveFallsBackToMumps) {
   EXPECT_EQ(kkt::ma27_counters().mumps_fallbacks, 0);
   EXPECT_EQ(limited.status, PlanStatus::kIterationLimit);
   EXPECT_EQ(limited.iterations, 3);
+}
+
+// The scenario's planner section picks the solver; another value is a FILE:LINE error.
+TEST(KktSolve, ScenarioKeySelectsTheLinearSolver) {
+  std::ifstream in(kSource + "/scenarios/paper_landing.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string base = text.str(), anchor = "  initial_guess: lqr";
+  ASSERT_NE(base.find(anchor), std::string::npos);
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "unthrottled_kkt_linear_solver.yaml";
+  auto with = [&](const std::string& value) {
+    std::string s = base;
+    s.insert(s.find(anchor), "  linear_solver: " + value + "\n");
+    std::ofstream(path) << s;
+    return path.string();
+  };
+  EXPECT_EQ(scenario_plan_problem(load_scenario(with("mumps"))).settings.linear_solver, "mumps");
+  EXPECT_EQ(scenario_plan_problem(load_scenario(with("ldl"))).settings.linear_solver, "ldl");
+  try {
+    load_scenario(with("pardiso"));
+    ADD_FAILURE() << "no error for linear_solver: pardiso";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("linear_solver"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not one of ldl, mumps"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(KktSolve, UnknownLinearSolverIsRejected) {
