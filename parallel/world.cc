@@ -9,8 +9,23 @@
 #include <cstring>
 #include <thread>
 
+// LeakSanitizer's switches, present only in sanitizer builds (weak: null otherwise).
+extern "C" void __lsan_disable() __attribute__((weak));
+extern "C" void __lsan_enable() __attribute__((weak));
+
 namespace unthrottled::parallel {
 namespace {
+
+// Open MPI keeps (and, unloading its plugins, loses track of) allocations made in
+// MPI_Init and MPI_Finalize; a sanitizer build should not report them as our leaks.
+struct MpiAllocationsNotLeaks {
+  MpiAllocationsNotLeaks() {
+    if (__lsan_disable) __lsan_disable();
+  }
+  ~MpiAllocationsNotLeaks() {
+    if (__lsan_enable) __lsan_enable();
+  }
+};
 
 bool g_initialized = false;
 int g_rank = 0;
@@ -19,7 +34,9 @@ int g_size = 1;
 void finalize_at_exit() {
   int finalized = 0;
   MPI_Finalized(&finalized);
-  if (!finalized) MPI_Finalize();
+  if (finalized) return;
+  MpiAllocationsNotLeaks ignore;
+  MPI_Finalize();
 }
 
 }  // namespace
@@ -34,7 +51,10 @@ bool launched_as_rank() {
 void init_world() {
   if (g_initialized || !launched_as_rank()) return;
   int provided = 0;
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  {
+    MpiAllocationsNotLeaks ignore;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  }
   // Errors end the job (the default handler on MPI_COMM_WORLD is MPI_ERRORS_ARE_FATAL).
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);

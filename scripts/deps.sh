@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config coinor-libipopt-dev libeigen3-dev libnlopt-cxx-dev
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-          libopenblas0-serial libsuitesparse-dev python3-matplotlib)
+          libopenblas0-serial libsuitesparse-dev python3-matplotlib libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

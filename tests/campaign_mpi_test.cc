@@ -42,8 +42,11 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
+// mpirun bounded in time; in a sanitizer build, Open MPI's own leaks are suppressed.
 std::string mpirun(int ranks) {
-  return "timeout -k 5 120 mpirun --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " ";
+  return "env LSAN_OPTIONS=suppressions='" UNTHROTTLED_SOURCE_DIR "/tests/lsan_openmpi.supp':"
+         "fast_unwind_on_malloc=0:print_suppressions=0 timeout -k 5 120 mpirun --allow-run-as-root --oversubscribe -n " +
+         std::to_string(ranks) + " ";
 }
 
 // Runs a shell command from the source directory, capturing stdout and stderr.
@@ -158,7 +161,7 @@ TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
 void stop_and_resume(const std::string& name, const std::string& launcher, bool children,
                      const std::string& resume_launcher) {
   const std::string dir = scratch(name);
-  const std::string args = " montecarlo " + kDispersed + " --runs 3000 --seed 5 --chunk 50 ";
+  const std::string args = " montecarlo " + kDispersed + " --runs 1500 --seed 5 --chunk 25 ";
   const CommandResult whole = run("'" + kBinary + "'" + args + "--out " + dir + "/whole --threads 2");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const std::string out = dir + "/stopped";
@@ -172,8 +175,8 @@ void stop_and_resume(const std::string& name, const std::string& launcher, bool 
   const int committed = chunk_files(out);
   EXPECT_GE(committed, 3);
   EXPECT_LT(committed, 60) << "stopped part-way";
-  EXPECT_NE(log.find("stopped by SIGTERM after committing " + std::to_string(50 * committed) +
-                     " of 3000 items; continue with --resume " + out),
+  EXPECT_NE(log.find("stopped by SIGTERM after committing " + std::to_string(25 * committed) +
+                     " of 1500 items; continue with --resume " + out),
             std::string::npos)
       << log;
   EXPECT_FALSE(fs::exists(out + "/runs.csv"));
