@@ -2,6 +2,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_subdirectory(kkt)
 add_library(planner
   transcription.cc
+  transcription_derivatives.cc
+  transcription_solution.cc
   motor_phase.cc
   planned_trajectory.cc
   planner.cc

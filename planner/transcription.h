@@ -96,6 +96,9 @@ class Transcription {
   std::string constraint_name(int row, const double* z) const;
 
  private:
+  /// Sets jacobian_nonzeros_ and hessian_nonzeros_ from the walks (with z = nullptr).
+  void count_nonzeros();
+  // Defined in transcription_derivatives.cc, the only file that calls them.
   template <class Emit>
   void walk_jacobian(const double* z, Emit&& emit) const;
   template <class Emit>
