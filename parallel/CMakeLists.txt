@@ -1,14 +1,26 @@
-# Distributed work items over MPI ranks and threads (issue 8). MPI's C API only, and only
-# inside this library's .cc files: the rest of the program never includes mpi.h.
+# Distributed work items over MPI ranks and threads (issue 8). Only the plugin
+# libunthrottled_mpi.so links libmpi (its C API); the program loads it when launched as an
+# MPI rank, so plain runs never load libmpi.
 enable_language(C)  # FindMPI looks for the C API with the C compiler
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
+
+add_library(unthrottled_mpi MODULE mpi_transport.cc)
+target_include_directories(unthrottled_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(unthrottled_mpi PRIVATE MPI::MPI_C)
+# The C API from C++: leave out the deprecated C++ bindings that mpi.h would pull in.
+target_compile_definitions(unthrottled_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+# Beside the unthrottled executable, where world.cc looks first.
+set_target_properties(unthrottled_mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
 add_library(parallel
   world.cc
   chunk_store.cc
   progress.cc
   item_runner.cc)
-target_link_libraries(parallel PUBLIC Threads::Threads PRIVATE MPI::MPI_C nlohmann_json::nlohmann_json)
 target_include_directories(parallel PUBLIC ${PROJECT_SOURCE_DIR})
-# The C API from C++: leave out the deprecated C++ bindings that mpi.h would pull in.
-target_compile_definitions(parallel PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+target_link_libraries(parallel PUBLIC Threads::Threads ${CMAKE_DL_LIBS}
+                      PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(parallel PRIVATE
+  UNTHROTTLED_MPI_PLUGIN_PATH="$<TARGET_FILE:unthrottled_mpi>")
+add_dependencies(parallel unthrottled_mpi)

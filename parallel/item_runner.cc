@@ -1,6 +1,5 @@
 #include "parallel/item_runner.h"
 
-#include <mpi.h>
 
 #include <algorithm>
 #include <atomic>
@@ -11,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "parallel/comm.h"
 #include "parallel/progress.h"
 #include "parallel/world.h"
 
@@ -57,82 +57,6 @@ class StopSignals {
 const char* signal_name(int s) {
   return s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : s == SIGUSR1 ? "SIGUSR1" : "a signal";
 }
-
-// ---- communication: MPI when distributed, local copies in a plain run ----
-
-struct Comm {
-  int rank = 0, size = 1;
-  double seconds = 0.0;  ///< time spent in MPI calls on this rank
-
-  bool mpi() const { return size > 1; }
-
-  void bcast_text(std::string* text) {
-    if (!mpi()) return;
-    const auto t0 = Clock::now();
-    long long n = static_cast<long long>(text->size());
-    MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
-    text->resize(static_cast<std::size_t>(n));
-    MPI_Bcast(text->data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
-    seconds += seconds_since(t0);
-  }
-  void bcast(long long* values, int n) {
-    if (!mpi()) return;
-    const auto t0 = Clock::now();
-    MPI_Bcast(values, n, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
-    seconds += seconds_since(t0);
-  }
-  long long max(long long v) {
-    if (!mpi()) return v;
-    const auto t0 = Clock::now();
-    long long out = v;
-    MPI_Allreduce(&v, &out, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
-    seconds += seconds_since(t0);
-    return out;
-  }
-  /// Root (or every rank with `everyone`) gets each rank's `status` and `blob`.
-  void gather(const long long status[4], const std::string& blob, bool everyone,
-              std::vector<long long>* statuses, std::string* blobs) {
-    if (!mpi()) {
-      statuses->assign(status, status + 4);
-      *blobs = blob;
-      return;
-    }
-    const auto t0 = Clock::now();
-    statuses->resize(4 * static_cast<std::size_t>(size));
-    if (everyone)
-      MPI_Allgather(status, 4, MPI_LONG_LONG, statuses->data(), 4, MPI_LONG_LONG, MPI_COMM_WORLD);
-    else
-      MPI_Gather(status, 4, MPI_LONG_LONG, statuses->data(), 4, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
-    std::vector<int> counts(static_cast<std::size_t>(size)), offsets(counts.size());
-    long long total = 0;
-    if (everyone || rank == 0)
-      for (int r = 0; r < size; ++r) {
-        counts[r] = static_cast<int>((*statuses)[4 * r]);
-        offsets[r] = static_cast<int>(total);
-        total += counts[r];
-      }
-    blobs->resize(static_cast<std::size_t>(total));
-    const int mine = static_cast<int>(blob.size());
-    if (everyone)
-      MPI_Allgatherv(blob.data(), mine, MPI_CHAR, blobs->data(), counts.data(), offsets.data(),
-                     MPI_CHAR, MPI_COMM_WORLD);
-    else
-      MPI_Gatherv(blob.data(), mine, MPI_CHAR, blobs->data(), counts.data(), offsets.data(),
-                  MPI_CHAR, 0, MPI_COMM_WORLD);
-    seconds += seconds_since(t0);
-  }
-  std::vector<long long> allgather(long long v) {
-    std::vector<long long> all(static_cast<std::size_t>(size), v);
-    if (mpi()) MPI_Allgather(&v, 1, MPI_LONG_LONG, all.data(), 1, MPI_LONG_LONG, MPI_COMM_WORLD);
-    return all;
-  }
-  double min_over_ranks(double v) {
-    if (!mpi()) return v;
-    double out = v;
-    MPI_Reduce(&v, &out, 1, MPI_DOUBLE, MPI_MIN, 0, MPI_COMM_WORLD);
-    return out;
-  }
-};
 
 // ---- one chunk on this rank's threads ----
 
@@ -255,6 +179,7 @@ std::optional<Records> run_items(const ItemJob& job, const RunOptions& options) 
   init_world();
   const auto start = Clock::now();
   Comm comm;
+  comm.mpi_ = mpi_transport();
   comm.rank = world_rank();
   comm.size = world_size();
   const bool root = comm.rank == 0;

@@ -1,13 +1,17 @@
 #include "parallel/world.h"
 
-#include <mpi.h>
+#include <dlfcn.h>
 #include <sched.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <cstring>
+#include <string>
 #include <thread>
+
+#include "parallel/mpi_transport.h"
 
 // LeakSanitizer's switches, present only in sanitizer builds (weak: null otherwise).
 extern "C" void __lsan_disable() __attribute__((weak));
@@ -15,6 +19,10 @@ extern "C" void __lsan_enable() __attribute__((weak));
 
 namespace unthrottled::parallel {
 namespace {
+
+const UnthrottledMpi* g_mpi = nullptr;
+int g_rank = 0;
+int g_size = 1;
 
 // Open MPI keeps (and, unloading its plugins, loses track of) allocations made in
 // MPI_Init and MPI_Finalize; a sanitizer build should not report them as our leaks.
@@ -27,19 +35,47 @@ struct MpiAllocationsNotLeaks {
   }
 };
 
-bool g_initialized = false;
-int g_rank = 0;
-int g_size = 1;
-
 void finalize_at_exit() {
-  int finalized = 0;
-  MPI_Finalized(&finalized);
-  if (finalized) return;
   MpiAllocationsNotLeaks ignore;
-  MPI_Finalize();
+  g_mpi->finalize();
+}
+
+std::string executable_dir() {
+  char path[4096];
+  const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) return ".";
+  const std::string exe(path, static_cast<std::size_t>(n));
+  return exe.substr(0, exe.rfind('/'));
+}
+
+// libunthrottled_mpi.so: $UNTHROTTLED_MPI_PLUGIN, else beside the executable, else where
+// the build put it. RTLD_GLOBAL: Open MPI's own plugins look up libmpi's symbols.
+const UnthrottledMpi* load_plugin() {
+  std::string tried;
+  std::string candidates[3] = {std::getenv("UNTHROTTLED_MPI_PLUGIN") ? std::getenv("UNTHROTTLED_MPI_PLUGIN") : "",
+                               executable_dir() + "/libunthrottled_mpi.so", UNTHROTTLED_MPI_PLUGIN_PATH};
+  for (const std::string& path : candidates) {
+    if (path.empty()) continue;
+    if (void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL)) {
+      using Entry = const UnthrottledMpi* (*)();
+      auto entry = reinterpret_cast<Entry>(dlsym(handle, "unthrottled_mpi"));
+      const UnthrottledMpi* table = entry ? entry() : nullptr;
+      if (table && table->version == kUnthrottledMpiVersion) return table;
+      tried += "\n  " + path + ": not an unthrottled MPI plugin of this version";
+    } else {
+      tried += "\n  " + std::string(dlerror());
+    }
+  }
+  std::fprintf(stderr,
+               "unthrottled: launched as an MPI rank, but libunthrottled_mpi.so does not load "
+               "(UNTHROTTLED_MPI=0 runs plainly):%s\n",
+               tried.c_str());
+  std::exit(1);
 }
 
 }  // namespace
+
+const UnthrottledMpi* mpi_transport() { return g_mpi; }
 
 bool launched_as_rank() {
   if (const char* forced = std::getenv("UNTHROTTLED_MPI")) return std::strcmp(forced, "0") != 0;
@@ -49,16 +85,13 @@ bool launched_as_rank() {
 }
 
 void init_world() {
-  if (g_initialized || !launched_as_rank()) return;
-  int provided = 0;
+  if (g_mpi || !launched_as_rank()) return;
+  const UnthrottledMpi* mpi = load_plugin();
   {
     MpiAllocationsNotLeaks ignore;
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    mpi->init(&g_rank, &g_size);
   }
-  // Errors end the job (the default handler on MPI_COMM_WORLD is MPI_ERRORS_ARE_FATAL).
-  MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &g_size);
-  g_initialized = true;
+  g_mpi = mpi;
   std::atexit(finalize_at_exit);
 }
 
@@ -78,7 +111,7 @@ int usable_cpus() {
 void abort_job(int code) {
   std::fflush(stdout);
   std::fflush(stderr);
-  if (g_initialized) MPI_Abort(MPI_COMM_WORLD, code);
+  if (g_mpi) g_mpi->abort(code);
   std::exit(code);
 }
 
