@@ -1,7 +1,8 @@
-// Campaigns under mpirun (issue 8): Monte Carlo and a Floquet sweep give the same bytes for
-// -n 1, 2, 3 (any --threads) as the plain single-thread run; a campaign stopped by SIGTERM
-// part-way (plain, and every rank of an MPI job) resumes to the same files with no chunk
-// lost or counted twice; a failing rank ends the job non-zero with its message, no hang.
+// Campaigns under mpirun (issue 8): Monte Carlo, a Floquet sweep and a landing-window grid
+// give the same bytes for -n 1, 2, 3 (any --threads) as the plain single-thread run; a
+// campaign stopped by SIGTERM part-way (plain, and every rank of an MPI job) resumes to the
+// same files with no chunk lost or counted twice; a failing rank ends the job non-zero with
+// its message, no hang.
 // Every mpirun is bounded by `timeout`, so a hang fails the test instead of blocking CI.
 #include <gtest/gtest.h>
 
@@ -153,6 +154,35 @@ TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(read_text(out), csv) << ranks << " ranks";
     EXPECT_EQ(r.output, plain.output) << ranks << " ranks";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
+  const std::string dir = scratch("window");
+  // The solid-motor scenario on a 7 x 7 grid, its motor file named absolutely.
+  std::string yaml = read_text(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
+  auto set = [&yaml](const std::string& from, const std::string& to) {
+    const std::size_t at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  set("file: ../data/motors/", "file: " UNTHROTTLED_SOURCE_DIR "/data/motors/");
+  set("ignition_points: 41", "ignition_points: 7");
+  set("thrust_points: 41", "thrust_points: 7");
+  std::ofstream(dir + "/window.yaml") << yaml;
+  const std::string args = " window " + dir + "/window.yaml --out ";
+  const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const std::string csv = read_text(dir + "/plain/window.csv");
+  const std::string json = read_text(dir + "/plain/window.json");
+  ASSERT_NE(csv.find("\nplain,"), std::string::npos) << csv;
+  for (int ranks : {1, 2, 3}) {
+    const std::string out = dir + "/n" + std::to_string(ranks);
+    const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --chunk 5");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(read_text(out + "/window.csv"), csv) << ranks << " ranks";
+    EXPECT_EQ(read_text(out + "/window.json"), json) << ranks << " ranks";
   }
   fs::remove_all(dir);
 }
