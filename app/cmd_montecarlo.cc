@@ -36,11 +36,8 @@ struct MonteCarloOptions {
   std::string scenario, out;
   int runs = 100;
   std::uint64_t seed = 1;
-  int threads = 0;
   bool json = false;
-  std::string resume;   ///< output directory of the campaign to continue
-  bool progress = false;
-  std::int64_t chunk = 0;
+  CampaignFlags campaign;
 };
 
 nlohmann::ordered_json optional_number(double v) {
@@ -152,12 +149,9 @@ nlohmann::ordered_json summary_json(const Scenario& s, const CampaignSetup& setu
 
 void run_montecarlo(const MonteCarloOptions& o) {
   if (o.runs < 1 || o.runs > 10000000) throw CliError("--runs: must be in [1, 1e7], got " + std::to_string(o.runs));
-  if (o.threads < 0) throw CliError("--threads: must be >= 0 (0: all cores)");
-  if (o.chunk < 0) throw CliError("--chunk: must be >= 0 (0: runs / 100 within [1, 1000])");
-  if (!o.resume.empty() && !o.out.empty() && o.out != o.resume)
-    throw CliError("--resume " + o.resume + ": the campaign's output directory; --out must be the same or left out");
+  campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
   const Scenario s = load_scenario(o.scenario);
-  const std::string dir = !o.resume.empty() ? o.resume : o.out.empty() ? "out/" + s.name + "/montecarlo" : o.out;
+  const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/montecarlo");
   const LqrResult hover = scenario_lqr(s);
   CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
   if (s.planner) {
@@ -173,13 +167,8 @@ void run_montecarlo(const MonteCarloOptions& o) {
   job.items = o.runs;
   job.identity = {{"scenario", parallel::file_hash(o.scenario)}, {"seed", std::to_string(o.seed)}};
   job.run = [&](std::int64_t run) { return run_record(fly_run(setup, o.seed, static_cast<int>(run))); };
-  parallel::RunOptions run;
-  run.threads = o.threads;
-  run.chunk_items = o.chunk;
-  run.checkpoint_dir = dir;
-  run.resume = !o.resume.empty();
-  run.progress = o.progress;
-  const std::optional<parallel::Records> records = parallel::run_items(job, run);
+  const std::optional<parallel::Records> records =
+      parallel::run_items(job, campaign_run_options(o.campaign, dir));
   if (!records) return;  // rank 0 writes the files
   make_directories(dir);
   const CampaignSummary c = write_runs(*records, dir + "/runs.csv");
@@ -210,12 +199,9 @@ const CommandRegistration kMonteCarlo(80, [](CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "Scenario YAML file (spreads in its dispersions: section)")->required();
   cmd->add_option("--runs", o->runs, "Number of runs")->required();
   cmd->add_option("--seed", o->seed, "Random seed (a run's draws depend only on seed and index)");
-  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores); results do not depend on it");
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/montecarlo)");
   cmd->add_flag("--json", o->json, "Print summary.json instead of the text report");
-  cmd->add_option("--resume", o->resume, "Continue the interrupted campaign whose output directory is DIR");
-  cmd->add_option("--chunk", o->chunk, "Runs per committed chunk (0: runs / 100 within [1, 1000])");
-  cmd->add_flag("--progress", o->progress, "Progress lines on stderr even when it is not a terminal");
+  add_campaign_flags(cmd, &o->campaign, "Runs");
   cmd->callback([o] { run_distributed([&] { run_montecarlo(*o); }); });
 });
 

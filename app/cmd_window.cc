@@ -25,10 +25,9 @@ namespace unthrottled {
 namespace {
 
 struct WindowOptions {
-  std::string scenario, out, resume;
-  int threads = 0;
-  std::int64_t chunk = 0;
-  bool json = false, verbose = false, progress = false;
+  std::string scenario, out;
+  bool json = false, verbose = false;
+  CampaignFlags campaign;
 };
 
 struct LawWindow {
@@ -122,16 +121,13 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
 }
 
 void run_window(const WindowOptions& o) {
-  if (o.threads < 0) throw CliError("--threads: must be >= 0 (0: all cores)");
-  if (o.chunk < 0) throw CliError("--chunk: must be >= 0 (0: cells / 100 within [1, 1000])");
-  if (!o.resume.empty() && !o.out.empty() && o.out != o.resume)
-    throw CliError("--resume " + o.resume + ": the campaign's output directory; --out must be the same or left out");
+  campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
   const Scenario s = load_scenario(o.scenario);
   if (!s.motor)
     throw CliError(s.file + ": window needs a motor section: it maps ignition-time and thrust "
                             "errors of a solid motor");
   const WindowSettings settings = s.window ? *s.window : WindowSettings{};
-  const std::string dir = !o.resume.empty() ? o.resume : o.out.empty() ? "out/" + s.name + "/window" : o.out;
+  const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/window");
 
   Scenario plain_scenario = s;
   plain_scenario.planner->thrust_modulation = false;
@@ -164,13 +160,8 @@ void run_window(const WindowOptions& o) {
     const int law = static_cast<int>(item / cells), cell = static_cast<int>(item % cells);
     return cell_record(fly_window_cell(setup, laws[law].law, grid, cell));
   };
-  parallel::RunOptions run;
-  run.threads = o.threads;
-  run.chunk_items = o.chunk;
-  run.checkpoint_dir = dir;
-  run.resume = !o.resume.empty();
-  run.progress = o.progress;
-  const std::optional<parallel::Records> records = parallel::run_items(job, run);
+  const std::optional<parallel::Records> records =
+      parallel::run_items(job, campaign_run_options(o.campaign, dir));
   if (!records) return;  // rank 0 writes the files
   for (LawWindow& l : laws) l.cells.reserve(cells);
   records->for_each([&](std::int64_t item, std::string_view record) {
@@ -212,12 +203,9 @@ const CommandRegistration kWindow(58, [](CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "Scenario YAML file with motor: and planner: sections")
       ->required();
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/window)");
-  cmd->add_option("--threads", o->threads, "Worker threads per rank (0: all cores); results do not depend on it");
   cmd->add_flag("--json", o->json, "Print window.json instead of a table");
   cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration logs");
-  cmd->add_option("--resume", o->resume, "Continue the interrupted window campaign whose output directory is DIR");
-  cmd->add_option("--chunk", o->chunk, "Cells per committed chunk (0: cells / 100 within [1, 1000])");
-  cmd->add_flag("--progress", o->progress, "Progress lines on stderr even when it is not a terminal");
+  add_campaign_flags(cmd, &o->campaign, "Cells");
   cmd->callback([o] { run_distributed([&] { run_window(*o); }); });
 });
 

@@ -1,5 +1,6 @@
 #include "app/distributed_command.h"
 
+#include <cctype>
 #include <cstdio>
 #include <exception>
 
@@ -14,6 +15,11 @@ namespace {
   std::fprintf(stderr, "unthrottled: rank %d of %d: %s%s (ending the job)\n", parallel::world_rank(),
                parallel::world_size(), kind, what);
   parallel::abort_job(code);
+}
+
+std::string lowercase(std::string word) {
+  for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return word;
 }
 
 }  // namespace
@@ -32,6 +38,37 @@ void run_distributed(const std::function<void()>& body) {
     if (!parallel::distributed()) throw;
     abort_with(e.what(), "internal error: ", 1);
   }
+}
+
+void add_campaign_flags(CLI::App* cmd, CampaignFlags* flags, const std::string& items) {
+  cmd->add_option("--threads", flags->threads,
+                  "Worker threads per rank (0: all cores); results do not depend on it");
+  cmd->add_option("--resume", flags->resume,
+                  "Continue the interrupted campaign whose output directory is DIR");
+  cmd->add_option("--chunk", flags->chunk,
+                  items + " per committed chunk (0: " + lowercase(items) + " / 100 within [1, 1000])");
+  cmd->add_flag("--progress", flags->progress,
+                "Progress lines on stderr even when it is not a terminal");
+}
+
+std::string campaign_directory(const CampaignFlags& flags, const std::string& out,
+                               const std::string& fallback) {
+  if (flags.threads < 0) throw CliError("--threads: must be >= 0 (0: all cores)");
+  if (flags.chunk < 0) throw CliError("--chunk: must be >= 0 (0: items / 100 within [1, 1000])");
+  if (!flags.resume.empty() && !out.empty() && out != flags.resume)
+    throw CliError("--resume " + flags.resume +
+                   ": the campaign's output directory; --out must be the same or left out");
+  return !flags.resume.empty() ? flags.resume : out.empty() ? fallback : out;
+}
+
+parallel::RunOptions campaign_run_options(const CampaignFlags& flags, const std::string& dir) {
+  parallel::RunOptions run;
+  run.threads = flags.threads;
+  run.chunk_items = flags.chunk;
+  run.checkpoint_dir = dir;
+  run.resume = !flags.resume.empty();
+  run.progress = flags.progress;
+  return run;
 }
 
 }  // namespace unthrottled

@@ -201,7 +201,9 @@ void stop_and_resume(const std::string& name, const std::string& launcher, bool 
   ASSERT_NE(code, 0) << log;
   ASSERT_NE(code, -2) << "finished before SIGTERM: " << log;
   ASSERT_NE(code, -3) << "no process to send SIGTERM to: " << log;
-  if (!children) EXPECT_EQ(code, 128 + SIGTERM) << log;
+  if (!children) {
+    EXPECT_EQ(code, 128 + SIGTERM) << log;
+  }
   const int committed = chunk_files(out);
   EXPECT_GE(committed, 3);
   EXPECT_LT(committed, 60) << "stopped part-way";
