@@ -166,6 +166,7 @@ void run_montecarlo(const MonteCarloOptions& o) {
   job.name = "montecarlo";
   job.items = o.runs;
   job.identity = {{"scenario", parallel::file_hash(o.scenario)}, {"seed", std::to_string(o.seed)}};
+  if (s.motor) job.identity.emplace_back("motor", parallel::file_hash(s.motor_file));
   job.run = [&](std::int64_t run) { return run_record(fly_run(setup, o.seed, static_cast<int>(run))); };
   const std::optional<parallel::Records> records =
       parallel::run_items(job, campaign_run_options(o.campaign, dir));

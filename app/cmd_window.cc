@@ -155,7 +155,8 @@ void run_window(const WindowOptions& o) {
   parallel::ItemJob job;
   job.name = "window";
   job.items = 2 * static_cast<std::int64_t>(cells);
-  job.identity = {{"scenario", parallel::file_hash(o.scenario)}};
+  job.identity = {{"scenario", parallel::file_hash(o.scenario)},
+                  {"motor", parallel::file_hash(s.motor_file)}};
   job.run = [&](std::int64_t item) {
     const int law = static_cast<int>(item / cells), cell = static_cast<int>(item % cells);
     return cell_record(fly_window_cell(setup, laws[law].law, grid, cell));

@@ -113,11 +113,12 @@ Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor, bool has_motor
 // name in it, the ignition time of flights without a plan, and whether J scales with m.
 // The vehicle's mass and inertia are the loaded values, motor included; its `thrust`
 // becomes the motor's average thrust, the design point of the constant (hover) LQR gains.
-Motor read_motor(YamlReader reader, Vehicle* v) {
+Motor read_motor(YamlReader reader, Vehicle* v, std::string* motor_file) {
   const std::string file = reader.text("file");
   std::filesystem::path path(file);
   if (path.is_relative()) path = std::filesystem::path(reader.file()).parent_path() / path;
   if (!std::ifstream(path)) reader.fail("file", "cannot open '" + path.string() + "'");
+  *motor_file = path.string();
   const std::string name = reader.text("name", "");
   // A malformed .eng is reported at its own file and line; an unknown name here.
   const std::vector<ThrustCurve> motors = read_motor_file(path.string());
@@ -229,7 +230,7 @@ Scenario load_scenario(const std::string& file) {
   s.controller = read_controller(top.section("controller"));
   s.vehicle = read_vehicle(top.section("vehicle"), s.controller.thrust_factor_model,
                            top.has("motor"));
-  if (auto motor = top.optional_section("motor")) s.motor = read_motor(*motor, &s.vehicle);
+  if (auto motor = top.optional_section("motor")) s.motor = read_motor(*motor, &s.vehicle, &s.motor_file);
   s.initial_state = read_state(top.section("initial_state"));
   s.setpoint = read_state(top.section("setpoint"));
   if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);

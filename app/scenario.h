@@ -44,6 +44,7 @@ struct Scenario {
   std::string description;
   Vehicle vehicle;  ///< with a motor: loaded mass/inertia, thrust = the motor's average thrust
   std::optional<Motor> motor;  ///< the `motor:` section: a solid motor sets T(t), m(t), J(t)
+  std::string motor_file;      ///< the motor's .eng file as opened (resolved against `file`)
   ControllerSettings controller;
   State initial_state = State::Zero();
   State setpoint = State::Zero();
