@@ -32,6 +32,7 @@ planner:                 # `unthrottled plan` (direct collocation on the average
   touchdown_vz_m_s: [-0.5, -0.1]
   theta_max_deg: 30
   initial_guess: lqr     # the averaged closed-loop LQR flight
+  linear_solver: ldl     # KKT solves in Ipopt: ldl (sparse LDL^T, fast) or mumps
 tracking:                # `unthrottled track` / `fly`: follow the plan
   gains: constant        # constant: the hover LQR; tvlqr: time-varying LQR along the plan
   models: [full, averaged, actuator]
