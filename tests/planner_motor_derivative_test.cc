@@ -12,12 +12,11 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <set>
 #include <sstream>
 
 #include "planner/planner.h"
 #include "planner/transcription.h"
-#include "test_support.h"
+#include "planner_test_support.h"
 
 namespace unthrottled {
 namespace {
@@ -54,16 +53,6 @@ PlanProblem motor_problem(const ThrustCurve& curve) {
   return p;
 }
 
-Eigen::MatrixXd dense(int rows, int cols, const std::vector<int>& r, const std::vector<int>& c,
-                      const std::vector<double>& v, bool symmetric) {
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(rows, cols);
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    m(r[k], c[k]) += v[k];
-    if (symmetric && r[k] != c[k]) m(c[k], r[k]) += v[k];
-  }
-  return m;
-}
-
 void check_derivatives(const PlanProblem& p, const std::string& tag, unsigned seed) {
   const Transcription tr(p);
   ASSERT_TRUE(tr.has_motor());
@@ -73,65 +62,29 @@ void check_derivatives(const PlanProblem& p, const std::string& tag, unsigned se
   Eigen::VectorXd z(n), lambda(m);
   for (int i = 0; i < n; ++i) z[i] = 0.3 * unit(rng);
   for (int j = 0; j < tr.points(); ++j) {
-    z[Transcription::kStride * j + kStateDim + 1] = -1.0 + 0.5 * unit(rng);  // dT < 0
+    z[Transcription::kStride * j + kStateDim + input::kThrustIncrement] = -1.0 + 0.5 * unit(rng);  // dT < 0
   }
   z[tr.tf_index()] = 2.3 + 0.2 * unit(rng);        // powered duration, s
   z[tr.ignition_index()] = 0.8 + 0.3 * unit(rng);  // ignition time, s
   for (int i = 0; i < m; ++i) lambda[i] = unit(rng);
   const double sigma = 0.7;
 
-  std::vector<int> jr(tr.jacobian_nonzeros()), jc(tr.jacobian_nonzeros());
-  std::vector<double> jv(tr.jacobian_nonzeros());
-  tr.jacobian_structure(jr.data(), jc.data());
-  tr.jacobian_values(z.data(), jv.data());
-  const auto g = [&](const Eigen::VectorXd& x) {
-    Eigen::VectorXd out(m);
-    tr.constraint_values(x.data(), out.data());
-    return out;
-  };
-  const Eigen::MatrixXd j_sparse = dense(m, n, jr, jc, jv, false);
-  const Eigen::MatrixXd j_numeric = testing::numerical_jacobian(g, z);
-  EXPECT_LT(testing::relative_error(j_sparse, j_numeric), 1e-7) << tag;
+  const testing::TranscriptionDerivatives d = testing::transcription_derivatives(tr, z, sigma, lambda);
+  EXPECT_LT(testing::relative_error(d.jacobian, d.jacobian_numeric), 1e-7) << tag;
   // The new columns on their own (they are small beside the defects' identity entries).
   for (int col : {tr.tf_index(), tr.ignition_index()}) {
-    EXPECT_LT(testing::relative_error(j_sparse.col(col), j_numeric.col(col)), 1e-7)
+    EXPECT_LT(testing::relative_error(d.jacobian.col(col), d.jacobian_numeric.col(col)), 1e-7)
         << tag << " column " << col;
-    EXPECT_GT(j_numeric.col(col).cwiseAbs().maxCoeff(), 1e-3) << tag << " column " << col;
+    EXPECT_GT(d.jacobian_numeric.col(col).cwiseAbs().maxCoeff(), 1e-3) << tag << " column " << col;
   }
-
-  const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
-    Eigen::VectorXd grad(n);
-    tr.objective_gradient(x.data(), grad.data());
-    std::vector<double> values(jv.size());
-    tr.jacobian_values(x.data(), values.data());
-    Eigen::VectorXd out = sigma * grad;
-    for (std::size_t k = 0; k < values.size(); ++k) out[jc[k]] += lambda[jr[k]] * values[k];
-    return out;
-  };
-  std::vector<int> hr(tr.hessian_nonzeros()), hc(tr.hessian_nonzeros());
-  std::vector<double> hv(tr.hessian_nonzeros());
-  tr.hessian_structure(hr.data(), hc.data());
-  tr.hessian_values(z.data(), sigma, lambda.data(), hv.data());
-  for (std::size_t k = 0; k < hr.size(); ++k) ASSERT_GE(hr[k], hc[k]) << "not lower triangle";
-  const Eigen::MatrixXd h_sparse = dense(n, n, hr, hc, hv, true);
-  const Eigen::MatrixXd h_numeric = testing::numerical_jacobian(lagrangian_gradient, z);
-  EXPECT_LT(testing::relative_error(h_sparse, h_numeric), 1e-7) << tag;
+  ASSERT_TRUE(d.hessian_lower) << "not lower triangle";
+  EXPECT_LT(testing::relative_error(d.hessian, d.hessian_numeric), 1e-7) << tag;
   for (int col : {tr.tf_index(), tr.ignition_index()}) {
-    EXPECT_LT(testing::relative_error(h_sparse.col(col), h_numeric.col(col)), 1e-7)
+    EXPECT_LT(testing::relative_error(d.hessian.col(col), d.hessian_numeric.col(col)), 1e-7)
         << tag << " Hessian column " << col;
   }
-
-  const auto f = [&](const Eigen::VectorXd& x) {
-    return Eigen::VectorXd::Constant(1, tr.objective(x.data()));
-  };
-  Eigen::VectorXd grad(n);
-  tr.objective_gradient(z.data(), grad.data());
-  EXPECT_LT(testing::relative_error(grad.transpose(), testing::numerical_jacobian(f, z)), 1e-8) << tag;
-
-  std::set<std::pair<int, int>> seen;
-  for (std::size_t k = 0; k < jr.size(); ++k) EXPECT_TRUE(seen.insert({jr[k], jc[k]}).second) << tag;
-  seen.clear();
-  for (std::size_t k = 0; k < hr.size(); ++k) EXPECT_TRUE(seen.insert({hr[k], hc[k]}).second) << tag;
+  EXPECT_LT(testing::relative_error(d.gradient, d.gradient_numeric), 1e-8) << tag;
+  EXPECT_TRUE(d.unique_entries) << tag;
 }
 
 TEST(PlannerMotorDerivatives, SparseJacobianAndHessianMatchCentralDifferences) {
