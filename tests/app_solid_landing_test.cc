@@ -44,12 +44,6 @@ class SolidLanding : public ::testing::Test {
     return path;
   }
 
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
 
   fs::path dir_;
 };
@@ -82,10 +76,10 @@ TEST_F(SolidLanding, OscillatoryWindowIsLargerThanPlainTvcAndThreadIndependent) 
   ASSERT_EQ(a.exit_code, 0) << a.output;
   const auto b = run_unthrottled("window " + scenario + " --threads 2 --out " + (dir_ / "b").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  EXPECT_EQ(slurp(dir_ / "a/window.csv"), slurp(dir_ / "b/window.csv"));
-  EXPECT_EQ(slurp(dir_ / "a/window.json"), slurp(dir_ / "b/window.json"));
+  EXPECT_EQ(testing::read_file(dir_ / "a/window.csv"), testing::read_file(dir_ / "b/window.csv"));
+  EXPECT_EQ(testing::read_file(dir_ / "a/window.json"), testing::read_file(dir_ / "b/window.json"));
 
-  const auto j = nlohmann::json::parse(slurp(dir_ / "a/window.json"));
+  const auto j = nlohmann::json::parse(testing::read_file(dir_ / "a/window.json"));
   const int osc = j["laws"]["oscillatory"]["landed_cells"], plain = j["laws"]["plain"]["landed_cells"];
   EXPECT_EQ(j["laws"]["oscillatory"]["cells"].get<int>(), 21 * 21);
   EXPECT_GT(plain, 0);
@@ -96,7 +90,7 @@ TEST_F(SolidLanding, OscillatoryWindowIsLargerThanPlainTvcAndThreadIndependent) 
 
   // The nominal cell (no error) is the flight `fly` makes: both laws land there, and the
   // oscillatory one touches down where fly's full-model flight does.
-  std::istringstream csv(slurp(dir_ / "a/window.csv"));
+  std::istringstream csv(testing::read_file(dir_ / "a/window.csv"));
   std::string line, nominal_osc, nominal_plain;
   while (std::getline(csv, line)) {
     if (line.rfind("oscillatory,0,1,", 0) == 0) nominal_osc = line;
@@ -124,7 +118,7 @@ TEST_F(SolidLanding, TrackingAMotorPlanFromItsFileIsTheFlyFlight) {
   const auto r = run_unthrottled("track scenarios/solid_landing.yaml --reference " + out +
                                  "/plan/reference.csv --out " + (dir_ / "track").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(slurp(dir_ / "track/trajectory.csv"), slurp(dir_ / "fly/full/trajectory.csv"));
+  EXPECT_EQ(testing::read_file(dir_ / "track/trajectory.csv"), testing::read_file(dir_ / "fly/full/trajectory.csv"));
 
   const std::string paper = (dir_ / "paper").string();
   ASSERT_EQ(run_unthrottled("plan scenarios/paper_landing.yaml --out " + paper).exit_code, 0);

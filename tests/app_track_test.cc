@@ -21,12 +21,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::run_unthrottled;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class TrackPaperLanding : public ::testing::Test {
  protected:
@@ -123,7 +117,7 @@ class BadReference : public TrackPaperLanding {
   static std::string broken(const std::string& name,
                             const std::function<void(std::vector<std::string>&)>& edit) {
     std::vector<std::string> lines;
-    std::stringstream in(slurp(reference()));
+    std::stringstream in(testing::read_file(reference()));
     for (std::string line; std::getline(in, line);) lines.push_back(line);
     edit(lines);
     const std::string path = (dir_ / (name + ".csv")).string();
@@ -165,7 +159,7 @@ TEST_F(BadReference, NotANumber) {
 
 TEST_F(BadReference, PlannedForAnotherVehicle) {
   // Plan with T/W = 1.06 instead of 1.03, then track it with the paper vehicle.
-  std::string text = slurp(fs::path(UNTHROTTLED_SOURCE_DIR) / "scenarios/paper_landing.yaml");
+  std::string text = testing::read_file(fs::path(UNTHROTTLED_SOURCE_DIR) / "scenarios/paper_landing.yaml");
   text.replace(text.find("thrust_to_weight: 1.03"), 22, "thrust_to_weight: 1.06");
   const std::string scenario = (dir_ / "heavier_thrust.yaml").string();
   std::ofstream(scenario) << text;
@@ -193,7 +187,7 @@ TEST(Fly, WritesThePlanEveryFlightAndTheComparison) {
                                  (dir / "plan" / "reference.csv").string() + "' --out '" +
                                  (dir / "again").string() + "'");
   ASSERT_EQ(t.exit_code, 0) << t.output;
-  EXPECT_EQ(slurp(dir / "full" / "trajectory.csv"), slurp(dir / "again" / "trajectory.csv"));
+  EXPECT_EQ(testing::read_file(dir / "full" / "trajectory.csv"), testing::read_file(dir / "again" / "trajectory.csv"));
   fs::remove_all(dir);
 }
 

@@ -28,12 +28,6 @@ std::string scratch(const std::string& name) {
   return dir.string();
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(CampaignRandom, StreamDependsOnlyOnSeedAndRun) {
   RunRandom a(7, 3), b(7, 3), c(7, 4), d(8, 3);
@@ -118,11 +112,11 @@ TEST(MonteCarloCli, ThousandRunsAtFixedSeedHavePinnedSuccessRate) {
       "montecarlo scenarios/paper_landing_dispersed.yaml --runs 1000 --seed 42 --threads 2 "
       "--out '" + dir + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string summary = read_text(dir + "/summary.json");
+  const std::string summary = testing::read_file(dir + "/summary.json");
   EXPECT_NE(summary.find("\"runs\": 1000"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"success_rate\": 0.892,"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"successes\": 892,"), std::string::npos) << summary;
-  const std::string csv = read_text(dir + "/runs.csv");
+  const std::string csv = testing::read_file(dir + "/runs.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1001);
 }
 
@@ -135,10 +129,10 @@ TEST(MonteCarloCli, BytesDoNotDependOnTheThreadCount) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   for (const char* file : {"/runs.csv", "/summary.json"}) {
-    const std::string one = read_text(base + "1" + file);
+    const std::string one = testing::read_file(base + "1" + file);
     ASSERT_FALSE(one.empty());
-    EXPECT_EQ(one, read_text(base + "2" + file)) << file;
-    EXPECT_EQ(one, read_text(base + "3" + file)) << file;
+    EXPECT_EQ(one, testing::read_file(base + "2" + file)) << file;
+    EXPECT_EQ(one, testing::read_file(base + "3" + file)) << file;
   }
 }
 
@@ -154,7 +148,7 @@ TEST(MonteCarloCli, PlannerScenarioFliesThePlannedReference) {
 
 TEST(MonteCarloCli, BadDispersionKeyNamesFileAndLine) {
   const std::string dir = scratch("bad");
-  std::string text = read_text(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_dispersed.yaml");
+  std::string text = testing::read_file(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_dispersed.yaml");
   const std::string key = "  thrust_scale: 0.01";
   text.replace(text.find(key), key.size(), "  thrust_scale: 0.5");
   std::ofstream(dir + "/bad_dispersions.yaml") << text;

@@ -36,12 +36,6 @@ std::string scratch(const std::string& name) {
   return dir.string();
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // mpirun bounded in time; in a sanitizer build, Open MPI's own leaks are suppressed.
 std::string mpirun(int ranks) {
@@ -123,8 +117,8 @@ TEST(CampaignMpi, MonteCarloSameBytesForAnyRankAndThreadCount) {
   const std::string args = " montecarlo " + kDispersed + " --runs 240 --seed 3 --chunk 16 --out ";
   const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const std::string csv = read_text(dir + "/plain/runs.csv");
-  const std::string summary = read_text(dir + "/plain/summary.json");
+  const std::string csv = testing::read_file(dir + "/plain/runs.csv");
+  const std::string summary = testing::read_file(dir + "/plain/summary.json");
   ASSERT_NE(csv.find("\n239,"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir + "/plain/chunks"));  // removed once the files are in place
   for (int ranks : {1, 2, 3}) {
@@ -132,8 +126,8 @@ TEST(CampaignMpi, MonteCarloSameBytesForAnyRankAndThreadCount) {
     const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --threads " +
                                 std::to_string(ranks == 3 ? 2 : 1));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_EQ(read_text(out + "/runs.csv"), csv) << ranks << " ranks";
-    EXPECT_EQ(read_text(out + "/summary.json"), summary) << ranks << " ranks";
+    EXPECT_EQ(testing::read_file(out + "/runs.csv"), csv) << ranks << " ranks";
+    EXPECT_EQ(testing::read_file(out + "/summary.json"), summary) << ranks << " ranks";
     EXPECT_EQ(r.output, plain.output.substr(0, plain.output.find("-> ")) + "-> " + out +
                             " (runs.csv, summary.json)\n")
         << "rank 0 alone reports";
@@ -146,13 +140,13 @@ TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
   const std::string args = " floquet scenarios/paper_landing.yaml --sweep 0.5:3:0.25 --json --out ";
   const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain.csv --threads 1");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const std::string csv = read_text(dir + "/plain.csv");
+  const std::string csv = testing::read_file(dir + "/plain.csv");
   ASSERT_NE(csv.find("\n3,1,"), std::string::npos) << csv;
   for (int ranks : {1, 2, 3}) {
     const std::string out = dir + "/n" + std::to_string(ranks) + ".csv";
     const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_EQ(read_text(out), csv) << ranks << " ranks";
+    EXPECT_EQ(testing::read_file(out), csv) << ranks << " ranks";
     EXPECT_EQ(r.output, plain.output) << ranks << " ranks";
   }
   fs::remove_all(dir);
@@ -161,7 +155,7 @@ TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
 TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
   const std::string dir = scratch("window");
   // The solid-motor scenario on a 7 x 7 grid, its motor file named absolutely.
-  std::string yaml = read_text(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
+  std::string yaml = testing::read_file(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
   auto set = [&yaml](const std::string& from, const std::string& to) {
     const std::size_t at = yaml.find(from);
     ASSERT_NE(at, std::string::npos) << from;
@@ -174,15 +168,15 @@ TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
   const std::string args = " window " + dir + "/window.yaml --out ";
   const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const std::string csv = read_text(dir + "/plain/window.csv");
-  const std::string json = read_text(dir + "/plain/window.json");
+  const std::string csv = testing::read_file(dir + "/plain/window.csv");
+  const std::string json = testing::read_file(dir + "/plain/window.json");
   ASSERT_NE(csv.find("\nplain,"), std::string::npos) << csv;
   for (int ranks : {1, 2, 3}) {
     const std::string out = dir + "/n" + std::to_string(ranks);
     const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --chunk 5");
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_EQ(read_text(out + "/window.csv"), csv) << ranks << " ranks";
-    EXPECT_EQ(read_text(out + "/window.json"), json) << ranks << " ranks";
+    EXPECT_EQ(testing::read_file(out + "/window.csv"), csv) << ranks << " ranks";
+    EXPECT_EQ(testing::read_file(out + "/window.json"), json) << ranks << " ranks";
   }
   fs::remove_all(dir);
 }
@@ -197,7 +191,7 @@ void stop_and_resume(const std::string& name, const std::string& launcher, bool 
   const std::string out = dir + "/stopped";
   const int code = stop_after_chunks(launcher + "'" + kBinary + "'" + args + "--threads 1 --out " + out,
                                      out, 3, children, dir + "/stopped.log");
-  const std::string log = read_text(dir + "/stopped.log");
+  const std::string log = testing::read_file(dir + "/stopped.log");
   ASSERT_NE(code, 0) << log;
   ASSERT_NE(code, -2) << "finished before SIGTERM: " << log;
   ASSERT_NE(code, -3) << "no process to send SIGTERM to: " << log;
@@ -214,8 +208,8 @@ void stop_and_resume(const std::string& name, const std::string& launcher, bool 
   EXPECT_FALSE(fs::exists(out + "/runs.csv"));
   const CommandResult resumed = run(resume_launcher + "'" + kBinary + "'" + args + "--resume " + out);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  EXPECT_EQ(read_text(out + "/runs.csv"), read_text(dir + "/whole/runs.csv"));
-  EXPECT_EQ(read_text(out + "/summary.json"), read_text(dir + "/whole/summary.json"));
+  EXPECT_EQ(testing::read_file(out + "/runs.csv"), testing::read_file(dir + "/whole/runs.csv"));
+  EXPECT_EQ(testing::read_file(out + "/summary.json"), testing::read_file(dir + "/whole/summary.json"));
   EXPECT_FALSE(fs::exists(out + "/chunks"));
   fs::remove_all(dir);
 }

@@ -19,12 +19,6 @@ using testing::run_unthrottled;
 
 const std::string kSource = UNTHROTTLED_SOURCE_DIR;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("planner_cli_" + name);
@@ -36,11 +30,11 @@ TEST(PlannerCli, PlanWritesReferenceAndSummary) {
   const fs::path dir = fresh_dir("paper");
   const auto r = run_unthrottled("plan scenarios/paper_landing.yaml --json --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string csv = read_text(dir / "reference.csv");
+  const std::string csv = testing::read_file(dir / "reference.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,px,pz,vx,vz,theta,q,delta_bar,dT,A");
   // 60 segments x 10 samples + 1, plus the header.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 602);
-  const auto j = nlohmann::json::parse(read_text(dir / "plan.json"));
+  const auto j = nlohmann::json::parse(testing::read_file(dir / "plan.json"));
   for (const char* key : {"status", "iterations", "objective", "tf", "solve_time_ms",
                           "max_defect", "nodes"})
     EXPECT_TRUE(j.contains(key)) << key;
@@ -55,7 +49,7 @@ TEST(PlannerCli, PlanWritesReferenceAndSummary) {
   const auto w = run_unthrottled("plan scenarios/paper_landing.yaml --json --out " +
                                  warm.string() + " --warm-start " + (dir / "reference.csv").string());
   ASSERT_EQ(w.exit_code, 0) << w.output;
-  const auto jw = nlohmann::json::parse(read_text(warm / "plan.json"));
+  const auto jw = nlohmann::json::parse(testing::read_file(warm / "plan.json"));
   EXPECT_EQ(jw["initial_guess"], "file");
   EXPECT_NEAR(jw["tf"].get<double>(), j["tf"].get<double>(), 1e-6);
   EXPECT_LE(jw["iterations"].get<int>(), j["iterations"].get<int>());
@@ -91,7 +85,7 @@ TEST(PlannerCli, InfeasibleExitsThreeAndLeavesNoFile) {
 // The paper scenario with its planner section replaced by `planner` (one key per line,
 // starting on the line after "planner:"); returns the file path.
 fs::path scenario_with_planner(const std::string& name, const std::string& planner, int* first_line) {
-  std::string text = read_text(kSource + "/scenarios/paper_landing.yaml");
+  std::string text = testing::read_file(kSource + "/scenarios/paper_landing.yaml");
   text = text.substr(0, text.find("\nplanner:") + 1);
   *first_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
   const fs::path path = fs::temp_directory_path() / ("planner_cli_" + name + ".yaml");

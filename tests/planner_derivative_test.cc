@@ -20,12 +20,6 @@ namespace {
 
 const std::string kSource = UNTHROTTLED_SOURCE_DIR;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs Ipopt's derivative checker at the starting point (max_iter 0: check, then stop).
 std::string ipopt_derivative_check(const PlanProblem& problem, const GuessTrajectory& guess,
@@ -38,7 +32,7 @@ std::string ipopt_derivative_check(const PlanProblem& problem, const GuessTrajec
   options.string_options = {{"derivative_test", "second-order"}};
   options.integer_options = {{"max_iter", 0}};
   solve_plan(problem, guess, options);
-  const std::string text = read_text(file);
+  const std::string text = testing::read_file(file);
   std::filesystem::remove(file);
   return text;
 }

@@ -22,12 +22,6 @@ using testing::run_unthrottled;
 
 const std::string kSource = UNTHROTTLED_SOURCE_DIR;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("planner_motor_cli_" + name);
@@ -40,7 +34,7 @@ fs::path fresh_dir(const std::string& name) {
 // the path and the line of the first planner key.
 fs::path scenario_with_planner(const std::string& base, const std::string& name,
                                const std::string& planner, int* first_line) {
-  std::string text = read_text(kSource + "/scenarios/" + base);
+  std::string text = testing::read_file(kSource + "/scenarios/" + base);
   const std::string relative = "file: ../data/motors/";
   if (const auto at = text.find(relative); at != std::string::npos)
     text.replace(at, relative.size(), "file: " + kSource + "/data/motors/");
@@ -60,7 +54,7 @@ TEST(PlannerMotorCli, ReferenceStartsWithTheCoastAndJsonReportsTheIgnition) {
   const fs::path dir = fresh_dir("solid");
   const auto r = run_unthrottled("plan scenarios/solid_landing.yaml --json --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto j = nlohmann::json::parse(read_text(dir / "plan.json"));
+  const auto j = nlohmann::json::parse(testing::read_file(dir / "plan.json"));
   for (const char* key : {"ignition_time", "powered_duration", "touchdown_time", "burnout_time",
                           "ignition_altitude", "ignition_speed", "ignition_state"})
     ASSERT_TRUE(j.contains(key)) << key;
@@ -69,7 +63,7 @@ TEST(PlannerMotorCli, ReferenceStartsWithTheCoastAndJsonReportsTheIgnition) {
   EXPECT_NEAR(j["touchdown_time"].get<double>(), t_ign + j["powered_duration"].get<double>(), 1e-12);
   EXPECT_LT(j["touchdown_time"].get<double>(), j["burnout_time"].get<double>());
 
-  const std::string csv = read_text(dir / "reference.csv");
+  const std::string csv = testing::read_file(dir / "reference.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,px,pz,vx,vz,theta,q,delta_bar,dT,A,tau,T,m");
   const CsvTable table = read_csv((dir / "reference.csv").string());
   const auto& t = table.column("t");
@@ -108,7 +102,7 @@ TEST(PlannerMotorCli, ReferenceStartsWithTheCoastAndJsonReportsTheIgnition) {
   const auto w = run_unthrottled("plan scenarios/solid_landing.yaml --out " + warm.string() +
                                  " --warm-start " + (dir / "reference.csv").string());
   ASSERT_EQ(w.exit_code, 0) << w.output;
-  const auto jw = nlohmann::json::parse(read_text(warm / "plan.json"));
+  const auto jw = nlohmann::json::parse(testing::read_file(warm / "plan.json"));
   EXPECT_EQ(jw["initial_guess"], "file");
   EXPECT_NEAR(jw["ignition_time"].get<double>(), t_ign, 1e-6);
   EXPECT_LE(jw["iterations"].get<int>(), j["iterations"].get<int>());
@@ -126,7 +120,7 @@ TEST(PlannerMotorCli, CenteredObjectiveAndMotorKeysAreAccepted) {
   const fs::path dir = fresh_dir("centered");
   const auto r = run_unthrottled("plan " + path.string() + " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto j = nlohmann::json::parse(read_text(dir / "plan.json"));
+  const auto j = nlohmann::json::parse(testing::read_file(dir / "plan.json"));
   EXPECT_EQ(j["objective_kind"], "centered");
   EXPECT_GE(j["ignition_time"].get<double>(), 0.1 - 1e-8);
   EXPECT_LE(j["ignition_time"].get<double>(), 1.5 + 1e-8);

@@ -111,12 +111,6 @@ TEST(PlannerMotorDerivatives, SparseJacobianAndHessianMatchCentralDifferences) {
   }
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Ipopt's checker (first and second order) at the ignition guess of a G-like problem:
 // an implementation independent of our central differences.
@@ -134,7 +128,7 @@ TEST(PlannerMotorDerivatives, IpoptCheckerFindsNoErrors) {
     options.string_options = {{"derivative_test", "second-order"}};
     options.integer_options = {{"max_iter", 0}};
     solve_plan(p, ignition_guess(p), options);
-    const std::string log = read_text(file);
+    const std::string log = testing::read_file(file);
     std::filesystem::remove(file);
     ASSERT_NE(log.find("Starting derivative checker for second derivatives"), std::string::npos) << log;
     EXPECT_NE(log.find("No errors detected by derivative checker."), std::string::npos)

@@ -1,12 +1,14 @@
-// Shared test helpers: a central-difference derivative checker and a way to run the
-// program and capture its exit code and output.
+// Shared test helpers: a central-difference derivative checker, reading a file whole, and a
+// way to run the program and capture its exit code and output.
 #pragma once
 
 #include <Eigen/Core>
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 
 namespace unthrottled::testing {
@@ -30,6 +32,14 @@ inline Eigen::MatrixXd numerical_jacobian(
 /// max |a - b| / max(1, max |b|): the relative error used by derivative checks.
 inline double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+/// The whole content of a file (bytes as stored; empty if it cannot be read).
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 struct CommandResult {
