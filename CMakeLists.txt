@@ -21,19 +21,18 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 
-add_subdirectory(sim)
-add_subdirectory(controller)
-# Work items over MPI ranks and threads (find_package(MPI COMPONENTS C) inside).
-add_subdirectory(parallel)
-# Optional modules are added when present, so each can land on its own;
-# UNTHROTTLED_SKIP_MODULES leaves some out (e.g. while one is being written).
-set(UNTHROTTLED_SKIP_MODULES "" CACHE STRING "Modules not to build (analysis;planner;campaign)")
-foreach(module analysis planner campaign)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND
-     NOT module IN_LIST UNTHROTTLED_SKIP_MODULES)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+include(GNUInstallDirs)
+include(cmake/UnthrottledLibrary.cmake)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# One library per folder, dependencies one way:
+# sim <- controller <- planner/analysis <- campaign <- scenario; parallel stands alone.
+add_subdirectory(unthrottled/sim lib/sim)
+add_subdirectory(unthrottled/controller lib/controller)
+add_subdirectory(unthrottled/parallel lib/parallel)
+add_subdirectory(unthrottled/analysis lib/analysis)
+add_subdirectory(unthrottled/planner lib/planner)
+add_subdirectory(unthrottled/campaign lib/campaign)
+add_subdirectory(unthrottled/scenario lib/scenario)
 add_subdirectory(app)
 
 option(UNTHROTTLED_BUILD_TESTS "Build the GoogleTest suite" ON)

@@ -12,17 +12,17 @@
 #include <string>
 #include <vector>
 
-#include "analysis/controllability.h"
-#include "analysis/floquet.h"
+#include "unthrottled/analysis/controllability.h"
+#include "unthrottled/analysis/floquet.h"
 #include "app/commands.h"
 #include "app/distributed_command.h"
 #include "app/floquet_record.h"
-#include "controller/integral_action.h"
+#include "unthrottled/controller/integral_action.h"
 #include "app/errors.h"
 #include "app/output.h"
-#include "app/scenario.h"
-#include "app/setup.h"
-#include "parallel/item_runner.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/parallel/item_runner.h"
 
 namespace unthrottled {
 namespace {

@@ -8,8 +8,8 @@
 #include "app/errors.h"
 #include "app/flight_report.h"
 #include "app/output.h"
-#include "app/scenario.h"
-#include "app/setup.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
 
 namespace unthrottled {
 namespace {

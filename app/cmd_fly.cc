@@ -11,8 +11,8 @@
 #include "app/flight_report.h"
 #include "app/output.h"
 #include "app/plan_run.h"
-#include "app/scenario.h"
-#include "app/setup.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
 
 namespace unthrottled {
 namespace {

@@ -20,12 +20,12 @@
 #include "app/errors.h"
 #include "app/output.h"
 #include "app/plan_run.h"
-#include "app/scenario.h"
-#include "app/scenario_dispersions.h"
-#include "app/setup.h"
-#include "campaign/monte_carlo.h"
-#include "parallel/item_runner.h"
-#include "parallel/record.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/parallel/item_runner.h"
+#include "unthrottled/parallel/record.h"
 
 namespace unthrottled {
 namespace {

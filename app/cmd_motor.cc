@@ -13,11 +13,11 @@
 
 #include "app/commands.h"
 #include "app/errors.h"
-#include "app/motor_file.h"
+#include "unthrottled/scenario/motor_file.h"
 #include "app/output.h"
-#include "app/scenario.h"
-#include "sim/motor.h"
-#include "sim/thrust_factor.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/sim/motor.h"
+#include "unthrottled/sim/thrust_factor.h"
 
 namespace unthrottled {
 namespace {

@@ -9,7 +9,7 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "app/output.h"
-#include "app/scenario.h"
+#include "unthrottled/scenario/scenario.h"
 #include "app/plan_run.h"
 
 namespace unthrottled {

@@ -17,19 +17,19 @@
 #include <numbers>
 #include <string>
 
-#include "analysis/floquet.h"
+#include "unthrottled/analysis/floquet.h"
 #include "app/commands.h"
 #include "app/distributed_command.h"
 #include "app/errors.h"
 #include "app/output.h"
-#include "app/scenario.h"
-#include "app/scenario_dispersions.h"
-#include "app/setup.h"
-#include "campaign/monte_carlo.h"
-#include "campaign/tuner.h"
-#include "parallel/item_runner.h"
-#include "parallel/record.h"
-#include "parallel/world.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/campaign/tuner.h"
+#include "unthrottled/parallel/item_runner.h"
+#include "unthrottled/parallel/record.h"
+#include "unthrottled/parallel/world.h"
 
 namespace unthrottled {
 namespace {

@@ -15,11 +15,11 @@
 #include "app/errors.h"
 #include "app/output.h"
 #include "app/plan_run.h"
-#include "app/scenario.h"
-#include "app/setup.h"
-#include "campaign/landing_window.h"
-#include "parallel/item_runner.h"
-#include "parallel/record.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/campaign/landing_window.h"
+#include "unthrottled/parallel/item_runner.h"
+#include "unthrottled/parallel/record.h"
 
 namespace unthrottled {
 namespace {

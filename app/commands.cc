@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/errors.h"
+#include "unthrottled/scenario/input_error.h"
 
 namespace unthrottled {
 namespace {
@@ -38,6 +39,9 @@ int run_cli(int argc, char** argv) {
   } catch (const CliError& e) {
     std::cerr << "unthrottled: " << e.what() << "\n";
     return e.exit_code();
+  } catch (const InputError& e) {
+    std::cerr << "unthrottled: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "unthrottled: internal error: " << e.what() << "\n";
     return 1;

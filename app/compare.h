@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/csv_table.h"
-#include "sim/state.h"
+#include "unthrottled/sim/state.h"
 
 namespace unthrottled {
 

@@ -5,8 +5,9 @@
 #include <exception>
 
 #include "app/errors.h"
-#include "parallel/chunk_store.h"
-#include "parallel/world.h"
+#include "unthrottled/scenario/input_error.h"
+#include "unthrottled/parallel/chunk_store.h"
+#include "unthrottled/parallel/world.h"
 
 namespace unthrottled {
 namespace {
@@ -34,6 +35,9 @@ void run_distributed(const std::function<void()>& body) {
   } catch (const CliError& e) {
     if (!parallel::distributed()) throw;
     abort_with(e.what(), "", e.exit_code());
+  } catch (const InputError& e) {
+    if (!parallel::distributed()) throw;
+    abort_with(e.what(), "", 2);
   } catch (const std::exception& e) {
     if (!parallel::distributed()) throw;
     abort_with(e.what(), "internal error: ", 1);

@@ -10,7 +10,7 @@
 #include <functional>
 #include <string>
 
-#include "parallel/item_runner.h"
+#include "unthrottled/parallel/item_runner.h"
 
 namespace unthrottled {
 

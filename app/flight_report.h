@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/scenario.h"
-#include "controller/flight.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/controller/flight.h"
 
 namespace unthrottled {
 

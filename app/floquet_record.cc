@@ -1,6 +1,6 @@
 #include "app/floquet_record.h"
 
-#include "parallel/record.h"
+#include "unthrottled/parallel/record.h"
 
 namespace unthrottled {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "analysis/floquet.h"
+#include "unthrottled/analysis/floquet.h"
 
 namespace unthrottled {
 

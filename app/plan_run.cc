@@ -8,8 +8,8 @@
 #include "app/csv_table.h"
 #include "app/errors.h"
 #include "app/output.h"
-#include "app/scenario_planner.h"
-#include "sim/thrust_factor.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/sim/thrust_factor.h"
 
 namespace unthrottled {
 namespace {

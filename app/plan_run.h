@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/scenario.h"
-#include "controller/reference_trajectory.h"
-#include "planner/planner.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/controller/reference_trajectory.h"
+#include "unthrottled/planner/planner.h"
 
 namespace unthrottled {
 

@@ -5,8 +5,8 @@
 
 #include "app/csv_table.h"
 #include "app/errors.h"
-#include "app/yaml_reader.h"
-#include "sim/thrust_factor.h"
+#include "unthrottled/scenario/yaml_reader.h"
+#include "unthrottled/sim/thrust_factor.h"
 
 namespace unthrottled {
 

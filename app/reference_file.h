@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "app/scenario.h"
-#include "controller/reference_trajectory.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/controller/reference_trajectory.h"
 
 namespace unthrottled {
 

@@ -7,12 +7,12 @@
 
 #include <string>
 
-#include "app/scenario.h"
-#include "app/scenario_dispersions.h"
-#include "app/setup.h"
-#include "campaign/monte_carlo.h"
-#include "parallel/item_runner.h"
-#include "parallel/world.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/parallel/item_runner.h"
+#include "unthrottled/parallel/world.h"
 
 namespace unthrottled {
 namespace {

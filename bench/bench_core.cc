@@ -2,10 +2,10 @@
 // trajectory kept, and the averaged and actuator loops for comparison.
 #include <benchmark/benchmark.h>
 
-#include "app/scenario.h"
-#include "app/setup.h"
-#include "controller/flight.h"
-#include "sim/rk4.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/controller/flight.h"
+#include "unthrottled/sim/rk4.h"
 
 namespace unthrottled {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <numbers>
 
-#include "analysis/floquet.h"
-#include "controller/closed_loop.h"
-#include "controller/lqr.h"
-#include "controller/oscillatory_law.h"
-#include "sim/vehicle.h"
+#include "unthrottled/analysis/floquet.h"
+#include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/controller/lqr.h"
+#include "unthrottled/controller/oscillatory_law.h"
+#include "unthrottled/sim/vehicle.h"
 
 namespace unthrottled {
 namespace {

@@ -11,8 +11,9 @@
 #include <string>
 
 #include "app/errors.h"
+#include "unthrottled/scenario/input_error.h"
 #include "app/reference_file.h"
-#include "app/scenario.h"
+#include "unthrottled/scenario/scenario.h"
 
 namespace {
 
@@ -45,6 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (reference) unthrottled::load_reference(path, reference_scenario());
     else unthrottled::load_scenario(path);
   } catch (const unthrottled::CliError&) {
+  } catch (const unthrottled::InputError&) {
   } catch (const std::exception&) {
   }
   std::remove(path.c_str());

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "analysis/controllability.h"
-#include "sim/vehicle.h"
+#include "unthrottled/analysis/controllability.h"
+#include "unthrottled/sim/vehicle.h"
 #include "test_support.h"
 
 namespace unthrottled {

@@ -13,11 +13,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "analysis/floquet.h"
-#include "analysis/monodromy.h"
-#include "analysis/periodic_orbit.h"
-#include "app/scenario.h"
-#include "app/setup.h"
+#include "unthrottled/analysis/floquet.h"
+#include "unthrottled/analysis/monodromy.h"
+#include "unthrottled/analysis/periodic_orbit.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
 #include "test_support.h"
 
 namespace unthrottled {

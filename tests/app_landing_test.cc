@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "app/scenario.h"
-#include "app/setup.h"
-#include "controller/flight.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/controller/flight.h"
 
 namespace unthrottled {
 namespace {

@@ -1,4 +1,4 @@
-// The RASP .eng loader on the three real files of ../shared/data/motors and on a table of
+// The RASP .eng loader on the three real files of data/motors and on a table of
 // malformed variants, and the `motor` command's output.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,10 +8,10 @@
 #include <numbers>
 #include <nlohmann/json.hpp>
 
-#include "app/errors.h"
-#include "app/motor_file.h"
-#include "sim/motor.h"
-#include "sim/thrust_factor.h"
+#include "unthrottled/scenario/input_error.h"
+#include "unthrottled/scenario/motor_file.h"
+#include "unthrottled/sim/motor.h"
+#include "unthrottled/sim/thrust_factor.h"
 #include "test_support.h"
 
 namespace unthrottled {
@@ -20,7 +20,7 @@ namespace {
 using unthrottled::testing::run_unthrottled;
 
 std::string shared_motor(const std::string& file) {
-  return std::string(UNTHROTTLED_SHARED_DIR) + "/data/motors/" + file;
+  return std::string(UNTHROTTLED_SOURCE_DIR) + "/data/motors/" + file;
 }
 
 std::string temp_dir() {
@@ -171,8 +171,7 @@ TEST(MotorFile, LenientWhereRealFilesAre) {
   try {
     load_motor(path, "C3");
     FAIL() << "unknown motor accepted";
-  } catch (const CliError& e) {
-    EXPECT_EQ(e.exit_code(), 2);
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("A1, B2"), std::string::npos) << e.what();
   }
 }
@@ -228,9 +227,8 @@ TEST(MotorFile, MalformedVariantsAreRejectedWithTheirLine) {
     try {
       read_motor_file(path);
       ADD_FAILURE() << m.name << " was accepted";
-    } catch (const CliError& e) {
+    } catch (const InputError& e) {
       const std::string what = e.what();
-      EXPECT_EQ(e.exit_code(), 2) << m.name;
       EXPECT_EQ(what.rfind(prefix, 0), 0u) << m.name << ": " << what;
       EXPECT_NE(what.find(m.what), std::string::npos) << m.name << ": " << what;
     }

@@ -8,10 +8,10 @@
 #include <sstream>
 #include <string>
 
-#include "analysis/floquet.h"
-#include "app/scenario.h"
-#include "app/setup.h"
-#include "controller/integral_action.h"
+#include "unthrottled/analysis/floquet.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/controller/integral_action.h"
 #include "test_support.h"
 
 namespace unthrottled {

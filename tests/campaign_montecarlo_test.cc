@@ -9,12 +9,12 @@
 #include <sstream>
 #include <string>
 
-#include "app/scenario.h"
-#include "app/scenario_dispersions.h"
-#include "app/setup.h"
-#include "campaign/monte_carlo.h"
-#include "campaign/random.h"
-#include "controller/flight.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/campaign/random.h"
+#include "unthrottled/controller/flight.h"
 #include "test_support.h"
 
 namespace unthrottled {

@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "app/scenario.h"
-#include "app/scenario_dispersions.h"
-#include "app/setup.h"
-#include "campaign/monte_carlo.h"
-#include "controller/flight.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/controller/flight.h"
 
 namespace unthrottled {
 namespace {

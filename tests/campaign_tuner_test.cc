@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "analysis/floquet.h"
-#include "app/scenario.h"
-#include "app/setup.h"
-#include "campaign/tuner.h"
+#include "unthrottled/analysis/floquet.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/campaign/tuner.h"
 #include "test_support.h"
 
 namespace unthrottled {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <complex>
 
-#include "controller/lqr.h"
-#include "sim/vehicle.h"
+#include "unthrottled/controller/lqr.h"
+#include "unthrottled/sim/vehicle.h"
 
 namespace unthrottled {
 namespace {

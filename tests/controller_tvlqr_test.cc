@@ -5,12 +5,12 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "controller/closed_loop.h"
-#include "controller/flight.h"
-#include "controller/lqr.h"
-#include "controller/reference_trajectory.h"
-#include "controller/tvlqr.h"
-#include "sim/dynamics.h"
+#include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/controller/flight.h"
+#include "unthrottled/controller/lqr.h"
+#include "unthrottled/controller/reference_trajectory.h"
+#include "unthrottled/controller/tvlqr.h"
+#include "unthrottled/sim/dynamics.h"
 
 namespace unthrottled {
 namespace {

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <string>
 
-#include "parallel/item_runner.h"
-#include "parallel/record.h"
+#include "unthrottled/parallel/item_runner.h"
+#include "unthrottled/parallel/record.h"
 
 namespace unthrottled::parallel {
 namespace {

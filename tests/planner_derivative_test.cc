@@ -9,10 +9,10 @@
 #include <random>
 #include <sstream>
 
-#include "app/scenario.h"
-#include "app/scenario_planner.h"
-#include "planner/planner.h"
-#include "planner/transcription.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/planner/planner.h"
+#include "unthrottled/planner/transcription.h"
 #include "planner_test_support.h"
 
 namespace unthrottled {

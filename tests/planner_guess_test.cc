@@ -6,9 +6,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "app/scenario.h"
-#include "app/scenario_planner.h"
-#include "planner/planner.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/planner/planner.h"
 
 namespace unthrottled {
 namespace {

@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "planner/kkt/ma27_abi.h"
-#include "planner/kkt/sparse_ldl.h"
+#include "unthrottled/planner/kkt/ma27_abi.h"
+#include "unthrottled/planner/kkt/sparse_ldl.h"
 
 namespace unthrottled::kkt {
 namespace {

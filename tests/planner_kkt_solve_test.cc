@@ -10,10 +10,10 @@
 #include <sstream>
 #include <string>
 
-#include "app/scenario.h"
-#include "app/scenario_planner.h"
-#include "planner/kkt/ma27_abi.h"
-#include "planner/planner.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/planner/kkt/ma27_abi.h"
+#include "unthrottled/planner/planner.h"
 
 namespace unthrottled {
 namespace {

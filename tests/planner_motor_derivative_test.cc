@@ -14,8 +14,8 @@
 #include <random>
 #include <sstream>
 
-#include "planner/planner.h"
-#include "planner/transcription.h"
+#include "unthrottled/planner/planner.h"
+#include "unthrottled/planner/transcription.h"
 #include "planner_test_support.h"
 
 namespace unthrottled {

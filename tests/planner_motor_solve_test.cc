@@ -10,12 +10,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/motor_file.h"
-#include "planner/planner.h"
-#include "planner/transcription.h"
-#include "sim/dynamics.h"
-#include "sim/rk4.h"
-#include "sim/thrust_factor.h"
+#include "unthrottled/scenario/motor_file.h"
+#include "unthrottled/planner/planner.h"
+#include "unthrottled/planner/transcription.h"
+#include "unthrottled/sim/dynamics.h"
+#include "unthrottled/sim/rk4.h"
+#include "unthrottled/sim/thrust_factor.h"
 
 namespace unthrottled {
 namespace {

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/scenario.h"
-#include "app/scenario_planner.h"
-#include "planner/planner.h"
-#include "planner/transcription.h"
-#include "sim/dynamics.h"
-#include "sim/rk4.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/planner/planner.h"
+#include "unthrottled/planner/transcription.h"
+#include "unthrottled/sim/dynamics.h"
+#include "unthrottled/sim/rk4.h"
 
 namespace unthrottled {
 namespace {

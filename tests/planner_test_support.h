@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "planner/transcription.h"
+#include "unthrottled/planner/transcription.h"
 #include "test_support.h"
 
 namespace unthrottled::testing {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "controller/closed_loop.h"
-#include "controller/lqr.h"
-#include "sim/dynamics.h"
-#include "sim/rk4.h"
-#include "sim/simulate.h"
+#include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/controller/lqr.h"
+#include "unthrottled/sim/dynamics.h"
+#include "unthrottled/sim/rk4.h"
+#include "unthrottled/sim/simulate.h"
 #include "test_support.h"
 
 namespace unthrottled {

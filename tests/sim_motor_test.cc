@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/motor.h"
-#include "sim/thrust_factor.h"
+#include "unthrottled/sim/motor.h"
+#include "unthrottled/sim/thrust_factor.h"
 
 namespace unthrottled {
 namespace {

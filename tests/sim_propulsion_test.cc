@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "sim/dynamics.h"
-#include "sim/propulsion.h"
+#include "unthrottled/sim/dynamics.h"
+#include "unthrottled/sim/propulsion.h"
 
 namespace unthrottled {
 namespace {

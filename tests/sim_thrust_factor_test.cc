@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/thrust_factor.h"
-#include "sim/vehicle.h"
+#include "unthrottled/sim/thrust_factor.h"
+#include "unthrottled/sim/vehicle.h"
 
 namespace unthrottled {
 namespace {

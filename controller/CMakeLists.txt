@@ -1,9 +1,0 @@
-add_library(controller
-  lqr.cc
-  oscillatory_law.cc
-  closed_loop.cc
-  flight.cc
-  reference_trajectory.cc
-  tvlqr.cc
-  integral_action.cc)
-target_link_libraries(controller PUBLIC sim)

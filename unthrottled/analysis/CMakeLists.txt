@@ -1,0 +1,4 @@
+unthrottled_add_library(analysis
+  floquet.cc
+  controllability.cc)
+target_link_libraries(unthrottled_analysis PUBLIC unthrottled::controller unthrottled::sim)

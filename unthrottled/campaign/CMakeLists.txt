@@ -1,0 +1,9 @@
+find_package(NLopt REQUIRED)
+unthrottled_add_library(campaign
+  random.cc
+  dispersed_closed_loop.cc
+  monte_carlo.cc
+  landing_window.cc
+  tuner.cc)
+target_link_libraries(unthrottled_campaign PUBLIC unthrottled::controller unthrottled::sim
+                      PRIVATE NLopt::nlopt)

@@ -1,0 +1,72 @@
+// The oscillatory-TVC law (eqs. 41-46) flying a perturbed truth vehicle, with what the
+// nominal closed loops of controller/closed_loop.h leave out: a constant disturbance force
+// (wind), a gimbal misalignment bias, sensor noise on the state the law sees, and a control
+// delay. The law is a sampled-data controller at the RK4 step: at each step start t_k it
+// reads the measurement y_k = x(t_k - d) + n_k (d a whole number of steps, n_k white
+// noise), and holds its state feedback (amplitude A and mean angle delta_sf) over the step,
+// while the oscillation A sin(w t) stays continuous inside the RK4 stages. The gimbal angle
+// acting on the body is delta_cmd + misalignment, directly or through the second-order
+// actuator. State [x (6), delta_act, delta_act'] (the last two unused without actuator).
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "unthrottled/campaign/random.h"
+#include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/sim/actuator.h"
+#include "unthrottled/sim/simulate.h"
+#include "unthrottled/sim/state.h"
+#include "unthrottled/sim/vehicle.h"
+
+namespace unthrottled {
+
+/// The law's output held over one control step.
+struct HeldCommand {
+  double amplitude = 0.0;  ///< A(dT_cmd), rad
+  double delta_bar = 0.0;  ///< delta_sf, rad
+};
+
+struct DispersedClosedLoop {
+  static constexpr int kDim = 8;
+  using Vector = Eigen::Matrix<double, kDim, 1>;
+
+  Vehicle plant;                  ///< truth vehicle
+  OscillatoryLaw law;             ///< its vehicle is the nominal one
+  Reference reference;
+  std::shared_ptr<const Tracking> tracking;  ///< set: follow a planned reference
+  std::optional<Actuator> actuator;          ///< truth actuator; empty: ideal gimbal
+  double misalignment = 0.0;                 ///< rad, added to the commanded angle
+  Eigen::Vector2d wind_force = Eigen::Vector2d::Zero();  ///< N along x, z
+  std::shared_ptr<const Motor> plant_motor;  ///< set: truth T(t), m(t), J(t) of a solid motor
+
+  /// The truth vehicle at time t.
+  Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
+  /// The law's held command from the measured state at sample time t.
+  HeldCommand command(double t, const State& measured) const;
+  /// x' with sin(w t) given, under the held command, for the truth vehicle plant_at(t).
+  Vector derivative(double sin_phase, const Vector& x, const HeldCommand& c,
+                    const Vehicle& plant_now) const;
+  /// One RK4 step of h from (t, x) under c (the oscillation phase advances inside).
+  Vector step(double t, const Vector& x, double h, const HeldCommand& c) const;
+};
+
+/// What one dispersed flight ends with.
+struct DispersedFlight {
+  StopReason stop_reason = StopReason::kTMax;
+  double stop_time = 0.0;          ///< s (touchdown time when touched down)
+  State final_state = State::Zero();  ///< at touchdown (interpolated), t_max or divergence
+  double max_tilt = 0.0;           ///< rad, max |theta| over the flight
+  long steps = 0;
+};
+
+/// Flies `loop` from the body state x0 (actuator at rest at the first command) with steps of
+/// options.step up to options.t_max, stopping at touchdown (pz crossing 0 downwards, time by
+/// the Hermite interpolant of the step as in sim/simulate.h) or at a non-finite state.
+/// Sensor noise of 1-sigma `noise` per component is drawn from `random` at every step;
+/// `delay_steps` >= 0 delays the measurement (the first state is used before it exists).
+DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
+                              const SimulationOptions& options, const State& noise,
+                              int delay_steps, RunRandom* random);
+
+}  // namespace unthrottled

@@ -1,0 +1,88 @@
+#include "unthrottled/campaign/landing_window.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+
+namespace unthrottled {
+namespace {
+
+double grid_value(double lo, double hi, int points, int k) {
+  return points == 1 ? lo : lo + (hi - lo) * k / (points - 1);
+}
+
+}  // namespace
+
+double WindowGrid::ignition_error(int cell) const {
+  return grid_value(ignition_error_min, ignition_error_max, ignition_points, cell / thrust_points);
+}
+
+double WindowGrid::thrust_scale(int cell) const {
+  return grid_value(thrust_scale_min, thrust_scale_max, thrust_points, cell % thrust_points);
+}
+
+double WindowGrid::cell_area() const {
+  if (ignition_points < 2 || thrust_points < 2) return 0.0;
+  return (ignition_error_max - ignition_error_min) / (ignition_points - 1) *
+         ((thrust_scale_max - thrust_scale_min) / (thrust_points - 1));
+}
+
+WindowCell fly_window_cell(const WindowSetup& setup, const WindowLaw& law, const WindowGrid& grid,
+                           int cell) {
+  if (!law.law.motor) throw std::invalid_argument("landing window: the law has no motor");
+  WindowCell out;
+  out.cell = cell;
+  out.ignition_error = grid.ignition_error(cell);
+  out.thrust_scale = grid.thrust_scale(cell);
+  const Motor& nominal = *law.law.motor;
+  FullClosedLoop loop;
+  loop.plant = setup.vehicle;
+  loop.plant_motor = std::make_shared<const Motor>(
+      scale_thrust(nominal.curve(), out.thrust_scale),
+      nominal.ignition_time() + out.ignition_error, nominal.scale_inertia());
+  loop.law = law.law;
+  loop.tracking = law.tracking;
+  SimulationOptions options = setup.options;
+  options.stop_at_touchdown = true;
+  options.keep_trajectory = false;
+  const auto r = simulate(loop, 0.0, setup.initial_state, options);
+  out.stop_reason = r.stop_reason;
+  out.stop_time = r.stop_time;
+  out.final_state = r.final_state;
+  out.position_error = std::abs(out.final_state[state::kPx] - setup.target_px);
+  out.speed = std::hypot(out.final_state[state::kVx], out.final_state[state::kVz]);
+  out.tilt = std::abs(out.final_state[state::kTheta]);
+  const TouchdownCriteria& c = setup.criteria;
+  out.landed = r.stop_reason == StopReason::kTouchdown && out.position_error <= c.position_error_max &&
+               out.speed <= c.speed_max && out.tilt <= c.tilt_max;
+  return out;
+}
+
+std::vector<WindowCell> landing_window(const WindowSetup& setup, const WindowLaw& law,
+                                       const WindowGrid& grid, int threads) {
+  const int n = grid.cells();
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min(threads, n));
+  std::vector<WindowCell> cells(n);
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < n; i = next++) cells[i] = fly_window_cell(setup, law, grid, i);
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return cells;
+}
+
+WindowArea window_area(const WindowGrid& grid, const std::vector<WindowCell>& cells) {
+  WindowArea a;
+  for (const WindowCell& c : cells) a.landed += c.landed;
+  a.area = a.landed * grid.cell_area();
+  return a;
+}
+
+}  // namespace unthrottled

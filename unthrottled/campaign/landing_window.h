@@ -1,0 +1,79 @@
+// The landing window of a solid-motor landing (issue 7): the planned reference flown with
+// the full model over a grid of ignition-time errors and thrust-scale errors, judged by the
+// touchdown criteria, for the oscillatory law and for a plain TVC law that cannot modulate
+// thrust. The law follows the plan in time and assumes the nominal motor lit on schedule;
+// only the truth motor is shifted and scaled.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "unthrottled/campaign/dispersions.h"
+#include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/sim/propulsion.h"
+#include "unthrottled/sim/simulate.h"
+
+namespace unthrottled {
+
+/// The grid: ignition errors (s, truth ignition minus planned) by thrust scales (truth /
+/// nominal), both evenly spaced with their end points included.
+struct WindowGrid {
+  double ignition_error_min = -0.2, ignition_error_max = 0.2;  ///< s
+  int ignition_points = 21;
+  double thrust_scale_min = 0.95, thrust_scale_max = 1.05;
+  int thrust_points = 21;
+
+  int cells() const { return ignition_points * thrust_points; }
+  /// Cell index = ignition index * thrust_points + thrust index.
+  double ignition_error(int cell) const;
+  double thrust_scale(int cell) const;
+  /// Area of one cell, s (the thrust scale is dimensionless); 0 for a 1-point axis.
+  double cell_area() const;
+};
+
+/// One law flying its own plan: its settings and tracking reference (with gains).
+struct WindowLaw {
+  OscillatoryLaw law;  ///< law.motor: the nominal motor lit at the planned ignition time
+  std::shared_ptr<const Tracking> tracking;
+};
+
+/// What is common to every cell.
+struct WindowSetup {
+  Vehicle vehicle;      ///< loaded vehicle (motor included, at ignition)
+  State initial_state = State::Zero();
+  SimulationOptions options;  ///< step, t_max; touchdown stops the flight
+  TouchdownCriteria criteria;
+  double target_px = 0.0;  ///< m
+};
+
+struct WindowCell {
+  int cell = 0;
+  double ignition_error = 0.0;  ///< s
+  double thrust_scale = 1.0;
+  StopReason stop_reason = StopReason::kTMax;
+  double stop_time = 0.0;       ///< s
+  State final_state = State::Zero();
+  double position_error = 0.0;  ///< m, |px - target|
+  double speed = 0.0;           ///< m/s, |(vx, vz)|
+  double tilt = 0.0;            ///< rad, |theta|
+  bool landed = false;          ///< touched down within every criterion
+};
+
+/// Flies cell `cell` of `grid` with `law` in the full model: truth motor = the law's nominal
+/// motor with its thrust scaled and its ignition shifted by the cell's errors.
+WindowCell fly_window_cell(const WindowSetup& setup, const WindowLaw& law, const WindowGrid& grid,
+                           int cell);
+
+/// Every cell, in cell order, on `threads` threads (<= 0: hardware concurrency); the result
+/// does not depend on the thread count.
+std::vector<WindowCell> landing_window(const WindowSetup& setup, const WindowLaw& law,
+                                       const WindowGrid& grid, int threads);
+
+/// Landed cells and the area they cover (landed cells times the cell area, s).
+struct WindowArea {
+  int landed = 0;
+  double area = 0.0;
+};
+WindowArea window_area(const WindowGrid& grid, const std::vector<WindowCell>& cells);
+
+}  // namespace unthrottled

@@ -1,0 +1,146 @@
+#include "unthrottled/campaign/monte_carlo.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace unthrottled {
+namespace {
+
+RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
+  const Dispersions& d = setup.dispersions;
+  const double cut = d.truncation_sigma;
+  auto relative = [&](double sigma) { return 1.0 + sigma * r->truncated_normal(cut); };
+  RunDraw w;
+  // Fixed draw order: every run consumes the same number of numbers before its noise.
+  w.thrust_scale = relative(d.thrust_scale);
+  w.mass_scale = relative(d.mass_scale);
+  w.inertia_scale = relative(d.inertia_scale);
+  w.lever_arm_scale = relative(d.lever_arm_scale);
+  w.initial_state = setup.initial_state;
+  for (int i = 0; i < kStateDim; ++i)
+    w.initial_state[i] += d.initial_state[i] * r->truncated_normal(cut);
+  const double wn_scale = relative(d.actuator_natural_frequency_scale);
+  const double zeta_scale = relative(d.actuator_damping_scale);
+  if (d.model == DispersedModel::kActuator && setup.actuator) {
+    w.actuator_natural_frequency = setup.actuator->natural_frequency * wn_scale;
+    w.actuator_damping = setup.actuator->damping * zeta_scale;
+  }
+  w.misalignment = d.misalignment * r->truncated_normal(cut);
+  w.wind_force[0] = d.wind_force[0] * r->truncated_normal(cut);
+  w.wind_force[1] = d.wind_force[1] * r->truncated_normal(cut);
+  const double delay = r->uniform(0.0, d.delay_max);
+  w.delay_steps = static_cast<int>(std::lround(delay / setup.options.step));
+  w.delay = w.delay_steps * setup.options.step;
+  if (setup.law.motor) {  // after every other draw, so campaigns without a motor are unchanged
+    w.motor.thrust_scale = relative(d.motor_thrust_scale);
+    w.motor.burn_time_stretch = relative(d.burn_time_stretch);
+    w.motor.ignition_delay = d.ignition_delay * r->truncated_normal(cut);
+  }
+  return w;
+}
+
+}  // namespace
+
+RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
+  RunRandom random(seed, static_cast<std::uint64_t>(run));
+  RunOutcome out;
+  out.run = run;
+  out.draw = draw_run(setup, &random);
+  const RunDraw& w = out.draw;
+  DispersedClosedLoop loop;
+  loop.plant = setup.vehicle;
+  loop.plant.thrust *= w.thrust_scale;
+  loop.plant.mass *= w.mass_scale;
+  loop.plant.inertia *= w.inertia_scale;
+  loop.plant.lever_arm *= w.lever_arm_scale;
+  loop.law = setup.law;
+  loop.reference = setup.reference;
+  if (const auto& nominal = setup.law.motor)
+    loop.plant_motor = std::make_shared<const Motor>(
+        disperse(nominal->curve(), w.motor), nominal->ignition_time() + w.motor.ignition_delay,
+        nominal->scale_inertia());
+  loop.tracking = setup.tracking;
+  if (setup.dispersions.model == DispersedModel::kActuator && setup.actuator)
+    loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};
+  loop.misalignment = w.misalignment;
+  loop.wind_force = w.wind_force;
+  out.flight = fly_dispersed(loop, w.initial_state, setup.options,
+                             setup.dispersions.sensor_noise, w.delay_steps, &random);
+  const State& xf = out.flight.final_state;
+  out.position_error = std::abs(xf[state::kPx] - setup.target_px);
+  out.speed = std::hypot(xf[state::kVx], xf[state::kVz]);
+  out.tilt = std::abs(xf[state::kTheta]);
+  const TouchdownCriteria& c = setup.dispersions.touchdown;
+  out.success = out.flight.stop_reason == StopReason::kTouchdown &&
+                out.position_error <= c.position_error_max && out.speed <= c.speed_max &&
+                out.tilt <= c.tilt_max;
+  return out;
+}
+
+std::vector<RunOutcome> run_campaign(const CampaignSetup& setup, std::uint64_t seed, int runs,
+                                     int threads, const std::function<void(int done)>& progress) {
+  std::vector<RunOutcome> outcomes(static_cast<std::size_t>(std::max(0, runs)));
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min(threads, runs));
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  auto work = [&](bool report) {
+    for (int i = next++; i < runs; i = next++) {
+      outcomes[static_cast<std::size_t>(i)] = fly_run(setup, seed, i);
+      const int finished = ++done;
+      if (report && progress) progress(finished);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work, false);
+  work(true);
+  for (auto& t : pool) t.join();
+  if (progress) progress(done.load());
+  return outcomes;
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const double rank = p / 100.0 * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (rank - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+void CampaignTally::add(StopReason stop, double position_error, double speed, double max_tilt,
+                        bool success) {
+  ++s_.runs;
+  if (stop == StopReason::kTouchdown) {
+    ++s_.touchdowns;
+    position_.push_back(position_error);
+    speed_.push_back(speed);
+  }
+  if (stop == StopReason::kDiverged) ++s_.diverged;
+  s_.successes += success;
+  s_.max_tilt = std::max(s_.max_tilt, max_tilt);
+  tilt_.push_back(max_tilt);
+}
+
+CampaignSummary CampaignTally::summary() const {
+  CampaignSummary s = s_;
+  s.success_rate = s.runs > 0 ? static_cast<double>(s.successes) / s.runs : 0.0;
+  const double levels[3] = {50.0, 95.0, 99.0};
+  for (int i = 0; i < 3; ++i) {
+    s.position_error_p[i] = percentile(position_, levels[i]);
+    s.speed_p[i] = percentile(speed_, levels[i]);
+  }
+  s.max_tilt_p99 = percentile(tilt_, 99.0);
+  return s;
+}
+
+CampaignSummary summarize(const std::vector<RunOutcome>& outcomes) {
+  CampaignTally tally;
+  for (const RunOutcome& o : outcomes) tally.add(o);
+  return tally.summary();
+}
+
+}  // namespace unthrottled

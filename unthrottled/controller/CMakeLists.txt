@@ -1,0 +1,9 @@
+unthrottled_add_library(controller
+  lqr.cc
+  oscillatory_law.cc
+  closed_loop.cc
+  flight.cc
+  reference_trajectory.cc
+  tvlqr.cc
+  integral_action.cc)
+target_link_libraries(unthrottled_controller PUBLIC unthrottled::sim)

@@ -1,0 +1,62 @@
+#include "unthrottled/controller/flight.h"
+
+#include <stdexcept>
+
+namespace unthrottled {
+namespace {
+
+template <class System>
+FlightRecord record(const System& system, const typename System::Vector& x0,
+                    const FlightSetup& setup) {
+  const auto result = simulate(system, 0.0, x0, setup.options);
+  FlightRecord out;
+  out.model = setup.model;
+  out.stop_reason = result.stop_reason;
+  out.steps = result.steps;
+  out.t = result.t;
+  out.x.reserve(result.x.size());
+  out.control.reserve(result.x.size());
+  for (std::size_t i = 0; i < result.x.size(); ++i) {
+    out.x.push_back(result.x[i].template head<kStateDim>());
+    out.control.push_back(system.sample(result.t[i], result.x[i]));
+  }
+  return out;
+}
+
+}  // namespace
+
+FlightRecord fly(const FlightSetup& setup) {
+  switch (setup.model) {
+    case PlantModel::kFull:
+      if (setup.integral && !setup.tracking && !setup.plant_motor) {  // integrators start at 0
+        IntegralClosedLoop::Vector x0 = IntegralClosedLoop::Vector::Zero();
+        x0.head<kStateDim>() = setup.initial_state;
+        return record(IntegralClosedLoop{setup.plant, setup.law, setup.reference, *setup.integral}, x0, setup);
+      }
+      return record(FullClosedLoop{setup.plant, setup.law, setup.reference, setup.tracking,
+                                   setup.plant_motor},
+                    setup.initial_state, setup);
+    case PlantModel::kAveraged:
+      return record(AveragedClosedLoop{setup.plant, setup.law, setup.reference, setup.tracking,
+                                       setup.plant_motor},
+                    setup.initial_state, setup);
+    case PlantModel::kActuator: {
+      if (!setup.actuator) throw std::invalid_argument("fly: the actuator model needs an actuator");
+      const ActuatorClosedLoop system{setup.plant, setup.law, setup.reference, *setup.actuator,
+                                      setup.tracking, setup.plant_motor};
+      ActuatorClosedLoop::Vector x0;
+      x0.head<kStateDim>() = setup.initial_state;
+      const Guidance g = guidance_at(setup.law, setup.reference, setup.tracking.get(), 0.0);
+      x0[state::kDeltaAct] = oscillatory_tvc_at_phase(setup.law, g.gains,
+                                                      oscillation_phase_sin(setup.law, 0.0),
+                                                      setup.initial_state, g.reference,
+                                                      law_thrust_at(setup.law, 0.0))
+                                 .delta;
+      x0[state::kDeltaActRate] = 0.0;
+      return record(system, x0, setup);
+    }
+  }
+  throw std::invalid_argument("fly: unknown plant model");
+}
+
+}  // namespace unthrottled

@@ -1,0 +1,130 @@
+// The oscillatory-TVC control law (paper eqs. 41-46): state feedback on the averaged model
+// picks a mean gimbal angle and a mean thrust increment; the increment is realized by a
+// sinusoidal gimbal oscillation of amplitude A(dT) at frequency nu around the mean angle.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "unthrottled/sim/propulsion.h"
+#include "unthrottled/sim/state.h"
+#include "unthrottled/sim/thrust_factor.h"
+#include "unthrottled/sim/vehicle.h"
+
+namespace unthrottled {
+
+/// Parameters of the law. `vehicle` is the law's nominal model (thrust, limits); with a
+/// `motor` the nominal thrust is the motor's T(t) instead of vehicle.thrust (issue 7).
+struct OscillatoryLaw {
+  Vehicle vehicle;
+  GainMatrix gains = GainMatrix::Zero();  ///< row input::kDeltaBar: K_delta, row kThrustIncrement: K_dT
+  double omega = 2.0 * 3.141592653589793 * 3.0;  ///< w = 2 pi nu, rad/s
+  ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
+  /// dT_min (eq. 27) cached by make_oscillatory_law; NaN means "compute when needed".
+  double thrust_increment_min = std::numeric_limits<double>::quiet_NaN();
+  std::shared_ptr<const Motor> motor;  ///< set: nominal thrust T(t) of a solid motor
+  /// false: a plain TVC law that cannot modulate thrust (A = 0, dT = 0), for comparisons.
+  bool thrust_modulation = true;
+};
+
+/// The nominal thrust the law assumes at one time and the least dT it can realize there.
+struct LawThrust {
+  double thrust = 0.0;                ///< N
+  double thrust_increment_min = 0.0;  ///< N, <= 0 (0 without thrust modulation)
+};
+
+/// LawThrust at time t: the motor's T(t) when the law has one, else vehicle.thrust.
+LawThrust law_thrust_at(const OscillatoryLaw& law, double t);
+
+/// The law for `vehicle` at nu_hz (Hz) with gains K, its dT_min precomputed.
+OscillatoryLaw make_oscillatory_law(const Vehicle& vehicle, const GainMatrix& gains, double nu_hz,
+                                    ThrustFactorModel model);
+
+/// What the law tracks: a state and the feed-forward averaged input [delta_bar, dT].
+struct Reference {
+  State x = State::Zero();
+  Input u = Input::Zero();
+};
+
+/// Regulation to a setpoint with the hover feed-forward u = [0, m g - T] (eq. 43).
+Reference hover_reference(const Vehicle& v, const State& setpoint);
+
+/// One evaluation of the law.
+struct GimbalCommand {
+  double delta = 0.0;             ///< gimbal angle, rad, within +/- delta_max (eq. 46)
+  double delta_bar = 0.0;         ///< state-feedback mean angle delta_sf, rad (eq. 45)
+  double thrust_increment = 0.0;  ///< dT_cmd, N, saturated to [dT_min, 0] (eq. 43)
+  double amplitude = 0.0;         ///< A(dT_cmd), rad (eq. 44)
+  bool delta_limited = false;     ///< delta was clipped to +/- delta_max
+  bool thrust_increment_saturated = false;
+};
+
+/// The law at time t (s) and state x: e = x_ref - x, dT_cmd = sat(dT_ref + K_dT e),
+/// A = A(dT_cmd), delta = clip(A sin(w t) + delta_bar_ref + K_delta e, +/- delta_max).
+GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& x,
+                              const Reference& ref);
+
+/// sin(w t), with w t reduced to one period first (cheaper and as accurate for long t).
+double oscillation_phase_sin(const OscillatoryLaw& law, double t);
+
+/// The same law given sin(w t) instead of t (for integrators that share the phase), with
+/// gains K in place of law.gains (a time-varying schedule) and the nominal thrust `thrust`
+/// (law_thrust_at(law, t)). Defined below, inline: it runs in every RK4 stage, and
+/// inlining lets a step share the vehicle's constant factors.
+inline GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, const GainMatrix& K,
+                                              double sin_phase, const State& x,
+                                              const Reference& ref, const LawThrust& thrust);
+
+/// oscillatory_tvc_at_phase for a law with constant thrust (no motor).
+inline GimbalCommand oscillatory_tvc_at_phase(const OscillatoryLaw& law, const GainMatrix& K,
+                                              double sin_phase, const State& x,
+                                              const Reference& ref);
+
+/// d(delta)/dx of oscillatory_tvc with gains K (zero where delta is clipped; a
+/// saturated dT contributes 0), at time t.
+State oscillatory_tvc_gradient(const OscillatoryLaw& law, const GainMatrix& K, double t,
+                               const GimbalCommand& command);
+
+/// The averaged law (eq. 47) with gains K at time t:
+/// u = [clip(delta_bar_ref + K_delta e), sat(dT_ref + K_dT e)].
+Input averaged_command(const OscillatoryLaw& law, const GainMatrix& K, double t, const State& x,
+                       const Reference& ref);
+
+/// du/dx of averaged_command (rows zeroed where saturated).
+GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const GainMatrix& K, double t,
+                                     const State& x, const Reference& ref);
+
+/// dT_min of the law's vehicle (eq. 27): the amplitude may use all of delta_max.
+double law_thrust_increment_min(const OscillatoryLaw& law);
+
+[[gnu::always_inline]] inline GimbalCommand oscillatory_tvc_at_phase(
+    const OscillatoryLaw& law, const GainMatrix& K, double sin_phase, const State& x,
+    const Reference& ref, const LawThrust& thrust) {
+  const State e = ref.x - x;
+  GimbalCommand c;
+  const double dT_raw = ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e);
+  c.thrust_increment = std::clamp(dT_raw, thrust.thrust_increment_min, 0.0);
+  c.thrust_increment_saturated = c.thrust_increment != dT_raw;
+  c.amplitude =
+      oscillation_amplitude(c.thrust_increment, thrust.thrust, law.thrust_factor_model);
+  c.delta_bar = ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e);
+  const double raw = c.amplitude * sin_phase + c.delta_bar;
+  const double limit = law.vehicle.delta_max;
+  c.delta = std::clamp(raw, -limit, limit);
+  c.delta_limited = c.delta != raw;
+  return c;
+}
+
+[[gnu::always_inline]] inline GimbalCommand oscillatory_tvc_at_phase(
+    const OscillatoryLaw& law, const GainMatrix& K, double sin_phase, const State& x,
+    const Reference& ref) {
+  const double dT_min = !law.thrust_modulation            ? 0.0
+                        : std::isnan(law.thrust_increment_min) ? law_thrust_increment_min(law)
+                                                               : law.thrust_increment_min;
+  return oscillatory_tvc_at_phase(law, K, sin_phase, x, ref,
+                                  LawThrust{law.vehicle.thrust, dT_min});
+}
+
+}  // namespace unthrottled

@@ -1,0 +1,147 @@
+#include "unthrottled/planner/kkt/sparse_ldl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+extern "C" {
+#include <suitesparse/amd.h>
+#include <suitesparse/ldl.h>
+}
+
+namespace unthrottled::kkt {
+
+SymmetricCsc::SymmetricCsc(int n, int nz, const int* irn, const int* jcn)
+    : n_(n), ap_(n + 1, 0), slot_(nz, -1), mirror_(nz, -1) {
+  // Bucket every entry (and its transpose) by column, then merge duplicates per column.
+  std::vector<int> count(n + 1, 0);
+  for (int t = 0; t < nz; ++t) {
+    const int i = irn[t] - 1, j = jcn[t] - 1;
+    if (i < 0 || i >= n || j < 0 || j >= n) {
+      ++ignored_;
+      continue;
+    }
+    ++count[j + 1];
+    if (i != j) ++count[i + 1];
+  }
+  for (int c = 0; c < n; ++c) count[c + 1] += count[c];
+  std::vector<int> bucket_row(count[n]), bucket_entry(count[n]);  // entry: 2 t (+1: mirror)
+  std::vector<int> next(count.begin(), count.end() - 1);
+  for (int t = 0; t < nz; ++t) {
+    const int i = irn[t] - 1, j = jcn[t] - 1;
+    if (i < 0 || i >= n || j < 0 || j >= n) continue;
+    bucket_row[next[j]] = i;
+    bucket_entry[next[j]++] = 2 * t;
+    if (i != j) {
+      bucket_row[next[i]] = j;
+      bucket_entry[next[i]++] = 2 * t + 1;
+    }
+  }
+  ai_.reserve(count[n]);
+  std::vector<int> mark(n, -1), where(n, 0);
+  for (int c = 0; c < n; ++c) {
+    for (int p = count[c]; p < count[c + 1]; ++p) {
+      const int r = bucket_row[p];
+      if (mark[r] != c) {
+        mark[r] = c;
+        where[r] = static_cast<int>(ai_.size());
+        ai_.push_back(r);
+      }
+      const int e = bucket_entry[p];
+      (e % 2 == 0 ? slot_ : mirror_)[e / 2] = where[r];
+    }
+    ap_[c + 1] = static_cast<int>(ai_.size());
+  }
+}
+
+void SymmetricCsc::values(const double* triplet_values, std::vector<double>* ax) const {
+  ax->assign(ai_.size(), 0.0);
+  const int nz = static_cast<int>(slot_.size());
+  for (int t = 0; t < nz; ++t) {
+    if (slot_[t] >= 0) (*ax)[slot_[t]] += triplet_values[t];
+    if (mirror_[t] >= 0) (*ax)[mirror_[t]] += triplet_values[t];
+  }
+}
+
+bool amd_order(const SymmetricCsc& a, int* perm) {
+  double control[AMD_CONTROL], info[AMD_INFO];
+  amd_defaults(control);
+  const int status = ::amd_order(a.n(), a.ap(), a.ai(), perm, control, info);
+  return status == AMD_OK || status == AMD_OK_BUT_JUMBLED;
+}
+
+SymbolicLdl::SymbolicLdl(const SymmetricCsc& a, const int* perm)
+    : lp(a.n() + 1), parent(a.n()), lnz(a.n()), pinv(a.n()) {
+  std::vector<int> flag(a.n());
+  ldl_symbolic(a.n(), const_cast<int*>(a.ap()), const_cast<int*>(a.ai()), lp.data(),
+               parent.data(), lnz.data(), flag.data(), const_cast<int*>(perm), pinv.data());
+}
+
+FactorStatus factorize(const SymmetricCsc& a, const std::vector<double>& ax, const int* perm,
+                       const SymbolicLdl& symbolic, int* li, double* lx, double* d) {
+  const int n = a.n();
+  std::vector<double> y(n);
+  std::vector<int> pattern(n), flag(n), lnz(n);
+  const int done = ldl_numeric(
+      n, const_cast<int*>(a.ap()), const_cast<int*>(a.ai()), const_cast<double*>(ax.data()),
+      const_cast<int*>(symbolic.lp.data()), const_cast<int*>(symbolic.parent.data()), lnz.data(),
+      li, lx, d, y.data(), pattern.data(), flag.data(), const_cast<int*>(perm),
+      const_cast<int*>(symbolic.pinv.data()));
+  FactorStatus status;
+  if (done < n) {  // LDL stops at an exactly zero pivot
+    status.zero_pivot = done;
+    return status;
+  }
+  for (int k = 0; k < n; ++k) {
+    if (!std::isfinite(d[k])) {
+      status.zero_pivot = k;
+      return status;
+    }
+    if (d[k] < 0.0) ++status.negative_pivots;
+  }
+  status.ok = true;
+  return status;
+}
+
+void solve(int n, const int* perm, const int* lp, const int* li, const double* lx,
+           const double* d, double* rhs, double* work) {
+  int* p = const_cast<int*>(perm);
+  int* lpp = const_cast<int*>(lp);
+  int* lip = const_cast<int*>(li);
+  double* lxp = const_cast<double*>(lx);
+  ldl_perm(n, work, rhs, p);
+  ldl_lsolve(n, work, lpp, lip, lxp);
+  ldl_dsolve(n, work, const_cast<double*>(d));
+  ldl_ltsolve(n, work, lpp, lip, lxp);
+  ldl_permt(n, rhs, work, p);
+}
+
+namespace {
+std::vector<int> amd_or_throw(const SymmetricCsc& a) {
+  std::vector<int> perm(a.n());
+  if (!amd_order(a, perm.data())) throw std::runtime_error("kkt: AMD ordering failed");
+  return perm;
+}
+}  // namespace
+
+SparseLdl::SparseLdl(int n, int nz, const int* irn, const int* jcn)
+    : pattern_(n, nz, irn, jcn),
+      perm_(amd_or_throw(pattern_)),
+      symbolic_(pattern_, perm_.data()),
+      li_(symbolic_.factor_nonzeros()),
+      lx_(symbolic_.factor_nonzeros()),
+      d_(n),
+      work_(n) {}
+
+FactorStatus SparseLdl::factorize(const double* triplet_values) {
+  pattern_.values(triplet_values, &ax_);
+  return kkt::factorize(pattern_, ax_, perm_.data(), symbolic_, li_.data(), lx_.data(),
+                        d_.data());
+}
+
+void SparseLdl::solve(double* rhs) {
+  kkt::solve(pattern_.n(), perm_.data(), symbolic_.lp.data(), li_.data(), lx_.data(),
+             d_.data(), rhs, work_.data());
+}
+
+}  // namespace unthrottled::kkt

@@ -1,0 +1,41 @@
+// Solving the landing problem (plan_problem.h, transcription.h) with Ipopt, and the
+// initial guesses that do not need the controller (straight line; previous plans).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "unthrottled/planner/motor_phase.h"
+#include "unthrottled/planner/plan_problem.h"
+
+namespace unthrottled {
+
+/// How Ipopt runs. Output goes to the terminal only when verbose (print_level 5; else 0
+/// and no banner); output_file additionally receives file_print_level output.
+struct SolverOptions {
+  bool verbose = false;
+  std::string output_file;
+  int file_print_level = 5;
+  std::vector<std::pair<std::string, std::string>> string_options;  ///< extra Ipopt options
+  std::vector<std::pair<std::string, double>> numeric_options;
+  std::vector<std::pair<std::string, int>> integer_options;
+};
+
+/// Solves the problem from `guess` (GuessTrajectory samples, or its raw iterate and
+/// multipliers for a warm start). Infeasibility, iteration limits and solver failures are
+/// reported in PlanResult::status, never thrown. Throws std::invalid_argument for a
+/// problem the transcription cannot build (see Transcription) or an empty guess.
+PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
+                      const SolverOptions& options = {});
+
+/// x linear in time from x(0) to the touchdown target (position), constant velocity,
+/// hover inputs; duration settings.tf_guess, or the middle of [tf_min, tf_max] if 0.
+/// Constant-thrust problems; a motor problem starts from ignition_guess (motor_phase.h).
+GuessTrajectory straight_line_guess(const PlanProblem& problem);
+
+/// A previous result as a warm start: its samples and its raw iterate and multipliers
+/// (used as such when the layout matches, i.e. same transcription and N).
+GuessTrajectory warm_start_guess(const PlanResult& previous);
+
+}  // namespace unthrottled

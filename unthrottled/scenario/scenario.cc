@@ -1,0 +1,254 @@
+#include "unthrottled/scenario/scenario.h"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "unthrottled/scenario/input_error.h"
+#include "unthrottled/scenario/motor_file.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/scenario/yaml_reader.h"
+#include "unthrottled/controller/integral_action.h"
+
+namespace unthrottled {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+State read_state(YamlReader reader) {
+  State x;
+  x[state::kPx] = reader.number("px");
+  x[state::kPz] = reader.number("pz");
+  x[state::kVx] = reader.number("vx");
+  x[state::kVz] = reader.number("vz");
+  x[state::kTheta] = reader.number("theta_deg") * kDeg;
+  x[state::kQ] = reader.number("q_deg_s") * kDeg;
+  reader.finish();
+  return x;
+}
+
+ControllerSettings read_controller(YamlReader reader) {
+  ControllerSettings c;
+  c.nu_hz = reader.number("nu_hz");
+  reader.require_above("nu_hz", c.nu_hz, 0.0);
+  const std::string factor = reader.text("thrust_factor", "paper");
+  if (factor == "paper") c.thrust_factor_model = ThrustFactorModel::kPaper;
+  else if (factor == "bessel") c.thrust_factor_model = ThrustFactorModel::kBessel;
+  else reader.fail("thrust_factor", "'" + factor + "' is not one of paper, bessel");
+  if (reader.has("Q")) {
+    const auto q = reader.numbers("Q", kStateDim);
+    for (int i = 0; i < kStateDim; ++i) {
+      if (!(q[i] >= 0.0)) reader.fail("Q", "weights must be >= 0, got " + format_number(q[i]));
+      c.q_diag[i] = q[i];
+    }
+  }
+  if (reader.has("R")) {
+    const auto r = reader.numbers("R", kInputDim);
+    for (int i = 0; i < kInputDim; ++i) {
+      if (!(r[i] > 0.0)) reader.fail("R", "weights must be > 0, got " + format_number(r[i]));
+      c.r_diag[i] = r[i];
+    }
+  }
+  if (auto integral = reader.optional_section("integral")) {  // integral action (issue 6)
+    const bool enabled = integral->boolean("enabled", true);
+    const auto w = integral->numbers("weights", kIntegralDim);
+    for (double v : w)
+      if (!(v > 0.0 && std::isfinite(v)))
+        integral->fail("weights", "weights must be finite and > 0, got " + format_number(v));
+    integral->finish();
+    if (enabled) c.integral_weights = Eigen::Vector2d(w[0], w[1]);
+  }
+  reader.finish();
+  return c;
+}
+
+// The vehicle's thrust bound depends on the controller's thrust-factor model (eq. 29).
+// With a motor the thrust comes from the motor section (read_motor), not from here.
+Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor, bool has_motor) {
+  Vehicle v;
+  v.mass = reader.number("mass");
+  reader.require_above("mass", v.mass, 0.0);
+  v.inertia = reader.number("inertia");
+  reader.require_above("inertia", v.inertia, 0.0);
+  v.lever_arm = reader.number("lever_arm");
+  reader.require_above("lever_arm", v.lever_arm, 0.0);
+  v.gravity = reader.number("gravity", 9.81);
+  reader.require_above("gravity", v.gravity, 0.0);
+  const double delta_max_deg = reader.number("delta_max_deg");
+  reader.require_in_open("delta_max_deg", delta_max_deg, 0.0, 90.0);
+  v.delta_max = delta_max_deg * kDeg;
+  const double tw_max = max_thrust_to_weight(v.delta_max, factor);
+  if (has_motor) {
+    for (const char* key : {"thrust", "thrust_to_weight"})
+      if (reader.has(key))
+        reader.fail(key, "is not used with a motor section: the motor's curve sets the thrust");
+    reader.finish();
+    return v;
+  }
+  if (reader.has("thrust") == reader.has("thrust_to_weight"))
+    reader.fail("thrust_to_weight", "give exactly one of thrust (N) and thrust_to_weight");
+  if (reader.has("thrust")) {
+    v.thrust = reader.number("thrust");
+    const double tw = v.thrust / v.weight();
+    if (!(tw > 1.0 && tw < tw_max))
+      reader.fail("thrust", "= " + format_number(v.thrust) + " N gives T/W = " +
+                                format_number(tw) + ", outside (1, " + format_number(tw_max) +
+                                ") where oscillation can hold hover (eq. 29)");
+  } else {
+    const double tw = reader.number("thrust_to_weight");
+    if (!(tw > 1.0 && tw < tw_max))
+      reader.fail("thrust_to_weight", "= " + format_number(tw) + " is outside (1, " +
+                                          format_number(tw_max) +
+                                          ") where oscillation can hold hover (eq. 29)");
+    v.thrust = tw * v.weight();
+  }
+  reader.finish();
+  return v;
+}
+
+// The `motor:` section: a `.eng` file (relative to the scenario's folder), the motor's
+// name in it, the ignition time of flights without a plan, and whether J scales with m.
+// The vehicle's mass and inertia are the loaded values, motor included; its `thrust`
+// becomes the motor's average thrust, the design point of the constant (hover) LQR gains.
+Motor read_motor(YamlReader reader, Vehicle* v, std::string* motor_file) {
+  const std::string file = reader.text("file");
+  std::filesystem::path path(file);
+  if (path.is_relative()) path = std::filesystem::path(reader.file()).parent_path() / path;
+  if (!std::ifstream(path)) reader.fail("file", "cannot open '" + path.string() + "'");
+  *motor_file = path.string();
+  const std::string name = reader.text("name", "");
+  // A malformed .eng is reported at its own file and line; an unknown name here.
+  const std::vector<ThrustCurve> motors = read_motor_file(path.string());
+  auto lower = [](std::string w) {
+    for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return w;
+  };
+  const ThrustCurve* found = name.empty() ? &motors.front() : nullptr;
+  std::string names;
+  for (const ThrustCurve& m : motors) {
+    if (!found && lower(m.name) == lower(name)) found = &m;
+    names += (names.empty() ? "" : ", ") + m.name;
+  }
+  if (!found)
+    reader.fail("name", "no motor named '" + name + "' in " + path.string() + " (it has: " + names + ")");
+  const ThrustCurve curve = *found;
+  const double ignition_time = reader.number("ignition_time_s", 0.0);
+  reader.require_in_closed("ignition_time_s", ignition_time, 0.0, 1e5);
+  const bool scale_inertia = reader.boolean("scale_inertia", true);
+  if (!(v->mass > curve.propellant_mass))
+    reader.fail("file", "motor " + curve.name + " burns " + format_number(curve.propellant_mass) +
+                            " kg of propellant, more than vehicle.mass = " + format_number(v->mass) + " kg");
+  const RatioRange tw =
+      thrust_to_weight_range(curve, v->mass, v->gravity, TimeInterval{0.0, burn_time(curve)});
+  if (!(tw.max > 1.0))
+    reader.fail("file", "motor " + curve.name + " gives T/W at most " + format_number(tw.max) +
+                            " for vehicle.mass = " + format_number(v->mass) +
+                            " kg: it can never lift or brake the vehicle (needs T/W > 1)");
+  reader.finish();
+  v->thrust = average_thrust(curve);
+  return Motor(curve, ignition_time, scale_inertia);
+}
+
+Actuator read_actuator(YamlReader reader) {
+  Actuator a;
+  a.natural_frequency = reader.number("natural_frequency_rad_s");
+  reader.require_above("natural_frequency_rad_s", a.natural_frequency, 0.0);
+  a.damping = reader.number("damping");
+  reader.require_above("damping", a.damping, 0.0);
+  reader.finish();
+  return a;
+}
+
+std::vector<PlantModel> read_models(YamlReader& reader, const std::string& key,
+                                    const std::vector<std::string>& fallback) {
+  std::vector<PlantModel> models;
+  for (const std::string& word : reader.words(key, fallback)) {
+    PlantModel m;
+    if (!parse_plant_model(word, &m))
+      reader.fail(key, "'" + word + "' is not one of full, averaged, actuator");
+    models.push_back(m);
+  }
+  return models;
+}
+
+TrackingSettings read_tracking(YamlReader reader) {
+  TrackingSettings t;
+  const std::string gains = reader.text("gains", "constant");
+  if (gains == "constant") t.gains = TrackingSettings::Gains::kConstant;
+  else if (gains == "tvlqr") t.gains = TrackingSettings::Gains::kTvlqr;
+  else reader.fail("gains", "'" + gains + "' is not one of constant, tvlqr");
+  if (reader.has("terminal_weight")) {
+    t.terminal_weight = reader.numbers("terminal_weight", kStateDim);
+    for (double w : t.terminal_weight)
+      if (!(w >= 0.0)) reader.fail("terminal_weight", "weights must be >= 0, got " + format_number(w));
+  }
+  const double substeps = reader.number("riccati_substeps", 4);
+  if (!(substeps >= 1 && substeps <= 1000 && substeps == std::floor(substeps)))
+    reader.fail("riccati_substeps", "= " + format_number(substeps) + " must be a whole number in [1, 1000]");
+  t.riccati_substeps = static_cast<int>(substeps);
+  t.models = read_models(reader, "models", {"full", "averaged"});
+  reader.finish();
+  return t;
+}
+
+void read_simulation(YamlReader reader, Scenario* s) {
+  const double period = s->period();
+  if (reader.has("step_s") && reader.has("steps_per_period"))
+    reader.fail("step_s", "give at most one of step_s and steps_per_period");
+  if (reader.has("step_s")) {
+    s->step = reader.number("step_s");
+    if (!(s->step > 0.0 && s->step <= period / 8.0))
+      reader.fail("step_s", "= " + format_number(s->step) + " is outside (0, " +
+                                format_number(period / 8.0) + "], period/8 at nu = " +
+                                format_number(s->controller.nu_hz) + " Hz");
+  } else {
+    const double n = reader.number("steps_per_period", 200.0);
+    if (!(n >= 8.0 && n == std::floor(n) && n <= 1e6))
+      reader.fail("steps_per_period", "= " + format_number(n) + " must be a whole number in [8, 1e6]");
+    s->step = period / n;
+  }
+  s->t_max = reader.number("t_max_s");
+  reader.require_in_open("t_max_s", s->t_max, 0.0, 1e5);
+  s->stop_at_touchdown = reader.boolean("stop_at_touchdown", true);
+  s->models = read_models(reader, "models", {"full"});
+  reader.finish();
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& file) {
+  YamlReader top(file, load_yaml_file(file), "");
+  Scenario s;
+  s.file = file;
+  s.name = top.text("name");
+  if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
+    top.fail("name", "must be a non-empty word without '/', '\\' or spaces (it names out/ folders)");
+  s.description = top.text("description", "");
+  s.controller = read_controller(top.section("controller"));
+  s.vehicle = read_vehicle(top.section("vehicle"), s.controller.thrust_factor_model,
+                           top.has("motor"));
+  if (auto motor = top.optional_section("motor")) s.motor = read_motor(*motor, &s.vehicle, &s.motor_file);
+  s.initial_state = read_state(top.section("initial_state"));
+  s.setpoint = read_state(top.section("setpoint"));
+  if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
+  read_simulation(top.section("simulation"), &s);
+  if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);
+  if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
+  if (auto d = top.optional_section("dispersions")) s.dispersions = read_dispersions(*d, s);
+  if (auto w = top.optional_section("window")) s.window = read_window_settings(*w);
+  if (s.motor && s.controller.integral_weights)
+    top.fail("controller", "integral action is not available with a motor section");
+  for (PlantModel m : s.models)
+    if (m == PlantModel::kActuator && !s.actuator)
+      top.fail("simulation", "models lists 'actuator' but the scenario has no actuator section");
+  for (PlantModel m : s.tracking.models)
+    if (m == PlantModel::kActuator && !s.actuator)
+      top.fail("tracking", "models lists 'actuator' but the scenario has no actuator section");
+  top.finish();
+  return s;
+}
+
+}  // namespace unthrottled

@@ -1,0 +1,67 @@
+// A scenario: everything a user edits to describe one flight (vehicle, controller,
+// initial state, setpoint, simulation settings, optional actuator), read from YAML and
+// validated once. Angles are degrees in the file and radians here.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "unthrottled/scenario/scenario_window.h"
+#include "unthrottled/campaign/dispersions.h"
+#include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/planner/plan_problem.h"
+#include "unthrottled/sim/actuator.h"
+#include "unthrottled/sim/propulsion.h"
+#include "unthrottled/sim/state.h"
+#include "unthrottled/sim/thrust_factor.h"
+#include "unthrottled/sim/vehicle.h"
+
+namespace unthrottled {
+
+struct ControllerSettings {
+  double nu_hz = 3.0;  ///< oscillation frequency, Hz
+  ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
+  State q_diag = (State() << 1, 1, 1, 100, 1, 0.1).finished();  ///< LQR state weights
+  Input r_diag = Input(10, 1);                                   ///< LQR input weights
+  /// `integral: {enabled, weights: [q_xi_px, q_xi_pz]}`: set when enabled (controller/integral_action.h)
+  std::optional<Eigen::Vector2d> integral_weights;
+};
+
+/// The `tracking:` section: how `track` and `fly` follow a planned reference.
+struct TrackingSettings {
+  enum class Gains { kConstant, kTvlqr };
+  Gains gains = Gains::kConstant;
+  /// Diagonal of the TVLQR terminal weight; empty: the hover CARE solution P.
+  std::vector<double> terminal_weight;
+  int riccati_substeps = 4;  ///< RK4 steps per reference segment for the Riccati equation
+  std::vector<PlantModel> models{PlantModel::kFull, PlantModel::kAveraged};  ///< `fly` flies these
+};
+
+struct Scenario {
+  std::string file;  ///< path it was read from
+  std::string name;
+  std::string description;
+  Vehicle vehicle;  ///< with a motor: loaded mass/inertia, thrust = the motor's average thrust
+  std::optional<Motor> motor;  ///< the `motor:` section: a solid motor sets T(t), m(t), J(t)
+  std::string motor_file;      ///< the motor's .eng file as opened (resolved against `file`)
+  ControllerSettings controller;
+  State initial_state = State::Zero();
+  State setpoint = State::Zero();
+  double step = 1.0 / 600.0;  ///< RK4 step h, s
+  double t_max = 20.0;        ///< s
+  bool stop_at_touchdown = true;
+  std::vector<PlantModel> models{PlantModel::kFull};  ///< what `simulate` runs by default
+  std::optional<Actuator> actuator;
+  TrackingSettings tracking;
+  std::optional<PlannerSettings> planner;  ///< the `planner:` section (app/scenario_planner.h)
+  std::optional<Dispersions> dispersions;  ///< the `dispersions:` section (app/scenario_dispersions.h)
+  std::optional<WindowSettings> window;    ///< the `window:` section (app/scenario_window.h)
+
+  double period() const { return 1.0 / controller.nu_hz; }
+};
+
+/// Reads and validates a scenario; throws InputError `FILE:LINE: key: what is wrong`.
+Scenario load_scenario(const std::string& file);
+
+}  // namespace unthrottled

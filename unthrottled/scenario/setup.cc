@@ -1,0 +1,60 @@
+#include "unthrottled/scenario/setup.h"
+
+#include <numbers>
+
+#include "unthrottled/scenario/input_error.h"
+
+namespace unthrottled {
+
+LqrResult scenario_lqr(const Scenario& s) {
+  return hover_lqr(s.vehicle, s.controller.q_diag, s.controller.r_diag);
+}
+
+std::shared_ptr<const Motor> scenario_motor(const Scenario& s) {
+  return s.motor ? std::make_shared<const Motor>(*s.motor) : nullptr;
+}
+
+OscillatoryLaw scenario_law(const Scenario& s, const GainMatrix& gains) {
+  OscillatoryLaw law = make_oscillatory_law(s.vehicle, gains, s.controller.nu_hz,
+                                            s.controller.thrust_factor_model);
+  law.motor = scenario_motor(s);
+  return law;
+}
+
+std::shared_ptr<const Tracking> scenario_tracking(const Scenario& s, const LqrResult& hover,
+                                                  ReferenceTrajectory reference) {
+  auto tracking = std::make_shared<Tracking>();
+  if (s.tracking.gains == TrackingSettings::Gains::kConstant) {
+    tracking->gains = constant_gain_schedule(gain_matrix(hover));
+  } else {
+    StateMatrix terminal = hover.P;
+    if (!s.tracking.terminal_weight.empty())
+      terminal = Eigen::Map<const State>(s.tracking.terminal_weight.data()).asDiagonal();
+    tracking->gains = time_varying_lqr(reference, s.controller.q_diag, s.controller.r_diag,
+                                       terminal, s.tracking.riccati_substeps);
+  }
+  tracking->reference = std::move(reference);
+  return tracking;
+}
+
+FlightSetup scenario_flight(const Scenario& s, PlantModel model, const OscillatoryLaw& law) {
+  if (model == PlantModel::kActuator && !s.actuator)
+    throw InputError(s.file + ": --model actuator needs an 'actuator' section in the scenario");
+  FlightSetup f;
+  f.model = model;
+  f.plant = s.vehicle;
+  f.plant_motor = law.motor;
+  f.law = law;
+  f.reference = hover_reference(s.vehicle, s.setpoint);
+  f.actuator = s.actuator;
+  if (s.controller.integral_weights && model == PlantModel::kFull)
+    f.integral = std::make_shared<const IntegralAction>(integral_action_lqr(
+        s.vehicle, s.controller.q_diag, s.controller.r_diag, *s.controller.integral_weights));
+  f.initial_state = s.initial_state;
+  f.options.step = s.step;
+  f.options.t_max = s.t_max;
+  f.options.stop_at_touchdown = s.stop_at_touchdown;
+  return f;
+}
+
+}  // namespace unthrottled

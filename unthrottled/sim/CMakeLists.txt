@@ -1,0 +1,7 @@
+unthrottled_add_library(sim
+  thrust_factor.cc
+  dynamics.cc
+  vehicle.cc
+  motor.cc
+  propulsion.cc)
+target_link_libraries(unthrottled_sim PUBLIC Eigen3::Eigen)
