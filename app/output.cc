@@ -1,12 +1,10 @@
 #include "app/output.h"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 
 #include "app/errors.h"
+#include "unthrottled/parallel/atomic_file.h"
 
 namespace unthrottled {
 
@@ -17,22 +15,10 @@ void make_directories(const std::string& dir) {
 }
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw CliError(path + ": cannot write output file");
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw CliError(path + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw CliError(path + ": cannot rename temporary file: " + ec.message());
+  try {
+    parallel::write_file_atomic(path, contents);
+  } catch (const parallel::FileWriteError& e) {
+    throw CliError(e.what());
   }
 }
 

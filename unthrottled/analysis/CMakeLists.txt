@@ -1,4 +1,5 @@
 unthrottled_add_library(analysis
   floquet.cc
   controllability.cc)
-target_link_libraries(unthrottled_analysis PUBLIC unthrottled::controller unthrottled::sim)
+target_link_libraries(unthrottled_analysis PUBLIC unthrottled::controller unthrottled::sim
+                      PRIVATE unthrottled::parallel)

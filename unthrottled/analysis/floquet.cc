@@ -1,11 +1,10 @@
 #include "unthrottled/analysis/floquet.h"
 
-#include <atomic>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 #include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/parallel/worker_pool.h"
 
 namespace unthrottled {
 
@@ -165,21 +164,13 @@ std::vector<FloquetResult> floquet_sweep(const FlightSetup& setup,
   if (options.steps_per_period < 1)
     throw std::invalid_argument("floquet_sweep: steps_per_period must be >= 1");
   std::vector<FloquetResult> results(frequencies_hz.size());
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min<int>(threads, static_cast<int>(std::max<std::size_t>(1, frequencies_hz.size())));
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next++; i < frequencies_hz.size(); i = next++) {
-      FlightSetup s = setup;
-      s.law.omega = 2.0 * std::numbers::pi * frequencies_hz[i];
-      results[i] = floquet_analysis(s, options);
-      results[i].nu_hz = frequencies_hz[i];
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  parallel::for_each_item(static_cast<std::int64_t>(frequencies_hz.size()), threads,
+                          [&](std::int64_t i) {
+                            FlightSetup s = setup;
+                            s.law.omega = 2.0 * std::numbers::pi * frequencies_hz[i];
+                            results[i] = floquet_analysis(s, options);
+                            results[i].nu_hz = frequencies_hz[i];
+                          });
   return results;
 }
 

@@ -6,4 +6,4 @@ unthrottled_add_library(campaign
   landing_window.cc
   tuner.cc)
 target_link_libraries(unthrottled_campaign PUBLIC unthrottled::controller unthrottled::sim
-                      PRIVATE NLopt::nlopt)
+                      PRIVATE unthrottled::parallel NLopt::nlopt)

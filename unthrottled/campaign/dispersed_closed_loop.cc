@@ -19,8 +19,7 @@ HeldCommand DispersedClosedLoop::command(double t, const State& measured) const 
 DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double sin_phase, const Vector& x,
                                                             const HeldCommand& c,
                                                             const Vehicle& plant_now) const {
-  const double limit = law.vehicle.delta_max;
-  const double delta_cmd = std::clamp(c.amplitude * sin_phase + c.delta_bar, -limit, limit);
+  const double delta_cmd = gimbal_angle(law, c.amplitude, sin_phase, c.delta_bar);
   const State body = x.head<kStateDim>();
   Vector dx;
   double delta_body;
@@ -42,88 +41,109 @@ DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double sin_phase, co
 
 DispersedClosedLoop::Vector DispersedClosedLoop::step(double t, const Vector& x, double h,
                                                       const HeldCommand& c) const {
-  const double s0 = oscillation_phase_sin(law, t);
+  return step(t, x, h, c, derivative(oscillation_phase_sin(law, t), x, c, plant_at(t)));
+}
+
+DispersedClosedLoop::Vector DispersedClosedLoop::step(double t, const Vector& x, double h,
+                                                      const HeldCommand& c,
+                                                      const Vector& k1) const {
   const double s_mid = oscillation_phase_sin(law, t + 0.5 * h);
   const double s_end = oscillation_phase_sin(law, t + h);
   if (!plant_motor) {
-    const Vector k1 = derivative(s0, x, c, plant);
     return rk4_combine(
         x, h, k1, [&](const Vector& y) { return derivative(s_mid, y, c, plant); },
         [&](const Vector& y) { return derivative(s_end, y, c, plant); });
   }
-  const Vehicle v0 = plant_at(t), v_mid = plant_at(t + 0.5 * h), v_end = plant_at(t + h);
-  const Vector k1 = derivative(s0, x, c, v0);
+  const Vehicle v_mid = plant_at(t + 0.5 * h), v_end = plant_at(t + h);
   return rk4_combine(
       x, h, k1, [&](const Vector& y) { return derivative(s_mid, y, c, v_mid); },
       [&](const Vector& y) { return derivative(s_end, y, c, v_end); });
 }
 
+namespace {
+
+/// The dispersed loop as a sampled system for simulate(): at each step start it measures
+/// (delayed, noisy) and holds the law's command over the step.
+class SampledDispersedLoop {
+ public:
+  static constexpr int kDim = DispersedClosedLoop::kDim;
+  using Vector = DispersedClosedLoop::Vector;
+
+  SampledDispersedLoop(const DispersedClosedLoop& loop, const State& x0, const State& noise,
+                       int delay_steps, RunRandom* random)
+      : loop_(loop), noise_(noise), delay_(std::max(0, delay_steps)), random_(random),
+        history_(static_cast<std::size_t>(delay_) + 1, x0) {
+    held_ = loop_.command(0.0, measure(x0));  // the first command also sets the actuator
+  }
+
+  /// The body state and actuator at rest at the first command's gimbal angle.
+  Vector initial_state(const State& x0) const {
+    Vector x;
+    x.head<kStateDim>() = x0;
+    x[state::kDeltaAct] = 0.0;
+    x[state::kDeltaActRate] = 0.0;
+    if (loop_.actuator) {
+      x[state::kDeltaAct] = gimbal_angle(loop_.law, held_.amplitude,
+                                         oscillation_phase_sin(loop_.law, 0.0), held_.delta_bar);
+    }
+    return x;
+  }
+
+  void begin_step(double t, const Vector& x) {
+    if (first_step_) {  // the command of t = 0 was taken at construction
+      first_step_ = false;
+      return;
+    }
+    held_ = loop_.command(t, measure(x.head<kStateDim>()));
+  }
+  Vector derivative(double t, const Vector& x) const {
+    return loop_.derivative(oscillation_phase_sin(loop_.law, t), x, held_, loop_.plant_at(t));
+  }
+  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const {
+    return loop_.step(t, x, h, held_, k1);
+  }
+
+ private:
+  /// y_k = x(t_k - d) + n_k: the body state `delay_` samples ago (the first one before it
+  /// exists) plus white noise of the configured 1-sigma per component.
+  State measure(const State& body) {
+    const std::size_t ring = history_.size();
+    history_[static_cast<std::size_t>(k_) % ring] = body;
+    const long source = std::max(0L, k_ - delay_);
+    State y = history_[static_cast<std::size_t>(source) % ring];
+    for (int i = 0; i < kStateDim; ++i)
+      if (noise_[i] > 0.0) y[i] += noise_[i] * random_->normal();
+    ++k_;
+    return y;
+  }
+
+  const DispersedClosedLoop& loop_;
+  State noise_;
+  int delay_;
+  RunRandom* random_;
+  std::vector<State> history_;  // ring of the last delay_ + 1 body states
+  long k_ = 0;                  // samples taken
+  HeldCommand held_;
+  bool first_step_ = true;
+};
+
+}  // namespace
+
 DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
                               const SimulationOptions& options, const State& noise,
                               int delay_steps, RunRandom* random) {
-  using Vector = DispersedClosedLoop::Vector;
+  SampledDispersedLoop sampled(loop, x0, noise, delay_steps, random);
+  SimulationOptions o = options;
+  o.keep_trajectory = false;
   DispersedFlight out;
-  const double h = options.step;
-  const long n_max = static_cast<long>(std::ceil(options.t_max / h - 1e-9));
-  const int delay = std::max(0, delay_steps);
-  std::vector<State> history(static_cast<std::size_t>(delay) + 1, x0);  // ring of body states
-  auto measure = [&](long k, const State& body) {
-    history[static_cast<std::size_t>(k % (delay + 1))] = body;
-    const long source = std::max(0L, k - delay);
-    State y = history[static_cast<std::size_t>(source % (delay + 1))];
-    for (int i = 0; i < kStateDim; ++i)
-      if (noise[i] > 0.0) y[i] += noise[i] * random->normal();
-    return y;
-  };
-
-  Vector x;
-  x.head<kStateDim>() = x0;
-  x[state::kDeltaAct] = 0.0;
-  x[state::kDeltaActRate] = 0.0;
-  HeldCommand c = loop.command(0.0, measure(0, x0));
-  if (loop.actuator) {
-    const double limit = loop.law.vehicle.delta_max;
-    x[state::kDeltaAct] = std::clamp(
-        c.amplitude * oscillation_phase_sin(loop.law, 0.0) + c.delta_bar, -limit, limit);
-  }
-  double t = 0.0;
-  out.max_tilt = std::abs(x0[state::kTheta]);
-  for (long k = 0; k < n_max; ++k) {
-    if (k > 0) c = loop.command(t, measure(k, x.head<kStateDim>()));
-    const double step = std::min(h, options.t_max - t);
-    const Vector x_next = loop.step(t, x, step, c);
-    const double t_next = (k + 1 == n_max) ? options.t_max : (k + 1) * h;
-    ++out.steps;
-    if (!x_next.allFinite()) {
-      out.stop_reason = StopReason::kDiverged;
-      break;
-    }
-    if (options.stop_at_touchdown && x[state::kPz] > 0.0 && x_next[state::kPz] <= 0.0) {
-      // Root of the step's cubic Hermite interpolant of pz, by bisection-safeguarded
-      // secant iterations; end derivatives under the same held command.
-      const Vector f0 = loop.derivative(oscillation_phase_sin(loop.law, t), x, c, loop.plant_at(t));
-      const Vector f1 = loop.derivative(oscillation_phase_sin(loop.law, t_next), x_next, c,
-                                        loop.plant_at(t_next));
-      double lo = 0.0, hi = 1.0;
-      double s = x[state::kPz] / (x[state::kPz] - x_next[state::kPz]);
-      for (int i = 0; i < 60 && hi - lo > 1e-13; ++i) {
-        const double value = detail::hermite(x, f0, x_next, f1, step, s)[state::kPz];
-        if (value > 0.0) lo = s; else hi = s;
-        s = 0.5 * (lo + hi);
-      }
-      t += s * step;
-      x = detail::hermite(x, f0, x_next, f1, step, s);
-      x[state::kPz] = 0.0;
-      out.max_tilt = std::max(out.max_tilt, std::abs(x[state::kTheta]));
-      out.stop_reason = StopReason::kTouchdown;
-      break;
-    }
-    t = t_next;
-    x = x_next;
-    out.max_tilt = std::max(out.max_tilt, std::abs(x[state::kTheta]));
-  }
-  out.stop_time = t;
-  out.final_state = x.head<kStateDim>();
+  const auto result = simulate(sampled, 0.0, sampled.initial_state(x0), o,
+                               [&](double, const DispersedClosedLoop::Vector& x) {
+                                 out.max_tilt = std::max(out.max_tilt, std::abs(x[state::kTheta]));
+                               });
+  out.stop_reason = result.stop_reason;
+  out.stop_time = result.stop_time;
+  out.final_state = result.final_state.head<kStateDim>();
+  out.steps = result.steps;
   return out;
 }
 

@@ -49,6 +49,8 @@ struct DispersedClosedLoop {
                     const Vehicle& plant_now) const;
   /// One RK4 step of h from (t, x) under c (the oscillation phase advances inside).
   Vector step(double t, const Vector& x, double h, const HeldCommand& c) const;
+  /// The same with k1 = f(t, x) under c already known.
+  Vector step(double t, const Vector& x, double h, const HeldCommand& c, const Vector& k1) const;
 };
 
 /// What one dispersed flight ends with.
@@ -60,9 +62,9 @@ struct DispersedFlight {
   long steps = 0;
 };
 
-/// Flies `loop` from the body state x0 (actuator at rest at the first command) with steps of
-/// options.step up to options.t_max, stopping at touchdown (pz crossing 0 downwards, time by
-/// the Hermite interpolant of the step as in sim/simulate.h) or at a non-finite state.
+/// Flies `loop` from the body state x0 (actuator at rest at the first command) with the
+/// fixed-step loop of sim/simulate.h (steps of options.step up to options.t_max, touchdown
+/// and divergence as there), the law sampling and holding at each step start.
 /// Sensor noise of 1-sigma `noise` per component is drawn from `random` at every step;
 /// `delay_steps` >= 0 delays the measurement (the first state is used before it exists).
 DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,

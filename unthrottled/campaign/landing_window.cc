@@ -1,10 +1,10 @@
 #include "unthrottled/campaign/landing_window.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
+
+#include "unthrottled/parallel/worker_pool.h"
 
 
 namespace unthrottled {
@@ -64,17 +64,10 @@ WindowCell fly_window_cell(const WindowSetup& setup, const WindowLaw& law, const
 std::vector<WindowCell> landing_window(const WindowSetup& setup, const WindowLaw& law,
                                        const WindowGrid& grid, int threads) {
   const int n = grid.cells();
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, n));
   std::vector<WindowCell> cells(n);
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < n; i = next++) cells[i] = fly_window_cell(setup, law, grid, i);
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  parallel::for_each_item(n, threads, [&](std::int64_t i) {
+    cells[i] = fly_window_cell(setup, law, grid, static_cast<int>(i));
+  });
   return cells;
 }
 

@@ -1,10 +1,10 @@
 #include "unthrottled/campaign/monte_carlo.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
+
+#include "unthrottled/parallel/worker_pool.h"
 
 namespace unthrottled {
 namespace {
@@ -83,22 +83,13 @@ RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
 std::vector<RunOutcome> run_campaign(const CampaignSetup& setup, std::uint64_t seed, int runs,
                                      int threads, const std::function<void(int done)>& progress) {
   std::vector<RunOutcome> outcomes(static_cast<std::size_t>(std::max(0, runs)));
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, runs));
-  std::atomic<int> next{0};
-  std::atomic<int> done{0};
-  auto work = [&](bool report) {
-    for (int i = next++; i < runs; i = next++) {
-      outcomes[static_cast<std::size_t>(i)] = fly_run(setup, seed, i);
-      const int finished = ++done;
-      if (report && progress) progress(finished);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(work, false);
-  work(true);
-  for (auto& t : pool) t.join();
-  if (progress) progress(done.load());
+  std::function<void(std::int64_t)> report;
+  if (progress) report = [&](std::int64_t finished) { progress(static_cast<int>(finished)); };
+  parallel::for_each_item(
+      runs, threads,
+      [&](std::int64_t i) { outcomes[static_cast<std::size_t>(i)] = fly_run(setup, seed, static_cast<int>(i)); },
+      nullptr, report);
+  if (progress) progress(std::max(0, runs));
   return outcomes;
 }
 

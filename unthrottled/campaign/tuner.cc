@@ -3,12 +3,12 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <thread>
+
+#include "unthrottled/parallel/worker_pool.h"
 
 namespace unthrottled {
 namespace {
@@ -49,14 +49,9 @@ TunerResult tune_frequency(const std::function<double(double nu_hz)>& objective,
   const double cell = (o.nu_max - o.nu_min) / (n - 1);
   r.sweep.resize(n);
   for (int i = 0; i < n; ++i) r.sweep[i].nu_hz = i + 1 == n ? o.nu_max : o.nu_min + i * cell;
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < n; i = next++) r.sweep[i].value = safe(objective, r.sweep[i].nu_hz);
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < std::max(1, o.threads); ++k) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  parallel::for_each_item(n, std::max(1, o.threads), [&](std::int64_t i) {
+    r.sweep[i].value = safe(objective, r.sweep[i].nu_hz);
+  });
   r.evaluations = n;
 
   std::vector<int> order(n);

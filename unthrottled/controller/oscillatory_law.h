@@ -99,6 +99,13 @@ GainMatrix averaged_command_jacobian(const OscillatoryLaw& law, const GainMatrix
 /// dT_min of the law's vehicle (eq. 27): the amplitude may use all of delta_max.
 double law_thrust_increment_min(const OscillatoryLaw& law);
 
+/// The gimbal angle of the law, A sin(w t) + delta_bar clipped to +/- delta_max (eq. 46).
+[[gnu::always_inline]] inline double gimbal_angle(const OscillatoryLaw& law, double amplitude,
+                                                  double sin_phase, double delta_bar) {
+  const double limit = law.vehicle.delta_max;
+  return std::clamp(amplitude * sin_phase + delta_bar, -limit, limit);
+}
+
 [[gnu::always_inline]] inline GimbalCommand oscillatory_tvc_at_phase(
     const OscillatoryLaw& law, const GainMatrix& K, double sin_phase, const State& x,
     const Reference& ref, const LawThrust& thrust) {
@@ -110,10 +117,8 @@ double law_thrust_increment_min(const OscillatoryLaw& law);
   c.amplitude =
       oscillation_amplitude(c.thrust_increment, thrust.thrust, law.thrust_factor_model);
   c.delta_bar = ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e);
-  const double raw = c.amplitude * sin_phase + c.delta_bar;
-  const double limit = law.vehicle.delta_max;
-  c.delta = std::clamp(raw, -limit, limit);
-  c.delta_limited = c.delta != raw;
+  c.delta = gimbal_angle(law, c.amplitude, sin_phase, c.delta_bar);
+  c.delta_limited = c.delta != c.amplitude * sin_phase + c.delta_bar;
   return c;
 }
 

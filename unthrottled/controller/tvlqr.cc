@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "unthrottled/sim/dynamics.h"
+#include "unthrottled/sim/rk4.h"
 
 namespace unthrottled {
 
@@ -65,14 +66,14 @@ GainSchedule time_varying_lqr(const ReferenceTrajectory& ref, const State& q_dia
     const double rate = A.norm() + (B * R_inv * B.transpose() * P).norm();
     const int n_sub = std::clamp(static_cast<int>(std::ceil((t1 - t0) * rate)), substeps, 100000);
     const double h = (t0 - t1) / n_sub;  // negative
+    // The end stages are nudged 1e-9 h into the segment (guard) so they see its data.
+    const double guard = 1e-9 * std::abs(h);
     double t = t1;
     for (int i = 0; i < n_sub; ++i) {
-      const double guard = 1e-9 * std::abs(h);
-      const StateMatrix k1 = riccati(t - guard, P);
-      const StateMatrix k2 = riccati(t + 0.5 * h, P + 0.5 * h * k1);
-      const StateMatrix k3 = riccati(t + 0.5 * h, P + 0.5 * h * k2);
-      const StateMatrix k4 = riccati(t + h + guard, P + h * k3);
-      P += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+      P = rk4_combine(
+          P, h, riccati(t - guard, P),
+          [&](const StateMatrix& y) { return riccati(t + 0.5 * h, y); },
+          [&](const StateMatrix& y) { return riccati(t + h + guard, y); });
       t = (i + 1 == n_sub) ? t0 : t + h;
     }
     s.P[k - 1] = P;

@@ -18,7 +18,9 @@ unthrottled_add_library(parallel
   world.cc
   chunk_store.cc
   progress.cc
-  item_runner.cc)
+  item_runner.cc
+  worker_pool.cc
+  atomic_file.cc)
 target_link_libraries(unthrottled_parallel PUBLIC Threads::Threads ${CMAKE_DL_LIBS}
                       PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(unthrottled_parallel PRIVATE

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "unthrottled/parallel/atomic_file.h"
+
 namespace unthrottled::parallel {
 namespace fs = std::filesystem;
 namespace {
@@ -56,22 +58,10 @@ std::string CampaignIdentity::hash() const {
 }
 
 void write_file_atomic_raw(const std::string& path, std::string_view bytes) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw JobError(path + ": cannot write", 1);
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw JobError(path + ": cannot rename its temporary file", 1);
+  try {
+    write_file_atomic(path, bytes);
+  } catch (const FileWriteError& e) {
+    throw JobError(e.what(), 1);
   }
 }
 

@@ -2,17 +2,15 @@
 
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <mutex>
-#include <thread>
 
 #include "unthrottled/parallel/comm.h"
 #include "unthrottled/parallel/progress.h"
 #include "unthrottled/parallel/world.h"
+#include "unthrottled/parallel/worker_pool.h"
 
 namespace unthrottled::parallel {
 namespace {
@@ -80,27 +78,17 @@ std::vector<std::string> compute_chunks(const ItemJob& job, const CampaignIdenti
     const auto c = static_cast<std::size_t>(std::upper_bound(starts.begin(), starts.end(), k) - starts.begin() - 1);
     return chunks[c] * id.chunk_items + (k - starts[c]);
   };
-  std::atomic<std::int64_t> next{0};
-  std::atomic<bool> failed{false};
-  std::mutex error_lock;
-  auto work = [&] {
-    for (std::int64_t k = next++; k < count && !failed; k = next++) {
-      try {
-        records[static_cast<std::size_t>(k)] = job.run(item_at(k));
-      } catch (const std::exception& e) {
-        std::lock_guard lock(error_lock);
-        if (!failed) *error = "item " + std::to_string(item_at(k)) + ": " + e.what();
-        failed = true;
-      }
-    }
-  };
-  const int n = static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(threads, count)));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
   std::vector<std::string> blobs(chunks.size());
-  if (failed) return blobs;
+  std::int64_t failed_k = -1;
+  try {
+    for_each_item(
+        count, threads,
+        [&](std::int64_t k) { records[static_cast<std::size_t>(k)] = job.run(item_at(k)); },
+        &failed_k);
+  } catch (const std::exception& e) {
+    *error = "item " + std::to_string(item_at(failed_k)) + ": " + e.what();
+    return blobs;
+  }
   for (std::size_t c = 0; c < chunks.size(); ++c) {
     std::size_t bytes = 0;
     for (std::int64_t k = starts[c]; k < starts[c + 1]; ++k) bytes += records[k].size() + sizeof(std::int64_t);

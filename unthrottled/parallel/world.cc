@@ -98,16 +98,6 @@ void init_world() {
 int world_rank() { return g_rank; }
 int world_size() { return g_size; }
 
-int usable_cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) == 0) {
-    const int n = CPU_COUNT(&set);
-    if (n > 0) return n;
-  }
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
 void abort_job(int code) {
   std::fflush(stdout);
   std::fflush(stderr);

@@ -23,9 +23,6 @@ inline bool is_root() { return world_rank() == 0; }
 /// True when MPI is initialized with more than one rank.
 inline bool distributed() { return world_size() > 1; }
 
-/// The CPUs this process may run on (its affinity mask: a rank bound to one core sees 1).
-int usable_cpus();
-
 /// Kills the whole job with exit code `code` (MPI_Abort), after flushing stdout and stderr;
 /// in a plain run std::exit(code).
 [[noreturn]] void abort_job(int code);
