@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages unthrottled needs, if any is missing (apt-get, as root).
+# slurm-wlm and munge: the one-node Slurm cluster test (tests/slurm_cluster_test.py); srun's
+# pmix plugin loads libpmix.so, from libpmix-dev, which libopenmpi-dev depends on.
 set -euo pipefail
 packages=(build-essential cmake pkg-config coinor-libipopt-dev libeigen3-dev libnlopt-cxx-dev
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-          libopenblas0-serial libsuitesparse-dev python3-matplotlib libopenmpi-dev openmpi-bin)
+          libopenblas0-serial libsuitesparse-dev python3-matplotlib libopenmpi-dev openmpi-bin
+          slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

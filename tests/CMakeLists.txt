@@ -14,3 +14,15 @@ foreach(source ${TEST_SOURCES})
   add_dependencies(${name} unthrottled)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Campaigns on a private one-node Slurm cluster (srun --mpi=pmix, the sbatch script, stop and
+# resume); skipped where Slurm or munge is not installed. Release builds only: under the
+# sanitizers the same runner code is checked through mpirun (campaign_mpi_test.cc).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME SlurmCluster.SrunAndSbatchCampaigns
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.py
+                   --binary $<TARGET_FILE:unthrottled>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(SlurmCluster.SrunAndSbatchCampaigns PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
