@@ -8,6 +8,10 @@ Every process of the cluster (daemons, clients, job steps and their tasks) carri
 SLURM_CONF=<its slurm.conf> in its environment; `Cluster.stop` cancels the jobs, stops the
 daemons and kills whatever still carries it, and `start_watchdog` does the same from outside
 the caller's process tree once the caller has ended, however it ended.
+
+  python3 tests/slurm_cluster.py    a cluster to try things by hand, until Ctrl-C: it prints
+                                    the SLURM_CONF to export (processes started with that
+                                    SLURM_CONF are stopped with the cluster)
 """
 import os
 import pwd
@@ -17,6 +21,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -78,6 +83,13 @@ def kill_cluster_processes(conf, seconds=10):
                 pass
         time.sleep(0.1)
     return [f"{pid} {command}" for pid, command in killed.items()]
+
+
+def stop_on_sigterm(*_):
+    """SIGTERM (ctest's timeout, a CI job cancelled) stops like Ctrl-C does: as
+    KeyboardInterrupt, which unittest passes on where it would record SystemExit as one test's
+    error."""
+    raise KeyboardInterrupt
 
 
 def start_watchdog(conf):
@@ -227,3 +239,25 @@ PartitionName=test Nodes={self.node_name} Default=YES MaxTime=INFINITE State=UP
     def logs(self):
         return "".join(f"--- {name} (last lines) ---\n{tail(self.path('log', name + '.log'))}"
                        for name in ("slurmctld", "slurmd"))
+
+
+def main():
+    root = tempfile.mkdtemp(prefix="unthrottled_slurm_")
+    cluster = Cluster(root)
+    start_watchdog(cluster.conf)
+    signal.signal(signal.SIGTERM, stop_on_sigterm)
+    try:
+        cluster.start()
+        print(f"one-node cluster up (node {cluster.node_name}, logs in {root}/log); in another shell:\n"
+              f"  export SLURM_CONF={cluster.conf}\nCtrl-C stops it.", flush=True)
+        while True:
+            time.sleep(3600)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        cluster.stop()
+        print("cluster stopped; its folder is kept:", root)
+
+
+if __name__ == "__main__":
+    main()

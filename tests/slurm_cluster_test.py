@@ -22,7 +22,7 @@ import tempfile
 import time
 import unittest
 
-from slurm_cluster import PROGRAMS, SOURCE, Cluster, find_program, start_watchdog, tail
+from slurm_cluster import PROGRAMS, SOURCE, Cluster, find_program, start_watchdog, stop_on_sigterm, tail
 
 SKIP = 77
 DISPERSED = os.path.join(SOURCE, "scenarios", "paper_landing_dispersed.yaml")
@@ -186,12 +186,6 @@ class SlurmCluster(unittest.TestCase):
         self.assertIn(" on 2 rank(s) x 1 thread(s)", log)
         self.assertSameFiles(out, self.plain, log)
         self.assertFalse(os.path.exists(os.path.join(out, "chunks")), log)
-
-
-def stop_on_sigterm(*_):
-    """SIGTERM (ctest's timeout, a CI job cancelled) ends the tests like Ctrl-C does: unittest
-    passes KeyboardInterrupt on, where it would record SystemExit as one test's error."""
-    raise KeyboardInterrupt
 
 
 def main():
