@@ -15,6 +15,7 @@ the caller's process tree once the caller has ended, however it ended.
 """
 import os
 import pwd
+import random
 import re
 import shutil
 import signal
@@ -121,6 +122,9 @@ class Cluster:
         self.env = {k: v for k, v in os.environ.items()
                     if not re.match(r"(SLURM|SBATCH|SRUN|SALLOC|PMIX|PMI|OMPI)_", k)}
         self.env["SLURM_CONF"] = self.conf
+        # Open MPI names a job's session folder and shared memory after its PMIx namespace,
+        # slurm.pmix.JOB.STEP: two clusters at once need their own job ids and folders.
+        self.env["TMPDIR"] = self.path("tmp")
 
     def path(self, *parts):
         return os.path.join(self.root, *parts)
@@ -150,6 +154,7 @@ class Cluster:
         p = self.path
         with open(self.conf, "w") as f:
             f.write(f"""ClusterName=unthrottled-test
+FirstJobId={random.randrange(10**6, 6 * 10**7)}
 SlurmctldHost={self.node_name}(127.0.0.1)
 SlurmctldPort={free_port()}
 SlurmdPort={free_port()}
