@@ -16,8 +16,9 @@ foreach(source ${TEST_SOURCES})
 endforeach()
 
 # Campaigns on a private one-node Slurm cluster (srun --mpi=pmix, the sbatch script, stop and
-# resume); skipped where Slurm or munge is not installed. Release builds only: under the
-# sanitizers the same runner code is checked through mpirun (campaign_mpi_test.cc).
+# resume); skipped where Slurm or munge is not installed. Release builds only: it passes with
+# a sanitizer build too (tests/lsan_openmpi.supp in LSAN_OPTIONS) but takes six times the CPU,
+# and there the same runner code is checked through mpirun (campaign_mpi_test.cc).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME SlurmCluster.SrunAndSbatchCampaigns
