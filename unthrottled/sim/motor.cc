@@ -16,15 +16,12 @@ struct Piece {
 };
 
 std::vector<Piece> pieces(const ThrustCurve& curve) {
-  const std::vector<ThrustPoint> knots = curve_knots(curve);
+  const CurveTable table(curve);
+  const auto& t = table.knot_time();
   std::vector<Piece> out;
-  double impulse = 0.0;
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    const double h = knots[i + 1].time - knots[i].time;
-    out.push_back({knots[i].time, knots[i + 1].time, h, knots[i].thrust,
-                   (knots[i + 1].thrust - knots[i].thrust) / h, impulse});
-    impulse += 0.5 * (knots[i].thrust + knots[i + 1].thrust) * h;
-  }
+  for (std::size_t i = 0; i + 1 < t.size(); ++i)
+    out.push_back({t[i], t[i + 1], t[i + 1] - t[i], table.knot_thrust()[i],
+                   table.slope(static_cast<int>(i)), table.knot_impulse()[i]});
   return out;
 }
 
@@ -93,47 +90,46 @@ std::vector<ThrustPoint> curve_knots(const ThrustCurve& curve) {
   return knots;
 }
 
-double thrust_at(const ThrustCurve& curve, double t) {
-  const std::vector<ThrustPoint>& p = curve.points;
-  if (p.empty() || t < 0.0 || t > p.back().time) return 0.0;
-  // First point with time > t; everything before it is at or before t.
-  const auto next = std::upper_bound(p.begin(), p.end(), t,
-                                     [](double x, const ThrustPoint& q) { return x < q.time; });
-  if (next == p.end()) return p.back().thrust;  // t == last time
-  const ThrustPoint prev = next == p.begin() ? ThrustPoint{0.0, 0.0} : *(next - 1);
-  const double w = (t - prev.time) / (next->time - prev.time);
-  return prev.thrust + w * (next->thrust - prev.thrust);
-}
-
-double total_impulse(const ThrustCurve& curve) {
-  const std::vector<ThrustPoint> knots = curve_knots(curve);
-  double impulse = 0.0;
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i)
-    impulse += 0.5 * (knots[i].thrust + knots[i + 1].thrust) * (knots[i + 1].time - knots[i].time);
-  return impulse;
-}
-
-double impulse_at(const ThrustCurve& curve, double t) {
-  // No allocation: the dynamics call this (through mass_at) at every integrator stage.
-  const std::vector<ThrustPoint>& p = curve.points;
-  if (t <= 0.0 || p.empty()) return 0.0;
-  double impulse = 0.0;
-  ThrustPoint prev{0.0, 0.0};  // the implicit start; replaced by an explicit (0, T0)
-  for (const ThrustPoint& next : p) {
-    if (next.time == 0.0) {
-      prev = next;
-      continue;
+CurveTable::CurveTable(const ThrustCurve& curve) {
+  knot_time_.clear();
+  knot_thrust_.clear();
+  knot_impulse_.clear();
+  for (const ThrustPoint& p : curve_knots(curve)) {
+    if (knot_time_.empty()) {
+      knot_impulse_.push_back(0.0);
+    } else {
+      const double dt = p.time - knot_time_.back();
+      knot_impulse_.push_back(knot_impulse_.back() + 0.5 * dt * (p.thrust + knot_thrust_.back()));
     }
-    if (t < next.time) {
-      const double tau = t - prev.time;
-      const double slope = (next.thrust - prev.thrust) / (next.time - prev.time);
-      return impulse + prev.thrust * tau + 0.5 * slope * tau * tau;
-    }
-    impulse += 0.5 * (prev.thrust + next.thrust) * (next.time - prev.time);
-    prev = next;
+    knot_time_.push_back(p.time);
+    knot_thrust_.push_back(p.thrust);
   }
-  return impulse;
 }
+
+int CurveTable::piece(double tau) const {
+  const auto it = std::upper_bound(knot_time_.begin(), knot_time_.end(), tau);
+  return static_cast<int>(it - knot_time_.begin()) - 1;
+}
+
+double CurveTable::thrust(double tau) const {
+  if (tau < 0.0 || tau >= burn_time()) return 0.0;
+  const int k = piece(tau);
+  return knot_thrust_[k] + slope(k) * (tau - knot_time_[k]);
+}
+
+double CurveTable::impulse(double tau) const {
+  if (tau <= 0.0) return 0.0;
+  if (tau >= burn_time()) return total_impulse();
+  const int k = piece(tau);
+  const double s = tau - knot_time_[k];
+  return knot_impulse_[k] + s * (knot_thrust_[k] + 0.5 * slope(k) * s);
+}
+
+double thrust_at(const ThrustCurve& curve, double t) { return CurveTable(curve).thrust(t); }
+
+double total_impulse(const ThrustCurve& curve) { return CurveTable(curve).total_impulse(); }
+
+double impulse_at(const ThrustCurve& curve, double t) { return CurveTable(curve).impulse(t); }
 
 double burn_time(const ThrustCurve& curve) {
   return curve.points.empty() ? 0.0 : curve.points.back().time;

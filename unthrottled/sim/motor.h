@@ -1,8 +1,8 @@
-// Solid rocket motors: a published thrust curve T(t) and the mass it burns (issue 7).
+// Solid rocket motors: a published thrust curve T(t) and the mass it burns.
 // The curve is piecewise linear through its points; the propellant burns in proportion to
 // the impulse delivered, m(t) = m_loaded - m_prop I(t) / I_total. All SI: s, N, N s, kg, m.
 // Time t is measured from ignition. Reading `.eng` files is the app's job
-// (app/motor_file.h); everything here works on a ThrustCurve value.
+// (unthrottled/scenario/motor_file.h); everything here works on a ThrustCurve value.
 #pragma once
 
 #include <string>
@@ -38,11 +38,43 @@ std::string curve_problem(const ThrustCurve& curve);
 /// point is later than t = 0.
 std::vector<ThrustPoint> curve_knots(const ThrustCurve& curve);
 
-/// T(t), N: linear interpolation between knots; 0 before t = 0 and after the last point.
+/// The one evaluator of a curve: its knots (curve_knots) with the impulse delivered at each,
+/// so T(tau) is a binary search and a lerp, and I(tau), piecewise quadratic, is exact.
+class CurveTable {
+ public:
+  CurveTable() = default;  ///< no thrust at all
+  /// Any curve; for one that breaks the contract the values are meaningless, not undefined.
+  explicit CurveTable(const ThrustCurve& curve);
+
+  double burn_time() const { return knot_time_.back(); }  ///< s, the last knot
+  double total_impulse() const { return knot_impulse_.back(); }  ///< N s
+  /// Index k with knot k <= tau < knot k + 1 (tau inside [0, burn_time)).
+  int piece(double tau) const;
+  /// dT/dtau on piece k, N/s.
+  double slope(int k) const {
+    return (knot_thrust_[k + 1] - knot_thrust_[k]) / (knot_time_[k + 1] - knot_time_[k]);
+  }
+  /// T(tau), N: 0 before 0 and from burn_time on (the last knot's thrust is 0).
+  double thrust(double tau) const;
+  /// I(tau) = integral_0^tau T, N s: 0 for tau <= 0, total_impulse() from burn_time on.
+  double impulse(double tau) const;
+
+  const std::vector<double>& knot_time() const { return knot_time_; }
+  const std::vector<double>& knot_thrust() const { return knot_thrust_; }
+  const std::vector<double>& knot_impulse() const { return knot_impulse_; }
+
+ private:
+  std::vector<double> knot_time_{0.0};     ///< s since ignition
+  std::vector<double> knot_thrust_{0.0};   ///< N
+  std::vector<double> knot_impulse_{0.0};  ///< N s delivered at each knot
+};
+
+/// T(t), N (CurveTable::thrust): linear interpolation between knots; 0 before t = 0 and after the last point.
 /// A file's explicit first point (0, T0 > 0) is a step at ignition: T(0) = T0.
 double thrust_at(const ThrustCurve& curve, double t);
 
 /// I_total = integral of T dt, N s: exact for the piecewise-linear curve (trapezoids).
+/// These free functions tabulate the curve per call (CurveTable): for analysis, not loops.
 double total_impulse(const ThrustCurve& curve);
 
 /// I(t) = integral_0^t T dt, N s: exact, 0 for t <= 0 and I_total after burnout.

@@ -1,7 +1,7 @@
 // A solid motor installed in the vehicle: thrust T(t), mass m(t) and pitch inertia J(t) as
-// functions of flight time, for the dynamics, the law, LQR/TVLQR and the planner (issue 7).
-// Wraps a ThrustCurve (sim/motor.h) with its knots and cumulative impulse tabulated, so one
-// evaluation is a binary search and a few flops.
+// functions of flight time, for the dynamics, the law, LQR/TVLQR and the planner.
+// Wraps a ThrustCurve (sim/motor.h) and its CurveTable, so one evaluation is a binary search
+// and a few flops.
 #pragma once
 
 #include <vector>
@@ -30,10 +30,10 @@ class Motor {
 
   const ThrustCurve& curve() const { return curve_; }
   double ignition_time() const { return ignition_time_; }  ///< s, flight time of ignition
-  double burn_time() const { return knot_time_.back(); }   ///< s, from ignition
+  double burn_time() const { return table_.burn_time(); }  ///< s, from ignition
   double burnout_time() const { return ignition_time_ + burn_time(); }  ///< s, flight time
   bool scale_inertia() const { return scale_inertia_; }
-  double total_impulse() const { return knot_impulse_.back(); }
+  double total_impulse() const { return table_.total_impulse(); }
 
   /// T at flight time t, N: 0 before ignition and after burnout.
   double thrust(double t) const;
@@ -48,14 +48,10 @@ class Motor {
   Motor with_ignition_time(double ignition_time) const;
 
  private:
-  int piece(double tau) const;  ///< index k with knot_time_[k] <= tau < knot_time_[k+1]
-
   ThrustCurve curve_;
+  CurveTable table_;
   double ignition_time_ = 0.0;
   bool scale_inertia_ = true;
-  std::vector<double> knot_time_{0.0};     ///< s since ignition, curve_knots()
-  std::vector<double> knot_thrust_{0.0};   ///< N
-  std::vector<double> knot_impulse_{0.0};  ///< N s delivered at each knot
 };
 
 }  // namespace unthrottled
