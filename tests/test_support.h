@@ -1,14 +1,21 @@
-// Shared test helpers: a central-difference derivative checker, reading a file whole, and a
-// way to run the program and capture its exit code and output.
+// Shared test helpers: a central-difference derivative checker, reading a file whole, a
+// private temporary folder per test, and a way to run the program and capture its exit code
+// and output.
 #pragma once
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <Eigen/Core>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace unthrottled::testing {
@@ -41,6 +48,37 @@ inline std::string read_file(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
+
+/// A new, empty folder under the system temporary directory, made by mkdtemp (so unique
+/// among every process on the machine: concurrent test runs of several build trees never
+/// share one), named after the running test; removed with its content when destroyed.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag = "") {
+    std::string name = "unthrottled_";
+    if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
+      name += std::string(info->test_suite_name()) + "_" + info->name() + "_";
+    if (!tag.empty()) name += tag + "_";
+    for (char& c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+    std::string pattern = (std::filesystem::temp_directory_path() / (name + "XXXXXX")).string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  std::string str() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
 
 struct CommandResult {
   int exit_code = -1;
