@@ -1,6 +1,6 @@
-// `montecarlo`: N dispersed closed-loop landings of a scenario (issue 6). The truth vehicle,
+// `montecarlo`: N dispersed closed-loop landings of a scenario. The truth vehicle,
 // actuator, disturbances, sensor noise and delay are drawn from the scenario's
-// `dispersions:` section (app/scenario_dispersions.h); the law keeps the nominal vehicle.
+// `dispersions:` section (unthrottled/scenario/scenario_dispersions.h); the law keeps the nominal vehicle.
 // With a planner section the landing is planned once and every run flies that reference.
 // Writes DIR/runs.csv (draws and outcome per run) and DIR/summary.json; the bytes depend
 // only on the scenario, N and the seed, not on --threads or the number of MPI ranks (runs

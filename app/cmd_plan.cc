@@ -1,7 +1,7 @@
 // `plan`: a direct-collocation landing trajectory on the averaged dynamics, solved with
-// Ipopt (issue 4). Writes DIR/reference.csv (the transcription's own interpolant, sampled
+// Ipopt. Writes DIR/reference.csv (the transcription's own interpolant, sampled
 // finely, for the tracker) and DIR/plan.json; a failed solve exits 3 and writes nothing.
-// With a solid motor the plan includes the ignition time (issue 7).
+// With a solid motor the plan includes the ignition time.
 #include <cstdio>
 #include <iostream>
 #include <memory>

@@ -1,4 +1,4 @@
-// `tune`: choose the oscillation frequency nu (issue 6) by a coarse sweep and NLopt BOBYQA
+// `tune`: choose the oscillation frequency nu by a coarse sweep and NLopt BOBYQA
 // (campaign/tuner.h), within [nu_min, nu_max] where nu_max is set by the actuator bandwidth
 // (half its natural frequency, in Hz) when the scenario has one.
 //   --objective floquet: the largest Floquet multiplier |mu| of the hover orbit (actuator

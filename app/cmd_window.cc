@@ -1,4 +1,4 @@
-// `window`: the landing window of a solid-motor scenario (issue 7). Plans the landing
+// `window`: the landing window of a solid-motor scenario. Plans the landing
 // twice, for the oscillatory law and for a plain TVC law that cannot modulate thrust (its
 // plan holds dT = 0), flies both plans in the full model over the scenario's grid of
 // ignition-time and thrust-scale errors, and reports where each lands. The cells of both

@@ -1,5 +1,5 @@
-// Monte Carlo campaign speed (issue 6): 10,000 dispersed paper landings on 2 threads
-// (target < 10 s), and one dispersed landing on one thread. Issue 8: the cost per item of
+// Monte Carlo campaign speed: 10,000 dispersed paper landings on 2 threads
+// (target < 10 s), and one dispersed landing on one thread; the cost per item of
 // parallel::run_items itself (items that only make a runs.csv-sized record), in one process
 // or under `mpirun -n K build/bench/bench_campaign --benchmark_filter=Runner` (every rank
 // runs the same fixed iterations; rank 0's figure counts).

@@ -1,4 +1,4 @@
-// Speed of the Floquet analysis (issue 3): the monodromy matrix by variational equations
+// Speed of the Floquet analysis: the monodromy matrix by variational equations
 // at 3 Hz (target <= 2 ms) and the 0.3:5:0.01 Hz sweep, 471 frequencies including finding
 // each orbit, on 2 threads (target <= 20 s).
 #include <benchmark/benchmark.h>

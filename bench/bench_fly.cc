@@ -47,7 +47,7 @@ void BM_SimulatePaperLanding(benchmark::State& st) {
 }
 BENCHMARK(BM_SimulatePaperLanding)->Unit(benchmark::kMillisecond);
 
-// The solid-motor jobs (issue 7): `fly` of solid_landing (ignition plan, TVLQR along T(t),
+// The solid-motor jobs: `fly` of solid_landing (ignition plan, TVLQR along T(t),
 // m(t), full-model flight) and `window` (two plans, 2 x 1681 full-model flights).
 void BM_FlySolidLanding(benchmark::State& st) {
   const std::string out = (std::filesystem::temp_directory_path() / "unthrottled_bench_solid").string();

@@ -1,10 +1,10 @@
-// Planner speed (issue 4): paper landing, Hermite-Simpson, N = 60 from the LQR-flight guess
+// Planner speed: paper landing, Hermite-Simpson, N = 60 from the LQR-flight guess
 // (cold) and from the previous solution with its multipliers (warm), and N = 200 cold.
 // Counters: Ipopt iterations, ms per iteration, and where the time goes: our callbacks
 // (function, Jacobian, Hessian evaluations), the KKT solves and the rest of Ipopt; with the
 // default KKT solver (ldl, planner/kkt) also factorizations, zero pivots (each one costs
 // Ipopt a regularized refactorization), factor and back-solve ms. *Mumps: the same with MUMPS.
-// Issue targets on this machine: median <= 30 ms cold, <= 10 ms warm, <= 150 ms at N = 200.
+// Targets on this machine: median <= 30 ms cold, <= 10 ms warm, <= 150 ms at N = 200.
 #include <benchmark/benchmark.h>
 
 #include <stdexcept>

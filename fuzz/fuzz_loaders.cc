@@ -1,5 +1,5 @@
-// libFuzzer target for the two user-file loaders (issue 6): the scenario loader
-// (app/scenario.h) and the reference.csv loader (app/reference_file.h). The first input byte
+// libFuzzer target for the two user-file loaders: the scenario loader
+// (unthrottled/scenario/scenario.h) and the reference.csv loader (app/reference_file.h). The first input byte
 // picks the loader; the rest is the file. Bad input must end as a CliError (the loaders'
 // documented channel) or std::exception from a library -- never a crash, a hang or a
 // sanitizer report. Built by scripts/fuzz.sh.

@@ -2,7 +2,7 @@
 # The main job on the default scenario: build, plan the paper landing, fly the plan with the
 # full, averaged and actuator models, compare planned with flown, and draw the plots into
 # out/. Also reproduces the paper's own regulation run (Fig. 6 and 7) and, with the default
-# scenario, the solid-motor landing and its landing window (issue 7).
+# scenario, the solid-motor landing and its landing window.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh unthrottled

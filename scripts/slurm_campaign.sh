@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A Monte Carlo campaign on a Slurm cluster (issue 8): one MPI rank per task, threads per
+# A Monte Carlo campaign on a Slurm cluster: one MPI rank per task, threads per
 # rank from --cpus-per-task. Submit from the repository folder after building:
 #   sbatch scripts/slurm_campaign.sh [SCENARIO] [RUNS] [SEED]
 # Slurm sends SIGTERM 120 s before the time limit (--signal); every rank finishes the chunk

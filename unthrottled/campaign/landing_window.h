@@ -1,4 +1,4 @@
-// The landing window of a solid-motor landing (issue 7): the planned reference flown with
+// The landing window of a solid-motor landing: the planned reference flown with
 // the full model over a grid of ignition-time errors and thrust-scale errors, judged by the
 // touchdown criteria, for the oscillatory law and for a plain TVC law that cannot modulate
 // thrust. The law follows the plan in time and assumes the nominal motor lit on schedule;

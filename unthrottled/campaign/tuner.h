@@ -1,4 +1,4 @@
-// One-dimensional derivative-free tuning of the oscillation frequency nu (issue 6): a coarse
+// One-dimensional derivative-free tuning of the oscillation frequency nu: a coarse
 // sweep over [nu_min, nu_max] (the landscape is not convex: actuator resonances, orbits
 // that vanish at low nu), then NLopt BOBYQA started from the best few sweep points, each
 // bounded to the sweep cells around it. The objective is a black box (a Floquet multiplier,

@@ -1,4 +1,4 @@
-// Integral action for the oscillatory-TVC law against the static hover offset (issue 6):
+// Integral action for the oscillatory-TVC law against the static hover offset:
 // integrator states xi = integral of (p_sp - p) for px and pz, gains from LQR on the
 // hover linearization of the averaged model augmented with them (8 states),
 //   s = [x - x_sp, xi],  s' = [A0 0; -C 0] s + [B0; 0] (u - u_eq),  C = rows px, pz,

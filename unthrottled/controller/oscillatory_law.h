@@ -16,7 +16,7 @@
 namespace unthrottled {
 
 /// Parameters of the law. `vehicle` is the law's nominal model (thrust, limits); with a
-/// `motor` the nominal thrust is the motor's T(t) instead of vehicle.thrust (issue 7).
+/// `motor` the nominal thrust is the motor's T(t) instead of vehicle.thrust.
 struct OscillatoryLaw {
   Vehicle vehicle;
   GainMatrix gains = GainMatrix::Zero();  ///< row input::kDeltaBar: K_delta, row kThrustIncrement: K_dT

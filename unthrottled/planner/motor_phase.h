@@ -1,4 +1,4 @@
-// The solid-motor phase structure of the landing problem (issue 7): the ballistic coast
+// The solid-motor phase structure of the landing problem: the ballistic coast
 // from the initial state to ignition, the motor's T, m, J with their derivatives in the time
 // since ignition (for the transcription's exact Jacobian and Hessian), and the ignition guess.
 #pragma once

@@ -1,7 +1,7 @@
 // The landing optimal-control problem on the averaged dynamics (eq. 35) and its result:
 // options as plain structs with their defaults beside the fields, results as data.
 // SI units and radians throughout (the scenario file's degrees are converted on reading).
-// With a solid motor (issue 7) the flight is a ballistic coast from the initial state, then
+// With a solid motor the flight is a ballistic coast from the initial state, then
 // the powered descent with T(t - t_ign); the ignition time t_ign is a decision variable.
 #pragma once
 

@@ -52,7 +52,7 @@ ControllerSettings read_controller(YamlReader reader) {
       c.r_diag[i] = r[i];
     }
   }
-  if (auto integral = reader.optional_section("integral")) {  // integral action (issue 6)
+  if (auto integral = reader.optional_section("integral")) {  // integral action on px, pz
     const bool enabled = integral->boolean("enabled", true);
     const auto w = integral->numbers("weights", kIntegralDim);
     for (double v : w)

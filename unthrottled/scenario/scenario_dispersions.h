@@ -1,4 +1,4 @@
-// The `dispersions:` section of a scenario (issue 6): the spreads of `unthrottled
+// The `dispersions:` section of a scenario: the spreads of `unthrottled
 // montecarlo` and its touchdown criteria, read into Dispersions (campaign/dispersions.h).
 // Angles are degrees in the file. Every key is optional (defaults in Dispersions):
 //   model: full | actuator (default: actuator when the scenario has one, else full)

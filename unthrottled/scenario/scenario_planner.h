@@ -1,4 +1,4 @@
-// The `planner:` section of a scenario (issue 4): reading and validating it into
+// The `planner:` section of a scenario: reading and validating it into
 // PlannerSettings, and the PlanProblem of a scenario. Angles are degrees in the file.
 //
 // Keys (all optional; defaults in planner/plan_problem.h):
@@ -14,7 +14,7 @@
 //   delta_bar_rate_max_deg_s, thrust_increment_rate_max_n_s
 //   initial_guess: lqr | straight_line | file        initial_guess_file (a reference.csv)
 //   max_iterations, tolerance, hessian: exact | limited_memory, samples_per_segment
-// With a `motor:` section (issue 7) the plan coasts from the initial state to an ignition
+// With a `motor:` section the plan coasts from the initial state to an ignition
 // time it chooses, then flies the powered descent; tf_min_s/tf_max_s bound the powered
 // duration, and (motor only):
 //   ignition_time_min_s, ignition_time_max_s (flight time; default 0 and the coast's

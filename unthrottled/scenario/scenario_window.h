@@ -1,4 +1,4 @@
-// The `window:` section of a scenario (issue 7): the grid of ignition-time and thrust-scale
+// The `window:` section of a scenario: the grid of ignition-time and thrust-scale
 // errors `unthrottled window` flies, and the touchdown criteria a cell is judged by.
 //   ignition_error_s: [min, max]   s, truth ignition minus planned (min < max)
 //   ignition_points: n             >= 2

@@ -1,8 +1,8 @@
-// Solid rocket motors: a published thrust curve T(t) and the mass it burns (issue 7).
+// Solid rocket motors: a published thrust curve T(t) and the mass it burns.
 // The curve is piecewise linear through its points; the propellant burns in proportion to
 // the impulse delivered, m(t) = m_loaded - m_prop I(t) / I_total. All SI: s, N, N s, kg, m.
 // Time t is measured from ignition. Reading `.eng` files is the app's job
-// (app/motor_file.h); everything here works on a ThrustCurve value.
+// (unthrottled/scenario/motor_file.h); everything here works on a ThrustCurve value.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // A solid motor installed in the vehicle: thrust T(t), mass m(t) and pitch inertia J(t) as
-// functions of flight time, for the dynamics, the law, LQR/TVLQR and the planner (issue 7).
+// functions of flight time, for the dynamics, the law, LQR/TVLQR and the planner.
 // Wraps a ThrustCurve (sim/motor.h) with its knots and cumulative impulse tabulated, so one
 // evaluation is a binary search and a few flops.
 #pragma once
