@@ -103,7 +103,7 @@ TEST(Controllability, NumericalRankScalesColumns) {
   EXPECT_EQ(numerical_rank(Eigen::MatrixXd::Zero(3, 3)), 0);
 }
 
-TEST(ControllabilityCommand, JsonHasTheIssueKeys) {
+TEST(ControllabilityCommand, JsonGivesTheRanksAndTheThrustToWeightInterval) {
   const auto r = testing::run_unthrottled("controllability scenarios/paper_landing.yaml --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);

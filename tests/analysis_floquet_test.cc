@@ -286,7 +286,7 @@ TEST(ActuatorHover, EightStateMonodromyWorks) {
 
 // --- the command ------------------------------------------------------------------------
 
-TEST(FloquetCommand, JsonHasTheIssueKeys) {
+TEST(FloquetCommand, JsonHasTheDocumentedKeysAndAStableOrbit) {
   const auto r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
@@ -350,8 +350,8 @@ TEST(FloquetCommand, BadInputIsOneLineAndExitTwo) {
 }
 
 TEST(FloquetCommand, SweepWritesCsvAndPrintsLowestFrequency) {
-  const std::string out = (std::filesystem::temp_directory_path() / "analysis_floquet_sweep.csv").string();
-  std::filesystem::remove(out);
+  const testing::TempDir dir;
+  const std::string out = (dir / "sweep.csv").string();
   const auto r = testing::run_unthrottled("floquet scenarios/paper_landing.yaml --sweep 0.35:0.40:0.01 --out '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("lowest nu with a periodic orbit: 0.37 Hz"), std::string::npos) << r.output;
@@ -363,7 +363,6 @@ TEST(FloquetCommand, SweepWritesCsvAndPrintsLowestFrequency) {
   int rows = 0;
   for (std::string line; std::getline(in, line);) ++rows;
   EXPECT_EQ(rows, 6);
-  std::filesystem::remove(out);
 }
 
 }  // namespace

@@ -38,14 +38,6 @@ const std::vector<std::string> kBase = {
 
 class MotorScenario : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("unthrottled_motor_scenario_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // kBase with line `line` (1-based) replaced by `text` ("" deletes; 0 appends).
   std::string write(int line, const std::string& text) {
@@ -68,7 +60,7 @@ class MotorScenario : public ::testing::Test {
     EXPECT_FALSE(fs::exists(out_dir));
   }
 
-  fs::path dir_;
+  const testing::TempDir dir_;  // this test's own folder
 };
 
 TEST_F(MotorScenario, ShippedSolidLandingLoadsAndFlies) {

@@ -1,7 +1,6 @@
 // The RASP .eng loader on the three real files of data/motors and on a table of
 // malformed variants, and the `motor` command's output.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,29 +18,15 @@ namespace {
 
 using unthrottled::testing::run_unthrottled;
 
-std::string shared_motor(const std::string& file) {
+std::string data_motor(const std::string& file) {
   return std::string(UNTHROTTLED_SOURCE_DIR) + "/data/motors/" + file;
 }
 
+// This process's folder for written motor files (removed at exit).
 std::string temp_dir() {
-  static const std::string dir = [] {
-    const auto d = std::filesystem::temp_directory_path() /
-                   ("unthrottled_motor_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d.string();
-  }();
-  return dir;
+  static const testing::TempDir dir("motor_files");
+  return dir.str();
 }
-
-// Removes this process's temporary folder after the last test.
-struct RemoveTempDir : ::testing::Environment {
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(temp_dir(), ec);
-  }
-};
-::testing::Environment* const kRemoveTempDir =
-    ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = temp_dir() + "/" + name;
@@ -49,14 +34,14 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-// Stated values: the README of the shared folder (G25 ~117 N s over 5.3 s, G35 ~124 N s
-// over 4.0 s) and the F27 file's ThrustCurveTool metadata (@TI 49.5446 N s, @Tb 2.049 s,
-// @ThAvg 24.1799 N, @ThMax 36.2491 N). All are compared within 1 % as the issue asks: the
+// Stated values: the manufacturers' figures in data/motors/README.md (G25 ~117 N s over
+// 5.3 s, G35 ~124 N s over 4.0 s) and the F27 file's ThrustCurveTool metadata (@TI 49.5446
+// N s, @Tb 2.049 s, @ThAvg 24.1799 N, @ThMax 36.2491 N). All are compared within 1 %: the
 // README values are rounded to 3 digits, and the F27 metadata describe the 1001-point
 // measurement of which the file is a 32-point, smoothed (@Sm 5) reduction, so its peak is
 // 0.8 % lower than @ThMax.
-TEST(MotorFile, SharedFilesLoadWithStatedImpulseAndBurnTime) {
-  const ThrustCurve g25 = load_motor(shared_motor("AeroTech_G25.eng"));
+TEST(MotorFile, ShippedFilesLoadWithStatedImpulseAndBurnTime) {
+  const ThrustCurve g25 = load_motor(data_motor("AeroTech_G25.eng"));
   EXPECT_EQ(g25.name, "G25");
   EXPECT_EQ(g25.manufacturer, "AeroTech");
   EXPECT_DOUBLE_EQ(g25.diameter, 0.029);
@@ -69,7 +54,7 @@ TEST(MotorFile, SharedFilesLoadWithStatedImpulseAndBurnTime) {
   EXPECT_NEAR(burn_time(g25), 5.3, 0.01 * 5.3);
   EXPECT_EQ(impulse_class(total_impulse(g25)), 'G');
 
-  const ThrustCurve g35 = load_motor(shared_motor("Ellis_G35.eng"));
+  const ThrustCurve g35 = load_motor(data_motor("Ellis_G35.eng"));
   EXPECT_EQ(g35.name, "G35EM");
   EXPECT_EQ(g35.manufacturer, "Ellis_Mountain");
   EXPECT_EQ(g35.delays, (std::vector<double>{6, 10}));
@@ -79,7 +64,7 @@ TEST(MotorFile, SharedFilesLoadWithStatedImpulseAndBurnTime) {
   EXPECT_NEAR(peak_thrust(g35).thrust, 57.55, 1e-12);
   EXPECT_EQ(impulse_class(total_impulse(g35)), 'G');
 
-  const ThrustCurve f27 = load_motor(shared_motor("AeroTech_F27.eng"));
+  const ThrustCurve f27 = load_motor(data_motor("AeroTech_F27.eng"));
   EXPECT_EQ(f27.name, "F27");
   EXPECT_EQ(f27.delays, (std::vector<double>{4, 8}));  // written "4,8"
   EXPECT_EQ(f27.points.size(), 32u);
@@ -97,7 +82,7 @@ TEST(MotorFile, SharedFilesLoadWithStatedImpulseAndBurnTime) {
 
 TEST(MotorFile, MassAtBurnoutIsLoadedMinusPropellant) {
   for (const char* file : {"AeroTech_G25.eng", "Ellis_G35.eng", "AeroTech_F27.eng"}) {
-    const ThrustCurve c = load_motor(shared_motor(file));
+    const ThrustCurve c = load_motor(data_motor(file));
     EXPECT_NEAR(mass_at(c, c.loaded_mass, burn_time(c)), c.loaded_mass - c.propellant_mass, 1e-9)
         << file;
     EXPECT_NEAR(mass_at(c, 3.0, burn_time(c)), 3.0 - c.propellant_mass, 1e-9) << file;
@@ -111,7 +96,7 @@ TEST(MotorFile, HoverIntervalsOfRealCurvesAgreeWithDenseSampling) {
   // so the G25 plateau sits in the band.
   const double r = max_thrust_to_weight(30.0 * std::numbers::pi / 180.0, ThrustFactorModel::kPaper);
   for (const char* file : {"AeroTech_G25.eng", "Ellis_G35.eng", "AeroTech_F27.eng"}) {
-    const ThrustCurve c = load_motor(shared_motor(file));
+    const ThrustCurve c = load_motor(data_motor(file));
     for (double mass : {3.0, 3.72}) {
       const auto hover = thrust_to_weight_intervals(c, mass, 9.81, 1.0, r);
       const int n = static_cast<int>(burn_time(c) / 1e-5);
@@ -134,14 +119,6 @@ TEST(MotorFile, HoverIntervalsOfRealCurvesAgreeWithDenseSampling) {
                   1e-12);  // at the peak knot: the mass falls < 2 % over these burns
     }
   }
-}
-
-TEST(MotorFile, ShippedMotorIsTheSharedG25) {
-  const ThrustCurve shipped =
-      load_motor(std::string(UNTHROTTLED_SOURCE_DIR) + "/data/motors/AeroTech_G25.eng");
-  const ThrustCurve shared = load_motor(shared_motor("AeroTech_G25.eng"));
-  EXPECT_EQ(shipped.points.size(), shared.points.size());
-  EXPECT_EQ(total_impulse(shipped), total_impulse(shared));
 }
 
 TEST(MotorFile, LenientWhereRealFilesAre) {
@@ -240,7 +217,7 @@ TEST(MotorFile, MalformedVariantsAreRejectedWithTheirLine) {
 }
 
 TEST(MotorCommand, JsonKeysAndValues) {
-  const std::string file = shared_motor("AeroTech_G25.eng");
+  const std::string file = data_motor("AeroTech_G25.eng");
   const auto r = run_unthrottled("motor '" + file + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
@@ -258,7 +235,7 @@ TEST(MotorCommand, JsonKeysAndValues) {
 }
 
 TEST(MotorCommand, ScenarioGivesThrustToWeightAndHoverIntervals) {
-  const std::string file = shared_motor("AeroTech_G25.eng");
+  const std::string file = data_motor("AeroTech_G25.eng");
   const auto r = run_unthrottled("motor '" + file + "' --scenario scenarios/paper_landing.yaml --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
@@ -294,7 +271,7 @@ TEST(MotorCommand, TextOutput) {
 }
 
 TEST(MotorCommand, UnknownNameAndMissingFileExit2) {
-  auto r = run_unthrottled("motor '" + shared_motor("AeroTech_G25.eng") + "' --name G80");
+  auto r = run_unthrottled("motor '" + data_motor("AeroTech_G25.eng") + "' --name G80");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no motor named 'G80'"), std::string::npos) << r.output;
   r = run_unthrottled("motor /nonexistent/x.eng");

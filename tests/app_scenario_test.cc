@@ -37,13 +37,6 @@ const std::vector<std::string> kBase = {
 
 class ScenarioValidation : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("unthrottled_scenario_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Writes kBase with line `line` (1-based) replaced by `text` ("" deletes; line 0 appends).
   std::string write(int line, const std::string& text) {
@@ -69,7 +62,7 @@ class ScenarioValidation : public ::testing::Test {
     EXPECT_FALSE(fs::exists(out)) << "output was written despite the error";
   }
 
-  fs::path dir_;
+  const testing::TempDir dir_;  // this test's own folder
 };
 
 TEST_F(ScenarioValidation, TheBaseScenarioIsValid) {
@@ -174,24 +167,17 @@ TEST_F(ScenarioValidation, UnknownModelFlag) {
 }
 
 TEST(Simulate, SameScenarioGivesTheSameBytes) {
-  const fs::path dir = fs::temp_directory_path() / "unthrottled_determinism";
-  fs::remove_all(dir);
+  const testing::TempDir temp;
+  const fs::path& dir = temp.path();
   for (const char* run : {"a", "b"}) {
     const auto r = run_unthrottled("simulate scenarios/paper_landing.yaml --model full --out '" +
                                    (dir / run).string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   for (const char* file : {"trajectory.csv", "summary.json"})
-    EXPECT_EQ(slurp(dir / "a" / file), slurp(dir / "b" / file)) << file;
-  const std::string csv = slurp(dir / "a" / "trajectory.csv");
+    EXPECT_EQ(testing::read_file(dir / "a" / file), testing::read_file(dir / "b" / file)) << file;
+  const std::string csv = testing::read_file(dir / "a" / "trajectory.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,px,pz,vx,vz,theta,q,delta,delta_bar,dT,A");
-  fs::remove_all(dir);
 }
 
 TEST(Lqr, JsonHasTheDocumentedKeys) {

@@ -1,4 +1,4 @@
-// The solid-motor landing end to end (issue 7): the planned ignition and landing of
+// The solid-motor landing end to end: the planned ignition and landing of
 // scenarios/solid_landing.yaml flown in the full model with the nominal motor, and the
 // landing window of the oscillatory law against plain TVC.
 #include <gtest/gtest.h>
@@ -21,14 +21,6 @@ using testing::run_unthrottled;
 
 class SolidLanding : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("unthrottled_solid_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // solid_landing.yaml with its motor file made absolute and a 21 x 21 window grid over the
   // same ranges (a quarter of the cells, to keep the test short).
@@ -45,7 +37,7 @@ class SolidLanding : public ::testing::Test {
   }
 
 
-  fs::path dir_;
+  const testing::TempDir dir_;  // this test's own folder
 };
 
 // The issue's bound: the flown touchdown within 10 cm and 0.3 m/s of the planned one.

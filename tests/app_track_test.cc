@@ -1,14 +1,12 @@
-// Flying the plan (issue 5) through the program: plan, track with each model, compare;
-// the acceptance thresholds of the issue, the TVLQR-vs-constant comparison, and bad
-// references.
+// Flying the plan through the program: plan, track with each model, compare (the
+// comparison itself is checked on known answers in app_compare_test.cc); the --gains flag
+// (TVLQR against constant gains), and bad references.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -25,21 +23,20 @@ using testing::run_unthrottled;
 class TrackPaperLanding : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    // ctest runs each test in its own process, several at once: one folder per process.
-    dir_ = fs::temp_directory_path() / ("unthrottled_track_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
+    dir_ = std::make_unique<testing::TempDir>("track");
     const auto r = run_unthrottled("plan scenarios/paper_landing.yaml --out '" + plan_dir() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
-  static std::string plan_dir() { return (dir_ / "plan").string(); }
-  static std::string reference() { return (dir_ / "plan" / "reference.csv").string(); }
+  static void TearDownTestSuite() { dir_.reset(); }
+  static fs::path dir() { return dir_->path(); }
+  static std::string plan_dir() { return (dir() / "plan").string(); }
+  static std::string reference() { return (dir() / "plan" / "reference.csv").string(); }
 
   // Tracks with `model` (and extra flags) and returns the comparison JSON.
   static json track_and_compare(const std::string& model, const std::string& extra = "",
                                 const std::string& scenario = "scenarios/paper_landing.yaml",
                                 const std::string& ref = reference()) {
-    const std::string out = (dir_ / ("flown_" + model + extra.substr(0, extra.find(' ')))).string();
+    const std::string out = (dir() / ("flown_" + model + extra.substr(0, extra.find(' ')))).string();
     auto r = run_unthrottled("track " + scenario + " --reference '" + ref + "' --model " + model +
                              " --out '" + out + "' " + extra);
     EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -48,33 +45,34 @@ class TrackPaperLanding : public ::testing::Test {
     return json::parse(r.output);
   }
 
-  static fs::path dir_;
+  static std::unique_ptr<testing::TempDir> dir_;
 };
-fs::path TrackPaperLanding::dir_;
+std::unique_ptr<testing::TempDir> TrackPaperLanding::dir_;
 
+// The full model (3 Hz oscillation) on the min-time plan. Measured: touchdown 7.8 mm from
+// the planned point, vz 0.049 m/s faster than planned, max deviation 0.078 m.
 TEST_F(TrackPaperLanding, FullModelLandsOnThePlan) {
   const json c = track_and_compare("full");
-  std::printf("full: touchdown error %.4f m, vz %.4f (planned %.4f), max deviation %.4f m\n",
-              c["touchdown_position_error_m"].get<double>(), c["touchdown_vz_mps"].get<double>(),
-              c["planned_touchdown_vz_mps"].get<double>(), c["max_position_deviation_m"].get<double>());
   EXPECT_TRUE(c["flown_touched_down"].get<bool>());
-  EXPECT_LT(c["touchdown_position_error_m"].get<double>(), 0.05);
+  EXPECT_LT(c["touchdown_position_error_m"].get<double>(), 0.03);
   EXPECT_LT(std::abs(c["touchdown_vz_mps"].get<double>() - c["planned_touchdown_vz_mps"].get<double>()), 0.1);
   EXPECT_LT(c["max_position_deviation_m"].get<double>(), 0.20);
 }
 
+// The actuator lags the commanded oscillation; measured touchdown 0.092 m from the plan.
 TEST_F(TrackPaperLanding, ActuatorModelStillLandsWithin25cm) {
   const json c = track_and_compare("actuator");
-  std::printf("actuator: touchdown error %.4f m, vz %.4f\n",
-              c["touchdown_position_error_m"].get<double>(), c["touchdown_vz_mps"].get<double>());
   EXPECT_TRUE(c["flown_touched_down"].get<bool>());
   EXPECT_LT(c["touchdown_position_error_m"].get<double>(), 0.25);
 }
 
-TEST_F(TrackPaperLanding, AveragedModelReproducesThePlanWithin1cm) {
+// The averaged model is the plan's own model: what is left is the difference between the
+// plan's input interpolant and the law's state feedback inside a step, and RK4. Measured:
+// max deviation 9.8e-5 m, touchdown 1.4e-5 m from the planned point.
+TEST_F(TrackPaperLanding, AveragedModelReproducesThePlanWithinAFractionOfAMillimetre) {
   const json c = track_and_compare("averaged");
-  EXPECT_LT(c["max_position_deviation_m"].get<double>(), 0.01);
-  EXPECT_LT(c["touchdown_position_error_m"].get<double>(), 0.01);
+  EXPECT_LT(c["max_position_deviation_m"].get<double>(), 5e-4);
+  EXPECT_LT(c["touchdown_position_error_m"].get<double>(), 7e-5);
 }
 
 TEST_F(TrackPaperLanding, CompareJsonHasTheDocumentedKeys) {
@@ -88,27 +86,58 @@ TEST_F(TrackPaperLanding, CompareJsonHasTheDocumentedKeys) {
   }
 }
 
-TEST(TrackDivert, TvlqrTracksAtLeastAsWellAsConstantGains) {
-  const fs::path dir = fs::temp_directory_path() / "unthrottled_track_divert";
-  fs::remove_all(dir);
-  auto r = run_unthrottled("plan scenarios/divert.yaml --out '" + (dir / "plan").string() + "'");
+// Tracks `ref` with the scenario and `gains` ("" for the scenario's own choice); returns the
+// flown trajectory.csv and the x-z RMS position deviation from the plan.
+struct Tracked {
+  std::string trajectory;
+  double rms_position_m = 0.0;
+};
+Tracked track_with_gains(const std::string& scenario, const std::string& ref,
+                         const std::string& gains, const fs::path& out) {
+  Tracked t;
+  auto r = run_unthrottled("track " + scenario + " --reference '" + ref + "'" +
+                           (gains.empty() ? "" : " --gains " + gains) + " --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = run_unthrottled("compare '" + ref + "' '" + (out / "trajectory.csv").string() + "' --json");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const json c = json::parse(r.output);
+  t.rms_position_m = std::hypot(c["rms"]["px"].get<double>(), c["rms"]["pz"].get<double>());
+  t.trajectory = testing::read_file(out / "trajectory.csv");
+  return t;
+}
+
+// --gains overrides the scenario's tracking.gains both ways: divert.yaml (constant by
+// default) flown with --gains tvlqr, solid_landing.yaml (tvlqr) with --gains constant; the
+// flag naming the scenario's own choice changes nothing. On the divert, TVLQR tracks the plan
+// much more closely (measured RMS position 0.087 m against 0.323 m with constant gains, a
+// ratio of 0.27; bound 0.5).
+TEST(TrackGains, TheFlagChoosesTheGains) {
+  const testing::TempDir dir;
+  auto r = run_unthrottled("plan scenarios/divert.yaml --out '" + (dir / "divert").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string ref = (dir / "plan" / "reference.csv").string();
-  double rms_position[2];
-  int i = 0;
-  for (const char* gains : {"constant", "tvlqr"}) {
-    const std::string out = (dir / gains).string();
-    r = run_unthrottled("track scenarios/divert.yaml --reference '" + ref + "' --gains " + gains +
-                        " --out '" + out + "'");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    r = run_unthrottled("compare '" + ref + "' '" + out + "/trajectory.csv' --json");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const json c = json::parse(r.output);
-    rms_position[i++] = std::hypot(c["rms"]["px"].get<double>(), c["rms"]["pz"].get<double>());
-  }
-  std::printf("divert RMS position: constant %.4f m, tvlqr %.4f m\n", rms_position[0], rms_position[1]);
-  EXPECT_LE(rms_position[1], rms_position[0]);
-  fs::remove_all(dir);
+  const std::string divert_ref = (dir / "divert" / "reference.csv").string();
+  const Tracked own = track_with_gains("scenarios/divert.yaml", divert_ref, "", dir / "d_own");
+  const Tracked constant = track_with_gains("scenarios/divert.yaml", divert_ref, "constant", dir / "d_constant");
+  const Tracked tvlqr = track_with_gains("scenarios/divert.yaml", divert_ref, "tvlqr", dir / "d_tvlqr");
+  ASSERT_FALSE(own.trajectory.empty());
+  EXPECT_EQ(constant.trajectory, own.trajectory);
+  EXPECT_NE(tvlqr.trajectory, own.trajectory);
+  std::printf("divert RMS position: constant %.4f m, tvlqr %.4f m\n", constant.rms_position_m,
+              tvlqr.rms_position_m);
+  EXPECT_LT(tvlqr.rms_position_m, 0.5 * constant.rms_position_m);
+
+  r = run_unthrottled("plan scenarios/solid_landing.yaml --out '" + (dir / "solid").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string solid_ref = (dir / "solid" / "reference.csv").string();
+  const Tracked solid_own = track_with_gains("scenarios/solid_landing.yaml", solid_ref, "", dir / "s_own");
+  const Tracked solid_tvlqr = track_with_gains("scenarios/solid_landing.yaml", solid_ref, "tvlqr", dir / "s_tvlqr");
+  const Tracked solid_constant =
+      track_with_gains("scenarios/solid_landing.yaml", solid_ref, "constant", dir / "s_constant");
+  ASSERT_FALSE(solid_own.trajectory.empty());
+  EXPECT_EQ(solid_tvlqr.trajectory, solid_own.trajectory);
+  EXPECT_NE(solid_constant.trajectory, solid_own.trajectory);
+  EXPECT_EQ(run_unthrottled("track scenarios/divert.yaml --reference '" + divert_ref +
+                            "' --gains lqr --out '" + (dir / "bad").string() + "'").exit_code, 2);
 }
 
 class BadReference : public TrackPaperLanding {
@@ -120,14 +149,14 @@ class BadReference : public TrackPaperLanding {
     std::stringstream in(testing::read_file(reference()));
     for (std::string line; std::getline(in, line);) lines.push_back(line);
     edit(lines);
-    const std::string path = (dir_ / (name + ".csv")).string();
+    const std::string path = (dir() / (name + ".csv")).string();
     std::ofstream out(path);
     for (const auto& l : lines) out << l << "\n";
     return path;
   }
   static void expect_rejected(const std::string& path, const std::string& message,
                               const std::string& scenario = "scenarios/paper_landing.yaml") {
-    const std::string out = (dir_ / "bad_out").string();
+    const std::string out = (dir() / "bad_out").string();
     const auto r = run_unthrottled("track " + scenario + " --reference '" + path + "' --out '" + out + "'");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << "expected '" << message << "' in " << r.output;
@@ -161,17 +190,17 @@ TEST_F(BadReference, PlannedForAnotherVehicle) {
   // Plan with T/W = 1.06 instead of 1.03, then track it with the paper vehicle.
   std::string text = testing::read_file(fs::path(UNTHROTTLED_SOURCE_DIR) / "scenarios/paper_landing.yaml");
   text.replace(text.find("thrust_to_weight: 1.03"), 22, "thrust_to_weight: 1.06");
-  const std::string scenario = (dir_ / "heavier_thrust.yaml").string();
+  const std::string scenario = (dir() / "heavier_thrust.yaml").string();
   std::ofstream(scenario) << text;
-  const std::string other = (dir_ / "other_plan").string();
+  const std::string other = (dir() / "other_plan").string();
   auto r = run_unthrottled("plan '" + scenario + "' --out '" + other + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_rejected(other + "/reference.csv", "the reference was planned for another vehicle");
 }
 
 TEST(Fly, WritesThePlanEveryFlightAndTheComparison) {
-  const fs::path dir = fs::temp_directory_path() / "unthrottled_fly_test";
-  fs::remove_all(dir);
+  const testing::TempDir temp;
+  const fs::path dir = temp / "fly";
   const auto r = run_unthrottled("fly scenarios/paper_landing.yaml --out '" + dir.string() + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json j = json::parse(r.output);
@@ -188,12 +217,11 @@ TEST(Fly, WritesThePlanEveryFlightAndTheComparison) {
                                  (dir / "again").string() + "'");
   ASSERT_EQ(t.exit_code, 0) << t.output;
   EXPECT_EQ(testing::read_file(dir / "full" / "trajectory.csv"), testing::read_file(dir / "again" / "trajectory.csv"));
-  fs::remove_all(dir);
 }
 
 TEST(Fly, InfeasiblePlanExits3AndLeavesNothing) {
-  const fs::path dir = fs::temp_directory_path() / "unthrottled_fly_infeasible";
-  fs::remove_all(dir);
+  const testing::TempDir temp;
+  const fs::path dir = temp / "fly";
   const auto r = run_unthrottled("fly scenarios/infeasible.yaml --out '" + dir.string() + "'");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_FALSE(fs::exists(dir / "plan" / "reference.csv"));

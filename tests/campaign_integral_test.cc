@@ -1,4 +1,4 @@
-// Integral action (issue 6): the augmented LQR design, the exact Jacobian of the augmented
+// Integral action: the augmented LQR design, the exact Jacobian of the augmented
 // closed loop, and the hover orbit without static pz offset, Floquet-stable, at 3 and 1 Hz.
 #include <gtest/gtest.h>
 
@@ -101,11 +101,12 @@ TEST(IntegralAction, ScenarioRejectsBadWeights) {
   std::string yaml = text.str();
   const std::string key = "weights: [0.1, 1]";
   yaml.replace(yaml.find(key), key.size(), "weights: [0, 1]");
-  const auto path = std::filesystem::temp_directory_path() / "unthrottled_bad_integral.yaml";
+  const testing::TempDir dir;
+  const auto path = dir / "bad_integral.yaml";
   std::ofstream(path) << yaml;
   const auto r = testing::run_unthrottled("lqr '" + path.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("unthrottled_bad_integral.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(path.string() + ":"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("controller.integral.weights"), std::string::npos) << r.output;
 }
 

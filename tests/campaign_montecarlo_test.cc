@@ -1,4 +1,4 @@
-// Monte Carlo campaigns (issue 6): portable random streams, the dispersed closed loop against
+// Monte Carlo campaigns: portable random streams, the dispersed closed loop against
 // the nominal full closed loop, a pinned success rate, and thread-count invariance.
 #include <gtest/gtest.h>
 
@@ -19,14 +19,6 @@
 
 namespace unthrottled {
 namespace {
-
-// A fresh scratch folder under the system temporary directory.
-std::string scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("unthrottled_campaign_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
 
 
 TEST(CampaignRandom, StreamDependsOnlyOnSeedAndRun) {
@@ -107,7 +99,8 @@ TEST(DispersedClosedLoop, DelayAndNoiseAreDeterministicPerRun) {
 
 // The pinned campaign: 1000 runs of the dispersed paper landing at seed 42.
 TEST(MonteCarloCli, ThousandRunsAtFixedSeedHavePinnedSuccessRate) {
-  const std::string dir = scratch("1000");
+  const testing::TempDir temp("1000");
+  const std::string dir = temp.str();
   const auto r = testing::run_unthrottled(
       "montecarlo scenarios/paper_landing_dispersed.yaml --runs 1000 --seed 42 --threads 2 "
       "--out '" + dir + "' --json");
@@ -121,7 +114,8 @@ TEST(MonteCarloCli, ThousandRunsAtFixedSeedHavePinnedSuccessRate) {
 }
 
 TEST(MonteCarloCli, BytesDoNotDependOnTheThreadCount) {
-  const std::string base = scratch("threads") + "/";
+  const testing::TempDir temp("threads");
+  const std::string base = temp.str() + "/";
   for (int threads : {1, 2, 3}) {
     const auto r = testing::run_unthrottled(
         "montecarlo scenarios/paper_landing_dispersed.yaml --runs 60 --seed 9 --threads " +
@@ -138,7 +132,8 @@ TEST(MonteCarloCli, BytesDoNotDependOnTheThreadCount) {
 
 // With a planner section the landing is planned once and every run tracks that plan.
 TEST(MonteCarloCli, PlannerScenarioFliesThePlannedReference) {
-  const std::string dir = scratch("planned");
+  const testing::TempDir temp("planned");
+  const std::string dir = temp.str();
   const auto r = testing::run_unthrottled("montecarlo scenarios/paper_landing.yaml --runs 20 --seed 3 --out '" +
                                           dir + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -147,7 +142,8 @@ TEST(MonteCarloCli, PlannerScenarioFliesThePlannedReference) {
 }
 
 TEST(MonteCarloCli, BadDispersionKeyNamesFileAndLine) {
-  const std::string dir = scratch("bad");
+  const testing::TempDir temp("bad");
+  const std::string dir = temp.str();
   std::string text = testing::read_file(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_dispersed.yaml");
   const std::string key = "  thrust_scale: 0.01";
   text.replace(text.find(key), key.size(), "  thrust_scale: 0.5");

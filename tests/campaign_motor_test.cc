@@ -1,4 +1,4 @@
-// Monte Carlo of a solid-motor landing (issue 7): the motor draws (thrust scale, burn-time
+// Monte Carlo of a solid-motor landing: the motor draws (thrust scale, burn-time
 // stretch, ignition delay) follow their spreads and are what the dispersed truth motor
 // flies (against the continuous closed loop with the motor dispersed by hand), and
 // campaigns without a motor draw nothing new.

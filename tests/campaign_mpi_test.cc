@@ -1,4 +1,4 @@
-// Campaigns under mpirun (issue 8): Monte Carlo, a Floquet sweep and a landing-window grid
+// Campaigns under mpirun: Monte Carlo, a Floquet sweep and a landing-window grid
 // give the same bytes for -n 1, 2, 3 (any --threads) as the plain single-thread run; a
 // campaign stopped by SIGTERM part-way (plain, and every rank of an MPI job) resumes to the
 // same files with no chunk lost or counted twice; a failing rank ends the job non-zero with
@@ -28,13 +28,6 @@ using testing::CommandResult;
 
 const std::string kBinary = UNTHROTTLED_BINARY;
 const std::string kDispersed = "scenarios/paper_landing_dispersed.yaml";
-
-std::string scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("unthrottled_mpi_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
 
 
 // mpirun bounded in time; in a sanitizer build, Open MPI's own leaks are suppressed.
@@ -113,7 +106,8 @@ int stop_after_chunks(const std::string& command, const std::string& dir, int ch
 }
 
 TEST(CampaignMpi, MonteCarloSameBytesForAnyRankAndThreadCount) {
-  const std::string dir = scratch("montecarlo");
+  const testing::TempDir temp("montecarlo");
+  const std::string dir = temp.str();
   const std::string args = " montecarlo " + kDispersed + " --runs 240 --seed 3 --chunk 16 --out ";
   const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
@@ -132,11 +126,11 @@ TEST(CampaignMpi, MonteCarloSameBytesForAnyRankAndThreadCount) {
                             " (runs.csv, summary.json)\n")
         << "rank 0 alone reports";
   }
-  fs::remove_all(dir);
 }
 
 TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
-  const std::string dir = scratch("sweep");
+  const testing::TempDir temp("sweep");
+  const std::string dir = temp.str();
   const std::string args = " floquet scenarios/paper_landing.yaml --sweep 0.5:3:0.25 --json --out ";
   const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain.csv --threads 1");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
@@ -149,11 +143,11 @@ TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
     EXPECT_EQ(testing::read_file(out), csv) << ranks << " ranks";
     EXPECT_EQ(r.output, plain.output) << ranks << " ranks";
   }
-  fs::remove_all(dir);
 }
 
 TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
-  const std::string dir = scratch("window");
+  const testing::TempDir temp("window");
+  const std::string dir = temp.str();
   // The solid-motor scenario on a 7 x 7 grid, its motor file named absolutely.
   std::string yaml = testing::read_file(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
   auto set = [&yaml](const std::string& from, const std::string& to) {
@@ -178,13 +172,13 @@ TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
     EXPECT_EQ(testing::read_file(out + "/window.csv"), csv) << ranks << " ranks";
     EXPECT_EQ(testing::read_file(out + "/window.json"), json) << ranks << " ranks";
   }
-  fs::remove_all(dir);
 }
 
 // Kills a campaign after a few chunks, resumes it, compares with the uninterrupted files.
 void stop_and_resume(const std::string& name, const std::string& launcher, bool children,
                      const std::string& resume_launcher) {
-  const std::string dir = scratch(name);
+  const testing::TempDir temp(name);
+  const std::string dir = temp.str();
   const std::string args = " montecarlo " + kDispersed + " --runs 1500 --seed 5 --chunk 25 ";
   const CommandResult whole = run("'" + kBinary + "'" + args + "--out " + dir + "/whole --threads 2");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
@@ -211,7 +205,6 @@ void stop_and_resume(const std::string& name, const std::string& launcher, bool 
   EXPECT_EQ(testing::read_file(out + "/runs.csv"), testing::read_file(dir + "/whole/runs.csv"));
   EXPECT_EQ(testing::read_file(out + "/summary.json"), testing::read_file(dir + "/whole/summary.json"));
   EXPECT_FALSE(fs::exists(out + "/chunks"));
-  fs::remove_all(dir);
 }
 
 TEST(CampaignMpi, PlainRunStoppedBySigtermResumesToTheSameFiles) {
@@ -223,7 +216,8 @@ TEST(CampaignMpi, RanksStoppedBySigtermResumeToTheSameFiles) {
 }
 
 TEST(CampaignMpi, ResumeRefusesAnotherCampaign) {
-  const std::string dir = scratch("refuse");
+  const testing::TempDir temp("refuse");
+  const std::string dir = temp.str();
   fs::create_directories(dir + "/chunks");
   std::ofstream(dir + "/chunks/manifest.json")
       << R"({"format": 1, "job": "montecarlo", "fields": {"scenario": "0123456789abcdef", "seed": "1"},)"
@@ -235,20 +229,18 @@ TEST(CampaignMpi, ResumeRefusesAnotherCampaign) {
                           "0123456789abcdef"),
             std::string::npos)
       << r.output;
-  fs::remove_all(dir);
 }
 
 TEST(CampaignMpi, FailingRankEndsTheJobWithItsMessage) {
-  const std::string dir = scratch("failing");
-  const auto t0 = std::chrono::steady_clock::now();
+  const testing::TempDir temp("failing");
+  const std::string dir = temp.str();
   const CommandResult r = run(mpirun(1) + "'" + kBinary + "' montecarlo " + kDispersed +
                               " --runs 200 --out " + dir + " : -n 1 '" + kBinary +
                               "' montecarlo " + dir + "/missing.yaml --runs 200 --out " + dir);
   EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.exit_code, 124) << "timed out: " << r.output;
+  EXPECT_NE(r.exit_code, 124) << "hung (killed by timeout): " << r.output;
   EXPECT_NE(r.output.find("unthrottled: rank 1 of 2: " + dir + "/missing.yaml"), std::string::npos)
       << r.output;
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60));
   EXPECT_FALSE(fs::exists(dir + "/runs.csv"));
   // Ranks given different campaigns (another seed) are refused by every rank alike.
   const CommandResult mixed = run(mpirun(1) + "'" + kBinary + "' montecarlo " + kDispersed +
@@ -257,7 +249,6 @@ TEST(CampaignMpi, FailingRankEndsTheJobWithItsMessage) {
   EXPECT_NE(mixed.exit_code, 0) << mixed.output;
   EXPECT_NE(mixed.output.find("rank 1 runs another campaign than rank 0"), std::string::npos)
       << mixed.output;
-  fs::remove_all(dir);
 }
 
 }  // namespace

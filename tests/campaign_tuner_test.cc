@@ -1,4 +1,4 @@
-// The nu tuner (issue 6): sweep + BOBYQA on a non-convex function with a known minimum, and
+// The nu tuner: sweep + BOBYQA on a non-convex function with a known minimum, and
 // on the Floquet objective against a 0.05 Hz sweep.
 #include <gtest/gtest.h>
 

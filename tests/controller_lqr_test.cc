@@ -1,12 +1,18 @@
-// LQR: the CARE solver against closed forms, and the paper's gains (eq. 53) and
-// eigenvalues (Table 2), including the documented vertical-pair difference.
+// LQR: the CARE solver against closed forms and against a second method (the Riccati
+// differential equation integrated to its steady state), the CARE residual evaluated here,
+// and the paper's gains (eq. 53) and eigenvalues (Table 2), including the documented
+// vertical-pair difference.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
 
 #include "unthrottled/controller/lqr.h"
+#include "unthrottled/sim/dynamics.h"
 #include "unthrottled/sim/vehicle.h"
+#include "test_support.h"
 
 namespace unthrottled {
 namespace {
@@ -76,22 +82,91 @@ TEST(Lqr, EigenvaluesMatchTable2ForTheLateralModes) {
     }
 }
 
+// The hover linearization by central differences of the averaged dynamics (independent of
+// the analytic Jacobian hover_lqr uses).
+void hover_linearization_by_differences(const Vehicle& v, Eigen::MatrixXd* a, Eigen::MatrixXd* b) {
+  const Input u0 = hover_input(v);
+  *a = testing::numerical_jacobian(
+      [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return averaged_dynamics<double>(State(x), u0, v); },
+      State::Zero());
+  *b = testing::numerical_jacobian(
+      [&](const Eigen::VectorXd& u) -> Eigen::VectorXd {
+        return averaged_dynamics<double>(State::Zero(), Input(u), v);
+      },
+      u0);
+}
+
+// The CARE residual A^T P + P A - P B R^-1 B^T P + Q relative to ||Q||, evaluated here.
+double care_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                     const Eigen::MatrixXd& R, const Eigen::MatrixXd& P) {
+  const Eigen::MatrixXd res =
+      A.transpose() * P + P * A - P * B * R.inverse() * B.transpose() * P + Q;
+  return res.norm() / Q.norm();
+}
+
+// Second method: P(t) of the Riccati differential equation -P' = A^T P + P A - P G P + Q,
+// integrated backward from P = 0 by RK4 until it stops changing. Its approach to the
+// stabilizing solution goes as exp(2 lambda_slow t) with lambda_slow = -0.1 1/s here, so 400
+// s leaves e^-80; the step 5 ms keeps h |lambda_fast| (2 x 12.3) = 0.12, well inside RK4's
+// stability region.
+Eigen::MatrixXd riccati_steady_state(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                     const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+  const Eigen::MatrixXd G = B * R.inverse() * B.transpose();
+  const auto rate = [&](const Eigen::MatrixXd& P) -> Eigen::MatrixXd {
+    return A.transpose() * P + P * A - P * G * P + Q;
+  };
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(A.rows(), A.cols());
+  const double h = 5e-3;
+  for (int i = 0; i < 80000; ++i) {
+    const Eigen::MatrixXd k1 = rate(P), k2 = rate(P + 0.5 * h * k1), k3 = rate(P + 0.5 * h * k2),
+                          k4 = rate(P + h * k3);
+    P += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return 0.5 * (P + P.transpose());
+}
+
+TEST(Lqr, PaperSolutionSolvesTheCareAndMatchesTheRiccatiFlow) {
+  const Vehicle v = paper_vehicle();
+  Eigen::MatrixXd A, B;
+  hover_linearization_by_differences(v, &A, &B);
+  const Eigen::MatrixXd Q = kPaperQ.asDiagonal().toDenseMatrix();
+  const Eigen::MatrixXd R = kPaperR.asDiagonal().toDenseMatrix();
+  const LqrResult r = hover_lqr(v, kPaperQ, kPaperR);
+  // A and B by central differences carry ~1e-10 relative error (truncation h^2 f''' and
+  // rounding 1e-16 |f| / h), which is what the residual of the library's P shows here:
+  // measured 3.0e-10 (the library's own figure, on its analytic Jacobian, is 2e-16).
+  EXPECT_LT(care_residual(A, B, Q, R, r.P), 1e-9);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> p_eig(r.P);
+  EXPECT_GT(p_eig.eigenvalues().minCoeff(), 0.0);  // (A, Q) observable: P > 0
+  const Eigen::MatrixXd P_flow = riccati_steady_state(A, B, Q, R);
+  // The flow's steady state differs from the CARE solution by rounding over 80000 steps and
+  // by the difference-quotient error of A and B: measured 1.4e-10 in P, 4.0e-12 in K.
+  EXPECT_LT(testing::relative_error(r.P, P_flow), 5e-10);
+  EXPECT_LT(testing::relative_error(r.K, R.inverse() * B.transpose() * P_flow), 2e-11);
+}
+
 TEST(Lqr, VerticalPairDiffersFromTable2AsDocumented) {
   // model.md: Table 2's -0.0981 and -10.2 are the roots of s^2 + 10.3 s + 1, i.e. the
   // vertical block without the 1/m of B0[vz, dT]. With B0 as written in eq. (50) the pair is
   // the roots of s^2 + (K_vz/m) s + K_pz/m = s^2 + (sqrt(106)/3) s + 1/3: -0.100 and -3.33.
-  const LqrResult r = hover_lqr(paper_vehicle(), kPaperQ, kPaperR);
+  const Vehicle v = paper_vehicle();
+  const LqrResult r = hover_lqr(v, kPaperQ, kPaperR);
   const double b = std::sqrt(106.0) / 3.0, c = 1.0 / 3.0;
   const double slow = (-b + std::sqrt(b * b - 4 * c)) / 2, fast = (-b - std::sqrt(b * b - 4 * c)) / 2;
   EXPECT_TRUE(has_eigenvalue(r.closed_loop_eigenvalues, slow, 1e-9));
   EXPECT_TRUE(has_eigenvalue(r.closed_loop_eigenvalues, fast, 1e-9));
-  EXPECT_NEAR(slow, -0.100, 0.0005);
-  EXPECT_NEAR(fast, -3.33, 0.005);
-  // The paper's pair is what the same gains give with B0[vz, dT] = 1 instead of 1/m.
-  const double bp = std::sqrt(106.0), disc = std::sqrt(bp * bp - 4.0);
-  EXPECT_NEAR((-bp + disc) / 2, -0.0981, 0.00005);
-  EXPECT_NEAR((-bp - disc) / 2, -10.2, 0.05);
+  // model.md prints them to three significant digits: half a unit of the last one.
+  EXPECT_TRUE(has_eigenvalue(r.closed_loop_eigenvalues, -0.100, 0.0005));
+  EXPECT_TRUE(has_eigenvalue(r.closed_loop_eigenvalues, -3.33, 0.005));
   EXPECT_FALSE(has_eigenvalue(r.closed_loop_eigenvalues, -10.2, 0.5));
+  // Table 2's pair is what the library's gains give with B0[vz, dT] = 1 instead of 1/m:
+  // eig(A - B' K) computed here, against the published numbers.
+  Eigen::MatrixXd A, B;
+  hover_linearization_by_differences(v, &A, &B);
+  B(state::kVz, input::kThrustIncrement) = 1.0;
+  const Eigen::VectorXcd paper = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * r.K).eigenvalues();
+  EXPECT_TRUE(has_eigenvalue(paper, -0.0981, 0.00005));
+  EXPECT_TRUE(has_eigenvalue(paper, -10.2, 0.05));
 }
 
 }  // namespace

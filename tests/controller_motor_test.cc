@@ -1,4 +1,4 @@
-// The solid motor through the closed loops, the law and TVLQR (issue 7), against
+// The solid motor through the closed loops, the law and TVLQR, against
 // independent answers: the rocket equation for a vertical burn with mass depletion, the
 // law's amplitude and saturation computed from T(t) by hand, and the constant-thrust code
 // paths for a flat motor that burns no propellant.

@@ -1,9 +1,8 @@
-// parallel::run_items in one process (issue 8): records in item order for any thread count
+// parallel::run_items in one process: records in item order for any thread count
 // and chunk size, a failing item ends the job with its index, committed chunks are reused
 // by a resume (and only the missing items computed), a different campaign is refused.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
@@ -13,17 +12,10 @@
 
 #include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/parallel/record.h"
+#include "test_support.h"
 
 namespace unthrottled::parallel {
 namespace {
-
-std::string scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("unthrottled_parallel_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
 
 // Item i's record: a few doubles and a text of length depending on i.
 std::string record_of(std::int64_t i) {
@@ -94,7 +86,8 @@ TEST(ParallelRunner, FailingItemEndsTheJobNamingIt) {
 }
 
 TEST(ParallelRunner, ResumeComputesOnlyMissingChunks) {
-  const std::string dir = scratch("resume");
+  const testing::TempDir temp("resume");
+  const std::string dir = temp.str();
   RunOptions o;
   o.threads = 2;
   o.chunk_items = 10;
@@ -120,11 +113,11 @@ TEST(ParallelRunner, ResumeComputesOnlyMissingChunks) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/chunks/chunk_00000004.tmp.123"));
   resumed->discard();
   EXPECT_FALSE(std::filesystem::exists(dir + "/chunks"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(ParallelRunner, ResumeRefusesAnotherCampaign) {
-  const std::string dir = scratch("refuse");
+  const testing::TempDir temp("refuse");
+  const std::string dir = temp.str();
   RunOptions o;
   o.checkpoint_dir = dir;
   ASSERT_TRUE(run_items(job_of(30), o).has_value());
@@ -144,7 +137,6 @@ TEST(ParallelRunner, ResumeRefusesAnotherCampaign) {
   const auto fresh = run_items(other, o);
   ASSERT_TRUE(fresh.has_value());
   expect_in_order(*fresh, 30);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(ParallelRecord, DoublesAndTextsRoundTripBitForBit) {

@@ -20,14 +20,9 @@ using testing::run_unthrottled;
 const std::string kSource = UNTHROTTLED_SOURCE_DIR;
 
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("planner_cli_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
 TEST(PlannerCli, PlanWritesReferenceAndSummary) {
-  const fs::path dir = fresh_dir("paper");
+  const testing::TempDir temp;
+  const fs::path dir = temp / "paper";
   const auto r = run_unthrottled("plan scenarios/paper_landing.yaml --json --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string csv = testing::read_file(dir / "reference.csv");
@@ -45,7 +40,7 @@ TEST(PlannerCli, PlanWritesReferenceAndSummary) {
   EXPECT_NE(r.output.find("\"max_defect\""), std::string::npos);
 
   // Warm start from the file just written lands on the same optimum.
-  const fs::path warm = fresh_dir("paper_warm");
+  const fs::path warm = temp / "paper_warm";
   const auto w = run_unthrottled("plan scenarios/paper_landing.yaml --json --out " +
                                  warm.string() + " --warm-start " + (dir / "reference.csv").string());
   ASSERT_EQ(w.exit_code, 0) << w.output;
@@ -53,22 +48,21 @@ TEST(PlannerCli, PlanWritesReferenceAndSummary) {
   EXPECT_EQ(jw["initial_guess"], "file");
   EXPECT_NEAR(jw["tf"].get<double>(), j["tf"].get<double>(), 1e-6);
   EXPECT_LE(jw["iterations"].get<int>(), j["iterations"].get<int>());
-  fs::remove_all(dir);
-  fs::remove_all(warm);
 }
 
 TEST(PlannerCli, OtherScenariosSolve) {
+  const testing::TempDir temp;
   for (const char* name : {"divert", "vertical", "paper_landing_actuator"}) {
-    const fs::path dir = fresh_dir(name);
+    const fs::path dir = temp / name;
     const auto r = run_unthrottled(std::string("plan scenarios/") + name + ".yaml --out " + dir.string());
     EXPECT_EQ(r.exit_code, 0) << name << ": " << r.output;
     EXPECT_TRUE(fs::exists(dir / "reference.csv")) << name;
-    fs::remove_all(dir);
   }
 }
 
 TEST(PlannerCli, InfeasibleExitsThreeAndLeavesNoFile) {
-  const fs::path dir = fresh_dir("infeasible");
+  const testing::TempDir temp;
+  const fs::path dir = temp / "infeasible";
   // A stale reference from an earlier run must not survive either.
   fs::create_directories(dir);
   std::ofstream(dir / "reference.csv") << "stale\n";
@@ -79,21 +73,21 @@ TEST(PlannerCli, InfeasibleExitsThreeAndLeavesNoFile) {
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
   EXPECT_FALSE(fs::exists(dir / "reference.csv"));
   EXPECT_FALSE(fs::exists(dir / "plan.json"));
-  fs::remove_all(dir);
 }
 
 // The paper scenario with its planner section replaced by `planner` (one key per line,
 // starting on the line after "planner:"); returns the file path.
-fs::path scenario_with_planner(const std::string& name, const std::string& planner, int* first_line) {
+fs::path scenario_with_planner(const fs::path& dir, const std::string& name, const std::string& planner, int* first_line) {
   std::string text = testing::read_file(kSource + "/scenarios/paper_landing.yaml");
   text = text.substr(0, text.find("\nplanner:") + 1);
   *first_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
-  const fs::path path = fs::temp_directory_path() / ("planner_cli_" + name + ".yaml");
+  const fs::path path = dir / (name + ".yaml");
   std::ofstream(path) << text << "planner:\n" << planner;
   return path;
 }
 
 TEST(PlannerCli, BadPlannerKeysGiveFileLineErrors) {
+  const testing::TempDir temp;
   struct Case {
     std::string name, planner;
     int line_offset;  // line of the offending key after "planner:", 0-based
@@ -120,13 +114,12 @@ TEST(PlannerCli, BadPlannerKeysGiveFileLineErrors) {
   };
   for (const Case& c : cases) {
     int first_line = 0;
-    const fs::path path = scenario_with_planner(c.name, c.planner, &first_line);
-    const auto r = run_unthrottled("plan " + path.string() + " --out " + fresh_dir(c.name).string());
+    const fs::path path = scenario_with_planner(temp.path(), c.name, c.planner, &first_line);
+    const auto r = run_unthrottled("plan " + path.string() + " --out " + (temp / c.name).string());
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
     const std::string where = path.string() + ":" + std::to_string(first_line + c.line_offset) + ": ";
     EXPECT_NE(r.output.find(where + c.message), std::string::npos)
         << c.name << ": expected '" << where << c.message << "' in\n" << r.output;
-    fs::remove(path);
   }
 }
 

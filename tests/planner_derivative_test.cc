@@ -24,17 +24,15 @@ const std::string kSource = UNTHROTTLED_SOURCE_DIR;
 // Runs Ipopt's derivative checker at the starting point (max_iter 0: check, then stop).
 std::string ipopt_derivative_check(const PlanProblem& problem, const GuessTrajectory& guess,
                                    const std::string& tag) {
-  const std::string file =
-      (std::filesystem::temp_directory_path() / ("planner_derivative_" + tag + ".txt")).string();
+  const testing::TempDir dir(tag);
+  const std::string file = (dir / "ipopt.txt").string();
   SolverOptions options;
   options.output_file = file;
   options.file_print_level = 5;
   options.string_options = {{"derivative_test", "second-order"}};
   options.integer_options = {{"max_iter", 0}};
   solve_plan(problem, guess, options);
-  const std::string text = testing::read_file(file);
-  std::filesystem::remove(file);
-  return text;
+  return testing::read_file(file);
 }
 
 TEST(PlannerDerivatives, IpoptCheckerFindsNoErrorsOnPaperScenario) {

@@ -1,4 +1,4 @@
-// The planner fed a bad initial guess (issue 6, hardened inputs): a diverged flight or a
+// The planner fed a bad initial guess: a diverged flight or a
 // non-finite sample gives a clear status or error, never a crash or a hang.
 #include <gtest/gtest.h>
 

@@ -14,6 +14,7 @@
 #include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/planner.h"
+#include "test_support.h"
 
 namespace unthrottled {
 namespace {
@@ -125,8 +126,8 @@ TEST(KktSolve, ScenarioKeySelectsTheLinearSolver) {
   text << in.rdbuf();
   const std::string base = text.str(), anchor = "  initial_guess: lqr";
   ASSERT_NE(base.find(anchor), std::string::npos);
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "unthrottled_kkt_linear_solver.yaml";
+  const testing::TempDir dir;
+  const std::filesystem::path path = dir / "linear_solver.yaml";
   auto with = [&](const std::string& value) {
     std::string s = base;
     s.insert(s.find(anchor), "  linear_solver: " + value + "\n");
@@ -142,7 +143,6 @@ TEST(KktSolve, ScenarioKeySelectsTheLinearSolver) {
     EXPECT_NE(std::string(e.what()).find("linear_solver"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("not one of ldl, mumps"), std::string::npos) << e.what();
   }
-  std::filesystem::remove(path);
 }
 
 TEST(KktSolve, UnknownLinearSolverIsRejected) {

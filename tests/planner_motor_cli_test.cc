@@ -1,4 +1,4 @@
-// `unthrottled plan` on a solid-motor scenario (issue 7) end to end: reference.csv starts at
+// `unthrottled plan` on a solid-motor scenario end to end: reference.csv starts at
 // t = 0 with the coast and carries tau, T, m; plan.json reports the ignition; a warm start
 // from the file finds the same ignition; the motor keys of the planner section are
 // validated with FILE:LINE messages.
@@ -23,16 +23,10 @@ using testing::run_unthrottled;
 const std::string kSource = UNTHROTTLED_SOURCE_DIR;
 
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("planner_motor_cli_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
 // `base` (a scenario under scenarios/) with its planner section replaced by `planner` (one
 // key per line, from the line after "planner:") and the motor file made absolute; returns
 // the path and the line of the first planner key.
-fs::path scenario_with_planner(const std::string& base, const std::string& name,
+fs::path scenario_with_planner(const fs::path& dir, const std::string& base, const std::string& name,
                                const std::string& planner, int* first_line) {
   std::string text = testing::read_file(kSource + "/scenarios/" + base);
   const std::string relative = "file: ../data/motors/";
@@ -45,13 +39,14 @@ fs::path scenario_with_planner(const std::string& base, const std::string& name,
   } while (end < text.size() && (text[end] == ' ' || text[end] == '#'));
   const std::string head = text.substr(0, start);
   *first_line = static_cast<int>(std::count(head.begin(), head.end(), '\n')) + 2;
-  const fs::path path = fs::temp_directory_path() / ("planner_motor_cli_" + name + ".yaml");
+  const fs::path path = dir / (name + ".yaml");
   std::ofstream(path) << head << "planner:\n" << planner << text.substr(end);
   return path;
 }
 
 TEST(PlannerMotorCli, ReferenceStartsWithTheCoastAndJsonReportsTheIgnition) {
-  const fs::path dir = fresh_dir("solid");
+  const testing::TempDir temp;
+  const fs::path dir = temp / "solid";
   const auto r = run_unthrottled("plan scenarios/solid_landing.yaml --json --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(testing::read_file(dir / "plan.json"));
@@ -98,7 +93,7 @@ TEST(PlannerMotorCli, ReferenceStartsWithTheCoastAndJsonReportsTheIgnition) {
   EXPECT_GT(thrust[ignition_row + 20], 30.0);
 
   // Warm start from the file: the same ignition, in no more iterations.
-  const fs::path warm = fresh_dir("solid_warm");
+  const fs::path warm = temp / "solid_warm";
   const auto w = run_unthrottled("plan scenarios/solid_landing.yaml --out " + warm.string() +
                                  " --warm-start " + (dir / "reference.csv").string());
   ASSERT_EQ(w.exit_code, 0) << w.output;
@@ -106,18 +101,17 @@ TEST(PlannerMotorCli, ReferenceStartsWithTheCoastAndJsonReportsTheIgnition) {
   EXPECT_EQ(jw["initial_guess"], "file");
   EXPECT_NEAR(jw["ignition_time"].get<double>(), t_ign, 1e-6);
   EXPECT_LE(jw["iterations"].get<int>(), j["iterations"].get<int>());
-  fs::remove_all(dir);
-  fs::remove_all(warm);
 }
 
 TEST(PlannerMotorCli, CenteredObjectiveAndMotorKeysAreAccepted) {
+  const testing::TempDir temp;
   int first_line = 0;
   const fs::path path = scenario_with_planner(
-      "solid_landing.yaml", "centered",
+      temp.path(), "solid_landing.yaml", "centered",
       "  objective: centered\n  centering_weight: 2\n  tf_max_s: 5\n  ignition_time_min_s: 0.1\n"
       "  ignition_time_max_s: 1.5\n  burnout_margin_s: 0.5\n  thrust_smoothing_s: 0.01\n",
       &first_line);
-  const fs::path dir = fresh_dir("centered");
+  const fs::path dir = temp / "centered";
   const auto r = run_unthrottled("plan " + path.string() + " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(testing::read_file(dir / "plan.json"));
@@ -125,11 +119,10 @@ TEST(PlannerMotorCli, CenteredObjectiveAndMotorKeysAreAccepted) {
   EXPECT_GE(j["ignition_time"].get<double>(), 0.1 - 1e-8);
   EXPECT_LE(j["ignition_time"].get<double>(), 1.5 + 1e-8);
   EXPECT_LE(j["touchdown_time"].get<double>(), j["burnout_time"].get<double>() - 0.5 + 1e-8);
-  fs::remove(path);
-  fs::remove_all(dir);
 }
 
 TEST(PlannerMotorCli, BadMotorPlannerKeysGiveFileLineErrors) {
+  const testing::TempDir temp;
   struct Case {
     std::string base, name, planner;
     int line_offset;  // line of the offending key after "planner:", 0-based
@@ -153,13 +146,12 @@ TEST(PlannerMotorCli, BadMotorPlannerKeysGiveFileLineErrors) {
   };
   for (const Case& c : cases) {
     int first_line = 0;
-    const fs::path path = scenario_with_planner(c.base, c.name, c.planner, &first_line);
-    const auto r = run_unthrottled("plan " + path.string() + " --out " + fresh_dir(c.name).string());
+    const fs::path path = scenario_with_planner(temp.path(), c.base, c.name, c.planner, &first_line);
+    const auto r = run_unthrottled("plan " + path.string() + " --out " + (temp / c.name).string());
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
     const std::string where = path.string() + ":" + std::to_string(first_line + c.line_offset) + ": ";
     EXPECT_NE(r.output.find(where + c.message), std::string::npos)
         << c.name << ": expected '" << where << c.message << "' in\n" << r.output;
-    fs::remove(path);
   }
 }
 

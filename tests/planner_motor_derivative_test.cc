@@ -1,4 +1,4 @@
-// The planner's derivatives with a solid motor (issue 7): the new entries (powered duration
+// The planner's derivatives with a solid motor: the entries a motor adds (powered duration
 // through T(tau), m(tau), J(tau); ignition time through the coast rows; the centered and
 // motor-effort objectives) match central differences of the constraint values, of the
 // objective and of the Lagrangian gradient, and Ipopt's own checker reports no errors.
@@ -120,16 +120,14 @@ TEST(PlannerMotorDerivatives, IpoptCheckerFindsNoErrors) {
     p.settings.segments = 6;
     p.settings.objective = objective;
     p.settings.regularization = 0.1;
-    const std::string file = (std::filesystem::temp_directory_path() /
-                              ("planner_motor_derivative_" + std::string(to_string(objective)) +
-                               ".txt")).string();
+    const testing::TempDir dir(to_string(objective));
+    const std::string file = (dir / "ipopt.txt").string();
     SolverOptions options;
     options.output_file = file;
     options.string_options = {{"derivative_test", "second-order"}};
     options.integer_options = {{"max_iter", 0}};
     solve_plan(p, ignition_guess(p), options);
     const std::string log = testing::read_file(file);
-    std::filesystem::remove(file);
     ASSERT_NE(log.find("Starting derivative checker for second derivatives"), std::string::npos) << log;
     EXPECT_NE(log.find("No errors detected by derivative checker."), std::string::npos)
         << to_string(objective) << "\n" << log;

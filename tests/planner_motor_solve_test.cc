@@ -1,4 +1,4 @@
-// The planner with a solid motor (issue 7) against independent checks: the closed-form
+// The planner with a solid motor against independent checks: the closed-form
 // ignition altitude of a constant-thrust vertical descent, RK4 re-integration of the whole
 // planned flight (coast, ignition, powered descent with the motor's T(t), m(t), J(t)) from
 // the initial state, and the objectives on a G25-sized landing (the scenario

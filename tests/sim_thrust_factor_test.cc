@@ -13,34 +13,49 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+// The exact mean-thrust factor, independently of the library: the period mean of
+// cos(A sin(w t)) by the trapezoidal rule, spectrally accurate for a periodic integrand
+// (2000 points: error ~1e-16).
+double period_mean_of_cos(double amplitude) {
+  const int n = 2000;
+  double mean = 0.0;
+  for (int k = 0; k < n; ++k) mean += std::cos(amplitude * std::sin(2 * std::numbers::pi * k / n));
+  return mean / n;
+}
+
+// |a_paper(A) - a_exact(A)| / a_exact(A), the library's paper factor against the quadrature.
+double paper_relative_error(double deg) {
+  const double exact = period_mean_of_cos(deg * kDeg);
+  return std::abs(thrust_factor(deg * kDeg, ThrustFactorModel::kPaper) - exact) / exact;
+}
+
 TEST(ThrustFactor, PaperApproximationWithinFiveHundredthsOfAPercentUpTo30Deg) {
   double worst = 0.0;
-  for (double deg = 0.0; deg <= 30.0; deg += 0.25) {
-    const double exact = thrust_factor(deg * kDeg, ThrustFactorModel::kBessel);
-    const double paper = thrust_factor(deg * kDeg, ThrustFactorModel::kPaper);
-    worst = std::max(worst, std::abs(paper - exact) / exact);
-  }
+  for (double deg = 0.0; deg <= 30.0; deg += 0.25) worst = std::max(worst, paper_relative_error(deg));
   EXPECT_LT(worst, 5e-4);
   // The paper quotes the relative error as 4.1e-4 at 30 deg and 7.9e-5 at 20 deg;
   // two printed digits -> tolerance half a unit of the last digit.
-  auto rel = [](double deg) {
-    const double exact = std::cyl_bessel_j(0.0, deg * kDeg);
-    return std::abs(0.5 * (1 + std::cos(deg * kDeg)) - exact) / exact;
-  };
-  EXPECT_NEAR(rel(30.0), 4.1e-4, 0.05e-4);
-  EXPECT_NEAR(rel(20.0), 7.9e-5, 0.05e-5);
+  EXPECT_NEAR(paper_relative_error(30.0), 4.1e-4, 0.05e-4);
+  EXPECT_NEAR(paper_relative_error(20.0), 7.9e-5, 0.05e-5);
+}
+
+TEST(ThrustFactor, PaperApproximationDiffersFromJ0AtFourthOrder) {
+  // (1 + cos A)/2 = 1 - A^2/4 + A^4/48 - A^6/1440 + ..., J0(A) = 1 - A^2/4 + A^4/64 -
+  // A^6/2304 + ...: they agree to second order and differ by A^4/192 - A^6 (1/1440 -
+  // 1/2304) + O(A^8). Measured relative gap to the two-term series: 2e-8 at 2 deg, 3e-8 at
+  // 4 deg, 4.1e-7 at 8 deg (the A^8 term); bound 2e-6.
+  for (double deg : {2.0, 4.0, 8.0}) {
+    const double a = deg * kDeg;
+    const double difference = thrust_factor(a, ThrustFactorModel::kPaper) - period_mean_of_cos(a);
+    const double series = std::pow(a, 4) / 192.0 - std::pow(a, 6) * (1.0 / 1440.0 - 1.0 / 2304.0);
+    EXPECT_NEAR(difference / series, 1.0, 2e-6) << deg;
+  }
 }
 
 TEST(ThrustFactor, BesselIsTheMeanOfCosOverOnePeriod) {
-  // Independent check of J0: the period mean of cos(A sin(wt)) by the trapezoidal rule,
-  // which is spectrally accurate for periodic integrands (2000 points -> ~1e-15).
   for (double deg : {5.0, 19.65, 30.0}) {
     const double a = deg * kDeg;
-    const int n = 2000;
-    double mean = 0.0;
-    for (int k = 0; k < n; ++k) mean += std::cos(a * std::sin(2 * std::numbers::pi * k / n));
-    mean /= n;
-    EXPECT_NEAR(thrust_factor(a, ThrustFactorModel::kBessel), mean, 1e-14) << deg;
+    EXPECT_NEAR(thrust_factor(a, ThrustFactorModel::kBessel), period_mean_of_cos(a), 1e-14) << deg;
   }
 }
 
