@@ -17,6 +17,7 @@
 #include "app/commands.h"
 #include "app/distributed_command.h"
 #include "app/floquet_record.h"
+#include "app/perturbed_orbits.h"
 #include "unthrottled/controller/integral_action.h"
 #include "app/errors.h"
 #include "app/output.h"
@@ -40,6 +41,9 @@ struct FloquetCliOptions {
   std::string sweep;
   std::string out;
   int threads = 0;
+  std::string perturbed;  // CSV of the perturbed orbits (Fig. 8)
+  int periods = 1;
+  double eps = 0.1;
 };
 
 /// Names of the coordinates of a 6- or 8-component closed-loop state.
@@ -215,6 +219,13 @@ void run_floquet(const FloquetCliOptions& o) {
   if (o.nu_given && !o.sweep.empty()) throw CliError("--nu: give either --nu or --sweep, not both");
   if (!o.out.empty() && o.sweep.empty()) throw CliError("--out: only with --sweep");
   if (o.threads < 0) throw CliError("--threads: must be >= 0 (0: all cores)");
+  if (!o.perturbed.empty() && !o.sweep.empty()) throw CliError("--perturbed: not with --sweep");
+  if (!o.perturbed.empty() && model != PlantModel::kFull)
+    throw CliError("--perturbed: only with --model full");
+  if (!(o.periods >= 1 && o.periods <= 10000))
+    throw CliError("--periods: = " + std::to_string(o.periods) + " must be in [1, 10000]");
+  if (!(o.eps > 0.0 && o.eps <= 1.0))
+    throw CliError("--eps: = " + number_text(o.eps) + " is outside (0, 1]");
   // The scenario fixes the RK4 steps per period; --nu and --sweep keep that count.
   options.steps_per_period = std::max(8, static_cast<int>(std::lround(s.period() / s.step)));
   s.setpoint = hover_setpoint(s.setpoint);
@@ -231,6 +242,13 @@ void run_floquet(const FloquetCliOptions& o) {
       throw CliError("no periodic orbit at nu = " + number_text(r.nu_hz) + " Hz (" +
                          to_string(r.status) + ")",
                      3);
+    if (!o.perturbed.empty()) {
+      write_file_atomic(o.perturbed, perturbed_orbits_csv(setup, r, options.steps_per_period,
+                                                          o.periods, o.eps));
+      if (!o.json)
+        std::printf("perturbed orbits x_Pi(0) + %g |x_i| e_i over %d period(s) -> %s\n", o.eps,
+                    o.periods, o.perturbed.c_str());
+    }
     return;
   }
 
@@ -390,6 +408,10 @@ const CommandRegistration kFloquet(30, [](CLI::App& app) {
   cmd->add_option("--sweep", o->sweep, "LO:HI:STEP in Hz: sweep nu on all cores");
   cmd->add_option("--out", o->out, "With --sweep: write one CSV row per nu to FILE");
   cmd->add_option("--threads", o->threads, "With --sweep: worker threads (default 0: all cores)");
+  cmd->add_option("--perturbed", o->perturbed,
+                  "Write the orbit and its perturbed orbits x_Pi(0) + eps |x_i| e_i to CSV (Fig. 8)");
+  cmd->add_option("--periods", o->periods, "With --perturbed: periods to integrate (default 1)");
+  cmd->add_option("--eps", o->eps, "With --perturbed: eps (default 0.1, the paper's)");
   cmd->callback([o, nu] {
     o->nu_given = nu->count() > 0;
     run_distributed([&] { run_floquet(*o); });

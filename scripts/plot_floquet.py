@@ -1,14 +1,18 @@
 #!/usr/bin/python3
 """Draw the paper's Floquet figures (Sec. 3.3) as PNG from the `floquet` command's output.
 
+  Fig. 8:  vx, vz of the periodic orbit and the perturbed orbits x_Pi(0) + eps |x_i| e_i,
+           and their distance to the orbit period by period      (from `floquet --perturbed CSV`)
   Fig. 9:  multipliers in the complex plane with the unit circle (from `floquet --json`)
   Fig. 10: max |mu| against nu                           (from `floquet --sweep --out CSV`)
   Fig. 11: every |mu| against nu                         (same CSV)
 
 Example:
-  ./build/unthrottled floquet scenarios/paper_landing.yaml --json > out/floquet_3hz.json
+  ./build/unthrottled floquet scenarios/paper_landing.yaml --method paper --json \
+      --perturbed out/perturbed.csv --periods 30 > out/floquet_3hz.json
   ./build/unthrottled floquet scenarios/paper_landing.yaml --sweep 0.3:5:0.01 --out out/sweep.csv
-  scripts/plot_floquet.py --floquet out/floquet_3hz.json --sweep out/sweep.csv --out-dir out
+  scripts/plot_floquet.py --floquet out/floquet_3hz.json --sweep out/sweep.csv \
+      --perturbed out/perturbed.csv --out-dir out
 
 Uses /usr/bin/python3 (Debian's matplotlib) with the Agg backend; no display needed.
 """
@@ -23,6 +27,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+STATE_NAMES = ["px", "pz", "vx", "vz", "theta", "q"]
 
 
 def read_sweep(path):
@@ -41,6 +48,56 @@ def read_sweep(path):
             rows.append((float(r["nu_hz"]), exists,
                          float(r["max_abs_multiplier"]) if exists else math.nan, mus))
     return rows
+
+
+def fig8(path, floquet_json, out):
+    """Left: vx, vz over the first period; right: |x^(i)(k Pi) - x_Pi(0)| against k."""
+    d = np.genfromtxt(path, delimiter=",", names=True)
+    orbits = sorted(set(int(o) for o in d["orbit"]))
+    mu = period = None
+    if floquet_json:
+        with open(floquet_json) as f:
+            j = json.load(f)
+        if j.get("orbit_exists"):
+            mu, period = j["max_abs_multiplier"], j["period_s"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+    base = d[d["orbit"] == 0]
+    if period is None:  # the orbit closes on itself: its first return to the start
+        start = np.array([base[n][0] for n in STATE_NAMES])
+        gaps = [np.linalg.norm([base[n][k] - start[i] for i, n in enumerate(STATE_NAMES)])
+                for k in range(1, len(base))]
+        period = base["t"][1 + int(np.argmin(gaps))]
+    first = base["t"] <= period * (1 + 1e-9)
+    for o in orbits[1:]:
+        r = d[d["orbit"] == o]
+        sel = r["t"] <= period * (1 + 1e-9)
+        line, = axes[0].plot(r["vx"][sel], r["vz"][sel], lw=0.9, label=f"{STATE_NAMES[o - 1]} perturbed")
+        axes[0].plot(r["vx"][0], r["vz"][0], "o", color=line.get_color(), mfc="none")
+        axes[0].plot(r["vx"][sel][-1], r["vz"][sel][-1], "x", color=line.get_color())
+        k_times = np.arange(0, round(r["t"][-1] / period) + 1) * period
+        idx = [int(np.argmin(np.abs(r["t"] - tk))) for tk in k_times]
+        dist = [np.linalg.norm([r[n][i] - base[n][0] for n in STATE_NAMES]) for i in idx]
+        axes[1].semilogy(range(len(idx)), dist, ".-", color=line.get_color(), ms=3, lw=0.8,
+                         label=STATE_NAMES[o - 1])
+    axes[0].plot(base["vx"][first], base["vz"][first], "k--", lw=1.5, label="periodic orbit")
+    axes[0].set_xlabel("v_x [m/s]")
+    axes[0].set_ylabel("v_z [m/s]")
+    axes[0].set_title("first period (o: start, x: after one period)")
+    axes[0].grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    if mu is not None:
+        k = np.arange(0, len(idx))
+        last = dist[-1]
+        axes[1].semilogy(k, last * mu ** (k - k[-1]), "k:", lw=1.2, label=f"max |mu|^k = {mu:.4f}^k")
+    axes[1].set_xlabel("periods k")
+    axes[1].set_ylabel("|x(k Pi) - x_Pi(0)|")
+    axes[1].set_title("distance to the orbit at t = k Pi")
+    axes[1].grid(alpha=0.3, which="both")
+    axes[1].legend(fontsize=7)
+    fig.suptitle("Fig. 8: perturbed orbits converging to the hover periodic orbit")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
 
 
 def fig9(paths, out):
@@ -121,12 +178,16 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--floquet", nargs="*", default=[], help="`floquet --json` output file(s) for Fig. 9")
     p.add_argument("--sweep", help="`floquet --sweep ... --out` CSV for Fig. 10 and 11")
-    p.add_argument("--out-dir", default=".", help="where to write fig9/10/11_*.png")
+    p.add_argument("--perturbed", help="`floquet --perturbed` CSV for Fig. 8 (with --floquet: its max |mu|)")
+    p.add_argument("--out-dir", default=".", help="where to write fig8/9/10/11_*.png")
     a = p.parse_args()
-    if not a.floquet and not a.sweep:
-        p.error("give --floquet JSON and/or --sweep CSV")
+    if not a.floquet and not a.sweep and not a.perturbed:
+        p.error("give --floquet JSON, --sweep CSV and/or --perturbed CSV")
     os.makedirs(a.out_dir, exist_ok=True)
     written = []
+    if a.perturbed:
+        written.append(os.path.join(a.out_dir, "fig8_perturbed_orbits.png"))
+        fig8(a.perturbed, a.floquet[0] if a.floquet else None, written[-1])
     if a.floquet:
         written.append(os.path.join(a.out_dir, "fig9_multipliers.png"))
         fig9(a.floquet, written[-1])

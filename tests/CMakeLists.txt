@@ -14,3 +14,12 @@ foreach(source ${TEST_SOURCES})
   add_dependencies(${name} unthrottled)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The reader's script that redraws the paper's figures from the program's outputs (needs
+# Debian's python3-matplotlib): it must run through and draw every figure. Release suite only.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME PaperFiguresScript
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/paper_figures.sh ${CMAKE_CURRENT_BINARY_DIR}/paper_figures)
+  set_tests_properties(PaperFiguresScript PROPERTIES
+                       ENVIRONMENT "UNTHROTTLED=$<TARGET_FILE:unthrottled>" TIMEOUT 300)
+endif()
