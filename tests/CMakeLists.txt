@@ -27,3 +27,12 @@ if(Python3_Interpreter_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(SlurmCluster.SrunAndSbatchCampaigns PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# The reader's script that redraws the paper's figures from the program's outputs (needs
+# Debian's python3-matplotlib): it must run through and draw every figure. Release suite only.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME PaperFiguresScript
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/paper_figures.sh ${CMAKE_CURRENT_BINARY_DIR}/paper_figures)
+  set_tests_properties(PaperFiguresScript PROPERTIES
+                       ENVIRONMENT "UNTHROTTLED=$<TARGET_FILE:unthrottled>" TIMEOUT 300)
+endif()
