@@ -4,28 +4,32 @@ project(unthrottled VERSION 0.1 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# Build type and flags are the project's own choice only when it is the top-level project;
+# inside a parent project (add_subdirectory, FetchContent) the parent decides. None of
+# them is part of the installed targets' interface.
+if(PROJECT_IS_TOP_LEVEL)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  # -O2 keeps results identical across compilers' vectorization choices; no -march=native
+  # so the same scenario gives the same bytes on every machine of this kind.
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+  add_compile_options(-Wall -Wextra -Wpedantic)
+  # libm calls need not set errno (nothing reads it): GCC may then use its builtins in the
+  # RK4 hot loop. Values are bit-identical (checked on the paper landing's trajectory.csv).
+  add_compile_options(-fno-math-errno)
 endif()
-# -O2 keeps results identical across compilers' vectorization choices; no -march=native so
-# the same scenario gives the same bytes on every machine of this kind.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
-add_compile_options(-Wall -Wextra -Wpedantic)
-# libm calls need not set errno (nothing reads it): GCC may then use its builtins in the
-# RK4 hot loop. Values are bit-identical (checked on the paper landing's trajectory.csv).
-add_compile_options(-fno-math-errno)
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(PkgConfig REQUIRED)
+option(UNTHROTTLED_BUILD_APP "Build the unthrottled command-line program" ON)
+option(UNTHROTTLED_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(UNTHROTTLED_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 
 include(GNUInstallDirs)
 include(cmake/UnthrottledLibrary.cmake)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # One library per folder, dependencies one way:
-# sim <- controller <- planner/analysis <- campaign <- scenario; parallel stands alone.
+# sim <- controller <- planner/analysis <- campaign <- scenario <- mission; parallel stands
+# alone. Each module finds the packages it needs itself.
 add_subdirectory(unthrottled/sim lib/sim)
 add_subdirectory(unthrottled/controller lib/controller)
 add_subdirectory(unthrottled/parallel lib/parallel)
@@ -33,10 +37,23 @@ add_subdirectory(unthrottled/analysis lib/analysis)
 add_subdirectory(unthrottled/planner lib/planner)
 add_subdirectory(unthrottled/campaign lib/campaign)
 add_subdirectory(unthrottled/scenario lib/scenario)
-add_subdirectory(app)
+add_subdirectory(unthrottled/mission lib/mission)
+if(UNTHROTTLED_BUILD_APP)
+  add_subdirectory(app)
+endif()
+include(cmake/UnthrottledPackage.cmake)
 
-option(UNTHROTTLED_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(UNTHROTTLED_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Python bindings (python/): on by default where Debian's pybind11 is installed, for the
+# interpreter it belongs to (/usr/bin/python3, not one found first on PATH).
+if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the bindings are built for")
+endif()
+find_package(pybind11 2.6 CONFIG QUIET)
+option(UNTHROTTLED_BUILD_PYTHON "Build the Python module (needs pybind11)" ${pybind11_FOUND})
+if(UNTHROTTLED_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(UNTHROTTLED_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,9 +1,10 @@
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 # Everything but main() is a library so tests can drive the commands in-process.
 add_library(app_lib OBJECT ${APP_SOURCES})
-target_link_libraries(app_lib PUBLIC unthrottled::scenario unthrottled::analysis
+target_link_libraries(app_lib PUBLIC unthrottled::mission unthrottled::scenario unthrottled::analysis
                       unthrottled::planner unthrottled::campaign unthrottled::controller
                       unthrottled::sim unthrottled::parallel CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -17,6 +17,7 @@
 #include "app/commands.h"
 #include "app/distributed_command.h"
 #include "app/floquet_record.h"
+#include "unthrottled/mission/analysis_json.h"
 #include "unthrottled/controller/integral_action.h"
 #include "app/errors.h"
 #include "app/output.h"
@@ -41,70 +42,6 @@ struct FloquetCliOptions {
   std::string out;
   int threads = 0;
 };
-
-/// Names of the coordinates of a 6- or 8-component closed-loop state.
-// Name of coordinate i of an orbit of `model`: the actuator's two states, or the two
-// integrators of the integral-action loop (full model with 8 states).
-std::string coordinate_name(Eigen::Index i, PlantModel model) {
-  if (i < kStateDim) return kStateNames[i];
-  if (model == PlantModel::kActuator) {
-    if (i == state::kDeltaAct) return "delta_act";
-    if (i == state::kDeltaActRate) return "delta_act_rate";
-  } else {
-    if (i == state::kIntegralPx) return "xi_px";
-    if (i == state::kIntegralPz) return "xi_pz";
-  }
-  return "x" + std::to_string(i);
-}
-
-nlohmann::ordered_json named_vector(const Eigen::VectorXd& v, PlantModel model) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (Eigen::Index i = 0; i < v.size(); ++i) j[coordinate_name(i, model)] = v[i];
-  return j;
-}
-
-nlohmann::ordered_json floquet_json(const FloquetResult& r) {
-  nlohmann::ordered_json j;
-  j["nu_hz"] = r.nu_hz;
-  j["period_s"] = r.period;
-  j["model"] = to_string(r.model);
-  j["method"] = to_string(r.method);
-  j["orbit_exists"] = r.orbit_exists;
-  j["status"] = to_string(r.status);
-  j["orbit_search"] = to_string(r.orbit_search);
-  j["newton_iterations"] = r.newton_iterations;
-  j["periods_integrated"] = r.periods_integrated;
-  j["fixed_point_residual"] = r.residual;
-  nlohmann::ordered_json multipliers = nlohmann::ordered_json::array();
-  nlohmann::ordered_json exponents = nlohmann::ordered_json::array();
-  if (r.orbit_exists) {
-    j["orbit_point"] = named_vector(r.orbit_point, r.model);
-    j["peak_to_peak"] = named_vector(r.peak_to_peak, r.model);
-    nlohmann::ordered_json m = nlohmann::ordered_json::array();
-    for (Eigen::Index i = 0; i < r.monodromy.rows(); ++i) {
-      std::vector<double> row(r.monodromy.cols());
-      for (Eigen::Index k = 0; k < r.monodromy.cols(); ++k) row[k] = r.monodromy(i, k);
-      m.push_back(row);
-    }
-    j["monodromy"] = m;
-    for (Eigen::Index i = 0; i < r.multipliers.size(); ++i) {
-      multipliers.push_back({{"re", r.multipliers[i].real()},
-                             {"im", r.multipliers[i].imag()},
-                             {"abs", std::abs(r.multipliers[i])}});
-      exponents.push_back({{"re", r.exponents[i].real()}, {"im", r.exponents[i].imag()}});
-    }
-  } else {
-    j["orbit_point"] = nullptr;
-    j["peak_to_peak"] = nullptr;
-    j["monodromy"] = nullptr;
-  }
-  j["multipliers"] = multipliers;
-  j["floquet_exponents"] = exponents;
-  j["max_abs_multiplier"] = r.orbit_exists ? nlohmann::ordered_json(r.max_abs_multiplier) : nullptr;
-  j["stable"] = r.orbit_exists && r.stable;
-  j["hover_pz_offset_m"] = r.orbit_exists ? nlohmann::ordered_json(r.hover_pz_offset) : nullptr;
-  return j;
-}
 
 void print_floquet(const Scenario& s, const FloquetResult& r, int steps) {
   std::printf("Floquet analysis of %s (%s model) at nu = %g Hz: period %.6g s, %d RK4 steps per period\n",
@@ -255,32 +192,13 @@ void run_floquet(const FloquetCliOptions& o) {
   results.reserve(nu.size());
   records->for_each([&](std::int64_t, std::string_view r) { results.push_back(floquet_from_record(r)); });
   if (!o.out.empty()) write_file_atomic(o.out, sweep_csv(results));
-  double lowest = std::numeric_limits<double>::quiet_NaN();
-  for (const auto& r : results)
-    if (r.orbit_exists && !(r.nu_hz >= lowest)) lowest = r.nu_hz;
-  // The lowest nu above which every swept frequency has an orbit.
-  double threshold = std::numeric_limits<double>::quiet_NaN();
-  for (auto it = results.rbegin(); it != results.rend() && it->orbit_exists; ++it)
-    threshold = it->nu_hz;
-  int stable = 0, exists = 0;
-  for (const auto& r : results) {
-    exists += r.orbit_exists;
-    stable += r.orbit_exists && r.stable;
-  }
   if (o.json) {
-    nlohmann::ordered_json j;
-    j["scenario"] = s.name;
-    j["model"] = to_string(model);
-    j["method"] = to_string(options.method);
-    j["steps_per_period"] = options.steps_per_period;
-    j["lowest_nu_with_orbit_hz"] = std::isnan(lowest) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(lowest);
-    j["orbit_for_all_nu_from_hz"] = std::isnan(threshold) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(threshold);
-    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-    for (const auto& r : results) rows.push_back(floquet_json(r));
-    j["sweep"] = rows;
-    std::cout << json_text(j);
+    std::cout << json_text(floquet_sweep_json(s, model, options, results));
     return;
   }
+  const FloquetSweepSummary sum = summarize_sweep(results);
+  const double lowest = sum.lowest_nu_with_orbit_hz, threshold = sum.orbit_for_all_nu_from_hz;
+  const int exists = sum.with_orbit, stable = sum.stable;
   std::printf("Floquet sweep of %s (%s model, monodromy by %s), %zu frequencies %g..%g Hz, %d RK4 steps per period\n",
               s.name.c_str(), to_string(model), to_string(options.method), nu.size(), nu.front(),
               nu.back(), options.steps_per_period);
@@ -299,22 +217,6 @@ void run_floquet(const FloquetCliOptions& o) {
   if (!std::isnan(threshold) && threshold != lowest)
     std::printf("every swept nu from %g Hz up has a periodic orbit\n", threshold);
   if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
-}
-
-nlohmann::ordered_json point_json(const ControllabilityPoint& p) {
-  nlohmann::ordered_json j;
-  j["label"] = p.label;
-  nlohmann::ordered_json s;
-  for (int i = 0; i < kExtendedDim; ++i) s[kExtendedNames[i]] = p.s[i];
-  j["state"] = s;
-  j["thrust_n"] = p.thrust;
-  j["kalman_rank"] = p.kalman_rank;
-  j["lie_rank"] = p.lie_rank;
-  j["kalman_singular_values"] =
-      std::vector<double>(p.kalman_singular_values.begin(), p.kalman_singular_values.end());
-  j["lie_singular_values"] =
-      std::vector<double>(p.lie_singular_values.begin(), p.lie_singular_values.end());
-  return j;
 }
 
 void print_point(const ControllabilityPoint& p) {
@@ -336,25 +238,7 @@ void run_controllability(const ControllabilityCliOptions& o) {
   const ControllabilityPoint& hover = r.points.front();
   const bool drops = r.zero_thrust.lie_rank < hover.lie_rank;
   if (o.json) {
-    nlohmann::ordered_json j;
-    j["scenario"] = s.name;
-    j["state_dim"] = r.state_dim;
-    j["state"] = std::vector<std::string>(std::begin(kExtendedNames), std::end(kExtendedNames));
-    j["input"] = "delta_rate";
-    j["units"] = "states m/s, m/s, rad, rad/s, rad; input rad/s";
-    j["kalman_rank"] = hover.kalman_rank;
-    j["lie_rank"] = hover.lie_rank;
-    j["thrust_n"] = s.vehicle.thrust;
-    j["thrust_to_weight"] = r.thrust_to_weight;
-    j["admissible_thrust_to_weight"] = {{"min", r.min_thrust_to_weight},
-                                        {"max", r.max_thrust_to_weight}};
-    j["hover_capable"] = r.hover_capable;
-    nlohmann::ordered_json points = nlohmann::ordered_json::array();
-    for (const auto& p : r.points) points.push_back(point_json(p));
-    j["points"] = points;
-    j["zero_thrust"] = point_json(r.zero_thrust);
-    j["rank_drops_at_zero_thrust"] = drops;
-    std::cout << json_text(j);
+    std::cout << json_text(controllability_json(s, r));
     return;
   }
   std::printf("Controllability of %s: extended state s = [vx, vz, theta, q, delta], input delta'\n",

@@ -8,31 +8,13 @@
 #include "app/errors.h"
 #include "app/flight_report.h"
 #include "app/output.h"
+#include "unthrottled/mission/analysis_json.h"
+#include "unthrottled/mission/mission.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
 
 namespace unthrottled {
 namespace {
-
-nlohmann::ordered_json lqr_json(const LqrResult& lqr) {
-  nlohmann::ordered_json j;
-  std::vector<double> k_delta, k_dT;
-  for (int i = 0; i < kStateDim; ++i) {
-    k_delta.push_back(lqr.K(input::kDeltaBar, i));
-    k_dT.push_back(lqr.K(input::kThrustIncrement, i));
-  }
-  j["K_delta"] = k_delta;
-  j["K_dT"] = k_dT;
-  nlohmann::ordered_json eigenvalues = nlohmann::ordered_json::array();
-  for (const auto& ev : lqr.closed_loop_eigenvalues)
-    eigenvalues.push_back({{"re", ev.real()},
-                           {"im", ev.imag()},
-                           {"damping", damping_ratio(ev)},
-                           {"frequency", natural_frequency(ev)}});
-  j["eigenvalues"] = eigenvalues;
-  j["care_residual"] = lqr.care_residual;
-  return j;
-}
 
 void print_lqr(const Scenario& s, const LqrResult& lqr) {
   std::printf("Hover LQR for %s (Q = diag(%g, %g, %g, %g, %g, %g), R = diag(%g, %g))\n",
@@ -84,20 +66,14 @@ void run_simulate(const SimulateOptions& o) {
       throw CliError("--model: '" + o.model + "' is not one of full, averaged, actuator");
     models = {m};
   }
-  const OscillatoryLaw law = scenario_law(s, gain_matrix(scenario_lqr(s)));
   // Fly everything before writing anything, so a failure leaves no files.
-  std::vector<FlightSetup> setups;
-  std::vector<FlightRecord> flights;
-  for (PlantModel m : models) {
-    setups.push_back(scenario_flight(s, m, law));
-    flights.push_back(fly(setups.back()));
-  }
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    const FlightRecord& flight = flights[i];
+  const std::vector<ModelFlight> flights = simulate_scenario(s, models);
+  for (const ModelFlight& f : flights) {
+    const FlightRecord& flight = f.record;
     std::string dir;
     if (o.out.empty()) dir = "out/" + s.name + "/" + to_string(flight.model);
     else dir = models.size() == 1 ? o.out : o.out + "/" + to_string(flight.model);
-    write_flight(dir, s, setups[i], flight);
+    write_flight(dir, s, f.setup, flight);
     const State& x = flight.x.back();
     std::printf("%-8s %-9s t = %7.3f s  px = %+.4f m  pz = %+.4f m  vx = %+.4f m/s  vz = %+.4f m/s  -> %s\n",
                 to_string(flight.model), to_string(flight.stop_reason), flight.t.back(),

@@ -5,14 +5,11 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/compare.h"
-#include "app/csv_table.h"
-#include "app/errors.h"
 #include "app/flight_report.h"
 #include "app/output.h"
-#include "app/plan_run.h"
+#include "app/plan_files.h"
+#include "unthrottled/mission/mission.h"
 #include "unthrottled/scenario/scenario.h"
-#include "unthrottled/scenario/setup.h"
 
 namespace unthrottled {
 namespace {
@@ -27,34 +24,13 @@ void run_fly(const FlyOptions& o) {
   const std::string dir = o.out.empty() ? "out/" + s.name + "/fly" : o.out;
   const PlanRun run = plan_scenario(s, "", o.verbose);
   require_solved(s, run, dir + "/plan");
-
-  const LqrResult hover = scenario_lqr(s);
-  const auto tracking = scenario_tracking(s, hover, planned_reference(s, run));
-  OscillatoryLaw law = scenario_law(s, gain_matrix(hover));
-  if (s.motor) law.motor = tracking->reference.motor;  // lit at the planned ignition time
-  std::vector<FlightSetup> setups;
-  std::vector<FlightRecord> flights;
-  for (PlantModel model : s.tracking.models) {
-    FlightSetup setup = scenario_flight(s, model, law);
-    setup.tracking = tracking;
-    flights.push_back(fly(setup));
-    setups.push_back(std::move(setup));
-  }
+  const std::vector<TrackedFlight> flights = fly_plan(s, run);
 
   write_plan(dir + "/plan", s, run);
-  nlohmann::ordered_json comparisons;
-  const CsvTable planned = read_csv(dir + "/plan/reference.csv");
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    const std::string model_dir = dir + "/" + to_string(flights[i].model);
-    write_flight(model_dir, s, setups[i], flights[i]);
-    const Comparison c = compare_trajectories(planned, read_csv(model_dir + "/trajectory.csv"));
-    comparisons[to_string(flights[i].model)] = comparison_json(c);
-  }
-  nlohmann::ordered_json summary;
-  summary["scenario"] = s.name;
-  summary["plan"] = plan_json(s, run);
-  summary["gains"] = s.tracking.gains == TrackingSettings::Gains::kTvlqr ? "tvlqr" : "constant";
-  summary["compare"] = comparisons;
+  for (const TrackedFlight& f : flights)
+    write_flight(dir + "/" + to_string(f.flight.record.model), s, f.flight.setup, f.flight.record);
+  const nlohmann::ordered_json summary = fly_json(s, run, flights);
+  const nlohmann::ordered_json& comparisons = summary["compare"];
   write_file_atomic(dir + "/compare.json", json_text(summary));
 
   if (o.json) {
@@ -67,11 +43,11 @@ void run_fly(const FlyOptions& o) {
               r.trajectory.x.back()[state::kPx], r.trajectory.x.back()[state::kVz]);
   std::printf("%-9s %-10s %9s %10s %12s %10s %10s %10s\n", "model", "stop", "t [s]", "dt [s]",
               "dpos_td [m]", "vz [m/s]", "max dev [m]", "rms px,pz");
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    const auto& c = comparisons[to_string(flights[i].model)];
+  for (const TrackedFlight& f : flights) {
+    const FlightRecord& flight = f.flight.record;
+    const auto& c = comparisons[to_string(flight.model)];
     std::printf("%-9s %-10s %9.3f %+10.4f %12.4f %+10.4f %10.4f %6.4f,%.4f\n",
-                to_string(flights[i].model), to_string(flights[i].stop_reason),
-                flights[i].t.back(), c["touchdown_time_error_s"].get<double>(),
+                to_string(flight.model), to_string(flight.stop_reason), flight.t.back(), c["touchdown_time_error_s"].get<double>(),
                 c["touchdown_position_error_m"].get<double>(), c["touchdown_vz_mps"].get<double>(),
                 c["max_position_deviation_m"].get<double>(), c["rms"]["px"].get<double>(),
                 c["rms"]["pz"].get<double>());

@@ -10,7 +10,7 @@
 #include "app/errors.h"
 #include "app/output.h"
 #include "unthrottled/scenario/scenario.h"
-#include "app/plan_run.h"
+#include "app/plan_files.h"
 
 namespace unthrottled {
 namespace {

@@ -5,14 +5,13 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/compare.h"
-#include "app/csv_table.h"
 #include "app/errors.h"
 #include "app/flight_report.h"
 #include "app/output.h"
-#include "app/reference_file.h"
+#include "unthrottled/mission/mission.h"
+#include "unthrottled/scenario/csv_table.h"
+#include "unthrottled/scenario/reference_file.h"
 #include "unthrottled/scenario/scenario.h"
-#include "unthrottled/scenario/setup.h"
 
 namespace unthrottled {
 namespace {
@@ -38,14 +37,10 @@ void run_track(const TrackOptions& o) {
   if ((reference.x.front() - s.initial_state).norm() > 1e-6)
     std::fprintf(stderr, "unthrottled: note: %s starts away from the scenario's initial_state; "
                  "the flight starts at initial_state\n", o.reference.c_str());
-  const LqrResult hover = scenario_lqr(s);
-  OscillatoryLaw law = scenario_law(s, gain_matrix(hover));
-  if (s.motor) law.motor = reference.motor;  // lit when the plan lights it
-  FlightSetup setup = scenario_flight(s, model, law);
-  setup.tracking = scenario_tracking(s, hover, std::move(reference));
-  const FlightRecord flight = fly(setup);
+  const ModelFlight f = track_reference(s, std::move(reference), model);
+  const FlightRecord& flight = f.record;
   const std::string dir = o.out.empty() ? "out/" + s.name + "/track/" + to_string(model) : o.out;
-  write_flight(dir, s, setup, flight);
+  write_flight(dir, s, f.setup, flight);
   const State& x = flight.x.back();
   std::printf("%-8s %-9s t = %7.3f s  px = %+.4f m  vx = %+.4f m/s  vz = %+.4f m/s  -> %s\n",
               to_string(model), to_string(flight.stop_reason), flight.t.back(), x[state::kPx],
@@ -71,7 +66,8 @@ const CommandRegistration kCompare(70, [](CLI::App& app) {
   cmd->add_option("flown", o->flown, "Flown trajectory.csv")->required();
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->callback([o] {
-    const Comparison c = compare_trajectories(read_csv(o->planned), read_csv(o->flown));
+    const Comparison c = compare_trajectories(trajectory_samples(read_csv(o->planned)),
+                                              trajectory_samples(read_csv(o->flown)));
     if (o->json) std::cout << json_text(comparison_json(c));
     else std::cout << comparison_text(c);
   });

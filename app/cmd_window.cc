@@ -14,7 +14,7 @@
 #include "app/distributed_command.h"
 #include "app/errors.h"
 #include "app/output.h"
-#include "app/plan_run.h"
+#include "app/plan_files.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/campaign/landing_window.h"

@@ -26,8 +26,8 @@ std::string lowercase(std::string word) {
 }  // namespace
 
 void run_distributed(const std::function<void()>& body) {
-  parallel::init_world();
   try {
+    parallel::init_world();
     body();
   } catch (const parallel::JobError& e) {
     if (parallel::is_root()) throw CliError(e.what(), e.exit_code());
@@ -72,6 +72,7 @@ parallel::RunOptions campaign_run_options(const CampaignFlags& flags, const std:
   run.checkpoint_dir = dir;
   run.resume = !flags.resume.empty();
   run.progress = flags.progress;
+  run.stop_on_signals = true;  // the program asks: a stopped campaign resumes
   return run;
 }
 

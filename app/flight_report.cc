@@ -1,14 +1,10 @@
 #include "app/flight_report.h"
 
-#include <algorithm>
-#include <cmath>
-#include <numbers>
-
 #include "app/output.h"
+#include "unthrottled/mission/flight_summary.h"
 
 namespace unthrottled {
 namespace {
-constexpr double kToDeg = 180.0 / std::numbers::pi;
 
 void append(std::string* out, double value) {
   *out += number_text(value);
@@ -32,56 +28,6 @@ std::string trajectory_csv(const FlightRecord& flight) {
     out += '\n';
   }
   return out;
-}
-
-nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightSetup& setup,
-                                      const FlightRecord& flight) {
-  nlohmann::ordered_json j;
-  j["scenario"] = scenario.name;
-  j["model"] = to_string(flight.model);
-  j["nu_hz"] = scenario.controller.nu_hz;
-  j["step_s"] = scenario.step;
-  j["stop_reason"] = to_string(flight.stop_reason);
-  const State& last = flight.x.back();
-  if (flight.stop_reason == StopReason::kTouchdown) {
-    j["touchdown"] = {{"t", flight.t.back()},
-                      {"px", last[state::kPx]},
-                      {"vx", last[state::kVx]},
-                      {"vz", last[state::kVz]},
-                      {"theta_deg", last[state::kTheta] * kToDeg}};
-  } else {
-    j["touchdown"] = nullptr;
-  }
-  nlohmann::ordered_json final_state;
-  final_state["t"] = flight.t.back();
-  for (int k = 0; k < kStateDim; ++k) final_state[kStateNames[k]] = last[k];
-  j["final_state"] = final_state;
-  double theta = 0, q = 0, delta = 0;
-  for (std::size_t i = 0; i < flight.x.size(); ++i) {
-    theta = std::max(theta, std::abs(flight.x[i][state::kTheta]));
-    q = std::max(q, std::abs(flight.x[i][state::kQ]));
-    delta = std::max(delta, std::abs(flight.control[i].delta));
-  }
-  j["max_abs_theta_deg"] = theta * kToDeg;
-  j["max_abs_q_deg_s"] = q * kToDeg;
-  j["max_abs_delta_deg"] = delta * kToDeg;
-  j["steps"] = flight.steps;
-  nlohmann::ordered_json law;
-  std::vector<double> k_delta, k_dT, setpoint;
-  for (int k = 0; k < kStateDim; ++k) {
-    k_delta.push_back(setup.law.gains(input::kDeltaBar, k));
-    k_dT.push_back(setup.law.gains(input::kThrustIncrement, k));
-    setpoint.push_back(setup.reference.x[k]);
-  }
-  law["K_delta"] = k_delta;
-  law["K_dT"] = k_dT;
-  law["setpoint"] = setpoint;
-  law["delta_bar_feedforward"] = setup.reference.u[input::kDeltaBar];
-  law["dT_feedforward"] = setup.reference.u[input::kThrustIncrement];
-  law["thrust_n"] = setup.law.vehicle.thrust;
-  law["delta_max_deg"] = setup.law.vehicle.delta_max * kToDeg;
-  j["law"] = law;
-  return j;
 }
 
 void write_flight(const std::string& dir, const Scenario& scenario, const FlightSetup& setup,

@@ -56,6 +56,7 @@ void BM_RunnerOverheadPerItem(benchmark::State& state) {
   job.name = "bench";
   job.items = 200000;
   job.run = [](std::int64_t i) { return std::string(330, static_cast<char>('a' + i % 26)); };
+  parallel::init_world();  // under mpirun: the job spans the ranks
   parallel::RunOptions options;
   options.threads = 1;
   options.chunk_items = 1000;

@@ -1,7 +1,10 @@
 # unthrottled_add_library(NAME SOURCES...): the library target unthrottled_NAME, used as
-# unthrottled::NAME inside the build and by consumers of the installed package. Its public
-# headers are the folder's *.h (installed under include/unthrottled/NAME/) except those
-# matching *_detail.h and the internal sub-folders named in UNTHROTTLED_INTERNAL_DIRS.
+# unthrottled::NAME inside the build and by consumers of the installed package (component
+# NAME of find_package(unthrottled), in its own export set unthrottled_NAMETargets). Its
+# public headers are the folder's *.h (installed under include/unthrottled/NAME/) except
+# those matching *_detail.h, the internal sub-folders named in UNTHROTTLED_INTERNAL_DIRS and
+# the internal headers named in UNTHROTTLED_INTERNAL_HEADERS.
+set(UNTHROTTLED_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/unthrottled)
 function(unthrottled_add_library name)
   set(target unthrottled_${name})
   add_library(${target} ${ARGN})
@@ -11,15 +14,21 @@ function(unthrottled_add_library name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${target} PUBLIC cxx_std_20)
-  install(TARGETS ${target} EXPORT unthrottledTargets
+  install(TARGETS ${target} EXPORT unthrottled_${name}Targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT unthrottled_${name}Targets NAMESPACE unthrottled::
+    FILE unthrottled_${name}Targets.cmake DESTINATION ${UNTHROTTLED_CMAKE_DIR})
   set(excludes PATTERN "*_detail.h" EXCLUDE)
   foreach(dir ${UNTHROTTLED_INTERNAL_DIRS})
     list(APPEND excludes PATTERN "${dir}" EXCLUDE)
   endforeach()
+  foreach(header ${UNTHROTTLED_INTERNAL_HEADERS})
+    list(APPEND excludes PATTERN "${header}" EXCLUDE)
+  endforeach()
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/unthrottled/${name}
     FILES_MATCHING PATTERN "*.h" ${excludes})
+  set_property(GLOBAL APPEND PROPERTY UNTHROTTLED_COMPONENTS ${name})
 endfunction()

@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config coinor-libipopt-dev libeigen3-dev libnlopt-cxx-dev
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-          libopenblas0-serial libsuitesparse-dev python3-matplotlib libopenmpi-dev openmpi-bin)
+          libopenblas0-serial libsuitesparse-dev python3-matplotlib libopenmpi-dev openmpi-bin
+          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,7 +3,9 @@
 #   scripts/test.sh             Release build in build/, the whole ctest suite
 #   scripts/test.sh --sanitize  AddressSanitizer + UndefinedBehaviorSanitizer build in
 #                               build-sanitize/ (RelWithDebInfo at -O1 -g1 with assertions, no benchmarks), the whole suite;
-#                               any sanitizer report fails its test
+#                               any sanitizer report fails its test. Without the Python module:
+#                               an instrumented extension needs libasan preloaded into python3,
+#                               so the bindings' tests run in the Release suite only
 # JOBS=N limits the parallel jobs of the sanitize build and its ctest (default: nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,6 +18,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DUNTHROTTLED_BUILD_BENCH=OFF \
+    -DUNTHROTTLED_BUILD_PYTHON=OFF \
     > "$log" 2>&1 || { cat "$log" >&2; exit 1; }
   cmake --build build-sanitize -j"${JOBS:-$(nproc)}" >> "$log" 2>&1 || { tail -60 "$log" >&2; exit 1; }
   echo "built build-sanitize (log: $log)"

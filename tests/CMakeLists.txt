@@ -3,6 +3,9 @@ include(GoogleTest)
 
 # One executable per tests/*_test.cc, linked against every library of the project.
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+if(NOT TARGET unthrottled_mpi)  # built without MPI: no mpirun campaigns to test
+  list(REMOVE_ITEM TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi_test.cc)
+endif()
 foreach(source ${TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -14,3 +17,28 @@ foreach(source ${TEST_SOURCES})
   add_dependencies(${name} unthrottled)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The installed package from outside: install into a temporary prefix, build tests/consumer
+# with find_package(unthrottled) and the compiler flags of this build only (none in a
+# Release build; the sanitizer's in build-sanitize, whose archives need its runtime), then
+# plan and fly the paper landing with it.
+if(UNTHROTTLED_BUILD_APP)
+  add_test(NAME package_consumer
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_build.sh ${PROJECT_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR}/scenarios/paper_landing.yaml
+            -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+            "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+            "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
+endif()
+
+# The Python bindings' pytest suite (python/tests), with the module of this build. pytest's
+# exit code 5 (no test collected) is a failure too: ctest requires 0.
+if(UNTHROTTLED_BUILD_PYTHON)
+  add_test(NAME python_bindings
+    COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_bindings PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;UNTHROTTLED_BINARY=$<TARGET_FILE:unthrottled>"
+    TIMEOUT 600)
+endif()

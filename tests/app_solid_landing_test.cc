@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/csv_table.h"
+#include "unthrottled/scenario/csv_table.h"
 #include "test_support.h"
 
 namespace unthrottled {

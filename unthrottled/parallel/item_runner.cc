@@ -176,7 +176,6 @@ std::optional<Records> run_items(const ItemJob& job, const RunOptions& options) 
   if (job.items < 0 || !job.run) throw std::invalid_argument("run_items: needs items >= 0 and run");
   if (options.all_ranks && !options.checkpoint_dir.empty())
     throw std::invalid_argument("run_items: all_ranks keeps records in memory (no checkpoint_dir)");
-  init_world();
   const auto start = Clock::now();
   Comm comm;
   comm.mpi_ = mpi_transport();
@@ -236,7 +235,7 @@ std::optional<Records> run_items(const ItemJob& job, const RunOptions& options) 
   }
 
   const int threads = options.threads > 0 ? options.threads : usable_cpus();
-  StopSignals signals(!options.checkpoint_dir.empty());
+  StopSignals signals(options.stop_on_signals && !options.checkpoint_dir.empty());
   Progress progress(job.name, identity.items, setup[2], root && options.progress);
   RunStats stats;
   stats.ranks = comm.size;

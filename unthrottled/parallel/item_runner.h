@@ -3,7 +3,9 @@
 // grid cells, the tuner's Monte Carlo objective). Records come back in item order, so the
 // output is the same bytes for any rank and thread count as long as a record depends only
 // on its item index. Results are committed in chunks (optionally to disk, resumable),
-// SIGINT/SIGTERM/SIGUSR1 stop after the chunks in flight, rank 0 shows progress.
+// SIGINT/SIGTERM/SIGUSR1 stop after the chunks in flight when the program asks for it,
+// rank 0 shows progress. The job spans the MPI ranks once the program has called
+// parallel::init_world (world.h); otherwise it runs on this process alone.
 //
 // Use (every rank runs the same code; see app/distributed_command.h for the error side):
 //
@@ -49,9 +51,12 @@ struct ItemJob {
 struct RunOptions {
   int threads = 0;               ///< per rank; 0: the CPUs this rank may run on
   std::int64_t chunk_items = 0;  ///< items per chunk; 0: items / 100 within [1, 1000]
-  /// Commit chunks to DIR/chunks (resumable) instead of memory. With a directory,
-  /// SIGINT/SIGTERM/SIGUSR1 stop the job after the chunks in flight are committed.
+  /// Commit chunks to DIR/chunks (resumable) instead of memory.
   std::string checkpoint_dir;
+  /// With checkpoint_dir: handle SIGINT/SIGTERM/SIGUSR1 during the job (the previous
+  /// handlers come back afterwards) and stop after the chunks in flight are committed.
+  /// Signal handlers belong to the whole process: only a program sets this (the CLI does).
+  bool stop_on_signals = false;
   bool resume = false;     ///< continue the campaign in checkpoint_dir (if there is one)
   bool progress = false;   ///< progress line on rank 0 even when stderr is not a terminal
   bool all_ranks = false;  ///< every rank gets the records (for a collective objective)

@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "unthrottled/parallel/chunk_store.h"
 #include "unthrottled/parallel/mpi_transport.h"
 
 // LeakSanitizer's switches, present only in sanitizer builds (weak: null otherwise).
@@ -49,11 +50,14 @@ std::string executable_dir() {
 }
 
 // libunthrottled_mpi.so: $UNTHROTTLED_MPI_PLUGIN, else beside the executable, else where
-// the build put it. RTLD_GLOBAL: Open MPI's own plugins look up libmpi's symbols.
+// the build put it, else where it is installed. RTLD_GLOBAL: Open MPI's own plugins look up
+// libmpi's symbols. Throws JobError (exit 1) naming every place tried.
 const UnthrottledMpi* load_plugin() {
   std::string tried;
-  std::string candidates[3] = {std::getenv("UNTHROTTLED_MPI_PLUGIN") ? std::getenv("UNTHROTTLED_MPI_PLUGIN") : "",
-                               executable_dir() + "/libunthrottled_mpi.so", UNTHROTTLED_MPI_PLUGIN_PATH};
+  const char* from_env = std::getenv("UNTHROTTLED_MPI_PLUGIN");
+  const std::string candidates[4] = {from_env ? from_env : "",
+                                     executable_dir() + "/libunthrottled_mpi.so",
+                                     UNTHROTTLED_MPI_PLUGIN_PATH, UNTHROTTLED_MPI_PLUGIN_INSTALLED};
   for (const std::string& path : candidates) {
     if (path.empty()) continue;
     if (void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL)) {
@@ -66,11 +70,11 @@ const UnthrottledMpi* load_plugin() {
       tried += "\n  " + std::string(dlerror());
     }
   }
-  std::fprintf(stderr,
-               "unthrottled: launched as an MPI rank, but libunthrottled_mpi.so does not load "
-               "(UNTHROTTLED_MPI=0 runs plainly):%s\n",
-               tried.c_str());
-  std::exit(1);
+  if (tried.empty()) tried = "\n  (built without MPI: no plugin)";
+  throw JobError(
+      "launched as an MPI rank, but libunthrottled_mpi.so does not load (UNTHROTTLED_MPI=0 "
+      "runs plainly):" + tried,
+      1);
 }
 
 }  // namespace

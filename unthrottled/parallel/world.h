@@ -1,6 +1,8 @@
 // The MPI world of one run of the program. The same binary runs plainly (one process, no
-// MPI call at all) or as one rank of a job started by mpirun or srun, detected from the
-// launcher's environment. Rank 0 is the root: it alone prints and writes files.
+// MPI call at all) or as one rank of a job started by mpirun or srun. MPI starts only when
+// the program asks for it (init_world, which the CLI calls); a library user who never
+// calls it runs every campaign on one process. Rank 0 is the root: it alone prints and
+// writes files.
 #pragma once
 
 #include <string>
@@ -14,6 +16,7 @@ bool launched_as_rank();
 
 /// Initializes MPI once (MPI_THREAD_FUNNELED: only the main thread communicates) when
 /// launched as a rank, and registers MPI_Finalize at exit; does nothing in a plain run.
+/// Throws JobError (exit code 1) when launched as a rank and the MPI plugin does not load.
 void init_world();
 
 /// This process's rank (0 in a plain run) and the number of ranks (1 in a plain run).

@@ -1,3 +1,4 @@
+find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_subdirectory(kkt)
 set(UNTHROTTLED_INTERNAL_DIRS kkt)

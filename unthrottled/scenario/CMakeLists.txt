@@ -1,5 +1,6 @@
 # Scenario files: loading, validation (FILE:LINE: key: bound errors as InputError), RASP
-# motor files, and the step from a validated scenario to the libraries' objects.
+# motor files, planned references (CSV), and the step from a validated scenario to the
+# libraries' objects.
 find_package(yaml-cpp REQUIRED)
 unthrottled_add_library(scenario
   yaml_reader.cc
@@ -8,6 +9,8 @@ unthrottled_add_library(scenario
   scenario_dispersions.cc
   scenario_planner.cc
   scenario_window.cc
-  setup.cc)
+  setup.cc
+  csv_table.cc
+  reference_file.cc)
 target_link_libraries(unthrottled_scenario PUBLIC unthrottled::controller unthrottled::sim
                       unthrottled::campaign unthrottled::planner yaml-cpp)

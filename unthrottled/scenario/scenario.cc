@@ -217,10 +217,8 @@ void read_simulation(YamlReader reader, Scenario* s) {
   reader.finish();
 }
 
-}  // namespace
-
-Scenario load_scenario(const std::string& file) {
-  YamlReader top(file, load_yaml_file(file), "");
+Scenario read_scenario(const YAML::Node& root, const std::string& file) {
+  YamlReader top(file, root, "");
   Scenario s;
   s.file = file;
   s.name = top.text("name");
@@ -249,6 +247,14 @@ Scenario load_scenario(const std::string& file) {
       top.fail("tracking", "models lists 'actuator' but the scenario has no actuator section");
   top.finish();
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& file) { return read_scenario(load_yaml_file(file), file); }
+
+Scenario parse_scenario(const std::string& text, const std::string& source) {
+  return read_scenario(load_yaml_text(text, source), source);
 }
 
 }  // namespace unthrottled

@@ -64,4 +64,8 @@ struct Scenario {
 /// Reads and validates a scenario; throws InputError `FILE:LINE: key: what is wrong`.
 Scenario load_scenario(const std::string& file);
 
+/// The same from YAML (or JSON) text; `source` stands for the file in errors and in
+/// Scenario::file (a motor file named relative to it is looked up in its folder).
+Scenario parse_scenario(const std::string& text, const std::string& source);
+
 }  // namespace unthrottled

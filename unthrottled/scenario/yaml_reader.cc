@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "unthrottled/scenario/input_error.h"
 
@@ -17,13 +18,19 @@ std::string format_number(double value, int digits) {
 YAML::Node load_yaml_file(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_yaml_text(text.str(), file);
+}
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
-    root = YAML::Load(in);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw InputError(file + ":1: the file must be a YAML mapping of keys");
+  if (!root.IsMap()) throw InputError(source + ":1: the file must be a YAML mapping of keys");
   return root;
 }
 

@@ -55,6 +55,8 @@ class YamlReader {
 
 /// Loads a YAML file's top mapping, turning parse errors into `FILE:LINE: ...`.
 YAML::Node load_yaml_file(const std::string& file);
+/// The same for YAML (or JSON) text; `source` names it in errors.
+YAML::Node load_yaml_text(const std::string& text, const std::string& source);
 
 /// Formats a number for messages: shortest form that round-trips, e.g. 1.2 or 1.0718.
 std::string format_number(double value, int digits = 6);

@@ -1,3 +1,4 @@
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 unthrottled_add_library(sim
   thrust_factor.cc
   dynamics.cc

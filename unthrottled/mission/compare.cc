@@ -1,44 +1,68 @@
-#include "app/compare.h"
+#include "unthrottled/mission/compare.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
-#include "app/errors.h"
+#include "unthrottled/scenario/input_error.h"
 
 namespace unthrottled {
 namespace {
 constexpr double kToDeg = 180.0 / std::numbers::pi;
 
-double interpolate(const std::vector<double>& t, const std::vector<double>& y, double time) {
-  const auto it = std::upper_bound(t.begin(), t.end(), time);
-  if (it == t.begin()) return y.front();
-  if (it == t.end()) return y.back();
-  const std::size_t k = static_cast<std::size_t>(it - t.begin()) - 1;
-  const double s = (time - t[k]) / (t[k + 1] - t[k]);
-  return (1 - s) * y[k] + s * y[k + 1];
+std::string where(const TrajectorySamples& s, std::size_t row) {
+  return s.source + ":" + std::to_string(row < s.lines.size() ? s.lines[row] : static_cast<int>(row) + 1);
+}
+
+double state_at(const TrajectorySamples& s, int k, double time) {
+  const auto it = std::upper_bound(s.t.begin(), s.t.end(), time);
+  if (it == s.t.begin()) return s.x.front()[k];
+  if (it == s.t.end()) return s.x.back()[k];
+  const std::size_t i = static_cast<std::size_t>(it - s.t.begin()) - 1;
+  const double w = (time - s.t[i]) / (s.t[i + 1] - s.t[i]);
+  return (1 - w) * s.x[i][k] + w * s.x[i + 1][k];
 }
 }  // namespace
 
-Comparison compare_trajectories(const CsvTable& planned, const CsvTable& flown) {
-  if (planned.rows() < 2) throw CliError(planned.file + ": needs at least 2 rows");
-  if (flown.rows() < 2) throw CliError(flown.file + ": needs at least 2 rows");
-  const auto& tp = planned.column("t");
-  const auto& tf = flown.column("t");
+TrajectorySamples trajectory_samples(const CsvTable& table) {
+  TrajectorySamples s;
+  s.source = table.file;
+  s.t = table.column("t");
+  s.x.resize(table.rows());
+  for (int k = 0; k < kStateDim; ++k) {
+    const std::vector<double>& column = table.column(kStateNames[k]);
+    for (std::size_t r = 0; r < table.rows(); ++r) s.x[r][k] = column[r];
+  }
+  if (table.has("delta")) s.delta = table.column("delta");
+  s.lines = table.lines;
+  return s;
+}
+
+TrajectorySamples trajectory_samples(const PlannedSamples& planned) {
+  return {"planned reference", planned.t, planned.x, {}, {}};
+}
+
+TrajectorySamples trajectory_samples(const FlightRecord& flight) {
+  TrajectorySamples s{std::string("flight (") + to_string(flight.model) + ")", flight.t, flight.x, {}, {}};
+  for (const ControlSample& c : flight.control) s.delta.push_back(c.delta);
+  return s;
+}
+
+Comparison compare_trajectories(const TrajectorySamples& planned, const TrajectorySamples& flown) {
+  if (planned.t.size() < 2) throw InputError(planned.source + ": needs at least 2 rows");
+  if (flown.t.size() < 2) throw InputError(flown.source + ": needs at least 2 rows");
+  const auto& tp = planned.t;
+  const auto& tf = flown.t;
   Comparison c;
   std::array<double, kStateDim> sum{};
-  double t_prev = 0.0;
   std::size_t n = 0;
-  for (std::size_t r = 0; r < flown.rows(); ++r) {
-    if (r > 0 && !(tf[r] > t_prev))
-      throw CliError(flown.file + ":" + std::to_string(flown.lines[r]) + ": time is not increasing");
-    t_prev = tf[r];
+  for (std::size_t r = 0; r < tf.size(); ++r) {
+    if (r > 0 && !(tf[r] > tf[r - 1])) throw InputError(where(flown, r) + ": time is not increasing");
     if (tf[r] < tp.front() || tf[r] > tp.back()) continue;
     double dist2 = 0.0;
     for (int k = 0; k < kStateDim; ++k) {
-      const double d = flown.column(kStateNames[k])[r] -
-                       interpolate(tp, planned.column(kStateNames[k]), tf[r]);
+      const double d = flown.x[r][k] - state_at(planned, k, tf[r]);
       sum[k] += d * d;
       c.max_abs[k] = std::max(c.max_abs[k], std::abs(d));
       if (k == state::kPx || k == state::kPz) dist2 += d * d;
@@ -46,21 +70,21 @@ Comparison compare_trajectories(const CsvTable& planned, const CsvTable& flown) 
     c.max_position_deviation_m = std::max(c.max_position_deviation_m, std::sqrt(dist2));
     ++n;
   }
-  if (n == 0) throw CliError(flown.file + ": no sample inside the planned time span");
+  if (n == 0) throw InputError(flown.source + ": no sample inside the planned time span");
   for (int k = 0; k < kStateDim; ++k) c.rms[k] = std::sqrt(sum[k] / n);
   c.common_span_s = std::min(tp.back(), tf.back()) - std::max(tp.front(), tf.front());
-  const std::size_t last_p = planned.rows() - 1, last_f = flown.rows() - 1;
-  c.flown_touched_down = std::abs(flown.column("pz")[last_f]) < 1e-9;
+  const State& planned_end = planned.x.back();
+  const State& flown_end = flown.x.back();
+  c.flown_touched_down = std::abs(flown_end[state::kPz]) < 1e-9;
   c.planned_touchdown_t = tp.back();
   c.flown_end_t = tf.back();
   c.touchdown_time_error_s = tf.back() - tp.back();
-  c.touchdown_position_error_m =
-      std::abs(flown.column("px")[last_f] - planned.column("px")[last_p]);
-  c.touchdown_vz_mps = flown.column("vz")[last_f];
-  c.planned_touchdown_vz_mps = planned.column("vz")[last_p];
-  for (double th : flown.column("theta")) c.max_abs_theta_deg = std::max(c.max_abs_theta_deg, std::abs(th) * kToDeg);
-  if (flown.has("delta"))
-    for (double d : flown.column("delta")) c.max_abs_delta_deg = std::max(c.max_abs_delta_deg, std::abs(d) * kToDeg);
+  c.touchdown_position_error_m = std::abs(flown_end[state::kPx] - planned_end[state::kPx]);
+  c.touchdown_vz_mps = flown_end[state::kVz];
+  c.planned_touchdown_vz_mps = planned_end[state::kVz];
+  for (const State& x : flown.x)
+    c.max_abs_theta_deg = std::max(c.max_abs_theta_deg, std::abs(x[state::kTheta]) * kToDeg);
+  for (double d : flown.delta) c.max_abs_delta_deg = std::max(c.max_abs_delta_deg, std::abs(d) * kToDeg);
   return c;
 }
 

@@ -1,42 +1,16 @@
-#include "app/plan_run.h"
+#include "unthrottled/mission/plan_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
-#include "app/csv_table.h"
-#include "app/errors.h"
-#include "app/output.h"
+#include "unthrottled/scenario/reference_file.h"
 #include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/sim/thrust_factor.h"
 
 namespace unthrottled {
 namespace {
-
-// A previous plan's reference.csv as an initial guess (t must start at 0). A motor plan's
-// file has a tau column (time since ignition), which gives its ignition time.
-GuessTrajectory guess_from_file(const std::string& path) {
-  const CsvTable table = read_csv(path);
-  const char* names[] = {"t", "px", "pz", "vx", "vz", "theta", "q", "delta_bar", "dT"};
-  std::vector<const std::vector<double>*> col;
-  for (const char* name : names) col.push_back(&table.column(name));
-  if (table.rows() < 2) throw CliError(path + ": needs at least two samples");
-  GuessTrajectory g;
-  for (std::size_t r = 0; r < table.rows(); ++r) {
-    const double t = (*col[0])[r];
-    if (r == 0 && t != 0.0) throw CliError(path + ":" + std::to_string(table.lines[r]) + ": t must start at 0");
-    if (r > 0 && !(t > g.t.back()))
-      throw CliError(path + ":" + std::to_string(table.lines[r]) + ": t must increase");
-    State x;
-    for (int k = 0; k < kStateDim; ++k) x[k] = (*col[1 + k])[r];
-    g.t.push_back(t);
-    g.x.push_back(x);
-    g.u.push_back(Input((*col[7])[r], (*col[8])[r]));
-  }
-  if (table.has("tau")) g.ignition_time = -table.column("tau").front();
-  return g;
-}
 
 struct Sample {
   double t;
@@ -90,7 +64,7 @@ PlanRun plan_scenario(const Scenario& s, const std::string& warm_start, bool ver
     switch (run.guess) {
       case InitialGuessKind::kLqrFlight: guess = scenario_lqr_guess(s); break;
       case InitialGuessKind::kStraightLine: guess = straight_line_guess(run.problem); break;
-      case InitialGuessKind::kFile: guess = guess_from_file(guess_file); break;
+      case InitialGuessKind::kFile: guess = load_guess(guess_file); break;
     }
   }
   SolverOptions solver;
@@ -99,41 +73,33 @@ PlanRun plan_scenario(const Scenario& s, const std::string& warm_start, bool ver
   return run;
 }
 
-void require_solved(const Scenario& s, const PlanRun& run, const std::string& dir) {
+std::string plan_failure(const Scenario& s, const PlanRun& run) {
   const PlanResult& r = run.result;
-  if (r.status == PlanStatus::kSolved) return;
-  // No reference may survive a failed solve, not even one from an earlier run.
-  std::error_code ec;
-  std::filesystem::remove(dir + "/reference.csv", ec);
-  std::filesystem::remove(dir + "/plan.json", ec);
   char what[64];
   std::snprintf(what, sizeof what, "%.3g", r.max_violation);
-  throw CliError("plan: " + s.name + ": Ipopt status " + r.ipopt_status + " after " +
-                     std::to_string(r.iterations) + " iterations; most violated: " +
-                     r.most_violated + " (by " + what + ")",
-                 3);
+  return "plan: " + s.name + ": Ipopt status " + r.ipopt_status + " after " +
+         std::to_string(r.iterations) + " iterations; most violated: " + r.most_violated +
+         " (by " + what + ")";
 }
 
-std::string reference_csv(const PlanRun& run) {
+PlannedSamples planned_samples(const PlanRun& run) {
   const std::shared_ptr<const Motor> motor = planned_motor(run);
-  std::string out = "t,px,pz,vx,vz,theta,q,delta_bar,dT,A";
-  out += motor ? ",tau,T,m\n" : "\n";
+  PlannedSamples out;
+  out.motor = motor != nullptr;
   for (const Sample& s : reference_samples(run)) {
     const Vehicle v = motor ? motor->vehicle_at(run.problem.vehicle, s.t) : run.problem.vehicle;
-    out += number_text(s.t);
-    for (int k = 0; k < kStateDim; ++k) out += "," + number_text(s.x[k]);
-    out += "," + number_text(s.u[input::kDeltaBar]);
-    out += "," + number_text(s.u[input::kThrustIncrement]);
-    out += "," + number_text(v.thrust > 0.0 ? oscillation_amplitude(s.u[input::kThrustIncrement],
-                                                                     v.thrust,
-                                                                     run.problem.thrust_factor_model)
-                                            : 0.0);
+    out.t.push_back(s.t);
+    out.x.push_back(s.x);
+    out.u.push_back(s.u);
+    out.amplitude.push_back(v.thrust > 0.0 ? oscillation_amplitude(s.u[input::kThrustIncrement],
+                                                                   v.thrust,
+                                                                   run.problem.thrust_factor_model)
+                                           : 0.0);
     if (motor) {
-      out += "," + number_text(s.t - motor->ignition_time());
-      out += "," + number_text(v.thrust);
-      out += "," + number_text(v.mass);
+      out.tau.push_back(s.t - motor->ignition_time());
+      out.thrust.push_back(v.thrust);
+      out.mass.push_back(v.mass);
     }
-    out += "\n";
   }
   return out;
 }
@@ -181,14 +147,6 @@ nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run) {
     j["touchdown_mass"] = r.trajectory.mass.back();
   }
   return j;
-}
-
-void write_plan(const std::string& dir, const Scenario& s, const PlanRun& run) {
-  const std::string csv = reference_csv(run);
-  const std::string summary = json_text(plan_json(s, run));
-  make_directories(dir);
-  write_file_atomic(dir + "/reference.csv", csv);
-  write_file_atomic(dir + "/plan.json", summary);
 }
 
 ReferenceTrajectory planned_reference(const Scenario& s, const PlanRun& run) {

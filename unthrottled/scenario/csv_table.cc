@@ -1,10 +1,10 @@
-#include "app/csv_table.h"
+#include "unthrottled/scenario/csv_table.h"
 
 #include <charconv>
 #include <cmath>
 #include <fstream>
 
-#include "app/errors.h"
+#include "unthrottled/scenario/input_error.h"
 
 namespace unthrottled {
 namespace {
@@ -29,7 +29,7 @@ std::vector<std::string> split(const std::string& line) {
 const std::vector<double>& CsvTable::column(const std::string& name) const {
   for (std::size_t c = 0; c < names.size(); ++c)
     if (names[c] == name) return columns[c];
-  throw CliError(file + ":1: missing column '" + name + "'");
+  throw InputError(file + ":1: missing column '" + name + "'");
 }
 
 bool CsvTable::has(const std::string& name) const {
@@ -40,23 +40,23 @@ bool CsvTable::has(const std::string& name) const {
 
 CsvTable read_csv(const std::string& file) {
   std::ifstream in(file);
-  if (!in) throw CliError(file + ": cannot open file");
+  if (!in) throw InputError(file + ": cannot open file");
   CsvTable table;
   table.file = file;
   std::string line;
   int number = 0;
-  if (!std::getline(in, line)) throw CliError(file + ":1: empty file, expected a header row");
+  if (!std::getline(in, line)) throw InputError(file + ":1: empty file, expected a header row");
   ++number;
   table.names = split(line);
   for (const auto& name : table.names)
-    if (name.empty()) throw CliError(file + ":1: empty column name in the header");
+    if (name.empty()) throw InputError(file + ":1: empty column name in the header");
   table.columns.resize(table.names.size());
   while (std::getline(in, line)) {
     ++number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto cells = split(line);
     if (cells.size() != table.names.size())
-      throw CliError(file + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
+      throw InputError(file + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
                      " values, the header has " + std::to_string(table.names.size()));
     for (std::size_t c = 0; c < cells.size(); ++c) {
       double value = 0.0;
@@ -64,7 +64,7 @@ CsvTable read_csv(const std::string& file) {
       const char* end = begin + cells[c].size();
       const auto r = std::from_chars(begin, end, value);
       if (r.ec != std::errc() || r.ptr != end || !std::isfinite(value))
-        throw CliError(file + ":" + std::to_string(number) + ": column '" + table.names[c] +
+        throw InputError(file + ":" + std::to_string(number) + ": column '" + table.names[c] +
                        "': '" + cells[c] + "' is not a finite number");
       table.columns[c].push_back(value);
     }

@@ -1,6 +1,6 @@
 // Reading numeric CSV files written by this program or edited by users (references,
 // trajectories): a header row of column names, then rows of finite numbers. Errors name
-// the file and line (`FILE:LINE: what`, CliError exit 2).
+// the file and line (`FILE:LINE: what`, InputError).
 #pragma once
 
 #include <string>

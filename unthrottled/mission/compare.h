@@ -1,5 +1,5 @@
-// Planned versus flown: aligns a flown trajectory.csv with a planned reference.csv by time
-// and measures how far the flight strayed and how it touched down.
+// Planned versus flown: aligns a flown trajectory with a planned reference by time and
+// measures how far the flight strayed and how it touched down (`compare`, compare.json).
 #pragma once
 
 #include <array>
@@ -7,7 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/csv_table.h"
+#include <vector>
+
+#include "unthrottled/controller/flight.h"
+#include "unthrottled/mission/plan_run.h"
+#include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/sim/state.h"
 
 namespace unthrottled {
@@ -27,9 +31,27 @@ struct Comparison {
   double max_abs_delta_deg = 0.0;           ///< flown gimbal angle (0 if the file has none)
 };
 
+/// A trajectory to compare: times, states and (flown only, may be empty) gimbal angles.
+/// `source` and `lines` (file line of each sample; empty: sample numbers) name samples in
+/// errors.
+struct TrajectorySamples {
+  std::string source;
+  std::vector<double> t;
+  std::vector<State> x;
+  std::vector<double> delta;
+  std::vector<int> lines;
+};
+
+/// Columns t, the states and, when present, delta of a reference.csv or trajectory.csv;
+/// throws InputError on a missing column.
+TrajectorySamples trajectory_samples(const CsvTable& table);
+TrajectorySamples trajectory_samples(const PlannedSamples& planned);
+TrajectorySamples trajectory_samples(const FlightRecord& flight);
+
 /// Compares at the flown samples inside the planned time span; the planned states are
-/// interpolated linearly between its (fine) samples. Throws CliError on missing columns.
-Comparison compare_trajectories(const CsvTable& planned, const CsvTable& flown);
+/// interpolated linearly between its (fine) samples. Throws InputError for fewer than 2
+/// samples, flown times that do not increase, or no flown sample in the planned span.
+Comparison compare_trajectories(const TrajectorySamples& planned, const TrajectorySamples& flown);
 
 nlohmann::ordered_json comparison_json(const Comparison& c);
 

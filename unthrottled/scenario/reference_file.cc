@@ -1,10 +1,10 @@
-#include "app/reference_file.h"
+#include "unthrottled/scenario/reference_file.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "app/csv_table.h"
-#include "app/errors.h"
+#include "unthrottled/scenario/csv_table.h"
+#include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/yaml_reader.h"
 #include "unthrottled/sim/thrust_factor.h"
 
@@ -15,7 +15,7 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
   const char* names[] = {"t", "px", "pz", "vx", "vz", "theta", "q", "delta_bar", "dT", "A"};
   std::vector<const std::vector<double>*> col;
   for (const char* name : names) col.push_back(&table.column(name));
-  if (table.rows() < 2) throw CliError(file + ": needs at least 2 rows of samples, has " +
+  if (table.rows() < 2) throw InputError(file + ": needs at least 2 rows of samples, has " +
                                        std::to_string(table.rows()));
   const Vehicle& v = s.vehicle;
   const ThrustFactorModel model = s.controller.thrust_factor_model;
@@ -26,12 +26,12 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
   std::shared_ptr<const Motor> motor;
   if (s.motor) {
     if (!table.has("tau"))
-      throw CliError(file + ":1: missing column 'tau' (time since ignition): the scenario has a "
+      throw InputError(file + ":1: missing column 'tau' (time since ignition): the scenario has a "
                             "motor, so the reference must come from a motor plan");
     const double ignition = table.column("t")[0] - table.column("tau")[0];
     for (std::size_t r = 0; r < table.rows(); ++r)
       if (std::abs(table.column("t")[r] - table.column("tau")[r] - ignition) > kTolerance)
-        throw CliError(file + ":" + std::to_string(table.lines[r]) +
+        throw InputError(file + ":" + std::to_string(table.lines[r]) +
                        ": t - tau differs from the first row's ignition time " +
                        format_number(ignition, 10) + " s");
     motor = std::make_shared<const Motor>(s.motor->with_ignition_time(ignition));
@@ -48,7 +48,7 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
     const std::string where = file + ":" + std::to_string(table.lines[r]) + ": ";
     const double time = (*col[0])[r];
     if (r > 0 && !(time > t.back()))
-      throw CliError(where + "t = " + format_number(time, 10) +
+      throw InputError(where + "t = " + format_number(time, 10) +
                      " is not after the previous row's t = " + format_number(t.back(), 10));
     State xs;
     for (int k = 0; k < kStateDim; ++k) xs[k] = (*col[1 + k])[r];
@@ -61,12 +61,12 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
     // 5 % of the range still catches a reference for a vehicle with another thrust.
     const double slack = kTolerance + 0.05 * dT_scale;
     if (dT < dT_min - slack || dT > slack)
-      throw CliError(where + "dT = " + format_number(dT) + " N is outside [" +
+      throw InputError(where + "dT = " + format_number(dT) + " N is outside [" +
                      format_number(dT_min) + ", 0] for this scenario's vehicle (T = " +
                      format_number(thrust) + " N)");
     const double expected = oscillation_amplitude(std::min(dT, 0.0), thrust, model);
     if (std::abs(amplitude - expected) > kTolerance)
-      throw CliError(where + "A = " + format_number(amplitude) + " rad disagrees with A(dT = " +
+      throw InputError(where + "A = " + format_number(amplitude) + " rad disagrees with A(dT = " +
                      format_number(dT) + " N) = " + format_number(expected) +
                      " rad for this scenario's thrust T = " + format_number(thrust) +
                      " N: the reference was planned for another vehicle or thrust-factor model");
@@ -76,13 +76,35 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
     // catches a reference planned with another gimbal limit.
     constexpr double kCouplingSlack = 0.05;
     if (std::abs(delta_bar) + amplitude > v.delta_max + kCouplingSlack)
-      throw CliError(where + "|delta_bar| + A = " + format_number(std::abs(delta_bar) + amplitude) +
+      throw InputError(where + "|delta_bar| + A = " + format_number(std::abs(delta_bar) + amplitude) +
                      " rad exceeds delta_max = " + format_number(v.delta_max) + " rad");
     t.push_back(time);
     x.push_back(xs);
     u.push_back(Input(delta_bar, std::clamp(dT, dT_min, 0.0)));
   }
   return make_reference_trajectory(std::move(t), std::move(x), std::move(u), v, motor);
+}
+
+GuessTrajectory load_guess(const std::string& path) {
+  const CsvTable table = read_csv(path);
+  const char* names[] = {"t", "px", "pz", "vx", "vz", "theta", "q", "delta_bar", "dT"};
+  std::vector<const std::vector<double>*> col;
+  for (const char* name : names) col.push_back(&table.column(name));
+  if (table.rows() < 2) throw InputError(path + ": needs at least two samples");
+  GuessTrajectory g;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const double t = (*col[0])[r];
+    if (r == 0 && t != 0.0) throw InputError(path + ":" + std::to_string(table.lines[r]) + ": t must start at 0");
+    if (r > 0 && !(t > g.t.back()))
+      throw InputError(path + ":" + std::to_string(table.lines[r]) + ": t must increase");
+    State x;
+    for (int k = 0; k < kStateDim; ++k) x[k] = (*col[1 + k])[r];
+    g.t.push_back(t);
+    g.x.push_back(x);
+    g.u.push_back(Input((*col[7])[r], (*col[8])[r]));
+  }
+  if (table.has("tau")) g.ignition_time = -table.column("tau").front();
+  return g;
 }
 
 }  // namespace unthrottled

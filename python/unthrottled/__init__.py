@@ -1,0 +1,119 @@
+"""unthrottled from Python: plan and fly propulsive landings of constant-thrust rockets with
+oscillatory thrust-vector control.
+
+    import unthrottled as u
+    s = u.load_scenario("scenarios/paper_landing.yaml")
+    plan = u.plan(s)                       # plan.json fields + reference.csv columns
+    result = u.fly(s, plan)                # compare.json fields, result.flights["full"]
+    print(result.flights["full"].touchdown.vz, plan.x.shape)
+
+Every result has the fields of the JSON file the CLI writes for the same job and numpy
+arrays for the CSV columns. Bad input raises InputError (``source:line: key: problem``).
+Long calls release the GIL.
+"""
+import json as _json
+import os as _os
+
+from . import _core
+from ._errors import InputError, PlanError
+from ._results import Flight, Fly, Plan, Record
+
+__all__ = ["InputError", "PlanError", "Record", "Plan", "Flight", "Fly", "Scenario",
+           "load_scenario", "scenario", "scenario_dict", "plan", "simulate", "track", "fly",
+           "compare", "lqr", "floquet", "floquet_sweep", "controllability"]
+
+Scenario = _core.Scenario
+
+
+def load_scenario(path):
+    """Reads and validates a scenario file (YAML), as every command does."""
+    return _core.load_scenario(_os.fspath(path))
+
+
+def scenario_dict(path):
+    """A scenario file as nested dicts (to edit and pass to scenario())."""
+    return _core.scenario_dict(_os.fspath(path))
+
+
+def scenario(fields, source="<dict>"):
+    """A scenario from a dict with the keys of a scenario file, validated like a file.
+    Errors name ``source``, the line of the key in the dict written as indented JSON, the
+    key and the bound. Relative paths in it (motor.file) are taken from the folder of
+    ``source``."""
+    return _core.parse_scenario(_json.dumps(fields, indent=1), source)
+
+
+def plan(scenario, warm_start=None, verbose=False):
+    """Plans the landing (the `plan` command). A failed solve is a Plan with solved False
+    and its status; fly() refuses it."""
+    run = _core.plan(scenario, _os.fspath(warm_start) if warm_start else "", verbose)
+    return Plan(scenario, run, _core.plan_json(scenario, run), _core.plan_samples(run))
+
+
+def _require_solved(p):
+    if not p.solved:
+        raise PlanError(_core.plan_failure(p.scenario, p._run), p)
+
+
+def simulate(scenario, models=None):
+    """Flies the regulation law (the `simulate` command): {model: Flight}, for `models`
+    (names, default the scenario's simulation.models)."""
+    flights = _core.simulate(scenario, list(models or []))
+    return {f["summary"]["model"]: Flight(f) for f in flights}
+
+
+def track(scenario, reference, model="full"):
+    """Flies a planned reference (the `track` command): a Plan, or the path of a
+    reference.csv (checked against the scenario's vehicle)."""
+    if isinstance(reference, Plan):
+        _require_solved(reference)
+        return Flight(_core.track_plan(scenario, reference._run, model))
+    return Flight(_core.track_file(scenario, _os.fspath(reference), model))
+
+
+def fly(scenario, plan_result=None):
+    """Plans (unless given a Plan), flies the plan with every model of tracking.models and
+    compares (the `fly` command). Raises PlanError when the plan did not solve."""
+    p = plan_result if plan_result is not None else plan(scenario)
+    _require_solved(p)
+    flights, fields = _core.fly(scenario, p._run)
+    return Fly(p, {name: Flight(f) for name, f in flights.items()}, fields)
+
+
+def _trajectory(item):
+    if isinstance(item, (Plan, Flight)):
+        delta = item.control[:, 0] if isinstance(item, Flight) else []
+        return item.t, item.x, delta
+    columns = _core.read_trajectory_csv(_os.fspath(item))
+    return columns["t"], columns["x"], columns["delta"]
+
+
+def compare(planned, flown):
+    """Planned versus flown (the `compare` command): each a Plan / Flight or the path of a
+    reference.csv / trajectory.csv. A Record with the fields of `compare --json`."""
+    tp, xp, _ = _trajectory(planned)
+    tf, xf, delta = _trajectory(flown)
+    return Record(_core.compare(tp, xp, tf, xf, delta))
+
+
+def lqr(scenario):
+    """Hover LQR gains and closed-loop eigenvalues (`lqr --json`)."""
+    return Record(_core.lqr(scenario))
+
+
+def controllability(scenario):
+    """Kalman and Lie-bracket ranks (`controllability --json`)."""
+    return Record(_core.controllability(scenario))
+
+
+def floquet(scenario, nu_hz=0.0, method="variational", model="full", orbit="newton"):
+    """Floquet multipliers of the hover orbit at nu_hz (0: the scenario's frequency),
+    `floquet --json`."""
+    return Record(_core.floquet(scenario, float(nu_hz), method, model, orbit))
+
+
+def floquet_sweep(scenario, nu_hz, method="variational", model="full", orbit="newton", threads=0):
+    """Floquet multipliers at every frequency of nu_hz on `threads` threads (0: every
+    core), `floquet --sweep --json`."""
+    return Record(_core.floquet_sweep(scenario, [float(f) for f in nu_hz], method, model, orbit,
+                                      int(threads)))

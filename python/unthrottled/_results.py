@@ -1,0 +1,74 @@
+"""Result objects: the fields of the JSON files the CLI writes, as attributes, and the
+columns of its CSV files as numpy arrays."""
+
+
+class Record:
+    """A JSON object with attribute access (nested objects are Records too); ``to_dict()``
+    gives back the plain dict, ``keys()`` the field names in file order."""
+
+    def __init__(self, fields):
+        self._fields = dict(fields)
+
+    def __getattr__(self, name):
+        try:
+            value = self.__dict__["_fields"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+        return Record(value) if isinstance(value, dict) else value
+
+    def __getitem__(self, name):
+        return getattr(self, name)
+
+    def __contains__(self, name):
+        return name in self._fields
+
+    def __dir__(self):
+        return list(self._fields) + list(super().__dir__())
+
+    def keys(self):
+        return self._fields.keys()
+
+    def to_dict(self):
+        return self._fields
+
+    def __repr__(self):
+        shown = ", ".join(f"{k}={v!r}" for k, v in list(self._fields.items())[:6])
+        return f"{type(self).__name__}({shown}{', ...' if len(self._fields) > 6 else ''})"
+
+
+class Plan(Record):
+    """plan.json's fields (status, iterations, objective, tf, solve_time_ms, ...) and
+    reference.csv's columns: t (n,), x (n, 6) = px, pz, vx, vz, theta, q, u (n, 2) =
+    delta_bar, dT, A (n,), and with a motor tau, T, m (n,)."""
+
+    def __init__(self, scenario, run, fields, samples):
+        super().__init__(fields)
+        self.__dict__.update(samples)
+        self.scenario = scenario
+        self._run = run
+
+    @property
+    def solved(self):
+        return self._run.solved
+
+
+class Flight(Record):
+    """summary.json's fields (model, stop_reason, touchdown, final_state, ...) and
+    trajectory.csv's columns: t (n,), x (n, 6), control (n, 4) = delta, delta_bar, dT, A.
+    After fly(), ``comparison`` holds the flight's entry of compare.json."""
+
+    def __init__(self, columns):
+        super().__init__(columns.pop("summary"))
+        comparison = columns.pop("comparison", None)
+        self.__dict__.update(columns)
+        self.comparison = Record(comparison) if comparison is not None else None
+
+
+class Fly(Record):
+    """compare.json's fields (scenario, plan, gains, compare), the Plan flown and the
+    flights by model name."""
+
+    def __init__(self, plan, flights, fields):
+        super().__init__(fields)
+        self.plan = plan
+        self.flights = flights

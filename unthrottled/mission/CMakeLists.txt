@@ -1,0 +1,12 @@
+# Whole jobs on a scenario as library calls: plan (orchestration, samples, plan.json),
+# simulate, track and fly (flights and their comparison with the plan), and the JSON the
+# program's files hold.
+find_package(nlohmann_json 3 REQUIRED)
+unthrottled_add_library(mission
+  plan_run.cc
+  compare.cc
+  flight_summary.cc
+  mission.cc
+  analysis_json.cc)
+target_link_libraries(unthrottled_mission PUBLIC unthrottled::scenario unthrottled::analysis unthrottled::planner
+                      unthrottled::controller unthrottled::sim nlohmann_json::nlohmann_json)
