@@ -25,13 +25,15 @@ include(GNUInstallDirs)
 include(cmake/UnthrottledLibrary.cmake)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # One library per folder, dependencies one way:
-# sim <- controller <- planner/analysis <- campaign <- scenario; parallel stands alone.
+# sim <- controller <- planner/analysis <- campaign <- guidance <- scenario; parallel stands
+# alone.
 add_subdirectory(unthrottled/sim lib/sim)
 add_subdirectory(unthrottled/controller lib/controller)
 add_subdirectory(unthrottled/parallel lib/parallel)
 add_subdirectory(unthrottled/analysis lib/analysis)
 add_subdirectory(unthrottled/planner lib/planner)
 add_subdirectory(unthrottled/campaign lib/campaign)
+add_subdirectory(unthrottled/guidance lib/guidance)
 add_subdirectory(unthrottled/scenario lib/scenario)
 add_subdirectory(app)
 

@@ -4,7 +4,7 @@ list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 # Everything but main() is a library so tests can drive the commands in-process.
 add_library(app_lib OBJECT ${APP_SOURCES})
 target_link_libraries(app_lib PUBLIC unthrottled::scenario unthrottled::analysis
-                      unthrottled::planner unthrottled::campaign unthrottled::controller
+                      unthrottled::planner unthrottled::campaign unthrottled::guidance unthrottled::controller
                       unthrottled::sim unthrottled::parallel CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 add_executable(unthrottled main.cc)

@@ -1,5 +1,6 @@
 // `fly`: the whole job in one command: plan the landing, fly the plan with every model the
 // scenario's tracking section lists, and compare planned with flown.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -9,10 +10,13 @@
 #include "app/csv_table.h"
 #include "app/errors.h"
 #include "app/flight_report.h"
+#include "app/guided_report.h"
 #include "app/output.h"
 #include "app/plan_run.h"
 #include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
 #include "unthrottled/scenario/setup.h"
+#include "unthrottled/guidance/guided_run.h"
 
 namespace unthrottled {
 namespace {
@@ -20,7 +24,65 @@ namespace {
 struct FlyOptions {
   std::string scenario, out;
   bool json = false, verbose = false;
+  bool no_guidance = false;
+  int dispersed_run = -1;  // >= 0: the guided flight flies this run of the dispersions
+  std::uint64_t seed = 1;
 };
+
+// Every spread of `d` zero: the nominal truth vehicle, no noise, no delay, ideal gimbal.
+Dispersions without_spreads(Dispersions d) {
+  d.thrust_scale = d.mass_scale = d.inertia_scale = d.lever_arm_scale = 0.0;
+  d.initial_state.setZero();
+  d.actuator_natural_frequency_scale = d.actuator_damping_scale = 0.0;
+  d.misalignment = 0.0;
+  d.wind_force.setZero();
+  d.sensor_noise.setZero();
+  d.delay_max = 0.0;
+  d.motor_thrust_scale = d.burn_time_stretch = d.ignition_delay = 0.0;
+  d.model = DispersedModel::kFull;
+  return d;
+}
+
+nlohmann::ordered_json outcome_json(const RunOutcome& o) {
+  return {{"stop_reason", to_string(o.flight.stop_reason)}, {"stop_time_s", o.flight.stop_time},
+          {"position_error_m", o.position_error}, {"speed_m_s", o.speed},
+          {"tilt_deg", o.tilt * 180.0 / 3.141592653589793}, {"success", o.success}};
+}
+
+// The guided flight (and, on the same draw, the open-loop one) in the dispersed closed loop:
+// nominal truth, or run `o.dispersed_run` of the scenario's dispersions. Writes DIR/guided/.
+nlohmann::ordered_json fly_guided(const FlyOptions& o, const Scenario& s, const LqrResult& hover,
+                                  const PlanRun& run, const std::string& dir,
+                                  const std::shared_ptr<const Tracking>& tracking) {
+  CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
+  if (o.dispersed_run < 0) setup.dispersions = without_spreads(setup.dispersions);
+  setup.tracking = tracking;
+  setup.target_px = s.planner->target_px;
+  const auto plan = scenario_guidance_plan(s, hover, run.problem, run.result);
+  const int index = std::max(0, o.dispersed_run);
+  std::vector<DispersedSample> guided_trace, open_trace;
+  const GuidedRun guided = fly_guided_run(setup, plan, o.seed, index, &guided_trace);
+  RunRandom random(o.seed, static_cast<std::uint64_t>(index));
+  const RunDraw draw = draw_run(setup, &random);
+  const RunOutcome open = fly_drawn(setup, index, draw, &random, nullptr, &open_trace);
+  const std::string guided_dir = dir + "/guided";
+  make_directories(guided_dir);
+  write_file_atomic(guided_dir + "/trajectory.csv", guided_trajectory_csv(guided_trace, setup.law));
+  write_file_atomic(guided_dir + "/open_loop_trajectory.csv", guided_trajectory_csv(open_trace, setup.law));
+  write_file_atomic(guided_dir + "/replans.csv", replans_csv(guided.replans));
+  nlohmann::ordered_json j;
+  j["truth"] = o.dispersed_run < 0 ? "nominal" : "dispersed";
+  if (o.dispersed_run >= 0) {
+    j["run"] = index;
+    j["seed"] = o.seed;
+  }
+  j["guided"] = outcome_json(guided.outcome);
+  j["open_loop"] = outcome_json(open);
+  j["replans"] = replans_json(guided.replans);
+  const CsvTable planned = read_csv(dir + "/plan/reference.csv");
+  j["compare"] = comparison_json(compare_trajectories(planned, read_csv(guided_dir + "/trajectory.csv")));
+  return j;
+}
 
 void run_fly(const FlyOptions& o) {
   const Scenario s = load_scenario(o.scenario);
@@ -55,6 +117,7 @@ void run_fly(const FlyOptions& o) {
   summary["plan"] = plan_json(s, run);
   summary["gains"] = s.tracking.gains == TrackingSettings::Gains::kTvlqr ? "tvlqr" : "constant";
   summary["compare"] = comparisons;
+  if (s.guidance && !o.no_guidance) summary["guidance"] = fly_guided(o, s, hover, run, dir, tracking);
   write_file_atomic(dir + "/compare.json", json_text(summary));
 
   if (o.json) {
@@ -76,7 +139,18 @@ void run_fly(const FlyOptions& o) {
                 c["max_position_deviation_m"].get<double>(), c["rms"]["px"].get<double>(),
                 c["rms"]["pz"].get<double>());
   }
-  std::printf("-> %s (plan/, one folder per model, compare.json)\n", dir.c_str());
+  if (summary.contains("guidance")) {
+    const auto& g = summary["guidance"];
+    for (const char* law : {"open_loop", "guided"})
+      std::printf("%-9s %-10s %9.3f  position error %.4f m, speed %.4f m/s, %s\n", law,
+                  g[law]["stop_reason"].get<std::string>().c_str(), g[law]["stop_time_s"].get<double>(),
+                  g[law]["position_error_m"].get<double>(), g[law]["speed_m_s"].get<double>(),
+                  g[law]["success"].get<bool>() ? "success" : "FAILS the touchdown criteria");
+    std::printf("re-plans: %d (%d failed)\n", g["replans"]["replans"].get<int>(),
+                g["replans"]["replan_failures"].get<int>());
+  }
+  std::printf("-> %s (plan/, one folder per model, %scompare.json)\n", dir.c_str(),
+              summary.contains("guidance") ? "guided/, " : "");
 }
 
 const CommandRegistration kFly(55, [](CLI::App& app) {
@@ -87,6 +161,10 @@ const CommandRegistration kFly(55, [](CLI::App& app) {
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/fly)");
   cmd->add_flag("--json", o->json, "Print compare.json instead of a table");
   cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration log");
+  cmd->add_flag("--no-guidance", o->no_guidance, "Skip the guided flight of a guidance: section");
+  cmd->add_option("--dispersed-run", o->dispersed_run,
+                  "Guided flight: fly this run of the dispersions instead of the nominal truth");
+  cmd->add_option("--seed", o->seed, "Seed of --dispersed-run (as montecarlo --seed)");
   cmd->callback([o] { run_fly(*o); });
 });
 

@@ -8,6 +8,7 @@
 #include "app/csv_table.h"
 #include "app/errors.h"
 #include "app/output.h"
+#include "unthrottled/guidance/planned_reference.h"
 #include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/sim/thrust_factor.h"
 
@@ -38,32 +39,11 @@ GuessTrajectory guess_from_file(const std::string& path) {
   return g;
 }
 
-struct Sample {
-  double t;
-  State x;
-  Input u;
-};
+using Sample = ReferenceSample;
 
-// samples_per_segment rows per segment on the powered phase; with a motor preceded by the
-// coast from t = 0 at about the same spacing (ballistic states, zero inputs).
 std::vector<Sample> reference_samples(const PlanRun& run) {
-  const PlannedTrajectory& p = run.result.trajectory;
-  const int rows = p.segments * run.problem.settings.samples_per_segment;
-  std::vector<Sample> out;
-  if (p.ignition_time > 0.0) {
-    const int coast_rows =
-        static_cast<int>(std::ceil(p.ignition_time / (p.powered_duration() / rows)));
-    for (int i = 0; i < coast_rows; ++i) {
-      const double t = p.ignition_time * i / coast_rows;
-      out.push_back({t, p.state_at(t), p.input_at(t)});
-    }
-  }
-  for (int i = 0; i <= rows; ++i) {
-    const double t = p.ignition_time == 0.0 ? p.tf * i / rows
-                                            : p.ignition_time + p.powered_duration() * i / rows;
-    out.push_back({t, p.state_at(t), p.input_at(t)});
-  }
-  return out;
+  return unthrottled::reference_samples(run.result.trajectory,
+                                        run.problem.settings.samples_per_segment);
 }
 
 // The motor lit at the plan's ignition time (flight time), or null without a motor.
@@ -192,16 +172,9 @@ void write_plan(const std::string& dir, const Scenario& s, const PlanRun& run) {
 }
 
 ReferenceTrajectory planned_reference(const Scenario& s, const PlanRun& run) {
-  std::vector<double> t;
-  std::vector<State> x;
-  std::vector<Input> u;
-  for (const Sample& sample : reference_samples(run)) {
-    t.push_back(sample.t);
-    x.push_back(sample.x);
-    u.push_back(Input(sample.u[input::kDeltaBar], std::min(sample.u[input::kThrustIncrement], 0.0)));
-  }
-  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), s.vehicle,
-                                   planned_motor(run));
+  return unthrottled::planned_reference(run.result.trajectory,
+                                        run.problem.settings.samples_per_segment, s.vehicle,
+                                        planned_motor(run));
 }
 
 }  // namespace unthrottled

@@ -58,10 +58,19 @@ DispersedClosedLoop::Vector DispersedClosedLoop::step(double t, const Vector& x,
       [&](const Vector& y) { return derivative(s_end, y, c, v_end); });
 }
 
-DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
+DispersedFlight fly_dispersed(const DispersedClosedLoop& nominal_loop, const State& x0,
                               const SimulationOptions& options, const State& noise,
-                              int delay_steps, RunRandom* random) {
+                              int delay_steps, RunRandom* random, StepSupervisor* supervisor,
+                              std::vector<DispersedSample>* trace) {
   using Vector = DispersedClosedLoop::Vector;
+  // The supervisor edits its own copy; without one the loop is used as given.
+  std::optional<DispersedClosedLoop> supervised;
+  if (supervisor) supervised.emplace(nominal_loop);
+  const DispersedClosedLoop& loop = supervised ? *supervised : nominal_loop;
+  auto command = [&](double t, const State& measured) {
+    if (supervisor) supervisor->sample(t, measured, &*supervised);
+    return loop.command(t, measured);
+  };
   DispersedFlight out;
   const double h = options.step;
   const long n_max = static_cast<long>(std::ceil(options.t_max / h - 1e-9));
@@ -80,7 +89,7 @@ DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
   x.head<kStateDim>() = x0;
   x[state::kDeltaAct] = 0.0;
   x[state::kDeltaActRate] = 0.0;
-  HeldCommand c = loop.command(0.0, measure(0, x0));
+  HeldCommand c = command(0.0, measure(0, x0));
   if (loop.actuator) {
     const double limit = loop.law.vehicle.delta_max;
     x[state::kDeltaAct] = std::clamp(
@@ -89,7 +98,8 @@ DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
   double t = 0.0;
   out.max_tilt = std::abs(x0[state::kTheta]);
   for (long k = 0; k < n_max; ++k) {
-    if (k > 0) c = loop.command(t, measure(k, x.head<kStateDim>()));
+    if (k > 0) c = command(t, measure(k, x.head<kStateDim>()));
+    if (trace) trace->push_back({t, x.head<kStateDim>(), c});
     const double step = std::min(h, options.t_max - t);
     const Vector x_next = loop.step(t, x, step, c);
     const double t_next = (k + 1 == n_max) ? options.t_max : (k + 1) * h;
@@ -116,6 +126,7 @@ DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
       x[state::kPz] = 0.0;
       out.max_tilt = std::max(out.max_tilt, std::abs(x[state::kTheta]));
       out.stop_reason = StopReason::kTouchdown;
+      if (trace) trace->push_back({t, x.head<kStateDim>(), c});
       break;
     }
     t = t_next;

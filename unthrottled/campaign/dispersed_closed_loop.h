@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "unthrottled/campaign/random.h"
 #include "unthrottled/controller/closed_loop.h"
@@ -51,6 +52,23 @@ struct DispersedClosedLoop {
   Vector step(double t, const Vector& x, double h, const HeldCommand& c) const;
 };
 
+/// A sample-and-hold element at the control step start t_k, called before the law's
+/// command with the measurement y_k the law sees: it may change what the law follows
+/// (loop->tracking, loop->reference, loop->law), never the truth plant. Guidance that
+/// re-plans in flight is one.
+class StepSupervisor {
+ public:
+  virtual ~StepSupervisor() = default;
+  virtual void sample(double t, const State& measured, DispersedClosedLoop* loop) = 0;
+};
+
+/// The truth at one step start of a dispersed flight, with the command held over the step.
+struct DispersedSample {
+  double t = 0.0;              ///< s
+  State x = State::Zero();     ///< truth body state
+  HeldCommand command;
+};
+
 /// What one dispersed flight ends with.
 struct DispersedFlight {
   StopReason stop_reason = StopReason::kTMax;
@@ -65,8 +83,12 @@ struct DispersedFlight {
 /// the Hermite interpolant of the step as in sim/simulate.h) or at a non-finite state.
 /// Sensor noise of 1-sigma `noise` per component is drawn from `random` at every step;
 /// `delay_steps` >= 0 delays the measurement (the first state is used before it exists).
+/// A `supervisor` (may be null) runs at every step start on a copy of `loop`; `trace`
+/// (may be null) receives every step start and the touchdown state.
 DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
                               const SimulationOptions& options, const State& noise,
-                              int delay_steps, RunRandom* random);
+                              int delay_steps, RunRandom* random,
+                              StepSupervisor* supervisor = nullptr,
+                              std::vector<DispersedSample>* trace = nullptr);
 
 }  // namespace unthrottled

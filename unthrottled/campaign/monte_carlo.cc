@@ -7,7 +7,6 @@
 #include <thread>
 
 namespace unthrottled {
-namespace {
 
 RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
   const Dispersions& d = setup.dispersions;
@@ -42,14 +41,7 @@ RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
   return w;
 }
 
-}  // namespace
-
-RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
-  RunRandom random(seed, static_cast<std::uint64_t>(run));
-  RunOutcome out;
-  out.run = run;
-  out.draw = draw_run(setup, &random);
-  const RunDraw& w = out.draw;
+DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w) {
   DispersedClosedLoop loop;
   loop.plant = setup.vehicle;
   loop.plant.thrust *= w.thrust_scale;
@@ -67,8 +59,18 @@ RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
     loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};
   loop.misalignment = w.misalignment;
   loop.wind_force = w.wind_force;
-  out.flight = fly_dispersed(loop, w.initial_state, setup.options,
-                             setup.dispersions.sensor_noise, w.delay_steps, &random);
+  return loop;
+}
+
+RunOutcome fly_drawn(const CampaignSetup& setup, int run, const RunDraw& draw,
+                     RunRandom* random, StepSupervisor* supervisor,
+                     std::vector<DispersedSample>* trace) {
+  RunOutcome out;
+  out.run = run;
+  out.draw = draw;
+  out.flight = fly_dispersed(dispersed_loop(setup, draw), draw.initial_state, setup.options,
+                             setup.dispersions.sensor_noise, draw.delay_steps, random,
+                             supervisor, trace);
   const State& xf = out.flight.final_state;
   out.position_error = std::abs(xf[state::kPx] - setup.target_px);
   out.speed = std::hypot(xf[state::kVx], xf[state::kVz]);
@@ -78,6 +80,12 @@ RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
                 out.position_error <= c.position_error_max && out.speed <= c.speed_max &&
                 out.tilt <= c.tilt_max;
   return out;
+}
+
+RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
+  RunRandom random(seed, static_cast<std::uint64_t>(run));
+  const RunDraw draw = draw_run(setup, &random);
+  return fly_drawn(setup, run, draw, &random);
 }
 
 std::vector<RunOutcome> run_campaign(const CampaignSetup& setup, std::uint64_t seed, int runs,

@@ -57,8 +57,20 @@ struct RunOutcome {
   bool success = false;         ///< touched down within every criterion
 };
 
-/// Draws and flies run `run` of the campaign with `seed`.
+/// Draws and flies run `run` of the campaign with `seed`: draw_run, then fly_drawn.
 RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run);
+
+/// The draws of one run, taken from `random` in a fixed order (its sensor noise follows).
+RunDraw draw_run(const CampaignSetup& setup, RunRandom* random);
+
+/// The truth vehicle, actuator and disturbances of `draw` around the nominal law of `setup`.
+DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& draw);
+
+/// Flies `draw` (sensor noise from `random`, after the draws) and judges the touchdown;
+/// `supervisor` and `trace` as in fly_dispersed.
+RunOutcome fly_drawn(const CampaignSetup& setup, int run, const RunDraw& draw,
+                     RunRandom* random, StepSupervisor* supervisor = nullptr,
+                     std::vector<DispersedSample>* trace = nullptr);
 
 /// Runs 0..runs-1 on `threads` threads (<= 0: hardware concurrency). `progress(done)` is
 /// called from the calling thread after each of its own runs (may be empty).

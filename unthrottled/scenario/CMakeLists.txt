@@ -8,6 +8,8 @@ unthrottled_add_library(scenario
   scenario_dispersions.cc
   scenario_planner.cc
   scenario_window.cc
+  scenario_guidance.cc
   setup.cc)
 target_link_libraries(unthrottled_scenario PUBLIC unthrottled::controller unthrottled::sim
-                      unthrottled::campaign unthrottled::planner yaml-cpp)
+                      unthrottled::campaign unthrottled::planner unthrottled::guidance
+                      yaml-cpp)

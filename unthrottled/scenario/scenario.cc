@@ -9,6 +9,7 @@
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/motor_file.h"
 #include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/scenario_guidance.h"
 #include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/scenario/yaml_reader.h"
 #include "unthrottled/controller/integral_action.h"
@@ -239,6 +240,11 @@ Scenario load_scenario(const std::string& file) {
   if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
   if (auto d = top.optional_section("dispersions")) s.dispersions = read_dispersions(*d, s);
   if (auto w = top.optional_section("window")) s.window = read_window_settings(*w);
+  if (auto g = top.optional_section("guidance")) {
+    if (!s.planner) top.fail("guidance", "needs a planner section (guidance re-plans the landing)");
+    if (s.motor) top.fail("guidance", "re-planning a solid-motor landing is not supported");
+    s.guidance = read_guidance_settings(*g);
+  }
   if (s.motor && s.controller.integral_weights)
     top.fail("controller", "integral action is not available with a motor section");
   for (PlantModel m : s.models)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "unthrottled/scenario/scenario_window.h"
+#include "unthrottled/guidance/guidance_settings.h"
 #include "unthrottled/campaign/dispersions.h"
 #include "unthrottled/controller/closed_loop.h"
 #include "unthrottled/planner/plan_problem.h"
@@ -57,6 +58,7 @@ struct Scenario {
   std::optional<PlannerSettings> planner;  ///< the `planner:` section (app/scenario_planner.h)
   std::optional<Dispersions> dispersions;  ///< the `dispersions:` section (app/scenario_dispersions.h)
   std::optional<WindowSettings> window;    ///< the `window:` section (app/scenario_window.h)
+  std::optional<GuidanceSettings> guidance;  ///< the `guidance:` section (scenario_guidance.h)
 
   double period() const { return 1.0 / controller.nu_hz; }
 };

@@ -37,6 +37,20 @@ std::shared_ptr<const Tracking> scenario_tracking(const Scenario& s, const LqrRe
   return tracking;
 }
 
+std::shared_ptr<const GuidancePlan> scenario_guidance_plan(const Scenario& s, const LqrResult& hover,
+                                                           const PlanProblem& problem,
+                                                           const PlanResult& result) {
+  if (!s.guidance) throw InputError(s.file + ": guidance: the scenario has no guidance section");
+  auto plan = std::make_shared<GuidancePlan>();
+  plan->settings = *s.guidance;
+  plan->problem = problem;
+  plan->initial = result;
+  plan->make_tracking = [s, hover](ReferenceTrajectory reference) {
+    return scenario_tracking(s, hover, std::move(reference));
+  };
+  return plan;
+}
+
 FlightSetup scenario_flight(const Scenario& s, PlantModel model, const OscillatoryLaw& law) {
   if (model == PlantModel::kActuator && !s.actuator)
     throw InputError(s.file + ": --model actuator needs an 'actuator' section in the scenario");

@@ -6,6 +6,7 @@
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/lqr.h"
 #include "unthrottled/controller/oscillatory_law.h"
+#include "unthrottled/guidance/in_flight_guidance.h"
 
 namespace unthrottled {
 
@@ -23,6 +24,13 @@ OscillatoryLaw scenario_law(const Scenario& s, const GainMatrix& gains);
 /// TVLQR along it (`tvlqr`, terminal weight the hover CARE solution unless given).
 std::shared_ptr<const Tracking> scenario_tracking(const Scenario& s, const LqrResult& hover,
                                                   ReferenceTrajectory reference);
+
+/// What every guided flight of the scenario shares: its guidance section, the pre-flight
+/// problem and solution, and the scenario's tracking (constant or TVLQR gains) of each
+/// re-planned reference. Throws InputError without a guidance section.
+std::shared_ptr<const GuidancePlan> scenario_guidance_plan(const Scenario& s, const LqrResult& hover,
+                                                           const PlanProblem& problem,
+                                                           const PlanResult& result);
 
 /// Setpoint regulation flight of the scenario with `model` (hover feed-forward); the truth
 /// plant has the law's motor.

@@ -11,7 +11,7 @@
 namespace unthrottled {
 
 /// Full dynamics x' = f(x, delta) (eq. 12) for thrust T = v.thrust and gimbal angle delta
-/// (rad). Templated on the scalar so automatic differentiation can use it.
+/// (rad), plus the vehicle's constant external force over its mass. Templated on the scalar so automatic differentiation can use it.
 template <typename Scalar>
 StateT<Scalar> full_dynamics(const StateT<Scalar>& x, const Scalar& delta, const Vehicle& v) {
   using std::cos;
@@ -25,6 +25,10 @@ StateT<Scalar> full_dynamics(const StateT<Scalar>& x, const Scalar& delta, const
   dx[state::kVz] = accel * cos(angle) - v.gravity;
   dx[state::kTheta] = x[state::kQ];
   dx[state::kQ] = (v.thrust * v.lever_arm / v.inertia) * sin(delta);
+  if (v.force_x != 0.0 || v.force_z != 0.0) {
+    dx[state::kVx] = dx[state::kVx] + v.force_x / v.mass;
+    dx[state::kVz] = dx[state::kVz] + v.force_z / v.mass;
+  }
   return dx;
 }
 
@@ -39,7 +43,7 @@ struct InstantPropulsion {
 };
 
 /// Averaged dynamics (eq. 35) with thrust, mass and inertia given as `p` (the rest of `v`:
-/// lever arm, gravity). Param is double or Scalar.
+/// lever arm, gravity, external force). Param is double or Scalar.
 template <typename Scalar, typename Param>
 StateT<Scalar> averaged_dynamics(const StateT<Scalar>& x, const InputT<Scalar>& u,
                                  const Vehicle& v, const InstantPropulsion<Param>& p) {
@@ -55,6 +59,10 @@ StateT<Scalar> averaged_dynamics(const StateT<Scalar>& x, const InputT<Scalar>& 
   dx[state::kVz] = (mean_thrust / p.mass) * cos(angle) - v.gravity;
   dx[state::kTheta] = x[state::kQ];
   dx[state::kQ] = (mean_thrust * v.lever_arm / p.inertia) * sin(delta_bar);
+  if (v.force_x != 0.0 || v.force_z != 0.0) {  // the mass may be a differentiable p.mass
+    dx[state::kVx] = dx[state::kVx] + v.force_x / p.mass;
+    dx[state::kVz] = dx[state::kVz] + v.force_z / p.mass;
+  }
   return dx;
 }
 

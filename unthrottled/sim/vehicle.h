@@ -11,6 +11,10 @@ struct Vehicle {
   double thrust = 30.3129;   ///< T, constant thrust, N
   double gravity = 9.81;     ///< g, m/s^2
   double delta_max = 0.5235987755982988;  ///< gimbal limit, rad (30 deg)
+  /// A constant external force (wind) on the body, N, along x and z: the models add F / m
+  /// to the accelerations. Zero for the nominal vehicle; set by models that estimate it.
+  double force_x = 0.0;
+  double force_z = 0.0;
 
   double weight() const { return mass * gravity; }
   double thrust_to_weight() const { return thrust / weight(); }

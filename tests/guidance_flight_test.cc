@@ -1,0 +1,158 @@
+// Guided landings against open-loop tracking of the same pre-flight plan, on truth vehicles
+// with known deviations (no random spreads), in the dispersed closed loop.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/controller/lqr.h"
+#include "unthrottled/controller/tvlqr.h"
+#include "unthrottled/guidance/in_flight_guidance.h"
+#include "unthrottled/planner/planner.h"
+
+namespace unthrottled {
+namespace {
+
+struct Case {
+  CampaignSetup setup;
+  std::shared_ptr<GuidancePlan> plan;
+};
+
+// The paper landing, min-time plan, with no spreads: every run flies the nominal draw.
+Case paper_case(double thrust_to_weight, PlanObjective objective) {
+  Case c;
+  Vehicle v = paper_vehicle();
+  v.thrust = thrust_to_weight * v.weight();
+  const LqrResult hover = hover_lqr(v, (State() << 1, 1, 1, 100, 1, 0.1).finished(), Input(10, 1));
+  auto plan = std::make_shared<GuidancePlan>();
+  plan->problem.vehicle = v;
+  plan->problem.initial_state << -2, 2, 0, 0, 0, 0;
+  plan->problem.settings.objective = objective;
+  plan->problem.settings.tf_min = 1.0;
+  plan->problem.settings.tf_max = 30.0;
+  plan->problem.settings.initial_guess = InitialGuessKind::kStraightLine;
+  plan->problem.settings.tf_guess = 6.0;
+  plan->initial = solve_plan(plan->problem, straight_line_guess(plan->problem));
+  EXPECT_EQ(plan->initial.status, PlanStatus::kSolved);
+  const GainMatrix k = gain_matrix(hover);
+  plan->make_tracking = [k](ReferenceTrajectory ref) {
+    auto t = std::make_shared<Tracking>();
+    t->reference = std::move(ref);
+    t->gains = constant_gain_schedule(k);
+    return std::shared_ptr<const Tracking>(t);
+  };
+  CampaignSetup& s = c.setup;
+  s.vehicle = v;
+  s.law = make_oscillatory_law(v, k, 3.0, ThrustFactorModel::kPaper);
+  s.tracking = initial_tracking(*plan);
+  s.initial_state = plan->problem.initial_state;
+  s.options.step = 1.0 / 600.0;
+  s.options.t_max = 30.0;
+  Dispersions d;
+  d.thrust_scale = d.mass_scale = d.inertia_scale = d.lever_arm_scale = 0.0;
+  d.initial_state.setZero();
+  d.actuator_natural_frequency_scale = d.actuator_damping_scale = 0.0;
+  d.misalignment = 0.0;
+  d.wind_force.setZero();
+  d.sensor_noise.setZero();
+  d.delay_max = 0.0;
+  s.dispersions = d;
+  c.plan = plan;
+  return c;
+}
+
+RunOutcome fly_case(const Case& c, double thrust_scale, InFlightGuidance* guidance) {
+  RunRandom random(1, 0);
+  RunDraw draw = draw_run(c.setup, &random);
+  draw.thrust_scale = thrust_scale;
+  return fly_drawn(c.setup, 0, draw, &random, guidance);
+}
+
+// A vehicle with T/W 1.10 on its min-time plan: no thrust margin left to the feedback.
+Case margin_free_case() { return paper_case(1.10, PlanObjective::kMinTime); }
+
+TEST(GuidedFlight, ThreePercentThrustDeficitFailsOpenLoopAndLandsGuided) {
+  const Case c = margin_free_case();
+  const RunOutcome open = fly_case(c, 0.97, nullptr);
+  InFlightGuidance g(c.plan, c.setup.law, c.setup.options.step);
+  const RunOutcome guided = fly_case(c, 0.97, &g);
+  // Measured: open-loop touches down at 1.29 m/s, guided at 0.88 m/s (criterion 1 m/s).
+  EXPECT_EQ(open.flight.stop_reason, StopReason::kTouchdown);
+  EXPECT_GT(open.speed, c.setup.dispersions.touchdown.speed_max);
+  EXPECT_FALSE(open.success);
+  EXPECT_TRUE(guided.success) << "speed " << guided.speed << " error " << guided.position_error;
+  EXPECT_GT(g.replans().size(), 0u);
+}
+
+TEST(GuidedFlight, NominalGuidedTouchesDownAsCloseToTheTargetAsOpenLoop) {
+  const Case c = margin_free_case();
+  const RunOutcome open = fly_case(c, 1.0, nullptr);
+  InFlightGuidance g(c.plan, c.setup.law, c.setup.options.step);
+  const RunOutcome guided = fly_case(c, 1.0, &g);
+  ASSERT_EQ(guided.flight.stop_reason, StopReason::kTouchdown);
+  // Measured: open-loop px -0.0189 m at 1.06 m/s (this margin-free plan is flown 0.34 s
+  // early by the sampled law), guided +0.0162 m at 0.48 m/s: the re-plans move the
+  // touchdown, so the two flights are 3.5 cm apart, not millimetres.
+  EXPECT_LT(std::abs(guided.flight.final_state[state::kPx]), 0.02);
+  EXPECT_LT(std::abs(open.flight.final_state[state::kPx]), 0.02);
+  EXPECT_LT(guided.speed, open.speed);
+}
+
+TEST(GuidedFlight, EstimatorConvergesToTheTruthThrustScale) {
+  const Case c = margin_free_case();
+  InFlightGuidance g(c.plan, c.setup.law, c.setup.options.step);
+  fly_case(c, 0.97, &g);
+  ASSERT_GT(g.replans().size(), 0u);
+  // The truth: T / m is 0.97 of the nominal (mass undispersed), no wind. Measured error at
+  // the first re-plan (t = 0.5 s) 2e-4, later < 1e-4; the force estimate < 0.01 N.
+  const ReplanRecord& first = g.replans().front();
+  EXPECT_DOUBLE_EQ(first.t, c.plan->settings.start_time);
+  EXPECT_NEAR(first.estimate.thrust_scale, 0.97, 5e-4);
+  EXPECT_NEAR(g.estimate().thrust_scale, 0.97, 2e-4);
+  EXPECT_LT(g.estimate().force.norm(), 0.02);
+}
+
+TEST(GuidedFlight, FailedReplansKeepThePreviousReferenceAndAreCounted) {
+  Case c = margin_free_case();
+  c.plan->settings.max_iterations = 1;  // no re-plan can converge in one iteration
+  const RunOutcome open = fly_case(c, 0.97, nullptr);
+  InFlightGuidance g(c.plan, c.setup.law, c.setup.options.step);
+  const RunOutcome guided = fly_case(c, 0.97, &g);
+  ASSERT_GT(g.replans().size(), 0u);
+  EXPECT_EQ(g.failures(), static_cast<int>(g.replans().size()));
+  for (const ReplanRecord& r : g.replans()) EXPECT_FALSE(r.applied);
+  // Every reference kept: the flight is the open-loop one, bit for bit.
+  EXPECT_EQ(guided.flight.stop_time, open.flight.stop_time);
+  EXPECT_TRUE(guided.flight.final_state == open.flight.final_state);
+}
+
+TEST(GuidedFlight, LatencyChangesTheFlightDeterministically) {
+  Case c = margin_free_case();
+  auto fly_with_latency = [&](double latency, std::vector<ReplanRecord>* replans) {
+    c.plan->settings.latency = latency;
+    InFlightGuidance g(c.plan, c.setup.law, c.setup.options.step);
+    const RunOutcome o = fly_case(c, 0.97, &g);
+    *replans = g.replans();
+    return o;
+  };
+  std::vector<ReplanRecord> a, b, late;
+  const RunOutcome first = fly_with_latency(0.05, &a);
+  const RunOutcome again = fly_with_latency(0.05, &b);
+  const RunOutcome slower = fly_with_latency(0.2, &late);
+  EXPECT_EQ(first.flight.stop_time, again.flight.stop_time);
+  EXPECT_TRUE(first.flight.final_state == again.flight.final_state);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].iterations, b[i].iterations);
+    EXPECT_EQ(a[i].touchdown_time, b[i].touchdown_time);
+    EXPECT_DOUBLE_EQ(a[i].t_active, a[i].t + 0.05);
+  }
+  ASSERT_FALSE(late.empty());
+  EXPECT_DOUBLE_EQ(late.front().t_active, late.front().t + 0.2);
+  EXPECT_NE(first.flight.final_state[state::kPx], slower.flight.final_state[state::kPx]);
+}
+
+}  // namespace
+}  // namespace unthrottled

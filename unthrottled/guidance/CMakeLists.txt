@@ -1,0 +1,7 @@
+unthrottled_add_library(guidance
+  planned_reference.cc
+  thrust_estimator.cc
+  in_flight_guidance.cc
+  guided_run.cc)
+target_link_libraries(unthrottled_guidance PUBLIC unthrottled::campaign unthrottled::planner
+                      unthrottled::controller unthrottled::sim)

@@ -1,0 +1,42 @@
+// Dispersed landings (campaign/monte_carlo.h) flown with in-flight guidance, and the
+// oracle that bounds what any guidance could do: each run planned once for its own truth
+// vehicle and tracked. A run's draws and noise are those of the unguided run of the same
+// (seed, index), so the three laws fly the same vehicles.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/guidance/in_flight_guidance.h"
+
+namespace unthrottled {
+
+struct GuidedRun {
+  RunOutcome outcome;
+  std::vector<ReplanRecord> replans;
+  int failures = 0;  ///< re-plans that did not solve
+};
+
+/// Run `run` of the campaign with `seed`, guided by `plan` (setup.tracking must be the
+/// pre-flight plan's). `trace` as in fly_dispersed (may be null).
+GuidedRun fly_guided_run(const CampaignSetup& setup, std::shared_ptr<const GuidancePlan> plan,
+                         std::uint64_t seed, int run, std::vector<DispersedSample>* trace = nullptr);
+
+/// The vehicle of a run's draws: the nominal one scaled, with the drawn wind force.
+Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw);
+
+/// Run `run` planned before the flight for its truth vehicle (thrust, mass, inertia, lever
+/// arm, wind force and initial state known; the gimbal misalignment, sensor noise and delay
+/// not) and tracked with a law that knows the truth thrust. A run whose truth plan does not
+/// solve flies the nominal plan (outcome.success then says what that gives) and is
+/// reported with plan_solved false.
+struct OracleRun {
+  RunOutcome outcome;
+  bool plan_solved = false;
+};
+OracleRun fly_oracle_run(const CampaignSetup& setup, const GuidancePlan& plan, std::uint64_t seed,
+                         int run);
+
+}  // namespace unthrottled

@@ -1,0 +1,177 @@
+#include "unthrottled/guidance/in_flight_guidance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "unthrottled/guidance/planned_reference.h"
+#include "unthrottled/planner/planner.h"
+#include "unthrottled/planner/transcription.h"
+#include "unthrottled/sim/simulate.h"
+
+namespace unthrottled {
+namespace {
+
+constexpr double kTimeEps = 1e-9;  // s, below any step: "at or after" on the step grid
+
+int points_of(const PlannerSettings& s) {
+  return s.transcription == TranscriptionMethod::kHermiteSimpson ? 2 * s.segments + 1
+                                                                 : s.segments + 1;
+}
+
+Vehicle estimated_vehicle(Vehicle v, const ModelEstimate& e) {
+  v.thrust *= e.thrust_scale;
+  v.force_x = e.force[0];
+  v.force_z = e.force[1];
+  return v;
+}
+
+}  // namespace
+
+std::shared_ptr<const Tracking> initial_tracking(const GuidancePlan& plan) {
+  return plan.make_tracking(planned_reference(plan.initial.trajectory,
+                                              plan.problem.settings.samples_per_segment,
+                                              plan.problem.vehicle, nullptr));
+}
+
+PlanProblem estimated_problem(PlanProblem problem, const ModelEstimate& estimate) {
+  problem.vehicle = estimated_vehicle(problem.vehicle, estimate);
+  if (problem.motor)
+    problem.motor = Motor(scale_thrust(problem.motor->curve(), estimate.thrust_scale),
+                          problem.motor->ignition_time(), problem.motor->scale_inertia());
+  return problem;
+}
+
+InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan,
+                                   const OscillatoryLaw& nominal_law, double step)
+    : plan_(std::move(plan)),
+      nominal_law_(nominal_law),
+      step_(step),
+      estimator_(plan_->settings.estimator, nominal_law) {
+  const GuidanceSettings& s = plan_->settings;
+  if (plan_->problem.motor)
+    throw std::invalid_argument("guidance: re-planning a solid-motor landing is not supported");
+  if (!(s.rate_hz > 0.0) || !(s.latency >= 0.0) || s.segments < 1 || !(step > 0.0))
+    throw std::invalid_argument("guidance: rate_hz > 0, latency >= 0, segments >= 1 required");
+  current_ = plan_->initial;
+  current_start_ = 0.0;
+  touchdown_time_ = plan_->initial.trajectory.tf;
+  next_replan_ = s.start_time;
+}
+
+int InFlightGuidance::failures() const {
+  return static_cast<int>(std::count_if(replans_.begin(), replans_.end(), [](const ReplanRecord& r) {
+    return r.status != PlanStatus::kSolved;
+  }));
+}
+
+void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLoop* loop) {
+  last_t_ = t;
+  estimator_.measure(t, measured);
+  if (pending_ && t + kTimeEps >= pending_->t_active) {
+    loop->tracking = pending_->tracking;
+    loop->law = pending_->law;
+    pending_.reset();
+    replans_.back().applied = true;
+  }
+  const GuidanceSettings& s = plan_->settings;
+  if (!stopped_ && !pending_ && t + kTimeEps >= next_replan_) {
+    if (measured[state::kPz] < s.min_altitude || touchdown_time_ - t < s.min_time_to_go) {
+      stopped_ = true;
+    } else {
+      replan(t, measured, *loop);
+    }
+    while (next_replan_ <= t + kTimeEps) next_replan_ += 1.0 / s.rate_hz;
+  }
+  // The command the flight holds over this step (the loop computes the same one next).
+  const HeldCommand c = loop->command(t, measured);
+  estimator_.command(step_, c.amplitude, c.delta_bar);
+}
+
+State InFlightGuidance::predict(double t, const State& measured, const DispersedClosedLoop& loop,
+                                const Vehicle& estimated, double t_active) const {
+  State x = measured;
+  if (estimator_.started()) x.segment<2>(state::kVx) = estimator_.velocity();
+  if (t_active <= t) return x;
+  AveragedClosedLoop model;
+  model.plant = estimated;
+  model.law = loop.law;
+  model.reference = loop.reference;
+  model.tracking = loop.tracking;
+  SimulationOptions o;
+  o.step = step_;
+  o.t_max = t_active;
+  o.stop_at_touchdown = false;
+  o.keep_trajectory = false;
+  return simulate(model, t, x, o).final_state;
+}
+
+GuessTrajectory InFlightGuidance::shifted_guess(const PlanProblem& problem,
+                                                double t_active) const {
+  const PlannedTrajectory& prev = current_.trajectory;
+  const double duration = problem.settings.tf_guess;
+  const int points = points_of(problem.settings);
+  GuessTrajectory g;
+  for (int j = 0; j < points; ++j) {
+    const double tau = duration * j / (points - 1.0);
+    const double prev_tau = std::clamp(t_active + tau - current_start_, 0.0, prev.tf);
+    g.t.push_back(tau);
+    g.x.push_back(j == 0 ? problem.initial_state : prev.state_at(prev_tau));
+    g.u.push_back(prev.input_at(prev_tau));
+  }
+  // Same layout as the previous solve: the shifted points as the raw iterate, with the
+  // previous multipliers.
+  const int n = Transcription::kStride * points + 1;
+  if (current_.z.size() == n && prev.segments == problem.settings.segments &&
+      prev.transcription == problem.settings.transcription) {
+    g.z.resize(n);
+    for (int j = 0; j < points; ++j) {
+      g.z.segment<kStateDim>(Transcription::kStride * j) = g.x[j];
+      g.z.segment<kInputDim>(Transcription::kStride * j + kStateDim) = g.u[j];
+    }
+    g.z[n - 1] = duration;
+    g.z_lower = current_.z_lower;
+    g.z_upper = current_.z_upper;
+    g.lambda = current_.lambda;
+  }
+  return g;
+}
+
+void InFlightGuidance::replan(double t, const State& measured, const DispersedClosedLoop& loop) {
+  const GuidanceSettings& s = plan_->settings;
+  ReplanRecord r;
+  r.t = t;
+  r.t_active = t + s.latency;
+  r.estimate = s.estimate ? estimator_.estimate(r.t_active) : ModelEstimate{};
+  PlanProblem problem = estimated_problem(plan_->problem, r.estimate);
+  problem.initial_state = predict(t, measured, loop, problem.vehicle, r.t_active);
+  PlannerSettings& ps = problem.settings;
+  ps.segments = s.segments;
+  ps.max_iterations = s.max_iterations;
+  ps.tolerance = s.tolerance;
+  ps.tf_min = std::max(step_, touchdown_time_ - s.touchdown_slack - r.t_active);
+  ps.tf_max = std::max(ps.tf_min, touchdown_time_ + s.touchdown_slack - r.t_active);
+  const double previous_touchdown = current_start_ + current_.trajectory.tf;
+  ps.tf_guess = std::clamp(previous_touchdown - r.t_active, ps.tf_min, ps.tf_max);
+  const PlanResult result = solve_plan(problem, shifted_guess(problem, r.t_active));
+  r.status = result.status;
+  r.iterations = result.iterations;
+  r.solve_ms = result.solve_time_ms;
+  r.horizon = result.trajectory.tf;
+  r.touchdown_time = r.t_active + result.trajectory.tf;
+  replans_.push_back(r);
+  if (result.status != PlanStatus::kSolved) return;
+  Pending p;
+  p.t_active = r.t_active;
+  p.tracking = plan_->make_tracking(planned_reference(
+      result.trajectory, problem.settings.samples_per_segment, problem.vehicle, nullptr, r.t_active));
+  p.law = loop.law;
+  p.law.vehicle.thrust = problem.vehicle.thrust;
+  p.law.thrust_increment_min = std::nan("");  // dT_min of the estimated thrust
+  p.law.thrust_increment_min = law_thrust_increment_min(p.law);
+  pending_ = std::move(p);
+  current_ = result;
+  current_start_ = r.t_active;
+}
+
+}  // namespace unthrottled

@@ -1,0 +1,101 @@
+// In-flight guidance: re-planning the rest of the landing from the flown state, with the
+// thrust and external force estimated on the way. A sample-and-hold element of the
+// dispersed closed loop (campaign/dispersed_closed_loop.h), run at each control step start
+// with the measurement the law sees:
+//  - every step, the estimator (guidance/thrust_estimator.h) takes the measurement and the
+//    command held over the previous step;
+//  - at start_time + i / rate_hz, unless a re-plan is still pending or the vehicle is below
+//    min_altitude or min_time_to_go before touchdown, the state predicted for t_r + latency
+//    (the averaged closed loop with the estimated vehicle, from the measurement) is the
+//    initial state of a new plan: same constraints and objective, the estimated thrust and
+//    force, N = settings.segments, touchdown within touchdown_slack of the pre-flight plan's
+//    (a shrinking horizon), warm-started from the previous plan shifted in time;
+//  - a solved re-plan becomes the law's reference (and the law's nominal thrust the
+//    estimated one) at the first step start >= t_r + latency; a failed one is recorded and
+//    the previous reference kept.
+// Everything depends on the configured latency, never on the measured solve time (which is
+// only reported).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "unthrottled/campaign/dispersed_closed_loop.h"
+#include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/guidance/guidance_settings.h"
+#include "unthrottled/guidance/thrust_estimator.h"
+#include "unthrottled/planner/plan_problem.h"
+
+namespace unthrottled {
+
+/// One re-plan, as replans.csv lists it.
+struct ReplanRecord {
+  double t = 0.0;               ///< s, flight time of the measurement it started from
+  double t_active = 0.0;        ///< s, t + latency: when a solved plan takes over
+  PlanStatus status = PlanStatus::kFailed;
+  bool applied = false;         ///< became the law's reference (solved, before touchdown)
+  int iterations = 0;
+  double solve_ms = 0.0;        ///< wall time of the solve (reported, never used)
+  double horizon = 0.0;         ///< s, the re-plan's duration from t_active to touchdown
+  double touchdown_time = 0.0;  ///< s, its predicted touchdown (flight time)
+  ModelEstimate estimate;       ///< what it planned with
+};
+
+/// What every guided flight of a scenario shares.
+struct GuidancePlan {
+  GuidanceSettings settings;
+  PlanProblem problem;   ///< the pre-flight problem, nominal vehicle
+  PlanResult initial;    ///< its solution (times are flight times)
+  /// The law's tracking of a reference: constant hover gains or TVLQR along it.
+  std::function<std::shared_ptr<const Tracking>(ReferenceTrajectory)> make_tracking;
+};
+
+/// The pre-flight plan's tracking reference for `plan`'s vehicle (constant thrust).
+std::shared_ptr<const Tracking> initial_tracking(const GuidancePlan& plan);
+
+/// The problem with the estimate applied: the vehicle's thrust scaled by k and the force
+/// on it (a motor's T(t) scaled by k).
+PlanProblem estimated_problem(PlanProblem problem, const ModelEstimate& estimate);
+
+class InFlightGuidance : public StepSupervisor {
+ public:
+  /// `nominal_law` is the law the flight starts with; `step` the control step, s.
+  /// Throws std::invalid_argument for a motor problem or settings out of range.
+  InFlightGuidance(std::shared_ptr<const GuidancePlan> plan, const OscillatoryLaw& nominal_law,
+                   double step);
+
+  void sample(double t, const State& measured, DispersedClosedLoop* loop) override;
+
+  const std::vector<ReplanRecord>& replans() const { return replans_; }
+  int failures() const;
+  /// The estimate at the last sample.
+  ModelEstimate estimate() const { return estimator_.estimate(last_t_); }
+
+ private:
+  struct Pending {
+    double t_active = 0.0;
+    std::shared_ptr<const Tracking> tracking;
+    OscillatoryLaw law;
+  };
+  void replan(double t, const State& measured, const DispersedClosedLoop& loop);
+  State predict(double t, const State& measured, const DispersedClosedLoop& loop,
+                const Vehicle& estimated, double t_active) const;
+  GuessTrajectory shifted_guess(const PlanProblem& problem, double t_active) const;
+
+  std::shared_ptr<const GuidancePlan> plan_;
+  OscillatoryLaw nominal_law_;
+  double step_ = 0.0;
+  ThrustEstimator estimator_;
+  PlanResult current_;            ///< the plan being flown, in its own time
+  double current_start_ = 0.0;    ///< its flight time at t = 0
+  double touchdown_time_ = 0.0;   ///< s, the pre-flight plan's touchdown
+  double next_replan_ = 0.0;
+  bool stopped_ = false;
+  double last_t_ = 0.0;
+  std::optional<Pending> pending_;
+  std::vector<ReplanRecord> replans_;
+};
+
+}  // namespace unthrottled
