@@ -180,6 +180,11 @@ class LandingNlp : public Ipopt::TNLP {
 
 PlanResult solve_with(const PlanProblem& problem, const GuessTrajectory& guess,
                       const SolverOptions& options, const std::string& linear_solver) {
+  // Debian's sequential MUMPS (libmumps-seq) keeps global state and is not thread-safe:
+  // solves on several threads (guided campaigns) take MUMPS one at a time.
+  static std::mutex mumps_mutex;
+  std::unique_lock<std::mutex> mumps_lock(mumps_mutex, std::defer_lock);
+  if (linear_solver == "mumps") mumps_lock.lock();
   const Transcription transcription(problem);
   PlanResult result;
   result.variables = transcription.variables();
