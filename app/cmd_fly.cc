@@ -29,20 +29,6 @@ struct FlyOptions {
   std::uint64_t seed = 1;
 };
 
-// Every spread of `d` zero: the nominal truth vehicle, no noise, no delay, ideal gimbal.
-Dispersions without_spreads(Dispersions d) {
-  d.thrust_scale = d.mass_scale = d.inertia_scale = d.lever_arm_scale = 0.0;
-  d.initial_state.setZero();
-  d.actuator_natural_frequency_scale = d.actuator_damping_scale = 0.0;
-  d.misalignment = 0.0;
-  d.wind_force.setZero();
-  d.sensor_noise.setZero();
-  d.delay_max = 0.0;
-  d.motor_thrust_scale = d.burn_time_stretch = d.ignition_delay = 0.0;
-  d.model = DispersedModel::kFull;
-  return d;
-}
-
 nlohmann::ordered_json outcome_json(const RunOutcome& o) {
   return {{"stop_reason", to_string(o.flight.stop_reason)}, {"stop_time_s", o.flight.stop_time},
           {"position_error_m", o.position_error}, {"speed_m_s", o.speed},

@@ -50,15 +50,7 @@ Case paper_case(double thrust_to_weight, PlanObjective objective) {
   s.initial_state = plan->problem.initial_state;
   s.options.step = 1.0 / 600.0;
   s.options.t_max = 30.0;
-  Dispersions d;
-  d.thrust_scale = d.mass_scale = d.inertia_scale = d.lever_arm_scale = 0.0;
-  d.initial_state.setZero();
-  d.actuator_natural_frequency_scale = d.actuator_damping_scale = 0.0;
-  d.misalignment = 0.0;
-  d.wind_force.setZero();
-  d.sensor_noise.setZero();
-  d.delay_max = 0.0;
-  s.dispersions = d;
+  s.dispersions = without_spreads(Dispersions{});
   c.plan = plan;
   return c;
 }

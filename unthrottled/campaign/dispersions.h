@@ -47,4 +47,19 @@ struct Dispersions {
   TouchdownCriteria touchdown;
 };
 
+/// `d` with every spread zero (nominal truth, ideal gimbal, no noise or delay), its
+/// truncation and touchdown criteria kept: a campaign run then flies the nominal draw.
+inline Dispersions without_spreads(Dispersions d) {
+  d.thrust_scale = d.mass_scale = d.inertia_scale = d.lever_arm_scale = 0.0;
+  d.initial_state.setZero();
+  d.actuator_natural_frequency_scale = d.actuator_damping_scale = 0.0;
+  d.misalignment = 0.0;
+  d.wind_force.setZero();
+  d.sensor_noise.setZero();
+  d.delay_max = 0.0;
+  d.motor_thrust_scale = d.burn_time_stretch = d.ignition_delay = 0.0;
+  d.model = DispersedModel::kFull;
+  return d;
+}
+
 }  // namespace unthrottled
