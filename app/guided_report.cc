@@ -25,12 +25,11 @@ std::string replans_csv(const std::vector<ReplanRecord>& replans) {
 
 std::string guided_trajectory_csv(const std::vector<DispersedSample>& trace, const OscillatoryLaw& law) {
   std::string out = "t,px,pz,vx,vz,theta,q,delta_bar,A,delta\n";
-  const double limit = law.vehicle.delta_max;
   for (const DispersedSample& s : trace) {
     out += number_text(s.t);
     for (int k = 0; k < kStateDim; ++k) out += "," + number_text(s.x[k]);
-    const double delta = std::clamp(
-        s.command.amplitude * oscillation_phase_sin(law, s.t) + s.command.delta_bar, -limit, limit);
+    const double delta =
+        gimbal_angle(law, s.command.amplitude, oscillation_phase_sin(law, s.t), s.command.delta_bar);
     out += "," + number_text(s.command.delta_bar) + "," + number_text(s.command.amplitude) + "," +
            number_text(delta) + "\n";
   }

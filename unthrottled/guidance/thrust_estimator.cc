@@ -19,11 +19,9 @@ double ThrustEstimator::nominal_mass(double t) const {
 
 Eigen::Vector2d ThrustEstimator::regressor(double t, double h, double amplitude,
                                            double delta_bar) const {
-  const double limit = law_.vehicle.delta_max;
   auto f = [&](double tau) {
     const double time = t + tau;
-    const double delta =
-        std::clamp(amplitude * oscillation_phase_sin(law_, time) + delta_bar, -limit, limit);
+    const double delta = gimbal_angle(law_, amplitude, oscillation_phase_sin(law_, time), delta_bar);
     const double angle = delta - (y_[state::kTheta] + y_[state::kQ] * tau);
     const double accel = law_thrust_at(law_, time).thrust / nominal_mass(time);
     return Eigen::Vector2d(accel * std::sin(angle), accel * std::cos(angle));
