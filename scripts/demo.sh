@@ -24,4 +24,8 @@ if [ $# -eq 0 ]; then
   /usr/bin/python3 scripts/plot_compare.py out/solid_landing/fly
   build/unthrottled window scenarios/solid_landing.yaml --out out/solid_landing/window
   /usr/bin/python3 scripts/plot_window.py out/solid_landing/window
+  echo
+  build/unthrottled fly scenarios/paper_landing_guided.yaml --dispersed-run 7 --seed 42 \
+    --out out/paper_landing_guided/fly
+  /usr/bin/python3 scripts/plot_guided.py out/paper_landing_guided/fly
 fi
