@@ -28,14 +28,15 @@ include(GNUInstallDirs)
 include(cmake/UnthrottledLibrary.cmake)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # One library per folder, dependencies one way:
-# sim <- controller <- planner/analysis <- campaign <- scenario <- mission; parallel stands
-# alone. Each module finds the packages it needs itself.
+# sim <- controller <- planner/analysis <- campaign <- guidance <- scenario <- mission;
+# parallel stands alone. Each module finds the packages it needs itself.
 add_subdirectory(unthrottled/sim lib/sim)
 add_subdirectory(unthrottled/controller lib/controller)
 add_subdirectory(unthrottled/parallel lib/parallel)
 add_subdirectory(unthrottled/analysis lib/analysis)
 add_subdirectory(unthrottled/planner lib/planner)
 add_subdirectory(unthrottled/campaign lib/campaign)
+add_subdirectory(unthrottled/guidance lib/guidance)
 add_subdirectory(unthrottled/scenario lib/scenario)
 add_subdirectory(unthrottled/mission lib/mission)
 if(UNTHROTTLED_BUILD_APP)

@@ -12,7 +12,7 @@
 
 #include "app/errors.h"
 #include "unthrottled/scenario/input_error.h"
-#include "app/reference_file.h"
+#include "unthrottled/scenario/reference_file.h"
 #include "unthrottled/scenario/scenario.h"
 
 namespace {

@@ -13,9 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/compare.h"
-#include "app/csv_table.h"
-#include "app/errors.h"
+#include "unthrottled/mission/compare.h"
+#include "unthrottled/scenario/csv_table.h"
+#include "unthrottled/scenario/input_error.h"
 #include "test_support.h"
 
 namespace unthrottled {
@@ -44,6 +44,11 @@ const std::vector<std::string> kFlownNames = {"t", "px", "pz", "vx", "vz", "thet
 // The plan: t in [0, 1] every 0.01 s, each state linear in t.
 State planned_state(double t) {
   return (State() << -2.0 + 2.0 * t, 1.0 - t, 2.0, -1.0, 0.02 * t, -0.01).finished();
+}
+
+// The comparison of two tables as compare reads them from files.
+Comparison compare_tables(const CsvTable& planned, const CsvTable& flown) {
+  return compare_trajectories(trajectory_samples(planned), trajectory_samples(flown));
 }
 
 CsvTable linear_plan() {
@@ -82,7 +87,7 @@ CsvTable known_flight() {
 
 TEST(CompareTrajectories, IdenticalTrajectoriesGiveZeros) {
   const CsvTable plan = linear_plan();
-  const Comparison c = compare_trajectories(plan, plan);
+  const Comparison c = compare_tables(plan, plan);
   for (int k = 0; k < kStateDim; ++k) {
     EXPECT_EQ(c.rms[k], 0.0) << kStateNames[k];
     EXPECT_EQ(c.max_abs[k], 0.0) << kStateNames[k];
@@ -99,7 +104,7 @@ TEST(CompareTrajectories, IdenticalTrajectoriesGiveZeros) {
 // discrete sums are exact identities: sum_k sin^2(2 pi k / N) = N / 2 for N > 2. What is
 // left is rounding of 41 squares and a square root: 1e-14 absolute.
 TEST(CompareTrajectories, KnownOffsetsGiveTheirRmsAndMaxima) {
-  const Comparison c = compare_trajectories(linear_plan(), known_flight());
+  const Comparison c = compare_tables(linear_plan(), known_flight());
   constexpr double kTol = 1e-14;
   EXPECT_NEAR(c.rms[state::kPx], kPxOffset, kTol);
   EXPECT_NEAR(c.max_abs[state::kPx], kPxOffset, kTol);
@@ -129,25 +134,25 @@ TEST(CompareTrajectories, KnownOffsetsGiveTheirRmsAndMaxima) {
 TEST(CompareTrajectories, AFlightStoppedAboveTheGroundIsNotATouchdown) {
   CsvTable flown = known_flight();
   flown.columns[2].back() = 0.05;  // pz at the end
-  EXPECT_FALSE(compare_trajectories(linear_plan(), flown).flown_touched_down);
+  EXPECT_FALSE(compare_tables(linear_plan(), flown).flown_touched_down);
 }
 
 TEST(CompareTrajectories, BadFlightsAreErrorsNamingTheFile) {
   CsvTable flown = known_flight();
   std::swap(flown.columns[0][3], flown.columns[0][4]);  // time goes back at row 4 (line 6)
   try {
-    compare_trajectories(linear_plan(), flown);
+    compare_tables(linear_plan(), flown);
     ADD_FAILURE() << "a decreasing time was accepted";
-  } catch (const CliError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("flown.csv:6: time is not increasing"), std::string::npos)
         << e.what();
   }
   const CsvTable late = table("late.csv", kFlownNames,
                               {{2.0, 0, 0, 0, 0, 0, 0, 0}, {3.0, 0, 0, 0, 0, 0, 0, 0}});
-  EXPECT_THROW(compare_trajectories(linear_plan(), late), CliError);
+  EXPECT_THROW(compare_tables(linear_plan(), late), InputError);
   CsvTable no_theta = known_flight();
   no_theta.names[5] = "pitch";
-  EXPECT_THROW(compare_trajectories(linear_plan(), no_theta), CliError);
+  EXPECT_THROW(compare_tables(linear_plan(), no_theta), InputError);
 }
 
 void write_csv(const std::string& path, const CsvTable& t) {

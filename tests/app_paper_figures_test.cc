@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "app/csv_table.h"
+#include "unthrottled/scenario/csv_table.h"
 #include "test_support.h"
 
 namespace unthrottled {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "unthrottled/sim/dynamics.h"
@@ -69,12 +70,18 @@ class SampledDispersedLoop {
   static constexpr int kDim = DispersedClosedLoop::kDim;
   using Vector = DispersedClosedLoop::Vector;
 
+  /// A `supervisor` edits its own copy of `loop`; `trace` receives every step start.
   SampledDispersedLoop(const DispersedClosedLoop& loop, const State& x0, const State& noise,
-                       int delay_steps, RunRandom* random)
-      : loop_(loop), noise_(noise), delay_(std::max(0, delay_steps)), random_(random),
-        history_(static_cast<std::size_t>(delay_) + 1, x0) {
-    held_ = loop_.command(0.0, measure(x0));  // the first command also sets the actuator
+                       int delay_steps, RunRandom* random, StepSupervisor* supervisor,
+                       std::vector<DispersedSample>* trace)
+      : supervisor_(supervisor), trace_(trace),
+        own_(supervisor ? std::optional<DispersedClosedLoop>(loop) : std::nullopt),
+        loop_(own_ ? *own_ : loop), noise_(noise), delay_(std::max(0, delay_steps)),
+        random_(random), history_(static_cast<std::size_t>(delay_) + 1, x0) {
+    held_ = command(0.0, x0);  // the first command also sets the actuator
   }
+
+  const HeldCommand& held() const { return held_; }
 
   /// The body state and actuator at rest at the first command's gimbal angle.
   Vector initial_state(const State& x0) const {
@@ -94,7 +101,7 @@ class SampledDispersedLoop {
       first_step_ = false;
       return;
     }
-    held_ = loop_.command(t, measure(x.head<kStateDim>()));
+    held_ = command(t, x.head<kStateDim>());
   }
   Vector derivative(double t, const Vector& x) const {
     return loop_.derivative(oscillation_phase_sin(loop_.law, t), x, held_, loop_.plant_at(t));
@@ -104,6 +111,15 @@ class SampledDispersedLoop {
   }
 
  private:
+  /// The law's command from the measurement of `body`, after the supervisor's turn.
+  HeldCommand command(double t, const State& body) {
+    const State y = measure(body);
+    if (supervisor_) supervisor_->sample(t, y, &*own_);
+    const HeldCommand c = loop_.command(t, y);
+    if (trace_) trace_->push_back({t, body, c});
+    return c;
+  }
+
   /// y_k = x(t_k - d) + n_k: the body state `delay_` samples ago (the first one before it
   /// exists) plus white noise of the configured 1-sigma per component.
   State measure(const State& body) {
@@ -117,6 +133,9 @@ class SampledDispersedLoop {
     return y;
   }
 
+  StepSupervisor* supervisor_;
+  std::vector<DispersedSample>* trace_;
+  std::optional<DispersedClosedLoop> own_;  // the supervisor's copy
   const DispersedClosedLoop& loop_;
   State noise_;
   int delay_;
@@ -131,8 +150,9 @@ class SampledDispersedLoop {
 
 DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
                               const SimulationOptions& options, const State& noise,
-                              int delay_steps, RunRandom* random) {
-  SampledDispersedLoop sampled(loop, x0, noise, delay_steps, random);
+                              int delay_steps, RunRandom* random, StepSupervisor* supervisor,
+                              std::vector<DispersedSample>* trace) {
+  SampledDispersedLoop sampled(loop, x0, noise, delay_steps, random, supervisor, trace);
   SimulationOptions o = options;
   o.keep_trajectory = false;
   DispersedFlight out;
@@ -144,6 +164,8 @@ DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
   out.stop_time = result.stop_time;
   out.final_state = result.final_state.head<kStateDim>();
   out.steps = result.steps;
+  if (trace && result.stop_reason == StopReason::kTouchdown)
+    trace->push_back({result.stop_time, out.final_state, sampled.held()});
   return out;
 }
 
