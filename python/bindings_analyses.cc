@@ -10,7 +10,7 @@
 
 #include "bindings_results.h"
 #include "unthrottled/mission/analysis_json.h"
-#include "unthrottled/parallel/item_runner.h"
+#include "unthrottled/parallel/worker_pool.h"
 #include "unthrottled/scenario/setup.h"
 
 namespace unthrottled::python {
@@ -67,20 +67,13 @@ void bind_analyses(py::module_& m) {
           std::vector<FloquetResult> results(nu.size());
           {
             py::gil_scoped_release release;
-            parallel::ItemJob job;
-            job.name = "floquet";
-            job.items = static_cast<std::int64_t>(nu.size());
-            job.run = [&](std::int64_t i) {
+            parallel::for_each_item(static_cast<std::int64_t>(nu.size()), threads, [&](std::int64_t i) {
+              const auto k = static_cast<std::size_t>(i);
               FlightSetup at = a.setup;
-              at.law.omega = 2.0 * std::numbers::pi * nu[static_cast<std::size_t>(i)];
-              FloquetResult r = floquet_analysis(at, a.options);
-              r.nu_hz = nu[static_cast<std::size_t>(i)];
-              results[static_cast<std::size_t>(i)] = std::move(r);
-              return std::string();
-            };
-            parallel::RunOptions run;
-            run.threads = threads;
-            parallel::run_items(job, run);
+              at.law.omega = 2.0 * std::numbers::pi * nu[k];
+              results[k] = floquet_analysis(at, a.options);
+              results[k].nu_hz = nu[k];
+            });
           }
           return to_python(floquet_sweep_json(s, a.model, a.options, results));
         });
