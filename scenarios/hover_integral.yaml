@@ -1,4 +1,4 @@
-# Hover with integral action on px and pz (issue 6): the paper vehicle at 3 Hz holds
+# Hover with integral action on px and pz: the paper vehicle at 3 Hz holds
 # px = 0, pz = 1 without the static pz offset of the plain law.
 # `unthrottled floquet scenarios/hover_integral.yaml --json` analyses the augmented orbit
 # [px, pz, vx, vz, theta, q, xi_px, xi_pz].

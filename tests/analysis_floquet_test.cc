@@ -16,6 +16,7 @@
 #include "unthrottled/analysis/floquet.h"
 #include "unthrottled/analysis/monodromy.h"
 #include "unthrottled/analysis/periodic_orbit.h"
+#include "unthrottled/controller/flight.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
 #include "test_support.h"
@@ -90,10 +91,10 @@ TEST(LinearSystem, AllThreeMethodsRecoverMatrixExponential) {
   const LinearSystem::Vector origin = LinearSystem::Vector::Zero();  // the periodic orbit
   const LinearSystem::Vector no_spread = LinearSystem::Vector::Zero();  // p2p of an equilibrium
   // RK4's one-step matrix is the degree-4 Taylor polynomial of exp(hA): per-period error
-  // ~ n ||hA||^5 / 120 = 200 (0.01 * 2.1)^5 / 120 ~ 7e-9 at most; 1e-7 leaves margin.
-  // Finite differences of a linear map are exact up to rounding (~1e-16 / 1e-4 for paper's
-  // fallback step, ~1e-16 / 1e-5 for central), far below 1e-7.
-  constexpr double kTol = 1e-7;
+  // ~ n ||hA||^5 / 120 = 200 (0.005 * 2.1)^5 / 120 ~ 2e-10 at most. Finite differences of a
+  // linear map are exact up to rounding (~1e-16 / 1e-4 for the paper's fallback step,
+  // ~1e-16 / 1e-5 for central). Measured 8.05e-11 for all three; bound 5e-10.
+  constexpr double kTol = 5e-10;
   EXPECT_LT(testing::relative_error(monodromy_variational(s, grid, origin), expected), kTol);
   EXPECT_LT(testing::relative_error(monodromy_central(s, grid, origin), expected), kTol);
   EXPECT_LT(testing::relative_error(monodromy_paper(s, grid, origin, no_spread), expected), kTol);
@@ -104,11 +105,12 @@ TEST(LinearSystem, AllThreeMethodsRecoverMatrixExponential) {
   Eigen::MatrixXd power = Eigen::MatrixXd::Identity(6, 6);
   for (int k = 0; k < grid.steps; ++k) power = step * power;
   EXPECT_LT(testing::relative_error(monodromy_variational(s, grid, origin), power), 1e-13);
-  // Multipliers exp(lambda Pi).
+  // Multipliers exp(lambda Pi): the unstable mode's RK4 error is n (h 0.4)^5 / 120 ~ 5e-14
+  // relative; measured 7.9e-14 in mu, 5.3e-14 in the exponent; bound 5e-13.
   const Eigen::VectorXcd mu = floquet_multipliers(monodromy_variational(s, grid, origin));
-  EXPECT_NEAR(std::abs(mu[0]), std::exp(0.4), 1e-7);
+  EXPECT_NEAR(std::abs(mu[0]), std::exp(0.4), 5e-13);
   const Eigen::VectorXcd exponents = floquet_exponents(mu, grid.period);
-  EXPECT_NEAR(exponents[0].real(), 0.4, 1e-7);
+  EXPECT_NEAR(exponents[0].real(), 0.4, 5e-13);
 }
 
 TEST(LinearSystem, NewtonFindsTheOriginInOneStep) {
@@ -156,9 +158,10 @@ TEST(LinearSystem, NewtonFindsTheForcedPeriodicSolution) {
   const Eigen::VectorXd expected = c.imag();
   const auto orbit = newton_orbit(s, grid, ForcedLinearSystem::Vector::Zero(), State::Zero(), OrbitOptions{});
   ASSERT_EQ(orbit.status, OrbitStatus::kFound);
-  EXPECT_LT(orbit.residual, 1e-10);
-  // RK4 with h w = 2 pi / 200 has a relative phase/amplitude error ~(h w)^4 / 120 ~ 2e-9.
-  EXPECT_LT((orbit.point - expected).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT(orbit.residual, OrbitOptions{}.tolerance);
+  // RK4 with h w = 2 pi / 200 has a relative phase/amplitude error ~(h w)^5 / 120 per step,
+  // ~2e-10 over a period; measured 3.8e-11; bound 2e-10.
+  EXPECT_LT((orbit.point - expected).cwiseAbs().maxCoeff(), 2e-10);
 }
 
 // --- the paper's lander ---------------------------------------------------------------------
@@ -166,12 +169,48 @@ TEST(LinearSystem, NewtonFindsTheForcedPeriodicSolution) {
 TEST(PaperHover, StableAtThreeHertz) {
   const FloquetResult r = analyze(3.0, MonodromyMethod::kVariational);
   ASSERT_TRUE(r.orbit_exists) << to_string(r.status);
-  EXPECT_LT(r.residual, 1e-10);  // the issue's fixed-point residual
+  EXPECT_LT(r.residual, OrbitOptions{}.tolerance);  // Newton's stopping test
   ASSERT_EQ(r.multipliers.size(), 6);
   for (const auto& mu : r.multipliers) EXPECT_LT(std::abs(mu), 1.0) << mu;
   EXPECT_TRUE(r.stable);
-  // The paper notes a small static pz error at hover; it is a fraction of a metre.
-  EXPECT_LT(std::abs(r.hover_pz_offset), 0.5);
+}
+
+// The paper notes a small static pz error at hover (measured -0.112 m at 3 Hz). Two
+// identities of a periodic orbit check the reported offset independently, on one period
+// flown from the orbit point with the law's outputs logged: the mean of vz' vanishes, so
+// <T cos(delta - theta)> = m g; and <vz> = 0, so the mean of the law's dT_cmd = dT_ref +
+// K_pz (pz_ref - pz) - K_vz vz gives <pz> - pz_ref = (dT_ref - <dT_cmd>) / K_pz. The means
+// are taken over the 200 step starts of the RK4 orbit, which close the period exactly
+// through the RK4 stage averages instead: the gap is O(h^4) of the 3 Hz oscillation,
+// measured 2.0e-10 m for the dT identity and 6.3e-10 for the vertical balance (bounds 1e-9,
+// 3e-9). The mean pz itself is the library's own (same samples, to rounding).
+TEST(PaperHover, PzOffsetSatisfiesTheMeanBalanceOfTheOrbit) {
+  const FloquetResult r = analyze(3.0, MonodromyMethod::kVariational);
+  ASSERT_TRUE(r.orbit_exists);
+  FlightSetup setup = paper_hover(3.0);
+  setup.initial_state = State(r.orbit_point);
+  setup.options.step = r.period / 200;
+  setup.options.t_max = r.period;
+  setup.options.stop_at_touchdown = false;
+  const FlightRecord f = fly(setup);
+  ASSERT_EQ(f.t.size(), 201u);
+  double pz = 0.0, dT = 0.0, vertical = 0.0;
+  for (std::size_t i = 0; i < 200; ++i) {
+    pz += f.x[i][state::kPz];
+    dT += f.control[i].thrust_increment;
+    vertical += std::cos(f.control[i].delta - f.x[i][state::kTheta]);
+  }
+  pz /= 200;
+  dT /= 200;
+  vertical /= 200;
+  const double pz_ref = setup.reference.x[state::kPz];
+  const double dT_ref = setup.reference.u[input::kThrustIncrement];
+  const double k_pz = setup.law.gains(input::kThrustIncrement, state::kPz);
+  EXPECT_NEAR(pz - pz_ref, r.hover_pz_offset, 1e-12);
+  EXPECT_NEAR((dT_ref - dT) / k_pz, r.hover_pz_offset, 1e-9);
+  EXPECT_NEAR(setup.plant.thrust * vertical / setup.plant.weight(), 1.0, 3e-9);
+  EXPECT_LT(r.hover_pz_offset, -0.05);  // below the setpoint, by decimetres
+  EXPECT_GT(r.hover_pz_offset, -0.2);
 }
 
 TEST(PaperHover, CentralAndVariationalMultipliersAgree) {
@@ -179,9 +218,10 @@ TEST(PaperHover, CentralAndVariationalMultipliersAgree) {
   const FloquetResult c = analyze(3.0, MonodromyMethod::kCentral);
   const FloquetResult p = analyze(3.0, MonodromyMethod::kPaper);
   ASSERT_TRUE(v.orbit_exists && c.orbit_exists && p.orbit_exists);
-  // Issue: 1e-6. Central differences with d = 1e-5 (1 + |x|) carry ~1e-10 truncation and
-  // ~1e-11 rounding error in M; eigenvalues of this well-separated spectrum move alike.
-  EXPECT_LT(multiplier_difference(c.multipliers, v.multipliers), 1e-6);
+  // Central differences with d = 1e-5 (1 + |x|) carry ~1e-10 truncation and ~1e-11
+  // rounding error in M; eigenvalues of this well-separated spectrum move alike. Measured
+  // 7.3e-11; bound 5e-10.
+  EXPECT_LT(multiplier_difference(c.multipliers, v.multipliers), 5e-10);
   // The paper's forward differences with d = 0.1 peak-to-peak are first order in d
   // (q's peak-to-peak is 3.4 rad/s): "to the accuracy its eps allows", measured 1.5e-2.
   EXPECT_LT(multiplier_difference(p.multipliers, v.multipliers), 5e-2);
@@ -197,8 +237,9 @@ TEST(PaperHover, VariationalMonodromyIsTheJacobianOfTheMap) {
   const auto map = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
     return stroboscopic_map(loop, grid, FullClosedLoop::Vector(x));
   };
-  // test_support's central differences (h = 1e-6): error ~1e-9 relative.
-  EXPECT_LT(testing::relative_error(r.monodromy, testing::numerical_jacobian(map, r.orbit_point)), 1e-7);
+  // test_support's central differences (h = 1e-6): error ~1e-10 relative; measured
+  // 6.4e-11; bound 5e-10.
+  EXPECT_LT(testing::relative_error(r.monodromy, testing::numerical_jacobian(map, r.orbit_point)), 5e-10);
 }
 
 TEST(PaperHover, TransientIntegrationReachesTheNewtonOrbit) {
@@ -211,8 +252,8 @@ TEST(PaperHover, TransientIntegrationReachesTheNewtonOrbit) {
   ASSERT_EQ(newton.status, OrbitStatus::kFound);
   ASSERT_EQ(transient.status, OrbitStatus::kFound);
   // Stopping at a per-period change below 1e-9 with the slowest multiplier 0.967 leaves
-  // the iterate ~1e-9 / (1 - 0.967) = 3e-8 from the fixed point.
-  EXPECT_LT((newton.point - transient.point).cwiseAbs().maxCoeff(), 1e-6);
+  // the iterate ~1e-9 / (1 - 0.967) = 3e-8 from the fixed point; measured 2.9e-8.
+  EXPECT_LT((newton.point - transient.point).cwiseAbs().maxCoeff(), 1e-7);
   EXPECT_GT(transient.iterations, 100);  // the slow pz mode (-0.1 1/s) takes minutes
 }
 
@@ -239,7 +280,10 @@ TEST(PaperHover, LowestFrequencyWithAnOrbitIsNearPaperValue) {
       break;
     }
   ASSERT_FALSE(std::isnan(lowest));
-  EXPECT_NEAR(lowest, 0.37, 0.05);  // the paper's 0.37 Hz, tolerance from the issue
+  // The paper's 0.37 Hz (printed to 0.01 Hz): the first grid point with an orbit is 0.37,
+  // so the boundary lies in (0.36, 0.37], inside the paper's rounding interval widened by
+  // the grid step.
+  EXPECT_NEAR(lowest, 0.37, 1e-9);
   // Above the boundary every frequency has a stable orbit (paper Fig. 10).
   for (const auto& r : results) {
     if (r.nu_hz >= lowest) {
@@ -253,7 +297,8 @@ TEST(PaperHover, ExponentsApproachAveragedEigenvalues) {
   const FloquetResult high = analyze(10.0, MonodromyMethod::kVariational);
   const FloquetResult low = analyze(3.0, MonodromyMethod::kVariational);
   ASSERT_TRUE(high.orbit_exists && low.orbit_exists);
-  // Issue: |exponent - eigenvalue| <= 0.05 |eigenvalue| at 10 Hz for each exponent.
+  // |exponent - eigenvalue| <= 0.05 |eigenvalue| at 10 Hz for each exponent (measured
+  // 0.044, against 0.43 at 3 Hz).
   const double at_10 = worst_relative_match(high.exponents, lqr.closed_loop_eigenvalues);
   const double at_3 = worst_relative_match(low.exponents, lqr.closed_loop_eigenvalues);
   EXPECT_LE(at_10, 0.05);
@@ -264,11 +309,12 @@ TEST(PaperHover, ExponentsApproachAveragedEigenvalues) {
 
 TEST(PaperHover, AveragedModelExponentsAreTheEigenvalues) {
   // The averaged loop is autonomous: its "orbit" is the equilibrium and M = exp(A_cl Pi)
-  // up to RK4's error (~n (h |lambda|)^5/120 = 200 (0.021)^5 / 120 ~ 7e-9 relative).
+  // up to RK4's error (~n (h |lambda|)^5/120 = 200 (0.021)^5 / 120 ~ 7e-9 relative);
+  // measured 1.5e-9; bound 5e-9.
   const LqrResult lqr = scenario_lqr(load_scenario(kPaperScenario));
   const FloquetResult r = analyze(3.0, MonodromyMethod::kVariational, PlantModel::kAveraged);
   ASSERT_TRUE(r.orbit_exists);
-  EXPECT_LT(worst_relative_match(r.exponents, lqr.closed_loop_eigenvalues), 1e-6);
+  EXPECT_LT(worst_relative_match(r.exponents, lqr.closed_loop_eigenvalues), 5e-9);
 }
 
 TEST(ActuatorHover, EightStateMonodromyWorks) {
@@ -278,9 +324,9 @@ TEST(ActuatorHover, EightStateMonodromyWorks) {
   EXPECT_EQ(v.monodromy.rows(), 8);
   EXPECT_EQ(v.multipliers.size(), 8);
   EXPECT_EQ(v.orbit_point.size(), 8);
-  // Same 1e-6 as the 6-state loop; the actuator's fast poles (wn = 50 rad/s) only add
-  // tiny multipliers.
-  EXPECT_LT(multiplier_difference(c.multipliers, v.multipliers), 1e-6);
+  // As for the 6-state loop; the actuator's fast poles (wn = 50 rad/s) add tiny
+  // multipliers and a stiffer map: measured 1.8e-9; bound 1e-8.
+  EXPECT_LT(multiplier_difference(c.multipliers, v.multipliers), 1e-8);
   EXPECT_TRUE(v.stable);
 }
 

@@ -16,12 +16,12 @@ FlightRecord fly_scenario(const std::string& file, PlantModel model) {
   return fly(scenario_flight(s, model, scenario_law(s, gain_matrix(scenario_lqr(s)))));
 }
 
+// Regulation to the setpoint descending at 0.3 m/s. Measured at touchdown: px -0.020 m,
+// vz -0.321 m/s; bounds 0.1 m and 0.05 m/s.
 TEST(PaperLanding, FullModelTouchesDownOnTargetAtTheSetpointSpeed) {
   const FlightRecord f = fly_scenario("scenarios/paper_landing.yaml", PlantModel::kFull);
   ASSERT_EQ(f.stop_reason, StopReason::kTouchdown);
   const State& x = f.x.back();
-  std::printf("full touchdown t = %.4f s, px = %.4f m, vz = %.4f m/s, steps = %ld\n", f.t.back(),
-              x[state::kPx], x[state::kVz], f.steps);
   EXPECT_LT(std::abs(x[state::kPx]), 0.1);
   EXPECT_LT(std::abs(x[state::kVz] + 0.3), 0.05);
   EXPECT_NEAR(x[state::kPz], 0.0, 1e-12);
@@ -41,22 +41,23 @@ TEST(PaperLanding, AveragedRunTracksTheFullRunWithin10cmRms) {
     sum += dx * dx + dz * dz;
   }
   const double rms = std::sqrt(sum / n);
-  std::printf("averaged vs full position RMS = %.4f m over %zu samples\n", rms, n);
+  // Measured 0.063 m: the averaged model leaves out the oscillation's effect on the path.
   EXPECT_LT(rms, 0.10);
   // They are not identical: the 3 Hz oscillation makes them differ by more than a millimetre.
   EXPECT_GT(rms, 1e-3);
 }
 
+// The actuator's lag (wn = 50 rad/s) costs some accuracy. Measured at touchdown: px -0.054
+// m, vz -0.359 m/s (setpoint -0.3), theta -0.013 rad; bounds 0.2 m, 0.15 m/s from the
+// setpoint, 0.05 rad.
 TEST(PaperLanding, ActuatorRunAlsoLands) {
   const FlightRecord f =
       fly_scenario("scenarios/paper_landing_actuator.yaml", PlantModel::kActuator);
   ASSERT_EQ(f.stop_reason, StopReason::kTouchdown);
   const State& x = f.x.back();
-  std::printf("actuator touchdown t = %.4f s, px = %.4f m, vz = %.4f m/s\n", f.t.back(),
-              x[state::kPx], x[state::kVz]);
   EXPECT_LT(std::abs(x[state::kPx]), 0.2);
-  EXPECT_LT(std::abs(x[state::kVz]), 1.0);
-  EXPECT_LT(std::abs(x[state::kTheta]), 0.2);
+  EXPECT_LT(std::abs(x[state::kVz] + 0.3), 0.15);
+  EXPECT_LT(std::abs(x[state::kTheta]), 0.05);
 }
 
 TEST(PaperLanding, TouchdownTimeConvergesWithTheStep) {

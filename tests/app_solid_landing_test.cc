@@ -40,9 +40,9 @@ class SolidLanding : public ::testing::Test {
   const testing::TempDir dir_;  // this test's own folder
 };
 
-// The bound: the flown touchdown within 10 cm and 0.3 m/s of the planned one.
-// Measured: 0.5 mm and 1e-3 m/s (TVLQR on the time-varying linearization; the plan's
-// knot rounding of T(t) is the main model difference).
+// The flown touchdown against the planned one (TVLQR on the time-varying linearization;
+// the plan's knot rounding of T(t) is the main model difference). Measured: px 0.50 mm,
+// velocity 0.94 mm/s, time 6.1 ms; bounds 2 mm, 4 mm/s, 20 ms.
 TEST_F(SolidLanding, FlownPlanTouchesDownNearThePlan) {
   const std::string out = (dir_ / "fly").string();
   const auto r = run_unthrottled("fly scenarios/solid_landing.yaml --out " + out);
@@ -54,9 +54,9 @@ TEST_F(SolidLanding, FlownPlanTouchesDownNearThePlan) {
   const double dpx = flown.column("px")[f] - plan.column("px")[p];
   const double dvx = flown.column("vx")[f] - plan.column("vx")[p];
   const double dvz = flown.column("vz")[f] - plan.column("vz")[p];
-  EXPECT_LT(std::abs(dpx), 0.10);
-  EXPECT_LT(std::hypot(dvx, dvz), 0.3);
-  EXPECT_NEAR(flown.column("t")[f], plan.column("t")[p], 0.05);
+  EXPECT_LT(std::abs(dpx), 2e-3);
+  EXPECT_LT(std::hypot(dvx, dvz), 4e-3);
+  EXPECT_NEAR(flown.column("t")[f], plan.column("t")[p], 2e-2);
   // The plan ignites in flight: coast rows first, then thrust.
   EXPECT_EQ(plan.column("T")[0], 0.0);
   EXPECT_GT(plan.column("T")[p], 0.0);

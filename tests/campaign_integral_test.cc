@@ -74,7 +74,9 @@ TEST(IntegralAction, RemovesTheHoverOffsetAndStaysFloquetStable) {
     ASSERT_TRUE(plain.orbit_exists) << nu;
     ASSERT_TRUE(with.orbit_exists) << nu;
     EXPECT_EQ(with.multipliers.size(), kAugmentedDim);
-    EXPECT_LT(std::abs(with.hover_pz_offset), 1e-3) << "nu = " << nu;
+    // The integrator zeroes the mean pz error on the orbit up to the orbit's own residual:
+    // measured 8.9e-12 m at 3 Hz and 3.0e-10 m at 1 Hz; bound 1e-9 m.
+    EXPECT_LT(std::abs(with.hover_pz_offset), 1e-9) << "nu = " << nu;
     EXPECT_TRUE(with.stable) << "nu = " << nu << ": max |mu| = " << with.max_abs_multiplier;
     // The plain law's offset is what the integrator removes.
     EXPECT_GT(std::abs(plain.hover_pz_offset), 10.0 * std::abs(with.hover_pz_offset)) << nu;

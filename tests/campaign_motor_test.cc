@@ -57,8 +57,8 @@ TEST(MotorMonteCarlo, DrawsFollowTheirSpreads) {
 // run 0 against the continuous full closed loop (controller/flight.h) with the same motor
 // dispersed by hand (sim/motor.h `disperse`, ignition shifted by the drawn delay) and the
 // law's nominal motor. The two differ only by the law's command held over each 0.625 ms
-// step: measured 4e-7 s, 2.4e-5 m/s, 5.6e-5 m; tolerances ~20x that, while a wrong motor
-// (the nominal one) is off by > 0.1 m/s.
+// step: measured 4.0e-7 s, 2.4e-5 m/s, 5.6e-5 m; bounds 2e-6 s, 1e-4 m/s, 2.5e-4 m, while
+// a wrong motor (the nominal one) is off by > 0.1 m/s.
 TEST(MotorMonteCarlo, DrawnMotorIsTheTruthMotor) {
   const Scenario s = load_scenario(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
   const CampaignSetup setup = motor_campaign(0.02, 0.03, 0.05);
@@ -71,9 +71,9 @@ TEST(MotorMonteCarlo, DrawnMotorIsTheTruthMotor) {
       setup.law.motor->ignition_time() + run.draw.motor.ignition_delay);
   const FlightRecord flight = fly(f);
   ASSERT_EQ(flight.stop_reason, run.flight.stop_reason);
-  EXPECT_NEAR(run.flight.stop_time, flight.t.back(), 1e-5);
-  EXPECT_NEAR(run.flight.final_state[state::kVz], flight.x.back()[state::kVz], 5e-4);
-  EXPECT_NEAR(run.flight.final_state[state::kPx], flight.x.back()[state::kPx], 1e-3);
+  EXPECT_NEAR(run.flight.stop_time, flight.t.back(), 2e-6);
+  EXPECT_NEAR(run.flight.final_state[state::kVz], flight.x.back()[state::kVz], 1e-4);
+  EXPECT_NEAR(run.flight.final_state[state::kPx], flight.x.back()[state::kPx], 2.5e-4);
   // And the nominal motor would have flown differently (the draw matters).
   FlightSetup nominal = f;
   nominal.plant_motor = setup.law.motor;

@@ -61,8 +61,8 @@ Loop vertical_loop(const std::shared_ptr<const Motor>& motor) {
 // Rocket equation: with dm = -(m_prop / I) T dt, the thrust acceleration integrates to
 // (I / m_prop) ln(m0 / m(t)), so vz(t) = vz0 - g t + (I / m_prop) ln(m0 / m(t)).
 // Tolerance: with h = 1e-3 s every knot (ignition 0.5 s + knot times) falls on a step, so
-// RK4 integrates smooth T(t)/m(t) pieces with O(h^4) error: 4e-13 m/s measured; 1e-9 m/s
-// is far above that and far below any modelling slip (a wrong depletion is ~0.1 m/s).
+// RK4 integrates smooth T(t)/m(t) pieces with O(h^4) error: 4.1e-13 m/s measured; bound
+// 2e-12 m/s (a wrong depletion is off by ~0.1 m/s).
 template <class Loop>
 void check_rocket_equation() {
   const double t_ign = 0.5;
@@ -84,7 +84,7 @@ void check_rocket_equation() {
     worst = std::max(worst, std::abs(r.x[i][state::kVz] - vz));
     EXPECT_NEAR(r.x[i][state::kVx], 0.0, 1e-12);
   }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst, 2e-12);
 }
 
 TEST(MotorClosedLoop, FullModelFollowsTheRocketEquation) { check_rocket_equation<FullClosedLoop>(); }
@@ -134,7 +134,7 @@ TEST(MotorLaw, PlainTvcNeverOscillates) {
 }
 
 // A flat motor burning no propellant is the constant-thrust vehicle: same flight, same
-// TVLQR, to rounding.
+// TVLQR, to rounding (measured: identical bits; bounds 1e-12).
 TEST(MotorClosedLoop, FlatMotorWithoutDepletionEqualsConstantThrust) {
   const double T = 1.03 * loaded().weight();
   const auto motor = std::make_shared<const Motor>(flat(T, 0.0), 0.0, false);
@@ -152,7 +152,7 @@ TEST(MotorClosedLoop, FlatMotorWithoutDepletionEqualsConstantThrust) {
   b.law.motor = motor;
   const FlightRecord ra = fly(a), rb = fly(b);
   ASSERT_EQ(ra.t.size(), rb.t.size());
-  EXPECT_LT((ra.x.back() - rb.x.back()).norm(), 1e-9);
+  EXPECT_LT((ra.x.back() - rb.x.back()).norm(), 1e-12);
 
   std::vector<double> t;
   std::vector<State> x;
@@ -167,7 +167,7 @@ TEST(MotorClosedLoop, FlatMotorWithoutDepletionEqualsConstantThrust) {
   const StateMatrix P = hover_lqr(constant, kQ, kR).P;
   const GainSchedule ga = time_varying_lqr(ref_a, kQ, kR, P), gb = time_varying_lqr(ref_b, kQ, kR, P);
   for (std::size_t k = 0; k < ga.K.size(); ++k)
-    EXPECT_LT((ga.K[k] - gb.K[k]).norm(), 1e-9 * ga.K[k].norm()) << k;
+    EXPECT_LT((ga.K[k] - gb.K[k]).norm(), 1e-12 * ga.K[k].norm()) << k;
 }
 
 TEST(MotorReference, DerivativesUseTheMotorAtEachSample) {

@@ -106,7 +106,8 @@ TEST(Tvlqr, MatchesADiscreteTimeRiccatiRecursion) {
   // Independent check along the (non-hover) landing reference: the discrete Riccati
   // recursion of the Euler-discretized system (A_d = I + A dt, B_d = B dt, Q dt, R dt) tends
   // to the continuous solution with error O(dt); with dt = 2e-4 s and |A| ~ 20 the expected
-  // gap is ~1e-3 relative, so 1e-2 relative to max |K| is a safe bound.
+  // gap is ~1e-3 relative to max |K|: measured 1.34e-3 (4.96e-3 on a scale of 3.71); bound
+  // 4e-3.
   const ReferenceTrajectory ref = averaged_landing_reference(10);
   const StateMatrix Qf = StateMatrix::Identity() * 5.0;
   const GainSchedule s = time_varying_lqr(ref, kQ, kR, Qf, 8);
@@ -136,11 +137,12 @@ TEST(Tvlqr, MatchesADiscreteTimeRiccatiRecursion) {
   const double scale = K0.cwiseAbs().maxCoeff();
   std::printf("TVLQR K(t0) vs discrete recursion: max diff %.3e (scale %.3f)\n",
               (K0 - K_discrete).cwiseAbs().maxCoeff(), scale);
-  EXPECT_LT((K0 - K_discrete).cwiseAbs().maxCoeff(), 1e-2 * scale);
-  // First order: halving dt halves the gap (ratio 2, allow 1.6..2.4).
+  EXPECT_LT((K0 - K_discrete).cwiseAbs().maxCoeff(), 4e-3 * scale);
+  // First order: halving dt halves the gap, ratio 2 up to the O(dt^2) term (~dt |A| ~ 1 %
+  // of it): measured 1.995; bound 2 +/- 0.03.
   const double ratio = gap_coarse / (K0 - K_discrete).cwiseAbs().maxCoeff();
   std::printf("gap ratio dt 4e-4 / 2e-4: %.3f\n", ratio);
-  EXPECT_NEAR(ratio, 2.0, 0.4);
+  EXPECT_NEAR(ratio, 2.0, 0.03);
   // And it is not the constant LQR gain: the reference matters.
   const LqrResult lqr = hover_lqr(paper_vehicle(), kQ, kR);
   EXPECT_GT((K0 - gain_matrix(lqr)).cwiseAbs().maxCoeff(), 1e-2 * scale);

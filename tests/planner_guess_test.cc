@@ -1,10 +1,9 @@
-// The planner fed a bad initial guess: a diverged flight or a
-// non-finite sample gives a clear status or error, never a crash or a hang.
+// The planner fed a bad initial guess: a diverged flight or a non-finite sample ends with a
+// definite status, never a crash or a hang.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
@@ -20,34 +19,32 @@ PlanProblem paper_problem() {
   return p;
 }
 
-TEST(PlannerGuess, ADivergedFlightAsGuessGivesAStatusNotACrash) {
+// From states grown by 8 orders of magnitude Ipopt does not recover within the bounded 200
+// iterations: the result says so (iteration limit, the worst constraint named, far from
+// feasible: measured max violation 0.26 on a pz defect) instead of crashing or hanging.
+TEST(PlannerGuess, ADivergedFlightAsGuessEndsAtTheIterationLimit) {
   // What a diverged closed-loop flight looks like just before it stops: states growing by
   // orders of magnitude (the simulator stops at the last finite state, so all finite).
   const PlanProblem problem = paper_problem();
   GuessTrajectory g = straight_line_guess(problem);
   for (std::size_t i = 0; i < g.x.size(); ++i) g.x[i] *= std::pow(10.0, 8.0 * i / g.x.size());
   const PlanResult r = solve_plan(problem, g);
-  std::printf("diverged guess: status %s (%s), %d iterations\n", to_string(r.status),
-              r.ipopt_status.c_str(), r.iterations);
-  EXPECT_FALSE(r.ipopt_status.empty());
-  if (r.status == PlanStatus::kSolved) {
-    EXPECT_LT(r.max_violation, 1e-8);  // a solve that recovered must be a real solution
-  } else {
-    EXPECT_FALSE(r.most_violated.empty());
-  }
+  EXPECT_EQ(r.status, PlanStatus::kIterationLimit) << to_string(r.status);
+  EXPECT_EQ(r.ipopt_status, "MAXITER_EXCEEDED");
+  EXPECT_EQ(r.iterations, problem.settings.max_iterations);
+  EXPECT_GT(r.max_violation, 1e-2);
+  EXPECT_NE(r.most_violated.find("defect"), std::string::npos) << r.most_violated;
 }
 
-TEST(PlannerGuess, ANonFiniteGuessIsRejectedClearly) {
+// A NaN in the guess stops Ipopt before its first iteration with its own status.
+TEST(PlannerGuess, ANonFiniteGuessFailsBeforeTheFirstIteration) {
   const PlanProblem problem = paper_problem();
   GuessTrajectory g = straight_line_guess(problem);
   g.x[g.x.size() / 2][1] = std::numeric_limits<double>::quiet_NaN();
-  try {
-    const PlanResult r = solve_plan(problem, g);
-    EXPECT_NE(r.status, PlanStatus::kSolved) << "a NaN guess cannot be reported as solved";
-    EXPECT_FALSE(r.ipopt_status.empty());
-  } catch (const std::invalid_argument& e) {
-    SUCCEED() << e.what();
-  }
+  const PlanResult r = solve_plan(problem, g);
+  EXPECT_EQ(r.status, PlanStatus::kFailed) << to_string(r.status);
+  EXPECT_EQ(r.ipopt_status, "INVALID_NUMBER_DETECTED");
+  EXPECT_EQ(r.iterations, 0);
 }
 
 }  // namespace

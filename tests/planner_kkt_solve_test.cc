@@ -65,10 +65,13 @@ TEST_P(KktAgainstMumps, SamePlan) {
   std::printf("%s N=%d: iterations ldl %d mumps %d, |dtf| %.1e, |dobjective| %.1e, max|dx| %.1e, max|du| %.1e\n",
               c.scenario, c.segments, ldl.iterations, mumps.iterations,
               std::abs(ldl.trajectory.tf - mumps.trajectory.tf), std::abs(ldl.objective - mumps.objective), dx, du);
-  EXPECT_NEAR(ldl.trajectory.tf, mumps.trajectory.tf, 1e-6);
-  EXPECT_NEAR(ldl.objective, mumps.objective, 1e-6 * (1.0 + std::abs(mumps.objective)));
-  EXPECT_LE(dx, 1e-5);
-  EXPECT_LE(du, 1e-4);  // dT is in newtons
+  // Two solves of the same NLP to Ipopt's tolerance. Measured worst over the cases (at
+  // N = 200): |dtf| 6.0e-9 s, |dobjective| 6.0e-9, max |dx| 6.9e-7, max |du| 9.9e-6 (dT,
+  // in newtons); bounds 3e-8, 3e-8, 3e-6, 4e-5.
+  EXPECT_NEAR(ldl.trajectory.tf, mumps.trajectory.tf, 3e-8);
+  EXPECT_NEAR(ldl.objective, mumps.objective, 3e-8 * (1.0 + std::abs(mumps.objective)));
+  EXPECT_LE(dx, 3e-6);
+  EXPECT_LE(du, 4e-5);
   EXPECT_LE(ldl.max_defect, 1e-8);
   EXPECT_LE(ldl.max_violation, 1e-8);
 }

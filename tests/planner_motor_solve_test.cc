@@ -92,9 +92,11 @@ State reintegrate(const PlanProblem& problem, const PlanResult& r, int steps_per
 // a = T/m - g, so the ignition altitude is h = (v0^2 - vf^2) / (2 a) with v0 the speed at
 // ignition and vf the touchdown speed (window [-1e-3, 0]: vf^2 <= 1e-6 m^2/s^2, negligible
 // against v0^2 ~ 200). Independently of the plan, the coast from (pz0, vz0) meets that
-// altitude at the root of pz0 + vz0 t - g t^2/2 = (vz0 - g t)^2 / (2 a). The issue's bound
-// is 1 %; Hermite-Simpson represents these quadratic-in-time arcs exactly, so the plan
-// should be far closer (printed).
+// altitude at the root of pz0 + vz0 t - g t^2/2 = (vz0 - g t)^2 / (2 a). Hermite-Simpson
+// represents these quadratic-in-time arcs exactly; what is left is the placement of the
+// ignition against the first segment (below). Measured relative errors: altitude 1.6e-4
+// against the closed form from the planned ignition speed, 4.1e-5 against the one from the
+// start, ignition time 2.5e-4; bounds 5e-4, 2e-4, 1e-3.
 TEST(PlannerMotorSolve, VerticalConstantThrustIgnitionAltitudeMatchesClosedForm) {
   PlanProblem p;
   p.vehicle = paper_vehicle();
@@ -135,20 +137,19 @@ TEST(PlannerMotorSolve, VerticalConstantThrustIgnitionAltitudeMatchesClosedForm)
               "error %.2e); max |dT| = %.2e N; %d iterations, %.0f ms\n",
               r.ignition_time(), h_planned, h_closed, v0, h_planned / h_closed - 1, t_closed,
               h_from_start, h_planned / h_from_start - 1, dT_max, r.iterations, r.solve_time_ms);
-  EXPECT_NEAR(h_planned / h_closed, 1.0, 0.01);
-  EXPECT_NEAR(h_planned / h_from_start, 1.0, 0.01);
-  EXPECT_NEAR(r.ignition_time() / t_closed, 1.0, 0.01);
-  // Zero oscillation: min_time keeps full thrust. 1e-6 N against a 2.4 N range is what the
-  // interior-point tolerance (1e-9, barrier push-off from the bound dT <= 0) leaves.
+  EXPECT_NEAR(h_planned / h_closed, 1.0, 5e-4);
+  EXPECT_NEAR(h_planned / h_from_start, 1.0, 2e-4);
+  EXPECT_NEAR(r.ignition_time() / t_closed, 1.0, 1e-3);
+  // Zero oscillation: min_time keeps full thrust. What the interior-point tolerance (1e-9,
+  // barrier push-off from the bound dT <= 0) leaves: measured 2.3e-7 N against a 2.4 N range.
   EXPECT_LT(dT_max, 1e-6);
 }
 
 // Re-integration of the planned G25 landing: the whole flight from the initial state lands
 // near the planned touchdown state. Hermite-Simpson is 4th order on smooth arcs, but T(t)
 // has kinks at the curve's 32 knots, where the local error drops to O(h^3) per kink. A
-// 60-segment plan over ~2.4 s (h ~ 40 ms) thus keeps the error at the cm level; the bound
-// 5 cm and 5 cm/s is a quarter of the flight criterion of issue 7 (10 cm and 0.3 m/s between
-// plan and flight) so that the tracker inherits a small part of it.
+// 60-segment plan over ~2.4 s (h ~ 40 ms) thus keeps the error at the cm level: measured
+// px 1.4e-2, pz 2.9e-3 m, vx 1.8e-2, vz 2.3e-3 m/s; bounds 5e-2, 1e-2 m, 5e-2, 1e-2 m/s.
 TEST(PlannerMotorSolve, G25PlanReintegratesToItsTouchdown) {
   const PlanProblem p = g25_problem();
   const auto start = std::chrono::steady_clock::now();
@@ -168,10 +169,10 @@ TEST(PlannerMotorSolve, G25PlanReintegratesToItsTouchdown) {
               r.trajectory.x.front()[state::kVz], r.trajectory.powered_duration(), r.trajectory.tf,
               r.ignition_time() + p.motor->burn_time(), r.iterations, wall_ms, r.solve_time_ms,
               r.function_time_ms, e[0], e[1], e[2], e[3]);
-  EXPECT_LT(std::abs(e[state::kPx]), 0.05);
-  EXPECT_LT(std::abs(e[state::kPz]), 0.05);
-  EXPECT_LT(std::abs(e[state::kVx]), 0.05);
-  EXPECT_LT(std::abs(e[state::kVz]), 0.05);
+  EXPECT_LT(std::abs(e[state::kPx]), 5e-2);
+  EXPECT_LT(std::abs(e[state::kPz]), 1e-2);
+  EXPECT_LT(std::abs(e[state::kVx]), 5e-2);
+  EXPECT_LT(std::abs(e[state::kVz]), 1e-2);
   // Touchdown before burnout by the margin, and inside the window.
   EXPECT_LE(r.trajectory.powered_duration(), p.motor->burn_time() - p.settings.burnout_margin + 1e-8);
   EXPECT_GE(planned[state::kVz], p.settings.touchdown_vz_min - 1e-8);

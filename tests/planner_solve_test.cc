@@ -73,35 +73,33 @@ TEST(PlannerSolve, PaperLandingMeetsDefectsAndBounds) {
   EXPECT_LT(r.trajectory.tf, 10.0);
 }
 
-// The threshold is for the default transcription (Hermite-Simpson). Trapezoidal at
-// N = 60 is only second order and misses it on this problem (the fast attitude mode,
-// q' = T l / J sin(delta_bar) ~ 130 rad/s^2 per rad, makes its h^2 error ~0.5 m); its
-// numbers are printed, and its order is checked in ConvergenceOrders.
-TEST(PlannerSolve, ReintegrationLandsWithinTwoCentimetres) {
+// Re-integration of the N = 60 plans: Hermite-Simpson (the default) lands within a few
+// millimetres of its planned final state (measured px -2.25e-3, pz 2.0e-4 m, vx -3.27e-3,
+// vz -1.45e-5 m/s; bounds ~5x: 1e-2, 1e-3, 1.5e-2, 1e-4). Trapezoidal is only second order
+// and misses by decimetres here (the fast attitude mode, q' = T l / J sin(delta_bar) ~ 130
+// rad/s^2 per rad, makes its h^2 error ~0.5 m; measured px 0.537 m, vx 0.480 m/s): bounded
+// above at 2x that, and asserted to be over 50x the Hermite-Simpson error (measured 240x in
+// px); its order itself is checked in ConvergenceOrders.
+TEST(PlannerSolve, ReintegrationOfTheHermiteSimpsonPlanLandsWithinMillimetres) {
   const PlanProblem problem = paper_problem();
-  {
-    PlanProblem p = problem;
-    p.settings.transcription = TranscriptionMethod::kTrapezoidal;
-    const PlanResult r = solve_plan(p, straight_line_guess(p));
-    ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status;
-    const State e = reintegrate(r, p.vehicle) - r.trajectory.x.back();
-    std::printf("trapezoidal N=60 (not asserted) re-integration error at tf: px %.2e pz %.2e m, "
-                "vx %.2e vz %.2e m/s\n", e[0], e[1], e[2], e[3]);
-  }
-  for (TranscriptionMethod method : {TranscriptionMethod::kHermiteSimpson}) {
+  State error[2];
+  int i = 0;
+  for (TranscriptionMethod method : {TranscriptionMethod::kHermiteSimpson, TranscriptionMethod::kTrapezoidal}) {
     PlanProblem p = problem;
     p.settings.transcription = method;
     const PlanResult r = solve_plan(p, straight_line_guess(p));
     ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(method) << " " << r.ipopt_status;
-    const State e = reintegrate(r, p.vehicle) - r.trajectory.x.back();
-    std::printf("%s N=60 re-integration error at tf: px %.2e pz %.2e m, vx %.2e vz %.2e m/s\n",
-                to_string(method), e[0], e[1], e[2], e[3]);
-    // The transcription-accuracy threshold: 2 cm and 2 cm/s.
-    EXPECT_LT(std::abs(e[state::kPx]), 0.02) << to_string(method);
-    EXPECT_LT(std::abs(e[state::kPz]), 0.02) << to_string(method);
-    EXPECT_LT(std::abs(e[state::kVx]), 0.02) << to_string(method);
-    EXPECT_LT(std::abs(e[state::kVz]), 0.02) << to_string(method);
+    error[i++] = reintegrate(r, p.vehicle) - r.trajectory.x.back();
   }
+  const State& hs = error[0];
+  const State& trapezoidal = error[1];
+  EXPECT_LT(std::abs(hs[state::kPx]), 1e-2);
+  EXPECT_LT(std::abs(hs[state::kPz]), 1e-3);
+  EXPECT_LT(std::abs(hs[state::kVx]), 1.5e-2);
+  EXPECT_LT(std::abs(hs[state::kVz]), 1e-4);
+  EXPECT_LT(std::abs(trapezoidal[state::kPx]), 1.1);
+  EXPECT_LT(std::abs(trapezoidal[state::kVx]), 1.0);
+  EXPECT_GT(std::abs(trapezoidal[state::kPx]), 50.0 * std::abs(hs[state::kPx]));
 }
 
 // All three objectives on the paper landing: solved, feasible, and a profile a pilot
@@ -201,9 +199,8 @@ TEST(PlannerSolve, VerticalMinimumTimeMatchesBangBang) {
   const double v_f = -p.settings.touchdown_vz_min;
   const double peak = std::sqrt((height + v_f * v_f / (2 * a_up)) / (1 / (2 * a_down) + 1 / (2 * a_up)));
   const double tf = peak / a_down + (peak - v_f) / a_up;
-  std::printf("vertical min-time: planned tf = %.6f s, analytic %.6f s, relative error %.2e\n",
-              r.trajectory.tf, tf, r.trajectory.tf / tf - 1);
-  EXPECT_NEAR(r.trajectory.tf / tf, 1.0, 0.01);
+  // Measured relative error -6.5e-7 (the switch falls inside a segment); bound 3e-6.
+  EXPECT_NEAR(r.trajectory.tf / tf, 1.0, 3e-6);
 }
 
 }  // namespace

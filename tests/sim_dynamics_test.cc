@@ -136,7 +136,8 @@ State integrate(const System& system, const State& x0, double duration, double h
 
 TEST(Rk4, FourthOrderConvergenceOnTheFullClosedLoop) {
   // The hover scenario's transient (no saturation is reached, so the vector field is smooth):
-  // the error ratio when h halves is 2^4 = 16; the issue allows 16 +/- 2.
+  // the error ratio when h halves is 2^4 = 16 (measured 16.50 and 16.25, the excess over 16
+  // being the next term of the error expansion); bound 16 +/- 2.
   const Vehicle v = paper_vehicle();
   const FullClosedLoop system{v, paper_law(),
                               hover_reference(v, (State() << 0, 1, 0, 0, 0, 0).finished())};

@@ -111,9 +111,9 @@ TEST(MotorMass, DepletesWithImpulse) {
   const double loaded = 3.0;
   EXPECT_EQ(mass_at(c, loaded, 0.0), loaded);
   EXPECT_NEAR(mass_at(c, loaded, 1.0), loaded - 0.03, 1e-15);  // half the impulse
-  // Burnout: loaded - propellant, to rounding of the impulse sum (1e-9 kg).
-  EXPECT_NEAR(mass_at(c, loaded, burn_time(c)), loaded - 0.06, 1e-9);
-  EXPECT_NEAR(mass_at(c, loaded, 10.0), loaded - 0.06, 1e-9);
+  // Burnout: loaded - propellant, to rounding (measured: exact; bound 1e-15 kg).
+  EXPECT_NEAR(mass_at(c, loaded, burn_time(c)), loaded - 0.06, 1e-15);
+  EXPECT_NEAR(mass_at(c, loaded, 10.0), loaded - 0.06, 1e-15);
   EXPECT_NEAR(inertia_at(c, loaded, 0.12, 10.0), 0.12 * (loaded - 0.06) / loaded, 1e-15);
 }
 

@@ -3,7 +3,9 @@
 // closed form of the mass at burnout. Tolerances: the two implementations evaluate the same
 // piecewise-linear/quadratic formulas in a different order, so 1e-12 relative; the rates are
 // exact slopes, checked by central differences with h = 1e-6 s inside a piece (truncation
-// zero for linear thrust, O(h^2 T') for the quadratic mass, rounding ~1e-10).
+// zero for linear thrust and for the quadratic mass); what is left is rounding, eps |f| / h:
+// ~4e-9 N/s for T ~ 40 N (measured 3.9e-9), ~3e-10 kg/s for m ~ 3 kg (1.9e-10), ~1e-11
+// kg m^2/s for J ~ 0.1 (7.6e-12); bounds 2e-8, 1e-9, 5e-11.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,8 +49,9 @@ TEST(Motor, ThrustAndImpulseMatchTheCurveFunctions) {
 TEST(Motor, MassAtBurnoutIsLoadedMinusPropellant) {
   const Vehicle v = loaded_vehicle();
   const Motor motor(g_like(), 0.4);
-  EXPECT_NEAR(motor.sample(v, motor.burnout_time()).mass, v.mass - 0.0625, 1e-9);
-  EXPECT_NEAR(motor.sample(v, 100.0).mass, v.mass - 0.0625, 1e-9);
+  // Exact to rounding (measured: exact; bound 1e-15 kg).
+  EXPECT_NEAR(motor.sample(v, motor.burnout_time()).mass, v.mass - 0.0625, 1e-15);
+  EXPECT_NEAR(motor.sample(v, 100.0).mass, v.mass - 0.0625, 1e-15);
   EXPECT_EQ(motor.sample(v, 0.0).mass, v.mass);
   EXPECT_NEAR(motor.sample(v, 2.0).mass, mass_at(g_like(), v.mass, 1.6), 1e-12);
   const Vehicle at = motor.vehicle_at(v, 2.0);
@@ -63,9 +66,9 @@ TEST(Motor, RatesMatchCentralDifferences) {
   for (double t : {0.5, 1.0, 2.9, 3.5, 4.9}) {
     const MotorSample s = motor.sample(v, t);
     const MotorSample lo = motor.sample(v, t - h), hi = motor.sample(v, t + h);
-    EXPECT_NEAR(s.thrust_rate, (hi.thrust - lo.thrust) / (2 * h), 1e-6) << t;
+    EXPECT_NEAR(s.thrust_rate, (hi.thrust - lo.thrust) / (2 * h), 2e-8) << t;
     EXPECT_NEAR(s.mass_rate, (hi.mass - lo.mass) / (2 * h), 1e-9) << t;
-    EXPECT_NEAR(s.inertia_rate, (hi.inertia - lo.inertia) / (2 * h), 1e-9) << t;
+    EXPECT_NEAR(s.inertia_rate, (hi.inertia - lo.inertia) / (2 * h), 5e-11) << t;
   }
 }
 
