@@ -23,25 +23,14 @@
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/controller/lqr.h"
 #include "unthrottled/sim/vehicle.h"
+#include "campaign_test_support.h"
 
 namespace unthrottled {
 namespace {
 
 constexpr double kStep = 1.0 / 600.0;  // s, the paper scenario's RK4 step
 
-// Every spread zero: the run is the nominal flight.
-Dispersions no_dispersions() {
-  Dispersions d;
-  d.thrust_scale = d.mass_scale = d.inertia_scale = d.lever_arm_scale = 0.0;
-  d.initial_state.setZero();
-  d.actuator_natural_frequency_scale = d.actuator_damping_scale = 0.0;
-  d.misalignment = 0.0;
-  d.wind_force.setZero();
-  d.sensor_noise.setZero();
-  d.delay_max = 0.0;
-  d.model = DispersedModel::kFull;
-  return d;
-}
+using testing::no_dispersions;
 
 // The paper vehicle with thrust equal to its weight and no lever arm: with the gimbal at 0
 // it neither accelerates nor turns, and a gimbal angle delta only tilts the thrust

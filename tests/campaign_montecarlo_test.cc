@@ -15,6 +15,7 @@
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/campaign/random.h"
 #include "unthrottled/controller/flight.h"
+#include "campaign_test_support.h"
 #include "test_support.h"
 
 namespace unthrottled {
@@ -67,15 +68,7 @@ TEST(DispersedClosedLoop, WithoutDispersionsLandsLikeTheNominalLoop) {
   setup.reference = nominal.reference;
   setup.initial_state = s.initial_state;
   setup.options = nominal.options;
-  Dispersions zero;
-  zero.thrust_scale = zero.mass_scale = zero.inertia_scale = zero.lever_arm_scale = 0;
-  zero.initial_state.setZero();
-  zero.sensor_noise.setZero();
-  zero.misalignment = 0;
-  zero.wind_force.setZero();
-  zero.delay_max = 0;
-  zero.model = DispersedModel::kFull;
-  setup.dispersions = zero;
+  setup.dispersions = testing::no_dispersions();
   const RunOutcome run = fly_run(setup, 1, 0);
   ASSERT_EQ(run.flight.stop_reason, StopReason::kTouchdown);
   EXPECT_NEAR(run.flight.stop_time, flight.t.back(), 0.03);  // 21 ms: the held command

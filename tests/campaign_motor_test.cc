@@ -11,6 +11,7 @@
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/controller/flight.h"
+#include "campaign_test_support.h"
 
 namespace unthrottled {
 namespace {
@@ -21,15 +22,7 @@ CampaignSetup motor_campaign(double thrust_sigma, double stretch_sigma, double d
   const Scenario s = load_scenario(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
   CampaignSetup setup = scenario_campaign(s, gain_matrix(scenario_lqr(s)));
   Dispersions& d = setup.dispersions;
-  d = Dispersions{};
-  d.thrust_scale = d.mass_scale = d.inertia_scale = d.lever_arm_scale = 0.0;
-  d.initial_state.setZero();
-  d.actuator_natural_frequency_scale = d.actuator_damping_scale = 0.0;
-  d.misalignment = 0.0;
-  d.wind_force.setZero();
-  d.sensor_noise.setZero();
-  d.delay_max = 0.0;
-  d.model = DispersedModel::kFull;
+  d = testing::no_dispersions();
   d.motor_thrust_scale = thrust_sigma;
   d.burn_time_stretch = stretch_sigma;
   d.ignition_delay = delay_sigma;
