@@ -46,12 +46,14 @@ TEST(LieBrackets, MatchFiniteDifferencesOfTheLowerBrackets) {
   const Eigen::VectorXd fffg = jacobian_fd(column(2), s) * f(s) - df * m.col(2);
   const Eigen::VectorXd fgg = -jacobian_fd(column(1), s) * g;
   // Central differences with h = 1e-6 on entries up to (T l / J)^3 ~ 2e6: truncation
-  // ~h^2 and rounding ~1e-16/h relative, so 1e-6 relative is ample.
+  // ~h^2 and rounding ~1e-16/h relative, compounded once per bracket level. Measured
+  // 9.5e-12, 2.9e-11, 1.1e-10, 3.1e-10 for [f,g], [f,[f,g]], [f,[f,[f,g]]], [[f,g],g];
+  // bounds 5x.
   EXPECT_LT(testing::relative_error(m.col(0), g), 1e-15);
-  EXPECT_LT(testing::relative_error(m.col(1), fg), 1e-6);
-  EXPECT_LT(testing::relative_error(m.col(2), ffg), 1e-6);
-  EXPECT_LT(testing::relative_error(m.col(3), fffg), 1e-6);
-  EXPECT_LT(testing::relative_error(m.col(4), fgg), 1e-6);
+  EXPECT_LT(testing::relative_error(m.col(1), fg), 5e-11);
+  EXPECT_LT(testing::relative_error(m.col(2), ffg), 1.5e-10);
+  EXPECT_LT(testing::relative_error(m.col(3), fffg), 5e-10);
+  EXPECT_LT(testing::relative_error(m.col(4), fgg), 1.5e-9);
 }
 
 TEST(LieBrackets, KalmanMatrixUsesTheLinearization) {
@@ -61,7 +63,7 @@ TEST(LieBrackets, KalmanMatrixUsesTheLinearization) {
   const ExtendedMatrix k = kalman_matrix(s, v);
   Eigen::VectorXd column = Eigen::VectorXd::Unit(5, extended::kDelta);
   for (int i = 0; i < kExtendedDim; ++i, column = a * column)
-    EXPECT_LT(testing::relative_error(k.col(i), column), 1e-6) << i;  // FD of a, as above
+    EXPECT_LT(testing::relative_error(k.col(i), column), 5e-10) << i;  // FD of a: measured 1.1e-10
 }
 
 TEST(Controllability, PaperRanksAtHover) {

@@ -62,7 +62,8 @@ TEST(IntegralAction, JacobianMatchesCentralDifferences) {
       return loop.derivative(t, IntegralClosedLoop::Vector(y));
     };
     const Eigen::MatrixXd numeric = testing::numerical_jacobian(f, x);
-    EXPECT_LT(testing::relative_error(loop.jacobian(t, x), numeric), 1e-6) << "t = " << t;
+    // Central differences (h = 1e-6): measured at most 3.2e-11; bound 2e-10.
+    EXPECT_LT(testing::relative_error(loop.jacobian(t, x), numeric), 2e-10) << "t = " << t;
   }
 }
 

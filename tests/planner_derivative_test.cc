@@ -97,11 +97,13 @@ TEST(PlannerDerivatives, SparseJacobianAndHessianMatchCentralDifferences) {
 
       const testing::TranscriptionDerivatives d =
           testing::transcription_derivatives(tr, z, sigma, lambda);
-      EXPECT_LT(testing::relative_error(d.jacobian, d.jacobian_numeric), 1e-7) << to_string(method);
+      // Central differences: measured at most 6.2e-11 (Jacobian), 2.7e-10 (Hessian, from
+      // differences of the Lagrangian gradient), 1.1e-10 (objective gradient); bounds ~5x.
+      EXPECT_LT(testing::relative_error(d.jacobian, d.jacobian_numeric), 3e-10) << to_string(method);
       ASSERT_TRUE(d.hessian_lower) << "not lower triangle";
-      EXPECT_LT(testing::relative_error(d.hessian, d.hessian_numeric), 1e-7) << to_string(method);
+      EXPECT_LT(testing::relative_error(d.hessian, d.hessian_numeric), 1.5e-9) << to_string(method);
       // Objective gradient against differences of the objective.
-      EXPECT_LT(testing::relative_error(d.gradient, d.gradient_numeric), 1e-8);
+      EXPECT_LT(testing::relative_error(d.gradient, d.gradient_numeric), 5e-10);
       // No duplicate entries in either pattern.
       EXPECT_TRUE(d.unique_entries);
     }

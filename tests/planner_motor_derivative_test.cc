@@ -70,20 +70,23 @@ void check_derivatives(const PlanProblem& p, const std::string& tag, unsigned se
   const double sigma = 0.7;
 
   const testing::TranscriptionDerivatives d = testing::transcription_derivatives(tr, z, sigma, lambda);
-  EXPECT_LT(testing::relative_error(d.jacobian, d.jacobian_numeric), 1e-7) << tag;
-  // The new columns on their own (they are small beside the defects' identity entries).
+  // Central differences: measured at most 1.2e-10 (Jacobian), 3.8e-10 (its motor columns),
+  // 5.2e-10 (Hessian), 4.1e-10 (its motor columns), 1.6e-9 (objective gradient); bounds ~5x.
+  EXPECT_LT(testing::relative_error(d.jacobian, d.jacobian_numeric), 6e-10) << tag;
+  // The columns of the powered duration and the ignition time on their own (they are
+  // small beside the defects' identity entries).
   for (int col : {tr.tf_index(), tr.ignition_index()}) {
-    EXPECT_LT(testing::relative_error(d.jacobian.col(col), d.jacobian_numeric.col(col)), 1e-7)
+    EXPECT_LT(testing::relative_error(d.jacobian.col(col), d.jacobian_numeric.col(col)), 2e-9)
         << tag << " column " << col;
     EXPECT_GT(d.jacobian_numeric.col(col).cwiseAbs().maxCoeff(), 1e-3) << tag << " column " << col;
   }
   ASSERT_TRUE(d.hessian_lower) << "not lower triangle";
-  EXPECT_LT(testing::relative_error(d.hessian, d.hessian_numeric), 1e-7) << tag;
+  EXPECT_LT(testing::relative_error(d.hessian, d.hessian_numeric), 2.5e-9) << tag;
   for (int col : {tr.tf_index(), tr.ignition_index()}) {
-    EXPECT_LT(testing::relative_error(d.hessian.col(col), d.hessian_numeric.col(col)), 1e-7)
+    EXPECT_LT(testing::relative_error(d.hessian.col(col), d.hessian_numeric.col(col)), 2e-9)
         << tag << " Hessian column " << col;
   }
-  EXPECT_LT(testing::relative_error(d.gradient, d.gradient_numeric), 1e-8) << tag;
+  EXPECT_LT(testing::relative_error(d.gradient, d.gradient_numeric), 8e-9) << tag;
   EXPECT_TRUE(d.unique_entries) << tag;
 }
 

@@ -19,8 +19,9 @@ using testing::numerical_jacobian;
 using testing::relative_error;
 
 // Central differences with h = 1e-6 on O(1..100) smooth functions: truncation h^2 f''' ~ 1e-10,
-// rounding eps |f| / h ~ 1e-8 for |f| ~ 100; 1e-6 relative leaves two orders of margin.
-constexpr double kJacobianTolerance = 1e-6;
+// rounding eps |f| / h ~ 1e-10 relative. Measured at most 4.8e-11 (full), 4.5e-11
+// (averaged), 7.3e-11 (closed loops); bound 3e-10.
+constexpr double kJacobianTolerance = 3e-10;
 
 std::vector<State> sample_states() {
   std::vector<State> xs;
