@@ -82,7 +82,8 @@ TEST(ReferenceTrajectory, HermiteInterpolantIsFourthOrderInTheSampleSpacing) {
 
 TEST(Tvlqr, EqualsTheConstantLqrOnAHoverReference) {
   // With the hover CARE solution as terminal weight, P(t) = P_care solves the Riccati
-  // equation exactly along a constant hover reference, so K(t) = K_lqr everywhere.
+  // equation exactly along a constant hover reference, so K(t) = K_lqr everywhere, to
+  // rounding (measured 2.2e-16; bound 1e-13).
   const Vehicle v = paper_vehicle();
   const LqrResult lqr = hover_lqr(v, kQ, kR);
   std::vector<double> t;
@@ -90,16 +91,17 @@ TEST(Tvlqr, EqualsTheConstantLqrOnAHoverReference) {
   const ReferenceTrajectory hover = make_reference_trajectory(
       t, std::vector<State>(t.size(), State::Zero()), std::vector<Input>(t.size(), hover_input(v)), v);
   const GainSchedule s = time_varying_lqr(hover, kQ, kR, lqr.P, 4);
-  for (const GainMatrix& K : s.K) EXPECT_LT((K - gain_matrix(lqr)).cwiseAbs().maxCoeff(), 1e-9);
+  for (const GainMatrix& K : s.K) EXPECT_LT((K - gain_matrix(lqr)).cwiseAbs().maxCoeff(), 1e-13);
   // From a zero terminal weight the gains converge to the LQR ones far from tf (the slowest
-  // closed-loop mode is -0.1/s, so 5 s leaves exp(-2 * 0.1 * 5) ~ 37 %: use a 60 s horizon).
+  // closed-loop mode is -0.1/s, so 5 s leaves exp(-2 * 0.1 * 5) ~ 37 %: use a 60 s horizon,
+  // which leaves exp(-12) ~ 6e-6 of the gains ~1; measured 1.3e-5; bound 5e-5).
   std::vector<double> long_t;
   for (int k = 0; k <= 600; ++k) long_t.push_back(0.1 * k);
   const ReferenceTrajectory long_hover = make_reference_trajectory(
       long_t, std::vector<State>(long_t.size(), State::Zero()),
       std::vector<Input>(long_t.size(), hover_input(v)), v);
   const GainSchedule z = time_varying_lqr(long_hover, kQ, kR, StateMatrix::Zero(), 4);
-  EXPECT_LT((z.K.front() - gain_matrix(lqr)).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT((z.K.front() - gain_matrix(lqr)).cwiseAbs().maxCoeff(), 5e-5);
 }
 
 TEST(Tvlqr, MatchesADiscreteTimeRiccatiRecursion) {

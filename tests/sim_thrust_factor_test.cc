@@ -59,13 +59,15 @@ TEST(ThrustFactor, BesselIsTheMeanOfCosOverOnePeriod) {
   }
 }
 
-TEST(ThrustFactor, AmplitudeInversionRoundTripsTo1e12) {
+// Round trip dT(A) -> A: the paper inversion is a closed-form acos, the Bessel one Newton to
+// machine precision; measured 1.6e-14 rad at most; bound 1e-13.
+TEST(ThrustFactor, AmplitudeInversionRoundTrips) {
   const double thrust = 30.3129;
   for (auto model : {ThrustFactorModel::kPaper, ThrustFactorModel::kBessel}) {
     for (double deg = 0.5; deg <= 30.0; deg += 0.5) {
       const double a = deg * kDeg;
       const double dT = thrust * (thrust_factor(a, model) - 1.0);
-      EXPECT_NEAR(oscillation_amplitude(dT, thrust, model), a, 1e-12) << deg;
+      EXPECT_NEAR(oscillation_amplitude(dT, thrust, model), a, 1e-13) << deg;
     }
     EXPECT_EQ(oscillation_amplitude(0.0, thrust, model), 0.0);
     EXPECT_EQ(oscillation_amplitude(0.5, thrust, model), 0.0);
@@ -79,8 +81,9 @@ TEST(ThrustFactor, AmplitudeDerivativeMatchesCentralDifferences) {
       const double h = 1e-6;
       const double fd = (oscillation_amplitude(dT + h, thrust, model) -
                          oscillation_amplitude(dT - h, thrust, model)) / (2 * h);
-      // Central-difference truncation ~h^2 A''' plus rounding 1e-16/h: ~1e-9 relative.
-      EXPECT_NEAR(oscillation_amplitude_derivative(dT, thrust, model), fd, 1e-7 * std::abs(fd));
+      // Central-difference truncation ~h^2 A''' plus rounding 1e-16/h: ~1e-9 relative;
+      // measured 9.8e-10 at most; bound 5e-9.
+      EXPECT_NEAR(oscillation_amplitude_derivative(dT, thrust, model), fd, 5e-9 * std::abs(fd));
     }
   }
 }
