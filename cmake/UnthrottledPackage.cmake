@@ -14,7 +14,7 @@ install(FILES ${PROJECT_BINARY_DIR}/unthrottledConfig.cmake
 
 # pkg-config: every library, most dependent first (static archives).
 set(UNTHROTTLED_PC_LIBS "")
-foreach(component mission scenario campaign analysis planner controller sim parallel)
+foreach(component mission scenario guidance campaign analysis planner controller sim parallel)
   if(component IN_LIST UNTHROTTLED_COMPONENTS)
     string(APPEND UNTHROTTLED_PC_LIBS " -lunthrottled_${component}")
     if(component STREQUAL planner)
