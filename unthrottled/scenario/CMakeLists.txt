@@ -3,6 +3,7 @@
 find_package(yaml-cpp REQUIRED)
 unthrottled_add_library(scenario
   yaml_reader.cc
+  scenario_keys.cc
   motor_file.cc
   scenario.cc
   scenario_dispersions.cc
