@@ -58,7 +58,7 @@ void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counter
     state.counters["zero_pivots"] = k.zero_pivots;
     state.counters["factor_ms"] = 1e3 * k.factor_seconds;
     state.counters["backsolve_ms"] = 1e3 * k.solve_seconds;
-    state.counters["L_block_entries"] = k.factor_entries;
+    state.counters["L_nonzeros"] = k.factor_nonzeros;
     state.counters["mumps_fallbacks"] = k.mumps_fallbacks;  // 0: the figures are ldl's alone
   }
 }

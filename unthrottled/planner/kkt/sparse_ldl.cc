@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <queue>
 #include <stdexcept>
 
 extern "C" {
 #include <suitesparse/amd.h>
+#include <suitesparse/ldl.h>
 }
 
 namespace unthrottled::kkt {
@@ -64,173 +63,85 @@ void SymmetricCsc::values(const double* triplet_values, std::vector<double>* ax)
   }
 }
 
-std::vector<char> zero_diagonals(const SymmetricCsc& a, const std::vector<double>& ax) {
-  std::vector<char> zero(a.n(), 1);
-  for (int c = 0; c < a.n(); ++c)
-    for (int p = a.ap()[c]; p < a.ap()[c + 1]; ++p)
-      if (a.ai()[p] == c && ax[p] != 0.0) zero[c] = 0;
-  return zero;
+bool amd_order(const SymmetricCsc& a, int* perm) {
+  double control[AMD_CONTROL], info[AMD_INFO];
+  amd_defaults(control);
+  const int status = ::amd_order(a.n(), a.ap(), a.ai(), perm, control, info);
+  return status == AMD_OK || status == AMD_OK_BUT_JUMBLED;
 }
 
-int PivotOrder::pairs() const {
-  return static_cast<int>(std::count_if(second.begin(), second.end(), [](int s) { return s >= 0; }));
+SymbolicLdl::SymbolicLdl(const SymmetricCsc& a, const int* perm)
+    : lp(a.n() + 1), parent(a.n()), lnz(a.n()), pinv(a.n()) {
+  std::vector<int> flag(a.n());
+  ldl_symbolic(a.n(), const_cast<int*>(a.ap()), const_cast<int*>(a.ai()), lp.data(),
+               parent.data(), lnz.data(), flag.data(), const_cast<int*>(perm), pinv.data());
 }
 
-// Up-looking: row k of L holds every node reached from an entry (i, k), i < k, by climbing
-// the elimination tree until k; the columns are the transpose of the rows.
-EliminationPatterns elimination_patterns(int n, const std::vector<int>& ap,
-                                         const std::vector<int>& ai) {
-  EliminationPatterns e;
-  std::vector<int> parent(n, -1), flag(n, -1), count(n, 0);
-  e.row_ptr.assign(n + 1, 0);
-  for (int k = 0; k < n; ++k) {
-    flag[k] = k;
-    const std::size_t start = e.row_col.size();
-    for (int p = ap[k]; p < ap[k + 1]; ++p) {
-      for (int i = ai[p]; i < k && flag[i] != k; i = parent[i]) {
-        if (parent[i] < 0) parent[i] = k;
-        flag[i] = k;
-        e.row_col.push_back(i);
-        ++count[i];
-      }
-    }
-    std::sort(e.row_col.begin() + static_cast<long>(start), e.row_col.end());
-    e.row_ptr[k + 1] = static_cast<int>(e.row_col.size());
+FactorStatus factorize(const SymmetricCsc& a, const std::vector<double>& ax, const int* perm,
+                       const SymbolicLdl& symbolic, int* li, double* lx, double* d) {
+  const int n = a.n();
+  std::vector<double> y(n);
+  std::vector<int> pattern(n), flag(n), lnz(n);
+  const int done = ldl_numeric(
+      n, const_cast<int*>(a.ap()), const_cast<int*>(a.ai()), const_cast<double*>(ax.data()),
+      const_cast<int*>(symbolic.lp.data()), const_cast<int*>(symbolic.parent.data()), lnz.data(),
+      li, lx, d, y.data(), pattern.data(), flag.data(), const_cast<int*>(perm),
+      const_cast<int*>(symbolic.pinv.data()));
+  FactorStatus status;
+  if (done < n) {  // LDL stops at an exactly zero pivot
+    status.zero_pivot = done;
+    return status;
   }
-  e.col_ptr.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i) e.col_ptr[i + 1] = e.col_ptr[i] + count[i];
-  e.col_row.assign(e.col_ptr[n], 0);
-  e.row_entry.assign(e.row_col.size(), 0);
-  std::vector<int> next(e.col_ptr.begin(), e.col_ptr.end() - 1);
-  for (int k = 0; k < n; ++k)
-    for (int q = e.row_ptr[k]; q < e.row_ptr[k + 1]; ++q) {
-      const int entry = next[e.row_col[q]]++;
-      e.col_row[entry] = k;
-      e.row_entry[q] = entry;
+  for (int k = 0; k < n; ++k) {
+    if (!std::isfinite(d[k])) {
+      status.zero_pivot = k;
+      return status;
     }
-  return e;
+    if (d[k] < 0.0) ++status.negative_pivots;
+  }
+  status.ok = true;
+  return status;
+}
+
+void solve(int n, const int* perm, const int* lp, const int* li, const double* lx,
+           const double* d, double* rhs, double* work) {
+  int* p = const_cast<int*>(perm);
+  int* lpp = const_cast<int*>(lp);
+  int* lip = const_cast<int*>(li);
+  double* lxp = const_cast<double*>(lx);
+  ldl_perm(n, work, rhs, p);
+  ldl_lsolve(n, work, lpp, lip, lxp);
+  ldl_dsolve(n, work, const_cast<double*>(d));
+  ldl_ltsolve(n, work, lpp, lip, lxp);
+  ldl_permt(n, rhs, work, p);
 }
 
 namespace {
-
-// Each row marked in `zero` paired with a neighbour through a nonzero entry: marked
-// partners first (Karp-Sipser: a row with a single candidate takes it; otherwise the row
-// with the fewest candidates takes its largest entry), then any free neighbour.
-std::vector<int> match_zero_diagonals(const SymmetricCsc& a, const std::vector<double>& ax,
-                                      const std::vector<char>& zero) {
-  const int n = a.n();
-  const int* ap = a.ap();
-  const int* ai = a.ai();
-  std::vector<int> partner(n, -1), degree(n, 0);
-  auto candidate = [&](int r, int p) {
-    return ai[p] != r && zero[ai[p]] && partner[ai[p]] < 0 && ax[p] != 0.0;
-  };
-  using Item = std::pair<int, int>;  // (candidates, row), smallest first
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  for (int r = 0; r < n; ++r) {
-    if (!zero[r]) continue;
-    for (int p = ap[r]; p < ap[r + 1]; ++p) degree[r] += candidate(r, p);
-    if (degree[r] > 0) queue.push({degree[r], r});
-  }
-  auto best_neighbour = [&](int r, bool zero_only) {
-    int best = -1;
-    double size = 0.0;
-    for (int p = ap[r]; p < ap[r + 1]; ++p) {
-      const int i = ai[p];
-      if (i == r || partner[i] >= 0 || ax[p] == 0.0 || (zero_only && !zero[i])) continue;
-      if (std::abs(ax[p]) > size) size = std::abs(ax[p]), best = i;
-    }
-    return best;
-  };
-  while (!queue.empty()) {
-    const auto [d, r] = queue.top();
-    queue.pop();
-    if (partner[r] >= 0 || d != degree[r]) continue;  // stale entry
-    const int j = best_neighbour(r, true);
-    if (j < 0) continue;
-    partner[r] = j;
-    partner[j] = r;
-    for (int s : {r, j})
-      for (int p = ap[s]; p < ap[s + 1]; ++p) {
-        const int i = ai[p];
-        if (i == s || !zero[i] || partner[i] >= 0 || ax[p] == 0.0) continue;
-        if (--degree[i] > 0) queue.push({degree[i], i});
-      }
-  }
-  for (int r = 0; r < n; ++r) {
-    if (!zero[r] || partner[r] >= 0) continue;
-    const int j = best_neighbour(r, false);
-    if (j >= 0) partner[r] = j, partner[j] = r;
-  }
-  return partner;
+std::vector<int> amd_or_throw(const SymmetricCsc& a) {
+  std::vector<int> perm(a.n());
+  if (!amd_order(a, perm.data())) throw std::runtime_error("kkt: AMD ordering failed");
+  return perm;
 }
-
 }  // namespace
 
-PivotOrder choose_pivots(const SymmetricCsc& a, const std::vector<double>& ax,
-                         const std::vector<char>& zero) {
-  const int n = a.n();
-  const std::vector<int> partner = match_zero_diagonals(a, ax, zero);
-  std::vector<int> block_of(n, -1), first, second;
-  for (int r = 0; r < n; ++r) {
-    if (block_of[r] >= 0) continue;
-    block_of[r] = static_cast<int>(first.size());
-    if (partner[r] >= 0) block_of[partner[r]] = block_of[r];
-    first.push_back(r);
-    second.push_back(partner[r]);
-  }
-  const int nb = static_cast<int>(first.size());
-  std::vector<int> bap(nb + 1, 0), bai, mark(nb, -1);  // the block graph, no self loops
-  for (int b = 0; b < nb; ++b) {
-    for (int r : {first[b], second[b]}) {
-      if (r < 0) continue;
-      for (int p = a.ap()[r]; p < a.ap()[r + 1]; ++p) {
-        const int c = block_of[a.ai()[p]];
-        if (c != b && mark[c] != b) mark[c] = b, bai.push_back(c);
-      }
-    }
-    bap[b + 1] = static_cast<int>(bai.size());
-  }
-  std::vector<int> order(nb);
-  std::iota(order.begin(), order.end(), 0);
-  if (!bai.empty()) {  // (AMD rejects a graph without edges)
-    double control[AMD_CONTROL], info[AMD_INFO];
-    amd_defaults(control);
-    const int status = amd_order(nb, bap.data(), bai.data(), order.data(), control, info);
-    if (status != AMD_OK && status != AMD_OK_BUT_JUMBLED)
-      throw std::runtime_error("kkt: AMD ordering of the pivot blocks failed");
-  }
-  PivotOrder pivots;
-  for (int b : order) {
-    pivots.first.push_back(first[b]);
-    pivots.second.push_back(second[b]);
-  }
-  return pivots;
-}
-
 SparseLdl::SparseLdl(int n, int nz, const int* irn, const int* jcn)
-    : n_(n), nz_(nz), irn_(irn, irn + nz), jcn_(jcn, jcn + nz), pattern_(n, nz, irn, jcn) {}
+    : pattern_(n, nz, irn, jcn),
+      perm_(amd_or_throw(pattern_)),
+      symbolic_(pattern_, perm_.data()),
+      li_(symbolic_.factor_nonzeros()),
+      lx_(symbolic_.factor_nonzeros()),
+      d_(n),
+      work_(n) {}
 
 FactorStatus SparseLdl::factorize(const double* triplet_values) {
-  if (symbolic_.empty()) {
-    std::vector<double> ax;
-    pattern_.values(triplet_values, &ax);
-    symbolic_.emplace_back(n_, nz_, irn_.data(), jcn_.data(),
-                           choose_pivots(pattern_, ax, zero_diagonals(pattern_, ax)));
-    const BlockSymbolic& s = symbolic_.front();
-    dinv_.assign(4 * s.blocks(), 0.0);
-    lx_.assign(s.values(), 0.0);
-    work_.assign(2 * n_, 0.0);
-    solve_work_.assign(n_, 0.0);
-  }
-  return symbolic_.front().factorize(triplet_values, dinv_.data(), lx_.data(), work_.data());
+  pattern_.values(triplet_values, &ax_);
+  return kkt::factorize(pattern_, ax_, perm_.data(), symbolic_, li_.data(), lx_.data(),
+                        d_.data());
 }
 
 void SparseLdl::solve(double* rhs) {
-  kkt::solve(symbolic_.front().view(dinv_.data(), lx_.data()), rhs, solve_work_.data());
+  kkt::solve(pattern_.n(), perm_.data(), symbolic_.lp.data(), li_.data(), lx_.data(),
+             d_.data(), rhs, work_.data());
 }
-
-int SparseLdl::factor_entries() const { return symbolic_.empty() ? 0 : symbolic_.front().entries(); }
-int SparseLdl::pairs() const { return symbolic_.empty() ? 0 : symbolic_.front().pairs(); }
 
 }  // namespace unthrottled::kkt
