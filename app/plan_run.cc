@@ -44,32 +44,34 @@ struct Sample {
   Input u;
 };
 
-// samples_per_segment rows per segment on the powered phase; with a motor preceded by the
-// coast from t = 0 at about the same spacing (ballistic states, zero inputs).
-std::vector<Sample> reference_samples(const PlanRun& run) {
-  const PlannedTrajectory& p = run.result.trajectory;
-  const int rows = p.segments * run.problem.settings.samples_per_segment;
-  std::vector<Sample> out;
-  if (p.ignition_time > 0.0) {
-    const int coast_rows =
-        static_cast<int>(std::ceil(p.ignition_time / (p.powered_duration() / rows)));
-    for (int i = 0; i < coast_rows; ++i) {
-      const double t = p.ignition_time * i / coast_rows;
-      out.push_back({t, p.state_at(t), p.input_at(t)});
-    }
-  }
-  for (int i = 0; i <= rows; ++i) {
-    const double t = p.ignition_time == 0.0 ? p.tf * i / rows
-                                            : p.ignition_time + p.powered_duration() * i / rows;
-    out.push_back({t, p.state_at(t), p.input_at(t)});
-  }
-  return out;
-}
-
 // The motor lit at the plan's ignition time (flight time), or null without a motor.
 std::shared_ptr<const Motor> planned_motor(const PlanRun& run) {
   if (!run.problem.motor) return nullptr;
   return std::make_shared<const Motor>(run.problem.motor->with_ignition_time(run.result.ignition_time()));
+}
+
+// samples_per_segment rows per segment on the powered phase; with a motor preceded by the
+// coast from t = 0 at about the same spacing (ballistic states, zero inputs). The inputs
+// are held to the plan's bounds for the nominal thrust at each sample (the motor's T(t)).
+std::vector<Sample> reference_samples(const PlanRun& run) {
+  const PlannedTrajectory& p = run.result.trajectory;
+  const int rows = p.segments * run.problem.settings.samples_per_segment;
+  const std::shared_ptr<const Motor> motor = planned_motor(run);
+  auto sample = [&](double t) {
+    const double thrust = motor ? motor->vehicle_at(run.problem.vehicle, t).thrust : run.problem.vehicle.thrust;
+    return Sample{t, p.state_at(t), p.input_at(t, thrust)};
+  };
+  std::vector<Sample> out;
+  if (p.ignition_time > 0.0) {
+    const int coast_rows =
+        static_cast<int>(std::ceil(p.ignition_time / (p.powered_duration() / rows)));
+    for (int i = 0; i < coast_rows; ++i) out.push_back(sample(p.ignition_time * i / coast_rows));
+  }
+  for (int i = 0; i <= rows; ++i) {
+    out.push_back(sample(p.ignition_time == 0.0 ? p.tf * i / rows
+                                                : p.ignition_time + p.powered_duration() * i / rows));
+  }
+  return out;
 }
 
 }  // namespace
