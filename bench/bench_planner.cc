@@ -1,10 +1,11 @@
-// Planner speed: paper landing, Hermite-Simpson, N = 60 from the LQR-flight guess
-// (cold) and from the previous solution with its multipliers (warm), and N = 200 cold.
-// Counters: Ipopt iterations, ms per iteration, and where the time goes: our callbacks
-// (function, Jacobian, Hessian evaluations), the KKT solves and the rest of Ipopt; with the
-// default KKT solver (ldl, planner/kkt) also factorizations, zero pivots (each one costs
-// Ipopt a regularized refactorization), factor and back-solve ms. *Mumps: the same with MUMPS.
-// Targets on this machine: median <= 30 ms cold, <= 10 ms warm, <= 150 ms at N = 200.
+// Planner speed: paper landing, Hermite-Simpson, N = 60 from the LQR-flight guess (cold) and
+// from the previous solution with its multipliers (warm), and N = 200 cold; and the fixed-time
+// minimum-effort landing posed identically in PSOPT (scenarios/paper_landing_min_effort.yaml,
+// straight-line guess). Counters: Ipopt iterations, ms per iteration, and where the time goes:
+// our callbacks (function, Jacobian, Hessian evaluations), the KKT solves and the rest of
+// Ipopt; with the default KKT solver (ldl, planner/kkt) also factorizations, zero pivots (each
+// one costs Ipopt a regularized refactorization), factor and back-solve ms. *Mumps: the same
+// with MUMPS. Wall times on a shared machine are noisy: compare CPU medians, and callgrind.
 #include <benchmark/benchmark.h>
 
 #include <stdexcept>
@@ -89,7 +90,25 @@ void run_warm(benchmark::State& state, const char* linear_solver) {
   report(state, counted_solve(c, warm, options, &k), k);
 }
 
+// The PSOPT comparison problem from its straight-line guess (PSOPT: 47 iterations, 1.13 s).
+void run_min_effort(benchmark::State& state, const char* linear_solver) {
+  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_effort.yaml");
+  PaperCase c{scenario_plan_problem(s), {}};
+  c.problem.settings.linear_solver = linear_solver;
+  const GuessTrajectory guess = straight_line_guess(c.problem);
+  const SolverOptions options = timed_options();
+  PlanResult r;
+  for (auto _ : state) {
+    r = solve_plan(c.problem, guess, options);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  kkt::Ma27Counters k;
+  report(state, counted_solve(c, guess, options, &k), k);
+}
+
 void BM_PaperLandingHS60Cold(benchmark::State& state) { run_cold(state, 60, "ldl"); }
+void BM_MinEffortHS60(benchmark::State& state) { run_min_effort(state, "ldl"); }
+void BM_MinEffortHS60Mumps(benchmark::State& state) { run_min_effort(state, "mumps"); }
 void BM_PaperLandingHS60Warm(benchmark::State& state) { run_warm(state, "ldl"); }
 void BM_PaperLandingHS200Cold(benchmark::State& state) { run_cold(state, 200, "ldl"); }
 void BM_PaperLandingHS60ColdMumps(benchmark::State& state) { run_cold(state, 60, "mumps"); }
@@ -108,6 +127,8 @@ BENCHMARK(BM_PaperLandingHS200Cold)->Unit(benchmark::kMillisecond)->Repetitions(
 BENCHMARK(BM_PaperLandingHS60ColdMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PaperLandingHS60WarmMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PaperLandingHS200ColdMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_MinEffortHS60)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_MinEffortHS60Mumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_LqrFlightGuess)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -17,13 +17,16 @@ struct ReferenceSample {
 };
 
 /// samples_per_segment rows per segment on the powered phase; with a motor preceded by the
-/// coast from t = 0 at about the same spacing (ballistic states, zero inputs).
+/// coast from t = 0 at about the same spacing (ballistic states, zero inputs). The inputs are
+/// held to the plan's bounds at each sample for the nominal thrust there: `vehicle`'s, or
+/// `motor`'s T(start_time + t) (the motor lit in flight time, where the plan says).
 std::vector<ReferenceSample> reference_samples(const PlannedTrajectory& plan,
-                                               int samples_per_segment);
+                                               int samples_per_segment, const Vehicle& vehicle,
+                                               const Motor* motor, double start_time = 0.0);
 
 /// The samples as a tracking reference for `vehicle` (and `motor`, lit where the plan says),
-/// with every time shifted by `start_time` (the flight time of the plan's initial state) and
-/// dT clipped to <= 0 (the interpolant may overshoot between points).
+/// with every time shifted by `start_time` (the flight time of the plan's initial state); every
+/// sample's inputs satisfy dT in [dT_min, 0] and A(dT) + |delta_bar| <= delta_max.
 ReferenceTrajectory planned_reference(const PlannedTrajectory& plan, int samples_per_segment,
                                       const Vehicle& vehicle, std::shared_ptr<const Motor> motor,
                                       double start_time = 0.0);

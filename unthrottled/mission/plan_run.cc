@@ -15,15 +15,16 @@ namespace {
 
 using Sample = ReferenceSample;
 
-std::vector<Sample> reference_samples(const PlanRun& run) {
-  return unthrottled::reference_samples(run.result.trajectory,
-                                        run.problem.settings.samples_per_segment);
-}
-
 // The motor lit at the plan's ignition time (flight time), or null without a motor.
 std::shared_ptr<const Motor> planned_motor(const PlanRun& run) {
   if (!run.problem.motor) return nullptr;
   return std::make_shared<const Motor>(run.problem.motor->with_ignition_time(run.result.ignition_time()));
+}
+
+std::vector<Sample> reference_samples(const PlanRun& run) {
+  return unthrottled::reference_samples(run.result.trajectory,
+                                        run.problem.settings.samples_per_segment,
+                                        run.problem.vehicle, planned_motor(run).get());
 }
 
 }  // namespace

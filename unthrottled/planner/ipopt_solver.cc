@@ -11,6 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/planner.h"
@@ -128,25 +129,25 @@ class LandingNlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+  bool eval_g(Index n, const Number* x, bool new_x, Index, Number* g) override {
     const Timer timer(&callback_seconds_);
-    tr_.constraint_values(x, g);
+    tr_.constraint_values(x, g, &points_at(n, x, new_x, false));
     return true;
   }
 
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
+  bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index, Index* iRow, Index* jCol,
                   Number* values) override {
     const Timer timer(&callback_seconds_);
     if (values == nullptr) tr_.jacobian_structure(iRow, jCol);
-    else tr_.jacobian_values(x, values);
+    else tr_.jacobian_values(x, values, &points_at(n, x, new_x, true));
     return true;
   }
 
-  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
-              Index, Index* iRow, Index* jCol, Number* values) override {
+  bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number* lambda,
+              bool, Index, Index* iRow, Index* jCol, Number* values) override {
     const Timer timer(&callback_seconds_);
     if (values == nullptr) tr_.hessian_structure(iRow, jCol);
-    else tr_.hessian_values(x, obj_factor, lambda, values);
+    else tr_.hessian_values(x, obj_factor, lambda, values, &points_at(n, x, new_x, true));
     return true;
   }
 
@@ -171,9 +172,26 @@ class LandingNlp : public Ipopt::TNLP {
     Clock::time_point start_;
   };
 
+  // The dynamics at the points of iterate x, evaluated once per iterate for the
+  // constraints, their Jacobian and the Hessian (with the Jacobian blocks if asked).
+  const PointValues& points_at(Index n, const Number* x, bool new_x, bool jacobian) {
+    const bool same_x = !new_x && points_valid_ && std::equal(x, x + n, points_x_.data());
+    if (!same_x) {
+      points_x_.assign(x, x + n);
+      points_valid_ = true;
+      tr_.evaluate_points(x, jacobian, &points_);
+    } else if (jacobian && points_.jacobian.empty()) {
+      tr_.evaluate_points(x, true, &points_);
+    }
+    return points_;
+  }
+
   const Transcription& tr_;
   const GuessTrajectory& guess_;
   PlanResult* result_;
+  PointValues points_;
+  std::vector<double> points_x_;
+  bool points_valid_ = false;
   Eigen::VectorXd start_, z_lower_, z_upper_, g_lower_, g_upper_;
   double callback_seconds_ = 0.0;
 };

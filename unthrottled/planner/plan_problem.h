@@ -68,7 +68,8 @@ struct PlannerSettings {
   double theta_max = 30.0 * 0.017453292519943295;       ///< rad, |theta| on the whole path
   std::optional<double> glide_slope;  ///< rad: pz >= tan(angle) |px - target_px| if set
   /// |d delta_bar/dt| (rad/s) and |d dT/dt| (N/s); unset = the whole input range per
-  /// oscillation period (range * nu), so the mean varies slowly against the oscillation.
+  /// oscillation period (range * nu), so the mean varies slowly against the oscillation;
+  /// infinity = no bound (the transcription then has no rate rows for that input).
   std::optional<double> delta_bar_rate_max;
   std::optional<double> thrust_increment_rate_max;
   InitialGuessKind initial_guess = InitialGuessKind::kLqrFlight;
@@ -129,6 +130,8 @@ struct PlannedTrajectory {
   std::vector<State> xdot;      ///< averaged dynamics at the points
   std::vector<double> thrust;   ///< T at the points, N (the constant thrust without a motor)
   std::vector<double> mass;     ///< m at the points, kg
+  double delta_max = 0.5235987755982988;  ///< rad, the gimbal limit the inputs share
+  ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
 
   double powered_duration() const { return tf - ignition_time; }
   /// The transcription's own interpolant at time t in [ignition_time, tf]: Hermite-Simpson
@@ -136,7 +139,18 @@ struct PlannedTrajectory {
   /// (integral of the linear derivative) and linear control. Before ignition: the ballistic
   /// coast that ends in the first point, with zero inputs.
   State state_at(double t) const;
+  /// The control interpolant held to what the plan promises at the points, at every t: dT
+  /// in [dT_min, 0] and A(dT) + |delta_bar| <= delta_max for the nominal thrust T at t (the
+  /// motor's T(t); without `thrust`, T interpolated linearly between the points, exact for
+  /// a constant thrust). Between points the polynomial can overshoot a bound the solution
+  /// touches at the points; there delta_bar and dT are clamped into their ranges and, where
+  /// A(dT) + |delta_bar| still exceeds delta_max, dT rises until A(dT) = delta_max -
+  /// |delta_bar| (the attitude torque is kept, the thrust reduction gives way), which moves
+  /// the input by no more than the overshoot. With no thrust (a motor not yet lit): dT = 0.
   Input input_at(double t) const;
+  Input input_at(double t, double thrust) const;
+  /// The transcription's polynomial itself (what the defects integrate), unclamped.
+  Input input_polynomial_at(double t) const;
 };
 
 enum class PlanStatus { kSolved, kInfeasible, kIterationLimit, kFailed };

@@ -63,40 +63,15 @@ Transcription::Transcription(const PlanProblem& problem) : problem_(problem) {
   rate_max_ = Eigen::Vector2d(problem_.delta_bar_rate_max(), problem_.thrust_increment_rate_max());
   if (s.glide_slope) glide_tan_ = std::tan(*s.glide_slope);
 
+  for (int i = 0; i < kInputDim; ++i)
+    if (std::isfinite(rate_max_[i])) rated_inputs_.push_back(i);
+
   coupling_row0_ = segments_ * (hermite_simpson_ ? 2 * kStateDim : kStateDim);
   rate_row0_ = coupling_row0_ + 2 * points_;
-  glide_row0_ = rate_row0_ + kInputDim * (points_ - 1);
+  glide_row0_ = rate_row0_ + static_cast<int>(rated_inputs_.size()) * (points_ - 1);
   coast_row0_ = glide_row0_ + (s.glide_slope ? 2 * points_ : 0);
   constraints_ = coast_row0_ + (motor_ ? kStateDim : 0);
-
-  StateMatrix a;
-  InputMatrix b;
-  averaged_dynamics_jacobian(generic_state(), generic_input(), problem_.vehicle, &a, &b);
-  jacobian_mask_.leftCols<kStateDim>() = a.array() != 0.0;
-  jacobian_mask_.rightCols<kInputDim>() = b.array() != 0.0;
-  hessian_mask_.setConstant(false);
-  for (int i = 0; i < kStateDim; ++i) {
-    State w = State::Zero();
-    w[i] = 1.0;
-    const Jet2 j = weighted_dynamics(generic_state(), generic_input(), w, problem_.vehicle);
-    hessian_mask_ = hessian_mask_.array() || (j.h.array() != 0.0);
-  }
-  hessian_mask_(kDb, kDb) = true;  // effort objective and coupling
-  hessian_mask_(kDt, kDt) = true;  // effort objective
-  hessian_mask_(state::kTheta, state::kTheta) = true;  // attitude term of the effort
-  for (int j = 0; j < kStride; ++j)
-    tf_row_mask_[j] = jacobian_mask_.col(j).any() || j >= kStateDim;
-  if (motor_) {  // d2 f / dtau d[x, u]: through T, m, J
-    for (int i = 0; i < kStateDim; ++i) {
-      State w = State::Zero();
-      w[i] = 1.0;
-      const MotorJet j = weighted_motor_dynamics(generic_state(), generic_input(), w,
-                                                 problem_.vehicle, generic_propulsion());
-      for (int c = 0; c < kStride; ++c) tf_row_mask_[c] = tf_row_mask_[c] || j.h(kTau, c) != 0.0;
-    }
-  }
-
-  count_nonzeros();
+  find_structure();
 }
 
 double PlanProblem::delta_bar_rate_max() const {
@@ -213,11 +188,12 @@ void Transcription::constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* u
   lower->setZero(constraints_);
   upper->setZero(constraints_);
   for (int r = coupling_row0_; r < rate_row0_; ++r) (*lower)[r] = -kInfinity;
-  for (int r = rate_row0_; r < glide_row0_; ++r) {
-    const double bound = rate_max_[(r - rate_row0_) % kInputDim] / (points_ - 1);
-    (*lower)[r] = -bound;
-    (*upper)[r] = bound;
-  }
+  for (int j = 0; j + 1 < points_; ++j)
+    for (std::size_t k = 0; k < rated_inputs_.size(); ++k) {
+      const double bound = rate_max_[rated_inputs_[k]] / (points_ - 1);
+      (*lower)[rate_row(j, static_cast<int>(k))] = -bound;
+      (*upper)[rate_row(j, static_cast<int>(k))] = bound;
+    }
   for (int r = glide_row0_; r < coast_row0_; ++r) (*upper)[r] = kInfinity;
 }
 
@@ -267,41 +243,34 @@ void Transcription::objective_gradient(const double* z, double* gradient) const 
   if (motor_) gradient[ignition_index()] = time_weight();
 }
 
-void Transcription::point_dynamics(const double* z,
-                                   const std::vector<PropulsionDerivatives>& propulsion,
-                                   std::vector<State>* f, std::vector<JacobianBlock>* jac,
-                                   std::vector<State>* f_tau) const {
-  f->resize(points_);
-  if (jac) jac->resize(points_);
-  if (f_tau) f_tau->resize(points_);
+void Transcription::evaluate_points(const double* z, bool jacobian, PointValues* points) const {
+  points->propulsion = point_propulsion(z[tf_index()]);
+  points->f.resize(points_);
+  points->jacobian.resize(jacobian ? points_ : 0);
+  points->f_tau.resize(jacobian && motor_ ? points_ : 0);
+  const Vehicle& v = problem_.vehicle;
   for (int j = 0; j < points_; ++j) {
     const State x = state_of(z, j);
     const Input u = input_of(z, j);
-    if (motor_) {
-      const StateT<MotorJet> fj = motor_dynamics(x, u, problem_.vehicle, propulsion[j]);
-      for (int i = 0; i < kStateDim; ++i) {
-        (*f)[j][i] = fj[i].v;
-        if (jac) (*jac)[j].row(i) = fj[i].g.head<kStride>().transpose();
-        if (f_tau) (*f_tau)[j][i] = fj[i].g[kTau];
-      }
-      continue;
+    const PropulsionDerivatives& p = points->propulsion[j];
+    if (jacobian && motor_) {  // df/dtau through T(tau), m(tau), J(tau)
+      const StateT<CurvedJet> fj = curved_dynamics(x, u, v, p, true);
+      for (int i = 0; i < kStateDim; ++i) points->f_tau[j][i] = fj[i].g[kTauSlot];
     }
-    (*f)[j] = averaged_dynamics<double>(x, u, problem_.vehicle);
-    if (jac) {
-      StateMatrix a;
-      InputMatrix b;
-      averaged_dynamics_jacobian(x, u, problem_.vehicle, &a, &b);
-      (*jac)[j].leftCols<kStateDim>() = a;
-      (*jac)[j].rightCols<kInputDim>() = b;
-    }
+    points->f[j] = averaged_dynamics<double, double>(x, u, v, {p.thrust, p.mass, p.inertia});
+    if (jacobian) points->jacobian[j] = point_jacobian(x, u, v, p);
   }
 }
 
-void Transcription::constraint_values(const double* z, double* g) const {
-  std::vector<State> f;
+void Transcription::constraint_values(const double* z, double* g, const PointValues* points) const {
+  PointValues own;
+  if (!points) {
+    evaluate_points(z, false, &own);
+    points = &own;
+  }
+  const std::vector<State>& f = points->f;
+  const std::vector<PropulsionDerivatives>& propulsion = points->propulsion;
   const double tf = z[tf_index()];
-  const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
-  point_dynamics(z, propulsion, &f, nullptr);
   const double h = tf / segments_;
   for (int k = 0; k < segments_; ++k) {
     if (hermite_simpson_) {
@@ -328,7 +297,8 @@ void Transcription::constraint_values(const double* z, double* g) const {
   }
   for (int j = 0; j + 1 < points_; ++j) {
     const Input du = input_of(z, j + 1) - input_of(z, j);
-    for (int i = 0; i < kInputDim; ++i) g[rate_row0_ + kInputDim * j + i] = du[i] / tf;
+    for (std::size_t k = 0; k < rated_inputs_.size(); ++k)
+      g[rate_row(j, static_cast<int>(k))] = du[rated_inputs_[k]] / tf;
   }
   if (problem_.settings.glide_slope) {
     for (int j = 0; j < points_; ++j) {

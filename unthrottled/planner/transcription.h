@@ -14,8 +14,8 @@
 //  - amplitude coupling, per point: T a(delta_max -/+ delta_bar) - T - dT <= 0 (2), i.e.
 //    the amplitude A(dT) fits beside |delta_bar| under delta_max (paper: cos(delta_max -/+
 //    delta_bar) <= 1 + 2 dT / T; bessel: J0(...) <= 1 + dT / T), smooth where arccos is not;
-//  - input rates, per pair of neighbouring points and input (one ranged row each):
-//      -rate_max / (M - 1) <= (u_{j+1} - u_j) / tf <= rate_max / (M - 1)       (2)
+//  - input rates, per pair of neighbouring points and input with a finite rate bound (one
+//    ranged row each):  -rate_max / (M - 1) <= (u_{j+1} - u_j) / tf <= rate_max / (M - 1)
 //  - glide slope (optional), per point: pz -/+ tan(gamma) (px - target_px) >= 0 (2).
 // Bounds: pz >= 0, |theta| <= theta_max, |delta_bar| <= delta_max, dT in [dT_min, 0],
 // x(0) fixed, the touchdown conditions on the last point, tf in [tf_min, tf_max].
@@ -34,6 +34,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +43,16 @@
 #include "unthrottled/planner/plan_problem.h"
 
 namespace unthrottled {
+
+/// The dynamics at every collocation point for one z, shared by the constraint values, the
+/// Jacobian and the Hessian at that z (Ipopt asks for them at the same iterate).
+struct PointValues {
+  using JacobianBlock = Eigen::Matrix<double, kStateDim, kStateDim + kInputDim>;
+  std::vector<PropulsionDerivatives> propulsion;  ///< T, m, J and their tau derivatives
+  std::vector<State> f;                           ///< averaged dynamics
+  std::vector<JacobianBlock> jacobian;            ///< df/d[x, u], if asked for
+  std::vector<State> f_tau;                       ///< df/dtau (motor only), with the Jacobian
+};
 
 class Transcription {
  public:
@@ -71,17 +82,23 @@ class Transcription {
 
   double objective(const double* z) const;
   void objective_gradient(const double* z, double* gradient) const;
-  void constraint_values(const double* z, double* g) const;
+
+  /// The point values at z: f always, the Jacobian blocks (and df/dtau) if `jacobian`.
+  void evaluate_points(const double* z, bool jacobian, PointValues* points) const;
+  /// g(z); `points` (from evaluate_points at this z) or evaluated here.
+  void constraint_values(const double* z, double* g, const PointValues* points = nullptr) const;
 
   int jacobian_nonzeros() const { return jacobian_nonzeros_; }
   void jacobian_structure(int* rows, int* cols) const;
-  void jacobian_values(const double* z, double* values) const;
+  /// `points` must hold the Jacobian blocks at z (or be null: evaluated here).
+  void jacobian_values(const double* z, double* values, const PointValues* points = nullptr) const;
 
   /// Lower triangle of the Hessian of sigma J + lambda^T g.
   int hessian_nonzeros() const { return hessian_nonzeros_; }
   void hessian_structure(int* rows, int* cols) const;
-  void hessian_values(const double* z, double sigma, const double* lambda,
-                      double* values) const;
+  /// `points` must hold the Jacobian blocks at z (or be null: evaluated here).
+  void hessian_values(const double* z, double sigma, const double* lambda, double* values,
+                      const PointValues* points = nullptr) const;
 
   /// Starting point from a guess: its raw iterate if it has one of this size, otherwise the
   /// samples interpolated at the points (time scaled to tf clamped into its bounds).
@@ -96,20 +113,20 @@ class Transcription {
   std::string constraint_name(int row, const double* z) const;
 
  private:
-  /// Sets jacobian_nonzeros_ and hessian_nonzeros_ from the walks (with z = nullptr).
-  void count_nonzeros();
+  /// The sparsity of the dynamics' Jacobian and Hessian (read off full jets at a generic
+  /// point), then jacobian_nonzeros_ and hessian_nonzeros_ from the walks (z = nullptr).
+  void find_structure();
   // Defined in transcription_derivatives.cc, the only file that calls them.
   template <class Emit>
-  void walk_jacobian(const double* z, Emit&& emit) const;
+  void walk_jacobian(const double* z, const PointValues* points, Emit&& emit) const;
   template <class Emit>
-  void walk_hessian(const double* z, double sigma, const double* lambda, Emit&& emit) const;
-  /// f at the points, and optionally df/d[x, u] and (motor) df/dtau.
-  void point_dynamics(const double* z, const std::vector<PropulsionDerivatives>& propulsion,
-                      std::vector<State>* f,
-                      std::vector<Eigen::Matrix<double, kStateDim, kStride>>* jac,
-                      std::vector<State>* f_tau = nullptr) const;
+  void walk_hessian(const double* z, const PointValues* points, double sigma,
+                    const double* lambda, Emit&& emit) const;
   /// T, m, J at the points for duration tf (constant without a motor).
   std::vector<PropulsionDerivatives> point_propulsion(double tf) const;
+  int rate_row(int pair, int rated) const {  ///< row of the rated-th finite rate bound
+    return rate_row0_ + static_cast<int>(rated_inputs_.size()) * pair + rated;
+  }
   double point_fraction(int point) const { return point / (points_ - 1.0); }  ///< tau_j / t_p
   double quadrature_weight(int point) const;  ///< c_j: J_effort = tf/N sum c_j L_j
   double time_weight() const;
@@ -135,10 +152,11 @@ class Transcription {
   double range_fraction_ = 0.0;  ///< k in dT_min = -k T
   double centering_scale_ = 1.0;  ///< N, half-range k T_ref / 2 of the centered objective
   Eigen::Vector2d rate_max_;
+  std::vector<int> rated_inputs_;  ///< inputs with a finite rate bound
   double glide_tan_ = 0.0;
-  Eigen::Matrix<bool, kStateDim, kStride> jacobian_mask_;
-  Eigen::Matrix<bool, kStride, kStride> hessian_mask_;  ///< lower triangle used
-  Eigen::Matrix<bool, kStride, 1> tf_row_mask_;
+  std::vector<int> jacobian_columns_[kStateDim];  ///< per dynamics row: [x, u] columns of df/dz
+  std::vector<std::pair<int, int>> hessian_entries_;  ///< (row, col), row >= col, of a point block
+  std::vector<int> tf_row_columns_;  ///< [x, u] columns of the tf row of the Hessian
   int jacobian_nonzeros_ = 0;
   int hessian_nonzeros_ = 0;
 };

@@ -1,60 +1,104 @@
 // The exact sparse Jacobian of the constraints and Hessian of the Lagrangian of the
 // transcription (planner/transcription.h), walked in a fixed order for structure and values.
-#include "unthrottled/planner/transcription.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "unthrottled/planner/transcription.h"
 #include "unthrottled/planner/transcription_detail.h"
 
 namespace unthrottled {
 
 using namespace planner_detail;  // NOLINT: the layout helpers of transcription_detail.h
 
+void Transcription::find_structure() {
+  // The full jet at a generic point (no special zeros): every entry that can be nonzero is.
+  const PropulsionDerivatives p = motor_ ? generic_propulsion() : constant_propulsion(problem_.vehicle);
+  const StateT<MotorJet> fj =
+      full_jet_dynamics(generic_state(), generic_input(), problem_.vehicle, p);
+  auto curved = [this](int c) {
+    return c == kTau ? motor_.has_value() : std::find(std::begin(kCurved), std::end(kCurved), c) != std::end(kCurved);
+  };
+  Eigen::Matrix<bool, kStride, kStride> hessian_mask = Eigen::Matrix<bool, kStride, kStride>::Constant(false);
+  Eigen::Matrix<bool, kStride, 1> tf_row_mask = Eigen::Matrix<bool, kStride, 1>::Constant(false);
+  for (int i = 0; i < kStateDim; ++i) {
+    jacobian_columns_[i].clear();
+    for (int c = 0; c < kStride; ++c) {
+      if (fj[i].g[c] != 0.0) jacobian_columns_[i].push_back(c), tf_row_mask[c] = true;
+    }
+    for (int r = 0; r < kMotorJetDim; ++r)
+      for (int c = 0; c < kMotorJetDim; ++c) {
+        if (fj[i].h(r, c) == 0.0 || (!motor_ && (r == kTau || c == kTau))) continue;
+        if (!curved(r) || !curved(c))
+          throw std::logic_error("planner: the averaged dynamics are curved in a variable the "
+                                 "Hessian's jets do not seed");
+        if (r < kStride && c < kStride) hessian_mask(r, c) = true;
+        if (r == kTau && c < kStride) tf_row_mask[c] = true;  // d2 f / dtau d[x, u]
+      }
+  }
+  hessian_mask(kDb, kDb) = true;                    // effort objective and coupling
+  hessian_mask(kDt, kDt) = true;                    // effort objective
+  hessian_mask(state::kTheta, state::kTheta) = true;  // attitude term of the effort
+  hessian_entries_.clear();
+  for (int r = 0; r < kStride; ++r)
+    for (int c = 0; c <= r; ++c)
+      if (hessian_mask(r, c) || hessian_mask(c, r)) hessian_entries_.push_back({r, c});
+  tf_row_columns_.clear();
+  for (int c = 0; c < kStride; ++c)  // the inputs: rate rows and effort terms
+    if (tf_row_mask[c] || c >= kStateDim) tf_row_columns_.push_back(c);
+
+  jacobian_nonzeros_ = 0;
+  walk_jacobian(nullptr, nullptr, [this](int, int, double) { ++jacobian_nonzeros_; });
+  hessian_nonzeros_ = 0;
+  walk_hessian(nullptr, nullptr, 0.0, nullptr, [this](int, int, double) { ++hessian_nonzeros_; });
+}
+
 // Visits every Jacobian entry in a fixed order, emit(row, col, value). With z == nullptr
 // only the structure is wanted and values are 0.
 template <class Emit>
-void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
-  std::vector<State> f, f_tau;
-  std::vector<JacobianBlock> jac;
-  std::vector<PropulsionDerivatives> propulsion;
+void Transcription::walk_jacobian(const double* z, const PointValues* points, Emit&& emit) const {
   const bool values = z != nullptr;
-  double tf = 1.0;
-  if (values) {
-    tf = z[tf_index()];
-    propulsion = point_propulsion(tf);
-    point_dynamics(z, propulsion, &f, &jac, motor_ ? &f_tau : nullptr);
-  } else {
-    f.assign(points_, State::Zero());
-    f_tau.assign(points_, State::Zero());
-    jac.assign(points_, JacobianBlock::Zero());
-    propulsion.assign(points_, PropulsionDerivatives{});
+  PointValues own;
+  if (values && !points) {
+    evaluate_points(z, true, &own);
+    points = &own;
   }
+  const JacobianBlock zero_block = JacobianBlock::Zero();
+  const State zero_state = State::Zero();
+  auto jac = [&](int point) -> const JacobianBlock& {
+    return values ? points->jacobian[point] : zero_block;
+  };
+  auto f = [&](int point) -> const State& { return values ? points->f[point] : zero_state; };
+  const double tf = values ? z[tf_index()] : 1.0;
   const double h = tf / segments_;
   const int n_tf = tf_index();
   struct Term {
     int point;
-    double f_coefficient;   // times h J_p
-    double identity;        // coefficient of x_p itself
+    double f_coefficient;  // times h J_p
+    double identity;       // coefficient of x_p itself
   };
   auto defect_row = [&](int row, int i, const Term* terms, int count, double tf_derivative) {
     for (int t = 0; t < count; ++t) {
       const Term& term = terms[t];
-      for (int j = 0; j < kStride; ++j) {
-        const bool on_identity = j == i && term.identity != 0.0;
-        const bool on_dynamics = term.f_coefficient != 0.0 && jacobian_mask_(i, j);
-        if (!on_identity && !on_dynamics) continue;
-        double value = 0.0;
-        if (on_dynamics) value += term.f_coefficient * h * jac[term.point](i, j);
-        if (on_identity) value += term.identity;
-        emit(row, kStride * term.point + j, value);
+      const int col0 = kStride * term.point;
+      if (term.f_coefficient == 0.0) {
+        if (term.identity != 0.0) emit(row, col0 + i, term.identity);
+        continue;
       }
+      const double scale = term.f_coefficient * h;
+      const JacobianBlock& jp = jac(term.point);
+      bool identity_done = term.identity == 0.0;
+      for (int j : jacobian_columns_[i]) {
+        if (!identity_done && i < j) emit(row, col0 + i, term.identity), identity_done = true;
+        emit(row, col0 + j, scale * jp(i, j) + (j == i ? term.identity : 0.0));
+        if (j == i) identity_done = true;
+      }
+      if (!identity_done) emit(row, col0 + i, term.identity);
     }
-    if (motor_) {  // f_p depends on tf through tau_p = tf s_p
+    if (motor_ && values) {  // f_p depends on tf through tau_p = tf s_p
       for (int t = 0; t < count; ++t)
         tf_derivative += terms[t].f_coefficient * h * point_fraction(terms[t].point) *
-                         f_tau[terms[t].point][i];
+                         points->f_tau[terms[t].point][i];
     }
     emit(row, n_tf, tf_derivative);
   };
@@ -65,36 +109,36 @@ void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
       const Term simpson[3] = {{a, -1.0 / 6.0, -1.0}, {m, -4.0 / 6.0, 0.0}, {b, -1.0 / 6.0, 1.0}};
       const Term hermite[3] = {{a, -1.0 / 8.0, -0.5}, {m, 0.0, 1.0}, {b, 1.0 / 8.0, -0.5}};
       for (int i = 0; i < kStateDim; ++i)
-        defect_row(12 * k + i, i, simpson, 3, -(f[a][i] + 4.0 * f[m][i] + f[b][i]) / (6.0 * n));
+        defect_row(12 * k + i, i, simpson, 3, -(f(a)[i] + 4.0 * f(m)[i] + f(b)[i]) / (6.0 * n));
       for (int i = 0; i < kStateDim; ++i)
-        defect_row(12 * k + 6 + i, i, hermite, 3, -(f[a][i] - f[b][i]) / (8.0 * n));
+        defect_row(12 * k + 6 + i, i, hermite, 3, -(f(a)[i] - f(b)[i]) / (8.0 * n));
     } else {
       const int a = k, b = k + 1;
       const Term trapezoid[2] = {{a, -0.5, -1.0}, {b, -0.5, 1.0}};
       for (int i = 0; i < kStateDim; ++i)
-        defect_row(6 * k + i, i, trapezoid, 2, -(f[a][i] + f[b][i]) / (2.0 * n));
+        defect_row(6 * k + i, i, trapezoid, 2, -(f(a)[i] + f(b)[i]) / (2.0 * n));
     }
   }
   const Vehicle& v = problem_.vehicle;
   const ThrustFactorModel model = problem_.thrust_factor_model;
   for (int j = 0; j < points_; ++j) {
     const double db = values ? z[kStride * j + kDb] : 0.0;
-    const double thrust = propulsion[j].thrust;
+    const double thrust = values ? points->propulsion[j].thrust : 0.0;
     const int r = coupling_row0_ + 2 * j;
     emit(r, kStride * j + kDb, -thrust * thrust_factor_derivative(v.delta_max - db, model));
     emit(r, kStride * j + kDt, -1.0);
     emit(r + 1, kStride * j + kDb, thrust * thrust_factor_derivative(v.delta_max + db, model));
     emit(r + 1, kStride * j + kDt, -1.0);
     if (motor_) {  // T(tau_j) (a - 1) with tau_j = tf s_j
-      const double dthrust = propulsion[j].thrust_rate * point_fraction(j);
+      const double dthrust = values ? points->propulsion[j].thrust_rate * point_fraction(j) : 0.0;
       emit(r, n_tf, dthrust * (thrust_factor(v.delta_max - db, model) - 1.0));
       emit(r + 1, n_tf, dthrust * (thrust_factor(v.delta_max + db, model) - 1.0));
     }
   }
   for (int j = 0; j + 1 < points_; ++j) {
-    for (int i = 0; i < kInputDim; ++i) {
-      const int r = rate_row0_ + kInputDim * j + i;
-      const int col = kStateDim + i;
+    for (std::size_t k = 0; k < rated_inputs_.size(); ++k) {
+      const int r = rate_row(j, static_cast<int>(k));
+      const int col = kStateDim + rated_inputs_[k];
       const double du = values ? z[kStride * (j + 1) + col] - z[kStride * j + col] : 0.0;
       emit(r, kStride * j + col, -1.0 / tf);
       emit(r, kStride * (j + 1) + col, 1.0 / tf);
@@ -118,36 +162,36 @@ void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
   }
 }
 
-void Transcription::count_nonzeros() {
-  jacobian_nonzeros_ = 0;
-  walk_jacobian(nullptr, [this](int, int, double) { ++jacobian_nonzeros_; });
-  hessian_nonzeros_ = 0;
-  walk_hessian(nullptr, 0.0, nullptr, [this](int, int, double) { ++hessian_nonzeros_; });
-}
-
 void Transcription::jacobian_structure(int* rows, int* cols) const {
   int k = 0;
-  walk_jacobian(nullptr, [&](int r, int c, double) {
+  walk_jacobian(nullptr, nullptr, [&](int r, int c, double) {
     rows[k] = r;
     cols[k] = c;
     ++k;
   });
 }
 
-void Transcription::jacobian_values(const double* z, double* values) const {
+void Transcription::jacobian_values(const double* z, double* values,
+                                    const PointValues* points) const {
   int k = 0;
-  walk_jacobian(z, [&](int, int, double value) { values[k++] = value; });
+  walk_jacobian(z, points, [&](int, int, double value) { values[k++] = value; });
 }
 
 // Per point: the Lagrangian's dynamics part is tf * W_p . f(z_p) with W_p gathered from
-// the defect multipliers, so its Hessian block is tf * d2(W_p . f) and its tf row is
-// d(W_p . f)/dz_p. Coupling and effort add to the input diagonal.
+// the defect multipliers, so its Hessian block is tf * d2(W_p . f) (on the curved variables
+// alone) and its tf row is d(W_p . f)/dz_p = W_p^T df/dz_p. Coupling and effort add to the
+// input and pitch diagonal.
 template <class Emit>
-void Transcription::walk_hessian(const double* z, double sigma, const double* lambda,
-                                 Emit&& emit) const {
+void Transcription::walk_hessian(const double* z, const PointValues* points, double sigma,
+                                 const double* lambda, Emit&& emit) const {
   const bool values = z != nullptr;
+  PointValues own;
+  if (values && (!points || points->jacobian.empty())) {
+    evaluate_points(z, true, &own);
+    points = &own;
+  }
   const double n = segments_;
-  std::vector<State> weights(points_, State::Zero());
+  std::vector<State> weights(values ? points_ : 0, State::Zero());
   if (values) {
     for (int k = 0; k < segments_; ++k) {
       if (hermite_simpson_) {
@@ -169,12 +213,13 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
   const double we = effort_weight() * sigma;
   // Rate rows mu (u_{j+1} - u_j) / tf: d2/du_{j+1} dtf = -mu / tf^2, d2/du_j dtf = +mu / tf^2,
   // d2/dtf^2 = 2 mu (u_{j+1} - u_j) / tf^3.
-  std::vector<Input> rate_tf_row(points_, Input::Zero());
+  std::vector<Input> rate_tf_row(values ? points_ : 0, Input::Zero());
   double tf_tf = 0.0;
   if (values) {
     for (int j = 0; j + 1 < points_; ++j) {
-      for (int i = 0; i < kInputDim; ++i) {
-        const double mu = lambda[rate_row0_ + kInputDim * j + i];
+      for (std::size_t k = 0; k < rated_inputs_.size(); ++k) {
+        const int i = rated_inputs_[k];
+        const double mu = lambda[rate_row(j, static_cast<int>(k))];
         const double du = z[kStride * (j + 1) + kStateDim + i] - z[kStride * j + kStateDim + i];
         rate_tf_row[j + 1][i] -= mu / (tf * tf);
         rate_tf_row[j][i] += mu / (tf * tf);
@@ -184,29 +229,27 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
   }
   const double w0 = problem_.settings.effort_weights[0], w1 = thrust_weight();
   const double wa = problem_.settings.attitude_weight;
-  const std::vector<PropulsionDerivatives> propulsion =
-      values ? point_propulsion(tf) : std::vector<PropulsionDerivatives>();
+  using Block = Eigen::Matrix<double, kStride, kStride>;
+  using Row = Eigen::Matrix<double, kStride, 1>;
   for (int j = 0; j < points_; ++j) {
-    Jet2::Hessian block = Jet2::Hessian::Zero();
-    Jet2::Gradient tf_row = Jet2::Gradient::Zero();
+    Block block = Block::Zero();
+    Row tf_row = Row::Zero();
     if (values) {
       const State x = state_of(z, j);
       const Input u = input_of(z, j);
-      const PropulsionDerivatives& p = propulsion[j];
+      const PropulsionDerivatives& p = points->propulsion[j];
       const ThrustTarget target = thrust_target(p);
       const Input du(u[0], u[1] - target.value);
       const double s = point_fraction(j);  // tau_j = tf s
+      // tf W.f(z, P(tf s)): d2/dz2 = tf H_zz, d2/dz dtf = g_z + tf s H_z,tau,
+      // d2/dtf2 = 2 s g_tau + tf s^2 H_tau,tau (tau terms with a motor only).
+      const CurvedJet wf = weighted_curved_dynamics(x, u, weights[j], v, p, motor_.has_value());
+      for (int a = 0; a < kCurvedCount; ++a)
+        for (int b = 0; b < kCurvedCount; ++b) block(kCurved[a], kCurved[b]) = tf * wf.h(a, b);
+      tf_row = points->jacobian[j].transpose() * weights[j];
       if (motor_) {
-        // tf W.f(z, P(tf s)): d2/dz2 = tf H_zz, d2/dz dtf = g_z + tf s H_z,tau,
-        // d2/dtf2 = 2 s g_tau + tf s^2 H_tau,tau.
-        const MotorJet wf = weighted_motor_dynamics(x, u, weights[j], v, p);
-        block = tf * wf.h.topLeftCorner<kStride, kStride>();
-        tf_row = wf.g.head<kStride>() + tf * s * wf.h.row(kTau).head<kStride>().transpose();
-        tf_tf += 2.0 * s * wf.g[kTau] + tf * s * s * wf.h(kTau, kTau);
-      } else {
-        const Jet2 wf = weighted_dynamics(x, u, weights[j], v);
-        block = tf * wf.h;
-        tf_row = wf.g;
+        for (int a = 0; a < kCurvedCount; ++a) tf_row[kCurved[a]] += tf * s * wf.h(kTauSlot, a);
+        tf_tf += 2.0 * s * wf.g[kTauSlot] + tf * s * s * wf.h(kTauSlot, kTauSlot);
       }
       tf_row.tail<kInputDim>() += rate_tf_row[j];
       const double mu0 = lambda[coupling_row0_ + 2 * j], mu1 = lambda[coupling_row0_ + 2 * j + 1];
@@ -236,11 +279,8 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
         }
       }
     }
-    for (int r = 0; r < kStride; ++r)
-      for (int c = 0; c <= r; ++c)
-        if (hessian_mask_(r, c) || hessian_mask_(c, r)) emit(kStride * j + r, kStride * j + c, block(r, c));
-    for (int c = 0; c < kStride; ++c)
-      if (tf_row_mask_[c]) emit(tf_index(), kStride * j + c, tf_row[c]);
+    for (const auto& [r, c] : hessian_entries_) emit(kStride * j + r, kStride * j + c, block(r, c));
+    for (int c : tf_row_columns_) emit(tf_index(), kStride * j + c, tf_row[c]);
   }
   emit(tf_index(), tf_index(), tf_tf);
   if (motor_) {  // coast row on pz: -(pz + vz t - g t^2 / 2), second derivative +g
@@ -251,7 +291,7 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
 
 void Transcription::hessian_structure(int* rows, int* cols) const {
   int k = 0;
-  walk_hessian(nullptr, 0.0, nullptr, [&](int r, int c, double) {
+  walk_hessian(nullptr, nullptr, 0.0, nullptr, [&](int r, int c, double) {
     rows[k] = r;
     cols[k] = c;
     ++k;
@@ -259,9 +299,9 @@ void Transcription::hessian_structure(int* rows, int* cols) const {
 }
 
 void Transcription::hessian_values(const double* z, double sigma, const double* lambda,
-                                   double* values) const {
+                                   double* values, const PointValues* points) const {
   int k = 0;
-  walk_hessian(z, sigma, lambda, [&](int, int, double value) { values[k++] = value; });
+  walk_hessian(z, points, sigma, lambda, [&](int, int, double value) { values[k++] = value; });
 }
 
 }  // namespace unthrottled

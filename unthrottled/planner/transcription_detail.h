@@ -34,24 +34,12 @@ inline std::string format(const char* pattern, double a, double b = 0.0) {
 inline State generic_state() { return (State() << 0.31, 0.72, 0.23, -0.41, 0.13, 0.27).finished(); }
 inline Input generic_input() { return Input(0.07, -0.53); }
 
-// w . f(x, u) with its gradient and Hessian over [x, u].
-inline Jet2 weighted_dynamics(const State& x, const Input& u, const State& w, const Vehicle& v) {
-  StateT<Jet2> xj;
-  InputT<Jet2> uj;
-  for (int i = 0; i < kStateDim; ++i) xj[i] = Jet2::variable(x[i], i);
-  for (int i = 0; i < kInputDim; ++i) uj[i] = Jet2::variable(u[i], kStateDim + i);
-  const StateT<Jet2> f = averaged_dynamics<Jet2>(xj, uj, v);
-  Jet2 sum;
-  for (int i = 0; i < kStateDim; ++i)
-    if (w[i] != 0.0) sum = sum + f[i] * w[i];
-  return sum;
-}
+constexpr int kTau = planner_detail::kJetDim;  // full-jet seed of the time since ignition
 
-constexpr int kTau = planner_detail::kJetDim;  // jet seed of the time since ignition
-
-// f(x, u, P(tau)) as jets over [x, u, tau]: each component's value, gradient and Hessian.
-inline StateT<MotorJet> motor_dynamics(const State& x, const Input& u, const Vehicle& v,
-                                const PropulsionDerivatives& p) {
+// f(x, u, P(tau)) as full jets over [x, u, tau]: each component's value, gradient and
+// Hessian. Only for reading off the sparsity patterns, once per transcription.
+inline StateT<MotorJet> full_jet_dynamics(const State& x, const Input& u, const Vehicle& v,
+                                          const PropulsionDerivatives& p) {
   StateT<MotorJet> xj;
   InputT<MotorJet> uj;
   for (int i = 0; i < kStateDim; ++i) xj[i] = MotorJet::variable(x[i], i);
@@ -63,13 +51,60 @@ inline StateT<MotorJet> motor_dynamics(const State& x, const Input& u, const Veh
   return averaged_dynamics<MotorJet, MotorJet>(xj, uj, v, pj);
 }
 
-inline MotorJet weighted_motor_dynamics(const State& x, const Input& u, const State& w,
-                                 const Vehicle& v, const PropulsionDerivatives& p) {
-  const StateT<MotorJet> f = motor_dynamics(x, u, v, p);
-  MotorJet sum;
+// The variables the averaged dynamics are curved in (nonzero second derivatives): the pitch
+// (through sin, cos of delta_bar - theta), both inputs and, with a motor, the time since
+// ignition (through T, m, J). The rest of x enters linearly, so the Hessian of the
+// Lagrangian has its dynamics part on these alone, and the jets that compute it seed only
+// them (Transcription's constructor checks this against the full jet at a generic point).
+constexpr int kCurved[] = {state::kTheta, kDb, kDt};  // local indices of jet slots 0, 1, 2
+constexpr int kCurvedCount = 3;
+constexpr int kTauSlot = 3;                           // jet slot of tau
+using CurvedJet = Jet<4>;
+
+// f(x, u, P(tau)) as CurvedJets: values, gradients and Hessians over (theta, delta_bar, dT,
+// tau); tau is seeded only for a motor (else T, m, J are constants).
+inline StateT<CurvedJet> curved_dynamics(const State& x, const Input& u, const Vehicle& v,
+                                         const PropulsionDerivatives& p, bool motor) {
+  StateT<CurvedJet> xj;
+  InputT<CurvedJet> uj;
+  for (int i = 0; i < kStateDim; ++i) xj[i] = CurvedJet(x[i]);
+  for (int i = 0; i < kInputDim; ++i) uj[i] = CurvedJet(u[i]);
+  xj[state::kTheta] = CurvedJet::variable(x[state::kTheta], 0);
+  uj[input::kDeltaBar] = CurvedJet::variable(u[input::kDeltaBar], 1);
+  uj[input::kThrustIncrement] = CurvedJet::variable(u[input::kThrustIncrement], 2);
+  const InstantPropulsion<CurvedJet> pj =
+      motor ? InstantPropulsion<CurvedJet>{
+                  CurvedJet::of_seed(kTauSlot, p.thrust, p.thrust_rate, p.thrust_curvature),
+                  CurvedJet::of_seed(kTauSlot, p.mass, p.mass_rate, p.mass_curvature),
+                  CurvedJet::of_seed(kTauSlot, p.inertia, p.inertia_rate, p.inertia_curvature)}
+            : InstantPropulsion<CurvedJet>{CurvedJet(p.thrust), CurvedJet(p.mass), CurvedJet(p.inertia)};
+  return averaged_dynamics<CurvedJet, CurvedJet>(xj, uj, v, pj);
+}
+
+// w . f(x, u, P(tau)) as one CurvedJet.
+inline CurvedJet weighted_curved_dynamics(const State& x, const Input& u, const State& w,
+                                          const Vehicle& v, const PropulsionDerivatives& p,
+                                          bool motor) {
+  const StateT<CurvedJet> f = curved_dynamics(x, u, v, p, motor);
+  CurvedJet sum;
   for (int i = 0; i < kStateDim; ++i)
     if (w[i] != 0.0) sum = sum + f[i] * w[i];
   return sum;
+}
+
+// df/d[x, u] at a point with the thrust, mass and inertia of that instant (sim's analytic
+// Jacobian of the averaged dynamics).
+inline JacobianBlock point_jacobian(const State& x, const Input& u, Vehicle v,
+                                    const PropulsionDerivatives& p) {
+  v.thrust = p.thrust;
+  v.mass = p.mass;
+  v.inertia = p.inertia;
+  StateMatrix a;
+  InputMatrix b;
+  averaged_dynamics_jacobian(x, u, v, &a, &b);
+  JacobianBlock j;
+  j << a, b;
+  return j;
 }
 
 // Generic propulsion values (no special zeros) for the sparsity patterns.

@@ -52,10 +52,13 @@ PlannedTrajectory Transcription::trajectory(const double* z) const {
   p.transcription = problem_.settings.transcription;
   p.segments = segments_;
   p.gravity = problem_.vehicle.gravity;
+  p.delta_max = problem_.vehicle.delta_max;
+  p.thrust_factor_model = problem_.thrust_factor_model;
   const double duration = z[tf_index()];
-  const std::vector<PropulsionDerivatives> propulsion = point_propulsion(duration);
-  std::vector<State> f;
-  point_dynamics(z, propulsion, &f, nullptr);
+  PointValues points;
+  evaluate_points(z, false, &points);
+  const std::vector<PropulsionDerivatives>& propulsion = points.propulsion;
+  const std::vector<State>& f = points.f;
   if (motor_) {
     p.ignition_time = z[ignition_index()];
     p.tf = p.ignition_time + duration;
@@ -137,7 +140,8 @@ std::string Transcription::constraint_name(int row, const double* z) const {
            format(" at t = %.3f s", point_time(z, j));
   }
   if (row < glide_row0_) {
-    const int j = (row - rate_row0_) / kInputDim, i = (row - rate_row0_) % kInputDim;
+    const int rated = static_cast<int>(rated_inputs_.size());
+    const int j = (row - rate_row0_) / rated, i = rated_inputs_[(row - rate_row0_) % rated];
     return std::string(i == 0 ? "delta_bar" : "dT") + " rate bound" +
            format(" at t = %.3f s", point_time(z, j));
   }

@@ -1,6 +1,8 @@
 #include "unthrottled/scenario/scenario_planner.h"
 
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <numbers>
 
 #include "unthrottled/scenario/input_error.h"
@@ -25,6 +27,16 @@ double read_nonnegative(YamlReader& reader, const std::string& key, double fallb
   const double x = reader.number(key, fallback);
   if (!(x >= 0.0)) reader.fail(key, "= " + format_number(x) + " must be >= 0");
   return x;
+}
+
+// An input-rate bound: a positive number (times `unit`), `none` for no bound (infinity,
+// the transcription then has no rate rows for this input), or absent (the default).
+std::optional<double> read_rate_limit(YamlReader& reader, const std::string& key, double unit) {
+  if (!reader.has(key)) return std::nullopt;
+  if (reader.text(key) == "none") return std::numeric_limits<double>::infinity();
+  const double r = reader.number(key);
+  reader.require_above(key, r, 0.0);
+  return r * unit;
 }
 
 }  // namespace
@@ -138,16 +150,8 @@ PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
                                          format_number(s.initial_state[state::kPz]) + " m < " +
                                          format_number(need) + " m)");
   }
-  if (reader.has("delta_bar_rate_max_deg_s")) {
-    const double r = reader.number("delta_bar_rate_max_deg_s");
-    reader.require_above("delta_bar_rate_max_deg_s", r, 0.0);
-    p.delta_bar_rate_max = r * kDeg;
-  }
-  if (reader.has("thrust_increment_rate_max_n_s")) {
-    const double r = reader.number("thrust_increment_rate_max_n_s");
-    reader.require_above("thrust_increment_rate_max_n_s", r, 0.0);
-    p.thrust_increment_rate_max = r;
-  }
+  p.delta_bar_rate_max = read_rate_limit(reader, "delta_bar_rate_max_deg_s", kDeg);
+  p.thrust_increment_rate_max = read_rate_limit(reader, "thrust_increment_rate_max_n_s", 1.0);
 
   const std::string guess = reader.text("initial_guess", "lqr");
   if (guess == "lqr") p.initial_guess = InitialGuessKind::kLqrFlight;

@@ -11,7 +11,7 @@
 //   target_px_m, touchdown_vz_m_s: [min, max]
 //   px_tolerance_m, vx_tolerance_m_s, theta_tolerance_deg, q_tolerance_deg_s
 //   theta_max_deg, glide_slope_deg
-//   delta_bar_rate_max_deg_s, thrust_increment_rate_max_n_s
+//   delta_bar_rate_max_deg_s, thrust_increment_rate_max_n_s (> 0, or none: unlimited)
 //   initial_guess: lqr | straight_line | file        initial_guess_file (a reference.csv)
 //   max_iterations, tolerance, hessian: exact | limited_memory, samples_per_segment
 // With a `motor:` section the plan coasts from the initial state to an ignition
