@@ -23,6 +23,10 @@ endif()
 option(UNTHROTTLED_BUILD_APP "Build the unthrottled command-line program" ON)
 option(UNTHROTTLED_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(UNTHROTTLED_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+# The heavy third-party headers (CLI11, nlohmann/json, GoogleTest, Eigen) parsed once per
+# target instead of once per file: about half of each CLI and test file's compile time.
+option(UNTHROTTLED_PRECOMPILE_HEADERS "Precompile the program's and the tests' library headers"
+       ${PROJECT_IS_TOP_LEVEL})
 
 include(GNUInstallDirs)
 include(cmake/UnthrottledLibrary.cmake)

@@ -8,6 +8,9 @@ target_link_libraries(app_lib PUBLIC unthrottled::mission unthrottled::scenario 
                       unthrottled::planner unthrottled::campaign unthrottled::guidance unthrottled::controller
                       unthrottled::sim unthrottled::parallel CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+if(UNTHROTTLED_PRECOMPILE_HEADERS)
+  target_precompile_headers(app_lib PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>)
+endif()
 add_executable(unthrottled main.cc)
 target_link_libraries(unthrottled PRIVATE app_lib)
 set_target_properties(unthrottled PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

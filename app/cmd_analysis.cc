@@ -195,12 +195,8 @@ void run_floquet(const FloquetCliOptions& o) {
   job.items = static_cast<std::int64_t>(nu.size());
   job.identity = {{"scenario", parallel::file_hash(o.scenario)}, {"sweep", o.sweep},
                   {"model", o.model}, {"method", o.method}, {"orbit", o.orbit}};
-  job.run = [&](std::int64_t i) {  // as floquet_sweep does it
-    FlightSetup at = setup;
-    at.law.omega = 2.0 * std::numbers::pi * nu[static_cast<std::size_t>(i)];
-    FloquetResult r = floquet_analysis(at, options);
-    r.nu_hz = nu[static_cast<std::size_t>(i)];
-    return floquet_record(r);
+  job.run = [&](std::int64_t i) {  // the item of floquet_sweep
+    return floquet_record(floquet_at_frequency(setup, nu[static_cast<std::size_t>(i)], options));
   };
   parallel::RunOptions run;
   run.threads = o.threads;

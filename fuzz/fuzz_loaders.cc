@@ -1,8 +1,9 @@
 // libFuzzer target for the two user-file loaders: the scenario loader
-// (unthrottled/scenario/scenario.h) and the reference.csv loader (app/reference_file.h). The first input byte
-// picks the loader; the rest is the file. Bad input must end as a CliError (the loaders'
-// documented channel) or std::exception from a library -- never a crash, a hang or a
-// sanitizer report. Built by scripts/fuzz.sh.
+// (unthrottled/scenario/scenario.h) and the reference.csv loader
+// (unthrottled/scenario/reference_file.h). The first input byte picks the loader; the rest
+// is the file. Bad input must end as an InputError (the loaders' documented channel) or
+// another std::exception from a library -- never a crash, a hang or a sanitizer report.
+// Built by scripts/fuzz.sh.
 #include <unistd.h>
 
 #include <cstdint>
@@ -10,7 +11,6 @@
 #include <exception>
 #include <string>
 
-#include "app/errors.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/reference_file.h"
 #include "unthrottled/scenario/scenario.h"
@@ -45,7 +45,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     if (reference) unthrottled::load_reference(path, reference_scenario());
     else unthrottled::load_scenario(path);
-  } catch (const unthrottled::CliError&) {
   } catch (const unthrottled::InputError&) {
   } catch (const std::exception&) {
   }

@@ -30,3 +30,5 @@ planner:
   theta_max_deg: 30
   glide_slope_deg: 20    # stay above a 20 deg cone around the target
   initial_guess: lqr
+tracking:
+  gains: tvlqr           # the hover LQR leaves the full model 0.28 m short on this long divert

@@ -1,5 +1,8 @@
 # The paper's landing case study (Sec. 3.2, Table 1): start 2 m up and 2 m to the left,
-# land at the origin descending at 0.3 m/s. Angles in degrees; everything else SI.
+# land at the origin descending at 0.3 m/s. The plan trades time for control margin (a
+# weighted sum of time and input effort), so the law keeps thrust and gimbal authority to
+# correct with and all three models touch down within a few cm of the planned point.
+# Angles in degrees; everything else SI.
 name: paper_landing
 description: Table 1 vehicle, x0 = [-2, 2, 0, 0, 0, 0], setpoint vz = -0.3 m/s, nu = 3 Hz
 vehicle:
@@ -26,7 +29,9 @@ simulation:
 planner:                 # `unthrottled plan` (direct collocation on the averaged dynamics)
   transcription: hermite_simpson
   segments: 60
-  objective: min_time
+  objective: weighted_sum   # J = time_weight tf + effort_weight (effort of the inputs):
+  time_weight: 0.2          # 4.69 s instead of the 2.87 s of min_time (paper_landing_min_time.yaml),
+  effort_weight: 1          # with the inputs off their bounds so that every model lands
   tf_min_s: 1
   tf_max_s: 30
   touchdown_vz_m_s: [-0.5, -0.1]

@@ -11,8 +11,9 @@ cxx="$(command -v clang++-14 || command -v clang++)"
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 mkdir -p build-fuzz
 log=build-fuzz/build.log
+# -O1 -g1 as in the sanitizer build: quicker to build, line tables for the reports.
 cmake -S fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
-  -DCMAKE_CXX_FLAGS="$flags" > "$log" 2>&1 || { cat "$log" >&2; exit 1; }
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" > "$log" 2>&1 || { cat "$log" >&2; exit 1; }
 cmake --build build-fuzz -j"${JOBS:-2}" --target fuzz_loaders >> "$log" 2>&1 || { tail -40 "$log" >&2; exit 1; }
 
 corpus=build-fuzz/corpus

@@ -6,9 +6,17 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 if(NOT TARGET unthrottled_mpi)  # built without MPI: no mpirun campaigns to test
   list(REMOVE_ITEM TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi_test.cc)
 endif()
+set(pch_owner "")
 foreach(source ${TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
+  # One precompiled header for every test (same flags and definitions in each).
+  if(UNTHROTTLED_PRECOMPILE_HEADERS AND pch_owner STREQUAL "")
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>)
+    set(pch_owner ${name})
+  elseif(UNTHROTTLED_PRECOMPILE_HEADERS)
+    target_precompile_headers(${name} REUSE_FROM ${pch_owner})
+  endif()
   target_link_libraries(${name} PRIVATE app_lib GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE

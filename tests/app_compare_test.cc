@@ -123,6 +123,7 @@ TEST(CompareTrajectories, KnownOffsetsGiveTheirRmsAndMaxima) {
   EXPECT_NEAR(c.touchdown_time_error_s, kTouchdownT - 1.0, kTol);
   EXPECT_NEAR(c.touchdown_position_error_m, kTouchdownPx, kTol);  // the plan ends at px = 0
   EXPECT_EQ(c.touchdown_vz_mps, kTouchdownVz);
+  EXPECT_NEAR(c.touchdown_speed_mps, std::sqrt(5.0 * 5.0 + 0.4 * 0.4), kTol);  // vx 5, vz -0.4
   EXPECT_EQ(c.planned_touchdown_vz_mps, planned_state(1.0)[state::kVz]);
   // Over every flown sample, the touchdown one included: |theta| 0.1 rad, |delta| 0.2 rad.
   EXPECT_NEAR(c.max_abs_theta_deg, 0.1 * kToDeg, kTol);

@@ -24,7 +24,7 @@ class TrackPaperLanding : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<testing::TempDir>("track");
-    const auto r = run_unthrottled("plan scenarios/paper_landing.yaml --out '" + plan_dir() + "'");
+    const auto r = run_unthrottled("plan scenarios/paper_landing_min_time.yaml --out '" + plan_dir() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   static void TearDownTestSuite() { dir_.reset(); }
@@ -34,7 +34,7 @@ class TrackPaperLanding : public ::testing::Test {
 
   // Tracks with `model` (and extra flags) and returns the comparison JSON.
   static json track_and_compare(const std::string& model, const std::string& extra = "",
-                                const std::string& scenario = "scenarios/paper_landing.yaml",
+                                const std::string& scenario = "scenarios/paper_landing_min_time.yaml",
                                 const std::string& ref = reference()) {
     const std::string out = (dir() / ("flown_" + model + extra.substr(0, extra.find(' ')))).string();
     auto r = run_unthrottled("track " + scenario + " --reference '" + ref + "' --model " + model +
@@ -106,9 +106,9 @@ Tracked track_with_gains(const std::string& scenario, const std::string& ref,
   return t;
 }
 
-// --gains overrides the scenario's tracking.gains both ways: divert.yaml (constant by
-// default) flown with --gains tvlqr, solid_landing.yaml (tvlqr) with --gains constant; the
-// flag naming the scenario's own choice changes nothing. On the divert, TVLQR tracks the plan
+// --gains overrides the scenario's tracking.gains both ways: divert.yaml and
+// solid_landing.yaml (both tvlqr) flown with --gains constant; the flag naming the scenario's
+// own choice changes nothing. On the divert, TVLQR tracks the plan
 // much more closely (measured RMS position 0.087 m against 0.323 m with constant gains, a
 // ratio of 0.27; bound 0.5).
 TEST(TrackGains, TheFlagChoosesTheGains) {
@@ -120,8 +120,8 @@ TEST(TrackGains, TheFlagChoosesTheGains) {
   const Tracked constant = track_with_gains("scenarios/divert.yaml", divert_ref, "constant", dir / "d_constant");
   const Tracked tvlqr = track_with_gains("scenarios/divert.yaml", divert_ref, "tvlqr", dir / "d_tvlqr");
   ASSERT_FALSE(own.trajectory.empty());
-  EXPECT_EQ(constant.trajectory, own.trajectory);
-  EXPECT_NE(tvlqr.trajectory, own.trajectory);
+  EXPECT_EQ(tvlqr.trajectory, own.trajectory);
+  EXPECT_NE(constant.trajectory, own.trajectory);
   std::printf("divert RMS position: constant %.4f m, tvlqr %.4f m\n", constant.rms_position_m,
               tvlqr.rms_position_m);
   EXPECT_LT(tvlqr.rms_position_m, 0.5 * constant.rms_position_m);
@@ -155,7 +155,7 @@ class BadReference : public TrackPaperLanding {
     return path;
   }
   static void expect_rejected(const std::string& path, const std::string& message,
-                              const std::string& scenario = "scenarios/paper_landing.yaml") {
+                              const std::string& scenario = "scenarios/paper_landing_min_time.yaml") {
     const std::string out = (dir() / "bad_out").string();
     const auto r = run_unthrottled("track " + scenario + " --reference '" + path + "' --out '" + out + "'");
     EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -188,7 +188,7 @@ TEST_F(BadReference, NotANumber) {
 
 TEST_F(BadReference, PlannedForAnotherVehicle) {
   // Plan with T/W = 1.06 instead of 1.03, then track it with the paper vehicle.
-  std::string text = testing::read_file(fs::path(UNTHROTTLED_SOURCE_DIR) / "scenarios/paper_landing.yaml");
+  std::string text = testing::read_file(fs::path(UNTHROTTLED_SOURCE_DIR) / "scenarios/paper_landing_min_time.yaml");
   text.replace(text.find("thrust_to_weight: 1.03"), 22, "thrust_to_weight: 1.06");
   const std::string scenario = (dir() / "heavier_thrust.yaml").string();
   std::ofstream(scenario) << text;

@@ -23,7 +23,7 @@ const std::string kSource = UNTHROTTLED_SOURCE_DIR;
 TEST(PlannerCli, PlanWritesReferenceAndSummary) {
   const testing::TempDir temp;
   const fs::path dir = temp / "paper";
-  const auto r = run_unthrottled("plan scenarios/paper_landing.yaml --json --out " + dir.string());
+  const auto r = run_unthrottled("plan scenarios/paper_landing_min_time.yaml --json --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string csv = testing::read_file(dir / "reference.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,px,pz,vx,vz,theta,q,delta_bar,dT,A");
@@ -41,7 +41,7 @@ TEST(PlannerCli, PlanWritesReferenceAndSummary) {
 
   // Warm start from the file just written lands on the same optimum.
   const fs::path warm = temp / "paper_warm";
-  const auto w = run_unthrottled("plan scenarios/paper_landing.yaml --json --out " +
+  const auto w = run_unthrottled("plan scenarios/paper_landing_min_time.yaml --json --out " +
                                  warm.string() + " --warm-start " + (dir / "reference.csv").string());
   ASSERT_EQ(w.exit_code, 0) << w.output;
   const auto jw = nlohmann::json::parse(testing::read_file(warm / "plan.json"));
@@ -78,7 +78,7 @@ TEST(PlannerCli, InfeasibleExitsThreeAndLeavesNoFile) {
 // The paper scenario with its planner section replaced by `planner` (one key per line,
 // starting on the line after "planner:"); returns the file path.
 fs::path scenario_with_planner(const fs::path& dir, const std::string& name, const std::string& planner, int* first_line) {
-  std::string text = testing::read_file(kSource + "/scenarios/paper_landing.yaml");
+  std::string text = testing::read_file(kSource + "/scenarios/paper_landing_min_time.yaml");
   text = text.substr(0, text.find("\nplanner:") + 1);
   *first_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
   const fs::path path = dir / (name + ".yaml");

@@ -36,7 +36,7 @@ std::string ipopt_derivative_check(const PlanProblem& problem, const GuessTrajec
 }
 
 TEST(PlannerDerivatives, IpoptCheckerFindsNoErrorsOnPaperScenario) {
-  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   // N = 10 rather than the scenario's 60: Ipopt 3.11's checker searches the sparse
   // pattern for every entry (quadratic in n) and takes minutes at N = 60. The pattern is
   // the same per segment for any N, and the central-difference test below covers it too.
@@ -49,7 +49,7 @@ TEST(PlannerDerivatives, IpoptCheckerFindsNoErrorsOnPaperScenario) {
 }
 
 TEST(PlannerDerivatives, IpoptCheckerFindsNoErrorsOnOtherVariants) {
-  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   PlanProblem problem = scenario_plan_problem(s);
   // Every objective term, the glide slope and the bessel coupling.
   problem.settings.objective = PlanObjective::kWeightedSum;
@@ -72,7 +72,7 @@ TEST(PlannerDerivatives, IpoptCheckerFindsNoErrorsOnOtherVariants) {
 }
 
 TEST(PlannerDerivatives, SparseJacobianAndHessianMatchCentralDifferences) {
-  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   for (TranscriptionMethod method :
        {TranscriptionMethod::kHermiteSimpson, TranscriptionMethod::kTrapezoidal}) {
     for (ThrustFactorModel model : {ThrustFactorModel::kPaper, ThrustFactorModel::kBessel}) {

@@ -14,7 +14,7 @@ namespace {
 
 PlanProblem paper_problem() {
   PlanProblem p = scenario_plan_problem(
-      load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml"));
+      load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml"));
   p.settings.max_iterations = 200;  // bounded work for a hopeless start
   return p;
 }

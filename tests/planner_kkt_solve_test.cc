@@ -78,9 +78,9 @@ TEST_P(KktAgainstMumps, SamePlan) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenarios, KktAgainstMumps,
-    ::testing::Values(Case{"PaperHS60", "paper_landing.yaml", TranscriptionMethod::kHermiteSimpson, 60},
-                      Case{"PaperTrapezoidal60", "paper_landing.yaml", TranscriptionMethod::kTrapezoidal, 60},
-                      Case{"PaperHS200", "paper_landing.yaml", TranscriptionMethod::kHermiteSimpson, 200}),
+    ::testing::Values(Case{"PaperHS60", "paper_landing_min_time.yaml", TranscriptionMethod::kHermiteSimpson, 60},
+                      Case{"PaperTrapezoidal60", "paper_landing_min_time.yaml", TranscriptionMethod::kTrapezoidal, 60},
+                      Case{"PaperHS200", "paper_landing_min_time.yaml", TranscriptionMethod::kHermiteSimpson, 200}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 // The vertical minimum-time descent has a flat attitude (theta, q free while delta_bar = 0),
@@ -121,7 +121,7 @@ TEST(KktSolve, DivertIsALocalMinimumNearMumps) {
 // meets, so Ipopt stops at an acceptable point; an iteration limit is the caller's, no
 // reason to solve again.
 TEST(KktSolve, FailedLdlSolveFallsBackToMumps) {
-  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   PlanProblem problem = scenario_plan_problem(s);
   SolverOptions unreachable;
   unreachable.numeric_options = {{"tol", 1e-30}};
@@ -141,7 +141,7 @@ TEST(KktSolve, FailedLdlSolveFallsBackToMumps) {
 
 // The scenario's planner section picks the solver; another value is a FILE:LINE error.
 TEST(KktSolve, ScenarioKeySelectsTheLinearSolver) {
-  std::ifstream in(kSource + "/scenarios/paper_landing.yaml");
+  std::ifstream in(kSource + "/scenarios/paper_landing_min_time.yaml");
   std::stringstream text;
   text << in.rdbuf();
   const std::string base = text.str(), anchor = "  initial_guess: lqr";
@@ -166,7 +166,7 @@ TEST(KktSolve, ScenarioKeySelectsTheLinearSolver) {
 }
 
 TEST(KktSolve, UnknownLinearSolverIsRejected) {
-  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   PlanProblem problem = scenario_plan_problem(s);
   problem.settings.linear_solver = "ma57";
   const PlanResult r = solve_plan(problem, scenario_lqr_guess(s));

@@ -19,7 +19,7 @@ namespace {
 const std::string kSource = UNTHROTTLED_SOURCE_DIR;
 
 PlanProblem paper_problem() {
-  return scenario_plan_problem(load_scenario(kSource + "/scenarios/paper_landing.yaml"));
+  return scenario_plan_problem(load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml"));
 }
 
 // The averaged dynamics driven by the plan's interpolated inputs.
@@ -54,7 +54,7 @@ double final_error(const PlanResult& r, const Vehicle& vehicle) {
 }
 
 TEST(PlannerSolve, PaperLandingMeetsDefectsAndBounds) {
-  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing.yaml");
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   const PlanProblem problem = scenario_plan_problem(s);
   const PlanResult r = solve_plan(problem, scenario_lqr_guess(s));
   ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status;

@@ -107,7 +107,7 @@ TEST(Dynamics, ClosedLoopJacobiansMatchFiniteDifferences) {
     expect_closed_loop_jacobian(AveragedClosedLoop{v, law, ref}, x, t);
     ActuatorClosedLoop::Vector xa;
     xa << x, 0.1, 1.5;
-    expect_closed_loop_jacobian(ActuatorClosedLoop{v, law, ref, Actuator{}}, xa, t);
+    expect_closed_loop_jacobian(ActuatorClosedLoop{{v, law, ref}, {}, Actuator{}}, xa, t);
   }
 }
 

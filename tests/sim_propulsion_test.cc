@@ -1,7 +1,6 @@
-// The installed motor (sim/propulsion.h) against the curve functions of sim/motor.h (an
-// independent, linear-scan implementation), finite differences for the rates, and the
-// closed form of the mass at burnout. Tolerances: the two implementations evaluate the same
-// piecewise-linear/quadratic formulas in a different order, so 1e-12 relative; the rates are
+// The installed motor (sim/propulsion.h) against the thrust curve written out by hand (its
+// knots, midpoints and trapezoid impulse), a midpoint-rule quadrature of its own thrust for
+// I(t), finite differences for the rates, and the closed form of the mass at burnout. The rates are
 // exact slopes, checked by central differences with h = 1e-6 s inside a piece (truncation
 // zero for linear thrust and for the quadratic mass); what is left is rounding, eps |f| / h:
 // ~4e-9 N/s for T ~ 40 N (measured 3.9e-9), ~3e-10 kg/s for m ~ 3 kg (1.9e-10), ~1e-11
@@ -32,18 +31,42 @@ Vehicle loaded_vehicle() {
   return v;
 }
 
-TEST(Motor, ThrustAndImpulseMatchTheCurveFunctions) {
-  const ThrustCurve c = g_like();
+TEST(Motor, ThrustInterpolatesTheFilePointsFromZeroAtIgnition) {
   const double t_ign = 1.7;
-  const Motor motor(c, t_ign);
-  EXPECT_NEAR(motor.total_impulse(), total_impulse(c), 1e-12 * total_impulse(c));
-  EXPECT_DOUBLE_EQ(motor.burnout_time(), t_ign + burn_time(c));
-  for (double t = 0.0; t < 8.0; t += 0.0137) {
-    EXPECT_NEAR(motor.thrust(t), thrust_at(c, t - t_ign), 1e-12 * 41.0) << t;
-    EXPECT_NEAR(motor.impulse(t), impulse_at(c, t - t_ign), 1e-12 * total_impulse(c)) << t;
+  const Motor motor(g_like(), t_ign);
+  // The RASP curve by hand: linear from (0, 0) through the file's points, 0 from the last on.
+  const double knot_t[] = {0.0, 0.035, 0.13, 1.8, 2.6, 3.8, 4.8};
+  const double knot_T[] = {0.0, 30.5, 40.7, 35.3, 24.3, 7.6, 0.0};
+  for (int k = 0; k + 1 < 7; ++k) {
+    // Knots and midpoints: exact by construction up to rounding of the slope (measured 7.5e-14 N).
+    EXPECT_NEAR(motor.thrust(t_ign + knot_t[k]), knot_T[k], 5e-13) << k;
+    EXPECT_NEAR(motor.thrust(t_ign + 0.5 * (knot_t[k] + knot_t[k + 1])),
+                0.5 * (knot_T[k] + knot_T[k + 1]), 5e-13) << k;
   }
   EXPECT_EQ(motor.thrust(t_ign - 1e-9), 0.0);
   EXPECT_EQ(motor.thrust(motor.burnout_time()), 0.0);
+  EXPECT_DOUBLE_EQ(motor.burnout_time(), t_ign + 4.8);
+}
+
+TEST(Motor, ImpulseIsTheTrapezoidSumAndTheQuadratureOfTheThrust) {
+  const double t_ign = 1.7;
+  const Motor motor(g_like(), t_ign);
+  // Trapezoids of the hand curve above, written out: 114.15575 N s.
+  const double by_hand = 0.5 * 0.035 * 30.5 + 0.5 * 0.095 * (30.5 + 40.7) +
+                         0.5 * 1.67 * (40.7 + 35.3) + 0.5 * 0.8 * (35.3 + 24.3) +
+                         0.5 * 1.2 * (24.3 + 7.6) + 0.5 * 1.0 * 7.6;
+  EXPECT_NEAR(motor.total_impulse(), by_hand, 1e-12 * by_hand);
+  EXPECT_NEAR(total_impulse(g_like()), by_hand, 1e-12 * by_hand);
+  // I(t) against the midpoint rule on motor.thrust with h = 1e-5 s: exact on each linear
+  // piece; a cell holding a knot errs by at most |slope jump| h^2 / 8 (1.1e-8 N s for the
+  // 871 N/s jump at ignition, six knots: <= 7e-8 N s; measured 6.2e-10 N s); bound 5e-9.
+  const double h = 1e-5;
+  double quadrature = 0.0, t = t_ign - 0.1;
+  for (double checkpoint = t_ign; checkpoint < t_ign + 5.5; checkpoint += 0.37) {
+    for (; t + 0.5 * h < checkpoint; t += h) quadrature += h * motor.thrust(t + 0.5 * h);
+    EXPECT_NEAR(motor.impulse(t), quadrature, 5e-9) << t;
+    EXPECT_NEAR(impulse_at(g_like(), t - t_ign), quadrature, 5e-9) << t;
+  }
 }
 
 TEST(Motor, MassAtBurnoutIsLoadedMinusPropellant) {

@@ -154,6 +154,15 @@ FloquetResult floquet_analysis(const FlightSetup& setup, const FloquetOptions& o
   throw std::invalid_argument("floquet_analysis: unknown plant model");
 }
 
+FloquetResult floquet_at_frequency(const FlightSetup& setup, double nu_hz,
+                                   const FloquetOptions& options) {
+  FlightSetup at = setup;
+  at.law.omega = 2.0 * std::numbers::pi * nu_hz;
+  FloquetResult r = floquet_analysis(at, options);
+  r.nu_hz = nu_hz;
+  return r;
+}
+
 std::vector<FloquetResult> floquet_sweep(const FlightSetup& setup,
                                          const std::vector<double>& frequencies_hz,
                                          const FloquetOptions& options, int threads) {
@@ -166,10 +175,7 @@ std::vector<FloquetResult> floquet_sweep(const FlightSetup& setup,
   std::vector<FloquetResult> results(frequencies_hz.size());
   parallel::for_each_item(static_cast<std::int64_t>(frequencies_hz.size()), threads,
                           [&](std::int64_t i) {
-                            FlightSetup s = setup;
-                            s.law.omega = 2.0 * std::numbers::pi * frequencies_hz[i];
-                            results[i] = floquet_analysis(s, options);
-                            results[i].nu_hz = frequencies_hz[i];
+                            results[i] = floquet_at_frequency(setup, frequencies_hz[i], options);
                           });
   return results;
 }

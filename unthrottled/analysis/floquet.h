@@ -67,8 +67,13 @@ struct FloquetResult {
 /// or a non-positive omega.
 FloquetResult floquet_analysis(const FlightSetup& setup, const FloquetOptions& options);
 
-/// floquet_analysis at each nu of `frequencies_hz` (setup.law.omega replaced by 2 pi nu),
-/// on `threads` threads (0: std::thread::hardware_concurrency()). Results in input order.
+/// floquet_analysis at the oscillation frequency `nu_hz` (setup.law.omega replaced by
+/// 2 pi nu), with the result's nu_hz set: one item of a sweep.
+FloquetResult floquet_at_frequency(const FlightSetup& setup, double nu_hz,
+                                   const FloquetOptions& options);
+
+/// floquet_at_frequency at each nu of `frequencies_hz`, on `threads` threads (<= 0: the
+/// cores this process may use). Results in input order.
 std::vector<FloquetResult> floquet_sweep(const FlightSetup& setup,
                                          const std::vector<double>& frequencies_hz,
                                          const FloquetOptions& options, int threads = 0);

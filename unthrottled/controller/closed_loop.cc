@@ -42,24 +42,6 @@ GimbalCommand command(const Loop& loop, double t, double sin_phase, const State&
                                   law_thrust_at(loop.law, t));
 }
 
-// An RK4 step that evaluates sin(w t) once per distinct stage time.
-// With `f_end`, also f(t + h, x_next) at the same phase as the last stage.
-template <class Loop>
-typename Loop::Vector shared_phase_rk4_step(const Loop& loop, double t,
-                                            const typename Loop::Vector& x, double h,
-                                            const typename Loop::Vector& k1,
-                                            typename Loop::Vector* f_end = nullptr) {
-  using Vector = typename Loop::Vector;
-  const double t_mid = t + 0.5 * h, t_end = t + h;
-  const double s_mid = oscillation_phase_sin(loop.law, t_mid);
-  const double s_end = oscillation_phase_sin(loop.law, t_end);
-  const Vector x_next = rk4_combine(
-      x, h, k1, [&](const Vector& y) { return loop.derivative_at_phase(t_mid, s_mid, y); },
-      [&](const Vector& y) { return loop.derivative_at_phase(t_end, s_end, y); });
-  if (f_end) *f_end = loop.derivative_at_phase(t_end, s_end, x_next);
-  return x_next;
-}
-
 }  // namespace
 
 // --- full ---------------------------------------------------------------------------------
@@ -73,16 +55,6 @@ FullClosedLoop::Vector FullClosedLoop::derivative_at_phase(double t, double sin_
 
 FullClosedLoop::Vector FullClosedLoop::derivative(double t, const Vector& x) const {
   return derivative_at_phase(t, oscillation_phase_sin(law, t), x);
-}
-
-FullClosedLoop::Vector FullClosedLoop::rk4_step(double t, const Vector& x, double h,
-                                                const Vector& k1) const {
-  return shared_phase_rk4_step(*this, t, x, h, k1);
-}
-
-FullClosedLoop::Vector FullClosedLoop::rk4_step(double t, const Vector& x, double h,
-                                                const Vector& k1, Vector* f_end) const {
-  return shared_phase_rk4_step(*this, t, x, h, k1, f_end);
 }
 
 FullClosedLoop::Matrix FullClosedLoop::jacobian(double t, const Vector& x) const {
@@ -142,16 +114,6 @@ ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double t, dou
 
 ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative(double t, const Vector& x) const {
   return derivative_at_phase(t, oscillation_phase_sin(law, t), x);
-}
-
-ActuatorClosedLoop::Vector ActuatorClosedLoop::rk4_step(double t, const Vector& x, double h,
-                                                        const Vector& k1) const {
-  return shared_phase_rk4_step(*this, t, x, h, k1);
-}
-
-ActuatorClosedLoop::Vector ActuatorClosedLoop::rk4_step(double t, const Vector& x, double h,
-                                                        const Vector& k1, Vector* f_end) const {
-  return shared_phase_rk4_step(*this, t, x, h, k1, f_end);
 }
 
 ActuatorClosedLoop::Matrix ActuatorClosedLoop::jacobian(double t, const Vector& x) const {

@@ -14,6 +14,7 @@
 #include "unthrottled/controller/reference_trajectory.h"
 #include "unthrottled/controller/tvlqr.h"
 #include "unthrottled/sim/actuator.h"
+#include "unthrottled/sim/rk4.h"
 #include "unthrottled/sim/state.h"
 #include "unthrottled/sim/vehicle.h"
 
@@ -50,12 +51,9 @@ struct Guidance {
 Guidance guidance_at(const OscillatoryLaw& law, const Reference& reference,
                      const Tracking* tracking, double t);
 
-/// Full dynamics (eq. 12) under the law (eq. 46). `plant` is the truth vehicle.
-struct FullClosedLoop {
-  static constexpr int kDim = 6;
-  using Vector = Eigen::Matrix<double, kDim, 1>;
-  using Matrix = Eigen::Matrix<double, kDim, kDim>;
-
+/// What every closed loop holds: the truth vehicle (with its motor, when it has one), the
+/// law, and what the law follows.
+struct LoopParts {
   Vehicle plant;
   OscillatoryLaw law;
   Reference reference;
@@ -64,32 +62,56 @@ struct FullClosedLoop {
 
   /// The truth vehicle at time t.
   Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
+};
+
+/// The RK4 step of a loop `Loop` whose time dependence goes through sin(w t): the two middle
+/// stages share one evaluation of the phase (see sim/rk4.h for the step's contract).
+template <class Loop>
+struct SharedPhaseSteps {
+  /// RK4 step from (t, x) with k1 = f(t, x) given.
+  template <class Vector>
+  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const {
+    return step(t, x, h, k1, static_cast<Vector*>(nullptr));
+  }
+  /// The same, also returning f(t + h, x_next) with the last stage's phase.
+  template <class Vector>
+  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1, Vector* f_end) const {
+    return step(t, x, h, k1, f_end);
+  }
+
+ private:
+  template <class Vector>
+  Vector step(double t, const Vector& x, double h, const Vector& k1, Vector* f_end) const {
+    const Loop& loop = static_cast<const Loop&>(*this);
+    const double t_mid = t + 0.5 * h, t_end = t + h;
+    const double s_mid = oscillation_phase_sin(loop.law, t_mid);
+    const double s_end = oscillation_phase_sin(loop.law, t_end);
+    const Vector x_next = rk4_combine(
+        x, h, k1, [&](const Vector& y) { return loop.derivative_at_phase(t_mid, s_mid, y); },
+        [&](const Vector& y) { return loop.derivative_at_phase(t_end, s_end, y); });
+    if (f_end) *f_end = loop.derivative_at_phase(t_end, s_end, x_next);
+    return x_next;
+  }
+};
+
+/// Full dynamics (eq. 12) under the law (eq. 46). `plant` is the truth vehicle.
+struct FullClosedLoop : LoopParts, SharedPhaseSteps<FullClosedLoop> {
+  static constexpr int kDim = 6;
+  using Vector = Eigen::Matrix<double, kDim, 1>;
+  using Matrix = Eigen::Matrix<double, kDim, kDim>;
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
   /// f at t with sin(w t) given; derivative(t, x) = derivative_at_phase(t, sin(w t), x).
   Vector derivative_at_phase(double t, double sin_phase, const Vector& x) const;
-  /// RK4 step sharing sin(w t) between the two middle stages (see sim/rk4.h).
-  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const;
-  /// The same, also returning f(t + h, x_next) with the last stage's phase.
-  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1, Vector* f_end) const;
 };
 
 /// Averaged dynamics (eq. 35) under the averaged law (eq. 47).
-struct AveragedClosedLoop {
+struct AveragedClosedLoop : LoopParts {
   static constexpr int kDim = 6;
   using Vector = Eigen::Matrix<double, kDim, 1>;
   using Matrix = Eigen::Matrix<double, kDim, kDim>;
-
-  Vehicle plant;
-  OscillatoryLaw law;
-  Reference reference;
-  std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
-  std::shared_ptr<const Motor> plant_motor = nullptr;  ///< set: truth T(t), m(t), J(t)
-
-  /// The truth vehicle at time t.
-  Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
@@ -98,27 +120,17 @@ struct AveragedClosedLoop {
 
 /// Full dynamics with the gimbal behind a second-order actuator; state
 /// [x (6), delta_act, delta_act'] (state::kDeltaAct, state::kDeltaActRate).
-struct ActuatorClosedLoop {
+struct ActuatorClosedLoop : LoopParts, SharedPhaseSteps<ActuatorClosedLoop> {
   static constexpr int kDim = 8;
   using Vector = Eigen::Matrix<double, kDim, 1>;
   using Matrix = Eigen::Matrix<double, kDim, kDim>;
 
-  Vehicle plant;
-  OscillatoryLaw law;
-  Reference reference;
   Actuator actuator;
-  std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
-  std::shared_ptr<const Motor> plant_motor = nullptr;  ///< set: truth T(t), m(t), J(t)
-
-  /// The truth vehicle at time t.
-  Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
 
   Vector derivative(double t, const Vector& x) const;
   Matrix jacobian(double t, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
   Vector derivative_at_phase(double t, double sin_phase, const Vector& x) const;
-  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1) const;
-  Vector rk4_step(double t, const Vector& x, double h, const Vector& k1, Vector* f_end) const;
 };
 
 }  // namespace unthrottled

@@ -42,8 +42,10 @@ FlightRecord fly(const FlightSetup& setup) {
                     setup.initial_state, setup);
     case PlantModel::kActuator: {
       if (!setup.actuator) throw std::invalid_argument("fly: the actuator model needs an actuator");
-      const ActuatorClosedLoop system{setup.plant, setup.law, setup.reference, *setup.actuator,
-                                      setup.tracking, setup.plant_motor};
+      const ActuatorClosedLoop system{
+          {setup.plant, setup.law, setup.reference, setup.tracking, setup.plant_motor},
+          {},
+          *setup.actuator};
       ActuatorClosedLoop::Vector x0;
       x0.head<kStateDim>() = setup.initial_state;
       const Guidance g = guidance_at(setup.law, setup.reference, setup.tracking.get(), 0.0);

@@ -81,6 +81,7 @@ Comparison compare_trajectories(const TrajectorySamples& planned, const Trajecto
   c.touchdown_time_error_s = tf.back() - tp.back();
   c.touchdown_position_error_m = std::abs(flown_end[state::kPx] - planned_end[state::kPx]);
   c.touchdown_vz_mps = flown_end[state::kVz];
+  c.touchdown_speed_mps = std::hypot(flown_end[state::kVx], flown_end[state::kVz]);
   c.planned_touchdown_vz_mps = planned_end[state::kVz];
   for (const State& x : flown.x)
     c.max_abs_theta_deg = std::max(c.max_abs_theta_deg, std::abs(x[state::kTheta]) * kToDeg);
@@ -102,6 +103,7 @@ nlohmann::ordered_json comparison_json(const Comparison& c) {
   j["touchdown_time_error_s"] = c.touchdown_time_error_s;
   j["touchdown_position_error_m"] = c.touchdown_position_error_m;
   j["touchdown_vz_mps"] = c.touchdown_vz_mps;
+  j["touchdown_speed_mps"] = c.touchdown_speed_mps;
   j["planned_touchdown_vz_mps"] = c.planned_touchdown_vz_mps;
   j["max_abs_theta_deg"] = c.max_abs_theta_deg;
   j["max_abs_delta_deg"] = c.max_abs_delta_deg;

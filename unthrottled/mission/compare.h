@@ -26,6 +26,7 @@ struct Comparison {
   double touchdown_time_error_s = 0.0;      ///< flown end - planned final time
   double touchdown_position_error_m = 0.0;  ///< |px flown at touchdown - planned final px|
   double touchdown_vz_mps = 0.0;            ///< flown vz at its end
+  double touchdown_speed_mps = 0.0;         ///< flown |(vx, vz)| at its end
   double planned_touchdown_vz_mps = 0.0;
   double max_abs_theta_deg = 0.0;           ///< flown
   double max_abs_delta_deg = 0.0;           ///< flown gimbal angle (0 if the file has none)
