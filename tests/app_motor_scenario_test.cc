@@ -115,7 +115,7 @@ TEST_F(MotorScenario, WindowSectionIsValidated) {
   expect_error(write(0, "window:\n  ignition_points: 1"),
                "s.yaml:19: window.ignition_points: = 1 must be a whole number in [2, 1000]");
   expect_error(write(0, "window:\n  touchdown: {speed_max_m_s: -1}"),
-               "window.touchdown.speed_max_m_s: = -1 must be a finite number > 0");
+               "window.touchdown.speed_max_m_s: = -1 must be greater than 0");
 }
 
 }  // namespace

@@ -4,6 +4,10 @@
 find_package(yaml-cpp REQUIRED)
 unthrottled_add_library(scenario
   yaml_reader.cc
+  scenario_keys.cc
+  scenario_key_rows.cc
+  scenario_key_rows_planner.cc
+  scenario_key_rows_campaign.cc
   motor_file.cc
   scenario.cc
   scenario_dispersions.cc

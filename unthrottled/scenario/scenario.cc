@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <stdexcept>
 
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/motor_file.h"
@@ -19,46 +20,20 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-State read_state(YamlReader reader) {
-  State x;
-  x[state::kPx] = reader.number("px");
-  x[state::kPz] = reader.number("pz");
-  x[state::kVx] = reader.number("vx");
-  x[state::kVz] = reader.number("vz");
-  x[state::kTheta] = reader.number("theta_deg") * kDeg;
-  x[state::kQ] = reader.number("q_deg_s") * kDeg;
-  reader.finish();
-  return x;
-}
-
 ControllerSettings read_controller(YamlReader reader) {
   ControllerSettings c;
   c.nu_hz = reader.number("nu_hz");
-  reader.require_above("nu_hz", c.nu_hz, 0.0);
-  const std::string factor = reader.text("thrust_factor", "paper");
+  const std::string factor = reader.text("thrust_factor");
   if (factor == "paper") c.thrust_factor_model = ThrustFactorModel::kPaper;
   else if (factor == "bessel") c.thrust_factor_model = ThrustFactorModel::kBessel;
-  else reader.fail("thrust_factor", "'" + factor + "' is not one of paper, bessel");
-  if (reader.has("Q")) {
-    const auto q = reader.numbers("Q", kStateDim);
-    for (int i = 0; i < kStateDim; ++i) {
-      if (!(q[i] >= 0.0)) reader.fail("Q", "weights must be >= 0, got " + format_number(q[i]));
-      c.q_diag[i] = q[i];
-    }
-  }
-  if (reader.has("R")) {
-    const auto r = reader.numbers("R", kInputDim);
-    for (int i = 0; i < kInputDim; ++i) {
-      if (!(r[i] > 0.0)) reader.fail("R", "weights must be > 0, got " + format_number(r[i]));
-      c.r_diag[i] = r[i];
-    }
-  }
-  if (auto integral = reader.optional_section("integral")) {  // integral action on px, pz
-    const bool enabled = integral->boolean("enabled", true);
-    const auto w = integral->numbers("weights", kIntegralDim);
-    for (double v : w)
-      if (!(v > 0.0 && std::isfinite(v)))
-        integral->fail("weights", "weights must be finite and > 0, got " + format_number(v));
+  else throw std::logic_error("controller.thrust_factor: unhandled word " + factor);
+  const auto q = reader.numbers("Q");
+  for (int i = 0; i < kStateDim; ++i) c.q_diag[i] = q[i];
+  const auto r = reader.numbers("R");
+  for (int i = 0; i < kInputDim; ++i) c.r_diag[i] = r[i];
+  if (auto integral = reader.optional_section("integral")) {
+    const bool enabled = integral->boolean("enabled");
+    const auto w = integral->numbers("weights");
     integral->finish();
     if (enabled) c.integral_weights = Eigen::Vector2d(w[0], w[1]);
   }
@@ -71,16 +46,10 @@ ControllerSettings read_controller(YamlReader reader) {
 Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor, bool has_motor) {
   Vehicle v;
   v.mass = reader.number("mass");
-  reader.require_above("mass", v.mass, 0.0);
   v.inertia = reader.number("inertia");
-  reader.require_above("inertia", v.inertia, 0.0);
   v.lever_arm = reader.number("lever_arm");
-  reader.require_above("lever_arm", v.lever_arm, 0.0);
-  v.gravity = reader.number("gravity", 9.81);
-  reader.require_above("gravity", v.gravity, 0.0);
-  const double delta_max_deg = reader.number("delta_max_deg");
-  reader.require_in_open("delta_max_deg", delta_max_deg, 0.0, 90.0);
-  v.delta_max = delta_max_deg * kDeg;
+  v.gravity = reader.number("gravity");
+  v.delta_max = reader.number("delta_max_deg") * kDeg;
   const double tw_max = max_thrust_to_weight(v.delta_max, factor);
   if (has_motor) {
     for (const char* key : {"thrust", "thrust_to_weight"})
@@ -120,7 +89,7 @@ Motor read_motor(YamlReader reader, Vehicle* v, std::string* motor_file) {
   if (path.is_relative()) path = std::filesystem::path(reader.file()).parent_path() / path;
   if (!std::ifstream(path)) reader.fail("file", "cannot open '" + path.string() + "'");
   *motor_file = path.string();
-  const std::string name = reader.text("name", "");
+  const std::string name = reader.text("name");
   // A malformed .eng is reported at its own file and line; an unknown name here.
   const std::vector<ThrustCurve> motors = read_motor_file(path.string());
   auto lower = [](std::string w) {
@@ -136,9 +105,8 @@ Motor read_motor(YamlReader reader, Vehicle* v, std::string* motor_file) {
   if (!found)
     reader.fail("name", "no motor named '" + name + "' in " + path.string() + " (it has: " + names + ")");
   const ThrustCurve curve = *found;
-  const double ignition_time = reader.number("ignition_time_s", 0.0);
-  reader.require_in_closed("ignition_time_s", ignition_time, 0.0, 1e5);
-  const bool scale_inertia = reader.boolean("scale_inertia", true);
+  const double ignition_time = reader.number("ignition_time_s");
+  const bool scale_inertia = reader.boolean("scale_inertia");
   if (!(v->mass > curve.propellant_mass))
     reader.fail("file", "motor " + curve.name + " burns " + format_number(curve.propellant_mass) +
                             " kg of propellant, more than vehicle.mass = " + format_number(v->mass) + " kg");
@@ -156,20 +124,16 @@ Motor read_motor(YamlReader reader, Vehicle* v, std::string* motor_file) {
 Actuator read_actuator(YamlReader reader) {
   Actuator a;
   a.natural_frequency = reader.number("natural_frequency_rad_s");
-  reader.require_above("natural_frequency_rad_s", a.natural_frequency, 0.0);
   a.damping = reader.number("damping");
-  reader.require_above("damping", a.damping, 0.0);
   reader.finish();
   return a;
 }
 
-std::vector<PlantModel> read_models(YamlReader& reader, const std::string& key,
-                                    const std::vector<std::string>& fallback) {
+std::vector<PlantModel> read_models(YamlReader& reader, const std::string& key) {
   std::vector<PlantModel> models;
-  for (const std::string& word : reader.words(key, fallback)) {
+  for (const std::string& word : reader.words(key)) {
     PlantModel m;
-    if (!parse_plant_model(word, &m))
-      reader.fail(key, "'" + word + "' is not one of full, averaged, actuator");
+    if (!parse_plant_model(word, &m)) throw std::logic_error(reader.path(key) + ": unhandled word " + word);
     models.push_back(m);
   }
   return models;
@@ -177,20 +141,13 @@ std::vector<PlantModel> read_models(YamlReader& reader, const std::string& key,
 
 TrackingSettings read_tracking(YamlReader reader) {
   TrackingSettings t;
-  const std::string gains = reader.text("gains", "constant");
+  const std::string gains = reader.text("gains");
   if (gains == "constant") t.gains = TrackingSettings::Gains::kConstant;
   else if (gains == "tvlqr") t.gains = TrackingSettings::Gains::kTvlqr;
-  else reader.fail("gains", "'" + gains + "' is not one of constant, tvlqr");
-  if (reader.has("terminal_weight")) {
-    t.terminal_weight = reader.numbers("terminal_weight", kStateDim);
-    for (double w : t.terminal_weight)
-      if (!(w >= 0.0)) reader.fail("terminal_weight", "weights must be >= 0, got " + format_number(w));
-  }
-  const double substeps = reader.number("riccati_substeps", 4);
-  if (!(substeps >= 1 && substeps <= 1000 && substeps == std::floor(substeps)))
-    reader.fail("riccati_substeps", "= " + format_number(substeps) + " must be a whole number in [1, 1000]");
-  t.riccati_substeps = static_cast<int>(substeps);
-  t.models = read_models(reader, "models", {"full", "averaged"});
+  else throw std::logic_error("tracking.gains: unhandled word " + gains);
+  if (reader.has("terminal_weight")) t.terminal_weight = reader.numbers("terminal_weight");
+  t.riccati_substeps = reader.integer("riccati_substeps");
+  t.models = read_models(reader, "models");
   reader.finish();
   return t;
 }
@@ -206,17 +163,29 @@ void read_simulation(YamlReader reader, Scenario* s) {
                                 format_number(period / 8.0) + "], period/8 at nu = " +
                                 format_number(s->controller.nu_hz) + " Hz");
   } else {
-    const double n = reader.number("steps_per_period", 200.0);
-    if (!(n >= 8.0 && n == std::floor(n) && n <= 1e6))
-      reader.fail("steps_per_period", "= " + format_number(n) + " must be a whole number in [8, 1e6]");
-    s->step = period / n;
+    s->step = period / reader.integer("steps_per_period");
   }
   s->t_max = reader.number("t_max_s");
-  reader.require_in_open("t_max_s", s->t_max, 0.0, 1e5);
-  s->stop_at_touchdown = reader.boolean("stop_at_touchdown", true);
-  s->models = read_models(reader, "models", {"full"});
+  s->stop_at_touchdown = reader.boolean("stop_at_touchdown");
+  s->models = read_models(reader, "models");
   reader.finish();
 }
+
+}  // namespace
+
+State read_state_keys(YamlReader reader) {
+  State x;
+  x[state::kPx] = reader.number("px");
+  x[state::kPz] = reader.number("pz");
+  x[state::kVx] = reader.number("vx");
+  x[state::kVz] = reader.number("vz");
+  x[state::kTheta] = reader.number("theta_deg") * kDeg;
+  x[state::kQ] = reader.number("q_deg_s") * kDeg;
+  reader.finish();
+  return x;
+}
+
+namespace {
 
 Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   YamlReader top(file, root, "");
@@ -225,13 +194,13 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   s.name = top.text("name");
   if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
     top.fail("name", "must be a non-empty word without '/', '\\' or spaces (it names out/ folders)");
-  s.description = top.text("description", "");
+  s.description = top.text("description");
   s.controller = read_controller(top.section("controller"));
   s.vehicle = read_vehicle(top.section("vehicle"), s.controller.thrust_factor_model,
                            top.has("motor"));
   if (auto motor = top.optional_section("motor")) s.motor = read_motor(*motor, &s.vehicle, &s.motor_file);
-  s.initial_state = read_state(top.section("initial_state"));
-  s.setpoint = read_state(top.section("setpoint"));
+  s.initial_state = read_state_keys(top.section("initial_state"));
+  s.setpoint = read_state_keys(top.section("setpoint"));
   if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
   read_simulation(top.section("simulation"), &s);
   if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);

@@ -1,6 +1,7 @@
 // A scenario: everything a user edits to describe one flight (vehicle, controller,
 // initial state, setpoint, simulation settings, optional actuator), read from YAML and
-// validated once. Angles are degrees in the file and radians here.
+// validated once against the scenario key table (scenario_keys.h). Angles are degrees in
+// the file and radians here.
 #pragma once
 
 #include <optional>
@@ -55,9 +56,9 @@ struct Scenario {
   std::vector<PlantModel> models{PlantModel::kFull};  ///< what `simulate` runs by default
   std::optional<Actuator> actuator;
   TrackingSettings tracking;
-  std::optional<PlannerSettings> planner;  ///< the `planner:` section (app/scenario_planner.h)
-  std::optional<Dispersions> dispersions;  ///< the `dispersions:` section (app/scenario_dispersions.h)
-  std::optional<WindowSettings> window;    ///< the `window:` section (app/scenario_window.h)
+  std::optional<PlannerSettings> planner;  ///< the `planner:` section (scenario_planner.h)
+  std::optional<Dispersions> dispersions;  ///< the `dispersions:` section (scenario_dispersions.h)
+  std::optional<WindowSettings> window;    ///< the `window:` section (scenario_window.h)
   std::optional<GuidanceSettings> guidance;  ///< the `guidance:` section (scenario_guidance.h)
 
   double period() const { return 1.0 / controller.nu_hz; }
@@ -69,5 +70,9 @@ Scenario load_scenario(const std::string& file);
 /// The same from YAML (or JSON) text; `source` stands for the file in errors and in
 /// Scenario::file (a motor file named relative to it is looked up in its folder).
 Scenario parse_scenario(const std::string& text, const std::string& source);
+class YamlReader;
+/// A mapping of the six state components px, pz, vx, vz, theta_deg, q_deg_s (degrees in
+/// the file, radians returned): `initial_state`, `setpoint`, or a spread of `dispersions`.
+State read_state_keys(YamlReader reader);
 
 }  // namespace unthrottled

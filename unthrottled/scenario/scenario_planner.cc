@@ -4,6 +4,7 @@
 #include <limits>
 #include <optional>
 #include <numbers>
+#include <stdexcept>
 
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/scenario.h"
@@ -15,166 +16,142 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-int read_count(YamlReader& reader, const std::string& key, int fallback, int lo, int hi) {
-  const double n = reader.number(key, fallback);
-  if (!(n == std::floor(n) && n >= lo && n <= hi))
-    reader.fail(key, "= " + format_number(n) + " must be a whole number in [" +
-                         std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return static_cast<int>(n);
-}
-
-double read_nonnegative(YamlReader& reader, const std::string& key, double fallback) {
-  const double x = reader.number(key, fallback);
-  if (!(x >= 0.0)) reader.fail(key, "= " + format_number(x) + " must be >= 0");
-  return x;
-}
-
 // An input-rate bound: a positive number (times `unit`), `none` for no bound (infinity,
 // the transcription then has no rate rows for this input), or absent (the default).
 std::optional<double> read_rate_limit(YamlReader& reader, const std::string& key, double unit) {
   if (!reader.has(key)) return std::nullopt;
-  if (reader.text(key) == "none") return std::numeric_limits<double>::infinity();
-  const double r = reader.number(key);
-  reader.require_above(key, r, 0.0);
-  return r * unit;
+  if (reader.is_none(key)) return std::numeric_limits<double>::infinity();
+  return reader.number(key) * unit;
 }
 
-}  // namespace
+void read_objective(YamlReader& reader, PlannerSettings* p) {
+  const std::string transcription = reader.text("transcription");
+  if (transcription == "hermite_simpson") p->transcription = TranscriptionMethod::kHermiteSimpson;
+  else if (transcription == "trapezoidal") p->transcription = TranscriptionMethod::kTrapezoidal;
+  else throw std::logic_error("planner.transcription: unhandled word " + transcription);
+  p->segments = reader.integer("segments");
 
-PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
-  PlannerSettings p;
-  const std::string transcription = reader.text("transcription", "hermite_simpson");
-  if (transcription == "hermite_simpson") p.transcription = TranscriptionMethod::kHermiteSimpson;
-  else if (transcription == "trapezoidal") p.transcription = TranscriptionMethod::kTrapezoidal;
-  else reader.fail("transcription", "'" + transcription + "' is not one of hermite_simpson, trapezoidal");
-  p.segments = read_count(reader, "segments", 60, 2, 2000);
-
-  const std::string objective = reader.text("objective", "min_time");
-  if (objective == "min_time") p.objective = PlanObjective::kMinTime;
-  else if (objective == "min_effort") p.objective = PlanObjective::kMinEffort;
-  else if (objective == "weighted_sum") p.objective = PlanObjective::kWeightedSum;
-  else if (objective == "centered") p.objective = PlanObjective::kCentered;
-  else reader.fail("objective", "'" + objective + "' is not one of min_time, min_effort, weighted_sum, centered");
+  const std::string objective = reader.text("objective");
+  if (objective == "min_time") p->objective = PlanObjective::kMinTime;
+  else if (objective == "min_effort") p->objective = PlanObjective::kMinEffort;
+  else if (objective == "weighted_sum") p->objective = PlanObjective::kWeightedSum;
+  else if (objective == "centered") p->objective = PlanObjective::kCentered;
+  else throw std::logic_error("planner.objective: unhandled word " + objective);
   for (const char* key : {"time_weight", "effort_weight"})
-    if (reader.has(key) && p.objective != PlanObjective::kWeightedSum)
+    if (reader.has(key) && p->objective != PlanObjective::kWeightedSum)
       reader.fail(key, "is only used with objective: weighted_sum");
-  if (reader.has("regularization") && p.objective != PlanObjective::kMinTime)
+  if (reader.has("regularization") && p->objective != PlanObjective::kMinTime)
     reader.fail("regularization", "is only used with objective: min_time");
-  p.time_weight = read_nonnegative(reader, "time_weight", p.time_weight);
-  p.effort_weight = read_nonnegative(reader, "effort_weight", p.effort_weight);
-  if (p.objective == PlanObjective::kWeightedSum && p.time_weight == 0.0 && p.effort_weight == 0.0)
+  if (reader.has("centering_weight") && p->objective != PlanObjective::kCentered)
+    reader.fail("centering_weight", "is only used with objective: centered");
+  p->time_weight = reader.number("time_weight");
+  p->effort_weight = reader.number("effort_weight");
+  if (p->objective == PlanObjective::kWeightedSum && p->time_weight == 0.0 && p->effort_weight == 0.0)
     reader.fail("time_weight", "time_weight and effort_weight cannot both be 0");
-  p.regularization = read_nonnegative(reader, "regularization", p.regularization);
-  if (reader.has("centering_weight")) {
-    if (p.objective != PlanObjective::kCentered)
-      reader.fail("centering_weight", "is only used with objective: centered");
-    p.centering_weight = reader.number("centering_weight");
-    reader.require_above("centering_weight", p.centering_weight, 0.0);
-  }
-  if (reader.has("effort_weights")) {
-    const auto w = reader.numbers("effort_weights", kInputDim);
-    if (!(w[0] >= 0.0 && w[1] >= 0.0 && w[0] + w[1] > 0.0))
-      reader.fail("effort_weights", "weights must be >= 0 and not both 0");
-    p.effort_weights = Input(w[0], w[1]);
-  }
-  p.attitude_weight = read_nonnegative(reader, "attitude_weight", p.attitude_weight);
+  p->regularization = reader.number("regularization");
+  p->centering_weight = reader.number("centering_weight");
+  const auto w = reader.numbers("effort_weights");
+  if (!(w[0] + w[1] > 0.0)) reader.fail("effort_weights", "weights must be >= 0 and not both 0");
+  p->effort_weights = Input(w[0], w[1]);
+  p->attitude_weight = reader.number("attitude_weight");
+}
 
+void read_times(YamlReader& reader, const Scenario& s, PlannerSettings* p) {
   if (reader.has("final_time_s") && (reader.has("tf_min_s") || reader.has("tf_max_s")))
     reader.fail("final_time_s", "give either final_time_s (fixed) or tf_min_s/tf_max_s (free)");
   if (reader.has("final_time_s")) {
-    p.tf_min = p.tf_max = reader.number("final_time_s");
-    reader.require_in_open("final_time_s", p.tf_min, 0.0, 1e4);
+    p->tf_min = p->tf_max = reader.number("final_time_s");
   } else {
-    p.tf_min = reader.number("tf_min_s", p.tf_min);
-    reader.require_in_open("tf_min_s", p.tf_min, 0.0, 1e4);
-    p.tf_max = reader.number("tf_max_s", p.tf_max);
-    reader.require_in_open("tf_max_s", p.tf_max, 0.0, 1e4);
-    if (!(p.tf_min <= p.tf_max))
+    p->tf_min = reader.number("tf_min_s");
+    p->tf_max = reader.number("tf_max_s");
+    if (!(p->tf_min <= p->tf_max))
       reader.fail(reader.has("tf_max_s") ? "tf_max_s" : "tf_min_s",
-                  "tf_min_s = " + format_number(p.tf_min) + " exceeds tf_max_s = " +
-                      format_number(p.tf_max));
+                  "tf_min_s = " + format_number(p->tf_min) + " exceeds tf_max_s = " +
+                      format_number(p->tf_max));
   }
   for (const char* key :
        {"ignition_time_min_s", "ignition_time_max_s", "burnout_margin_s", "thrust_smoothing_s"})
     if (reader.has(key) && !s.motor) reader.fail(key, "is only used with a motor: section");
   if (s.motor) {
     const double burn = s.motor->burn_time();
-    p.ignition_time_min = read_nonnegative(reader, "ignition_time_min_s", p.ignition_time_min);
+    p->ignition_time_min = reader.number("ignition_time_min_s");
     if (reader.has("ignition_time_max_s")) {
-      p.ignition_time_max = reader.number("ignition_time_max_s");
-      if (!(p.ignition_time_max >= p.ignition_time_min))
-        reader.fail("ignition_time_max_s", "= " + format_number(p.ignition_time_max) +
+      p->ignition_time_max = reader.number("ignition_time_max_s");
+      if (!(p->ignition_time_max >= p->ignition_time_min))
+        reader.fail("ignition_time_max_s", "= " + format_number(p->ignition_time_max) +
                                                " is below ignition_time_min_s = " +
-                                               format_number(p.ignition_time_min));
+                                               format_number(p->ignition_time_min));
     }
-    p.burnout_margin = read_nonnegative(reader, "burnout_margin_s", p.burnout_margin);
-    if (!(p.tf_min <= burn - p.burnout_margin))
+    p->burnout_margin = reader.number("burnout_margin_s");
+    if (!(p->tf_min <= burn - p->burnout_margin))
       reader.fail(reader.has("burnout_margin_s") ? "burnout_margin_s" : "tf_min_s",
                   "the motor burns " + format_number(burn) + " s: a powered phase of at least " +
-                      format_number(p.tf_min) + " s cannot end burnout_margin_s = " +
-                      format_number(p.burnout_margin) + " s before burnout");
-    p.thrust_smoothing = reader.number("thrust_smoothing_s", p.thrust_smoothing);
-    reader.require_in_closed("thrust_smoothing_s", p.thrust_smoothing, 0.0, 0.1);
+                      format_number(p->tf_min) + " s cannot end burnout_margin_s = " +
+                      format_number(p->burnout_margin) + " s before burnout");
+    p->thrust_smoothing = reader.number("thrust_smoothing_s");
   }
-  p.tf_guess = reader.number("tf_guess_s", 0.0);
-  if (p.tf_guess != 0.0) reader.require_in_open("tf_guess_s", p.tf_guess, 0.0, 1e4);
+  p->tf_guess = reader.number("tf_guess_s");
+}
 
-  p.target_px = reader.number("target_px_m", 0.0);
-  if (reader.has("touchdown_vz_m_s")) {
-    const auto vz = reader.numbers("touchdown_vz_m_s", 2);
-    if (!(vz[0] <= vz[1] && vz[1] <= 0.0))
-      reader.fail("touchdown_vz_m_s", "needs [min, max] with min <= max <= 0 (descending), got [" +
-                                          format_number(vz[0]) + ", " + format_number(vz[1]) + "]");
-    p.touchdown_vz_min = vz[0];
-    p.touchdown_vz_max = vz[1];
-  }
-  p.px_tolerance = read_nonnegative(reader, "px_tolerance_m", p.px_tolerance);
-  p.vx_tolerance = read_nonnegative(reader, "vx_tolerance_m_s", p.vx_tolerance);
-  p.theta_tolerance = read_nonnegative(reader, "theta_tolerance_deg", p.theta_tolerance / kDeg) * kDeg;
-  p.q_tolerance = read_nonnegative(reader, "q_tolerance_deg_s", p.q_tolerance / kDeg) * kDeg;
-  const double theta_max_deg = reader.number("theta_max_deg", p.theta_max / kDeg);
-  reader.require_in_open("theta_max_deg", theta_max_deg, 0.0, 90.0);
-  p.theta_max = theta_max_deg * kDeg;
-  if (std::abs(s.initial_state[state::kTheta]) > p.theta_max)
+void read_touchdown_and_path(YamlReader& reader, const Scenario& s, PlannerSettings* p) {
+  p->target_px = reader.number("target_px_m");
+  const auto vz = reader.numbers("touchdown_vz_m_s");
+  if (!(vz[0] <= vz[1] && vz[1] <= 0.0))
+    reader.fail("touchdown_vz_m_s", "needs [min, max] with min <= max <= 0 (descending), got [" +
+                                        format_number(vz[0]) + ", " + format_number(vz[1]) + "]");
+  p->touchdown_vz_min = vz[0];
+  p->touchdown_vz_max = vz[1];
+  p->px_tolerance = reader.number("px_tolerance_m");
+  p->vx_tolerance = reader.number("vx_tolerance_m_s");
+  p->theta_tolerance = reader.number("theta_tolerance_deg") * kDeg;
+  p->q_tolerance = reader.number("q_tolerance_deg_s") * kDeg;
+  p->theta_max = reader.number("theta_max_deg") * kDeg;
+  if (std::abs(s.initial_state[state::kTheta]) > p->theta_max)
     reader.fail("theta_max_deg", "the initial pitch " +
                                      format_number(s.initial_state[state::kTheta] / kDeg) +
                                      " deg is outside +/- theta_max_deg");
   if (reader.has("glide_slope_deg")) {
-    const double gamma_deg = reader.number("glide_slope_deg");
-    reader.require_in_open("glide_slope_deg", gamma_deg, 0.0, 90.0);
-    p.glide_slope = gamma_deg * kDeg;
-    const double need = std::tan(*p.glide_slope) *
-                        std::abs(s.initial_state[state::kPx] - p.target_px);
+    p->glide_slope = reader.number("glide_slope_deg") * kDeg;
+    const double need = std::tan(*p->glide_slope) *
+                        std::abs(s.initial_state[state::kPx] - p->target_px);
     if (s.initial_state[state::kPz] < need)
       reader.fail("glide_slope_deg", "the initial state lies outside the cone (pz = " +
                                          format_number(s.initial_state[state::kPz]) + " m < " +
                                          format_number(need) + " m)");
   }
-  p.delta_bar_rate_max = read_rate_limit(reader, "delta_bar_rate_max_deg_s", kDeg);
-  p.thrust_increment_rate_max = read_rate_limit(reader, "thrust_increment_rate_max_n_s", 1.0);
+  p->delta_bar_rate_max = read_rate_limit(reader, "delta_bar_rate_max_deg_s", kDeg);
+  p->thrust_increment_rate_max = read_rate_limit(reader, "thrust_increment_rate_max_n_s", 1.0);
+}
 
-  const std::string guess = reader.text("initial_guess", "lqr");
-  if (guess == "lqr") p.initial_guess = InitialGuessKind::kLqrFlight;
-  else if (guess == "straight_line") p.initial_guess = InitialGuessKind::kStraightLine;
-  else if (guess == "file") p.initial_guess = InitialGuessKind::kFile;
-  else reader.fail("initial_guess", "'" + guess + "' is not one of lqr, straight_line, file");
-  p.initial_guess_file = reader.text("initial_guess_file", "");
-  if (p.initial_guess == InitialGuessKind::kFile && p.initial_guess_file.empty())
+void read_solver(YamlReader& reader, PlannerSettings* p) {
+  const std::string guess = reader.text("initial_guess");
+  if (guess == "lqr") p->initial_guess = InitialGuessKind::kLqrFlight;
+  else if (guess == "straight_line") p->initial_guess = InitialGuessKind::kStraightLine;
+  else if (guess == "file") p->initial_guess = InitialGuessKind::kFile;
+  else throw std::logic_error("planner.initial_guess: unhandled word " + guess);
+  p->initial_guess_file = reader.text("initial_guess_file");
+  if (p->initial_guess == InitialGuessKind::kFile && p->initial_guess_file.empty())
     reader.fail("initial_guess", "'file' needs initial_guess_file (a reference.csv of a plan)");
-  if (p.initial_guess != InitialGuessKind::kFile && !p.initial_guess_file.empty())
+  if (p->initial_guess != InitialGuessKind::kFile && !p->initial_guess_file.empty())
     reader.fail("initial_guess_file", "is only used with initial_guess: file");
+  p->max_iterations = reader.integer("max_iterations");
+  p->tolerance = reader.number("tolerance");
+  const std::string hessian = reader.text("hessian");
+  if (hessian == "exact") p->limited_memory_hessian = false;
+  else if (hessian == "limited_memory") p->limited_memory_hessian = true;
+  else throw std::logic_error("planner.hessian: unhandled word " + hessian);
+  p->samples_per_segment = reader.integer("samples_per_segment");
+  p->linear_solver = reader.text("linear_solver");
+}
 
-  p.max_iterations = read_count(reader, "max_iterations", p.max_iterations, 1, 100000);
-  p.tolerance = reader.number("tolerance", p.tolerance);
-  reader.require_in_open("tolerance", p.tolerance, 0.0, 1e-2);
-  const std::string hessian = reader.text("hessian", "exact");
-  if (hessian == "exact") p.limited_memory_hessian = false;
-  else if (hessian == "limited_memory") p.limited_memory_hessian = true;
-  else reader.fail("hessian", "'" + hessian + "' is not one of exact, limited_memory");
-  p.samples_per_segment = read_count(reader, "samples_per_segment", p.samples_per_segment, 1, 1000);
-  p.linear_solver = reader.text("linear_solver", p.linear_solver);
-  if (p.linear_solver != "ldl" && p.linear_solver != "mumps")
-    reader.fail("linear_solver", "'" + p.linear_solver + "' is not one of ldl, mumps");
+}  // namespace
+
+PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
+  PlannerSettings p;
+  read_objective(reader, &p);
+  read_times(reader, s, &p);
+  read_touchdown_and_path(reader, s, &p);
+  read_solver(reader, &p);
   reader.finish();
   return p;
 }

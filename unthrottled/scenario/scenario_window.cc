@@ -9,8 +9,7 @@ namespace unthrottled {
 namespace {
 
 void read_range(YamlReader& r, const std::string& key, double* lo, double* hi, double floor) {
-  if (!r.has(key)) return;
-  const auto v = r.numbers(key, 2);
+  const auto v = r.numbers(key);
   if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && v[0] < v[1]))
     r.fail(key, "= [" + format_number(v[0]) + ", " + format_number(v[1]) +
                     "] must be two finite numbers, the first below the second");
@@ -21,22 +20,15 @@ void read_range(YamlReader& r, const std::string& key, double* lo, double* hi, d
   *hi = v[1];
 }
 
-int read_points(YamlReader& r, const std::string& key, int fallback) {
-  const double n = r.number(key, fallback);
-  if (!(n >= 2 && n <= 1000 && n == std::floor(n)))
-    r.fail(key, "= " + format_number(n) + " must be a whole number in [2, 1000]");
-  return static_cast<int>(n);
-}
-
 }  // namespace
 
 WindowSettings read_window_settings(YamlReader reader) {
   WindowSettings w;
   WindowGrid& g = w.grid;
   read_range(reader, "ignition_error_s", &g.ignition_error_min, &g.ignition_error_max, -1e3);
-  g.ignition_points = read_points(reader, "ignition_points", g.ignition_points);
+  g.ignition_points = reader.integer("ignition_points");
   read_range(reader, "thrust_scale", &g.thrust_scale_min, &g.thrust_scale_max, 0.0);
-  g.thrust_points = read_points(reader, "thrust_points", g.thrust_points);
+  g.thrust_points = reader.integer("thrust_points");
   if (auto t = reader.optional_section("touchdown")) w.criteria = read_touchdown_criteria(*t);
   reader.finish();
   return w;

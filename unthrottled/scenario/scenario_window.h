@@ -1,11 +1,7 @@
-// The `window:` section of a scenario: the grid of ignition-time and thrust-scale
-// errors `unthrottled window` flies, and the touchdown criteria a cell is judged by.
-//   ignition_error_s: [min, max]   s, truth ignition minus planned (min < max)
-//   ignition_points: n             >= 2
-//   thrust_scale: [min, max]       truth / nominal thrust (0 < min < max)
-//   thrust_points: n               >= 2
-//   touchdown: {position_error_max_m, speed_max_m_s, tilt_max_deg}  (> 0)
-// Every key is optional (defaults in WindowGrid and TouchdownCriteria).
+// The `window:` section of a scenario: the grid of ignition-time and thrust-scale errors
+// `unthrottled window` flies, and the touchdown criteria a cell is judged by. Its keys,
+// defaults (those of WindowGrid and TouchdownCriteria) and bounds are described in the
+// scenario key table (scenario_keys.h, printed as docs/scenarios.md).
 #pragma once
 
 #include "unthrottled/scenario/yaml_reader.h"

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "unthrottled/scenario/input_error.h"
 
@@ -51,68 +52,141 @@ void YamlReader::fail(const std::string& key, const std::string& message) const 
   throw InputError(file_ + ":" + std::to_string(line_of(key)) + ": " + path(key) + ": " + message);
 }
 
-bool YamlReader::has(const std::string& key) const { return bool(node_[key]); }
+const ScenarioKey& YamlReader::spec(const std::string& key, KeyType type) const {
+  const ScenarioKey* k = find_scenario_key(prefix_, key);
+  if (!k)
+    throw std::logic_error("scenario key " + path(key) +
+                           " is read but not described in the key table (scenario_key_rows*.cc)");
+  if (k->type != type)
+    throw std::logic_error("scenario key " + path(key) + " is read as a " + to_string(type) +
+                           " but described as a " + to_string(k->type));
+  return *k;
+}
 
-YAML::Node YamlReader::get(const std::string& key, bool required) {
-  used_.insert(key);
-  const YAML::Node value = node_[key];
-  if (!value && required) {
-    throw InputError(file_ + ":" + std::to_string(node_.Mark().line + 1) + ": " + path(key) +
-                   ": missing key" + (prefix_.empty() ? "" : " in '" + prefix_ + "'"));
+bool YamlReader::has(const std::string& key) const {
+  if (!find_scenario_key(prefix_, key))
+    throw std::logic_error("scenario key " + path(key) + " is not described in the key table");
+  return bool(node_[key]);
+}
+
+YAML::Node YamlReader::get(const ScenarioKey& k) {
+  used_.insert(k.name);
+  const YAML::Node value = node_[k.name];
+  if (!value && k.required) {
+    throw InputError(file_ + ":" + std::to_string(node_.Mark().line + 1) + ": " + path(k.name) +
+                     ": missing key" + (prefix_.empty() ? "" : " in '" + prefix_ + "'"));
   }
   return value;
 }
 
-namespace {
-double to_number(const YamlReader& reader, const std::string& key, const YAML::Node& value) {
-  if (!value.IsScalar()) reader.fail(key, "expected a number");
+template <class T>
+T YamlReader::table_default(const ScenarioKey& k) const {
+  if (const T* v = std::get_if<T>(&k.value)) return *v;
+  throw std::logic_error("scenario key " + k.path() +
+                         " has no default in the key table: read it with a fallback");
+}
+
+double YamlReader::checked_number(const ScenarioKey& k, const YAML::Node& value) const {
+  const std::string expected = k.none_means.empty() ? "expected a number" : "expected a number or none";
+  if (!value.IsScalar()) fail(k.name, expected);
   double x = 0.0;
   try {
     x = value.as<double>();
   } catch (const YAML::Exception&) {
-    reader.fail(key, "expected a number, got '" + value.Scalar() + "'");
+    fail(k.name, expected + ", got '" + value.Scalar() + "'");
   }
-  if (!std::isfinite(x)) reader.fail(key, "expected a finite number, got '" + value.Scalar() + "'");
+  if (!std::isfinite(x)) fail(k.name, "expected a finite number, got '" + value.Scalar() + "'");
   return x;
 }
-}  // namespace
 
-double YamlReader::number(const std::string& key) { return to_number(*this, key, get(key, true)); }
+void YamlReader::check_word(const ScenarioKey& k, const std::string& word) const {
+  if (k.choices.empty()) return;
+  std::string list;
+  for (const std::string& c : k.choices) {
+    if (c == word) return;
+    list += (list.empty() ? "" : ", ") + c;
+  }
+  fail(k.name, "'" + word + "' is not one of " + list);
+}
+
+double YamlReader::number(const std::string& key) {
+  const ScenarioKey& k = spec(key, KeyType::kNumber);
+  const YAML::Node value = get(k);
+  if (!value) return table_default<double>(k);
+  const double x = checked_number(k, value);
+  const std::string violation = bound_violation(k.bound, x);
+  if (!violation.empty()) fail(key, violation);
+  return x;
+}
+
+bool YamlReader::is_none(const std::string& key) {
+  const ScenarioKey& k = spec(key, KeyType::kNumber);
+  if (k.none_means.empty())
+    throw std::logic_error("scenario key " + k.path() + " is not described as accepting none");
+  used_.insert(key);
+  const YAML::Node value = node_[key];
+  return value && value.IsScalar() && value.Scalar() == "none";
+}
+
+bool YamlReader::take_fallback(const std::string& key, KeyType type) {
+  const ScenarioKey& k = spec(key, type);
+  if (!std::holds_alternative<std::monostate>(k.value))
+    throw std::logic_error("scenario key " + k.path() + " has a default in the key table: read it without a fallback");
+  used_.insert(key);
+  return !node_[key];
+}
 
 double YamlReader::number(const std::string& key, double fallback) {
-  const YAML::Node value = get(key, false);
-  return value ? to_number(*this, key, value) : fallback;
+  return take_fallback(key, KeyType::kNumber) ? fallback : number(key);
+}
+
+int YamlReader::integer(const std::string& key) {
+  const ScenarioKey& k = spec(key, KeyType::kInteger);
+  const YAML::Node value = get(k);
+  if (!value) return static_cast<int>(table_default<double>(k));
+  const double n = checked_number(k, value);
+  if (!(n == std::floor(n) && n >= k.bound.lo && n <= k.bound.hi))
+    fail(key, "= " + format_number(n) + " must be a whole number in [" +
+                  std::to_string(std::llround(k.bound.lo)) + ", " +
+                  std::to_string(std::llround(k.bound.hi)) + "]");
+  return static_cast<int>(n);
 }
 
 std::string YamlReader::text(const std::string& key) {
-  const YAML::Node value = get(key, true);
+  const ScenarioKey& k = spec(key, KeyType::kWord);
+  const YAML::Node value = get(k);
+  if (!value) return table_default<std::string>(k);
   if (!value.IsScalar()) fail(key, "expected a word");
+  check_word(k, value.Scalar());
   return value.Scalar();
 }
 
 std::string YamlReader::text(const std::string& key, const std::string& fallback) {
-  if (has(key)) return text(key);
-  used_.insert(key);
-  return fallback;
+  return take_fallback(key, KeyType::kWord) ? fallback : text(key);
 }
 
-std::vector<std::string> YamlReader::words(const std::string& key,
-                                           const std::vector<std::string>& fallback) {
-  const YAML::Node value = get(key, false);
-  if (!value) return fallback;
-  if (value.IsScalar()) return {value.Scalar()};
-  if (!value.IsSequence() || value.size() == 0) fail(key, "expected a non-empty list of words");
+std::vector<std::string> YamlReader::words(const std::string& key) {
+  const ScenarioKey& k = spec(key, KeyType::kWords);
+  const YAML::Node value = get(k);
+  if (!value) return table_default<std::vector<std::string>>(k);
   std::vector<std::string> out;
-  for (const auto& item : value) {
-    if (!item.IsScalar()) fail(key, "expected a non-empty list of words");
-    out.push_back(item.Scalar());
+  if (value.IsScalar()) {
+    out.push_back(value.Scalar());
+  } else {
+    if (!value.IsSequence() || value.size() == 0) fail(key, "expected a non-empty list of words");
+    for (const auto& item : value) {
+      if (!item.IsScalar()) fail(key, "expected a non-empty list of words");
+      out.push_back(item.Scalar());
+    }
   }
+  for (const std::string& w : out) check_word(k, w);
   return out;
 }
 
-bool YamlReader::boolean(const std::string& key, bool fallback) {
-  const YAML::Node value = get(key, false);
-  if (!value) return fallback;
+bool YamlReader::boolean(const std::string& key) {
+  const ScenarioKey& k = spec(key, KeyType::kBoolean);
+  const YAML::Node value = get(k);
+  if (!value) return table_default<bool>(k);
   bool b = false;
   try {
     b = value.as<bool>();
@@ -122,22 +196,33 @@ bool YamlReader::boolean(const std::string& key, bool fallback) {
   return b;
 }
 
-std::vector<double> YamlReader::numbers(const std::string& key, std::size_t count) {
-  const YAML::Node value = get(key, true);
+std::vector<double> YamlReader::numbers(const std::string& key) {
+  const ScenarioKey& k = spec(key, KeyType::kNumbers);
+  const YAML::Node value = get(k);
+  if (!value) return table_default<std::vector<double>>(k);
+  const std::size_t count = static_cast<std::size_t>(k.count);
   if (!value.IsSequence() || value.size() != count)
     fail(key, "expected a list of " + std::to_string(count) + " numbers");
   std::vector<double> out;
-  for (const auto& item : value) out.push_back(to_number(*this, key, item));
+  for (const auto& item : value) {
+    out.push_back(checked_number(k, item));
+    const std::string violation = bound_violation(k.bound, out.back());
+    if (!violation.empty()) fail(key, "entry " + std::to_string(out.size()) + " " + violation);
+  }
   return out;
 }
 
 YamlReader YamlReader::section(const std::string& key) {
-  const YAML::Node value = get(key, true);
+  const ScenarioKey& k = spec(key, KeyType::kSection);
+  const YAML::Node value = get(k);
+  if (!value) throw std::logic_error("scenario section " + k.path() + " is optional: use optional_section");
   if (!value.IsMap()) fail(key, "expected a mapping of keys");
   return YamlReader(file_, value, path(key));
 }
 
 std::optional<YamlReader> YamlReader::optional_section(const std::string& key) {
+  const ScenarioKey& k = spec(key, KeyType::kSection);
+  if (k.required) throw std::logic_error("scenario section " + k.path() + " is required: use section");
   if (!has(key)) {
     used_.insert(key);
     return std::nullopt;
@@ -152,25 +237,6 @@ void YamlReader::finish() const {
       throw InputError(file_ + ":" + std::to_string(it->first.Mark().line + 1) + ": " + path(key) +
                      ": unknown key");
   }
-}
-
-void YamlReader::require_above(const std::string& key, double value, double bound) const {
-  if (!(value > bound))
-    fail(key, "= " + format_number(value) + " must be greater than " + format_number(bound));
-}
-
-void YamlReader::require_in_open(const std::string& key, double value, double lo,
-                                 double hi) const {
-  if (!(value > lo && value < hi))
-    fail(key, "= " + format_number(value) + " is outside (" + format_number(lo) + ", " +
-                  format_number(hi) + ")");
-}
-
-void YamlReader::require_in_closed(const std::string& key, double value, double lo,
-                                   double hi) const {
-  if (!(value >= lo && value <= hi))
-    fail(key, "= " + format_number(value) + " is outside [" + format_number(lo) + ", " +
-                  format_number(hi) + "]");
 }
 
 }  // namespace unthrottled

@@ -1,6 +1,9 @@
-// Validated reading of one YAML mapping of a scenario file: every key is looked up by its
-// dotted path, typed, range-checked, and unknown keys are rejected, each failure as
-// `FILE:LINE: key: what is wrong` (a InputError with exit code 2).
+// Validated reading of one YAML mapping of a scenario file. Every key is looked up in the
+// scenario key table (scenario_keys.h) by its section and name before it is read: a key the
+// table does not describe, or read as another type, is a programming error
+// (std::logic_error). From the table the reader takes the defaults of absent keys and
+// checks the simple bounds and allowed words; unknown keys in the file are rejected. Each
+// failure of the file is `FILE:LINE: key: what is wrong` (an InputError, exit code 2).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -10,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "unthrottled/scenario/scenario_keys.h"
+
 namespace unthrottled {
 
 class YamlReader {
@@ -18,14 +23,20 @@ class YamlReader {
   YamlReader(std::string file, YAML::Node node, std::string prefix);
 
   bool has(const std::string& key) const;
+  /// Typed getters: the value in the file (bound or allowed words checked), else the
+  /// table's default; a required key that is absent fails with "missing key".
   double number(const std::string& key);
-  double number(const std::string& key, double fallback);
+  int integer(const std::string& key);
   std::string text(const std::string& key);
+  bool boolean(const std::string& key);
+  std::vector<double> numbers(const std::string& key);
+  std::vector<std::string> words(const std::string& key);
+  /// True when `key` holds the word `none`, which the table must allow for it
+  /// (ScenarioKey::none_means; logic_error otherwise). Read the number only when false.
+  bool is_none(const std::string& key);
+  /// For keys whose default depends on the rest of the scenario (the table has none).
+  double number(const std::string& key, double fallback);
   std::string text(const std::string& key, const std::string& fallback);
-  bool boolean(const std::string& key, bool fallback);
-  std::vector<double> numbers(const std::string& key, std::size_t count);
-  /// A non-empty list of words (a single word is a list of one).
-  std::vector<std::string> words(const std::string& key, const std::vector<std::string>& fallback);
   /// A nested mapping; `finish()` it when done.
   YamlReader section(const std::string& key);
   std::optional<YamlReader> optional_section(const std::string& key);
@@ -35,17 +46,23 @@ class YamlReader {
 
   /// Fails with `FILE:LINE: key: message` at the line of `key` (or of this mapping).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
-  /// Range checks on a value already read from `key`.
-  void require_above(const std::string& key, double value, double bound) const;
-  void require_in_open(const std::string& key, double value, double lo, double hi) const;
-  void require_in_closed(const std::string& key, double value, double lo, double hi) const;
 
   const std::string& file() const { return file_; }
   std::string path(const std::string& key) const;
   int line_of(const std::string& key) const;
 
  private:
-  YAML::Node get(const std::string& key, bool required);
+  /// The table's description of `key`, which must have `type` (logic_error otherwise).
+  const ScenarioKey& spec(const std::string& key, KeyType type) const;
+  /// The node of `key` (marked as read); fails when a required key is absent.
+  YAML::Node get(const ScenarioKey& spec);
+  /// The table's default of an absent key (logic_error when it has none of type T).
+  template <class T>
+  T table_default(const ScenarioKey& spec) const;
+  double checked_number(const ScenarioKey& spec, const YAML::Node& value) const;
+  /// For the fallback getters: true when `key` is absent (the key must have no default).
+  bool take_fallback(const std::string& key, KeyType type);
+  void check_word(const ScenarioKey& spec, const std::string& word) const;
 
   std::string file_;
   YAML::Node node_;

@@ -1,0 +1,158 @@
+#include "unthrottled/scenario/scenario_key_rows_detail.h"
+
+#include "unthrottled/controller/integral_action.h"
+#include "unthrottled/scenario/scenario.h"
+
+// Each row names only the fields it sets (designated initializers); the others keep the
+// defaults of ScenarioKey, which is what -Wmissing-field-initializers would flag.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
+namespace unthrottled::key_rows {
+namespace {
+
+using K = KeyType;
+
+std::vector<std::string> model_words(const std::vector<PlantModel>& models) {
+  std::vector<std::string> words;
+  for (PlantModel m : models) words.push_back(to_string(m));
+  return words;
+}
+
+const std::vector<std::string> kModels = {"full", "averaged", "actuator"};
+
+// px .. q_deg_s of a state (`initial_state`, `setpoint`): all required.
+void add_state(std::vector<ScenarioKey>& t, const std::string& section, const std::string& what) {
+  const char* meanings[] = {"horizontal position", "altitude", "horizontal velocity",
+                            "vertical velocity (up is positive)", "pitch angle", "pitch rate"};
+  for (int i = 0; i < kStateDim; ++i)
+    t.push_back({.section = section, .name = kStateKeys[i], .type = K::kNumber, .unit = kStateUnits[i],
+                 .required = true, .meaning = what + ": " + meanings[i]});
+}
+
+void add_top_and_vehicle(std::vector<ScenarioKey>& t) {
+  const Vehicle v;
+  t.push_back({.name = "name", .type = K::kWord, .required = true,
+               .constraint = "a non-empty word without slashes, backslashes or spaces",
+               .meaning = "the scenario's name; output goes to out/NAME/"});
+  t.push_back({.name = "description", .type = K::kWord, .value = std::string(),
+               .meaning = "one line for people; not used"});
+  t.push_back({.name = "vehicle", .type = K::kSection, .required = true,
+               .meaning = "the rigid body and its thrust (paper Table 1)"});
+  t.push_back({.section = "vehicle", .name = "mass", .type = K::kNumber, .unit = "kg",
+               .required = true, .bound = above(0.0),
+               .meaning = "m; with a motor the loaded mass at ignition, motor included"});
+  t.push_back({.section = "vehicle", .name = "inertia", .type = K::kNumber, .unit = "kg m^2",
+               .required = true, .bound = above(0.0),
+               .meaning = "J, pitch inertia about the CG (loaded, with a motor)"});
+  t.push_back({.section = "vehicle", .name = "lever_arm", .type = K::kNumber, .unit = "m",
+               .required = true, .bound = above(0.0), .meaning = "l, gimbal to CG"});
+  t.push_back({.section = "vehicle", .name = "thrust_to_weight", .type = K::kNumber,
+               .default_note = "give exactly one of thrust, thrust_to_weight (neither with a motor)",
+               .constraint = "in (1, 1/a(delta_max)) where oscillation can hold hover (eq. 29)",
+               .meaning = "T / (m g)"});
+  t.push_back({.section = "vehicle", .name = "thrust", .type = K::kNumber, .unit = "N",
+               .default_note = "give exactly one of thrust, thrust_to_weight (neither with a motor)",
+               .constraint = "T/W in (1, 1/a(delta_max)) (eq. 29)",
+               .meaning = "T, the constant thrust"});
+  t.push_back({.section = "vehicle", .name = "gravity", .type = K::kNumber, .unit = "m/s^2",
+               .value = v.gravity, .bound = above(0.0), .meaning = "g (the paper's gamma)"});
+  t.push_back({.section = "vehicle", .name = "delta_max_deg", .type = K::kNumber, .unit = "deg",
+               .required = true, .bound = open(0.0, 90.0),
+               .meaning = "gimbal limit: A + |delta_bar| <= delta_max"});
+}
+
+void add_motor_and_controller(std::vector<ScenarioKey>& t) {
+  t.push_back({.name = "motor", .type = K::kSection,
+               .meaning = "a solid motor: its thrust curve sets T(t), m(t), J(t)"});
+  t.push_back({.section = "motor", .name = "file", .type = K::kWord, .required = true,
+               .constraint = "a readable RASP .eng file whose motor gives T/W > 1 and burns less than vehicle.mass",
+               .meaning = "the .eng file, relative to the scenario's folder"});
+  t.push_back({.section = "motor", .name = "name", .type = K::kWord, .value = std::string(),
+               .meaning = "the motor's name in the file (empty: the first; any case)"});
+  t.push_back({.section = "motor", .name = "ignition_time_s", .type = K::kNumber, .unit = "s",
+               .value = 0.0, .bound = closed(0.0, 1e5),
+               .meaning = "ignition time of flights without a plan (a plan chooses its own)"});
+  t.push_back({.section = "motor", .name = "scale_inertia", .type = K::kBoolean, .value = true,
+               .meaning = "J scales with m(t) as the propellant burns"});
+  const ControllerSettings c;
+  t.push_back({.name = "controller", .type = K::kSection, .required = true,
+               .meaning = "the oscillatory-TVC law (eqs. 41-46) and its LQR design (eqs. 51-53)"});
+  t.push_back({.section = "controller", .name = "nu_hz", .type = K::kNumber, .unit = "Hz",
+               .required = true, .bound = above(0.0),
+               .meaning = "nu, the oscillation frequency (period 1/nu)"});
+  t.push_back({.section = "controller", .name = "thrust_factor", .type = K::kWord,
+               .value = std::string("paper"), .choices = {"paper", "bessel"},
+               .meaning = "a(A): paper (1 + cos A)/2 (eq. 25) or bessel, the exact J0(A)"});
+  t.push_back({.section = "controller", .name = "Q", .type = K::kNumbers,
+               .value = std::vector<double>(c.q_diag.begin(), c.q_diag.end()), .bound = at_least(0.0),
+               .count = kStateDim, .meaning = "LQR state weights on px, pz, vx, vz, theta, q (eq. 51; SI, rad)"});
+  t.push_back({.section = "controller", .name = "R", .type = K::kNumbers,
+               .value = std::vector<double>(c.r_diag.begin(), c.r_diag.end()), .bound = above(0.0),
+               .count = kInputDim, .meaning = "LQR input weights on delta_bar (rad), dT (N) (eq. 52)"});
+  t.push_back({.section = "controller", .name = "integral", .type = K::kSection,
+               .constraint = "not with a motor section",
+               .meaning = "integral action on px, pz against the full model's static hover offset"});
+  t.push_back({.section = "controller.integral", .name = "enabled", .type = K::kBoolean,
+               .value = true, .meaning = "false keeps the section but flies without it"});
+  t.push_back({.section = "controller.integral", .name = "weights", .type = K::kNumbers,
+               .required = true, .bound = above(0.0), .count = kIntegralDim,
+               .meaning = "LQR weights on the integrals of the px and pz errors"});
+}
+
+void add_states_actuator_simulation(std::vector<ScenarioKey>& t) {
+  t.push_back({.name = "initial_state", .type = K::kSection, .required = true,
+               .meaning = "the state at t = 0"});
+  add_state(t, "initial_state", "start");
+  t.push_back({.name = "setpoint", .type = K::kSection, .required = true,
+               .meaning = "the setpoint x_sp of regulation (simulate, montecarlo); its vz is the landing speed"});
+  add_state(t, "setpoint", "setpoint");
+  t.push_back({.name = "actuator", .type = K::kSection,
+               .meaning = "second-order gimbal actuator of the actuator model (Sec. 3.2)"});
+  t.push_back({.section = "actuator", .name = "natural_frequency_rad_s", .type = K::kNumber,
+               .unit = "rad/s", .required = true, .bound = above(0.0), .meaning = "wn"});
+  t.push_back({.section = "actuator", .name = "damping", .type = K::kNumber, .required = true,
+               .bound = above(0.0), .meaning = "zeta"});
+  const Scenario s;
+  t.push_back({.name = "simulation", .type = K::kSection, .required = true,
+               .meaning = "RK4 integration of the closed loops"});
+  t.push_back({.section = "simulation", .name = "steps_per_period", .type = K::kInteger,
+               .value = 200.0, .bound = closed(8, 1e6),
+               .meaning = "RK4 steps per oscillation period: h = 1/(nu steps_per_period)"});
+  t.push_back({.section = "simulation", .name = "step_s", .type = K::kNumber, .unit = "s",
+               .default_note = "from steps_per_period",
+               .constraint = "in (0, period/8]; not with steps_per_period",
+               .meaning = "the RK4 step h itself"});
+  t.push_back({.section = "simulation", .name = "t_max_s", .type = K::kNumber, .unit = "s",
+               .required = true, .bound = open(0.0, 1e5), .meaning = "end of a flight without touchdown"});
+  t.push_back({.section = "simulation", .name = "stop_at_touchdown", .type = K::kBoolean,
+               .value = s.stop_at_touchdown, .meaning = "end the flight when pz reaches 0 descending"});
+  t.push_back({.section = "simulation", .name = "models", .type = K::kWords,
+               .value = model_words(s.models), .choices = kModels,
+               .constraint = "actuator needs an actuator section",
+               .meaning = "what `simulate` flies by default"});
+  const TrackingSettings tr;
+  t.push_back({.name = "tracking", .type = K::kSection,
+               .meaning = "how `track` and `fly` follow a planned reference"});
+  t.push_back({.section = "tracking", .name = "gains", .type = K::kWord,
+               .value = std::string("constant"), .choices = {"constant", "tvlqr"},
+               .meaning = "constant: the hover LQR; tvlqr: finite-horizon LQR along the reference"});
+  t.push_back({.section = "tracking", .name = "terminal_weight", .type = K::kNumbers,
+               .default_note = "the hover CARE solution P", .bound = at_least(0.0),
+               .count = kStateDim, .meaning = "diagonal of the TVLQR terminal weight"});
+  t.push_back({.section = "tracking", .name = "riccati_substeps", .type = K::kInteger,
+               .value = static_cast<double>(tr.riccati_substeps), .bound = closed(1, 1000),
+               .meaning = "RK4 steps of the Riccati equation per reference segment"});
+  t.push_back({.section = "tracking", .name = "models", .type = K::kWords,
+               .value = model_words(tr.models), .choices = kModels,
+               .constraint = "actuator needs an actuator section", .meaning = "what `fly` flies"});
+}
+
+}  // namespace
+
+void add_vehicle_and_flight(std::vector<ScenarioKey>& t) {
+  add_top_and_vehicle(t);
+  add_motor_and_controller(t);
+  add_states_actuator_simulation(t);
+}
+
+}  // namespace unthrottled::key_rows
