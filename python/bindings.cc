@@ -168,6 +168,7 @@ void bind_compare(py::module_& m) {
 }  // namespace
 
 void bind_analyses(py::module_& m);
+void bind_motor(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "unthrottled's C++ libraries (use the unthrottled package, not this module)";
@@ -185,6 +186,7 @@ PYBIND11_MODULE(_core, m) {
   bind_flights(m);
   bind_compare(m);
   bind_analyses(m);
+  bind_motor(m);
 }
 
 }  // namespace unthrottled::python

@@ -59,8 +59,14 @@ endif()
 if(UNTHROTTLED_BUILD_PYTHON)
   add_test(NAME python_bindings
     COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+            --ignore=${PROJECT_SOURCE_DIR}/python/tests/test_examples.py
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python_bindings PROPERTIES
+  # The two python/examples scripts, headless, checked against the CLI's files.
+  add_test(NAME python_examples
+    COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${PROJECT_SOURCE_DIR}/python/tests/test_examples.py
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_bindings python_examples PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;UNTHROTTLED_BINARY=$<TARGET_FILE:unthrottled>"
     TIMEOUT 600)
 endif()

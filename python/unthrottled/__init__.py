@@ -16,11 +16,11 @@ import os as _os
 
 from . import _core
 from ._errors import InputError, PlanError
-from ._results import Flight, Fly, Plan, Record
+from ._results import Flight, Fly, Motor, Plan, Record
 
 __all__ = ["InputError", "PlanError", "Record", "Plan", "Flight", "Fly", "Scenario",
            "load_scenario", "scenario", "scenario_dict", "plan", "simulate", "track", "fly",
-           "compare", "lqr", "floquet", "floquet_sweep", "controllability"]
+           "compare", "lqr", "floquet", "floquet_sweep", "controllability", "Motor", "motor"]
 
 Scenario = _core.Scenario
 
@@ -117,3 +117,10 @@ def floquet_sweep(scenario, nu_hz, method="variational", model="full", orbit="ne
     core), `floquet --sweep --json`."""
     return Record(_core.floquet_sweep(scenario, [float(f) for f in nu_hz], method, model, orbit,
                                       int(threads)))
+
+
+def motor(file, name="", scenario=None):
+    """A solid motor's report (`motor FILE [--name NAME] [--scenario S] --json`): the motor
+    `name` of the RASP .eng file (default the first); with a Scenario also its vehicle's
+    thrust-to-weight over the burn and the intervals in which it can hover (eq. 29)."""
+    return Motor(_core.motor(_os.fspath(file), name, scenario))

@@ -72,3 +72,22 @@ class Fly(Record):
         super().__init__(fields)
         self.plan = plan
         self.flights = flights
+
+
+def _columns(rows):
+    """A list of JSON objects with the same keys as {key: float64 array}."""
+    import numpy as np
+    return {k: np.array([r[k] for r in rows], dtype=np.float64) for k in (rows[0] if rows else {})}
+
+
+class Motor(Record):
+    """`motor --json`'s fields (name, total_impulse_ns, burn_time_s, peak_thrust_n, ...;
+    with a scenario thrust_to_weight_min/max, hover_intervals, hover_time_s). ``curve``
+    (the file's knots: time_s, thrust_n) and ``samples`` (time_s, thrust_n, and with a
+    scenario mass_kg, thrust_to_weight) are dicts of float64 arrays; ``to_dict()`` gives
+    the JSON as the CLI prints it."""
+
+    def __init__(self, fields):
+        super().__init__(fields)
+        self.curve = _columns(fields["curve"])
+        self.samples = _columns(fields["samples"])

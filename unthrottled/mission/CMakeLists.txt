@@ -7,6 +7,7 @@ unthrottled_add_library(mission
   compare.cc
   flight_summary.cc
   mission.cc
-  analysis_json.cc)
+  analysis_json.cc
+  motor_report.cc)
 target_link_libraries(unthrottled_mission PUBLIC unthrottled::scenario unthrottled::analysis unthrottled::planner
                       unthrottled::controller unthrottled::sim nlohmann_json::nlohmann_json)
