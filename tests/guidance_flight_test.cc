@@ -9,6 +9,7 @@
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/controller/lqr.h"
 #include "unthrottled/controller/tvlqr.h"
+#include "unthrottled/guidance/guided_run.h"
 #include "unthrottled/guidance/in_flight_guidance.h"
 #include "unthrottled/planner/planner.h"
 
@@ -30,8 +31,9 @@ Case paper_case(double thrust_to_weight, PlanObjective objective) {
   plan->problem.vehicle = v;
   plan->problem.initial_state << -2, 2, 0, 0, 0, 0;
   plan->problem.settings.objective = objective;
-  plan->problem.settings.tf_min = 1.0;
-  plan->problem.settings.tf_max = 30.0;
+  // The centered objective has no time cost: its duration is fixed (as in the guided scenario).
+  plan->problem.settings.tf_min = objective == PlanObjective::kCentered ? 6.0 : 1.0;
+  plan->problem.settings.tf_max = objective == PlanObjective::kCentered ? 6.0 : 30.0;
   plan->problem.settings.initial_guess = InitialGuessKind::kStraightLine;
   plan->problem.settings.tf_guess = 6.0;
   plan->initial = solve_plan(plan->problem, straight_line_guess(plan->problem));
@@ -97,12 +99,13 @@ TEST(GuidedFlight, EstimatorConvergesToTheTruthThrustScale) {
   InFlightGuidance g(c.plan, c.setup.law, c.setup.options.step);
   fly_case(c, 0.97, &g);
   ASSERT_GT(g.replans().size(), 0u);
-  // The truth: T / m is 0.97 of the nominal (mass undispersed), no wind. Measured error at
-  // the first re-plan (t = 0.5 s) 2e-4, later < 1e-4; the force estimate < 0.01 N.
+  // The truth: T / m is 0.97 of the nominal (mass undispersed), no wind. The filter updates
+  // once per oscillation period (1/3 s). Measured error at the first re-plan (t = 0.5 s, one
+  // update) 3.1e-3, at touchdown 1.9e-4; the force estimate 5.5e-3 N.
   const ReplanRecord& first = g.replans().front();
   EXPECT_DOUBLE_EQ(first.t, c.plan->settings.start_time);
-  EXPECT_NEAR(first.estimate.thrust_scale, 0.97, 5e-4);
-  EXPECT_NEAR(g.estimate().thrust_scale, 0.97, 2e-4);
+  EXPECT_NEAR(first.estimate.thrust_scale, 0.97, 6e-3);
+  EXPECT_NEAR(g.estimate().thrust_scale, 0.97, 5e-4);
   EXPECT_LT(g.estimate().force.norm(), 0.02);
 }
 
@@ -144,6 +147,43 @@ TEST(GuidedFlight, LatencyChangesTheFlightDeterministically) {
   ASSERT_FALSE(late.empty());
   EXPECT_DOUBLE_EQ(late.front().t_active, late.front().t + 0.2);
   EXPECT_NE(first.flight.final_state[state::kPx], slower.flight.final_state[state::kPx]);
+}
+
+OracleRun fly_oracle_case(const Case& c, double thrust_scale) {
+  RunRandom random(1, 0);
+  RunDraw draw = draw_run(c.setup, &random);
+  draw.thrust_scale = thrust_scale;
+  return fly_oracle_drawn(c.setup, *c.plan, 0, draw, &random);
+}
+
+// The paper vehicle with some margin on a centered plan (dT mid-range): the min-time plan
+// leaves the law none, so its oracle lands as fast as its open-loop flight.
+Case centered_case() { return paper_case(1.10, PlanObjective::kCentered); }
+
+TEST(OracleFlight, NominalDrawFliesTheOpenLoopFlight) {
+  const Case c = centered_case();
+  const RunOutcome open = fly_case(c, 1.0, nullptr);
+  const OracleRun oracle = fly_oracle_case(c, 1.0);
+  ASSERT_TRUE(oracle.plan_solved);
+  ASSERT_EQ(oracle.outcome.flight.stop_reason, StopReason::kTouchdown);
+  // The truth problem is the pre-flight one: its solve warm-started from the pre-flight
+  // solution returns that plan to the planner's tolerance. Measured: touchdown px, speed and
+  // time differ by 2.4e-10 m, 6.7e-10 m/s and 4.1e-10 s.
+  EXPECT_NEAR(oracle.outcome.flight.final_state[state::kPx], open.flight.final_state[state::kPx], 2e-9);
+  EXPECT_NEAR(oracle.outcome.speed, open.speed, 2e-9);
+  EXPECT_NEAR(oracle.outcome.flight.stop_time, open.flight.stop_time, 2e-9);
+}
+
+TEST(OracleFlight, ThreePercentThrustDeficitLands) {
+  const Case c = centered_case();
+  const RunOutcome open = fly_case(c, 0.97, nullptr);
+  const OracleRun oracle = fly_oracle_case(c, 0.97);
+  ASSERT_TRUE(oracle.plan_solved);
+  // Measured: open loop 0.654 m/s, 0.668 m from the target (criterion 0.5 m); the oracle,
+  // planned for the weaker truth, 0.423 m/s and 0.086 m.
+  EXPECT_FALSE(open.success);
+  EXPECT_TRUE(oracle.outcome.success) << "speed " << oracle.outcome.speed << " error "
+                                      << oracle.outcome.position_error;
 }
 
 }  // namespace

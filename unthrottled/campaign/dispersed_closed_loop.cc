@@ -35,8 +35,6 @@ DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double sin_phase, co
     dx[state::kDeltaActRate] = 0.0;
   }
   dx.head<kStateDim>() = full_dynamics<double>(body, delta_body, plant_now);
-  dx[state::kVx] += wind_force[0] / plant_now.mass;
-  dx[state::kVz] += wind_force[1] / plant_now.mass;
   return dx;
 }
 

@@ -6,7 +6,8 @@
 // noise), and holds its state feedback (amplitude A and mean angle delta_sf) over the step,
 // while the oscillation A sin(w t) stays continuous inside the RK4 stages. The gimbal angle
 // acting on the body is delta_cmd + misalignment, directly or through the second-order
-// actuator. State [x (6), delta_act, delta_act'] (the last two unused without actuator).
+// actuator. The wind is the truth vehicle's force (Vehicle::force_x, force_z), as in every
+// model. State [x (6), delta_act, delta_act'] (the last two unused without actuator).
 #pragma once
 
 #include <memory>
@@ -32,13 +33,12 @@ struct DispersedClosedLoop {
   static constexpr int kDim = 8;
   using Vector = Eigen::Matrix<double, kDim, 1>;
 
-  Vehicle plant;                  ///< truth vehicle
+  Vehicle plant;                  ///< truth vehicle, with the wind as its force_x, force_z
   OscillatoryLaw law;             ///< its vehicle is the nominal one
   Reference reference;
   std::shared_ptr<const Tracking> tracking;  ///< set: follow a planned reference
   std::optional<Actuator> actuator;          ///< truth actuator; empty: ideal gimbal
   double misalignment = 0.0;                 ///< rad, added to the commanded angle
-  Eigen::Vector2d wind_force = Eigen::Vector2d::Zero();  ///< N along x, z
   std::shared_ptr<const Motor> plant_motor;  ///< set: truth T(t), m(t), J(t) of a solid motor
 
   /// The truth vehicle at time t.

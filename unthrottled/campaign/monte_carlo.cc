@@ -48,6 +48,8 @@ DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w)
   loop.plant.mass *= w.mass_scale;
   loop.plant.inertia *= w.inertia_scale;
   loop.plant.lever_arm *= w.lever_arm_scale;
+  loop.plant.force_x = w.wind_force[0];
+  loop.plant.force_z = w.wind_force[1];
   loop.law = setup.law;
   loop.reference = setup.reference;
   if (const auto& nominal = setup.law.motor)
@@ -58,7 +60,6 @@ DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w)
   if (setup.dispersions.model == DispersedModel::kActuator && setup.actuator)
     loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};
   loop.misalignment = w.misalignment;
-  loop.wind_force = w.wind_force;
   return loop;
 }
 

@@ -1,6 +1,7 @@
 #include "unthrottled/guidance/guided_run.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "unthrottled/guidance/planned_reference.h"
 #include "unthrottled/planner/planner.h"
@@ -34,26 +35,48 @@ OracleRun fly_oracle_run(const CampaignSetup& setup, const GuidancePlan& plan, s
                          int run) {
   RunRandom random(seed, static_cast<std::uint64_t>(run));
   const RunDraw draw = draw_run(setup, &random);
+  return fly_oracle_drawn(setup, plan, run, draw, &random);
+}
+
+OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan, int run,
+                           const RunDraw& draw, RunRandom* random) {
+  if (plan.problem.motor || setup.law.motor)
+    throw std::invalid_argument("oracle: planning a solid-motor landing per run is not supported");
   PlanProblem problem = plan.problem;
   problem.vehicle = truth_vehicle(setup, draw);
   problem.initial_state = draw.initial_state;
-  // The nominal plan's samples as the guess (a nearby problem: warm in shape, cold in duals).
+  // Warm start from the nominal solution (a nearby problem): its iterate with the truth
+  // initial state, and its multipliers.
   GuessTrajectory guess;
   guess.t = plan.initial.trajectory.t;
   guess.x = plan.initial.trajectory.x;
   guess.u = plan.initial.trajectory.u;
+  if (!guess.x.empty()) guess.x.front() = problem.initial_state;
+  if (plan.initial.z.size() > kStateDim) {
+    guess.z = plan.initial.z;
+    guess.z.head<kStateDim>() = problem.initial_state;
+    guess.z_lower = plan.initial.z_lower;
+    guess.z_upper = plan.initial.z_upper;
+    guess.lambda = plan.initial.lambda;
+  }
   const PlanResult result = solve_plan(problem, guess);
   OracleRun out;
+  out.plan_status = result.status;
   out.plan_solved = result.status == PlanStatus::kSolved;
   CampaignSetup own = setup;
   if (out.plan_solved) {
+    // The reference, its gains (make_tracking designs them for the reference's vehicle)
+    // and the law's thrust, dT_min and mass are the truth vehicle's.
     own.tracking = plan.make_tracking(planned_reference(
         result.trajectory, problem.settings.samples_per_segment, problem.vehicle, nullptr));
-    own.law.vehicle.thrust = problem.vehicle.thrust;  // the law knows the truth thrust
+    own.law.vehicle.thrust = problem.vehicle.thrust;
+    own.law.vehicle.mass = problem.vehicle.mass;
+    own.law.vehicle.inertia = problem.vehicle.inertia;
+    own.law.vehicle.lever_arm = problem.vehicle.lever_arm;
     own.law.thrust_increment_min = std::nan("");
     own.law.thrust_increment_min = law_thrust_increment_min(own.law);
   }
-  out.outcome = fly_drawn(own, run, draw, &random);
+  out.outcome = fly_drawn(own, run, draw, random);
   return out;
 }
 

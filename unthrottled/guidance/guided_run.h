@@ -28,15 +28,21 @@ GuidedRun fly_guided_run(const CampaignSetup& setup, std::shared_ptr<const Guida
 Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw);
 
 /// Run `run` planned before the flight for its truth vehicle (thrust, mass, inertia, lever
-/// arm, wind force and initial state known; the gimbal misalignment, sensor noise and delay
-/// not) and tracked with a law that knows the truth thrust. A run whose truth plan does not
-/// solve flies the nominal plan (outcome.success then says what that gives) and is
-/// reported with plan_solved false.
+/// arm, wind force and initial state known; the gimbal misalignment, actuator, sensor noise
+/// and delay not), warm-started from the nominal plan, and tracked with a law that knows
+/// the truth vehicle (its thrust, dT_min, and the gains make_tracking designs for the
+/// truth reference). A run whose truth plan does not solve flies the nominal plan
+/// (outcome.success then says what that gives) and is reported with plan_solved false.
+/// Throws std::invalid_argument for a solid motor.
 struct OracleRun {
   RunOutcome outcome;
   bool plan_solved = false;
+  PlanStatus plan_status = PlanStatus::kFailed;
 };
 OracleRun fly_oracle_run(const CampaignSetup& setup, const GuidancePlan& plan, std::uint64_t seed,
                          int run);
+/// The same for a given draw, with `random` positioned after it (as fly_drawn takes it).
+OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan, int run,
+                           const RunDraw& draw, RunRandom* random);
 
 }  // namespace unthrottled

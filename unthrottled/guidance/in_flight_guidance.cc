@@ -47,7 +47,7 @@ InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan,
     : plan_(std::move(plan)),
       nominal_law_(nominal_law),
       step_(step),
-      estimator_(plan_->settings.estimator, nominal_law) {
+      estimator_(plan_->settings.estimator, nominal_law, plan_->actuator) {
   const GuidanceSettings& s = plan_->settings;
   if (plan_->problem.motor)
     throw std::invalid_argument("guidance: re-planning a solid-motor landing is not supported");

@@ -48,6 +48,9 @@ struct GuidancePlan {
   GuidanceSettings settings;
   PlanProblem problem;   ///< the pre-flight problem, nominal vehicle
   PlanResult initial;    ///< its solution (times are flight times)
+  /// The nominal gimbal actuator the estimator models (empty: the gimbal follows the
+  /// command); set where the flown gimbal is behind one.
+  std::optional<Actuator> actuator;
   /// The law's tracking of a reference: constant hover gains or TVLQR along it.
   std::function<std::shared_ptr<const Tracking>(ReferenceTrajectory)> make_tracking;
 };

@@ -10,23 +10,54 @@ namespace {
 constexpr int kVx = 0, kVz = 1, kScale = 2, kAx = 3, kAz = 4;
 }  // namespace
 
-ThrustEstimator::ThrustEstimator(const EstimatorSettings& settings, const OscillatoryLaw& law)
-    : settings_(settings), law_(law) {}
+ThrustEstimator::ThrustEstimator(const EstimatorSettings& settings, const OscillatoryLaw& law,
+                                 std::optional<Actuator> actuator)
+    : settings_(settings), law_(law), actuator_(actuator) {}
 
 double ThrustEstimator::nominal_mass(double t) const {
   return law_.motor ? law_.motor->vehicle_at(law_.vehicle, t).mass : law_.vehicle.mass;
 }
 
 Eigen::Vector2d ThrustEstimator::regressor(double t, double h, double amplitude,
-                                           double delta_bar) const {
-  auto f = [&](double tau) {
+                                           double delta_bar) {
+  auto command_at = [&](double tau) {
+    return gimbal_angle(law_, amplitude, oscillation_phase_sin(law_, t + tau), delta_bar);
+  };
+  // The gimbal angle at tau = 0, h/2, h: the command, or the model actuator's response over
+  // two RK4 half-steps (the flight's actuator state is unknown to the estimator).
+  double delta[3] = {command_at(0.0), command_at(0.5 * h), command_at(h)};
+  if (actuator_) {
+    if (!actuator_started_) {
+      actuator_angle_ = delta[0];
+      actuator_rate_ = 0.0;
+      actuator_started_ = true;
+    }
+    auto half_step = [&](double tau) {  // RK4 over [tau, tau + h/2] of [angle, rate]
+      const double k = 0.5 * h;
+      auto acc = [&](double s, double a, double r) {
+        return actuator_acceleration(*actuator_, command_at(s), a, r);
+      };
+      const double a0 = actuator_angle_, r0 = actuator_rate_;
+      const double ka1 = r0, kr1 = acc(tau, a0, r0);
+      const double ka2 = r0 + 0.5 * k * kr1, kr2 = acc(tau + 0.5 * k, a0 + 0.5 * k * ka1, ka2);
+      const double ka3 = r0 + 0.5 * k * kr2, kr3 = acc(tau + 0.5 * k, a0 + 0.5 * k * ka2, ka3);
+      const double ka4 = r0 + k * kr3, kr4 = acc(tau + k, a0 + k * ka3, ka4);
+      actuator_angle_ = a0 + k / 6.0 * (ka1 + 2.0 * ka2 + 2.0 * ka3 + ka4);
+      actuator_rate_ = r0 + k / 6.0 * (kr1 + 2.0 * kr2 + 2.0 * kr3 + kr4);
+    };
+    delta[0] = actuator_angle_;
+    half_step(0.0);
+    delta[1] = actuator_angle_;
+    half_step(0.5 * h);
+    delta[2] = actuator_angle_;
+  }
+  auto f = [&](double tau, double gimbal) {
     const double time = t + tau;
-    const double delta = gimbal_angle(law_, amplitude, oscillation_phase_sin(law_, time), delta_bar);
-    const double angle = delta - (y_[state::kTheta] + y_[state::kQ] * tau);
+    const double angle = gimbal - (y_[state::kTheta] + y_[state::kQ] * tau);
     const double accel = law_thrust_at(law_, time).thrust / nominal_mass(time);
     return Eigen::Vector2d(accel * std::sin(angle), accel * std::cos(angle));
   };
-  return h / 6.0 * (f(0.0) + 4.0 * f(0.5 * h) + f(h));
+  return h / 6.0 * (f(0.0, delta[0]) + 4.0 * f(0.5 * h, delta[1]) + f(h, delta[2]));
 }
 
 void ThrustEstimator::measure(double t, const State& y) {
@@ -47,34 +78,50 @@ void ThrustEstimator::measure(double t, const State& y) {
     y_ = y;
     return;
   }
-  if (have_command_) {  // propagate over the step just flown
-    Matrix f = Matrix::Identity();
-    f(kVx, kScale) = phi_[0];
-    f(kVz, kScale) = phi_[1];
-    f(kVx, kAx) = h_;
-    f(kVz, kAz) = h_;
-    s_ = f * s_;
-    s_[kVz] -= law_.vehicle.gravity * h_;
-    const double m = nominal_mass(t);
-    Vector q;
-    q << settings_.velocity_walk * settings_.velocity_walk, settings_.velocity_walk * settings_.velocity_walk,
-        settings_.thrust_scale_walk * settings_.thrust_scale_walk,
-        std::pow(settings_.force_walk / m, 2), std::pow(settings_.force_walk / m, 2);
-    p_ = f * p_ * f.transpose();
-    p_.diagonal() += h_ * q;
+  if (have_command_) {
+    window_phi_ += phi_;
+    window_h_ += h_;
+    ++window_steps_;
+    have_command_ = false;
   }
+  t_ = t;
+  y_ = y;
+  if (steps_per_window_ == 0 || window_steps_ < steps_per_window_) return;
+  // Propagate over the window just flown, then correct with the velocity measured now.
+  Matrix f = Matrix::Identity();
+  f(kVx, kScale) = window_phi_[0];
+  f(kVz, kScale) = window_phi_[1];
+  f(kVx, kAx) = window_h_;
+  f(kVz, kAz) = window_h_;
+  s_ = f * s_;
+  s_[kVz] -= law_.vehicle.gravity * window_h_;
+  const double m = nominal_mass(t);
+  const double vw = settings_.velocity_walk * settings_.velocity_walk;
+  Vector q;
+  q << vw, vw, settings_.thrust_scale_walk * settings_.thrust_scale_walk,
+      std::pow(settings_.force_walk / m, 2), std::pow(settings_.force_walk / m, 2);
+  p_ = f * p_ * f.transpose();
+  p_.diagonal() += window_h_ * q;
+  window_phi_.setZero();
+  window_h_ = 0.0;
+  window_steps_ = 0;
   // Correction with H = [I2 0]: the gain is P H^T (H P H^T + R)^-1.
   const Eigen::Matrix2d innovation_cov = p_.topLeftCorner<2, 2>() + r2 * Eigen::Matrix2d::Identity();
   const Eigen::Matrix<double, kDim, 2> gain = p_.leftCols<2>() * innovation_cov.inverse();
   s_ += gain * (v - s_.head<2>());
   const Matrix ikh = Matrix::Identity() - gain * Eigen::Matrix<double, 2, kDim>::Identity();
   p_ = ikh * p_ * ikh.transpose() + r2 * gain * gain.transpose();  // Joseph form
-  t_ = t;
-  y_ = y;
-  have_command_ = false;
+}
+
+Eigen::Vector2d ThrustEstimator::velocity() const {
+  Eigen::Vector2d v = s_.head<2>() + s_[kScale] * window_phi_ + window_h_ * s_.tail<2>();
+  v[1] -= law_.vehicle.gravity * window_h_;
+  return v;
 }
 
 void ThrustEstimator::command(double h, double amplitude, double delta_bar) {
+  if (steps_per_window_ == 0)
+    steps_per_window_ = std::max(1, static_cast<int>(std::lround(2.0 * M_PI / law_.omega / h)));
   phi_ = regressor(t_, h, amplitude, delta_bar);
   h_ = h;
   have_command_ = true;

@@ -3,20 +3,33 @@
 // constant external force (wind, and what a gimbal misalignment adds sideways), from the
 // measured velocities and the commanded gimbal angles.
 //
-// A linear Kalman filter on s = [vx, vz, k, ax, az] (ax, az = F / m): over one control
-// step [t_k, t_k + h] under the held command (A_k, delta_bar_k)
-//   v_{k+1} = v_k + k phi_k + h a - g h e_z,
-//   phi_k = integral over the step of (T_nom(t) / m_nom(t)) [sin, cos](delta(t) - theta(t)) dt,
-//   delta(t) = clip(A_k sin(w t) + delta_bar_k, +/- delta_max),  theta(t) = theta_k + q_k (t - t_k),
-// by Simpson's rule at the RK4 stage times. The regressor follows the oscillation inside
-// the step, so the estimate is of the mean thrust over it (the averaging over the period
-// happens in the filter), with no thrust-factor model in between. k and a are random
-// walks; the measurement is the sensed (vx, vz).
+// A linear Kalman filter on s = [vx, vz, k, ax, az] (ax, az = F / m), updated once per
+// oscillation period Pi = 2 pi / w: over the window [t_j, t_j + Pi] of whole control steps
+//   v(t_j + Pi) = v(t_j) + k Phi_j + Pi a - g Pi e_z,   Phi_j = sum over its steps of phi_k,
+//   phi_k = integral over [t_k, t_k + h] of (T_nom(t) / m_nom(t)) [sin, cos](delta(t) - theta(t)) dt,
+//   delta_cmd(t) = clip(A_k sin(w t) + delta_bar_k, +/- delta_max),  theta(t) = theta_k + q_k (t - t_k),
+// phi_k by Simpson's rule at the RK4 stage times, from the command held over the step and
+// the measured attitude; delta(t) is delta_cmd(t), or, where the gimbal sits behind an
+// actuator, the nominal actuator's response to it (integrated by the estimator from rest at
+// the first command, as the flight's actuator starts). Over a whole period the regressor does not depend on the phase of
+// the swing, so what the flight delays (the gimbal actuator's lag, about 30 deg at 3 Hz
+// behind a 50 rad/s actuator, and the measurement delay) cancels; within one step it does
+// not, and a per-step update fitted k to the in-phase part of the swing's side force
+// (k cos(lag), 0.85 for the truth 1.0). k and a are random walks; the measurement is the
+// sensed (vx, vz) at each window's end.
+//
+// What is estimated: k = (T / m) / (T_nom / m_nom), the truth thrust per unit truth mass
+// over the nominal one (thrust deficit and mass excess are not separable from the motion),
+// and F = m_nom a, the constant force per nominal mass; the planner's model takes the
+// thrust k T_nom and the force F on the nominal mass, which gives the same accelerations.
 #pragma once
 
 #include <Eigen/Core>
 
+#include <optional>
+
 #include "unthrottled/controller/oscillatory_law.h"
+#include "unthrottled/sim/actuator.h"
 #include "unthrottled/sim/state.h"
 
 namespace unthrottled {
@@ -43,8 +56,10 @@ class ThrustEstimator {
   using Vector = Eigen::Matrix<double, kDim, 1>;
   using Matrix = Eigen::Matrix<double, kDim, kDim>;
 
-  /// `law` is the nominal law (its T or T(t), the vehicle's mass and delta_max, w).
-  ThrustEstimator(const EstimatorSettings& settings, const OscillatoryLaw& law);
+  /// `law` is the nominal law (its T or T(t), the vehicle's mass and delta_max, w);
+  /// `actuator` the nominal gimbal actuator (empty: the gimbal follows the command).
+  ThrustEstimator(const EstimatorSettings& settings, const OscillatoryLaw& law,
+                  std::optional<Actuator> actuator = std::nullopt);
 
   /// The measurement y at step start t. The first call initializes the velocities; each
   /// later one first propagates over the previous step with its command, then corrects.
@@ -54,17 +69,23 @@ class ThrustEstimator {
 
   /// The estimate, with the force for the nominal mass at time t.
   ModelEstimate estimate(double t) const;
-  /// The filtered velocities (vx, vz), m/s.
-  Eigen::Vector2d velocity() const { return s_.head<2>(); }
+  /// The velocities (vx, vz) at the last measurement, m/s: the filtered ones at the last
+  /// window's end, propagated with the estimate over the steps flown since.
+  Eigen::Vector2d velocity() const;
   bool started() const { return started_; }
 
  private:
-  /// phi over [t, t + h] for the held command and the measured attitude.
-  Eigen::Vector2d regressor(double t, double h, double amplitude, double delta_bar) const;
+  /// phi over [t, t + h] for the held command and the measured attitude; advances the
+  /// model actuator over the step.
+  Eigen::Vector2d regressor(double t, double h, double amplitude, double delta_bar);
   double nominal_mass(double t) const;
 
   EstimatorSettings settings_;
   OscillatoryLaw law_;
+  std::optional<Actuator> actuator_;
+  bool actuator_started_ = false;
+  double actuator_angle_ = 0.0;  ///< rad, the model actuator's gimbal angle at t_
+  double actuator_rate_ = 0.0;   ///< rad/s
   Vector s_ = Vector::Zero();
   Matrix p_ = Matrix::Zero();
   bool started_ = false;
@@ -72,7 +93,12 @@ class ThrustEstimator {
   State y_ = State::Zero();
   bool have_command_ = false;
   double h_ = 0.0;
-  Eigen::Vector2d phi_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d phi_ = Eigen::Vector2d::Zero();  ///< of the step being flown
+  // The window since the last update: its steps, duration and summed regressor.
+  int window_steps_ = 0;
+  int steps_per_window_ = 0;  ///< whole steps nearest to one period (set at the first command)
+  double window_h_ = 0.0;
+  Eigen::Vector2d window_phi_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace unthrottled

@@ -45,8 +45,17 @@ std::shared_ptr<const GuidancePlan> scenario_guidance_plan(const Scenario& s, co
   plan->settings = *s.guidance;
   plan->problem = problem;
   plan->initial = result;
+  if (s.dispersions && s.dispersions->model == DispersedModel::kActuator) plan->actuator = s.actuator;
+  // The constant gains of each reference are the hover LQR of the vehicle it was planned
+  // for (the estimated one in flight, the truth one for the oracle): the pre-flight
+  // reference's vehicle is the scenario's, so its gains are `hover`.
   plan->make_tracking = [s, hover](ReferenceTrajectory reference) {
-    return scenario_tracking(s, hover, std::move(reference));
+    const Vehicle& v = reference.vehicle;
+    const bool nominal = v.thrust == s.vehicle.thrust && v.mass == s.vehicle.mass &&
+                         v.inertia == s.vehicle.inertia && v.lever_arm == s.vehicle.lever_arm;
+    const LqrResult design =
+        nominal ? hover : hover_lqr(v, s.controller.q_diag, s.controller.r_diag);
+    return scenario_tracking(s, design, std::move(reference));
   };
   return plan;
 }
