@@ -22,13 +22,16 @@ PlanProblem paper_problem() {
   return scenario_plan_problem(load_scenario(kSource + "/scenarios/paper_landing.yaml"));
 }
 
-// The averaged dynamics driven by the plan's interpolated inputs.
+// The averaged dynamics driven by the transcription's own input polynomials (quadratic per
+// Hermite-Simpson segment, linear per trapezoidal one), not by the reference input_at()
+// clamps into the bounds between the points: so the re-integration measures the
+// transcription's error alone.
 struct PlannedInputSystem {
   using Vector = State;
   const PlannedTrajectory* plan;
   Vehicle vehicle;
   Vector derivative(double t, const Vector& x) const {
-    return averaged_dynamics<double>(x, plan->input_at(t), vehicle);
+    return averaged_dynamics<double>(x, plan->input_polynomial_at(t), vehicle);
   }
 };
 
