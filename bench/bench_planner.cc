@@ -57,6 +57,7 @@ void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counter
   if (k.factorizations > 0) {
     state.counters["factorizations"] = k.factorizations;
     state.counters["zero_pivots"] = k.zero_pivots;
+    state.counters["reorderings"] = k.reorderings;
     state.counters["factor_ms"] = 1e3 * k.factor_seconds;
     state.counters["backsolve_ms"] = 1e3 * k.solve_seconds;
     state.counters["L_nonzeros"] = k.factor_nonzeros;

@@ -19,13 +19,15 @@ PlanProblem paper_problem() {
   return p;
 }
 
-// From states grown by 8 orders of magnitude Ipopt does not recover within the bounded 200
-// iterations: the result says so (iteration limit, the worst constraint named, far from
-// feasible: measured max violation 0.26 on a pz defect) instead of crashing or hanging.
+// From states grown by 8 orders of magnitude Ipopt needs over a hundred iterations to
+// recover (measured: solved after 123); bounded to 50 it stops there, and the result says
+// so (iteration limit, the worst constraint named, far from feasible: measured max
+// violation 0.94 on a px defect) instead of crashing or hanging.
 TEST(PlannerGuess, ADivergedFlightAsGuessEndsAtTheIterationLimit) {
   // What a diverged closed-loop flight looks like just before it stops: states growing by
   // orders of magnitude (the simulator stops at the last finite state, so all finite).
-  const PlanProblem problem = paper_problem();
+  PlanProblem problem = paper_problem();
+  problem.settings.max_iterations = 50;
   GuessTrajectory g = straight_line_guess(problem);
   for (std::size_t i = 0; i < g.x.size(); ++i) g.x[i] *= std::pow(10.0, 8.0 * i / g.x.size());
   const PlanResult r = solve_plan(problem, g);

@@ -199,5 +199,58 @@ TEST(KktMa27Abi, AsksForLongerArraysAndZeroPivotsAsMa27Does) {
   EXPECT_EQ(singular.factorize(), -5);  // Ipopt's Ma27TSolverInterface: SYMSOLVER_SINGULAR
 }
 
+// Ipopt's least-squares multiplier system [I J^T; J 0]: AMD orders a constraint row that
+// touches a single variable first, a zero pivot for a 1x1 LDL^T. The MA27 entry points then
+// eliminate the identity first (Schur complement -J J^T, negative definite for a J of full
+// row rank): factored, m negative eigenvalues, and the solve agrees with a dense LU.
+TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int nx = 40, m = 15;
+  Triplets t;
+  t.n = nx + m;
+  t.dense = Eigen::MatrixXd::Zero(t.n, t.n);
+  for (int i = 0; i < nx; ++i) t.add(i, i, 1.0, rng);
+  for (int r = 0; r < m; ++r) {
+    t.add(nx + r, r, 1.0 + std::abs(u(rng)), rng);  // full row rank
+    if (r % 3 != 0) {
+      for (int k = 0; k < 3; ++k) t.add(nx + r, m + (3 * r + k) % (nx - m), u(rng), rng);
+      if (r % 3 == 1) t.add(nx + r, r - 1, u(rng), rng);
+    }  // else the row touches its variable only, which the next row touches too: the
+       // row has the smallest degree and AMD eliminates it first
+    t.add(nx + r, nx + r, 0.0, rng);  // the (2,2) block, present and zero, as in Ipopt
+  }
+  SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
+  ASSERT_FALSE(amd_only.factorize(t.a.data()).ok);  // the case the reordering is for
+
+  Ma27Run run(t, 5.0);  // Ipopt's arrays: 5x MA27AD's estimates (ma27_l{a,iw}_init_factor)
+  ASSERT_EQ(run.factorize(), 0);
+  EXPECT_EQ(run.info[14], m);
+  EXPECT_EQ(dense_negative_eigenvalues(t.dense), m);
+  Eigen::VectorXd b = Eigen::VectorXd::Random(t.n);
+  const Eigen::VectorXd expected = t.dense.fullPivLu().solve(b);
+  run.solve(b.data());
+  // Measured error 1.4e-16 relative (J of full rank, entries O(1): -J J^T well conditioned).
+  EXPECT_LE((b - expected).norm(), 1e-15 * (1.0 + expected.norm()));
+}
+
+// A zero pivot in a matrix of another form (here an indefinite H block) stays a zero pivot:
+// reported as singular for Ipopt to regularize, never factored in another order.
+TEST(KktMa27Abi, ZeroPivotOutsideTheSaddlePointFormIsReported) {
+  std::mt19937 rng(6);
+  Triplets t;
+  t.n = 3;
+  t.dense = Eigen::MatrixXd::Zero(3, 3);
+  t.add(0, 0, 1.0, rng);
+  t.add(0, 1, 1.0, rng);  // couples two rows of the nonzero-diagonal block
+  t.add(1, 1, 1.0, rng);
+  t.add(2, 0, 1.0, rng);
+  t.add(2, 2, 0.0, rng);
+  Ma27Run run(t);
+  SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
+  if (amd_only.factorize(t.a.data()).ok) GTEST_SKIP() << "AMD's order has no zero pivot here";
+  EXPECT_EQ(run.factorize(), -5);
+}
+
 }  // namespace
 }  // namespace unthrottled::kkt

@@ -1,12 +1,14 @@
-# The sparse LDL^T for Ipopt's KKT systems and its MA27 calling convention (SuiteSparse AMD +
+# The sparse LDL^T for Ipopt's KKT systems and its MA27 calling convention (SuiteSparse AMD, CAMD +
 # LDL). Internal to the planner: its headers are not installed; the static library is (the
 # planner links it), in the planner's export set.
 find_path(SUITESPARSE_INCLUDE_DIR suitesparse/ldl.h REQUIRED)
 find_library(SUITESPARSE_AMD_LIBRARY amd REQUIRED)
 find_library(SUITESPARSE_LDL_LIBRARY ldl REQUIRED)
+find_library(SUITESPARSE_CAMD_LIBRARY camd REQUIRED)
 add_library(unthrottled_kkt STATIC sparse_ldl.cc ma27_abi.cc)
 set_target_properties(unthrottled_kkt PROPERTIES EXPORT_NAME kkt)
 target_include_directories(unthrottled_kkt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(unthrottled_kkt SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(unthrottled_kkt PRIVATE ${SUITESPARSE_LDL_LIBRARY} ${SUITESPARSE_AMD_LIBRARY})
+target_link_libraries(unthrottled_kkt PRIVATE ${SUITESPARSE_LDL_LIBRARY} ${SUITESPARSE_AMD_LIBRARY}
+                      ${SUITESPARSE_CAMD_LIBRARY})
 install(TARGETS unthrottled_kkt EXPORT unthrottled_plannerTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -30,13 +31,26 @@ struct Timer {
   std::chrono::steady_clock::time_point start_;
 };
 
+// An elimination order with its symbolic factorization.
+struct Ordering {
+  std::vector<int> perm;
+  SymbolicLdl symbolic;
+};
+
 // The pattern and symbolic factorization of an analysis, kept per thread between MA27BD
-// calls (building them is half the cost of a factorization): a cache found by the stamp
-// MA27AD leaves in IKEEP, never the only copy of anything.
+// calls (building them is half the cost of a factorization), with the scratch arrays of the
+// numeric step: a cache found by the stamp MA27AD leaves in IKEEP, never the only copy of
+// anything. `zero_last` is the constrained order (zero_diagonal_last_order) of the last
+// matrix whose AMD order met a zero pivot, for its set of zero-diagonal and dense rows.
 struct Analysis {
   long long stamp;
   SymmetricCsc pattern;
   SymbolicLdl symbolic;
+  unthrottled::kkt::LdlWorkspace workspace;
+  std::vector<double> ax;
+  std::vector<int> zero_set;
+  bool zero_set_tried = false;
+  std::unique_ptr<Ordering> zero_last;  ///< null: CAMD failed or its order costs too much
 };
 
 long long read_stamp(const int* ikeep, int n) {
@@ -44,7 +58,7 @@ long long read_stamp(const int* ikeep, int n) {
          static_cast<unsigned>(ikeep[n + 1]);
 }
 
-const Analysis& analysis(int n, int nz, const int* irn, const int* icn, const int* ikeep) {
+Analysis& analysis(int n, int nz, const int* irn, const int* icn, const int* ikeep) {
   constexpr std::size_t kKept = 4;  // e.g. the main and the restoration phase's systems
   thread_local std::vector<std::unique_ptr<Analysis>> kept;
   const long long stamp = read_stamp(ikeep, n);
@@ -54,9 +68,71 @@ const Analysis& analysis(int n, int nz, const int* irn, const int* icn, const in
   SymmetricCsc pattern(n, nz, irn, icn);
   SymbolicLdl symbolic(pattern, ikeep);
   if (kept.size() == kKept) kept.erase(kept.begin());
-  kept.push_back(
-      std::make_unique<Analysis>(Analysis{stamp, std::move(pattern), std::move(symbolic)}));
+  kept.push_back(std::make_unique<Analysis>(Analysis{
+      stamp, std::move(pattern), std::move(symbolic), unthrottled::kkt::LdlWorkspace(n), {}, {},
+      false, nullptr}));
   return *kept.back();
+}
+
+// Multiplications of a numeric factorization in an order: sum over columns of |L(:,k)|^2.
+double factor_operations(const SymbolicLdl& symbolic) {
+  double operations = 0.0;
+  for (int count : symbolic.lnz) operations += static_cast<double>(count) * count;
+  return operations;
+}
+
+// Set 1: the rows whose diagonal entry is zero (or absent) in the assembled values ax, and
+// the dense rows (AMD's criterion: more than max(16, 10 sqrt(n)) entries; e.g. the final
+// time's column in every defect), whose early elimination would fill the whole Schur
+// complement.
+std::vector<int> zero_diagonal_set(const SymmetricCsc& a, const std::vector<double>& ax,
+                                   bool with_dense) {
+  const int dense = std::max(16, static_cast<int>(10.0 * std::sqrt(static_cast<double>(a.n()))));
+  std::vector<int> set(a.n(), 1);
+  for (int c = 0; c < a.n(); ++c) {
+    if (with_dense && a.ap()[c + 1] - a.ap()[c] > dense) continue;
+    for (int p = a.ap()[c]; p < a.ap()[c + 1]; ++p) {
+      if (a.ai()[p] == c && ax[p] != 0.0) set[c] = 0;
+    }
+  }
+  return set;
+}
+
+// Whether the matrix is [D J^T; J 0] with D diagonal, rows split by `zero` (1: the zero
+// block): no nonzero entry couples two rows of D or two rows of the zero block.
+bool is_diagonal_saddle_point(const SymmetricCsc& a, const std::vector<double>& ax,
+                              const std::vector<int>& zero) {
+  for (int c = 0; c < a.n(); ++c) {
+    for (int p = a.ap()[c]; p < a.ap()[c + 1]; ++p) {
+      const int r = a.ai()[p];
+      if (ax[p] != 0.0 && r != c && zero[r] == zero[c]) return false;
+    }
+  }
+  return true;
+}
+
+// For a matrix [D J^T; J 0] in kept.ax (Ipopt's least-squares multiplier system, D = I),
+// the order that eliminates D's rows first and the zero block's last: the Schur complement
+// is then -J D^-1 J^T, negative definite when D > 0 and J has full row rank, so every pivot
+// is nonzero without pivoting. Null for a matrix of any other form, if CAMD fails, or if the
+// order costs more than 4x AMD's operations (seen: 2-2.4x on the landing problems; a
+// prohibitive fill is reported as the zero pivot it was).
+const Ordering* zero_diagonal_last_order(Analysis& kept) {
+  std::vector<int> zero = zero_diagonal_set(kept.pattern, kept.ax, false);
+  if (!is_diagonal_saddle_point(kept.pattern, kept.ax, zero)) return nullptr;
+  std::vector<int> set = zero_diagonal_set(kept.pattern, kept.ax, true);
+  if (kept.zero_set_tried && set == kept.zero_set) return kept.zero_last.get();
+  kept.zero_set_tried = true;
+  kept.zero_set = set;
+  kept.zero_last.reset();
+  std::vector<int> perm(kept.pattern.n());
+  if (!unthrottled::kkt::constrained_order(kept.pattern, set.data(), perm.data())) return nullptr;
+  SymbolicLdl symbolic(kept.pattern, perm.data());
+  constexpr double kMaxOperationsRatio = 4.0;
+  if (factor_operations(symbolic) > kMaxOperationsRatio * factor_operations(kept.symbolic))
+    return nullptr;
+  kept.zero_last = std::make_unique<Ordering>(Ordering{std::move(perm), std::move(symbolic)});
+  return kept.zero_last.get();
 }
 
 }  // namespace
@@ -114,31 +190,42 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   ++counters.factorizations;
   const Timer timer(&counters.factor_seconds);
   std::fill_n(info, 20, 0);
-  const Analysis& kept = analysis(*n, *nz, irn, icn, ikeep);
-  const SymmetricCsc& pattern = kept.pattern;
-  const SymbolicLdl& symbolic = kept.symbolic;
-  const int* perm = ikeep;
-  const int lnz = symbolic.factor_nonzeros();
-  counters.factor_nonzeros = lnz;
+  Analysis& kept = analysis(*n, *nz, irn, icn, ikeep);
   iw[0] = 0;  // no usable factor unless this call succeeds
-  if (*liw < iw_needed(*n, lnz)) {
-    info[0] = -3;
-    info[1] = static_cast<int>(iw_needed(*n, lnz));
-    return;
+  // Read A(1..NZ) before the factor overwrites what follows it.
+  kept.pattern.values(a, &kept.ax);
+  // AMD's order first; if it meets a zero pivot in a least-squares multiplier system, the
+  // order that eliminates its zero block last (any other zero pivot is reported as singular).
+  const int* perm = ikeep;
+  const SymbolicLdl* symbolic = &kept.symbolic;
+  unthrottled::kkt::FactorStatus status;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt == 1) {
+      const Ordering* reordered = zero_diagonal_last_order(kept);
+      if (reordered == nullptr) break;
+      perm = reordered->perm.data();
+      symbolic = &reordered->symbolic;
+      ++counters.reorderings;
+    }
+    const int lnz = symbolic->factor_nonzeros();
+    counters.factor_nonzeros = lnz;
+    if (*liw < iw_needed(*n, lnz)) {
+      info[0] = -3;
+      info[1] = static_cast<int>(iw_needed(*n, lnz));
+      return;
+    }
+    if (*la < a_needed(*n, *nz, lnz)) {
+      info[0] = -4;
+      info[1] = static_cast<int>(a_needed(*n, *nz, lnz));
+      return;
+    }
+    int* li = iw + kHeader + *n + (*n + 1);
+    double* d = a + *nz;
+    double* lx = d + *n;
+    status = unthrottled::kkt::factorize(kept.pattern, kept.ax, perm, *symbolic, li, lx, d,
+                                         &kept.workspace);
+    if (status.ok) break;
   }
-  if (*la < a_needed(*n, *nz, lnz)) {
-    info[0] = -4;
-    info[1] = static_cast<int>(a_needed(*n, *nz, lnz));
-    return;
-  }
-  std::vector<double> ax;
-  pattern.values(a, &ax);  // read A(1..NZ) before the factor overwrites what follows it
-  int* lp = iw + kHeader + *n;
-  int* li = lp + *n + 1;
-  double* d = a + *nz;
-  double* lx = d + *n;
-  const unthrottled::kkt::FactorStatus status =
-      unthrottled::kkt::factorize(pattern, ax, perm, symbolic, li, lx, d);
   if (!status.ok) {  // Ipopt then regularizes the matrix and factorizes again
     ++counters.zero_pivots;
     info[0] = -5;
@@ -147,10 +234,10 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   }
   iw[0] = kMagic;
   iw[1] = *n;
-  iw[2] = lnz;
+  iw[2] = symbolic->factor_nonzeros();
   iw[3] = *nz;
   std::copy_n(perm, *n, iw + kHeader);
-  std::copy(symbolic.lp.begin(), symbolic.lp.end(), lp);
+  std::copy(symbolic->lp.begin(), symbolic->lp.end(), iw + kHeader + *n);
   *maxfrt = *n;  // so W in MA27CD has room for a permuted right-hand side
   info[14] = status.negative_pivots;
 }

@@ -8,6 +8,7 @@ namespace unthrottled::kkt {
 /// What the MA27 entry points did on this thread since the last reset (for benchmarks).
 struct Ma27Counters {
   long analyses = 0, factorizations = 0, zero_pivots = 0, solves = 0;
+  long reorderings = 0;  ///< factorizations retried in the zero-diagonal-last order
   double factor_seconds = 0.0, solve_seconds = 0.0;
   long factor_nonzeros = 0;  ///< strictly lower entries of L in the last factorization
   long mumps_fallbacks = 0;  ///< plans solve_plan solved again with MUMPS (ipopt_solver.cc)

@@ -6,6 +6,7 @@
 
 extern "C" {
 #include <suitesparse/amd.h>
+#include <suitesparse/camd.h>
 #include <suitesparse/ldl.h>
 }
 
@@ -70,6 +71,13 @@ bool amd_order(const SymmetricCsc& a, int* perm) {
   return status == AMD_OK || status == AMD_OK_BUT_JUMBLED;
 }
 
+bool constrained_order(const SymmetricCsc& a, const int* set, int* perm) {
+  double control[CAMD_CONTROL], info[CAMD_INFO];
+  camd_defaults(control);
+  const int status = ::camd_order(a.n(), a.ap(), a.ai(), perm, control, info, set);
+  return status == CAMD_OK || status == CAMD_OK_BUT_JUMBLED;
+}
+
 SymbolicLdl::SymbolicLdl(const SymmetricCsc& a, const int* perm)
     : lp(a.n() + 1), parent(a.n()), lnz(a.n()), pinv(a.n()) {
   std::vector<int> flag(a.n());
@@ -78,15 +86,14 @@ SymbolicLdl::SymbolicLdl(const SymmetricCsc& a, const int* perm)
 }
 
 FactorStatus factorize(const SymmetricCsc& a, const std::vector<double>& ax, const int* perm,
-                       const SymbolicLdl& symbolic, int* li, double* lx, double* d) {
+                       const SymbolicLdl& symbolic, int* li, double* lx, double* d,
+                       LdlWorkspace* work) {
   const int n = a.n();
-  std::vector<double> y(n);
-  std::vector<int> pattern(n), flag(n), lnz(n);
   const int done = ldl_numeric(
       n, const_cast<int*>(a.ap()), const_cast<int*>(a.ai()), const_cast<double*>(ax.data()),
-      const_cast<int*>(symbolic.lp.data()), const_cast<int*>(symbolic.parent.data()), lnz.data(),
-      li, lx, d, y.data(), pattern.data(), flag.data(), const_cast<int*>(perm),
-      const_cast<int*>(symbolic.pinv.data()));
+      const_cast<int*>(symbolic.lp.data()), const_cast<int*>(symbolic.parent.data()),
+      work->lnz.data(), li, lx, d, work->y.data(), work->pattern.data(), work->flag.data(),
+      const_cast<int*>(perm), const_cast<int*>(symbolic.pinv.data()));
   FactorStatus status;
   if (done < n) {  // LDL stops at an exactly zero pivot
     status.zero_pivot = done;
@@ -128,6 +135,7 @@ SparseLdl::SparseLdl(int n, int nz, const int* irn, const int* jcn)
     : pattern_(n, nz, irn, jcn),
       perm_(amd_or_throw(pattern_)),
       symbolic_(pattern_, perm_.data()),
+      workspace_(n),
       li_(symbolic_.factor_nonzeros()),
       lx_(symbolic_.factor_nonzeros()),
       d_(n),
@@ -136,7 +144,7 @@ SparseLdl::SparseLdl(int n, int nz, const int* irn, const int* jcn)
 FactorStatus SparseLdl::factorize(const double* triplet_values) {
   pattern_.values(triplet_values, &ax_);
   return kkt::factorize(pattern_, ax_, perm_.data(), symbolic_, li_.data(), lx_.data(),
-                        d_.data());
+                        d_.data(), &workspace_);
 }
 
 void SparseLdl::solve(double* rhs) {

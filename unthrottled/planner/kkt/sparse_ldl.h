@@ -1,7 +1,8 @@
 // Sparse symmetric LDL^T of Ipopt's KKT matrices, built on SuiteSparse: AMD orders (once per
-// pattern), LDL factors and solves. There is no pivoting: a zero pivot is reported as a
-// singular matrix (Ipopt then regularizes), never worked around. All factor storage can be
-// the caller's, so the MA27 entry points (ma27_abi.h) keep it in Ipopt's arrays.
+// pattern; CAMD where an order must keep a set of rows last), LDL factors and solves. There
+// is no pivoting: a zero pivot is reported as a singular matrix (ma27_abi.cc then tries
+// CAMD's order on a least-squares multiplier system; Ipopt regularizes any other). All factor
+// storage can be the caller's, so the MA27 entry points (ma27_abi.h) keep it in Ipopt's arrays.
 #pragma once
 
 #include <vector>
@@ -33,6 +34,10 @@ class SymmetricCsc {
 /// AMD's fill-reducing order: perm[k] is the row/column eliminated k-th. False if AMD fails.
 bool amd_order(const SymmetricCsc& a, int* perm);
 
+/// CAMD's fill-reducing order with every row of set 0 eliminated before any of set 1
+/// (set: n entries, 0 or 1). False if CAMD fails.
+bool constrained_order(const SymmetricCsc& a, const int* set, int* perm);
+
 /// The elimination tree and column counts of L under an order.
 struct SymbolicLdl {
   SymbolicLdl(const SymmetricCsc& a, const int* perm);
@@ -46,10 +51,18 @@ struct FactorStatus {
   int negative_pivots = 0;  ///< negative entries of D = negative eigenvalues (Sylvester)
 };
 
+/// The scratch arrays of a numeric factorization (n each), kept between factorizations.
+struct LdlWorkspace {
+  explicit LdlWorkspace(int n) : y(n), pattern(n), flag(n), lnz(n) {}
+  std::vector<double> y;
+  std::vector<int> pattern, flag, lnz;
+};
+
 /// P A P^T = L D L^T with L unit lower triangular (pattern lp from the symbolic step; li, lx
 /// of factor_nonzeros() entries) and D diagonal (d, n entries).
 FactorStatus factorize(const SymmetricCsc& a, const std::vector<double>& ax, const int* perm,
-                       const SymbolicLdl& symbolic, int* li, double* lx, double* d);
+                       const SymbolicLdl& symbolic, int* li, double* lx, double* d,
+                       LdlWorkspace* work);
 
 /// Solves A x = b in place (rhs: b in, x out) with a factorization; work holds n doubles.
 void solve(int n, const int* perm, const int* lp, const int* li, const double* lx,
@@ -67,6 +80,7 @@ class SparseLdl {
   SymmetricCsc pattern_;
   std::vector<int> perm_;
   SymbolicLdl symbolic_;
+  LdlWorkspace workspace_;
   std::vector<int> li_;
   std::vector<double> ax_, lx_, d_, work_;
 };
