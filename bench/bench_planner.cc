@@ -1,4 +1,4 @@
-// Planner speed: paper landing, Hermite-Simpson, N = 60 from the LQR-flight guess (cold) and
+// Planner speed: the paper landing min-time (scenarios/paper_landing_min_time.yaml), Hermite-Simpson, N = 60 from the LQR-flight guess (cold) and
 // from the previous solution with its multipliers (warm), and N = 200 cold; and the fixed-time
 // minimum-effort landing posed identically in PSOPT (scenarios/paper_landing_min_effort.yaml,
 // straight-line guess). Counters: Ipopt iterations, ms per iteration, and where the time goes:
@@ -24,7 +24,7 @@ struct PaperCase {
 };
 
 PaperCase paper_case(int segments, const char* linear_solver) {
-  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml");
+  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml");
   PaperCase c{scenario_plan_problem(s), scenario_lqr_guess(s)};
   c.problem.settings.segments = segments;
   c.problem.settings.linear_solver = linear_solver;
@@ -118,7 +118,7 @@ void BM_PaperLandingHS200ColdMumps(benchmark::State& state) { run_cold(state, 20
 
 // The LQR-flight guess itself (not part of the solve times above).
 void BM_LqrFlightGuess(benchmark::State& state) {
-  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml");
+  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml");
   for (auto _ : state) benchmark::DoNotOptimize(scenario_lqr_guess(s).t.size());
 }
 

@@ -1,5 +1,5 @@
 // Robustness of the planner over random landings: the paper landing's planner problem
-// (scenarios/paper_landing.yaml: min-time, Hermite-Simpson, LQR-flight guess) from initial
+// (scenarios/paper_landing_min_time.yaml: min-time, Hermite-Simpson, LQR-flight guess) from initial
 // states drawn uniformly over px in [-7, 3] m, pz in [1, 8] m, vx, vz in [-2, 2] m/s,
 // theta in [-15, 15] deg (q = 0), each solved with every KKT solver asked for (default
 // ldl and mumps). Per draw: status, iterations, objective, solve time, MUMPS fallbacks of
@@ -118,7 +118,7 @@ int run(int argc, char** argv) {
       return 2;
     }
   }
-  const Scenario base = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing.yaml");
+  const Scenario base = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml");
   const Vehicle& v = base.vehicle;
   const double brake = v.thrust / v.mass - v.gravity;  // m/s^2, full thrust upright
   FILE* out = csv.empty() ? nullptr : std::fopen(csv.c_str(), "w");
