@@ -1,5 +1,6 @@
-// Planner speed: the paper landing min-time (scenarios/paper_landing_min_time.yaml), Hermite-Simpson, N = 60 from the LQR-flight guess (cold) and
-// from the previous solution with its multipliers (warm), and N = 200 cold; and the fixed-time
+// Planner speed: the min-time paper landing (scenarios/paper_landing_min_time.yaml),
+// Hermite-Simpson, N = 60 from the LQR-flight guess (cold) and from the previous solution
+// with its multipliers (warm), and N = 200 cold; and the fixed-time
 // minimum-effort landing posed identically in PSOPT (scenarios/paper_landing_min_effort.yaml,
 // straight-line guess). Counters: Ipopt iterations, ms per iteration, and where the time goes:
 // our callbacks (function, Jacobian, Hessian evaluations), the KKT solves and the rest of
