@@ -243,6 +243,13 @@ PlanResult solve_with(const PlanProblem& problem, const GuessTrajectory& guess,
     // warm start took 10 instead of MUMPS's 2). A permanent delta_c (perturb_always_cd)
     // would avoid most zero pivots but moves the solution of flat problems by up to 1e-2.
     o.SetNumericValue("first_hessian_perturbation", 1e-8);
+    // Ipopt's least-squares estimate of the constraint multipliers (which planner/kkt
+    // factors in CAMD's order) is kept only up to this max-norm, else Ipopt starts from zero.
+    // Measured: on the nominal landings the estimate exceeds 100 and lengthens the path
+    // (iterations min-effort / paper HS60 / HS200: 53 / 33 / 53 kept, 42 / 29 / 39 dropped);
+    // over 150 random landings dropping it above 100 changes the objective agreement with
+    // MUMPS by one draw (same 76 -> 75, MUMPS lower 25 -> 26) and no status.
+    o.SetNumericValue("constr_mult_init_max", 100.0);
   } else if (linear_solver == "mumps") {
     o.SetStringValue("linear_solver", "mumps");
   } else {
