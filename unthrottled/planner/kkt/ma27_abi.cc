@@ -40,10 +40,13 @@ struct Ordering {
 // The pattern and symbolic factorization of an analysis, kept per thread between MA27BD
 // calls (building them is half the cost of a factorization), with the scratch arrays of the
 // numeric step: a cache found by the stamp MA27AD leaves in IKEEP, never the only copy of
-// anything. `zero_last` is the constrained order (zero_diagonal_last_order) of the last
-// matrix whose AMD order met a zero pivot, for its set of zero-diagonal and dense rows.
+// anything. MA27AD given a pattern it analysed before (the triplets `irn`, `icn`: the next
+// solve of the same problem, a warm re-plan) reuses its AMD order `perm` and its stamp.
+// `zero_last` is the constrained order (zero_diagonal_last_order) of the last matrix whose
+// AMD order met a zero pivot, for its set of zero-diagonal and dense rows.
 struct Analysis {
   long long stamp;
+  std::vector<int> irn, icn, perm;
   SymmetricCsc pattern;
   SymbolicLdl symbolic;
   unthrottled::kkt::LdlWorkspace workspace;
@@ -58,20 +61,43 @@ long long read_stamp(const int* ikeep, int n) {
          static_cast<unsigned>(ikeep[n + 1]);
 }
 
-Analysis& analysis(int n, int nz, const int* irn, const int* icn, const int* ikeep) {
-  constexpr std::size_t kKept = 4;  // e.g. the main and the restoration phase's systems
+std::vector<std::unique_ptr<Analysis>>& kept_analyses() {
   thread_local std::vector<std::unique_ptr<Analysis>> kept;
-  const long long stamp = read_stamp(ikeep, n);
-  for (const auto& a : kept) {
-    if (a->stamp == stamp) return *a;
-  }
-  SymmetricCsc pattern(n, nz, irn, icn);
+  return kept;
+}
+
+// Keeps the analysis of the pattern (of the triplets irn, icn) with the order in ikeep (n
+// entries, then its stamp).
+Analysis& keep_analysis(SymmetricCsc pattern, int nz, const int* irn, const int* icn,
+                        const int* ikeep) {
+  constexpr std::size_t kKept = 4;  // e.g. the main and the restoration phase's systems
+  std::vector<std::unique_ptr<Analysis>>& kept = kept_analyses();
+  const int n = pattern.n();
   SymbolicLdl symbolic(pattern, ikeep);
   if (kept.size() == kKept) kept.erase(kept.begin());
   kept.push_back(std::make_unique<Analysis>(Analysis{
-      stamp, std::move(pattern), std::move(symbolic), unthrottled::kkt::LdlWorkspace(n), {}, {},
-      false, nullptr}));
+      read_stamp(ikeep, n), std::vector<int>(irn, irn + nz), std::vector<int>(icn, icn + nz),
+      std::vector<int>(ikeep, ikeep + n), std::move(pattern), std::move(symbolic),
+      unthrottled::kkt::LdlWorkspace(n), {}, {}, false, nullptr}));
   return *kept.back();
+}
+
+Analysis& analysis(int n, int nz, const int* irn, const int* icn, const int* ikeep) {
+  const long long stamp = read_stamp(ikeep, n);
+  for (const auto& a : kept_analyses()) {
+    if (a->stamp == stamp) return *a;
+  }
+  return keep_analysis(SymmetricCsc(n, nz, irn, icn), nz, irn, icn, ikeep);
+}
+
+// The kept analysis of exactly this pattern, or null.
+const Analysis* known_pattern(int n, int nz, const int* irn, const int* icn) {
+  for (const auto& a : kept_analyses()) {
+    if (a->pattern.n() == n && static_cast<int>(a->irn.size()) == nz &&
+        std::equal(irn, irn + nz, a->irn.data()) && std::equal(icn, icn + nz, a->icn.data()))
+      return a.get();
+  }
+  return nullptr;
 }
 
 // Multiplications of a numeric factorization in an order: sum over columns of |L(:,k)|^2.
@@ -159,28 +185,35 @@ void unthrottled_ma27ad(int* n, int* nz, const int* irn, const int* icn, int*, i
                         int*, int* nsteps, int*, int*, double*, int* info, double* ops) {
   ++unthrottled::kkt::ma27_counters().analyses;
   std::fill_n(info, 20, 0);
-  const SymmetricCsc a(*n, *nz, irn, icn);
-  if (a.ignored() > 0) {  // MA27's warning for out-of-range indices
+  const Analysis* known = known_pattern(*n, *nz, irn, icn);
+  if (known == nullptr) {
+    SymmetricCsc a(*n, *nz, irn, icn);
+    if (!unthrottled::kkt::amd_order(a, ikeep)) {
+      info[0] = -1;
+      return;
+    }
+    static std::atomic<long long> analyses{0};
+    const long long stamp = ++analyses;
+    ikeep[*n] = static_cast<int>(static_cast<unsigned long long>(stamp) >> 32);
+    ikeep[*n + 1] = static_cast<int>(stamp & 0xffffffff);
+    known = &keep_analysis(std::move(a), *nz, irn, icn, ikeep);
+  } else {
+    std::copy(known->perm.begin(), known->perm.end(), ikeep);
+    ikeep[*n] = static_cast<int>(static_cast<unsigned long long>(known->stamp) >> 32);
+    ikeep[*n + 1] = static_cast<int>(known->stamp & 0xffffffff);
+  }
+  if (known->pattern.ignored() > 0) {  // MA27's warning for out-of-range indices
     info[0] = 1;
-    info[1] = a.ignored();
+    info[1] = known->pattern.ignored();
   }
-  if (!unthrottled::kkt::amd_order(a, ikeep)) {
-    info[0] = -1;
-    return;
-  }
-  static std::atomic<long long> analyses{0};
-  const long long stamp = ++analyses;
-  ikeep[*n] = static_cast<int>(static_cast<unsigned long long>(stamp) >> 32);
-  ikeep[*n + 1] = static_cast<int>(stamp & 0xffffffff);
-  const SymbolicLdl symbolic(a, ikeep);
+  const SymbolicLdl& symbolic = known->symbolic;
   const int lnz = symbolic.factor_nonzeros();
   info[4] = static_cast<int>(a_needed(*n, *nz, lnz));  // NRLNEC
   info[5] = static_cast<int>(iw_needed(*n, lnz));      // NIRNEC
   info[6] = info[4];
   info[7] = info[5];
   *nsteps = 1;
-  *ops = 0.0;
-  for (int k = 0; k < *n; ++k) *ops += static_cast<double>(symbolic.lnz[k]) * symbolic.lnz[k];
+  *ops = factor_operations(symbolic);
 }
 
 void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la,
