@@ -18,6 +18,7 @@
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/campaign/landing_window.h"
+#include "unthrottled/mission/window_run.h"
 #include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/parallel/record.h"
 
@@ -29,25 +30,6 @@ struct WindowOptions {
   bool json = false, verbose = false;
   CampaignFlags campaign;
 };
-
-struct LawWindow {
-  const char* name;
-  PlanRun plan;
-  WindowLaw law;
-  std::vector<WindowCell> cells;
-  WindowArea area;
-};
-
-// The law and tracking guidance for one plan: the nominal motor lit at the plan's ignition.
-WindowLaw window_law(const Scenario& s, const PlanRun& run, bool thrust_modulation) {
-  const LqrResult hover = scenario_lqr(s);
-  WindowLaw w;
-  w.tracking = scenario_tracking(s, hover, planned_reference(s, run));
-  w.law = scenario_law(s, gain_matrix(hover));
-  w.law.motor = w.tracking->reference.motor;
-  w.law.thrust_modulation = thrust_modulation;
-  return w;
-}
 
 // A cell's outcome as a record (every bit of the doubles), and back.
 std::string cell_record(const WindowCell& c) {
@@ -91,46 +73,13 @@ std::string window_csv(const std::vector<LawWindow>& laws) {
   return out.str();
 }
 
-nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
-                                   const std::vector<LawWindow>& laws) {
-  nlohmann::ordered_json j;
-  j["scenario"] = s.name;
-  j["motor"] = s.motor->curve().name;
-  const WindowGrid& g = w.grid;
-  j["grid"] = {{"ignition_error_s", {g.ignition_error_min, g.ignition_error_max}},
-               {"ignition_points", g.ignition_points},
-               {"thrust_scale", {g.thrust_scale_min, g.thrust_scale_max}},
-               {"thrust_points", g.thrust_points},
-               {"cell_area_s", g.cell_area()}};
-  j["touchdown"] = {{"position_error_max_m", w.criteria.position_error_max},
-                    {"speed_max_m_s", w.criteria.speed_max},
-                    {"tilt_max_deg", w.criteria.tilt_max * 180.0 / M_PI}};
-  for (const LawWindow& l : laws) {
-    const PlannedTrajectory& p = l.plan.result.trajectory;
-    j["laws"][l.name] = {{"plan_ignition_time_s", p.ignition_time},
-                         {"plan_touchdown_time_s", p.t.back()},
-                         {"plan_objective", l.plan.result.objective},
-                         {"landed_cells", l.area.landed},
-                         {"cells", g.cells()},
-                         {"area_s", l.area.area}};
-  }
-  const double plain = laws[1].area.area, osc = laws[0].area.area;
-  if (plain > 0.0) j["area_ratio"] = osc / plain;
-  else j["area_ratio"] = nullptr;  // the plain law lands nowhere on the grid
-  return j;
-}
-
 void run_window(const WindowOptions& o) {
   campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
   const Scenario s = load_scenario(o.scenario);
-  if (!s.motor)
-    throw CliError(s.file + ": window needs a motor section: it maps ignition-time and thrust "
-                            "errors of a solid motor");
-  const WindowSettings settings = s.window ? *s.window : WindowSettings{};
+  const WindowSettings settings = window_settings(s);
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/window");
 
-  Scenario plain_scenario = s;
-  plain_scenario.planner->thrust_modulation = false;
+  const Scenario plain_scenario = plain_tvc_scenario(s);
   std::vector<LawWindow> laws(2);
   laws[0].name = "oscillatory";
   laws[0].plan = plan_scenario(s, "", o.verbose);
@@ -141,13 +90,7 @@ void run_window(const WindowOptions& o) {
   require_solved(plain_scenario, laws[1].plan, dir + "/plan_plain");
   laws[1].law = window_law(plain_scenario, laws[1].plan, false);
 
-  WindowSetup setup;
-  setup.vehicle = s.vehicle;
-  setup.initial_state = s.initial_state;
-  setup.options.step = s.step;
-  setup.options.t_max = s.t_max;
-  setup.criteria = settings.criteria;
-  setup.target_px = s.planner->target_px;
+  const WindowSetup setup = window_setup(s, settings);
   const WindowGrid& grid = settings.grid;
   const int cells = grid.cells();
 

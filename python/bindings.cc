@@ -169,6 +169,7 @@ void bind_compare(py::module_& m) {
 
 void bind_analyses(py::module_& m);
 void bind_motor(py::module_& m);
+void bind_window(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "unthrottled's C++ libraries (use the unthrottled package, not this module)";
@@ -187,6 +188,7 @@ PYBIND11_MODULE(_core, m) {
   bind_compare(m);
   bind_analyses(m);
   bind_motor(m);
+  bind_window(m);
 }
 
 }  // namespace unthrottled::python

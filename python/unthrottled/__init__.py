@@ -16,11 +16,12 @@ import os as _os
 
 from . import _core
 from ._errors import InputError, PlanError
-from ._results import Flight, Fly, Motor, Plan, Record
+from ._results import Flight, Fly, Motor, Plan, Record, Window
 
 __all__ = ["InputError", "PlanError", "Record", "Plan", "Flight", "Fly", "Scenario",
            "load_scenario", "scenario", "scenario_dict", "plan", "simulate", "track", "fly",
-           "compare", "lqr", "floquet", "floquet_sweep", "controllability", "Motor", "motor"]
+           "compare", "lqr", "floquet", "floquet_sweep", "controllability", "Motor", "motor",
+           "Window", "window"]
 
 Scenario = _core.Scenario
 
@@ -124,3 +125,14 @@ def motor(file, name="", scenario=None):
     `name` of the RASP .eng file (default the first); with a Scenario also its vehicle's
     thrust-to-weight over the burn and the intervals in which it can hover (eq. 29)."""
     return Motor(_core.motor(_os.fspath(file), name, scenario))
+
+
+def window(scenario, threads=0, verbose=False):
+    """The landing window of a solid-motor scenario (the `window` command): both laws'
+    plans flown over the grid of ignition-time and thrust-scale errors on `threads`
+    threads (0: every core; the cells do not depend on it). Raises PlanError when a plan
+    does not solve."""
+    out = _core.window(scenario, verbose, int(threads))
+    if "failure" in out:
+        raise PlanError(out["failure"], None)
+    return Window(out["fields"], out["cells"])

@@ -91,3 +91,15 @@ class Motor(Record):
         super().__init__(fields)
         self.curve = _columns(fields["curve"])
         self.samples = _columns(fields["samples"])
+
+
+class Window(Record):
+    """window.json's fields (grid, touchdown, laws: oscillatory / plain with their plan's
+    ignition and touchdown, landed_cells, area_s; area_ratio). ``cells`` holds window.csv's
+    columns, the oscillatory law's cells then the plain law's: law and stop as lists of
+    words, the rest (ignition_error_s, thrust_scale, landed 1/0, t_stop, px, vx, vz, theta,
+    position_error, speed, tilt) as float64 arrays."""
+
+    def __init__(self, fields, cells):
+        super().__init__(fields)
+        self.cells = cells

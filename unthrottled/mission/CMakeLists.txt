@@ -8,6 +8,7 @@ unthrottled_add_library(mission
   flight_summary.cc
   mission.cc
   analysis_json.cc
-  motor_report.cc)
+  motor_report.cc
+  window_run.cc)
 target_link_libraries(unthrottled_mission PUBLIC unthrottled::scenario unthrottled::analysis unthrottled::planner
                       unthrottled::controller unthrottled::sim nlohmann_json::nlohmann_json)

@@ -1,0 +1,52 @@
+"""window() gives window.json's fields and window.csv's columns of the CLI's `window` for
+the same scenario (a 3 x 3 grid of the solid landing), for 1 and 2 threads alike."""
+import csv
+import json
+
+import numpy as np
+import pytest
+
+import unthrottled as u
+from conftest import ROOT, SCENARIOS, read_json, run_cli
+
+
+@pytest.fixture(scope="module")
+def small_window(tmp_path_factory):
+    fields = u.scenario_dict(SCENARIOS / "solid_landing.yaml")
+    fields["motor"]["file"] = str(ROOT / "data" / "motors" / "AeroTech_G25.eng")
+    fields["window"]["ignition_points"] = 3
+    fields["window"]["thrust_points"] = 3
+    folder = tmp_path_factory.mktemp("window")
+    path = folder / "solid_small.json"
+    path.write_text(json.dumps(fields, indent=1))
+    run_cli("window", path, "--out", folder / "out")
+    return u.scenario(fields, source=str(path)), folder / "out"
+
+
+def test_window_equals_window_json_and_csv(small_window):
+    s, out = small_window
+    w = u.window(s, threads=1)
+    assert w.to_dict() == read_json(out / "window.json")
+    with open(out / "window.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert w.cells["law"] == [r["law"] for r in rows]
+    assert w.cells["stop"] == [r["stop"] for r in rows]
+    for column, values in w.cells.items():
+        if column in ("law", "stop"):
+            continue
+        assert values.dtype == np.float64 and values.shape == (len(rows),)
+        np.testing.assert_array_equal(values, [float(r[column]) for r in rows])
+    assert w.laws.oscillatory.cells == 9 and len(rows) == 18
+
+
+def test_window_cells_do_not_depend_on_the_thread_count(small_window):
+    s, _ = small_window
+    one, two = u.window(s, threads=1), u.window(s, threads=2)
+    assert one.to_dict() == two.to_dict()
+    for column in one.cells:
+        np.testing.assert_array_equal(np.asarray(one.cells[column]), np.asarray(two.cells[column]))
+
+
+def test_window_without_a_motor_raises_input_error():
+    with pytest.raises(u.InputError, match="window needs a motor section"):
+        u.window(u.load_scenario(SCENARIOS / "paper_landing.yaml"))

@@ -1,0 +1,73 @@
+#include "unthrottled/mission/window_run.h"
+
+#include <cmath>
+
+#include "unthrottled/scenario/input_error.h"
+#include "unthrottled/scenario/setup.h"
+
+namespace unthrottled {
+
+WindowSettings window_settings(const Scenario& s) {
+  if (!s.motor)
+    throw InputError(s.file + ": window needs a motor section: it maps ignition-time and thrust "
+                              "errors of a solid motor");
+  return s.window ? *s.window : WindowSettings{};
+}
+
+Scenario plain_tvc_scenario(const Scenario& s) {
+  Scenario plain = s;
+  if (plain.planner) plain.planner->thrust_modulation = false;  // else plan_scenario refuses it
+  return plain;
+}
+
+WindowLaw window_law(const Scenario& s, const PlanRun& run, bool thrust_modulation) {
+  const LqrResult hover = scenario_lqr(s);
+  WindowLaw w;
+  w.tracking = scenario_tracking(s, hover, planned_reference(s, run));
+  w.law = scenario_law(s, gain_matrix(hover));
+  w.law.motor = w.tracking->reference.motor;
+  w.law.thrust_modulation = thrust_modulation;
+  return w;
+}
+
+WindowSetup window_setup(const Scenario& s, const WindowSettings& settings) {
+  WindowSetup setup;
+  setup.vehicle = s.vehicle;
+  setup.initial_state = s.initial_state;
+  setup.options.step = s.step;
+  setup.options.t_max = s.t_max;
+  setup.criteria = settings.criteria;
+  setup.target_px = s.planner->target_px;
+  return setup;
+}
+
+nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
+                                   const std::vector<LawWindow>& laws) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["motor"] = s.motor->curve().name;
+  const WindowGrid& g = w.grid;
+  j["grid"] = {{"ignition_error_s", {g.ignition_error_min, g.ignition_error_max}},
+               {"ignition_points", g.ignition_points},
+               {"thrust_scale", {g.thrust_scale_min, g.thrust_scale_max}},
+               {"thrust_points", g.thrust_points},
+               {"cell_area_s", g.cell_area()}};
+  j["touchdown"] = {{"position_error_max_m", w.criteria.position_error_max},
+                    {"speed_max_m_s", w.criteria.speed_max},
+                    {"tilt_max_deg", w.criteria.tilt_max * 180.0 / M_PI}};
+  for (const LawWindow& l : laws) {
+    const PlannedTrajectory& p = l.plan.result.trajectory;
+    j["laws"][l.name] = {{"plan_ignition_time_s", p.ignition_time},
+                         {"plan_touchdown_time_s", p.t.back()},
+                         {"plan_objective", l.plan.result.objective},
+                         {"landed_cells", l.area.landed},
+                         {"cells", g.cells()},
+                         {"area_s", l.area.area}};
+  }
+  const double plain = laws[1].area.area, osc = laws[0].area.area;
+  if (plain > 0.0) j["area_ratio"] = osc / plain;
+  else j["area_ratio"] = nullptr;  // the plain law lands nowhere on the grid
+  return j;
+}
+
+}  // namespace unthrottled
