@@ -27,6 +27,7 @@
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/guidance/guided_run.h"
+#include "unthrottled/mission/montecarlo_run.h"
 #include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/parallel/record.h"
 
@@ -45,64 +46,13 @@ struct MonteCarloOptions {
   CampaignFlags campaign;
 };
 
-// How the runs fly: the scenario's law (open-loop tracking or regulation), guided, or the
-// oracle's per-run truth plan.
-enum class RunLaw { kOpenLoop, kGuided, kOracle };
-
-const char* to_string(RunLaw law) {
-  switch (law) {
-    case RunLaw::kOpenLoop: return "open_loop";
-    case RunLaw::kGuided: return "guided";
-    case RunLaw::kOracle: return "oracle";
-  }
-  return "?";
-}
-
-// What a guided or oracle run adds to its record: re-plans, failures, iterations of each.
-struct RunExtra {
-  int replans = 0;
-  int failures = 0;
-  std::vector<int> iterations;
-  std::vector<double> solve_ms;  // wall time: reported apart, never in the deterministic files
-};
-
-nlohmann::ordered_json optional_number(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
-
-constexpr const char* kRunsHeader =
-    "run,thrust_scale,mass_scale,inertia_scale,lever_arm_scale,px0,pz0,vx0,vz0,theta0_deg,"
-    "q0_deg_s,actuator_wn_rad_s,actuator_damping,misalignment_deg,wind_x_n,wind_z_n,delay_s,"
-    "stop_reason,stop_time_s,px,pz,vx,vz,theta_deg,position_error_m,speed_m_s,tilt_deg,"
-    "max_tilt_deg,success\n";
-
 // One line of runs.csv: the run's draws and outcome (and, guided or oracle, one more
 // column group before the newline).
 std::string runs_row(const RunOutcome& o, RunLaw law, const RunExtra& extra) {
-  std::string csv;
-  const RunDraw& d = o.draw;
-  const State& x = o.flight.final_state;
-  auto add = [&csv](double v) { csv += number_text(v) + ","; };
-  csv += std::to_string(o.run) + ",";
-  add(d.thrust_scale);
-  add(d.mass_scale);
-  add(d.inertia_scale);
-  add(d.lever_arm_scale);
-  for (int i = 0; i < kStateDim; ++i)
-    add(i >= state::kTheta ? d.initial_state[i] * kRadToDeg : d.initial_state[i]);
-  add(d.actuator_natural_frequency);
-  add(d.actuator_damping);
-  add(d.misalignment * kRadToDeg);
-  add(d.wind_force[0]);
-  add(d.wind_force[1]);
-  add(d.delay);
+  std::string csv = std::to_string(o.run) + ",";
+  for (double v : run_draw_values(o.draw)) csv += number_text(v) + ",";
   csv += std::string(to_string(o.flight.stop_reason)) + ",";
-  add(o.flight.stop_time);
-  for (int i = 0; i < state::kQ; ++i) add(i == state::kTheta ? x[i] * kRadToDeg : x[i]);
-  add(o.position_error);
-  add(o.speed);
-  add(o.tilt * kRadToDeg);
-  add(o.flight.max_tilt * kRadToDeg);
+  for (double v : run_outcome_values(o)) csv += number_text(v) + ",";
   csv += o.success ? "1" : "0";
   if (law == RunLaw::kGuided)
     csv += "," + std::to_string(extra.replans) + "," + std::to_string(extra.failures);
@@ -111,8 +61,11 @@ std::string runs_row(const RunOutcome& o, RunLaw law, const RunExtra& extra) {
 }
 
 std::string runs_header(RunLaw law) {
-  std::string h = kRunsHeader;
-  h.pop_back();
+  std::string h = "run,";
+  for (const char* name : kRunDrawColumnNames) h += std::string(name) + ",";
+  h += "stop_reason,";
+  for (const char* name : kRunOutcomeColumnNames) h += std::string(name) + ",";
+  h += "success";
   if (law == RunLaw::kGuided) h += ",replans,replan_failures";
   if (law == RunLaw::kOracle) h += ",oracle_plan_solved";
   return h + "\n";
@@ -129,13 +82,6 @@ std::string run_record(const RunOutcome& o, RunLaw law, const RunExtra& extra) {
   for (double ms : extra.solve_ms) w.f64(ms);
   return w.take();
 }
-
-// Totals over the runs' extras: counts and iteration percentiles (deterministic) and the
-// re-plans' wall-clock solve times (not).
-struct ExtraTally {
-  long replans = 0, failures = 0, runs_with_failures = 0;
-  std::vector<double> iterations, solve_ms;
-};
 
 // Streams runs.csv through a temporary file and a rename (the campaign may not fit in memory).
 CampaignSummary write_runs(const parallel::Records& records, const std::string& path, RunLaw law,
@@ -172,80 +118,14 @@ CampaignSummary write_runs(const parallel::Records& records, const std::string& 
   return tally.summary();
 }
 
-nlohmann::ordered_json summary_json(const Scenario& s, const CampaignSetup& setup,
-                                    std::uint64_t seed, bool planned, RunLaw law,
-                                    const CampaignSummary& c, const ExtraTally& extra) {
-  const Dispersions& d = setup.dispersions;
-  nlohmann::ordered_json j;
-  j["scenario"] = s.name;
-  j["runs"] = c.runs;
-  j["seed"] = seed;
-  j["model"] = d.model == DispersedModel::kActuator ? "actuator" : "full";
-  j["reference"] = planned ? "planned" : "setpoint";
-  j["target_px_m"] = setup.target_px;
-  j["criteria"] = {{"position_error_max_m", d.touchdown.position_error_max},
-                   {"speed_max_m_s", d.touchdown.speed_max},
-                   {"tilt_max_deg", d.touchdown.tilt_max * kRadToDeg}};
-  j["success_rate"] = c.success_rate;
-  j["successes"] = c.successes;
-  j["touchdowns"] = c.touchdowns;
-  j["diverged"] = c.diverged;
-  j["no_touchdown"] = c.runs - c.touchdowns - c.diverged;
-  const char* names[3] = {"p50", "p95", "p99"};
-  const double levels[3] = {50.0, 95.0, 99.0};
-  nlohmann::ordered_json pos, speed;
-  for (int i = 0; i < 3; ++i) {
-    pos[names[i]] = optional_number(c.position_error_p[i]);
-    speed[names[i]] = optional_number(c.speed_p[i]);
-  }
-  j["touchdown_position_error_m"] = pos;
-  j["touchdown_speed_m_s"] = speed;
-  j["max_tilt_deg"] = c.max_tilt * kRadToDeg;
-  j["max_tilt_p99_deg"] = optional_number(c.max_tilt_p99 * kRadToDeg);
-  if (law != RunLaw::kOpenLoop) j["law"] = to_string(law);
-  if (law == RunLaw::kGuided) {
-    const GuidanceSettings& g = *s.guidance;
-    nlohmann::ordered_json gj;
-    gj["rate_hz"] = g.rate_hz;
-    gj["latency_s"] = g.latency;
-    gj["segments"] = g.segments;
-    gj["replans"] = extra.replans;
-    gj["replan_failures"] = extra.failures;
-    gj["runs_with_failures"] = extra.runs_with_failures;
-    nlohmann::ordered_json it;
-    for (int i = 0; i < 3; ++i) it[names[i]] = optional_number(percentile(extra.iterations, levels[i]));
-    gj["iterations"] = it;
-    j["guidance"] = gj;
-  }
-  if (law == RunLaw::kOracle) {
-    j["oracle_plans_failed"] = extra.failures;
-  }
-  return j;
-}
-
 void run_montecarlo(const MonteCarloOptions& o) {
   if (o.runs < 1 || o.runs > 10000000) throw CliError("--runs: must be in [1, 1e7], got " + std::to_string(o.runs));
   campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
   const Scenario s = load_scenario(o.scenario);
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/montecarlo");
-  const LqrResult hover = scenario_lqr(s);
-  CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
-  RunLaw law = RunLaw::kOpenLoop;
-  std::shared_ptr<const GuidancePlan> guidance;
-  if (o.oracle && !s.planner) throw CliError("--oracle: " + s.file + " has no planner section");
-  if (s.planner) {
-    const PlanRun plan = plan_scenario(s);
-    require_solved(s, plan, dir + "/plan");
-    setup.tracking = scenario_tracking(s, hover, planned_reference(s, plan));
-    if (s.motor) setup.law.motor = setup.tracking->reference.motor;  // lit at the plan's ignition
-    setup.target_px = s.planner->target_px;
-    if (o.oracle || (s.guidance && !o.no_guidance)) {
-      Scenario with_guidance = s;
-      if (!with_guidance.guidance) with_guidance.guidance.emplace();
-      guidance = scenario_guidance_plan(with_guidance, hover, plan.problem, plan.result);
-      law = o.oracle ? RunLaw::kOracle : RunLaw::kGuided;
-    }
-  }
+  const MonteCarloJob mc = montecarlo_job(s, o.oracle, o.no_guidance);
+  if (!mc.ready()) require_solved(s, *mc.plan, dir + "/plan");
+  const RunLaw law = mc.law;
 
   parallel::ItemJob job;
   job.name = "montecarlo";
@@ -254,24 +134,8 @@ void run_montecarlo(const MonteCarloOptions& o) {
   if (s.motor) job.identity.emplace_back("motor", parallel::file_hash(s.motor_file));
   if (law != RunLaw::kOpenLoop) job.identity.emplace_back("law", to_string(law));
   job.run = [&](std::int64_t index) {
-    const int run = static_cast<int>(index);
-    RunExtra extra;
-    if (law == RunLaw::kGuided) {
-      const GuidedRun g = fly_guided_run(setup, guidance, o.seed, run);
-      extra.replans = static_cast<int>(g.replans.size());
-      extra.failures = g.failures;
-      for (const ReplanRecord& r : g.replans) {
-        extra.iterations.push_back(r.iterations);
-        extra.solve_ms.push_back(r.solve_ms);
-      }
-      return run_record(g.outcome, law, extra);
-    }
-    if (law == RunLaw::kOracle) {
-      const OracleRun oracle = fly_oracle_run(setup, *guidance, o.seed, run);
-      extra.failures = oracle.plan_solved ? 0 : 1;
-      return run_record(oracle.outcome, law, extra);
-    }
-    return run_record(fly_run(setup, o.seed, run), law, extra);
+    const MonteCarloRun r = fly_montecarlo_run(mc, o.seed, static_cast<int>(index));
+    return run_record(r.outcome, law, r.extra);
   };
   const std::optional<parallel::Records> records =
       parallel::run_items(job, campaign_run_options(o.campaign, dir));
@@ -279,8 +143,7 @@ void run_montecarlo(const MonteCarloOptions& o) {
   make_directories(dir);
   ExtraTally extra;
   const CampaignSummary c = write_runs(*records, dir + "/runs.csv", law, &extra);
-  const nlohmann::ordered_json j =
-      summary_json(s, setup, o.seed, static_cast<bool>(s.planner), law, c, extra);
+  const nlohmann::ordered_json j = montecarlo_summary_json(s, mc, o.seed, c, extra);
   write_file_atomic(dir + "/summary.json", json_text(j));
   if (law == RunLaw::kGuided) {
     // Wall-clock solve times of the re-plans: machine-dependent, so kept out of summary.json.

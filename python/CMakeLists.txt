@@ -3,7 +3,7 @@
 # installed under UNTHROTTLED_PYTHON_DIR.
 set(package_dir ${PROJECT_BINARY_DIR}/python/unthrottled)
 pybind11_add_module(unthrottled_python MODULE bindings.cc bindings_results.cc bindings_analyses.cc
-                    bindings_motor.cc bindings_window.cc)
+                    bindings_motor.cc bindings_window.cc bindings_montecarlo.cc)
 target_link_libraries(unthrottled_python PRIVATE unthrottled::mission unthrottled::analysis
                       unthrottled::campaign unthrottled::parallel)
 set_target_properties(unthrottled_python PROPERTIES OUTPUT_NAME _core

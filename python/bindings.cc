@@ -170,6 +170,7 @@ void bind_compare(py::module_& m) {
 void bind_analyses(py::module_& m);
 void bind_motor(py::module_& m);
 void bind_window(py::module_& m);
+void bind_montecarlo(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "unthrottled's C++ libraries (use the unthrottled package, not this module)";
@@ -189,6 +190,7 @@ PYBIND11_MODULE(_core, m) {
   bind_analyses(m);
   bind_motor(m);
   bind_window(m);
+  bind_montecarlo(m);
 }
 
 }  // namespace unthrottled::python

@@ -5,13 +5,17 @@ import pathlib
 import subprocess
 import sys
 
+import unthrottled
 from conftest import ROOT, read_json
 
 EXAMPLES = ROOT / "python" / "examples"
 
 
 def run_example(name, *args, cwd):
-    env = dict(os.environ, MPLBACKEND="Agg")
+    # The package this suite imports, also when PYTHONPATH was given relative to another folder.
+    package_root = str(pathlib.Path(unthrottled.__file__).resolve().parents[1])
+    env = dict(os.environ, MPLBACKEND="Agg",
+               PYTHONPATH=os.pathsep.join(filter(None, [package_root, os.environ.get("PYTHONPATH")])))
     r = subprocess.run([sys.executable, str(EXAMPLES / name), *map(str, args)], cwd=cwd, env=env,
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr

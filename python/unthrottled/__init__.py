@@ -16,12 +16,12 @@ import os as _os
 
 from . import _core
 from ._errors import InputError, PlanError
-from ._results import Flight, Fly, Motor, Plan, Record, Window
+from ._results import Flight, Fly, MonteCarlo, Motor, Plan, Record, Window
 
 __all__ = ["InputError", "PlanError", "Record", "Plan", "Flight", "Fly", "Scenario",
            "load_scenario", "scenario", "scenario_dict", "plan", "simulate", "track", "fly",
            "compare", "lqr", "floquet", "floquet_sweep", "controllability", "Motor", "motor",
-           "Window", "window"]
+           "Window", "window", "MonteCarlo", "montecarlo"]
 
 Scenario = _core.Scenario
 
@@ -136,3 +136,16 @@ def window(scenario, threads=0, verbose=False):
     if "failure" in out:
         raise PlanError(out["failure"], None)
     return Window(out["fields"], out["cells"])
+
+
+def montecarlo(scenario, runs, seed=1, threads=0, oracle=False, no_guidance=False):
+    """`runs` dispersed landings (the `montecarlo` command) drawn from the scenario's
+    dispersions with `seed`, on `threads` threads (0: every core; the result does not
+    depend on it). Guided when the scenario has a guidance section (unless no_guidance);
+    oracle plans each run for its truth vehicle. Raises PlanError when the plan does not
+    solve."""
+    out = _core.montecarlo(scenario, int(runs), int(seed), bool(oracle), bool(no_guidance),
+                           int(threads))
+    if "failure" in out:
+        raise PlanError(out["failure"], None)
+    return MonteCarlo(out["fields"], out["runs"])

@@ -103,3 +103,15 @@ class Window(Record):
     def __init__(self, fields, cells):
         super().__init__(fields)
         self.cells = cells
+
+
+class MonteCarlo(Record):
+    """summary.json's fields (runs, seed, model, reference, criteria, success_rate,
+    touchdown percentiles, ...; guided: guidance). ``runs`` holds runs.csv's columns in run
+    order: stop_reason as a list of words, the others as float64 arrays (run, the draws,
+    the final state, errors, success 1/0; guided: replans, replan_failures; oracle:
+    oracle_plan_solved)."""
+
+    def __init__(self, fields, runs):
+        super().__init__(fields)
+        self.runs = runs

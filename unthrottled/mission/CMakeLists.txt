@@ -9,6 +9,7 @@ unthrottled_add_library(mission
   mission.cc
   analysis_json.cc
   motor_report.cc
-  window_run.cc)
+  window_run.cc
+  montecarlo_run.cc)
 target_link_libraries(unthrottled_mission PUBLIC unthrottled::scenario unthrottled::analysis unthrottled::planner
                       unthrottled::controller unthrottled::sim nlohmann_json::nlohmann_json)

@@ -1,0 +1,164 @@
+#include "unthrottled/mission/montecarlo_run.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "unthrottled/scenario/input_error.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/setup.h"
+
+namespace unthrottled {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+}  // namespace
+
+const char* to_string(RunLaw law) {
+  switch (law) {
+    case RunLaw::kOpenLoop: return "open_loop";
+    case RunLaw::kGuided: return "guided";
+    case RunLaw::kOracle: return "oracle";
+  }
+  return "?";
+}
+
+const char* const kRunDrawColumnNames[kRunDrawColumns] = {
+    "thrust_scale", "mass_scale", "inertia_scale", "lever_arm_scale", "px0", "pz0", "vx0", "vz0",
+    "theta0_deg", "q0_deg_s", "actuator_wn_rad_s", "actuator_damping", "misalignment_deg",
+    "wind_x_n", "wind_z_n", "delay_s"};
+const char* const kRunOutcomeColumnNames[kRunOutcomeColumns] = {
+    "stop_time_s", "px", "pz", "vx", "vz", "theta_deg", "position_error_m", "speed_m_s",
+    "tilt_deg", "max_tilt_deg"};
+
+std::array<double, kRunDrawColumns> run_draw_values(const RunDraw& d) {
+  std::array<double, kRunDrawColumns> v{};
+  int k = 0;
+  v[k++] = d.thrust_scale;
+  v[k++] = d.mass_scale;
+  v[k++] = d.inertia_scale;
+  v[k++] = d.lever_arm_scale;
+  for (int i = 0; i < kStateDim; ++i)
+    v[k++] = i >= state::kTheta ? d.initial_state[i] * kRadToDeg : d.initial_state[i];
+  v[k++] = d.actuator_natural_frequency;
+  v[k++] = d.actuator_damping;
+  v[k++] = d.misalignment * kRadToDeg;
+  v[k++] = d.wind_force[0];
+  v[k++] = d.wind_force[1];
+  v[k++] = d.delay;
+  return v;
+}
+
+std::array<double, kRunOutcomeColumns> run_outcome_values(const RunOutcome& o) {
+  std::array<double, kRunOutcomeColumns> v{};
+  const State& x = o.flight.final_state;
+  int k = 0;
+  v[k++] = o.flight.stop_time;
+  for (int i = 0; i < state::kQ; ++i) v[k++] = i == state::kTheta ? x[i] * kRadToDeg : x[i];
+  v[k++] = o.position_error;
+  v[k++] = o.speed;
+  v[k++] = o.tilt * kRadToDeg;
+  v[k++] = o.flight.max_tilt * kRadToDeg;
+  return v;
+}
+
+nlohmann::ordered_json optional_number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance) {
+  MonteCarloJob job;
+  const LqrResult hover = scenario_lqr(s);
+  job.setup = scenario_campaign(s, gain_matrix(hover));
+  if (oracle && !s.planner) throw InputError("--oracle: " + s.file + " has no planner section");
+  if (!s.planner) return job;
+  job.plan = plan_scenario(s);
+  if (!job.plan->solved()) return job;
+  const PlanRun& plan = *job.plan;
+  job.setup.tracking = scenario_tracking(s, hover, planned_reference(s, plan));
+  if (s.motor) job.setup.law.motor = job.setup.tracking->reference.motor;  // lit at the plan's ignition
+  job.setup.target_px = s.planner->target_px;
+  if (oracle || (s.guidance && !no_guidance)) {
+    Scenario with_guidance = s;
+    if (!with_guidance.guidance) with_guidance.guidance.emplace();
+    job.guidance = scenario_guidance_plan(with_guidance, hover, plan.problem, plan.result);
+    job.law = oracle ? RunLaw::kOracle : RunLaw::kGuided;
+  }
+  return job;
+}
+
+MonteCarloRun fly_montecarlo_run(const MonteCarloJob& job, std::uint64_t seed, int run) {
+  MonteCarloRun r;
+  if (job.law == RunLaw::kGuided) {
+    const GuidedRun g = fly_guided_run(job.setup, job.guidance, seed, run);
+    r.outcome = g.outcome;
+    r.extra.replans = static_cast<int>(g.replans.size());
+    r.extra.failures = g.failures;
+    for (const ReplanRecord& p : g.replans) {
+      r.extra.iterations.push_back(p.iterations);
+      r.extra.solve_ms.push_back(p.solve_ms);
+    }
+  } else if (job.law == RunLaw::kOracle) {
+    const OracleRun oracle = fly_oracle_run(job.setup, *job.guidance, seed, run);
+    r.outcome = oracle.outcome;
+    r.extra.failures = oracle.plan_solved ? 0 : 1;
+  } else {
+    r.outcome = fly_run(job.setup, seed, run);
+  }
+  return r;
+}
+
+nlohmann::ordered_json montecarlo_summary_json(const Scenario& s, const MonteCarloJob& job,
+                                               std::uint64_t seed, const CampaignSummary& c,
+                                               const ExtraTally& extra) {
+  const Dispersions& d = job.setup.dispersions;
+  const RunLaw law = job.law;
+  const bool planned = static_cast<bool>(s.planner);
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["runs"] = c.runs;
+  j["seed"] = seed;
+  j["model"] = d.model == DispersedModel::kActuator ? "actuator" : "full";
+  j["reference"] = planned ? "planned" : "setpoint";
+  j["target_px_m"] = job.setup.target_px;
+  j["criteria"] = {{"position_error_max_m", d.touchdown.position_error_max},
+                   {"speed_max_m_s", d.touchdown.speed_max},
+                   {"tilt_max_deg", d.touchdown.tilt_max * kRadToDeg}};
+  j["success_rate"] = c.success_rate;
+  j["successes"] = c.successes;
+  j["touchdowns"] = c.touchdowns;
+  j["diverged"] = c.diverged;
+  j["no_touchdown"] = c.runs - c.touchdowns - c.diverged;
+  const char* names[3] = {"p50", "p95", "p99"};
+  const double levels[3] = {50.0, 95.0, 99.0};
+  nlohmann::ordered_json pos, speed;
+  for (int i = 0; i < 3; ++i) {
+    pos[names[i]] = optional_number(c.position_error_p[i]);
+    speed[names[i]] = optional_number(c.speed_p[i]);
+  }
+  j["touchdown_position_error_m"] = pos;
+  j["touchdown_speed_m_s"] = speed;
+  j["max_tilt_deg"] = c.max_tilt * kRadToDeg;
+  j["max_tilt_p99_deg"] = optional_number(c.max_tilt_p99 * kRadToDeg);
+  if (law != RunLaw::kOpenLoop) j["law"] = to_string(law);
+  if (law == RunLaw::kGuided) {
+    const GuidanceSettings& g = *s.guidance;
+    nlohmann::ordered_json gj;
+    gj["rate_hz"] = g.rate_hz;
+    gj["latency_s"] = g.latency;
+    gj["segments"] = g.segments;
+    gj["replans"] = extra.replans;
+    gj["replan_failures"] = extra.failures;
+    gj["runs_with_failures"] = extra.runs_with_failures;
+    nlohmann::ordered_json it;
+    for (int i = 0; i < 3; ++i) it[names[i]] = optional_number(percentile(extra.iterations, levels[i]));
+    gj["iterations"] = it;
+    j["guidance"] = gj;
+  }
+  if (law == RunLaw::kOracle) {
+    j["oracle_plans_failed"] = extra.failures;
+  }
+  return j;
+}
+
+}  // namespace unthrottled
