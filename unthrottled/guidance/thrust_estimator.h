@@ -11,11 +11,13 @@
 // phi_k by Simpson's rule at the RK4 stage times, from the command held over the step and
 // the measured attitude; delta(t) is delta_cmd(t), or, where the gimbal sits behind an
 // actuator, the nominal actuator's response to it (integrated by the estimator from rest at
-// the first command, as the flight's actuator starts). Over a whole period the regressor does not depend on the phase of
-// the swing, so what the flight delays (the gimbal actuator's lag, about 30 deg at 3 Hz
-// behind a 50 rad/s actuator, and the measurement delay) cancels; within one step it does
-// not, and a per-step update fitted k to the in-phase part of the swing's side force
-// (k cos(lag), 0.85 for the truth 1.0). k and a are random walks; the measurement is the
+// the first command, as the flight's actuator starts). Both matter behind the actuator
+// (50 rad/s, zeta 0.7: the swing lags its command by about 31 deg at 3 Hz, a step of
+// delta_bar by about 2 zeta / wn = 28 ms): a fit step by step to the commanded angle gives
+// k the in-phase part of the swing's side force (k cos(lag), 0.85 for the truth 1.0); over a
+// whole period the swing's phase no longer matters (nor does the measurement delay), but
+// without the actuator model the lagged mean angle of a divert reads as a side force of
+// -1.5 N and k 0.91 for the truth 0.985. k and a are random walks; the measurement is the
 // sensed (vx, vz) at each window's end.
 //
 // What is estimated: k = (T / m) / (T_nom / m_nom), the truth thrust per unit truth mass
