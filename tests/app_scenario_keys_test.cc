@@ -82,7 +82,7 @@ class KeyInjection : public ::testing::Test {
       root["motor"]["file"] = "AeroTech_G25.eng";
       root["window"]["ignition_points"] = 3;
     } else {
-      const YAML::Node planner = YAML::LoadFile(kSource + "/scenarios/paper_landing.yaml")["planner"];
+      const YAML::Node planner = YAML::LoadFile(kSource + "/scenarios/paper_landing_min_time.yaml")["planner"];
       root["planner"] = planner;
       root["tracking"]["gains"] = "constant";
       root["controller"]["integral"]["weights"] = std::vector<double>{1, 1};

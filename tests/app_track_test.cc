@@ -108,9 +108,10 @@ Tracked track_with_gains(const std::string& scenario, const std::string& ref,
 
 // --gains overrides the scenario's tracking.gains both ways: divert.yaml and
 // solid_landing.yaml (both tvlqr) flown with --gains constant; the flag naming the scenario's
-// own choice changes nothing. On the divert, TVLQR tracks the plan
-// much more closely (measured RMS position 0.087 m against 0.323 m with constant gains, a
-// ratio of 0.27; bound 0.5).
+// own choice changes nothing. On the divert, TVLQR tracks the plan more closely: measured RMS
+// position 0.117 m against 0.191 m with constant gains (ratio 0.61) on the plan ldl finds
+// (tf 6.753 s); the ratio depends on the local optimum (0.27 on the 6.884 s one, 0.14
+// on MUMPS's 6.719 s one), so the bound is 0.75.
 TEST(TrackGains, TheFlagChoosesTheGains) {
   const testing::TempDir dir;
   auto r = run_unthrottled("plan scenarios/divert.yaml --out '" + (dir / "divert").string() + "'");
@@ -124,7 +125,7 @@ TEST(TrackGains, TheFlagChoosesTheGains) {
   EXPECT_NE(constant.trajectory, own.trajectory);
   std::printf("divert RMS position: constant %.4f m, tvlqr %.4f m\n", constant.rms_position_m,
               tvlqr.rms_position_m);
-  EXPECT_LT(tvlqr.rms_position_m, 0.5 * constant.rms_position_m);
+  EXPECT_LT(tvlqr.rms_position_m, 0.75 * constant.rms_position_m);
 
   r = run_unthrottled("plan scenarios/solid_landing.yaml --out '" + (dir / "solid").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;

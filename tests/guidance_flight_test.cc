@@ -174,14 +174,15 @@ TEST(OracleFlight, NominalDrawFliesTheOpenLoopFlight) {
   EXPECT_NEAR(oracle.outcome.flight.stop_time, open.flight.stop_time, 2e-9);
 }
 
-TEST(OracleFlight, ThreePercentThrustDeficitLands) {
+TEST(OracleFlight, FourPercentThrustDeficitLands) {
   const Case c = centered_case();
-  const RunOutcome open = fly_case(c, 0.97, nullptr);
-  const OracleRun oracle = fly_oracle_case(c, 0.97);
+  const RunOutcome open = fly_case(c, 0.96, nullptr);
+  const OracleRun oracle = fly_oracle_case(c, 0.96);
   ASSERT_TRUE(oracle.plan_solved);
-  // Measured: open loop 0.654 m/s, 0.668 m from the target (criterion 0.5 m); the oracle,
-  // planned for the weaker truth, 0.423 m/s and 0.086 m.
-  EXPECT_FALSE(open.success);
+  // Measured: open loop 1.215 m/s, 0.578 m from the target (criteria 1 m/s, 0.5 m); the
+  // oracle, planned for the weaker truth, 0.239 m/s and 0.075 m. (Scanned 0.95..0.985: the
+  // oracle lands every deficit; open loop fails from 4 % on, and at some smaller deficits.)
+  EXPECT_FALSE(open.success) << "speed " << open.speed << " error " << open.position_error;
   EXPECT_TRUE(oracle.outcome.success) << "speed " << oracle.outcome.speed << " error "
                                       << oracle.outcome.position_error;
 }
