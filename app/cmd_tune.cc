@@ -1,5 +1,5 @@
 // `tune`: choose the oscillation frequency nu by a coarse sweep and NLopt BOBYQA
-// (campaign/tuner.h), within [nu_min, nu_max] where nu_max is set by the actuator bandwidth
+// (campaign/tuner.h; the objectives are mission/tune_objectives.h), within [nu_min, nu_max] where nu_max is set by the actuator bandwidth
 // (half its natural frequency, in Hz) when the scenario has one.
 //   --objective floquet: the largest Floquet multiplier |mu| of the hover orbit (actuator
 //                        model when the scenario has an actuator, else full), as `floquet`.
@@ -17,7 +17,6 @@
 #include <numbers>
 #include <string>
 
-#include "unthrottled/analysis/floquet.h"
 #include "app/commands.h"
 #include "app/distributed_command.h"
 #include "app/errors.h"
@@ -27,6 +26,7 @@
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/campaign/tuner.h"
+#include "unthrottled/mission/tune_objectives.h"
 #include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/parallel/record.h"
 #include "unthrottled/parallel/world.h"
@@ -47,57 +47,6 @@ struct TuneOptions {
 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// The scenario's RK4 steps per period, kept at every nu (as `floquet --nu` does).
-int steps_per_period(const Scenario& s) {
-  return std::max(8, static_cast<int>(std::lround(s.period() / s.step)));
-}
-
-// max |mu| (rate = false) or the largest real part of the Floquet exponents ln(mu)/Pi, 1/s.
-double floquet_objective(const Scenario& base, double nu, bool rate) {
-  Scenario s = base;
-  s.controller.nu_hz = nu;
-  s.setpoint = hover_setpoint(s.setpoint);
-  FloquetOptions options;
-  options.steps_per_period = steps_per_period(base);
-  const PlantModel model = s.actuator ? PlantModel::kActuator : PlantModel::kFull;
-  const FloquetResult r =
-      floquet_analysis(scenario_flight(s, model, scenario_law(s, gain_matrix(scenario_lqr(s)))), options);
-  if (!r.orbit_exists) return kInf;
-  return rate ? r.exponents.real().maxCoeff() : r.max_abs_multiplier;
-}
-
-double landing_objective(const Scenario& base, double nu, int runs, std::uint64_t seed,
-                         int threads) {
-  Scenario s = base;
-  s.controller.nu_hz = nu;
-  s.step = s.period() / steps_per_period(base);
-  const CampaignSetup setup = scenario_campaign(s, gain_matrix(scenario_lqr(s)));
-  parallel::ItemJob job;
-  job.name = "tune";
-  job.items = runs;
-  job.identity = {{"nu_hz", number_text(nu)}, {"seed", std::to_string(seed)}};
-  job.run = [&](std::int64_t i) {
-    const RunOutcome o = fly_run(setup, seed, static_cast<int>(i));
-    parallel::RecordWriter w;
-    w.i64(static_cast<int>(o.flight.stop_reason)).f64(o.position_error).f64(o.speed);
-    w.f64(o.flight.max_tilt).boolean(o.success);
-    return w.take();
-  };
-  parallel::RunOptions run;
-  run.threads = threads;
-  run.all_ranks = true;  // every rank's optimizer needs the value
-  CampaignTally tally;
-  parallel::run_items(job, run)->for_each([&](std::int64_t, std::string_view record) {
-    parallel::RecordReader r(record);
-    const auto stop = static_cast<StopReason>(r.i64());
-    const double position_error = r.f64(), speed = r.f64(), max_tilt = r.f64();
-    tally.add(stop, position_error, speed, max_tilt, r.boolean());
-  });
-  const CampaignSummary c = tally.summary();
-  if (c.touchdowns < c.runs) return kInf;  // a run that does not land is not a candidate
-  return c.position_error_p[1];
-}
 
 void run_tune(const TuneOptions& o) {
   const Scenario s = load_scenario(o.scenario);

@@ -2,6 +2,9 @@
 # layer beside it, assembled in build/python/unthrottled/ (PYTHONPATH=build/python) and
 # installed under UNTHROTTLED_PYTHON_DIR.
 set(package_dir ${PROJECT_BINARY_DIR}/python/unthrottled)
+# No link-time optimization for the extension (pybind11's default when this is unset): the
+# libraries it links are not LTO objects, so it buys nothing and its serial link is slow.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(unthrottled_python MODULE bindings.cc bindings_results.cc bindings_analyses.cc
                     bindings_motor.cc bindings_window.cc bindings_montecarlo.cc)
 target_link_libraries(unthrottled_python PRIVATE unthrottled::mission unthrottled::analysis

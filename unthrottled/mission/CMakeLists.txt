@@ -10,6 +10,8 @@ unthrottled_add_library(mission
   analysis_json.cc
   motor_report.cc
   window_run.cc
-  montecarlo_run.cc)
+  montecarlo_run.cc
+  tune_objectives.cc)
 target_link_libraries(unthrottled_mission PUBLIC unthrottled::scenario unthrottled::analysis unthrottled::planner
+                      unthrottled::campaign unthrottled::parallel
                       unthrottled::controller unthrottled::sim nlohmann_json::nlohmann_json)
