@@ -23,4 +23,5 @@ planner:
   objective: min_time
   tf_min_s: 0.2
   tf_max_s: 1.0
+  segments: 20           # proving infeasibility takes Ipopt ~190 iterations here, ~380 at 60
   initial_guess: straight_line
