@@ -1,6 +1,5 @@
 #include "app/output.h"
 
-#include <charconv>
 #include <filesystem>
 
 #include "app/errors.h"
@@ -23,11 +22,5 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
 }
 
 std::string json_text(const nlohmann::ordered_json& j) { return j.dump(2) + "\n"; }
-
-std::string number_text(double value) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, r.ptr);
-}
 
 }  // namespace unthrottled

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "unthrottled/mission/number_text.h"
+
 namespace unthrottled {
 
 /// Creates `dir` and its parents; throws CliError naming it on failure.
@@ -17,7 +19,5 @@ void write_file_atomic(const std::string& path, const std::string& contents);
 /// JSON text with 2-space indent and a final newline.
 std::string json_text(const nlohmann::ordered_json& j);
 
-/// Shortest decimal text that reads back to the same double (std::to_chars).
-std::string number_text(double value);
 
 }  // namespace unthrottled

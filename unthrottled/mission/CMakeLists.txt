@@ -11,7 +11,8 @@ unthrottled_add_library(mission
   motor_report.cc
   window_run.cc
   montecarlo_run.cc
-  tune_objectives.cc)
+  tune_objectives.cc
+  number_text.cc)
 target_link_libraries(unthrottled_mission PUBLIC unthrottled::scenario unthrottled::analysis unthrottled::planner
                       unthrottled::campaign unthrottled::parallel
                       unthrottled::controller unthrottled::sim nlohmann_json::nlohmann_json)

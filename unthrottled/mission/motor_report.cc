@@ -1,9 +1,9 @@
 #include "unthrottled/mission/motor_report.h"
 
 #include <algorithm>
-#include <charconv>
 #include <numbers>
 
+#include "unthrottled/mission/number_text.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/sim/thrust_factor.h"
 
@@ -27,13 +27,6 @@ std::vector<double> sample_times(const ThrustCurve& curve, const MotorVehicleAna
   return t;
 }
 
-// Shortest round-trip decimal, as the CLI prints numbers.
-std::string shortest(double value) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, r.ptr);
-}
-
 }  // namespace
 
 const char* thrust_factor_name(ThrustFactorModel m) {
@@ -46,9 +39,9 @@ MotorVehicleAnalysis analyse_motor_vehicle(const ThrustCurve& curve, const Scena
   a.scenario = s.name;
   a.loaded_mass = s.vehicle.mass;
   if (!(a.loaded_mass > curve.propellant_mass))
-    throw InputError(s.file + ": vehicle.mass = " + shortest(a.loaded_mass) +
+    throw InputError(s.file + ": vehicle.mass = " + number_text(a.loaded_mass) +
                    " kg (the loaded mass, motor included) must exceed the propellant mass " +
-                   shortest(curve.propellant_mass) + " kg of motor " + curve.name);
+                   number_text(curve.propellant_mass) + " kg of motor " + curve.name);
   a.burnout_mass = mass_at(curve, a.loaded_mass, burn_time(curve));
   a.gravity = s.vehicle.gravity;
   a.delta_max = s.vehicle.delta_max;

@@ -1,13 +1,13 @@
 #include "unthrottled/mission/tune_objectives.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "unthrottled/analysis/floquet.h"
 #include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/mission/number_text.h"
 #include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/parallel/record.h"
 #include "unthrottled/scenario/scenario_dispersions.h"
@@ -17,12 +17,6 @@ namespace unthrottled {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string shortest_text(double value) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, r.ptr);
-}
 
 }  // namespace
 
@@ -52,7 +46,7 @@ double landing_objective(const Scenario& base, double nu_hz, int runs, std::uint
   parallel::ItemJob job;
   job.name = "tune";
   job.items = runs;
-  job.identity = {{"nu_hz", shortest_text(nu_hz)}, {"seed", std::to_string(seed)}};
+  job.identity = {{"nu_hz", number_text(nu_hz)}, {"seed", std::to_string(seed)}};
   job.run = [&](std::int64_t i) {
     const RunOutcome o = fly_run(setup, seed, static_cast<int>(i));
     parallel::RecordWriter w;
