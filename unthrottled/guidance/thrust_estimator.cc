@@ -5,9 +5,25 @@
 
 #include <Eigen/LU>
 
+#include "unthrottled/sim/rk4.h"
+
 namespace unthrottled {
 namespace {
 constexpr int kVx = 0, kVz = 1, kScale = 2, kAx = 3, kAz = 4;
+
+// A second-order gimbal actuator [angle, rate] driven by the law's command at t0 + tau.
+struct CommandedActuator {
+  using Vector = Eigen::Vector2d;
+  const Actuator& actuator;
+  const OscillatoryLaw& law;
+  double t0, amplitude, delta_bar;
+
+  Vector derivative(double tau, const Vector& x) const {
+    const double command = gimbal_angle(law, amplitude, oscillation_phase_sin(law, t0 + tau), delta_bar);
+    return Vector(x[1], actuator_acceleration(actuator, command, x[0], x[1]));
+  }
+};
+
 }  // namespace
 
 ThrustEstimator::ThrustEstimator(const EstimatorSettings& settings, const OscillatoryLaw& law,
@@ -32,18 +48,12 @@ Eigen::Vector2d ThrustEstimator::regressor(double t, double h, double amplitude,
       actuator_rate_ = 0.0;
       actuator_started_ = true;
     }
-    auto half_step = [&](double tau) {  // RK4 over [tau, tau + h/2] of [angle, rate]
-      const double k = 0.5 * h;
-      auto acc = [&](double s, double a, double r) {
-        return actuator_acceleration(*actuator_, command_at(s), a, r);
-      };
-      const double a0 = actuator_angle_, r0 = actuator_rate_;
-      const double ka1 = r0, kr1 = acc(tau, a0, r0);
-      const double ka2 = r0 + 0.5 * k * kr1, kr2 = acc(tau + 0.5 * k, a0 + 0.5 * k * ka1, ka2);
-      const double ka3 = r0 + 0.5 * k * kr2, kr3 = acc(tau + 0.5 * k, a0 + 0.5 * k * ka2, ka3);
-      const double ka4 = r0 + k * kr3, kr4 = acc(tau + k, a0 + k * ka3, ka4);
-      actuator_angle_ = a0 + k / 6.0 * (ka1 + 2.0 * ka2 + 2.0 * ka3 + ka4);
-      actuator_rate_ = r0 + k / 6.0 * (kr1 + 2.0 * kr2 + 2.0 * kr3 + kr4);
+    // The model actuator's [angle, rate] under the command, over one RK4 half-step from tau.
+    const CommandedActuator model{*actuator_, law_, t, amplitude, delta_bar};
+    auto half_step = [&](double tau) {
+      const Eigen::Vector2d x = rk4_step(model, tau, Eigen::Vector2d(actuator_angle_, actuator_rate_), 0.5 * h);
+      actuator_angle_ = x[0];
+      actuator_rate_ = x[1];
     };
     delta[0] = actuator_angle_;
     half_step(0.0);
