@@ -13,6 +13,7 @@ vehicle:
 controller:
   nu_hz: 3
   thrust_factor: paper
+  pitch_swing: true      # a(g A): the body's pitch swing behind the actuator (docs/model.md)
   Q: [1, 1, 1, 100, 1, 0.1]
   R: [10, 1]
 initial_state: {px: -2, pz: 2, vx: 0, vz: 0, theta_deg: 0, q_deg_s: 0}

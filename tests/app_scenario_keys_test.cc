@@ -252,7 +252,7 @@ TEST_F(KeyInjection, AbsentKeysTakeTheLibraryDefaults) {
   EXPECT_EQ(s.vehicle.gravity, Vehicle{}.gravity);
   EXPECT_EQ(s.controller.q_diag, ControllerSettings{}.q_diag);
   EXPECT_EQ(s.controller.r_diag, ControllerSettings{}.r_diag);
-  EXPECT_EQ(s.controller.thrust_factor_model, ThrustFactorModel::kPaper);
+  EXPECT_EQ(s.controller.thrust_factor_model.shape, ThrustFactorShape::kPaper);
   EXPECT_EQ(s.models, Scenario{}.models);
   EXPECT_DOUBLE_EQ(s.step, 1.0 / (3.0 * 200.0));  // nu = 3 Hz, 200 steps per period
 }

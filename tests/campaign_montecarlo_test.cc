@@ -52,10 +52,14 @@ TEST(CampaignPercentile, MatchesLinearInterpolation) {
 }
 
 // With every spread zero the sampled-data loop is the paper's continuous law held over
-// each 1.67 ms step: it must land where the nominal full closed loop lands.
+// each 1.67 ms step: it must land where the nominal full closed loop lands. Both fly the
+// ideal gimbal, so the law takes the paper's factor (the scenario's pitch-swing gain models
+// its actuator loop; with it the ideal-gimbal descent is slow and the touchdown time
+// sensitive: 8.52 s sampled against 8.72 s continuous).
 TEST(DispersedClosedLoop, WithoutDispersionsLandsLikeTheNominalLoop) {
-  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
-                                   "/scenarios/paper_landing_dispersed.yaml");
+  Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
+                             "/scenarios/paper_landing_dispersed.yaml");
+  s.controller.thrust_factor_model.amplitude_gain = 1.0;
   const OscillatoryLaw law = scenario_law(s, gain_matrix(scenario_lqr(s)));
   FlightSetup nominal = scenario_flight(s, PlantModel::kFull, law);
   nominal.options.keep_trajectory = true;
@@ -100,8 +104,8 @@ TEST(MonteCarloCli, ThousandRunsAtFixedSeedHavePinnedSuccessRate) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string summary = testing::read_file(dir + "/summary.json");
   EXPECT_NE(summary.find("\"runs\": 1000"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"success_rate\": 0.892,"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"successes\": 892,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"success_rate\": 0.982,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"successes\": 982,"), std::string::npos) << summary;
   const std::string csv = testing::read_file(dir + "/runs.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1001);
 }

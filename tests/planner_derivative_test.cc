@@ -57,13 +57,13 @@ TEST(PlannerDerivatives, IpoptCheckerFindsNoErrorsOnOtherVariants) {
   problem.settings.glide_slope = 0.5;
   for (TranscriptionMethod method :
        {TranscriptionMethod::kHermiteSimpson, TranscriptionMethod::kTrapezoidal}) {
-    for (ThrustFactorModel model : {ThrustFactorModel::kPaper, ThrustFactorModel::kBessel}) {
+    for (ThrustFactorModel model : {ThrustFactorModel(ThrustFactorModel::kPaper), ThrustFactorModel(ThrustFactorModel::kBessel), ThrustFactorModel(ThrustFactorModel::kBessel, 1.37)}) {
       PlanProblem p = problem;
       p.settings.transcription = method;
       p.settings.segments = 8;
       p.thrust_factor_model = model;
       const std::string tag = std::string(to_string(method)) +
-                              (model == ThrustFactorModel::kBessel ? "_bessel" : "_paper");
+                              (model.shape == ThrustFactorShape::kBessel ? "_bessel" : "_paper") + (model.amplitude_gain != 1.0 ? "_swing" : "");
       const std::string log = ipopt_derivative_check(p, scenario_lqr_guess(s), tag);
       EXPECT_NE(log.find("No errors detected by derivative checker."), std::string::npos)
           << tag << "\n" << log;
@@ -75,7 +75,7 @@ TEST(PlannerDerivatives, SparseJacobianAndHessianMatchCentralDifferences) {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   for (TranscriptionMethod method :
        {TranscriptionMethod::kHermiteSimpson, TranscriptionMethod::kTrapezoidal}) {
-    for (ThrustFactorModel model : {ThrustFactorModel::kPaper, ThrustFactorModel::kBessel}) {
+    for (ThrustFactorModel model : {ThrustFactorModel(ThrustFactorModel::kPaper), ThrustFactorModel(ThrustFactorModel::kBessel), ThrustFactorModel(ThrustFactorModel::kBessel, 1.37)}) {
       PlanProblem p = scenario_plan_problem(s);
       p.settings.transcription = method;
       p.settings.segments = 3;

@@ -96,7 +96,7 @@ TEST(PlannerMotorDerivatives, SparseJacobianAndHessianMatchCentralDifferences) {
     for (TranscriptionMethod method :
          {TranscriptionMethod::kHermiteSimpson, TranscriptionMethod::kTrapezoidal}) {
       for (PlanObjective objective : {PlanObjective::kWeightedSum, PlanObjective::kCentered}) {
-        for (ThrustFactorModel model : {ThrustFactorModel::kPaper, ThrustFactorModel::kBessel}) {
+        for (ThrustFactorModel model : {ThrustFactorModel(ThrustFactorModel::kPaper), ThrustFactorModel(ThrustFactorModel::kBessel), ThrustFactorModel(ThrustFactorModel::kBessel, 1.37)}) {
           PlanProblem p = motor_problem(curve);
           p.settings.transcription = method;
           p.settings.segments = 4;
@@ -106,7 +106,7 @@ TEST(PlannerMotorDerivatives, SparseJacobianAndHessianMatchCentralDifferences) {
           p.thrust_factor_model = model;
           const std::string tag = curve.name + " " + to_string(method) + " " +
                                   to_string(objective) +
-                                  (model == ThrustFactorModel::kBessel ? " bessel" : " paper");
+                                  (model.shape == ThrustFactorShape::kBessel ? " bessel" : " paper") + (model.amplitude_gain != 1.0 ? " swing" : "");
           check_derivatives(p, tag, seed++);
         }
       }

@@ -5,5 +5,6 @@ unthrottled_add_library(controller
   flight.cc
   reference_trajectory.cc
   tvlqr.cc
-  integral_action.cc)
+  integral_action.cc
+  pitch_swing.cc)
 target_link_libraries(unthrottled_controller PUBLIC unthrottled::sim)

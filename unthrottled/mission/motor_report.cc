@@ -30,7 +30,7 @@ std::vector<double> sample_times(const ThrustCurve& curve, const MotorVehicleAna
 }  // namespace
 
 const char* thrust_factor_name(ThrustFactorModel m) {
-  return m == ThrustFactorModel::kPaper ? "paper" : "bessel";
+  return m.shape == ThrustFactorShape::kPaper ? "paper" : "bessel";
 }
 
 MotorVehicleAnalysis analyse_motor_vehicle(const ThrustCurve& curve, const Scenario& s,

@@ -108,7 +108,8 @@ nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run) {
   j["variables"] = r.variables;
   j["constraints"] = r.constraints;
   j["initial_guess"] = to_string(run.guess);
-  j["thrust_factor"] = problem.thrust_factor_model == ThrustFactorModel::kBessel ? "bessel" : "paper";
+  j["thrust_factor"] = problem.thrust_factor_model.shape == ThrustFactorShape::kBessel ? "bessel" : "paper";
+  j["thrust_factor_amplitude_gain"] = problem.thrust_factor_model.amplitude_gain;
   nlohmann::ordered_json final_state;
   for (int k = 0; k < kStateDim; ++k) final_state[kStateNames[k]] = r.trajectory.x.back()[k];
   j["final_state"] = final_state;

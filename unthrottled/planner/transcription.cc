@@ -10,17 +10,6 @@ namespace unthrottled {
 
 using namespace planner_detail;  // NOLINT: the layout helpers of transcription_detail.h
 
-double thrust_factor_second_derivative(double amplitude, ThrustFactorModel model) {
-  if (model == ThrustFactorModel::kBessel) {
-    // J0'' = -J0 + J1(A)/A, with J1(A)/A -> 1/2 - A^2/16 near 0.
-    const double a = amplitude;
-    const double j1_over_a =
-        std::abs(a) < 1e-4 ? 0.5 - a * a / 16.0 : std::cyl_bessel_j(1.0, std::abs(a)) / std::abs(a);
-    return -std::cyl_bessel_j(0.0, std::abs(a)) + j1_over_a;
-  }
-  return -0.5 * std::cos(amplitude);
-}
-
 Transcription::Transcription(const PlanProblem& problem) : problem_(problem) {
   const PlannerSettings& s = problem_.settings;
   if (s.segments < 1) throw std::invalid_argument("planner: segments must be >= 1");

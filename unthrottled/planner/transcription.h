@@ -161,7 +161,5 @@ class Transcription {
   int hessian_nonzeros_ = 0;
 };
 
-/// Second derivative of the thrust factor a(A) (sim/thrust_factor.h gives a and a').
-double thrust_factor_second_derivative(double amplitude, ThrustFactorModel model);
 
 }  // namespace unthrottled

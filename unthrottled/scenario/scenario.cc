@@ -14,6 +14,8 @@
 #include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/scenario/yaml_reader.h"
 #include "unthrottled/controller/integral_action.h"
+#include "unthrottled/controller/lqr.h"
+#include "unthrottled/controller/pitch_swing.h"
 
 namespace unthrottled {
 namespace {
@@ -27,6 +29,7 @@ ControllerSettings read_controller(YamlReader reader) {
   if (factor == "paper") c.thrust_factor_model = ThrustFactorModel::kPaper;
   else if (factor == "bessel") c.thrust_factor_model = ThrustFactorModel::kBessel;
   else throw std::logic_error("controller.thrust_factor: unhandled word " + factor);
+  c.pitch_swing = reader.boolean("pitch_swing");
   const auto q = reader.numbers("Q");
   for (int i = 0; i < kStateDim; ++i) c.q_diag[i] = q[i];
   const auto r = reader.numbers("R");
@@ -121,6 +124,25 @@ Motor read_motor(YamlReader reader, Vehicle* v, std::string* motor_file) {
   return Motor(curve, ignition_time, scale_inertia);
 }
 
+// `controller.pitch_swing`: the thrust factor's amplitude gain g of the hover-LQR loop, behind
+// the scenario's actuator where it has one (controller/pitch_swing.h; for a motor at its
+// average thrust, the design point of the hover gains). The thrust bound of eq. 29 then
+// follows the model with g.
+void set_pitch_swing(const YamlReader& top, Scenario* s) {
+  ControllerSettings& c = s->controller;
+  const GainMatrix K = gain_matrix(hover_lqr(s->vehicle, c.q_diag, c.r_diag));
+  const Actuator* actuator = s->actuator ? &*s->actuator : nullptr;
+  c.thrust_factor_model.amplitude_gain = thrust_direction_gain(s->vehicle, c.nu_hz, K, actuator);
+  if (s->motor) return;
+  const double tw_max = max_thrust_to_weight(s->vehicle.delta_max, c.thrust_factor_model);
+  if (!(s->vehicle.thrust_to_weight() < tw_max))
+    top.fail("controller", "pitch_swing: T/W = " + format_number(s->vehicle.thrust_to_weight()) +
+                               " is outside (1, " + format_number(tw_max) +
+                               ") where the oscillation with the body's pitch swing (gain " +
+                               format_number(c.thrust_factor_model.amplitude_gain) +
+                               ") can hold hover (eq. 29)");
+}
+
 Actuator read_actuator(YamlReader reader) {
   Actuator a;
   a.natural_frequency = reader.number("natural_frequency_rad_s");
@@ -202,6 +224,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   s.initial_state = read_state_keys(top.section("initial_state"));
   s.setpoint = read_state_keys(top.section("setpoint"));
   if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
+  if (s.controller.pitch_swing) set_pitch_swing(top, &s);
   read_simulation(top.section("simulation"), &s);
   if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);
   if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);

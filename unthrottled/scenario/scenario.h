@@ -23,7 +23,10 @@ namespace unthrottled {
 
 struct ControllerSettings {
   double nu_hz = 3.0;  ///< oscillation frequency, Hz
+  /// The law's and the planner's mean-thrust factor; with `pitch_swing` its ratio
+  /// s = T l / (J (2 pi nu)^2) is the scenario vehicle's (sim/thrust_factor.h).
   ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
+  bool pitch_swing = false;  ///< the factor includes the body's pitch swing
   State q_diag = (State() << 1, 1, 1, 100, 1, 0.1).finished();  ///< LQR state weights
   Input r_diag = Input(10, 1);                                   ///< LQR input weights
   /// `integral: {enabled, weights: [q_xi_px, q_xi_pz]}`: set when enabled (controller/integral_action.h)

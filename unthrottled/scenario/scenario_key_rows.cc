@@ -83,6 +83,10 @@ void add_motor_and_controller(std::vector<ScenarioKey>& t) {
   t.push_back({.section = "controller", .name = "thrust_factor", .type = K::kWord,
                .value = std::string("paper"), .choices = {"paper", "bessel"},
                .meaning = "a(A): paper (1 + cos A)/2 (eq. 25) or bessel, the exact J0(A)"});
+  t.push_back({.section = "controller", .name = "pitch_swing", .type = K::kBoolean,
+               .value = c.pitch_swing,
+               .meaning = "a(g A): the thrust direction swings by g A, the body's pitch swing "
+                          "under the hover-LQR loop and the actuator included (docs/model.md)"});
   t.push_back({.section = "controller", .name = "Q", .type = K::kNumbers,
                .value = std::vector<double>(c.q_diag.begin(), c.q_diag.end()), .bound = at_least(0.0),
                .count = kStateDim, .meaning = "LQR state weights on px, pz, vx, vz, theta, q (eq. 51; SI, rad)"});
