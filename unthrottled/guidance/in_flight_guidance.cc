@@ -153,7 +153,7 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   ps.tf_max = std::max(ps.tf_min, touchdown_time_ + s.touchdown_slack - r.t_active);
   const double previous_touchdown = current_start_ + current_.trajectory.tf;
   ps.tf_guess = std::clamp(previous_touchdown - r.t_active, ps.tf_min, ps.tf_max);
-  const PlanResult result = solve_plan(problem, shifted_guess(problem, r.t_active));
+  const PlanResult result = planner_.solve(problem, shifted_guess(problem, r.t_active));
   r.status = result.status;
   r.iterations = result.iterations;
   r.solve_ms = result.solve_time_ms;

@@ -27,6 +27,7 @@
 #include "unthrottled/guidance/guidance_settings.h"
 #include "unthrottled/guidance/thrust_estimator.h"
 #include "unthrottled/planner/plan_problem.h"
+#include "unthrottled/planner/planner.h"
 
 namespace unthrottled {
 
@@ -99,6 +100,9 @@ class InFlightGuidance : public StepSupervisor {
   double last_t_ = 0.0;
   std::optional<Pending> pending_;
   std::vector<ReplanRecord> replans_;
+  /// Every re-plan has the structure of the first (same N, bounds, objective): its Ipopt
+  /// application is kept and re-optimized.
+  Planner planner_;
 };
 
 }  // namespace unthrottled

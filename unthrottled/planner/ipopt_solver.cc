@@ -65,89 +65,167 @@ void use_kkt_ldl_as_ma27() {
   });
 }
 
-class LandingNlp : public Ipopt::TNLP {
- public:
-  LandingNlp(const Transcription& transcription, const GuessTrajectory& guess, PlanResult* result)
-      : tr_(transcription), guess_(guess), result_(result) {
-    start_ = tr_.initial_point(guess);
-    tr_.variable_bounds(&z_lower_, &z_upper_);
-    tr_.constraint_bounds(&g_lower_, &g_upper_);
+// Ipopt's bounds at or beyond +/-1e19 are infinite (nlp_lower_bound_inf, nlp_upper_bound_inf).
+constexpr double kIpoptInfinity = 1e19;
+// Ipopt's gradient-based scaling scales a function whose gradient at the start exceeds this
+// (nlp_scaling_max_gradient).
+constexpr double kScalingMaxGradient = 100.0;
+
+// How Ipopt classifies a bound pair: which ends are finite, or fixed (lower == upper).
+signed char bound_kind(double lower, double upper) {
+  if (lower == upper) return 4;
+  return static_cast<signed char>((lower > -kIpoptInfinity ? 1 : 0) + (upper < kIpoptInfinity ? 2 : 0));
+}
+
+// What Ipopt keeps of a problem between solves with warm_start_same_structure: dimensions,
+// sparsity and the classification of every bound.
+struct NlpStructure {
+  std::string linear_solver;
+  bool limited_memory = false;
+  std::vector<int> jacobian_rows, jacobian_cols, hessian_rows, hessian_cols;
+  std::vector<signed char> variable_kinds, constraint_kinds;
+  bool operator==(const NlpStructure& o) const {
+    return linear_solver == o.linear_solver && limited_memory == o.limited_memory &&
+           jacobian_rows == o.jacobian_rows && jacobian_cols == o.jacobian_cols &&
+           hessian_rows == o.hessian_rows && hessian_cols == o.hessian_cols &&
+           variable_kinds == o.variable_kinds && constraint_kinds == o.constraint_kinds;
+  }
+};
+
+// One solve's problem as Ipopt sees it: the transcription, its bounds and starting point.
+struct NlpInstance {
+  NlpInstance(const PlanProblem& problem, const GuessTrajectory& guess)
+      : transcription(problem), guess(&guess) {
+    start = transcription.initial_point(guess);
+    transcription.variable_bounds(&z_lower, &z_upper);
+    transcription.constraint_bounds(&g_lower, &g_upper);
     // A start outside the bounds would only be pushed in by Ipopt; clip it here so the
     // derivative checker and the first iterate see a point the model is meant for.
-    start_ = start_.cwiseMax(z_lower_).cwiseMin(z_upper_);
+    start = start.cwiseMax(z_lower).cwiseMin(z_upper);
   }
 
   bool has_duals() const {
-    return guess_.z.size() == tr_.variables() && guess_.z_lower.size() == tr_.variables() &&
-           guess_.z_upper.size() == tr_.variables() && guess_.lambda.size() == tr_.constraints();
+    const int n = transcription.variables();
+    return guess->z.size() == n && guess->z_lower.size() == n && guess->z_upper.size() == n &&
+           guess->lambda.size() == transcription.constraints();
+  }
+
+  NlpStructure structure(const std::string& linear_solver, bool limited_memory) const {
+    NlpStructure s;
+    s.linear_solver = linear_solver;
+    s.limited_memory = limited_memory;
+    s.jacobian_rows.resize(transcription.jacobian_nonzeros());
+    s.jacobian_cols.resize(transcription.jacobian_nonzeros());
+    transcription.jacobian_structure(s.jacobian_rows.data(), s.jacobian_cols.data());
+    s.hessian_rows.resize(transcription.hessian_nonzeros());
+    s.hessian_cols.resize(transcription.hessian_nonzeros());
+    transcription.hessian_structure(s.hessian_rows.data(), s.hessian_cols.data());
+    for (int i = 0; i < z_lower.size(); ++i) s.variable_kinds.push_back(bound_kind(z_lower[i], z_upper[i]));
+    for (int i = 0; i < g_lower.size(); ++i) s.constraint_kinds.push_back(bound_kind(g_lower[i], g_upper[i]));
+    return s;
+  }
+
+  // Whether Ipopt's gradient-based scaling at the start is the identity: no objective
+  // gradient entry and no Jacobian entry (in the columns of variables that are not fixed,
+  // which Ipopt removes) above kScalingMaxGradient.
+  bool unscaled_at_start() const {
+    const int n = transcription.variables();
+    std::vector<double> gradient(n);
+    transcription.objective_gradient(start.data(), gradient.data());
+    for (int i = 0; i < n; ++i)
+      if (z_lower[i] != z_upper[i] && !(std::abs(gradient[i]) <= kScalingMaxGradient)) return false;
+    const int nnz = transcription.jacobian_nonzeros();
+    std::vector<int> rows(nnz), cols(nnz);
+    std::vector<double> values(nnz);
+    transcription.jacobian_structure(rows.data(), cols.data());
+    transcription.jacobian_values(start.data(), values.data());
+    for (int k = 0; k < nnz; ++k)
+      if (z_lower[cols[k]] != z_upper[cols[k]] && !(std::abs(values[k]) <= kScalingMaxGradient))
+        return false;
+    return true;
+  }
+
+  Transcription transcription;
+  const GuessTrajectory* guess;
+  Eigen::VectorXd start, z_lower, z_upper, g_lower, g_upper;
+};
+
+class LandingNlp : public Ipopt::TNLP {
+ public:
+  // The problem of the next solve (kept by the caller until it returns).
+  void set_instance(const NlpInstance* instance, PlanResult* result) {
+    in_ = instance;
+    result_ = result;
+    points_valid_ = false;
+    callback_seconds_ = 0.0;
   }
   double callback_seconds() const { return callback_seconds_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
-    n = tr_.variables();
-    m = tr_.constraints();
-    nnz_jac_g = tr_.jacobian_nonzeros();
-    nnz_h_lag = tr_.hessian_nonzeros();
+    n = tr().variables();
+    m = tr().constraints();
+    nnz_jac_g = tr().jacobian_nonzeros();
+    nnz_h_lag = tr().hessian_nonzeros();
     index_style = TNLP::C_STYLE;
     return true;
   }
 
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
                        Number* g_u) override {
-    std::copy_n(z_lower_.data(), n, x_l);
-    std::copy_n(z_upper_.data(), n, x_u);
-    std::copy_n(g_lower_.data(), m, g_l);
-    std::copy_n(g_upper_.data(), m, g_u);
+    std::copy_n(in_->z_lower.data(), n, x_l);
+    std::copy_n(in_->z_upper.data(), n, x_u);
+    std::copy_n(in_->g_lower.data(), m, g_l);
+    std::copy_n(in_->g_upper.data(), m, g_u);
     return true;
   }
 
   bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
                           Index m, bool init_lambda, Number* lambda) override {
-    if (init_x) std::copy_n(start_.data(), n, x);
+    if (init_x) std::copy_n(in_->start.data(), n, x);
     if (init_z) {
-      if (!has_duals()) return false;
-      std::copy_n(guess_.z_lower.data(), n, z_L);
-      std::copy_n(guess_.z_upper.data(), n, z_U);
+      if (!in_->has_duals()) return false;
+      std::copy_n(in_->guess->z_lower.data(), n, z_L);
+      std::copy_n(in_->guess->z_upper.data(), n, z_U);
     }
     if (init_lambda) {
-      if (!has_duals()) return false;
-      std::copy_n(guess_.lambda.data(), m, lambda);
+      if (!in_->has_duals()) return false;
+      std::copy_n(in_->guess->lambda.data(), m, lambda);
     }
     return true;
   }
 
   bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
     const Timer timer(&callback_seconds_);
-    obj_value = tr_.objective(x);
+    obj_value = tr().objective(x);
     return std::isfinite(obj_value);
   }
 
   bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
     const Timer timer(&callback_seconds_);
-    tr_.objective_gradient(x, grad_f);
+    tr().objective_gradient(x, grad_f);
     return true;
   }
 
   bool eval_g(Index n, const Number* x, bool new_x, Index, Number* g) override {
     const Timer timer(&callback_seconds_);
-    tr_.constraint_values(x, g, &points_at(n, x, new_x, false));
+    tr().constraint_values(x, g, &points_at(n, x, new_x, false));
     return true;
   }
 
   bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index, Index* iRow, Index* jCol,
                   Number* values) override {
     const Timer timer(&callback_seconds_);
-    if (values == nullptr) tr_.jacobian_structure(iRow, jCol);
-    else tr_.jacobian_values(x, values, &points_at(n, x, new_x, true));
+    if (values == nullptr) tr().jacobian_structure(iRow, jCol);
+    else tr().jacobian_values(x, values, &points_at(n, x, new_x, true));
     return true;
   }
 
   bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number* lambda,
               bool, Index, Index* iRow, Index* jCol, Number* values) override {
     const Timer timer(&callback_seconds_);
-    if (values == nullptr) tr_.hessian_structure(iRow, jCol);
-    else tr_.hessian_values(x, obj_factor, lambda, values, &points_at(n, x, new_x, true));
+    if (values == nullptr) tr().hessian_structure(iRow, jCol);
+    else tr().hessian_values(x, obj_factor, lambda, values, &points_at(n, x, new_x, true));
     return true;
   }
 
@@ -172,6 +250,8 @@ class LandingNlp : public Ipopt::TNLP {
     Clock::time_point start_;
   };
 
+  const Transcription& tr() const { return in_->transcription; }
+
   // The dynamics at the points of iterate x, evaluated once per iterate for the
   // constraints, their Jacobian and the Hessian (with the Jacobian blocks if asked).
   const PointValues& points_at(Index n, const Number* x, bool new_x, bool jacobian) {
@@ -179,59 +259,49 @@ class LandingNlp : public Ipopt::TNLP {
     if (!same_x) {
       points_x_.assign(x, x + n);
       points_valid_ = true;
-      tr_.evaluate_points(x, jacobian, &points_);
+      tr().evaluate_points(x, jacobian, &points_);
     } else if (jacobian && points_.jacobian.empty()) {
-      tr_.evaluate_points(x, true, &points_);
+      tr().evaluate_points(x, true, &points_);
     }
     return points_;
   }
 
-  const Transcription& tr_;
-  const GuessTrajectory& guess_;
-  PlanResult* result_;
+  const NlpInstance* in_ = nullptr;
+  PlanResult* result_ = nullptr;
   PointValues points_;
   std::vector<double> points_x_;
   bool points_valid_ = false;
-  Eigen::VectorXd start_, z_lower_, z_upper_, g_lower_, g_upper_;
   double callback_seconds_ = 0.0;
 };
 
-PlanResult solve_with(const PlanProblem& problem, const GuessTrajectory& guess,
-                      const SolverOptions& options, const std::string& linear_solver) {
-  // Debian's sequential MUMPS (libmumps-seq) keeps global state and is not thread-safe:
-  // solves on several threads (guided campaigns) take MUMPS one at a time.
-  static std::mutex mumps_mutex;
-  std::unique_lock<std::mutex> mumps_lock(mumps_mutex, std::defer_lock);
-  if (linear_solver == "mumps") mumps_lock.lock();
-  const Transcription transcription(problem);
-  PlanResult result;
-  result.variables = transcription.variables();
-  result.constraints = transcription.constraints();
-  Ipopt::SmartPtr<LandingNlp> nlp = new LandingNlp(transcription, guess, &result);
+// Whether the caller's options touch the NLP scaling (then no application is reused: the
+// identity test above is that of the default scaling).
+bool sets_scaling(const SolverOptions& options) {
+  auto scaling = [](const std::string& name) { return name.rfind("nlp_scaling", 0) == 0; };
+  for (const auto& o : options.string_options) if (scaling(o.first)) return true;
+  for (const auto& o : options.numeric_options) if (scaling(o.first)) return true;
+  for (const auto& o : options.integer_options) if (scaling(o.first)) return true;
+  return false;
+}
 
+// An Ipopt application with the options that do not change between solves.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& options,
+                                                          const std::string& linear_solver,
+                                                          bool limited_memory) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(true);
   Ipopt::OptionsList& o = *app->Options();
-  const PlannerSettings& s = problem.settings;
   o.SetStringValue("sb", "yes");
   o.SetIntegerValue("print_level", options.verbose ? 5 : 0);
   if (!options.output_file.empty()) {
     o.SetStringValue("output_file", options.output_file);
     o.SetIntegerValue("file_print_level", options.file_print_level);
   }
-  o.SetIntegerValue("max_iter", s.max_iterations);
-  o.SetNumericValue("tol", s.tolerance);
   o.SetNumericValue("constr_viol_tol", 1e-10);
   // Ipopt relaxes bounds by this factor; 1e-10 keeps every inequality within 1e-8.
   o.SetNumericValue("bound_relax_factor", 1e-10);
   o.SetStringValue("mu_strategy", "adaptive");
-  if (s.limited_memory_hessian) o.SetStringValue("hessian_approximation", "limited-memory");
-  if (nlp->has_duals()) {
-    o.SetStringValue("warm_start_init_point", "yes");
-    o.SetNumericValue("warm_start_bound_push", 1e-9);
-    o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-    o.SetNumericValue("mu_init", 1e-6);
-  }
+  if (limited_memory) o.SetStringValue("hessian_approximation", "limited-memory");
   if (linear_solver == "ldl") {
     use_kkt_ldl_as_ma27();
     o.SetStringValue("linear_solver", "ma27");
@@ -250,38 +320,108 @@ PlanResult solve_with(const PlanProblem& problem, const GuessTrajectory& guess,
     // over 150 random landings dropping it above 100 changes the objective agreement with
     // MUMPS by one draw (same 76 -> 75, MUMPS lower 25 -> 26) and no status.
     o.SetNumericValue("constr_mult_init_max", 100.0);
-  } else if (linear_solver == "mumps") {
-    o.SetStringValue("linear_solver", "mumps");
   } else {
-    result.ipopt_status = "INVALID_OPTION";
-    return result;
+    o.SetStringValue("linear_solver", "mumps");
   }
+  return app;
+}
+
+// The options of one solve. Each is set on every solve, so a kept application carries none
+// over from the previous one.
+void set_solve_options(Ipopt::OptionsList& o, const PlannerSettings& s, bool warm_start,
+                       bool same_structure, const SolverOptions& options) {
+  o.SetStringValue("warm_start_same_structure", same_structure ? "yes" : "no");
+  o.SetIntegerValue("max_iter", s.max_iterations);
+  o.SetNumericValue("tol", s.tolerance);
+  o.SetStringValue("warm_start_init_point", warm_start ? "yes" : "no");
+  o.SetNumericValue("warm_start_bound_push", 1e-9);
+  o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+  o.SetNumericValue("mu_init", warm_start ? 1e-6 : 0.1);  // 0.1: Ipopt's default
   for (const auto& [name, value] : options.string_options) o.SetStringValue(name, value);
   for (const auto& [name, value] : options.numeric_options) o.SetNumericValue(name, value);
   for (const auto& [name, value] : options.integer_options) o.SetIntegerValue(name, value);
+}
 
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+// An application with its NLP, and the structure it was built for (reusable only if
+// `unscaled`: its scaling, fixed at its first solve, was the identity).
+struct KeptApplication {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<LandingNlp> nlp;
+  NlpStructure structure;
+  bool unscaled = false;
+  bool reusable = false;  ///< its last solve got as far as an iterate
+};
+
+}  // namespace
+
+struct Planner::Kept {
+  std::vector<KeptApplication> applications;  ///< at most one per linear solver
+  int reused = 0;
+
+  PlanResult solve(const PlanProblem& problem, const GuessTrajectory& guess,
+                   const SolverOptions& options, const std::string& linear_solver);
+};
+
+PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajectory& guess,
+                                const SolverOptions& options, const std::string& linear_solver) {
+  // Debian's sequential MUMPS (libmumps-seq) keeps global state and is not thread-safe:
+  // solves on several threads (guided campaigns) take MUMPS one at a time.
+  static std::mutex mumps_mutex;
+  std::unique_lock<std::mutex> mumps_lock(mumps_mutex, std::defer_lock);
+  if (linear_solver == "mumps") mumps_lock.lock();
+  const NlpInstance instance(problem, guess);
+  const Transcription& transcription = instance.transcription;
+  PlanResult result;
+  result.variables = transcription.variables();
+  result.constraints = transcription.constraints();
+  if (linear_solver != "ldl" && linear_solver != "mumps") {
     result.ipopt_status = "INVALID_OPTION";
     return result;
   }
+  const PlannerSettings& s = problem.settings;
+  NlpStructure structure = instance.structure(linear_solver, s.limited_memory_hessian);
+  const bool unscaled = !sets_scaling(options) && instance.unscaled_at_start();
+  auto kept = std::find_if(applications.begin(), applications.end(),
+                           [&](const KeptApplication& k) { return k.structure.linear_solver == linear_solver; });
+  const bool reuse = kept != applications.end() && kept->reusable && kept->unscaled && unscaled &&
+                     kept->structure == structure;
+  if (!reuse) {
+    if (kept == applications.end()) kept = applications.insert(applications.end(), KeptApplication{});
+    *kept = KeptApplication{};
+    kept->app = new_application(options, linear_solver, s.limited_memory_hessian);
+    kept->nlp = new LandingNlp;
+    kept->structure = std::move(structure);
+    kept->unscaled = unscaled;
+    if (kept->app->Initialize() != Ipopt::Solve_Succeeded) {
+      applications.erase(kept);
+      result.ipopt_status = "INVALID_OPTION";
+      return result;
+    }
+  }
+  set_solve_options(*kept->app->Options(), s, instance.has_duals(), reuse, options);
+  kept->nlp->set_instance(&instance, &result);
   const Clock::time_point start = Clock::now();
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+  const Ipopt::ApplicationReturnStatus status =
+      reuse ? kept->app->ReOptimizeTNLP(kept->nlp) : kept->app->OptimizeTNLP(kept->nlp);
   result.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
-  result.function_time_ms = 1e3 * nlp->callback_seconds();
-  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats))
+  result.function_time_ms = 1e3 * kept->nlp->callback_seconds();
+  if (reuse) ++reused;
+  kept->nlp->set_instance(nullptr, nullptr);
+  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = kept->app->Statistics(); Ipopt::IsValid(stats))
     result.iterations = stats->IterationCount();
-  if (Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject(); Ipopt::IsValid(data)) {
+  if (Ipopt::SmartPtr<Ipopt::IpoptData> data = kept->app->IpoptDataObject(); Ipopt::IsValid(data)) {
     Ipopt::TimingStatistics& timing = data->TimingStats();
     // The primal-dual (KKT) system solves: MUMPS factorizations, inertia corrections and
     // back solves (Ipopt 3.11 books MUMPS's numeric factorization under this task only).
     result.linear_solver_time_ms = 1e3 * timing.PDSystemSolverTotal().TotalWallclockTime();
   }
-  if (result.z.size() != transcription.variables()) {
+  kept->reusable = result.z.size() == transcription.variables();
+  if (!kept->reusable) {
     // Ipopt stopped before it had an iterate (e.g. an invalid number at the start).
     if (result.ipopt_status.empty())
       result.ipopt_status = "application status " + std::to_string(static_cast<int>(status));
     result.status = PlanStatus::kFailed;
-    result.z = transcription.initial_point(guess);
+    result.z = instance.start;
   }
   result.trajectory = transcription.trajectory(result.z.data());
   result.max_defect = transcription.max_defect(result.z.data());
@@ -289,12 +429,17 @@ PlanResult solve_with(const PlanProblem& problem, const GuessTrajectory& guess,
   return result;
 }
 
-}  // namespace
+Planner::Planner(SolverOptions options)
+    : options_(std::move(options)), kept_(std::make_unique<Kept>()) {}
+Planner::~Planner() = default;
+Planner::Planner(Planner&&) noexcept = default;
+Planner& Planner::operator=(Planner&&) noexcept = default;
 
-PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
-                      const SolverOptions& options) {
+int Planner::reused_solves() const { return kept_->reused; }
+
+PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& guess) {
   const std::string& linear_solver = problem.settings.linear_solver;
-  PlanResult r = solve_with(problem, guess, options, linear_solver);
+  PlanResult r = kept_->solve(problem, guess, options_, linear_solver);
   // Statuses the linear solver cannot have caused: success, options, the caller's own
   // bounds on the work, and a start Ipopt could not even evaluate.
   const bool ldl_may_be_at_fault =
@@ -307,12 +452,17 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
   // Then MUMPS solves the problem again from the same guess; the times and iterations of
   // both runs are reported.
   ++kkt::ma27_counters().mumps_fallbacks;
-  PlanResult m = solve_with(problem, guess, options, "mumps");
+  PlanResult m = kept_->solve(problem, guess, options_, "mumps");
   m.iterations += r.iterations;
   m.solve_time_ms += r.solve_time_ms;
   m.function_time_ms += r.function_time_ms;
   m.linear_solver_time_ms += r.linear_solver_time_ms;
   return m;
+}
+
+PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
+                      const SolverOptions& options) {
+  return Planner(options).solve(problem, guess);
 }
 
 }  // namespace unthrottled

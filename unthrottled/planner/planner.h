@@ -2,6 +2,7 @@
 // initial guesses that do not need the controller (straight line; previous plans).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,35 @@ struct SolverOptions {
 /// problem the transcription cannot build (see Transcription) or an empty guess.
 PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
                       const SolverOptions& options = {});
+
+/// Solves problems one after another (the re-plans of guidance, campaigns over one
+/// scenario), keeping between solves of the same structure the Ipopt application with its
+/// options, its NLP spaces, its algorithm objects and the KKT analysis (Ipopt's
+/// ReOptimizeTNLP with warm_start_same_structure). The same structure: the same linear
+/// solver, Hessian choice, Jacobian and Hessian sparsity, the same fixed, bounded and free
+/// variables, equality and inequality rows, and no NLP scaling at either start (Ipopt's
+/// gradient-based scaling is identity when no gradient at the start exceeds 100; it is
+/// computed once per application, so only identity scaling can be carried over). Any other
+/// problem gets a new application. Each result is the one solve_plan() gives for the same
+/// problem and guess: every iterate of Ipopt depends only on the problem, the guess and the
+/// options. Not thread-safe: one Planner per thread.
+class Planner {
+ public:
+  explicit Planner(SolverOptions options = {});
+  ~Planner();
+  Planner(Planner&&) noexcept;
+  Planner& operator=(Planner&&) noexcept;
+
+  /// As solve_plan(problem, guess, options).
+  PlanResult solve(const PlanProblem& problem, const GuessTrajectory& guess);
+  /// Solves that reused a kept application (for tests and benchmarks).
+  int reused_solves() const;
+
+ private:
+  struct Kept;  ///< the kept applications (ipopt_solver.cc)
+  SolverOptions options_;
+  std::unique_ptr<Kept> kept_;
+};
 
 /// x linear in time from x(0) to the touchdown target (position), constant velocity,
 /// hover inputs; duration settings.tf_guess, or the middle of [tf_min, tf_max] if 0.
