@@ -1,6 +1,7 @@
 // Planner speed: the min-time paper landing (scenarios/paper_landing_min_time.yaml),
 // Hermite-Simpson, N = 60 from the LQR-flight guess (cold) and from the previous solution
-// with its multipliers (warm), and N = 200 cold; and the fixed-time
+// with its multipliers (warm: a new Ipopt application per solve; warm kept: one Planner
+// over all solves), and N = 200 cold; and the fixed-time
 // minimum-effort landing posed identically in PSOPT (scenarios/paper_landing_min_effort.yaml,
 // straight-line guess). Counters: Ipopt iterations, ms per iteration, and where the time goes:
 // our callbacks (function, Jacobian, Hessian evaluations), the KKT solves and the rest of
@@ -92,6 +93,23 @@ void run_warm(benchmark::State& state, const char* linear_solver) {
   report(state, counted_solve(c, warm, options, &k), k);
 }
 
+// The same warm re-solve with one Planner kept over all solves (as guidance re-plans): the
+// Ipopt application, its spaces and algorithm objects are reused (ReOptimizeTNLP).
+void run_warm_kept(benchmark::State& state) {
+  const PaperCase c = paper_case(60, "ldl");
+  Planner planner(timed_options());
+  const GuessTrajectory warm = warm_start_guess(planner.solve(c.problem, c.lqr_guess));
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.solve(c.problem, warm);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  kkt::ma27_counters() = {};
+  r = planner.solve(c.problem, warm);
+  report(state, r, kkt::ma27_counters());
+  state.counters["reused_solves"] = planner.reused_solves();
+}
+
 // The PSOPT comparison problem from its straight-line guess (PSOPT: 47 iterations, 1.13 s).
 void run_min_effort(benchmark::State& state, const char* linear_solver) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_effort.yaml");
@@ -112,6 +130,7 @@ void BM_PaperLandingHS60Cold(benchmark::State& state) { run_cold(state, 60, "ldl
 void BM_MinEffortHS60(benchmark::State& state) { run_min_effort(state, "ldl"); }
 void BM_MinEffortHS60Mumps(benchmark::State& state) { run_min_effort(state, "mumps"); }
 void BM_PaperLandingHS60Warm(benchmark::State& state) { run_warm(state, "ldl"); }
+void BM_PaperLandingHS60WarmKept(benchmark::State& state) { run_warm_kept(state); }
 void BM_PaperLandingHS200Cold(benchmark::State& state) { run_cold(state, 200, "ldl"); }
 void BM_PaperLandingHS60ColdMumps(benchmark::State& state) { run_cold(state, 60, "mumps"); }
 void BM_PaperLandingHS60WarmMumps(benchmark::State& state) { run_warm(state, "mumps"); }
@@ -125,6 +144,7 @@ void BM_LqrFlightGuess(benchmark::State& state) {
 
 BENCHMARK(BM_PaperLandingHS60Cold)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PaperLandingHS60Warm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60WarmKept)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PaperLandingHS200Cold)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PaperLandingHS60ColdMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_PaperLandingHS60WarmMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);

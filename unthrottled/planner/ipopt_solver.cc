@@ -334,7 +334,13 @@ void set_solve_options(Ipopt::OptionsList& o, const PlannerSettings& s, bool war
   o.SetIntegerValue("max_iter", s.max_iterations);
   o.SetNumericValue("tol", s.tolerance);
   o.SetStringValue("warm_start_init_point", warm_start ? "yes" : "no");
+  // A warm start stays where it is: variables, the slacks of the inequality rows and the
+  // multipliers are moved at most 1e-9 inside their bounds. (Ipopt's slack push of 1e-3
+  // moved the slacks of a converged plan's active rows off their bounds, complementarity
+  // 2.6e-4 instead of 1e-11 at the restart of the paper landing: 2 iterations instead of 1.)
   o.SetNumericValue("warm_start_bound_push", 1e-9);
+  o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+  o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
   o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
   o.SetNumericValue("mu_init", warm_start ? 1e-6 : 0.1);  // 0.1: Ipopt's default
   for (const auto& [name, value] : options.string_options) o.SetStringValue(name, value);

@@ -53,15 +53,22 @@ SymmetricCsc::SymmetricCsc(int n, int nz, const int* irn, const int* jcn)
     }
     ap_[c + 1] = static_cast<int>(ai_.size());
   }
+  // Triplets without an entry (or a transposed one) add to a sink one past the entries, so
+  // values() runs without a branch per triplet.
+  const int sink = static_cast<int>(ai_.size());
+  for (int& s : slot_) s = s < 0 ? sink : s;
+  for (int& s : mirror_) s = s < 0 ? sink : s;
 }
 
 void SymmetricCsc::values(const double* triplet_values, std::vector<double>* ax) const {
-  ax->assign(ai_.size(), 0.0);
+  ax->assign(ai_.size() + 1, 0.0);
+  double* x = ax->data();
   const int nz = static_cast<int>(slot_.size());
-  for (int t = 0; t < nz; ++t) {
-    if (slot_[t] >= 0) (*ax)[slot_[t]] += triplet_values[t];
-    if (mirror_[t] >= 0) (*ax)[mirror_[t]] += triplet_values[t];
+  for (int t = 0; t < nz; ++t) {  // per entry, the triplets' sum in triplet order
+    x[slot_[t]] += triplet_values[t];
+    x[mirror_[t]] += triplet_values[t];
   }
+  ax->pop_back();
 }
 
 bool amd_order(const SymmetricCsc& a, int* perm) {

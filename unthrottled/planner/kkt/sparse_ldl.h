@@ -27,7 +27,7 @@ class SymmetricCsc {
  private:
   int n_;
   std::vector<int> ap_, ai_;
-  std::vector<int> slot_, mirror_;  ///< per triplet: its entry, and the transposed one (-1: none)
+  std::vector<int> slot_, mirror_;  ///< per triplet: its entry, and the transposed one (none: nonzeros())
   int ignored_ = 0;
 };
 
