@@ -114,19 +114,17 @@ struct NlpInstance {
 
   // Whether Ipopt's gradient-based scaling at the start is the identity: no objective
   // gradient entry and no Jacobian entry (in the columns of variables that are not fixed,
-  // which Ipopt removes) above kScalingMaxGradient.
-  bool unscaled_at_start() const {
+  // which Ipopt removes) above kScalingMaxGradient. `s`: this instance's structure().
+  bool unscaled_at_start(const NlpStructure& s) const {
     const int n = transcription.variables();
     std::vector<double> gradient(n);
     transcription.objective_gradient(start.data(), gradient.data());
     for (int i = 0; i < n; ++i)
       if (z_lower[i] != z_upper[i] && !(std::abs(gradient[i]) <= kScalingMaxGradient)) return false;
-    const int nnz = transcription.jacobian_nonzeros();
-    std::vector<int> rows(nnz), cols(nnz);
-    std::vector<double> values(nnz);
-    transcription.jacobian_structure(rows.data(), cols.data());
+    const std::vector<int>& cols = s.jacobian_cols;
+    std::vector<double> values(cols.size());
     transcription.jacobian_values(start.data(), values.data());
-    for (int k = 0; k < nnz; ++k)
+    for (std::size_t k = 0; k < cols.size(); ++k)
       if (z_lower[cols[k]] != z_upper[cols[k]] && !(std::abs(values[k]) <= kScalingMaxGradient))
         return false;
     return true;

@@ -161,7 +161,7 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
   }
   const PlannerSettings& s = problem.settings;
   NlpStructure structure = instance.structure(linear_solver, s.limited_memory_hessian);
-  const bool unscaled = !sets_scaling(options) && instance.unscaled_at_start();
+  const bool unscaled = !sets_scaling(options) && instance.unscaled_at_start(structure);
   auto kept = std::find_if(applications.begin(), applications.end(),
                            [&](const KeptApplication& k) { return k.structure.linear_solver == linear_solver; });
   const bool reuse = kept != applications.end() && kept->reusable && kept->unscaled && unscaled &&
