@@ -180,6 +180,14 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
     }
   }
   set_solve_options(*kept->app->Options(), s, instance.has_duals(), reuse, options);
+  // Not reusable until this solve returns with an iterate (a callback's exception, which
+  // Ipopt rethrows, leaves the application as it was mid-solve); the NLP never keeps a
+  // pointer to this solve's instance beyond it.
+  kept->reusable = false;
+  struct Detach {
+    LandingNlp* nlp;
+    ~Detach() { nlp->set_instance(nullptr, nullptr); }
+  } detach{Ipopt::GetRawPtr(kept->nlp)};
   kept->nlp->set_instance(&instance, &result);
   const Clock::time_point start = Clock::now();
   const Ipopt::ApplicationReturnStatus status =
@@ -187,7 +195,6 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
   result.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
   result.function_time_ms = 1e3 * kept->nlp->callback_seconds();
   if (reuse) ++reused;
-  kept->nlp->set_instance(nullptr, nullptr);
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = kept->app->Statistics(); Ipopt::IsValid(stats))
     result.iterations = stats->IterationCount();
   if (Ipopt::SmartPtr<Ipopt::IpoptData> data = kept->app->IpoptDataObject(); Ipopt::IsValid(data)) {
