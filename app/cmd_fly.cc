@@ -1,6 +1,5 @@
 // `fly`: the whole job in one command: plan the landing, fly the plan with every model the
 // scenario's tracking section lists, and compare planned with flown.
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,11 +10,7 @@
 #include "app/output.h"
 #include "app/plan_files.h"
 #include "unthrottled/mission/mission.h"
-#include "unthrottled/guidance/guided_run.h"
-#include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/scenario.h"
-#include "unthrottled/scenario/scenario_dispersions.h"
-#include "unthrottled/scenario/setup.h"
 
 namespace unthrottled {
 namespace {
@@ -24,51 +19,8 @@ struct FlyOptions {
   std::string scenario, out;
   bool json = false, verbose = false;
   bool no_guidance = false;
-  int dispersed_run = -1;  // >= 0: the guided flight flies this run of the dispersions
-  std::uint64_t seed = 1;
+  GuidedTruth truth;
 };
-
-nlohmann::ordered_json outcome_json(const RunOutcome& o) {
-  return {{"stop_reason", to_string(o.flight.stop_reason)}, {"stop_time_s", o.flight.stop_time},
-          {"position_error_m", o.position_error}, {"speed_m_s", o.speed},
-          {"tilt_deg", o.tilt * 180.0 / 3.141592653589793}, {"success", o.success}};
-}
-
-// The guided flight (and, on the same draw, the open-loop one) in the dispersed closed loop:
-// nominal truth, or run `o.dispersed_run` of the scenario's dispersions. Writes DIR/guided/.
-nlohmann::ordered_json fly_guided(const FlyOptions& o, const Scenario& s, const LqrResult& hover,
-                                  const PlanRun& run, const std::string& dir,
-                                  const std::shared_ptr<const Tracking>& tracking) {
-  CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
-  if (o.dispersed_run < 0) setup.dispersions = without_spreads(setup.dispersions);
-  setup.tracking = tracking;
-  setup.target_px = s.planner->target_px;
-  const auto plan = scenario_guidance_plan(s, hover, run.problem, run.result);
-  const int index = std::max(0, o.dispersed_run);
-  std::vector<DispersedSample> guided_trace, open_trace;
-  const GuidedRun guided = fly_guided_run(setup, plan, o.seed, index, &guided_trace);
-  RunRandom random(o.seed, static_cast<std::uint64_t>(index));
-  const RunDraw draw = draw_run(setup, &random);
-  const RunOutcome open = fly_drawn(setup, index, draw, &random, nullptr, &open_trace);
-  const std::string guided_dir = dir + "/guided";
-  make_directories(guided_dir);
-  write_file_atomic(guided_dir + "/trajectory.csv", guided_trajectory_csv(guided_trace, setup.law));
-  write_file_atomic(guided_dir + "/open_loop_trajectory.csv", guided_trajectory_csv(open_trace, setup.law));
-  write_file_atomic(guided_dir + "/replans.csv", replans_csv(guided.replans));
-  nlohmann::ordered_json j;
-  j["truth"] = o.dispersed_run < 0 ? "nominal" : "dispersed";
-  if (o.dispersed_run >= 0) {
-    j["run"] = index;
-    j["seed"] = o.seed;
-  }
-  j["guided"] = outcome_json(guided.outcome);
-  j["open_loop"] = outcome_json(open);
-  j["replans"] = replans_json(guided.replans);
-  const CsvTable planned = read_csv(dir + "/plan/reference.csv");
-  j["compare"] = comparison_json(compare_trajectories(trajectory_samples(planned),
-                                                      trajectory_samples(read_csv(guided_dir + "/trajectory.csv"))));
-  return j;
-}
 
 void run_fly(const FlyOptions& o) {
   const Scenario s = load_scenario(o.scenario);
@@ -82,7 +34,8 @@ void run_fly(const FlyOptions& o) {
     write_flight(dir + "/" + to_string(f.flight.record.model), s, f.flight.setup, f.flight.record);
   nlohmann::ordered_json summary = fly_json(s, run, flights);
   if (s.guidance && !o.no_guidance && !flights.empty())
-    summary["guidance"] = fly_guided(o, s, scenario_lqr(s), run, dir, flights.front().flight.setup.tracking);
+    summary["guidance"] = fly_guided(s, run, flights.front().flight.setup.tracking, o.truth,
+                                     dir + "/plan/reference.csv", dir + "/guided");
   const nlohmann::ordered_json& comparisons = summary["compare"];
   write_file_atomic(dir + "/compare.json", json_text(summary));
 
@@ -128,9 +81,9 @@ const CommandRegistration kFly(55, [](CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print compare.json instead of a table");
   cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration log");
   cmd->add_flag("--no-guidance", o->no_guidance, "Skip the guided flight of a guidance: section");
-  cmd->add_option("--dispersed-run", o->dispersed_run,
+  cmd->add_option("--dispersed-run", o->truth.dispersed_run,
                   "Guided flight: fly this run of the dispersions instead of the nominal truth");
-  cmd->add_option("--seed", o->seed, "Seed of --dispersed-run (as montecarlo --seed)");
+  cmd->add_option("--seed", o->truth.seed, "Seed of --dispersed-run (as montecarlo --seed)");
   cmd->callback([o] { run_fly(*o); });
 });
 

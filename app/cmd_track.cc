@@ -1,5 +1,6 @@
-// Following a plan: `track` (fly a planned reference with a plant model) and `compare`
-// (planned versus flown).
+// Following a plan: `track` (fly a planned reference with a plant model; with guidance also
+// the guided flight that starts on it and re-plans in flight) and `compare` (planned versus
+// flown).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -7,7 +8,10 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "app/flight_report.h"
+#include "app/guided_report.h"
 #include "app/output.h"
+#include "app/plan_files.h"
+#include "unthrottled/mission/flight_summary.h"
 #include "unthrottled/mission/mission.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/reference_file.h"
@@ -18,6 +22,8 @@ namespace {
 
 struct TrackOptions {
   std::string scenario, reference, model = "full", out, gains;
+  bool guidance = false, no_guidance = false;
+  GuidedTruth truth;
 };
 
 struct CompareOptions {
@@ -37,14 +43,38 @@ void run_track(const TrackOptions& o) {
   if ((reference.x.front() - s.initial_state).norm() > 1e-6)
     std::fprintf(stderr, "unthrottled: note: %s starts away from the scenario's initial_state; "
                  "the flight starts at initial_state\n", o.reference.c_str());
+  const double reference_end = reference.final_time();
   const ModelFlight f = track_reference(s, std::move(reference), model);
   const FlightRecord& flight = f.record;
   const std::string dir = o.out.empty() ? "out/" + s.name + "/track/" + to_string(model) : o.out;
-  write_flight(dir, s, f.setup, flight);
+  nlohmann::ordered_json summary = flight_summary(s, f.setup, flight);
+  if (o.guidance || (s.guidance && !o.no_guidance)) {
+    // The re-plans start from the scenario's plan warm-started from the reference (the
+    // same landing when the reference is this scenario's plan); the flight starts on the
+    // reference itself.
+    const PlanRun run = plan_scenario(s, o.reference);
+    require_solved(s, run, dir + "/guided");
+    summary["guidance"] = fly_guided(s, run, f.setup.tracking, o.truth, o.reference, dir + "/guided");
+    summary["guidance"]["replan_basis"] = {{"plan_touchdown_time_s", run.result.trajectory.tf},
+                                           {"reference_end_time_s", reference_end}};
+  }
+  make_directories(dir);
+  write_file_atomic(dir + "/trajectory.csv", trajectory_csv(flight));
+  write_file_atomic(dir + "/summary.json", json_text(summary));
   const State& x = flight.x.back();
   std::printf("%-8s %-9s t = %7.3f s  px = %+.4f m  vx = %+.4f m/s  vz = %+.4f m/s  -> %s\n",
               to_string(model), to_string(flight.stop_reason), flight.t.back(), x[state::kPx],
               x[state::kVx], x[state::kVz], dir.c_str());
+  if (summary.contains("guidance")) {
+    const auto& g = summary["guidance"];
+    for (const char* law : {"open_loop", "guided"})
+      std::printf("%-8s %-9s t = %7.3f s  position error %.4f m, speed %.4f m/s, %s\n", law,
+                  g[law]["stop_reason"].get<std::string>().c_str(), g[law]["stop_time_s"].get<double>(),
+                  g[law]["position_error_m"].get<double>(), g[law]["speed_m_s"].get<double>(),
+                  g[law]["success"].get<bool>() ? "success" : "FAILS the touchdown criteria");
+    std::printf("re-plans: %d (%d failed) -> %s/guided\n", g["replans"]["replans"].get<int>(),
+                g["replans"]["replan_failures"].get<int>(), dir.c_str());
+  }
 }
 
 const CommandRegistration kTrack(60, [](CLI::App& app) {
@@ -56,6 +86,14 @@ const CommandRegistration kTrack(60, [](CLI::App& app) {
   cmd->add_option("--model", o->model, "full | averaged | actuator (default full)");
   cmd->add_option("--gains", o->gains, "constant | tvlqr (default: the scenario's tracking.gains)");
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/track/<model>)");
+  cmd->add_flag("--guidance", o->guidance,
+                "Also fly the guided flight (needs the scenario's guidance: and planner: sections; "
+                "default when it has them)");
+  cmd->add_flag("--no-guidance", o->no_guidance, "Skip the guided flight of a guidance: section")
+      ->excludes("--guidance");
+  cmd->add_option("--dispersed-run", o->truth.dispersed_run,
+                  "Guided flight: fly this run of the dispersions instead of the nominal truth");
+  cmd->add_option("--seed", o->truth.seed, "Seed of --dispersed-run (as montecarlo --seed)");
   cmd->callback([o] { run_track(*o); });
 });
 

@@ -5,6 +5,11 @@
 
 #include "app/output.h"
 #include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/guidance/guided_run.h"
+#include "unthrottled/mission/compare.h"
+#include "unthrottled/scenario/csv_table.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/setup.h"
 
 namespace unthrottled {
 
@@ -58,6 +63,51 @@ nlohmann::ordered_json replans_json(const std::vector<ReplanRecord>& replans) {
   j["solve_ms"] = {{"p50", number(percentile(solve_ms, 50))},
                    {"p95", number(percentile(solve_ms, 95))},
                    {"p99", number(percentile(solve_ms, 99))}};
+  return j;
+}
+
+namespace {
+
+nlohmann::ordered_json outcome_json(const RunOutcome& o) {
+  return {{"stop_reason", to_string(o.flight.stop_reason)}, {"stop_time_s", o.flight.stop_time},
+          {"position_error_m", o.position_error}, {"speed_m_s", o.speed},
+          {"tilt_deg", o.tilt * 180.0 / 3.141592653589793}, {"success", o.success}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
+                                  const std::shared_ptr<const Tracking>& tracking,
+                                  const GuidedTruth& truth, const std::string& planned_csv,
+                                  const std::string& guided_dir) {
+  const LqrResult hover = scenario_lqr(s);
+  CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
+  if (truth.dispersed_run < 0) setup.dispersions = without_spreads(setup.dispersions);
+  setup.tracking = tracking;
+  setup.target_px = s.planner->target_px;
+  const auto plan = scenario_guidance_plan(s, hover, run.problem, run.result);
+  const int index = std::max(0, truth.dispersed_run);
+  std::vector<DispersedSample> guided_trace, open_trace;
+  const GuidedRun guided = fly_guided_run(setup, plan, truth.seed, index, &guided_trace);
+  RunRandom random(truth.seed, static_cast<std::uint64_t>(index));
+  const RunDraw draw = draw_run(setup, &random);
+  const RunOutcome open = fly_drawn(setup, index, draw, &random, nullptr, &open_trace);
+  make_directories(guided_dir);
+  const std::string guided_csv = guided_trajectory_csv(guided_trace, setup.law);
+  write_file_atomic(guided_dir + "/trajectory.csv", guided_csv);
+  write_file_atomic(guided_dir + "/open_loop_trajectory.csv", guided_trajectory_csv(open_trace, setup.law));
+  write_file_atomic(guided_dir + "/replans.csv", replans_csv(guided.replans));
+  nlohmann::ordered_json j;
+  j["truth"] = truth.dispersed_run < 0 ? "nominal" : "dispersed";
+  if (truth.dispersed_run >= 0) {
+    j["run"] = index;
+    j["seed"] = truth.seed;
+  }
+  j["guided"] = outcome_json(guided.outcome);
+  j["open_loop"] = outcome_json(open);
+  j["replans"] = replans_json(guided.replans);
+  j["compare"] = comparison_json(compare_trajectories(trajectory_samples(read_csv(planned_csv)),
+                                                      trajectory_samples(read_csv(guided_dir + "/trajectory.csv"))));
   return j;
 }
 

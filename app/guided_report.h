@@ -1,7 +1,10 @@
 // Files of a guided flight: replans.csv (one row per re-plan) and the flown trajectory.csv
-// of the dispersed closed loop's truth, and the summary fields of the re-plans.
+// of the dispersed closed loop's truth, and the summary fields of the re-plans; the guided
+// flight of `fly` and `track` (beside the open-loop one on the same truth).
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -9,6 +12,8 @@
 
 #include "unthrottled/controller/oscillatory_law.h"
 #include "unthrottled/guidance/in_flight_guidance.h"
+#include "unthrottled/mission/plan_run.h"
+#include "unthrottled/scenario/scenario.h"
 
 namespace unthrottled {
 
@@ -23,5 +28,23 @@ std::string guided_trajectory_csv(const std::vector<DispersedSample>& trace, con
 
 /// replans, failures, applied, iterations and solve_ms (wall) p50/p95/p99.
 nlohmann::ordered_json replans_json(const std::vector<ReplanRecord>& replans);
+
+/// Which truth a guided flight flies: the nominal one (dispersed_run < 0) or run
+/// `dispersed_run` of the scenario's dispersions drawn with `seed` (as montecarlo draws it).
+struct GuidedTruth {
+  int dispersed_run = -1;
+  std::uint64_t seed = 1;
+};
+
+/// The guided flight of the scenario's guidance section (and, on the same truth, the
+/// open-loop one) in the dispersed closed loop. The flight starts on `tracking` (the
+/// pre-flight reference the law follows); the re-plans start from `run` (its problem and
+/// solution). Writes trajectory.csv, open_loop_trajectory.csv and replans.csv into
+/// `guided_dir`; returns truth, guided and open_loop outcomes, replans, and the comparison
+/// of the guided trajectory with the reference samples in `planned_csv`.
+nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
+                                  const std::shared_ptr<const Tracking>& tracking,
+                                  const GuidedTruth& truth, const std::string& planned_csv,
+                                  const std::string& guided_dir);
 
 }  // namespace unthrottled

@@ -220,6 +220,51 @@ TEST(Fly, WritesThePlanEveryFlightAndTheComparison) {
   EXPECT_EQ(testing::read_file(dir / "full" / "trajectory.csv"), testing::read_file(dir / "again" / "trajectory.csv"));
 }
 
+// `track` with a guidance section flies the guided flight that starts on the given
+// reference and re-plans from the scenario's plan warm-started from it: on the reference
+// `fly` planned for the same scenario, `fly`'s guided flight. Measured: touchdown position
+// errors equal to 1.1e-15 m (both re-plan from the same solution; the reference.csv numbers
+// round-trip), 9 re-plans, all solved. --no-guidance flies the reference alone; --guidance
+// on a scenario without a guidance section is bad input.
+TEST(TrackGuidance, GuidedFlightOfTheReferenceIsFlysGuidedFlight) {
+  const testing::TempDir temp;
+  const std::string scenario = "scenarios/paper_landing_guided.yaml";
+  auto r = run_unthrottled("fly " + scenario + " --out '" + (temp / "fly").string() + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json fly_guided = json::parse(r.output)["guidance"];
+  const std::string ref = (temp / "fly" / "plan" / "reference.csv").string();
+  r = run_unthrottled("track " + scenario + " --reference '" + ref + "' --out '" + (temp / "track").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json summary = json::parse(testing::read_file(temp / "track" / "summary.json"));
+  ASSERT_TRUE(summary.contains("guidance"));
+  const json& g = summary["guidance"];
+  EXPECT_TRUE(g["guided"]["success"].get<bool>());
+  EXPECT_NEAR(g["guided"]["position_error_m"].get<double>(),
+              fly_guided["guided"]["position_error_m"].get<double>(), 1e-9);
+  EXPECT_NEAR(g["guided"]["stop_time_s"].get<double>(), fly_guided["guided"]["stop_time_s"].get<double>(), 1e-9);
+  EXPECT_EQ(g["replans"]["replans"], fly_guided["replans"]["replans"]);
+  EXPECT_GE(g["replans"]["replans"].get<int>(), 8);  // 2 Hz from 0.5 s to ~4.5 s
+  EXPECT_EQ(g["replans"]["replan_failures"].get<int>(), 0);
+  // replans.csv: a header and one row per re-plan.
+  std::stringstream rows(testing::read_file(temp / "track" / "guided" / "replans.csv"));
+  int lines = 0;
+  for (std::string line; std::getline(rows, line);) ++lines;
+  EXPECT_EQ(lines, 1 + g["replans"]["replans"].get<int>());
+  EXPECT_TRUE(fs::exists(temp / "track" / "guided" / "trajectory.csv"));
+
+  r = run_unthrottled("track " + scenario + " --reference '" + ref + "' --no-guidance --out '" +
+                      (temp / "plain").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(temp / "plain" / "guided"));
+  EXPECT_FALSE(json::parse(testing::read_file(temp / "plain" / "summary.json")).contains("guidance"));
+  EXPECT_EQ(testing::read_file(temp / "plain" / "trajectory.csv"), testing::read_file(temp / "track" / "trajectory.csv"));
+
+  r = run_unthrottled("track scenarios/paper_landing.yaml --reference '" + ref + "' --guidance --out '" +
+                      (temp / "none").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("guidance"), std::string::npos) << r.output;
+}
+
 TEST(Fly, InfeasiblePlanExits3AndLeavesNothing) {
   const testing::TempDir temp;
   const fs::path dir = temp / "fly";
