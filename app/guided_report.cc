@@ -84,6 +84,7 @@ nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
   CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
   if (truth.dispersed_run < 0) setup.dispersions = without_spreads(setup.dispersions);
   setup.tracking = tracking;
+  if (s.motor) setup.law.motor = tracking->reference.motor;  // lit at the plan's ignition
   setup.target_px = s.planner->target_px;
   const auto plan = scenario_guidance_plan(s, hover, run.problem, run.result);
   const int index = std::max(0, truth.dispersed_run);

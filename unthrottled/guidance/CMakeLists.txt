@@ -1,6 +1,8 @@
 unthrottled_add_library(guidance
   planned_reference.cc
   thrust_estimator.cc
+  ignition_estimator.cc
+  motor_replan.cc
   in_flight_guidance.cc
   guided_run.cc)
 target_link_libraries(unthrottled_guidance PUBLIC unthrottled::campaign unthrottled::planner

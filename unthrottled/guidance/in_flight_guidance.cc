@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "unthrottled/guidance/motor_replan.h"
 #include "unthrottled/guidance/planned_reference.h"
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/planner/transcription.h"
@@ -49,8 +50,10 @@ InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan,
       step_(step),
       estimator_(plan_->settings.estimator, nominal_law, plan_->actuator) {
   const GuidanceSettings& s = plan_->settings;
-  if (plan_->problem.motor)
-    throw std::invalid_argument("guidance: re-planning a solid-motor landing is not supported");
+  if (plan_->problem.motor) {
+    if (!nominal_law.motor) throw std::invalid_argument("guidance: a motor problem needs a law with its motor");
+    ignition_.emplace(nominal_law);
+  }
   if (!(s.rate_hz > 0.0) || !(s.latency >= 0.0) || s.segments < 1 || !(step > 0.0))
     throw std::invalid_argument("guidance: rate_hz > 0, latency >= 0, segments >= 1 required");
   current_ = plan_->initial;
@@ -68,6 +71,16 @@ int InFlightGuidance::failures() const {
 void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLoop* loop) {
   last_t_ = t;
   estimator_.measure(t, measured);
+  if (ignition_ && !lit_) {
+    ignition_->measure(t, measured);
+    if (ignition_->fitted()) {
+      // The filter restarts from this measurement with the motor lit where it was found.
+      lit_ = true;
+      estimator_.relight(ignition_->ignition_time(), ignition_->thrust_scale());
+      estimator_.measure(t, measured);
+      next_replan_ = std::max(next_replan_, t);
+    }
+  }
   if (pending_ && t + kTimeEps >= pending_->t_active) {
     loop->tracking = pending_->tracking;
     loop->law = pending_->law;
@@ -75,7 +88,7 @@ void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLo
     replans_.back().applied = true;
   }
   const GuidanceSettings& s = plan_->settings;
-  if (!stopped_ && !pending_ && t + kTimeEps >= next_replan_) {
+  if (!stopped_ && !pending_ && (!ignition_ || lit_) && t + kTimeEps >= next_replan_) {
     if (measured[state::kPz] < s.min_altitude || touchdown_time_ - t < s.min_time_to_go) {
       stopped_ = true;
     } else {
@@ -86,15 +99,18 @@ void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLo
   // The command the flight holds over this step (the loop computes the same one next).
   const HeldCommand c = loop->command(t, measured);
   estimator_.command(step_, c.amplitude, c.delta_bar);
+  if (ignition_ && !lit_) ignition_->command(step_, c.amplitude, c.delta_bar);
 }
 
 State InFlightGuidance::predict(double t, const State& measured, const DispersedClosedLoop& loop,
-                                const Vehicle& estimated, double t_active) const {
+                                const Vehicle& estimated, std::shared_ptr<const Motor> motor,
+                                double t_active) const {
   State x = measured;
   if (estimator_.started()) x.segment<2>(state::kVx) = estimator_.velocity();
   if (t_active <= t) return x;
   AveragedClosedLoop model;
   model.plant = estimated;
+  model.plant_motor = std::move(motor);
   model.law = loop.law;
   model.reference = loop.reference;
   model.tracking = loop.tracking;
@@ -112,6 +128,7 @@ GuessTrajectory InFlightGuidance::shifted_guess(const PlanProblem& problem,
   const double duration = problem.settings.tf_guess;
   const int points = points_of(problem.settings);
   GuessTrajectory g;
+  g.ignition_time = 0.0;  // a motor re-plan starts lit
   for (int j = 0; j < points; ++j) {
     const double tau = duration * j / (points - 1.0);
     const double prev_tau = std::clamp(t_active + tau - current_start_, 0.0, prev.tf);
@@ -121,7 +138,8 @@ GuessTrajectory InFlightGuidance::shifted_guess(const PlanProblem& problem,
   }
   // Same layout as the previous solve: the shifted points as the raw iterate, with the
   // previous multipliers.
-  const int n = Transcription::kStride * points + 1;
+  const bool motor = problem.motor.has_value();
+  const int n = Transcription::kStride * points + (motor ? 2 : 1);
   if (current_.z.size() == n && prev.segments == problem.settings.segments &&
       prev.transcription == problem.settings.transcription) {
     g.z.resize(n);
@@ -129,7 +147,8 @@ GuessTrajectory InFlightGuidance::shifted_guess(const PlanProblem& problem,
       g.z.segment<kStateDim>(Transcription::kStride * j) = g.x[j];
       g.z.segment<kInputDim>(Transcription::kStride * j + kStateDim) = g.u[j];
     }
-    g.z[n - 1] = duration;
+    g.z[Transcription::kStride * points] = duration;
+    if (motor) g.z[n - 1] = 0.0;  // the ignition time
     g.z_lower = current_.z_lower;
     g.z_upper = current_.z_upper;
     g.lambda = current_.lambda;
@@ -143,8 +162,26 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   r.t = t;
   r.t_active = t + s.latency;
   r.estimate = s.estimate ? estimator_.estimate(r.t_active) : ModelEstimate{};
-  PlanProblem problem = estimated_problem(plan_->problem, r.estimate);
-  problem.initial_state = predict(t, measured, loop, problem.vehicle, r.t_active);
+  // With a motor: the rest of the burn, the motor lit where it was found.
+  std::shared_ptr<const Motor> motor;
+  Vehicle reference_vehicle;
+  PlanProblem problem;
+  if (ignition_) {
+    const double ignition_time = ignition_->ignition_time();
+    motor = estimated_motor(*plan_->problem.motor, r.estimate.thrust_scale, ignition_time);
+    if (r.t_active - ignition_time >= motor->burn_time()) {
+      stopped_ = true;
+      return;
+    }
+    problem = remaining_motor_problem(plan_->problem, r.estimate, ignition_time, r.t_active);
+    reference_vehicle = plan_->problem.vehicle;
+    reference_vehicle.force_x = r.estimate.force[0];
+    reference_vehicle.force_z = r.estimate.force[1];
+  } else {
+    problem = estimated_problem(plan_->problem, r.estimate);
+    reference_vehicle = problem.vehicle;
+  }
+  problem.initial_state = predict(t, measured, loop, reference_vehicle, motor, r.t_active);
   PlannerSettings& ps = problem.settings;
   ps.segments = s.segments;
   ps.max_iterations = s.max_iterations;
@@ -164,11 +201,15 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   Pending p;
   p.t_active = r.t_active;
   p.tracking = plan_->make_tracking(planned_reference(
-      result.trajectory, problem.settings.samples_per_segment, problem.vehicle, nullptr, r.t_active));
+      result.trajectory, problem.settings.samples_per_segment, reference_vehicle, motor, r.t_active));
   p.law = loop.law;
-  p.law.vehicle.thrust = problem.vehicle.thrust;
-  p.law.thrust_increment_min = std::nan("");  // dT_min of the estimated thrust
-  p.law.thrust_increment_min = law_thrust_increment_min(p.law);
+  if (motor) {
+    p.law.motor = motor;  // T(t) of the estimated motor
+  } else {
+    p.law.vehicle.thrust = problem.vehicle.thrust;
+    p.law.thrust_increment_min = std::nan("");  // dT_min of the estimated thrust
+    p.law.thrust_increment_min = law_thrust_increment_min(p.law);
+  }
   pending_ = std::move(p);
   current_ = result;
   current_start_ = r.t_active;

@@ -13,6 +13,12 @@
 //  - a solved re-plan becomes the law's reference (and the law's nominal thrust the
 //    estimated one) at the first step start >= t_r + latency; a failed one is recorded and
 //    the previous reference kept.
+// With a solid motor the re-plans start after ignition: an ignition estimator
+// (guidance/ignition_estimator.h) finds when the motor lit and its thrust scale from the
+// first instants of the burn; from then on the thrust estimator models the motor lit there,
+// and each re-plan is the rest of the burn (guidance/motor_replan.h): the curve scaled by
+// the estimated k, cut at the re-plan's start, touchdown within touchdown_slack of the
+// pre-flight plan's as above.
 // Everything depends on the configured latency, never on the measured solve time (which is
 // only reported).
 #pragma once
@@ -25,6 +31,7 @@
 #include "unthrottled/campaign/dispersed_closed_loop.h"
 #include "unthrottled/controller/closed_loop.h"
 #include "unthrottled/guidance/guidance_settings.h"
+#include "unthrottled/guidance/ignition_estimator.h"
 #include "unthrottled/guidance/thrust_estimator.h"
 #include "unthrottled/planner/plan_problem.h"
 
@@ -64,8 +71,9 @@ PlanProblem estimated_problem(PlanProblem problem, const ModelEstimate& estimate
 
 class InFlightGuidance : public StepSupervisor {
  public:
-  /// `nominal_law` is the law the flight starts with; `step` the control step, s.
-  /// Throws std::invalid_argument for a motor problem or settings out of range.
+  /// `nominal_law` is the law the flight starts with (with a motor problem: its motor, lit
+  /// at the commanded ignition); `step` the control step, s. Throws std::invalid_argument
+  /// for settings out of range or a motor problem whose law has no motor.
   InFlightGuidance(std::shared_ptr<const GuidancePlan> plan, const OscillatoryLaw& nominal_law,
                    double step);
 
@@ -75,6 +83,8 @@ class InFlightGuidance : public StepSupervisor {
   int failures() const;
   /// The estimate at the last sample.
   ModelEstimate estimate() const { return estimator_.estimate(last_t_); }
+  /// Motor problems: the ignition estimator (its fit, once the motor was found lit).
+  const std::optional<IgnitionEstimator>& ignition() const { return ignition_; }
 
  private:
   struct Pending {
@@ -84,13 +94,16 @@ class InFlightGuidance : public StepSupervisor {
   };
   void replan(double t, const State& measured, const DispersedClosedLoop& loop);
   State predict(double t, const State& measured, const DispersedClosedLoop& loop,
-                const Vehicle& estimated, double t_active) const;
+                const Vehicle& estimated, std::shared_ptr<const Motor> motor,
+                double t_active) const;
   GuessTrajectory shifted_guess(const PlanProblem& problem, double t_active) const;
 
   std::shared_ptr<const GuidancePlan> plan_;
   OscillatoryLaw nominal_law_;
   double step_ = 0.0;
   ThrustEstimator estimator_;
+  std::optional<IgnitionEstimator> ignition_;  ///< motor problems only
+  bool lit_ = false;                           ///< motor problems: ignition estimated
   PlanResult current_;            ///< the plan being flown, in its own time
   double current_start_ = 0.0;    ///< its flight time at t = 0
   double touchdown_time_ = 0.0;   ///< s, the pre-flight plan's touchdown

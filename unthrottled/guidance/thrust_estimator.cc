@@ -77,7 +77,7 @@ void ThrustEstimator::measure(double t, const State& y) {
     s_.setZero();
     s_[kVx] = v[0];
     s_[kVz] = v[1];
-    s_[kScale] = 1.0;
+    s_[kScale] = initial_scale_;
     p_.setZero();
     p_(kVx, kVx) = p_(kVz, kVz) = r2;
     p_(kScale, kScale) = settings_.thrust_scale_sigma * settings_.thrust_scale_sigma;
@@ -121,6 +121,17 @@ void ThrustEstimator::measure(double t, const State& y) {
   s_ += gain * (v - s_.head<2>());
   const Matrix ikh = Matrix::Identity() - gain * Eigen::Matrix<double, 2, kDim>::Identity();
   p_ = ikh * p_ * ikh.transpose() + r2 * gain * gain.transpose();  // Joseph form
+}
+
+void ThrustEstimator::relight(double ignition_time, double thrust_scale) {
+  if (!law_.motor) return;
+  law_.motor = std::make_shared<const Motor>(law_.motor->with_ignition_time(ignition_time));
+  initial_scale_ = thrust_scale;
+  started_ = false;
+  have_command_ = false;
+  window_phi_.setZero();
+  window_h_ = 0.0;
+  window_steps_ = 0;
 }
 
 Eigen::Vector2d ThrustEstimator::velocity() const {

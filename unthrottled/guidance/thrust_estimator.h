@@ -69,6 +69,12 @@ class ThrustEstimator {
   /// The command held from the last measurement's time t over the next step of h.
   void command(double h, double amplitude, double delta_bar);
 
+  /// A solid motor found lit at `ignition_time` (flight time) with thrust scale
+  /// `thrust_scale` (guidance/ignition_estimator.h): the nominal motor is lit there from now
+  /// on, and the filter starts afresh at the next measurement with k = thrust_scale (prior
+  /// sigma as configured); the windows before it mixed the coast with the burn.
+  void relight(double ignition_time, double thrust_scale);
+
   /// The estimate, with the force for the nominal mass at time t.
   ModelEstimate estimate(double t) const;
   /// The velocities (vx, vz) at the last measurement, m/s: the filtered ones at the last
@@ -88,6 +94,7 @@ class ThrustEstimator {
   bool actuator_started_ = false;
   double actuator_angle_ = 0.0;  ///< rad, the model actuator's gimbal angle at t_
   double actuator_rate_ = 0.0;   ///< rad/s
+  double initial_scale_ = 1.0;  ///< k at the (re)start
   Vector s_ = Vector::Zero();
   Matrix p_ = Matrix::Zero();
   bool started_ = false;

@@ -209,7 +209,6 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   if (auto w = top.optional_section("window")) s.window = read_window_settings(*w);
   if (auto g = top.optional_section("guidance")) {
     if (!s.planner) top.fail("guidance", "needs a planner section (guidance re-plans the landing)");
-    if (s.motor) top.fail("guidance", "re-planning a solid-motor landing is not supported");
     s.guidance = read_guidance_settings(*g);
   }
   if (s.motor && s.controller.integral_weights)

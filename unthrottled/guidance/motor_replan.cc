@@ -1,0 +1,45 @@
+#include "unthrottled/guidance/motor_replan.h"
+
+#include <stdexcept>
+
+namespace unthrottled {
+
+ThrustCurve remaining_curve(const ThrustCurve& curve, double tau0) {
+  const CurveTable table(curve);
+  if (!(tau0 >= 0.0 && tau0 < table.burn_time()))
+    throw std::invalid_argument("remaining_curve: tau0 outside [0, burn time)");
+  ThrustCurve out = curve;
+  out.points.clear();
+  out.points.push_back({0.0, table.thrust(tau0)});
+  const std::vector<double>& times = table.knot_time();
+  const std::vector<double>& thrusts = table.knot_thrust();
+  for (std::size_t k = 0; k < times.size(); ++k)
+    if (times[k] > tau0) out.points.push_back({times[k] - tau0, thrusts[k]});
+  const double burnt = curve.propellant_mass * table.impulse(tau0) / table.total_impulse();
+  out.propellant_mass -= burnt;
+  out.loaded_mass -= burnt;
+  return out;
+}
+
+std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, double thrust_scale,
+                                             double ignition_time) {
+  return std::make_shared<const Motor>(scale_thrust(nominal.curve(), thrust_scale), ignition_time,
+                                       nominal.scale_inertia());
+}
+
+PlanProblem remaining_motor_problem(const PlanProblem& problem, const ModelEstimate& estimate,
+                                    double ignition_time, double t_active) {
+  if (!problem.motor) throw std::invalid_argument("remaining_motor_problem: no motor");
+  const auto motor = estimated_motor(*problem.motor, estimate.thrust_scale, ignition_time);
+  PlanProblem out = problem;
+  Vehicle now = motor->vehicle_at(problem.vehicle, t_active);
+  now.force_x = estimate.force[0];
+  now.force_z = estimate.force[1];
+  out.vehicle = now;
+  out.motor = Motor(remaining_curve(motor->curve(), t_active - ignition_time), 0.0,
+                    motor->scale_inertia());
+  out.settings.ignition_time_min = out.settings.ignition_time_max = 0.0;
+  return out;
+}
+
+}  // namespace unthrottled

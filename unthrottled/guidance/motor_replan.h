@@ -1,0 +1,36 @@
+// Re-planning a solid-motor landing in flight, after ignition: the rest of the burn with
+// the nominal thrust curve scaled by the estimated thrust scale k and lit at the estimated
+// ignition time, posed to the planner as a motor problem whose ignition is the re-plan's
+// own t = 0 (the coast is over; the ignition time is fixed there).
+#pragma once
+
+#include <memory>
+
+#include "unthrottled/guidance/thrust_estimator.h"
+#include "unthrottled/planner/plan_problem.h"
+#include "unthrottled/sim/motor.h"
+#include "unthrottled/sim/propulsion.h"
+
+namespace unthrottled {
+
+/// The part of `curve` from tau0 s after ignition on as a curve of its own (its tau = 0 at
+/// tau0; 0 <= tau0 < burn time): a first point (0, T(tau0)) (a step at its ignition), then
+/// the later knots shifted by -tau0; its propellant and motor mass reduced by what burned
+/// by tau0, m_prop I(tau0) / I_total, so its m(tau) for the vehicle's mass at tau0 is the
+/// original's m(tau0 + tau) (and J(tau), with the inertia scaled with the mass).
+ThrustCurve remaining_curve(const ThrustCurve& curve, double tau0);
+
+/// The motor the estimate describes in flight time: `nominal`'s curve scaled by k, lit at
+/// `ignition_time`.
+std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, double thrust_scale,
+                                             double ignition_time);
+
+/// The rest of `problem`'s landing from flight time t_active (after ignition): its motor
+/// estimated_motor(k, ignition_time) cut at t_active (remaining_curve), the vehicle the
+/// loaded one at t_active (mass, inertia, the thrust there, the estimated force), ignition
+/// fixed at t = 0 of the new plan (ignition_time_min = ignition_time_max = 0). The caller
+/// sets the initial state and the time bounds.
+PlanProblem remaining_motor_problem(const PlanProblem& problem, const ModelEstimate& estimate,
+                                    double ignition_time, double t_active);
+
+}  // namespace unthrottled
