@@ -1,0 +1,121 @@
+// Solid-motor guidance on solid_landing_guided.yaml with the motor's truth set by hand
+// (no other spreads): the ignition estimator against the known ignition delay and thrust
+// scale, and guided landings against open-loop tracking of the same pre-flight plan.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/guidance/in_flight_guidance.h"
+#include "unthrottled/guidance/motor_replan.h"
+#include "unthrottled/mission/montecarlo_run.h"
+#include "unthrottled/scenario/scenario.h"
+
+namespace unthrottled {
+namespace {
+
+MonteCarloJob solid_job() {
+  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
+                                   "/scenarios/solid_landing_guided.yaml");
+  MonteCarloJob job = montecarlo_job(s, false, false);
+  EXPECT_TRUE(job.ready());
+  job.setup.dispersions = without_spreads(job.setup.dispersions);
+  return job;
+}
+
+const MonteCarloJob& job() {
+  static const MonteCarloJob j = solid_job();
+  return j;
+}
+
+// The nominal draw (of `setup`: job()'s unless given) with the motor's thrust scaled and
+// its ignition delayed.
+RunOutcome fly_motor(double thrust_scale, double ignition_delay, InFlightGuidance* guidance,
+                     const CampaignSetup* setup = nullptr) {
+  const CampaignSetup& c = setup ? *setup : job().setup;
+  RunRandom random(1, 0);
+  RunDraw draw = draw_run(c, &random);
+  draw.motor.thrust_scale = thrust_scale;
+  draw.motor.ignition_delay = ignition_delay;
+  return fly_drawn(c, 0, draw, &random, guidance);
+}
+
+double planned_ignition() { return job().setup.law.motor->ignition_time(); }
+
+TEST(RemainingCurve, IsTheCurveFromTau0OnWithTheMassBurntSoFar) {
+  const Motor& motor = *job().setup.law.motor;
+  const ThrustCurve& curve = motor.curve();
+  const double tau0 = 0.4;
+  const ThrustCurve rest = remaining_curve(curve, tau0);
+  // Thrust and impulse of the rest against the original's, at the knots and between.
+  for (double tau : {0.0, 0.01, 0.2, 0.5, 0.9, 1.3})
+    EXPECT_NEAR(thrust_at(rest, tau), thrust_at(curve, tau0 + tau), 1e-12) << tau;
+  EXPECT_NEAR(total_impulse(rest), total_impulse(curve) - impulse_at(curve, tau0), 1e-10);
+  // m(tau) of the rest for the vehicle's mass at tau0 is the original's at tau0 + tau.
+  const double loaded = 2.4;
+  const double m0 = mass_at(curve, loaded, tau0);
+  for (double tau : {0.0, 0.3, 1.0})
+    EXPECT_NEAR(mass_at(rest, m0, tau), mass_at(curve, loaded, tau0 + tau), 1e-12) << tau;
+}
+
+// Ideal sensors, truth thrust +2 %, ignition 30 ms late. The ignition fit ends 50 ms after
+// the burn departs from the coast by 0.15 m/s. Measured: ignition error 6.8e-6 s, kappa
+// 1.01981 (from the first ~80 ms of burn), the filter's k at the last re-plan 1.01999.
+TEST(GuidedMotor, EstimatesTheIgnitionTimeAndTheThrustScale) {
+  InFlightGuidance g(job().guidance, job().setup.law, job().setup.options.step);
+  fly_motor(1.02, 0.03, &g);
+  ASSERT_TRUE(g.ignition() && g.ignition()->fitted());
+  std::printf("ignition error %.3e s, kappa %.5f, k last %.5f, re-plans %zu\n",
+              g.ignition()->ignition_time() - (planned_ignition() + 0.03),
+              g.ignition()->thrust_scale(), g.replans().back().estimate.thrust_scale, g.replans().size());
+  EXPECT_NEAR(g.ignition()->ignition_time(), planned_ignition() + 0.03, 3e-5);
+  EXPECT_NEAR(g.ignition()->thrust_scale(), 1.02, 1e-3);
+  ASSERT_GT(g.replans().size(), 2u);
+  EXPECT_GT(g.replans().front().t, planned_ignition() + 0.03);  // no re-plan before ignition
+  EXPECT_NEAR(g.replans().back().estimate.thrust_scale, 1.02, 5e-5);
+}
+
+// A motor stronger than planned (which the law can only partly throttle away with the
+// oscillation amplitude), on time and lit 30 ms early. Measured: thrust +5 %: open loop
+// touches down at 1.17 m/s (criterion 1 m/s), guided at 0.49 m/s, 0.006 m from the target;
+// thrust +4 %, 30 ms early: open loop 1.75 m/s, guided 0.50 m/s, 0.005 m. Every re-plan
+// solves.
+// The same with the default dispersions' sensor noise (vz 5 mm/s 1-sigma per step) and a
+// 10 ms control delay. Measured: ignition error 6.2e-4 s, kappa 1.02025, k at the last
+// re-plan 1.02019.
+TEST(GuidedMotor, EstimatesTheIgnitionTimeThroughSensorNoise) {
+  CampaignSetup noisy = job().setup;
+  noisy.dispersions.sensor_noise = Dispersions{}.sensor_noise;
+  noisy.dispersions.delay_max = 0.01;
+  InFlightGuidance g(job().guidance, noisy.law, noisy.options.step);
+  fly_motor(1.02, 0.03, &g, &noisy);
+  ASSERT_TRUE(g.ignition() && g.ignition()->fitted());
+  std::printf("noisy: ignition error %.3e s, kappa %.5f, k last %.5f\n",
+              g.ignition()->ignition_time() - (planned_ignition() + 0.03),
+              g.ignition()->thrust_scale(), g.replans().back().estimate.thrust_scale);
+  EXPECT_NEAR(g.ignition()->ignition_time(), planned_ignition() + 0.03, 2e-3);
+  EXPECT_NEAR(g.ignition()->thrust_scale(), 1.02, 1e-3);
+  EXPECT_NEAR(g.replans().back().estimate.thrust_scale, 1.02, 1e-3);
+}
+
+TEST(GuidedMotor, StrongOrEarlyMotorFailsOpenLoopAndLandsGuided) {
+  for (const auto& [scale, delay] : {std::pair{1.05, 0.0}, std::pair{1.04, -0.03}}) {
+    const RunOutcome open = fly_motor(scale, delay, nullptr);
+    InFlightGuidance g(job().guidance, job().setup.law, job().setup.options.step);
+    const RunOutcome guided = fly_motor(scale, delay, &g);
+    std::printf("thrust %.2f, ignition %+.2f s: open loop %.4f m/s, %.4f m; guided %.4f m/s, "
+                "%.4f m, %d of %zu re-plans failed\n", scale, delay, open.speed,
+                open.position_error, guided.speed, guided.position_error, g.failures(),
+                g.replans().size());
+    EXPECT_EQ(open.flight.stop_reason, StopReason::kTouchdown);
+    EXPECT_FALSE(open.success);
+    EXPECT_TRUE(guided.success);
+    EXPECT_EQ(g.failures(), 0);
+  }
+}
+
+}  // namespace
+}  // namespace unthrottled
