@@ -112,7 +112,7 @@ void add_guidance(std::vector<ScenarioKey>& t) {
   const GuidanceSettings g;
   const std::string s = "guidance";
   t.push_back({.name = "guidance", .type = K::kSection,
-               .constraint = "needs a planner section; not with a motor section",
+               .constraint = "needs a planner section; with a motor section the re-plans start after ignition",
                .meaning = "in-flight re-planning on a shrinking horizon, with an estimate of thrust and force"});
   t.push_back({.section = s, .name = "rate_hz", .type = K::kNumber, .unit = "Hz", .value = g.rate_hz,
                .bound = open_closed(0.0, 100.0), .meaning = "re-plans per second"});
