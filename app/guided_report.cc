@@ -107,6 +107,10 @@ nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
   j["guided"] = outcome_json(guided.outcome);
   j["open_loop"] = outcome_json(open);
   j["replans"] = replans_json(guided.replans);
+  if (guided.ignition_time)
+    j["ignition"] = {{"planned_s", setup.law.motor->ignition_time()},
+                     {"estimated_s", *guided.ignition_time},
+                     {"thrust_scale", *guided.ignition_thrust_scale}};
   j["compare"] = comparison_json(compare_trajectories(trajectory_samples(read_csv(planned_csv)),
                                                       trajectory_samples(read_csv(guided_dir + "/trajectory.csv"))));
   return j;

@@ -40,7 +40,8 @@ struct GuidedTruth {
 /// open-loop one) in the dispersed closed loop. The flight starts on `tracking` (the
 /// pre-flight reference the law follows); the re-plans start from `run` (its problem and
 /// solution). Writes trajectory.csv, open_loop_trajectory.csv and replans.csv into
-/// `guided_dir`; returns truth, guided and open_loop outcomes, replans, and the comparison
+/// `guided_dir`; returns truth, guided and open_loop outcomes, replans (with a motor also
+/// ignition: planned_s, estimated_s and thrust_scale of the ignition fit), and the comparison
 /// of the guided trajectory with the reference samples in `planned_csv`.
 nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
                                   const std::shared_ptr<const Tracking>& tracking,

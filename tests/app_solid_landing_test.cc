@@ -130,5 +130,25 @@ TEST_F(SolidLanding, WindowNeedsAMotor) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// `fly` on the guided solid landing (nominal truth): guided/ and the guidance block with
+// the ignition fit. Measured: estimated ignition 6.6e-6 s before the planned one (the
+// nominal truth lights on time), thrust scale 0.99983, 9 re-plans, none failed; guided
+// touchdown 2.3 mm from the target at 0.500 m/s (open loop 9.8 mm).
+TEST(SolidLandingGuided, FlyReportsTheIgnitionFitAndLands) {
+  const testing::TempDir temp;
+  const auto r = run_unthrottled("fly scenarios/solid_landing_guided.yaml --json --out '" +
+                                 (temp / "fly").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json g = nlohmann::json::parse(r.output)["guidance"];
+  ASSERT_TRUE(g.contains("ignition"));
+  EXPECT_NEAR(g["ignition"]["estimated_s"].get<double>(), g["ignition"]["planned_s"].get<double>(), 3e-5);
+  EXPECT_NEAR(g["ignition"]["thrust_scale"].get<double>(), 1.0, 1e-3);
+  EXPECT_GE(g["replans"]["replans"].get<int>(), 5);
+  EXPECT_EQ(g["replans"]["replan_failures"].get<int>(), 0);
+  EXPECT_TRUE(g["guided"]["success"].get<bool>());
+  EXPECT_LT(g["guided"]["position_error_m"].get<double>(), 0.01);
+  EXPECT_TRUE(fs::exists(temp / "fly" / "guided" / "replans.csv"));
+}
+
 }  // namespace
 }  // namespace unthrottled

@@ -17,6 +17,10 @@ GuidedRun fly_guided_run(const CampaignSetup& setup, std::shared_ptr<const Guida
   out.outcome = fly_drawn(setup, run, draw, &random, &guidance, trace);
   out.replans = guidance.replans();
   out.failures = guidance.failures();
+  if (guidance.ignition() && guidance.ignition()->fitted()) {
+    out.ignition_time = guidance.ignition()->ignition_time();
+    out.ignition_thrust_scale = guidance.ignition()->thrust_scale();
+  }
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "unthrottled/campaign/monte_carlo.h"
@@ -17,6 +18,9 @@ struct GuidedRun {
   RunOutcome outcome;
   std::vector<ReplanRecord> replans;
   int failures = 0;  ///< re-plans that did not solve
+  /// Motor problems: the ignition estimator's fit (empty before it ran or without a motor).
+  std::optional<double> ignition_time;   ///< s, flight time
+  std::optional<double> ignition_thrust_scale;
 };
 
 /// Run `run` of the campaign with `seed`, guided by `plan` (setup.tracking must be the
