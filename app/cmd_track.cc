@@ -12,6 +12,7 @@
 #include "app/output.h"
 #include "app/plan_files.h"
 #include "unthrottled/mission/flight_summary.h"
+#include "unthrottled/scenario/input_error.h"
 #include "unthrottled/mission/mission.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/reference_file.h"
@@ -33,6 +34,8 @@ struct CompareOptions {
 
 void run_track(const TrackOptions& o) {
   Scenario s = load_scenario(o.scenario);
+  if (o.guidance && !s.guidance)
+    throw InputError(s.file + ": guidance: --guidance needs the scenario's guidance section");
   PlantModel model;
   if (!parse_plant_model(o.model, &model))
     throw CliError("--model: '" + o.model + "' is not one of full, averaged, actuator");

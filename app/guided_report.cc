@@ -82,7 +82,13 @@ nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
                                   const std::string& guided_dir) {
   const LqrResult hover = scenario_lqr(s);
   CampaignSetup setup = scenario_campaign(s, gain_matrix(hover));
-  if (truth.dispersed_run < 0) setup.dispersions = without_spreads(setup.dispersions);
+  if (truth.dispersed_run < 0) {
+    // The nominal truth: no spreads, and the gimbal the dispersed truth flies behind (the
+    // nominal actuator where it has one), which the plan's thrust factor may model.
+    const DispersedModel model = setup.dispersions.model;
+    setup.dispersions = without_spreads(setup.dispersions);
+    setup.dispersions.model = model;
+  }
   setup.tracking = tracking;
   if (s.motor) setup.law.motor = tracking->reference.motor;  // lit at the plan's ignition
   setup.target_px = s.planner->target_px;

@@ -24,7 +24,7 @@ actuator:
 simulation:
   steps_per_period: 200  # h = 1.67 ms; also the law's sample time in a campaign
   t_max_s: 30
-  models: [full, averaged]
+  models: [actuator, averaged]
 dispersions:             # 1-sigma spreads, normal draws truncated at truncation_sigma
   model: actuator        # truth gimbal behind the dispersed 2nd-order actuator
   truncation_sigma: 3

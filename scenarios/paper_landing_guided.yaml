@@ -30,7 +30,7 @@ planner:                 # the pre-flight plan: dT kept mid-range, so the law ha
   initial_guess: straight_line
 tracking:
   gains: constant
-  models: [full]
+  models: [actuator]     # the gimbal the thrust factor models (pitch_swing)
 guidance:                # re-plan in flight (every key optional)
   rate_hz: 2             # re-plans per second
   start_s: 0.5           # first re-plan (the estimator needs some flight first)
@@ -47,7 +47,7 @@ actuator:
 simulation:
   steps_per_period: 200  # h = 1.67 ms; also the law's sample time in a campaign
   t_max_s: 30
-  models: [full, averaged]
+  models: [actuator, averaged]
 dispersions:             # 1-sigma spreads, normal draws truncated at truncation_sigma
   model: actuator        # truth gimbal behind the dispersed 2nd-order actuator
   truncation_sigma: 3
