@@ -99,6 +99,12 @@ TEST(MotorFile, HoverIntervalsOfRealCurvesAgreeWithDenseSampling) {
     const ThrustCurve c = load_motor(data_motor(file));
     for (double mass : {3.0, 3.72}) {
       const auto hover = thrust_to_weight_intervals(c, mass, 9.81, 1.0, r);
+      // One table for the whole grid; m(t) = m0 - m_prop I(t) / I_total by its definition.
+      const CurveTable table(c);
+      auto thrust_to_weight = [&](double t) {
+        const double m = mass - c.propellant_mass * table.impulse(t) / table.total_impulse();
+        return table.thrust(t) / (m * 9.81);
+      };
       const int n = static_cast<int>(burn_time(c) / 1e-5);
       int mismatches = 0;
       for (int i = 0; i <= n; ++i) {
@@ -109,7 +115,7 @@ TEST(MotorFile, HoverIntervalsOfRealCurvesAgreeWithDenseSampling) {
           near_end = near_end || std::abs(t - h.start) < 1e-9 || std::abs(t - h.end) < 1e-9;
         }
         if (near_end) continue;
-        const double tw = thrust_to_weight_at(c, mass, 9.81, t);
+        const double tw = thrust_to_weight(t);
         if (inside != (tw > 1.0 && tw < r)) ++mismatches;
       }
       EXPECT_EQ(mismatches, 0) << file << " at " << mass << " kg";
