@@ -58,16 +58,7 @@ void run_fly(const FlyOptions& o) {
                 c["max_position_deviation_m"].get<double>(), c["rms"]["px"].get<double>(),
                 c["rms"]["pz"].get<double>());
   }
-  if (summary.contains("guidance")) {
-    const auto& g = summary["guidance"];
-    for (const char* law : {"open_loop", "guided"})
-      std::printf("%-9s %-10s %9.3f  position error %.4f m, speed %.4f m/s, %s\n", law,
-                  g[law]["stop_reason"].get<std::string>().c_str(), g[law]["stop_time_s"].get<double>(),
-                  g[law]["position_error_m"].get<double>(), g[law]["speed_m_s"].get<double>(),
-                  g[law]["success"].get<bool>() ? "success" : "FAILS the touchdown criteria");
-    std::printf("re-plans: %d (%d failed)\n", g["replans"]["replans"].get<int>(),
-                g["replans"]["replan_failures"].get<int>());
-  }
+  if (summary.contains("guidance")) print_guided_summary(summary["guidance"]);
   std::printf("-> %s (plan/, one folder per model, %scompare.json)\n", dir.c_str(),
               summary.contains("guidance") ? "guided/, " : "");
 }

@@ -69,14 +69,8 @@ void run_track(const TrackOptions& o) {
               to_string(model), to_string(flight.stop_reason), flight.t.back(), x[state::kPx],
               x[state::kVx], x[state::kVz], dir.c_str());
   if (summary.contains("guidance")) {
-    const auto& g = summary["guidance"];
-    for (const char* law : {"open_loop", "guided"})
-      std::printf("%-8s %-9s t = %7.3f s  position error %.4f m, speed %.4f m/s, %s\n", law,
-                  g[law]["stop_reason"].get<std::string>().c_str(), g[law]["stop_time_s"].get<double>(),
-                  g[law]["position_error_m"].get<double>(), g[law]["speed_m_s"].get<double>(),
-                  g[law]["success"].get<bool>() ? "success" : "FAILS the touchdown criteria");
-    std::printf("re-plans: %d (%d failed) -> %s/guided\n", g["replans"]["replans"].get<int>(),
-                g["replans"]["replan_failures"].get<int>(), dir.c_str());
+    print_guided_summary(summary["guidance"]);
+    std::printf("-> %s/guided\n", dir.c_str());
   }
 }
 

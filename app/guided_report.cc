@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "app/output.h"
 #include "unthrottled/campaign/monte_carlo.h"
@@ -120,6 +121,18 @@ nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
   j["compare"] = comparison_json(compare_trajectories(trajectory_samples(read_csv(planned_csv)),
                                                       trajectory_samples(read_csv(guided_dir + "/trajectory.csv"))));
   return j;
+}
+
+void print_guided_summary(const nlohmann::ordered_json& guidance) {
+  for (const char* law : {"open_loop", "guided"}) {
+    const auto& g = guidance[law];
+    std::printf("%-9s %-10s %9.3f  position error %.4f m, speed %.4f m/s, %s\n", law,
+                g["stop_reason"].get<std::string>().c_str(), g["stop_time_s"].get<double>(),
+                g["position_error_m"].get<double>(), g["speed_m_s"].get<double>(),
+                g["success"].get<bool>() ? "success" : "FAILS the touchdown criteria");
+  }
+  std::printf("re-plans: %d (%d failed)\n", guidance["replans"]["replans"].get<int>(),
+              guidance["replans"]["replan_failures"].get<int>());
 }
 
 }  // namespace unthrottled

@@ -48,4 +48,8 @@ nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
                                   const GuidedTruth& truth, const std::string& planned_csv,
                                   const std::string& guided_dir);
 
+/// The guided flight's lines on stdout: per law (open_loop, guided) stop, time, position
+/// error, speed and success, then the re-plan count and failures, from fly_guided's JSON.
+void print_guided_summary(const nlohmann::ordered_json& guidance);
+
 }  // namespace unthrottled

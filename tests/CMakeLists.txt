@@ -1,30 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per tests/*_test.cc, linked against every library of the project.
+# One test program for every tests/*_test.cc, linked against every library of the project:
+# one link instead of one per file (each sanitizer link takes seconds). ctest still runs each
+# test in its own process (gtest_discover_tests), in parallel.
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 if(NOT TARGET unthrottled_mpi)  # built without MPI: no mpirun campaigns to test
   list(REMOVE_ITEM TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi_test.cc)
 endif()
-set(pch_owner "")
-foreach(source ${TEST_SOURCES})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  # One precompiled header for every test (same flags and definitions in each).
-  if(UNTHROTTLED_PRECOMPILE_HEADERS AND pch_owner STREQUAL "")
-    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>)
-    set(pch_owner ${name})
-  elseif(UNTHROTTLED_PRECOMPILE_HEADERS)
-    target_precompile_headers(${name} REUSE_FROM ${pch_owner})
-  endif()
-  target_link_libraries(${name} PRIVATE app_lib GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
-    UNTHROTTLED_BINARY="$<TARGET_FILE:unthrottled>"
-    UNTHROTTLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(${name} unthrottled)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
-endforeach()
+add_executable(unthrottled_tests ${TEST_SOURCES})
+if(UNTHROTTLED_PRECOMPILE_HEADERS)
+  target_precompile_headers(unthrottled_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>)
+endif()
+target_link_libraries(unthrottled_tests PRIVATE app_lib GTest::gtest GTest::gtest_main)
+target_include_directories(unthrottled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(unthrottled_tests PRIVATE
+  UNTHROTTLED_BINARY="$<TARGET_FILE:unthrottled>"
+  UNTHROTTLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(unthrottled_tests unthrottled)
+gtest_discover_tests(unthrottled_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Campaigns on a private one-node Slurm cluster (srun --mpi=pmix, the sbatch script, stop and
 # resume); skipped where Slurm or munge is not installed. Release builds only: it passes with
