@@ -4,9 +4,9 @@
 // the 8-state actuator loop, and the `floquet` command.
 #include <gtest/gtest.h>
 
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <filesystem>
 #include <numbers>
@@ -72,6 +72,21 @@ struct LinearSystem {
   Matrix jacobian(double /*t*/, const Vector& /*x*/) const { return a; }
 };
 
+// exp(M) by scaling and squaring: the Taylor series of M / 2^8 to 20 terms (truncation
+// (||M|| / 256)^21 / 21! < 1e-60 for ||M|| ~ 3), squared 8 times. An evaluation of its own,
+// independent of the monodromy methods under test.
+LinearSystem::Matrix matrix_exponential(const LinearSystem::Matrix& m) {
+  constexpr int kSquarings = 8;
+  const LinearSystem::Matrix scaled = m / std::ldexp(1.0, kSquarings);
+  LinearSystem::Matrix term = LinearSystem::Matrix::Identity(), sum = term;
+  for (int k = 1; k <= 20; ++k) {
+    term = term * scaled / k;
+    sum += term;
+  }
+  for (int i = 0; i < kSquarings; ++i) sum = sum * sum;
+  return sum;
+}
+
 LinearSystem linear_system() {
   LinearSystem s;
   // Damped oscillator pair, a real stable mode, an unstable mode, a 2x2 Jordan-like block.
@@ -87,7 +102,7 @@ LinearSystem linear_system() {
 TEST(LinearSystem, AllThreeMethodsRecoverMatrixExponential) {
   const LinearSystem s = linear_system();
   const PeriodGrid grid{1.0, 200};
-  const Eigen::MatrixXd expected = (s.a * grid.period).exp();
+  const LinearSystem::Matrix expected = matrix_exponential(s.a * grid.period);
   const LinearSystem::Vector origin = LinearSystem::Vector::Zero();  // the periodic orbit
   const LinearSystem::Vector no_spread = LinearSystem::Vector::Zero();  // p2p of an equilibrium
   // RK4's one-step matrix is the degree-4 Taylor polynomial of exp(hA): per-period error
@@ -99,10 +114,10 @@ TEST(LinearSystem, AllThreeMethodsRecoverMatrixExponential) {
   EXPECT_LT(testing::relative_error(monodromy_central(s, grid, origin), expected), kTol);
   EXPECT_LT(testing::relative_error(monodromy_paper(s, grid, origin, no_spread), expected), kTol);
   // The variational map is exactly the RK4 step matrix to the n-th power (rounding only).
-  const Eigen::MatrixXd ha = s.a * grid.step();
-  const Eigen::MatrixXd step = Eigen::MatrixXd::Identity(6, 6) + ha + ha * ha / 2.0 +
-                               ha * ha * ha / 6.0 + ha * ha * ha * ha / 24.0;
-  Eigen::MatrixXd power = Eigen::MatrixXd::Identity(6, 6);
+  const LinearSystem::Matrix ha = s.a * grid.step();
+  const LinearSystem::Matrix step = LinearSystem::Matrix::Identity() + ha + ha * ha / 2.0 +
+                                    ha * ha * ha / 6.0 + ha * ha * ha * ha / 24.0;
+  LinearSystem::Matrix power = LinearSystem::Matrix::Identity();
   for (int k = 0; k < grid.steps; ++k) power = step * power;
   EXPECT_LT(testing::relative_error(monodromy_variational(s, grid, origin), power), 1e-13);
   // Multipliers exp(lambda Pi): the unstable mode's RK4 error is n (h 0.4)^5 / 120 ~ 5e-14

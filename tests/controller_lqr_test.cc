@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
 
@@ -19,6 +18,11 @@ namespace {
 
 const State kPaperQ = (State() << 1, 1, 1, 100, 1, 0.1).finished();
 const Input kPaperR(10, 1);
+
+// Fixed-size matrices of the paper model for the checks evaluated here (no dynamic-size
+// matrix products to instantiate in this file).
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Matrix62 = Eigen::Matrix<double, 6, 2>;
 
 TEST(Lqr, DoubleIntegratorClosedForm) {
   // x'' = u, Q = I, R = 1: K = [1, sqrt(3)] (as in Drake's TestLqr.DoubleIntegrator).
@@ -84,7 +88,7 @@ TEST(Lqr, EigenvaluesMatchTable2ForTheLateralModes) {
 
 // The hover linearization by central differences of the averaged dynamics (independent of
 // the analytic Jacobian hover_lqr uses).
-void hover_linearization_by_differences(const Vehicle& v, Eigen::MatrixXd* a, Eigen::MatrixXd* b) {
+void hover_linearization_by_differences(const Vehicle& v, Matrix6* a, Matrix62* b) {
   const Input u0 = hover_input(v);
   *a = testing::numerical_jacobian(
       [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return averaged_dynamics<double>(State(x), u0, v); },
@@ -97,9 +101,9 @@ void hover_linearization_by_differences(const Vehicle& v, Eigen::MatrixXd* a, Ei
 }
 
 // The CARE residual A^T P + P A - P B R^-1 B^T P + Q relative to ||Q||, evaluated here.
-double care_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                     const Eigen::MatrixXd& R, const Eigen::MatrixXd& P) {
-  const Eigen::MatrixXd res =
+double care_residual(const Matrix6& A, const Matrix62& B, const Matrix6& Q,
+                     const Eigen::Matrix2d& R, const Matrix6& P) {
+  const Matrix6 res =
       A.transpose() * P + P * A - P * B * R.inverse() * B.transpose() * P + Q;
   return res.norm() / Q.norm();
 }
@@ -109,16 +113,16 @@ double care_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const E
 // stabilizing solution goes as exp(2 lambda_slow t) with lambda_slow = -0.1 1/s here, so 400
 // s leaves e^-80; the step 5 ms keeps h |lambda_fast| (2 x 12.3) = 0.12, well inside RK4's
 // stability region.
-Eigen::MatrixXd riccati_steady_state(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                                     const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
-  const Eigen::MatrixXd G = B * R.inverse() * B.transpose();
-  const auto rate = [&](const Eigen::MatrixXd& P) -> Eigen::MatrixXd {
+Matrix6 riccati_steady_state(const Matrix6& A, const Matrix62& B, const Matrix6& Q,
+                             const Eigen::Matrix2d& R) {
+  const Matrix6 G = B * R.inverse() * B.transpose();
+  const auto rate = [&](const Matrix6& P) -> Matrix6 {
     return A.transpose() * P + P * A - P * G * P + Q;
   };
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(A.rows(), A.cols());
+  Matrix6 P = Matrix6::Zero();
   const double h = 5e-3;
   for (int i = 0; i < 80000; ++i) {
-    const Eigen::MatrixXd k1 = rate(P), k2 = rate(P + 0.5 * h * k1), k3 = rate(P + 0.5 * h * k2),
+    const Matrix6 k1 = rate(P), k2 = rate(P + 0.5 * h * k1), k3 = rate(P + 0.5 * h * k2),
                           k4 = rate(P + h * k3);
     P += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
@@ -127,22 +131,24 @@ Eigen::MatrixXd riccati_steady_state(const Eigen::MatrixXd& A, const Eigen::Matr
 
 TEST(Lqr, PaperSolutionSolvesTheCareAndMatchesTheRiccatiFlow) {
   const Vehicle v = paper_vehicle();
-  Eigen::MatrixXd A, B;
+  Matrix6 A;
+  Matrix62 B;
   hover_linearization_by_differences(v, &A, &B);
-  const Eigen::MatrixXd Q = kPaperQ.asDiagonal().toDenseMatrix();
-  const Eigen::MatrixXd R = kPaperR.asDiagonal().toDenseMatrix();
+  const Matrix6 Q = kPaperQ.asDiagonal();
+  const Eigen::Matrix2d R = kPaperR.asDiagonal();
   const LqrResult r = hover_lqr(v, kPaperQ, kPaperR);
   // A and B by central differences carry ~1e-10 relative error (truncation h^2 f''' and
   // rounding 1e-16 |f| / h), which is what the residual of the library's P shows here:
   // measured 3.0e-10 (the library's own figure, on its analytic Jacobian, is 2e-16).
   EXPECT_LT(care_residual(A, B, Q, R, r.P), 1e-9);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> p_eig(r.P);
-  EXPECT_GT(p_eig.eigenvalues().minCoeff(), 0.0);  // (A, Q) observable: P > 0
-  const Eigen::MatrixXd P_flow = riccati_steady_state(A, B, Q, R);
+  // (A, Q) observable: P > 0, i.e. its Cholesky factorization exists.
+  EXPECT_EQ(Eigen::LLT<Matrix6>(r.P).info(), Eigen::Success);
+  const Matrix6 P_flow = riccati_steady_state(A, B, Q, R);
   // The flow's steady state differs from the CARE solution by rounding over 80000 steps and
   // by the difference-quotient error of A and B: measured 1.4e-10 in P, 4.0e-12 in K.
   EXPECT_LT(testing::relative_error(r.P, P_flow), 5e-10);
-  EXPECT_LT(testing::relative_error(r.K, R.inverse() * B.transpose() * P_flow), 2e-11);
+  const Eigen::Matrix<double, 2, 6> K_flow = R.inverse() * B.transpose() * P_flow;
+  EXPECT_LT(testing::relative_error(r.K, K_flow), 2e-11);
 }
 
 TEST(Lqr, VerticalPairDiffersFromTable2AsDocumented) {
@@ -160,11 +166,26 @@ TEST(Lqr, VerticalPairDiffersFromTable2AsDocumented) {
   EXPECT_TRUE(has_eigenvalue(r.closed_loop_eigenvalues, -3.33, 0.005));
   EXPECT_FALSE(has_eigenvalue(r.closed_loop_eigenvalues, -10.2, 0.5));
   // Table 2's pair is what the library's gains give with B0[vz, dT] = 1 instead of 1/m:
-  // eig(A - B' K) computed here, against the published numbers.
-  Eigen::MatrixXd A, B;
+  // eig(A - B' K) computed here, against the published numbers. The (pz, vz) rows of A - B' K
+  // vanish outside their own 2 x 2 block (measured |entries| <= 4.4e-29), so the
+  // block's eigenvalues, the roots of s^2 - tr s + det, are eigenvalues of A - B' K.
+  Matrix6 A;
+  Matrix62 B;
   hover_linearization_by_differences(v, &A, &B);
   B(state::kVz, input::kThrustIncrement) = 1.0;
-  const Eigen::VectorXcd paper = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * r.K).eigenvalues();
+  const Matrix6 closed_loop = A - B * Eigen::Matrix<double, 2, 6>(r.K);
+  for (int row : {state::kPz, state::kVz})
+    for (int col = 0; col < 6; ++col) {
+      if (col != state::kPz && col != state::kVz) {
+        EXPECT_NEAR(closed_loop(row, col), 0.0, 1e-12) << "row " << row << ", column " << col;
+      }
+    }
+  const double tr = closed_loop(state::kPz, state::kPz) + closed_loop(state::kVz, state::kVz);
+  const double det = closed_loop(state::kPz, state::kPz) * closed_loop(state::kVz, state::kVz) -
+                     closed_loop(state::kPz, state::kVz) * closed_loop(state::kVz, state::kPz);
+  ASSERT_GT(tr * tr - 4 * det, 0.0);  // two real roots
+  const Eigen::Vector2cd paper((tr + std::sqrt(tr * tr - 4 * det)) / 2,
+                               (tr - std::sqrt(tr * tr - 4 * det)) / 2);
   EXPECT_TRUE(has_eigenvalue(paper, -0.0981, 0.00005));
   EXPECT_TRUE(has_eigenvalue(paper, -10.2, 0.05));
 }
