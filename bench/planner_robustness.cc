@@ -1,21 +1,36 @@
-// Robustness of the planner over random landings: the paper landing's planner problem
-// (scenarios/paper_landing_min_time.yaml: min-time, Hermite-Simpson, LQR-flight guess) from initial
-// states drawn uniformly over px in [-7, 3] m, pz in [1, 8] m, vx, vz in [-2, 2] m/s,
-// theta in [-15, 15] deg (q = 0), each solved with every KKT solver asked for (default
-// ldl and mumps). Per draw: status, iterations, objective, solve time, MUMPS fallbacks of
-// the ldl solve, the largest constraint violation (a solved plan must hold them to 1e-6),
-// and, independent of the solver, the re-integration gap: RK4 of the averaged dynamics under
-// the planned inputs from x(0) against the plan's final state (largest position or velocity
-// difference, m or m/s; the transcription's own error at N = 60, large for aggressive
-// minimum-time plans whose attitude mode amplifies it). A draw that falls faster than full upright thrust can
-// brake before the ground (vz0^2 - 0.5^2 > 2 (T/m - g) pz0, the fastest touchdown being
-// 0.5 m/s) is provably infeasible and must not end `solved`.
+// Robustness of the planner over random landings: a shipped planner problem (--objective
+// min_time: scenarios/paper_landing_min_time.yaml, Hermite-Simpson 60, LQR-flight guess;
+// min_effort: scenarios/paper_landing_min_effort.yaml, the fixed-time 6 s minimum-effort
+// problem with exact touchdown and a straight-line guess) from initial states drawn
+// uniformly over the box around the paper landing's x0 = [-2, 2, 0, 0, 0, 0]: px in
+// [-7, 3] m, pz in [1, 8] m, vx, vz in [-2, 2] m/s, theta in [-15, 15] deg (q = 0), each
+// solved with every KKT solver asked for (default ldl and mumps) from the scenario's guess.
 //
-//   build/bench/planner_robustness [--draws N] [--seed S] [--solvers ldl,mumps] [--csv FILE]
+// Per draw and solver: status, iterations, objective, tf, solve time, MUMPS fallbacks (ldl
+// solves that solve_plan gave to MUMPS), the planner's own largest violation, and two
+// checks of a solved plan that do not use the planner's code: plan_feasibility.h
+// re-evaluates every condition of the problem (defects with sim's averaged dynamics, path
+// bounds, coupling, rates, touchdown), and the re-integration gap (RK4 of the averaged
+// dynamics under the planned inputs from x(0) against the plan's final state: the
+// transcription's own error at N = 60, large for aggressive minimum-time plans, not a
+// feasibility test). A draw falling faster than full upright thrust can brake before the
+// ground (vz0 < -c and vz0^2 - c^2 > 2 (T/m - g) pz0, c = -touchdown_vz_min the fastest
+// touchdown allowed: 0.5 m/s min-time, 0.3 m/s min-effort) is provably unreachable and must
+// not end `solved`. Exceptions are caught and counted as crashes.
 //
-// Prints a summary per solver and the objective differences where both solved; --csv
-// writes one row per draw and solver. Deterministic: same draws for the same seed.
+//   build/bench/planner_robustness [--draws N] [--seed S] [--objective min_time|min_effort]
+//                                  [--solvers ldl,mumps] [--csv FILE]
+//                                  [--log-draw D] [--ipopt NAME=VALUE]... [--seconds S] [--from D]
+//
+// --seconds: a wall-clock budget; no draw starts after it (the summary says how many ran).
+// --from D: solve only draws D and later (the same draws as in the whole campaign).
+// --log-draw writes Ipopt's iteration log (print level 5) of draw D to draw<D>_<solver>.log;
+// --ipopt sets an Ipopt option on every solve (numeric if VALUE parses as a number, else a
+// string), for experiments with the solver's path.
+// Prints a summary per solver and the comparison of the first two solvers; --csv writes one
+// row per draw with every solver's columns. Deterministic: the same draws for the same seed.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "plan_feasibility.h"
 #include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/scenario/scenario.h"
@@ -36,12 +52,22 @@ namespace unthrottled {
 namespace {
 
 constexpr double kDeg = 0.017453292519943295;
+// A solved plan fails the independent check above this violation (m, m/s, rad, N or s).
+// Ipopt holds the rows to constr_viol_tol 1e-10 and relaxes bounds by 1e-10 relative
+// (ipopt_solver.cc); measured worst over the solved plans of 200 draws of both problems and
+// both solvers: see the notes' table (<= 2.2e-9, the relaxed bound of a 20 m/s-scale
+// variable); 1e-8 is a few times that.
+constexpr double kFeasibilityTolerance = 1e-8;
 
 struct Outcome {
   std::string status = "crash";
   int iterations = 0;
-  double objective = 0.0, solve_ms = 0.0, violation = 0.0, reintegration = 0.0;
+  double objective = 0.0, tf = 0.0, solve_ms = 0.0, violation = 0.0, reintegration = 0.0;
   long fallbacks = 0;
+  bench::FeasibilityCheck check;
+  bool solved() const { return status == "solved"; }
+  bool crashed() const { return status.rfind("crash", 0) == 0; }
+  bool feasible() const { return check.worst <= kFeasibilityTolerance; }
 };
 
 struct PlannedInputs {
@@ -67,23 +93,33 @@ double reintegration_error(const PlanResult& r, const Vehicle& v) {
                    std::abs(e[state::kVz])});
 }
 
-Outcome solve(const Scenario& s, const std::string& solver) {
+GuessTrajectory scenario_guess(const Scenario& s, const PlanProblem& problem) {
+  if (problem.settings.initial_guess == InitialGuessKind::kStraightLine)
+    return straight_line_guess(problem);
+  return scenario_lqr_guess(s);
+}
+
+Outcome solve(const Scenario& s, const std::string& solver, const SolverOptions& options) {
   Outcome o;
   try {
     PlanProblem problem = scenario_plan_problem(s);
     problem.settings.linear_solver = solver;
-    const GuessTrajectory guess = scenario_lqr_guess(s);
+    const GuessTrajectory guess = scenario_guess(s, problem);
     const long fallbacks = kkt::ma27_counters().mumps_fallbacks;
-    const PlanResult r = solve_plan(problem, guess);
+    const PlanResult r = solve_plan(problem, guess, options);
     o.fallbacks = kkt::ma27_counters().mumps_fallbacks - fallbacks;
     o.status = to_string(r.status);
     o.iterations = r.iterations;
     o.objective = r.objective;
+    o.tf = r.trajectory.tf;
     o.solve_ms = r.solve_time_ms;
     o.violation = r.max_violation;
+    o.check = bench::check_feasibility(problem, r.trajectory);
     if (r.status == PlanStatus::kSolved) o.reintegration = reintegration_error(r, problem.vehicle);
   } catch (const std::exception& e) {
     o.status = std::string("crash: ") + e.what();
+  } catch (...) {
+    o.status = "crash: unknown exception";
   }
   return o;
 }
@@ -91,7 +127,7 @@ Outcome solve(const Scenario& s, const std::string& solver) {
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * (v.size() - 1))];
+  return v[static_cast<std::size_t>(std::ceil(q * (v.size() - 1)))];
 }
 
 // Uniform in [lo, hi) from the generator's raw bits (the same on every platform).
@@ -99,16 +135,144 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
+struct Draw {
+  int index;  ///< in the campaign's sequence of draws
+  State x0;
+  bool unreachable;
+  std::vector<Outcome> outcomes;  ///< one per solver
+};
+
+void summarize_solver(const std::vector<Draw>& draws, std::size_t k, const std::string& name) {
+  int solved = 0, own = 0, infeasible = 0, limit = 0, failed = 0, crashes = 0, wrong = 0, bad = 0;
+  long fallbacks = 0;
+  double worst_check = 0.0;
+  std::string worst_where = "none";
+  std::vector<double> iterations, times, gaps;
+  for (const Draw& d : draws) {
+    const Outcome& o = d.outcomes[k];
+    fallbacks += o.fallbacks;
+    if (o.solved()) {
+      ++solved;
+      own += o.fallbacks == 0;
+      iterations.push_back(o.iterations);
+      times.push_back(o.solve_ms);
+      gaps.push_back(o.reintegration);
+      if (o.check.worst > worst_check) worst_check = o.check.worst, worst_where = o.check.where;
+      wrong += d.unreachable;
+      bad += !o.feasible();
+    } else if (o.status == "infeasible") {
+      ++infeasible;
+    } else if (o.status == "iteration_limit") {
+      ++limit;
+    } else if (o.crashed()) {
+      ++crashes;
+      std::printf("  draw %d %s: %s\n", d.index, name.c_str(),
+                  o.status.c_str());
+    } else {
+      ++failed;
+    }
+  }
+  const double n = static_cast<double>(draws.size());
+  std::printf("%-6s solved %d (%.1f %%; %d without a MUMPS fallback), infeasible %d, iteration "
+              "limit %d, failed %d, crashes %d; MUMPS fallbacks %ld\n",
+              name.c_str(), solved, 100.0 * solved / n, own, infeasible, limit, failed, crashes,
+              fallbacks);
+  std::printf("       solved although unreachable %d; solved but failing the independent check "
+              "(> %.0e) %d (worst check of a solved plan %.2e, %s)\n",
+              wrong, kFeasibilityTolerance, bad, worst_check, worst_where.c_str());
+  std::printf("       iterations p50 %.0f p95 %.0f; solve ms p50 %.1f p95 %.1f; re-integration "
+              "gap p50 %.3f p90 %.3f\n",
+              quantile(iterations, 0.5), quantile(iterations, 0.95), quantile(times, 0.5),
+              quantile(times, 0.95), quantile(gaps, 0.5), quantile(gaps, 0.9));
+}
+
+// The first solver against the second: statuses, and objectives where both solved.
+void compare(const std::vector<Draw>& draws, const std::string& first, const std::string& second) {
+  int differ = 0, both = 0, same = 0, first_lower = 0, second_lower = 0;
+  double first_worst = 0.0, second_worst = 0.0;  // how much higher the other one's objective is
+  for (std::size_t i = 0; i < draws.size(); ++i) {
+    const Outcome &a = draws[i].outcomes[0], &b = draws[i].outcomes[1];
+    if (a.status != b.status) {
+      ++differ;
+      const Outcome& s = a.solved() ? a : b;
+      std::printf("  draw %d: %s %s, %s %s", draws[i].index, first.c_str(), a.status.c_str(), second.c_str(),
+                  b.status.c_str());
+      if (s.solved())
+        std::printf("; the solved plan's independent check %.2e (%s)%s", s.check.worst,
+                    s.check.where.c_str(), s.feasible() ? ": feasible" : ": NOT FEASIBLE");
+      std::printf("%s\n", draws[i].unreachable ? "; provably unreachable" : "");
+    }
+    if (!a.solved() || !b.solved()) continue;
+    ++both;
+    const double rel = (a.objective - b.objective) / std::max(1e-12, std::abs(b.objective));
+    if (std::abs(rel) <= 1e-6) ++same;
+    else if (rel < 0.0) ++first_lower, second_worst = std::max(second_worst, -rel);
+    else ++second_lower, first_worst = std::max(first_worst, rel);
+  }
+  std::printf("%s vs %s: status differs in %d draws; both solved %d: same objective (1e-6 "
+              "relative) %d, %s lower %d (%s up to %.3f %% higher), %s lower %d (%s up to "
+              "%.3f %% higher)\n",
+              first.c_str(), second.c_str(), differ, both, same, first.c_str(), first_lower,
+              second.c_str(), 100.0 * second_worst, second.c_str(), second_lower, first.c_str(),
+              100.0 * first_worst);
+}
+
+FILE* open_csv(const std::string& path, const std::vector<std::string>& solvers) {
+  FILE* out = std::fopen(path.c_str(), "w");
+  if (out == nullptr) {
+    std::fprintf(stderr, "planner_robustness: cannot write %s\n", path.c_str());
+    return nullptr;
+  }
+  std::fprintf(out, "draw,px,pz,vx,vz,theta_deg,unreachable");
+  for (const std::string& s : solvers)
+    for (const char* c : {"status", "iterations", "objective", "tf", "solve_ms", "fallbacks",
+                          "max_violation", "check", "check_where", "reintegration"})
+      std::fprintf(out, ",%s_%s", s.c_str(), c);
+  std::fprintf(out, "\n");
+  return out;
+}
+
+// One row per draw, written as soon as the draw is done (a stopped campaign keeps its rows).
+void write_row(FILE* out, const Draw& draw) {
+  const State& x = draw.x0;
+  std::fprintf(out, "%d,%.6f,%.6f,%.6f,%.6f,%.4f,%d", draw.index, x[state::kPx], x[state::kPz],
+               x[state::kVx], x[state::kVz], x[state::kTheta] / kDeg, draw.unreachable);
+  for (const Outcome& o : draw.outcomes) {
+    std::string status = o.status, where = o.check.where;
+    std::replace(status.begin(), status.end(), ',', ';');
+    std::replace(where.begin(), where.end(), ',', ';');
+    std::fprintf(out, ",%s,%d,%.12g,%.12g,%.2f,%ld,%.3e,%.3e,%s,%.3e", status.c_str(),
+                 o.iterations, o.objective, o.tf, o.solve_ms, o.fallbacks, o.violation,
+                 o.check.worst, where.c_str(), o.reintegration);
+  }
+  std::fprintf(out, "\n");
+  std::fflush(out);
+}
+
 int run(int argc, char** argv) {
   int draws = 1000;
   unsigned long long seed = 1;
+  std::string objective = "min_time", csv;
+  double budget_s = INFINITY;  // wall-clock budget: no new draw starts after it
   std::vector<std::string> solvers = {"ldl", "mumps"};
-  std::string csv;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i], value = argv[i + 1];
+  int log_draw = -1, first = 0;
+  SolverOptions options;
+  for (int i = 1; i < argc; i += 2) {
+    const std::string key = argv[i], value = i + 1 < argc ? argv[i + 1] : "";
     if (key == "--draws") draws = std::atoi(value.c_str());
     else if (key == "--seed") seed = std::strtoull(value.c_str(), nullptr, 10);
+    else if (key == "--objective") objective = value;
     else if (key == "--csv") csv = value;
+    else if (key == "--seconds") budget_s = std::atof(value.c_str());
+    else if (key == "--log-draw") log_draw = std::atoi(value.c_str());
+    else if (key == "--from") first = std::atoi(value.c_str());
+    else if (key == "--ipopt" && value.find('=') != std::string::npos) {
+      const std::string name = value.substr(0, value.find('=')), setting = value.substr(value.find('=') + 1);
+      char* end = nullptr;
+      const double number = std::strtod(setting.c_str(), &end);
+      if (end != setting.c_str() && *end == '\0') options.numeric_options.emplace_back(name, number);
+      else options.string_options.emplace_back(name, setting);
+    }
     else if (key == "--solvers") {
       solvers.clear();
       std::stringstream list(value);
@@ -118,15 +282,21 @@ int run(int argc, char** argv) {
       return 2;
     }
   }
-  const Scenario base = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml");
+  if ((objective != "min_time" && objective != "min_effort") || draws < 1 || solvers.empty()) {
+    std::fprintf(stderr, "planner_robustness: need --objective min_time|min_effort, --draws >= 1, a solver\n");
+    return 2;
+  }
+  const Scenario base = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
+                                      "/scenarios/paper_landing_" + objective + ".yaml");
   const Vehicle& v = base.vehicle;
   const double brake = v.thrust / v.mass - v.gravity;  // m/s^2, full thrust upright
-  FILE* out = csv.empty() ? nullptr : std::fopen(csv.c_str(), "w");
-  if (out) std::fprintf(out, "draw,px,pz,vx,vz,theta_deg,unreachable,solver,status,iterations,objective,solve_ms,fallbacks,max_violation,reintegration\n");
+  const double touchdown = -scenario_plan_problem(base).settings.touchdown_vz_min;  // m/s
   std::mt19937_64 rng(seed);
-  std::vector<std::vector<Outcome>> results(solvers.size());
-  std::vector<char> unreachable;
-  for (int d = 0; d < draws; ++d) {
+  std::vector<Draw> results;
+  FILE* out = csv.empty() ? nullptr : open_csv(csv, solvers);
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  for (int d = 0; d < draws && elapsed() < budget_s; ++d) {
     Scenario s = base;
     State& x0 = s.initial_state;
     x0 = State::Zero();
@@ -136,72 +306,26 @@ int run(int argc, char** argv) {
     x0[state::kVz] = uniform(rng, -2.0, 2.0);
     x0[state::kTheta] = uniform(rng, -15.0, 15.0) * kDeg;
     const double vz = x0[state::kVz];
-    unreachable.push_back(vz < -0.5 && vz * vz - 0.25 > 2.0 * brake * x0[state::kPz]);
-    for (std::size_t k = 0; k < solvers.size(); ++k) {
-      const Outcome o = solve(s, solvers[k]);
-      results[k].push_back(o);
-      if (out)
-        std::fprintf(out, "%d,%.6f,%.6f,%.6f,%.6f,%.4f,%d,%s,%s,%d,%.12g,%.2f,%ld,%.3e,%.3e\n", d,
-                     x0[0], x0[1], x0[2], x0[3], x0[4] / kDeg, unreachable.back(),
-                     solvers[k].c_str(), o.status.c_str(), o.iterations, o.objective, o.solve_ms,
-                     o.fallbacks, o.violation, o.reintegration);
+    if (d < first) continue;  // drawn, so later draws are those of the whole campaign
+    const bool unreachable = vz < -touchdown && vz * vz - touchdown * touchdown > 2.0 * brake * x0[state::kPz];
+    Draw draw{d, x0, unreachable, {}};
+    for (const std::string& solver : solvers) {
+      SolverOptions o = options;
+      if (d == log_draw) o.output_file = "draw" + std::to_string(d) + "_" + solver + ".log";
+      draw.outcomes.push_back(solve(s, solver, o));
     }
-    if (out) std::fflush(out);
+    if (out) write_row(out, draw);
+    results.push_back(std::move(draw));
   }
+  const double seconds = elapsed();
   if (out) std::fclose(out);
 
-  std::printf("%d draws (seed %llu), %d provably unreachable\n", draws, seed,
-              static_cast<int>(std::count(unreachable.begin(), unreachable.end(), 1)));
-  for (std::size_t k = 0; k < solvers.size(); ++k) {
-    int solved = 0, infeasible = 0, crashes = 0, other = 0, wrong = 0, bad_plans = 0;
-    long fallbacks = 0;
-    std::vector<double> iterations, times, gaps;
-    for (int d = 0; d < draws; ++d) {
-      const Outcome& o = results[k][d];
-      fallbacks += o.fallbacks;
-      if (o.status == "solved") {
-        ++solved;
-        iterations.push_back(o.iterations);
-        times.push_back(o.solve_ms);
-        gaps.push_back(o.reintegration);
-        if (unreachable[d]) ++wrong;
-        if (o.violation > 1e-6) ++bad_plans;
-      } else if (o.status == "infeasible") {
-        ++infeasible;
-      } else if (o.status.rfind("crash", 0) == 0) {
-        ++crashes;
-      } else {
-        ++other;
-      }
-    }
-    std::printf("%-6s solved %d (%.1f %%), infeasible %d, other %d, crashes %d; solved although "
-                "unreachable %d; solved with a violation > 1e-6: %d; MUMPS fallbacks %ld; "
-                "iterations median %.0f p95 %.0f; solve ms median %.1f p95 %.1f; re-integration "
-                "gap median %.3f p90 %.3f\n",
-                solvers[k].c_str(), solved, 100.0 * solved / draws, infeasible, other, crashes,
-                wrong, bad_plans, fallbacks, quantile(iterations, 0.5), quantile(iterations, 0.95),
-                quantile(times, 0.5), quantile(times, 0.95), quantile(gaps, 0.5), quantile(gaps, 0.9));
-  }
-  if (solvers.size() >= 2) {  // the first solver against the second where both solved
-    int both = 0, same = 0, first_lower = 0, second_lower = 0, status_differs = 0;
-    double worst_first = 0.0, worst_second = 0.0;
-    for (int d = 0; d < draws; ++d) {
-      const Outcome &a = results[0][d], &b = results[1][d];
-      if (a.status != b.status) ++status_differs;
-      if (a.status != "solved" || b.status != "solved") continue;
-      ++both;
-      const double rel = (a.objective - b.objective) / std::max(1e-12, std::abs(b.objective));
-      if (std::abs(rel) <= 1e-6) ++same;
-      else if (rel < 0.0) ++first_lower, worst_second = std::max(worst_second, -rel);
-      else ++second_lower, worst_first = std::max(worst_first, rel);
-    }
-    std::printf("%s vs %s: status differs in %d draws; both solved %d: same objective (1e-6 "
-                "relative) %d, %s lower %d (%s up to %.2f %% higher), %s lower %d (%s up to "
-                "%.2f %% higher)\n",
-                solvers[0].c_str(), solvers[1].c_str(), status_differs, both, same,
-                solvers[0].c_str(), first_lower, solvers[1].c_str(), 100.0 * worst_second,
-                solvers[1].c_str(), second_lower, solvers[0].c_str(), 100.0 * worst_first);
-  }
+  std::printf("%s: %zu of %d draws (seed %llu) in %.0f s, %d provably unreachable\n",
+              objective.c_str(), results.size(), draws, seed, seconds,
+              static_cast<int>(std::count_if(results.begin(), results.end(),
+                                             [](const Draw& d) { return d.unreachable; })));
+  for (std::size_t k = 0; k < solvers.size(); ++k) summarize_solver(results, k, solvers[k]);
+  if (solvers.size() >= 2) compare(results, solvers[0], solvers[1]);
   return 0;
 }
 
