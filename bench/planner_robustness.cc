@@ -21,9 +21,11 @@
 //   build/bench/planner_robustness [--draws N] [--seed S] [--objective min_time|min_effort]
 //                                  [--solvers ldl,mumps] [--csv FILE]
 //                                  [--log-draw D] [--ipopt NAME=VALUE]... [--seconds S] [--from D]
+//                                  [--skip-unreachable 0|1]
 //
 // --seconds: a wall-clock budget; no draw starts after it (the summary says how many ran).
-// --from D: solve only draws D and later (the same draws as in the whole campaign).
+// --from D: solve only draws D and later (the same draws as in the whole campaign);
+// --skip-unreachable 1: leave out the provably unreachable draws (for quick experiments).
 // --log-draw writes Ipopt's iteration log (print level 5) of draw D to draw<D>_<solver>.log;
 // --ipopt sets an Ipopt option on every solve (numeric if VALUE parses as a number, else a
 // string), for experiments with the solver's path.
@@ -54,10 +56,9 @@ namespace {
 constexpr double kDeg = 0.017453292519943295;
 // A solved plan fails the independent check above this violation (m, m/s, rad, N or s).
 // Ipopt holds the rows to constr_viol_tol 1e-10 and relaxes bounds by 1e-10 relative
-// (ipopt_solver.cc); measured worst over the solved plans of 200 draws of both problems and
-// both solvers: see the notes' table (<= 2.2e-9, the relaxed bound of a 20 m/s-scale
-// variable); 1e-8 is a few times that.
-constexpr double kFeasibilityTolerance = 1e-8;
+// (ipopt_solver.cc); measured worst over 664 solved min-time plans (seed 1, both solvers):
+// 8.1e-10, a delta_bar rate row; 3e-9 is 3.7x that.
+constexpr double kFeasibilityTolerance = 3e-9;
 
 struct Outcome {
   std::string status = "crash";
@@ -256,6 +257,7 @@ int run(int argc, char** argv) {
   double budget_s = INFINITY;  // wall-clock budget: no new draw starts after it
   std::vector<std::string> solvers = {"ldl", "mumps"};
   int log_draw = -1, first = 0;
+  bool skip_unreachable = false;
   SolverOptions options;
   for (int i = 1; i < argc; i += 2) {
     const std::string key = argv[i], value = i + 1 < argc ? argv[i + 1] : "";
@@ -266,6 +268,7 @@ int run(int argc, char** argv) {
     else if (key == "--seconds") budget_s = std::atof(value.c_str());
     else if (key == "--log-draw") log_draw = std::atoi(value.c_str());
     else if (key == "--from") first = std::atoi(value.c_str());
+    else if (key == "--skip-unreachable") skip_unreachable = value == "1";
     else if (key == "--ipopt" && value.find('=') != std::string::npos) {
       const std::string name = value.substr(0, value.find('=')), setting = value.substr(value.find('=') + 1);
       char* end = nullptr;
@@ -308,6 +311,7 @@ int run(int argc, char** argv) {
     const double vz = x0[state::kVz];
     if (d < first) continue;  // drawn, so later draws are those of the whole campaign
     const bool unreachable = vz < -touchdown && vz * vz - touchdown * touchdown > 2.0 * brake * x0[state::kPz];
+    if (unreachable && skip_unreachable) continue;
     Draw draw{d, x0, unreachable, {}};
     for (const std::string& solver : solvers) {
       SolverOptions o = options;
