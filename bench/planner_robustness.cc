@@ -250,56 +250,67 @@ void write_row(FILE* out, const Draw& draw) {
   std::fflush(out);
 }
 
-int run(int argc, char** argv) {
-  int draws = 1000;
+struct Options {
+  int draws = 1000, log_draw = -1, first = 0;
   unsigned long long seed = 1;
   std::string objective = "min_time", csv;
-  double budget_s = INFINITY;  // wall-clock budget: no new draw starts after it
+  double budget_s = INFINITY;  ///< wall-clock budget: no new draw starts after it
   std::vector<std::string> solvers = {"ldl", "mumps"};
-  int log_draw = -1, first = 0;
   bool skip_unreachable = false;
-  SolverOptions options;
+  SolverOptions solver;
+};
+
+// The command line into `o`; false (after a message) for an unknown or invalid option.
+bool parse_options(int argc, char** argv, Options* o) {
   for (int i = 1; i < argc; i += 2) {
     const std::string key = argv[i], value = i + 1 < argc ? argv[i + 1] : "";
-    if (key == "--draws") draws = std::atoi(value.c_str());
-    else if (key == "--seed") seed = std::strtoull(value.c_str(), nullptr, 10);
-    else if (key == "--objective") objective = value;
-    else if (key == "--csv") csv = value;
-    else if (key == "--seconds") budget_s = std::atof(value.c_str());
-    else if (key == "--log-draw") log_draw = std::atoi(value.c_str());
-    else if (key == "--from") first = std::atoi(value.c_str());
-    else if (key == "--skip-unreachable") skip_unreachable = value == "1";
+    if (key == "--draws") o->draws = std::atoi(value.c_str());
+    else if (key == "--seed") o->seed = std::strtoull(value.c_str(), nullptr, 10);
+    else if (key == "--objective") o->objective = value;
+    else if (key == "--csv") o->csv = value;
+    else if (key == "--seconds") o->budget_s = std::atof(value.c_str());
+    else if (key == "--log-draw") o->log_draw = std::atoi(value.c_str());
+    else if (key == "--from") o->first = std::atoi(value.c_str());
+    else if (key == "--skip-unreachable") o->skip_unreachable = value == "1";
     else if (key == "--ipopt" && value.find('=') != std::string::npos) {
       const std::string name = value.substr(0, value.find('=')), setting = value.substr(value.find('=') + 1);
       char* end = nullptr;
       const double number = std::strtod(setting.c_str(), &end);
-      if (end != setting.c_str() && *end == '\0') options.numeric_options.emplace_back(name, number);
-      else options.string_options.emplace_back(name, setting);
-    }
-    else if (key == "--solvers") {
-      solvers.clear();
+      if (end != setting.c_str() && *end == '\0') o->solver.numeric_options.emplace_back(name, number);
+      else o->solver.string_options.emplace_back(name, setting);
+    } else if (key == "--solvers") {
+      o->solvers.clear();
       std::stringstream list(value);
-      for (std::string name; std::getline(list, name, ',');) solvers.push_back(name);
+      for (std::string name; std::getline(list, name, ',');) o->solvers.push_back(name);
     } else {
       std::fprintf(stderr, "planner_robustness: unknown option %s\n", key.c_str());
-      return 2;
+      return false;
     }
   }
-  if ((objective != "min_time" && objective != "min_effort") || draws < 1 || solvers.empty()) {
+  if ((o->objective != "min_time" && o->objective != "min_effort") || o->draws < 1 || o->solvers.empty()) {
     std::fprintf(stderr, "planner_robustness: need --objective min_time|min_effort, --draws >= 1, a solver\n");
-    return 2;
+    return false;
   }
+  return true;
+}
+
+int run(int argc, char** argv) {
+  Options opt;
+  if (!parse_options(argc, argv, &opt)) return 2;
+  const int draws = opt.draws;
+  const std::vector<std::string>& solvers = opt.solvers;
+  const std::string& objective = opt.objective;
   const Scenario base = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
                                       "/scenarios/paper_landing_" + objective + ".yaml");
   const Vehicle& v = base.vehicle;
   const double brake = v.thrust / v.mass - v.gravity;  // m/s^2, full thrust upright
   const double touchdown = -scenario_plan_problem(base).settings.touchdown_vz_min;  // m/s
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng(opt.seed);
   std::vector<Draw> results;
-  FILE* out = csv.empty() ? nullptr : open_csv(csv, solvers);
+  FILE* out = opt.csv.empty() ? nullptr : open_csv(opt.csv, solvers);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  for (int d = 0; d < draws && elapsed() < budget_s; ++d) {
+  for (int d = 0; d < draws && elapsed() < opt.budget_s; ++d) {
     Scenario s = base;
     State& x0 = s.initial_state;
     x0 = State::Zero();
@@ -309,13 +320,13 @@ int run(int argc, char** argv) {
     x0[state::kVz] = uniform(rng, -2.0, 2.0);
     x0[state::kTheta] = uniform(rng, -15.0, 15.0) * kDeg;
     const double vz = x0[state::kVz];
-    if (d < first) continue;  // drawn, so later draws are those of the whole campaign
+    if (d < opt.first) continue;  // drawn, so later draws are those of the whole campaign
     const bool unreachable = vz < -touchdown && vz * vz - touchdown * touchdown > 2.0 * brake * x0[state::kPz];
-    if (unreachable && skip_unreachable) continue;
+    if (unreachable && opt.skip_unreachable) continue;
     Draw draw{d, x0, unreachable, {}};
     for (const std::string& solver : solvers) {
-      SolverOptions o = options;
-      if (d == log_draw) o.output_file = "draw" + std::to_string(d) + "_" + solver + ".log";
+      SolverOptions o = opt.solver;
+      if (d == opt.log_draw) o.output_file = "draw" + std::to_string(d) + "_" + solver + ".log";
       draw.outcomes.push_back(solve(s, solver, o));
     }
     if (out) write_row(out, draw);
@@ -325,7 +336,7 @@ int run(int argc, char** argv) {
   if (out) std::fclose(out);
 
   std::printf("%s: %zu of %d draws (seed %llu) in %.0f s, %d provably unreachable\n",
-              objective.c_str(), results.size(), draws, seed, seconds,
+              objective.c_str(), results.size(), draws, opt.seed, seconds,
               static_cast<int>(std::count_if(results.begin(), results.end(),
                                              [](const Draw& d) { return d.unreachable; })));
   for (std::size_t k = 0; k < solvers.size(); ++k) summarize_solver(results, k, solvers[k]);
