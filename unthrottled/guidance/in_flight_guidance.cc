@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <time.h>
 
 #include "unthrottled/guidance/motor_replan.h"
 #include "unthrottled/guidance/planned_reference.h"
@@ -14,6 +15,14 @@ namespace unthrottled {
 namespace {
 
 constexpr double kTimeEps = 1e-9;  // s, below any step: "at or after" on the step grid
+
+// CPU time of the calling thread, ms: a re-plan's cost that other processes sharing the
+// machine do not inflate (the wall time does).
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
 
 int points_of(const PlannerSettings& s) {
   return s.transcription == TranscriptionMethod::kHermiteSimpson ? 2 * s.segments + 1
@@ -190,10 +199,12 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   ps.tf_max = std::max(ps.tf_min, touchdown_time_ + s.touchdown_slack - r.t_active);
   const double previous_touchdown = current_start_ + current_.trajectory.tf;
   ps.tf_guess = std::clamp(previous_touchdown - r.t_active, ps.tf_min, ps.tf_max);
+  const double cpu_start = thread_cpu_ms();
   const PlanResult result = planner_.solve(problem, shifted_guess(problem, r.t_active));
   r.status = result.status;
   r.iterations = result.iterations;
   r.solve_ms = result.solve_time_ms;
+  r.solve_cpu_ms = thread_cpu_ms() - cpu_start;
   r.horizon = result.trajectory.tf;
   r.touchdown_time = r.t_active + result.trajectory.tf;
   replans_.push_back(r);

@@ -46,6 +46,7 @@ struct ReplanRecord {
   bool applied = false;         ///< became the law's reference (solved, before touchdown)
   int iterations = 0;
   double solve_ms = 0.0;        ///< wall time of the solve (reported, never used)
+  double solve_cpu_ms = 0.0;    ///< CPU time of the solving thread (reported, never used)
   double horizon = 0.0;         ///< s, the re-plan's duration from t_active to touchdown
   double touchdown_time = 0.0;  ///< s, its predicted touchdown (flight time)
   ModelEstimate estimate;       ///< what it planned with
