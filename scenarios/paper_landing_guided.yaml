@@ -36,8 +36,8 @@ guidance:                # re-plan in flight (every key optional)
   start_s: 0.5           # first re-plan (the estimator needs some flight first)
   latency_s: 0.05        # a re-plan takes over this long after its measurement
   segments: 20
-  max_iterations: 40     # more: the re-plan fails and the previous plan is kept (runs.csv of 200 runs
-                         # identical at 40, 60 and 150: re-plans past 40 iterations fail anyway)
+  max_iterations: 25     # more: the re-plan fails and the previous plan is kept (1000 runs: 99.6 % at
+                         # 25 and at 150, 11 runs move by <= 0.05 m; re-plan CPU p99 14 ms vs 159 ms)
   tolerance: 1.0e-6
   min_altitude_m: 0.3    # no re-plan below this altitude
   min_time_to_go_s: 0.5  # ... or this close to touchdown
