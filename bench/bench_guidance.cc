@@ -61,7 +61,7 @@ void BM_GuidedReplanIterations(benchmark::State& state) {
   s.guidance->max_iterations = static_cast<int>(state.range(0));
   fly_guided(state, s);
 }
-BENCHMARK(BM_GuidedReplanIterations)->Arg(25)->Arg(30)->Arg(150)->Iterations(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GuidedReplanIterations)->Arg(40)->Arg(60)->Arg(150)->Iterations(200)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace unthrottled
