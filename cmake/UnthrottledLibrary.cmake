@@ -32,3 +32,12 @@ function(unthrottled_add_library name)
     FILES_MATCHING PATTERN "*.h" ${excludes})
   set_property(GLOBAL APPEND PROPERTY UNTHROTTLED_COMPONENTS ${name})
 endfunction()
+
+# unthrottled_precompile_headers(NAME HEADERS...): the heavy third-party headers most of
+# library NAME's files include, parsed once for the library instead of once per file
+# (UNTHROTTLED_PRECOMPILE_HEADERS; private to the build, not part of the installed targets).
+function(unthrottled_precompile_headers name)
+  if(UNTHROTTLED_PRECOMPILE_HEADERS)
+    target_precompile_headers(unthrottled_${name} PRIVATE ${ARGN})
+  endif()
+endfunction()

@@ -5,5 +5,6 @@ unthrottled_add_library(campaign
   monte_carlo.cc
   landing_window.cc
   tuner.cc)
+unthrottled_precompile_headers(campaign <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_campaign PUBLIC unthrottled::controller unthrottled::sim
                       PRIVATE unthrottled::parallel NLopt::nlopt)

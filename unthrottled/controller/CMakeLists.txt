@@ -7,4 +7,5 @@ unthrottled_add_library(controller
   tvlqr.cc
   integral_action.cc
   pitch_swing.cc)
+unthrottled_precompile_headers(controller <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_controller PUBLIC unthrottled::sim)

@@ -13,6 +13,7 @@ unthrottled_add_library(mission
   montecarlo_run.cc
   tune_objectives.cc
   number_text.cc)
+unthrottled_precompile_headers(mission <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector> <nlohmann/json.hpp>)
 target_link_libraries(unthrottled_mission PUBLIC unthrottled::scenario unthrottled::analysis unthrottled::planner
                       unthrottled::campaign unthrottled::parallel
                       unthrottled::controller unthrottled::sim nlohmann_json::nlohmann_json)

@@ -10,5 +10,6 @@ unthrottled_add_library(planner
   planned_trajectory.cc
   planner.cc
   ipopt_solver.cc)
+unthrottled_precompile_headers(planner <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_planner PUBLIC unthrottled::sim
                       PRIVATE PkgConfig::IPOPT unthrottled_kkt)

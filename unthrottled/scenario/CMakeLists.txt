@@ -17,6 +17,7 @@ unthrottled_add_library(scenario
   setup.cc
   csv_table.cc
   reference_file.cc)
+unthrottled_precompile_headers(scenario <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_scenario PUBLIC unthrottled::controller unthrottled::sim
                       unthrottled::campaign unthrottled::planner unthrottled::guidance
                       yaml-cpp)

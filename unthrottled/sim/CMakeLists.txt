@@ -5,4 +5,5 @@ unthrottled_add_library(sim
   vehicle.cc
   motor.cc
   propulsion.cc)
+unthrottled_precompile_headers(sim <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_sim PUBLIC Eigen3::Eigen)
