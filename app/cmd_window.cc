@@ -1,14 +1,19 @@
 // `window`: the landing window of a solid-motor scenario. Plans the landing
 // twice, for the oscillatory law and for a plain TVC law that cannot modulate thrust (its
 // plan holds dT = 0), flies both plans in the full model over the scenario's grid of
-// ignition-time and thrust-scale errors, and reports where each lands. The cells of both
-// laws are parallel::run_items items (MPI ranks x threads, chunked, resumable).
+// ignition-time and thrust-scale errors, and reports where each lands. --guided adds the
+// oscillatory law re-planning in flight (the scenario's guidance section), --oracle the
+// landing planned for each cell's truth motor. The cells of every law are
+// parallel::run_items items (MPI ranks x threads, chunked, resumable).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <tuple>
 
 #include "app/commands.h"
 #include "app/distributed_command.h"
@@ -27,7 +32,7 @@ namespace {
 
 struct WindowOptions {
   std::string scenario, out;
-  bool json = false, verbose = false;
+  bool json = false, verbose = false, guided = false, oracle = false;
   CampaignFlags campaign;
 };
 
@@ -89,20 +94,38 @@ void run_window(const WindowOptions& o) {
   laws[1].plan = plan_scenario(plain_scenario, "", o.verbose);
   require_solved(plain_scenario, laws[1].plan, dir + "/plan_plain");
   laws[1].law = window_law(plain_scenario, laws[1].plan, false);
+  std::optional<GuidedWindowSetup> guided;
+  if (o.guided || o.oracle) guided = guided_window_setup(s, settings, o.guided);
+  std::string law_names = "oscillatory,plain";
+  for (const auto& [wanted, name, how] :
+       {std::tuple{o.guided, "guided", WindowGuidance::kGuided},
+        std::tuple{o.oracle, "oracle", WindowGuidance::kOracle}}) {
+    if (!wanted) continue;
+    LawWindow& l = laws.emplace_back();
+    l.name = name;
+    l.plan = guided->pre_flight;
+    l.law = laws[0].law;
+    l.guidance = how;
+    law_names += std::string(",") + name;
+  }
 
   const WindowSetup setup = window_setup(s, settings);
   const WindowGrid& grid = settings.grid;
   const int cells = grid.cells();
 
-  // Items: the cells of the oscillatory law, then those of the plain law.
+  // Items: the cells of each law in turn (oscillatory, plain, then guided and oracle).
   parallel::ItemJob job;
   job.name = "window";
-  job.items = 2 * static_cast<std::int64_t>(cells);
+  job.items = static_cast<std::int64_t>(laws.size()) * cells;
   job.identity = {{"scenario", parallel::file_hash(o.scenario)},
                   {"motor", parallel::file_hash(s.motor_file)}};
+  if (guided) job.identity.emplace_back("laws", law_names);  // the two-law job's identity kept
   job.run = [&](std::int64_t item) {
-    const int law = static_cast<int>(item / cells), cell = static_cast<int>(item % cells);
-    return cell_record(fly_window_cell(setup, laws[law].law, grid, cell));
+    const LawWindow& l = laws[static_cast<std::size_t>(item / cells)];
+    const int cell = static_cast<int>(item % cells);
+    return cell_record(l.guidance ? fly_guided_window_cell(guided->setup, guided->plan,
+                                                           *l.guidance, grid, cell)
+                                  : fly_window_cell(setup, l.law, grid, cell));
   };
   const std::optional<parallel::Records> records =
       parallel::run_items(job, campaign_run_options(o.campaign, dir));
@@ -136,6 +159,10 @@ void run_window(const WindowOptions& o) {
     std::printf("area ratio oscillatory / plain = %.2f\n", laws[0].area.area / laws[1].area.area);
   else
     std::printf("area ratio: the plain TVC law lands nowhere on this grid\n");
+  if (j.contains("guided_cells_ratio"))
+    for (const auto& [key, value] : j["guided_cells_ratio"].items())
+      if (value.is_number())
+        std::printf("landed cells guided / %s = %.2f\n", key.c_str(), value.get<double>());
   std::printf("-> %s (window.csv, window.json, plan_oscillatory/, plan_plain/)\n", dir.c_str());
 }
 
@@ -143,12 +170,16 @@ const CommandRegistration kWindow(58, [](CLI::App& app) {
   auto o = std::make_shared<WindowOptions>();
   CLI::App* cmd = app.add_subcommand(
       "window", "Landing window of a solid-motor scenario over ignition-time and thrust errors, "
-                "oscillatory law vs. plain TVC");
+                "oscillatory law vs. plain TVC (optionally guided and oracle)");
   cmd->add_option("scenario", o->scenario, "Scenario YAML file with motor: and planner: sections")
       ->required();
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/window)");
   cmd->add_flag("--json", o->json, "Print window.json instead of a table");
   cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration logs");
+  cmd->add_flag("--guided", o->guided,
+                "Add the oscillatory law re-planning in flight (the scenario's guidance section)");
+  cmd->add_flag("--oracle", o->oracle,
+                "Add the oracle: each cell planned before the flight for its truth motor");
   add_campaign_flags(cmd, &o->campaign, "Cells");
   cmd->callback([o] { run_distributed([&] { run_window(*o); }); });
 });

@@ -2,7 +2,8 @@
 """Plots a landing window: scripts/plot_window.py DIR [--out FILE.png].
 
 Reads DIR/window.csv and DIR/window.json written by `unthrottled window` and draws, for the
-oscillatory law and for the plain TVC law side by side, a heat map over ignition-time error
+oscillatory law and for the plain TVC law side by side (and for the guided law and the
+oracle when the window has them, `unthrottled window --guided --oracle`), a heat map over ignition-time error
 (x) and thrust scale (y) of the touchdown speed, with the cells that land within the
 scenario's criteria outlined. Writes DIR/window.png unless --out is given.
 """
@@ -43,7 +44,11 @@ def main():
     ds = (s1 - s0) / (nt - 1) / 2
     extent = (e0 - de, e1 + de, s0 - ds, s1 + ds)
     laws = list(summary["laws"].keys())
-    fig, axes = plt.subplots(1, len(laws), figsize=(6 * len(laws), 5), sharey=True)
+    cols = min(len(laws), 2)
+    rows_of_plots = (len(laws) + cols - 1) // cols
+    fig, axes = plt.subplots(rows_of_plots, cols, figsize=(6 * cols, 5 * rows_of_plots),
+                             sharey=True, squeeze=False)
+    axes = [ax for row in axes for ax in row]
     speed_max = summary["touchdown"]["speed_max_m_s"]
     for ax, law in zip(axes, laws):
         mine = [r for r in rows if r["law"] == law]
@@ -59,11 +64,18 @@ def main():
         ax.set_xlabel("ignition error [s] (truth - planned)")
         ax.axvline(0, color="k", lw=0.5)
         ax.axhline(1, color="k", lw=0.5)
-    axes[0].set_ylabel("thrust scale (truth / nominal)")
+    for ax in axes[len(laws):]:
+        ax.set_visible(False)
+    for ax in axes[::cols]:
+        ax.set_ylabel("thrust scale (truth / nominal)")
     fig.colorbar(im, ax=axes, label=f"touchdown speed [m/s] (white: lands, speed <= {speed_max})")
     ratio = summary["area_ratio"]
-    fig.suptitle(f"{summary['scenario']} ({summary['motor']}): landing window, area ratio "
-                 + (f"{ratio:.2f}" if ratio is not None else "inf (plain lands nowhere)"))
+    title = (f"{summary['scenario']} ({summary['motor']}): landing window, area ratio "
+             + (f"{ratio:.2f}" if ratio is not None else "inf (plain lands nowhere)"))
+    for other, value in summary.get("guided_cells_ratio", {}).items():
+        if value is not None:
+            title += f", guided / {other} cells {value:.2f}"
+    fig.suptitle(title)
     out = args.out or os.path.join(args.dir, "window.png")
     fig.savefig(out, dpi=110)
     print(out)

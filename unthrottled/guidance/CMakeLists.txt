@@ -4,6 +4,7 @@ unthrottled_add_library(guidance
   ignition_estimator.cc
   motor_replan.cc
   in_flight_guidance.cc
-  guided_run.cc)
+  guided_run.cc
+  guided_window.cc)
 target_link_libraries(unthrottled_guidance PUBLIC unthrottled::campaign unthrottled::planner
                       unthrottled::controller unthrottled::sim)

@@ -1,9 +1,11 @@
 #include "unthrottled/guidance/guided_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "unthrottled/guidance/planned_reference.h"
+#include "unthrottled/planner/motor_phase.h"
 #include "unthrottled/planner/planner.h"
 
 namespace unthrottled {
@@ -44,35 +46,67 @@ OracleRun fly_oracle_run(const CampaignSetup& setup, const GuidancePlan& plan, s
 
 OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan, int run,
                            const RunDraw& draw, RunRandom* random) {
-  if (plan.problem.motor || setup.law.motor)
-    throw std::invalid_argument("oracle: planning a solid-motor landing per run is not supported");
+  if (static_cast<bool>(plan.problem.motor) != static_cast<bool>(setup.law.motor))
+    throw std::invalid_argument("oracle: the plan and the law disagree on the motor");
   PlanProblem problem = plan.problem;
   problem.vehicle = truth_vehicle(setup, draw);
   problem.initial_state = draw.initial_state;
+  if (problem.motor) {
+    // The truth curve (scaled and stretched as drawn); the planner chooses when it lights.
+    // The vehicle's thrust is only the motor problem's reference for defaults: nominal.
+    problem.vehicle.thrust = plan.problem.vehicle.thrust;
+    problem.motor = Motor(disperse(plan.problem.motor->curve(), draw.motor), 0.0,
+                          plan.problem.motor->scale_inertia());
+  }
   // Warm start from the nominal solution (a nearby problem): its iterate with the truth
-  // initial state, and its multipliers.
+  // initial state (with a motor the first point is the coast's end at the guessed
+  // ignition), and its multipliers.
   GuessTrajectory guess;
   guess.t = plan.initial.trajectory.t;
   guess.x = plan.initial.trajectory.x;
   guess.u = plan.initial.trajectory.u;
-  if (!guess.x.empty()) guess.x.front() = problem.initial_state;
+  guess.ignition_time = plan.initial.trajectory.ignition_time;
+  const State first = problem.motor ? ballistic_state(problem.initial_state, guess.ignition_time,
+                                                      problem.vehicle.gravity)
+                                    : problem.initial_state;
+  if (!guess.x.empty()) guess.x.front() = first;
   if (plan.initial.z.size() > kStateDim) {
     guess.z = plan.initial.z;
-    guess.z.head<kStateDim>() = problem.initial_state;
+    guess.z.head<kStateDim>() = first;
     guess.z_lower = plan.initial.z_lower;
     guess.z_upper = plan.initial.z_upper;
     guess.lambda = plan.initial.lambda;
   }
-  const PlanResult result = solve_plan(problem, guess);
+  PlanResult result = solve_plan(problem, guess);
+  if (result.status != PlanStatus::kSolved && problem.motor) {
+    // A weak motor cannot be throttled up: where the plan's touchdown vz window leaves it
+    // no landing, the oracle accepts any touchdown the criteria accept, with a tenth of
+    // the speed bound left for tracking (vz >= -0.9 speed_max), from the planner's own
+    // cold guess for a motor problem (the window's solutions differ from the nominal one).
+    problem.settings.touchdown_vz_min =
+        std::min(problem.settings.touchdown_vz_min, -0.9 * setup.dispersions.touchdown.speed_max);
+    result = solve_plan(problem, ignition_guess(problem));
+  }
   OracleRun out;
   out.plan_status = result.status;
   out.plan_solved = result.status == PlanStatus::kSolved;
   CampaignSetup own = setup;
+  RunDraw flown = draw;
   if (out.plan_solved) {
     // The reference, its gains (make_tracking designs them for the reference's vehicle)
-    // and the law's thrust, dT_min and mass are the truth vehicle's.
+    // and the law's thrust, dT_min, mass and motor are the truth vehicle's.
+    std::shared_ptr<const Motor> motor;
+    if (problem.motor) {
+      // Commanded at the plan's ignition minus the drawn delay, the motor lights where
+      // the plan says: law and plant share the truth motor lit there, so the flight
+      // draws no motor error on top.
+      motor = std::make_shared<const Motor>(
+          problem.motor->with_ignition_time(result.trajectory.ignition_time));
+      flown.motor = MotorDispersion{};
+    }
     own.tracking = plan.make_tracking(planned_reference(
-        result.trajectory, problem.settings.samples_per_segment, problem.vehicle, nullptr));
+        result.trajectory, problem.settings.samples_per_segment, problem.vehicle, motor));
+    own.law.motor = motor;
     own.law.vehicle.thrust = problem.vehicle.thrust;
     own.law.vehicle.mass = problem.vehicle.mass;
     own.law.vehicle.inertia = problem.vehicle.inertia;
@@ -80,7 +114,8 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
     own.law.thrust_increment_min = std::nan("");
     own.law.thrust_increment_min = law_thrust_increment_min(own.law);
   }
-  out.outcome = fly_drawn(own, run, draw, random);
+  out.outcome = fly_drawn(own, run, flown, random);
+  out.outcome.draw = draw;
   return out;
 }
 

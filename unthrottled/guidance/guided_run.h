@@ -35,9 +35,14 @@ Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw);
 /// arm, wind force and initial state known; the gimbal misalignment, actuator, sensor noise
 /// and delay not), warm-started from the nominal plan, and tracked with a law that knows
 /// the truth vehicle (its thrust, dT_min, and the gains make_tracking designs for the
-/// truth reference). A run whose truth plan does not solve flies the nominal plan
-/// (outcome.success then says what that gives) and is reported with plan_solved false.
-/// Throws std::invalid_argument for a solid motor.
+/// truth reference). With a solid motor the truth curve (scaled and stretched as drawn) is
+/// planned with its ignition free, the motor commanded the drawn delay before the plan's
+/// ignition so that it lights there, and the law knows the truth motor; where the plan's
+/// touchdown vz window makes the truth problem infeasible (a weak motor), the window is
+/// widened to vz >= -0.9 x the criteria's speed bound. A run whose truth
+/// plan does not solve flies the nominal plan (outcome.success then says what that gives)
+/// and is reported with plan_solved false. Throws std::invalid_argument where the plan and
+/// the law disagree on having a motor.
 struct OracleRun {
   RunOutcome outcome;
   bool plan_solved = false;

@@ -71,8 +71,6 @@ MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance) {
   const LqrResult hover = scenario_lqr(s);
   job.setup = scenario_campaign(s, gain_matrix(hover));
   if (oracle && !s.planner) throw InputError("--oracle: " + s.file + " has no planner section");
-  if (oracle && s.motor)
-    throw InputError("--oracle: " + s.file + ": planning each run for its truth motor is not available");
   if (!s.planner) return job;
   job.plan = plan_scenario(s);
   if (!job.plan->solved()) return job;

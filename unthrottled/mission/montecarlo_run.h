@@ -35,8 +35,7 @@ struct MonteCarloJob {
 
 /// The job of a scenario: its dispersions and law; with a planner section the landing
 /// planned once (every run tracks it), guided when the scenario has a guidance section
-/// (unless no_guidance) or with oracle. InputError for oracle without a planner section or
-/// with a motor (the oracle plans constant-thrust landings only).
+/// (unless no_guidance) or with oracle. InputError for oracle without a planner section.
 MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance);
 
 /// What a guided or oracle run adds to its outcome: re-plans, failures, iterations of each.

@@ -1,7 +1,10 @@
 #include "unthrottled/mission/window_run.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
+#include "unthrottled/mission/montecarlo_run.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/setup.h"
 
@@ -41,6 +44,21 @@ WindowSetup window_setup(const Scenario& s, const WindowSettings& settings) {
   return setup;
 }
 
+GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& settings,
+                                      bool guided) {
+  if (guided && !s.guidance)
+    throw InputError(s.file + ": window --guided needs a guidance section (the in-flight "
+                              "re-planning the guided law flies)");
+  // The oracle's job builds the guidance plan with the section's settings, or its defaults.
+  MonteCarloJob job = montecarlo_job(s, true, false);
+  if (!job.ready()) throw std::logic_error("guided window: the pre-flight plan did not solve");
+  GuidedWindowSetup out;
+  out.setup = window_campaign_setup(job.setup, settings.criteria);
+  out.plan = job.guidance;
+  out.pre_flight = std::move(*job.plan);
+  return out;
+}
+
 nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
                                    const std::vector<LawWindow>& laws) {
   nlohmann::ordered_json j;
@@ -67,6 +85,19 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
   const double plain = laws[1].area.area, osc = laws[0].area.area;
   if (plain > 0.0) j["area_ratio"] = osc / plain;
   else j["area_ratio"] = nullptr;  // the plain law lands nowhere on the grid
+  const LawWindow* guided = nullptr;
+  const LawWindow* oracle = nullptr;
+  for (const LawWindow& l : laws) {
+    if (l.guidance == WindowGuidance::kGuided) guided = &l;
+    if (l.guidance == WindowGuidance::kOracle) oracle = &l;
+  }
+  auto ratio = [](int a, int b) {
+    return b > 0 ? nlohmann::ordered_json(static_cast<double>(a) / b) : nlohmann::ordered_json(nullptr);
+  };
+  if (guided) {
+    j["guided_cells_ratio"]["oscillatory"] = ratio(guided->area.landed, laws[0].area.landed);
+    if (oracle) j["guided_cells_ratio"]["oracle"] = ratio(guided->area.landed, oracle->area.landed);
+  }
   return j;
 }
 

@@ -1,14 +1,19 @@
 // The parts of the `window` job (the landing window of a solid-motor scenario) that are not
-// the work distribution: the two laws (the oscillatory one and a plain TVC law whose plan
-// holds dT = 0), the setup every cell shares, and window.json. The cells themselves are
-// campaign/landing_window.h's fly_window_cell.
+// the work distribution: the laws (the oscillatory one and a plain TVC law whose plan holds
+// dT = 0, flying their plans open loop; optionally the oscillatory law guided in flight by
+// the scenario's guidance section, and the oracle planning each cell for its truth motor),
+// the setup every cell shares, and window.json. The open-loop cells are
+// campaign/landing_window.h's fly_window_cell, the others guidance/guided_window.h's.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "unthrottled/campaign/landing_window.h"
+#include "unthrottled/guidance/guided_window.h"
 #include "unthrottled/mission/plan_run.h"
 #include "unthrottled/scenario/scenario.h"
 
@@ -18,7 +23,8 @@ namespace unthrottled {
 struct LawWindow {
   const char* name = "";
   PlanRun plan;
-  WindowLaw law;
+  WindowLaw law;                         ///< the open-loop laws'
+  std::optional<WindowGuidance> guidance;  ///< set: the cells fly guided or by the oracle
   std::vector<WindowCell> cells;
   WindowArea area;
 };
@@ -35,8 +41,21 @@ WindowLaw window_law(const Scenario& s, const PlanRun& run, bool thrust_modulati
 /// What every cell shares: the loaded vehicle, the initial state, the step, the criteria.
 WindowSetup window_setup(const Scenario& s, const WindowSettings& settings);
 
+/// What the guided and oracle cells share: the scenario's campaign setup with every spread
+/// zero and the window's criteria (window_campaign_setup), tracking the pre-flight plan,
+/// and the guidance plan (the scenario's guidance section; its defaults for the oracle
+/// alone). InputError when `guided` and the scenario has no guidance section.
+struct GuidedWindowSetup {
+  CampaignSetup setup;
+  std::shared_ptr<const GuidancePlan> plan;
+  PlanRun pre_flight;
+};
+GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& settings,
+                                      bool guided);
+
 /// window.json: grid, criteria, per law its plan's ignition and touchdown, landed cells and
-/// area; the area ratio oscillatory / plain (null when the plain law lands nowhere).
+/// area; the area ratio oscillatory / plain (null when the plain law lands nowhere); with a
+/// guided law its landed cells over the oscillatory law's and over the oracle's.
 nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& settings,
                                    const std::vector<LawWindow>& laws);
 

@@ -1,0 +1,174 @@
+// The oracle of a solid-motor landing (each run planned before the flight for its truth
+// motor) on solid_landing_guided.yaml with the motor's truth set by hand (no other
+// spreads), against open-loop tracking of the pre-flight plan; and the landing window's
+// guided and oracle cells.
+#include <cstdio>
+
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/guidance/guided_run.h"
+#include "unthrottled/guidance/guided_window.h"
+#include "unthrottled/mission/montecarlo_run.h"
+#include "unthrottled/mission/window_run.h"
+#include "unthrottled/scenario/scenario.h"
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+const std::string kScenario =
+    std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing_guided.yaml";
+
+MonteCarloJob oracle_job() {
+  MonteCarloJob job = montecarlo_job(load_scenario(kScenario), true, false);
+  EXPECT_TRUE(job.ready());
+  job.setup.dispersions = without_spreads(job.setup.dispersions);
+  return job;
+}
+
+const MonteCarloJob& job() {
+  static const MonteCarloJob j = oracle_job();
+  return j;
+}
+
+RunDraw motor_draw(double thrust_scale, double ignition_delay, RunRandom* random) {
+  RunDraw draw = draw_run(job().setup, random);
+  draw.motor.thrust_scale = thrust_scale;
+  draw.motor.ignition_delay = ignition_delay;
+  return draw;
+}
+
+RunOutcome fly_open(double thrust_scale, double ignition_delay) {
+  RunRandom random(1, 0);
+  const RunDraw draw = motor_draw(thrust_scale, ignition_delay, &random);
+  return fly_drawn(job().setup, 0, draw, &random);
+}
+
+OracleRun fly_oracle(double thrust_scale, double ignition_delay) {
+  RunRandom random(1, 0);
+  const RunDraw draw = motor_draw(thrust_scale, ignition_delay, &random);
+  return fly_oracle_drawn(job().setup, *job().guidance, 0, draw, &random);
+}
+
+// The truth motor is the nominal one lit 50 ms late: the truth problem is the pre-flight
+// one, so the oracle plans the nominal landing and commands the ignition 50 ms early.
+// Measured: open loop (lit late) touches down at 2.83 m/s; the oracle at 0.5010 m/s, its
+// touchdown px, speed and time within 9.4e-11 m, 5.3e-12 m/s and 8.9e-12 s of the nominal
+// flight's (on-time motor, open loop): the warm-started solve returns the pre-flight plan
+// to the planner's tolerance.
+TEST(SolidOracle, LateMotorIsCommandedEarlyAndFliesTheNominalLanding) {
+  const RunOutcome nominal = fly_open(1.0, 0.0);
+  const RunOutcome late = fly_open(1.0, 0.05);
+  const OracleRun oracle = fly_oracle(1.0, 0.05);
+  ASSERT_TRUE(nominal.success);
+  EXPECT_FALSE(late.success) << late.speed;
+  ASSERT_TRUE(oracle.plan_solved);
+  ASSERT_EQ(oracle.outcome.flight.stop_reason, StopReason::kTouchdown);
+  std::printf("late: open %.4f m/s; oracle - nominal: px %.3e m, speed %.3e m/s, t %.3e s\n",
+              late.speed,
+              oracle.outcome.flight.final_state[state::kPx] - nominal.flight.final_state[state::kPx],
+              oracle.outcome.speed - nominal.speed,
+              oracle.outcome.flight.stop_time - nominal.flight.stop_time);
+  EXPECT_NEAR(oracle.outcome.flight.final_state[state::kPx], nominal.flight.final_state[state::kPx], 5e-10);
+  EXPECT_NEAR(oracle.outcome.speed, nominal.speed, 5e-11);
+  EXPECT_NEAR(oracle.outcome.flight.stop_time, nominal.flight.stop_time, 5e-11);
+  EXPECT_EQ(oracle.outcome.draw.motor.ignition_delay, 0.05);  // runs.csv keeps the drawn delay
+}
+
+// A motor 2 % weak cannot be throttled up: the nominal plan touches down at 1.34 m/s
+// (criterion 1 m/s). Its truth problem has no landing in the plan's vz window [-0.5, -0.1]
+// m/s; with vz >= -0.9 m/s the oracle lands it. Measured: 0.9007 m/s, 0.009 m.
+TEST(SolidOracle, WeakMotorFailsTheNominalPlanAndLandsItsOwn) {
+  const RunOutcome open = fly_open(0.98, 0.0);
+  const OracleRun oracle = fly_oracle(0.98, 0.0);
+  EXPECT_EQ(open.flight.stop_reason, StopReason::kTouchdown);
+  EXPECT_FALSE(open.success) << open.speed;
+  ASSERT_TRUE(oracle.plan_solved);
+  EXPECT_TRUE(oracle.outcome.success) << oracle.outcome.speed << " m/s, "
+                                      << oracle.outcome.position_error << " m";
+  EXPECT_LT(oracle.outcome.speed, 1.0);
+}
+
+// The window's guided law on a 2 x 2 grid near the nominal motor (ignition +/- 40 ms,
+// thrust 0.99 and 1.03): the same bytes on 1 and 2 threads, and --guided refused for a
+// scenario without a guidance section. Measured: oscillatory 2, guided 3 of the 4 cells
+// (the oracle, --oracle, all 4: OracleCellLandsWhereOpenLoopFails).
+TEST(GuidedWindow, SameBytesOnAnyThreadCountAndRefusedWithoutGuidance) {
+  const testing::TempDir dir("guided_window");
+  std::string yaml = testing::read_file(kScenario);
+  auto set = [&yaml](const std::string& from, const std::string& to) {
+    const std::size_t at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  set("file: ../data/motors/", "file: " UNTHROTTLED_SOURCE_DIR "/data/motors/");
+  set("ignition_error_s: [-0.1, 0.1]", "ignition_error_s: [-0.04, 0.04]");
+  set("ignition_points: 41", "ignition_points: 2");
+  set("thrust_scale: [0.96, 1.04]", "thrust_scale: [0.99, 1.03]");
+  set("thrust_points: 41", "thrust_points: 2");
+  const std::string path = dir.str() + "/guided.yaml";
+  std::ofstream(path) << yaml;
+  std::string csv[2], json[2];
+  for (int threads : {1, 2}) {
+    const std::string out = dir.str() + "/t" + std::to_string(threads);
+    const auto r = testing::run_unthrottled("window " + path + " --guided --out " + out +
+                                            " --threads " + std::to_string(threads));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    csv[threads - 1] = testing::read_file(out + "/window.csv");
+    json[threads - 1] = testing::read_file(out + "/window.json");
+  }
+  EXPECT_EQ(csv[0], csv[1]);
+  EXPECT_EQ(json[0], json[1]);
+  const nlohmann::json j = nlohmann::json::parse(json[0]);
+  const int oscillatory = j["laws"]["oscillatory"]["landed_cells"];
+  const int guided = j["laws"]["guided"]["landed_cells"];
+  EXPECT_EQ(j["laws"]["guided"]["cells"], 4);
+  EXPECT_GT(guided, oscillatory);
+  EXPECT_DOUBLE_EQ(j["guided_cells_ratio"]["oscillatory"].get<double>(),
+                   static_cast<double>(guided) / oscillatory);
+  EXPECT_NE(csv[0].find("\nguided,"), std::string::npos);
+  EXPECT_FALSE(j["laws"].contains("oracle"));
+
+  const auto refused = testing::run_unthrottled(
+      "window " UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml --guided --out " +
+      dir.str() + "/refused");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("solid_landing.yaml: window --guided needs a guidance section"),
+            std::string::npos)
+      << refused.output;
+}
+
+// The window cell lit 40 ms late with 1 % less thrust: the open-loop law misses it (its
+// cell in the grid above), the oracle plans the cell's truth motor and lands. Measured on
+// that grid: open loop 2.95 m/s (in the campaign loop here), the oracle 0.901 m/s.
+TEST(GuidedWindow, OracleCellLandsWhereOpenLoopFails) {
+  const Scenario s = load_scenario(kScenario);
+  WindowSettings settings = window_settings(s);
+  WindowGrid& grid = settings.grid;
+  grid.ignition_error_min = grid.ignition_error_max = 0.04;
+  grid.ignition_points = 1;
+  grid.thrust_scale_min = grid.thrust_scale_max = 0.99;
+  grid.thrust_points = 1;
+  const GuidedWindowSetup g = guided_window_setup(s, settings, true);
+  const RunDraw draw = window_cell_draw(g.setup, grid, 0);
+  EXPECT_EQ(draw.motor.ignition_delay, 0.04);
+  EXPECT_EQ(draw.motor.thrust_scale, 0.99);
+  EXPECT_EQ(draw.mass_scale, 1.0);
+  EXPECT_EQ(draw.delay_steps, 0);
+  RunRandom random(0, 0);
+  const RunOutcome open = fly_drawn(g.setup, 0, draw, &random);
+  const WindowCell oracle = fly_guided_window_cell(g.setup, g.plan, WindowGuidance::kOracle, grid, 0);
+  std::printf("cell +0.04 s, 0.99: open loop %.4f m/s, oracle %.4f m/s %.4f m\n", open.speed,
+              oracle.speed, oracle.position_error);
+  EXPECT_FALSE(open.success);
+  EXPECT_TRUE(oracle.landed);
+  EXPECT_EQ(oracle.ignition_error, 0.04);
+}
+
+}  // namespace
+}  // namespace unthrottled
