@@ -22,15 +22,16 @@ using testing::run_unthrottled;
 class SolidLanding : public ::testing::Test {
  protected:
 
-  // solid_landing.yaml with its motor file made absolute and a 21 x 21 window grid over the
-  // same ranges (a quarter of the cells, to keep the test short).
+  // solid_landing.yaml with its motor file made absolute and a 15 x 15 window grid over the
+  // same ranges (an odd count keeps the nominal cell; 225 of the 1681 cells, to keep the
+  // test short: oscillatory 49, plain 7 landed cells).
   std::string small_window_scenario() {
     std::ifstream in(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
     std::stringstream text;
     text << in.rdbuf();
     std::string s = std::regex_replace(text.str(), std::regex("file: \\.\\./data"),
                                        "file: " UNTHROTTLED_SOURCE_DIR "/data");
-    s = std::regex_replace(s, std::regex("_points: 41"), "_points: 21");
+    s = std::regex_replace(s, std::regex("_points: 41"), "_points: 15");
     const std::string path = (dir_ / "solid.yaml").string();
     std::ofstream(path) << s;
     return path;
@@ -73,12 +74,12 @@ TEST_F(SolidLanding, OscillatoryWindowIsLargerThanPlainTvcAndThreadIndependent) 
 
   const auto j = nlohmann::json::parse(testing::read_file(dir_ / "a/window.json"));
   const int osc = j["laws"]["oscillatory"]["landed_cells"], plain = j["laws"]["plain"]["landed_cells"];
-  EXPECT_EQ(j["laws"]["oscillatory"]["cells"].get<int>(), 21 * 21);
+  EXPECT_EQ(j["laws"]["oscillatory"]["cells"].get<int>(), 15 * 15);
   EXPECT_GT(plain, 0);
   EXPECT_GT(osc, 2 * plain) << "oscillatory " << osc << " vs plain " << plain << " cells";
   EXPECT_NEAR(j["area_ratio"].get<double>(), static_cast<double>(osc) / plain, 1e-12);
   EXPECT_NEAR(j["laws"]["oscillatory"]["area_s"].get<double>(),
-              osc * (0.2 / 20) * (0.08 / 20), 1e-12);
+              osc * (0.2 / 14) * (0.08 / 14), 1e-12);
 
   // The nominal cell (no error) is the flight `fly` makes: both laws land there, and the
   // oscillatory one touches down where fly's full-model flight does.

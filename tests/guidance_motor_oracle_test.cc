@@ -109,6 +109,7 @@ TEST(GuidedWindow, SameBytesOnAnyThreadCountAndRefusedWithoutGuidance) {
   set("file: ../data/motors/", "file: " UNTHROTTLED_SOURCE_DIR "/data/motors/");
   set("ignition_error_s: [-0.1, 0.1]", "ignition_error_s: [-0.04, 0.04]");
   set("ignition_points: 41", "ignition_points: 2");
+  set("rate_hz: 4 ", "rate_hz: 2 ");  // half the re-plans of the scenario: 2.9 s instead of 4.9 s CPU per window
   set("thrust_scale: [0.96, 1.04]", "thrust_scale: [0.99, 1.03]");
   set("thrust_points: 41", "thrust_points: 2");
   const std::string path = dir.str() + "/guided.yaml";
