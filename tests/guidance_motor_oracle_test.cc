@@ -109,7 +109,10 @@ TEST(GuidedWindow, SameBytesOnAnyThreadCountAndRefusedWithoutGuidance) {
   set("file: ../data/motors/", "file: " UNTHROTTLED_SOURCE_DIR "/data/motors/");
   set("ignition_error_s: [-0.1, 0.1]", "ignition_error_s: [-0.04, 0.04]");
   set("ignition_points: 41", "ignition_points: 2");
-  set("rate_hz: 4 ", "rate_hz: 2 ");  // half the re-plans of the scenario: 2.9 s instead of 4.9 s CPU per window
+  // Re-plans at 1 Hz on 12 segments (the scenario: 4 Hz, 20): the same landed cells for
+  // 1.2 s instead of 4.9 s CPU per window.
+  set("rate_hz: 4 ", "rate_hz: 1 ");
+  set("  segments: 20", "  segments: 12");
   set("thrust_scale: [0.96, 1.04]", "thrust_scale: [0.99, 1.03]");
   set("thrust_points: 41", "thrust_points: 2");
   const std::string path = dir.str() + "/guided.yaml";
