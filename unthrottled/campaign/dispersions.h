@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 #include "unthrottled/sim/state.h"
 
 namespace unthrottled {
@@ -17,6 +19,27 @@ struct TouchdownCriteria {
   double speed_max = 1.0;           ///< m/s, |(vx, vz)|
   double tilt_max = 0.17453292519943295;  ///< rad, |theta| (10 deg)
 };
+
+/// A final state measured against the criteria: position error |px - target px|, speed
+/// |(vx, vz)|, tilt |theta| and whether all three are within their bounds (a success when
+/// the flight also stopped at touchdown).
+struct TouchdownJudgement {
+  double position_error = 0.0;  ///< m
+  double speed = 0.0;           ///< m/s
+  double tilt = 0.0;            ///< rad
+  bool within = false;
+};
+
+inline TouchdownJudgement judge_touchdown(const State& xf, double target_px,
+                                          const TouchdownCriteria& c) {
+  TouchdownJudgement j;
+  j.position_error = std::abs(xf[state::kPx] - target_px);
+  j.speed = std::hypot(xf[state::kVx], xf[state::kVz]);
+  j.tilt = std::abs(xf[state::kTheta]);
+  j.within = j.position_error <= c.position_error_max && j.speed <= c.speed_max &&
+             j.tilt <= c.tilt_max;
+  return j;
+}
 
 /// The model the truth vehicle is flown with in a campaign.
 enum class DispersedModel { kFull, kActuator };

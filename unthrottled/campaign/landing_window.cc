@@ -52,12 +52,11 @@ WindowCell fly_window_cell(const WindowSetup& setup, const WindowLaw& law, const
   out.stop_reason = r.stop_reason;
   out.stop_time = r.stop_time;
   out.final_state = r.final_state;
-  out.position_error = std::abs(out.final_state[state::kPx] - setup.target_px);
-  out.speed = std::hypot(out.final_state[state::kVx], out.final_state[state::kVz]);
-  out.tilt = std::abs(out.final_state[state::kTheta]);
-  const TouchdownCriteria& c = setup.criteria;
-  out.landed = r.stop_reason == StopReason::kTouchdown && out.position_error <= c.position_error_max &&
-               out.speed <= c.speed_max && out.tilt <= c.tilt_max;
+  const TouchdownJudgement j = judge_touchdown(out.final_state, setup.target_px, setup.criteria);
+  out.position_error = j.position_error;
+  out.speed = j.speed;
+  out.tilt = j.tilt;
+  out.landed = r.stop_reason == StopReason::kTouchdown && j.within;
   return out;
 }
 

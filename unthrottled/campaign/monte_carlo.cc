@@ -72,14 +72,12 @@ RunOutcome fly_drawn(const CampaignSetup& setup, int run, const RunDraw& draw,
   out.flight = fly_dispersed(dispersed_loop(setup, draw), draw.initial_state, setup.options,
                              setup.dispersions.sensor_noise, draw.delay_steps, random,
                              supervisor, trace);
-  const State& xf = out.flight.final_state;
-  out.position_error = std::abs(xf[state::kPx] - setup.target_px);
-  out.speed = std::hypot(xf[state::kVx], xf[state::kVz]);
-  out.tilt = std::abs(xf[state::kTheta]);
-  const TouchdownCriteria& c = setup.dispersions.touchdown;
-  out.success = out.flight.stop_reason == StopReason::kTouchdown &&
-                out.position_error <= c.position_error_max && out.speed <= c.speed_max &&
-                out.tilt <= c.tilt_max;
+  const TouchdownJudgement j =
+      judge_touchdown(out.flight.final_state, setup.target_px, setup.dispersions.touchdown);
+  out.position_error = j.position_error;
+  out.speed = j.speed;
+  out.tilt = j.tilt;
+  out.success = out.flight.stop_reason == StopReason::kTouchdown && j.within;
   return out;
 }
 
