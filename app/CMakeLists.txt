@@ -11,6 +11,10 @@ target_link_libraries(app_lib PUBLIC unthrottled::mission unthrottled::scenario 
 if(UNTHROTTLED_PRECOMPILE_HEADERS)
   target_precompile_headers(app_lib PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>)
 endif()
+# Compiled eleven files at a time (a unity build): CLI11's and the JSON library's inline code
+# is generated once per batch instead of once per command file (cmd_montecarlo.cc alone: 15 s
+# CPU). Names in one file's anonymous namespace must not repeat another's.
+set_target_properties(app_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 11)
 add_executable(unthrottled main.cc)
 target_link_libraries(unthrottled PRIVATE app_lib)
 set_target_properties(unthrottled PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -29,8 +29,6 @@
 namespace unthrottled {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.141592653589793;
-
 struct FloquetCliOptions {
   std::string scenario;
   double nu_hz = 0.0;

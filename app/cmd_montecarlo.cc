@@ -34,8 +34,6 @@
 namespace unthrottled {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
 struct MonteCarloOptions {
   std::string scenario, out;
   int runs = 100;

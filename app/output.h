@@ -2,6 +2,7 @@
 // then a rename, so an interrupted or failed run leaves no partial file.
 #pragma once
 
+#include <numbers>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,9 @@
 #include "unthrottled/mission/number_text.h"
 
 namespace unthrottled {
+
+/// Degrees per radian, for the angles the commands print and write.
+inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 /// Creates `dir` and its parents; throws CliError naming it on failure.
 void make_directories(const std::string& dir);

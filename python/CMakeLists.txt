@@ -9,8 +9,11 @@ pybind11_add_module(unthrottled_python MODULE bindings.cc bindings_results.cc bi
                     bindings_motor.cc bindings_window.cc bindings_montecarlo.cc)
 target_link_libraries(unthrottled_python PRIVATE unthrottled::mission unthrottled::analysis
                       unthrottled::campaign unthrottled::parallel)
+# Compiled three files at a time (a unity build): pybind11's and numpy's headers and inline
+# code once per batch instead of once per file.
 set_target_properties(unthrottled_python PROPERTIES OUTPUT_NAME _core
-                      LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+                      LIBRARY_OUTPUT_DIRECTORY ${package_dir}
+                      UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
 
 file(GLOB python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unthrottled/*.py)
 set(copied "")

@@ -9,6 +9,10 @@ if(NOT TARGET unthrottled_mpi)  # built without MPI: no mpirun campaigns to test
   list(REMOVE_ITEM TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi_test.cc)
 endif()
 add_executable(unthrottled_tests ${TEST_SOURCES})
+# Compiled eight files at a time (a unity build): GoogleTest's, Eigen's and the JSON library's
+# inline code is generated once per batch instead of once per file (6 small test files: 24.6 s
+# CPU apart, 7.6 s as one). Names in one file's anonymous namespace must not repeat another's.
+set_target_properties(unthrottled_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 if(UNTHROTTLED_PRECOMPILE_HEADERS)
   target_precompile_headers(unthrottled_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>)
 endif()
@@ -43,14 +47,15 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
 endif()
 
 # The installed package from outside: install into a temporary prefix, build tests/consumer
-# with find_package(unthrottled) and the compiler flags of this build only (none in a
+# with find_package(unthrottled) and the compiler and flags of this build only (no flags in a
 # Release build; the sanitizer's in build-sanitize, whose archives need its runtime), then
 # plan and fly the paper landing with it.
 if(UNTHROTTLED_BUILD_APP)
   add_test(NAME package_consumer
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_build.sh ${PROJECT_BINARY_DIR}
             ${PROJECT_SOURCE_DIR}/scenarios/paper_landing.yaml
-            -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+            -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+            "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
             "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
             "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
   set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)

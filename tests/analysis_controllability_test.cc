@@ -14,7 +14,7 @@
 namespace unthrottled {
 namespace {
 
-constexpr double kDeg = 3.141592653589793 / 180.0;
+using testing::kDeg;
 
 ExtendedState generic_state() {
   ExtendedState s;

@@ -25,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_unthrottled;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using testing::kDeg;
 const char* kNames[] = {"px", "pz", "vx", "vz", "theta", "q"};
 
 class PaperFigures : public ::testing::Test {

@@ -29,7 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
 TEST(ScenarioKeys, DocsScenariosMdIsWhatTheProgramPrints) {
   const auto r = testing::run_unthrottled("scenario-keys");

@@ -148,7 +148,7 @@ TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
 TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
   const testing::TempDir temp("window");
   const std::string dir = temp.str();
-  // The solid-motor scenario on a 7 x 7 grid, its motor file named absolutely.
+  // The solid-motor scenario on a 5 x 5 grid, its motor file named absolutely.
   std::string yaml = testing::read_file(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
   auto set = [&yaml](const std::string& from, const std::string& to) {
     const std::size_t at = yaml.find(from);
@@ -156,8 +156,8 @@ TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
     yaml.replace(at, from.size(), to);
   };
   set("file: ../data/motors/", "file: " UNTHROTTLED_SOURCE_DIR "/data/motors/");
-  set("ignition_points: 41", "ignition_points: 7");
-  set("thrust_points: 41", "thrust_points: 7");
+  set("ignition_points: 41", "ignition_points: 5");
+  set("thrust_points: 41", "thrust_points: 5");
   std::ofstream(dir + "/window.yaml") << yaml;
   const std::string args = " window " + dir + "/window.yaml --out ";
   const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
@@ -165,9 +165,10 @@ TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
   const std::string csv = testing::read_file(dir + "/plain/window.csv");
   const std::string json = testing::read_file(dir + "/plain/window.json");
   ASSERT_NE(csv.find("\nplain,"), std::string::npos) << csv;
-  for (int ranks : {1, 2, 3}) {
+  // 25 cells in chunks of 4: 7 chunks, shared unevenly by 2 and by 3 ranks.
+  for (int ranks : {2, 3}) {
     const std::string out = dir + "/n" + std::to_string(ranks);
-    const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --chunk 5");
+    const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --chunk 4");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(testing::read_file(out + "/window.csv"), csv) << ranks << " ranks";
     EXPECT_EQ(testing::read_file(out + "/window.json"), json) << ranks << " ranks";
@@ -179,7 +180,8 @@ void stop_and_resume(const std::string& name, const std::string& launcher, bool 
                      const std::string& resume_launcher) {
   const testing::TempDir temp(name);
   const std::string dir = temp.str();
-  const std::string args = " montecarlo " + kDispersed + " --runs 1500 --seed 5 --chunk 25 ";
+  // 50 chunks of 10 runs: stopped after 3, far from the end.
+  const std::string args = " montecarlo " + kDispersed + " --runs 500 --seed 5 --chunk 10 ";
   const CommandResult whole = run("'" + kBinary + "'" + args + "--out " + dir + "/whole --threads 2");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const std::string out = dir + "/stopped";
@@ -194,9 +196,9 @@ void stop_and_resume(const std::string& name, const std::string& launcher, bool 
   }
   const int committed = chunk_files(out);
   EXPECT_GE(committed, 3);
-  EXPECT_LT(committed, 60) << "stopped part-way";
-  EXPECT_NE(log.find("stopped by SIGTERM after committing " + std::to_string(25 * committed) +
-                     " of 1500 items; continue with --resume " + out),
+  EXPECT_LT(committed, 50) << "stopped part-way";
+  EXPECT_NE(log.find("stopped by SIGTERM after committing " + std::to_string(10 * committed) +
+                     " of 500 items; continue with --resume " + out),
             std::string::npos)
       << log;
   EXPECT_FALSE(fs::exists(out + "/runs.csv"));

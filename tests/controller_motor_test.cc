@@ -13,12 +13,13 @@
 #include "unthrottled/controller/tvlqr.h"
 #include "unthrottled/sim/dynamics.h"
 #include "unthrottled/sim/propulsion.h"
+#include "controller_test_support.h"
 
 namespace unthrottled {
 namespace {
 
-const State kQ = (State() << 1, 1, 1, 100, 1, 0.1).finished();
-const Input kR(10, 1);
+using testing::kQ;
+using testing::kR;
 
 ThrustCurve g_like() {
   ThrustCurve c;

@@ -10,13 +10,15 @@
 #include "unthrottled/controller/lqr.h"
 #include "unthrottled/controller/pitch_swing.h"
 #include "unthrottled/sim/thrust_factor.h"
+#include "controller_test_support.h"
+#include "test_support.h"
 
 namespace unthrottled {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-const State kQ = (State() << 1, 1, 1, 100, 1, 0.1).finished();
-const Input kR(10, 1);
+using testing::kDeg;
+using testing::kQ;
+using testing::kR;
 
 // Mean commanded amplitude over the last 3 s (9 whole periods at 3 Hz) of a 15 s hover at
 // pz = 1 m, started there: the transient of the static pz offset has decayed by then (the

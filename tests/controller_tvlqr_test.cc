@@ -11,12 +11,13 @@
 #include "unthrottled/controller/reference_trajectory.h"
 #include "unthrottled/controller/tvlqr.h"
 #include "unthrottled/sim/dynamics.h"
+#include "controller_test_support.h"
 
 namespace unthrottled {
 namespace {
 
-const State kQ = (State() << 1, 1, 1, 100, 1, 0.1).finished();
-const Input kR(10, 1);
+using testing::kQ;
+using testing::kR;
 
 // A smooth, dynamically consistent reference: the averaged closed-loop hover-LQR flight of
 // the paper landing, sampled every `every` RK4 steps.

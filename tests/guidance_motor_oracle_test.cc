@@ -31,13 +31,13 @@ MonteCarloJob oracle_job() {
   return job;
 }
 
-const MonteCarloJob& job() {
+const MonteCarloJob& solid_oracle_job() {
   static const MonteCarloJob j = oracle_job();
   return j;
 }
 
 RunDraw motor_draw(double thrust_scale, double ignition_delay, RunRandom* random) {
-  RunDraw draw = draw_run(job().setup, random);
+  RunDraw draw = draw_run(solid_oracle_job().setup, random);
   draw.motor.thrust_scale = thrust_scale;
   draw.motor.ignition_delay = ignition_delay;
   return draw;
@@ -46,13 +46,13 @@ RunDraw motor_draw(double thrust_scale, double ignition_delay, RunRandom* random
 RunOutcome fly_open(double thrust_scale, double ignition_delay) {
   RunRandom random(1, 0);
   const RunDraw draw = motor_draw(thrust_scale, ignition_delay, &random);
-  return fly_drawn(job().setup, 0, draw, &random);
+  return fly_drawn(solid_oracle_job().setup, 0, draw, &random);
 }
 
 OracleRun fly_oracle(double thrust_scale, double ignition_delay) {
   RunRandom random(1, 0);
   const RunDraw draw = motor_draw(thrust_scale, ignition_delay, &random);
-  return fly_oracle_drawn(job().setup, *job().guidance, 0, draw, &random);
+  return fly_oracle_drawn(solid_oracle_job().setup, *solid_oracle_job().guidance, 0, draw, &random);
 }
 
 // The truth motor is the nominal one lit 50 ms late: the truth problem is the pre-flight

@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_unthrottled;
 
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
 
 TEST(PlannerCli, PlanWritesReferenceAndSummary) {

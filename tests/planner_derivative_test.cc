@@ -18,7 +18,7 @@
 namespace unthrottled {
 namespace {
 
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
 
 // Runs Ipopt's derivative checker at the starting point (max_iter 0: check, then stop).

@@ -19,7 +19,7 @@
 namespace unthrottled {
 namespace {
 
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
 struct Case {
   const char* name;

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_unthrottled;
 
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
 
 // `base` (a scenario under scenarios/) with its planner section replaced by `planner` (one

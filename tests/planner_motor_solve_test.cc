@@ -16,13 +16,14 @@
 #include "unthrottled/sim/dynamics.h"
 #include "unthrottled/sim/rk4.h"
 #include "unthrottled/sim/thrust_factor.h"
+#include "test_support.h"
 
 namespace unthrottled {
 namespace {
 
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
-ThrustCurve flat_curve(double thrust, double burn_time, double propellant_mass) {
+ThrustCurve flat_light_curve(double thrust, double burn_time, double propellant_mass) {
   ThrustCurve c;
   c.name = "FLAT";
   c.propellant_mass = propellant_mass;
@@ -102,7 +103,7 @@ TEST(PlannerMotorSolve, VerticalConstantThrustIgnitionAltitudeMatchesClosedForm)
   p.vehicle = paper_vehicle();
   p.vehicle.mass = 2.7;
   p.vehicle.thrust = 36.0;
-  p.motor = Motor(flat_curve(36.0, 6.0, 0.0), 0.0, true);
+  p.motor = Motor(flat_light_curve(36.0, 6.0, 0.0), 0.0, true);
   p.initial_state << 0.0, 40.0, 0.0, -12.0, 0.0, 0.0;
   p.settings.objective = PlanObjective::kMinTime;
   p.settings.touchdown_vz_min = -1e-3;
@@ -254,7 +255,7 @@ TEST(PlannerMotorSolve, EveryObjectiveGivesASaneProfileAndCenteredKeepsAuthority
 // point (margin >= 0.4): the objective's optimum is the centered profile itself.
 TEST(PlannerMotorSolve, CenteredHoldsMidRangeWhereTheMotorAllows) {
   PlanProblem p = g25_problem();
-  p.motor = Motor(flat_curve(38.0, 5.3, 0.0625), 0.0, true);
+  p.motor = Motor(flat_light_curve(38.0, 5.3, 0.0625), 0.0, true);
   p.settings.objective = PlanObjective::kCentered;
   const PlanResult r = solve_plan(p, ignition_guess(p));
   ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status << " " << r.most_violated;

@@ -24,7 +24,7 @@ namespace unthrottled {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
 // reference.csv as columns by name.
 std::map<std::string, std::vector<double>> read_columns(const std::string& text) {

@@ -7,11 +7,12 @@
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
+#include "test_support.h"
 
 namespace unthrottled {
 namespace {
 
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
 // The same iterations and the same final iterate, multipliers and objective, exactly: the
 // kept application must not change a single operation of Ipopt's.

@@ -12,11 +12,12 @@
 #include "unthrottled/planner/transcription.h"
 #include "unthrottled/sim/dynamics.h"
 #include "unthrottled/sim/rk4.h"
+#include "test_support.h"
 
 namespace unthrottled {
 namespace {
 
-const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+using testing::kSource;
 
 PlanProblem paper_problem() {
   return scenario_plan_problem(load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml"));

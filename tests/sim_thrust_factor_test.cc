@@ -7,11 +7,12 @@
 
 #include "unthrottled/sim/thrust_factor.h"
 #include "unthrottled/sim/vehicle.h"
+#include "test_support.h"
 
 namespace unthrottled {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using testing::kDeg;
 
 // The exact mean-thrust factor, independently of the library: the period mean of
 // cos(A sin(w t)) by the trapezoidal rule, spectrally accurate for a periodic integrand

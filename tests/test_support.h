@@ -14,11 +14,18 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace unthrottled::testing {
+
+/// The source tree (scenarios/, data/), for the files the tests read.
+inline const std::string kSource = UNTHROTTLED_SOURCE_DIR;
+
+/// Radians per degree.
+inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 /// Central-difference Jacobian of f: R^n -> R^m at x, with step h * max(1, |x_i|).
 inline Eigen::MatrixXd numerical_jacobian(
