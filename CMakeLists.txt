@@ -66,3 +66,8 @@ endif()
 if(UNTHROTTLED_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The loaders' libFuzzer target (scripts/fuzz.sh; clang with the sanitizers).
+option(UNTHROTTLED_BUILD_FUZZ "Build the libFuzzer target of the file loaders (clang)" OFF)
+if(UNTHROTTLED_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

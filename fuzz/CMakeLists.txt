@@ -1,17 +1,13 @@
-# Fuzz build (scripts/fuzz.sh): the libraries the loaders need (the scenario library and
-# what it links) compiled with -fsanitize=fuzzer-no-link,address,undefined by clang, and the
-# libFuzzer target on top; no program, tests or benchmarks.
-cmake_minimum_required(VERSION 3.25)
-project(unthrottled_fuzz LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(UNTHROTTLED_BUILD_TESTS OFF CACHE BOOL "" FORCE)
-set(UNTHROTTLED_BUILD_BENCH OFF CACHE BOOL "" FORCE)
-set(UNTHROTTLED_BUILD_APP OFF CACHE BOOL "" FORCE)
-set(UNTHROTTLED_BUILD_PYTHON OFF CACHE BOOL "" FORCE)
-add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. unthrottled)
+# The libFuzzer target for the two user-file loaders (UNTHROTTLED_BUILD_FUZZ, clang only), built
+# in the sanitizer build beside the test suite (scripts/fuzz.sh): the scenario library, whose
+# loaders it fuzzes, gets libFuzzer's coverage instrumentation; the other libraries are the
+# sanitizer build's as they are.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "UNTHROTTLED_BUILD_FUZZ needs clang (libFuzzer); CMAKE_CXX_COMPILER is ${CMAKE_CXX_COMPILER}")
+endif()
+target_compile_options(unthrottled_scenario PRIVATE -fsanitize=fuzzer-no-link)
 add_executable(fuzz_loaders fuzz_loaders.cc)
 target_link_libraries(fuzz_loaders PRIVATE unthrottled::scenario)
-target_compile_definitions(fuzz_loaders PRIVATE FUZZ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_compile_definitions(fuzz_loaders PRIVATE FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(fuzz_loaders PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_loaders PRIVATE -fsanitize=fuzzer)

@@ -65,7 +65,6 @@ namespace {
 /// (delayed, noisy) and holds the law's command over the step.
 class SampledDispersedLoop {
  public:
-  static constexpr int kDim = DispersedClosedLoop::kDim;
   using Vector = DispersedClosedLoop::Vector;
 
   /// A `supervisor` edits its own copy of `loop`; `trace` receives every step start.

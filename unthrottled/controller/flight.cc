@@ -33,8 +33,8 @@ FlightRecord fly(const FlightSetup& setup) {
         x0.head<kStateDim>() = setup.initial_state;
         return record(IntegralClosedLoop{setup.plant, setup.law, setup.reference, *setup.integral}, x0, setup);
       }
-      return record(FullClosedLoop{setup.plant, setup.law, setup.reference, setup.tracking,
-                                   setup.plant_motor},
+      return record(FullClosedLoop{{setup.plant, setup.law, setup.reference, setup.tracking,
+                                    setup.plant_motor}},
                     setup.initial_state, setup);
     case PlantModel::kAveraged:
       return record(AveragedClosedLoop{setup.plant, setup.law, setup.reference, setup.tracking,
