@@ -25,7 +25,7 @@ FlightSetup paper_setup(PlantModel model) {
 // and f at the step's end, which is the next step's k1).
 void BM_FullClosedLoopRk4Step(benchmark::State& st) {
   const FlightSetup f = paper_setup(PlantModel::kFull);
-  const FullClosedLoop system{{f.plant, f.law, f.reference}};
+  const FullClosedLoop system{{f.plant, f.law, f.reference}, {}};
   State x = f.initial_state;
   double t = 0.0;
   const double h = f.options.step;

@@ -103,7 +103,7 @@ TEST(Dynamics, ClosedLoopJacobiansMatchFiniteDifferences) {
   const Reference ref = hover_reference(v, (State() << 0, 1, 0, 0, 0, 0).finished());
   const State x = (State() << 0.05, 0.97, -0.02, 0.03, 0.01, -0.05).finished();
   for (double t : {0.01, 0.1, 0.27}) {
-    expect_closed_loop_jacobian(FullClosedLoop{{v, law, ref}}, x, t);
+    expect_closed_loop_jacobian(FullClosedLoop{{v, law, ref}, {}}, x, t);
     expect_closed_loop_jacobian(AveragedClosedLoop{v, law, ref}, x, t);
     ActuatorClosedLoop::Vector xa;
     xa << x, 0.1, 1.5;
@@ -141,7 +141,8 @@ TEST(Rk4, FourthOrderConvergenceOnTheFullClosedLoop) {
   // being the next term of the error expansion); bound 16 +/- 2.
   const Vehicle v = paper_vehicle();
   const FullClosedLoop system{{v, paper_law(),
-                               hover_reference(v, (State() << 0, 1, 0, 0, 0, 0).finished())}};
+                               hover_reference(v, (State() << 0, 1, 0, 0, 0, 0).finished())},
+                              {}};
   const State x0 = (State() << 0.2, 0.8, 0, 0, 0, 0).finished();
   const double period = 1.0 / 3.0, duration = 6 * period;
   const State reference = integrate(system, x0, duration, period / 3200);

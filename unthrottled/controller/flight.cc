@@ -34,7 +34,8 @@ FlightRecord fly(const FlightSetup& setup) {
         return record(IntegralClosedLoop{setup.plant, setup.law, setup.reference, *setup.integral}, x0, setup);
       }
       return record(FullClosedLoop{{setup.plant, setup.law, setup.reference, setup.tracking,
-                                    setup.plant_motor}},
+                                    setup.plant_motor},
+                                   {}},
                     setup.initial_state, setup);
     case PlantModel::kAveraged:
       return record(AveragedClosedLoop{setup.plant, setup.law, setup.reference, setup.tracking,
