@@ -2,17 +2,14 @@
 // then a rename, so an interrupted or failed run leaves no partial file.
 #pragma once
 
-#include <numbers>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "unthrottled/mission/number_text.h"
+#include "unthrottled/sim/units.h"  // kRadToDeg, for the angles the commands print and write
 
 namespace unthrottled {
-
-/// Degrees per radian, for the angles the commands print and write.
-inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 /// Creates `dir` and its parents; throws CliError naming it on failure.
 void make_directories(const std::string& dir);

@@ -9,7 +9,10 @@ function(unthrottled_add_library name)
   set(target unthrottled_${name})
   add_library(${target} ${ARGN})
   add_library(unthrottled::${name} ALIAS ${target})
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME unthrottled_${name})
+  # Compiled four files at a time (a unity build): the shared headers' inline code is
+  # generated once per batch. Names in one file's anonymous namespace must not repeat another's.
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME unthrottled_${name}
+                        UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -6,10 +6,10 @@
 #include <numbers>
 
 #include "unthrottled/scenario/input_error.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
-constexpr double kToDeg = 180.0 / std::numbers::pi;
 
 std::string where(const TrajectorySamples& s, std::size_t row) {
   return s.source + ":" + std::to_string(row < s.lines.size() ? s.lines[row] : static_cast<int>(row) + 1);
@@ -84,8 +84,8 @@ Comparison compare_trajectories(const TrajectorySamples& planned, const Trajecto
   c.touchdown_speed_mps = std::hypot(flown_end[state::kVx], flown_end[state::kVz]);
   c.planned_touchdown_vz_mps = planned_end[state::kVz];
   for (const State& x : flown.x)
-    c.max_abs_theta_deg = std::max(c.max_abs_theta_deg, std::abs(x[state::kTheta]) * kToDeg);
-  for (double d : flown.delta) c.max_abs_delta_deg = std::max(c.max_abs_delta_deg, std::abs(d) * kToDeg);
+    c.max_abs_theta_deg = std::max(c.max_abs_theta_deg, std::abs(x[state::kTheta]) * kRadToDeg);
+  for (double d : flown.delta) c.max_abs_delta_deg = std::max(c.max_abs_delta_deg, std::abs(d) * kRadToDeg);
   return c;
 }
 

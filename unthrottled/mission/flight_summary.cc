@@ -1,4 +1,5 @@
 #include "unthrottled/mission/flight_summary.h"
+#include "unthrottled/sim/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,6 @@
 
 namespace unthrottled {
 namespace {
-constexpr double kToDeg = 180.0 / std::numbers::pi;
 }  // namespace
 
 nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightSetup& setup,
@@ -23,7 +23,7 @@ nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightSetu
                       {"px", last[state::kPx]},
                       {"vx", last[state::kVx]},
                       {"vz", last[state::kVz]},
-                      {"theta_deg", last[state::kTheta] * kToDeg}};
+                      {"theta_deg", last[state::kTheta] * kRadToDeg}};
   } else {
     j["touchdown"] = nullptr;
   }
@@ -37,9 +37,9 @@ nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightSetu
     q = std::max(q, std::abs(flight.x[i][state::kQ]));
     delta = std::max(delta, std::abs(flight.control[i].delta));
   }
-  j["max_abs_theta_deg"] = theta * kToDeg;
-  j["max_abs_q_deg_s"] = q * kToDeg;
-  j["max_abs_delta_deg"] = delta * kToDeg;
+  j["max_abs_theta_deg"] = theta * kRadToDeg;
+  j["max_abs_q_deg_s"] = q * kRadToDeg;
+  j["max_abs_delta_deg"] = delta * kRadToDeg;
   j["steps"] = flight.steps;
   nlohmann::ordered_json law;
   std::vector<double> k_delta, k_dT, setpoint;
@@ -54,7 +54,7 @@ nlohmann::ordered_json flight_summary(const Scenario& scenario, const FlightSetu
   law["delta_bar_feedforward"] = setup.reference.u[input::kDeltaBar];
   law["dT_feedforward"] = setup.reference.u[input::kThrustIncrement];
   law["thrust_n"] = setup.law.vehicle.thrust;
-  law["delta_max_deg"] = setup.law.vehicle.delta_max * kToDeg;
+  law["delta_max_deg"] = setup.law.vehicle.delta_max * kRadToDeg;
   j["law"] = law;
   return j;
 }

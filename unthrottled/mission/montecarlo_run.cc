@@ -6,11 +6,11 @@
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/scenario_dispersions.h"
 #include "unthrottled/scenario/setup.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 }  // namespace
 

@@ -16,11 +16,11 @@
 #include "unthrottled/controller/integral_action.h"
 #include "unthrottled/controller/lqr.h"
 #include "unthrottled/controller/pitch_swing.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 ControllerSettings read_controller(YamlReader reader) {
   ControllerSettings c;

@@ -7,11 +7,11 @@
 
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A relative spread: >= 0 (the key table) and below 1/truncation so the parameter stays
 // positive at every draw.

@@ -8,10 +8,9 @@
 
 #include "unthrottled/scenario/scenario_keys.h"
 #include "unthrottled/sim/state.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled::key_rows {
-
-inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 inline KeyBound above(double lo) { return {KeyBound::Kind::kAbove, lo, 0.0}; }
 inline KeyBound at_least(double lo) { return {KeyBound::Kind::kAtLeast, lo, 0.0}; }

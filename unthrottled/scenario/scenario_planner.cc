@@ -10,11 +10,11 @@
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/controller/flight.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // An input-rate bound: a positive number (times `unit`), `none` for no bound (infinity,
 // the transcription then has no rate rows for this input), or absent (the default).
