@@ -50,7 +50,7 @@ guidance:                # re-plan in flight after ignition (every key optional)
   rate_hz: 4             # re-plans per second
   latency_s: 0.05        # a re-plan takes over this long after its measurement
   segments: 20
-  max_iterations: 150
+  max_iterations: 80     # a re-plan not solved within this fails (40 fails re-plans a strong motor needs)
   min_altitude_m: 0.3
   min_time_to_go_s: 0.3
   touchdown_slack_s: 0.5

@@ -1,6 +1,7 @@
 // Solid-motor guidance on solid_landing_guided.yaml with the motor's truth set by hand
 // (no other spreads): the ignition estimator against the known ignition delay and thrust
 // scale, and guided landings against open-loop tracking of the same pre-flight plan.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -115,6 +116,35 @@ TEST(GuidedMotor, StrongOrEarlyMotorFailsOpenLoopAndLandsGuided) {
     EXPECT_TRUE(guided.success);
     EXPECT_EQ(g.failures(), 0);
   }
+}
+
+// A motor 2 % weak, lit 20 ms early: the re-plans after ignition (ignition fixed there) find
+// no touchdown in the plan's vz window [-0.5, -0.1] m/s and every one fails, so the flight
+// keeps the pre-flight reference and lands too fast; the window widened to vz >= -0.9 x the
+// criteria's 1 m/s solves. Measured: plan window 8 of 8 re-plans failed, touchdown
+// 1.322 m/s; widened 0 of 9 failed (all widened), 0.900 m/s, 0.007 m from the target. The
+// band this saves is narrow (same flights: 0.98 on time and 0.975 30 ms early fail with
+// both windows; 0.99 on time lands with both).
+TEST(GuidedMotor, WeakMotorLandsWithTheWidenedTouchdownWindowOnly) {
+  const CampaignSetup& c = job().setup;
+  InFlightGuidance plan_window(job().guidance, c.law, c.options.step);
+  const RunOutcome narrow = fly_motor(0.98, -0.02, &plan_window);
+  InFlightGuidance widened(job().guidance, c.law, c.options.step, c.dispersions.touchdown.speed_max);
+  const RunOutcome wide = fly_motor(0.98, -0.02, &widened);
+  const auto solved_widened = std::count_if(
+      widened.replans().begin(), widened.replans().end(), [](const ReplanRecord& r) {
+        return r.widened && r.status == PlanStatus::kSolved;
+      });
+  std::printf("thrust 0.98, 20 ms early: plan window %.4f m/s, %.4f m, %d of %zu re-plans failed; widened "
+              "%.4f m/s, %.4f m, %d of %zu failed, %td solved widened\n",
+              narrow.speed, narrow.position_error, plan_window.failures(),
+              plan_window.replans().size(), wide.speed, wide.position_error, widened.failures(),
+              widened.replans().size(), solved_widened);
+  EXPECT_EQ(plan_window.failures(), static_cast<int>(plan_window.replans().size()));
+  EXPECT_FALSE(narrow.success);
+  EXPECT_GT(solved_widened, 0);
+  EXPECT_EQ(widened.failures(), 0);
+  EXPECT_TRUE(wide.success);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "unthrottled/guidance/motor_replan.h"
 #include "unthrottled/guidance/planned_reference.h"
 #include "unthrottled/planner/motor_phase.h"
 #include "unthrottled/planner/planner.h"
@@ -14,7 +15,8 @@ GuidedRun fly_guided_run(const CampaignSetup& setup, std::shared_ptr<const Guida
                          std::uint64_t seed, int run, std::vector<DispersedSample>* trace) {
   RunRandom random(seed, static_cast<std::uint64_t>(run));
   const RunDraw draw = draw_run(setup, &random);
-  InFlightGuidance guidance(std::move(plan), setup.law, setup.options.step);
+  InFlightGuidance guidance(std::move(plan), setup.law, setup.options.step,
+                            setup.dispersions.touchdown.speed_max);
   GuidedRun out;
   out.outcome = fly_drawn(setup, run, draw, &random, &guidance, trace);
   out.replans = guidance.replans();
@@ -80,11 +82,10 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
   PlanResult result = solve_plan(problem, guess);
   if (result.status != PlanStatus::kSolved && problem.motor) {
     // A weak motor cannot be throttled up: where the plan's touchdown vz window leaves it
-    // no landing, the oracle accepts any touchdown the criteria accept, with a tenth of
-    // the speed bound left for tracking (vz >= -0.9 speed_max), from the planner's own
-    // cold guess for a motor problem (the window's solutions differ from the nominal one).
-    problem.settings.touchdown_vz_min =
-        std::min(problem.settings.touchdown_vz_min, -0.9 * setup.dispersions.touchdown.speed_max);
+    // no landing, the widened window (motor_replan.h), from the planner's own cold guess
+    // for a motor problem (the window's solutions differ from the nominal one).
+    problem.settings =
+        widened_touchdown_window(problem.settings, setup.dispersions.touchdown.speed_max);
     result = solve_plan(problem, ignition_guess(problem));
   }
   OracleRun out;

@@ -39,7 +39,8 @@ Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw);
 /// planned with its ignition free, the motor commanded the drawn delay before the plan's
 /// ignition so that it lights there, and the law knows the truth motor; where the plan's
 /// touchdown vz window makes the truth problem infeasible (a weak motor), the window is
-/// widened to vz >= -0.9 x the criteria's speed bound. A run whose truth
+/// widened as widened_touchdown_window (motor_replan.h) does for the criteria's speed bound,
+/// as the guided re-plans do. A run whose truth
 /// plan does not solve flies the nominal plan (outcome.success then says what that gives)
 /// and is reported with plan_solved false. Throws std::invalid_argument where the plan and
 /// the law disagree on having a motor.

@@ -29,7 +29,8 @@ WindowCell fly_guided_window_cell(const CampaignSetup& setup,
   RunRandom random(0, static_cast<std::uint64_t>(cell));  // sensor noise: zero spreads times its draws
   RunOutcome o;
   if (how == WindowGuidance::kGuided) {
-    InFlightGuidance guidance(plan, setup.law, setup.options.step);
+    InFlightGuidance guidance(plan, setup.law, setup.options.step,
+                              setup.dispersions.touchdown.speed_max);
     o = fly_drawn(setup, cell, draw, &random, &guidance);
   } else {
     o = fly_oracle_drawn(setup, *plan, cell, draw, &random).outcome;

@@ -53,11 +53,13 @@ PlanProblem estimated_problem(PlanProblem problem, const ModelEstimate& estimate
 }
 
 InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan,
-                                   const OscillatoryLaw& nominal_law, double step)
+                                   const OscillatoryLaw& nominal_law, double step,
+                                   std::optional<double> touchdown_speed_max)
     : plan_(std::move(plan)),
       nominal_law_(nominal_law),
       step_(step),
-      estimator_(plan_->settings.estimator, nominal_law, plan_->actuator) {
+      estimator_(plan_->settings.estimator, nominal_law, plan_->actuator),
+      touchdown_speed_max_(touchdown_speed_max) {
   const GuidanceSettings& s = plan_->settings;
   if (plan_->problem.motor) {
     if (!nominal_law.motor) throw std::invalid_argument("guidance: a motor problem needs a law with its motor");
@@ -199,11 +201,24 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   ps.tf_max = std::max(ps.tf_min, touchdown_time_ + s.touchdown_slack - r.t_active);
   const double previous_touchdown = current_start_ + current_.trajectory.tf;
   ps.tf_guess = std::clamp(previous_touchdown - r.t_active, ps.tf_min, ps.tf_max);
+  const bool can_widen = motor && touchdown_speed_max_.has_value();
+  if (can_widen && widened_) ps = widened_touchdown_window(ps, *touchdown_speed_max_);
   const double cpu_start = thread_cpu_ms();
-  const PlanResult result = planner_.solve(problem, shifted_guess(problem, r.t_active));
-  r.status = result.status;
+  const GuessTrajectory guess = shifted_guess(problem, r.t_active);
+  PlanResult result = planner_.solve(problem, guess);
   r.iterations = result.iterations;
   r.solve_ms = result.solve_time_ms;
+  if (result.status != PlanStatus::kSolved && can_widen && !widened_) {
+    // The weak motor's fallback: the same re-plan with the widened window, from the same
+    // guess; the later re-plans of this flight keep it (the motor will not get stronger).
+    ps = widened_touchdown_window(ps, *touchdown_speed_max_);
+    result = planner_.solve(problem, guess);
+    widened_ = result.status == PlanStatus::kSolved;
+    r.iterations += result.iterations;
+    r.solve_ms += result.solve_time_ms;
+  }
+  r.widened = can_widen && ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
+  r.status = result.status;
   r.solve_cpu_ms = thread_cpu_ms() - cpu_start;
   r.horizon = result.trajectory.tf;
   r.touchdown_time = r.t_active + result.trajectory.tf;

@@ -18,7 +18,10 @@
 // first instants of the burn; from then on the thrust estimator models the motor lit there,
 // and each re-plan is the rest of the burn (guidance/motor_replan.h): the curve scaled by
 // the estimated k, cut at the re-plan's start, touchdown within touchdown_slack of the
-// pre-flight plan's as above.
+// pre-flight plan's as above. Where the plan's touchdown vz window leaves such a re-plan no
+// solution (a weak motor cannot be throttled up) and the touchdown criteria's speed bound is
+// given, the re-plan is solved again with the window widened as the oracle's truth plan is
+// (widened_touchdown_window, motor_replan.h), and the later re-plans keep the widened one.
 // Everything depends on the configured latency, never on the measured solve time (which is
 // only reported).
 #pragma once
@@ -50,6 +53,7 @@ struct ReplanRecord {
   double horizon = 0.0;         ///< s, the re-plan's duration from t_active to touchdown
   double touchdown_time = 0.0;  ///< s, its predicted touchdown (flight time)
   ModelEstimate estimate;       ///< what it planned with
+  bool widened = false;         ///< solved (or failed) with the widened touchdown vz window
 };
 
 /// What every guided flight of a scenario shares.
@@ -74,10 +78,12 @@ PlanProblem estimated_problem(PlanProblem problem, const ModelEstimate& estimate
 class InFlightGuidance : public StepSupervisor {
  public:
   /// `nominal_law` is the law the flight starts with (with a motor problem: its motor, lit
-  /// at the commanded ignition); `step` the control step, s. Throws std::invalid_argument
-  /// for settings out of range or a motor problem whose law has no motor.
+  /// at the commanded ignition); `step` the control step, s; `touchdown_speed_max` (m/s) the
+  /// criteria's speed bound the widened window of a motor re-plan derives from (none: no
+  /// widening). Throws std::invalid_argument for settings out of range or a motor problem
+  /// whose law has no motor.
   InFlightGuidance(std::shared_ptr<const GuidancePlan> plan, const OscillatoryLaw& nominal_law,
-                   double step);
+                   double step, std::optional<double> touchdown_speed_max = std::nullopt);
 
   void sample(double t, const State& measured, DispersedClosedLoop* loop) override;
 
@@ -106,6 +112,8 @@ class InFlightGuidance : public StepSupervisor {
   ThrustEstimator estimator_;
   std::optional<IgnitionEstimator> ignition_;  ///< motor problems only
   bool lit_ = false;                           ///< motor problems: ignition estimated
+  std::optional<double> touchdown_speed_max_;  ///< m/s, of the widened window
+  bool widened_ = false;  ///< a re-plan needed the widened window: the later ones start there
   PlanResult current_;            ///< the plan being flown, in its own time
   double current_start_ = 0.0;    ///< its flight time at t = 0
   double touchdown_time_ = 0.0;   ///< s, the pre-flight plan's touchdown

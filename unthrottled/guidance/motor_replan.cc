@@ -1,5 +1,6 @@
 #include "unthrottled/guidance/motor_replan.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace unthrottled {
@@ -40,6 +41,13 @@ PlanProblem remaining_motor_problem(const PlanProblem& problem, const ModelEstim
                     motor->scale_inertia());
   out.settings.ignition_time_min = out.settings.ignition_time_max = 0.0;
   return out;
+}
+
+PlannerSettings widened_touchdown_window(PlannerSettings settings, double speed_max) {
+  if (!(speed_max > 0.0)) throw std::invalid_argument("widened_touchdown_window: speed_max > 0 required");
+  settings.touchdown_vz_min =
+      std::min(settings.touchdown_vz_min, -kWidenedTouchdownSpeedFraction * speed_max);
+  return settings;
 }
 
 }  // namespace unthrottled

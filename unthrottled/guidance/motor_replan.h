@@ -33,4 +33,15 @@ std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, double thrust
 PlanProblem remaining_motor_problem(const PlanProblem& problem, const ModelEstimate& estimate,
                                     double ignition_time, double t_active);
 
+/// The touchdown vz a weak motor's landing may take where the plan's window leaves it none
+/// (a solid motor cannot be throttled up): any touchdown the criteria accept, with a tenth
+/// of their speed bound left for tracking, vz >= -kWidenedTouchdownSpeedFraction x
+/// speed_max.
+inline constexpr double kWidenedTouchdownSpeedFraction = 0.9;
+
+/// `settings` with the touchdown vz window widened down to -kWidenedTouchdownSpeedFraction x
+/// speed_max (m/s, the criteria's speed bound; a window already wider is kept). The one
+/// fallback of the oracle's truth plan and of the guided re-plans.
+PlannerSettings widened_touchdown_window(PlannerSettings settings, double speed_max);
+
 }  // namespace unthrottled

@@ -26,7 +26,8 @@ const char* to_string(RunLaw law) {
 const char* const kRunDrawColumnNames[kRunDrawColumns] = {
     "thrust_scale", "mass_scale", "inertia_scale", "lever_arm_scale", "px0", "pz0", "vx0", "vz0",
     "theta0_deg", "q0_deg_s", "actuator_wn_rad_s", "actuator_damping", "misalignment_deg",
-    "wind_x_n", "wind_z_n", "delay_s"};
+    "wind_x_n", "wind_z_n", "delay_s", "motor_thrust_scale", "burn_time_stretch",
+    "ignition_delay_s"};
 const char* const kRunOutcomeColumnNames[kRunOutcomeColumns] = {
     "stop_time_s", "px", "pz", "vx", "vz", "theta_deg", "position_error_m", "speed_m_s",
     "tilt_deg", "max_tilt_deg"};
@@ -46,6 +47,9 @@ std::array<double, kRunDrawColumns> run_draw_values(const RunDraw& d) {
   v[k++] = d.wind_force[0];
   v[k++] = d.wind_force[1];
   v[k++] = d.delay;
+  v[k++] = d.motor.thrust_scale;
+  v[k++] = d.motor.burn_time_stretch;
+  v[k++] = d.motor.ignition_delay;
   return v;
 }
 

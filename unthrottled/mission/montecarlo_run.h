@@ -55,9 +55,11 @@ struct MonteCarloRun {
 MonteCarloRun fly_montecarlo_run(const MonteCarloJob& job, std::uint64_t seed, int run);
 
 /// runs.csv's numeric columns of a run, split where the stop reason sits between them:
-/// the draws (16, angles in degrees) and the outcome (10: stop time, final px, pz, vx, vz,
-/// theta in degrees, position error, speed, tilt and largest tilt in degrees).
-inline constexpr int kRunDrawColumns = 16;
+/// the draws (19, angles in degrees; the last three the solid motor's: thrust scale, burn
+/// time stretch, ignition delay in s, 1, 1, 0 without a motor) and the outcome (10: stop
+/// time, final px, pz, vx, vz, theta in degrees, position error, speed, tilt and largest
+/// tilt in degrees).
+inline constexpr int kRunDrawColumns = 19;
 inline constexpr int kRunOutcomeColumns = 10;
 extern const char* const kRunDrawColumnNames[kRunDrawColumns];
 extern const char* const kRunOutcomeColumnNames[kRunOutcomeColumns];
