@@ -210,7 +210,8 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   r.solve_ms = result.solve_time_ms;
   if (result.status != PlanStatus::kSolved && can_widen && !widened_) {
     // The weak motor's fallback: the same re-plan with the widened window, from the same
-    // guess; the later re-plans of this flight keep it (the motor will not get stronger).
+    // guess; once it solves, the later re-plans of this flight start there (the motor will
+    // not get stronger).
     ps = widened_touchdown_window(ps, *touchdown_speed_max_);
     result = planner_.solve(problem, guess);
     widened_ = result.status == PlanStatus::kSolved;

@@ -21,7 +21,8 @@
 // pre-flight plan's as above. Where the plan's touchdown vz window leaves such a re-plan no
 // solution (a weak motor cannot be throttled up) and the touchdown criteria's speed bound is
 // given, the re-plan is solved again with the window widened as the oracle's truth plan is
-// (widened_touchdown_window, motor_replan.h), and the later re-plans keep the widened one.
+// (widened_touchdown_window, motor_replan.h); once one solves so, the later re-plans start
+// in the widened window.
 // Everything depends on the configured latency, never on the measured solve time (which is
 // only reported).
 #pragma once
