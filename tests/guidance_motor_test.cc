@@ -122,14 +122,18 @@ TEST(GuidedMotor, StrongOrEarlyMotorFailsOpenLoopAndLandsGuided) {
 // no touchdown in the plan's vz window [-0.5, -0.1] m/s and every one fails, so the flight
 // keeps the pre-flight reference and lands too fast; the window widened to vz >= -0.9 x the
 // criteria's 1 m/s solves. Measured: plan window 8 of 8 re-plans failed, touchdown
-// 1.322 m/s; widened 0 of 9 failed (all widened), 0.900 m/s, 0.007 m from the target. The
-// band this saves is narrow (same flights: 0.98 on time and 0.975 30 ms early fail with
-// both windows; 0.99 on time lands with both).
+// 1.322 m/s; widened 0 of 9 failed (all widened), 0.900 m/s, 2e-4 m from the target. The
+// band this saves is narrow (0.98 on time and 0.975 30 ms early fail with both windows, 0.99
+// on time lands with both).
 TEST(GuidedMotor, WeakMotorLandsWithTheWidenedTouchdownWindowOnly) {
   const CampaignSetup& c = job().setup;
-  InFlightGuidance plan_window(job().guidance, c.law, c.options.step);
+  // Re-plans capped at 40 iterations keep the failing ones cheap (the test took 4.3 s CPU at the
+  // scenario's 80); the flights are the same at 80 (measured: the figures above).
+  auto plan = std::make_shared<GuidancePlan>(*job().guidance);
+  plan->settings.max_iterations = 40;
+  InFlightGuidance plan_window(plan, c.law, c.options.step);
   const RunOutcome narrow = fly_motor(0.98, -0.02, &plan_window);
-  InFlightGuidance widened(job().guidance, c.law, c.options.step, c.dispersions.touchdown.speed_max);
+  InFlightGuidance widened(plan, c.law, c.options.step, c.dispersions.touchdown.speed_max);
   const RunOutcome wide = fly_motor(0.98, -0.02, &widened);
   const auto solved_widened = std::count_if(
       widened.replans().begin(), widened.replans().end(), [](const ReplanRecord& r) {
