@@ -52,7 +52,7 @@ double landing_objective(const Scenario& base, double nu_hz, int runs, std::uint
     parallel::RecordWriter w;
     w.i64(static_cast<int>(o.flight.stop_reason)).f64(o.position_error).f64(o.speed);
     w.f64(o.flight.max_tilt).boolean(o.success);
-    return w.take();
+    return w.bytes();  // a copy: GCC 12 misreads the move of this short string (-Warray-bounds)
   };
   parallel::RunOptions run;
   run.threads = threads;
