@@ -1,5 +1,6 @@
-// Campaigns under mpirun: Monte Carlo, a Floquet sweep and a landing-window grid
-// give the same bytes for -n 1, 2, 3 (any --threads) as the plain single-thread run; a
+// Campaigns under mpirun: Monte Carlo (open-loop and guided), a Floquet sweep and a
+// landing-window grid give the same bytes for 1, 2, 3 ranks (any --threads) as the plain
+// single-thread run; a
 // campaign stopped by SIGTERM part-way (plain, and every rank of an MPI job) resumes to the
 // same files with no chunk lost or counted twice; a failing rank ends the job non-zero with
 // its message, no hang.
@@ -142,6 +143,27 @@ TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(testing::read_file(out), csv) << ranks << " ranks";
     EXPECT_EQ(r.output, plain.output) << ranks << " ranks";
+  }
+}
+
+// Guided flights re-plan in flight; what they do depends on the configured latency only, so
+// the campaign's files are the same whichever rank flies a run.
+TEST(CampaignMpi, GuidedMonteCarloSameBytesForAnyRankCount) {
+  const testing::TempDir temp("guided");
+  const std::string dir = temp.str();
+  const std::string args = " montecarlo scenarios/paper_landing_guided.yaml --runs 6 --seed 42 --chunk 1 --out ";
+  const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const std::string csv = testing::read_file(dir + "/plain/runs.csv");
+  const std::string summary = testing::read_file(dir + "/plain/summary.json");
+  ASSERT_NE(csv.find("replans,replan_failures"), std::string::npos) << csv;
+  ASSERT_NE(summary.find("\"law\": \"guided\""), std::string::npos) << summary;
+  for (int ranks : {2, 3}) {
+    const std::string out = dir + "/n" + std::to_string(ranks);
+    const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(testing::read_file(out + "/runs.csv"), csv) << ranks << " ranks";
+    EXPECT_EQ(testing::read_file(out + "/summary.json"), summary) << ranks << " ranks";
   }
 }
 
