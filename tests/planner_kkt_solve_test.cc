@@ -130,6 +130,13 @@ TEST(KktSolve, FailedLdlSolveFallsBackToMumps) {
   const PlanResult r = solve_plan(problem, scenario_lqr_guess(s), unreachable);
   EXPECT_EQ(kkt::ma27_counters().mumps_fallbacks, 1);
   EXPECT_EQ(r.ipopt_status, "STOP_AT_ACCEPTABLE_POINT");
+  // Without the fallback the ldl run's own result is returned.
+  unreachable.mumps_fallback = false;
+  kkt::ma27_counters() = {};
+  const PlanResult ldl_only = solve_plan(problem, scenario_lqr_guess(s), unreachable);
+  EXPECT_EQ(kkt::ma27_counters().mumps_fallbacks, 0);
+  EXPECT_NE(ldl_only.ipopt_status, "SUCCESS");
+  EXPECT_LT(ldl_only.iterations, r.iterations);  // r adds the MUMPS run's iterations
 
   problem.settings.max_iterations = 3;
   kkt::ma27_counters() = {};

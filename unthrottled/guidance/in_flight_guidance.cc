@@ -24,6 +24,12 @@ double thread_cpu_ms() {
   return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
+SolverOptions replan_solver_options() {
+  SolverOptions options;
+  options.mumps_fallback = false;
+  return options;
+}
+
 int points_of(const PlannerSettings& s) {
   return s.transcription == TranscriptionMethod::kHermiteSimpson ? 2 * s.segments + 1
                                                                  : s.segments + 1;
@@ -59,7 +65,8 @@ InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan,
       nominal_law_(nominal_law),
       step_(step),
       estimator_(plan_->settings.estimator, nominal_law, plan_->actuator),
-      touchdown_speed_max_(touchdown_speed_max) {
+      touchdown_speed_max_(touchdown_speed_max),
+      planner_(replan_solver_options()) {
   const GuidanceSettings& s = plan_->settings;
   if (plan_->problem.motor) {
     if (!nominal_law.motor) throw std::invalid_argument("guidance: a motor problem needs a law with its motor");

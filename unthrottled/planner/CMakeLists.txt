@@ -10,6 +10,9 @@ unthrottled_add_library(planner
   planned_trajectory.cc
   planner.cc
   ipopt_solver.cc)
+# Compiled on its own: Planner's private state holds a type of the file's anonymous
+# namespace, which GCC reports (-Wsubobject-linkage) once the file is included in a batch.
+set_source_files_properties(ipopt_solver.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 unthrottled_precompile_headers(planner <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_planner PUBLIC unthrottled::sim
                       PRIVATE PkgConfig::IPOPT unthrottled_kkt)

@@ -231,7 +231,7 @@ PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& gue
   // Statuses the linear solver cannot have caused: success, options, the caller's own
   // bounds on the work, and a start Ipopt could not even evaluate.
   const bool ldl_may_be_at_fault =
-      linear_solver == "ldl" && r.iterations > 0 && r.ipopt_status != "SUCCESS" &&
+      options_.mumps_fallback && linear_solver == "ldl" && r.iterations > 0 && r.ipopt_status != "SUCCESS" &&
       r.status != PlanStatus::kIterationLimit && r.ipopt_status != "INVALID_OPTION";
   if (!ldl_may_be_at_fault) return r;
   // Without pivoting the LDL^T can misjudge the inertia near a solution, and Ipopt then

@@ -21,6 +21,9 @@ struct SolverOptions {
   std::vector<std::pair<std::string, std::string>> string_options;  ///< extra Ipopt options
   std::vector<std::pair<std::string, double>> numeric_options;
   std::vector<std::pair<std::string, int>> integer_options;
+  /// A failed ldl solve (not at the iteration limit) is solved again with MUMPS from the
+  /// same guess, and both runs are reported as one (Planner::solve).
+  bool mumps_fallback = true;
 };
 
 /// Solves the problem from `guess` (GuessTrajectory samples, or its raw iterate and
