@@ -14,6 +14,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -106,27 +107,38 @@ int stop_after_chunks(const std::string& command, const std::string& dir, int ch
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-TEST(CampaignMpi, MonteCarloSameBytesForAnyRankAndThreadCount) {
-  const testing::TempDir temp("montecarlo");
-  const std::string dir = temp.str();
-  const std::string args = " montecarlo " + kDispersed + " --runs 240 --seed 3 --chunk 16 --out ";
+// Runs the Monte Carlo campaign `args` (ending in --out) on one thread into dir/plain and
+// under mpirun on each of `ranks` (with threads_of(ranks) threads each) into dir/nR: the same
+// runs.csv and summary.json, and rank 0 alone reports.
+void expect_same_montecarlo_files(const std::string& dir, const std::string& args,
+                                  std::initializer_list<int> ranks, int (*threads_of)(int)) {
   const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   const std::string csv = testing::read_file(dir + "/plain/runs.csv");
   const std::string summary = testing::read_file(dir + "/plain/summary.json");
-  ASSERT_NE(csv.find("\n239,"), std::string::npos);
-  EXPECT_FALSE(fs::exists(dir + "/plain/chunks"));  // removed once the files are in place
-  for (int ranks : {1, 2, 3}) {
-    const std::string out = dir + "/n" + std::to_string(ranks);
-    const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --threads " +
-                                std::to_string(ranks == 3 ? 2 : 1));
+  for (int n : ranks) {
+    const std::string out = dir + "/n" + std::to_string(n);
+    const CommandResult r = run(mpirun(n) + "'" + kBinary + "'" + args + out + " --threads " +
+                                std::to_string(threads_of(n)));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_EQ(testing::read_file(out + "/runs.csv"), csv) << ranks << " ranks";
-    EXPECT_EQ(testing::read_file(out + "/summary.json"), summary) << ranks << " ranks";
-    EXPECT_EQ(r.output, plain.output.substr(0, plain.output.find("-> ")) + "-> " + out +
-                            " (runs.csv, summary.json)\n")
-        << "rank 0 alone reports";
+    EXPECT_EQ(testing::read_file(out + "/runs.csv"), csv) << n << " ranks";
+    EXPECT_EQ(testing::read_file(out + "/summary.json"), summary) << n << " ranks";
+    std::string expected = plain.output;  // rank 0 alone reports, as the plain run
+    const std::string plain_dir = "-> " + dir + "/plain";
+    const std::size_t at = expected.find(plain_dir);
+    ASSERT_NE(at, std::string::npos) << plain.output;
+    expected.replace(at, plain_dir.size(), "-> " + out);
+    EXPECT_EQ(r.output, expected) << "rank 0 alone reports";
   }
+}
+
+TEST(CampaignMpi, MonteCarloSameBytesForAnyRankAndThreadCount) {
+  const testing::TempDir temp("montecarlo");
+  const std::string dir = temp.str();
+  const std::string args = " montecarlo " + kDispersed + " --runs 240 --seed 3 --chunk 16 --out ";
+  expect_same_montecarlo_files(dir, args, {1, 2, 3}, [](int ranks) { return ranks == 3 ? 2 : 1; });
+  EXPECT_NE(testing::read_file(dir + "/plain/runs.csv").find("\n239,"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir + "/plain/chunks"));  // removed once the files are in place
 }
 
 TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
@@ -151,20 +163,13 @@ TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
 TEST(CampaignMpi, GuidedMonteCarloSameBytesForAnyRankCount) {
   const testing::TempDir temp("guided");
   const std::string dir = temp.str();
-  const std::string args = " montecarlo scenarios/paper_landing_guided.yaml --runs 6 --seed 42 --chunk 1 --out ";
-  const CommandResult plain = run("'" + kBinary + "'" + args + dir + "/plain --threads 1");
-  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const std::string args =
+      " montecarlo scenarios/paper_landing_guided.yaml --runs 6 --seed 42 --chunk 1 --out ";
+  expect_same_montecarlo_files(dir, args, {2, 3}, [](int) { return 1; });
   const std::string csv = testing::read_file(dir + "/plain/runs.csv");
+  EXPECT_NE(csv.find("replans,replan_failures"), std::string::npos) << csv;
   const std::string summary = testing::read_file(dir + "/plain/summary.json");
-  ASSERT_NE(csv.find("replans,replan_failures"), std::string::npos) << csv;
-  ASSERT_NE(summary.find("\"law\": \"guided\""), std::string::npos) << summary;
-  for (int ranks : {2, 3}) {
-    const std::string out = dir + "/n" + std::to_string(ranks);
-    const CommandResult r = run(mpirun(ranks) + "'" + kBinary + "'" + args + out + " --threads 1");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_EQ(testing::read_file(out + "/runs.csv"), csv) << ranks << " ranks";
-    EXPECT_EQ(testing::read_file(out + "/summary.json"), summary) << ranks << " ranks";
-  }
+  EXPECT_NE(summary.find("\"law\": \"guided\""), std::string::npos) << summary;
 }
 
 TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
