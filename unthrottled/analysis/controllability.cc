@@ -80,6 +80,7 @@ unthrottled::detail::PlainAutoDiff<DerType> operator-(const AutoDiffScalar<DerTy
 }  // namespace Eigen
 
 #include "unthrottled/sim/dynamics.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
@@ -232,7 +233,6 @@ ControllabilityPoint controllability_at(const std::string& label, const Extended
 }
 
 ControllabilityReport controllability_report(const Vehicle& v, ThrustFactorModel model) {
-  constexpr double kDeg = 3.141592653589793 / 180.0;
   ControllabilityReport r;
   auto state = [](double vx, double vz, double theta, double q, double delta) {
     ExtendedState s;
