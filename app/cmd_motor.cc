@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <optional>
 
 #include "app/commands.h"
@@ -18,6 +17,7 @@
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/sim/motor.h"
 #include "unthrottled/sim/thrust_factor.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
@@ -53,7 +53,7 @@ void print_motor(const std::string& file, const ThrustCurve& c, const TimeInterv
   std::printf("\nVehicle of %s: %.4g kg at ignition -> %.4g kg at burnout, g = %.4g m/s^2, "
               "delta_max = %.4g deg\n",
               a->scenario.c_str(), a->loaded_mass, a->burnout_mass, a->gravity,
-              a->delta_max * 180.0 / std::numbers::pi);
+              a->delta_max * kRadToDeg);
   std::printf("  thrust-to-weight %.4f .. %.4f over the 5%% burn time\n", a->tw_range.min,
               a->tw_range.max);
   std::printf("  hover possible where 1 < T/W < %.5f (a(A) %s):", a->hover_tw_max,

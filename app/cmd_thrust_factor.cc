@@ -22,11 +22,10 @@
 #include "app/output.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/sim/thrust_factor.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct ThrustFactorOptions {
   std::string scenario;

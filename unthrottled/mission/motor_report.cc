@@ -1,11 +1,11 @@
 #include "unthrottled/mission/motor_report.h"
 
 #include <algorithm>
-#include <numbers>
 
 #include "unthrottled/mission/number_text.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/sim/thrust_factor.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
@@ -86,7 +86,7 @@ nlohmann::ordered_json motor_json(const std::string& file, const ThrustCurve& c,
     j["loaded_mass_kg"] = a->loaded_mass;
     j["burnout_mass_kg"] = a->burnout_mass;
     j["gravity_m_s2"] = a->gravity;
-    j["delta_max_deg"] = a->delta_max * 180.0 / std::numbers::pi;
+    j["delta_max_deg"] = a->delta_max * kRadToDeg;
     j["thrust_factor"] = thrust_factor_name(a->factor);
     j["hover_thrust_to_weight_max"] = a->hover_tw_max;
     j["thrust_to_weight_min"] = a->tw_range.min;

@@ -7,6 +7,7 @@
 #include "unthrottled/mission/montecarlo_run.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/setup.h"
+#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 
@@ -72,7 +73,7 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
                {"cell_area_s", g.cell_area()}};
   j["touchdown"] = {{"position_error_max_m", w.criteria.position_error_max},
                     {"speed_max_m_s", w.criteria.speed_max},
-                    {"tilt_max_deg", w.criteria.tilt_max * 180.0 / M_PI}};
+                    {"tilt_max_deg", w.criteria.tilt_max * kRadToDeg}};
   for (const LawWindow& l : laws) {
     const PlannedTrajectory& p = l.plan.result.trajectory;
     j["laws"][l.name] = {{"plan_ignition_time_s", p.ignition_time},

@@ -1,6 +1,6 @@
 #include "unthrottled/sim/vehicle.h"
+#include "unthrottled/sim/units.h"
 
-#include <numbers>
 
 namespace unthrottled {
 
@@ -11,7 +11,7 @@ Vehicle paper_vehicle() {
   v.lever_arm = 0.52;
   v.gravity = 9.81;
   v.thrust = 1.03 * v.mass * v.gravity;
-  v.delta_max = 30.0 * std::numbers::pi / 180.0;
+  v.delta_max = 30.0 * kDeg;
   return v;
 }
 
