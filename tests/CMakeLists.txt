@@ -17,6 +17,8 @@ if(UNTHROTTLED_PRECOMPILE_HEADERS)
   target_precompile_headers(unthrottled_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>)
 endif()
 target_link_libraries(unthrottled_tests PRIVATE app_lib GTest::gtest GTest::gtest_main)
+# planner_kkt_schedule_test.cc checks the KKT factorization against SuiteSparse LDL's own one.
+target_link_libraries(unthrottled_tests PRIVATE ${SUITESPARSE_LDL_LIBRARY})
 target_include_directories(unthrottled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(unthrottled_tests PRIVATE
   UNTHROTTLED_BINARY="$<TARGET_FILE:unthrottled>"

@@ -4,13 +4,17 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "unthrottled/planner/kkt/sparse_ldl.h"
 
 namespace {
 
+using unthrottled::kkt::LdlSchedule;
 using unthrottled::kkt::SymbolicLdl;
 using unthrottled::kkt::SymmetricCsc;
 
@@ -31,10 +35,11 @@ struct Timer {
   std::chrono::steady_clock::time_point start_;
 };
 
-// An elimination order with its symbolic factorization.
+// An elimination order with its symbolic factorization and numeric schedule.
 struct Ordering {
   std::vector<int> perm;
   SymbolicLdl symbolic;
+  LdlSchedule schedule;
 };
 
 // The pattern and symbolic factorization of an analysis, kept per thread between MA27BD
@@ -43,13 +48,15 @@ struct Ordering {
 // anything. MA27AD given a pattern it analysed before (the triplets `irn`, `icn`: the next
 // solve of the same problem, a warm re-plan) reuses its AMD order `perm` and its stamp.
 // `zero_last` is the constrained order (zero_diagonal_last_order) of the last matrix whose
-// AMD order met a zero pivot, for its set of zero-diagonal and dense rows.
+// AMD order met a zero pivot, for its set of zero-diagonal and dense rows; `ax` holds that
+// matrix's values (assembled only for that test).
 struct Analysis {
   long long stamp;
   std::vector<int> irn, icn, perm;
   SymmetricCsc pattern;
   SymbolicLdl symbolic;
-  unthrottled::kkt::LdlWorkspace workspace;
+  LdlSchedule schedule;
+  std::vector<double> y, upper;  ///< the schedules' scratch arrays
   std::vector<double> ax;
   std::vector<int> zero_set;
   bool zero_set_tried = false;
@@ -74,11 +81,12 @@ Analysis& keep_analysis(SymmetricCsc pattern, int nz, const int* irn, const int*
   std::vector<std::unique_ptr<Analysis>>& kept = kept_analyses();
   const int n = pattern.n();
   SymbolicLdl symbolic(pattern, ikeep);
+  LdlSchedule schedule(pattern, ikeep, symbolic);
   if (kept.size() == kKept) kept.erase(kept.begin());
   kept.push_back(std::make_unique<Analysis>(Analysis{
       read_stamp(ikeep, n), std::vector<int>(irn, irn + nz), std::vector<int>(icn, icn + nz),
       std::vector<int>(ikeep, ikeep + n), std::move(pattern), std::move(symbolic),
-      unthrottled::kkt::LdlWorkspace(n), {}, {}, false, nullptr}));
+      std::move(schedule), {}, {}, {}, {}, false, nullptr}));
   return *kept.back();
 }
 
@@ -157,7 +165,9 @@ const Ordering* zero_diagonal_last_order(Analysis& kept) {
   constexpr double kMaxOperationsRatio = 4.0;
   if (factor_operations(symbolic) > kMaxOperationsRatio * factor_operations(kept.symbolic))
     return nullptr;
-  kept.zero_last = std::make_unique<Ordering>(Ordering{std::move(perm), std::move(symbolic)});
+  LdlSchedule schedule(kept.pattern, perm.data(), symbolic);
+  kept.zero_last = std::make_unique<Ordering>(
+      Ordering{std::move(perm), std::move(symbolic), std::move(schedule)});
   return kept.zero_last.get();
 }
 
@@ -167,6 +177,17 @@ namespace unthrottled::kkt {
 Ma27Counters& ma27_counters() {
   thread_local Ma27Counters counters;
   return counters;
+}
+
+namespace {
+std::function<void(const KktMatrixView&)>& factorization_observer() {
+  thread_local std::function<void(const KktMatrixView&)> observer;
+  return observer;
+}
+}  // namespace
+
+void set_factorization_observer(std::function<void(const KktMatrixView&)> observer) {
+  factorization_observer() = std::move(observer);
 }
 }  // namespace unthrottled::kkt
 
@@ -223,21 +244,25 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   ++counters.factorizations;
   const Timer timer(&counters.factor_seconds);
   std::fill_n(info, 20, 0);
+  if (const auto& observer = unthrottled::kkt::factorization_observer(); observer)
+    observer(unthrottled::kkt::KktMatrixView{*n, *nz, irn, icn, a});
   Analysis& kept = analysis(*n, *nz, irn, icn, ikeep);
   iw[0] = 0;  // no usable factor unless this call succeeds
-  // Read A(1..NZ) before the factor overwrites what follows it.
-  kept.pattern.values(a, &kept.ax);
   // AMD's order first; if it meets a zero pivot in a least-squares multiplier system, the
   // order that eliminates its zero block last (any other zero pivot is reported as singular).
+  // The factor goes to A after A(1..NZ), so the values stay readable for both attempts.
   const int* perm = ikeep;
   const SymbolicLdl* symbolic = &kept.symbolic;
+  const LdlSchedule* schedule = &kept.schedule;
   unthrottled::kkt::FactorStatus status;
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (attempt == 1) {
+      kept.pattern.values(a, &kept.ax);
       const Ordering* reordered = zero_diagonal_last_order(kept);
       if (reordered == nullptr) break;
       perm = reordered->perm.data();
       symbolic = &reordered->symbolic;
+      schedule = &reordered->schedule;
       ++counters.reorderings;
     }
     const int lnz = symbolic->factor_nonzeros();
@@ -255,8 +280,9 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
     int* li = iw + kHeader + *n + (*n + 1);
     double* d = a + *nz;
     double* lx = d + *n;
-    status = unthrottled::kkt::factorize(kept.pattern, kept.ax, perm, *symbolic, li, lx, d,
-                                         &kept.workspace);
+    const std::optional<unthrottled::kkt::FactorStatus> leading =
+        schedule->leading_zero_pivot(a);
+    status = leading ? *leading : schedule->factorize(a, li, lx, d, &kept.y, &kept.upper);
     if (status.ok) break;
   }
   if (!status.ok) {  // Ipopt then regularizes the matrix and factorizes again

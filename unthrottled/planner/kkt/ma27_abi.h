@@ -4,6 +4,8 @@
 // (a per-thread cache spares MA27BD rebuilding the pattern it analysed).
 #pragma once
 
+#include <functional>
+
 namespace unthrottled::kkt {
 /// What the MA27 entry points did on this thread since the last reset (for benchmarks).
 struct Ma27Counters {
@@ -14,6 +16,18 @@ struct Ma27Counters {
   long mumps_fallbacks = 0;  ///< plans solve_plan solved again with MUMPS (ipopt_solver.cc)
 };
 Ma27Counters& ma27_counters();
+
+/// A matrix as MA27BD receives it: order n, nz triplets (1-based rows irn, columns icn,
+/// either triangle, duplicates summed) and their values.
+struct KktMatrixView {
+  int n = 0, nz = 0;
+  const int* irn = nullptr;
+  const int* icn = nullptr;
+  const double* values = nullptr;
+};
+/// Called with every matrix MA27BD is about to factorize on this thread (tests and tools
+/// that need Ipopt's KKT matrices); an empty function (the default) for none.
+void set_factorization_observer(std::function<void(const KktMatrixView&)> observer);
 }  // namespace unthrottled::kkt
 
 extern "C" {

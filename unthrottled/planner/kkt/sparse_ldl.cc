@@ -1,7 +1,6 @@
 #include "unthrottled/planner/kkt/sparse_ldl.h"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 extern "C" {
@@ -92,31 +91,6 @@ SymbolicLdl::SymbolicLdl(const SymmetricCsc& a, const int* perm)
                parent.data(), lnz.data(), flag.data(), const_cast<int*>(perm), pinv.data());
 }
 
-FactorStatus factorize(const SymmetricCsc& a, const std::vector<double>& ax, const int* perm,
-                       const SymbolicLdl& symbolic, int* li, double* lx, double* d,
-                       LdlWorkspace* work) {
-  const int n = a.n();
-  const int done = ldl_numeric(
-      n, const_cast<int*>(a.ap()), const_cast<int*>(a.ai()), const_cast<double*>(ax.data()),
-      const_cast<int*>(symbolic.lp.data()), const_cast<int*>(symbolic.parent.data()),
-      work->lnz.data(), li, lx, d, work->y.data(), work->pattern.data(), work->flag.data(),
-      const_cast<int*>(perm), const_cast<int*>(symbolic.pinv.data()));
-  FactorStatus status;
-  if (done < n) {  // LDL stops at an exactly zero pivot
-    status.zero_pivot = done;
-    return status;
-  }
-  for (int k = 0; k < n; ++k) {
-    if (!std::isfinite(d[k])) {
-      status.zero_pivot = k;
-      return status;
-    }
-    if (d[k] < 0.0) ++status.negative_pivots;
-  }
-  status.ok = true;
-  return status;
-}
-
 void solve(int n, const int* perm, const int* lp, const int* li, const double* lx,
            const double* d, double* rhs, double* work) {
   int* p = const_cast<int*>(perm);
@@ -142,16 +116,14 @@ SparseLdl::SparseLdl(int n, int nz, const int* irn, const int* jcn)
     : pattern_(n, nz, irn, jcn),
       perm_(amd_or_throw(pattern_)),
       symbolic_(pattern_, perm_.data()),
-      workspace_(n),
+      schedule_(pattern_, perm_.data(), symbolic_),
       li_(symbolic_.factor_nonzeros()),
       lx_(symbolic_.factor_nonzeros()),
       d_(n),
       work_(n) {}
 
 FactorStatus SparseLdl::factorize(const double* triplet_values) {
-  pattern_.values(triplet_values, &ax_);
-  return kkt::factorize(pattern_, ax_, perm_.data(), symbolic_, li_.data(), lx_.data(),
-                        d_.data(), &workspace_);
+  return schedule_.factorize(triplet_values, li_.data(), lx_.data(), d_.data(), &y_, &upper_);
 }
 
 void SparseLdl::solve(double* rhs) {

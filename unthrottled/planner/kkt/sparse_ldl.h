@@ -5,6 +5,7 @@
 // storage can be the caller's, so the MA27 entry points (ma27_abi.h) keep it in Ipopt's arrays.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 namespace unthrottled::kkt {
@@ -23,6 +24,10 @@ class SymmetricCsc {
   const int* ai() const { return ai_.data(); }
   /// The matrix values Ax (nonzeros()) from the triplets' values (nz).
   void values(const double* triplet_values, std::vector<double>* ax) const;
+  /// Per triplet: its entry (row irn in column jcn) and the transposed one; nonzeros() for
+  /// none (a diagonal triplet's transpose, an ignored triplet).
+  const std::vector<int>& triplet_entry() const { return slot_; }
+  const std::vector<int>& triplet_mirror() const { return mirror_; }
 
  private:
   int n_;
@@ -51,18 +56,44 @@ struct FactorStatus {
   int negative_pivots = 0;  ///< negative entries of D = negative eigenvalues (Sylvester)
 };
 
-/// The scratch arrays of a numeric factorization (n each), kept between factorizations.
-struct LdlWorkspace {
-  explicit LdlWorkspace(int n) : y(n), pattern(n), flag(n), lnz(n) {}
-  std::vector<double> y;
-  std::vector<int> pattern, flag, lnz;
-};
+/// The numeric LDL^T of one pattern in one order (P A P^T = L D L^T, L unit lower triangular
+/// with the symbolic step's column pointers lp, D diagonal), scheduled once per pattern: what
+/// SuiteSparse LDL's up-looking ldl_numeric derives from the pattern on every call (the
+/// pattern of each row of L in the order of its elimination-tree reach, the position each
+/// entry of L takes, the upper triangle of P A P^T) is computed here once, so factorize()
+/// does only the flops, in ldl_numeric's order: the same L and D bit for bit, the same first
+/// zero pivot. The values come straight from the triplets, each pair's triplets summed in
+/// triplet order from 0.0 as SymmetricCsc::values() does.
+class LdlSchedule {
+ public:
+  LdlSchedule(const SymmetricCsc& a, const int* perm, const SymbolicLdl& symbolic);
 
-/// P A P^T = L D L^T with L unit lower triangular (pattern lp from the symbolic step; li, lx
-/// of factor_nonzeros() entries) and D diagonal (d, n entries).
-FactorStatus factorize(const SymmetricCsc& a, const std::vector<double>& ax, const int* perm,
-                       const SymbolicLdl& symbolic, int* li, double* lx, double* d,
-                       LdlWorkspace* work);
+  int n() const { return static_cast<int>(column_.size()) - 1; }
+  int factor_nonzeros() const { return static_cast<int>(li_.size()); }
+  /// Factorizes the values of the pattern's triplets (nz) into li, lx (factor_nonzeros()
+  /// each) and d (n); `y` and `upper` are scratch arrays kept between calls (y stays zero).
+  FactorStatus factorize(const double* triplet_values, int* li, double* lx, double* d,
+                         std::vector<double>* y, std::vector<double>* upper) const;
+  /// What factorize() returns when a few triplets tell it: the first zero pivot among the
+  /// leading rows of P A P^T whose row of L is empty (each pivot is its diagonal entry), or
+  /// nullopt when the factorization must run to know.
+  std::optional<FactorStatus> leading_zero_pivot(const double* triplet_values) const;
+
+ private:
+  std::vector<int> lp_;          ///< column pointers of L (n + 1)
+  std::vector<int> li_;          ///< row indices of L, as ldl_numeric stores them
+  std::vector<int> upper_slot_;  ///< per triplet: its entry of `upper` (last: ignored ones)
+  // Upper triangle of P A P^T: upper[k] is the diagonal entry (k, k) (0.0 if absent); the
+  // strictly upper entries of column k are upper[n + q] for q in column_[k] .. column_[k+1]
+  // - 1, in row upper_row_[q].
+  std::vector<int> column_, upper_row_;
+  // Row k of L: the columns reach_column_[e] for e in reach_[k] .. reach_[k+1] - 1, in the
+  // order ldl_numeric's elimination-tree walk yields them, at entry reach_entry_[e] of L.
+  std::vector<int> reach_, reach_column_, reach_entry_;
+  // The leading rows whose row of L is empty, k < leading_diagonal_.size() - 1: the triplets
+  // of their diagonal entries, leading_triplet_[leading_diagonal_[k] .. [k+1] - 1], in order.
+  std::vector<int> leading_diagonal_, leading_triplet_;
+};
 
 /// Solves A x = b in place (rhs: b in, x out) with a factorization; work holds n doubles.
 void solve(int n, const int* perm, const int* lp, const int* li, const double* lx,
@@ -80,9 +111,9 @@ class SparseLdl {
   SymmetricCsc pattern_;
   std::vector<int> perm_;
   SymbolicLdl symbolic_;
-  LdlWorkspace workspace_;
+  LdlSchedule schedule_;
   std::vector<int> li_;
-  std::vector<double> ax_, lx_, d_, work_;
+  std::vector<double> y_, upper_, lx_, d_, work_;
 };
 
 }  // namespace unthrottled::kkt

@@ -1,0 +1,149 @@
+// LdlSchedule (sparse_ldl.h): SuiteSparse LDL's up-looking numeric factorization with its
+// pattern work done once. Row k of L solves L(0:k-1, 0:k-1) D l = A(0:k-1, k) over the reach
+// of column k's entries in the elimination tree; ldl_numeric finds that reach, in the order
+// its stack walk gives, on every call. Here the constructor runs the same walk once and
+// keeps, per row, the columns in that order and the entry each one's L(k, i) takes; the
+// numeric loop then scatters, updates and divides in exactly ldl_numeric's sequence.
+#include <cmath>
+#include <stdexcept>
+
+#include "unthrottled/planner/kkt/sparse_ldl.h"
+
+namespace unthrottled::kkt {
+
+namespace {
+constexpr int kLower = -1;  // a CSC entry below the diagonal of P A P^T
+}  // namespace
+
+LdlSchedule::LdlSchedule(const SymmetricCsc& a, const int* perm, const SymbolicLdl& symbolic)
+    : lp_(symbolic.lp), li_(symbolic.factor_nonzeros()), column_(a.n() + 1, 0), reach_(1, 0) {
+  const int n = a.n();
+  const int* ap = a.ap();
+  const int* ai = a.ai();
+  const int* pinv = symbolic.pinv.data();
+  const int* parent = symbolic.parent.data();
+  std::vector<int> upper_of_entry(a.nonzeros(), kLower);
+  std::vector<int> flag(n, -1), count(n, 0), stack(n), pattern(n);
+  for (int k = 0; k < n; ++k) {
+    const int kk = perm[k];
+    flag[k] = k;
+    int top = n;
+    for (int p = ap[kk]; p < ap[kk + 1]; ++p) {
+      int i = pinv[ai[p]];
+      if (i > k) continue;
+      if (i == k) {
+        upper_of_entry[p] = k;
+        continue;
+      }
+      upper_of_entry[p] = n + static_cast<int>(upper_row_.size());
+      upper_row_.push_back(i);
+      int len = 0;  // ldl_numeric's walk: up the tree to the first node already in the reach
+      for (; flag[i] != k; i = parent[i]) {
+        stack[len++] = i;
+        flag[i] = k;
+      }
+      while (len > 0) pattern[--top] = stack[--len];
+    }
+    column_[k + 1] = static_cast<int>(upper_row_.size());
+    for (; top < n; ++top) {
+      const int i = pattern[top];
+      const int entry = lp_[i] + count[i]++;
+      reach_column_.push_back(i);
+      reach_entry_.push_back(entry);
+      li_[entry] = k;
+    }
+    reach_.push_back(static_cast<int>(reach_column_.size()));
+  }
+  for (int i = 0; i < n; ++i) {
+    if (count[i] != symbolic.lnz[i]) throw std::logic_error("kkt: reach differs from ldl_symbolic");
+  }
+  // Each triplet adds to its pair's upper entry (a diagonal triplet to its diagonal).
+  const int ignored = n + static_cast<int>(upper_row_.size());
+  const std::vector<int>& entry = a.triplet_entry();
+  const std::vector<int>& mirror = a.triplet_mirror();
+  upper_slot_.resize(entry.size());
+  for (std::size_t t = 0; t < entry.size(); ++t) {
+    if (entry[t] == a.nonzeros()) {
+      upper_slot_[t] = ignored;
+    } else {
+      const int u = upper_of_entry[entry[t]];
+      upper_slot_[t] = u != kLower ? u : upper_of_entry[mirror[t]];
+    }
+  }
+  // The leading rows with an empty row of L and their diagonals' triplets, in triplet order.
+  int leading = 0;
+  while (leading < n && reach_[leading + 1] == reach_[leading]) ++leading;
+  leading_diagonal_.assign(leading + 1, 0);
+  for (int u : upper_slot_) {
+    if (u < leading) ++leading_diagonal_[u + 1];
+  }
+  for (int k = 0; k < leading; ++k) leading_diagonal_[k + 1] += leading_diagonal_[k];
+  leading_triplet_.resize(leading_diagonal_[leading]);
+  std::vector<int> next(leading_diagonal_.begin(), leading_diagonal_.end() - 1);
+  for (std::size_t t = 0; t < upper_slot_.size(); ++t) {
+    const int u = upper_slot_[t];
+    if (u < leading) leading_triplet_[next[u]++] = static_cast<int>(t);
+  }
+}
+
+FactorStatus LdlSchedule::factorize(const double* triplet_values, int* li, double* lx, double* d,
+                                    std::vector<double>* y, std::vector<double>* upper) const {
+  const int n = this->n();
+  upper->assign(n + upper_row_.size() + 1, 0.0);  // + 1: where ignored triplets go
+  double* u = upper->data();
+  const int nz = static_cast<int>(upper_slot_.size());
+  for (int t = 0; t < nz; ++t) u[upper_slot_[t]] += triplet_values[t];
+  if (static_cast<int>(y->size()) != n) y->assign(n, 0.0);
+  double* yk = y->data();  // zero on entry and on exit: each row clears what it uses
+  std::copy(li_.begin(), li_.end(), li);
+  const double* off_diagonal = u + n;
+  const int* lp = lp_.data();
+  FactorStatus status;
+  for (int k = 0; k < n; ++k) {
+    for (int q = column_[k]; q < column_[k + 1]; ++q) yk[upper_row_[q]] += off_diagonal[q];
+    double dk = 0.0;
+    dk += u[k];
+    for (int e = reach_[k]; e < reach_[k + 1]; ++e) {
+      const int i = reach_column_[e], end = reach_entry_[e];
+      const double yi = yk[i];
+      yk[i] = 0.0;
+      for (int p = lp[i]; p < end; ++p) yk[li[p]] -= lx[p] * yi;
+      const double l_ki = yi / d[i];
+      dk -= l_ki * yi;
+      lx[end] = l_ki;
+    }
+    d[k] = dk;
+    if (dk == 0.0) {  // ldl_numeric stops at an exactly zero pivot
+      status.zero_pivot = k;
+      return status;
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    if (!std::isfinite(d[k])) {
+      status.zero_pivot = k;
+      return status;
+    }
+    if (d[k] < 0.0) ++status.negative_pivots;
+  }
+  status.ok = true;
+  return status;
+}
+
+std::optional<FactorStatus> LdlSchedule::leading_zero_pivot(const double* triplet_values) const {
+  const int leading = static_cast<int>(leading_diagonal_.size()) - 1;
+  for (int k = 0; k < leading; ++k) {
+    double entry = 0.0;  // the diagonal entry as factorize() assembles it
+    for (int e = leading_diagonal_[k]; e < leading_diagonal_[k + 1]; ++e)
+      entry += triplet_values[leading_triplet_[e]];
+    double pivot = 0.0;
+    pivot += entry;
+    if (pivot == 0.0) {
+      FactorStatus status;
+      status.zero_pivot = k;
+      return status;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace unthrottled::kkt
