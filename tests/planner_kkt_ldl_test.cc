@@ -281,3 +281,52 @@ TEST(KktMa27Abi, ZeroPivotOutsideTheSaddlePointFormIsReported) {
 
 }  // namespace
 }  // namespace unthrottled::kkt
+
+namespace unthrottled::kkt {
+namespace {
+
+// One pattern, values of both forms in turn: with a nonzero coupling of two variables the
+// least-squares system is not [D J^T; J 0], and its zero pivot is reported (twice: the
+// second time the entry that showed it is tested first); with that coupling exactly zero it
+// is again the saddle point, reordered and factored (m negative eigenvalues, dense LU).
+TEST(KktMa27Abi, SaddlePointFormIsDecidedByTheValuesEveryTime) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int nx = 30, m = 10;
+  Triplets t;
+  t.n = nx + m;
+  t.dense = Eigen::MatrixXd::Zero(t.n, t.n);
+  for (int i = 0; i < nx; ++i) t.add(i, i, 1.0, rng);
+  const int coupling_first = t.nz();
+  t.add(nx - 1, nx - 2, 0.5, rng);  // the coupling (one or two triplets)
+  const int coupling_end = t.nz();
+  for (int r = 0; r < m; ++r) {
+    t.add(nx + r, r, 1.0 + std::abs(u(rng)), rng);
+    if (r % 3 != 0) {
+      for (int k = 0; k < 3; ++k) t.add(nx + r, m + (3 * r + k) % (nx - m), u(rng), rng);
+      if (r % 3 == 1) t.add(nx + r, r - 1, u(rng), rng);
+    }  // else a row touching one variable, shared with the next row: AMD's first pivot
+    t.add(nx + r, nx + r, 0.0, rng);
+  }
+  SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
+  ASSERT_FALSE(amd_only.factorize(t.a.data()).ok);
+
+  Ma27Run coupled(t, 5.0);
+  EXPECT_EQ(coupled.factorize(), -5);
+  EXPECT_EQ(coupled.factorize(), -5);
+
+  Triplets saddle = t;
+  std::fill(saddle.a.begin() + coupling_first, saddle.a.begin() + coupling_end, 0.0);
+  saddle.dense(nx - 1, nx - 2) = saddle.dense(nx - 2, nx - 1) = 0.0;
+  Ma27Run run(saddle, 5.0);
+  ASSERT_EQ(run.factorize(), 0);
+  EXPECT_EQ(run.info[14], m);
+  Eigen::VectorXd b = Eigen::VectorXd::Random(saddle.n);
+  const Eigen::VectorXd expected = saddle.dense.fullPivLu().solve(b);
+  run.solve(b.data());
+  EXPECT_LE((b - expected).norm(), 1e-15 * (1.0 + expected.norm()));  // as the test above
+  EXPECT_EQ(coupled.factorize(), -5);  // and the coupled values once more
+}
+
+}  // namespace
+}  // namespace unthrottled::kkt

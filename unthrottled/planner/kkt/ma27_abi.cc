@@ -61,6 +61,11 @@ struct Analysis {
   std::vector<int> zero_set;
   bool zero_set_tried = false;
   std::unique_ptr<Ordering> zero_last;  ///< null: CAMD failed or its order costs too much
+  // The entry (CSC index, its column) that last showed a matrix of this pattern not to be
+  // [D J^T; J 0], tested first on the next zero pivot from its few triplets (entry_first,
+  // entry_triplet: per entry its triplets; diagonal: per column its entry or -1).
+  int witness = -1, witness_column = -1;
+  std::vector<int> entry_first, entry_triplet, diagonal;
 };
 
 long long read_stamp(const int* ikeep, int n) {
@@ -86,7 +91,7 @@ Analysis& keep_analysis(SymmetricCsc pattern, int nz, const int* irn, const int*
   kept.push_back(std::make_unique<Analysis>(Analysis{
       read_stamp(ikeep, n), std::vector<int>(irn, irn + nz), std::vector<int>(icn, icn + nz),
       std::vector<int>(ikeep, ikeep + n), std::move(pattern), std::move(symbolic),
-      std::move(schedule), {}, {}, {}, {}, false, nullptr}));
+      std::move(schedule), {}, {}, {}, {}, false, nullptr, -1, -1, {}, {}, {}}));
   return *kept.back();
 }
 
@@ -133,16 +138,68 @@ std::vector<int> zero_diagonal_set(const SymmetricCsc& a, const std::vector<doub
 }
 
 // Whether the matrix is [D J^T; J 0] with D diagonal, rows split by `zero` (1: the zero
-// block): no nonzero entry couples two rows of D or two rows of the zero block.
-bool is_diagonal_saddle_point(const SymmetricCsc& a, const std::vector<double>& ax,
-                              const std::vector<int>& zero) {
+// block): no nonzero entry couples two rows of D or two rows of the zero block. If not, the
+// first such entry and its column are kept as the pattern's witness.
+bool is_diagonal_saddle_point(Analysis& kept, const std::vector<int>& zero) {
+  const SymmetricCsc& a = kept.pattern;
   for (int c = 0; c < a.n(); ++c) {
     for (int p = a.ap()[c]; p < a.ap()[c + 1]; ++p) {
       const int r = a.ai()[p];
-      if (ax[p] != 0.0 && r != c && zero[r] == zero[c]) return false;
+      if (kept.ax[p] != 0.0 && r != c && zero[r] == zero[c]) {
+        kept.witness = p;
+        kept.witness_column = c;
+        return false;
+      }
     }
   }
   return true;
+}
+
+// Per entry of the pattern, the triplets that add to it, in triplet order; per column, its
+// diagonal entry.
+void index_entry_triplets(Analysis& kept) {
+  const SymmetricCsc& a = kept.pattern;
+  const std::vector<int>& entry = a.triplet_entry();
+  const std::vector<int>& mirror = a.triplet_mirror();
+  const int nz = static_cast<int>(entry.size());
+  kept.entry_first.assign(a.nonzeros() + 2, 0);  // + 1: the sink of ignored triplets
+  for (int t = 0; t < nz; ++t) {
+    ++kept.entry_first[entry[t] + 1];
+    ++kept.entry_first[mirror[t] + 1];
+  }
+  for (int p = 0; p <= a.nonzeros(); ++p) kept.entry_first[p + 1] += kept.entry_first[p];
+  kept.entry_triplet.resize(kept.entry_first.back());
+  std::vector<int> next(kept.entry_first.begin(), kept.entry_first.end() - 1);
+  for (int t = 0; t < nz; ++t) {
+    kept.entry_triplet[next[entry[t]]++] = t;
+    kept.entry_triplet[next[mirror[t]]++] = t;
+  }
+  kept.diagonal.assign(a.n(), -1);
+  for (int c = 0; c < a.n(); ++c) {
+    for (int p = a.ap()[c]; p < a.ap()[c + 1]; ++p) {
+      if (a.ai()[p] == c) kept.diagonal[c] = p;
+    }
+  }
+}
+
+// Entry p's value as SymmetricCsc::values() assembles it: its triplets summed from 0.0 in order.
+double entry_value(const Analysis& kept, int p, const double* triplet_values) {
+  double value = 0.0;
+  for (int e = kept.entry_first[p]; e < kept.entry_first[p + 1]; ++e)
+    value += triplet_values[kept.entry_triplet[e]];
+  return value;
+}
+
+// Whether the pattern's witness entry shows, from its own and its two diagonals' triplets,
+// that these values are not [D J^T; J 0] (what is_diagonal_saddle_point would find).
+bool witness_rules_out_saddle_point(Analysis& kept, const double* triplet_values) {
+  if (kept.witness < 0) return false;
+  if (kept.entry_first.empty()) index_entry_triplets(kept);
+  if (entry_value(kept, kept.witness, triplet_values) == 0.0) return false;
+  const auto zero_diagonal = [&](int c) {
+    return kept.diagonal[c] < 0 || entry_value(kept, kept.diagonal[c], triplet_values) == 0.0;
+  };
+  return zero_diagonal(kept.pattern.ai()[kept.witness]) == zero_diagonal(kept.witness_column);
 }
 
 // For a matrix [D J^T; J 0] in kept.ax (Ipopt's least-squares multiplier system, D = I),
@@ -153,7 +210,7 @@ bool is_diagonal_saddle_point(const SymmetricCsc& a, const std::vector<double>& 
 // prohibitive fill is reported as the zero pivot it was).
 const Ordering* zero_diagonal_last_order(Analysis& kept) {
   std::vector<int> zero = zero_diagonal_set(kept.pattern, kept.ax, false);
-  if (!is_diagonal_saddle_point(kept.pattern, kept.ax, zero)) return nullptr;
+  if (!is_diagonal_saddle_point(kept, zero)) return nullptr;
   std::vector<int> set = zero_diagonal_set(kept.pattern, kept.ax, true);
   if (kept.zero_set_tried && set == kept.zero_set) return kept.zero_last.get();
   kept.zero_set_tried = true;
@@ -257,6 +314,8 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   unthrottled::kkt::FactorStatus status;
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (attempt == 1) {
+      // Not [D J^T; J 0] by the last witness: no reordering, as the full test would find.
+      if (witness_rules_out_saddle_point(kept, a)) break;
       kept.pattern.values(a, &kept.ax);
       const Ordering* reordered = zero_diagonal_last_order(kept);
       if (reordered == nullptr) break;
