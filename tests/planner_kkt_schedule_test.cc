@@ -63,10 +63,15 @@ bool same_bits(const double* x, const double* y, int count) {
   return std::memcmp(x, y, sizeof(double) * static_cast<std::size_t>(count)) == 0;
 }
 
-// Factors the triplets in `perm` both ways and compares; returns ldl_numeric's step count
-// and counts in `leading_answers` the zero pivots leading_zero_pivot() found without it.
+// What the comparisons exercised: zero pivots leading_zero_pivot() found without the
+// factorization, and columns factored in pairs.
+struct Exercised {
+  int leading_answers = 0, paired_columns = 0;
+};
+
+// Factors the triplets in `perm` both ways and compares; returns ldl_numeric's step count.
 int expect_schedule_matches_ldl(const TripletMatrix& t, const SymmetricCsc& a,
-                                const std::vector<int>& perm, int* leading_answers = nullptr) {
+                                const std::vector<int>& perm, Exercised* exercised = nullptr) {
   const SymbolicLdl symbolic(a, perm.data());
   std::vector<double> ax;
   a.values(t.values.data(), &ax);
@@ -96,8 +101,9 @@ int expect_schedule_matches_ldl(const TripletMatrix& t, const SymmetricCsc& a,
   if (const std::optional<FactorStatus> leading = schedule.leading_zero_pivot(t.values.data())) {
     EXPECT_FALSE(leading->ok);
     EXPECT_EQ(leading->zero_pivot, ref.steps);
-    if (leading_answers != nullptr) ++*leading_answers;
+    if (exercised != nullptr) ++exercised->leading_answers;
   }
+  if (exercised != nullptr) exercised->paired_columns += schedule.paired_columns();
   return ref.steps;
 }
 
@@ -162,6 +168,7 @@ std::vector<int> amd_permutation(const SymmetricCsc& a) {
 
 TEST(KktLdlSchedule, RandomQuasiDefiniteMatricesFactorAsLdlInAnyOrder) {
   std::mt19937 rng(11);
+  Exercised exercised;
   for (int trial = 0; trial < 30; ++trial) {
     const TripletMatrix t = random_quasi_definite(15 + 3 * trial, 5 + trial, rng);
     const SymmetricCsc a(t.n, t.nz(), t.irn.data(), t.jcn.data());
@@ -169,9 +176,10 @@ TEST(KktLdlSchedule, RandomQuasiDefiniteMatricesFactorAsLdlInAnyOrder) {
     std::iota(shuffled.begin(), shuffled.end(), 0);
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
     for (const std::vector<int>& perm : {amd_permutation(a), shuffled}) {
-      EXPECT_EQ(expect_schedule_matches_ldl(t, a, perm), t.n) << "trial " << trial;
+      EXPECT_EQ(expect_schedule_matches_ldl(t, a, perm, &exercised), t.n) << "trial " << trial;
     }
   }
+  EXPECT_GT(exercised.paired_columns, 0);
 }
 
 // An isolated block [1 1; 1 1] (entries exactly representable) makes the later of its two
@@ -222,17 +230,20 @@ TEST(KktLdlSchedule, PlanKktMatricesFactorAsLdl) {
   const PlanResult plan = solve_plan(problem, scenario_lqr_guess(s));
   set_factorization_observer({});
   ASSERT_EQ(plan.status, PlanStatus::kSolved);
-  int factored = 0, zero_pivots = 0, leading_answers = 0;
+  int factored = 0, zero_pivots = 0;
+  Exercised exercised;
   for (const TripletMatrix& t : matrices) {
     const SymmetricCsc a(t.n, t.nz(), t.irn.data(), t.jcn.data());
-    const int steps = expect_schedule_matches_ldl(t, a, amd_permutation(a), &leading_answers);
+    const int steps = expect_schedule_matches_ldl(t, a, amd_permutation(a), &exercised);
     ++(steps == t.n ? factored : zero_pivots);
   }
-  // Both outcomes occur, and the leading-row shortcut answers for some zero pivots
-  // (measured: 38 matrices, 34 factored, 4 zero pivots, all 4 found by the shortcut).
+  // Both outcomes occur, the leading-row shortcut answers for some zero pivots and columns
+  // are paired (measured: 38 matrices, 34 factored, 4 zero pivots, all 4 found by the
+  // shortcut; 4570 pairs of 13773 entries of L in the N = 60 min-effort problem's system).
   EXPECT_GT(factored, 10) << zero_pivots << " zero pivots";
   EXPECT_GT(zero_pivots, 0) << factored << " factored";
-  EXPECT_GT(leading_answers, 0);
+  EXPECT_GT(exercised.leading_answers, 0);
+  EXPECT_GT(exercised.paired_columns, 0);
 }
 
 }  // namespace

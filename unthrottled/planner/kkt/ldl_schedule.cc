@@ -4,6 +4,7 @@
 // its stack walk gives, on every call. Here the constructor runs the same walk once and
 // keeps, per row, the columns in that order and the entry each one's L(k, i) takes; the
 // numeric loop then scatters, updates and divides in exactly ldl_numeric's sequence.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -50,9 +51,11 @@ LdlSchedule::LdlSchedule(const SymmetricCsc& a, const int* perm, const SymbolicL
       const int entry = lp_[i] + count[i]++;
       reach_column_.push_back(i);
       reach_entry_.push_back(entry);
+      paired_.push_back(0);
       li_[entry] = k;
     }
     reach_.push_back(static_cast<int>(reach_column_.size()));
+    pair_columns(reach_[k], reach_[k + 1]);
   }
   for (int i = 0; i < n; ++i) {
     if (count[i] != symbolic.lnz[i]) throw std::logic_error("kkt: reach differs from ldl_symbolic");
@@ -107,6 +110,25 @@ FactorStatus LdlSchedule::factorize(const double* triplet_values, int* li, doubl
       const int i = reach_column_[e], end = reach_entry_[e];
       const double yi = yk[i];
       yk[i] = 0.0;
+      if (paired_[e]) {  // columns i and i2 = parent(i), see pair_columns()
+        const int i2 = reach_column_[e + 1], end2 = reach_entry_[++e];
+        const int p1 = lp[i], p2 = lp[i2];
+        yk[i2] -= lx[p1] * yi;
+        const double l_ki = yi / d[i];
+        dk -= l_ki * yi;
+        lx[end] = l_ki;
+        const double y2 = yk[i2];
+        yk[i2] = 0.0;
+        const double* l1 = lx + p1 + 1;
+        for (int m = 0; m < end2 - p2; ++m) {
+          const int r = li[p2 + m];
+          yk[r] = (yk[r] - l1[m] * yi) - lx[p2 + m] * y2;
+        }
+        const double l_ki2 = y2 / d[i2];
+        dk -= l_ki2 * y2;
+        lx[end2] = l_ki2;
+        continue;
+      }
       for (int p = lp[i]; p < end; ++p) yk[li[p]] -= lx[p] * yi;
       const double l_ki = yi / d[i];
       dk -= l_ki * yi;
@@ -127,6 +149,24 @@ FactorStatus LdlSchedule::factorize(const double* triplet_values, int* li, doubl
   }
   status.ok = true;
   return status;
+}
+
+// Columns i1, i2 next to each other in a row's reach form a pair when i2 = parent(i1) and
+// column i1 below i2 has the rows of column i2 (so far), in the same order: a pair updates
+// each of those rows by i1 and then by i2 in one pass, the order ldl_numeric's two passes
+// give every row (no row is updated by anything between them).
+void LdlSchedule::pair_columns(int first, int end) {
+  for (int e = first; e + 1 < end; ++e) {
+    const int i1 = reach_column_[e], i2 = reach_column_[e + 1];
+    const int start1 = lp_[i1], length1 = reach_entry_[e] - start1;
+    const int start2 = lp_[i2], length2 = reach_entry_[e + 1] - start2;
+    if (length1 != length2 + 1 || li_[start1] != i2 ||
+        !std::equal(li_.begin() + start1 + 1, li_.begin() + start1 + length1, li_.begin() + start2))
+      continue;
+    paired_[e] = 1;
+    ++pairs_;
+    ++e;  // i2 is taken
+  }
 }
 
 std::optional<FactorStatus> LdlSchedule::leading_zero_pivot(const double* triplet_values) const {

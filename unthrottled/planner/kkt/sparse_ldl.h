@@ -78,8 +78,12 @@ class LdlSchedule {
   /// leading rows of P A P^T whose row of L is empty (each pivot is its diagonal entry), or
   /// nullopt when the factorization must run to know.
   std::optional<FactorStatus> leading_zero_pivot(const double* triplet_values) const;
+  /// Pairs of reach columns updated in one pass (pair_columns()), over all rows.
+  int paired_columns() const { return pairs_; }
 
  private:
+  void pair_columns(int first, int end);
+
   std::vector<int> lp_;          ///< column pointers of L (n + 1)
   std::vector<int> li_;          ///< row indices of L, as ldl_numeric stores them
   std::vector<int> upper_slot_;  ///< per triplet: its entry of `upper` (last: ignored ones)
@@ -90,6 +94,8 @@ class LdlSchedule {
   // Row k of L: the columns reach_column_[e] for e in reach_[k] .. reach_[k+1] - 1, in the
   // order ldl_numeric's elimination-tree walk yields them, at entry reach_entry_[e] of L.
   std::vector<int> reach_, reach_column_, reach_entry_;
+  std::vector<char> paired_;  ///< per reach entry: 1 if it and the next one form a pair
+  int pairs_ = 0;
   // The leading rows whose row of L is empty, k < leading_diagonal_.size() - 1: the triplets
   // of their diagonal entries, leading_triplet_[leading_diagonal_[k] .. [k+1] - 1], in order.
   std::vector<int> leading_diagonal_, leading_triplet_;
