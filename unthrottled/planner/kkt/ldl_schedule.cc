@@ -24,6 +24,10 @@ LdlSchedule::LdlSchedule(const SymmetricCsc& a, const int* perm, const SymbolicL
   const int* pinv = symbolic.pinv.data();
   const int* parent = symbolic.parent.data();
   std::vector<int> upper_of_entry(a.nonzeros(), kLower);
+  reach_column_.reserve(li_.size());  // one reach entry per entry of L
+  reach_entry_.reserve(li_.size());
+  paired_.reserve(li_.size());
+  upper_row_.reserve(a.nonzeros() / 2);
   std::vector<int> flag(n, -1), count(n, 0), stack(n), pattern(n);
   for (int k = 0; k < n; ++k) {
     const int kk = perm[k];
