@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "unthrottled/planner/kkt/ma27_abi.h"
@@ -199,18 +201,21 @@ TEST(KktMa27Abi, AsksForLongerArraysAndZeroPivotsAsMa27Does) {
   EXPECT_EQ(singular.factorize(), -5);  // Ipopt's Ma27TSolverInterface: SYMSOLVER_SINGULAR
 }
 
-// Ipopt's least-squares multiplier system [I J^T; J 0]: AMD orders a constraint row that
-// touches a single variable first, a zero pivot for a 1x1 LDL^T. The MA27 entry points then
-// eliminate the identity first (Schur complement -J J^T, negative definite for a J of full
-// row rank): factored, m negative eigenvalues, and the solve agrees with a dense LU.
-TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
-  std::mt19937 rng(5);
+// Ipopt's least-squares multiplier system [I J^T; J 0] (nx variables, m rows) with J of
+// full row rank. With `coupling`, the triplets (their index range is returned there) of a
+// coupling 0.5 of the last two variables follow the identity: then it is not of that form.
+Triplets least_squares_system(int nx, int m, std::mt19937& rng,
+                              std::pair<int, int>* coupling = nullptr) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const int nx = 40, m = 15;
   Triplets t;
   t.n = nx + m;
   t.dense = Eigen::MatrixXd::Zero(t.n, t.n);
   for (int i = 0; i < nx; ++i) t.add(i, i, 1.0, rng);
+  if (coupling != nullptr) {
+    coupling->first = t.nz();
+    t.add(nx - 1, nx - 2, 0.5, rng);  // one or two triplets
+    coupling->second = t.nz();
+  }
   for (int r = 0; r < m; ++r) {
     t.add(nx + r, r, 1.0 + std::abs(u(rng)), rng);  // full row rank
     if (r % 3 != 0) {
@@ -220,6 +225,17 @@ TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
        // row has the smallest degree and AMD eliminates it first
     t.add(nx + r, nx + r, 0.0, rng);  // the (2,2) block, present and zero, as in Ipopt
   }
+  return t;
+}
+
+// The least-squares system: AMD orders a constraint row that touches a single variable
+// first, a zero pivot for a 1x1 LDL^T. The MA27 entry points then eliminate the identity
+// first (Schur complement -J J^T, negative definite for a J of full row rank): factored, m
+// negative eigenvalues, and the solve agrees with a dense LU.
+TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
+  std::mt19937 rng(5);
+  const int nx = 40, m = 15;
+  const Triplets t = least_squares_system(nx, m, rng);
   SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
   ASSERT_FALSE(amd_only.factorize(t.a.data()).ok);  // the case the reordering is for
 
@@ -279,35 +295,15 @@ TEST(KktMa27Abi, ZeroPivotOutsideTheSaddlePointFormIsReported) {
   EXPECT_EQ(run.factorize(), -5);
 }
 
-}  // namespace
-}  // namespace unthrottled::kkt
-
-namespace unthrottled::kkt {
-namespace {
-
 // One pattern, values of both forms in turn: with a nonzero coupling of two variables the
 // least-squares system is not [D J^T; J 0], and its zero pivot is reported (twice: the
 // second time the entry that showed it is tested first); with that coupling exactly zero it
 // is again the saddle point, reordered and factored (m negative eigenvalues, dense LU).
 TEST(KktMa27Abi, SaddlePointFormIsDecidedByTheValuesEveryTime) {
   std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int nx = 30, m = 10;
-  Triplets t;
-  t.n = nx + m;
-  t.dense = Eigen::MatrixXd::Zero(t.n, t.n);
-  for (int i = 0; i < nx; ++i) t.add(i, i, 1.0, rng);
-  const int coupling_first = t.nz();
-  t.add(nx - 1, nx - 2, 0.5, rng);  // the coupling (one or two triplets)
-  const int coupling_end = t.nz();
-  for (int r = 0; r < m; ++r) {
-    t.add(nx + r, r, 1.0 + std::abs(u(rng)), rng);
-    if (r % 3 != 0) {
-      for (int k = 0; k < 3; ++k) t.add(nx + r, m + (3 * r + k) % (nx - m), u(rng), rng);
-      if (r % 3 == 1) t.add(nx + r, r - 1, u(rng), rng);
-    }  // else a row touching one variable, shared with the next row: AMD's first pivot
-    t.add(nx + r, nx + r, 0.0, rng);
-  }
+  std::pair<int, int> coupling;
+  const Triplets t = least_squares_system(nx, m, rng, &coupling);
   SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
   ASSERT_FALSE(amd_only.factorize(t.a.data()).ok);
 
@@ -316,7 +312,7 @@ TEST(KktMa27Abi, SaddlePointFormIsDecidedByTheValuesEveryTime) {
   EXPECT_EQ(coupled.factorize(), -5);
 
   Triplets saddle = t;
-  std::fill(saddle.a.begin() + coupling_first, saddle.a.begin() + coupling_end, 0.0);
+  std::fill(saddle.a.begin() + coupling.first, saddle.a.begin() + coupling.second, 0.0);
   saddle.dense(nx - 1, nx - 2) = saddle.dense(nx - 2, nx - 1) = 0.0;
   Ma27Run run(saddle, 5.0);
   ASSERT_EQ(run.factorize(), 0);
