@@ -21,18 +21,11 @@ extern "C" {
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
+#include "planner_kkt_triplets.h"
 #include "test_support.h"
 
 namespace unthrottled::kkt {
 namespace {
-
-// A symmetric matrix as 1-based triplets (the MA27 input).
-struct TripletMatrix {
-  int n = 0;
-  std::vector<int> irn, jcn;
-  std::vector<double> values;
-  int nz() const { return static_cast<int>(values.size()); }
-};
 
 // SuiteSparse's factorization of the assembled matrix in the order perm: ldl_numeric's
 // result (n, or the step of its zero pivot) and its L and D.
@@ -70,18 +63,18 @@ struct Exercised {
 };
 
 // Factors the triplets in `perm` both ways and compares; returns ldl_numeric's step count.
-int expect_schedule_matches_ldl(const TripletMatrix& t, const SymmetricCsc& a,
+int expect_schedule_matches_ldl(const Triplets& t, const SymmetricCsc& a,
                                 const std::vector<int>& perm, Exercised* exercised = nullptr) {
   const SymbolicLdl symbolic(a, perm.data());
   std::vector<double> ax;
-  a.values(t.values.data(), &ax);
+  a.values(t.a.data(), &ax);
   const ReferenceFactor ref = reference_factor(a, ax, perm.data(), symbolic);
 
   const LdlSchedule schedule(a, perm.data(), symbolic);
   EXPECT_EQ(schedule.factor_nonzeros(), symbolic.factor_nonzeros());
   std::vector<int> li(symbolic.factor_nonzeros());
   std::vector<double> lx(symbolic.factor_nonzeros()), d(t.n), y, upper;
-  const FactorStatus status = schedule.factorize(t.values.data(), li.data(), lx.data(), d.data(), &y, &upper);
+  const FactorStatus status = schedule.factorize(t.a.data(), li.data(), lx.data(), d.data(), &y, &upper);
   EXPECT_TRUE(std::all_of(y.begin(), y.end(), [](double v) { return v == 0.0; }));
   if (ref.steps < t.n) {  // a zero pivot: the same step, the same D up to it
     EXPECT_FALSE(status.ok);
@@ -98,7 +91,7 @@ int expect_schedule_matches_ldl(const TripletMatrix& t, const SymmetricCsc& a,
     }
   }
   // The shortcut on the leading rows, where it answers, answers as the factorization does.
-  if (const std::optional<FactorStatus> leading = schedule.leading_zero_pivot(t.values.data())) {
+  if (const std::optional<FactorStatus> leading = schedule.leading_zero_pivot(t.a.data())) {
     EXPECT_FALSE(leading->ok);
     EXPECT_EQ(leading->zero_pivot, ref.steps);
     if (exercised != nullptr) ++exercised->leading_answers;
@@ -110,54 +103,44 @@ int expect_schedule_matches_ldl(const TripletMatrix& t, const SymmetricCsc& a,
 // [H B^T; B -C] with H and C symmetric and strictly diagonally dominant (positive
 // diagonals): quasi-definite, so every symmetric order factors with nx positive and m
 // negative pivots. Entries listed in a random triangle, some split into two duplicate
-// triplets, one in ten an explicit zero, all shuffled, plus triplets out of range.
-TripletMatrix random_quasi_definite(int nx, int m, std::mt19937& rng) {
+// triplets (Triplets::add), one in ten an explicit zero, all shuffled, plus a triplet out of
+// range.
+Triplets random_quasi_definite(int nx, int m, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> pick(0, nx + m - 1);
   const int n = nx + m;
-  std::vector<std::vector<double>> dense(n, std::vector<double>(n, 0.0));
-  std::vector<std::vector<bool>> present(n, std::vector<bool>(n, false));
+  Eigen::MatrixXd off = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXi present = Eigen::MatrixXi::Zero(n, n);
   for (int e = 0; e < 3 * n; ++e) {
     const int i = pick(rng), j = pick(rng);
     if (i == j) continue;
-    const double v = std::bernoulli_distribution(0.1)(rng) ? 0.0 : u(rng);
-    dense[i][j] = dense[j][i] = v;
-    present[i][j] = present[j][i] = true;
+    off(i, j) = off(j, i) = std::bernoulli_distribution(0.1)(rng) ? 0.0 : u(rng);
+    present(i, j) = present(j, i) = 1;
   }
-  for (int i = 0; i < n; ++i) {
-    double off = 0.0;  // the row's sum of |entries| within its own block
-    for (int j = 0; j < n; ++j) off += j == i || (i < nx) != (j < nx) ? 0.0 : std::abs(dense[i][j]);
-    dense[i][i] = (i < nx ? 1.0 : -1.0) * (off + 0.1 + std::abs(u(rng)));
-    present[i][i] = true;
-  }
-  TripletMatrix t;
-  t.n = n;
+  Triplets listed;
+  listed.n = n;
+  listed.dense = Eigen::MatrixXd::Zero(n, n);
   for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) {
-      if (!present[i][j]) continue;
-      const bool lower = std::bernoulli_distribution(0.5)(rng);
-      const bool split = std::bernoulli_distribution(0.2)(rng);
-      for (double part : split ? std::vector<double>{0.375 * dense[i][j], 0.625 * dense[i][j]}
-                               : std::vector<double>{dense[i][j]}) {
-        t.irn.push_back((lower ? i : j) + 1);
-        t.jcn.push_back((lower ? j : i) + 1);
-        t.values.push_back(part);
-      }
+    const bool h_block = j < nx;  // else C's block
+    const double own = (h_block ? off.col(j).head(nx) : off.col(j).tail(m)).cwiseAbs().sum();
+    listed.add(j, j, (h_block ? 1.0 : -1.0) * (own + 0.1 + std::abs(u(rng))), rng);
+    for (int i = j + 1; i < n; ++i) {
+      if (present(i, j)) listed.add(i, j, off(i, j), rng);
     }
   }
-  std::vector<int> order(t.nz());
+  std::vector<int> order(listed.nz());
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng);
-  TripletMatrix shuffled{n, {}, {}, {}};
-  for (int k : order) {
-    shuffled.irn.push_back(t.irn[k]);
-    shuffled.jcn.push_back(t.jcn[k]);
-    shuffled.values.push_back(t.values[k]);
+  Triplets t = listed;
+  for (int k = 0; k < listed.nz(); ++k) {
+    t.irn[k] = listed.irn[order[k]];
+    t.jcn[k] = listed.jcn[order[k]];
+    t.a[k] = listed.a[order[k]];
   }
-  shuffled.irn.push_back(n + 1);  // out of range: MA27 ignores it, and so must both sides
-  shuffled.jcn.push_back(1);
-  shuffled.values.push_back(5.0);
-  return shuffled;
+  t.irn.push_back(n + 1);  // out of range: MA27 ignores it, and so must both sides
+  t.jcn.push_back(1);
+  t.a.push_back(5.0);
+  return t;
 }
 
 std::vector<int> amd_permutation(const SymmetricCsc& a) {
@@ -170,7 +153,7 @@ TEST(KktLdlSchedule, RandomQuasiDefiniteMatricesFactorAsLdlInAnyOrder) {
   std::mt19937 rng(11);
   Exercised exercised;
   for (int trial = 0; trial < 30; ++trial) {
-    const TripletMatrix t = random_quasi_definite(15 + 3 * trial, 5 + trial, rng);
+    const Triplets t = random_quasi_definite(15 + 3 * trial, 5 + trial, rng);
     const SymmetricCsc a(t.n, t.nz(), t.irn.data(), t.jcn.data());
     std::vector<int> shuffled(t.n);
     std::iota(shuffled.begin(), shuffled.end(), 0);
@@ -188,18 +171,18 @@ TEST(KktLdlSchedule, ZeroPivotIsMetAtLdlsStep) {
   std::mt19937 rng(12);
   int zero_pivots = 0;
   for (int trial = 0; trial < 10; ++trial) {
-    TripletMatrix t = random_quasi_definite(20 + trial, 8, rng);
+    Triplets t = random_quasi_definite(20 + trial, 8, rng);
     const int a_row = t.n + 1, b_row = t.n + 2;  // 1-based rows of the block
     t.n += 2;
     // The block's triplets, then again one out of range (the last one now names row a_row).
     const std::pair<int, int> block[] = {{a_row, a_row}, {b_row, a_row}, {b_row, b_row}, {t.n + 1, 1}};
     t.irn.pop_back();
     t.jcn.pop_back();
-    t.values.pop_back();
+    t.a.pop_back();
     for (const auto& [i, j] : block) {
       t.irn.push_back(i);
       t.jcn.push_back(j);
-      t.values.push_back(1.0);
+      t.a.push_back(1.0);
     }
     const SymmetricCsc a(t.n, t.nz(), t.irn.data(), t.jcn.data());
     std::vector<int> shuffled(t.n);
@@ -221,18 +204,18 @@ TEST(KktLdlSchedule, PlanKktMatricesFactorAsLdl) {
   const Scenario s = load_scenario(testing::kSource + "/scenarios/paper_landing.yaml");
   PlanProblem problem = scenario_plan_problem(s);
   problem.settings.segments = 30;  // the same structure as N = 60, half the size
-  std::vector<TripletMatrix> matrices;
+  std::vector<Triplets> matrices;
   set_factorization_observer([&](const KktMatrixView& m) {
     matrices.push_back({m.n, std::vector<int>(m.irn, m.irn + m.nz),
                         std::vector<int>(m.icn, m.icn + m.nz),
-                        std::vector<double>(m.values, m.values + m.nz)});
+                        std::vector<double>(m.values, m.values + m.nz), Eigen::MatrixXd()});
   });
   const PlanResult plan = solve_plan(problem, scenario_lqr_guess(s));
   set_factorization_observer({});
   ASSERT_EQ(plan.status, PlanStatus::kSolved);
   int factored = 0, zero_pivots = 0;
   Exercised exercised;
-  for (const TripletMatrix& t : matrices) {
+  for (const Triplets& t : matrices) {
     const SymmetricCsc a(t.n, t.nz(), t.irn.data(), t.jcn.data());
     const int steps = expect_schedule_matches_ldl(t, a, amd_permutation(a), &exercised);
     ++(steps == t.n ? factored : zero_pivots);
