@@ -4,37 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/kkt/sparse_ldl.h"
+#include "planner_kkt_triplets.h"
 
 namespace unthrottled::kkt {
 namespace {
-
-// A symmetric matrix as MA27 triplets (1-based), plus the dense matrix they stand for.
-struct Triplets {
-  int n = 0;
-  std::vector<int> irn, jcn;
-  std::vector<double> a;
-  Eigen::MatrixXd dense;
-  int nz() const { return static_cast<int>(a.size()); }
-  // Adds v at (i, j) and (j, i) of the dense matrix, listed in a random triangle, and
-  // sometimes split into two duplicate triplets.
-  void add(int i, int j, double v, std::mt19937& rng) {
-    const bool upper = std::bernoulli_distribution(0.5)(rng);
-    const bool split = std::bernoulli_distribution(0.2)(rng);
-    const int r = upper ? std::min(i, j) : std::max(i, j), c = i + j - r;
-    for (double part : split ? std::vector<double>{0.3 * v, 0.7 * v} : std::vector<double>{v}) {
-      irn.push_back(r + 1);
-      jcn.push_back(c + 1);
-      a.push_back(part);
-    }
-    dense(i, j) += v;
-    if (i != j) dense(j, i) += v;
-  }
-};
 
 // [H + sigma I, J^T; J, -delta I] with a sparse random H (indefinite unless sigma is large)
 // and a sparse J whose every row has a coupling to a distinct variable (full row rank).
@@ -199,18 +179,21 @@ TEST(KktMa27Abi, AsksForLongerArraysAndZeroPivotsAsMa27Does) {
   EXPECT_EQ(singular.factorize(), -5);  // Ipopt's Ma27TSolverInterface: SYMSOLVER_SINGULAR
 }
 
-// Ipopt's least-squares multiplier system [I J^T; J 0]: AMD orders a constraint row that
-// touches a single variable first, a zero pivot for a 1x1 LDL^T. The MA27 entry points then
-// eliminate the identity first (Schur complement -J J^T, negative definite for a J of full
-// row rank): factored, m negative eigenvalues, and the solve agrees with a dense LU.
-TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
-  std::mt19937 rng(5);
+// Ipopt's least-squares multiplier system [I J^T; J 0] (nx variables, m rows) with J of
+// full row rank. With `coupling`, the triplets (their index range is returned there) of a
+// coupling 0.5 of the last two variables follow the identity: then it is not of that form.
+Triplets least_squares_system(int nx, int m, std::mt19937& rng,
+                              std::pair<int, int>* coupling = nullptr) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const int nx = 40, m = 15;
   Triplets t;
   t.n = nx + m;
   t.dense = Eigen::MatrixXd::Zero(t.n, t.n);
   for (int i = 0; i < nx; ++i) t.add(i, i, 1.0, rng);
+  if (coupling != nullptr) {
+    coupling->first = t.nz();
+    t.add(nx - 1, nx - 2, 0.5, rng);  // one or two triplets
+    coupling->second = t.nz();
+  }
   for (int r = 0; r < m; ++r) {
     t.add(nx + r, r, 1.0 + std::abs(u(rng)), rng);  // full row rank
     if (r % 3 != 0) {
@@ -220,6 +203,17 @@ TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
        // row has the smallest degree and AMD eliminates it first
     t.add(nx + r, nx + r, 0.0, rng);  // the (2,2) block, present and zero, as in Ipopt
   }
+  return t;
+}
+
+// The least-squares system: AMD orders a constraint row that touches a single variable
+// first, a zero pivot for a 1x1 LDL^T. The MA27 entry points then eliminate the identity
+// first (Schur complement -J J^T, negative definite for a J of full row rank): factored, m
+// negative eigenvalues, and the solve agrees with a dense LU.
+TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
+  std::mt19937 rng(5);
+  const int nx = 40, m = 15;
+  const Triplets t = least_squares_system(nx, m, rng);
   SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
   ASSERT_FALSE(amd_only.factorize(t.a.data()).ok);  // the case the reordering is for
 
@@ -277,6 +271,35 @@ TEST(KktMa27Abi, ZeroPivotOutsideTheSaddlePointFormIsReported) {
   SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
   if (amd_only.factorize(t.a.data()).ok) GTEST_SKIP() << "AMD's order has no zero pivot here";
   EXPECT_EQ(run.factorize(), -5);
+}
+
+// One pattern, values of both forms in turn: with a nonzero coupling of two variables the
+// least-squares system is not [D J^T; J 0], and its zero pivot is reported (twice: the
+// second time the entry that showed it is tested first); with that coupling exactly zero it
+// is again the saddle point, reordered and factored (m negative eigenvalues, dense LU).
+TEST(KktMa27Abi, SaddlePointFormIsDecidedByTheValuesEveryTime) {
+  std::mt19937 rng(9);
+  const int nx = 30, m = 10;
+  std::pair<int, int> coupling;
+  const Triplets t = least_squares_system(nx, m, rng, &coupling);
+  SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
+  ASSERT_FALSE(amd_only.factorize(t.a.data()).ok);
+
+  Ma27Run coupled(t, 5.0);
+  EXPECT_EQ(coupled.factorize(), -5);
+  EXPECT_EQ(coupled.factorize(), -5);
+
+  Triplets saddle = t;
+  std::fill(saddle.a.begin() + coupling.first, saddle.a.begin() + coupling.second, 0.0);
+  saddle.dense(nx - 1, nx - 2) = saddle.dense(nx - 2, nx - 1) = 0.0;
+  Ma27Run run(saddle, 5.0);
+  ASSERT_EQ(run.factorize(), 0);
+  EXPECT_EQ(run.info[14], m);
+  Eigen::VectorXd b = Eigen::VectorXd::Random(saddle.n);
+  const Eigen::VectorXd expected = saddle.dense.fullPivLu().solve(b);
+  run.solve(b.data());
+  EXPECT_LE((b - expected).norm(), 1e-15 * (1.0 + expected.norm()));  // as the test above
+  EXPECT_EQ(coupled.factorize(), -5);  // and the coupled values once more
 }
 
 }  // namespace

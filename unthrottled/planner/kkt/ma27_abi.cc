@@ -4,13 +4,17 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "unthrottled/planner/kkt/sparse_ldl.h"
 
 namespace {
 
+using unthrottled::kkt::LdlSchedule;
 using unthrottled::kkt::SymbolicLdl;
 using unthrottled::kkt::SymmetricCsc;
 
@@ -31,10 +35,11 @@ struct Timer {
   std::chrono::steady_clock::time_point start_;
 };
 
-// An elimination order with its symbolic factorization.
+// An elimination order with its symbolic factorization and numeric schedule.
 struct Ordering {
   std::vector<int> perm;
   SymbolicLdl symbolic;
+  LdlSchedule schedule;
 };
 
 // The pattern and symbolic factorization of an analysis, kept per thread between MA27BD
@@ -43,17 +48,24 @@ struct Ordering {
 // anything. MA27AD given a pattern it analysed before (the triplets `irn`, `icn`: the next
 // solve of the same problem, a warm re-plan) reuses its AMD order `perm` and its stamp.
 // `zero_last` is the constrained order (zero_diagonal_last_order) of the last matrix whose
-// AMD order met a zero pivot, for its set of zero-diagonal and dense rows.
+// AMD order met a zero pivot, for its set of zero-diagonal and dense rows; `ax` holds that
+// matrix's values (assembled only for that test).
 struct Analysis {
   long long stamp;
   std::vector<int> irn, icn, perm;
   SymmetricCsc pattern;
   SymbolicLdl symbolic;
-  unthrottled::kkt::LdlWorkspace workspace;
+  LdlSchedule schedule;
+  std::vector<double> y, upper;  ///< the schedules' scratch arrays
   std::vector<double> ax;
   std::vector<int> zero_set;
   bool zero_set_tried = false;
   std::unique_ptr<Ordering> zero_last;  ///< null: CAMD failed or its order costs too much
+  // The entry (CSC index, its column) that last showed a matrix of this pattern not to be
+  // [D J^T; J 0], tested first on the next zero pivot from its few triplets (entry_first,
+  // entry_triplet: per entry its triplets; diagonal: per column its entry or -1).
+  int witness = -1, witness_column = -1;
+  std::vector<int> entry_first, entry_triplet, diagonal;
 };
 
 long long read_stamp(const int* ikeep, int n) {
@@ -74,11 +86,12 @@ Analysis& keep_analysis(SymmetricCsc pattern, int nz, const int* irn, const int*
   std::vector<std::unique_ptr<Analysis>>& kept = kept_analyses();
   const int n = pattern.n();
   SymbolicLdl symbolic(pattern, ikeep);
+  LdlSchedule schedule(pattern, ikeep, symbolic);
   if (kept.size() == kKept) kept.erase(kept.begin());
   kept.push_back(std::make_unique<Analysis>(Analysis{
       read_stamp(ikeep, n), std::vector<int>(irn, irn + nz), std::vector<int>(icn, icn + nz),
       std::vector<int>(ikeep, ikeep + n), std::move(pattern), std::move(symbolic),
-      unthrottled::kkt::LdlWorkspace(n), {}, {}, false, nullptr}));
+      std::move(schedule), {}, {}, {}, {}, false, nullptr, -1, -1, {}, {}, {}}));
   return *kept.back();
 }
 
@@ -125,16 +138,68 @@ std::vector<int> zero_diagonal_set(const SymmetricCsc& a, const std::vector<doub
 }
 
 // Whether the matrix is [D J^T; J 0] with D diagonal, rows split by `zero` (1: the zero
-// block): no nonzero entry couples two rows of D or two rows of the zero block.
-bool is_diagonal_saddle_point(const SymmetricCsc& a, const std::vector<double>& ax,
-                              const std::vector<int>& zero) {
+// block): no nonzero entry couples two rows of D or two rows of the zero block. If not, the
+// first such entry and its column are kept as the pattern's witness.
+bool is_diagonal_saddle_point(Analysis& kept, const std::vector<int>& zero) {
+  const SymmetricCsc& a = kept.pattern;
   for (int c = 0; c < a.n(); ++c) {
     for (int p = a.ap()[c]; p < a.ap()[c + 1]; ++p) {
       const int r = a.ai()[p];
-      if (ax[p] != 0.0 && r != c && zero[r] == zero[c]) return false;
+      if (kept.ax[p] != 0.0 && r != c && zero[r] == zero[c]) {
+        kept.witness = p;
+        kept.witness_column = c;
+        return false;
+      }
     }
   }
   return true;
+}
+
+// Per entry of the pattern, the triplets that add to it, in triplet order; per column, its
+// diagonal entry.
+void index_entry_triplets(Analysis& kept) {
+  const SymmetricCsc& a = kept.pattern;
+  const std::vector<int>& entry = a.triplet_entry();
+  const std::vector<int>& mirror = a.triplet_mirror();
+  const int nz = static_cast<int>(entry.size());
+  kept.entry_first.assign(a.nonzeros() + 2, 0);  // + 1: the sink of ignored triplets
+  for (int t = 0; t < nz; ++t) {
+    ++kept.entry_first[entry[t] + 1];
+    ++kept.entry_first[mirror[t] + 1];
+  }
+  for (int p = 0; p <= a.nonzeros(); ++p) kept.entry_first[p + 1] += kept.entry_first[p];
+  kept.entry_triplet.resize(kept.entry_first.back());
+  std::vector<int> next(kept.entry_first.begin(), kept.entry_first.end() - 1);
+  for (int t = 0; t < nz; ++t) {
+    kept.entry_triplet[next[entry[t]]++] = t;
+    kept.entry_triplet[next[mirror[t]]++] = t;
+  }
+  kept.diagonal.assign(a.n(), -1);
+  for (int c = 0; c < a.n(); ++c) {
+    for (int p = a.ap()[c]; p < a.ap()[c + 1]; ++p) {
+      if (a.ai()[p] == c) kept.diagonal[c] = p;
+    }
+  }
+}
+
+// Entry p's value as SymmetricCsc::values() assembles it: its triplets summed from 0.0 in order.
+double entry_value(const Analysis& kept, int p, const double* triplet_values) {
+  double value = 0.0;
+  for (int e = kept.entry_first[p]; e < kept.entry_first[p + 1]; ++e)
+    value += triplet_values[kept.entry_triplet[e]];
+  return value;
+}
+
+// Whether the pattern's witness entry shows, from its own and its two diagonals' triplets,
+// that these values are not [D J^T; J 0] (what is_diagonal_saddle_point would find).
+bool witness_rules_out_saddle_point(Analysis& kept, const double* triplet_values) {
+  if (kept.witness < 0) return false;
+  if (kept.entry_first.empty()) index_entry_triplets(kept);
+  if (entry_value(kept, kept.witness, triplet_values) == 0.0) return false;
+  const auto zero_diagonal = [&](int c) {
+    return kept.diagonal[c] < 0 || entry_value(kept, kept.diagonal[c], triplet_values) == 0.0;
+  };
+  return zero_diagonal(kept.pattern.ai()[kept.witness]) == zero_diagonal(kept.witness_column);
 }
 
 // For a matrix [D J^T; J 0] in kept.ax (Ipopt's least-squares multiplier system, D = I),
@@ -145,7 +210,7 @@ bool is_diagonal_saddle_point(const SymmetricCsc& a, const std::vector<double>& 
 // prohibitive fill is reported as the zero pivot it was).
 const Ordering* zero_diagonal_last_order(Analysis& kept) {
   std::vector<int> zero = zero_diagonal_set(kept.pattern, kept.ax, false);
-  if (!is_diagonal_saddle_point(kept.pattern, kept.ax, zero)) return nullptr;
+  if (!is_diagonal_saddle_point(kept, zero)) return nullptr;
   std::vector<int> set = zero_diagonal_set(kept.pattern, kept.ax, true);
   if (kept.zero_set_tried && set == kept.zero_set) return kept.zero_last.get();
   kept.zero_set_tried = true;
@@ -157,7 +222,9 @@ const Ordering* zero_diagonal_last_order(Analysis& kept) {
   constexpr double kMaxOperationsRatio = 4.0;
   if (factor_operations(symbolic) > kMaxOperationsRatio * factor_operations(kept.symbolic))
     return nullptr;
-  kept.zero_last = std::make_unique<Ordering>(Ordering{std::move(perm), std::move(symbolic)});
+  LdlSchedule schedule(kept.pattern, perm.data(), symbolic);
+  kept.zero_last = std::make_unique<Ordering>(
+      Ordering{std::move(perm), std::move(symbolic), std::move(schedule)});
   return kept.zero_last.get();
 }
 
@@ -167,6 +234,17 @@ namespace unthrottled::kkt {
 Ma27Counters& ma27_counters() {
   thread_local Ma27Counters counters;
   return counters;
+}
+
+namespace {
+std::function<void(const KktMatrixView&)>& factorization_observer() {
+  thread_local std::function<void(const KktMatrixView&)> observer;
+  return observer;
+}
+}  // namespace
+
+void set_factorization_observer(std::function<void(const KktMatrixView&)> observer) {
+  factorization_observer() = std::move(observer);
 }
 }  // namespace unthrottled::kkt
 
@@ -223,21 +301,27 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   ++counters.factorizations;
   const Timer timer(&counters.factor_seconds);
   std::fill_n(info, 20, 0);
+  if (const auto& observer = unthrottled::kkt::factorization_observer(); observer)
+    observer(unthrottled::kkt::KktMatrixView{*n, *nz, irn, icn, a});
   Analysis& kept = analysis(*n, *nz, irn, icn, ikeep);
   iw[0] = 0;  // no usable factor unless this call succeeds
-  // Read A(1..NZ) before the factor overwrites what follows it.
-  kept.pattern.values(a, &kept.ax);
   // AMD's order first; if it meets a zero pivot in a least-squares multiplier system, the
   // order that eliminates its zero block last (any other zero pivot is reported as singular).
+  // The factor goes to A after A(1..NZ), so the values stay readable for both attempts.
   const int* perm = ikeep;
   const SymbolicLdl* symbolic = &kept.symbolic;
+  const LdlSchedule* schedule = &kept.schedule;
   unthrottled::kkt::FactorStatus status;
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (attempt == 1) {
+      // Not [D J^T; J 0] by the last witness: no reordering, as the full test would find.
+      if (witness_rules_out_saddle_point(kept, a)) break;
+      kept.pattern.values(a, &kept.ax);
       const Ordering* reordered = zero_diagonal_last_order(kept);
       if (reordered == nullptr) break;
       perm = reordered->perm.data();
       symbolic = &reordered->symbolic;
+      schedule = &reordered->schedule;
       ++counters.reorderings;
     }
     const int lnz = symbolic->factor_nonzeros();
@@ -255,8 +339,9 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
     int* li = iw + kHeader + *n + (*n + 1);
     double* d = a + *nz;
     double* lx = d + *n;
-    status = unthrottled::kkt::factorize(kept.pattern, kept.ax, perm, *symbolic, li, lx, d,
-                                         &kept.workspace);
+    const std::optional<unthrottled::kkt::FactorStatus> leading =
+        schedule->leading_zero_pivot(a);
+    status = leading ? *leading : schedule->factorize(a, li, lx, d, &kept.y, &kept.upper);
     if (status.ok) break;
   }
   if (!status.ok) {  // Ipopt then regularizes the matrix and factorizes again
