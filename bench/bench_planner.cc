@@ -10,6 +10,7 @@
 // with MUMPS. Wall times on a shared machine are noisy: compare CPU medians, and callgrind.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <stdexcept>
 
 #include "unthrottled/scenario/scenario.h"
@@ -33,9 +34,11 @@ PaperCase paper_case(int segments, const char* linear_solver) {
   return c;
 }
 
+// KKT_PIVOT_FLOOR=F in the environment: ldl's static pivot floor (SolverOptions).
 SolverOptions timed_options() {
   SolverOptions o;
   o.string_options = {{"print_timing_statistics", "yes"}};
+  if (const char* floor = std::getenv("KKT_PIVOT_FLOOR")) o.kkt_pivot_floor = std::atof(floor);
   return o;
 }
 
@@ -60,6 +63,7 @@ void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counter
     state.counters["factorizations"] = k.factorizations;
     state.counters["zero_pivots"] = k.zero_pivots;
     state.counters["reorderings"] = k.reorderings;
+    state.counters["perturbed_pivots"] = k.perturbed_pivots;
     state.counters["factor_ms"] = 1e3 * k.factor_seconds;
     state.counters["backsolve_ms"] = 1e3 * k.solve_seconds;
     state.counters["L_nonzeros"] = k.factor_nonzeros;

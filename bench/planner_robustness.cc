@@ -21,11 +21,12 @@
 //   build/bench/planner_robustness [--draws N] [--seed S] [--objective min_time|min_effort]
 //                                  [--solvers ldl,mumps] [--csv FILE]
 //                                  [--log-draw D] [--ipopt NAME=VALUE]... [--seconds S] [--from D]
-//                                  [--skip-unreachable 0|1]
+//                                  [--skip-unreachable 0|1] [--kkt-pivot-floor F]
 //
 // --seconds: a wall-clock budget; no draw starts after it (the summary says how many ran).
 // --from D: solve only draws D and later (the same draws as in the whole campaign);
 // --skip-unreachable 1: leave out the provably unreachable draws (for quick experiments).
+// --kkt-pivot-floor F: ldl's static pivot floor (SolverOptions::kkt_pivot_floor), e.g. 1e-8.
 // --log-draw writes Ipopt's iteration log (print level 5) of draw D to draw<D>_<solver>.log;
 // --ipopt sets an Ipopt option on every solve (numeric if VALUE parses as a number, else a
 // string), for experiments with the solver's path.
@@ -272,6 +273,7 @@ bool parse_options(int argc, char** argv, Options* o) {
     else if (key == "--log-draw") o->log_draw = std::atoi(value.c_str());
     else if (key == "--from") o->first = std::atoi(value.c_str());
     else if (key == "--skip-unreachable") o->skip_unreachable = value == "1";
+    else if (key == "--kkt-pivot-floor") o->solver.kkt_pivot_floor = std::atof(value.c_str());
     else if (key == "--ipopt" && value.find('=') != std::string::npos) {
       const std::string name = value.substr(0, value.find('=')), setting = value.substr(value.find('=') + 1);
       char* end = nullptr;

@@ -101,6 +101,89 @@ TEST(KktLdl, StructuralZeroPivotIsReported) {
   EXPECT_EQ(status.zero_pivot, 0);
 }
 
+// [0 1; 1 0] with a pivot floor of 1e-8: the first pivot becomes +1e-8 (max |A(:,k)| = 1), the
+// second -1 / 1e-8 exactly (the Schur complement 0 - 1 * 1 / 1e-8): one negative pivot, as
+// the matrix's eigenvalues +-1 have, and the factor is that of [1e-8 1; 1 0].
+TEST(KktLdl, ZeroPivotIsPerturbedToTheFloor) {
+  const std::vector<int> irn = {1, 2, 2}, jcn = {1, 1, 2};
+  const std::vector<double> a = {0.0, 1.0, 0.0};
+  SparseLdl ldl(2, 3, irn.data(), jcn.data());
+  const FactorStatus status = ldl.factorize(a.data(), 1e-8);
+  ASSERT_TRUE(status.ok);
+  EXPECT_EQ(status.perturbed_pivots, 1);
+  EXPECT_EQ(status.negative_pivots, 1);
+  double x[2] = {1.0, 2.0};  // [1e-8 1; 1 0] x = b: x = (b2, b1 - 1e-8 b2)
+  ldl.solve(x);
+  EXPECT_DOUBLE_EQ(x[0], 2.0);
+  EXPECT_DOUBLE_EQ(x[1], 1.0 - 2e-8);
+}
+
+// A zero column has nothing to scale a floor by: still a zero pivot (a singular matrix).
+TEST(KktLdl, ZeroColumnStaysSingularWithAFloor) {
+  const std::vector<int> irn = {1, 2}, jcn = {1, 2};
+  const std::vector<double> a = {1.0, 0.0};
+  SparseLdl ldl(2, 2, irn.data(), jcn.data());
+  const FactorStatus status = ldl.factorize(a.data(), 1e-8);
+  EXPECT_FALSE(status.ok);
+  EXPECT_EQ(status.perturbed_pivots, 0);
+}
+
+// Ipopt's unregularized KKT matrix [H J^T; J 0] where m of the variables (one per constraint
+// row, which couples to it with a weight >= 1) have no Hessian entry (a zero diagonal, as the
+// landing's unbounded states px, vx, vz, q): AMD's order meets exact zero pivots. Factored with static pivot perturbation, the inertia is the
+// dense eigenvalues' (the perturbation, <= 1e-8 max |A(:,k)|, is far below the smallest
+// |eigenvalue|, checked), and two steps of iterative refinement against the unperturbed
+// matrix reach the dense LU solution.
+TEST(KktLdl, PerturbedZeroPivotsKeepInertiaAndRefineToTheSolution) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  constexpr double kFloor = 1e-8;
+  int perturbed_matrices = 0;
+  double worst_single = 0.0, worst_refined = 0.0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int nx = 15 + trial, m = 5 + trial / 3;
+    Triplets t;
+    t.n = nx + m;
+    t.dense = Eigen::MatrixXd::Zero(t.n, t.n);
+    for (int i = 0; i < nx; ++i) {
+      const bool zero_diagonal = i % 3 == 0 && i / 3 < m;  // each in constraint row i / 3
+      t.add(i, i, zero_diagonal ? 0.0 : 0.5 + std::abs(u(rng)), rng);
+      if (i % 3 != 0 && i + 1 < nx && (i + 1) % 3 != 0) t.add(i, i + 1, 0.3 * u(rng), rng);
+    }
+    for (int r = 0; r < m; ++r) {
+      t.add(nx + r, (3 * r) % nx, 1.0 + std::abs(u(rng)), rng);  // a zero-diagonal variable
+      t.add(nx + r, (3 * r + 1) % nx, u(rng), rng);
+      t.add(nx + r, (5 * r + 2) % nx, u(rng), rng);
+      t.add(nx + r, nx + r, 0.0, rng);  // the (2,2) block, present and zero, as in Ipopt
+    }
+    SparseLdl ldl(t.n, t.nz(), t.irn.data(), t.jcn.data());
+    if (ldl.factorize(t.a.data()).ok) continue;  // AMD's order met no zero pivot
+    const FactorStatus status = ldl.factorize(t.a.data(), kFloor);
+    ASSERT_TRUE(status.ok) << "trial " << trial;
+    ASSERT_GT(status.perturbed_pivots, 0);
+    ++perturbed_matrices;
+    const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(t.dense).eigenvalues();
+    ASSERT_GT(ev.cwiseAbs().minCoeff(), 1e3 * kFloor * t.dense.cwiseAbs().maxCoeff());
+    EXPECT_EQ(status.negative_pivots, dense_negative_eigenvalues(t.dense)) << "trial " << trial;
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(t.n, [&] { return u(rng); });
+    const Eigen::VectorXd expected = t.dense.fullPivLu().solve(b);
+    Eigen::VectorXd x = b;
+    ldl.solve(x.data());
+    worst_single = std::max(worst_single, (x - expected).norm() / expected.norm());
+    for (int step = 0; step < 2; ++step) {
+      Eigen::VectorXd correction = b - t.dense * x;
+      ldl.solve(correction.data());
+      x += correction;
+    }
+    worst_refined = std::max(worst_refined, (x - expected).norm() / expected.norm());
+  }
+  EXPECT_GE(perturbed_matrices, 20);  // measured: all 30
+  // Measured: 2.1e-8 relative error of one solve (the perturbation's, ~ the floor), 2.4e-16
+  // after two refinement steps (round-off).
+  EXPECT_LE(worst_single, 1e-7);
+  EXPECT_LE(worst_refined, 1e-15);
+}
+
 // Calls the MA27 entry points the way Ipopt's Ma27TSolverInterface does: MA27AD with IKEEP
 // of 3N, then arrays sized from INFO(5)/INFO(6), MA27BD, and MA27CD per right-hand side.
 struct Ma27Run {
@@ -177,6 +260,14 @@ TEST(KktMa27Abi, AsksForLongerArraysAndZeroPivotsAsMa27Does) {
   swap.a = {0.0, 1.0, 0.0};
   Ma27Run singular(swap);
   EXPECT_EQ(singular.factorize(), -5);  // Ipopt's Ma27TSolverInterface: SYMSOLVER_SINGULAR
+  set_static_pivot_floor(kStaticPivotFloor);
+  EXPECT_EQ(singular.factorize(), 0);  // perturbed: [1e-8 1; 1 0], eigenvalues ~ +-1
+  set_static_pivot_floor(0.0);
+  EXPECT_EQ(singular.info[14], 1);
+  double x[2] = {1.0, 2.0};
+  singular.solve(x);
+  EXPECT_DOUBLE_EQ(x[0], 2.0);  // x = (b2, b1 - 1e-8 b2), see ZeroPivotIsPerturbedToTheFloor
+  EXPECT_DOUBLE_EQ(x[1], 1.0 - 2e-8);
 }
 
 // Ipopt's least-squares multiplier system [I J^T; J 0] (nx variables, m rows) with J of
@@ -255,9 +346,11 @@ TEST(KktMa27Abi, SamePatternIsAnalysedOnce) {
             std::vector<int>(first.ikeep.begin() + n, first.ikeep.begin() + n + 2));
 }
 
-// A zero pivot in a matrix of another form (here an indefinite H block) stays a zero pivot:
-// reported as singular for Ipopt to regularize, never factored in another order.
-TEST(KktMa27Abi, ZeroPivotOutsideTheSaddlePointFormIsReported) {
+// A zero pivot in a matrix of another form (here an indefinite H block) is never factored in
+// the zero-diagonal-last order: without a pivot floor it is reported as singular for Ipopt to
+// regularize; with kStaticPivotFloor it is factored with the pivot perturbed, the inertia the
+// dense eigenvalues' and, after one refinement step against A, the dense LU solution.
+TEST(KktMa27Abi, ZeroPivotOutsideTheSaddlePointFormIsReportedOrPerturbed) {
   std::mt19937 rng(6);
   Triplets t;
   t.n = 3;
@@ -270,7 +363,23 @@ TEST(KktMa27Abi, ZeroPivotOutsideTheSaddlePointFormIsReported) {
   Ma27Run run(t);
   SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
   if (amd_only.factorize(t.a.data()).ok) GTEST_SKIP() << "AMD's order has no zero pivot here";
-  EXPECT_EQ(run.factorize(), -5);
+  EXPECT_EQ(run.factorize(), -5);  // no pivot floor by default
+  set_static_pivot_floor(kStaticPivotFloor);
+  const long perturbed = ma27_counters().perturbed_factorizations;
+  const int info = run.factorize();
+  set_static_pivot_floor(0.0);
+  ASSERT_EQ(info, 0);
+  EXPECT_EQ(ma27_counters().perturbed_factorizations, perturbed + 1);
+  EXPECT_EQ(run.info[14], dense_negative_eigenvalues(t.dense));
+  const Eigen::Vector3d b(1.0, -2.0, 0.5);
+  const Eigen::Vector3d expected = t.dense.fullPivLu().solve(b);
+  Eigen::Vector3d x = b;
+  run.solve(x.data());
+  Eigen::Vector3d correction = b - t.dense * x;
+  run.solve(correction.data());
+  x += correction;
+  // Measured: exact after one step (error 0); the bound allows a few ulps of round-off.
+  EXPECT_LE((x - expected).norm(), 1e-15 * expected.norm());
 }
 
 // One pattern, values of both forms in turn: with a nonzero coupling of two variables the

@@ -116,6 +116,44 @@ TEST(KktSolve, DivertIsALocalMinimumNearMumps) {
   EXPECT_NEAR(ldl.trajectory.tf, mumps.trajectory.tf, 0.03 * mumps.trajectory.tf);
 }
 
+// With a static pivot floor the LDL^T reports the unregularized KKT matrices' inertia as
+// MUMPS does, so Ipopt takes MUMPS's path, into MUMPS's local minimum whether it is the
+// lower one or not. Min-time landings from two states drawn by bench/planner_robustness
+// (seed 1, draws 445 and 476, as its CSV prints them); measured tf without / with the floor
+// / MUMPS: 5.6244 / 5.4827 / 5.4827 s (47 iterations with the floor and with MUMPS) and
+// 3.2351 / 3.5301 / 3.5301 s (50 and 50).
+TEST(KktSolve, StaticPivotingFollowsMumpsIntoItsLocalMinimum) {
+  const double drawn[2][5] = {{-4.444008, 2.709616, -1.521075, 1.830783, -2.6500},
+                              {-2.901497, 1.649698, 1.455113, 0.830779, 8.5250}};
+  for (const auto& x0 : drawn) {  // px, pz, vx, vz, theta in deg (q = 0)
+    Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
+    s.initial_state << x0[0], x0[1], x0[2], x0[3], x0[4] * testing::kDeg, 0.0;
+    PlanProblem problem = scenario_plan_problem(s);
+    const GuessTrajectory guess = scenario_lqr_guess(s);
+    SolverOptions pivoted;
+    pivoted.kkt_pivot_floor = kkt::kStaticPivotFloor;
+    kkt::ma27_counters() = {};
+    const PlanResult ldl = solve_plan(problem, guess, pivoted);
+    const kkt::Ma27Counters counters = kkt::ma27_counters();
+    const PlanResult unpivoted = solve_plan(problem, guess);
+    problem.settings.linear_solver = "mumps";
+    const PlanResult mumps = solve_plan(problem, guess);
+    ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
+    ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
+    EXPECT_EQ(counters.mumps_fallbacks, 0);
+    EXPECT_GT(counters.perturbed_pivots, 0);
+    EXPECT_EQ(counters.zero_pivots, 0);  // every zero pivot was perturbed, none regularized
+    std::printf("tf: ldl without a pivot floor %.6f s (%d iterations), with %.6f s (%d), "
+                "mumps %.6f s (%d)\n", unpivoted.trajectory.tf, unpivoted.iterations,
+                ldl.trajectory.tf, ldl.iterations, mumps.trajectory.tf, mumps.iterations);
+    EXPECT_LE(ldl.max_defect, 1e-8);
+    EXPECT_LE(ldl.max_violation, 1e-8);
+    EXPECT_EQ(ldl.iterations, mumps.iterations);
+    // Two solves to Ipopt's tolerance on one path; the minima above differ by >= 2.5 %.
+    EXPECT_NEAR(ldl.trajectory.tf, mumps.trajectory.tf, 1e-6 * mumps.trajectory.tf);
+  }
+}
+
 // A plan the LDL^T alone cannot finish (Ipopt misled by a wrong inertia: see
 // ipopt_solver.cc) is solved again with MUMPS. Forcing a failure: a tolerance no solver
 // meets, so Ipopt stops at an acceptable point; an iteration limit is the caller's, no

@@ -81,7 +81,9 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
     use_kkt_ldl_as_ma27();
     o.SetStringValue("linear_solver", "ma27");
     o.SetStringValue("linear_system_scaling", "none");  // MC19 would need the HSL itself
-    // The LDL^T does not pivot: a row with a zero diagonal that AMD orders before all of its
+  }
+  if (linear_solver == "ldl" && options.kkt_pivot_floor <= 0.0) {
+    // Without a pivot floor the LDL^T does not pivot: a row with a zero diagonal that AMD orders before all of its
     // neighbours (defect rows, Hessian-free states) is a zero pivot, reported as singular,
     // and Ipopt refactorizes with a regularization delta_x. Any tiny one removes these
     // structural zeros; Ipopt's first try, 1e-4, damps the steps for several iterations (a
@@ -95,9 +97,8 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
     // over 150 random landings dropping it above 100 changes the objective agreement with
     // MUMPS by one draw (same 76 -> 75, MUMPS lower 25 -> 26) and no status.
     o.SetNumericValue("constr_mult_init_max", 100.0);
-  } else {
-    o.SetStringValue("linear_solver", "mumps");
   }
+  if (linear_solver != "ldl") o.SetStringValue("linear_solver", "mumps");
   return app;
 }
 
@@ -189,6 +190,11 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
     ~Detach() { nlp->set_instance(nullptr, nullptr); }
   } detach{Ipopt::GetRawPtr(kept->nlp)};
   kept->nlp->set_instance(&instance, &result);
+  struct PivotFloor {  // this solve's, on this thread, for MA27BD
+    double previous = kkt::static_pivot_floor();
+    explicit PivotFloor(double floor) { kkt::set_static_pivot_floor(floor); }
+    ~PivotFloor() { kkt::set_static_pivot_floor(previous); }
+  } pivot_floor{linear_solver == "ldl" ? options.kkt_pivot_floor : 0.0};
   const Clock::time_point start = Clock::now();
   const Ipopt::ApplicationReturnStatus status =
       reuse ? kept->app->ReOptimizeTNLP(kept->nlp) : kept->app->OptimizeTNLP(kept->nlp);

@@ -24,6 +24,10 @@ struct SolverOptions {
   /// A failed ldl solve (not at the iteration limit) is solved again with MUMPS from the
   /// same guess, and both runs are reported as one (Planner::solve).
   bool mumps_fallback = true;
+  /// ldl's static pivot floor during the solve (kkt::set_static_pivot_floor; 0: none). With
+  /// a floor the LDL^T reports the inertia of the unregularized KKT matrices as a pivoting
+  /// solver does, and Ipopt keeps its default regularization options.
+  double kkt_pivot_floor = 0.0;
 };
 
 /// Solves the problem from `guess` (GuessTrajectory samples, or its raw iterate and

@@ -94,12 +94,27 @@ LdlSchedule::LdlSchedule(const SymmetricCsc& a, const int* perm, const SymbolicL
 }
 
 FactorStatus LdlSchedule::factorize(const double* triplet_values, int* li, double* lx, double* d,
-                                    std::vector<double>* y, std::vector<double>* upper) const {
+                                    std::vector<double>* y, std::vector<double>* upper,
+                                    double pivot_floor) const {
   const int n = this->n();
-  upper->assign(n + upper_row_.size() + 1, 0.0);  // + 1: where ignored triplets go
+  const std::size_t entries = n + upper_row_.size() + 1;  // + 1: where ignored triplets go
+  upper->assign(entries + (pivot_floor > 0.0 ? n : 0), 0.0);
   double* u = upper->data();
   const int nz = static_cast<int>(upper_slot_.size());
   for (int t = 0; t < nz; ++t) u[upper_slot_[t]] += triplet_values[t];
+  // With a floor, the pivot bounds floor * max_i |A(i,k)| follow the entries in `upper`.
+  double* pivot_bound = pivot_floor > 0.0 ? u + entries : nullptr;
+  if (pivot_bound != nullptr) {
+    for (int k = 0; k < n; ++k) {
+      pivot_bound[k] = std::max(pivot_bound[k], std::abs(u[k]));
+      for (int q = column_[k]; q < column_[k + 1]; ++q) {
+        const double a = std::abs(u[n + q]);
+        pivot_bound[k] = std::max(pivot_bound[k], a);
+        pivot_bound[upper_row_[q]] = std::max(pivot_bound[upper_row_[q]], a);
+      }
+    }
+    for (int k = 0; k < n; ++k) pivot_bound[k] *= pivot_floor;
+  }
   if (static_cast<int>(y->size()) != n) y->assign(n, 0.0);
   double* yk = y->data();  // zero on entry and on exit: each row clears what it uses
   std::copy(li_.begin(), li_.end(), li);
@@ -137,6 +152,10 @@ FactorStatus LdlSchedule::factorize(const double* triplet_values, int* li, doubl
       const double l_ki = yi / d[i];
       dk -= l_ki * yi;
       lx[end] = l_ki;
+    }
+    if (pivot_bound != nullptr && std::abs(dk) <= pivot_bound[k] && pivot_bound[k] > 0.0) {
+      dk = dk < 0.0 ? -pivot_bound[k] : pivot_bound[k];
+      ++status.perturbed_pivots;
     }
     d[k] = dk;
     if (dk == 0.0) {  // ldl_numeric stops at an exactly zero pivot

@@ -228,6 +228,14 @@ const Ordering* zero_diagonal_last_order(Analysis& kept) {
   return kept.zero_last.get();
 }
 
+// Whether the values are Ipopt's least-squares multiplier system [D J^T; J 0] (as the
+// reordering below decides it; the pattern's witness spares the full test when it shows not).
+bool is_least_squares_system(Analysis& kept, const double* triplet_values) {
+  if (witness_rules_out_saddle_point(kept, triplet_values)) return false;
+  kept.pattern.values(triplet_values, &kept.ax);
+  return is_diagonal_saddle_point(kept, zero_diagonal_set(kept.pattern, kept.ax, false));
+}
+
 }  // namespace
 
 namespace unthrottled::kkt {
@@ -246,6 +254,16 @@ std::function<void(const KktMatrixView&)>& factorization_observer() {
 void set_factorization_observer(std::function<void(const KktMatrixView&)> observer) {
   factorization_observer() = std::move(observer);
 }
+
+namespace {
+double& pivot_floor_setting() {
+  thread_local double floor = 0.0;
+  return floor;
+}
+}  // namespace
+
+void set_static_pivot_floor(double floor) { pivot_floor_setting() = floor; }
+double static_pivot_floor() { return pivot_floor_setting(); }
 }  // namespace unthrottled::kkt
 
 extern "C" {
@@ -307,12 +325,16 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   iw[0] = 0;  // no usable factor unless this call succeeds
   // AMD's order first; if it meets a zero pivot in a least-squares multiplier system, the
   // order that eliminates its zero block last (any other zero pivot is reported as singular).
+  // With a static pivot floor, any other matrix is factored once with the floor instead.
   // The factor goes to A after A(1..NZ), so the values stay readable for both attempts.
   const int* perm = ikeep;
   const SymbolicLdl* symbolic = &kept.symbolic;
   const LdlSchedule* schedule = &kept.schedule;
+  const double floor = unthrottled::kkt::static_pivot_floor();
+  const bool perturb = floor > 0.0 && !is_least_squares_system(kept, a);
+  if (perturb) ++counters.perturbed_factorizations;
   unthrottled::kkt::FactorStatus status;
-  for (int attempt = 0; attempt < 2; ++attempt) {
+  for (int attempt = 0; attempt < (perturb ? 1 : 2); ++attempt) {
     if (attempt == 1) {
       // Not [D J^T; J 0] by the last witness: no reordering, as the full test would find.
       if (witness_rules_out_saddle_point(kept, a)) break;
@@ -339,6 +361,11 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
     int* li = iw + kHeader + *n + (*n + 1);
     double* d = a + *nz;
     double* lx = d + *n;
+    if (perturb) {
+      status = schedule->factorize(a, li, lx, d, &kept.y, &kept.upper, floor);
+      counters.perturbed_pivots += status.perturbed_pivots;
+      break;
+    }
     const std::optional<unthrottled::kkt::FactorStatus> leading =
         schedule->leading_zero_pivot(a);
     status = leading ? *leading : schedule->factorize(a, li, lx, d, &kept.y, &kept.upper);

@@ -122,8 +122,9 @@ SparseLdl::SparseLdl(int n, int nz, const int* irn, const int* jcn)
       d_(n),
       work_(n) {}
 
-FactorStatus SparseLdl::factorize(const double* triplet_values) {
-  return schedule_.factorize(triplet_values, li_.data(), lx_.data(), d_.data(), &y_, &upper_);
+FactorStatus SparseLdl::factorize(const double* triplet_values, double pivot_floor) {
+  return schedule_.factorize(triplet_values, li_.data(), lx_.data(), d_.data(), &y_, &upper_,
+                             pivot_floor);
 }
 
 void SparseLdl::solve(double* rhs) {

@@ -54,6 +54,7 @@ struct FactorStatus {
   bool ok = false;          ///< false: a zero (or not finite) pivot at step zero_pivot
   int zero_pivot = -1;      ///< elimination step of the first such pivot
   int negative_pivots = 0;  ///< negative entries of D = negative eigenvalues (Sylvester)
+  int perturbed_pivots = 0; ///< pivots raised to the static pivot floor (factorize())
 };
 
 /// The numeric LDL^T of one pattern in one order (P A P^T = L D L^T, L unit lower triangular
@@ -72,8 +73,14 @@ class LdlSchedule {
   int factor_nonzeros() const { return static_cast<int>(li_.size()); }
   /// Factorizes the values of the pattern's triplets (nz) into li, lx (factor_nonzeros()
   /// each) and d (n); `y` and `upper` are scratch arrays kept between calls (y stays zero).
+  /// With a pivot_floor > 0 (static pivot perturbation, as PARDISO's), a pivot with
+  /// |d_k| <= floor * max_i |A(i,k)| becomes +-floor * max_i |A(i,k)| (+ for a zero one):
+  /// the factors are exactly those of A + E, E diagonal with |E_kk| <= floor max_i |A(i,k)|,
+  /// so their inertia is A's wherever A's smallest |eigenvalue| exceeds ||E|| (Weyl); only
+  /// a zero column still stops it. Without a floor the factors are ldl_numeric's.
   FactorStatus factorize(const double* triplet_values, int* li, double* lx, double* d,
-                         std::vector<double>* y, std::vector<double>* upper) const;
+                         std::vector<double>* y, std::vector<double>* upper,
+                         double pivot_floor = 0.0) const;
   /// What factorize() returns when a few triplets tell it: the first zero pivot among the
   /// leading rows of P A P^T whose row of L is empty (each pivot is its diagonal entry), or
   /// nullopt when the factorization must run to know.
@@ -109,7 +116,8 @@ void solve(int n, const int* perm, const int* lp, const int* li, const double* l
 class SparseLdl {
  public:
   SparseLdl(int n, int nz, const int* irn, const int* jcn);
-  FactorStatus factorize(const double* triplet_values);
+  /// LdlSchedule::factorize (pivot_floor > 0: static pivot perturbation).
+  FactorStatus factorize(const double* triplet_values, double pivot_floor = 0.0);
   void solve(double* rhs);  ///< after a successful factorize()
   int factor_nonzeros() const { return symbolic_.factor_nonzeros(); }
 
