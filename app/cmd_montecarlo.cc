@@ -40,6 +40,7 @@ struct MonteCarloOptions {
   std::uint64_t seed = 1;
   bool json = false;
   bool oracle = false;      // plan each run for its truth vehicle, then track
+  bool oracle_after_ignition = false;  // the same, the truth known from the motor's ignition on
   bool no_guidance = false;  // ignore the scenario's guidance section
   CampaignFlags campaign;
 };
@@ -54,7 +55,7 @@ std::string runs_row(const RunOutcome& o, RunLaw law, const RunExtra& extra) {
   csv += o.success ? "1" : "0";
   if (law == RunLaw::kGuided)
     csv += "," + std::to_string(extra.replans) + "," + std::to_string(extra.failures);
-  if (law == RunLaw::kOracle) csv += extra.failures == 0 ? ",1" : ",0";
+  if (is_oracle(law)) csv += extra.failures == 0 ? ",1" : ",0";
   return csv + "\n";
 }
 
@@ -65,7 +66,7 @@ std::string runs_header(RunLaw law) {
   for (const char* name : kRunOutcomeColumnNames) h += std::string(name) + ",";
   h += "success";
   if (law == RunLaw::kGuided) h += ",replans,replan_failures";
-  if (law == RunLaw::kOracle) h += ",oracle_plan_solved";
+  if (is_oracle(law)) h += ",oracle_plan_solved";
   return h + "\n";
 }
 
@@ -121,7 +122,10 @@ void run_montecarlo(const MonteCarloOptions& o) {
   campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
   const Scenario s = load_scenario(o.scenario);
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/montecarlo");
-  const MonteCarloJob mc = montecarlo_job(s, o.oracle, o.no_guidance);
+  const MonteCarloJob mc =
+      montecarlo_job(s, o.oracle || o.oracle_after_ignition, o.no_guidance,
+                     o.oracle_after_ignition ? OracleKnowledge::kAfterIgnition
+                                             : OracleKnowledge::kBeforeFlight);
   if (!mc.ready()) require_solved(s, *mc.plan, dir + "/plan");
   const RunLaw law = mc.law;
 
@@ -173,7 +177,7 @@ void run_montecarlo(const MonteCarloOptions& o) {
   if (law == RunLaw::kGuided)
     std::printf("guided: %ld re-plans, %ld failed (%ld runs with a failure)\n", extra.replans,
                 extra.failures, extra.runs_with_failures);
-  if (law == RunLaw::kOracle) std::printf("oracle: %ld runs' truth plans failed\n", extra.failures);
+  if (is_oracle(law)) std::printf("%s: %ld runs' truth plans failed\n", to_string(law), extra.failures);
   std::printf("-> %s (runs.csv, summary.json%s)\n", dir.c_str(),
               law == RunLaw::kGuided ? ", replan_timing.json" : "");
 }
@@ -186,8 +190,13 @@ const CommandRegistration kMonteCarlo(80, [](CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Random seed (a run's draws depend only on seed and index)");
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/montecarlo)");
   cmd->add_flag("--json", o->json, "Print summary.json instead of the text report");
-  cmd->add_flag("--oracle", o->oracle,
-                "Plan each run for its own truth vehicle and track it (the physical limit)");
+  CLI::Option* oracle = cmd->add_flag(
+      "--oracle", o->oracle,
+      "Plan each run for its own truth vehicle and track it (the physical limit)");
+  cmd->add_flag("--oracle-after-ignition", o->oracle_after_ignition,
+                "Solid motors: the oracle knowing the truth only from the motor's ignition on, "
+                "commanded at the pre-flight plan's ignition (the causal limit)")
+      ->excludes(oracle);
   cmd->add_flag("--no-guidance", o->no_guidance, "Ignore the scenario's guidance section");
   add_campaign_flags(cmd, &o->campaign, "Runs");
   cmd->callback([o] { run_distributed([&] { run_montecarlo(*o); }); });

@@ -3,7 +3,8 @@
 // plan holds dT = 0), flies both plans in the full model over the scenario's grid of
 // ignition-time and thrust-scale errors, and reports where each lands. --guided adds the
 // oscillatory law re-planning in flight (the scenario's guidance section), --oracle the
-// landing planned for each cell's truth motor. The cells of every law are
+// landing planned for each cell's truth motor, --oracle-after-ignition the same planned only
+// from the motor's actual ignition (the commanded one kept: the causal limit). The cells of every law are
 // parallel::run_items items (MPI ranks x threads, chunked, resumable).
 #include <cmath>
 #include <cstdio>
@@ -32,7 +33,7 @@ namespace {
 
 struct WindowOptions {
   std::string scenario, out;
-  bool json = false, verbose = false, guided = false, oracle = false;
+  bool json = false, verbose = false, guided = false, oracle = false, after_ignition = false;
   CampaignFlags campaign;
 };
 
@@ -95,11 +96,13 @@ void run_window(const WindowOptions& o) {
   require_solved(plain_scenario, laws[1].plan, dir + "/plan_plain");
   laws[1].law = window_law(plain_scenario, laws[1].plan, false);
   std::optional<GuidedWindowSetup> guided;
-  if (o.guided || o.oracle) guided = guided_window_setup(s, settings, o.guided);
+  if (o.guided || o.oracle || o.after_ignition)
+    guided = guided_window_setup(s, settings, o.guided);
   std::string law_names = "oscillatory,plain";
   for (const auto& [wanted, name, how] :
        {std::tuple{o.guided, "guided", WindowGuidance::kGuided},
-        std::tuple{o.oracle, "oracle", WindowGuidance::kOracle}}) {
+        std::tuple{o.oracle, "oracle", WindowGuidance::kOracle},
+        std::tuple{o.after_ignition, "oracle_after_ignition", WindowGuidance::kOracleAfterIgnition}}) {
     if (!wanted) continue;
     LawWindow& l = laws.emplace_back();
     l.name = name;
@@ -113,7 +116,7 @@ void run_window(const WindowOptions& o) {
   const WindowGrid& grid = settings.grid;
   const int cells = grid.cells();
 
-  // Items: the cells of each law in turn (oscillatory, plain, then guided and oracle).
+  // Items: the cells of each law in turn (oscillatory, plain, then guided and the oracles).
   parallel::ItemJob job;
   job.name = "window";
   job.items = static_cast<std::int64_t>(laws.size()) * cells;
@@ -180,6 +183,9 @@ const CommandRegistration kWindow(58, [](CLI::App& app) {
                 "Add the oscillatory law re-planning in flight (the scenario's guidance section)");
   cmd->add_flag("--oracle", o->oracle,
                 "Add the oracle: each cell planned before the flight for its truth motor");
+  cmd->add_flag("--oracle-after-ignition", o->after_ignition,
+                "Add the oracle knowing each cell's truth motor only from its ignition on "
+                "(commanded at the pre-flight plan's ignition: the causal limit)");
   add_campaign_flags(cmd, &o->campaign, "Cells");
   cmd->callback([o] { run_distributed([&] { run_window(*o); }); });
 });

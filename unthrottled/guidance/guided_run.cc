@@ -40,16 +40,29 @@ Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw) {
 }
 
 OracleRun fly_oracle_run(const CampaignSetup& setup, const GuidancePlan& plan, std::uint64_t seed,
-                         int run) {
+                         int run, OracleKnowledge knows) {
   RunRandom random(seed, static_cast<std::uint64_t>(run));
   const RunDraw draw = draw_run(setup, &random);
-  return fly_oracle_drawn(setup, plan, run, draw, &random);
+  return fly_oracle_drawn(setup, plan, run, draw, &random, knows);
+}
+
+State coast_state(const State& x, double dt, const Vehicle& vehicle) {
+  State out = ballistic_state(x, dt, vehicle.gravity);
+  const double ax = vehicle.force_x / vehicle.mass, az = vehicle.force_z / vehicle.mass;
+  out[state::kPx] += 0.5 * ax * dt * dt;
+  out[state::kPz] += 0.5 * az * dt * dt;
+  out[state::kVx] += ax * dt;
+  out[state::kVz] += az * dt;
+  return out;
 }
 
 OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan, int run,
-                           const RunDraw& draw, RunRandom* random) {
+                           const RunDraw& draw, RunRandom* random, OracleKnowledge knows) {
   if (static_cast<bool>(plan.problem.motor) != static_cast<bool>(setup.law.motor))
     throw std::invalid_argument("oracle: the plan and the law disagree on the motor");
+  const bool after_ignition = knows == OracleKnowledge::kAfterIgnition;
+  if (after_ignition && !plan.problem.motor)
+    throw std::invalid_argument("oracle after ignition: the plan has no motor");
   PlanProblem problem = plan.problem;
   problem.vehicle = truth_vehicle(setup, draw);
   problem.initial_state = draw.initial_state;
@@ -60,6 +73,17 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
     problem.motor = Motor(disperse(plan.problem.motor->curve(), draw.motor), 0.0,
                           plan.problem.motor->scale_inertia());
   }
+  double ignition_time = plan.initial.trajectory.ignition_time;
+  if (after_ignition) {
+    // Lit the drawn delay after the command. The planner's coast is ballistic (no force):
+    // its initial state is the true state at t_a coasted back that way, so that its coast
+    // ends in the true state at ignition, wind included.
+    ignition_time = setup.law.motor->ignition_time() + draw.motor.ignition_delay;
+    problem.settings.ignition_time_min = problem.settings.ignition_time_max = ignition_time;
+    problem.initial_state =
+        ballistic_state(coast_state(draw.initial_state, ignition_time, problem.vehicle),
+                        -ignition_time, problem.vehicle.gravity);
+  }
   // Warm start from the nominal solution (a nearby problem): its iterate with the truth
   // initial state (with a motor the first point is the coast's end at the guessed
   // ignition), and its multipliers.
@@ -67,7 +91,7 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
   guess.t = plan.initial.trajectory.t;
   guess.x = plan.initial.trajectory.x;
   guess.u = plan.initial.trajectory.u;
-  guess.ignition_time = plan.initial.trajectory.ignition_time;
+  guess.ignition_time = ignition_time;
   const State first = problem.motor ? ballistic_state(problem.initial_state, guess.ignition_time,
                                                       problem.vehicle.gravity)
                                     : problem.initial_state;
@@ -75,6 +99,7 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
   if (plan.initial.z.size() > kStateDim) {
     guess.z = plan.initial.z;
     guess.z.head<kStateDim>() = first;
+    if (after_ignition) guess.z[guess.z.size() - 1] = ignition_time;  // the iterate's last entry
     guess.z_lower = plan.initial.z_lower;
     guess.z_upper = plan.initial.z_upper;
     guess.lambda = plan.initial.lambda;
@@ -91,6 +116,7 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
   OracleRun out;
   out.plan_status = result.status;
   out.plan_solved = result.status == PlanStatus::kSolved;
+  if (out.plan_solved) out.ignition_time = result.trajectory.ignition_time;
   CampaignSetup own = setup;
   RunDraw flown = draw;
   if (out.plan_solved) {
@@ -98,9 +124,9 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
     // and the law's thrust, dT_min, mass and motor are the truth vehicle's.
     std::shared_ptr<const Motor> motor;
     if (problem.motor) {
-      // Commanded at the plan's ignition minus the drawn delay, the motor lights where
-      // the plan says: law and plant share the truth motor lit there, so the flight
-      // draws no motor error on top.
+      // Commanded at the plan's ignition minus the drawn delay (after ignition: at the
+      // pre-flight plan's), the motor lights where the plan says: law and plant share the
+      // truth motor lit there, so the flight draws no motor error on top.
       motor = std::make_shared<const Motor>(
           problem.motor->with_ignition_time(result.trajectory.ignition_time));
       flown.motor = MotorDispersion{};

@@ -44,15 +44,31 @@ Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw);
 /// plan does not solve flies the nominal plan (outcome.success then says what that gives)
 /// and is reported with plan_solved false. Throws std::invalid_argument where the plan and
 /// the law disagree on having a motor.
+///
+/// With kAfterIgnition (solid motors only) the oracle knows the truth only from the moment
+/// the motor lights: the bound of a causal guidance, which learns the motor from its burn
+/// and commands the ignition before it. The motor is commanded at the pre-flight plan's
+/// ignition (setup.law.motor's) and lights the drawn delay later, at t_a; the truth problem
+/// is planned from the true state at t_a (the coast from the drawn initial state with the
+/// drawn wind force, exact for the constant acceleration) with the ignition fixed there, and
+/// tracked by the law knowing the truth motor lit at t_a. The same warm start and widened
+/// fallback as above. std::invalid_argument without a motor.
+enum class OracleKnowledge { kBeforeFlight, kAfterIgnition };
 struct OracleRun {
   RunOutcome outcome;
   bool plan_solved = false;
   PlanStatus plan_status = PlanStatus::kFailed;
+  double ignition_time = 0.0;  ///< s, motor problems: the truth plan's (if solved)
 };
 OracleRun fly_oracle_run(const CampaignSetup& setup, const GuidancePlan& plan, std::uint64_t seed,
-                         int run);
+                         int run, OracleKnowledge knows = OracleKnowledge::kBeforeFlight);
 /// The same for a given draw, with `random` positioned after it (as fly_drawn takes it).
 OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan, int run,
-                           const RunDraw& draw, RunRandom* random);
+                           const RunDraw& draw, RunRandom* random,
+                           OracleKnowledge knows = OracleKnowledge::kBeforeFlight);
+
+/// The state after a coast of `dt` s from `x` (no thrust): gravity and `vehicle`'s constant
+/// force (a wind) over its mass, integrated exactly.
+State coast_state(const State& x, double dt, const Vehicle& vehicle);
 
 }  // namespace unthrottled

@@ -33,7 +33,10 @@ WindowCell fly_guided_window_cell(const CampaignSetup& setup,
                               setup.dispersions.touchdown.speed_max);
     o = fly_drawn(setup, cell, draw, &random, &guidance);
   } else {
-    o = fly_oracle_drawn(setup, *plan, cell, draw, &random).outcome;
+    o = fly_oracle_drawn(setup, *plan, cell, draw, &random,
+                         how == WindowGuidance::kOracle ? OracleKnowledge::kBeforeFlight
+                                                        : OracleKnowledge::kAfterIgnition)
+            .outcome;
   }
   WindowCell c;
   c.cell = cell;

@@ -13,8 +13,9 @@
 
 namespace unthrottled {
 
-/// How a window cell flies in the campaign's loop.
-enum class WindowGuidance { kGuided, kOracle };
+/// How a window cell flies in the campaign's loop: guided, or by the oracle knowing the
+/// cell's truth before the flight or from the motor's ignition on (OracleKnowledge).
+enum class WindowGuidance { kGuided, kOracle, kOracleAfterIgnition };
 
 /// `setup` with every spread zero and the window's touchdown criteria: what every guided
 /// or oracle cell flies (setup.tracking must be the pre-flight plan's, setup.law.motor the
@@ -26,7 +27,7 @@ CampaignSetup window_campaign_setup(CampaignSetup setup, const TouchdownCriteria
 RunDraw window_cell_draw(const CampaignSetup& setup, const WindowGrid& grid, int cell);
 
 /// Cell `cell` of `grid`, guided by `plan` in flight or planned once for the cell's truth
-/// motor by the oracle (fly_oracle_drawn). The result depends only on the arguments.
+/// motor by an oracle (fly_oracle_drawn). The result depends only on the arguments.
 WindowCell fly_guided_window_cell(const CampaignSetup& setup,
                                   const std::shared_ptr<const GuidancePlan>& plan,
                                   WindowGuidance how, const WindowGrid& grid, int cell);

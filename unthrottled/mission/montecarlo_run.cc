@@ -19,9 +19,12 @@ const char* to_string(RunLaw law) {
     case RunLaw::kOpenLoop: return "open_loop";
     case RunLaw::kGuided: return "guided";
     case RunLaw::kOracle: return "oracle";
+    case RunLaw::kOracleAfterIgnition: return "oracle_after_ignition";
   }
   return "?";
 }
+
+bool is_oracle(RunLaw law) { return law == RunLaw::kOracle || law == RunLaw::kOracleAfterIgnition; }
 
 const char* const kRunDrawColumnNames[kRunDrawColumns] = {
     "thrust_scale", "mass_scale", "inertia_scale", "lever_arm_scale", "px0", "pz0", "vx0", "vz0",
@@ -70,11 +73,16 @@ nlohmann::ordered_json optional_number(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
-MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance) {
+MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance,
+                             OracleKnowledge knows) {
   MonteCarloJob job;
   const LqrResult hover = scenario_lqr(s);
   job.setup = scenario_campaign(s, gain_matrix(hover));
   if (oracle && !s.planner) throw InputError("--oracle: " + s.file + " has no planner section");
+  const bool after_ignition = oracle && knows == OracleKnowledge::kAfterIgnition;
+  if (after_ignition && !s.motor)
+    throw InputError("--oracle=after-ignition: " + s.file +
+                     " has no motor section (only a solid motor lights after the command)");
   if (!s.planner) return job;
   job.plan = plan_scenario(s);
   if (!job.plan->solved()) return job;
@@ -86,7 +94,9 @@ MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance) {
     Scenario with_guidance = s;
     if (!with_guidance.guidance) with_guidance.guidance.emplace();
     job.guidance = scenario_guidance_plan(with_guidance, hover, plan.problem, plan.result);
-    job.law = oracle ? RunLaw::kOracle : RunLaw::kGuided;
+    job.law = !oracle         ? RunLaw::kGuided
+              : after_ignition ? RunLaw::kOracleAfterIgnition
+                               : RunLaw::kOracle;
   }
   return job;
 }
@@ -102,8 +112,11 @@ MonteCarloRun fly_montecarlo_run(const MonteCarloJob& job, std::uint64_t seed, i
       r.extra.iterations.push_back(p.iterations);
       r.extra.solve_ms.push_back(p.solve_ms);
     }
-  } else if (job.law == RunLaw::kOracle) {
-    const OracleRun oracle = fly_oracle_run(job.setup, *job.guidance, seed, run);
+  } else if (is_oracle(job.law)) {
+    const OracleRun oracle = fly_oracle_run(job.setup, *job.guidance, seed, run,
+                                            job.law == RunLaw::kOracle
+                                                ? OracleKnowledge::kBeforeFlight
+                                                : OracleKnowledge::kAfterIgnition);
     r.outcome = oracle.outcome;
     r.extra.failures = oracle.plan_solved ? 0 : 1;
   } else {
@@ -159,7 +172,7 @@ nlohmann::ordered_json montecarlo_summary_json(const Scenario& s, const MonteCar
     gj["iterations"] = it;
     j["guidance"] = gj;
   }
-  if (law == RunLaw::kOracle) {
+  if (is_oracle(law)) {
     j["oracle_plans_failed"] = extra.failures;
   }
   return j;

@@ -87,9 +87,11 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
   else j["area_ratio"] = nullptr;  // the plain law lands nowhere on the grid
   const LawWindow* guided = nullptr;
   const LawWindow* oracle = nullptr;
+  const LawWindow* after_ignition = nullptr;
   for (const LawWindow& l : laws) {
     if (l.guidance == WindowGuidance::kGuided) guided = &l;
     if (l.guidance == WindowGuidance::kOracle) oracle = &l;
+    if (l.guidance == WindowGuidance::kOracleAfterIgnition) after_ignition = &l;
   }
   auto ratio = [](int a, int b) {
     return b > 0 ? nlohmann::ordered_json(static_cast<double>(a) / b) : nlohmann::ordered_json(nullptr);
@@ -97,6 +99,9 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
   if (guided) {
     j["guided_cells_ratio"]["oscillatory"] = ratio(guided->area.landed, laws[0].area.landed);
     if (oracle) j["guided_cells_ratio"]["oracle"] = ratio(guided->area.landed, oracle->area.landed);
+    if (after_ignition)
+      j["guided_cells_ratio"]["oracle_after_ignition"] =
+          ratio(guided->area.landed, after_ignition->area.landed);
   }
   return j;
 }

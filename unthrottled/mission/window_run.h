@@ -1,7 +1,8 @@
 // The parts of the `window` job (the landing window of a solid-motor scenario) that are not
 // the work distribution: the laws (the oscillatory one and a plain TVC law whose plan holds
 // dT = 0, flying their plans open loop; optionally the oscillatory law guided in flight by
-// the scenario's guidance section, and the oracle planning each cell for its truth motor),
+// the scenario's guidance section, and the oracles planning each cell for its truth motor,
+// known before the flight or from its ignition on),
 // the setup every cell shares, and window.json. The open-loop cells are
 // campaign/landing_window.h's fly_window_cell, the others guidance/guided_window.h's.
 #pragma once
@@ -55,7 +56,7 @@ GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& s
 
 /// window.json: grid, criteria, per law its plan's ignition and touchdown, landed cells and
 /// area; the area ratio oscillatory / plain (null when the plain law lands nowhere); with a
-/// guided law its landed cells over the oscillatory law's and over the oracle's.
+/// guided law its landed cells over the oscillatory law's and over each oracle's.
 nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& settings,
                                    const std::vector<LawWindow>& laws);
 
