@@ -106,7 +106,7 @@ void run_window(const WindowOptions& o) {
     if (!wanted) continue;
     LawWindow& l = laws.emplace_back();
     l.name = name;
-    l.plan = guided->pre_flight;
+    l.plan = how == WindowGuidance::kOracle ? guided->pre_flight : guided->commanded_pre_flight;
     l.law = laws[0].law;
     l.guidance = how;
     law_names += std::string(",") + name;
@@ -126,9 +126,12 @@ void run_window(const WindowOptions& o) {
   job.run = [&](std::int64_t item) {
     const LawWindow& l = laws[static_cast<std::size_t>(item / cells)];
     const int cell = static_cast<int>(item % cells);
-    return cell_record(l.guidance ? fly_guided_window_cell(guided->setup, guided->plan,
-                                                           *l.guidance, grid, cell)
-                                  : fly_window_cell(setup, l.law, grid, cell));
+    if (!l.guidance) return cell_record(fly_window_cell(setup, l.law, grid, cell));
+    // The guided law and the after-ignition oracle command the design plan's ignition.
+    const bool commanded = *l.guidance != WindowGuidance::kOracle;
+    return cell_record(fly_guided_window_cell(
+        commanded ? guided->commanded_setup : guided->setup,
+        commanded ? guided->commanded_plan : guided->plan, *l.guidance, grid, cell));
   };
   const std::optional<parallel::Records> records =
       parallel::run_items(job, campaign_run_options(o.campaign, dir));

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/errors.h"
 #include "app/output.h"
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/guidance/guided_run.h"
 #include "unthrottled/mission/compare.h"
+#include "unthrottled/mission/montecarlo_run.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/scenario_dispersions.h"
 #include "unthrottled/scenario/setup.h"
@@ -93,15 +95,25 @@ nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
   setup.tracking = tracking;
   if (s.motor) setup.law.motor = tracking->reference.motor;  // lit at the plan's ignition
   setup.target_px = s.planner->target_px;
-  const auto plan = scenario_guidance_plan(s, hover, run.problem, run.result);
+  auto plan = scenario_guidance_plan(s, hover, run.problem, run.result);
+  CampaignSetup guided_setup = setup;
+  if (s.motor && s.guidance->design_thrust_scale != 1.0) {
+    // The guided flight commands the ignition of the plan for the design motor (the
+    // campaign's job plans it so); the open-loop one flies `tracking`.
+    const MonteCarloJob job = montecarlo_job(s, false, false);
+    if (!job.ready()) throw CliError(s.file + ": guidance: the design motor's plan did not solve");
+    guided_setup.tracking = job.setup.tracking;
+    guided_setup.law.motor = job.setup.law.motor;
+    plan = job.guidance;
+  }
   const int index = std::max(0, truth.dispersed_run);
   std::vector<DispersedSample> guided_trace, open_trace;
-  const GuidedRun guided = fly_guided_run(setup, plan, truth.seed, index, &guided_trace);
+  const GuidedRun guided = fly_guided_run(guided_setup, plan, truth.seed, index, &guided_trace);
   RunRandom random(truth.seed, static_cast<std::uint64_t>(index));
   const RunDraw draw = draw_run(setup, &random);
   const RunOutcome open = fly_drawn(setup, index, draw, &random, nullptr, &open_trace);
   make_directories(guided_dir);
-  const std::string guided_csv = guided_trajectory_csv(guided_trace, setup.law);
+  const std::string guided_csv = guided_trajectory_csv(guided_trace, guided_setup.law);
   write_file_atomic(guided_dir + "/trajectory.csv", guided_csv);
   write_file_atomic(guided_dir + "/open_loop_trajectory.csv", guided_trajectory_csv(open_trace, setup.law));
   write_file_atomic(guided_dir + "/replans.csv", replans_csv(guided.replans));
@@ -115,7 +127,7 @@ nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
   j["open_loop"] = outcome_json(open);
   j["replans"] = replans_json(guided.replans);
   if (guided.ignition_time)
-    j["ignition"] = {{"planned_s", setup.law.motor->ignition_time()},
+    j["ignition"] = {{"planned_s", guided_setup.law.motor->ignition_time()},
                      {"estimated_s", *guided.ignition_time},
                      {"thrust_scale", *guided.ignition_thrust_scale}};
   j["compare"] = comparison_json(compare_trajectories(trajectory_samples(read_csv(planned_csv)),

@@ -54,6 +54,7 @@ guidance:                # re-plan in flight after ignition (every key optional)
   min_altitude_m: 0.3
   min_time_to_go_s: 0.3
   touchdown_slack_s: 0.5
+  design_thrust_scale: 0.99  # commanded ignition planned for a 1 % weak motor: 21 ms earlier (README)
 window:                  # `unthrottled window`: fly the plan over motor errors
   ignition_error_s: [-0.1, 0.1]   # truth ignition minus planned
   ignition_points: 41

@@ -9,6 +9,7 @@
 
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/guidance/guided_run.h"
+#include "unthrottled/guidance/in_flight_guidance.h"
 #include "unthrottled/mission/montecarlo_run.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/scenario.h"
@@ -19,36 +20,43 @@ namespace {
 const std::string kGuidedSolid =
     std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing_guided.yaml";
 
+// The after-ignition oracle's job, commanded at the ignition of the plan for the design
+// motor guidance.design_thrust_scale (the scenario's 0.99; 1: the nominal plan's).
+MonteCarloJob after_ignition_job_for(double design_thrust_scale) {
+  Scenario s = load_scenario(kGuidedSolid);
+  s.guidance->design_thrust_scale = design_thrust_scale;
+  MonteCarloJob job = montecarlo_job(s, true, false, OracleKnowledge::kAfterIgnition);
+  EXPECT_TRUE(job.ready());
+  EXPECT_EQ(job.law, RunLaw::kOracleAfterIgnition);
+  job.setup.dispersions = without_spreads(job.setup.dispersions);
+  return job;
+}
+
 const MonteCarloJob& after_ignition_job() {
-  static const MonteCarloJob j = [] {
-    MonteCarloJob job = montecarlo_job(load_scenario(kGuidedSolid), true, false,
-                                       OracleKnowledge::kAfterIgnition);
-    EXPECT_TRUE(job.ready());
-    EXPECT_EQ(job.law, RunLaw::kOracleAfterIgnition);
-    job.setup.dispersions = without_spreads(job.setup.dispersions);
-    return job;
-  }();
+  static const MonteCarloJob j = after_ignition_job_for(1.0);
   return j;
 }
 
-RunDraw drawn_motor(double thrust_scale, double ignition_delay, RunRandom* random) {
-  RunDraw draw = draw_run(after_ignition_job().setup, random);
+RunDraw drawn_motor(const MonteCarloJob& job, double thrust_scale, double ignition_delay,
+                    RunRandom* random) {
+  RunDraw draw = draw_run(job.setup, random);
   draw.motor.thrust_scale = thrust_scale;
   draw.motor.ignition_delay = ignition_delay;
   return draw;
 }
 
-OracleRun fly_knowing(OracleKnowledge knows, double thrust_scale, double ignition_delay) {
+OracleRun fly_knowing(OracleKnowledge knows, double thrust_scale, double ignition_delay,
+                      const MonteCarloJob& job = after_ignition_job()) {
   RunRandom random(1, 0);
-  const RunDraw draw = drawn_motor(thrust_scale, ignition_delay, &random);
-  const MonteCarloJob& job = after_ignition_job();
+  const RunDraw draw = drawn_motor(job, thrust_scale, ignition_delay, &random);
   return fly_oracle_drawn(job.setup, *job.guidance, 0, draw, &random, knows);
 }
 
-RunOutcome fly_untouched(double thrust_scale, double ignition_delay) {
+RunOutcome fly_untouched(double thrust_scale, double ignition_delay,
+                         const MonteCarloJob& job = after_ignition_job()) {
   RunRandom random(1, 0);
-  const RunDraw draw = drawn_motor(thrust_scale, ignition_delay, &random);
-  return fly_drawn(after_ignition_job().setup, 0, draw, &random);
+  const RunDraw draw = drawn_motor(job, thrust_scale, ignition_delay, &random);
+  return fly_drawn(job.setup, 0, draw, &random);
 }
 
 // The coast before ignition is exact in the simulator (RK4 of a constant acceleration):
@@ -57,7 +65,7 @@ RunOutcome fly_untouched(double thrust_scale, double ignition_delay) {
 TEST(CoastState, IsTheSimulatedCoastWithTheWindForce) {
   const CampaignSetup& setup = after_ignition_job().setup;
   RunRandom random(1, 0);
-  RunDraw draw = drawn_motor(1.0, 0.05, &random);
+  RunDraw draw = drawn_motor(after_ignition_job(), 1.0, 0.05, &random);
   draw.wind_force = {0.4, -0.3};  // N: 0.17 and -0.13 m/s^2 on 2.4 kg
   const Vehicle truth = truth_vehicle(setup, draw);
   std::vector<DispersedSample> trace;
@@ -112,6 +120,47 @@ TEST(AfterIgnitionOracle, CannotSaveAWeakLateMotor) {
   EXPECT_TRUE(before.outcome.success) << before.outcome.speed;
   EXPECT_FALSE(after.plan_solved);
   EXPECT_FALSE(after.outcome.success) << after.outcome.speed;
+}
+
+const MonteCarloJob& design_job() {
+  static const MonteCarloJob j = after_ignition_job_for(0.99);
+  return j;
+}
+
+// The shipped design_thrust_scale 0.99: the pre-flight plan for a motor 1 % weak (solved in
+// the widened vz window: the plan's has none for it) commands the ignition earlier than the
+// nominal plan, while the law, the estimator and the re-plans keep the nominal motor and
+// the plan's vz window; the nominal motor lit on time still lands, guided as the scenario
+// flies it. Measured: commanded 0.3217 s (nominal plan 0.3426 s), guided 0.9015 m/s.
+TEST(DesignThrustScale, CommandsAnEarlierIgnitionAndTheNominalMotorLandsGuided) {
+  const MonteCarloJob& design = design_job();
+  const double commanded = design.setup.law.motor->ignition_time();
+  const double nominal_plan = after_ignition_job().setup.law.motor->ignition_time();
+  EXPECT_LT(commanded, nominal_plan - 0.01);
+  EXPECT_EQ(design.setup.law.motor->thrust(commanded + 0.1),
+            after_ignition_job().setup.law.motor->thrust(nominal_plan + 0.1));
+  EXPECT_EQ(design.guidance->problem.motor->thrust(0.1),
+            after_ignition_job().guidance->problem.motor->thrust(0.1));
+  EXPECT_EQ(design.guidance->problem.settings.touchdown_vz_min,
+            after_ignition_job().guidance->problem.settings.touchdown_vz_min);
+  RunRandom random(1, 0);
+  const RunDraw draw = drawn_motor(design, 1.0, 0.0, &random);
+  InFlightGuidance guidance(design.guidance, design.setup.law, design.setup.options.step,
+                            design.setup.dispersions.touchdown.speed_max);
+  const RunOutcome guided = fly_drawn(design.setup, 0, draw, &random, &guidance);
+  std::printf("design 0.99: commanded %.4f s (nominal plan %.4f s); nominal motor guided %.4f m/s\n",
+              commanded, nominal_plan, guided.speed);
+  EXPECT_TRUE(guided.success) << guided.speed;
+}
+
+// Commanded at the design plan's earlier ignition, the motor 1 % weak and 20 ms late that
+// the after-ignition oracle cannot save at the nominal plan's ignition (above) lights early
+// enough to land. Measured: 0.9006 m/s.
+TEST(DesignThrustScale, SavesTheWeakLateMotorAfterIgnition) {
+  const OracleRun weak_late = fly_knowing(OracleKnowledge::kAfterIgnition, 0.99, 0.02, design_job());
+  std::printf("design 0.99: weak late motor, after ignition %.4f m/s\n", weak_late.outcome.speed);
+  ASSERT_TRUE(weak_late.plan_solved);
+  EXPECT_TRUE(weak_late.outcome.success) << weak_late.outcome.speed;
 }
 
 TEST(AfterIgnitionOracle, IsRefusedWithoutAMotor) {

@@ -107,6 +107,7 @@ TEST(GuidedWindow, SameBytesOnAnyThreadCountAndRefusedWithoutGuidance) {
     yaml.replace(at, from.size(), to);
   };
   set("file: ../data/motors/", "file: " UNTHROTTLED_SOURCE_DIR "/data/motors/");
+  set("design_thrust_scale: 0.99", "design_thrust_scale: 1");  // the nominal plan's ignition
   set("ignition_error_s: [-0.1, 0.1]", "ignition_error_s: [-0.04, 0.04]");
   set("ignition_points: 41", "ignition_points: 2");
   // Re-plans at 1 Hz on 12 segments (the scenario: 4 Hz, 20): the same landed cells for

@@ -19,8 +19,10 @@ namespace unthrottled {
 namespace {
 
 MonteCarloJob solid_job() {
-  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
-                                   "/scenarios/solid_landing_guided.yaml");
+  Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
+                             "/scenarios/solid_landing_guided.yaml");
+  // Commanded at the nominal plan's ignition: the motor errors below are relative to it.
+  s.guidance->design_thrust_scale = 1.0;
   MonteCarloJob job = montecarlo_job(s, false, false);
   EXPECT_TRUE(job.ready());
   job.setup.dispersions = without_spreads(job.setup.dispersions);

@@ -23,6 +23,11 @@ struct GuidanceSettings {
   /// horizon shrinks with flight time; it never slides forward as a receding one would).
   double touchdown_slack = 0.5;
   bool estimate = true;          ///< false: re-plan with the nominal model
+  /// Solid motors: the pre-flight plan, whose ignition the flight commands, is solved for
+  /// the motor's T(t) scaled by this (< 1: a weak design motor lit earlier, leaving the
+  /// nominal one thrust to shed, which the law can, where a weak one has none to gain); the
+  /// law, the estimator and the re-plans keep the nominal motor.
+  double design_thrust_scale = 1.0;
   EstimatorSettings estimator;
 };
 

@@ -3,14 +3,32 @@
 #include <cmath>
 #include <numbers>
 
+#include "unthrottled/guidance/motor_replan.h"
+#include "unthrottled/planner/motor_phase.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/scenario_dispersions.h"
+#include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/scenario/setup.h"
+#include "unthrottled/sim/motor.h"
 #include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
 
+// The plan a guided solid-motor flight commands its ignition from: the scenario's planned
+// for its motor with T(t) scaled by the guidance section's design_thrust_scale; where the
+// plan's touchdown vz window leaves a weak design motor no landing, in the widened window
+// (motor_replan.h), from the planner's cold guess, as the oracle plans a weak truth motor.
+PlanRun design_plan(const Scenario& s, double speed_max) {
+  Scenario d = s;
+  d.motor = Motor(scale_thrust(s.motor->curve(), s.guidance->design_thrust_scale),
+                  s.motor->ignition_time(), s.motor->scale_inertia());
+  PlanRun run = plan_scenario(d);
+  if (run.solved()) return run;
+  run.problem.settings = widened_touchdown_window(run.problem.settings, speed_max);
+  run.result = solve_plan(run.problem, ignition_guess(run.problem));
+  return run;
+}
 
 }  // namespace
 
@@ -84,16 +102,29 @@ MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance,
     throw InputError("--oracle=after-ignition: " + s.file +
                      " has no motor section (only a solid motor lights after the command)");
   if (!s.planner) return job;
-  job.plan = plan_scenario(s);
+  // The flights that command their ignition from the guidance section's design motor: the
+  // guided ones and the oracle that keeps the commanded ignition.
+  const bool guided = !oracle && s.guidance && !no_guidance;
+  const bool design = (guided || after_ignition) && s.motor && s.guidance &&
+                      s.guidance->design_thrust_scale != 1.0;
+  job.plan = design ? design_plan(s, job.setup.dispersions.touchdown.speed_max) : plan_scenario(s);
   if (!job.plan->solved()) return job;
   const PlanRun& plan = *job.plan;
   job.setup.tracking = scenario_tracking(s, hover, planned_reference(s, plan));
   if (s.motor) job.setup.law.motor = job.setup.tracking->reference.motor;  // lit at the plan's ignition
+  PlanProblem problem = plan.problem;
+  if (design) {
+    // The law's motor, and the one the estimator and the re-plans scale, is the nominal one,
+    // commanded at the design plan's ignition.
+    job.setup.law.motor = std::make_shared<const Motor>(s.motor->with_ignition_time(plan.result.ignition_time()));
+    problem.motor = Motor(s.motor->curve(), problem.motor->ignition_time(), problem.motor->scale_inertia());
+    problem.settings.touchdown_vz_min = scenario_plan_problem(s).settings.touchdown_vz_min;
+  }
   job.setup.target_px = s.planner->target_px;
-  if (oracle || (s.guidance && !no_guidance)) {
+  if (oracle || guided) {
     Scenario with_guidance = s;
     if (!with_guidance.guidance) with_guidance.guidance.emplace();
-    job.guidance = scenario_guidance_plan(with_guidance, hover, plan.problem, plan.result);
+    job.guidance = scenario_guidance_plan(with_guidance, hover, problem, plan.result);
     job.law = !oracle         ? RunLaw::kGuided
               : after_ignition ? RunLaw::kOracleAfterIgnition
                                : RunLaw::kOracle;

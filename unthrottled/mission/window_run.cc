@@ -56,6 +56,17 @@ GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& s
   out.setup = window_campaign_setup(job.setup, settings.criteria);
   out.plan = job.guidance;
   out.pre_flight = std::move(*job.plan);
+  if (s.guidance && s.guidance->design_thrust_scale != 1.0) {
+    MonteCarloJob commanded = montecarlo_job(s, true, false, OracleKnowledge::kAfterIgnition);
+    if (!commanded.ready()) throw std::logic_error("guided window: the design plan did not solve");
+    out.commanded_setup = window_campaign_setup(commanded.setup, settings.criteria);
+    out.commanded_plan = commanded.guidance;
+    out.commanded_pre_flight = std::move(*commanded.plan);
+  } else {
+    out.commanded_setup = out.setup;
+    out.commanded_plan = out.plan;
+    out.commanded_pre_flight = out.pre_flight;
+  }
   return out;
 }
 

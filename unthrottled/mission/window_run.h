@@ -45,11 +45,17 @@ WindowSetup window_setup(const Scenario& s, const WindowSettings& settings);
 /// What the guided and oracle cells share: the scenario's campaign setup with every spread
 /// zero and the window's criteria (window_campaign_setup), tracking the pre-flight plan,
 /// and the guidance plan (the scenario's guidance section; its defaults for the oracle
-/// alone). InputError when `guided` and the scenario has no guidance section.
+/// alone). The guided law and the after-ignition oracle command the ignition of the plan
+/// for the design motor (guidance.design_thrust_scale; the scenario's plan at 1): their
+/// setup, plan and pre-flight plan are the `commanded_` ones. InputError when `guided` and
+/// the scenario has no guidance section.
 struct GuidedWindowSetup {
   CampaignSetup setup;
   std::shared_ptr<const GuidancePlan> plan;
   PlanRun pre_flight;
+  CampaignSetup commanded_setup;
+  std::shared_ptr<const GuidancePlan> commanded_plan;
+  PlanRun commanded_pre_flight;
 };
 GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& settings,
                                       bool guided);

@@ -29,6 +29,7 @@ GuidanceSettings read_guidance_settings(YamlReader r) {
   g.min_time_to_go = r.number("min_time_to_go_s");
   g.touchdown_slack = r.number("touchdown_slack_s");
   g.estimate = r.boolean("estimate");
+  g.design_thrust_scale = r.number("design_thrust_scale");
   if (auto e = r.optional_section("estimator")) g.estimator = read_estimator(*e);
   r.finish();
   return g;

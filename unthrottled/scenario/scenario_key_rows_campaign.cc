@@ -140,6 +140,10 @@ void add_guidance(std::vector<ScenarioKey>& t) {
                .meaning = "a re-plan's touchdown lies within this of the pre-flight plan's"});
   t.push_back({.section = s, .name = "estimate", .type = K::kBoolean, .value = g.estimate,
                .meaning = "re-plan with the estimated thrust scale and force (false: the nominal model)"});
+  t.push_back({.section = s, .name = "design_thrust_scale", .type = K::kNumber,
+               .value = g.design_thrust_scale, .bound = closed(0.8, 1.2),
+               .meaning = "motor: the pre-flight plan (the commanded ignition) is solved for T(t) "
+                          "scaled by this; the law and the re-plans keep the nominal motor"});
   const EstimatorSettings& e = g.estimator;
   const std::string es = s + ".estimator";
   t.push_back({.section = s, .name = "estimator", .type = K::kSection,
