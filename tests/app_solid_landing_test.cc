@@ -132,9 +132,11 @@ TEST_F(SolidLanding, WindowNeedsAMotor) {
 }
 
 // `fly` on the guided solid landing (nominal truth): guided/ and the guidance block with
-// the ignition fit. Measured: estimated ignition 6.6e-6 s before the planned one (the
-// nominal truth lights on time), thrust scale 0.99983, 9 re-plans, none failed; guided
-// touchdown 2.3 mm from the target at 0.500 m/s (open loop 9.8 mm).
+// the ignition fit. The guided flight commands the ignition of the plan for the scenario's
+// 1 % weak design motor (planned_s, 21 ms before the nominal plan's), so the nominal motor
+// lit there has thrust to shed and its re-plans touch down in the widened vz window.
+// Measured: 9 re-plans, none failed; guided touchdown 12.0 mm from the target at 0.9015
+// m/s (open loop, the nominal plan: 9.8 mm at 0.501 m/s).
 TEST(SolidLandingGuided, FlyReportsTheIgnitionFitAndLands) {
   const testing::TempDir temp;
   const auto r = run_unthrottled("fly scenarios/solid_landing_guided.yaml --json --out '" +
@@ -147,7 +149,8 @@ TEST(SolidLandingGuided, FlyReportsTheIgnitionFitAndLands) {
   EXPECT_GE(g["replans"]["replans"].get<int>(), 5);
   EXPECT_EQ(g["replans"]["replan_failures"].get<int>(), 0);
   EXPECT_TRUE(g["guided"]["success"].get<bool>());
-  EXPECT_LT(g["guided"]["position_error_m"].get<double>(), 0.01);
+  EXPECT_LT(g["guided"]["position_error_m"].get<double>(), 0.025);
+  EXPECT_LT(g["guided"]["speed_m_s"].get<double>(), 0.95);
   EXPECT_TRUE(fs::exists(temp / "fly" / "guided" / "replans.csv"));
 }
 
