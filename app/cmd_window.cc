@@ -4,8 +4,8 @@
 // ignition-time and thrust-scale errors, and reports where each lands. --guided adds the
 // oscillatory law re-planning in flight (the scenario's guidance section), --oracle the
 // landing planned for each cell's truth motor, --oracle-after-ignition the same planned only
-// from the motor's actual ignition (the commanded one kept: the causal limit). The cells of every law are
-// parallel::run_items items (MPI ranks x threads, chunked, resumable).
+// from the motor's actual ignition (the commanded one kept: the causal limit). The cells of
+// every law are parallel::run_items items (MPI ranks x threads, chunked, resumable).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -102,7 +102,8 @@ void run_window(const WindowOptions& o) {
   for (const auto& [wanted, name, how] :
        {std::tuple{o.guided, "guided", WindowGuidance::kGuided},
         std::tuple{o.oracle, "oracle", WindowGuidance::kOracle},
-        std::tuple{o.after_ignition, "oracle_after_ignition", WindowGuidance::kOracleAfterIgnition}}) {
+        std::tuple{o.after_ignition, "oracle_after_ignition",
+                   WindowGuidance::kOracleAfterIgnition}}) {
     if (!wanted) continue;
     LawWindow& l = laws.emplace_back();
     l.name = name;

@@ -41,8 +41,8 @@ struct GuidedTruth {
 /// open-loop one) in the dispersed closed loop. The flight starts on `tracking` (the
 /// pre-flight reference the law follows); the re-plans start from `run` (its problem and
 /// solution). With a motor and guidance.design_thrust_scale != 1 the guided flight instead
-/// commands and follows the design motor's plan (as montecarlo_job builds it). Writes trajectory.csv, open_loop_trajectory.csv and replans.csv into
-/// `guided_dir`; returns truth, guided and open_loop outcomes, replans (with a motor also
+/// commands and follows the design motor's plan (as montecarlo_job builds it). Writes
+/// trajectory.csv, open_loop_trajectory.csv and replans.csv into `guided_dir`; returns truth, guided and open_loop outcomes, replans (with a motor also
 /// ignition: planned_s, estimated_s and thrust_scale of the ignition fit), and the comparison
 /// of the guided trajectory with the reference samples in `planned_csv`.
 nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,

@@ -99,7 +99,7 @@ MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance,
   if (oracle && !s.planner) throw InputError("--oracle: " + s.file + " has no planner section");
   const bool after_ignition = oracle && knows == OracleKnowledge::kAfterIgnition;
   if (after_ignition && !s.motor)
-    throw InputError("--oracle=after-ignition: " + s.file +
+    throw InputError("--oracle-after-ignition: " + s.file +
                      " has no motor section (only a solid motor lights after the command)");
   if (!s.planner) return job;
   // The flights that command their ignition from the guidance section's design motor: the
@@ -116,8 +116,10 @@ MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance,
   if (design) {
     // The law's motor, and the one the estimator and the re-plans scale, is the nominal one,
     // commanded at the design plan's ignition.
-    job.setup.law.motor = std::make_shared<const Motor>(s.motor->with_ignition_time(plan.result.ignition_time()));
-    problem.motor = Motor(s.motor->curve(), problem.motor->ignition_time(), problem.motor->scale_inertia());
+    job.setup.law.motor =
+        std::make_shared<const Motor>(s.motor->with_ignition_time(plan.result.ignition_time()));
+    problem.motor =
+        Motor(s.motor->curve(), problem.motor->ignition_time(), problem.motor->scale_inertia());
     problem.settings.touchdown_vz_min = scenario_plan_problem(s).settings.touchdown_vz_min;
   }
   job.setup.target_px = s.planner->target_px;
