@@ -1,8 +1,11 @@
 // The oracle that knows a solid motor's truth only from its ignition on (the bound of a
 // causal guidance) on solid_landing_guided.yaml with the motor's truth set by hand (no
-// other spreads), against the oracle knowing it before the flight and open-loop tracking.
+// other spreads), against the oracle knowing it before the flight and open-loop tracking;
+// and the earlier ignition commanded from the plan for a weak design motor.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
