@@ -3,8 +3,9 @@
 // plan holds dT = 0), flies both plans in the full model over the scenario's grid of
 // ignition-time and thrust-scale errors, and reports where each lands. --guided adds the
 // oscillatory law re-planning in flight (the scenario's guidance section), --oracle the
-// landing planned for each cell's truth motor. The cells of every law are
-// parallel::run_items items (MPI ranks x threads, chunked, resumable).
+// landing planned for each cell's truth motor, --oracle-after-ignition the same planned only
+// from the motor's actual ignition (the commanded one kept: the causal limit). The cells of
+// every law are parallel::run_items items (MPI ranks x threads, chunked, resumable).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -32,7 +33,7 @@ namespace {
 
 struct WindowOptions {
   std::string scenario, out;
-  bool json = false, verbose = false, guided = false, oracle = false;
+  bool json = false, verbose = false, guided = false, oracle = false, after_ignition = false;
   CampaignFlags campaign;
 };
 
@@ -95,15 +96,18 @@ void run_window(const WindowOptions& o) {
   require_solved(plain_scenario, laws[1].plan, dir + "/plan_plain");
   laws[1].law = window_law(plain_scenario, laws[1].plan, false);
   std::optional<GuidedWindowSetup> guided;
-  if (o.guided || o.oracle) guided = guided_window_setup(s, settings, o.guided);
+  if (o.guided || o.oracle || o.after_ignition)
+    guided = guided_window_setup(s, settings, o.guided);
   std::string law_names = "oscillatory,plain";
   for (const auto& [wanted, name, how] :
        {std::tuple{o.guided, "guided", WindowGuidance::kGuided},
-        std::tuple{o.oracle, "oracle", WindowGuidance::kOracle}}) {
+        std::tuple{o.oracle, "oracle", WindowGuidance::kOracle},
+        std::tuple{o.after_ignition, "oracle_after_ignition",
+                   WindowGuidance::kOracleAfterIgnition}}) {
     if (!wanted) continue;
     LawWindow& l = laws.emplace_back();
     l.name = name;
-    l.plan = guided->pre_flight;
+    l.plan = how == WindowGuidance::kOracle ? guided->pre_flight : guided->commanded_pre_flight;
     l.law = laws[0].law;
     l.guidance = how;
     law_names += std::string(",") + name;
@@ -113,7 +117,7 @@ void run_window(const WindowOptions& o) {
   const WindowGrid& grid = settings.grid;
   const int cells = grid.cells();
 
-  // Items: the cells of each law in turn (oscillatory, plain, then guided and oracle).
+  // Items: the cells of each law in turn (oscillatory, plain, then guided and the oracles).
   parallel::ItemJob job;
   job.name = "window";
   job.items = static_cast<std::int64_t>(laws.size()) * cells;
@@ -123,9 +127,12 @@ void run_window(const WindowOptions& o) {
   job.run = [&](std::int64_t item) {
     const LawWindow& l = laws[static_cast<std::size_t>(item / cells)];
     const int cell = static_cast<int>(item % cells);
-    return cell_record(l.guidance ? fly_guided_window_cell(guided->setup, guided->plan,
-                                                           *l.guidance, grid, cell)
-                                  : fly_window_cell(setup, l.law, grid, cell));
+    if (!l.guidance) return cell_record(fly_window_cell(setup, l.law, grid, cell));
+    // The guided law and the after-ignition oracle command the design plan's ignition.
+    const bool commanded = *l.guidance != WindowGuidance::kOracle;
+    return cell_record(fly_guided_window_cell(
+        commanded ? guided->commanded_setup : guided->setup,
+        commanded ? guided->commanded_plan : guided->plan, *l.guidance, grid, cell));
   };
   const std::optional<parallel::Records> records =
       parallel::run_items(job, campaign_run_options(o.campaign, dir));
@@ -180,6 +187,9 @@ const CommandRegistration kWindow(58, [](CLI::App& app) {
                 "Add the oscillatory law re-planning in flight (the scenario's guidance section)");
   cmd->add_flag("--oracle", o->oracle,
                 "Add the oracle: each cell planned before the flight for its truth motor");
+  cmd->add_flag("--oracle-after-ignition", o->after_ignition,
+                "Add the oracle knowing each cell's truth motor only from its ignition on "
+                "(commanded at the pre-flight plan's ignition: the causal limit)");
   add_campaign_flags(cmd, &o->campaign, "Cells");
   cmd->callback([o] { run_distributed([&] { run_window(*o); }); });
 });

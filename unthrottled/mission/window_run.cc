@@ -57,6 +57,17 @@ GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& s
   out.setup = window_campaign_setup(job.setup, settings.criteria);
   out.plan = job.guidance;
   out.pre_flight = std::move(*job.plan);
+  if (s.guidance && s.guidance->design_thrust_scale != 1.0) {
+    MonteCarloJob commanded = montecarlo_job(s, true, false, OracleKnowledge::kAfterIgnition);
+    if (!commanded.ready()) throw std::logic_error("guided window: the design plan did not solve");
+    out.commanded_setup = window_campaign_setup(commanded.setup, settings.criteria);
+    out.commanded_plan = commanded.guidance;
+    out.commanded_pre_flight = std::move(*commanded.plan);
+  } else {
+    out.commanded_setup = out.setup;
+    out.commanded_plan = out.plan;
+    out.commanded_pre_flight = out.pre_flight;
+  }
   return out;
 }
 
@@ -88,9 +99,11 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
   else j["area_ratio"] = nullptr;  // the plain law lands nowhere on the grid
   const LawWindow* guided = nullptr;
   const LawWindow* oracle = nullptr;
+  const LawWindow* after_ignition = nullptr;
   for (const LawWindow& l : laws) {
     if (l.guidance == WindowGuidance::kGuided) guided = &l;
     if (l.guidance == WindowGuidance::kOracle) oracle = &l;
+    if (l.guidance == WindowGuidance::kOracleAfterIgnition) after_ignition = &l;
   }
   auto ratio = [](int a, int b) {
     return b > 0 ? nlohmann::ordered_json(static_cast<double>(a) / b) : nlohmann::ordered_json(nullptr);
@@ -98,6 +111,9 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
   if (guided) {
     j["guided_cells_ratio"]["oscillatory"] = ratio(guided->area.landed, laws[0].area.landed);
     if (oracle) j["guided_cells_ratio"]["oracle"] = ratio(guided->area.landed, oracle->area.landed);
+    if (after_ignition)
+      j["guided_cells_ratio"]["oracle_after_ignition"] =
+          ratio(guided->area.landed, after_ignition->area.landed);
   }
   return j;
 }

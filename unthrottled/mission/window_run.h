@@ -1,7 +1,8 @@
 // The parts of the `window` job (the landing window of a solid-motor scenario) that are not
 // the work distribution: the laws (the oscillatory one and a plain TVC law whose plan holds
 // dT = 0, flying their plans open loop; optionally the oscillatory law guided in flight by
-// the scenario's guidance section, and the oracle planning each cell for its truth motor),
+// the scenario's guidance section, and the oracles planning each cell for its truth motor,
+// known before the flight or from its ignition on),
 // the setup every cell shares, and window.json. The open-loop cells are
 // campaign/landing_window.h's fly_window_cell, the others guidance/guided_window.h's.
 #pragma once
@@ -44,18 +45,24 @@ WindowSetup window_setup(const Scenario& s, const WindowSettings& settings);
 /// What the guided and oracle cells share: the scenario's campaign setup with every spread
 /// zero and the window's criteria (window_campaign_setup), tracking the pre-flight plan,
 /// and the guidance plan (the scenario's guidance section; its defaults for the oracle
-/// alone). InputError when `guided` and the scenario has no guidance section.
+/// alone). The guided law and the after-ignition oracle command the ignition of the plan
+/// for the design motor (guidance.design_thrust_scale; the scenario's plan at 1): their
+/// setup, plan and pre-flight plan are the `commanded_` ones. InputError when `guided` and
+/// the scenario has no guidance section.
 struct GuidedWindowSetup {
   CampaignSetup setup;
   std::shared_ptr<const GuidancePlan> plan;
   PlanRun pre_flight;
+  CampaignSetup commanded_setup;
+  std::shared_ptr<const GuidancePlan> commanded_plan;
+  PlanRun commanded_pre_flight;
 };
 GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& settings,
                                       bool guided);
 
 /// window.json: grid, criteria, per law its plan's ignition and touchdown, landed cells and
 /// area; the area ratio oscillatory / plain (null when the plain law lands nowhere); with a
-/// guided law its landed cells over the oscillatory law's and over the oracle's.
+/// guided law its landed cells over the oscillatory law's and over each oracle's.
 nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& settings,
                                    const std::vector<LawWindow>& laws);
 
