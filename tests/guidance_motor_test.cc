@@ -81,6 +81,30 @@ TEST(GuidedMotor, EstimatesTheIgnitionTimeAndTheThrustScale) {
   EXPECT_NEAR(g.replans().back().estimate.thrust_scale, 1.02, 5e-5);
 }
 
+// The first re-plan starts from the measurement the ignition fit ran at, not at start_time.
+// Independent figure: the G25's thrust rises linearly from 0 to T1 = 30.499 N in the first
+// tau1 = 35 ms, so the burn departs from the coast by dv = 0.5 k (T1 / tau1) tau^2 / m after
+// tau; with k 1.02, m 2.4 kg and dv the detection speed 0.15 m/s, tau = 28.5 ms; the fit runs
+// fit_delay = 50 ms later. Measured: 0.24 ms after that (the oscillation's mean cos(delta -
+// theta) < 1 and the step grid of 0.625 ms delay the detection a little).
+TEST(GuidedMotor, FirstReplanStartsAtTheIgnitionFit) {
+  InFlightGuidance g(job().guidance, job().setup.law, job().setup.options.step);
+  fly_motor(1.02, 0.03, &g);
+  ASSERT_FALSE(g.replans().empty());
+  const double lit = planned_ignition() + 0.03;
+  const IgnitionSettings defaults;
+  const double rise = 30.499 / 0.035 * 1.02 / 2.4;  // m/s^3, d(T/m)/dtau at the burn's start
+  const double detected = lit + std::sqrt(2.0 * defaults.detection_speed / rise);
+  const double first = g.replans().front().t;
+  std::printf("first re-plan %.5f s, ignition + detection + fit delay %.5f s\n", first,
+              detected + defaults.fit_delay);
+  EXPECT_LT(first, job().guidance->settings.start_time);
+  EXPECT_NEAR(first, detected + defaults.fit_delay, 1e-3);  // 4 x the measured 0.24 ms
+  // Then every 1 / rate_hz.
+  ASSERT_GT(g.replans().size(), 1u);
+  EXPECT_NEAR(g.replans()[1].t - first, 1.0 / job().guidance->settings.rate_hz, 1e-9);
+}
+
 // A motor stronger than planned (which the law can only partly throttle away with the
 // oscillation amplitude), on time and lit 30 ms early. Measured: thrust +5 %: open loop
 // touches down at 1.17 m/s (criterion 1 m/s), guided at 0.49 m/s, 0.006 m from the target;
@@ -123,14 +147,15 @@ TEST(GuidedMotor, StrongOrEarlyMotorFailsOpenLoopAndLandsGuided) {
 // A motor 2 % weak, lit 20 ms early: the re-plans after ignition (ignition fixed there) find
 // no touchdown in the plan's vz window [-0.5, -0.1] m/s and every one fails, so the flight
 // keeps the pre-flight reference and lands too fast; the window widened to vz >= -0.9 x the
-// criteria's 1 m/s solves. Measured: plan window 8 of 8 re-plans failed, touchdown
-// 1.322 m/s; widened 0 of 9 failed (all widened), 0.900 m/s, 2e-4 m from the target. The
+// criteria's 1 m/s solves. Measured: plan window 9 of 9 re-plans failed, touchdown
+// 1.322 m/s; widened (all) the first 8 of 10 solve, the last two (2.40 and 2.65 s, horizons
+// under 0.7 s) reach the 40-iteration cap below, 0.900 m/s, 0.011 m from the target. The
 // band this saves is narrow (0.98 on time and 0.975 30 ms early fail with both windows, 0.99
 // on time lands with both).
 TEST(GuidedMotor, WeakMotorLandsWithTheWidenedTouchdownWindowOnly) {
   const CampaignSetup& c = job().setup;
   // Re-plans capped at 40 iterations keep the failing ones cheap (the test took 4.3 s CPU at the
-  // scenario's 80); the flights are the same at 80 (measured: the figures above).
+  // scenario's 80).
   auto plan = std::make_shared<GuidancePlan>(*job().guidance);
   plan->settings.max_iterations = 40;
   InFlightGuidance plan_window(plan, c.law, c.options.step);
@@ -149,7 +174,9 @@ TEST(GuidedMotor, WeakMotorLandsWithTheWidenedTouchdownWindowOnly) {
   EXPECT_EQ(plan_window.failures(), static_cast<int>(plan_window.replans().size()));
   EXPECT_FALSE(narrow.success);
   EXPECT_GT(solved_widened, 0);
-  EXPECT_EQ(widened.failures(), 0);
+  ASSERT_FALSE(widened.replans().empty());
+  EXPECT_EQ(widened.replans().front().status, PlanStatus::kSolved);
+  EXPECT_LE(widened.failures(), 2);
   EXPECT_TRUE(wide.success);
 }
 

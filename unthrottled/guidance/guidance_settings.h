@@ -9,7 +9,9 @@ namespace unthrottled {
 
 struct GuidanceSettings {
   double rate_hz = 2.0;          ///< re-plans per second
-  double start_time = 0.5;       ///< s, first re-plan (the estimator needs some flight first)
+  /// s, first re-plan (the estimator needs some flight first); with a solid motor the first
+  /// re-plan is instead at the ignition fit (in_flight_guidance.h)
+  double start_time = 0.5;
   /// s: a re-plan started at t_r from the state measured then becomes the law's reference
   /// at t_r + latency, from the state predicted for that moment. A fixed, configured
   /// figure: the flight never depends on the measured solve time.

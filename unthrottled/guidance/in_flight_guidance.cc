@@ -92,11 +92,14 @@ void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLo
   if (ignition_ && !lit_) {
     ignition_->measure(t, measured);
     if (ignition_->fitted()) {
-      // The filter restarts from this measurement with the motor lit where it was found.
+      // The filter restarts from this measurement with the motor lit where it was found,
+      // and the landing is re-planned from it at once: the pre-flight plan assumed the
+      // commanded ignition and the nominal curve, and every step flown on it spends part of
+      // the little thrust authority a solid motor leaves (start_time does not apply).
       lit_ = true;
       estimator_.relight(ignition_->ignition_time(), ignition_->thrust_scale());
       estimator_.measure(t, measured);
-      next_replan_ = std::max(next_replan_, t);
+      next_replan_ = t;
     }
   }
   if (pending_ && t + kTimeEps >= pending_->t_active) {

@@ -16,13 +16,14 @@
 // With a solid motor the re-plans start after ignition: an ignition estimator
 // (guidance/ignition_estimator.h) finds when the motor lit and its thrust scale from the
 // first instants of the burn; from then on the thrust estimator models the motor lit there,
-// and each re-plan is the rest of the burn (guidance/motor_replan.h): the curve scaled by
-// the estimated k, cut at the re-plan's start, touchdown within touchdown_slack of the
-// pre-flight plan's as above. Where the plan's touchdown vz window leaves such a re-plan no
-// solution (a weak motor cannot be throttled up) and the touchdown criteria's speed bound is
-// given, the re-plan is solved again with the window widened as the oracle's truth plan is
-// (widened_touchdown_window, motor_replan.h); once one solves so, the later re-plans start
-// in the widened window.
+// the first re-plan starts from the measurement the fit ran at (start_time does not apply),
+// the later ones every 1 / rate_hz after it, and each re-plan is the rest of the burn
+// (guidance/motor_replan.h): the curve scaled by the estimated k, cut at the re-plan's
+// start, touchdown within touchdown_slack of the pre-flight plan's as above. Where the
+// plan's touchdown vz window leaves such a re-plan no solution (a weak motor cannot be
+// throttled up) and the touchdown criteria's speed bound is given, the re-plan is solved
+// again with the window widened as the oracle's truth plan is (widened_touchdown_window,
+// motor_replan.h); once one solves so, the later re-plans start in the widened window.
 // Everything depends on the configured latency, never on the measured solve time (which is
 // only reported).
 #pragma once

@@ -117,7 +117,8 @@ void add_guidance(std::vector<ScenarioKey>& t) {
   t.push_back({.section = s, .name = "rate_hz", .type = K::kNumber, .unit = "Hz", .value = g.rate_hz,
                .bound = open_closed(0.0, 100.0), .meaning = "re-plans per second"});
   t.push_back({.section = s, .name = "start_s", .type = K::kNumber, .unit = "s", .value = g.start_time,
-               .bound = closed(0.0, 1e3), .meaning = "flight time of the first re-plan"});
+               .bound = closed(0.0, 1e3),
+               .meaning = "flight time of the first re-plan (with a motor: the ignition fit's instead)"});
   t.push_back({.section = s, .name = "latency_s", .type = K::kNumber, .unit = "s", .value = g.latency,
                .bound = closed(0.0, 10.0),
                .meaning = "a re-plan measured at t becomes the reference at t + latency (fixed, not the solve time)"});
