@@ -134,9 +134,9 @@ TEST_F(SolidLanding, WindowNeedsAMotor) {
 // `fly` on the guided solid landing (nominal truth): guided/ and the guidance block with
 // the ignition fit. The guided flight commands the ignition of the plan for the scenario's
 // 1 % weak design motor (planned_s, 21 ms before the nominal plan's), so the nominal motor
-// lit there has thrust to shed and its re-plans touch down in the widened vz window.
-// Measured: 10 re-plans, none failed; guided touchdown 12.8 mm from the target at 0.9032
-// m/s (open loop, the nominal plan: 9.8 mm at 0.501 m/s).
+// lit there has thrust to shed and its re-plans touch down in the widened vz window (the
+// soft one where it solves). Measured: 10 re-plans, none failed; guided touchdown 1.2 mm
+// from the target at 0.832 m/s (open loop, the nominal plan: 9.8 mm at 0.501 m/s).
 TEST(SolidLandingGuided, FlyReportsTheIgnitionFitAndLands) {
   const testing::TempDir temp;
   const auto r = run_unthrottled("fly scenarios/solid_landing_guided.yaml --json --out '" +

@@ -134,7 +134,10 @@ const MonteCarloJob& design_job() {
 // the widened vz window: the plan's has none for it) commands the ignition earlier than the
 // nominal plan, while the law, the estimator and the re-plans keep the nominal motor and
 // the plan's vz window; the nominal motor lit on time still lands, guided as the scenario
-// flies it. Measured: commanded 0.3217 s (nominal plan 0.3426 s), guided 0.9015 m/s.
+// flies it. Its re-plans need the widened vz window (>= -0.9 m/s, which its plans touch
+// down at, the centered objective keeping thrust to shed); the soft window's plans (vz >=
+// -0.7 m/s) solve and are flown. Measured: commanded 0.3217 s (nominal plan 0.3426 s),
+// guided 0.832 m/s (0.903 m/s with the widened plans alone).
 TEST(DesignThrustScale, CommandsAnEarlierIgnitionAndTheNominalMotorLandsGuided) {
   const MonteCarloJob& design = design_job();
   const double commanded = design.setup.law.motor->ignition_time();
@@ -154,6 +157,7 @@ TEST(DesignThrustScale, CommandsAnEarlierIgnitionAndTheNominalMotorLandsGuided) 
   std::printf("design 0.99: commanded %.4f s (nominal plan %.4f s); nominal motor guided %.4f m/s\n",
               commanded, nominal_plan, guided.speed);
   EXPECT_TRUE(guided.success) << guided.speed;
+  EXPECT_LT(guided.speed, 0.87);  // between the soft and the widened figures above
 }
 
 // Commanded at the design plan's earlier ignition, the motor 1 % weak and 20 ms late that

@@ -16,6 +16,14 @@ namespace {
 
 constexpr double kTimeEps = 1e-9;  // s, below any step: "at or after" on the step grid
 
+// A re-plan solved in the widened touchdown vz window is tried once more, from the same
+// guess, with vz >= -kSoftTouchdownSpeedFraction x speed_max, and that plan flown where it
+// solves: the widened plans touch down at the window's edge (the centered objective keeps
+// thrust to shed), 0.1 x speed_max inside the criteria, less than the burn's tail can be off
+// by (the re-plans extrapolate the early thrust ratio). Measured on 400 dispersed solid
+// landings (seed 42): 274 land against 269 without it (6 more, 1 fewer).
+constexpr double kSoftTouchdownSpeedFraction = 0.7;
+
 // CPU time of the calling thread, ms: a re-plan's cost that other processes sharing the
 // machine do not inflate (the wall time does).
 double thread_cpu_ms() {
@@ -228,7 +236,21 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
     r.iterations += result.iterations;
     r.solve_ms += result.solve_time_ms;
   }
-  r.widened = can_widen && ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
+  const bool widened = can_widen && ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
+  if (widened && result.status == PlanStatus::kSolved) {
+    const double widened_vz_min = ps.touchdown_vz_min;
+    ps.touchdown_vz_min =
+        std::max(widened_vz_min, -kSoftTouchdownSpeedFraction * *touchdown_speed_max_);
+    PlanResult soft = planner_.solve(problem, guess);
+    r.iterations += soft.iterations;
+    r.solve_ms += soft.solve_time_ms;
+    if (soft.status == PlanStatus::kSolved) {
+      result = std::move(soft);
+    } else {
+      ps.touchdown_vz_min = widened_vz_min;
+    }
+  }
+  r.widened = widened;
   r.status = result.status;
   r.solve_cpu_ms = thread_cpu_ms() - cpu_start;
   r.horizon = result.trajectory.tf;

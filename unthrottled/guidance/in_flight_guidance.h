@@ -23,7 +23,9 @@
 // plan's touchdown vz window leaves such a re-plan no solution (a weak motor cannot be
 // throttled up) and the touchdown criteria's speed bound is given, the re-plan is solved
 // again with the window widened as the oracle's truth plan is (widened_touchdown_window,
-// motor_replan.h); once one solves so, the later re-plans start in the widened window.
+// motor_replan.h); once one solves so, the later re-plans start in the widened window. A
+// re-plan solved in the widened window is solved once more in a soft one (vz >= -0.7 x the
+// speed bound), which is flown where it solves (in_flight_guidance.cc).
 // Everything depends on the configured latency, never on the measured solve time (which is
 // only reported).
 #pragma once
