@@ -120,7 +120,7 @@ MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance,
         std::make_shared<const Motor>(s.motor->with_ignition_time(plan.result.ignition_time()));
     problem.motor =
         Motor(s.motor->curve(), problem.motor->ignition_time(), problem.motor->scale_inertia());
-    problem.settings.touchdown_vz_min = scenario_plan_problem(s).settings.touchdown_vz_min;
+    problem.settings.touchdown_vz_min = s.planner->touchdown_vz_min;  // the plan's window
   }
   job.setup.target_px = s.planner->target_px;
   if (oracle || guided) {

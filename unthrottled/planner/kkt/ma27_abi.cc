@@ -202,15 +202,21 @@ bool witness_rules_out_saddle_point(Analysis& kept, const double* triplet_values
   return zero_diagonal(kept.pattern.ai()[kept.witness]) == zero_diagonal(kept.witness_column);
 }
 
-// For a matrix [D J^T; J 0] in kept.ax (Ipopt's least-squares multiplier system, D = I),
-// the order that eliminates D's rows first and the zero block's last: the Schur complement
-// is then -J D^-1 J^T, negative definite when D > 0 and J has full row rank, so every pivot
-// is nonzero without pivoting. Null for a matrix of any other form, if CAMD fails, or if the
+// Whether the values are Ipopt's least-squares multiplier system [D J^T; J 0] (the pattern's
+// witness spares the full test when it shows not); the full test leaves them in kept.ax.
+bool is_least_squares_system(Analysis& kept, const double* triplet_values) {
+  if (witness_rules_out_saddle_point(kept, triplet_values)) return false;
+  kept.pattern.values(triplet_values, &kept.ax);
+  return is_diagonal_saddle_point(kept, zero_diagonal_set(kept.pattern, kept.ax, false));
+}
+
+// For a matrix [D J^T; J 0] in kept.ax (is_least_squares_system: Ipopt's least-squares
+// multiplier system, D = I), the order that eliminates D's rows first and the zero block's
+// last: the Schur complement is then -J D^-1 J^T, negative definite when D > 0 and J has
+// full row rank, so every pivot is nonzero without pivoting. Null if CAMD fails or if the
 // order costs more than 4x AMD's operations (seen: 2-2.4x on the landing problems; a
 // prohibitive fill is reported as the zero pivot it was).
 const Ordering* zero_diagonal_last_order(Analysis& kept) {
-  std::vector<int> zero = zero_diagonal_set(kept.pattern, kept.ax, false);
-  if (!is_diagonal_saddle_point(kept, zero)) return nullptr;
   std::vector<int> set = zero_diagonal_set(kept.pattern, kept.ax, true);
   if (kept.zero_set_tried && set == kept.zero_set) return kept.zero_last.get();
   kept.zero_set_tried = true;
@@ -226,14 +232,6 @@ const Ordering* zero_diagonal_last_order(Analysis& kept) {
   kept.zero_last = std::make_unique<Ordering>(
       Ordering{std::move(perm), std::move(symbolic), std::move(schedule)});
   return kept.zero_last.get();
-}
-
-// Whether the values are Ipopt's least-squares multiplier system [D J^T; J 0] (as the
-// reordering below decides it; the pattern's witness spares the full test when it shows not).
-bool is_least_squares_system(Analysis& kept, const double* triplet_values) {
-  if (witness_rules_out_saddle_point(kept, triplet_values)) return false;
-  kept.pattern.values(triplet_values, &kept.ax);
-  return is_diagonal_saddle_point(kept, zero_diagonal_set(kept.pattern, kept.ax, false));
 }
 
 }  // namespace
@@ -336,9 +334,7 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   unthrottled::kkt::FactorStatus status;
   for (int attempt = 0; attempt < (perturb ? 1 : 2); ++attempt) {
     if (attempt == 1) {
-      // Not [D J^T; J 0] by the last witness: no reordering, as the full test would find.
-      if (witness_rules_out_saddle_point(kept, a)) break;
-      kept.pattern.values(a, &kept.ax);
+      if (!is_least_squares_system(kept, a)) break;  // any other zero pivot is reported
       const Ordering* reordered = zero_diagonal_last_order(kept);
       if (reordered == nullptr) break;
       perm = reordered->perm.data();
