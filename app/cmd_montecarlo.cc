@@ -55,7 +55,7 @@ std::string runs_row(const RunOutcome& o, RunLaw law, const RunExtra& extra) {
   csv += o.success ? "1" : "0";
   if (law == RunLaw::kGuided)
     csv += "," + std::to_string(extra.replans) + "," + std::to_string(extra.failures);
-  if (is_oracle(law)) csv += extra.failures == 0 ? ",1" : ",0";
+  if (oracle_knowledge(law)) csv += extra.failures == 0 ? ",1" : ",0";
   return csv + "\n";
 }
 
@@ -66,7 +66,7 @@ std::string runs_header(RunLaw law) {
   for (const char* name : kRunOutcomeColumnNames) h += std::string(name) + ",";
   h += "success";
   if (law == RunLaw::kGuided) h += ",replans,replan_failures";
-  if (is_oracle(law)) h += ",oracle_plan_solved";
+  if (oracle_knowledge(law)) h += ",oracle_plan_solved";
   return h + "\n";
 }
 
@@ -123,9 +123,11 @@ void run_montecarlo(const MonteCarloOptions& o) {
   const Scenario s = load_scenario(o.scenario);
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/montecarlo");
   const MonteCarloJob mc =
-      montecarlo_job(s, o.oracle || o.oracle_after_ignition, o.no_guidance,
-                     o.oracle_after_ignition ? OracleKnowledge::kAfterIgnition
-                                             : OracleKnowledge::kBeforeFlight);
+      montecarlo_job(s,
+                     o.oracle_after_ignition ? std::optional(OracleKnowledge::kAfterIgnition)
+                     : o.oracle              ? std::optional(OracleKnowledge::kBeforeFlight)
+                                             : std::nullopt,
+                     o.no_guidance);
   if (!mc.ready()) require_solved(s, *mc.plan, dir + "/plan");
   const RunLaw law = mc.law;
 
@@ -177,7 +179,7 @@ void run_montecarlo(const MonteCarloOptions& o) {
   if (law == RunLaw::kGuided)
     std::printf("guided: %ld re-plans, %ld failed (%ld runs with a failure)\n", extra.replans,
                 extra.failures, extra.runs_with_failures);
-  if (is_oracle(law)) std::printf("%s: %ld runs' truth plans failed\n", to_string(law), extra.failures);
+  if (oracle_knowledge(law)) std::printf("%s: %ld runs' truth plans failed\n", to_string(law), extra.failures);
   std::printf("-> %s (runs.csv, summary.json%s)\n", dir.c_str(),
               law == RunLaw::kGuided ? ", replan_timing.json" : "");
 }

@@ -100,14 +100,14 @@ void run_window(const WindowOptions& o) {
     guided = guided_window_setup(s, settings, o.guided);
   std::string law_names = "oscillatory,plain";
   for (const auto& [wanted, name, how] :
-       {std::tuple{o.guided, "guided", WindowGuidance::kGuided},
-        std::tuple{o.oracle, "oracle", WindowGuidance::kOracle},
+       {std::tuple{o.guided, "guided", RunLaw::kGuided},
+        std::tuple{o.oracle, "oracle", RunLaw::kOracle},
         std::tuple{o.after_ignition, "oracle_after_ignition",
-                   WindowGuidance::kOracleAfterIgnition}}) {
+                   RunLaw::kOracleAfterIgnition}}) {
     if (!wanted) continue;
     LawWindow& l = laws.emplace_back();
     l.name = name;
-    l.plan = how == WindowGuidance::kOracle ? guided->pre_flight : guided->commanded_pre_flight;
+    l.plan = how == RunLaw::kOracle ? guided->pre_flight : guided->commanded_pre_flight;
     l.law = laws[0].law;
     l.guidance = how;
     law_names += std::string(",") + name;
@@ -127,12 +127,12 @@ void run_window(const WindowOptions& o) {
   job.run = [&](std::int64_t item) {
     const LawWindow& l = laws[static_cast<std::size_t>(item / cells)];
     const int cell = static_cast<int>(item % cells);
-    if (!l.guidance) return cell_record(fly_window_cell(setup, l.law, grid, cell));
+    if (l.guidance == RunLaw::kOpenLoop) return cell_record(fly_window_cell(setup, l.law, grid, cell));
     // The guided law and the after-ignition oracle command the design plan's ignition.
-    const bool commanded = *l.guidance != WindowGuidance::kOracle;
+    const bool commanded = l.guidance != RunLaw::kOracle;
     return cell_record(fly_guided_window_cell(
         commanded ? guided->commanded_setup : guided->setup,
-        commanded ? guided->commanded_plan : guided->plan, *l.guidance, grid, cell));
+        commanded ? guided->commanded_plan : guided->plan, l.guidance, grid, cell));
   };
   const std::optional<parallel::Records> records =
       parallel::run_items(job, campaign_run_options(o.campaign, dir));

@@ -100,7 +100,7 @@ nlohmann::ordered_json fly_guided(const Scenario& s, const PlanRun& run,
   if (s.motor && s.guidance->design_thrust_scale != 1.0) {
     // The guided flight commands the ignition of the plan for the design motor (the
     // campaign's job plans it so); the open-loop one flies `tracking`.
-    const MonteCarloJob job = montecarlo_job(s, false, false);
+    const MonteCarloJob job = montecarlo_job(s, std::nullopt, false);
     if (!job.ready()) throw CliError(s.file + ": guidance: the design motor's plan did not solve");
     guided_setup.tracking = job.setup.tracking;
     guided_setup.law.motor = job.setup.law.motor;

@@ -27,7 +27,7 @@ Scenario guided_scenario() {
 }
 
 void fly_guided(benchmark::State& state, const Scenario& s) {
-  const MonteCarloJob job = montecarlo_job(s, false, false);
+  const MonteCarloJob job = montecarlo_job(s, std::nullopt, false);
   std::vector<double> cpu_ms, wall_ms, iterations;
   int run = 0, failures = 0, successes = 0;
   for (auto _ : state) {

@@ -42,7 +42,7 @@ py::dict run_columns(const std::vector<MonteCarloRun>& runs, RunLaw law) {
     out["replans"] = to_numpy(std::move(replans));
     out["replan_failures"] = to_numpy(std::move(failures));
   }
-  if (law == RunLaw::kOracle) {
+  if (oracle_knowledge(law)) {
     for (double& f : failures) f = f == 0.0 ? 1.0 : 0.0;
     out["oracle_plan_solved"] = to_numpy(std::move(failures));
   }
@@ -54,13 +54,19 @@ py::dict run_columns(const std::vector<MonteCarloRun>& runs, RunLaw law) {
 void bind_montecarlo(py::module_& m) {
   m.def("montecarlo",
         [](const Scenario& s, int runs, std::uint64_t seed, bool oracle, bool no_guidance,
-           int threads) {
+           int threads, bool oracle_after_ignition) {
           if (runs < 1 || runs > 10000000) throw py::value_error("runs: must be in [1, 1e7]");
+          if (oracle && oracle_after_ignition)
+            throw py::value_error("oracle and oracle_after_ignition: choose one oracle");
           py::dict out;
           MonteCarloJob job;
           {
             py::gil_scoped_release release;
-            job = montecarlo_job(s, oracle, no_guidance);
+            job = montecarlo_job(s,
+                                 oracle_after_ignition ? std::optional(OracleKnowledge::kAfterIgnition)
+                                 : oracle              ? std::optional(OracleKnowledge::kBeforeFlight)
+                                                       : std::nullopt,
+                                 no_guidance);
           }
           if (!job.ready()) {
             out["failure"] = plan_failure(s, *job.plan);
@@ -89,7 +95,8 @@ void bind_montecarlo(py::module_& m) {
           return out;
         },
         py::arg("scenario"), py::arg("runs"), py::arg("seed") = 1, py::arg("oracle") = false,
-        py::arg("no_guidance") = false, py::arg("threads") = 0);
+        py::arg("no_guidance") = false, py::arg("threads") = 0,
+        py::arg("oracle_after_ignition") = false);
 }
 
 }  // namespace unthrottled::python

@@ -28,7 +28,7 @@ const std::string kGuidedSolid =
 MonteCarloJob after_ignition_job_for(double design_thrust_scale) {
   Scenario s = load_scenario(kGuidedSolid);
   s.guidance->design_thrust_scale = design_thrust_scale;
-  MonteCarloJob job = montecarlo_job(s, true, false, OracleKnowledge::kAfterIgnition);
+  MonteCarloJob job = montecarlo_job(s, OracleKnowledge::kAfterIgnition, false);
   EXPECT_TRUE(job.ready());
   EXPECT_EQ(job.law, RunLaw::kOracleAfterIgnition);
   job.setup.dispersions = without_spreads(job.setup.dispersions);
@@ -173,7 +173,7 @@ TEST(DesignThrustScale, SavesTheWeakLateMotorAfterIgnition) {
 TEST(AfterIgnitionOracle, IsRefusedWithoutAMotor) {
   const Scenario s =
       load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_guided.yaml");
-  EXPECT_THROW(montecarlo_job(s, true, false, OracleKnowledge::kAfterIgnition), InputError);
+  EXPECT_THROW(montecarlo_job(s, OracleKnowledge::kAfterIgnition, false), InputError);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ const std::string kScenario =
     std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing_guided.yaml";
 
 MonteCarloJob oracle_job() {
-  MonteCarloJob job = montecarlo_job(load_scenario(kScenario), true, false);
+  MonteCarloJob job = montecarlo_job(load_scenario(kScenario), OracleKnowledge::kBeforeFlight, false);
   EXPECT_TRUE(job.ready());
   job.setup.dispersions = without_spreads(job.setup.dispersions);
   return job;
@@ -167,7 +167,7 @@ TEST(GuidedWindow, OracleCellLandsWhereOpenLoopFails) {
   EXPECT_EQ(draw.delay_steps, 0);
   RunRandom random(0, 0);
   const RunOutcome open = fly_drawn(g.setup, 0, draw, &random);
-  const WindowCell oracle = fly_guided_window_cell(g.setup, g.plan, WindowGuidance::kOracle, grid, 0);
+  const WindowCell oracle = fly_guided_window_cell(g.setup, g.plan, RunLaw::kOracle, grid, 0);
   std::printf("cell +0.04 s, 0.99: open loop %.4f m/s, oracle %.4f m/s %.4f m\n", open.speed,
               oracle.speed, oracle.position_error);
   EXPECT_FALSE(open.success);

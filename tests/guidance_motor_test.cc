@@ -23,7 +23,7 @@ MonteCarloJob solid_job() {
                              "/scenarios/solid_landing_guided.yaml");
   // Commanded at the nominal plan's ignition: the motor errors below are relative to it.
   s.guidance->design_thrust_scale = 1.0;
-  MonteCarloJob job = montecarlo_job(s, false, false);
+  MonteCarloJob job = montecarlo_job(s, std::nullopt, false);
   EXPECT_TRUE(job.ready());
   job.setup.dispersions = without_spreads(job.setup.dispersions);
   return job;

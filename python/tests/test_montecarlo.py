@@ -39,3 +39,20 @@ def test_montecarlo_does_not_depend_on_the_thread_count():
     assert one.to_dict() == two.to_dict()
     for column in one.runs:
         np.testing.assert_array_equal(np.asarray(one.runs[column]), np.asarray(two.runs[column]))
+
+
+def test_the_after_ignition_oracle_equals_the_cli_and_excludes_the_other_oracle(tmp_path):
+    scenario = SCENARIOS / "solid_landing_guided.yaml"
+    run_cli("montecarlo", scenario, "--runs", 3, "--seed", 42, "--oracle-after-ignition",
+            "--out", tmp_path)
+    with open(tmp_path / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    s = u.load_scenario(scenario)
+    mc = u.montecarlo(s, runs=3, seed=42, threads=1, oracle_after_ignition=True)
+    assert mc.to_dict() == read_json(tmp_path / "summary.json")
+    assert mc.to_dict()["law"] == "oracle_after_ignition"
+    assert set(mc.runs) == set(rows[0])  # oracle_plan_solved included
+    np.testing.assert_array_equal(mc.runs["oracle_plan_solved"],
+                                  [float(r["oracle_plan_solved"]) for r in rows])
+    with pytest.raises(ValueError, match="choose one oracle"):
+        u.montecarlo(s, runs=1, oracle=True, oracle_after_ignition=True)

@@ -138,14 +138,17 @@ def window(scenario, threads=0, verbose=False):
     return Window(out["fields"], out["cells"])
 
 
-def montecarlo(scenario, runs, seed=1, threads=0, oracle=False, no_guidance=False):
+def montecarlo(scenario, runs, seed=1, threads=0, oracle=False, no_guidance=False,
+               oracle_after_ignition=False):
     """`runs` dispersed landings (the `montecarlo` command) drawn from the scenario's
     dispersions with `seed`, on `threads` threads (0: every core; the result does not
     depend on it). Guided when the scenario has a guidance section (unless no_guidance);
-    oracle plans each run for its truth vehicle. Raises PlanError when the plan does not
-    solve."""
+    oracle plans each run for its truth vehicle; oracle_after_ignition (solid motors) knows
+    that truth only from the motor's ignition on, commanded at the pre-flight plan's ignition
+    (the limit of a causal guidance). Raises PlanError when the plan does not solve, and
+    ValueError for both oracles at once."""
     out = _core.montecarlo(scenario, int(runs), int(seed), bool(oracle), bool(no_guidance),
-                           int(threads))
+                           int(threads), bool(oracle_after_ignition))
     if "failure" in out:
         raise PlanError(out["failure"], None)
     return MonteCarlo(out["fields"], out["runs"])

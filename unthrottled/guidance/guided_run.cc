@@ -46,6 +46,26 @@ OracleRun fly_oracle_run(const CampaignSetup& setup, const GuidancePlan& plan, s
   return fly_oracle_drawn(setup, plan, run, draw, &random, knows);
 }
 
+const char* to_string(RunLaw law) {
+  switch (law) {
+    case RunLaw::kOpenLoop: return "open_loop";
+    case RunLaw::kGuided: return "guided";
+    case RunLaw::kOracle: return "oracle";
+    case RunLaw::kOracleAfterIgnition: return "oracle_after_ignition";
+  }
+  return "?";
+}
+
+std::optional<OracleKnowledge> oracle_knowledge(RunLaw law) {
+  if (law == RunLaw::kOracle) return OracleKnowledge::kBeforeFlight;
+  if (law == RunLaw::kOracleAfterIgnition) return OracleKnowledge::kAfterIgnition;
+  return std::nullopt;
+}
+
+RunLaw oracle_law(OracleKnowledge knows) {
+  return knows == OracleKnowledge::kBeforeFlight ? RunLaw::kOracle : RunLaw::kOracleAfterIgnition;
+}
+
 State coast_state(const State& x, double dt, const Vehicle& vehicle) {
   State out = ballistic_state(x, dt, vehicle.gravity);
   const double ax = vehicle.force_x / vehicle.mass, az = vehicle.force_z / vehicle.mass;

@@ -54,6 +54,15 @@ Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw);
 /// tracked by the law knowing the truth motor lit at t_a. The same warm start and widened
 /// fallback as above. std::invalid_argument without a motor.
 enum class OracleKnowledge { kBeforeFlight, kAfterIgnition };
+
+/// How a campaign's run or a window's cell flies: the scenario's law (open-loop tracking or
+/// regulation), guided in flight, or by an oracle's truth plan (knowing the truth before the
+/// flight, or a solid motor's from its ignition on).
+enum class RunLaw { kOpenLoop, kGuided, kOracle, kOracleAfterIgnition };
+const char* to_string(RunLaw law);
+/// What the oracle of `law` knows; nullopt for the open-loop and guided laws.
+std::optional<OracleKnowledge> oracle_knowledge(RunLaw law);
+RunLaw oracle_law(OracleKnowledge knows);
 struct OracleRun {
   RunOutcome outcome;
   bool plan_solved = false;

@@ -24,19 +24,18 @@ RunDraw window_cell_draw(const CampaignSetup& setup, const WindowGrid& grid, int
 
 WindowCell fly_guided_window_cell(const CampaignSetup& setup,
                                   const std::shared_ptr<const GuidancePlan>& plan,
-                                  WindowGuidance how, const WindowGrid& grid, int cell) {
+                                  RunLaw law, const WindowGrid& grid, int cell) {
+  if (law == RunLaw::kOpenLoop)
+    throw std::invalid_argument("fly_guided_window_cell: the open-loop law has no guidance");
   const RunDraw draw = window_cell_draw(setup, grid, cell);
   RunRandom random(0, static_cast<std::uint64_t>(cell));  // sensor noise: zero spreads times its draws
   RunOutcome o;
-  if (how == WindowGuidance::kGuided) {
+  if (law == RunLaw::kGuided) {
     InFlightGuidance guidance(plan, setup.law, setup.options.step,
                               setup.dispersions.touchdown.speed_max);
     o = fly_drawn(setup, cell, draw, &random, &guidance);
   } else {
-    o = fly_oracle_drawn(setup, *plan, cell, draw, &random,
-                         how == WindowGuidance::kOracle ? OracleKnowledge::kBeforeFlight
-                                                        : OracleKnowledge::kAfterIgnition)
-            .outcome;
+    o = fly_oracle_drawn(setup, *plan, cell, draw, &random, *oracle_knowledge(law)).outcome;
   }
   WindowCell c;
   c.cell = cell;

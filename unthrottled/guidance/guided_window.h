@@ -9,13 +9,10 @@
 
 #include "unthrottled/campaign/landing_window.h"
 #include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/guidance/guided_run.h"
 #include "unthrottled/guidance/in_flight_guidance.h"
 
 namespace unthrottled {
-
-/// How a window cell flies in the campaign's loop: guided, or by the oracle knowing the
-/// cell's truth before the flight or from the motor's ignition on (OracleKnowledge).
-enum class WindowGuidance { kGuided, kOracle, kOracleAfterIgnition };
 
 /// `setup` with every spread zero and the window's touchdown criteria: what every guided
 /// or oracle cell flies (setup.tracking must be the pre-flight plan's, setup.law.motor the
@@ -26,10 +23,12 @@ CampaignSetup window_campaign_setup(CampaignSetup setup, const TouchdownCriteria
 /// and its ignition delayed by cell `cell`'s errors.
 RunDraw window_cell_draw(const CampaignSetup& setup, const WindowGrid& grid, int cell);
 
-/// Cell `cell` of `grid`, guided by `plan` in flight or planned once for the cell's truth
-/// motor by an oracle (fly_oracle_drawn). The result depends only on the arguments.
+/// Cell `cell` of `grid`, guided by `plan` in flight (RunLaw::kGuided) or planned once for
+/// the cell's truth motor by an oracle (fly_oracle_drawn; the oracle laws). The result
+/// depends only on the arguments. std::invalid_argument for RunLaw::kOpenLoop (the window's
+/// open-loop laws fly campaign/landing_window.h's cells).
 WindowCell fly_guided_window_cell(const CampaignSetup& setup,
-                                  const std::shared_ptr<const GuidancePlan>& plan,
-                                  WindowGuidance how, const WindowGrid& grid, int cell);
+                                  const std::shared_ptr<const GuidancePlan>& plan, RunLaw law,
+                                  const WindowGrid& grid, int cell);
 
 }  // namespace unthrottled

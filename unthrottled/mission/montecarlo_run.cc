@@ -32,18 +32,6 @@ PlanRun design_plan(const Scenario& s, double speed_max) {
 
 }  // namespace
 
-const char* to_string(RunLaw law) {
-  switch (law) {
-    case RunLaw::kOpenLoop: return "open_loop";
-    case RunLaw::kGuided: return "guided";
-    case RunLaw::kOracle: return "oracle";
-    case RunLaw::kOracleAfterIgnition: return "oracle_after_ignition";
-  }
-  return "?";
-}
-
-bool is_oracle(RunLaw law) { return law == RunLaw::kOracle || law == RunLaw::kOracleAfterIgnition; }
-
 const char* const kRunDrawColumnNames[kRunDrawColumns] = {
     "thrust_scale", "mass_scale", "inertia_scale", "lever_arm_scale", "px0", "pz0", "vx0", "vz0",
     "theta0_deg", "q0_deg_s", "actuator_wn_rad_s", "actuator_damping", "misalignment_deg",
@@ -91,13 +79,13 @@ nlohmann::ordered_json optional_number(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
-MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance,
-                             OracleKnowledge knows) {
+MonteCarloJob montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle,
+                             bool no_guidance) {
   MonteCarloJob job;
   const LqrResult hover = scenario_lqr(s);
   job.setup = scenario_campaign(s, gain_matrix(hover));
   if (oracle && !s.planner) throw InputError("--oracle: " + s.file + " has no planner section");
-  const bool after_ignition = oracle && knows == OracleKnowledge::kAfterIgnition;
+  const bool after_ignition = oracle == OracleKnowledge::kAfterIgnition;
   if (after_ignition && !s.motor)
     throw InputError("--oracle-after-ignition: " + s.file +
                      " has no motor section (only a solid motor lights after the command)");
@@ -127,9 +115,7 @@ MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance,
     Scenario with_guidance = s;
     if (!with_guidance.guidance) with_guidance.guidance.emplace();
     job.guidance = scenario_guidance_plan(with_guidance, hover, problem, plan.result);
-    job.law = !oracle         ? RunLaw::kGuided
-              : after_ignition ? RunLaw::kOracleAfterIgnition
-                               : RunLaw::kOracle;
+    job.law = oracle ? oracle_law(*oracle) : RunLaw::kGuided;
   }
   return job;
 }
@@ -145,11 +131,8 @@ MonteCarloRun fly_montecarlo_run(const MonteCarloJob& job, std::uint64_t seed, i
       r.extra.iterations.push_back(p.iterations);
       r.extra.solve_ms.push_back(p.solve_ms);
     }
-  } else if (is_oracle(job.law)) {
-    const OracleRun oracle = fly_oracle_run(job.setup, *job.guidance, seed, run,
-                                            job.law == RunLaw::kOracle
-                                                ? OracleKnowledge::kBeforeFlight
-                                                : OracleKnowledge::kAfterIgnition);
+  } else if (const std::optional<OracleKnowledge> knows = oracle_knowledge(job.law)) {
+    const OracleRun oracle = fly_oracle_run(job.setup, *job.guidance, seed, run, *knows);
     r.outcome = oracle.outcome;
     r.extra.failures = oracle.plan_solved ? 0 : 1;
   } else {
@@ -205,7 +188,7 @@ nlohmann::ordered_json montecarlo_summary_json(const Scenario& s, const MonteCar
     gj["iterations"] = it;
     j["guidance"] = gj;
   }
-  if (is_oracle(law)) {
+  if (oracle_knowledge(law)) {
     j["oracle_plans_failed"] = extra.failures;
   }
   return j;

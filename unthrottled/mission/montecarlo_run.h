@@ -19,16 +19,9 @@
 
 namespace unthrottled {
 
-/// How the runs fly: the scenario's law (open-loop tracking or regulation), guided, or the
-/// oracle's per-run truth plan (known before the flight, or a solid motor's from its
-/// ignition on: OracleKnowledge, guided_run.h).
-enum class RunLaw { kOpenLoop, kGuided, kOracle, kOracleAfterIgnition };
-bool is_oracle(RunLaw law);
-const char* to_string(RunLaw law);
-
 struct MonteCarloJob {
   CampaignSetup setup;
-  RunLaw law = RunLaw::kOpenLoop;
+  RunLaw law = RunLaw::kOpenLoop;  ///< how the runs fly (guided_run.h)
   std::shared_ptr<const GuidancePlan> guidance;  ///< kGuided and the oracles
   std::optional<PlanRun> plan;                   ///< with a planner section
   /// False when the plan did not solve: the job cannot fly (report plan_failure).
@@ -37,10 +30,10 @@ struct MonteCarloJob {
 
 /// The job of a scenario: its dispersions and law; with a planner section the landing
 /// planned once (every run tracks it), guided when the scenario has a guidance section
-/// (unless no_guidance) or with oracle (knowing `knows`). InputError for oracle without a
-/// planner section, or after ignition without a motor section.
-MonteCarloJob montecarlo_job(const Scenario& s, bool oracle, bool no_guidance,
-                             OracleKnowledge knows = OracleKnowledge::kBeforeFlight);
+/// (unless no_guidance) or by the oracle knowing `oracle`. InputError for an oracle without
+/// a planner section, or after ignition without a motor section.
+MonteCarloJob montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle,
+                             bool no_guidance);
 
 /// What a guided or oracle run adds to its outcome: re-plans, failures, iterations of each.
 struct RunExtra {

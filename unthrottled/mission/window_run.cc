@@ -51,14 +51,14 @@ GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& s
     throw InputError(s.file + ": window --guided needs a guidance section (the in-flight "
                               "re-planning the guided law flies)");
   // The oracle's job builds the guidance plan with the section's settings, or its defaults.
-  MonteCarloJob job = montecarlo_job(s, true, false);
+  MonteCarloJob job = montecarlo_job(s, OracleKnowledge::kBeforeFlight, false);
   if (!job.ready()) throw std::logic_error("guided window: the pre-flight plan did not solve");
   GuidedWindowSetup out;
   out.setup = window_campaign_setup(job.setup, settings.criteria);
   out.plan = job.guidance;
   out.pre_flight = std::move(*job.plan);
   if (s.guidance && s.guidance->design_thrust_scale != 1.0) {
-    MonteCarloJob commanded = montecarlo_job(s, true, false, OracleKnowledge::kAfterIgnition);
+    MonteCarloJob commanded = montecarlo_job(s, OracleKnowledge::kAfterIgnition, false);
     if (!commanded.ready()) throw std::logic_error("guided window: the design plan did not solve");
     out.commanded_setup = window_campaign_setup(commanded.setup, settings.criteria);
     out.commanded_plan = commanded.guidance;
@@ -101,9 +101,9 @@ nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
   const LawWindow* oracle = nullptr;
   const LawWindow* after_ignition = nullptr;
   for (const LawWindow& l : laws) {
-    if (l.guidance == WindowGuidance::kGuided) guided = &l;
-    if (l.guidance == WindowGuidance::kOracle) oracle = &l;
-    if (l.guidance == WindowGuidance::kOracleAfterIgnition) after_ignition = &l;
+    if (l.guidance == RunLaw::kGuided) guided = &l;
+    if (l.guidance == RunLaw::kOracle) oracle = &l;
+    if (l.guidance == RunLaw::kOracleAfterIgnition) after_ignition = &l;
   }
   auto ratio = [](int a, int b) {
     return b > 0 ? nlohmann::ordered_json(static_cast<double>(a) / b) : nlohmann::ordered_json(nullptr);

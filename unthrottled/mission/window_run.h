@@ -25,7 +25,7 @@ struct LawWindow {
   const char* name = "";
   PlanRun plan;
   WindowLaw law;                         ///< the open-loop laws'
-  std::optional<WindowGuidance> guidance;  ///< set: the cells fly guided or by the oracle
+  RunLaw guidance = RunLaw::kOpenLoop;   ///< otherwise the cells fly guided or by an oracle
   std::vector<WindowCell> cells;
   WindowArea area;
 };
