@@ -19,14 +19,16 @@ namespace unthrottled {
 std::string replans_csv(const std::vector<ReplanRecord>& replans) {
   std::string out =
       "t,t_active,status,applied,iterations,solve_ms,horizon_s,touchdown_time_s,thrust_scale,"
-      "thrust_scale_sigma,force_x_n,force_z_n,widened\n";
+      "thrust_scale_sigma,force_x_n,force_z_n,widened,burn_time_stretch,burn_time_stretch_sigma\n";
   for (const ReplanRecord& r : replans) {
     out += number_text(r.t) + "," + number_text(r.t_active) + "," + to_string(r.status) + "," +
            (r.applied ? "1" : "0") + "," + std::to_string(r.iterations) + "," +
            number_text(r.solve_ms) + "," + number_text(r.horizon) + "," +
            number_text(r.touchdown_time) + "," + number_text(r.estimate.thrust_scale) + "," +
            number_text(r.estimate.thrust_scale_sigma) + "," + number_text(r.estimate.force[0]) +
-           "," + number_text(r.estimate.force[1]) + "," + (r.widened ? "1" : "0") + "\n";
+           "," + number_text(r.estimate.force[1]) + "," + (r.widened ? "1" : "0") + "," +
+           number_text(r.estimate.burn_time_stretch) + "," +
+           number_text(r.estimate.burn_time_stretch_sigma) + "\n";
   }
   return out;
 }

@@ -19,7 +19,8 @@ namespace unthrottled {
 
 /// t,t_active,status,applied,iterations,solve_ms,horizon_s,touchdown_time_s,thrust_scale,
 /// thrust_scale_sigma,force_x_n,force_z_n,widened (1: planned with the widened touchdown vz
-/// window of a weak motor). solve_ms is the measured wall time (the only column that differs
+/// window of a weak motor),burn_time_stretch,burn_time_stretch_sigma (a solid motor's
+/// estimated s; 1, 0 without a motor). solve_ms is the measured wall time (the only column that differs
 /// between two runs of the same flight).
 std::string replans_csv(const std::vector<ReplanRecord>& replans);
 

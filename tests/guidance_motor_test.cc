@@ -111,8 +111,10 @@ TEST(GuidedMotor, FirstReplanStartsAtTheIgnitionFit) {
 // thrust +4 %, 30 ms early: open loop 1.75 m/s, guided 0.50 m/s, 0.005 m. Every re-plan
 // solves.
 // The same with the default dispersions' sensor noise (vz 5 mm/s 1-sigma per step) and a
-// 10 ms control delay. Measured: ignition error 6.2e-4 s, kappa 1.02025, k at the last
-// re-plan 1.02019.
+// 10 ms control delay. Measured: ignition error 6.2e-4 s, kappa 1.02025; at the last
+// re-plan (2.1 s after ignition, on the curve's falling tail) k 1.01865 and the burn-time
+// stretch s 0.99861 (the noise leaves k and s a trade-off along k / s), the thrust they
+// model there 0.098 % below the truth's.
 TEST(GuidedMotor, EstimatesTheIgnitionTimeThroughSensorNoise) {
   CampaignSetup noisy = job().setup;
   noisy.dispersions.sensor_noise = Dispersions{}.sensor_noise;
@@ -120,12 +122,21 @@ TEST(GuidedMotor, EstimatesTheIgnitionTimeThroughSensorNoise) {
   InFlightGuidance g(job().guidance, noisy.law, noisy.options.step);
   fly_motor(1.02, 0.03, &g, &noisy);
   ASSERT_TRUE(g.ignition() && g.ignition()->fitted());
-  std::printf("noisy: ignition error %.3e s, kappa %.5f, k last %.5f\n",
-              g.ignition()->ignition_time() - (planned_ignition() + 0.03),
-              g.ignition()->thrust_scale(), g.replans().back().estimate.thrust_scale);
-  EXPECT_NEAR(g.ignition()->ignition_time(), planned_ignition() + 0.03, 2e-3);
+  const ModelEstimate& last = g.replans().back().estimate;
+  // The thrust the last re-plan models at its start against the truth's, relative.
+  const double lit = planned_ignition() + 0.03, tau = g.replans().back().t_active - lit;
+  const ThrustCurve& curve = job().setup.law.motor->curve();
+  const double thrust_error =
+      last.thrust_scale / last.burn_time_stretch * thrust_at(curve, tau / last.burn_time_stretch) /
+          (1.02 * thrust_at(curve, tau)) - 1.0;
+  std::printf("noisy: ignition error %.3e s, kappa %.5f, k last %.5f, s last %.5f, thrust %.2e\n",
+              g.ignition()->ignition_time() - lit, g.ignition()->thrust_scale(),
+              last.thrust_scale, last.burn_time_stretch, thrust_error);
+  EXPECT_NEAR(g.ignition()->ignition_time(), lit, 2e-3);
   EXPECT_NEAR(g.ignition()->thrust_scale(), 1.02, 1e-3);
-  EXPECT_NEAR(g.replans().back().estimate.thrust_scale, 1.02, 1e-3);
+  EXPECT_NEAR(last.thrust_scale, 1.02, 3e-3);
+  EXPECT_NEAR(last.burn_time_stretch, 1.0, 3e-3);
+  EXPECT_NEAR(thrust_error, 0.0, 2.5e-3);
 }
 
 TEST(GuidedMotor, StrongOrEarlyMotorFailsOpenLoopAndLandsGuided) {

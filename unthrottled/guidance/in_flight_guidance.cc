@@ -61,7 +61,8 @@ std::shared_ptr<const Tracking> initial_tracking(const GuidancePlan& plan) {
 PlanProblem estimated_problem(PlanProblem problem, const ModelEstimate& estimate) {
   problem.vehicle = estimated_vehicle(problem.vehicle, estimate);
   if (problem.motor)
-    problem.motor = Motor(scale_thrust(problem.motor->curve(), estimate.thrust_scale),
+    problem.motor = Motor(disperse(problem.motor->curve(),
+                                   {estimate.thrust_scale, estimate.burn_time_stretch, 0.0}),
                           problem.motor->ignition_time(), problem.motor->scale_inertia());
   return problem;
 }
@@ -197,7 +198,7 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   PlanProblem problem;
   if (ignition_) {
     const double ignition_time = ignition_->ignition_time();
-    motor = estimated_motor(*plan_->problem.motor, r.estimate.thrust_scale, ignition_time);
+    motor = estimated_motor(*plan_->problem.motor, r.estimate, ignition_time);
     if (r.t_active - ignition_time >= motor->burn_time()) {
       stopped_ = true;
       return;

@@ -18,7 +18,8 @@
 // first instants of the burn; from then on the thrust estimator models the motor lit there,
 // the first re-plan starts from the measurement the fit ran at (start_time does not apply),
 // the later ones every 1 / rate_hz after it, and each re-plan is the rest of the burn
-// (guidance/motor_replan.h): the curve scaled by the estimated k, cut at the re-plan's
+// (guidance/motor_replan.h): the curve scaled by the estimated k and stretched in time by
+// the estimated burn-time stretch s (thrust_estimator.h), cut at the re-plan's
 // start, touchdown within touchdown_slack of the pre-flight plan's as above. Where the
 // plan's touchdown vz window leaves such a re-plan no solution (a weak motor cannot be
 // throttled up) and the touchdown criteria's speed bound is given, the re-plan is solved
@@ -76,7 +77,7 @@ struct GuidancePlan {
 std::shared_ptr<const Tracking> initial_tracking(const GuidancePlan& plan);
 
 /// The problem with the estimate applied: the vehicle's thrust scaled by k and the force
-/// on it (a motor's T(t) scaled by k).
+/// on it (a motor's T(t) scaled by k and stretched by s).
 PlanProblem estimated_problem(PlanProblem problem, const ModelEstimate& estimate);
 
 class InFlightGuidance : public StepSupervisor {

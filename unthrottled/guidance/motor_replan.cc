@@ -22,16 +22,17 @@ ThrustCurve remaining_curve(const ThrustCurve& curve, double tau0) {
   return out;
 }
 
-std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, double thrust_scale,
+std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, const ModelEstimate& estimate,
                                              double ignition_time) {
-  return std::make_shared<const Motor>(scale_thrust(nominal.curve(), thrust_scale), ignition_time,
+  const MotorDispersion drawn{estimate.thrust_scale, estimate.burn_time_stretch, 0.0};
+  return std::make_shared<const Motor>(disperse(nominal.curve(), drawn), ignition_time,
                                        nominal.scale_inertia());
 }
 
 PlanProblem remaining_motor_problem(const PlanProblem& problem, const ModelEstimate& estimate,
                                     double ignition_time, double t_active) {
   if (!problem.motor) throw std::invalid_argument("remaining_motor_problem: no motor");
-  const auto motor = estimated_motor(*problem.motor, estimate.thrust_scale, ignition_time);
+  const auto motor = estimated_motor(*problem.motor, estimate, ignition_time);
   PlanProblem out = problem;
   Vehicle now = motor->vehicle_at(problem.vehicle, t_active);
   now.force_x = estimate.force[0];

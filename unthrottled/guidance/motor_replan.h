@@ -1,5 +1,6 @@
 // Re-planning a solid-motor landing in flight, after ignition: the rest of the burn with
-// the nominal thrust curve scaled by the estimated thrust scale k and lit at the estimated
+// the nominal thrust curve scaled by the estimated thrust scale k, stretched in time by the
+// estimated burn-time stretch s and lit at the estimated
 // ignition time, posed to the planner as a motor problem whose ignition is the re-plan's
 // own t = 0 (the coast is over; the ignition time is fixed there).
 #pragma once
@@ -20,13 +21,14 @@ namespace unthrottled {
 /// original's m(tau0 + tau) (and J(tau), with the inertia scaled with the mass).
 ThrustCurve remaining_curve(const ThrustCurve& curve, double tau0);
 
-/// The motor the estimate describes in flight time: `nominal`'s curve scaled by k, lit at
+/// The motor the estimate describes in flight time: `nominal`'s curve scaled by k and
+/// stretched in time by s as the dispersion draws a motor (disperse, sim/motor.h), lit at
 /// `ignition_time`.
-std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, double thrust_scale,
+std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, const ModelEstimate& estimate,
                                              double ignition_time);
 
 /// The rest of `problem`'s landing from flight time t_active (after ignition): its motor
-/// estimated_motor(k, ignition_time) cut at t_active (remaining_curve), the vehicle the
+/// estimated_motor(k, s, ignition_time) cut at t_active (remaining_curve), the vehicle the
 /// loaded one at t_active (mass, inertia, the thrust there, the estimated force), ignition
 /// fixed at t = 0 of the new plan (ignition_time_min = ignition_time_max = 0). The caller
 /// sets the initial state and the time bounds.

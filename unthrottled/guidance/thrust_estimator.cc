@@ -9,7 +9,7 @@
 
 namespace unthrottled {
 namespace {
-constexpr int kVx = 0, kVz = 1, kScale = 2, kAx = 3, kAz = 4;
+constexpr int kVx = 0, kVz = 1, kScale = 2, kAx = 3, kAz = 4, kStretch = 5;
 
 // A second-order gimbal actuator [angle, rate] driven by the law's command at t0 + tau.
 struct CommandedActuator {
@@ -24,6 +24,38 @@ struct CommandedActuator {
   }
 };
 
+// The motor's time t_ign + tau / s that a stretched motor's flight time t = t_ign + tau
+// corresponds to on the nominal curve.
+double stretched_time(const Motor& motor, double t, double stretch) {
+  return motor.ignition_time() + (t - motor.ignition_time()) / stretch;
+}
+
+// Bounds of the stretch state (10 sigma of the default dispersion's 2 %): a guard against
+// a diverging linearization, never reached on the dispersed solid landings.
+constexpr double kStretchMin = 0.8, kStretchMax = 1.25;
+
+// One window of the filter: the mean propagated with f (and gravity's dv on vz), the
+// covariance with the Jacobian and the process noise q (already times the window's
+// duration), then the correction with the velocity measurement v (H = [I2 0], variance r2).
+template <int N>
+void kalman_window_update(const Eigen::Matrix<double, N, N>& f,
+                          const Eigen::Matrix<double, N, N>& jacobian,
+                          const Eigen::Matrix<double, N, 1>& q, double gravity_dv,
+                          const Eigen::Vector2d& v, double r2, Eigen::Matrix<double, N, 1>* s,
+                          Eigen::Matrix<double, N, N>* p) {
+  using Matrix = Eigen::Matrix<double, N, N>;
+  *s = f * *s;
+  (*s)[kVz] -= gravity_dv;
+  *p = jacobian * *p * jacobian.transpose();
+  p->diagonal() += q;
+  // The gain is P H^T (H P H^T + R)^-1.
+  const Eigen::Matrix2d innovation_cov = p->template topLeftCorner<2, 2>() + r2 * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix<double, N, 2> gain = p->template leftCols<2>() * innovation_cov.inverse();
+  *s += gain * (v - s->template head<2>());
+  const Matrix ikh = Matrix::Identity() - gain * Eigen::Matrix<double, 2, N>::Identity();
+  *p = ikh * *p * ikh.transpose() + r2 * gain * gain.transpose();  // Joseph form
+}
+
 }  // namespace
 
 ThrustEstimator::ThrustEstimator(const EstimatorSettings& settings, const OscillatoryLaw& law,
@@ -31,11 +63,22 @@ ThrustEstimator::ThrustEstimator(const EstimatorSettings& settings, const Oscill
     : settings_(settings), law_(law), actuator_(actuator) {}
 
 double ThrustEstimator::nominal_mass(double t) const {
-  return law_.motor ? law_.motor->vehicle_at(law_.vehicle, t).mass : law_.vehicle.mass;
+  if (!law_.motor) return law_.vehicle.mass;
+  return law_.motor->vehicle_at(law_.vehicle, stretched_time(*law_.motor, t, s_[kStretch])).mass;
+}
+
+ThrustEstimator::ThrustAcceleration ThrustEstimator::thrust_acceleration(double t) const {
+  if (!law_.motor) return {law_thrust_at(law_, t).thrust / law_.vehicle.mass, 0.0};
+  const double s = s_[kStretch];
+  const double tau = t - law_.motor->ignition_time();
+  const MotorSample m = law_.motor->sample(law_.vehicle, stretched_time(*law_.motor, t, s));
+  const double g = m.thrust / m.mass;
+  const double g_rate = (m.thrust_rate * m.mass - m.thrust * m.mass_rate) / (m.mass * m.mass);
+  return {g / s, -(g + g_rate * tau / s) / (s * s)};
 }
 
 Eigen::Vector2d ThrustEstimator::regressor(double t, double h, double amplitude,
-                                           double delta_bar) {
+                                           double delta_bar, Eigen::Vector2d* phi_ds) {
   auto command_at = [&](double tau) {
     return gimbal_angle(law_, amplitude, oscillation_phase_sin(law_, t + tau), delta_bar);
   };
@@ -61,13 +104,18 @@ Eigen::Vector2d ThrustEstimator::regressor(double t, double h, double amplitude,
     half_step(0.5 * h);
     delta[2] = actuator_angle_;
   }
-  auto f = [&](double tau, double gimbal) {
-    const double time = t + tau;
-    const double angle = gimbal - (y_[state::kTheta] + y_[state::kQ] * tau);
-    const double accel = law_thrust_at(law_, time).thrust / nominal_mass(time);
-    return Eigen::Vector2d(accel * std::sin(angle), accel * std::cos(angle));
-  };
-  return h / 6.0 * (f(0.0, delta[0]) + 4.0 * f(0.5 * h, delta[1]) + f(h, delta[2]));
+  // The thrust acceleration along the thrust direction (and its s-derivative) at tau.
+  Eigen::Vector2d f[3], f_ds[3];
+  for (int i = 0; i < 3; ++i) {
+    const double tau = 0.5 * h * i;
+    const double angle = delta[i] - (y_[state::kTheta] + y_[state::kQ] * tau);
+    const Eigen::Vector2d direction(std::sin(angle), std::cos(angle));
+    const ThrustAcceleration a = thrust_acceleration(t + tau);
+    f[i] = a.accel * direction;
+    f_ds[i] = a.accel_ds * direction;
+  }
+  *phi_ds = h / 6.0 * (f_ds[0] + 4.0 * f_ds[1] + f_ds[2]);
+  return h / 6.0 * (f[0] + 4.0 * f[1] + f[2]);
 }
 
 void ThrustEstimator::measure(double t, const State& y) {
@@ -81,8 +129,10 @@ void ThrustEstimator::measure(double t, const State& y) {
     p_.setZero();
     p_(kVx, kVx) = p_(kVz, kVz) = r2;
     p_(kScale, kScale) = settings_.thrust_scale_sigma * settings_.thrust_scale_sigma;
+    s_[kStretch] = 1.0;
     const double a_sigma = settings_.force_sigma / nominal_mass(t);
     p_(kAx, kAx) = p_(kAz, kAz) = a_sigma * a_sigma;
+    p_(kStretch, kStretch) = settings_.burn_time_stretch_sigma * settings_.burn_time_stretch_sigma;
     started_ = true;
     t_ = t;
     y_ = y;
@@ -90,6 +140,7 @@ void ThrustEstimator::measure(double t, const State& y) {
   }
   if (have_command_) {
     window_phi_ += phi_;
+    window_phi_ds_ += phi_ds_;
     window_h_ += h_;
     ++window_steps_;
     have_command_ = false;
@@ -103,24 +154,35 @@ void ThrustEstimator::measure(double t, const State& y) {
   f(kVz, kScale) = window_phi_[1];
   f(kVx, kAx) = window_h_;
   f(kVz, kAz) = window_h_;
-  s_ = f * s_;
-  s_[kVz] -= law_.vehicle.gravity * window_h_;
+  // The Jacobian in s of v += k Phi(s) (the mean with f is exact at the current s).
+  Matrix jacobian = f;
+  jacobian(kVx, kStretch) = s_[kScale] * window_phi_ds_[0];
+  jacobian(kVz, kStretch) = s_[kScale] * window_phi_ds_[1];
   const double m = nominal_mass(t);
   const double vw = settings_.velocity_walk * settings_.velocity_walk;
   Vector q;
   q << vw, vw, settings_.thrust_scale_walk * settings_.thrust_scale_walk,
-      std::pow(settings_.force_walk / m, 2), std::pow(settings_.force_walk / m, 2);
-  p_ = f * p_ * f.transpose();
-  p_.diagonal() += window_h_ * q;
+      std::pow(settings_.force_walk / m, 2), std::pow(settings_.force_walk / m, 2), 0.0;
+  q *= window_h_;
+  const double gravity_dv = law_.vehicle.gravity * window_h_;
+  if (law_.motor) {
+    kalman_window_update<kDim>(f, jacobian, q, gravity_dv, v, r2, &s_, &p_);
+  } else {
+    // Without a motor s is not observed: the filter of the other five states alone (the
+    // same arithmetic as without the stretch state, so these flights keep their bytes).
+    constexpr int n = kDim - 1;
+    Eigen::Matrix<double, n, 1> s5 = s_.head<n>();
+    Eigen::Matrix<double, n, n> p5 = p_.topLeftCorner<n, n>();
+    const Eigen::Matrix<double, n, n> f5 = f.topLeftCorner<n, n>();
+    kalman_window_update<n>(f5, f5, q.head<n>(), gravity_dv, v, r2, &s5, &p5);
+    s_.head<n>() = s5;
+    p_.topLeftCorner<n, n>() = p5;
+  }
   window_phi_.setZero();
+  window_phi_ds_.setZero();
   window_h_ = 0.0;
   window_steps_ = 0;
-  // Correction with H = [I2 0]: the gain is P H^T (H P H^T + R)^-1.
-  const Eigen::Matrix2d innovation_cov = p_.topLeftCorner<2, 2>() + r2 * Eigen::Matrix2d::Identity();
-  const Eigen::Matrix<double, kDim, 2> gain = p_.leftCols<2>() * innovation_cov.inverse();
-  s_ += gain * (v - s_.head<2>());
-  const Matrix ikh = Matrix::Identity() - gain * Eigen::Matrix<double, 2, kDim>::Identity();
-  p_ = ikh * p_ * ikh.transpose() + r2 * gain * gain.transpose();  // Joseph form
+  s_[kStretch] = std::clamp(s_[kStretch], kStretchMin, kStretchMax);
 }
 
 void ThrustEstimator::relight(double ignition_time, double thrust_scale) {
@@ -130,12 +192,13 @@ void ThrustEstimator::relight(double ignition_time, double thrust_scale) {
   started_ = false;
   have_command_ = false;
   window_phi_.setZero();
+  window_phi_ds_.setZero();
   window_h_ = 0.0;
   window_steps_ = 0;
 }
 
 Eigen::Vector2d ThrustEstimator::velocity() const {
-  Eigen::Vector2d v = s_.head<2>() + s_[kScale] * window_phi_ + window_h_ * s_.tail<2>();
+  Eigen::Vector2d v = s_.head<2>() + s_[kScale] * window_phi_ + window_h_ * s_.segment<2>(kAx);
   v[1] -= law_.vehicle.gravity * window_h_;
   return v;
 }
@@ -143,7 +206,7 @@ Eigen::Vector2d ThrustEstimator::velocity() const {
 void ThrustEstimator::command(double h, double amplitude, double delta_bar) {
   if (steps_per_window_ == 0)
     steps_per_window_ = std::max(1, static_cast<int>(std::lround(2.0 * M_PI / law_.omega / h)));
-  phi_ = regressor(t_, h, amplitude, delta_bar);
+  phi_ = regressor(t_, h, amplitude, delta_bar, &phi_ds_);
   h_ = h;
   have_command_ = true;
 }
@@ -153,6 +216,10 @@ ModelEstimate ThrustEstimator::estimate(double t) const {
   e.thrust_scale = s_[kScale];
   e.force = nominal_mass(t) * Eigen::Vector2d(s_[kAx], s_[kAz]);
   e.thrust_scale_sigma = std::sqrt(std::max(0.0, p_(kScale, kScale)));
+  if (law_.motor) {
+    e.burn_time_stretch = s_[kStretch];
+    e.burn_time_stretch_sigma = std::sqrt(std::max(0.0, p_(kStretch, kStretch)));
+  }
   return e;
 }
 

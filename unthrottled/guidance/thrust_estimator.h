@@ -24,6 +24,18 @@
 // over the nominal one (thrust deficit and mass excess are not separable from the motion),
 // and F = m_nom a, the constant force per nominal mass; the planner's model takes the
 // thrust k T_nom and the force F on the nominal mass, which gives the same accelerations.
+//
+// With a solid motor the filter also estimates the burn-time stretch s of its curve (an
+// extended Kalman filter, state [vx, vz, k, ax, az, s]): the motor as the dispersion draws
+// it (sim/motor.h `disperse`), T(tau) = (k / s) T_nom(tau / s), m(tau) = m_nom(tau / s),
+// tau = t - t_ign, so the thrust acceleration is
+//   a(t; k, s) = k g(t_ign + tau / s) / s,   g = T_nom / m_nom,
+//   da/ds = -k (g + g' tau / s) / s^2,        g' = (T_nom' m_nom - T_nom m_nom') / m_nom^2,
+// and the window's propagation v += k Phi(s) is linearized in s with dPhi/ds (Simpson's
+// rule on da/ds, as phi on a). Over a flat stretch of the curve k and s trade against each
+// other (a ~ k / s); they separate where T_nom bends: its rise, its ripples and the tail
+// that falls from tau ~1.8 s on (G25), which a stretch moves in time. Without a motor s
+// stays at 1 (no regressor), and nothing else changes.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,6 +55,9 @@ struct EstimatorSettings {
   double force_walk = 0.02;           ///< force random walk, N/sqrt(s)
   double velocity_noise = 0.01;       ///< 1-sigma of a velocity measurement, m/s
   double velocity_walk = 0.01;        ///< unmodelled velocity change, m/s/sqrt(s)
+  /// prior 1-sigma of a solid motor's burn-time stretch s, - (the default: the default
+  /// dispersion's, campaign/dispersions.h)
+  double burn_time_stretch_sigma = 0.02;
 };
 
 /// The estimate the planner uses: k and the force F = a m_nom.
@@ -50,11 +65,15 @@ struct ModelEstimate {
   double thrust_scale = 1.0;                          ///< k = (T / m) / (T_nom / m_nom)
   Eigen::Vector2d force = Eigen::Vector2d::Zero();   ///< N, along x and z (for m_nom)
   double thrust_scale_sigma = 0.0;                    ///< 1-sigma of k
+  /// s, a solid motor's burn time over the nominal one (1 without a motor): the motor is
+  /// disperse(curve, {k, s}) lit at the estimated ignition
+  double burn_time_stretch = 1.0;
+  double burn_time_stretch_sigma = 0.0;               ///< 1-sigma of s
 };
 
 class ThrustEstimator {
  public:
-  static constexpr int kDim = 5;
+  static constexpr int kDim = 6;
   using Vector = Eigen::Matrix<double, kDim, 1>;
   using Matrix = Eigen::Matrix<double, kDim, kDim>;
 
@@ -71,8 +90,8 @@ class ThrustEstimator {
 
   /// A solid motor found lit at `ignition_time` (flight time) with thrust scale
   /// `thrust_scale` (guidance/ignition_estimator.h): the nominal motor is lit there from now
-  /// on, and the filter starts afresh at the next measurement with k = thrust_scale (prior
-  /// sigma as configured); the windows before it mixed the coast with the burn.
+  /// on, and the filter starts afresh at the next measurement with k = thrust_scale and
+  /// s = 1 (prior sigmas as configured); the windows before it mixed the coast with the burn.
   void relight(double ignition_time, double thrust_scale);
 
   /// The estimate, with the force for the nominal mass at time t.
@@ -83,9 +102,17 @@ class ThrustEstimator {
   bool started() const { return started_; }
 
  private:
-  /// phi over [t, t + h] for the held command and the measured attitude; advances the
-  /// model actuator over the step.
-  Eigen::Vector2d regressor(double t, double h, double amplitude, double delta_bar);
+  /// The thrust acceleration a(t; 1, s) of the model at the current s (k = 1) and da/ds.
+  struct ThrustAcceleration {
+    double accel = 0.0;     ///< m/s^2
+    double accel_ds = 0.0;  ///< m/s^2 per unit of s
+  };
+  /// phi over [t, t + h] for the held command and the measured attitude, and its
+  /// derivative in s (*phi_ds); advances the model actuator over the step.
+  Eigen::Vector2d regressor(double t, double h, double amplitude, double delta_bar,
+                            Eigen::Vector2d* phi_ds);
+  ThrustAcceleration thrust_acceleration(double t) const;
+  /// The model's mass at t, kg: the nominal one, with a motor at the stretched time.
   double nominal_mass(double t) const;
 
   EstimatorSettings settings_;
@@ -103,11 +130,13 @@ class ThrustEstimator {
   bool have_command_ = false;
   double h_ = 0.0;
   Eigen::Vector2d phi_ = Eigen::Vector2d::Zero();  ///< of the step being flown
+  Eigen::Vector2d phi_ds_ = Eigen::Vector2d::Zero();  ///< its derivative in s
   // The window since the last update: its steps, duration and summed regressor.
   int window_steps_ = 0;
   int steps_per_window_ = 0;  ///< whole steps nearest to one period (set at the first command)
   double window_h_ = 0.0;
   Eigen::Vector2d window_phi_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d window_phi_ds_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace unthrottled

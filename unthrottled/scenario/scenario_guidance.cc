@@ -11,6 +11,7 @@ EstimatorSettings read_estimator(YamlReader r) {
   e.force_walk = r.number("force_walk_n");
   e.velocity_noise = r.number("velocity_noise_m_s");
   e.velocity_walk = r.number("velocity_walk_m_s");
+  e.burn_time_stretch_sigma = r.number("burn_time_stretch_sigma");
   r.finish();
   return e;
 }

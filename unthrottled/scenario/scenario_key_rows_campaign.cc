@@ -148,7 +148,8 @@ void add_guidance(std::vector<ScenarioKey>& t) {
   const EstimatorSettings& e = g.estimator;
   const std::string es = s + ".estimator";
   t.push_back({.section = s, .name = "estimator", .type = K::kSection,
-               .meaning = "the Kalman filter of the thrust scale k and the force F from the measured velocity"});
+               .meaning = "the Kalman filter of the thrust scale k, the force F and a motor's burn-time "
+                          "stretch s from the measured velocity"});
   t.push_back({.section = es, .name = "thrust_scale_sigma", .type = K::kNumber,
                .value = e.thrust_scale_sigma, .bound = open_closed(0.0, 1.0),
                .meaning = "prior 1-sigma of k = (T/m) / (T_nom/m_nom)"});
@@ -167,6 +168,9 @@ void add_guidance(std::vector<ScenarioKey>& t) {
   t.push_back({.section = es, .name = "velocity_walk_m_s", .type = K::kNumber, .unit = "m/s/sqrt(s)",
                .value = e.velocity_walk, .bound = open_closed(0.0, 10.0),
                .meaning = "unmodelled velocity change"});
+  t.push_back({.section = es, .name = "burn_time_stretch_sigma", .type = K::kNumber,
+               .value = e.burn_time_stretch_sigma, .bound = open_closed(0.0, 0.1),
+               .meaning = "solid motor: prior 1-sigma of the burn-time stretch s (as the dispersion's)"});
 }
 
 }  // namespace
