@@ -112,9 +112,9 @@ TEST(GuidedMotor, FirstReplanStartsAtTheIgnitionFit) {
 // solves.
 // The same with the default dispersions' sensor noise (vz 5 mm/s 1-sigma per step) and a
 // 10 ms control delay. Measured: ignition error 6.2e-4 s, kappa 1.02025; at the last
-// re-plan (2.1 s after ignition, on the curve's falling tail) k 1.01865 and the burn-time
-// stretch s 0.99861 (the noise leaves k and s a trade-off along k / s), the thrust they
-// model there 0.098 % below the truth's.
+// re-plan (2.13 s after ignition, on the curve's falling tail) k 1.01853 and the burn-time
+// stretch s 0.99857 (the noise leaves k and s a trade-off along k / s), the thrust they
+// model there 0.108 % below the truth's.
 TEST(GuidedMotor, EstimatesTheIgnitionTimeThroughSensorNoise) {
   CampaignSetup noisy = job().setup;
   noisy.dispersions.sensor_noise = Dispersions{}.sensor_noise;
@@ -129,8 +129,8 @@ TEST(GuidedMotor, EstimatesTheIgnitionTimeThroughSensorNoise) {
   const double thrust_error =
       last.thrust_scale / last.burn_time_stretch * thrust_at(curve, tau / last.burn_time_stretch) /
           (1.02 * thrust_at(curve, tau)) - 1.0;
-  std::printf("noisy: ignition error %.3e s, kappa %.5f, k last %.5f, s last %.5f, thrust %.2e\n",
-              g.ignition()->ignition_time() - lit, g.ignition()->thrust_scale(),
+  std::printf("noisy: ignition error %.3e s, kappa %.5f, last re-plan tau %.3f s: k %.5f, s %.5f, "
+              "thrust %.2e\n", g.ignition()->ignition_time() - lit, g.ignition()->thrust_scale(), tau,
               last.thrust_scale, last.burn_time_stretch, thrust_error);
   EXPECT_NEAR(g.ignition()->ignition_time(), lit, 2e-3);
   EXPECT_NEAR(g.ignition()->thrust_scale(), 1.02, 1e-3);

@@ -68,11 +68,11 @@ StretchFit fly_stretched(double k, double s, double tau_end, double noise) {
 
 // A 3 % shorter burn of a 1 % stronger motor, and a 3 % longer one of a 1 % weaker motor
 // (1.5 sigma of the default dispersions each), with ideal measurements. Over the flat part
-// of the curve mostly k / s is seen (measured at tau = 1.0 s: s 0.985 and 1.015 for the
+// of the curve mostly k / s is seen (measured at tau = 1.0 s: s 0.987 and 1.013 for the
 // truths 0.97 and 1.03, k / s within 0.2 % of the truth); the ripples and the tail, which
 // falls from tau ~1.8 s on, separate them. Measured at tau = 2.2 s (where the guided
-// landings' last re-plans are): |s - truth| 1.0e-3 and 2.6e-3, |k - truth| 2e-5 and 2.5e-3,
-// the filter's sigma of s 0.0043 and 0.0056.
+// landings' last re-plans are): |s - truth| 1.0e-3 and 2.8e-3, |k - truth| 4.5e-4 and
+// 2.3e-3, the filter's sigma of s 0.0043 and 0.0057.
 TEST(StretchEstimator, ConvergesToTheStretchOfASyntheticBurn) {
   for (const auto& [k, s] : {std::pair{1.01, 0.97}, std::pair{0.99, 1.03}}) {
     const StretchFit early = fly_stretched(k, s, 1.0, 0.0);
@@ -89,7 +89,7 @@ TEST(StretchEstimator, ConvergesToTheStretchOfASyntheticBurn) {
 }
 
 // The same burns through the default dispersions' velocity noise (5 mm/s 1-sigma per step).
-// Measured at tau = 2.2 s: |s - truth| 4.3e-3 and 1.4e-3, |k - truth| 3.7e-3 and 1.4e-3.
+// Measured at tau = 2.2 s: |s - truth| 4.3e-3 and 1.3e-3, |k - truth| 3.2e-3 and 1.7e-3.
 TEST(StretchEstimator, ConvergesThroughSensorNoise) {
   for (const auto& [k, s] : {std::pair{1.01, 0.97}, std::pair{0.99, 1.03}}) {
     const StretchFit fit = fly_stretched(k, s, 2.2, 0.005);
@@ -101,7 +101,7 @@ TEST(StretchEstimator, ConvergesThroughSensorNoise) {
 }
 
 // A motor without stretch keeps s = 1: no drift from the trade-off with k. Measured at
-// tau = 2.2 s: s 0.99977, k 1.01951 for the truth 1.02.
+// tau = 2.2 s: s 0.99997, k 1.01967 for the truth 1.02.
 TEST(StretchEstimator, KeepsTheNominalBurnTimeOfAnUnstretchedMotor) {
   const StretchFit fit = fly_stretched(1.02, 1.0, 2.2, 0.0);
   std::printf("unstretched: k %.6f s %.6f\n", fit.thrust_scale, fit.stretch);

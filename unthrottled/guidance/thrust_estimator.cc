@@ -132,7 +132,17 @@ void ThrustEstimator::measure(double t, const State& y) {
     s_[kStretch] = 1.0;
     const double a_sigma = settings_.force_sigma / nominal_mass(t);
     p_(kAx, kAx) = p_(kAz, kAz) = a_sigma * a_sigma;
-    p_(kStretch, kStretch) = settings_.burn_time_stretch_sigma * settings_.burn_time_stretch_sigma;
+    const double stretch_var = settings_.burn_time_stretch_sigma * settings_.burn_time_stretch_sigma;
+    p_(kStretch, kStretch) = stretch_var;
+    if (law_.motor) {
+      // The prior of k is that of r s, with the thrust ratio r = k / s (what the first
+      // instants of a burn measure, and what a flat stretch of the curve pins) and s
+      // independent: var k = var r + r^2 var s, cov(k, s) = r var s. With independent k and
+      // s instead, each correction of r would move s by var s / (var k + var s) of it
+      // (14 % with the default sigmas), a stretch read from no change of the curve's shape.
+      p_(kScale, kScale) += initial_scale_ * initial_scale_ * stretch_var;
+      p_(kScale, kStretch) = p_(kStretch, kScale) = initial_scale_ * stretch_var;
+    }
     started_ = true;
     t_ = t;
     y_ = y;
