@@ -47,8 +47,12 @@ def main():
                   if s != "solved"]
         if failed:
             ax_k.plot(*zip(*failed), "x", color="tab:red", ms=9, label="re-plan failed (kept)")
+        if "burn_time_stretch" in replans and any(s != 1.0 for s in replans["burn_time_stretch"]):
+            ax_k.errorbar(replans["t"], replans["burn_time_stretch"],
+                          yerr=replans["burn_time_stretch_sigma"], fmt="s--",
+                          label="burn-time stretch estimate (solid motor)")
     ax_k.set_xlabel("t [s]")
-    ax_k.set_ylabel("k = (T/m) / (T_nom/m_nom)")
+    ax_k.set_ylabel("k = (T/m) / (T_nom/m_nom); s")
     ax_k.set_title("estimate at each re-plan")
     ax_k.legend()
     ax_k.grid(True)

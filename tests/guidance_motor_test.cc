@@ -34,15 +34,16 @@ const MonteCarloJob& job() {
   return j;
 }
 
-// The nominal draw (of `setup`: job()'s unless given) with the motor's thrust scaled and
-// its ignition delayed.
+// The nominal draw (of `setup`: job()'s unless given) with the motor's thrust scaled, its
+// ignition delayed and its burn time stretched.
 RunOutcome fly_motor(double thrust_scale, double ignition_delay, InFlightGuidance* guidance,
-                     const CampaignSetup* setup = nullptr) {
+                     const CampaignSetup* setup = nullptr, double stretch = 1.0) {
   const CampaignSetup& c = setup ? *setup : job().setup;
   RunRandom random(1, 0);
   RunDraw draw = draw_run(c, &random);
   draw.motor.thrust_scale = thrust_scale;
   draw.motor.ignition_delay = ignition_delay;
+  draw.motor.burn_time_stretch = stretch;
   return fly_drawn(c, 0, draw, &random, guidance);
 }
 
@@ -189,6 +190,32 @@ TEST(GuidedMotor, WeakMotorLandsWithTheWidenedTouchdownWindowOnly) {
   EXPECT_EQ(widened.replans().front().status, PlanStatus::kSolved);
   EXPECT_LE(widened.failures(), 2);
   EXPECT_TRUE(wide.success);
+}
+
+// A burn 5 % short (s 0.95) whose early thrust ratio k / s is 1 % strong, lit on time: its
+// thrust T = (k / s) T_nom(tau / s) falls below 1.01 T_nom(tau) where the tail falls, 3.5 %
+// at tau = 2.0 s, 6.7 % at 2.4 s (the G25's knots), where the landing ends. Measured: with
+// the stretch estimated (s 0.9537 at the last re-plan) 1 of 9 re-plans fails and it lands at
+// 0.966 m/s; with s held at 1 (prior sigma 1e-9) every re-plan solves for the stronger tail
+// it counts on and it touches down at 1.040 m/s (criterion 1 m/s).
+TEST(GuidedMotor, ShortBurnLandsWithTheBurnTimeStretchEstimateOnly) {
+  const CampaignSetup& c = job().setup;
+  const double stretch = 0.95, scale = 1.01 * stretch;
+  InFlightGuidance estimated(job().guidance, c.law, c.options.step, c.dispersions.touchdown.speed_max);
+  const RunOutcome with = fly_motor(scale, 0.0, &estimated, nullptr, stretch);
+  auto fixed = std::make_shared<GuidancePlan>(*job().guidance);
+  fixed->settings.estimator.burn_time_stretch_sigma = 1e-9;
+  InFlightGuidance nominal(fixed, c.law, c.options.step, c.dispersions.touchdown.speed_max);
+  const RunOutcome without = fly_motor(scale, 0.0, &nominal, nullptr, stretch);
+  ASSERT_FALSE(estimated.replans().empty());
+  const double s_last = estimated.replans().back().estimate.burn_time_stretch;
+  std::printf("s 0.95, k/s 1.01: stretch estimated %.4f m/s (s last %.4f, %d of %zu failed); s = 1 "
+              "%.4f m/s (%d of %zu failed)\n", with.speed, s_last, estimated.failures(),
+              estimated.replans().size(), without.speed, nominal.failures(), nominal.replans().size());
+  EXPECT_NEAR(s_last, stretch, 8e-3);  // 2 x the measured 3.7e-3
+  EXPECT_TRUE(with.success);
+  EXPECT_EQ(without.flight.stop_reason, StopReason::kTouchdown);
+  EXPECT_FALSE(without.success);
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ double stretched_time(const Motor& motor, double t, double stretch) {
 }
 
 // Bounds of the stretch state (10 sigma of the default dispersion's 2 %): a guard against
-// a diverging linearization, never reached on the dispersed solid landings.
+// a diverging linearization (the curve and its mass stay defined), not a prior.
 constexpr double kStretchMin = 0.8, kStretchMax = 1.25;
 
 // One window of the filter: the mean propagated with f (and gravity's dv on vz), the

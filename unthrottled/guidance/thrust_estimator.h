@@ -33,9 +33,10 @@
 //   da/ds = -k (g + g' tau / s) / s^2,        g' = (T_nom' m_nom - T_nom m_nom') / m_nom^2,
 // and the window's propagation v += k Phi(s) is linearized in s with dPhi/ds (Simpson's
 // rule on da/ds, as phi on a). Over a flat stretch of the curve k and s trade against each
-// other (a ~ k / s); they separate where T_nom bends: its rise, its ripples and the tail
-// that falls from tau ~1.8 s on (G25), which a stretch moves in time. Without a motor s
-// stays at 1 (no regressor), and nothing else changes.
+// other (a ~ k / s); they separate where T_nom bends: its ripples and the tail that falls
+// from tau ~1.8 s on (G25), which a stretch moves in time (the rise is over by the time the
+// filter restarts at the ignition fit). Without a motor s stays at 1 (no regressor), and
+// the other five states are filtered with the same arithmetic as without it.
 #pragma once
 
 #include <Eigen/Core>
