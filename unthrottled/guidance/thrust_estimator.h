@@ -1,9 +1,10 @@
 // Online estimation of what a plan cannot know in advance: the thrust the motor actually
 // delivers (as a scale k on the law's nominal T or T(t), per unit of nominal mass) and a
-// constant external force (wind, and what a gimbal misalignment adds sideways), from the
-// measured velocities and the commanded gimbal angles.
+// constant external force (wind, and what a gimbal misalignment adds sideways), and for a
+// solid motor the stretch of its burn time, from the measured velocities and the commanded
+// gimbal angles.
 //
-// A linear Kalman filter on s = [vx, vz, k, ax, az] (ax, az = F / m), updated once per
+// A linear Kalman filter on [vx, vz, k, ax, az] (ax, az = F / m), updated once per
 // oscillation period Pi = 2 pi / w: over the window [t_j, t_j + Pi] of whole control steps
 //   v(t_j + Pi) = v(t_j) + k Phi_j + Pi a - g Pi e_z,   Phi_j = sum over its steps of phi_k,
 //   phi_k = integral over [t_k, t_k + h] of (T_nom(t) / m_nom(t)) [sin, cos](delta(t) - theta(t)) dt,
