@@ -34,15 +34,16 @@ const MonteCarloJob& job() {
   return j;
 }
 
-// The nominal draw (of `setup`: job()'s unless given) with the motor's thrust scaled and
-// its ignition delayed.
+// The nominal draw (of `setup`: job()'s unless given) with the motor's thrust scaled, its
+// ignition delayed and its burn time stretched.
 RunOutcome fly_motor(double thrust_scale, double ignition_delay, InFlightGuidance* guidance,
-                     const CampaignSetup* setup = nullptr) {
+                     const CampaignSetup* setup = nullptr, double stretch = 1.0) {
   const CampaignSetup& c = setup ? *setup : job().setup;
   RunRandom random(1, 0);
   RunDraw draw = draw_run(c, &random);
   draw.motor.thrust_scale = thrust_scale;
   draw.motor.ignition_delay = ignition_delay;
+  draw.motor.burn_time_stretch = stretch;
   return fly_drawn(c, 0, draw, &random, guidance);
 }
 
@@ -111,8 +112,10 @@ TEST(GuidedMotor, FirstReplanStartsAtTheIgnitionFit) {
 // thrust +4 %, 30 ms early: open loop 1.75 m/s, guided 0.50 m/s, 0.005 m. Every re-plan
 // solves.
 // The same with the default dispersions' sensor noise (vz 5 mm/s 1-sigma per step) and a
-// 10 ms control delay. Measured: ignition error 6.2e-4 s, kappa 1.02025, k at the last
-// re-plan 1.02019.
+// 10 ms control delay. Measured: ignition error 6.2e-4 s, kappa 1.02025; at the last
+// re-plan (2.13 s after ignition, on the curve's falling tail) k 1.01853 and the burn-time
+// stretch s 0.99857 (the noise leaves k and s a trade-off along k / s), the thrust they
+// model there 0.108 % below the truth's.
 TEST(GuidedMotor, EstimatesTheIgnitionTimeThroughSensorNoise) {
   CampaignSetup noisy = job().setup;
   noisy.dispersions.sensor_noise = Dispersions{}.sensor_noise;
@@ -120,12 +123,21 @@ TEST(GuidedMotor, EstimatesTheIgnitionTimeThroughSensorNoise) {
   InFlightGuidance g(job().guidance, noisy.law, noisy.options.step);
   fly_motor(1.02, 0.03, &g, &noisy);
   ASSERT_TRUE(g.ignition() && g.ignition()->fitted());
-  std::printf("noisy: ignition error %.3e s, kappa %.5f, k last %.5f\n",
-              g.ignition()->ignition_time() - (planned_ignition() + 0.03),
-              g.ignition()->thrust_scale(), g.replans().back().estimate.thrust_scale);
-  EXPECT_NEAR(g.ignition()->ignition_time(), planned_ignition() + 0.03, 2e-3);
+  const ModelEstimate& last = g.replans().back().estimate;
+  // The thrust the last re-plan models at its start against the truth's, relative.
+  const double lit = planned_ignition() + 0.03, tau = g.replans().back().t_active - lit;
+  const ThrustCurve& curve = job().setup.law.motor->curve();
+  const double thrust_error =
+      last.thrust_scale / last.burn_time_stretch * thrust_at(curve, tau / last.burn_time_stretch) /
+          (1.02 * thrust_at(curve, tau)) - 1.0;
+  std::printf("noisy: ignition error %.3e s, kappa %.5f, last re-plan tau %.3f s: k %.5f, s %.5f, "
+              "thrust %.2e\n", g.ignition()->ignition_time() - lit, g.ignition()->thrust_scale(), tau,
+              last.thrust_scale, last.burn_time_stretch, thrust_error);
+  EXPECT_NEAR(g.ignition()->ignition_time(), lit, 2e-3);
   EXPECT_NEAR(g.ignition()->thrust_scale(), 1.02, 1e-3);
-  EXPECT_NEAR(g.replans().back().estimate.thrust_scale, 1.02, 1e-3);
+  EXPECT_NEAR(last.thrust_scale, 1.02, 3e-3);
+  EXPECT_NEAR(last.burn_time_stretch, 1.0, 3e-3);
+  EXPECT_NEAR(thrust_error, 0.0, 2.5e-3);
 }
 
 TEST(GuidedMotor, StrongOrEarlyMotorFailsOpenLoopAndLandsGuided) {
@@ -178,6 +190,32 @@ TEST(GuidedMotor, WeakMotorLandsWithTheWidenedTouchdownWindowOnly) {
   EXPECT_EQ(widened.replans().front().status, PlanStatus::kSolved);
   EXPECT_LE(widened.failures(), 2);
   EXPECT_TRUE(wide.success);
+}
+
+// A burn 5 % short (s 0.95) whose early thrust ratio k / s is 1 % strong, lit on time: its
+// thrust T = (k / s) T_nom(tau / s) falls below 1.01 T_nom(tau) where the tail falls, 3.5 %
+// at tau = 2.0 s, 6.7 % at 2.4 s (the G25's knots), where the landing ends. Measured: with
+// the stretch estimated (s 0.9537 at the last re-plan) 1 of 9 re-plans fails and it lands at
+// 0.966 m/s; with s held at 1 (prior sigma 1e-9) every re-plan solves for the stronger tail
+// it counts on and it touches down at 1.040 m/s (criterion 1 m/s).
+TEST(GuidedMotor, ShortBurnLandsWithTheBurnTimeStretchEstimateOnly) {
+  const CampaignSetup& c = job().setup;
+  const double stretch = 0.95, scale = 1.01 * stretch;
+  InFlightGuidance estimated(job().guidance, c.law, c.options.step, c.dispersions.touchdown.speed_max);
+  const RunOutcome with = fly_motor(scale, 0.0, &estimated, nullptr, stretch);
+  auto fixed = std::make_shared<GuidancePlan>(*job().guidance);
+  fixed->settings.estimator.burn_time_stretch_sigma = 1e-9;
+  InFlightGuidance nominal(fixed, c.law, c.options.step, c.dispersions.touchdown.speed_max);
+  const RunOutcome without = fly_motor(scale, 0.0, &nominal, nullptr, stretch);
+  ASSERT_FALSE(estimated.replans().empty());
+  const double s_last = estimated.replans().back().estimate.burn_time_stretch;
+  std::printf("s 0.95, k/s 1.01: stretch estimated %.4f m/s (s last %.4f, %d of %zu failed); s = 1 "
+              "%.4f m/s (%d of %zu failed)\n", with.speed, s_last, estimated.failures(),
+              estimated.replans().size(), without.speed, nominal.failures(), nominal.replans().size());
+  EXPECT_NEAR(s_last, stretch, 8e-3);  // 2 x the measured 3.7e-3
+  EXPECT_TRUE(with.success);
+  EXPECT_EQ(without.flight.stop_reason, StopReason::kTouchdown);
+  EXPECT_FALSE(without.success);
 }
 
 }  // namespace
