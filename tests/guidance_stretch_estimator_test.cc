@@ -21,7 +21,7 @@ const OscillatoryLaw& solid_law() {
   static const OscillatoryLaw law = [] {
     const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) +
                                      "/scenarios/solid_landing_guided.yaml");
-    const MonteCarloJob job = montecarlo_job(s, false, false);
+    const MonteCarloJob job = montecarlo_job(s, std::nullopt, false);
     EXPECT_TRUE(job.ready());
     return job.setup.law;
   }();
