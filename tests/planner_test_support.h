@@ -35,7 +35,7 @@ struct TranscriptionDerivatives {
 };
 
 /// The derivatives of `tr` at z for the Lagrangian weights (sigma, lambda).
-inline TranscriptionDerivatives transcription_derivatives(const Transcription& tr,
+inline TranscriptionDerivatives transcription_derivatives(const CollocationNlp& tr,
                                                           const Eigen::VectorXd& z, double sigma,
                                                           const Eigen::VectorXd& lambda) {
   const int n = tr.variables(), m = tr.constraints();

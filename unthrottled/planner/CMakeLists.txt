@@ -6,6 +6,9 @@ unthrottled_add_library(planner
   transcription.cc
   transcription_derivatives.cc
   transcription_solution.cc
+  compressed_transcription.cc
+  compressed_derivatives.cc
+  collocation_nlp.cc
   motor_phase.cc
   planned_trajectory.cc
   planner.cc

@@ -8,11 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "unthrottled/planner/plan_problem.h"
-#include "unthrottled/planner/transcription.h"
+#include "unthrottled/planner/collocation_nlp.h"
 
 namespace unthrottled::ipopt_detail {
 
@@ -79,11 +80,13 @@ struct NlpStructure {
   }
 };
 
-// One solve's problem as Ipopt sees it: the transcription, its bounds and starting point.
+// One solve's problem as Ipopt sees it: the collocation, its bounds and starting point, and
+// the guess with its iterate and multipliers in the collocation's layout.
 struct NlpInstance {
-  NlpInstance(const PlanProblem& problem, const GuessTrajectory& guess)
-      : transcription(problem), guess(&guess) {
-    start = transcription.initial_point(guess);
+  NlpInstance(const PlanProblem& problem, const GuessTrajectory& plan_guess)
+      : collocation(make_collocation(problem)), transcription(*collocation),
+        guess(&transcription.nlp_guess(plan_guess, &converted_guess)) {
+    start = transcription.initial_point(plan_guess);
     transcription.variable_bounds(&z_lower, &z_upper);
     transcription.constraint_bounds(&g_lower, &g_upper);
     // A start outside the bounds would only be pushed in by Ipopt; clip it here so the
@@ -130,7 +133,12 @@ struct NlpInstance {
     return true;
   }
 
-  Transcription transcription;
+  NlpInstance(const NlpInstance&) = delete;
+  NlpInstance& operator=(const NlpInstance&) = delete;
+
+  std::unique_ptr<const CollocationNlp> collocation;
+  const CollocationNlp& transcription;
+  GuessTrajectory converted_guess;  ///< the guess in the collocation's layout, if it differs
   const GuessTrajectory* guess;
   Eigen::VectorXd start, z_lower, z_upper, g_lower, g_upper;
 };
@@ -235,7 +243,7 @@ class LandingNlp : public Ipopt::TNLP {
     Clock::time_point start_;
   };
 
-  const Transcription& tr() const { return in_->transcription; }
+  const CollocationNlp& tr() const { return in_->transcription; }
 
   // The dynamics at the points of iterate x, evaluated once per iterate for the
   // constraints, their Jacobian and the Hessian (with the Jacobian blocks if asked).

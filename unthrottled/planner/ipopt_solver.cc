@@ -152,7 +152,7 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
   std::unique_lock<std::mutex> mumps_lock(mumps_mutex, std::defer_lock);
   if (linear_solver == "mumps") mumps_lock.lock();
   const NlpInstance instance(problem, guess);
-  const Transcription& transcription = instance.transcription;
+  const CollocationNlp& transcription = instance.transcription;
   PlanResult result;
   result.variables = transcription.variables();
   result.constraints = transcription.constraints();
@@ -220,6 +220,7 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
   result.trajectory = transcription.trajectory(result.z.data());
   result.max_defect = transcription.max_defect(result.z.data());
   result.max_violation = transcription.max_violation(result.z.data(), &result.most_violated);
+  transcription.to_plan_layout(&result);
   return result;
 }
 

@@ -19,6 +19,13 @@
 namespace unthrottled {
 
 enum class TranscriptionMethod { kHermiteSimpson, kTrapezoidal };
+/// Hermite-Simpson's midpoint states: decision variables with 6 Hermite rows per segment
+/// (separated), or eliminated, x_m = (x_k + x_{k+1})/2 + h/8 (f_k - f_{k+1}), leaving the 6
+/// Simpson rows per segment (compressed, planner/compressed_transcription.h). Both pose the
+/// same discrete problem (same optimum); the compressed one has fewer variables and rows.
+/// kAuto: compressed without a motor, separated with one (the compressed form has no motor
+/// phase).
+enum class HermiteSimpsonForm { kAuto, kSeparated, kCompressed };
 enum class PlanObjective { kMinTime, kMinEffort, kWeightedSum, kCentered };
 enum class InitialGuessKind { kLqrFlight, kStraightLine, kFile };
 
@@ -44,6 +51,7 @@ const char* to_string(InitialGuessKind kind);
 /// bound the powered duration t_p.
 struct PlannerSettings {
   TranscriptionMethod transcription = TranscriptionMethod::kHermiteSimpson;
+  HermiteSimpsonForm hermite_simpson_form = HermiteSimpsonForm::kSeparated;
   int segments = 60;                 ///< N
   PlanObjective objective = PlanObjective::kMinTime;
   double time_weight = 1.0;          ///< kWeightedSum only, 1/s

@@ -39,22 +39,13 @@
 
 #include <Eigen/Core>
 
+#include "unthrottled/planner/collocation_nlp.h"
 #include "unthrottled/planner/motor_phase.h"
 #include "unthrottled/planner/plan_problem.h"
 
 namespace unthrottled {
 
-/// The dynamics at every collocation point for one z, shared by the constraint values, the
-/// Jacobian and the Hessian at that z (Ipopt asks for them at the same iterate).
-struct PointValues {
-  using JacobianBlock = Eigen::Matrix<double, kStateDim, kStateDim + kInputDim>;
-  std::vector<PropulsionDerivatives> propulsion;  ///< T, m, J and their tau derivatives
-  std::vector<State> f;                           ///< averaged dynamics
-  std::vector<JacobianBlock> jacobian;            ///< df/d[x, u], if asked for
-  std::vector<State> f_tau;                       ///< df/dtau (motor only), with the Jacobian
-};
-
-class Transcription {
+class Transcription final : public CollocationNlp {
  public:
   static constexpr int kStride = kStateDim + kInputDim;
   static constexpr double kInfinity = 1e20;
@@ -65,8 +56,8 @@ class Transcription {
 
   int segments() const { return segments_; }
   int points() const { return points_; }
-  int variables() const { return kStride * points_ + (motor_ ? 2 : 1); }
-  int constraints() const { return constraints_; }
+  int variables() const override { return kStride * points_ + (motor_ ? 2 : 1); }
+  int constraints() const override { return constraints_; }
   /// tf, or with a motor the powered duration t_p.
   int tf_index() const { return kStride * points_; }
   int ignition_index() const { return kStride * points_ + 1; }  ///< motor problems only
@@ -77,40 +68,40 @@ class Transcription {
   /// dT_min, the variable bound (with a motor, that of the peak thrust).
   double thrust_increment_min() const { return thrust_increment_min_; }
 
-  void variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
-  void constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
+  void variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
+  void constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
 
-  double objective(const double* z) const;
-  void objective_gradient(const double* z, double* gradient) const;
+  double objective(const double* z) const override;
+  void objective_gradient(const double* z, double* gradient) const override;
 
   /// The point values at z: f always, the Jacobian blocks (and df/dtau) if `jacobian`.
-  void evaluate_points(const double* z, bool jacobian, PointValues* points) const;
+  void evaluate_points(const double* z, bool jacobian, PointValues* points) const override;
   /// g(z); `points` (from evaluate_points at this z) or evaluated here.
-  void constraint_values(const double* z, double* g, const PointValues* points = nullptr) const;
+  void constraint_values(const double* z, double* g,
+                         const PointValues* points = nullptr) const override;
 
-  int jacobian_nonzeros() const { return jacobian_nonzeros_; }
-  void jacobian_structure(int* rows, int* cols) const;
+  int jacobian_nonzeros() const override { return jacobian_nonzeros_; }
+  void jacobian_structure(int* rows, int* cols) const override;
   /// `points` must hold the Jacobian blocks at z (or be null: evaluated here).
-  void jacobian_values(const double* z, double* values, const PointValues* points = nullptr) const;
+  void jacobian_values(const double* z, double* values,
+                       const PointValues* points = nullptr) const override;
 
   /// Lower triangle of the Hessian of sigma J + lambda^T g.
-  int hessian_nonzeros() const { return hessian_nonzeros_; }
-  void hessian_structure(int* rows, int* cols) const;
+  int hessian_nonzeros() const override { return hessian_nonzeros_; }
+  void hessian_structure(int* rows, int* cols) const override;
   /// `points` must hold the Jacobian blocks at z (or be null: evaluated here).
   void hessian_values(const double* z, double sigma, const double* lambda, double* values,
-                      const PointValues* points = nullptr) const;
+                      const PointValues* points = nullptr) const override;
 
   /// Starting point from a guess: its raw iterate if it has one of this size, otherwise the
   /// samples interpolated at the points (time scaled to tf clamped into its bounds).
-  Eigen::VectorXd initial_point(const GuessTrajectory& guess) const;
+  Eigen::VectorXd initial_point(const GuessTrajectory& guess) const override;
 
-  PlannedTrajectory trajectory(const double* z) const;
-  double max_defect(const double* z) const;
-  /// Largest violation of a bound or constraint at z, and a readable name for it.
-  double max_violation(const double* z, std::string* name) const;
+  PlannedTrajectory trajectory(const double* z) const override;
+  double max_defect(const double* z) const override;
 
-  std::string variable_name(int index, const double* z) const;
-  std::string constraint_name(int row, const double* z) const;
+  std::string variable_name(int index, const double* z) const override;
+  std::string constraint_name(int row, const double* z) const override;
 
  private:
   /// The sparsity of the dynamics' Jacobian and Hessian (read off full jets at a generic

@@ -85,30 +85,6 @@ double Transcription::max_defect(const double* z) const {
   return worst;
 }
 
-double Transcription::max_violation(const double* z, std::string* name) const {
-  Eigen::VectorXd zl, zu, gl, gu;
-  variable_bounds(&zl, &zu);
-  constraint_bounds(&gl, &gu);
-  std::vector<double> g(constraints_);
-  constraint_values(z, g.data());
-  double worst = 0.0;
-  int worst_index = -1;
-  bool worst_is_row = false;
-  for (int i = 0; i < variables(); ++i) {
-    const double e = std::max(zl[i] - z[i], z[i] - zu[i]);
-    if (e > worst) worst = e, worst_index = i, worst_is_row = false;
-  }
-  for (int r = 0; r < constraints_; ++r) {
-    const double e = std::max(gl[r] - g[r], g[r] - gu[r]);
-    if (e > worst) worst = e, worst_index = r, worst_is_row = true;
-  }
-  if (name) {
-    if (worst_index < 0) *name = "none";
-    else *name = worst_is_row ? constraint_name(worst_index, z) : variable_name(worst_index, z);
-  }
-  return worst;
-}
-
 std::string Transcription::variable_name(int index, const double* z) const {
   if (index == tf_index())
     return motor_ ? "powered duration in [tf_min, min(tf_max, burn time - burnout_margin)]"

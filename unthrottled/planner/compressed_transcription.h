@@ -1,0 +1,140 @@
+// Hermite-Simpson collocation in its compressed form: the midpoint states are not decision
+// variables but the Hermite interpolant's midpoint of the neighbouring nodes,
+//     x_m = (x_k + x_{k+1})/2 + h/8 (f_k - f_{k+1}),   h = tf / N,  f_k = f(x_k, u_k),
+// and each segment keeps only the Simpson defect
+//     x_{k+1} - x_k - h/6 (f_k + 4 f(x_m, u_m) + f_{k+1}) = 0          (6 rows).
+// The midpoint inputs u_m stay variables. The bounds the separated form puts on the
+// midpoint states (pz >= 0, |theta| <= theta_max where finite) become rows on x_m, so the
+// discrete problem, and its optimum, are those of the separated form (transcription.h):
+// every other row (amplitude coupling and glide slope at every point, input rates between
+// neighbouring points) and the objective are the separated form's at the separated iterate.
+//
+// Decision vector y (n = 10 N + 9): per segment k = 0..N-1 [x_k (6), u_k (2), u_m (2)],
+// then [x_N, u_N], then tf. Rows: the separated form's rows but the Hermite ones, in their
+// order (Simpson defects, coupling, rates, glide slope), then per segment the midpoint
+// rows pz_m >= 0 and (theta_max finite) -theta_max <= theta_m <= theta_max.
+//
+// Derivatives by the chain rule through z(y), the separated iterate, with D = dz/dy:
+// J_c = J_s D and, with mu_k = dL_s/dx_m (the separated Lagrangian's gradient on the
+// midpoint states, Hermite multipliers zero, plus the midpoint rows' multipliers),
+// H_c = D^T H_s D + sum_k mu_k . d2 x_m / dy2, the last term from the second-order jets of
+// mu . f at the nodes (tf/(8N) (Hf_k[mu_k] - Hf_{k+1}[mu_k])) and its tf cross terms.
+// No motor phase: a problem with a motor is rejected (std::invalid_argument).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "unthrottled/planner/collocation_nlp.h"
+#include "unthrottled/planner/transcription.h"
+
+namespace unthrottled {
+
+class CompressedTranscription final : public CollocationNlp {
+ public:
+  static constexpr int kSegmentStride = Transcription::kStride + kInputDim;  ///< x_k, u_k, u_m
+
+  /// Throws std::invalid_argument for a motor problem or settings Transcription rejects.
+  explicit CompressedTranscription(const PlanProblem& problem);
+
+  /// The separated form of the same problem (the one this form's values come from).
+  const Transcription& separated() const { return separated_; }
+  int segments() const { return segments_; }
+  int node_index(int k) const { return kSegmentStride * k; }  ///< x_k, then u_k
+  int midpoint_input_index(int k) const { return kSegmentStride * k + Transcription::kStride; }
+  int tf_index() const { return kSegmentStride * segments_ + Transcription::kStride; }
+  int midpoint_rows() const { return static_cast<int>(midpoint_bounds_.size()); }
+
+  int variables() const override { return tf_index() + 1; }
+  int constraints() const override { return static_cast<int>(kept_rows_.size()) + midpoint_rows(); }
+  void variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
+  void constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
+
+  double objective(const double* y) const override;
+  void objective_gradient(const double* y, double* gradient) const override;
+
+  void evaluate_points(const double* y, bool jacobian, PointValues* points) const override;
+  void constraint_values(const double* y, double* g,
+                         const PointValues* points = nullptr) const override;
+
+  int jacobian_nonzeros() const override { return static_cast<int>(jacobian_rows_.size()); }
+  void jacobian_structure(int* rows, int* cols) const override;
+  void jacobian_values(const double* y, double* values,
+                       const PointValues* points = nullptr) const override;
+
+  int hessian_nonzeros() const override { return static_cast<int>(hessian_rows_.size()); }
+  void hessian_structure(int* rows, int* cols) const override;
+  void hessian_values(const double* y, double sigma, const double* lambda, double* values,
+                      const PointValues* points = nullptr) const override;
+
+  Eigen::VectorXd initial_point(const GuessTrajectory& guess) const override;
+  PlannedTrajectory trajectory(const double* y) const override;
+  double max_defect(const double* y) const override;
+  std::string variable_name(int index, const double* y) const override;
+  std::string constraint_name(int row, const double* y) const override;
+
+  const GuessTrajectory& nlp_guess(const GuessTrajectory& guess,
+                                   GuessTrajectory* storage) const override;
+  void to_plan_layout(PlanResult* result) const override;
+
+  /// The separated iterate z(y): y's values, with the midpoint states interpolated.
+  std::vector<double> separated_point(const double* y) const;
+  /// y from a separated iterate (its midpoint states dropped).
+  Eigen::VectorXd compressed_point(const Eigen::VectorXd& z) const;
+
+ private:
+  // A term of a sparse product kept as a schedule: out[target] += factor * a[left] * b[right].
+  struct JacobianTerm {
+    int target, separated, chain;  // J_c[target] += J_s[separated] * D[chain]
+  };
+  struct HessianTerm {
+    int target, separated, chain_a, chain_b;
+    double factor;  // H_c[target] += factor * H_s[separated] * D[chain_a] * D[chain_b]
+  };
+  struct MidpointBound {
+    int segment, component;  // the bounded state of x_m
+    double lower, upper;
+  };
+  void build_chain_structure();
+  void build_jacobian_schedule();
+  void build_hessian_schedule();
+  /// z(y) and, if `chain`, the entries of D in chain_columns_ order.
+  void expand(const double* y, std::vector<double>* z, std::vector<double>* chain) const;
+  /// mu_k = dL/dx_m per segment (see the file comment).
+  std::vector<State> midpoint_weights(double sigma, const double* lambda,
+                                      const PointValues& points) const;
+  /// lambda in the separated form's rows: the kept rows' multipliers, the Hermite rows' 0.
+  std::vector<double> separated_multipliers(const double* lambda) const;
+  int midpoint_state_index(int k, int component) const {  ///< in the separated iterate
+    return Transcription::kStride * (2 * k + 1) + component;
+  }
+
+  Transcription separated_;
+  int segments_ = 0;
+  std::vector<int> separated_of_;   ///< per y index: the separated variable it is
+  std::vector<int> kept_rows_;      ///< per row < kept: the separated row
+  std::vector<int> compressed_row_of_;  ///< per separated row: its row here, -1 (Hermite)
+  std::vector<MidpointBound> midpoint_bounds_;
+  // D = dz/dy: separated variable s has the entries [chain_begin_[s], chain_begin_[s + 1])
+  // in y columns chain_columns_; pass-through entries are 1 (chain_constant_).
+  std::vector<int> chain_begin_, chain_columns_;
+  std::vector<double> chain_constant_;
+  /// [x, u] columns of x_m,i's dependence on a node: those of row i of df/d[x, u], and i.
+  std::vector<int> dynamics_columns_[kStateDim];
+  std::vector<int> node_tf_columns_;  ///< [x, u] columns of some df_i/d[x, u]
+  int separated_jacobian_nonzeros_ = 0;
+  std::vector<int> jacobian_rows_, jacobian_cols_;
+  std::vector<JacobianTerm> jacobian_terms_;
+  // mu from J_s^T lambda: separated Jacobian entries on midpoint states.
+  struct MidpointTerm {
+    int separated, row, slot;  // mu[slot] += J_s[separated] * lambda[row]; slot = 6 k + i
+  };
+  std::vector<MidpointTerm> midpoint_terms_;
+  std::vector<int> hessian_rows_, hessian_cols_;
+  std::vector<HessianTerm> hessian_terms_;
+  // d2 x_m / dy2 terms per node j: its curved block (lower, kCurved slot pairs) and tf row.
+  std::vector<int> node_block_targets_;   ///< (N + 1) x pairs, in pair order
+  std::vector<int> node_tf_targets_;      ///< (N + 1) x node_tf_columns_
+};
+
+}  // namespace unthrottled
