@@ -26,10 +26,13 @@ struct PaperCase {
   GuessTrajectory lqr_guess;
 };
 
-PaperCase paper_case(int segments, const char* linear_solver) {
+// form: the Hermite-Simpson form solved (kAuto: the scenario's).
+PaperCase paper_case(int segments, const char* linear_solver,
+                     HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml");
   PaperCase c{scenario_plan_problem(s), scenario_lqr_guess(s)};
   c.problem.settings.segments = segments;
+  if (form != HermiteSimpsonForm::kAuto) c.problem.settings.hermite_simpson_form = form;
   c.problem.settings.linear_solver = linear_solver;
   return c;
 }
@@ -71,8 +74,9 @@ void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counter
   }
 }
 
-void run_cold(benchmark::State& state, int segments, const char* linear_solver) {
-  const PaperCase c = paper_case(segments, linear_solver);
+void run_cold(benchmark::State& state, int segments, const char* linear_solver,
+              HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
+  const PaperCase c = paper_case(segments, linear_solver, form);
   const SolverOptions options = timed_options();
   PlanResult r;
   for (auto _ : state) {
@@ -99,8 +103,8 @@ void run_warm(benchmark::State& state, const char* linear_solver) {
 
 // The same warm re-solve with one Planner kept over all solves (as guidance re-plans): the
 // Ipopt application, its spaces and algorithm objects are reused (ReOptimizeTNLP).
-void run_warm_kept(benchmark::State& state) {
-  const PaperCase c = paper_case(60, "ldl");
+void run_warm_kept(benchmark::State& state, HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
+  const PaperCase c = paper_case(60, "ldl", form);
   Planner planner(timed_options());
   const GuessTrajectory warm = warm_start_guess(planner.solve(c.problem, c.lqr_guess));
   PlanResult r;
@@ -115,10 +119,12 @@ void run_warm_kept(benchmark::State& state) {
 }
 
 // The PSOPT comparison problem from its straight-line guess (PSOPT: 47 iterations, 1.13 s).
-void run_min_effort(benchmark::State& state, const char* linear_solver) {
+void run_min_effort(benchmark::State& state, const char* linear_solver,
+                    HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_effort.yaml");
   PaperCase c{scenario_plan_problem(s), {}};
   c.problem.settings.linear_solver = linear_solver;
+  if (form != HermiteSimpsonForm::kAuto) c.problem.settings.hermite_simpson_form = form;
   const GuessTrajectory guess = straight_line_guess(c.problem);
   const SolverOptions options = timed_options();
   PlanResult r;
@@ -139,6 +145,17 @@ void BM_PaperLandingHS200Cold(benchmark::State& state) { run_cold(state, 200, "l
 void BM_PaperLandingHS60ColdMumps(benchmark::State& state) { run_cold(state, 60, "mumps"); }
 void BM_PaperLandingHS60WarmMumps(benchmark::State& state) { run_warm(state, "mumps"); }
 void BM_PaperLandingHS200ColdMumps(benchmark::State& state) { run_cold(state, 200, "mumps"); }
+// Both Hermite-Simpson forms explicitly (the cases above solve the scenarios' default form).
+constexpr HermiteSimpsonForm kSeparated = HermiteSimpsonForm::kSeparated;
+constexpr HermiteSimpsonForm kCompressed = HermiteSimpsonForm::kCompressed;
+void BM_PaperLandingHS60ColdSeparated(benchmark::State& state) { run_cold(state, 60, "ldl", kSeparated); }
+void BM_PaperLandingHS60ColdCompressed(benchmark::State& state) { run_cold(state, 60, "ldl", kCompressed); }
+void BM_PaperLandingHS60WarmKeptSeparated(benchmark::State& state) { run_warm_kept(state, kSeparated); }
+void BM_PaperLandingHS60WarmKeptCompressed(benchmark::State& state) { run_warm_kept(state, kCompressed); }
+void BM_PaperLandingHS200ColdSeparated(benchmark::State& state) { run_cold(state, 200, "ldl", kSeparated); }
+void BM_PaperLandingHS200ColdCompressed(benchmark::State& state) { run_cold(state, 200, "ldl", kCompressed); }
+void BM_MinEffortHS60Separated(benchmark::State& state) { run_min_effort(state, "ldl", kSeparated); }
+void BM_MinEffortHS60Compressed(benchmark::State& state) { run_min_effort(state, "ldl", kCompressed); }
 
 // The LQR-flight guess itself (not part of the solve times above).
 void BM_LqrFlightGuess(benchmark::State& state) {
@@ -155,6 +172,14 @@ BENCHMARK(BM_PaperLandingHS60WarmMumps)->Unit(benchmark::kMillisecond)->Repetiti
 BENCHMARK(BM_PaperLandingHS200ColdMumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_MinEffortHS60)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_MinEffortHS60Mumps)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60ColdSeparated)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60ColdCompressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60WarmKeptSeparated)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60WarmKeptCompressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS200ColdSeparated)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS200ColdCompressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_MinEffortHS60Separated)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_MinEffortHS60Compressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_LqrFlightGuess)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -3,6 +3,7 @@
 // (exit 2 with FILE:LINE: planner.key: what).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -96,7 +97,8 @@ TEST(PlannerCli, BadPlannerKeysGiveFileLineErrors) {
   const std::vector<Case> cases = {
       {"unknown", "  segments: 60\n  segmnts: 60\n", 1, "planner.segmnts: unknown key"},
       {"transcription", "  transcription: euler\n", 0,
-       "planner.transcription: 'euler' is not one of hermite_simpson, trapezoidal"},
+       "planner.transcription: 'euler' is not one of hermite_simpson, hermite_simpson_separated, "
+       "hermite_simpson_compressed, trapezoidal"},
       {"segments", "  objective: min_time\n  segments: 1.5\n", 1,
        "planner.segments: = 1.5 must be a whole number in [2, 2000]"},
       {"objective", "  objective: fastest\n", 0,
@@ -121,6 +123,28 @@ TEST(PlannerCli, BadPlannerKeysGiveFileLineErrors) {
     EXPECT_NE(r.output.find(where + c.message), std::string::npos)
         << c.name << ": expected '" << where << c.message << "' in\n" << r.output;
   }
+}
+
+// The compressed Hermite-Simpson form has no motor phase: a motor scenario that asks for it
+// is an input error at the key.
+TEST(PlannerCli, CompressedFormWithAMotorIsAnInputError) {
+  const testing::TempDir temp;
+  std::string text = testing::read_file(kSource + "/scenarios/solid_landing.yaml");
+  const std::string key = "transcription: hermite_simpson\n";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  text.replace(at, key.size(), "transcription: hermite_simpson_compressed\n");
+  for (std::size_t d = text.find("../data/"); d != std::string::npos; d = text.find("../data/"))
+    text.replace(d, 8, kSource + "/data/");  // the motor file, from the temporary folder
+  const fs::path path = temp / "solid_compressed.yaml";
+  std::ofstream(path) << text;
+  const auto r = run_unthrottled("plan " + path.string() + " --out " + (temp / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(path.string() + ":" + std::to_string(line) +
+                          ": planner.transcription: the compressed form has no motor phase"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

@@ -44,7 +44,9 @@ class CollocationNlp {
   virtual void constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const = 0;
 
   virtual double objective(const double* z) const = 0;
-  virtual void objective_gradient(const double* z, double* gradient) const = 0;
+  /// `points`: the point values at z with the Jacobian (or null: evaluated where needed).
+  virtual void objective_gradient(const double* z, double* gradient,
+                                  const PointValues* points = nullptr) const = 0;
 
   /// The point values at z: f always, the Jacobian blocks (and what the Jacobian and
   /// Hessian share) if `jacobian`.

@@ -35,79 +35,114 @@ std::map<Key, int> number_keys(const std::vector<Key>& keys, std::vector<int>* r
 
 }  // namespace
 
-void CompressedTranscription::build_chain_structure() {
+std::vector<int> CompressedTranscription::schedule_key() const {
+  std::vector<int> key = {segments_, separated_.variables(), separated_.constraints(),
+                          separated_.defect_rows(), midpoint_rows()};
+  for (const MidpointBound& b : midpoint_bounds_) key.push_back(kStateDim * b.segment + b.component);
+  const Vehicle& v = separated_.problem().vehicle;
+  const JacobianBlock jac = point_jacobian(generic_state(), generic_input(), v, constant_propulsion(v));
+  for (int c = 0; c < kStateDim; ++c)
+    for (int j = 0; j < Transcription::kStride; ++j) key.push_back(jac(c, j) != 0.0);
+  key.push_back(separated_.jacobian_nonzeros());
+  key.push_back(separated_.hessian_nonzeros());
+  std::vector<int> rows(separated_.jacobian_nonzeros()), cols(separated_.jacobian_nonzeros());
+  separated_.jacobian_structure(rows.data(), cols.data());
+  key.insert(key.end(), rows.begin(), rows.end());
+  key.insert(key.end(), cols.begin(), cols.end());
+  rows.resize(separated_.hessian_nonzeros());
+  cols.resize(separated_.hessian_nonzeros());
+  separated_.hessian_structure(rows.data(), cols.data());
+  key.insert(key.end(), rows.begin(), rows.end());
+  key.insert(key.end(), cols.begin(), cols.end());
+  return key;
+}
+
+std::shared_ptr<const CompressedTranscription::Schedules> CompressedTranscription::shared_schedules(
+    const std::vector<int>& key, const std::function<std::shared_ptr<const Schedules>()>& build) {
+  struct Entry {
+    std::vector<int> key;
+    std::shared_ptr<const Schedules> schedules;
+  };
+  constexpr std::size_t kKept = 4;
+  thread_local std::vector<Entry> kept;  // most recently used last
+  const auto hit = std::find_if(kept.begin(), kept.end(), [&](const Entry& e) { return e.key == key; });
+  if (hit != kept.end()) {
+    std::rotate(hit, hit + 1, kept.end());
+    return kept.back().schedules;
+  }
+  if (kept.size() == kKept) kept.erase(kept.begin());
+  kept.push_back({key, build()});
+  return kept.back().schedules;
+}
+
+void CompressedTranscription::build_chain_structure(Schedules& sch) const {
   // The dynamics' Jacobian pattern at a generic point (no special zeros).
   const Vehicle& v = separated_.problem().vehicle;
   const JacobianBlock jac = point_jacobian(generic_state(), generic_input(), v, constant_propulsion(v));
-  std::vector<bool> tf_column(Transcription::kStride, false);
   for (int c = 0; c < kStateDim; ++c) {
-    dynamics_columns_[c].clear();
+    sch.dynamics_columns[c].clear();
     for (int j = 0; j < Transcription::kStride; ++j) {
-      if (jac(c, j) != 0.0) tf_column[j] = true;
-      if (jac(c, j) != 0.0 || j == c) dynamics_columns_[c].push_back(j);
+      if (jac(c, j) != 0.0 || j == c) sch.dynamics_columns[c].push_back(j);
     }
   }
-  node_tf_columns_.clear();
-  for (int j = 0; j < Transcription::kStride; ++j)
-    if (tf_column[j]) node_tf_columns_.push_back(j);
 
   std::vector<int> compressed_of(separated_.variables(), -1);
   for (int i = 0; i < variables(); ++i) compressed_of[separated_of_[i]] = i;
-  chain_begin_.assign(1, 0);
-  chain_columns_.clear();
-  chain_constant_.clear();
+  sch.chain_begin.assign(1, 0);
+  sch.chain_columns.clear();
+  sch.chain_constant.clear();
   for (int s = 0; s < separated_.variables(); ++s) {
     const int point = s / Transcription::kStride, c = s % Transcription::kStride;
     if (point % 2 == 1 && c < kStateDim && s < separated_.tf_index()) {  // a midpoint state
       const int k = point / 2;
       for (int side = 0; side < 2; ++side)
-        for (int j : dynamics_columns_[c]) {
-          chain_columns_.push_back(node_index(k + side) + j);
-          chain_constant_.push_back(0.0);
+        for (int j : sch.dynamics_columns[c]) {
+          sch.chain_columns.push_back(node_index(k + side) + j);
+          sch.chain_constant.push_back(0.0);
         }
-      chain_columns_.push_back(tf_index());
-      chain_constant_.push_back(0.0);
+      sch.chain_columns.push_back(tf_index());
+      sch.chain_constant.push_back(0.0);
     } else {
-      chain_columns_.push_back(compressed_of[s]);
-      chain_constant_.push_back(1.0);
+      sch.chain_columns.push_back(compressed_of[s]);
+      sch.chain_constant.push_back(1.0);
     }
-    chain_begin_.push_back(static_cast<int>(chain_columns_.size()));
+    sch.chain_begin.push_back(static_cast<int>(sch.chain_columns.size()));
   }
 }
 
-void CompressedTranscription::build_jacobian_schedule() {
-  separated_jacobian_nonzeros_ = separated_.jacobian_nonzeros();
-  std::vector<int> rs(separated_jacobian_nonzeros_), cs(separated_jacobian_nonzeros_);
+void CompressedTranscription::build_jacobian_schedule(Schedules& sch) const {
+  sch.separated_jacobian_nonzeros = separated_.jacobian_nonzeros();
+  std::vector<int> rs(sch.separated_jacobian_nonzeros), cs(sch.separated_jacobian_nonzeros);
   separated_.jacobian_structure(rs.data(), cs.data());
   std::vector<Key> keys;
   std::vector<JacobianTerm> terms;  // target = index into keys until numbered
   auto add = [&](int row, int separated, int s_col) {
-    for (int e = chain_begin_[s_col]; e < chain_begin_[s_col + 1]; ++e) {
+    for (int e = sch.chain_begin[s_col]; e < sch.chain_begin[s_col + 1]; ++e) {
       terms.push_back({static_cast<int>(keys.size()), separated, e});
-      keys.push_back({row, chain_columns_[e]});
+      keys.push_back({row, sch.chain_columns[e]});
     }
   };
-  midpoint_terms_.clear();
-  for (int t = 0; t < separated_jacobian_nonzeros_; ++t) {
+  sch.midpoint_terms.clear();
+  for (int t = 0; t < sch.separated_jacobian_nonzeros; ++t) {
     const int row = compressed_row_of_[rs[t]];
     if (row < 0) continue;  // a Hermite row
     add(row, t, cs[t]);
     const int point = cs[t] / Transcription::kStride, c = cs[t] % Transcription::kStride;
     if (point % 2 == 1 && c < kStateDim && cs[t] < separated_.tf_index())
-      midpoint_terms_.push_back({t, row, kStateDim * (point / 2) + c});
+      sch.midpoint_terms.push_back({t, row, kStateDim * (point / 2) + c});
   }
   const int kept = static_cast<int>(kept_rows_.size());
   for (int b = 0; b < midpoint_rows(); ++b)  // the row is z_s itself: factor 1 (the extra slot)
-    add(kept + b, separated_jacobian_nonzeros_,
+    add(kept + b, sch.separated_jacobian_nonzeros,
         midpoint_state_index(midpoint_bounds_[b].segment, midpoint_bounds_[b].component));
-  const std::map<Key, int> index = number_keys(keys, &jacobian_rows_, &jacobian_cols_);
+  const std::map<Key, int> index = number_keys(keys, &sch.jacobian_rows, &sch.jacobian_cols);
   for (JacobianTerm& term : terms) term.target = index.at(keys[term.target]);
   std::stable_sort(terms.begin(), terms.end(),
                    [](const JacobianTerm& a, const JacobianTerm& b) { return a.target < b.target; });
-  jacobian_terms_ = std::move(terms);
+  sch.jacobian_terms = std::move(terms);
 }
 
-void CompressedTranscription::build_hessian_schedule() {
+void CompressedTranscription::build_hessian_schedule(Schedules& sch) const {
   const int nnz = separated_.hessian_nonzeros();
   std::vector<int> hr(nnz), hc(nnz);
   separated_.hessian_structure(hr.data(), hc.data());
@@ -118,44 +153,31 @@ void CompressedTranscription::build_hessian_schedule() {
   // if a == b; a diagonal entry (r, r) adds D(r, a) D(r, b) H to (a, b) for each a >= b.
   for (int t = 0; t < nnz; ++t) {
     const int r = hr[t], c = hc[t];
-    for (int ea = chain_begin_[r]; ea < chain_begin_[r + 1]; ++ea)
-      for (int eb = chain_begin_[c]; eb < chain_begin_[c + 1]; ++eb) {
-        const int a = chain_columns_[ea], b = chain_columns_[eb];
+    for (int ea = sch.chain_begin[r]; ea < sch.chain_begin[r + 1]; ++ea)
+      for (int eb = sch.chain_begin[c]; eb < sch.chain_begin[c + 1]; ++eb) {
+        const int a = sch.chain_columns[ea], b = sch.chain_columns[eb];
         if (r == c && a < b) continue;
         const double factor = (r != c && a == b) ? 2.0 : 1.0;
         terms.push_back({static_cast<int>(keys.size()), t, ea, eb, factor});
         keys.push_back({std::max(a, b), std::min(a, b)});
       }
   }
-  const std::size_t schedule_keys = keys.size();
-  // The curvature of x_m(y) at the nodes: curved block and tf row of every node.
-  for (int j = 0; j <= segments_; ++j) {
-    for (int a = 0; a < kCurvedCount; ++a)
-      for (int b = 0; b <= a; ++b) keys.push_back({node_index(j) + kCurved[a], node_index(j) + kCurved[b]});
-    for (int col : node_tf_columns_) keys.push_back({tf_index(), node_index(j) + col});
-  }
-  const std::map<Key, int> index = number_keys(keys, &hessian_rows_, &hessian_cols_);
+  const std::map<Key, int> index = number_keys(keys, &sch.hessian_rows, &sch.hessian_cols);
   for (HessianTerm& term : terms) term.target = index.at(keys[term.target]);
   std::stable_sort(terms.begin(), terms.end(),
                    [](const HessianTerm& a, const HessianTerm& b) { return a.target < b.target; });
-  hessian_terms_ = std::move(terms);
-  node_block_targets_.clear();
-  node_tf_targets_.clear();
-  std::size_t k = schedule_keys;
-  for (int j = 0; j <= segments_; ++j) {
-    for (int a = 0; a < kCurvedCount; ++a)
-      for (int b = 0; b <= a; ++b) node_block_targets_.push_back(index.at(keys[k++]));
-    for (std::size_t c = 0; c < node_tf_columns_.size(); ++c) node_tf_targets_.push_back(index.at(keys[k++]));
-  }
+  sch.hessian_terms = std::move(terms);
 }
 
 void CompressedTranscription::jacobian_structure(int* rows, int* cols) const {
-  std::copy(jacobian_rows_.begin(), jacobian_rows_.end(), rows);
-  std::copy(jacobian_cols_.begin(), jacobian_cols_.end(), cols);
+  const Schedules& sch = *schedules_;
+  std::copy(sch.jacobian_rows.begin(), sch.jacobian_rows.end(), rows);
+  std::copy(sch.jacobian_cols.begin(), sch.jacobian_cols.end(), cols);
 }
 
 void CompressedTranscription::jacobian_values(const double* y, double* values,
                                               const PointValues* points) const {
+  const Schedules& sch = *schedules_;
   PointValues own;
   if (!points || points->separated_jacobian.empty()) {
     evaluate_points(y, true, &own);
@@ -164,70 +186,57 @@ void CompressedTranscription::jacobian_values(const double* y, double* values,
   const double* js = points->separated_jacobian.data();
   const double* d = points->chain.data();
   std::fill(values, values + jacobian_nonzeros(), 0.0);
-  for (const JacobianTerm& t : jacobian_terms_) values[t.target] += js[t.separated] * d[t.chain];
+  for (const JacobianTerm& t : sch.jacobian_terms) values[t.target] += js[t.separated] * d[t.chain];
 }
 
-std::vector<State> CompressedTranscription::midpoint_weights(double sigma, const double* lambda,
-                                                             const PointValues& points) const {
+std::vector<double> CompressedTranscription::separated_multipliers(const double* lambda, double sigma,
+                                                                  const PointValues& points) const {
+  const Schedules& sch = *schedules_;
+  std::vector<double> l(separated_.constraints(), 0.0);
+  for (std::size_t r = 0; r < kept_rows_.size(); ++r) l[kept_rows_[r]] = lambda[r];
+  // mu = dL/dx_m: sigma dJ/dx_m + J_s^T lambda on x_m + the midpoint rows' multipliers.
   const std::vector<double>& z = points.separated_z;
   std::vector<double> gradient(z.size());
   separated_.objective_gradient(z.data(), gradient.data());
-  std::vector<State> mu(segments_);
+  std::vector<double> mu(kStateDim * segments_);
   for (int k = 0; k < segments_; ++k)
-    for (int c = 0; c < kStateDim; ++c) mu[k][c] = sigma * gradient[midpoint_state_index(k, c)];
-  for (const MidpointTerm& t : midpoint_terms_)
-    mu[t.slot / kStateDim][t.slot % kStateDim] += points.separated_jacobian[t.separated] * lambda[t.row];
+    for (int c = 0; c < kStateDim; ++c) mu[kStateDim * k + c] = sigma * gradient[midpoint_state_index(k, c)];
+  for (const Schedules::MidpointTerm& t : sch.midpoint_terms)
+    mu[t.slot] += points.separated_jacobian[t.separated] * lambda[t.row];
   const int kept = static_cast<int>(kept_rows_.size());
   for (int b = 0; b < midpoint_rows(); ++b)
-    mu[midpoint_bounds_[b].segment][midpoint_bounds_[b].component] += lambda[kept + b];
-  return mu;
+    mu[kStateDim * midpoint_bounds_[b].segment + midpoint_bounds_[b].component] += lambda[kept + b];
+  for (int k = 0; k < segments_; ++k)  // Hermite rows of segment k: 12 k + 6 .. 12 k + 11
+    for (int c = 0; c < kStateDim; ++c) l[2 * kStateDim * k + kStateDim + c] = -mu[kStateDim * k + c];
+  return l;
 }
 
 void CompressedTranscription::hessian_structure(int* rows, int* cols) const {
-  std::copy(hessian_rows_.begin(), hessian_rows_.end(), rows);
-  std::copy(hessian_cols_.begin(), hessian_cols_.end(), cols);
+  const Schedules& sch = *schedules_;
+  std::copy(sch.hessian_rows.begin(), sch.hessian_rows.end(), rows);
+  std::copy(sch.hessian_cols.begin(), sch.hessian_cols.end(), cols);
 }
 
+// The curvature of z(y), sum_k mu_k . d2 x_m / dy2, is that of the separated form's Hermite
+// rows x_m - (x_a + x_b)/2 - h/8 (f_a - f_b) with the multipliers -mu_k: the separated
+// Hessian with those multipliers holds it on the node blocks and the tf row, where D is the
+// identity, so H_c = D^T H_s D.
 void CompressedTranscription::hessian_values(const double* y, double sigma, const double* lambda,
                                              double* values, const PointValues* points) const {
+  const Schedules& sch = *schedules_;
   PointValues own;
   if (!points || points->separated_jacobian.empty()) {
     evaluate_points(y, true, &own);
     points = &own;
   }
-  const std::vector<double> separated_lambda = separated_multipliers(lambda);
+  const std::vector<double> separated_lambda = separated_multipliers(lambda, sigma, *points);
   std::vector<double> hs(separated_.hessian_nonzeros());
   separated_.hessian_values(points->separated_z.data(), sigma, separated_lambda.data(), hs.data(),
                             points);
   const double* d = points->chain.data();
   std::fill(values, values + hessian_nonzeros(), 0.0);
-  for (const HessianTerm& t : hessian_terms_)
+  for (const HessianTerm& t : sch.hessian_terms)
     values[t.target] += t.factor * hs[t.separated] * d[t.chain_a] * d[t.chain_b];
-
-  // sum_k mu_k . x_m(y) holds tf W_j . f(x_j, u_j) per node, W_j = (mu_j - mu_{j-1}) / (8N):
-  // Hessian tf d2(W_j . f) on the node, d(W_j . f)/d[x_j, u_j] on the tf row.
-  const std::vector<State> mu = midpoint_weights(sigma, lambda, *points);
-  const Vehicle& v = separated_.problem().vehicle;
-  const PropulsionDerivatives p = constant_propulsion(v);
-  const double tf = y[tf_index()];
-  const int pairs = kCurvedCount * (kCurvedCount + 1) / 2;
-  const int tf_columns = static_cast<int>(node_tf_columns_.size());
-  for (int j = 0; j <= segments_; ++j) {
-    State w = State::Zero();
-    if (j < segments_) w += mu[j];
-    if (j > 0) w -= mu[j - 1];
-    w /= 8.0 * segments_;
-    const State x = Eigen::Map<const State>(y + node_index(j));
-    const Input u = Eigen::Map<const Input>(y + node_index(j) + kStateDim);
-    const CurvedJet wf = weighted_curved_dynamics(x, u, w, v, p, false);
-    int pair = 0;
-    for (int a = 0; a < kCurvedCount; ++a)
-      for (int b = 0; b <= a; ++b) values[node_block_targets_[pairs * j + pair++]] += tf * wf.h(a, b);
-    const Eigen::Matrix<double, Transcription::kStride, 1> row =
-        points->jacobian[2 * j].transpose() * w;
-    for (int c = 0; c < tf_columns; ++c)
-      values[node_tf_targets_[tf_columns * j + c]] += row[node_tf_columns_[c]];
-  }
 }
 
 }  // namespace unthrottled

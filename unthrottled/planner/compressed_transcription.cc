@@ -57,46 +57,61 @@ CompressedTranscription::CompressedTranscription(const PlanProblem& problem)
       if (lower[s] > -Transcription::kInfinity || upper[s] < Transcription::kInfinity)
         midpoint_bounds_.push_back({k, c, lower[s], upper[s]});
     }
-  build_chain_structure();
-  build_jacobian_schedule();
-  build_hessian_schedule();
+  schedules_ = shared_schedules(schedule_key(), [this] {
+    auto built = std::make_shared<Schedules>();
+    build_chain_structure(*built);
+    build_jacobian_schedule(*built);
+    build_hessian_schedule(*built);
+    return built;
+  });
 }
 
 void CompressedTranscription::expand(const double* y, std::vector<double>* z,
-                                     std::vector<double>* chain) const {
+                                     std::vector<double>* chain, PointValues* points) const {
+  const Schedules& sch = *schedules_;
   const Vehicle& v = separated_.problem().vehicle;
   const PropulsionDerivatives p = constant_propulsion(v);
   const double tf = y[tf_index()];
   const double h = tf / segments_;
-  std::vector<State> f(segments_ + 1);
-  std::vector<JacobianBlock> jacobian(chain ? segments_ + 1 : 0);
-  for (int k = 0; k <= segments_; ++k) {
-    const State x = Eigen::Map<const State>(y + node_index(k));
-    const Input u = Eigen::Map<const Input>(y + node_index(k) + kStateDim);
-    f[k] = averaged_dynamics<double, double>(x, u, v, {p.thrust, p.mass, p.inertia});
-    if (chain) jacobian[k] = point_jacobian(x, u, v, p);
-  }
-  z->assign(separated_.variables(), 0.0);
+  const int point_count = 2 * segments_ + 1;
+  PointValues own;
+  if (!points) points = &own;
+  points->propulsion.assign(point_count, p);
+  points->f.resize(point_count);
+  points->jacobian.resize(chain ? point_count : 0);
+  points->f_tau.clear();
+  // The dynamics at a point, as the separated form evaluates them (transcription.cc).
+  auto evaluate = [&](int j, const State& x, const Input& u) {
+    points->f[j] = averaged_dynamics<double, double>(x, u, v, {p.thrust, p.mass, p.inertia});
+    if (chain) points->jacobian[j] = point_jacobian(x, u, v, p);
+  };
+  for (int k = 0; k <= segments_; ++k)
+    evaluate(2 * k, Eigen::Map<const State>(y + node_index(k)),
+             Eigen::Map<const Input>(y + node_index(k) + kStateDim));
+  const std::vector<State>& f = points->f;
+  z->resize(separated_.variables());
   for (int i = 0; i < variables(); ++i) (*z)[separated_of_[i]] = y[i];
   for (int k = 0; k < segments_; ++k) {
     const State xa = Eigen::Map<const State>(y + node_index(k));
     const State xb = Eigen::Map<const State>(y + node_index(k + 1));
-    Eigen::Map<State>(z->data() + midpoint_state_index(k, 0)) =
-        0.5 * (xa + xb) + h / 8.0 * (f[k] - f[k + 1]);
+    const State xm = 0.5 * (xa + xb) + h / 8.0 * (f[2 * k] - f[2 * k + 2]);
+    Eigen::Map<State>(z->data() + midpoint_state_index(k, 0)) = xm;
+    if (points != &own)
+      evaluate(2 * k + 1, xm, Eigen::Map<const Input>(y + midpoint_input_index(k)));
   }
   if (!chain) return;
-  *chain = chain_constant_;
+  *chain = sch.chain_constant;
   // d x_m / d[x_a, u_a] = I/2 + h/8 df_a, d/d[x_b, u_b] = I/2 - h/8 df_b, d/dtf = (f_a - f_b)/(8N).
   for (int k = 0; k < segments_; ++k)
     for (int c = 0; c < kStateDim; ++c) {
-      int e = chain_begin_[midpoint_state_index(k, c)];
+      int e = sch.chain_begin[midpoint_state_index(k, c)];
       for (int side = 0; side < 2; ++side) {
         const double sign = side == 0 ? 1.0 : -1.0;
-        const JacobianBlock& jac = jacobian[k + side];
-        for (int j : dynamics_columns_[c])
+        const JacobianBlock& jac = points->jacobian[2 * (k + side)];
+        for (int j : sch.dynamics_columns[c])
           (*chain)[e++] = (j == c ? 0.5 : 0.0) + sign * (h / 8.0) * jac(c, j);
       }
-      (*chain)[e] = (f[k][c] - f[k + 1][c]) / (8.0 * segments_);
+      (*chain)[e] = (f[2 * k][c] - f[2 * k + 2][c]) / (8.0 * segments_);
     }
 }
 
@@ -110,12 +125,6 @@ Eigen::VectorXd CompressedTranscription::compressed_point(const Eigen::VectorXd&
   Eigen::VectorXd y(variables());
   for (int i = 0; i < variables(); ++i) y[i] = z[separated_of_[i]];
   return y;
-}
-
-std::vector<double> CompressedTranscription::separated_multipliers(const double* lambda) const {
-  std::vector<double> l(separated_.constraints(), 0.0);
-  for (std::size_t r = 0; r < kept_rows_.size(); ++r) l[kept_rows_[r]] = lambda[r];
-  return l;
 }
 
 void CompressedTranscription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -140,28 +149,34 @@ double CompressedTranscription::objective(const double* y) const {
   return separated_.objective(separated_point(y).data());
 }
 
-void CompressedTranscription::objective_gradient(const double* y, double* gradient) const {
-  std::vector<double> z, chain;
-  expand(y, &z, &chain);
+void CompressedTranscription::objective_gradient(const double* y, double* gradient,
+                                                 const PointValues* points) const {
+  const Schedules& sch = *schedules_;
+  PointValues own;
+  if (!points || points->chain.empty()) {
+    evaluate_points(y, true, &own);
+    points = &own;
+  }
+  const std::vector<double>& z = points->separated_z;
   std::vector<double> gs(z.size());
   separated_.objective_gradient(z.data(), gs.data());
   std::fill(gradient, gradient + variables(), 0.0);
   for (std::size_t s = 0; s < gs.size(); ++s)
-    for (int e = chain_begin_[s]; e < chain_begin_[s + 1]; ++e)
-      gradient[chain_columns_[e]] += gs[s] * chain[e];
+    for (int e = sch.chain_begin[s]; e < sch.chain_begin[s + 1]; ++e)
+      gradient[sch.chain_columns[e]] += gs[s] * points->chain[e];
 }
 
 void CompressedTranscription::evaluate_points(const double* y, bool jacobian,
                                               PointValues* points) const {
-  expand(y, &points->separated_z, jacobian ? &points->chain : nullptr);
-  separated_.evaluate_points(points->separated_z.data(), jacobian, points);
+  const Schedules& sch = *schedules_;
+  expand(y, &points->separated_z, jacobian ? &points->chain : nullptr, points);
   if (!jacobian) {
     points->chain.clear();
     points->separated_jacobian.clear();
     return;
   }
   // One extra entry, 1: the factor of the midpoint rows' terms in the Jacobian schedule.
-  points->separated_jacobian.resize(separated_jacobian_nonzeros_ + 1);
+  points->separated_jacobian.resize(sch.separated_jacobian_nonzeros + 1);
   separated_.jacobian_values(points->separated_z.data(), points->separated_jacobian.data(), points);
   points->separated_jacobian.back() = 1.0;
 }
@@ -249,10 +264,7 @@ void CompressedTranscription::to_plan_layout(PlanResult* result) const {
     // The separated form's multipliers at the same point: the same on the kept rows; on a
     // Hermite row -mu (its stationarity in x_m); on a midpoint bound z_L, z_U from the
     // row's multiplier.
-    const std::vector<State> mu = midpoint_weights(1.0, result->lambda.data(), points);
-    std::vector<double> lambda = separated_multipliers(result->lambda.data());
-    for (int k = 0; k < segments_; ++k)
-      for (int c = 0; c < kStateDim; ++c) lambda[2 * kStateDim * k + kStateDim + c] = -mu[k][c];
+    const std::vector<double> lambda = separated_multipliers(result->lambda.data(), 1.0, points);
     Eigen::VectorXd zl = Eigen::VectorXd::Zero(separated_.variables());
     Eigen::VectorXd zu = Eigen::VectorXd::Zero(separated_.variables());
     for (int i = 0; i < variables(); ++i) {

@@ -17,11 +17,15 @@
 // Derivatives by the chain rule through z(y), the separated iterate, with D = dz/dy:
 // J_c = J_s D and, with mu_k = dL_s/dx_m (the separated Lagrangian's gradient on the
 // midpoint states, Hermite multipliers zero, plus the midpoint rows' multipliers),
-// H_c = D^T H_s D + sum_k mu_k . d2 x_m / dy2, the last term from the second-order jets of
-// mu . f at the nodes (tf/(8N) (Hf_k[mu_k] - Hf_{k+1}[mu_k])) and its tf cross terms.
+// H_c = D^T H_s D + sum_k mu_k . d2 x_m / dy2. The last term, tf/(8N) (Hf_k[mu_k] -
+// Hf_{k+1}[mu_k]) on the nodes and its tf cross terms, is the Hessian of the separated
+// form's Hermite rows with multipliers -mu_k, so it comes with H_s (those multipliers also
+// make the separated form's Lagrangian stationary in x_m: the plan layout's Hermite ones).
 // No motor phase: a problem with a motor is rejected (std::invalid_argument).
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,18 +55,19 @@ class CompressedTranscription final : public CollocationNlp {
   void constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
 
   double objective(const double* y) const override;
-  void objective_gradient(const double* y, double* gradient) const override;
+  void objective_gradient(const double* y, double* gradient,
+                          const PointValues* points = nullptr) const override;
 
   void evaluate_points(const double* y, bool jacobian, PointValues* points) const override;
   void constraint_values(const double* y, double* g,
                          const PointValues* points = nullptr) const override;
 
-  int jacobian_nonzeros() const override { return static_cast<int>(jacobian_rows_.size()); }
+  int jacobian_nonzeros() const override { return static_cast<int>(schedules_->jacobian_rows.size()); }
   void jacobian_structure(int* rows, int* cols) const override;
   void jacobian_values(const double* y, double* values,
                        const PointValues* points = nullptr) const override;
 
-  int hessian_nonzeros() const override { return static_cast<int>(hessian_rows_.size()); }
+  int hessian_nonzeros() const override { return static_cast<int>(schedules_->hessian_rows.size()); }
   void hessian_structure(int* rows, int* cols) const override;
   void hessian_values(const double* y, double sigma, const double* lambda, double* values,
                       const PointValues* points = nullptr) const override;
@@ -95,16 +100,43 @@ class CompressedTranscription final : public CollocationNlp {
     int segment, component;  // the bounded state of x_m
     double lower, upper;
   };
-  void build_chain_structure();
-  void build_jacobian_schedule();
-  void build_hessian_schedule();
-  /// z(y) and, if `chain`, the entries of D in chain_columns_ order.
-  void expand(const double* y, std::vector<double>* z, std::vector<double>* chain) const;
-  /// mu_k = dL/dx_m per segment (see the file comment).
-  std::vector<State> midpoint_weights(double sigma, const double* lambda,
-                                      const PointValues& points) const;
-  /// lambda in the separated form's rows: the kept rows' multipliers, the Hermite rows' 0.
-  std::vector<double> separated_multipliers(const double* lambda) const;
+  // D = dz/dy, and the schedules of J_c = J_s D and D^T H_s D: built from the patterns
+  // alone, so solves of one pattern (re-plans) share them (a cache per thread).
+  struct Schedules {
+    // Separated variable s has the entries [chain_begin[s], chain_begin[s + 1]) of D, in y
+    // columns chain_columns; pass-through entries are 1 (chain_constant).
+    std::vector<int> chain_begin, chain_columns;
+    std::vector<double> chain_constant;
+    /// [x, u] columns of x_m,i's dependence on a node: those of row i of df/d[x, u], and i.
+    std::vector<int> dynamics_columns[kStateDim];
+    int separated_jacobian_nonzeros = 0;
+    std::vector<int> jacobian_rows, jacobian_cols;
+    std::vector<JacobianTerm> jacobian_terms;
+    // mu from J_s^T lambda: the separated Jacobian's entries on midpoint states.
+    struct MidpointTerm {
+      int separated, row, slot;  // mu[slot] += J_s[separated] * lambda[row]; slot = 6 k + i
+    };
+    std::vector<MidpointTerm> midpoint_terms;
+    std::vector<int> hessian_rows, hessian_cols;
+    std::vector<HessianTerm> hessian_terms;
+  };
+  /// What the schedules depend on: sizes, the separated patterns, the midpoint rows and the
+  /// dynamics' Jacobian pattern.
+  std::vector<int> schedule_key() const;
+  /// The schedules of this key built earlier on this thread (the last few kept), or built.
+  static std::shared_ptr<const Schedules> shared_schedules(
+      const std::vector<int>& key, const std::function<std::shared_ptr<const Schedules>()>& build);
+  void build_chain_structure(Schedules& sch) const;
+  void build_jacobian_schedule(Schedules& sch) const;
+  void build_hessian_schedule(Schedules& sch) const;
+  /// z(y) and, if `chain`, the entries of D in chain_columns order; with `points` also the
+  /// dynamics at every point (and their Jacobians with `chain`), as the separated form's.
+  void expand(const double* y, std::vector<double>* z, std::vector<double>* chain,
+              PointValues* points = nullptr) const;
+  /// The separated form's multipliers for the same Lagrangian: the kept rows' lambda, and on
+  /// the Hermite rows of segment k -mu_k, mu_k = dL/dx_m (see the file comment).
+  std::vector<double> separated_multipliers(const double* lambda, double sigma,
+                                            const PointValues& points) const;
   int midpoint_state_index(int k, int component) const {  ///< in the separated iterate
     return Transcription::kStride * (2 * k + 1) + component;
   }
@@ -115,26 +147,7 @@ class CompressedTranscription final : public CollocationNlp {
   std::vector<int> kept_rows_;      ///< per row < kept: the separated row
   std::vector<int> compressed_row_of_;  ///< per separated row: its row here, -1 (Hermite)
   std::vector<MidpointBound> midpoint_bounds_;
-  // D = dz/dy: separated variable s has the entries [chain_begin_[s], chain_begin_[s + 1])
-  // in y columns chain_columns_; pass-through entries are 1 (chain_constant_).
-  std::vector<int> chain_begin_, chain_columns_;
-  std::vector<double> chain_constant_;
-  /// [x, u] columns of x_m,i's dependence on a node: those of row i of df/d[x, u], and i.
-  std::vector<int> dynamics_columns_[kStateDim];
-  std::vector<int> node_tf_columns_;  ///< [x, u] columns of some df_i/d[x, u]
-  int separated_jacobian_nonzeros_ = 0;
-  std::vector<int> jacobian_rows_, jacobian_cols_;
-  std::vector<JacobianTerm> jacobian_terms_;
-  // mu from J_s^T lambda: separated Jacobian entries on midpoint states.
-  struct MidpointTerm {
-    int separated, row, slot;  // mu[slot] += J_s[separated] * lambda[row]; slot = 6 k + i
-  };
-  std::vector<MidpointTerm> midpoint_terms_;
-  std::vector<int> hessian_rows_, hessian_cols_;
-  std::vector<HessianTerm> hessian_terms_;
-  // d2 x_m / dy2 terms per node j: its curved block (lower, kCurved slot pairs) and tf row.
-  std::vector<int> node_block_targets_;   ///< (N + 1) x pairs, in pair order
-  std::vector<int> node_tf_targets_;      ///< (N + 1) x node_tf_columns_
+  std::shared_ptr<const Schedules> schedules_;
 };
 
 }  // namespace unthrottled

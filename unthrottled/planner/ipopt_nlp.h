@@ -194,9 +194,9 @@ class LandingNlp : public Ipopt::TNLP {
     return std::isfinite(obj_value);
   }
 
-  bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
+  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) override {
     const Timer timer(&callback_seconds_);
-    tr().objective_gradient(x, grad_f);
+    tr().objective_gradient(x, grad_f, &points_at(n, x, new_x, true));
     return true;
   }
 

@@ -206,7 +206,7 @@ double Transcription::objective(const double* z) const {
   return time_weight() * touchdown_time + we * effort;
 }
 
-void Transcription::objective_gradient(const double* z, double* gradient) const {
+void Transcription::objective_gradient(const double* z, double* gradient, const PointValues*) const {
   std::fill(gradient, gradient + variables(), 0.0);
   const double tf = z[tf_index()];
   const double we = effort_weight();

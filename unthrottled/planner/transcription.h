@@ -72,7 +72,8 @@ class Transcription final : public CollocationNlp {
   void constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
 
   double objective(const double* z) const override;
-  void objective_gradient(const double* z, double* gradient) const override;
+  void objective_gradient(const double* z, double* gradient,
+                          const PointValues* points = nullptr) const override;  // points unused
 
   /// The point values at z: f always, the Jacobian blocks (and df/dtau) if `jacobian`.
   void evaluate_points(const double* z, bool jacobian, PointValues* points) const override;

@@ -18,7 +18,12 @@ void add_planner_objective(std::vector<ScenarioKey>& t) {
                .meaning = "the landing plan: direct collocation on the averaged dynamics (eq. 35), Ipopt"});
   t.push_back({.section = s, .name = "transcription", .type = K::kWord,
                .value = std::string(to_string(p.transcription)),
-               .choices = {"hermite_simpson", "trapezoidal"}, .meaning = "the collocation scheme"});
+               .choices = {"hermite_simpson", "hermite_simpson_separated", "hermite_simpson_compressed",
+                           "trapezoidal"},
+               .constraint = "hermite_simpson_compressed: not with a motor: section",
+               .meaning = "the collocation scheme; Hermite-Simpson's midpoint states are variables "
+                          "(separated) or eliminated (compressed: the same problem, fewer "
+                          "variables); hermite_simpson: the separated form"});
   t.push_back({.section = s, .name = "segments", .type = K::kInteger,
                .value = static_cast<double>(p.segments), .bound = closed(2, 2000),
                .meaning = "N, collocation segments"});

@@ -24,11 +24,20 @@ std::optional<double> read_rate_limit(YamlReader& reader, const std::string& key
   return reader.number(key) * unit;
 }
 
-void read_objective(YamlReader& reader, PlannerSettings* p) {
+void read_objective(YamlReader& reader, const Scenario& s, PlannerSettings* p) {
   const std::string transcription = reader.text("transcription");
-  if (transcription == "hermite_simpson") p->transcription = TranscriptionMethod::kHermiteSimpson;
-  else if (transcription == "trapezoidal") p->transcription = TranscriptionMethod::kTrapezoidal;
-  else throw std::logic_error("planner.transcription: unhandled word " + transcription);
+  p->transcription = transcription == "trapezoidal" ? TranscriptionMethod::kTrapezoidal
+                                                    : TranscriptionMethod::kHermiteSimpson;
+  if (transcription == "hermite_simpson_separated") {
+    p->hermite_simpson_form = HermiteSimpsonForm::kSeparated;
+  } else if (transcription == "hermite_simpson_compressed") {
+    if (s.motor)
+      reader.fail("transcription", "the compressed form has no motor phase: use hermite_simpson "
+                                   "or hermite_simpson_separated with a motor: section");
+    p->hermite_simpson_form = HermiteSimpsonForm::kCompressed;
+  } else if (transcription != "hermite_simpson" && transcription != "trapezoidal") {
+    throw std::logic_error("planner.transcription: unhandled word " + transcription);
+  }
   p->segments = reader.integer("segments");
 
   const std::string objective = reader.text("objective");
@@ -148,7 +157,7 @@ void read_solver(YamlReader& reader, PlannerSettings* p) {
 
 PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s) {
   PlannerSettings p;
-  read_objective(reader, &p);
+  read_objective(reader, s, &p);
   read_times(reader, s, &p);
   read_touchdown_and_path(reader, s, &p);
   read_solver(reader, &p);
