@@ -3,7 +3,6 @@
 // z(y): the sparse products J_s D and D^T H_s D are kept as schedules of multiply-adds,
 // built once from the separated form's patterns.
 #include <algorithm>
-#include <map>
 #include <utility>
 
 #include "unthrottled/planner/compressed_transcription.h"
@@ -17,20 +16,32 @@ namespace {
 
 using Key = std::pair<int, int>;  // (row, col)
 
-// Numbers the distinct keys in (row, col) order and writes the pattern.
-std::map<Key, int> number_keys(const std::vector<Key>& keys, std::vector<int>* rows,
-                               std::vector<int>* cols) {
-  std::map<Key, int> index;
-  for (const Key& k : keys) index.emplace(k, 0);
+// Numbers the distinct keys in (row, col) order, writes that pattern and returns each key's
+// number: keys bucketed by row (counting sort), each row's few sorted by column.
+std::vector<int> number_keys(const std::vector<Key>& keys, std::vector<int>* rows,
+                             std::vector<int>* cols) {
+  int row_count = 0;
+  for (const Key& k : keys) row_count = std::max(row_count, k.first + 1);
+  std::vector<int> start(row_count + 1, 0);
+  for (const Key& k : keys) ++start[k.first + 1];
+  for (int r = 0; r < row_count; ++r) start[r + 1] += start[r];
+  std::vector<int> order(keys.size()), next(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < keys.size(); ++i) order[next[keys[i].first]++] = static_cast<int>(i);
+  std::vector<int> number(keys.size());
   rows->clear();
   cols->clear();
-  int next = 0;
-  for (auto& [key, i] : index) {
-    i = next++;
-    rows->push_back(key.first);
-    cols->push_back(key.second);
+  for (int r = 0; r < row_count; ++r) {
+    const auto first = order.begin() + start[r], last = order.begin() + start[r + 1];
+    std::stable_sort(first, last, [&](int a, int b) { return keys[a].second < keys[b].second; });
+    for (auto it = first; it != last; ++it) {
+      if (it == first || keys[*it].second != keys[*(it - 1)].second) {
+        rows->push_back(r);
+        cols->push_back(keys[*it].second);
+      }
+      number[*it] = static_cast<int>(rows->size()) - 1;
+    }
   }
-  return index;
+  return number;
 }
 
 }  // namespace
@@ -135,8 +146,8 @@ void CompressedTranscription::build_jacobian_schedule(Schedules& sch) const {
   for (int b = 0; b < midpoint_rows(); ++b)  // the row is z_s itself: factor 1 (the extra slot)
     add(kept + b, sch.separated_jacobian_nonzeros,
         midpoint_state_index(midpoint_bounds_[b].segment, midpoint_bounds_[b].component));
-  const std::map<Key, int> index = number_keys(keys, &sch.jacobian_rows, &sch.jacobian_cols);
-  for (JacobianTerm& term : terms) term.target = index.at(keys[term.target]);
+  const std::vector<int> number = number_keys(keys, &sch.jacobian_rows, &sch.jacobian_cols);
+  for (JacobianTerm& term : terms) term.target = number[term.target];
   std::stable_sort(terms.begin(), terms.end(),
                    [](const JacobianTerm& a, const JacobianTerm& b) { return a.target < b.target; });
   sch.jacobian_terms = std::move(terms);
@@ -162,8 +173,8 @@ void CompressedTranscription::build_hessian_schedule(Schedules& sch) const {
         keys.push_back({std::max(a, b), std::min(a, b)});
       }
   }
-  const std::map<Key, int> index = number_keys(keys, &sch.hessian_rows, &sch.hessian_cols);
-  for (HessianTerm& term : terms) term.target = index.at(keys[term.target]);
+  const std::vector<int> number = number_keys(keys, &sch.hessian_rows, &sch.hessian_cols);
+  for (HessianTerm& term : terms) term.target = number[term.target];
   std::stable_sort(terms.begin(), terms.end(),
                    [](const HessianTerm& a, const HessianTerm& b) { return a.target < b.target; });
   sch.hessian_terms = std::move(terms);
