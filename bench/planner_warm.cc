@@ -6,7 +6,9 @@
 // callgrind twice (e.g. K = 1 and K = 11): the difference / 10 is the cost of one warm solve,
 // free of the cold solve and of the process start.
 //
-//   build/bench/planner_warm [--solves K] [--mode kept|fresh] [--quiet]
+// `--form compressed|separated`: the Hermite-Simpson form (default: the scenario's).
+//
+//   build/bench/planner_warm [--solves K] [--mode kept|fresh] [--form F] [--quiet]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -21,18 +23,22 @@ int main(int argc, char** argv) {
   using namespace unthrottled;
   int solves = 10;
   bool kept = true, quiet = false;
+  std::string form;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--solves") && i + 1 < argc) solves = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--mode") && i + 1 < argc) kept = std::string(argv[++i]) != "fresh";
+    else if (!std::strcmp(argv[i], "--form") && i + 1 < argc) form = argv[++i];
     else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
     else {
-      std::fprintf(stderr, "usage: %s [--solves K] [--mode kept|fresh] [--quiet]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--solves K] [--mode kept|fresh] [--form compressed|separated] [--quiet]\n", argv[0]);
       return 2;
     }
   }
   const Scenario s =
       load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml");
-  const PlanProblem problem = scenario_plan_problem(s);
+  PlanProblem problem = scenario_plan_problem(s);
+  if (form == "compressed") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
+  else if (form == "separated") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
   Planner planner;
   const PlanResult cold = planner.solve(problem, scenario_lqr_guess(s));
   std::printf("cold: %d iterations, objective %.12g, %.3f ms\n", cold.iterations, cold.objective,

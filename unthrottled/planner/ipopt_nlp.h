@@ -120,13 +120,15 @@ struct NlpInstance {
   // which Ipopt removes) above kScalingMaxGradient. `s`: this instance's structure().
   bool unscaled_at_start(const NlpStructure& s) const {
     const int n = transcription.variables();
+    PointValues points;  // once for both
+    transcription.evaluate_points(start.data(), true, &points);
     std::vector<double> gradient(n);
-    transcription.objective_gradient(start.data(), gradient.data());
+    transcription.objective_gradient(start.data(), gradient.data(), &points);
     for (int i = 0; i < n; ++i)
       if (z_lower[i] != z_upper[i] && !(std::abs(gradient[i]) <= kScalingMaxGradient)) return false;
     const std::vector<int>& cols = s.jacobian_cols;
     std::vector<double> values(cols.size());
-    transcription.jacobian_values(start.data(), values.data());
+    transcription.jacobian_values(start.data(), values.data(), &points);
     for (std::size_t k = 0; k < cols.size(); ++k)
       if (z_lower[cols[k]] != z_upper[cols[k]] && !(std::abs(values[k]) <= kScalingMaxGradient))
         return false;
