@@ -190,10 +190,7 @@ void CompressedTranscription::jacobian_values(const double* y, double* values,
                                               const PointValues* points) const {
   const Schedules& sch = *schedules_;
   PointValues own;
-  if (!points || points->separated_jacobian.empty()) {
-    evaluate_points(y, true, &own);
-    points = &own;
-  }
+  points = &with_jacobian(y, points, &own);
   const double* js = points->separated_jacobian.data();
   const double* d = points->chain.data();
   std::fill(values, values + jacobian_nonzeros(), 0.0);
@@ -236,10 +233,7 @@ void CompressedTranscription::hessian_values(const double* y, double sigma, cons
                                              double* values, const PointValues* points) const {
   const Schedules& sch = *schedules_;
   PointValues own;
-  if (!points || points->separated_jacobian.empty()) {
-    evaluate_points(y, true, &own);
-    points = &own;
-  }
+  points = &with_jacobian(y, points, &own);
   const std::vector<double> separated_lambda = separated_multipliers(lambda, sigma, *points);
   std::vector<double> hs(separated_.hessian_nonzeros());
   separated_.hessian_values(points->separated_z.data(), sigma, separated_lambda.data(), hs.data(),

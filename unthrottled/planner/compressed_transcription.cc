@@ -153,10 +153,7 @@ void CompressedTranscription::objective_gradient(const double* y, double* gradie
                                                  const PointValues* points) const {
   const Schedules& sch = *schedules_;
   PointValues own;
-  if (!points || points->chain.empty()) {
-    evaluate_points(y, true, &own);
-    points = &own;
-  }
+  points = &with_jacobian(y, points, &own);
   const std::vector<double>& z = points->separated_z;
   std::vector<double> gs(z.size());
   separated_.objective_gradient(z.data(), gs.data());
@@ -164,6 +161,13 @@ void CompressedTranscription::objective_gradient(const double* y, double* gradie
   for (std::size_t s = 0; s < gs.size(); ++s)
     for (int e = sch.chain_begin[s]; e < sch.chain_begin[s + 1]; ++e)
       gradient[sch.chain_columns[e]] += gs[s] * points->chain[e];
+}
+
+const PointValues& CompressedTranscription::with_jacobian(const double* y, const PointValues* points,
+                                                          PointValues* own) const {
+  if (points && !points->separated_jacobian.empty()) return *points;
+  evaluate_points(y, true, own);
+  return *own;
 }
 
 void CompressedTranscription::evaluate_points(const double* y, bool jacobian,

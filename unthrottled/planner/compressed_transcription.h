@@ -129,6 +129,9 @@ class CompressedTranscription final : public CollocationNlp {
   void build_chain_structure(Schedules& sch) const;
   void build_jacobian_schedule(Schedules& sch) const;
   void build_hessian_schedule(Schedules& sch) const;
+  /// `points` if it holds the Jacobian at y, else *own evaluated at y.
+  const PointValues& with_jacobian(const double* y, const PointValues* points,
+                                   PointValues* own) const;
   /// z(y) and, if `chain`, the entries of D in chain_columns order; with `points` also the
   /// dynamics at every point (and their Jacobians with `chain`), as the separated form's.
   void expand(const double* y, std::vector<double>* z, std::vector<double>* chain,
