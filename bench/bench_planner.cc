@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 #include "unthrottled/scenario/scenario.h"
@@ -26,13 +27,13 @@ struct PaperCase {
   GuessTrajectory lqr_guess;
 };
 
-// form: the Hermite-Simpson form solved (kAuto: the scenario's).
-PaperCase paper_case(int segments, const char* linear_solver,
-                     HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
+// form: the Hermite-Simpson form solved (none: the scenario's).
+using Form = std::optional<HermiteSimpsonForm>;
+PaperCase paper_case(int segments, const char* linear_solver, Form form = std::nullopt) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml");
   PaperCase c{scenario_plan_problem(s), scenario_lqr_guess(s)};
   c.problem.settings.segments = segments;
-  if (form != HermiteSimpsonForm::kAuto) c.problem.settings.hermite_simpson_form = form;
+  if (form) c.problem.settings.hermite_simpson_form = *form;
   c.problem.settings.linear_solver = linear_solver;
   return c;
 }
@@ -75,7 +76,7 @@ void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counter
 }
 
 void run_cold(benchmark::State& state, int segments, const char* linear_solver,
-              HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
+              Form form = std::nullopt) {
   const PaperCase c = paper_case(segments, linear_solver, form);
   const SolverOptions options = timed_options();
   PlanResult r;
@@ -103,7 +104,7 @@ void run_warm(benchmark::State& state, const char* linear_solver) {
 
 // The same warm re-solve with one Planner kept over all solves (as guidance re-plans): the
 // Ipopt application, its spaces and algorithm objects are reused (ReOptimizeTNLP).
-void run_warm_kept(benchmark::State& state, HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
+void run_warm_kept(benchmark::State& state, Form form = std::nullopt) {
   const PaperCase c = paper_case(60, "ldl", form);
   Planner planner(timed_options());
   const GuessTrajectory warm = warm_start_guess(planner.solve(c.problem, c.lqr_guess));
@@ -120,11 +121,11 @@ void run_warm_kept(benchmark::State& state, HermiteSimpsonForm form = HermiteSim
 
 // The PSOPT comparison problem from its straight-line guess (PSOPT: 47 iterations, 1.13 s).
 void run_min_effort(benchmark::State& state, const char* linear_solver,
-                    HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
+                    Form form = std::nullopt) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_effort.yaml");
   PaperCase c{scenario_plan_problem(s), {}};
   c.problem.settings.linear_solver = linear_solver;
-  if (form != HermiteSimpsonForm::kAuto) c.problem.settings.hermite_simpson_form = form;
+  if (form) c.problem.settings.hermite_simpson_form = *form;
   const GuessTrajectory guess = straight_line_guess(c.problem);
   const SolverOptions options = timed_options();
   PlanResult r;

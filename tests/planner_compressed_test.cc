@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "unthrottled/planner/compressed_transcription.h"
@@ -110,6 +111,22 @@ TEST(CompressedHermiteSimpson, JacobianAndHessianMatchCentralDifferences) {
     EXPECT_LT(testing::relative_error(d.gradient, d.gradient_numeric), 6e-10);
     EXPECT_TRUE(d.unique_entries);
   }
+}
+
+// kAuto is the compressed form without a motor, the separated one with a motor; the
+// compressed form itself rejects a motor problem.
+TEST(CompressedHermiteSimpson, AutoFormIsCompressedWithoutAMotorOnly) {
+  PlanProblem plain = compressed_problem("paper_landing_min_time.yaml");
+  plain.settings.hermite_simpson_form = HermiteSimpsonForm::kAuto;
+  EXPECT_NE(dynamic_cast<const CompressedTranscription*>(make_collocation(plain).get()), nullptr);
+  plain.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
+  EXPECT_NE(dynamic_cast<const Transcription*>(make_collocation(plain).get()), nullptr);
+  PlanProblem motor = scenario_plan_problem(load_scenario(kSource + "/scenarios/solid_landing.yaml"));
+  ASSERT_TRUE(motor.motor.has_value());
+  motor.settings.hermite_simpson_form = HermiteSimpsonForm::kAuto;
+  EXPECT_NE(dynamic_cast<const Transcription*>(make_collocation(motor).get()), nullptr);
+  motor.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
+  EXPECT_THROW(make_collocation(motor), std::invalid_argument);
 }
 
 GuessTrajectory scenario_guess(const Scenario& s, const PlanProblem& p) {
