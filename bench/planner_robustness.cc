@@ -20,6 +20,7 @@
 //
 //   build/bench/planner_robustness [--draws N] [--seed S] [--objective min_time|min_effort]
 //                                  [--solvers ldl,mumps] [--csv FILE]
+//   (a solver may name the Hermite-Simpson form too: --solvers ldl:separated,ldl:compressed)
 //                                  [--log-draw D] [--ipopt NAME=VALUE]... [--seconds S] [--from D]
 //                                  [--skip-unreachable 0|1] [--kkt-pivot-floor F]
 //
@@ -38,6 +39,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <stdexcept>
 #include <random>
 #include <sstream>
 #include <string>
@@ -101,11 +103,19 @@ GuessTrajectory scenario_guess(const Scenario& s, const PlanProblem& problem) {
   return scenario_lqr_guess(s);
 }
 
+// `solver`: a KKT solver name, optionally with the Hermite-Simpson form, e.g. ldl:compressed.
 Outcome solve(const Scenario& s, const std::string& solver, const SolverOptions& options) {
   Outcome o;
   try {
     PlanProblem problem = scenario_plan_problem(s);
-    problem.settings.linear_solver = solver;
+    const std::size_t colon = solver.find(':');
+    problem.settings.linear_solver = solver.substr(0, colon);
+    if (colon != std::string::npos) {
+      const std::string form = solver.substr(colon + 1);
+      if (form == "compressed") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
+      else if (form == "separated") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
+      else throw std::invalid_argument("unknown Hermite-Simpson form " + form);
+    }
     const GuessTrajectory guess = scenario_guess(s, problem);
     const long fallbacks = kkt::ma27_counters().mumps_fallbacks;
     const PlanResult r = solve_plan(problem, guess, options);
