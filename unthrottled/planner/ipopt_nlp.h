@@ -248,7 +248,8 @@ class LandingNlp : public Ipopt::TNLP {
   const CollocationNlp& tr() const { return in_->transcription; }
 
   // The dynamics at the points of iterate x, evaluated once per iterate for the
-  // constraints, their Jacobian and the Hessian (with the Jacobian blocks if asked).
+  // objective gradient, the constraints, their Jacobian and the Hessian (with the Jacobian
+  // blocks if asked).
   const PointValues& points_at(Index n, const Number* x, bool new_x, bool jacobian) {
     const bool same_x = !new_x && points_valid_ && std::equal(x, x + n, points_x_.data());
     if (!same_x) {

@@ -51,7 +51,7 @@ const char* to_string(InitialGuessKind kind);
 /// bound the powered duration t_p.
 struct PlannerSettings {
   TranscriptionMethod transcription = TranscriptionMethod::kHermiteSimpson;
-  HermiteSimpsonForm hermite_simpson_form = HermiteSimpsonForm::kSeparated;
+  HermiteSimpsonForm hermite_simpson_form = HermiteSimpsonForm::kSeparated;  ///< Hermite-Simpson only
   int segments = 60;                 ///< N
   PlanObjective objective = PlanObjective::kMinTime;
   double time_weight = 1.0;          ///< kWeightedSum only, 1/s
