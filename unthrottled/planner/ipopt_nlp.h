@@ -8,11 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "unthrottled/planner/plan_problem.h"
-#include "unthrottled/planner/transcription.h"
+#include "unthrottled/planner/collocation_nlp.h"
 
 namespace unthrottled::ipopt_detail {
 
@@ -79,11 +80,13 @@ struct NlpStructure {
   }
 };
 
-// One solve's problem as Ipopt sees it: the transcription, its bounds and starting point.
+// One solve's problem as Ipopt sees it: the collocation, its bounds and starting point, and
+// the guess with its iterate and multipliers in the collocation's layout.
 struct NlpInstance {
-  NlpInstance(const PlanProblem& problem, const GuessTrajectory& guess)
-      : transcription(problem), guess(&guess) {
-    start = transcription.initial_point(guess);
+  NlpInstance(const PlanProblem& problem, const GuessTrajectory& plan_guess)
+      : collocation(make_collocation(problem)), transcription(*collocation),
+        guess(&transcription.nlp_guess(plan_guess, &converted_guess)) {
+    start = transcription.initial_point(plan_guess);
     transcription.variable_bounds(&z_lower, &z_upper);
     transcription.constraint_bounds(&g_lower, &g_upper);
     // A start outside the bounds would only be pushed in by Ipopt; clip it here so the
@@ -117,20 +120,27 @@ struct NlpInstance {
   // which Ipopt removes) above kScalingMaxGradient. `s`: this instance's structure().
   bool unscaled_at_start(const NlpStructure& s) const {
     const int n = transcription.variables();
+    PointValues points;  // once for both
+    transcription.evaluate_points(start.data(), true, &points);
     std::vector<double> gradient(n);
-    transcription.objective_gradient(start.data(), gradient.data());
+    transcription.objective_gradient(start.data(), gradient.data(), &points);
     for (int i = 0; i < n; ++i)
       if (z_lower[i] != z_upper[i] && !(std::abs(gradient[i]) <= kScalingMaxGradient)) return false;
     const std::vector<int>& cols = s.jacobian_cols;
     std::vector<double> values(cols.size());
-    transcription.jacobian_values(start.data(), values.data());
+    transcription.jacobian_values(start.data(), values.data(), &points);
     for (std::size_t k = 0; k < cols.size(); ++k)
       if (z_lower[cols[k]] != z_upper[cols[k]] && !(std::abs(values[k]) <= kScalingMaxGradient))
         return false;
     return true;
   }
 
-  Transcription transcription;
+  NlpInstance(const NlpInstance&) = delete;
+  NlpInstance& operator=(const NlpInstance&) = delete;
+
+  std::unique_ptr<const CollocationNlp> collocation;
+  const CollocationNlp& transcription;
+  GuessTrajectory converted_guess;  ///< the guess in the collocation's layout, if it differs
   const GuessTrajectory* guess;
   Eigen::VectorXd start, z_lower, z_upper, g_lower, g_upper;
 };
@@ -186,9 +196,9 @@ class LandingNlp : public Ipopt::TNLP {
     return std::isfinite(obj_value);
   }
 
-  bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
+  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) override {
     const Timer timer(&callback_seconds_);
-    tr().objective_gradient(x, grad_f);
+    tr().objective_gradient(x, grad_f, &points_at(n, x, new_x, true));
     return true;
   }
 
@@ -235,10 +245,11 @@ class LandingNlp : public Ipopt::TNLP {
     Clock::time_point start_;
   };
 
-  const Transcription& tr() const { return in_->transcription; }
+  const CollocationNlp& tr() const { return in_->transcription; }
 
   // The dynamics at the points of iterate x, evaluated once per iterate for the
-  // constraints, their Jacobian and the Hessian (with the Jacobian blocks if asked).
+  // objective gradient, the constraints, their Jacobian and the Hessian (with the Jacobian
+  // blocks if asked).
   const PointValues& points_at(Index n, const Number* x, bool new_x, bool jacobian) {
     const bool same_x = !new_x && points_valid_ && std::equal(x, x + n, points_x_.data());
     if (!same_x) {
