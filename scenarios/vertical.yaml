@@ -1,6 +1,11 @@
 # Pure vertical descent for the planner: from rest 5 m above the target. With delta_bar = 0
 # this is a double integrator with acceleration in [(T + dT_min)/m - g, T/m - g], whose
-# minimum-time descent is bang-bang with one switch (tests/planner_solve_test.cc).
+# minimum-time descent is bang-bang with one switch (tests/planner_solve_test.cc): 6.38 s.
+# It is the fastest *vertical* descent, a stationary point the planner keeps from this
+# symmetric start (every iterate has px = vx = theta = q = 0), not the fastest descent: a
+# tilted thrust loses more of its vertical part than the oscillation can (cos(delta_bar -
+# theta) falls below (1 + cos A)/2), and a plan that swings 1 m sideways and back lands in
+# 5.03 s (the same planner with Ipopt's adaptive_mu_globalization never-monotone-mode).
 name: vertical
 description: vertical min-time descent from rest at 5 m, Table 1 vehicle
 vehicle:

@@ -3,6 +3,7 @@
 // convergence orders, and the analytic bang-bang minimum-time vertical descent.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -187,7 +188,9 @@ TEST(PlannerSolve, ConvergenceOrders) {
 // at height H to pz = 0 with vz = -v_f (the fastest end of the touchdown window), the
 // minimum time is bang-bang with one switch: fall at -a_down to peak speed v, brake at
 // a_up to v_f, with H = v^2 / (2 a_down) + (v^2 - v_f^2) / (2 a_up), tf = v / a_down + (v -
-// v_f) / a_up. Input rates are unbounded here, as in the analytic problem.
+// v_f) / a_up. Input rates are unbounded here, as in the analytic problem. (This is the
+// fastest vertical descent, the stationary point a symmetric start stays on; the 2-D problem
+// has a faster, tilted one: scenarios/vertical.yaml.)
 TEST(PlannerSolve, VerticalMinimumTimeMatchesBangBang) {
   const Scenario s = load_scenario(kSource + "/scenarios/vertical.yaml");
   PlanProblem p = scenario_plan_problem(s);
@@ -205,6 +208,27 @@ TEST(PlannerSolve, VerticalMinimumTimeMatchesBangBang) {
   const double tf = peak / a_down + (peak - v_f) / a_up;
   // Measured relative error -6.5e-7 (the switch falls inside a segment); bound 3e-6.
   EXPECT_NEAR(r.trajectory.tf / tf, 1.0, 3e-6);
+}
+
+// The fastest descent of the same problem is not vertical: a tilted mean thrust keeps less
+// of its vertical part, cos(delta_bar - theta), than the oscillation alone, (1 + cos A)/2,
+// so swinging sideways falls faster. Ipopt's never-monotone mu mode leaves the symmetric
+// start's stationary point; measured tf 5.0277 s (6.3794 s vertical), 0.97 m sideways.
+TEST(PlannerSolve, TiltedDescentBeatsTheVerticalOne) {
+  const Scenario s = load_scenario(kSource + "/scenarios/vertical.yaml");
+  const PlanProblem p = scenario_plan_problem(s);
+  const PlanResult vertical = solve_plan(p, scenario_lqr_guess(s));
+  SolverOptions options;
+  options.string_options.emplace_back("adaptive_mu_globalization", "never-monotone-mode");
+  const PlanResult tilted = solve_plan(p, scenario_lqr_guess(s), options);
+  ASSERT_EQ(vertical.status, PlanStatus::kSolved) << vertical.ipopt_status;
+  ASSERT_EQ(tilted.status, PlanStatus::kSolved) << tilted.ipopt_status;
+  EXPECT_LE(tilted.max_defect, 1e-8);
+  EXPECT_LE(tilted.max_violation, 1e-8);
+  double widest = 0.0;
+  for (const State& x : tilted.trajectory.x) widest = std::max(widest, std::abs(x[state::kPx]));
+  EXPECT_GT(widest, 0.5);
+  EXPECT_LT(tilted.trajectory.tf, vertical.trajectory.tf - 1.0);
 }
 
 }  // namespace
