@@ -2,6 +2,7 @@
 // motor) on solid_landing_guided.yaml with the motor's truth set by hand (no other
 // spreads), against open-loop tracking of the pre-flight plan; and the landing window's
 // guided and oracle cells.
+#include <algorithm>
 #include <cstdio>
 
 #include <fstream>
@@ -173,6 +174,44 @@ TEST(GuidedWindow, OracleCellLandsWhereOpenLoopFails) {
   EXPECT_FALSE(open.success);
   EXPECT_TRUE(oracle.landed);
   EXPECT_EQ(oracle.ignition_error, 0.04);
+}
+
+// The window cell lit 40 ms early with 0.8 % less thrust, guided: its landing ends on the
+// curve's falling tail, and the re-plans from the ignition fit on (80 ms into the burn) have
+// no solution even in the widened window (vz >= -0.9 m/s; the after-ignition oracle,
+// planning from the ignition itself, lands at 0.901 m/s on its edge). Flying the pre-flight
+// reference on, the flight touched down at 1.19 m/s (this cell of the 11 x 11 grid); the
+// first re-plan solves as the last resort (vz >= -0.98 x the 1 m/s bound), is flown, and the
+// 9 later ones (no landing in the widened window) keep it: touchdown at 0.978 m/s, inside
+// the criteria (no noise, nominal vehicle).
+TEST(GuidedWindow, EarlyIgnitionCellLandsOnTheLastResortReplan) {
+  const Scenario s = load_scenario(kScenario);
+  WindowSettings settings = window_settings(s);
+  WindowGrid& grid = settings.grid;
+  grid.ignition_error_min = grid.ignition_error_max = -0.04;
+  grid.ignition_points = 1;
+  grid.thrust_scale_min = grid.thrust_scale_max = 0.992;
+  grid.thrust_points = 1;
+  const GuidedWindowSetup g = guided_window_setup(s, settings, true);
+  const CampaignSetup& c = g.commanded_setup;
+  InFlightGuidance guidance(g.commanded_plan, c.law, c.options.step, c.dispersions.touchdown.speed_max);
+  const RunDraw draw = window_cell_draw(c, grid, 0);
+  RunRandom random(0, 0);
+  const RunOutcome guided = fly_drawn(c, 0, draw, &random, &guidance);
+  const auto applied = std::count_if(guidance.replans().begin(), guidance.replans().end(),
+                                     [](const ReplanRecord& r) { return r.applied; });
+  std::printf("cell -0.04 s, 0.992 guided: %.4f m/s %.4f m, %td of %zu re-plans applied, %d failed\n",
+              guided.speed, guided.position_error, applied, guidance.replans().size(),
+              guidance.failures());
+  EXPECT_TRUE(guided.success);
+  ASSERT_FALSE(guidance.replans().empty());
+  EXPECT_TRUE(guidance.replans().front().applied);
+  EXPECT_TRUE(guidance.replans().front().widened);
+  EXPECT_GT(applied, 0);
+  // The last resort's touchdown bound, 0.98 m/s, within about 2x the largest tracking error
+  // measured in the window cells that fly that plan to the ground (0.978-0.985 m/s; 0.9777
+  // here).
+  EXPECT_NEAR(guided.speed, 0.98, 0.01);
 }
 
 }  // namespace

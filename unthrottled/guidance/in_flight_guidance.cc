@@ -24,6 +24,26 @@ constexpr double kTimeEps = 1e-9;  // s, below any step: "at or after" on the st
 // landings (seed 42): 274 land against 269 without it (6 more, 1 fewer).
 constexpr double kSoftTouchdownSpeedFraction = 0.7;
 
+// While no re-plan of the flight has solved, the reference is the pre-flight plan's, made
+// for the commanded ignition and the nominal motor. A motor lit early whose landing ends on
+// the curve's falling tail is found ~80 ms into the burn; by then its re-plans may have no
+// landing even in the widened window, and every later one fails too while the stale
+// reference is flown (such window cells touched down at 1.02-6.3 m/s). A re-plan that fails
+// both windows then is solved once more from the same guess with any touchdown the criteria
+// accept, vz >= -kLastResortTouchdownSpeedFraction x speed_max, allowed
+// kLastResortIterationFactor x max_iterations, and flown where it solves. Measured on the
+// 11 x 11 window of solid_landing_guided.yaml: the 8 cells lit 20-80 ms early that the
+// after-ignition oracle lands (at 0.90 m/s, on its widened edge) and the guided law did not
+// have their first re-plan infeasible at vz >= -0.9 and feasible at -0.95 (cold, N 20);
+// 0.98 leaves 2 % of the bound for tracking (0.978-0.985 m/s flown where that plan is kept
+// to the ground, 0.90 where a later re-plan solves widened; at 1.0 they touch down at
+// 1.000-1.005), 80 iterations solve 3 of the 8 and 200 iterations 7. Guided cells
+// 45 -> 53; 400 dispersed landings (seed 42): the same 284 land. After a solved re-plan a
+// failed one keeps it (applied to every failed re-plan, the last resort lost 5 of those 400
+// landings and gained 1).
+constexpr double kLastResortTouchdownSpeedFraction = 0.98;
+constexpr double kLastResortIterationFactor = 2.5;
+
 // CPU time of the calling thread, ms: a re-plan's cost that other processes sharing the
 // machine do not inflate (the wall time does).
 double thread_cpu_ms() {
@@ -237,8 +257,29 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
     r.iterations += result.iterations;
     r.solve_ms += result.solve_time_ms;
   }
+  bool last_resort = false;
+  const bool on_pre_flight_plan =
+      std::none_of(replans_.begin(), replans_.end(),
+                   [](const ReplanRecord& p) { return p.status == PlanStatus::kSolved; });
+  if (result.status != PlanStatus::kSolved && can_widen && on_pre_flight_plan) {
+    const double widened_vz_min = ps.touchdown_vz_min;
+    const int max_iterations = ps.max_iterations;
+    ps.touchdown_vz_min =
+        std::min(widened_vz_min, -kLastResortTouchdownSpeedFraction * *touchdown_speed_max_);
+    ps.max_iterations = static_cast<int>(std::lround(kLastResortIterationFactor * max_iterations));
+    PlanResult last = planner_.solve(problem, guess);
+    r.iterations += last.iterations;
+    r.solve_ms += last.solve_time_ms;
+    ps.max_iterations = max_iterations;
+    if (last.status == PlanStatus::kSolved) {
+      result = std::move(last);
+      last_resort = true;
+    } else {
+      ps.touchdown_vz_min = widened_vz_min;
+    }
+  }
   const bool widened = can_widen && ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
-  if (widened && result.status == PlanStatus::kSolved) {
+  if (widened && !last_resort && result.status == PlanStatus::kSolved) {
     const double widened_vz_min = ps.touchdown_vz_min;
     ps.touchdown_vz_min =
         std::max(widened_vz_min, -kSoftTouchdownSpeedFraction * *touchdown_speed_max_);

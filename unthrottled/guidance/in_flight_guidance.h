@@ -26,7 +26,10 @@
 // again with the window widened as the oracle's truth plan is (widened_touchdown_window,
 // motor_replan.h); once one solves so, the later re-plans start in the widened window. A
 // re-plan solved in the widened window is solved once more in a soft one (vz >= -0.7 x the
-// speed bound), which is flown where it solves (in_flight_guidance.cc).
+// speed bound), which is flown where it solves. While no re-plan of the flight has solved
+// (the reference is still the pre-flight plan's, made for the commanded ignition), one that
+// the widened window leaves no solution either is solved once more with vz >= -0.98 x the
+// speed bound and more iterations, and flown where it solves (in_flight_guidance.cc).
 // Everything depends on the configured latency, never on the measured solve time (which is
 // only reported).
 #pragma once
