@@ -257,41 +257,36 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
     r.iterations += result.iterations;
     r.solve_ms += result.solve_time_ms;
   }
+  // The re-plan solved once more with the touchdown bound vz >= vz_min and `iterations`:
+  // that plan is taken where it solves (the bound stays), else the bound is restored.
+  auto solve_again = [&](double vz_min, int iterations) {
+    const double kept_vz_min = ps.touchdown_vz_min;
+    const int kept_iterations = ps.max_iterations;
+    ps.touchdown_vz_min = vz_min;
+    ps.max_iterations = iterations;
+    PlanResult again = planner_.solve(problem, guess);
+    r.iterations += again.iterations;
+    r.solve_ms += again.solve_time_ms;
+    ps.max_iterations = kept_iterations;
+    if (again.status != PlanStatus::kSolved) {
+      ps.touchdown_vz_min = kept_vz_min;
+      return false;
+    }
+    result = std::move(again);
+    return true;
+  };
   bool last_resort = false;
   const bool on_pre_flight_plan =
       std::none_of(replans_.begin(), replans_.end(),
                    [](const ReplanRecord& p) { return p.status == PlanStatus::kSolved; });
-  if (result.status != PlanStatus::kSolved && can_widen && on_pre_flight_plan) {
-    const double widened_vz_min = ps.touchdown_vz_min;
-    const int max_iterations = ps.max_iterations;
-    ps.touchdown_vz_min =
-        std::min(widened_vz_min, -kLastResortTouchdownSpeedFraction * *touchdown_speed_max_);
-    ps.max_iterations = static_cast<int>(std::lround(kLastResortIterationFactor * max_iterations));
-    PlanResult last = planner_.solve(problem, guess);
-    r.iterations += last.iterations;
-    r.solve_ms += last.solve_time_ms;
-    ps.max_iterations = max_iterations;
-    if (last.status == PlanStatus::kSolved) {
-      result = std::move(last);
-      last_resort = true;
-    } else {
-      ps.touchdown_vz_min = widened_vz_min;
-    }
-  }
+  if (result.status != PlanStatus::kSolved && can_widen && on_pre_flight_plan)
+    last_resort = solve_again(
+        std::min(ps.touchdown_vz_min, -kLastResortTouchdownSpeedFraction * *touchdown_speed_max_),
+        static_cast<int>(std::lround(kLastResortIterationFactor * ps.max_iterations)));
   const bool widened = can_widen && ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
-  if (widened && !last_resort && result.status == PlanStatus::kSolved) {
-    const double widened_vz_min = ps.touchdown_vz_min;
-    ps.touchdown_vz_min =
-        std::max(widened_vz_min, -kSoftTouchdownSpeedFraction * *touchdown_speed_max_);
-    PlanResult soft = planner_.solve(problem, guess);
-    r.iterations += soft.iterations;
-    r.solve_ms += soft.solve_time_ms;
-    if (soft.status == PlanStatus::kSolved) {
-      result = std::move(soft);
-    } else {
-      ps.touchdown_vz_min = widened_vz_min;
-    }
-  }
+  if (widened && !last_resort && result.status == PlanStatus::kSolved)
+    solve_again(std::max(ps.touchdown_vz_min, -kSoftTouchdownSpeedFraction * *touchdown_speed_max_),
+                ps.max_iterations);
   r.widened = widened;
   r.status = result.status;
   r.solve_cpu_ms = thread_cpu_ms() - cpu_start;
