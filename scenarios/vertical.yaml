@@ -5,7 +5,7 @@
 # symmetric start (every iterate has px = vx = theta = q = 0), not the fastest descent: a
 # tilted thrust loses more of its vertical part than the oscillation can (cos(delta_bar -
 # theta) falls below (1 + cos A)/2), and a plan that swings 1 m sideways and back lands in
-# 5.03 s (the same planner with Ipopt's adaptive_mu_globalization never-monotone-mode).
+# 5.03 s (the same planner from a guess swung 0.5 m sideways).
 name: vertical
 description: vertical min-time descent from rest at 5 m, Table 1 vehicle
 vehicle:

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
@@ -212,15 +213,19 @@ TEST(PlannerSolve, VerticalMinimumTimeMatchesBangBang) {
 
 // The fastest descent of the same problem is not vertical: a tilted mean thrust keeps less
 // of its vertical part, cos(delta_bar - theta), than the oscillation alone, (1 + cos A)/2,
-// so swinging sideways falls faster. Ipopt's never-monotone mu mode leaves the symmetric
-// start's stationary point; measured tf 5.0277 s (6.3794 s vertical), 0.97 m sideways.
+// so swinging sideways falls faster. From the symmetric LQR guess Ipopt stays on the vertical
+// stationary point; a guess swung 0.5 m sideways, px += 0.5 sin(pi t / t_end), leads it to a
+// tilted plan whatever the round-off (the same 5.0297 s, 43 iterations, with the reference
+// BLAS and with OpenBLAS; 6.3794 s vertical).
 TEST(PlannerSolve, TiltedDescentBeatsTheVerticalOne) {
   const Scenario s = load_scenario(kSource + "/scenarios/vertical.yaml");
   const PlanProblem p = scenario_plan_problem(s);
   const PlanResult vertical = solve_plan(p, scenario_lqr_guess(s));
-  SolverOptions options;
-  options.string_options.emplace_back("adaptive_mu_globalization", "never-monotone-mode");
-  const PlanResult tilted = solve_plan(p, scenario_lqr_guess(s), options);
+  GuessTrajectory swing = scenario_lqr_guess(s);
+  const double t_end = swing.t.back();
+  for (std::size_t i = 0; i < swing.t.size(); ++i)
+    swing.x[i][state::kPx] += 0.5 * std::sin(std::numbers::pi * swing.t[i] / t_end);
+  const PlanResult tilted = solve_plan(p, swing);
   ASSERT_EQ(vertical.status, PlanStatus::kSolved) << vertical.ipopt_status;
   ASSERT_EQ(tilted.status, PlanStatus::kSolved) << tilted.ipopt_status;
   EXPECT_LE(tilted.max_defect, 1e-8);
