@@ -152,10 +152,10 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
   std::unique_lock<std::mutex> mumps_lock(mumps_mutex, std::defer_lock);
   if (linear_solver == "mumps") mumps_lock.lock();
   const NlpInstance instance(problem, guess);
-  const CollocationNlp& transcription = instance.transcription;
+  const CollocationNlp& collocation = instance.nlp;
   PlanResult result;
-  result.variables = transcription.variables();
-  result.constraints = transcription.constraints();
+  result.variables = collocation.variables();
+  result.constraints = collocation.constraints();
   if (linear_solver != "ldl" && linear_solver != "mumps") {
     result.ipopt_status = "INVALID_OPTION";
     return result;
@@ -209,7 +209,7 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
     // back solves (Ipopt 3.11 books MUMPS's numeric factorization under this task only).
     result.linear_solver_time_ms = 1e3 * timing.PDSystemSolverTotal().TotalWallclockTime();
   }
-  kept->reusable = result.z.size() == transcription.variables();
+  kept->reusable = result.z.size() == collocation.variables();
   if (!kept->reusable) {
     // Ipopt stopped before it had an iterate (e.g. an invalid number at the start).
     if (result.ipopt_status.empty())
@@ -217,10 +217,10 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
     result.status = PlanStatus::kFailed;
     result.z = instance.start;
   }
-  result.trajectory = transcription.trajectory(result.z.data());
-  result.max_defect = transcription.max_defect(result.z.data());
-  result.max_violation = transcription.max_violation(result.z.data(), &result.most_violated);
-  transcription.to_plan_layout(&result);
+  result.trajectory = collocation.trajectory(result.z.data());
+  result.max_defect = collocation.max_defect(result.z.data());
+  result.max_violation = collocation.max_violation(result.z.data(), &result.most_violated);
+  collocation.to_plan_layout(&result);
   return result;
 }
 
