@@ -129,9 +129,15 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
     // A weak motor cannot be throttled up: where the plan's touchdown vz window leaves it
     // no landing, the widened window (motor_replan.h), from the planner's own cold guess
     // for a motor problem (the window's solutions differ from the nominal one).
-    problem.settings =
-        widened_touchdown_window(problem.settings, setup.dispersions.touchdown.speed_max);
+    const double speed_max = setup.dispersions.touchdown.speed_max;
+    problem.settings = widened_touchdown_window(problem.settings, speed_max);
     result = solve_plan(problem, ignition_guess(problem));
+    if (result.status != PlanStatus::kSolved) {
+      // The guided law's last fallback too: any touchdown the criteria accept, 2 % of
+      // their speed bound left for tracking.
+      problem.settings = last_resort_touchdown_window(problem.settings, speed_max);
+      result = solve_plan(problem, ignition_guess(problem));
+    }
   }
   OracleRun out;
   out.plan_status = result.status;

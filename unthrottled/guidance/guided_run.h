@@ -40,7 +40,8 @@ Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw);
 /// ignition so that it lights there, and the law knows the truth motor; where the plan's
 /// touchdown vz window makes the truth problem infeasible (a weak motor), the window is
 /// widened as widened_touchdown_window (motor_replan.h) does for the criteria's speed bound,
-/// as the guided re-plans do. A run whose truth
+/// and where that fails too, to last_resort_touchdown_window's, as the guided re-plans do
+/// (the oracle bounds what a guidance with the same fallbacks could do). A run whose truth
 /// plan does not solve flies the nominal plan (outcome.success then says what that gives)
 /// and is reported with plan_solved false. Throws std::invalid_argument where the plan and
 /// the law disagree on having a motor.

@@ -30,7 +30,7 @@ constexpr double kSoftTouchdownSpeedFraction = 0.7;
 // landing even in the widened window, and every later one fails too while the stale
 // reference is flown (such window cells touched down at 1.02-6.3 m/s). A re-plan that fails
 // both windows then is solved once more from the same guess with any touchdown the criteria
-// accept, vz >= -kLastResortTouchdownSpeedFraction x speed_max, allowed
+// accept, vz >= -kLastResortTouchdownSpeedFraction x speed_max (motor_replan.h), allowed
 // kLastResortIterationFactor x max_iterations, and flown where it solves. Measured on the
 // 11 x 11 window of solid_landing_guided.yaml: the 8 cells lit 20-80 ms early that the
 // after-ignition oracle lands (at 0.90 m/s, on its widened edge) and the guided law did not
@@ -41,7 +41,6 @@ constexpr double kSoftTouchdownSpeedFraction = 0.7;
 // 45 -> 53; 400 dispersed landings (seed 42): the same 284 land. After a solved re-plan a
 // failed one keeps it (applied to every failed re-plan, the last resort lost 5 of those 400
 // landings and gained 1).
-constexpr double kLastResortTouchdownSpeedFraction = 0.98;
 constexpr double kLastResortIterationFactor = 2.5;
 
 // CPU time of the calling thread, ms: a re-plan's cost that other processes sharing the
@@ -281,7 +280,7 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
                    [](const ReplanRecord& p) { return p.status == PlanStatus::kSolved; });
   if (result.status != PlanStatus::kSolved && can_widen && on_pre_flight_plan)
     last_resort = solve_again(
-        std::min(ps.touchdown_vz_min, -kLastResortTouchdownSpeedFraction * *touchdown_speed_max_),
+        last_resort_touchdown_window(ps, *touchdown_speed_max_).touchdown_vz_min,
         static_cast<int>(std::lround(kLastResortIterationFactor * ps.max_iterations)));
   const bool widened = can_widen && ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
   if (widened && !last_resort && result.status == PlanStatus::kSolved)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace unthrottled {
 
@@ -44,11 +45,25 @@ PlanProblem remaining_motor_problem(const PlanProblem& problem, const ModelEstim
   return out;
 }
 
-PlannerSettings widened_touchdown_window(PlannerSettings settings, double speed_max) {
-  if (!(speed_max > 0.0)) throw std::invalid_argument("widened_touchdown_window: speed_max > 0 required");
-  settings.touchdown_vz_min =
-      std::min(settings.touchdown_vz_min, -kWidenedTouchdownSpeedFraction * speed_max);
+namespace {
+
+PlannerSettings touchdown_window_down_to(PlannerSettings settings, double speed_fraction,
+                                         double speed_max, const char* caller) {
+  if (!(speed_max > 0.0)) throw std::invalid_argument(std::string(caller) + ": speed_max > 0 required");
+  settings.touchdown_vz_min = std::min(settings.touchdown_vz_min, -speed_fraction * speed_max);
   return settings;
+}
+
+}  // namespace
+
+PlannerSettings widened_touchdown_window(PlannerSettings settings, double speed_max) {
+  return touchdown_window_down_to(settings, kWidenedTouchdownSpeedFraction, speed_max,
+                                  "widened_touchdown_window");
+}
+
+PlannerSettings last_resort_touchdown_window(PlannerSettings settings, double speed_max) {
+  return touchdown_window_down_to(settings, kLastResortTouchdownSpeedFraction, speed_max,
+                                  "last_resort_touchdown_window");
 }
 
 }  // namespace unthrottled

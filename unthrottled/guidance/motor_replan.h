@@ -42,8 +42,17 @@ PlanProblem remaining_motor_problem(const PlanProblem& problem, const ModelEstim
 inline constexpr double kWidenedTouchdownSpeedFraction = 0.9;
 
 /// `settings` with the touchdown vz window widened down to -kWidenedTouchdownSpeedFraction x
-/// speed_max (m/s, the criteria's speed bound; a window already wider is kept). The one
+/// speed_max (m/s, the criteria's speed bound; a window already wider is kept). The first
 /// fallback of the oracle's truth plan and of the guided re-plans.
 PlannerSettings widened_touchdown_window(PlannerSettings settings, double speed_max);
+
+/// The last fallback where even the widened window has no landing: any touchdown the
+/// criteria accept with 2 % of their speed bound left for tracking, vz >=
+/// -kLastResortTouchdownSpeedFraction x speed_max (in_flight_guidance.cc: how it was chosen).
+inline constexpr double kLastResortTouchdownSpeedFraction = 0.98;
+
+/// `settings` with the touchdown vz window widened down to -kLastResortTouchdownSpeedFraction
+/// x speed_max (a window already wider is kept).
+PlannerSettings last_resort_touchdown_window(PlannerSettings settings, double speed_max);
 
 }  // namespace unthrottled
