@@ -214,5 +214,17 @@ TEST(GuidedWindow, EarlyIgnitionCellLandsOnTheLastResortReplan) {
   EXPECT_NEAR(guided.speed, 0.98, 0.01);
 }
 
+// A motor 2.6 % weak has no landing even with vz >= -0.9 m/s; the oracle falls back as the
+// guided re-plans do, to any touchdown the criteria accept with 2 % of the 1 m/s bound left
+// (vz >= -0.98 m/s), and lands on that edge. Measured (lit on time): 0.9805 m/s; a widened
+// plan would touch down at ~0.90 m/s (0.9005 at k 0.976), a failed one flies the nominal
+// plan to 2.2 m/s (k 0.970, whose truth problem has no landing at -0.98 either).
+TEST(SolidOracle, MotorTooWeakForTheWidenedWindowLandsOnTheLastResortWindow) {
+  const OracleRun oracle = fly_oracle(0.974, 0.0);
+  ASSERT_TRUE(oracle.plan_solved);
+  EXPECT_TRUE(oracle.outcome.success) << oracle.outcome.speed << " m/s";
+  EXPECT_NEAR(oracle.outcome.speed, 0.98, 0.01);
+}
+
 }  // namespace
 }  // namespace unthrottled
