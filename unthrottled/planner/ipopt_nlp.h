@@ -84,32 +84,32 @@ struct NlpStructure {
 // the guess with its iterate and multipliers in the collocation's layout.
 struct NlpInstance {
   NlpInstance(const PlanProblem& problem, const GuessTrajectory& plan_guess)
-      : collocation(make_collocation(problem)), nlp(*collocation),
-        guess(&nlp.nlp_guess(plan_guess, &converted_guess)) {
-    start = nlp.initial_point(plan_guess);
-    nlp.variable_bounds(&z_lower, &z_upper);
-    nlp.constraint_bounds(&g_lower, &g_upper);
+      : collocation(make_collocation(problem)),
+        guess(&collocation->nlp_guess(plan_guess, &converted_guess)) {
+    start = nlp().initial_point(plan_guess);
+    nlp().variable_bounds(&z_lower, &z_upper);
+    nlp().constraint_bounds(&g_lower, &g_upper);
     // A start outside the bounds would only be pushed in by Ipopt; clip it here so the
     // derivative checker and the first iterate see a point the model is meant for.
     start = start.cwiseMax(z_lower).cwiseMin(z_upper);
   }
 
   bool has_duals() const {
-    const int n = nlp.variables();
+    const int n = nlp().variables();
     return guess->z.size() == n && guess->z_lower.size() == n && guess->z_upper.size() == n &&
-           guess->lambda.size() == nlp.constraints();
+           guess->lambda.size() == nlp().constraints();
   }
 
   NlpStructure structure(const std::string& linear_solver, bool limited_memory) const {
     NlpStructure s;
     s.linear_solver = linear_solver;
     s.limited_memory = limited_memory;
-    s.jacobian_rows.resize(nlp.jacobian_nonzeros());
-    s.jacobian_cols.resize(nlp.jacobian_nonzeros());
-    nlp.jacobian_structure(s.jacobian_rows.data(), s.jacobian_cols.data());
-    s.hessian_rows.resize(nlp.hessian_nonzeros());
-    s.hessian_cols.resize(nlp.hessian_nonzeros());
-    nlp.hessian_structure(s.hessian_rows.data(), s.hessian_cols.data());
+    s.jacobian_rows.resize(nlp().jacobian_nonzeros());
+    s.jacobian_cols.resize(nlp().jacobian_nonzeros());
+    nlp().jacobian_structure(s.jacobian_rows.data(), s.jacobian_cols.data());
+    s.hessian_rows.resize(nlp().hessian_nonzeros());
+    s.hessian_cols.resize(nlp().hessian_nonzeros());
+    nlp().hessian_structure(s.hessian_rows.data(), s.hessian_cols.data());
     for (int i = 0; i < z_lower.size(); ++i) s.variable_kinds.push_back(bound_kind(z_lower[i], z_upper[i]));
     for (int i = 0; i < g_lower.size(); ++i) s.constraint_kinds.push_back(bound_kind(g_lower[i], g_upper[i]));
     return s;
@@ -119,27 +119,28 @@ struct NlpInstance {
   // gradient entry and no Jacobian entry (in the columns of variables that are not fixed,
   // which Ipopt removes) above kScalingMaxGradient. `s`: this instance's structure().
   bool unscaled_at_start(const NlpStructure& s) const {
-    const int n = nlp.variables();
+    const int n = nlp().variables();
     PointValues points;  // once for both
-    nlp.evaluate_points(start.data(), true, &points);
+    nlp().evaluate_points(start.data(), true, &points);
     std::vector<double> gradient(n);
-    nlp.objective_gradient(start.data(), gradient.data(), &points);
+    nlp().objective_gradient(start.data(), gradient.data(), &points);
     for (int i = 0; i < n; ++i)
       if (z_lower[i] != z_upper[i] && !(std::abs(gradient[i]) <= kScalingMaxGradient)) return false;
     const std::vector<int>& cols = s.jacobian_cols;
     std::vector<double> values(cols.size());
-    nlp.jacobian_values(start.data(), values.data(), &points);
+    nlp().jacobian_values(start.data(), values.data(), &points);
     for (std::size_t k = 0; k < cols.size(); ++k)
       if (z_lower[cols[k]] != z_upper[cols[k]] && !(std::abs(values[k]) <= kScalingMaxGradient))
         return false;
     return true;
   }
 
+  const CollocationNlp& nlp() const { return *collocation; }
+
   NlpInstance(const NlpInstance&) = delete;
   NlpInstance& operator=(const NlpInstance&) = delete;
 
   std::unique_ptr<const CollocationNlp> collocation;
-  const CollocationNlp& nlp;  ///< *collocation
   GuessTrajectory converted_guess;  ///< the guess in the collocation's layout, if it differs
   const GuessTrajectory* guess;
   Eigen::VectorXd start, z_lower, z_upper, g_lower, g_upper;
@@ -245,7 +246,7 @@ class LandingNlp : public Ipopt::TNLP {
     Clock::time_point start_;
   };
 
-  const CollocationNlp& tr() const { return in_->nlp; }
+  const CollocationNlp& tr() const { return in_->nlp(); }
 
   // The dynamics at the points of iterate x, evaluated once per iterate for the
   // objective gradient, the constraints, their Jacobian and the Hessian (with the Jacobian

@@ -152,7 +152,7 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
   std::unique_lock<std::mutex> mumps_lock(mumps_mutex, std::defer_lock);
   if (linear_solver == "mumps") mumps_lock.lock();
   const NlpInstance instance(problem, guess);
-  const CollocationNlp& collocation = instance.nlp;
+  const CollocationNlp& collocation = instance.nlp();
   PlanResult result;
   result.variables = collocation.variables();
   result.constraints = collocation.constraints();
