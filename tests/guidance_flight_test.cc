@@ -167,11 +167,12 @@ TEST(OracleFlight, NominalDrawFliesTheOpenLoopFlight) {
   ASSERT_TRUE(oracle.plan_solved);
   ASSERT_EQ(oracle.outcome.flight.stop_reason, StopReason::kTouchdown);
   // The truth problem is the pre-flight one: its solve warm-started from the pre-flight
-  // solution returns that plan to the planner's tolerance. Measured: touchdown px, speed and
-  // time differ by 2.4e-10 m, 6.7e-10 m/s and 4.1e-10 s.
-  EXPECT_NEAR(oracle.outcome.flight.final_state[state::kPx], open.flight.final_state[state::kPx], 2e-9);
-  EXPECT_NEAR(oracle.outcome.speed, open.speed, 2e-9);
-  EXPECT_NEAR(oracle.outcome.flight.stop_time, open.flight.stop_time, 2e-9);
+  // solution returns that plan to the planner's tolerance (a warm start ends on the barrier
+  // path at 10 x the start's complementarity, ipopt_solver.cc). Measured: touchdown px,
+  // speed and time differ by 1.7e-8 m, 7.1e-8 m/s and 4.3e-8 s.
+  EXPECT_NEAR(oracle.outcome.flight.final_state[state::kPx], open.flight.final_state[state::kPx], 2e-7);
+  EXPECT_NEAR(oracle.outcome.speed, open.speed, 2e-7);
+  EXPECT_NEAR(oracle.outcome.flight.stop_time, open.flight.stop_time, 2e-7);
 }
 
 TEST(OracleFlight, FourPercentThrustDeficitLands) {

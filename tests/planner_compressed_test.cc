@@ -136,7 +136,7 @@ GuessTrajectory scenario_guess(const Scenario& s, const PlanProblem& p) {
 
 // Both forms of each scenario's plan: the same optimum (objective, states, inputs), the
 // compressed one with fewer variables and rows and its iterate in the plan layout, from
-// which a warm re-solve converges at once.
+// which a warm re-solve converges in a few iterations.
 TEST(CompressedHermiteSimpson, PlansAreTheSeparatedFormsPlans) {
   for (const char* name : {"paper_landing.yaml", "paper_landing_min_effort.yaml",
                            "paper_landing_min_time.yaml", "divert.yaml"}) {
@@ -168,8 +168,10 @@ TEST(CompressedHermiteSimpson, PlansAreTheSeparatedFormsPlans) {
     EXPECT_LT(b.max_defect, 1e-9) << name;  // Ipopt's constraint tolerance 1e-10 (max 9.6e-11)
     const PlanResult warm = solve_plan(compressed, warm_start_guess(b));
     EXPECT_EQ(warm.status, PlanStatus::kSolved) << name;
-    EXPECT_LE(warm.iterations, 2) << name;  // measured 0-2
-    EXPECT_LT(std::abs(warm.objective - b.objective), 2e-10 * std::abs(b.objective)) << name;
+    // Measured 1-3 iterations, objectives within 5.0e-9 relative: the warm start's monotone
+    // barrier ends near mu = 10 x the start's complementarity (ipopt_solver.cc).
+    EXPECT_LE(warm.iterations, 4) << name;
+    EXPECT_LT(std::abs(warm.objective - b.objective), 3e-8 * std::abs(b.objective)) << name;
   }
 }
 

@@ -1,7 +1,8 @@
-// A Planner that keeps its Ipopt application between solves of one structure gives the
-// results of fresh solves (solve_plan) bit for bit: cold and warm starts, changed initial
-// states and thrust (as guidance re-plans), a cold start after a warm one (no option left
-// over), and a problem of another structure (a new application).
+// A Planner that keeps its Ipopt applications (one for cold starts, one for warm starts)
+// between solves of one structure gives the results of fresh solves (solve_plan) bit for
+// bit: cold and warm starts, changed initial states and thrust (as guidance re-plans), a
+// cold start after warm ones (no option left over), and a problem of another structure (a
+// new application).
 #include <gtest/gtest.h>
 
 #include "unthrottled/planner/planner.h"
@@ -40,9 +41,10 @@ TEST(PlannerReuse, KeptApplicationGivesTheFreshSolvesResults) {
   expect_identical(cold, solve_plan(problem, lqr));
   EXPECT_EQ(planner.reused_solves(), 0);
 
+  // The first warm start builds the warm-start application.
   const GuessTrajectory warm = warm_start_guess(cold);
   const PlanResult again = planner.solve(problem, warm);
-  EXPECT_EQ(planner.reused_solves(), 1);
+  EXPECT_EQ(planner.reused_solves(), 0);
   expect_identical(again, solve_plan(problem, warm));
 
   // A re-plan: moved start, 2 % less thrust, from the previous solution.
@@ -53,20 +55,20 @@ TEST(PlannerReuse, KeptApplicationGivesTheFreshSolvesResults) {
   GuessTrajectory shifted = warm;
   shifted.z.head<kStateDim>() = moved.initial_state;
   const PlanResult replan = planner.solve(moved, shifted);
-  EXPECT_EQ(planner.reused_solves(), 2);
+  EXPECT_EQ(planner.reused_solves(), 1);
   ASSERT_EQ(replan.status, PlanStatus::kSolved);
   expect_identical(replan, solve_plan(moved, shifted));
 
   // A cold start after warm ones: the warm-start options are not carried over.
   const PlanResult cold_again = planner.solve(problem, lqr);
-  EXPECT_EQ(planner.reused_solves(), 3);
+  EXPECT_EQ(planner.reused_solves(), 2);
   expect_identical(cold_again, cold);
 
   // Another structure (N) gets its own application; its results are a fresh solve's too.
   PlanProblem finer = problem;
   finer.settings.segments = 40;
   const PlanResult other = planner.solve(finer, lqr);
-  EXPECT_EQ(planner.reused_solves(), 3);
+  EXPECT_EQ(planner.reused_solves(), 2);
   expect_identical(other, solve_plan(finer, lqr));
 }
 

@@ -115,6 +115,25 @@ struct NlpInstance {
     return s;
   }
 
+  // The mean complementarity of a warm start's bound multipliers at the start, z_L,i (z_i -
+  // l_i) and z_U,i (u_i - z_i) over the finite bounds of the variables that are not fixed:
+  // Ipopt's average complementarity without the inequality rows' slacks (0 without bounds).
+  double start_complementarity() const {
+    double sum = 0.0;
+    int count = 0;
+    for (int i = 0; i < start.size(); ++i) {
+      if (z_lower[i] == z_upper[i]) continue;
+      if (z_lower[i] > -kIpoptInfinity) {
+        sum += guess->z_lower[i] * (start[i] - z_lower[i]);
+        ++count;
+      }
+      if (z_upper[i] < kIpoptInfinity) {
+        sum += guess->z_upper[i] * (z_upper[i] - start[i]);
+        ++count;
+      }
+    }
+    return count > 0 ? sum / count : 0.0;
+  }
   // Whether Ipopt's gradient-based scaling at the start is the identity: no objective
   // gradient entry and no Jacobian entry (in the columns of variables that are not fixed,
   // which Ipopt removes) above kScalingMaxGradient. `s`: this instance's structure().

@@ -59,10 +59,25 @@ bool sets_scaling(const SolverOptions& options) {
   return false;
 }
 
-// An Ipopt application with the options that do not change between solves.
+// A warm start's barrier parameter starts at this multiple of the mean complementarity of
+// its bound multipliers (NlpInstance::start_complementarity). Measured on guided campaigns
+// (seed 42; re-plans from the previous plan shifted in time): paper_landing_guided 1000
+// runs, 996 land at every factor tried; re-plan failures 102 with a cold start's adaptive
+// mu, 116 at factor 1, 104 at 10; solid_landing_guided 400 runs, 284 land and 1175 re-plans
+// fail as with adaptive mu; paper_landing_min_time_guided 200 runs, 49 land as with it.
+constexpr double kWarmStartMuFactor = 10.0;
+// Ipopt's smallest barrier parameter (mu_min) and its default mu_init.
+constexpr double kMuMin = 1e-11, kColdStartMu = 0.1;
+
+// An Ipopt application with the options that do not change between solves: for cold starts
+// the adaptive barrier parameter (Ipopt's quality-function oracle chooses mu at every
+// iteration), for warm starts the monotone one from the mu_init set_solve_options takes
+// from the start. A start near the central path needs no search for mu: the re-solve of the
+// converged paper landing takes 1 iteration either way, 9.3M instructions instead of 11.2M
+// (the oracle's section search).
 Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& options,
                                                           const std::string& linear_solver,
-                                                          bool limited_memory) {
+                                                          bool limited_memory, bool warm_start) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(true);
   Ipopt::OptionsList& o = *app->Options();
@@ -75,7 +90,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
   o.SetNumericValue("constr_viol_tol", 1e-10);
   // Ipopt relaxes bounds by this factor; 1e-10 keeps every inequality within 1e-8.
   o.SetNumericValue("bound_relax_factor", 1e-10);
-  o.SetStringValue("mu_strategy", "adaptive");
+  o.SetStringValue("mu_strategy", warm_start ? "monotone" : "adaptive");
   if (limited_memory) o.SetStringValue("hessian_approximation", "limited-memory");
   if (linear_solver == "ldl") {
     use_kkt_ldl_as_ma27();
@@ -103,9 +118,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
 }
 
 // The options of one solve. Each is set on every solve, so a kept application carries none
-// over from the previous one.
+// over from the previous one. `start_complementarity`: a warm start's (NlpInstance).
 void set_solve_options(Ipopt::OptionsList& o, const PlannerSettings& s, bool warm_start,
-                       bool same_structure, const SolverOptions& options) {
+                       double start_complementarity, bool same_structure,
+                       const SolverOptions& options) {
   o.SetStringValue("warm_start_same_structure", same_structure ? "yes" : "no");
   o.SetIntegerValue("max_iter", s.max_iterations);
   o.SetNumericValue("tol", s.tolerance);
@@ -118,7 +134,9 @@ void set_solve_options(Ipopt::OptionsList& o, const PlannerSettings& s, bool war
   o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
   o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
   o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-  o.SetNumericValue("mu_init", warm_start ? 1e-6 : 0.1);  // 0.1: Ipopt's default
+  o.SetNumericValue("mu_init", warm_start ? std::clamp(kWarmStartMuFactor * start_complementarity,
+                                                      kMuMin, kColdStartMu)
+                                          : kColdStartMu);
   for (const auto& [name, value] : options.string_options) o.SetStringValue(name, value);
   for (const auto& [name, value] : options.numeric_options) o.SetNumericValue(name, value);
   for (const auto& [name, value] : options.integer_options) o.SetIntegerValue(name, value);
@@ -132,12 +150,13 @@ struct KeptApplication {
   NlpStructure structure;
   bool unscaled = false;
   bool reusable = false;  ///< its last solve got as far as an iterate
+  bool warm_start = false;  ///< the starts it solves from (new_application)
 };
 
 }  // namespace
 
 struct Planner::Kept {
-  std::vector<KeptApplication> applications;  ///< at most one per linear solver
+  std::vector<KeptApplication> applications;  ///< at most one per linear solver and start
   int reused = 0;
 
   PlanResult solve(const PlanProblem& problem, const GuessTrajectory& guess,
@@ -163,14 +182,17 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
   const PlannerSettings& s = problem.settings;
   NlpStructure structure = instance.structure(linear_solver, s.limited_memory_hessian);
   const bool unscaled = !sets_scaling(options) && instance.unscaled_at_start(structure);
-  auto kept = std::find_if(applications.begin(), applications.end(),
-                           [&](const KeptApplication& k) { return k.structure.linear_solver == linear_solver; });
+  const bool warm_start = instance.has_duals();
+  auto kept = std::find_if(applications.begin(), applications.end(), [&](const KeptApplication& k) {
+    return k.structure.linear_solver == linear_solver && k.warm_start == warm_start;
+  });
   const bool reuse = kept != applications.end() && kept->reusable && kept->unscaled && unscaled &&
                      kept->structure == structure;
   if (!reuse) {
     if (kept == applications.end()) kept = applications.insert(applications.end(), KeptApplication{});
     *kept = KeptApplication{};
-    kept->app = new_application(options, linear_solver, s.limited_memory_hessian);
+    kept->app = new_application(options, linear_solver, s.limited_memory_hessian, warm_start);
+    kept->warm_start = warm_start;
     kept->nlp = new LandingNlp;
     kept->structure = std::move(structure);
     kept->unscaled = unscaled;
@@ -180,7 +202,8 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
       return result;
     }
   }
-  set_solve_options(*kept->app->Options(), s, instance.has_duals(), reuse, options);
+  set_solve_options(*kept->app->Options(), s, warm_start,
+                    warm_start ? instance.start_complementarity() : 0.0, reuse, options);
   // Not reusable until this solve returns with an iterate (a callback's exception, which
   // Ipopt rethrows, leaves the application as it was mid-solve); the NLP never keeps a
   // pointer to this solve's instance beyond it.

@@ -38,9 +38,11 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
                       const SolverOptions& options = {});
 
 /// Solves problems one after another (the re-plans of guidance, campaigns over one
-/// scenario), keeping between solves of the same structure the Ipopt application with its
-/// options, its NLP spaces, its algorithm objects and the KKT analysis (Ipopt's
-/// ReOptimizeTNLP with warm_start_same_structure). The same structure: the same linear
+/// scenario), keeping between solves of the same structure an Ipopt application for cold
+/// starts and one for warm starts (with multipliers: a monotone barrier parameter from the
+/// start's complementarity, ipopt_solver.cc), each with its options, its NLP spaces, its
+/// algorithm objects and the KKT analysis (Ipopt's ReOptimizeTNLP with
+/// warm_start_same_structure). The same structure: the same linear
 /// solver, Hessian choice, Jacobian and Hessian sparsity, the same fixed, bounded and free
 /// variables, equality and inequality rows, and no NLP scaling at either start (Ipopt's
 /// gradient-based scaling is identity when no gradient at the start exceeds 100; it is
