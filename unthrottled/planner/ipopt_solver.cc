@@ -134,9 +134,11 @@ void set_solve_options(Ipopt::OptionsList& o, const PlannerSettings& s, bool war
   o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
   o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
   o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-  o.SetNumericValue("mu_init", warm_start ? std::clamp(kWarmStartMuFactor * start_complementarity,
-                                                      kMuMin, kColdStartMu)
-                                          : kColdStartMu);
+  // A guess whose multipliers give no finite complementarity starts as a cold start would.
+  const double warm_mu = kWarmStartMuFactor * start_complementarity;
+  o.SetNumericValue("mu_init", warm_start && std::isfinite(warm_mu)
+                                   ? std::clamp(warm_mu, kMuMin, kColdStartMu)
+                                   : kColdStartMu);
   for (const auto& [name, value] : options.string_options) o.SetStringValue(name, value);
   for (const auto& [name, value] : options.numeric_options) o.SetNumericValue(name, value);
   for (const auto& [name, value] : options.integer_options) o.SetIntegerValue(name, value);
