@@ -122,12 +122,13 @@ struct NlpInstance {
     double sum = 0.0;
     int count = 0;
     for (int i = 0; i < start.size(); ++i) {
-      if (z_lower[i] == z_upper[i]) continue;
-      if (z_lower[i] > -kIpoptInfinity) {
+      const signed char kind = bound_kind(z_lower[i], z_upper[i]);
+      if (kind == 4) continue;  // fixed: Ipopt removes the variable
+      if (kind & 1) {
         sum += guess->z_lower[i] * (start[i] - z_lower[i]);
         ++count;
       }
-      if (z_upper[i] < kIpoptInfinity) {
+      if (kind & 2) {
         sum += guess->z_upper[i] * (z_upper[i] - start[i]);
         ++count;
       }

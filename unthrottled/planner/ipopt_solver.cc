@@ -71,10 +71,9 @@ constexpr double kMuMin = 1e-11, kColdStartMu = 0.1;
 
 // An Ipopt application with the options that do not change between solves: for cold starts
 // the adaptive barrier parameter (Ipopt's quality-function oracle chooses mu at every
-// iteration), for warm starts the monotone one from the mu_init set_solve_options takes
-// from the start. A start near the central path needs no search for mu: the re-solve of the
-// converged paper landing takes 1 iteration either way, 9.3M instructions instead of 11.2M
-// (the oracle's section search).
+// iteration), for warm starts the monotone one from initial_mu. A start near the central
+// path needs no search for mu: the re-solve of the converged paper landing takes 1
+// iteration either way, 9.3M instructions instead of 11.2M (the oracle's section search).
 Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& options,
                                                           const std::string& linear_solver,
                                                           bool limited_memory, bool warm_start) {
@@ -117,11 +116,19 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
   return app;
 }
 
+// The barrier parameter a solve starts from: a cold start's Ipopt default, a warm start's
+// kWarmStartMuFactor x its complementarity (within [kMuMin, kColdStartMu]; a guess whose
+// multipliers give no finite complementarity starts as a cold start would).
+double initial_mu(const NlpInstance& instance, bool warm_start) {
+  if (!warm_start) return kColdStartMu;
+  const double mu = kWarmStartMuFactor * instance.start_complementarity();
+  return std::isfinite(mu) ? std::clamp(mu, kMuMin, kColdStartMu) : kColdStartMu;
+}
+
 // The options of one solve. Each is set on every solve, so a kept application carries none
-// over from the previous one. `start_complementarity`: a warm start's (NlpInstance).
+// over from the previous one.
 void set_solve_options(Ipopt::OptionsList& o, const PlannerSettings& s, bool warm_start,
-                       double start_complementarity, bool same_structure,
-                       const SolverOptions& options) {
+                       double mu_init, bool same_structure, const SolverOptions& options) {
   o.SetStringValue("warm_start_same_structure", same_structure ? "yes" : "no");
   o.SetIntegerValue("max_iter", s.max_iterations);
   o.SetNumericValue("tol", s.tolerance);
@@ -134,11 +141,7 @@ void set_solve_options(Ipopt::OptionsList& o, const PlannerSettings& s, bool war
   o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
   o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
   o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-  // A guess whose multipliers give no finite complementarity starts as a cold start would.
-  const double warm_mu = kWarmStartMuFactor * start_complementarity;
-  o.SetNumericValue("mu_init", warm_start && std::isfinite(warm_mu)
-                                   ? std::clamp(warm_mu, kMuMin, kColdStartMu)
-                                   : kColdStartMu);
+  o.SetNumericValue("mu_init", mu_init);
   for (const auto& [name, value] : options.string_options) o.SetStringValue(name, value);
   for (const auto& [name, value] : options.numeric_options) o.SetNumericValue(name, value);
   for (const auto& [name, value] : options.integer_options) o.SetIntegerValue(name, value);
@@ -204,8 +207,8 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
       return result;
     }
   }
-  set_solve_options(*kept->app->Options(), s, warm_start,
-                    warm_start ? instance.start_complementarity() : 0.0, reuse, options);
+  set_solve_options(*kept->app->Options(), s, warm_start, initial_mu(instance, warm_start), reuse,
+                    options);
   // Not reusable until this solve returns with an iterate (a callback's exception, which
   // Ipopt rethrows, leaves the application as it was mid-solve); the NLP never keeps a
   // pointer to this solve's instance beyond it.
