@@ -2,7 +2,8 @@
 // routine whose arithmetic it repeats: on the KKT matrices Ipopt factorizes while planning
 // the paper landing, and on random sparse quasi-definite and singular matrices given as
 // MA27 triplets (either triangle, split duplicates, shuffled, some out of range), L and D
-// must be the same bit for bit, and a zero pivot must be met at the same step.
+// must be the same bit for bit, and a zero pivot must be met at the same step; kkt::solve
+// with those factors must give SuiteSparse's solution bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,6 +57,28 @@ bool same_bits(const double* x, const double* y, int count) {
   return std::memcmp(x, y, sizeof(double) * static_cast<std::size_t>(count)) == 0;
 }
 
+// kkt::solve against SuiteSparse's ldl_perm, ldl_lsolve, ldl_dsolve, ldl_ltsolve and
+// ldl_permt on the same factors: the same x bit for bit, for a right-hand side with entries
+// of mixed sign and magnitude.
+void expect_solve_matches_ldl(const SymbolicLdl& symbolic, const ReferenceFactor& ref,
+                              const std::vector<int>& perm) {
+  const int n = static_cast<int>(ref.d.size());
+  std::mt19937 rng(n);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> b(n);
+  for (double& v : b) v = u(rng) * std::pow(10.0, 3.0 * u(rng));
+  std::vector<int> lp = symbolic.lp, li = ref.li, order = perm;
+  std::vector<double> lx = ref.lx, d = ref.d, expected(n), y(n);
+  ldl_perm(n, y.data(), b.data(), order.data());
+  ldl_lsolve(n, y.data(), lp.data(), li.data(), lx.data());
+  ldl_dsolve(n, y.data(), d.data());
+  ldl_ltsolve(n, y.data(), lp.data(), li.data(), lx.data());
+  ldl_permt(n, expected.data(), y.data(), order.data());
+  std::vector<double> x = b, work(n);
+  solve(n, perm.data(), symbolic.lp.data(), ref.li.data(), ref.lx.data(), ref.d.data(), x.data(), work.data());
+  EXPECT_TRUE(same_bits(x.data(), expected.data(), n));
+}
+
 // What the comparisons exercised: zero pivots leading_zero_pivot() found without the
 // factorization, and columns factored in pairs.
 struct Exercised {
@@ -88,6 +111,7 @@ int expect_schedule_matches_ldl(const Triplets& t, const SymmetricCsc& a,
     EXPECT_EQ(status.ok, finite);
     if (finite) {
       EXPECT_EQ(status.negative_pivots, std::count_if(ref.d.begin(), ref.d.end(), [](double v) { return v < 0.0; }));
+      expect_solve_matches_ldl(symbolic, ref, perm);
     }
   }
   // The shortcut on the leading rows, where it answers, answers as the factorization does.

@@ -6,9 +6,9 @@ find_library(SUITESPARSE_AMD_LIBRARY amd REQUIRED)
 find_library(SUITESPARSE_LDL_LIBRARY ldl REQUIRED)
 find_library(SUITESPARSE_CAMD_LIBRARY camd REQUIRED)
 add_library(unthrottled_kkt STATIC sparse_ldl.cc ldl_schedule.cc ma27_abi.cc)
-# The numeric factorization repeats SuiteSparse LDL's arithmetic operation by operation (its
-# tests compare L and D bit for bit): no multiply-add contraction, whatever a parent's flags.
-set_source_files_properties(ldl_schedule.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The numeric factorization and the solves repeat SuiteSparse LDL's arithmetic operation by
+# operation (their tests compare L, D and x bit for bit): no multiply-add contraction, whatever a parent's flags.
+set_source_files_properties(ldl_schedule.cc sparse_ldl.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(unthrottled_kkt PROPERTIES EXPORT_NAME kkt)
 target_include_directories(unthrottled_kkt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(unthrottled_kkt SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})

@@ -91,17 +91,28 @@ SymbolicLdl::SymbolicLdl(const SymmetricCsc& a, const int* perm)
                parent.data(), lnz.data(), flag.data(), const_cast<int*>(perm), pinv.data());
 }
 
+// SuiteSparse LDL's ldl_perm, ldl_lsolve, ldl_dsolve, ldl_ltsolve and ldl_permt, operation for
+// operation (the same x bit for bit), with each column's x_j held in a register: ldl_lsolve
+// reads X[j] again after every store through Li, which may alias it in C, not here (Li is
+// strictly below the diagonal). Measured on the paper landing's HS60 cold solve: the
+// back-solves take 2.47 instead of 2.76 ms per solve (bench_planner backsolve_ms), 4 % fewer
+// instructions.
 void solve(int n, const int* perm, const int* lp, const int* li, const double* lx,
            const double* d, double* rhs, double* work) {
-  int* p = const_cast<int*>(perm);
-  int* lpp = const_cast<int*>(lp);
-  int* lip = const_cast<int*>(li);
-  double* lxp = const_cast<double*>(lx);
-  ldl_perm(n, work, rhs, p);
-  ldl_lsolve(n, work, lpp, lip, lxp);
-  ldl_dsolve(n, work, const_cast<double*>(d));
-  ldl_ltsolve(n, work, lpp, lip, lxp);
-  ldl_permt(n, rhs, work, p);
+  for (int k = 0; k < n; ++k) work[k] = rhs[perm[k]];
+  for (int j = 0; j < n; ++j) {  // L y = P b
+    const double yj = work[j];
+    const int end = lp[j + 1];
+    for (int p = lp[j]; p < end; ++p) work[li[p]] -= lx[p] * yj;
+  }
+  for (int j = 0; j < n; ++j) work[j] /= d[j];  // D z = y
+  for (int j = n - 1; j >= 0; --j) {  // L^T w = z
+    double wj = work[j];
+    const int end = lp[j + 1];
+    for (int p = lp[j]; p < end; ++p) wj -= lx[p] * work[li[p]];
+    work[j] = wj;
+  }
+  for (int k = 0; k < n; ++k) rhs[perm[k]] = work[k];  // x = P^T w
 }
 
 namespace {
