@@ -7,7 +7,9 @@
 // our callbacks (function, Jacobian, Hessian evaluations), the KKT solves and the rest of
 // Ipopt; with the default KKT solver (ldl, planner/kkt) also factorizations, zero pivots (each
 // one costs Ipopt a regularized refactorization), factor and back-solve ms. *Mumps: the same
-// with MUMPS. Wall times on a shared machine are noisy: compare CPU medians, and callgrind.
+// with MUMPS. *InteriorPoint: the same cold starts with nlp_solver interior_point (the
+// planner's own interior point; its callbacks_ms and kkt_solve_ms are its own timers).
+// Wall times on a shared machine are noisy: compare CPU medians, and callgrind.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -137,6 +139,32 @@ void run_min_effort(benchmark::State& state, const char* linear_solver,
   report(state, counted_solve(c, guess, options, &k), k);
 }
 
+// Cold starts with nlp_solver interior_point (the planner's own interior point; Ipopt only
+// where it fails, which the counter interior_point = 0 would show).
+void run_interior_point(benchmark::State& state, PlanProblem problem, const GuessTrajectory& guess) {
+  problem.settings.nlp_solver = "interior_point";
+  PlanResult r;
+  for (auto _ : state) {
+    r = solve_plan(problem, guess);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r, {});
+  state.counters["interior_point"] = r.nlp_solver == "interior_point";
+}
+void BM_PaperLandingHS60ColdInteriorPoint(benchmark::State& state) {
+  const PaperCase c = paper_case(60, "ldl");
+  run_interior_point(state, c.problem, c.lqr_guess);
+}
+void BM_PaperLandingHS200ColdInteriorPoint(benchmark::State& state) {
+  const PaperCase c = paper_case(200, "ldl");
+  run_interior_point(state, c.problem, c.lqr_guess);
+}
+void BM_MinEffortHS60InteriorPoint(benchmark::State& state) {
+  const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_effort.yaml");
+  const PlanProblem problem = scenario_plan_problem(s);
+  run_interior_point(state, problem, straight_line_guess(problem));
+}
+
 void BM_PaperLandingHS60Cold(benchmark::State& state) { run_cold(state, 60, "ldl"); }
 void BM_MinEffortHS60(benchmark::State& state) { run_min_effort(state, "ldl"); }
 void BM_MinEffortHS60Mumps(benchmark::State& state) { run_min_effort(state, "mumps"); }
@@ -181,6 +209,9 @@ BENCHMARK(BM_PaperLandingHS200ColdSeparated)->Unit(benchmark::kMillisecond)->Rep
 BENCHMARK(BM_PaperLandingHS200ColdCompressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_MinEffortHS60Separated)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_MinEffortHS60Compressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS60ColdInteriorPoint)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PaperLandingHS200ColdInteriorPoint)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_MinEffortHS60InteriorPoint)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_LqrFlightGuess)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -20,7 +20,8 @@
 //
 //   build/bench/planner_robustness [--draws N] [--seed S] [--objective min_time|min_effort]
 //                                  [--solvers ldl,mumps] [--csv FILE]
-//   (a solver may name the Hermite-Simpson form too: --solvers ldl:separated,ldl:compressed)
+//   (a solver may name the Hermite-Simpson form and the NLP solver too:
+//    --solvers ldl:separated,ldl:compressed,ldl:interior_point)
 //                                  [--log-draw D] [--ipopt NAME=VALUE]... [--seconds S] [--from D]
 //                                  [--skip-unreachable 0|1] [--kkt-pivot-floor F]
 //
@@ -68,6 +69,7 @@ struct Outcome {
   int iterations = 0;
   double objective = 0.0, tf = 0.0, solve_ms = 0.0, violation = 0.0, reintegration = 0.0;
   long fallbacks = 0;
+  bool interior_point = false;  ///< solved by the planner's own interior point, not Ipopt
   bench::FeasibilityCheck check;
   bool solved() const { return status == "solved"; }
   bool crashed() const { return status.rfind("crash", 0) == 0; }
@@ -108,19 +110,23 @@ Outcome solve(const Scenario& s, const std::string& solver, const SolverOptions&
   Outcome o;
   try {
     PlanProblem problem = scenario_plan_problem(s);
-    const std::size_t colon = solver.find(':');
+    std::size_t colon = solver.find(':');
     problem.settings.linear_solver = solver.substr(0, colon);
-    if (colon != std::string::npos) {
-      const std::string form = solver.substr(colon + 1);
-      if (form == "compressed") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
-      else if (form == "separated") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
-      else throw std::invalid_argument("unknown Hermite-Simpson form " + form);
+    while (colon != std::string::npos) {  // then forms and NLP solvers, each after a colon
+      const std::size_t next = solver.find(':', colon + 1);
+      const std::string word = solver.substr(colon + 1, next == std::string::npos ? next : next - colon - 1);
+      colon = next;
+      if (word == "compressed") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
+      else if (word == "separated") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
+      else if (word == "interior_point") problem.settings.nlp_solver = "interior_point";
+      else throw std::invalid_argument("unknown Hermite-Simpson form or NLP solver " + word);
     }
     const GuessTrajectory guess = scenario_guess(s, problem);
     const long fallbacks = kkt::ma27_counters().mumps_fallbacks;
     const PlanResult r = solve_plan(problem, guess, options);
     o.fallbacks = kkt::ma27_counters().mumps_fallbacks - fallbacks;
     o.status = to_string(r.status);
+    o.interior_point = r.nlp_solver == "interior_point";
     o.iterations = r.iterations;
     o.objective = r.objective;
     o.tf = r.trajectory.tf;
@@ -156,6 +162,7 @@ struct Draw {
 
 void summarize_solver(const std::vector<Draw>& draws, std::size_t k, const std::string& name) {
   int solved = 0, own = 0, infeasible = 0, limit = 0, failed = 0, crashes = 0, wrong = 0, bad = 0;
+  int interior_point = 0;
   long fallbacks = 0;
   double worst_check = 0.0;
   std::string worst_where = "none";
@@ -166,6 +173,7 @@ void summarize_solver(const std::vector<Draw>& draws, std::size_t k, const std::
     if (o.solved()) {
       ++solved;
       own += o.fallbacks == 0;
+      interior_point += o.interior_point;
       iterations.push_back(o.iterations);
       times.push_back(o.solve_ms);
       gaps.push_back(o.reintegration);
@@ -189,6 +197,7 @@ void summarize_solver(const std::vector<Draw>& draws, std::size_t k, const std::
               "limit %d, failed %d, crashes %d; MUMPS fallbacks %ld\n",
               name.c_str(), solved, 100.0 * solved / n, own, infeasible, limit, failed, crashes,
               fallbacks);
+  if (interior_point > 0) std::printf("       solved by the interior point %d, by Ipopt after it %d\n", interior_point, solved - interior_point);
   std::printf("       solved although unreachable %d; solved but failing the independent check "
               "(> %.0e) %d (worst check of a solved plan %.2e, %s)\n",
               wrong, kFeasibilityTolerance, bad, worst_check, worst_where.c_str());

@@ -217,6 +217,7 @@ TEST_F(KeyInjection, AbsentKeysTakeTheLibraryDefaults) {
   EXPECT_EQ(q.touchdown_vz_min, p.touchdown_vz_min);
   EXPECT_EQ(q.touchdown_vz_max, p.touchdown_vz_max);
   EXPECT_EQ(q.linear_solver, p.linear_solver);
+  EXPECT_EQ(q.nlp_solver, p.nlp_solver);
   EXPECT_EQ(q.initial_guess, p.initial_guess);
   EXPECT_EQ(q.samples_per_segment, p.samples_per_segment);
   // Degrees in the file: default / deg * deg, within one rounding of the struct's radians.

@@ -92,6 +92,8 @@ nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run) {
   j["scenario"] = s.name;
   j["status"] = to_string(r.status);
   j["ipopt_status"] = r.ipopt_status;
+  j["nlp_solver"] = r.nlp_solver;
+  if (!r.interior_point_status.empty()) j["interior_point_status"] = r.interior_point_status;
   j["iterations"] = r.iterations;
   j["objective"] = r.objective;
   j["objective_kind"] = to_string(problem.settings.objective);

@@ -11,10 +11,12 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "unthrottled/planner/interior_point_detail.h"
 #include "unthrottled/planner/ipopt_nlp.h"
 #include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/planner.h"
@@ -158,6 +160,51 @@ struct KeptApplication {
   bool warm_start = false;  ///< the starts it solves from (new_application)
 };
 
+// The interior point's iteration limit: a start it has not solved by then goes to Ipopt.
+// Measured over 100 random min-time landings (planner_robustness's draws, seed 1): the
+// solves that converge take 39 iterations at the median, 88 at the 95th percentile.
+constexpr int kInteriorPointIterations = 150;
+// PlanResult::ipopt_status of a plan the interior point solved without Ipopt.
+constexpr const char* kInteriorPointConverged = "INTERIOR_POINT_CONVERGED";
+
+// The cold start of settings.nlp_solver "interior_point" (planner/interior_point_detail.h):
+// the planner's own interior point on the same NLP, start and tolerances. Its result if it
+// converged; otherwise its status, for the Ipopt solve that follows.
+std::optional<PlanResult> interior_point_solve(const PlanProblem& problem, const GuessTrajectory& guess,
+                                               std::string* status) {
+  const NlpInstance instance(problem, guess);
+  if (instance.has_duals()) return std::nullopt;  // a warm start: Ipopt's
+  const CollocationNlp& collocation = instance.nlp();
+  planner_detail::InteriorPointOptions o;
+  o.tolerance = problem.settings.tolerance;
+  o.max_iterations = std::min(problem.settings.max_iterations, kInteriorPointIterations);
+  const Clock::time_point start = Clock::now();
+  const planner_detail::InteriorPointResult ip = planner_detail::solve_interior_point(collocation, instance.start, o);
+  *status = planner_detail::to_string(ip.status);
+  if (ip.status != planner_detail::InteriorPointStatus::kConverged) return std::nullopt;
+  PlanResult result;
+  result.status = PlanStatus::kSolved;
+  result.ipopt_status = kInteriorPointConverged;
+  result.nlp_solver = "interior_point";
+  result.interior_point_status = *status;
+  result.iterations = ip.iterations;
+  result.objective = ip.objective;
+  result.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
+  result.function_time_ms = 1e3 * ip.callback_seconds;
+  result.linear_solver_time_ms = 1e3 * ip.kkt_seconds;
+  result.variables = collocation.variables();
+  result.constraints = collocation.constraints();
+  result.z = ip.z;
+  result.z_lower = ip.z_lower;
+  result.z_upper = ip.z_upper;
+  result.lambda = ip.lambda;
+  result.trajectory = collocation.trajectory(result.z.data());
+  result.max_defect = collocation.max_defect(result.z.data());
+  result.max_violation = collocation.max_violation(result.z.data(), &result.most_violated);
+  collocation.to_plan_layout(&result);
+  return result;
+}
+
 }  // namespace
 
 struct Planner::Kept {
@@ -262,6 +309,26 @@ int Planner::reused_solves() const { return kept_->reused; }
 
 PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& guess) {
   const std::string& linear_solver = problem.settings.linear_solver;
+  // The interior point solves cold starts with the exact Hessian; what it does not solve,
+  // Ipopt solves from the same guess, and the result reports both runs' iterations and times.
+  const std::string& nlp_solver = problem.settings.nlp_solver;
+  if (nlp_solver != "ipopt" && nlp_solver != "interior_point") {
+    PlanResult invalid;
+    invalid.ipopt_status = "INVALID_OPTION";
+    return invalid;
+  }
+  std::string interior_point_status;
+  if (nlp_solver == "interior_point" && !problem.settings.limited_memory_hessian) {
+    if (std::optional<PlanResult> own = interior_point_solve(problem, guess, &interior_point_status))
+      return *std::move(own);
+  }
+  PlanResult r = solve_with_ipopt(problem, guess, linear_solver);
+  r.interior_point_status = interior_point_status;
+  return r;
+}
+
+PlanResult Planner::solve_with_ipopt(const PlanProblem& problem, const GuessTrajectory& guess,
+                                     const std::string& linear_solver) {
   PlanResult r = kept_->solve(problem, guess, options_, linear_solver);
   // Statuses the linear solver cannot have caused: success, options, the caller's own
   // bounds on the work, and a start Ipopt could not even evaluate.

@@ -92,6 +92,10 @@ struct PlannerSettings {
   bool thrust_modulation = true;
   /// KKT solver inside Ipopt: "ldl" (planner/kkt: AMD + sparse LDL^T) or "mumps".
   std::string linear_solver = "ldl";
+  /// "ipopt", or "interior_point": cold starts with the exact Hessian are solved first by
+  /// the planner's own interior point (Ipopt's monotone algorithm on planner/kkt's LDL^T,
+  /// without its restoration phase); a start it does not solve goes to Ipopt.
+  std::string nlp_solver = "ipopt";
 };
 
 /// One problem instance: vehicle, thrust-factor model, start state, oscillation frequency,
@@ -166,7 +170,13 @@ const char* to_string(PlanStatus status);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kFailed;
-  std::string ipopt_status;        ///< Ipopt's SolverReturn name, e.g. "SUCCESS"
+  /// Ipopt's SolverReturn name, e.g. "SUCCESS"; "INTERIOR_POINT_CONVERGED" for a plan the
+  /// planner's own interior point solved (nlp_solver "interior_point") without Ipopt.
+  std::string ipopt_status;
+  std::string nlp_solver = "ipopt";  ///< which solver's result this is: ipopt, interior_point
+  /// The interior point's status where it ran ("converged", or why Ipopt solved it instead:
+  /// "line search failed", "iteration limit", "KKT matrix singular", "evaluation failed").
+  std::string interior_point_status;
   int iterations = 0;
   double objective = 0.0;
   double solve_time_ms = 0.0;      ///< wall time of Ipopt's OptimizeTNLP

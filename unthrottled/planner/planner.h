@@ -63,6 +63,8 @@ class Planner {
   int reused_solves() const;
 
  private:
+  PlanResult solve_with_ipopt(const PlanProblem& problem, const GuessTrajectory& guess,
+                              const std::string& linear_solver);
   struct Kept;  ///< the kept applications (ipopt_solver.cc)
   SolverOptions options_;
   std::unique_ptr<Kept> kept_;

@@ -138,6 +138,9 @@ void add_planner_path_and_solver(std::vector<ScenarioKey>& t) {
   t.push_back({.section = s, .name = "linear_solver", .type = K::kWord, .value = p.linear_solver,
                .choices = {"ldl", "mumps"},
                .meaning = "KKT solves in Ipopt: ldl (sparse LDL^T) or mumps"});
+  t.push_back({.section = s, .name = "nlp_solver", .type = K::kWord, .value = p.nlp_solver,
+               .choices = {"ipopt", "interior_point"},
+               .meaning = "cold starts: Ipopt, or the own interior point with Ipopt where it fails"});
 }
 
 }  // namespace

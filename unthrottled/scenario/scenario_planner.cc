@@ -151,6 +151,7 @@ void read_solver(YamlReader& reader, PlannerSettings* p) {
   else throw std::logic_error("planner.hessian: unhandled word " + hessian);
   p->samples_per_segment = reader.integer("samples_per_segment");
   p->linear_solver = reader.text("linear_solver");
+  p->nlp_solver = reader.text("nlp_solver");
 }
 
 }  // namespace

@@ -1,0 +1,179 @@
+// The planner's own interior point (nlp_solver interior_point, planner/interior_point.cc)
+// against Ipopt on the same NLPs: the same plan where the optimum is unique, multipliers that
+// make the Lagrangian stationary, Ipopt's result wherever it does not converge (infeasible
+// problems, warm starts), and the same bits on every solve.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "unthrottled/planner/planner.h"
+#include "unthrottled/planner/transcription.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+using testing::kSource;
+
+PlanProblem problem_of(const std::string& scenario, const std::string& nlp_solver) {
+  PlanProblem p = scenario_plan_problem(load_scenario(kSource + "/scenarios/" + scenario));
+  p.settings.nlp_solver = nlp_solver;
+  return p;
+}
+
+double largest_state_difference(const PlannedTrajectory& a, const PlannedTrajectory& b) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.x.size(); ++k) worst = std::max(worst, (a.x[k] - b.x[k]).lpNorm<Eigen::Infinity>());
+  return worst;
+}
+
+TEST(InteriorPoint, PaperMinTimeLandingIsIpoptsPlan) {
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
+  PlanProblem p = scenario_plan_problem(s);
+  const GuessTrajectory guess = scenario_lqr_guess(s);
+  const PlanResult ipopt = solve_plan(p, guess);
+  p.settings.nlp_solver = "interior_point";
+  const PlanResult own = solve_plan(p, guess);
+  ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
+  ASSERT_EQ(own.status, PlanStatus::kSolved);
+  EXPECT_EQ(own.nlp_solver, "interior_point");
+  EXPECT_EQ(own.interior_point_status, "converged");
+  EXPECT_EQ(own.ipopt_status, "INTERIOR_POINT_CONVERGED");
+  const double objective = std::abs(own.objective - ipopt.objective) / ipopt.objective;
+  const double states = largest_state_difference(own.trajectory, ipopt.trajectory);
+  std::printf("interior point: %d iterations, objective rel. %.2e, states %.2e, violation %.2e\n",
+              own.iterations, objective, states, own.max_violation);
+  EXPECT_LT(objective, 1e-7);
+  EXPECT_LT(states, 1e-4);
+  EXPECT_LT(own.max_violation, 1e-9);
+}
+
+// grad J + J^T lambda - z_L + z_U = 0 over the free variables, with the multipliers the
+// interior point returns (Ipopt's convention), from the transcription's own derivatives.
+TEST(InteriorPoint, MultipliersMakeTheLagrangianStationary) {
+  PlanProblem p = problem_of("paper_landing_min_effort.yaml", "interior_point");
+  p.settings.segments = 20;
+  const PlanResult r = solve_plan(p, straight_line_guess(p));
+  ASSERT_EQ(r.status, PlanStatus::kSolved);
+  ASSERT_EQ(r.nlp_solver, "interior_point");
+  const Transcription tr(p);
+  const int n = tr.variables();
+  ASSERT_EQ(r.z.size(), n);
+  Eigen::VectorXd stationarity(n);
+  tr.objective_gradient(r.z.data(), stationarity.data());
+  std::vector<int> rows(tr.jacobian_nonzeros()), cols(tr.jacobian_nonzeros());
+  std::vector<double> values(tr.jacobian_nonzeros());
+  tr.jacobian_structure(rows.data(), cols.data());
+  tr.jacobian_values(r.z.data(), values.data());
+  for (std::size_t k = 0; k < values.size(); ++k) stationarity[cols[k]] += values[k] * r.lambda[rows[k]];
+  stationarity += r.z_upper - r.z_lower;
+  Eigen::VectorXd lower, upper;
+  tr.variable_bounds(&lower, &upper);
+  double worst = 0.0, complementarity = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (lower[i] == upper[i]) continue;
+    worst = std::max(worst, std::abs(stationarity[i]));
+    if (lower[i] > -1e19) complementarity = std::max(complementarity, r.z_lower[i] * (r.z[i] - lower[i]));
+    if (upper[i] < 1e19) complementarity = std::max(complementarity, r.z_upper[i] * (upper[i] - r.z[i]));
+  }
+  std::printf("stationarity %.2e, complementarity %.2e, multipliers max %.2e\n", worst, complementarity,
+              r.lambda.lpNorm<Eigen::Infinity>());
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(complementarity, 1e-6);
+  EXPECT_GT(r.lambda.lpNorm<Eigen::Infinity>(), 1e-2);  // the check is not vacuous
+}
+
+// The PSOPT comparison problem: the interior point's optimum against Ipopt's solved to 1e-12.
+TEST(InteriorPoint, MinimumEffortLandingReachesIpoptsOptimum) {
+  PlanProblem p = problem_of("paper_landing_min_effort.yaml", "interior_point");
+  const GuessTrajectory guess = straight_line_guess(p);
+  const PlanResult own = solve_plan(p, guess);
+  PlanProblem tight = p;
+  tight.settings.nlp_solver = "ipopt";
+  tight.settings.tolerance = 1e-12;
+  const PlanResult ipopt = solve_plan(tight, guess);
+  ASSERT_EQ(own.status, PlanStatus::kSolved);
+  ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
+  EXPECT_EQ(own.nlp_solver, "interior_point");
+  const double objective = (own.objective - ipopt.objective) / ipopt.objective;
+  std::printf("min effort: %d iterations, objective rel. %.2e, states %.2e, violation %.2e\n",
+              own.iterations, objective, largest_state_difference(own.trajectory, ipopt.trajectory),
+              own.max_violation);
+  EXPECT_GE(objective, -1e-9);  // no lower than the optimum
+  EXPECT_LT(objective, 2e-5);
+  EXPECT_LT(own.max_violation, 1e-9);
+}
+
+TEST(InteriorPoint, InfeasibleProblemIsReportedByIpopt) {
+  PlanProblem p = problem_of("infeasible.yaml", "interior_point");
+  const PlanResult r = solve_plan(p, straight_line_guess(p));
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_EQ(r.nlp_solver, "ipopt");
+  EXPECT_FALSE(r.interior_point_status.empty());
+  EXPECT_NE(r.interior_point_status, "converged");
+}
+
+TEST(InteriorPoint, WarmStartsAreIpopts) {
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
+  PlanProblem p = scenario_plan_problem(s);
+  p.settings.nlp_solver = "interior_point";
+  const PlanResult first = solve_plan(p, scenario_lqr_guess(s));
+  ASSERT_EQ(first.nlp_solver, "interior_point");
+  const PlanResult warm = solve_plan(p, warm_start_guess(first));
+  EXPECT_EQ(warm.status, PlanStatus::kSolved);
+  EXPECT_EQ(warm.nlp_solver, "ipopt");
+  EXPECT_TRUE(warm.interior_point_status.empty());
+  EXPECT_LT(std::abs(warm.objective - first.objective) / first.objective, 1e-6);
+}
+
+TEST(InteriorPoint, SameProblemSameBits) {
+  const Scenario s = load_scenario(kSource + "/scenarios/divert.yaml");
+  PlanProblem p = scenario_plan_problem(s);
+  p.settings.nlp_solver = "interior_point";
+  const GuessTrajectory guess = scenario_lqr_guess(s);
+  const PlanResult a = solve_plan(p, guess), b = solve_plan(p, guess);
+  ASSERT_EQ(a.z.size(), b.z.size());
+  EXPECT_EQ(std::memcmp(a.z.data(), b.z.data(), sizeof(double) * a.z.size()), 0);
+  EXPECT_EQ(std::memcmp(a.lambda.data(), b.lambda.data(), sizeof(double) * a.lambda.size()), 0);
+}
+
+TEST(InteriorPoint, ScenarioKeySelectsTheNlpSolver) {
+  std::ifstream in(kSource + "/scenarios/paper_landing_min_time.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string base = text.str(), anchor = "  initial_guess: lqr";
+  ASSERT_NE(base.find(anchor), std::string::npos);
+  const testing::TempDir dir;
+  const std::filesystem::path path = dir / "nlp_solver.yaml";
+  auto with = [&](const std::string& value) {
+    std::string t = base;
+    t.insert(t.find(anchor), "  nlp_solver: " + value + "\n");
+    std::ofstream(path) << t;
+    return path.string();
+  };
+  EXPECT_EQ(scenario_plan_problem(load_scenario(with("interior_point"))).settings.nlp_solver, "interior_point");
+  EXPECT_EQ(scenario_plan_problem(load_scenario(with("ipopt"))).settings.nlp_solver, "ipopt");
+  try {
+    load_scenario(with("newton"));
+    ADD_FAILURE() << "no error for nlp_solver: newton";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("nlp_solver"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not one of ipopt, interior_point"), std::string::npos) << e.what();
+  }
+  PlanProblem p = scenario_plan_problem(load_scenario(with("ipopt")));
+  p.settings.nlp_solver = "newton";
+  const PlanResult r = solve_plan(p, straight_line_guess(p));
+  EXPECT_EQ(r.status, PlanStatus::kFailed);
+  EXPECT_EQ(r.ipopt_status, "INVALID_OPTION");
+}
+
+}  // namespace
+}  // namespace unthrottled

@@ -1,0 +1,561 @@
+// The planner's own interior point (interior_point_detail.h). Variables v = [free z; one
+// slack per inequality row], constraints c(v) = [g_E(z) - g_E; g_I(z) - s], bounds l <= v <= u.
+// Each iteration solves the primal-dual system
+//   [W + Sigma + delta_w I   J^T      ] [dv]     [grad f + J^T y - mu/(v - l) + mu/(u - v)]
+//   [J                      -delta_c I] [dy] = - [c                                      ]
+// with Sigma = z_l/(v - l) + z_u/(u - v), and recovers the bound multipliers' steps from dv.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "unthrottled/planner/interior_point_detail.h"
+#include "unthrottled/planner/kkt/sparse_ldl.h"
+
+namespace unthrottled::planner_detail {
+
+const char* to_string(InteriorPointStatus status) {
+  switch (status) {
+    case InteriorPointStatus::kConverged: return "converged";
+    case InteriorPointStatus::kIterationLimit: return "iteration limit";
+    case InteriorPointStatus::kLineSearchFailed: return "line search failed";
+    case InteriorPointStatus::kSingular: return "KKT matrix singular";
+    case InteriorPointStatus::kEvaluationFailed: return "evaluation failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Eigen::VectorXd;
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr double kInfinity = 1e19;          // Ipopt's nlp_lower/upper_bound_inf
+constexpr double kBoundRelax = 1e-10;       // bound_relax_factor, as the planner sets it
+constexpr double kBoundPush = 1e-2;         // bound_push = bound_frac
+constexpr double kBarrierTolFactor = 10.0;  // kappa_epsilon
+constexpr double kMuSuperlinear = 1.5;      // theta_mu
+constexpr double kTauMin = 0.99;
+constexpr double kKappaSigma = 1e10;        // bound multipliers within [mu/(k s), k mu/s]
+constexpr double kDualTolerance = 1.0, kComplementarityTolerance = 1e-4;  // Ipopt's defaults
+constexpr double kScalingMax = 100.0;       // s_max of the scaled optimality error
+// Filter line search (Ipopt's defaults).
+constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kSTheta = 1.1, kSPhi = 2.3, kEtaPhi = 1e-8;
+constexpr double kGammaAlpha = 0.05;
+constexpr int kMaxSoc = 4;
+constexpr double kKappaSoc = 0.99;
+// Inertia correction: delta_w starts at 1e-8 (the planner's first_hessian_perturbation).
+constexpr double kFirstDeltaW = 1e-8, kMinDeltaW = 1e-20, kMaxDeltaW = 1e20;
+constexpr double kDeltaWFirstIncrease = 100.0, kDeltaWIncrease = 8.0, kDeltaWDecrease = 1.0 / 3.0;
+constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
+
+// Which variables the interior point moves, and their bounds.
+struct Layout {
+  int n = 0, m = 0, free = 0, vars = 0;
+  std::vector<int> v_of_z, z_of_v, slack_of_row, row_of_slack;
+  VectorXd z_lower, z_upper, g_lower, g_upper, lower, upper;
+  std::vector<char> has_lower, has_upper;
+  int bounds = 0;  ///< finite bounds of v
+
+  explicit Layout(const CollocationNlp& nlp) : n(nlp.variables()), m(nlp.constraints()) {
+    nlp.variable_bounds(&z_lower, &z_upper);
+    nlp.constraint_bounds(&g_lower, &g_upper);
+    v_of_z.assign(n, -1);
+    for (int i = 0; i < n; ++i) {
+      if (z_lower[i] == z_upper[i]) continue;  // fixed: a parameter, as Ipopt's make_parameter
+      v_of_z[i] = static_cast<int>(z_of_v.size());
+      z_of_v.push_back(i);
+    }
+    free = static_cast<int>(z_of_v.size());
+    slack_of_row.assign(m, -1);
+    for (int r = 0; r < m; ++r) {
+      if (g_lower[r] == g_upper[r]) continue;
+      slack_of_row[r] = static_cast<int>(row_of_slack.size());
+      row_of_slack.push_back(r);
+    }
+    vars = free + static_cast<int>(row_of_slack.size());
+    lower.resize(vars);
+    upper.resize(vars);
+    for (int k = 0; k < vars; ++k) {
+      const bool slack = k >= free;
+      lower[k] = slack ? g_lower[row_of_slack[k - free]] : z_lower[z_of_v[k]];
+      upper[k] = slack ? g_upper[row_of_slack[k - free]] : z_upper[z_of_v[k]];
+    }
+    has_lower.resize(vars);
+    has_upper.resize(vars);
+    for (int k = 0; k < vars; ++k) {
+      has_lower[k] = lower[k] > -kInfinity;
+      has_upper[k] = upper[k] < kInfinity;
+      if (has_lower[k]) lower[k] -= kBoundRelax * std::max(1.0, std::abs(lower[k]));
+      if (has_upper[k]) upper[k] += kBoundRelax * std::max(1.0, std::abs(upper[k]));
+      bounds += has_lower[k] + has_upper[k];
+    }
+  }
+};
+
+// The KKT matrix of a layout: its triplets (Hessian and Jacobian entries of free variables,
+// the slacks' -1, one diagonal entry per row), AMD's order, the scheduled LDL^T and the factors.
+class KktSystem {
+ public:
+  KktSystem(const CollocationNlp& nlp, const Layout& layout)
+      : nv_(layout.vars), m_(layout.m), size_(layout.vars + layout.m) {
+    jacobian_rows_.resize(nlp.jacobian_nonzeros());
+    jacobian_cols_.resize(nlp.jacobian_nonzeros());
+    nlp.jacobian_structure(jacobian_rows_.data(), jacobian_cols_.data());
+    std::vector<int> hessian_rows(nlp.hessian_nonzeros()), hessian_cols(nlp.hessian_nonzeros());
+    nlp.hessian_structure(hessian_rows.data(), hessian_cols.data());
+    hessian_slot_.assign(hessian_rows.size(), -1);
+    for (std::size_t t = 0; t < hessian_rows.size(); ++t) {
+      const int a = layout.v_of_z[hessian_rows[t]], b = layout.v_of_z[hessian_cols[t]];
+      if (a >= 0 && b >= 0) hessian_slot_[t] = add(std::max(a, b), std::min(a, b));
+    }
+    jacobian_slot_.assign(jacobian_rows_.size(), -1);
+    jacobian_v_.assign(jacobian_rows_.size(), -1);
+    for (std::size_t t = 0; t < jacobian_rows_.size(); ++t) {
+      jacobian_v_[t] = layout.v_of_z[jacobian_cols_[t]];
+      if (jacobian_v_[t] >= 0) jacobian_slot_[t] = add(nv_ + jacobian_rows_[t], jacobian_v_[t]);
+    }
+    slack_first_ = static_cast<int>(irn_.size());
+    for (int k = layout.free; k < nv_; ++k) add(nv_ + layout.row_of_slack[k - layout.free], k);
+    diagonal_first_ = static_cast<int>(irn_.size());
+    for (int k = 0; k < size_; ++k) add(k, k);
+    values_.assign(irn_.size(), 0.0);
+    pattern_ = std::make_unique<kkt::SymmetricCsc>(size_, static_cast<int>(irn_.size()), irn_.data(), jcn_.data());
+    perm_.resize(size_);
+    if (!kkt::amd_order(*pattern_, perm_.data())) throw std::runtime_error("interior point: AMD ordering failed");
+    symbolic_ = std::make_unique<kkt::SymbolicLdl>(*pattern_, perm_.data());
+    schedule_ = std::make_unique<kkt::LdlSchedule>(*pattern_, perm_.data(), *symbolic_);
+    li_.resize(symbolic_->factor_nonzeros());
+    lx_.resize(symbolic_->factor_nonzeros());
+    d_.resize(size_);
+    work_.resize(size_);
+  }
+
+  const std::vector<int>& jacobian_rows() const { return jacobian_rows_; }
+  /// Per Jacobian entry: its column in v (-1: a fixed variable's).
+  const std::vector<int>& jacobian_v() const { return jacobian_v_; }
+
+  /// Factorizes the matrix with these Hessian and Jacobian values, Sigma + delta_w on the
+  /// variables' diagonal and -delta_c on the constraints'; the status with its inertia.
+  kkt::FactorStatus factorize(const std::vector<double>& hessian, const std::vector<double>& jacobian,
+                              const VectorXd& sigma, double delta_w, double delta_c) {
+    for (std::size_t t = 0; t < hessian_slot_.size(); ++t)
+      if (hessian_slot_[t] >= 0) values_[hessian_slot_[t]] = hessian[t];
+    for (std::size_t t = 0; t < jacobian_slot_.size(); ++t)
+      if (jacobian_slot_[t] >= 0) values_[jacobian_slot_[t]] = jacobian[t];
+    for (int t = slack_first_; t < diagonal_first_; ++t) values_[t] = -1.0;
+    for (int k = 0; k < nv_; ++k) values_[diagonal_first_ + k] = sigma[k] + delta_w;
+    for (int r = 0; r < m_; ++r) values_[diagonal_first_ + nv_ + r] = -delta_c;
+    ++factorizations_;
+    return schedule_->factorize(values_.data(), li_.data(), lx_.data(), d_.data(), &y_, &upper_);
+  }
+  /// Solves with the last successful factorization, in place.
+  void solve(VectorXd* rhs) {
+    kkt::solve(size_, perm_.data(), symbolic_->lp.data(), li_.data(), lx_.data(), d_.data(),
+               rhs->data(), work_.data());
+  }
+  int factorizations() const { return factorizations_; }
+
+ private:
+  int add(int row, int col) {  // 1-based triplets, lower triangle
+    irn_.push_back(row + 1);
+    jcn_.push_back(col + 1);
+    return static_cast<int>(irn_.size()) - 1;
+  }
+
+  int nv_, m_, size_;
+  int slack_first_ = 0, diagonal_first_ = 0, factorizations_ = 0;
+  std::vector<int> jacobian_rows_, jacobian_cols_, jacobian_v_, hessian_slot_, jacobian_slot_, irn_, jcn_;
+  std::vector<double> values_, lx_, d_, work_, y_, upper_;
+  std::vector<int> perm_, li_;
+  std::unique_ptr<kkt::SymmetricCsc> pattern_;
+  std::unique_ptr<kkt::SymbolicLdl> symbolic_;
+  std::unique_ptr<kkt::LdlSchedule> schedule_;
+};
+
+// The optimality errors of an iterate at a barrier parameter (Ipopt's E_mu, scaled, and its
+// unscaled parts).
+struct Errors {
+  double scaled = 0.0, dual = 0.0, primal = 0.0, complementarity = 0.0;
+};
+
+class InteriorPoint {
+ public:
+  InteriorPoint(const CollocationNlp& nlp, const InteriorPointOptions& options)
+      : nlp_(nlp), o_(options), layout_(nlp), kkt_(nlp, layout_) {}
+
+  InteriorPointResult solve(const VectorXd& start);
+
+ private:
+  bool start_at(const VectorXd& start);
+  bool evaluate(const VectorXd& v, double* f, VectorXd* c);
+  void evaluate_derivatives();
+  Errors errors(double mu) const;
+  void update_barrier();
+  bool factorize();
+  void direction(const VectorXd& c);
+  double max_step(double* alpha_z) const;
+  bool acceptable(double alpha, double theta, double phi, double slope);
+  bool line_search();
+  void accept_step();
+  double barrier_objective(const VectorXd& v, double f) const;
+  void finish(InteriorPointResult* r) const;
+
+  const CollocationNlp& nlp_;
+  InteriorPointOptions o_;
+  Layout layout_;
+  KktSystem kkt_;
+  PointValues points_;
+  VectorXd z_, zt_;                     // full iterate (the accepted one, a trial one)
+  VectorXd v_, y_, zl_, zu_, c_;        // iterate, multipliers, constraint residuals
+  VectorXd grad_, jty_, sl_, su_;       // objective gradient, J^T y, distances to the bounds
+  VectorXd dv_, dy_, dzl_, dzu_, trial_v_, trial_c_;
+  std::vector<double> jacobian_, hessian_, g_;
+  double f_ = 0.0, trial_f_ = 0.0, mu_ = 0.1, tau_ = kTauMin, mu_floor_ = 0.0;
+  double delta_w_last_ = 0.0, alpha_ = 0.0, alpha_z_ = 0.0, theta_max_ = 0.0, theta_min_ = 0.0;
+  bool jacobian_degenerate_ = false;
+  std::vector<std::pair<double, double>> filter_;
+  double callback_seconds_ = 0.0, kkt_seconds_ = 0.0;
+};
+
+bool InteriorPoint::evaluate(const VectorXd& v, double* f, VectorXd* c) {
+  const Clock::time_point t = Clock::now();
+  for (int k = 0; k < layout_.free; ++k) zt_[layout_.z_of_v[k]] = v[k];
+  nlp_.evaluate_points(zt_.data(), false, &points_);
+  *f = nlp_.objective(zt_.data());
+  nlp_.constraint_values(zt_.data(), g_.data(), &points_);
+  for (int r = 0; r < layout_.m; ++r) {
+    const int s = layout_.slack_of_row[r];
+    (*c)[r] = s < 0 ? g_[r] - layout_.g_lower[r] : g_[r] - v[layout_.free + s];
+  }
+  callback_seconds_ += seconds_since(t);
+  return std::isfinite(*f) && c->allFinite();
+}
+
+// Gradient and Jacobian at the accepted iterate, and J^T y.
+void InteriorPoint::evaluate_derivatives() {
+  const Clock::time_point t = Clock::now();
+  for (int k = 0; k < layout_.free; ++k) z_[layout_.z_of_v[k]] = v_[k];
+  nlp_.evaluate_points(z_.data(), true, &points_);
+  VectorXd gradient(layout_.n);
+  nlp_.objective_gradient(z_.data(), gradient.data(), &points_);
+  grad_.setZero(layout_.vars);
+  for (int k = 0; k < layout_.free; ++k) grad_[k] = gradient[layout_.z_of_v[k]];
+  nlp_.jacobian_values(z_.data(), jacobian_.data(), &points_);
+  callback_seconds_ += seconds_since(t);
+  jty_.setZero(layout_.vars);
+  const std::vector<int>& rows = kkt_.jacobian_rows();
+  const std::vector<int>& cols = kkt_.jacobian_v();
+  for (std::size_t e = 0; e < rows.size(); ++e)
+    if (cols[e] >= 0) jty_[cols[e]] += jacobian_[e] * y_[rows[e]];
+  for (int k = layout_.free; k < layout_.vars; ++k) jty_[k] -= y_[layout_.row_of_slack[k - layout_.free]];
+  for (int k = 0; k < layout_.vars; ++k) {
+    sl_[k] = layout_.has_lower[k] ? v_[k] - layout_.lower[k] : 1.0;
+    su_[k] = layout_.has_upper[k] ? layout_.upper[k] - v_[k] : 1.0;
+  }
+}
+
+// The start: free variables and slacks (at g(z0)) pushed into their bounds as Ipopt does.
+bool InteriorPoint::start_at(const VectorXd& start) {
+  const int nv = layout_.vars;
+  z_ = start;
+  zt_ = start;
+  g_.resize(layout_.m);
+  jacobian_.resize(kkt_.jacobian_rows().size());
+  v_.resize(nv);
+  for (int k = 0; k < layout_.free; ++k) v_[k] = start[layout_.z_of_v[k]];
+  nlp_.evaluate_points(zt_.data(), false, &points_);
+  nlp_.constraint_values(zt_.data(), g_.data(), &points_);
+  for (int k = layout_.free; k < nv; ++k) v_[k] = g_[layout_.row_of_slack[k - layout_.free]];
+  for (int k = 0; k < nv; ++k) {
+    const double l = layout_.lower[k], u = layout_.upper[k];
+    const double pl = kBoundPush * std::max(1.0, std::abs(l)), pu = kBoundPush * std::max(1.0, std::abs(u));
+    if (layout_.has_lower[k] && layout_.has_upper[k]) {
+      v_[k] = std::clamp(v_[k], l + std::min(pl, kBoundPush * (u - l)), u - std::min(pu, kBoundPush * (u - l)));
+    } else if (layout_.has_lower[k]) {
+      v_[k] = std::max(v_[k], l + pl);
+    } else if (layout_.has_upper[k]) {
+      v_[k] = std::min(v_[k], u - pu);
+    }
+  }
+  zl_ = VectorXd::Zero(nv);
+  zu_ = VectorXd::Zero(nv);
+  for (int k = 0; k < nv; ++k) {
+    if (layout_.has_lower[k]) zl_[k] = 1.0;
+    if (layout_.has_upper[k]) zu_[k] = 1.0;
+  }
+  y_ = VectorXd::Zero(layout_.m);
+  sl_.resize(nv);
+  su_.resize(nv);
+  c_.resize(layout_.m);
+  trial_c_.resize(layout_.m);
+  if (!evaluate(v_, &f_, &c_)) return false;
+  const double theta = c_.lpNorm<1>();
+  theta_max_ = 1e4 * std::max(1.0, theta);
+  theta_min_ = 1e-4 * std::max(1.0, theta);
+  mu_floor_ = std::min(o_.tolerance, kComplementarityTolerance) / (kBarrierTolFactor + 1.0);
+  return true;
+}
+
+Errors InteriorPoint::errors(double mu) const {
+  Errors e;
+  e.dual = (grad_ + jty_ - zl_ + zu_).lpNorm<Eigen::Infinity>();
+  e.primal = c_.lpNorm<Eigen::Infinity>();
+  for (int k = 0; k < layout_.vars; ++k) {
+    if (layout_.has_lower[k]) e.complementarity = std::max(e.complementarity, std::abs(sl_[k] * zl_[k] - mu));
+    if (layout_.has_upper[k]) e.complementarity = std::max(e.complementarity, std::abs(su_[k] * zu_[k] - mu));
+  }
+  const double z_sum = zl_.lpNorm<1>() + zu_.lpNorm<1>();
+  const double s_d = std::max(kScalingMax, (y_.lpNorm<1>() + z_sum) / std::max(1, layout_.m + layout_.bounds)) / kScalingMax;
+  const double s_c = std::max(kScalingMax, z_sum / std::max(1, layout_.bounds)) / kScalingMax;
+  e.scaled = std::max({e.dual / s_d, e.primal, e.complementarity / s_c});
+  return e;
+}
+
+// Fiacco-McCormick: a barrier problem solved to kappa_epsilon mu lowers mu (more than once if
+// the iterate already solves the next one).
+void InteriorPoint::update_barrier() {
+  while (mu_ > mu_floor_ && errors(mu_).scaled <= kBarrierTolFactor * mu_) {
+    mu_ = std::max(mu_floor_, std::min(o_.mu_linear_decrease * mu_, std::pow(mu_, kMuSuperlinear)));
+    tau_ = std::max(kTauMin, 1.0 - mu_);
+    filter_.clear();
+  }
+}
+
+// Factorizes with the smallest delta_w (and delta_c) that give the inertia (vars, m).
+bool InteriorPoint::factorize() {
+  const Clock::time_point h = Clock::now();
+  hessian_.resize(nlp_.hessian_nonzeros());
+  nlp_.hessian_values(z_.data(), 1.0, y_.data(), hessian_.data(), &points_);
+  callback_seconds_ += seconds_since(h);
+  const Clock::time_point t = Clock::now();
+  VectorXd sigma(layout_.vars);
+  for (int k = 0; k < layout_.vars; ++k)
+    sigma[k] = (layout_.has_lower[k] ? zl_[k] / sl_[k] : 0.0) + (layout_.has_upper[k] ? zu_[k] / su_[k] : 0.0);
+  double delta_w = delta_w_last_ > 0.0 ? std::max(kMinDeltaW, kDeltaWDecrease * delta_w_last_) : 0.0;
+  double delta_c = jacobian_degenerate_ ? kDeltaC * std::pow(mu_, kDeltaCExponent) : 0.0;
+  bool ok = false;
+  while (delta_w <= kMaxDeltaW) {
+    const kkt::FactorStatus status = kkt_.factorize(hessian_, jacobian_, sigma, delta_w, delta_c);
+    if (status.ok && status.negative_pivots == layout_.m) {
+      delta_w_last_ = delta_w;
+      ok = true;
+      break;
+    }
+    if (!status.ok && delta_c == 0.0) {  // singular: regularize the constraints, from now on
+      jacobian_degenerate_ = true;
+      delta_c = kDeltaC * std::pow(mu_, kDeltaCExponent);
+      continue;
+    }
+    if (delta_w == 0.0) delta_w = delta_w_last_ == 0.0 ? kFirstDeltaW : std::max(kMinDeltaW, kDeltaWDecrease * delta_w_last_);
+    else delta_w *= delta_w_last_ == 0.0 ? kDeltaWFirstIncrease : kDeltaWIncrease;
+  }
+  kkt_seconds_ += seconds_since(t);
+  return ok;
+}
+
+// The Newton step of the barrier problem at mu for the constraint residuals `c` (c(v) for
+// the step, the accumulated residuals for a second-order correction), with the bound
+// multipliers' steps.
+void InteriorPoint::direction(const VectorXd& c) {
+  const Clock::time_point t = Clock::now();
+  const int nv = layout_.vars;
+  VectorXd rhs(nv + layout_.m);
+  for (int k = 0; k < nv; ++k) {
+    double r = grad_[k] + jty_[k];
+    if (layout_.has_lower[k]) r -= mu_ / sl_[k];
+    if (layout_.has_upper[k]) r += mu_ / su_[k];
+    rhs[k] = -r;
+  }
+  rhs.tail(layout_.m) = -c;
+  kkt_.solve(&rhs);
+  dv_ = rhs.head(nv);
+  dy_ = rhs.tail(layout_.m);
+  dzl_ = VectorXd::Zero(nv);
+  dzu_ = VectorXd::Zero(nv);
+  for (int k = 0; k < nv; ++k) {
+    if (layout_.has_lower[k]) dzl_[k] = mu_ / sl_[k] - zl_[k] - zl_[k] / sl_[k] * dv_[k];
+    if (layout_.has_upper[k]) dzu_[k] = mu_ / su_[k] - zu_[k] + zu_[k] / su_[k] * dv_[k];
+  }
+  kkt_seconds_ += seconds_since(t);
+}
+
+double InteriorPoint::barrier_objective(const VectorXd& v, double f) const {
+  double phi = f;
+  for (int k = 0; k < layout_.vars; ++k) {
+    if (layout_.has_lower[k]) phi -= mu_ * std::log(v[k] - layout_.lower[k]);
+    if (layout_.has_upper[k]) phi -= mu_ * std::log(layout_.upper[k] - v[k]);
+  }
+  return phi;
+}
+
+// The fraction-to-the-boundary step sizes of the current direction (primal; bound multipliers).
+double InteriorPoint::max_step(double* alpha_z) const {
+  double alpha = 1.0;
+  *alpha_z = 1.0;
+  for (int k = 0; k < layout_.vars; ++k) {
+    if (layout_.has_lower[k] && dv_[k] < 0) alpha = std::min(alpha, -tau_ * sl_[k] / dv_[k]);
+    if (layout_.has_upper[k] && dv_[k] > 0) alpha = std::min(alpha, tau_ * su_[k] / dv_[k]);
+    if (layout_.has_lower[k] && dzl_[k] < 0) *alpha_z = std::min(*alpha_z, -tau_ * zl_[k] / dzl_[k]);
+    if (layout_.has_upper[k] && dzu_[k] < 0) *alpha_z = std::min(*alpha_z, -tau_ * zu_[k] / dzu_[k]);
+  }
+  return alpha;
+}
+
+// Evaluates the trial point v + alpha dv and applies the filter's tests (Ipopt's: the
+// switching condition, then Armijo on the barrier objective or sufficient progress in theta
+// or phi against the current point, theta = ||c||_1); augments the filter on acceptance
+// unless the step was an f-type (Armijo) one.
+bool InteriorPoint::acceptable(double alpha, double theta, double phi, double slope) {
+  trial_v_ = v_ + alpha * dv_;
+  if (!evaluate(trial_v_, &trial_f_, &trial_c_)) return false;
+  const double theta_t = trial_c_.lpNorm<1>();
+  if (theta_t > theta_max_) return false;
+  const double phi_t = barrier_objective(trial_v_, trial_f_);
+  const bool in_filter = std::any_of(filter_.begin(), filter_.end(), [&](const auto& entry) {
+    return theta_t >= entry.first && phi_t >= entry.second;
+  });
+  if (in_filter) return false;
+  const bool f_type = slope < 0 && theta <= theta_min_ && alpha * std::pow(-slope, kSPhi) > std::pow(theta, kSTheta);
+  const bool accepted = f_type ? phi_t <= phi + kEtaPhi * alpha * slope
+                               : theta_t <= (1 - kGammaTheta) * theta || phi_t <= phi - kGammaPhi * theta;
+  if (accepted && !f_type) filter_.emplace_back((1 - kGammaTheta) * theta, phi - kGammaPhi * theta);
+  return accepted;
+}
+
+// Ipopt's filter line search from the fraction-to-the-boundary step, halving, with up to
+// kMaxSoc second-order corrections of a rejected full step that raised theta (the step for
+// the residuals alpha c(v) + c(v + alpha dv), accumulated while theta falls by kKappaSoc).
+// Leaves the accepted step in dv_ (and the multipliers' steps), its sizes in alpha_,
+// alpha_z_; false if no step is acceptable.
+bool InteriorPoint::line_search() {
+  const int nv = layout_.vars;
+  const double theta = c_.lpNorm<1>(), phi = barrier_objective(v_, f_);
+  double slope = grad_.dot(dv_);  // of the barrier objective along dv
+  for (int k = 0; k < nv; ++k) {
+    if (layout_.has_lower[k]) slope -= mu_ / sl_[k] * dv_[k];
+    if (layout_.has_upper[k]) slope += mu_ / su_[k] * dv_[k];
+  }
+  double alpha_min = kGammaTheta;
+  if (slope < 0) {
+    alpha_min = std::min(alpha_min, kGammaPhi * theta / -slope);
+    if (theta <= theta_min_) alpha_min = std::min(alpha_min, std::pow(theta, kSTheta) / std::pow(-slope, kSPhi));
+  }
+  alpha_min *= kGammaAlpha;
+  const double alpha_max = max_step(&alpha_z_);
+  if (acceptable(alpha_max, theta, phi, slope)) {
+    alpha_ = alpha_max;
+    return true;
+  }
+  if (trial_c_.allFinite() && trial_c_.lpNorm<1>() >= theta) {
+    const VectorXd dv = dv_, dy = dy_, dzl = dzl_, dzu = dzu_;
+    const double alpha_z = alpha_z_;
+    VectorXd c_soc = alpha_max * c_ + trial_c_;
+    double theta_previous = theta;
+    for (int p = 0; p < kMaxSoc; ++p) {
+      direction(c_soc);
+      const double alpha_soc = max_step(&alpha_z_);
+      if (acceptable(alpha_soc, theta, phi, slope)) {
+        alpha_ = alpha_soc;
+        return true;
+      }
+      const double theta_soc = trial_c_.lpNorm<1>();
+      if (!trial_c_.allFinite() || theta_soc > kKappaSoc * theta_previous) break;
+      theta_previous = theta_soc;
+      c_soc = alpha_soc * c_soc + trial_c_;
+    }
+    dv_ = dv;
+    dy_ = dy;
+    dzl_ = dzl;
+    dzu_ = dzu;
+    alpha_z_ = alpha_z;
+  }
+  for (alpha_ = 0.5 * alpha_max; alpha_ >= alpha_min; alpha_ *= 0.5) {
+    if (acceptable(alpha_, theta, phi, slope)) return true;
+  }
+  return false;
+}
+
+void InteriorPoint::accept_step() {
+  v_.swap(trial_v_);
+  c_.swap(trial_c_);
+  f_ = trial_f_;
+  y_ += alpha_ * dy_;
+  zl_ += alpha_z_ * dzl_;
+  zu_ += alpha_z_ * dzu_;
+  for (int k = 0; k < layout_.vars; ++k) {  // Ipopt's kappa_sigma safeguard
+    if (layout_.has_lower[k]) {
+      const double s = v_[k] - layout_.lower[k];
+      zl_[k] = std::clamp(zl_[k], mu_ / (kKappaSigma * s), kKappaSigma * mu_ / s);
+    }
+    if (layout_.has_upper[k]) {
+      const double s = layout_.upper[k] - v_[k];
+      zu_[k] = std::clamp(zu_[k], mu_ / (kKappaSigma * s), kKappaSigma * mu_ / s);
+    }
+  }
+}
+
+void InteriorPoint::finish(InteriorPointResult* r) const {
+  r->objective = f_;
+  r->z = z_;
+  for (int k = 0; k < layout_.free; ++k) r->z[layout_.z_of_v[k]] = v_[k];
+  r->z_lower = VectorXd::Zero(layout_.n);
+  r->z_upper = VectorXd::Zero(layout_.n);
+  for (int k = 0; k < layout_.free; ++k) {
+    r->z_lower[layout_.z_of_v[k]] = zl_[k];
+    r->z_upper[layout_.z_of_v[k]] = zu_[k];
+  }
+  r->lambda = y_;
+  r->factorizations = kkt_.factorizations();
+  r->callback_seconds = callback_seconds_;
+  r->kkt_seconds = kkt_seconds_;
+}
+
+InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
+  InteriorPointResult r;
+  mu_ = 0.1;
+  tau_ = std::max(kTauMin, 1.0 - mu_);
+  if (!start_at(start)) {
+    finish(&r);
+    return r;
+  }
+  for (r.iterations = 0;; ++r.iterations) {
+    evaluate_derivatives();
+    const Errors e = errors(0.0);
+    if (e.scaled <= o_.tolerance && e.primal <= o_.constraint_tolerance && e.dual <= kDualTolerance &&
+        e.complementarity <= kComplementarityTolerance) {
+      r.status = InteriorPointStatus::kConverged;
+      break;
+    }
+    if (r.iterations == o_.max_iterations) {
+      r.status = InteriorPointStatus::kIterationLimit;
+      break;
+    }
+    update_barrier();
+    if (!factorize()) {
+      r.status = InteriorPointStatus::kSingular;
+      break;
+    }
+    direction(c_);
+    if (!line_search()) {
+      r.status = InteriorPointStatus::kLineSearchFailed;
+      break;
+    }
+    accept_step();
+  }
+  finish(&r);
+  return r;
+}
+
+}  // namespace
+
+InteriorPointResult solve_interior_point(const CollocationNlp& nlp, const Eigen::VectorXd& start,
+                                         const InteriorPointOptions& options) {
+  return InteriorPoint(nlp, options).solve(start);
+}
+
+}  // namespace unthrottled::planner_detail

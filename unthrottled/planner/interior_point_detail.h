@@ -1,0 +1,50 @@
+// Internal to the planner: a primal-dual interior point of our own for cold starts of the
+// collocation NLP (PlannerSettings::nlp_solver "interior_point"), solving its KKT systems with
+// planner/kkt's LDL^T directly. The algorithm is Ipopt's (Waechter and Biegler, "On the
+// implementation of an interior-point filter line-search algorithm", Math. Program. 106,
+// 2006) in its monotone form, without what a landing plan rarely needs: slacks for the
+// inequality rows; bounds relaxed by 1e-10 as Ipopt's bound_relax_factor; the start pushed 1e-2
+// into its bounds, bound multipliers 1, constraint multipliers 0; the Fiacco-McCormick barrier
+// update (mu held until the barrier problem is solved to 10 mu, then mu <- max(mu_min,
+// min(0.1 mu, mu^1.5))); Ipopt's inertia correction (delta_w from 1e-8, x100 then x8, a third
+// of the last one first once needed; delta_c = 1e-8 mu^0.25 once a pivot was zero); the
+// fraction-to-the-boundary rule tau = max(0.99, 1 - mu); the filter line search on
+// (||c||_1, barrier objective) with Ipopt's constants, halving the step. No second-order
+// corrections and no restoration phase: where the line search finds no acceptable step the
+// solve stops (status kLineSearchFailed) and the planner solves the problem with Ipopt instead.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "unthrottled/planner/collocation_nlp.h"
+
+namespace unthrottled::planner_detail {
+
+struct InteriorPointOptions {
+  double tolerance = 1e-9;         ///< scaled optimality error (Ipopt's tol)
+  double constraint_tolerance = 1e-10;  ///< max |c| (Ipopt's constr_viol_tol as the planner sets it)
+  int max_iterations = 500;
+  double mu_linear_decrease = 0.1;  ///< the barrier update's linear factor
+};
+
+enum class InteriorPointStatus { kConverged, kIterationLimit, kLineSearchFailed, kSingular, kEvaluationFailed };
+const char* to_string(InteriorPointStatus status);
+
+/// A solve's outcome: the iterate and multipliers in Ipopt's convention (lambda: of g, the
+/// Lagrangian f + lambda^T g - z_lower^T (z - l) - z_upper^T (u - z); a fixed variable's
+/// multipliers are 0), and where the time went.
+struct InteriorPointResult {
+  InteriorPointStatus status = InteriorPointStatus::kEvaluationFailed;
+  int iterations = 0;
+  int factorizations = 0;
+  double objective = 0.0;
+  Eigen::VectorXd z, z_lower, z_upper, lambda;
+  double callback_seconds = 0.0;  ///< in the NLP's functions
+  double kkt_seconds = 0.0;       ///< assembling, factorizing and solving the KKT systems
+};
+
+/// Solves the NLP from `start` (inside its bounds).
+InteriorPointResult solve_interior_point(const CollocationNlp& nlp, const Eigen::VectorXd& start,
+                                         const InteriorPointOptions& options);
+
+}  // namespace unthrottled::planner_detail
