@@ -2,7 +2,7 @@
 """The whole `unthrottled plan` process, start-up included: what a user waits for from the
 shell (the PSOPT comparison times PSOPT's whole process the same way).
 
-    bench/plan_process.py [build] [--scenario FILE] [--runs N]
+    bench/plan_process.py [build] [--scenario FILE] [--runs N] [--nlp-solver ipopt|interior_point]
 
 Runs `unthrottled plan SCENARIO` N times (default scenarios/paper_landing_min_effort.yaml,
 the PSOPT problem; N = 30), interleaved with `unthrottled --help` (loading the program and
@@ -10,7 +10,9 @@ its shared libraries, parsing nothing) and /bin/true (starting any process). Rep
 command the wall time's minimum and median (time.perf_counter around the child), its page
 faults (the child's ru_minflt + ru_majflt from wait4) and, for `plan`, the solve time the
 planner reports (solve_time_ms of --json): the rest of the process is start-up, reading the
-scenario and writing the plan. Target: the whole plan process <= 45 ms on a 2-core machine.
+scenario and writing the plan. --nlp-solver: a copy of the scenario with that planner.nlp_solver
+(next to the scenario, so its relative paths hold; removed afterwards). Target: the whole plan
+process <= 45 ms on a 2-core machine.
 Wall times on a shared machine vary with its load; the minimum is the figure to compare.
 """
 import json
@@ -47,12 +49,15 @@ def main():
     scenario = root / "scenarios" / "paper_landing_min_effort.yaml"
     runs = 30
     build = None
+    nlp_solver = None
     while args:
         a = args.pop(0)
         if a == "--scenario" and args:
             scenario = pathlib.Path(args.pop(0))
         elif a == "--runs" and args:
             runs = int(args.pop(0))
+        elif a == "--nlp-solver" and args:
+            nlp_solver = args.pop(0)
         elif not a.startswith("--") and build is None:
             build = pathlib.Path(a)
         else:
@@ -60,6 +65,27 @@ def main():
     program = str((build or root / "build") / "unthrottled")
     if not os.access(program, os.X_OK):
         sys.exit(f"plan_process: {program}: not an executable (build it, or pass the build folder)")
+    copy, label = None, scenario.name
+    if nlp_solver is not None:
+        label = f"{scenario.name} with nlp_solver {nlp_solver}"
+        text = scenario.read_text()
+        if "\nplanner:" not in text:
+            sys.exit(f"plan_process: {scenario}: no planner section")
+        head, _, rest = text.partition("\nplanner:")
+        rest = rest.split("\n", 1)
+        fd, name = tempfile.mkstemp(suffix=".yaml", prefix=".plan_process_", dir=scenario.parent)
+        with os.fdopen(fd, "w") as f:
+            f.write(f"{head}\nplanner:{rest[0]}\n  nlp_solver: {nlp_solver}\n{rest[1] if len(rest) > 1 else ''}")
+        copy = scenario = pathlib.Path(name)
+    try:
+        measure(program, scenario, runs, label)
+    finally:
+        if copy is not None:
+            copy.unlink()
+
+
+def measure(program, scenario, runs, label):
+    """Times the three commands, interleaved, and prints the table."""
     with tempfile.TemporaryDirectory() as out:
         commands = {
             "/bin/true": ["/bin/true"],
@@ -76,7 +102,7 @@ def main():
                 faults[name].append(f)
                 if name == "unthrottled plan":
                     solve_ms.append(json.loads(stdout)["solve_time_ms"])
-    print(f"{scenario.name}, {runs} runs each, interleaved")
+    print(f"{label}, {runs} runs each, interleaved")
     print(f"{'command':<20} {'wall min':>9} {'p50':>7} {'faults p50':>11}")
     for name in commands:
         print(f"{name:<20} {min(wall[name]):8.1f}  {statistics.median(wall[name]):6.1f} "

@@ -52,6 +52,9 @@ constexpr double kKappaSoc = 0.99;
 constexpr double kFirstDeltaW = 1e-8, kMinDeltaW = 1e-20, kMaxDeltaW = 1e20;
 constexpr double kDeltaWFirstIncrease = 100.0, kDeltaWIncrease = 8.0, kDeltaWDecrease = 1.0 / 3.0;
 constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
+// The least-squares constraint multipliers start a solve only up to this max-norm (the
+// planner's constr_mult_init_max for Ipopt with ldl).
+constexpr double kMultiplierStartMax = 100.0;
 
 // Which variables the interior point moves, and their bounds.
 struct Layout {
@@ -192,8 +195,10 @@ class InteriorPoint {
 
  private:
   bool start_at(const VectorXd& start);
+  void least_squares_multipliers();
   bool evaluate(const VectorXd& v, double* f, VectorXd* c);
   void evaluate_derivatives();
+  void update_jacobian_times_y();
   Errors errors(double mu) const;
   void update_barrier();
   bool factorize();
@@ -236,7 +241,7 @@ bool InteriorPoint::evaluate(const VectorXd& v, double* f, VectorXd* c) {
   return std::isfinite(*f) && c->allFinite();
 }
 
-// Gradient and Jacobian at the accepted iterate, and J^T y.
+// Gradient and Jacobian at the accepted iterate, J^T y and the distances to the bounds.
 void InteriorPoint::evaluate_derivatives() {
   const Clock::time_point t = Clock::now();
   for (int k = 0; k < layout_.free; ++k) z_[layout_.z_of_v[k]] = v_[k];
@@ -247,16 +252,21 @@ void InteriorPoint::evaluate_derivatives() {
   for (int k = 0; k < layout_.free; ++k) grad_[k] = gradient[layout_.z_of_v[k]];
   nlp_.jacobian_values(z_.data(), jacobian_.data(), &points_);
   callback_seconds_ += seconds_since(t);
+  update_jacobian_times_y();
+  for (int k = 0; k < layout_.vars; ++k) {
+    sl_[k] = layout_.has_lower[k] ? v_[k] - layout_.lower[k] : 1.0;
+    su_[k] = layout_.has_upper[k] ? layout_.upper[k] - v_[k] : 1.0;
+  }
+}
+
+// J^T y over v (a slack's column of J is -1 in its row).
+void InteriorPoint::update_jacobian_times_y() {
   jty_.setZero(layout_.vars);
   const std::vector<int>& rows = kkt_.jacobian_rows();
   const std::vector<int>& cols = kkt_.jacobian_v();
   for (std::size_t e = 0; e < rows.size(); ++e)
     if (cols[e] >= 0) jty_[cols[e]] += jacobian_[e] * y_[rows[e]];
   for (int k = layout_.free; k < layout_.vars; ++k) jty_[k] -= y_[layout_.row_of_slack[k - layout_.free]];
-  for (int k = 0; k < layout_.vars; ++k) {
-    sl_[k] = layout_.has_lower[k] ? v_[k] - layout_.lower[k] : 1.0;
-    su_[k] = layout_.has_upper[k] ? layout_.upper[k] - v_[k] : 1.0;
-  }
 }
 
 // The start: free variables and slacks (at g(z0)) pushed into their bounds as Ipopt does.
@@ -314,6 +324,29 @@ Errors InteriorPoint::errors(double mu) const {
   const double s_c = std::max(kScalingMax, z_sum / std::max(1, layout_.bounds)) / kScalingMax;
   e.scaled = std::max({e.dual / s_d, e.primal, e.complementarity / s_c});
   return e;
+}
+
+// Ipopt's start for the constraint multipliers: y minimizing ||grad f + J^T y - z_l + z_u||
+// (the system [I J^T; J 0] [w; y] = [-(grad f - z_l + z_u); 0]), kept only if
+// ||y||_inf <= kMultiplierStartMax, else 0.
+void InteriorPoint::least_squares_multipliers() {
+  const Clock::time_point t = Clock::now();
+  const int nv = layout_.vars;
+  std::vector<double> no_hessian(nlp_.hessian_nonzeros(), 0.0);
+  const VectorXd identity = VectorXd::Ones(nv);
+  kkt::FactorStatus status = kkt_.factorize(no_hessian, jacobian_, identity, 0.0, 0.0);
+  if (!status.ok) status = kkt_.factorize(no_hessian, jacobian_, identity, 0.0, kDeltaC);
+  if (status.ok && status.negative_pivots == layout_.m) {
+    VectorXd rhs(nv + layout_.m);
+    rhs.head(nv) = -(grad_ - zl_ + zu_);
+    rhs.tail(layout_.m).setZero();
+    kkt_.solve(&rhs);
+    if (rhs.tail(layout_.m).lpNorm<Eigen::Infinity>() <= kMultiplierStartMax) {
+      y_ = rhs.tail(layout_.m);
+      update_jacobian_times_y();
+    }
+  }
+  kkt_seconds_ += seconds_since(t);
 }
 
 // Fiacco-McCormick: a barrier problem solved to kappa_epsilon mu lowers mu (more than once if
@@ -525,6 +558,7 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
   }
   for (r.iterations = 0;; ++r.iterations) {
     evaluate_derivatives();
+    if (r.iterations == 0) least_squares_multipliers();
     const Errors e = errors(0.0);
     if (e.scaled <= o_.tolerance && e.primal <= o_.constraint_tolerance && e.dual <= kDualTolerance &&
         e.complementarity <= kComplementarityTolerance) {

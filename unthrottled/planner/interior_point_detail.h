@@ -4,7 +4,9 @@
 // implementation of an interior-point filter line-search algorithm", Math. Program. 106,
 // 2006) in its monotone form, without what a landing plan rarely needs: slacks for the
 // inequality rows; bounds relaxed by 1e-10 as Ipopt's bound_relax_factor; the start pushed 1e-2
-// into its bounds, bound multipliers 1, constraint multipliers 0; the Fiacco-McCormick barrier
+// into its bounds, bound multipliers 1, constraint multipliers the least-squares estimate
+// where its max-norm is at most 100 (else 0, as Ipopt with constr_mult_init_max 100); the
+// Fiacco-McCormick barrier
 // update (mu held until the barrier problem is solved to 10 mu, then mu <- max(mu_min,
 // min(0.1 mu, mu^1.5))); Ipopt's inertia correction (delta_w from 1e-8, x100 then x8, a third
 // of the last one first once needed; delta_c = 1e-8 mu^0.25 once a pivot was zero); the

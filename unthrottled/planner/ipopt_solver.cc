@@ -168,30 +168,29 @@ constexpr int kInteriorPointIterations = 150;
 constexpr const char* kInteriorPointConverged = "INTERIOR_POINT_CONVERGED";
 
 // The cold start of settings.nlp_solver "interior_point" (planner/interior_point_detail.h):
-// the planner's own interior point on the same NLP, start and tolerances. Its result if it
-// converged; otherwise its status, for the Ipopt solve that follows.
-std::optional<PlanResult> interior_point_solve(const PlanProblem& problem, const GuessTrajectory& guess,
-                                               std::string* status) {
+// the planner's own interior point on the same NLP, start and tolerances; nullopt for a warm
+// start (Ipopt's). A result that is not kSolved carries the attempt's interior_point_status,
+// iterations and times, for the Ipopt solve that follows.
+std::optional<PlanResult> interior_point_solve(const PlanProblem& problem, const GuessTrajectory& guess) {
   const NlpInstance instance(problem, guess);
-  if (instance.has_duals()) return std::nullopt;  // a warm start: Ipopt's
+  if (instance.has_duals()) return std::nullopt;
   const CollocationNlp& collocation = instance.nlp();
   planner_detail::InteriorPointOptions o;
   o.tolerance = problem.settings.tolerance;
   o.max_iterations = std::min(problem.settings.max_iterations, kInteriorPointIterations);
   const Clock::time_point start = Clock::now();
   const planner_detail::InteriorPointResult ip = planner_detail::solve_interior_point(collocation, instance.start, o);
-  *status = planner_detail::to_string(ip.status);
-  if (ip.status != planner_detail::InteriorPointStatus::kConverged) return std::nullopt;
   PlanResult result;
-  result.status = PlanStatus::kSolved;
-  result.ipopt_status = kInteriorPointConverged;
-  result.nlp_solver = "interior_point";
-  result.interior_point_status = *status;
+  result.interior_point_status = planner_detail::to_string(ip.status);
   result.iterations = ip.iterations;
-  result.objective = ip.objective;
   result.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
   result.function_time_ms = 1e3 * ip.callback_seconds;
   result.linear_solver_time_ms = 1e3 * ip.kkt_seconds;
+  if (ip.status != planner_detail::InteriorPointStatus::kConverged) return result;
+  result.status = PlanStatus::kSolved;
+  result.ipopt_status = kInteriorPointConverged;
+  result.nlp_solver = "interior_point";
+  result.objective = ip.objective;
   result.variables = collocation.variables();
   result.constraints = collocation.constraints();
   result.z = ip.z;
@@ -317,13 +316,18 @@ PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& gue
     invalid.ipopt_status = "INVALID_OPTION";
     return invalid;
   }
-  std::string interior_point_status;
-  if (nlp_solver == "interior_point" && !problem.settings.limited_memory_hessian) {
-    if (std::optional<PlanResult> own = interior_point_solve(problem, guess, &interior_point_status))
-      return *std::move(own);
-  }
+  std::optional<PlanResult> own;
+  if (nlp_solver == "interior_point" && !problem.settings.limited_memory_hessian)
+    own = interior_point_solve(problem, guess);
+  if (own && own->status == PlanStatus::kSolved) return *std::move(own);
   PlanResult r = solve_with_ipopt(problem, guess, linear_solver);
-  r.interior_point_status = interior_point_status;
+  if (own) {
+    r.interior_point_status = own->interior_point_status;
+    r.iterations += own->iterations;
+    r.solve_time_ms += own->solve_time_ms;
+    r.function_time_ms += own->function_time_ms;
+    r.linear_solver_time_ms += own->linear_solver_time_ms;
+  }
   return r;
 }
 
