@@ -51,7 +51,7 @@ TEST(InteriorPoint, PaperMinTimeLandingIsIpoptsPlan) {
   const double states = largest_state_difference(own.trajectory, ipopt.trajectory);
   std::printf("interior point: %d iterations, objective rel. %.2e, states %.2e, violation %.2e\n",
               own.iterations, objective, states, own.max_violation);
-  // Measured: objective 4.5e-9 relative, states 8.0e-7, violation 5.1e-11 (both solve to tol
+  // Measured: objective 3.7e-9 relative, states 6.4e-7, violation 5.9e-11 (both solve to tol
   // 1e-9 and hold the constraints to 1e-10).
   EXPECT_LT(objective, 1e-7);
   EXPECT_LT(states, 1e-5);
@@ -88,10 +88,10 @@ TEST(InteriorPoint, MultipliersMakeTheLagrangianStationary) {
   }
   std::printf("stationarity %.2e, complementarity %.2e, multipliers max %.2e\n", worst, complementarity,
               r.lambda.lpNorm<Eigen::Infinity>());
-  // Measured 2.9e-12 and 9.1e-8 (the last barrier parameter, tol / 11); the convergence test
-  // holds both to the scenario's tol 1e-6.
+  // Measured 1.7e-11 and 7.5e-11 (the barrier parameter ends at 1e-11); the convergence test
+  // holds the scaled dual infeasibility to the scenario's tol 1e-6 and mu to 1e-10.
   EXPECT_LT(worst, 1e-6);
-  EXPECT_LT(complementarity, 1e-6);
+  EXPECT_LT(complementarity, 1e-9);
   EXPECT_GT(r.lambda.lpNorm<Eigen::Infinity>(), 1e-2);  // the check is not vacuous
 }
 
@@ -111,10 +111,10 @@ TEST(InteriorPoint, MinimumEffortLandingReachesIpoptsOptimum) {
   std::printf("min effort: %d iterations, objective rel. %.2e, states %.2e, violation %.2e\n",
               own.iterations, objective, largest_state_difference(own.trajectory, ipopt.trajectory),
               own.max_violation);
-  // Measured 7.9e-6 above it: the monotone barrier stops at mu = tol / 11 = 9.1e-8 with the
-  // scenario's tol 1e-6 (Ipopt's adaptive barrier goes on to 1e-11).
+  // Measured 8.3e-10 above it (Ipopt at the scenario's tol 1e-6: 6e-10): the barrier
+  // parameter ends at 1e-11 whatever the tolerance.
   EXPECT_GE(objective, -1e-9);  // no lower than the optimum
-  EXPECT_LT(objective, 2e-5);
+  EXPECT_LT(objective, 1e-8);
   EXPECT_LT(own.max_violation, 1e-9);
 }
 

@@ -38,6 +38,11 @@ constexpr double kInfinity = 1e19;          // Ipopt's nlp_lower/upper_bound_inf
 constexpr double kBoundRelax = 1e-10;       // bound_relax_factor, as the planner sets it
 constexpr double kBoundPush = 1e-2;         // bound_push = bound_frac
 constexpr double kBarrierTolFactor = 10.0;  // kappa_epsilon
+// The barrier parameter's floor (Ipopt's mu_min), and a solve ends only with mu within
+// kBarrierTolFactor of it: Ipopt's monotone floor min(tol, 1e-4) / 11 left the PSOPT problem
+// (tol 1e-6) 7.9e-6 above its optimum in the objective; down to 1e-11 it ends 8.3e-10 above,
+// in 50 iterations instead of 49 (paper HS60 and HS200: 31 and 44 either way).
+constexpr double kMuMin = 1e-11;
 constexpr double kMuSuperlinear = 1.5;      // theta_mu
 constexpr double kTauMin = 0.99;
 constexpr double kKappaSigma = 1e10;        // bound multipliers within [mu/(k s), k mu/s]
@@ -307,7 +312,7 @@ bool InteriorPoint::start_at(const VectorXd& start) {
   const double theta = c_.lpNorm<1>();
   theta_max_ = 1e4 * std::max(1.0, theta);
   theta_min_ = 1e-4 * std::max(1.0, theta);
-  mu_floor_ = std::min(o_.tolerance, kComplementarityTolerance) / (kBarrierTolFactor + 1.0);
+  mu_floor_ = kMuMin;
   return true;
 }
 
@@ -561,7 +566,7 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
     if (r.iterations == 0) least_squares_multipliers();
     const Errors e = errors(0.0);
     if (e.scaled <= o_.tolerance && e.primal <= o_.constraint_tolerance && e.dual <= kDualTolerance &&
-        e.complementarity <= kComplementarityTolerance) {
+        e.complementarity <= kComplementarityTolerance && mu_ <= kBarrierTolFactor * kMuMin) {
       r.status = InteriorPointStatus::kConverged;
       break;
     }

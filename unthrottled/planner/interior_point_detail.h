@@ -7,8 +7,9 @@
 // into its bounds, bound multipliers 1, constraint multipliers the least-squares estimate
 // where its max-norm is at most 100 (else 0, as Ipopt with constr_mult_init_max 100); the
 // Fiacco-McCormick barrier
-// update (mu held until the barrier problem is solved to 10 mu, then mu <- max(mu_min,
-// min(0.1 mu, mu^1.5))); Ipopt's inertia correction (delta_w from 1e-8, x100 then x8, a third
+// update (mu held until the barrier problem is solved to 10 mu, then mu <- max(1e-11,
+// min(0.1 mu, mu^1.5)); converged once the tolerances hold with mu <= 1e-10); Ipopt's
+// inertia correction (delta_w from 1e-8, x100 then x8, a third
 // of the last one first once needed; delta_c = 1e-8 mu^0.25 once a pivot was zero); the
 // fraction-to-the-boundary rule tau = max(0.99, 1 - mu); the filter line search on
 // (||c||_1, barrier objective) with Ipopt's constants, halving the step. No second-order
