@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "unthrottled/planner/interior_point_detail.h"
-#include "unthrottled/planner/kkt/sparse_ldl.h"
+#include "unthrottled/planner/interior_point_kkt_detail.h"
 
 namespace unthrottled::planner_detail {
 
@@ -34,8 +34,6 @@ using Eigen::VectorXd;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-constexpr double kInfinity = 1e19;          // Ipopt's nlp_lower/upper_bound_inf
-constexpr double kBoundRelax = 1e-10;       // bound_relax_factor, as the planner sets it
 constexpr double kBoundPush = 1e-2;         // bound_push = bound_frac
 constexpr double kBarrierTolFactor = 10.0;  // kappa_epsilon
 // The barrier parameter's floor (Ipopt's mu_min), and a solve ends only with mu within
@@ -60,130 +58,6 @@ constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
 // The least-squares constraint multipliers start a solve only up to this max-norm (the
 // planner's constr_mult_init_max for Ipopt with ldl).
 constexpr double kMultiplierStartMax = 100.0;
-
-// Which variables the interior point moves, and their bounds.
-struct Layout {
-  int n = 0, m = 0, free = 0, vars = 0;
-  std::vector<int> v_of_z, z_of_v, slack_of_row, row_of_slack;
-  VectorXd z_lower, z_upper, g_lower, g_upper, lower, upper;
-  std::vector<char> has_lower, has_upper;
-  int bounds = 0;  ///< finite bounds of v
-
-  explicit Layout(const CollocationNlp& nlp) : n(nlp.variables()), m(nlp.constraints()) {
-    nlp.variable_bounds(&z_lower, &z_upper);
-    nlp.constraint_bounds(&g_lower, &g_upper);
-    v_of_z.assign(n, -1);
-    for (int i = 0; i < n; ++i) {
-      if (z_lower[i] == z_upper[i]) continue;  // fixed: a parameter, as Ipopt's make_parameter
-      v_of_z[i] = static_cast<int>(z_of_v.size());
-      z_of_v.push_back(i);
-    }
-    free = static_cast<int>(z_of_v.size());
-    slack_of_row.assign(m, -1);
-    for (int r = 0; r < m; ++r) {
-      if (g_lower[r] == g_upper[r]) continue;
-      slack_of_row[r] = static_cast<int>(row_of_slack.size());
-      row_of_slack.push_back(r);
-    }
-    vars = free + static_cast<int>(row_of_slack.size());
-    lower.resize(vars);
-    upper.resize(vars);
-    for (int k = 0; k < vars; ++k) {
-      const bool slack = k >= free;
-      lower[k] = slack ? g_lower[row_of_slack[k - free]] : z_lower[z_of_v[k]];
-      upper[k] = slack ? g_upper[row_of_slack[k - free]] : z_upper[z_of_v[k]];
-    }
-    has_lower.resize(vars);
-    has_upper.resize(vars);
-    for (int k = 0; k < vars; ++k) {
-      has_lower[k] = lower[k] > -kInfinity;
-      has_upper[k] = upper[k] < kInfinity;
-      if (has_lower[k]) lower[k] -= kBoundRelax * std::max(1.0, std::abs(lower[k]));
-      if (has_upper[k]) upper[k] += kBoundRelax * std::max(1.0, std::abs(upper[k]));
-      bounds += has_lower[k] + has_upper[k];
-    }
-  }
-};
-
-// The KKT matrix of a layout: its triplets (Hessian and Jacobian entries of free variables,
-// the slacks' -1, one diagonal entry per row), AMD's order, the scheduled LDL^T and the factors.
-class KktSystem {
- public:
-  KktSystem(const CollocationNlp& nlp, const Layout& layout)
-      : nv_(layout.vars), m_(layout.m), size_(layout.vars + layout.m) {
-    jacobian_rows_.resize(nlp.jacobian_nonzeros());
-    jacobian_cols_.resize(nlp.jacobian_nonzeros());
-    nlp.jacobian_structure(jacobian_rows_.data(), jacobian_cols_.data());
-    std::vector<int> hessian_rows(nlp.hessian_nonzeros()), hessian_cols(nlp.hessian_nonzeros());
-    nlp.hessian_structure(hessian_rows.data(), hessian_cols.data());
-    hessian_slot_.assign(hessian_rows.size(), -1);
-    for (std::size_t t = 0; t < hessian_rows.size(); ++t) {
-      const int a = layout.v_of_z[hessian_rows[t]], b = layout.v_of_z[hessian_cols[t]];
-      if (a >= 0 && b >= 0) hessian_slot_[t] = add(std::max(a, b), std::min(a, b));
-    }
-    jacobian_slot_.assign(jacobian_rows_.size(), -1);
-    jacobian_v_.assign(jacobian_rows_.size(), -1);
-    for (std::size_t t = 0; t < jacobian_rows_.size(); ++t) {
-      jacobian_v_[t] = layout.v_of_z[jacobian_cols_[t]];
-      if (jacobian_v_[t] >= 0) jacobian_slot_[t] = add(nv_ + jacobian_rows_[t], jacobian_v_[t]);
-    }
-    slack_first_ = static_cast<int>(irn_.size());
-    for (int k = layout.free; k < nv_; ++k) add(nv_ + layout.row_of_slack[k - layout.free], k);
-    diagonal_first_ = static_cast<int>(irn_.size());
-    for (int k = 0; k < size_; ++k) add(k, k);
-    values_.assign(irn_.size(), 0.0);
-    pattern_ = std::make_unique<kkt::SymmetricCsc>(size_, static_cast<int>(irn_.size()), irn_.data(), jcn_.data());
-    perm_.resize(size_);
-    if (!kkt::amd_order(*pattern_, perm_.data())) throw std::runtime_error("interior point: AMD ordering failed");
-    symbolic_ = std::make_unique<kkt::SymbolicLdl>(*pattern_, perm_.data());
-    schedule_ = std::make_unique<kkt::LdlSchedule>(*pattern_, perm_.data(), *symbolic_);
-    li_.resize(symbolic_->factor_nonzeros());
-    lx_.resize(symbolic_->factor_nonzeros());
-    d_.resize(size_);
-    work_.resize(size_);
-  }
-
-  const std::vector<int>& jacobian_rows() const { return jacobian_rows_; }
-  /// Per Jacobian entry: its column in v (-1: a fixed variable's).
-  const std::vector<int>& jacobian_v() const { return jacobian_v_; }
-
-  /// Factorizes the matrix with these Hessian and Jacobian values, Sigma + delta_w on the
-  /// variables' diagonal and -delta_c on the constraints'; the status with its inertia.
-  kkt::FactorStatus factorize(const std::vector<double>& hessian, const std::vector<double>& jacobian,
-                              const VectorXd& sigma, double delta_w, double delta_c) {
-    for (std::size_t t = 0; t < hessian_slot_.size(); ++t)
-      if (hessian_slot_[t] >= 0) values_[hessian_slot_[t]] = hessian[t];
-    for (std::size_t t = 0; t < jacobian_slot_.size(); ++t)
-      if (jacobian_slot_[t] >= 0) values_[jacobian_slot_[t]] = jacobian[t];
-    for (int t = slack_first_; t < diagonal_first_; ++t) values_[t] = -1.0;
-    for (int k = 0; k < nv_; ++k) values_[diagonal_first_ + k] = sigma[k] + delta_w;
-    for (int r = 0; r < m_; ++r) values_[diagonal_first_ + nv_ + r] = -delta_c;
-    ++factorizations_;
-    return schedule_->factorize(values_.data(), li_.data(), lx_.data(), d_.data(), &y_, &upper_);
-  }
-  /// Solves with the last successful factorization, in place.
-  void solve(VectorXd* rhs) {
-    kkt::solve(size_, perm_.data(), symbolic_->lp.data(), li_.data(), lx_.data(), d_.data(),
-               rhs->data(), work_.data());
-  }
-  int factorizations() const { return factorizations_; }
-
- private:
-  int add(int row, int col) {  // 1-based triplets, lower triangle
-    irn_.push_back(row + 1);
-    jcn_.push_back(col + 1);
-    return static_cast<int>(irn_.size()) - 1;
-  }
-
-  int nv_, m_, size_;
-  int slack_first_ = 0, diagonal_first_ = 0, factorizations_ = 0;
-  std::vector<int> jacobian_rows_, jacobian_cols_, jacobian_v_, hessian_slot_, jacobian_slot_, irn_, jcn_;
-  std::vector<double> values_, lx_, d_, work_, y_, upper_;
-  std::vector<int> perm_, li_;
-  std::unique_ptr<kkt::SymmetricCsc> pattern_;
-  std::unique_ptr<kkt::SymbolicLdl> symbolic_;
-  std::unique_ptr<kkt::LdlSchedule> schedule_;
-};
 
 // The optimality errors of an iterate at a barrier parameter (Ipopt's E_mu, scaled, and its
 // unscaled parts).
@@ -217,8 +91,8 @@ class InteriorPoint {
 
   const CollocationNlp& nlp_;
   InteriorPointOptions o_;
-  Layout layout_;
-  KktSystem kkt_;
+  InteriorPointLayout layout_;
+  InteriorPointKkt kkt_;
   PointValues points_;
   VectorXd z_, zt_;                     // full iterate (the accepted one, a trial one)
   VectorXd v_, y_, zl_, zu_, c_;        // iterate, multipliers, constraint residuals

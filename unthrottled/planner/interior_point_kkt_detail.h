@@ -1,0 +1,61 @@
+// Internal to the planner: the variables and the KKT system of its interior point
+// (interior_point.cc): which variables move, with their bounds, and the matrix
+//   [W + Sigma + delta_w I   J^T      ]
+//   [J                      -delta_c I]
+// assembled from the NLP's Hessian and Jacobian triplets and factored by planner/kkt's LDL^T
+// in AMD's order, analysed once per solve.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+#include "unthrottled/planner/collocation_nlp.h"
+#include "unthrottled/planner/kkt/sparse_ldl.h"
+
+namespace unthrottled::planner_detail {
+
+/// The interior point's variables v = [free z (lower != upper); one slack per inequality row]
+/// and their bounds, relaxed by 1e-10 relative as Ipopt's bound_relax_factor.
+struct InteriorPointLayout {
+  explicit InteriorPointLayout(const CollocationNlp& nlp);
+
+  int n = 0, m = 0, free = 0, vars = 0;  ///< z's size, rows, free variables, all of v
+  std::vector<int> v_of_z, z_of_v, slack_of_row, row_of_slack;  ///< -1: fixed / an equality
+  Eigen::VectorXd z_lower, z_upper, g_lower, g_upper, lower, upper;
+  std::vector<char> has_lower, has_upper;  ///< finite bounds of v
+  int bounds = 0;  ///< finite bounds of v
+};
+
+/// The KKT matrix of a layout: its triplets (Hessian and Jacobian entries of free variables,
+/// the slacks' -1, one diagonal entry per row), AMD's order, the scheduled LDL^T and the factors.
+class InteriorPointKkt {
+ public:
+  InteriorPointKkt(const CollocationNlp& nlp, const InteriorPointLayout& layout);
+
+  const std::vector<int>& jacobian_rows() const { return jacobian_rows_; }
+  /// Per Jacobian entry: its column in v (-1: a fixed variable's).
+  const std::vector<int>& jacobian_v() const { return jacobian_v_; }
+  /// Factorizes the matrix with these Hessian and Jacobian values, Sigma + delta_w on the
+  /// variables' diagonal and -delta_c on the constraints'; the status with its inertia.
+  kkt::FactorStatus factorize(const std::vector<double>& hessian, const std::vector<double>& jacobian,
+                              const Eigen::VectorXd& sigma, double delta_w, double delta_c);
+  /// Solves with the last successful factorization, in place.
+  void solve(Eigen::VectorXd* rhs);
+  int factorizations() const { return factorizations_; }
+
+ private:
+  int add(int row, int col);
+
+  int nv_, m_, size_;
+  int slack_first_ = 0, diagonal_first_ = 0, factorizations_ = 0;
+  std::vector<int> jacobian_rows_, jacobian_cols_, jacobian_v_, hessian_slot_, jacobian_slot_, irn_, jcn_;
+  std::vector<double> values_, lx_, d_, work_, y_, upper_;
+  std::vector<int> perm_, li_;
+  std::unique_ptr<kkt::SymmetricCsc> pattern_;
+  std::unique_ptr<kkt::SymbolicLdl> symbolic_;
+  std::unique_ptr<kkt::LdlSchedule> schedule_;
+};
+
+}  // namespace unthrottled::planner_detail
