@@ -189,14 +189,7 @@ TEST(CompressedHermiteSimpson, PlanLayoutMultipliersMakeTheSeparatedLagrangianSt
   const Transcription sep(q);
   const int n = sep.variables();
   ASSERT_EQ(r.z.size(), n);
-  Eigen::VectorXd stationarity(n);
-  sep.objective_gradient(r.z.data(), stationarity.data());
-  std::vector<int> rows(sep.jacobian_nonzeros()), cols(sep.jacobian_nonzeros());
-  std::vector<double> values(sep.jacobian_nonzeros());
-  sep.jacobian_structure(rows.data(), cols.data());
-  sep.jacobian_values(r.z.data(), values.data());
-  for (std::size_t k = 0; k < values.size(); ++k) stationarity[cols[k]] += values[k] * r.lambda[rows[k]];
-  stationarity += r.z_upper - r.z_lower;
+  const Eigen::VectorXd stationarity = testing::lagrangian_gradient(sep, r);
   Eigen::VectorXd lower, upper;
   sep.variable_bounds(&lower, &upper);
   double worst = 0.0, hermite = 0.0;

@@ -5,18 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/planner/transcription.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
-#include "test_support.h"
+#include "planner_test_support.h"
 
 namespace unthrottled {
 namespace {
@@ -69,14 +66,7 @@ TEST(InteriorPoint, MultipliersMakeTheLagrangianStationary) {
   const Transcription tr(p);
   const int n = tr.variables();
   ASSERT_EQ(r.z.size(), n);
-  Eigen::VectorXd stationarity(n);
-  tr.objective_gradient(r.z.data(), stationarity.data());
-  std::vector<int> rows(tr.jacobian_nonzeros()), cols(tr.jacobian_nonzeros());
-  std::vector<double> values(tr.jacobian_nonzeros());
-  tr.jacobian_structure(rows.data(), cols.data());
-  tr.jacobian_values(r.z.data(), values.data());
-  for (std::size_t k = 0; k < values.size(); ++k) stationarity[cols[k]] += values[k] * r.lambda[rows[k]];
-  stationarity += r.z_upper - r.z_lower;
+  const Eigen::VectorXd stationarity = testing::lagrangian_gradient(tr, r);
   Eigen::VectorXd lower, upper;
   tr.variable_bounds(&lower, &upper);
   double worst = 0.0, complementarity = 0.0;
@@ -152,18 +142,9 @@ TEST(InteriorPoint, SameProblemSameBits) {
 }
 
 TEST(InteriorPoint, ScenarioKeySelectsTheNlpSolver) {
-  std::ifstream in(kSource + "/scenarios/paper_landing_min_time.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string base = text.str(), anchor = "  initial_guess: lqr";
-  ASSERT_NE(base.find(anchor), std::string::npos);
   const testing::TempDir dir;
-  const std::filesystem::path path = dir / "nlp_solver.yaml";
   auto with = [&](const std::string& value) {
-    std::string t = base;
-    t.insert(t.find(anchor), "  nlp_solver: " + value + "\n");
-    std::ofstream(path) << t;
-    return path.string();
+    return testing::min_time_scenario_with(dir, "nlp_solver.yaml", "nlp_solver: " + value);
   };
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("interior_point"))).settings.nlp_solver, "interior_point");
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("ipopt"))).settings.nlp_solver, "ipopt");

@@ -186,18 +186,9 @@ TEST(KktSolve, FailedLdlSolveFallsBackToMumps) {
 
 // The scenario's planner section picks the solver; another value is a FILE:LINE error.
 TEST(KktSolve, ScenarioKeySelectsTheLinearSolver) {
-  std::ifstream in(kSource + "/scenarios/paper_landing_min_time.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string base = text.str(), anchor = "  initial_guess: lqr";
-  ASSERT_NE(base.find(anchor), std::string::npos);
   const testing::TempDir dir;
-  const std::filesystem::path path = dir / "linear_solver.yaml";
   auto with = [&](const std::string& value) {
-    std::string s = base;
-    s.insert(s.find(anchor), "  linear_solver: " + value + "\n");
-    std::ofstream(path) << s;
-    return path.string();
+    return testing::min_time_scenario_with(dir, "linear_solver.yaml", "linear_solver: " + value);
   };
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("mumps"))).settings.linear_solver, "mumps");
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("ldl"))).settings.linear_solver, "ldl");

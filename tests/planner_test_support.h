@@ -25,6 +25,19 @@ inline Eigen::MatrixXd dense(int rows, int cols, const std::vector<int>& r,
   return m;
 }
 
+/// The gradient of the Lagrangian, grad J + J^T lambda - z_L + z_U, of `tr` at a result's
+/// iterate with its multipliers (Ipopt's convention; `tr` in the result's layout).
+inline Eigen::VectorXd lagrangian_gradient(const CollocationNlp& tr, const PlanResult& r) {
+  Eigen::VectorXd gradient(tr.variables());
+  tr.objective_gradient(r.z.data(), gradient.data());
+  std::vector<int> rows(tr.jacobian_nonzeros()), cols(tr.jacobian_nonzeros());
+  std::vector<double> values(tr.jacobian_nonzeros());
+  tr.jacobian_structure(rows.data(), cols.data());
+  tr.jacobian_values(r.z.data(), values.data());
+  for (std::size_t k = 0; k < values.size(); ++k) gradient[cols[k]] += values[k] * r.lambda[rows[k]];
+  return gradient + r.z_upper - r.z_lower;
+}
+
 struct TranscriptionDerivatives {
   Eigen::MatrixXd jacobian, jacobian_numeric;  ///< dg/dz (m x n): sparse, and differences of g
   /// Hessian of sigma J + lambda^T g (n x n): sparse, and differences of its exact gradient.

@@ -87,6 +87,22 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+/// scenarios/paper_landing_min_time.yaml with `line` (e.g. "linear_solver: mumps") added to
+/// its planner section, written into `dir` as `name`; the file's path.
+inline std::string min_time_scenario_with(const TempDir& dir, const std::string& name,
+                                          const std::string& line) {
+  std::ifstream in(kSource + "/scenarios/paper_landing_min_time.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string anchor = "  initial_guess: lqr";
+  if (s.find(anchor) == std::string::npos) throw std::runtime_error("no '" + anchor + "' in the min-time scenario");
+  s.insert(s.find(anchor), "  " + line + "\n");
+  const std::filesystem::path path = dir / name;
+  std::ofstream(path) << s;
+  return path.string();
+}
+
 struct CommandResult {
   int exit_code = -1;
   std::string output;  ///< stdout and stderr together

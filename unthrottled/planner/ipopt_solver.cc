@@ -160,9 +160,20 @@ struct KeptApplication {
   bool warm_start = false;  ///< the starts it solves from (new_application)
 };
 
+// What a result says of its final iterate z: the trajectory, the largest defect and
+// violation, and everything in the plan layout.
+void describe_iterate(const CollocationNlp& collocation, PlanResult* result) {
+  result->trajectory = collocation.trajectory(result->z.data());
+  result->max_defect = collocation.max_defect(result->z.data());
+  result->max_violation = collocation.max_violation(result->z.data(), &result->most_violated);
+  collocation.to_plan_layout(result);
+}
+
 // The interior point's iteration limit: a start it has not solved by then goes to Ipopt.
-// Measured over 100 random min-time landings (planner_robustness's draws, seed 1): the
-// solves that converge take 39 iterations at the median, 88 at the 95th percentile.
+// Measured over 1000 random min-time landings (planner_robustness, seed 1): 828 of the 906
+// that Ipopt solves are solved by the interior point within it, the other 78 by Ipopt after
+// it, with the same status as Ipopt alone in every draw (500, the planner's limit, cost the
+// draws it does not solve up to 2 s before Ipopt began).
 constexpr int kInteriorPointIterations = 150;
 // PlanResult::ipopt_status of a plan the interior point solved without Ipopt.
 constexpr const char* kInteriorPointConverged = "INTERIOR_POINT_CONVERGED";
@@ -197,10 +208,7 @@ std::optional<PlanResult> interior_point_solve(const PlanProblem& problem, const
   result.z_lower = ip.z_lower;
   result.z_upper = ip.z_upper;
   result.lambda = ip.lambda;
-  result.trajectory = collocation.trajectory(result.z.data());
-  result.max_defect = collocation.max_defect(result.z.data());
-  result.max_violation = collocation.max_violation(result.z.data(), &result.most_violated);
-  collocation.to_plan_layout(&result);
+  describe_iterate(collocation, &result);
   return result;
 }
 
@@ -291,10 +299,7 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
     result.status = PlanStatus::kFailed;
     result.z = instance.start;
   }
-  result.trajectory = collocation.trajectory(result.z.data());
-  result.max_defect = collocation.max_defect(result.z.data());
-  result.max_violation = collocation.max_violation(result.z.data(), &result.most_violated);
-  collocation.to_plan_layout(&result);
+  describe_iterate(collocation, &result);
   return result;
 }
 
