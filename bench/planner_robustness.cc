@@ -7,7 +7,8 @@
 // solved with every KKT solver asked for (default ldl and mumps) from the scenario's guess.
 //
 // Per draw and solver: status, iterations, objective, tf, solve time, MUMPS fallbacks (ldl
-// solves that solve_plan gave to MUMPS), the planner's own largest violation, and two
+// solves that solve_plan gave to MUMPS), the planner's own largest violation, the outcome
+// of the planner's own interior point (nlp solver interior_point), and two
 // checks of a solved plan that do not use the planner's code: plan_feasibility.h
 // re-evaluates every condition of the problem (defects with sim's averaged dynamics, path
 // bounds, coupling, rates, touchdown), and the re-integration gap (RK4 of the averaged
@@ -40,6 +41,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <map>
 #include <stdexcept>
 #include <random>
 #include <sstream>
@@ -70,6 +72,7 @@ struct Outcome {
   double objective = 0.0, tf = 0.0, solve_ms = 0.0, violation = 0.0, reintegration = 0.0;
   long fallbacks = 0;
   bool interior_point = false;  ///< solved by the planner's own interior point, not Ipopt
+  std::string interior_point_status;  ///< its outcome where it ran (empty: it did not)
   bench::FeasibilityCheck check;
   bool solved() const { return status == "solved"; }
   bool crashed() const { return status.rfind("crash", 0) == 0; }
@@ -127,6 +130,7 @@ Outcome solve(const Scenario& s, const std::string& solver, const SolverOptions&
     o.fallbacks = kkt::ma27_counters().mumps_fallbacks - fallbacks;
     o.status = to_string(r.status);
     o.interior_point = r.nlp_solver == "interior_point";
+    o.interior_point_status = r.interior_point_status;
     o.iterations = r.iterations;
     o.objective = r.objective;
     o.tf = r.trajectory.tf;
@@ -163,6 +167,7 @@ struct Draw {
 void summarize_solver(const std::vector<Draw>& draws, std::size_t k, const std::string& name) {
   int solved = 0, own = 0, infeasible = 0, limit = 0, failed = 0, crashes = 0, wrong = 0, bad = 0;
   int interior_point = 0;
+  std::map<std::string, int> interior_point_outcomes;
   long fallbacks = 0;
   double worst_check = 0.0;
   std::string worst_where = "none";
@@ -170,6 +175,7 @@ void summarize_solver(const std::vector<Draw>& draws, std::size_t k, const std::
   for (const Draw& d : draws) {
     const Outcome& o = d.outcomes[k];
     fallbacks += o.fallbacks;
+    if (!o.interior_point_status.empty()) ++interior_point_outcomes[o.interior_point_status];
     if (o.solved()) {
       ++solved;
       own += o.fallbacks == 0;
@@ -197,7 +203,12 @@ void summarize_solver(const std::vector<Draw>& draws, std::size_t k, const std::
               "limit %d, failed %d, crashes %d; MUMPS fallbacks %ld\n",
               name.c_str(), solved, 100.0 * solved / n, own, infeasible, limit, failed, crashes,
               fallbacks);
-  if (interior_point > 0) std::printf("       solved by the interior point %d, by Ipopt after it %d\n", interior_point, solved - interior_point);
+  if (!interior_point_outcomes.empty()) {
+    std::printf("       solved by the interior point %d, by Ipopt after it %d; the interior point's outcomes:",
+                interior_point, solved - interior_point);
+    for (const auto& [outcome, count] : interior_point_outcomes) std::printf(" %s %d,", outcome.c_str(), count);
+    std::printf("\n");
+  }
   std::printf("       solved although unreachable %d; solved but failing the independent check "
               "(> %.0e) %d (worst check of a solved plan %.2e, %s)\n",
               wrong, kFeasibilityTolerance, bad, worst_check, worst_where.c_str());
@@ -247,7 +258,7 @@ FILE* open_csv(const std::string& path, const std::vector<std::string>& solvers)
   std::fprintf(out, "draw,px,pz,vx,vz,theta_deg,unreachable");
   for (const std::string& s : solvers)
     for (const char* c : {"status", "iterations", "objective", "tf", "solve_ms", "fallbacks",
-                          "max_violation", "check", "check_where", "reintegration"})
+                          "max_violation", "check", "check_where", "reintegration", "interior_point"})
       std::fprintf(out, ",%s_%s", s.c_str(), c);
   std::fprintf(out, "\n");
   return out;
@@ -262,9 +273,9 @@ void write_row(FILE* out, const Draw& draw) {
     std::string status = o.status, where = o.check.where;
     std::replace(status.begin(), status.end(), ',', ';');
     std::replace(where.begin(), where.end(), ',', ';');
-    std::fprintf(out, ",%s,%d,%.12g,%.12g,%.2f,%ld,%.3e,%.3e,%s,%.3e", status.c_str(),
+    std::fprintf(out, ",%s,%d,%.12g,%.12g,%.2f,%ld,%.3e,%.3e,%s,%.3e,%s", status.c_str(),
                  o.iterations, o.objective, o.tf, o.solve_ms, o.fallbacks, o.violation,
-                 o.check.worst, where.c_str(), o.reintegration);
+                 o.check.worst, where.c_str(), o.reintegration, o.interior_point_status.c_str());
   }
   std::fprintf(out, "\n");
   std::fflush(out);
