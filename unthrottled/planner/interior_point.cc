@@ -468,7 +468,15 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
 
 InteriorPointResult solve_interior_point(const CollocationNlp& nlp, const Eigen::VectorXd& start,
                                          const InteriorPointOptions& options) {
-  return InteriorPoint(nlp, options).solve(start);
+  std::unique_ptr<InteriorPoint> solver;
+  try {
+    solver = std::make_unique<InteriorPoint>(nlp, options);
+  } catch (const KktAnalysisError&) {  // no order for the KKT pattern: Ipopt's problem
+    InteriorPointResult r;
+    r.status = InteriorPointStatus::kSingular;
+    return r;
+  }
+  return solver->solve(start);
 }
 
 }  // namespace unthrottled::planner_detail

@@ -70,7 +70,7 @@ InteriorPointKkt::InteriorPointKkt(const CollocationNlp& nlp, const InteriorPoin
   values_.assign(irn_.size(), 0.0);
   pattern_ = std::make_unique<kkt::SymmetricCsc>(size_, static_cast<int>(irn_.size()), irn_.data(), jcn_.data());
   perm_.resize(size_);
-  if (!kkt::amd_order(*pattern_, perm_.data())) throw std::runtime_error("interior point: AMD ordering failed");
+  if (!kkt::amd_order(*pattern_, perm_.data())) throw KktAnalysisError("interior point: AMD ordering failed");
   symbolic_ = std::make_unique<kkt::SymbolicLdl>(*pattern_, perm_.data());
   schedule_ = std::make_unique<kkt::LdlSchedule>(*pattern_, perm_.data(), *symbolic_);
   li_.resize(symbolic_->factor_nonzeros());

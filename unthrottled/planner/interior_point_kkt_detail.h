@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "unthrottled/planner/collocation_nlp.h"
@@ -28,8 +29,14 @@ struct InteriorPointLayout {
   int bounds = 0;  ///< finite bounds of v
 };
 
+/// AMD found no order for a KKT pattern.
+struct KktAnalysisError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// The KKT matrix of a layout: its triplets (Hessian and Jacobian entries of free variables,
 /// the slacks' -1, one diagonal entry per row), AMD's order, the scheduled LDL^T and the factors.
+/// The constructor throws KktAnalysisError if AMD fails.
 class InteriorPointKkt {
  public:
   InteriorPointKkt(const CollocationNlp& nlp, const InteriorPointLayout& layout);
