@@ -31,7 +31,9 @@ struct SolverOptions {
 };
 
 /// Solves the problem from `guess` (GuessTrajectory samples, or its raw iterate and
-/// multipliers for a warm start). Infeasibility, iteration limits and solver failures are
+/// multipliers for a warm start): with Ipopt, or for a cold start with settings.nlp_solver
+/// "interior_point" first with the planner's own interior point (PlanResult::nlp_solver
+/// says which one's result it is). Infeasibility, iteration limits and solver failures are
 /// reported in PlanResult::status, never thrown. Throws std::invalid_argument for a
 /// problem the transcription cannot build (see Transcription) or an empty guess.
 PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
