@@ -172,8 +172,9 @@ void describe_iterate(const CollocationNlp& collocation, PlanResult* result) {
 // The interior point's iteration limit: a start it has not solved by then goes to Ipopt.
 // Measured over 1000 random min-time landings (planner_robustness, seed 1): 828 of the 906
 // that Ipopt solves are solved by the interior point within it, the other 78 by Ipopt after
-// it, with the same status as Ipopt alone in every draw (500, the planner's limit, cost the
-// draws it does not solve up to 2 s before Ipopt began).
+// it, with the same status as Ipopt alone in every draw. A failed attempt is cheap beside the
+// Ipopt solve after it (draw 135: line search failed after 10 iterations, 8.9 ms; Ipopt
+// then ran into its iteration limit in 10 s).
 constexpr int kInteriorPointIterations = 150;
 // PlanResult::ipopt_status of a plan the interior point solved without Ipopt.
 constexpr const char* kInteriorPointConverged = "INTERIOR_POINT_CONVERGED";
