@@ -36,11 +36,10 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 constexpr double kBoundPush = 1e-2;         // bound_push = bound_frac
 constexpr double kBarrierTolFactor = 10.0;  // kappa_epsilon
-// The barrier parameter's floor (Ipopt's mu_min), and a solve ends only with mu within
-// kBarrierTolFactor of it: Ipopt's monotone floor min(tol, 1e-4) / 11 left the PSOPT problem
+// The barrier parameter falls to kMuMin (nlp_settings_detail.h), and a solve ends only with
+// mu within kBarrierTolFactor of it: Ipopt's monotone floor min(tol, 1e-4) / 11 left the PSOPT problem
 // (tol 1e-6) 7.9e-6 above its optimum in the objective; down to 1e-11 it ends 8.3e-10 above,
 // in 50 iterations instead of 49 (paper HS60 and HS200: 31 and 44 either way).
-constexpr double kMuMin = 1e-11;
 constexpr double kMuSuperlinear = 1.5;      // theta_mu
 constexpr double kTauMin = 0.99;
 constexpr double kKappaSigma = 1e10;        // bound multipliers within [mu/(k s), k mu/s]
@@ -51,13 +50,10 @@ constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kSTheta = 1.1, kSPhi = 2.
 constexpr double kGammaAlpha = 0.05;
 constexpr int kMaxSoc = 4;
 constexpr double kKappaSoc = 0.99;
-// Inertia correction: delta_w starts at 1e-8 (the planner's first_hessian_perturbation).
-constexpr double kFirstDeltaW = 1e-8, kMinDeltaW = 1e-20, kMaxDeltaW = 1e20;
+// Inertia correction: delta_w starts at the first_hessian_perturbation Ipopt gets with ldl.
+constexpr double kFirstDeltaW = kFirstHessianPerturbation, kMinDeltaW = 1e-20, kMaxDeltaW = 1e20;
 constexpr double kDeltaWFirstIncrease = 100.0, kDeltaWIncrease = 8.0, kDeltaWDecrease = 1.0 / 3.0;
 constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
-// The least-squares constraint multipliers start a solve only up to this max-norm (the
-// planner's constr_mult_init_max for Ipopt with ldl).
-constexpr double kMultiplierStartMax = 100.0;
 
 // The optimality errors of an iterate at a barrier parameter (Ipopt's E_mu, scaled, and its
 // unscaled parts).
@@ -99,7 +95,7 @@ class InteriorPoint {
   VectorXd grad_, jty_, sl_, su_;       // objective gradient, J^T y, distances to the bounds
   VectorXd dv_, dy_, dzl_, dzu_, trial_v_, trial_c_;
   std::vector<double> jacobian_, hessian_, g_;
-  double f_ = 0.0, trial_f_ = 0.0, mu_ = 0.1, tau_ = kTauMin, mu_floor_ = 0.0;
+  double f_ = 0.0, trial_f_ = 0.0, mu_ = kColdStartMu, tau_ = kTauMin;
   double delta_w_last_ = 0.0, alpha_ = 0.0, alpha_z_ = 0.0, theta_max_ = 0.0, theta_min_ = 0.0;
   bool jacobian_degenerate_ = false;
   std::vector<std::pair<double, double>> filter_;
@@ -186,7 +182,6 @@ bool InteriorPoint::start_at(const VectorXd& start) {
   const double theta = c_.lpNorm<1>();
   theta_max_ = 1e4 * std::max(1.0, theta);
   theta_min_ = 1e-4 * std::max(1.0, theta);
-  mu_floor_ = kMuMin;
   return true;
 }
 
@@ -231,8 +226,8 @@ void InteriorPoint::least_squares_multipliers() {
 // Fiacco-McCormick: a barrier problem solved to kappa_epsilon mu lowers mu (more than once if
 // the iterate already solves the next one).
 void InteriorPoint::update_barrier() {
-  while (mu_ > mu_floor_ && errors(mu_).scaled <= kBarrierTolFactor * mu_) {
-    mu_ = std::max(mu_floor_, std::min(o_.mu_linear_decrease * mu_, std::pow(mu_, kMuSuperlinear)));
+  while (mu_ > kMuMin && errors(mu_).scaled <= kBarrierTolFactor * mu_) {
+    mu_ = std::max(kMuMin, std::min(o_.mu_linear_decrease * mu_, std::pow(mu_, kMuSuperlinear)));
     tau_ = std::max(kTauMin, 1.0 - mu_);
     filter_.clear();
   }
@@ -422,14 +417,13 @@ void InteriorPoint::finish(InteriorPointResult* r) const {
     r->z_upper[layout_.z_of_v[k]] = zu_[k];
   }
   r->lambda = y_;
-  r->factorizations = kkt_.factorizations();
   r->callback_seconds = callback_seconds_;
   r->kkt_seconds = kkt_seconds_;
 }
 
 InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
   InteriorPointResult r;
-  mu_ = 0.1;
+  mu_ = kColdStartMu;
   tau_ = std::max(kTauMin, 1.0 - mu_);
   if (!start_at(start)) {
     finish(&r);

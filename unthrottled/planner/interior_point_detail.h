@@ -20,12 +20,13 @@
 #include <Eigen/Core>
 
 #include "unthrottled/planner/collocation_nlp.h"
+#include "unthrottled/planner/nlp_settings_detail.h"
 
 namespace unthrottled::planner_detail {
 
 struct InteriorPointOptions {
   double tolerance = 1e-9;         ///< scaled optimality error (Ipopt's tol)
-  double constraint_tolerance = 1e-10;  ///< max |c| (Ipopt's constr_viol_tol as the planner sets it)
+  double constraint_tolerance = kConstraintViolationTolerance;  ///< max |c|
   int max_iterations = 500;
   double mu_linear_decrease = 0.1;  ///< the barrier update's linear factor
 };
@@ -39,7 +40,6 @@ const char* to_string(InteriorPointStatus status);
 struct InteriorPointResult {
   InteriorPointStatus status = InteriorPointStatus::kEvaluationFailed;
   int iterations = 0;
-  int factorizations = 0;
   double objective = 0.0;
   Eigen::VectorXd z, z_lower, z_upper, lambda;
   double callback_seconds = 0.0;  ///< in the NLP's functions

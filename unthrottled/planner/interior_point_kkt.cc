@@ -4,12 +4,12 @@
 #include <stdexcept>
 
 #include "unthrottled/planner/interior_point_kkt_detail.h"
+#include "unthrottled/planner/nlp_settings_detail.h"
 
 namespace unthrottled::planner_detail {
 
 namespace {
-constexpr double kInfinity = 1e19;     // Ipopt's nlp_lower/upper_bound_inf
-constexpr double kBoundRelax = 1e-10;  // bound_relax_factor, as the planner sets it
+constexpr double kInfinity = 1e19;  // Ipopt's nlp_lower/upper_bound_inf
 }  // namespace
 
 InteriorPointLayout::InteriorPointLayout(const CollocationNlp& nlp) : n(nlp.variables()), m(nlp.constraints()) {
@@ -39,8 +39,8 @@ InteriorPointLayout::InteriorPointLayout(const CollocationNlp& nlp) : n(nlp.vari
     upper[k] = slack ? g_upper[row_of_slack[k - free]] : z_upper[z_of_v[k]];
     has_lower[k] = lower[k] > -kInfinity;
     has_upper[k] = upper[k] < kInfinity;
-    if (has_lower[k]) lower[k] -= kBoundRelax * std::max(1.0, std::abs(lower[k]));
-    if (has_upper[k]) upper[k] += kBoundRelax * std::max(1.0, std::abs(upper[k]));
+    if (has_lower[k]) lower[k] -= kBoundRelaxFactor * std::max(1.0, std::abs(lower[k]));
+    if (has_upper[k]) upper[k] += kBoundRelaxFactor * std::max(1.0, std::abs(upper[k]));
     bounds += has_lower[k] + has_upper[k];
   }
 }
@@ -68,6 +68,7 @@ InteriorPointKkt::InteriorPointKkt(const CollocationNlp& nlp, const InteriorPoin
   diagonal_first_ = static_cast<int>(irn_.size());
   for (int k = 0; k < size_; ++k) add(k, k);
   values_.assign(irn_.size(), 0.0);
+  std::fill(values_.begin() + slack_first_, values_.begin() + diagonal_first_, -1.0);  // the slacks' -1
   pattern_ = std::make_unique<kkt::SymmetricCsc>(size_, static_cast<int>(irn_.size()), irn_.data(), jcn_.data());
   perm_.resize(size_);
   if (!kkt::amd_order(*pattern_, perm_.data())) throw KktAnalysisError("interior point: AMD ordering failed");
@@ -91,10 +92,8 @@ kkt::FactorStatus InteriorPointKkt::factorize(const std::vector<double>& hessian
     if (hessian_slot_[t] >= 0) values_[hessian_slot_[t]] = hessian[t];
   for (std::size_t t = 0; t < jacobian_slot_.size(); ++t)
     if (jacobian_slot_[t] >= 0) values_[jacobian_slot_[t]] = jacobian[t];
-  for (int t = slack_first_; t < diagonal_first_; ++t) values_[t] = -1.0;
   for (int k = 0; k < nv_; ++k) values_[diagonal_first_ + k] = sigma[k] + delta_w;
   for (int r = 0; r < m_; ++r) values_[diagonal_first_ + nv_ + r] = -delta_c;
-  ++factorizations_;
   return schedule_->factorize(values_.data(), li_.data(), lx_.data(), d_.data(), &y_, &upper_);
 }
 

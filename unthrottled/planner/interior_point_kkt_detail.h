@@ -18,14 +18,14 @@
 namespace unthrottled::planner_detail {
 
 /// The interior point's variables v = [free z (lower != upper); one slack per inequality row]
-/// and their bounds, relaxed by 1e-10 relative as Ipopt's bound_relax_factor.
+/// and their bounds, relaxed by kBoundRelaxFactor (nlp_settings_detail.h) as Ipopt's are.
 struct InteriorPointLayout {
   explicit InteriorPointLayout(const CollocationNlp& nlp);
 
   int n = 0, m = 0, free = 0, vars = 0;  ///< z's size, rows, free variables, all of v
   std::vector<int> v_of_z, z_of_v, slack_of_row, row_of_slack;  ///< -1: fixed / an equality
   Eigen::VectorXd z_lower, z_upper, g_lower, g_upper, lower, upper;
-  std::vector<char> has_lower, has_upper;  ///< finite bounds of v
+  std::vector<char> has_lower, has_upper;  ///< per variable of v: its bound is finite
   int bounds = 0;  ///< finite bounds of v
 };
 
@@ -50,13 +50,12 @@ class InteriorPointKkt {
                               const Eigen::VectorXd& sigma, double delta_w, double delta_c);
   /// Solves with the last successful factorization, in place.
   void solve(Eigen::VectorXd* rhs);
-  int factorizations() const { return factorizations_; }
 
  private:
   int add(int row, int col);
 
   int nv_, m_, size_;
-  int slack_first_ = 0, diagonal_first_ = 0, factorizations_ = 0;
+  int slack_first_ = 0, diagonal_first_ = 0;
   std::vector<int> jacobian_rows_, jacobian_cols_, jacobian_v_, hessian_slot_, jacobian_slot_, irn_, jcn_;
   std::vector<double> values_, lx_, d_, work_, y_, upper_;
   std::vector<int> perm_, li_;

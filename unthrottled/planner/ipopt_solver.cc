@@ -19,6 +19,7 @@
 #include "unthrottled/planner/interior_point_detail.h"
 #include "unthrottled/planner/ipopt_nlp.h"
 #include "unthrottled/planner/kkt/ma27_abi.h"
+#include "unthrottled/planner/nlp_settings_detail.h"
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/planner/transcription.h"
 
@@ -68,8 +69,8 @@ bool sets_scaling(const SolverOptions& options) {
 // mu, 116 at factor 1, 104 at 10; solid_landing_guided 400 runs, 284 land and 1175 re-plans
 // fail as with adaptive mu; paper_landing_min_time_guided 200 runs, 49 land as with it.
 constexpr double kWarmStartMuFactor = 10.0;
-// Ipopt's smallest barrier parameter (mu_min) and its default mu_init.
-constexpr double kMuMin = 1e-11, kColdStartMu = 0.1;
+using planner_detail::kColdStartMu;
+using planner_detail::kMuMin;
 
 // An Ipopt application with the options that do not change between solves: for cold starts
 // the adaptive barrier parameter (Ipopt's quality-function oracle chooses mu at every
@@ -88,9 +89,8 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
     o.SetStringValue("output_file", options.output_file);
     o.SetIntegerValue("file_print_level", options.file_print_level);
   }
-  o.SetNumericValue("constr_viol_tol", 1e-10);
-  // Ipopt relaxes bounds by this factor; 1e-10 keeps every inequality within 1e-8.
-  o.SetNumericValue("bound_relax_factor", 1e-10);
+  o.SetNumericValue("constr_viol_tol", planner_detail::kConstraintViolationTolerance);
+  o.SetNumericValue("bound_relax_factor", planner_detail::kBoundRelaxFactor);
   o.SetStringValue("mu_strategy", warm_start ? "monotone" : "adaptive");
   if (limited_memory) o.SetStringValue("hessian_approximation", "limited-memory");
   if (linear_solver == "ldl") {
@@ -105,14 +105,14 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
     // structural zeros; Ipopt's first try, 1e-4, damps the steps for several iterations (a
     // warm start took 10 instead of MUMPS's 2). A permanent delta_c (perturb_always_cd)
     // would avoid most zero pivots but moves the solution of flat problems by up to 1e-2.
-    o.SetNumericValue("first_hessian_perturbation", 1e-8);
+    o.SetNumericValue("first_hessian_perturbation", planner_detail::kFirstHessianPerturbation);
     // Ipopt's least-squares estimate of the constraint multipliers (which planner/kkt
     // factors in CAMD's order) is kept only up to this max-norm, else Ipopt starts from zero.
     // Measured: on the nominal landings the estimate exceeds 100 and lengthens the path
     // (iterations min-effort / paper HS60 / HS200: 53 / 33 / 53 kept, 42 / 29 / 39 dropped);
     // over 150 random landings dropping it above 100 changes the objective agreement with
     // MUMPS by one draw (same 76 -> 75, MUMPS lower 25 -> 26) and no status.
-    o.SetNumericValue("constr_mult_init_max", 100.0);
+    o.SetNumericValue("constr_mult_init_max", planner_detail::kMultiplierStartMax);
   }
   if (linear_solver != "ldl") o.SetStringValue("linear_solver", "mumps");
   return app;

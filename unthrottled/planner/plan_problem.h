@@ -179,9 +179,11 @@ struct PlanResult {
   std::string interior_point_status;
   int iterations = 0;
   double objective = 0.0;
-  double solve_time_ms = 0.0;      ///< wall time of Ipopt's OptimizeTNLP
+  double solve_time_ms = 0.0;      ///< wall time of the solve (Ipopt's OptimizeTNLP, the interior point's)
   double function_time_ms = 0.0;   ///< wall time inside our callbacks
-  double linear_solver_time_ms = 0.0;  ///< KKT solves (Ipopt's PDSystemSolverTotal timer)
+  /// KKT solves (Ipopt's PDSystemSolverTotal timer; the interior point's assembly,
+  /// factorizations and back-solves)
+  double linear_solver_time_ms = 0.0;
   double max_defect = 0.0;         ///< max |collocation defect|
   double max_violation = 0.0;      ///< max violation of any constraint or bound
   std::string most_violated;       ///< name of that constraint
