@@ -95,9 +95,9 @@ int expect_schedule_matches_ldl(const Triplets& t, const SymmetricCsc& a,
 
   const LdlSchedule schedule(a, perm.data(), symbolic);
   EXPECT_EQ(schedule.factor_nonzeros(), symbolic.factor_nonzeros());
-  std::vector<int> li(symbolic.factor_nonzeros());
   std::vector<double> lx(symbolic.factor_nonzeros()), d(t.n), y, upper;
-  const FactorStatus status = schedule.factorize(t.a.data(), li.data(), lx.data(), d.data(), &y, &upper);
+  const FactorStatus status = schedule.factorize(t.a.data(), lx.data(), d.data(), &y, &upper);
+  const std::vector<int>& li = schedule.row_indices();
   EXPECT_TRUE(std::all_of(y.begin(), y.end(), [](double v) { return v == 0.0; }));
   if (ref.steps < t.n) {  // a zero pivot: the same step, the same D up to it
     EXPECT_FALSE(status.ok);

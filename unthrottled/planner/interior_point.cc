@@ -51,6 +51,12 @@ constexpr double kGammaAlpha = 0.05;
 constexpr int kMaxSoc = 4;
 constexpr double kKappaSoc = 0.99;
 // Inertia correction: delta_w starts at the first_hessian_perturbation Ipopt gets with ldl.
+// Where Ipopt, after a decreased delta_w (last / 3) gave the wrong inertia, grows that one by
+// 8, this tries the last delta_w again first (it gave the right inertia on the previous
+// matrix) and grows from there. Measured over the robustness campaign's first 300 min-time
+// draws (277 reachable, seed 1): iterations p50 51 -> 42, p95 129 -> 101, solve p50 17.9 ->
+// 14.9 ms, converged 257 -> 261; min-effort, 92 reachable of the first 105: converged 24 ->
+// 26, iterations p50 132 -> 95.
 constexpr double kFirstDeltaW = kFirstHessianPerturbation, kMinDeltaW = 1e-20, kMaxDeltaW = 1e20;
 constexpr double kDeltaWFirstIncrease = 100.0, kDeltaWIncrease = 8.0, kDeltaWDecrease = 1.0 / 3.0;
 constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
@@ -246,7 +252,7 @@ bool InteriorPoint::factorize() {
   double delta_w = delta_w_last_ > 0.0 ? std::max(kMinDeltaW, kDeltaWDecrease * delta_w_last_) : 0.0;
   double delta_c = jacobian_degenerate_ ? kDeltaC * std::pow(mu_, kDeltaCExponent) : 0.0;
   bool ok = false;
-  while (delta_w <= kMaxDeltaW) {
+  for (bool first = true; delta_w <= kMaxDeltaW; first = false) {
     const kkt::FactorStatus status = kkt_.factorize(hessian_, jacobian_, sigma, delta_w, delta_c);
     if (status.ok && status.negative_pivots == layout_.m) {
       delta_w_last_ = delta_w;
@@ -259,6 +265,7 @@ bool InteriorPoint::factorize() {
       continue;
     }
     if (delta_w == 0.0) delta_w = delta_w_last_ == 0.0 ? kFirstDeltaW : std::max(kMinDeltaW, kDeltaWDecrease * delta_w_last_);
+    else if (first && status.ok) delta_w = delta_w_last_;  // the decrease went too far: the last one
     else delta_w *= delta_w_last_ == 0.0 ? kDeltaWFirstIncrease : kDeltaWIncrease;
   }
   kkt_seconds_ += seconds_since(t);

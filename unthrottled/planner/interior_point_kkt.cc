@@ -69,13 +69,12 @@ InteriorPointKkt::InteriorPointKkt(const CollocationNlp& nlp, const InteriorPoin
   for (int k = 0; k < size_; ++k) add(k, k);
   values_.assign(irn_.size(), 0.0);
   std::fill(values_.begin() + slack_first_, values_.begin() + diagonal_first_, -1.0);  // the slacks' -1
-  pattern_ = std::make_unique<kkt::SymmetricCsc>(size_, static_cast<int>(irn_.size()), irn_.data(), jcn_.data());
-  perm_.resize(size_);
-  if (!kkt::amd_order(*pattern_, perm_.data())) throw KktAnalysisError("interior point: AMD ordering failed");
-  symbolic_ = std::make_unique<kkt::SymbolicLdl>(*pattern_, perm_.data());
-  schedule_ = std::make_unique<kkt::LdlSchedule>(*pattern_, perm_.data(), *symbolic_);
-  li_.resize(symbolic_->factor_nonzeros());
-  lx_.resize(symbolic_->factor_nonzeros());
+  try {
+    analysis_ = kkt::shared_analysis(size_, static_cast<int>(irn_.size()), irn_.data(), jcn_.data());
+  } catch (const std::runtime_error&) {
+    throw KktAnalysisError("interior point: AMD ordering failed");
+  }
+  lx_.resize(analysis_->symbolic.factor_nonzeros());
   d_.resize(size_);
   work_.resize(size_);
 }
@@ -94,12 +93,12 @@ kkt::FactorStatus InteriorPointKkt::factorize(const std::vector<double>& hessian
     if (jacobian_slot_[t] >= 0) values_[jacobian_slot_[t]] = jacobian[t];
   for (int k = 0; k < nv_; ++k) values_[diagonal_first_ + k] = sigma[k] + delta_w;
   for (int r = 0; r < m_; ++r) values_[diagonal_first_ + nv_ + r] = -delta_c;
-  return schedule_->factorize(values_.data(), li_.data(), lx_.data(), d_.data(), &y_, &upper_);
+  return analysis_->schedule.factorize(values_.data(), lx_.data(), d_.data(), &y_, &upper_);
 }
 
 void InteriorPointKkt::solve(Eigen::VectorXd* rhs) {
-  kkt::solve(size_, perm_.data(), symbolic_->lp.data(), li_.data(), lx_.data(), d_.data(),
-             rhs->data(), work_.data());
+  kkt::solve(size_, analysis_->perm.data(), analysis_->symbolic.lp.data(), analysis_->schedule.row_indices().data(),
+             lx_.data(), d_.data(), rhs->data(), work_.data());
 }
 
 }  // namespace unthrottled::planner_detail

@@ -3,7 +3,7 @@
 //   [W + Sigma + delta_w I   J^T      ]
 //   [J                      -delta_c I]
 // assembled from the NLP's Hessian and Jacobian triplets and factored by planner/kkt's LDL^T
-// in AMD's order, analysed once per solve.
+// in AMD's order, analysed once per pattern and thread (kkt::shared_analysis).
 #pragma once
 
 #include <Eigen/Core>
@@ -58,10 +58,7 @@ class InteriorPointKkt {
   int slack_first_ = 0, diagonal_first_ = 0;
   std::vector<int> jacobian_rows_, jacobian_cols_, jacobian_v_, hessian_slot_, jacobian_slot_, irn_, jcn_;
   std::vector<double> values_, lx_, d_, work_, y_, upper_;
-  std::vector<int> perm_, li_;
-  std::unique_ptr<kkt::SymmetricCsc> pattern_;
-  std::unique_ptr<kkt::SymbolicLdl> symbolic_;
-  std::unique_ptr<kkt::LdlSchedule> schedule_;
+  std::shared_ptr<const kkt::LdlAnalysis> analysis_;
 };
 
 }  // namespace unthrottled::planner_detail

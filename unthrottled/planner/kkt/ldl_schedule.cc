@@ -64,47 +64,60 @@ LdlSchedule::LdlSchedule(const SymmetricCsc& a, const int* perm, const SymbolicL
   for (int i = 0; i < n; ++i) {
     if (count[i] != symbolic.lnz[i]) throw std::logic_error("kkt: reach differs from ldl_symbolic");
   }
-  // Each triplet adds to its pair's upper entry (a diagonal triplet to its diagonal).
-  const int ignored = n + static_cast<int>(upper_row_.size());
+  // Each triplet adds to its pair's upper entry (a diagonal triplet to its diagonal); per
+  // entry, its triplets in triplet order.
+  const int entries = n + static_cast<int>(upper_row_.size());
   const std::vector<int>& entry = a.triplet_entry();
   const std::vector<int>& mirror = a.triplet_mirror();
-  upper_slot_.resize(entry.size());
+  std::vector<int> upper_slot(entry.size(), entries);  // entries: a triplet factorize() ignores
+  entry_triplets_begin_.assign(entries + 1, 0);
   for (std::size_t t = 0; t < entry.size(); ++t) {
-    if (entry[t] == a.nonzeros()) {
-      upper_slot_[t] = ignored;
-    } else {
-      const int u = upper_of_entry[entry[t]];
-      upper_slot_[t] = u != kLower ? u : upper_of_entry[mirror[t]];
+    if (entry[t] == a.nonzeros()) continue;
+    const int u = upper_of_entry[entry[t]];
+    upper_slot[t] = u != kLower ? u : upper_of_entry[mirror[t]];
+    ++entry_triplets_begin_[upper_slot[t] + 1];
+  }
+  for (int e = 0; e < entries; ++e) entry_triplets_begin_[e + 1] += entry_triplets_begin_[e];
+  entry_triplets_.resize(entry_triplets_begin_[entries]);
+  {
+    std::vector<int> next(entry_triplets_begin_.begin(), entry_triplets_begin_.end() - 1);
+    for (std::size_t t = 0; t < entry.size(); ++t) {
+      if (upper_slot[t] < entries) entry_triplets_[next[upper_slot[t]]++] = static_cast<int>(t);
     }
   }
   // The leading rows with an empty row of L and their diagonals' triplets, in triplet order.
   int leading = 0;
   while (leading < n && reach_[leading + 1] == reach_[leading]) ++leading;
   leading_diagonal_.assign(leading + 1, 0);
-  for (int u : upper_slot_) {
+  for (int u : upper_slot) {
     if (u < leading) ++leading_diagonal_[u + 1];
   }
   for (int k = 0; k < leading; ++k) leading_diagonal_[k + 1] += leading_diagonal_[k];
   leading_triplet_.resize(leading_diagonal_[leading]);
   std::vector<int> next(leading_diagonal_.begin(), leading_diagonal_.end() - 1);
-  for (std::size_t t = 0; t < upper_slot_.size(); ++t) {
-    const int u = upper_slot_[t];
+  for (std::size_t t = 0; t < upper_slot.size(); ++t) {
+    const int u = upper_slot[t];
     if (u < leading) leading_triplet_[next[u]++] = static_cast<int>(t);
   }
 }
 
-FactorStatus LdlSchedule::factorize(const double* triplet_values, int* li, double* lx, double* d,
+FactorStatus LdlSchedule::factorize(const double* triplet_values, double* lx, double* d,
                                     std::vector<double>* y, std::vector<double>* upper,
                                     double pivot_floor) const {
   const int n = this->n();
-  const std::size_t entries = n + upper_row_.size() + 1;  // + 1: where ignored triplets go
-  upper->assign(entries + (pivot_floor > 0.0 ? n : 0), 0.0);
+  const int entries = n + static_cast<int>(upper_row_.size());
+  upper->resize(entries + (pivot_floor > 0.0 ? n : 0));
   double* u = upper->data();
-  const int nz = static_cast<int>(upper_slot_.size());
-  for (int t = 0; t < nz; ++t) u[upper_slot_[t]] += triplet_values[t];
+  for (int e = 0; e < entries; ++e) {  // each entry's triplets summed in triplet order from 0.0
+    double sum = 0.0;
+    for (int t = entry_triplets_begin_[e]; t < entry_triplets_begin_[e + 1]; ++t)
+      sum += triplet_values[entry_triplets_[t]];
+    u[e] = sum;
+  }
   // With a floor, the pivot bounds floor * max_i |A(i,k)| follow the entries in `upper`.
   double* pivot_bound = pivot_floor > 0.0 ? u + entries : nullptr;
   if (pivot_bound != nullptr) {
+    std::fill(pivot_bound, pivot_bound + n, 0.0);
     for (int k = 0; k < n; ++k) {
       pivot_bound[k] = std::max(pivot_bound[k], std::abs(u[k]));
       for (int q = column_[k]; q < column_[k + 1]; ++q) {
@@ -117,7 +130,7 @@ FactorStatus LdlSchedule::factorize(const double* triplet_values, int* li, doubl
   }
   if (static_cast<int>(y->size()) != n) y->assign(n, 0.0);
   double* yk = y->data();  // zero on entry and on exit: each row clears what it uses
-  std::copy(li_.begin(), li_.end(), li);
+  const int* li = li_.data();
   const double* off_diagonal = u + n;
   const int* lp = lp_.data();
   FactorStatus status;

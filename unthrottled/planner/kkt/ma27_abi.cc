@@ -354,17 +354,16 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
       info[1] = static_cast<int>(a_needed(*n, *nz, lnz));
       return;
     }
-    int* li = iw + kHeader + *n + (*n + 1);
     double* d = a + *nz;
     double* lx = d + *n;
     if (perturb) {
-      status = schedule->factorize(a, li, lx, d, &kept.y, &kept.upper, floor);
+      status = schedule->factorize(a, lx, d, &kept.y, &kept.upper, floor);
       counters.perturbed_pivots += status.perturbed_pivots;
       break;
     }
     const std::optional<unthrottled::kkt::FactorStatus> leading =
         schedule->leading_zero_pivot(a);
-    status = leading ? *leading : schedule->factorize(a, li, lx, d, &kept.y, &kept.upper);
+    status = leading ? *leading : schedule->factorize(a, lx, d, &kept.y, &kept.upper);
     if (status.ok) break;
   }
   if (!status.ok) {  // Ipopt then regularizes the matrix and factorizes again
@@ -379,6 +378,8 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   iw[3] = *nz;
   std::copy_n(perm, *n, iw + kHeader);
   std::copy(symbolic->lp.begin(), symbolic->lp.end(), iw + kHeader + *n);
+  const std::vector<int>& li = schedule->row_indices();
+  std::copy(li.begin(), li.end(), iw + kHeader + *n + (*n + 1));
   *maxfrt = *n;  // so W in MA27CD has room for a permuted right-hand side
   info[14] = status.negative_pivots;
 }

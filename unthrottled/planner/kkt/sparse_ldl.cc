@@ -123,24 +123,39 @@ std::vector<int> amd_or_throw(const SymmetricCsc& a) {
 }
 }  // namespace
 
+LdlAnalysis::LdlAnalysis(int n, int nz, const int* irn, const int* jcn)
+    : irn(irn, irn + nz),
+      jcn(jcn, jcn + nz),
+      pattern(n, nz, irn, jcn),
+      perm(amd_or_throw(pattern)),
+      symbolic(pattern, perm.data()),
+      schedule(pattern, perm.data(), symbolic) {}
+
+std::shared_ptr<const LdlAnalysis> shared_analysis(int n, int nz, const int* irn, const int* jcn) {
+  constexpr std::size_t kKept = 4;  // e.g. a campaign's plan and re-plan patterns
+  thread_local std::vector<std::shared_ptr<const LdlAnalysis>> kept;
+  for (const auto& a : kept) {
+    if (a->pattern.n() == n && static_cast<int>(a->irn.size()) == nz &&
+        std::equal(irn, irn + nz, a->irn.data()) && std::equal(jcn, jcn + nz, a->jcn.data()))
+      return a;
+  }
+  auto analysis = std::make_shared<const LdlAnalysis>(n, nz, irn, jcn);
+  if (kept.size() == kKept) kept.erase(kept.begin());
+  kept.push_back(analysis);
+  return analysis;
+}
+
 SparseLdl::SparseLdl(int n, int nz, const int* irn, const int* jcn)
-    : pattern_(n, nz, irn, jcn),
-      perm_(amd_or_throw(pattern_)),
-      symbolic_(pattern_, perm_.data()),
-      schedule_(pattern_, perm_.data(), symbolic_),
-      li_(symbolic_.factor_nonzeros()),
-      lx_(symbolic_.factor_nonzeros()),
-      d_(n),
-      work_(n) {}
+    : analysis_(n, nz, irn, jcn), lx_(analysis_.symbolic.factor_nonzeros()), d_(n), work_(n) {}
 
 FactorStatus SparseLdl::factorize(const double* triplet_values, double pivot_floor) {
-  return schedule_.factorize(triplet_values, li_.data(), lx_.data(), d_.data(), &y_, &upper_,
-                             pivot_floor);
+  return analysis_.schedule.factorize(triplet_values, lx_.data(), d_.data(), &y_, &upper_,
+                                      pivot_floor);
 }
 
 void SparseLdl::solve(double* rhs) {
-  kkt::solve(pattern_.n(), perm_.data(), symbolic_.lp.data(), li_.data(), lx_.data(),
-             d_.data(), rhs, work_.data());
+  kkt::solve(analysis_.pattern.n(), analysis_.perm.data(), analysis_.symbolic.lp.data(),
+             analysis_.schedule.row_indices().data(), lx_.data(), d_.data(), rhs, work_.data());
 }
 
 }  // namespace unthrottled::kkt

@@ -5,6 +5,7 @@
 // storage can be the caller's, so the MA27 entry points (ma27_abi.h) keep it in Ipopt's arrays.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -71,14 +72,17 @@ class LdlSchedule {
 
   int n() const { return static_cast<int>(column_.size()) - 1; }
   int factor_nonzeros() const { return static_cast<int>(li_.size()); }
-  /// Factorizes the values of the pattern's triplets (nz) into li, lx (factor_nonzeros()
-  /// each) and d (n); `y` and `upper` are scratch arrays kept between calls (y stays zero).
+  /// Row indices of L (factor_nonzeros()), the same for every factorization of the pattern.
+  const std::vector<int>& row_indices() const { return li_; }
+  /// Factorizes the values of the pattern's triplets (nz) into lx (factor_nonzeros(), in the
+  /// rows of row_indices()) and d (n); `y` and `upper` are scratch arrays kept between calls
+  /// (y stays zero).
   /// With a pivot_floor > 0 (static pivot perturbation, as PARDISO's), a pivot with
   /// |d_k| <= floor * max_i |A(i,k)| becomes +-floor * max_i |A(i,k)| (+ for a zero one):
   /// the factors are exactly those of A + E, E diagonal with |E_kk| <= floor max_i |A(i,k)|,
   /// so their inertia is A's wherever A's smallest |eigenvalue| exceeds ||E|| (Weyl); only
   /// a zero column still stops it. Without a floor the factors are ldl_numeric's.
-  FactorStatus factorize(const double* triplet_values, int* li, double* lx, double* d,
+  FactorStatus factorize(const double* triplet_values, double* lx, double* d,
                          std::vector<double>* y, std::vector<double>* upper,
                          double pivot_floor = 0.0) const;
   /// What factorize() returns when a few triplets tell it: the first zero pivot among the
@@ -93,7 +97,9 @@ class LdlSchedule {
 
   std::vector<int> lp_;          ///< column pointers of L (n + 1)
   std::vector<int> li_;          ///< row indices of L, as ldl_numeric stores them
-  std::vector<int> upper_slot_;  ///< per triplet: its entry of `upper` (last: ignored ones)
+  // The triplets of entry e of `upper` (layout below), in triplet order:
+  // entry_triplets_[entry_triplets_begin_[e] .. entry_triplets_begin_[e + 1] - 1].
+  std::vector<int> entry_triplets_begin_, entry_triplets_;
   // Upper triangle of P A P^T: upper[k] is the diagonal entry (k, k) (0.0 if absent); the
   // strictly upper entries of column k are upper[n + q] for q in column_[k] .. column_[k+1]
   // - 1, in row upper_row_[q].
@@ -112,6 +118,22 @@ class LdlSchedule {
 void solve(int n, const int* perm, const int* lp, const int* li, const double* lx,
            const double* d, double* rhs, double* work);
 
+/// A triplet pattern's analysis: the pattern, AMD's order, the symbolic factorization and
+/// the numeric schedule. The constructor throws std::runtime_error if AMD fails.
+struct LdlAnalysis {
+  LdlAnalysis(int n, int nz, const int* irn, const int* jcn);
+  std::vector<int> irn, jcn;  ///< the triplets analysed (1-based)
+  SymmetricCsc pattern;
+  std::vector<int> perm;
+  SymbolicLdl symbolic;
+  LdlSchedule schedule;
+};
+
+/// The analysis of these triplets, shared with this thread's earlier calls for the same
+/// triplets among the last few patterns it analysed (the next solve of the same problem
+/// skips AMD and the schedule); throws as LdlAnalysis does.
+std::shared_ptr<const LdlAnalysis> shared_analysis(int n, int nz, const int* irn, const int* jcn);
+
 /// An owning factorization for direct use (tests, tools): analyze once, factorize, solve.
 class SparseLdl {
  public:
@@ -119,14 +141,10 @@ class SparseLdl {
   /// LdlSchedule::factorize (pivot_floor > 0: static pivot perturbation).
   FactorStatus factorize(const double* triplet_values, double pivot_floor = 0.0);
   void solve(double* rhs);  ///< after a successful factorize()
-  int factor_nonzeros() const { return symbolic_.factor_nonzeros(); }
+  int factor_nonzeros() const { return analysis_.symbolic.factor_nonzeros(); }
 
  private:
-  SymmetricCsc pattern_;
-  std::vector<int> perm_;
-  SymbolicLdl symbolic_;
-  LdlSchedule schedule_;
-  std::vector<int> li_;
+  LdlAnalysis analysis_;
   std::vector<double> y_, upper_, lx_, d_, work_;
 };
 
