@@ -243,7 +243,7 @@ void Transcription::evaluate_points(const double* z, bool jacobian, PointValues*
     const Input u = input_of(z, j);
     const PropulsionDerivatives& p = points->propulsion[j];
     if (jacobian && motor_) {  // df/dtau through T(tau), m(tau), J(tau)
-      const StateT<CurvedJet> fj = curved_dynamics(x, u, v, p, true);
+      const StateT<MotorCurvedJet> fj = curved_dynamics<MotorCurvedJet>(x, u, v, p);
       for (int i = 0; i < kStateDim; ++i) points->f_tau[j][i] = fj[i].g[kTauSlot];
     }
     points->f[j] = averaged_dynamics<double, double>(x, u, v, {p.thrust, p.mass, p.inertia});

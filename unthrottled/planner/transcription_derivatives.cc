@@ -243,13 +243,19 @@ void Transcription::walk_hessian(const double* z, const PointValues* points, dou
       const double s = point_fraction(j);  // tau_j = tf s
       // tf W.f(z, P(tf s)): d2/dz2 = tf H_zz, d2/dz dtf = g_z + tf s H_z,tau,
       // d2/dtf2 = 2 s g_tau + tf s^2 H_tau,tau (tau terms with a motor only).
-      const CurvedJet wf = weighted_curved_dynamics(x, u, weights[j], v, p, motor_.has_value());
-      for (int a = 0; a < kCurvedCount; ++a)
-        for (int b = 0; b < kCurvedCount; ++b) block(kCurved[a], kCurved[b]) = tf * wf.h(a, b);
+      // The jets seed tau only with a motor (one slot fewer, 9 Hessian entries instead of 16).
+      const auto curved_block = [&](const auto& wf) {
+        for (int a = 0; a < kCurvedCount; ++a)
+          for (int b = 0; b < kCurvedCount; ++b) block(kCurved[a], kCurved[b]) = tf * wf.h(a, b);
+      };
       tf_row = points->jacobian[j].transpose() * weights[j];
       if (motor_) {
+        const MotorCurvedJet wf = weighted_curved_dynamics<MotorCurvedJet>(x, u, weights[j], v, p);
+        curved_block(wf);
         for (int a = 0; a < kCurvedCount; ++a) tf_row[kCurved[a]] += tf * s * wf.h(kTauSlot, a);
         tf_tf += 2.0 * s * wf.g[kTauSlot] + tf * s * s * wf.h(kTauSlot, kTauSlot);
+      } else {
+        curved_block(weighted_curved_dynamics<CurvedJet>(x, u, weights[j], v, p));
       }
       tf_row.tail<kInputDim>() += rate_tf_row[j];
       const double mu0 = lambda[coupling_row0_ + 2 * j], mu1 = lambda[coupling_row0_ + 2 * j + 1];

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <type_traits>
 
 #include "unthrottled/planner/second_order.h"
 #include "unthrottled/planner/transcription.h"
@@ -59,34 +60,36 @@ inline StateT<MotorJet> full_jet_dynamics(const State& x, const Input& u, const 
 constexpr int kCurved[] = {state::kTheta, kDb, kDt};  // local indices of jet slots 0, 1, 2
 constexpr int kCurvedCount = 3;
 constexpr int kTauSlot = 3;                           // jet slot of tau
-using CurvedJet = Jet<4>;
+using CurvedJet = Jet<kCurvedCount>;                  // no motor: T, m, J are constants
+using MotorCurvedJet = Jet<kCurvedCount + 1>;         // with a motor: and tau
 
-// f(x, u, P(tau)) as CurvedJets: values, gradients and Hessians over (theta, delta_bar, dT,
-// tau); tau is seeded only for a motor (else T, m, J are constants).
-inline StateT<CurvedJet> curved_dynamics(const State& x, const Input& u, const Vehicle& v,
-                                         const PropulsionDerivatives& p, bool motor) {
-  StateT<CurvedJet> xj;
-  InputT<CurvedJet> uj;
-  for (int i = 0; i < kStateDim; ++i) xj[i] = CurvedJet(x[i]);
-  for (int i = 0; i < kInputDim; ++i) uj[i] = CurvedJet(u[i]);
-  xj[state::kTheta] = CurvedJet::variable(x[state::kTheta], 0);
-  uj[input::kDeltaBar] = CurvedJet::variable(u[input::kDeltaBar], 1);
-  uj[input::kThrustIncrement] = CurvedJet::variable(u[input::kThrustIncrement], 2);
-  const InstantPropulsion<CurvedJet> pj =
-      motor ? InstantPropulsion<CurvedJet>{
-                  CurvedJet::of_seed(kTauSlot, p.thrust, p.thrust_rate, p.thrust_curvature),
-                  CurvedJet::of_seed(kTauSlot, p.mass, p.mass_rate, p.mass_curvature),
-                  CurvedJet::of_seed(kTauSlot, p.inertia, p.inertia_rate, p.inertia_curvature)}
-            : InstantPropulsion<CurvedJet>{CurvedJet(p.thrust), CurvedJet(p.mass), CurvedJet(p.inertia)};
-  return averaged_dynamics<CurvedJet, CurvedJet>(xj, uj, v, pj);
+// f(x, u, P(tau)) as jets: values, gradients and Hessians over (theta, delta_bar, dT), and
+// tau for a MotorCurvedJet (else T, m, J are constants).
+template <class J>
+inline StateT<J> curved_dynamics(const State& x, const Input& u, const Vehicle& v,
+                                 const PropulsionDerivatives& p) {
+  StateT<J> xj;
+  InputT<J> uj;
+  for (int i = 0; i < kStateDim; ++i) xj[i] = J(x[i]);
+  for (int i = 0; i < kInputDim; ++i) uj[i] = J(u[i]);
+  xj[state::kTheta] = J::variable(x[state::kTheta], 0);
+  uj[input::kDeltaBar] = J::variable(u[input::kDeltaBar], 1);
+  uj[input::kThrustIncrement] = J::variable(u[input::kThrustIncrement], 2);
+  constexpr bool kMotor = std::is_same_v<J, MotorCurvedJet>;
+  const InstantPropulsion<J> pj =
+      kMotor ? InstantPropulsion<J>{J::of_seed(kTauSlot, p.thrust, p.thrust_rate, p.thrust_curvature),
+                                    J::of_seed(kTauSlot, p.mass, p.mass_rate, p.mass_curvature),
+                                    J::of_seed(kTauSlot, p.inertia, p.inertia_rate, p.inertia_curvature)}
+             : InstantPropulsion<J>{J(p.thrust), J(p.mass), J(p.inertia)};
+  return averaged_dynamics<J, J>(xj, uj, v, pj);
 }
 
-// w . f(x, u, P(tau)) as one CurvedJet.
-inline CurvedJet weighted_curved_dynamics(const State& x, const Input& u, const State& w,
-                                          const Vehicle& v, const PropulsionDerivatives& p,
-                                          bool motor) {
-  const StateT<CurvedJet> f = curved_dynamics(x, u, v, p, motor);
-  CurvedJet sum;
+// w . f(x, u, P(tau)) as one jet.
+template <class J>
+inline J weighted_curved_dynamics(const State& x, const Input& u, const State& w, const Vehicle& v,
+                                  const PropulsionDerivatives& p) {
+  const StateT<J> f = curved_dynamics<J>(x, u, v, p);
+  J sum;
   for (int i = 0; i < kStateDim; ++i)
     if (w[i] != 0.0) sum = sum + f[i] * w[i];
   return sum;
