@@ -205,9 +205,12 @@ TEST(KktSolve, UnknownLinearSolverIsRejected) {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   PlanProblem problem = scenario_plan_problem(s);
   problem.settings.linear_solver = "ma57";
-  const PlanResult r = solve_plan(problem, scenario_lqr_guess(s));
-  EXPECT_EQ(r.status, PlanStatus::kFailed);
-  EXPECT_EQ(r.ipopt_status, "INVALID_OPTION");
+  for (const char* nlp_solver : {"ipopt", "interior_point"}) {  // neither factors with it
+    problem.settings.nlp_solver = nlp_solver;
+    const PlanResult r = solve_plan(problem, scenario_lqr_guess(s));
+    EXPECT_EQ(r.status, PlanStatus::kFailed) << nlp_solver;
+    EXPECT_EQ(r.ipopt_status, "INVALID_OPTION") << nlp_solver;
+  }
 }
 
 }  // namespace

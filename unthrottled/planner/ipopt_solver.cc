@@ -317,7 +317,8 @@ PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& gue
   // The interior point solves cold starts with the exact Hessian; what it does not solve,
   // Ipopt solves from the same guess, and the result reports both runs' iterations and times.
   const std::string& nlp_solver = problem.settings.nlp_solver;
-  if (nlp_solver != "ipopt" && nlp_solver != "interior_point") {
+  if ((nlp_solver != "ipopt" && nlp_solver != "interior_point") ||
+      (linear_solver != "ldl" && linear_solver != "mumps")) {
     PlanResult invalid;
     invalid.ipopt_status = "INVALID_OPTION";
     return invalid;
