@@ -88,7 +88,7 @@ class InteriorPoint {
   bool acceptable(double alpha, double theta, double phi, double slope);
   bool line_search();
   void accept_step();
-  double barrier_objective(const VectorXd& v, double f) const;
+  double bound_log_sum(const VectorXd& v) const;
   void finish(InteriorPointResult* r) const;
 
   const CollocationNlp& nlp_;
@@ -102,6 +102,7 @@ class InteriorPoint {
   VectorXd dv_, dy_, dzl_, dzu_, trial_v_, trial_c_;
   std::vector<double> jacobian_, hessian_, g_;
   double f_ = 0.0, trial_f_ = 0.0, mu_ = kColdStartMu, tau_ = kTauMin;
+  double log_sum_ = 0.0, trial_log_sum_ = 0.0;  // bound_log_sum() of v and of the trial point
   double delta_w_last_ = 0.0, alpha_ = 0.0, alpha_z_ = 0.0, theta_max_ = 0.0, theta_min_ = 0.0;
   bool jacobian_degenerate_ = false;
   std::vector<std::pair<double, double>> filter_;
@@ -185,6 +186,7 @@ bool InteriorPoint::start_at(const VectorXd& start) {
   c_.resize(layout_.m);
   trial_c_.resize(layout_.m);
   if (!evaluate(v_, &f_, &c_)) return false;
+  log_sum_ = bound_log_sum(v_);
   const double theta = c_.lpNorm<1>();
   theta_max_ = 1e4 * std::max(1.0, theta);
   theta_min_ = 1e-4 * std::max(1.0, theta);
@@ -298,13 +300,15 @@ void InteriorPoint::direction(const VectorXd& c) {
   kkt_seconds_ += seconds_since(t);
 }
 
-double InteriorPoint::barrier_objective(const VectorXd& v, double f) const {
-  double phi = f;
+// sum log(v - l) + sum log(u - v) over the finite bounds: the barrier objective is
+// f - mu times this, kept per point so that a new mu needs no logarithms.
+double InteriorPoint::bound_log_sum(const VectorXd& v) const {
+  double sum = 0.0;
   for (int k = 0; k < layout_.vars; ++k) {
-    if (layout_.has_lower[k]) phi -= mu_ * std::log(v[k] - layout_.lower[k]);
-    if (layout_.has_upper[k]) phi -= mu_ * std::log(layout_.upper[k] - v[k]);
+    if (layout_.has_lower[k]) sum += std::log(v[k] - layout_.lower[k]);
+    if (layout_.has_upper[k]) sum += std::log(layout_.upper[k] - v[k]);
   }
-  return phi;
+  return sum;
 }
 
 // The fraction-to-the-boundary step sizes of the current direction (primal; bound multipliers).
@@ -329,7 +333,8 @@ bool InteriorPoint::acceptable(double alpha, double theta, double phi, double sl
   if (!evaluate(trial_v_, &trial_f_, &trial_c_)) return false;
   const double theta_t = trial_c_.lpNorm<1>();
   if (theta_t > theta_max_) return false;
-  const double phi_t = barrier_objective(trial_v_, trial_f_);
+  trial_log_sum_ = bound_log_sum(trial_v_);
+  const double phi_t = trial_f_ - mu_ * trial_log_sum_;
   const bool in_filter = std::any_of(filter_.begin(), filter_.end(), [&](const auto& entry) {
     return theta_t >= entry.first && phi_t >= entry.second;
   });
@@ -348,7 +353,7 @@ bool InteriorPoint::acceptable(double alpha, double theta, double phi, double sl
 // alpha_z_; false if no step is acceptable.
 bool InteriorPoint::line_search() {
   const int nv = layout_.vars;
-  const double theta = c_.lpNorm<1>(), phi = barrier_objective(v_, f_);
+  const double theta = c_.lpNorm<1>(), phi = f_ - mu_ * log_sum_;
   double slope = grad_.dot(dv_);  // of the barrier objective along dv
   for (int k = 0; k < nv; ++k) {
     if (layout_.has_lower[k]) slope -= mu_ / sl_[k] * dv_[k];
@@ -398,6 +403,7 @@ void InteriorPoint::accept_step() {
   v_.swap(trial_v_);
   c_.swap(trial_c_);
   f_ = trial_f_;
+  log_sum_ = trial_log_sum_;
   y_ += alpha_ * dy_;
   zl_ += alpha_z_ * dzl_;
   zu_ += alpha_z_ * dzu_;
