@@ -78,7 +78,7 @@ TEST(InteriorPoint, MultipliersMakeTheLagrangianStationary) {
   }
   std::printf("stationarity %.2e, complementarity %.2e, multipliers max %.2e\n", worst, complementarity,
               r.lambda.lpNorm<Eigen::Infinity>());
-  // Measured 1.1e-11 and 7.5e-11 (the barrier parameter ends at 1e-11); the convergence test
+  // Measured 1.7e-11 and 7.5e-11 (the barrier parameter ends at 1e-11); the convergence test
   // holds the scaled dual infeasibility to the scenario's tol 1e-6 and mu to 1e-10.
   EXPECT_LT(worst, 1e-6);
   EXPECT_LT(complementarity, 1e-9);

@@ -34,7 +34,14 @@ using Eigen::VectorXd;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-constexpr double kBoundPush = 1e-2;         // bound_push = bound_frac
+// The start's distance to the bounds (bound_push = bound_frac; Ipopt's default is 1e-2). A
+// tenth of the range or 0.1 max(1, |bound|): the LQR guesses of the paper landing put the
+// rate rows' slacks within 7e-4 of their bounds, and the first iterations' steps stop at
+// the boundary (alpha 0.01 - 0.2). Measured (interior point, bench_planner iterations, 1e-2
+// -> 0.1): paper HS60 34 -> 26, HS200 41 -> 33, PSOPT min-effort 52 -> 52; 1000 random
+// min-time draws (seed 1): converged 834 -> 838, iterations p95 133 -> 119, objectives lower
+// in 226 draws and higher in 165; 92 reachable min-effort draws: converged 26 -> 25.
+constexpr double kBoundPush = 0.1;
 constexpr double kBarrierTolFactor = 10.0;  // kappa_epsilon
 // The barrier parameter falls to kMuMin (nlp_settings_detail.h), and a solve ends only with
 // mu within kBarrierTolFactor of it: Ipopt's monotone floor min(tol, 1e-4) / 11 left the PSOPT problem
