@@ -75,13 +75,15 @@ inline StateT<J> curved_dynamics(const State& x, const Input& u, const Vehicle& 
   xj[state::kTheta] = J::variable(x[state::kTheta], 0);
   uj[input::kDeltaBar] = J::variable(u[input::kDeltaBar], 1);
   uj[input::kThrustIncrement] = J::variable(u[input::kThrustIncrement], 2);
-  constexpr bool kMotor = std::is_same_v<J, MotorCurvedJet>;
-  const InstantPropulsion<J> pj =
-      kMotor ? InstantPropulsion<J>{J::of_seed(kTauSlot, p.thrust, p.thrust_rate, p.thrust_curvature),
-                                    J::of_seed(kTauSlot, p.mass, p.mass_rate, p.mass_curvature),
-                                    J::of_seed(kTauSlot, p.inertia, p.inertia_rate, p.inertia_curvature)}
-             : InstantPropulsion<J>{J(p.thrust), J(p.mass), J(p.inertia)};
-  return averaged_dynamics<J, J>(xj, uj, v, pj);
+  if constexpr (std::is_same_v<J, MotorCurvedJet>) {
+    const InstantPropulsion<J> pj{J::of_seed(kTauSlot, p.thrust, p.thrust_rate, p.thrust_curvature),
+                                  J::of_seed(kTauSlot, p.mass, p.mass_rate, p.mass_curvature),
+                                  J::of_seed(kTauSlot, p.inertia, p.inertia_rate, p.inertia_curvature)};
+    return averaged_dynamics<J, J>(xj, uj, v, pj);
+  } else {
+    const InstantPropulsion<J> pj{J(p.thrust), J(p.mass), J(p.inertia)};
+    return averaged_dynamics<J, J>(xj, uj, v, pj);
+  }
 }
 
 // w . f(x, u, P(tau)) as one jet.

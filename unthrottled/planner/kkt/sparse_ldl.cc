@@ -132,7 +132,7 @@ LdlAnalysis::LdlAnalysis(int n, int nz, const int* irn, const int* jcn)
       schedule(pattern, perm.data(), symbolic) {}
 
 std::shared_ptr<const LdlAnalysis> shared_analysis(int n, int nz, const int* irn, const int* jcn) {
-  constexpr std::size_t kKept = 4;  // e.g. a campaign's plan and re-plan patterns
+  constexpr std::size_t kKept = 4;  // e.g. a few problems solved in turn (both Hermite-Simpson forms)
   thread_local std::vector<std::shared_ptr<const LdlAnalysis>> kept;
   for (const auto& a : kept) {
     if (a->pattern.n() == n && static_cast<int>(a->irn.size()) == nz &&
