@@ -189,12 +189,8 @@ TEST(CompressedHermiteSimpson, PlanLayoutMultipliersMakeTheSeparatedLagrangianSt
   const Transcription sep(q);
   const int n = sep.variables();
   ASSERT_EQ(r.z.size(), n);
-  const Eigen::VectorXd stationarity = testing::lagrangian_gradient(sep, r);
-  Eigen::VectorXd lower, upper;
-  sep.variable_bounds(&lower, &upper);
-  double worst = 0.0, hermite = 0.0;
-  for (int i = 0; i < n; ++i)
-    if (lower[i] != upper[i]) worst = std::max(worst, std::abs(stationarity[i]));
+  const double worst = testing::free_stationarity(sep, r);
+  double hermite = 0.0;
   for (int r2 = 0; r2 < sep.defect_rows(); ++r2)
     if (r2 % 12 >= 6) hermite = std::max(hermite, std::abs(r.lambda[r2]));
   EXPECT_LT(worst, 1e-12);  // measured 2.4e-14

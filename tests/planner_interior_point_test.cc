@@ -66,13 +66,12 @@ TEST(InteriorPoint, MultipliersMakeTheLagrangianStationary) {
   const Transcription tr(p);
   const int n = tr.variables();
   ASSERT_EQ(r.z.size(), n);
-  const Eigen::VectorXd stationarity = testing::lagrangian_gradient(tr, r);
+  const double worst = testing::free_stationarity(tr, r);
   Eigen::VectorXd lower, upper;
   tr.variable_bounds(&lower, &upper);
-  double worst = 0.0, complementarity = 0.0;
+  double complementarity = 0.0;
   for (int i = 0; i < n; ++i) {
     if (lower[i] == upper[i]) continue;
-    worst = std::max(worst, std::abs(stationarity[i]));
     if (lower[i] > -1e19) complementarity = std::max(complementarity, r.z_lower[i] * (r.z[i] - lower[i]));
     if (upper[i] < 1e19) complementarity = std::max(complementarity, r.z_upper[i] * (upper[i] - r.z[i]));
   }
@@ -148,13 +147,7 @@ TEST(InteriorPoint, ScenarioKeySelectsTheNlpSolver) {
   };
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("interior_point"))).settings.nlp_solver, "interior_point");
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("ipopt"))).settings.nlp_solver, "ipopt");
-  try {
-    load_scenario(with("newton"));
-    ADD_FAILURE() << "no error for nlp_solver: newton";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("nlp_solver"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("not one of ipopt, interior_point"), std::string::npos) << e.what();
-  }
+  testing::expect_load_error(load_scenario, with("newton"), "nlp_solver", "not one of ipopt, interior_point");
   PlanProblem p = scenario_plan_problem(load_scenario(with("ipopt")));
   p.settings.nlp_solver = "newton";
   const PlanResult r = solve_plan(p, straight_line_guess(p));

@@ -192,13 +192,7 @@ TEST(KktSolve, ScenarioKeySelectsTheLinearSolver) {
   };
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("mumps"))).settings.linear_solver, "mumps");
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("ldl"))).settings.linear_solver, "ldl");
-  try {
-    load_scenario(with("pardiso"));
-    ADD_FAILURE() << "no error for linear_solver: pardiso";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("linear_solver"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("not one of ldl, mumps"), std::string::npos) << e.what();
-  }
+  testing::expect_load_error(load_scenario, with("pardiso"), "linear_solver", "not one of ldl, mumps");
 }
 
 TEST(KktSolve, UnknownLinearSolverIsRejected) {

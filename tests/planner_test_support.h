@@ -38,6 +38,17 @@ inline Eigen::VectorXd lagrangian_gradient(const CollocationNlp& tr, const PlanR
   return gradient + r.z_upper - r.z_lower;
 }
 
+/// The largest |lagrangian_gradient| over the variables that are not fixed (lower != upper).
+inline double free_stationarity(const CollocationNlp& tr, const PlanResult& r) {
+  const Eigen::VectorXd stationarity = lagrangian_gradient(tr, r);
+  Eigen::VectorXd lower, upper;
+  tr.variable_bounds(&lower, &upper);
+  double worst = 0.0;
+  for (int i = 0; i < tr.variables(); ++i)
+    if (lower[i] != upper[i]) worst = std::max(worst, std::abs(stationarity[i]));
+  return worst;
+}
+
 struct TranscriptionDerivatives {
   Eigen::MatrixXd jacobian, jacobian_numeric;  ///< dg/dz (m x n): sparse, and differences of g
   /// Hessian of sigma J + lambda^T g (n x n): sparse, and differences of its exact gradient.

@@ -103,6 +103,19 @@ inline std::string min_time_scenario_with(const TempDir& dir, const std::string&
   return path.string();
 }
 
+/// load_scenario-style `load(path)` throws, its message naming `key` and containing `says`.
+template <class Load>
+inline void expect_load_error(Load&& load, const std::string& path, const std::string& key,
+                              const std::string& says) {
+  try {
+    load(path);
+    ADD_FAILURE() << "no error for " << key << " in " << path;
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+}
+
 struct CommandResult {
   int exit_code = -1;
   std::string output;  ///< stdout and stderr together

@@ -48,10 +48,16 @@ InteriorPointLayout::InteriorPointLayout(const CollocationNlp& nlp) : n(nlp.vari
 InteriorPointKkt::InteriorPointKkt(const CollocationNlp& nlp, const InteriorPointLayout& layout)
     : nv_(layout.vars), m_(layout.m), size_(layout.vars + layout.m) {
   jacobian_rows_.resize(nlp.jacobian_nonzeros());
-  jacobian_cols_.resize(nlp.jacobian_nonzeros());
-  nlp.jacobian_structure(jacobian_rows_.data(), jacobian_cols_.data());
+  std::vector<int> jacobian_cols(nlp.jacobian_nonzeros());
+  nlp.jacobian_structure(jacobian_rows_.data(), jacobian_cols.data());
   std::vector<int> hessian_rows(nlp.hessian_nonzeros()), hessian_cols(nlp.hessian_nonzeros());
   nlp.hessian_structure(hessian_rows.data(), hessian_cols.data());
+  std::vector<int> irn, jcn;  // 1-based triplets, lower triangle
+  const auto add = [&](int row, int col) {
+    irn.push_back(row + 1);
+    jcn.push_back(col + 1);
+    return static_cast<int>(irn.size()) - 1;
+  };
   hessian_slot_.assign(hessian_rows.size(), -1);
   for (std::size_t t = 0; t < hessian_rows.size(); ++t) {
     const int a = layout.v_of_z[hessian_rows[t]], b = layout.v_of_z[hessian_cols[t]];
@@ -60,29 +66,23 @@ InteriorPointKkt::InteriorPointKkt(const CollocationNlp& nlp, const InteriorPoin
   jacobian_slot_.assign(jacobian_rows_.size(), -1);
   jacobian_v_.assign(jacobian_rows_.size(), -1);
   for (std::size_t t = 0; t < jacobian_rows_.size(); ++t) {
-    jacobian_v_[t] = layout.v_of_z[jacobian_cols_[t]];
+    jacobian_v_[t] = layout.v_of_z[jacobian_cols[t]];
     if (jacobian_v_[t] >= 0) jacobian_slot_[t] = add(nv_ + jacobian_rows_[t], jacobian_v_[t]);
   }
-  slack_first_ = static_cast<int>(irn_.size());
+  slack_first_ = static_cast<int>(irn.size());
   for (int k = layout.free; k < nv_; ++k) add(nv_ + layout.row_of_slack[k - layout.free], k);
-  diagonal_first_ = static_cast<int>(irn_.size());
+  diagonal_first_ = static_cast<int>(irn.size());
   for (int k = 0; k < size_; ++k) add(k, k);
-  values_.assign(irn_.size(), 0.0);
+  values_.assign(irn.size(), 0.0);
   std::fill(values_.begin() + slack_first_, values_.begin() + diagonal_first_, -1.0);  // the slacks' -1
   try {
-    analysis_ = kkt::shared_analysis(size_, static_cast<int>(irn_.size()), irn_.data(), jcn_.data());
+    analysis_ = kkt::shared_analysis(size_, static_cast<int>(irn.size()), irn.data(), jcn.data());
   } catch (const std::runtime_error&) {
     throw KktAnalysisError("interior point: AMD ordering failed");
   }
   lx_.resize(analysis_->symbolic.factor_nonzeros());
   d_.resize(size_);
   work_.resize(size_);
-}
-
-int InteriorPointKkt::add(int row, int col) {  // 1-based triplets, lower triangle
-  irn_.push_back(row + 1);
-  jcn_.push_back(col + 1);
-  return static_cast<int>(irn_.size()) - 1;
 }
 
 kkt::FactorStatus InteriorPointKkt::factorize(const std::vector<double>& hessian, const std::vector<double>& jacobian,

@@ -52,11 +52,9 @@ class InteriorPointKkt {
   void solve(Eigen::VectorXd* rhs);
 
  private:
-  int add(int row, int col);
-
   int nv_, m_, size_;
   int slack_first_ = 0, diagonal_first_ = 0;
-  std::vector<int> jacobian_rows_, jacobian_cols_, jacobian_v_, hessian_slot_, jacobian_slot_, irn_, jcn_;
+  std::vector<int> jacobian_rows_, jacobian_v_, hessian_slot_, jacobian_slot_;
   std::vector<double> values_, lx_, d_, work_, y_, upper_;
   std::shared_ptr<const kkt::LdlAnalysis> analysis_;
 };

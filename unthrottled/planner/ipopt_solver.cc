@@ -235,10 +235,6 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
   PlanResult result;
   result.variables = collocation.variables();
   result.constraints = collocation.constraints();
-  if (linear_solver != "ldl" && linear_solver != "mumps") {
-    result.ipopt_status = "INVALID_OPTION";
-    return result;
-  }
   const PlannerSettings& s = problem.settings;
   NlpStructure structure = instance.structure(linear_solver, s.limited_memory_hessian);
   const bool unscaled = !sets_scaling(options) && instance.unscaled_at_start(structure);
