@@ -72,6 +72,7 @@ constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
 // unscaled parts).
 struct Errors {
   double scaled = 0.0, dual = 0.0, primal = 0.0, complementarity = 0.0;
+  double violation = 0.0;  // of the NLP's own rows g_l <= g(z) <= g_u, as Ipopt's constr_viol
 };
 
 class InteriorPoint {
@@ -204,6 +205,17 @@ Errors InteriorPoint::errors(double mu) const {
   Errors e;
   e.dual = (grad_ + jty_ - zl_ + zu_).lpNorm<Eigen::Infinity>();
   e.primal = c_.lpNorm<Eigen::Infinity>();
+  // An inequality row's residual g - s may stay at twice the bound relaxation (g just inside
+  // its bound, the slack at the relaxed one) while g itself holds its bound.
+  for (int r = 0; r < layout_.m; ++r) {
+    const int s = layout_.slack_of_row[r];
+    if (s < 0) {
+      e.violation = std::max(e.violation, std::abs(c_[r]));
+    } else {
+      const double g = c_[r] + v_[layout_.free + s];
+      e.violation = std::max({e.violation, layout_.g_lower[r] - g, g - layout_.g_upper[r]});
+    }
+  }
   for (int k = 0; k < layout_.vars; ++k) {
     if (layout_.has_lower[k]) e.complementarity = std::max(e.complementarity, std::abs(sl_[k] * zl_[k] - mu));
     if (layout_.has_upper[k]) e.complementarity = std::max(e.complementarity, std::abs(su_[k] * zu_[k] - mu));
@@ -453,7 +465,7 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
     evaluate_derivatives();
     if (r.iterations == 0) least_squares_multipliers();
     const Errors e = errors(0.0);
-    if (e.scaled <= o_.tolerance && e.primal <= o_.constraint_tolerance && e.dual <= kDualTolerance &&
+    if (e.scaled <= o_.tolerance && e.violation <= o_.constraint_tolerance && e.dual <= kDualTolerance &&
         e.complementarity <= kComplementarityTolerance && mu_ <= kBarrierTolFactor * kMuMin) {
       r.status = InteriorPointStatus::kConverged;
       break;

@@ -3,17 +3,18 @@
 // planner/kkt's LDL^T directly. The algorithm is Ipopt's (Waechter and Biegler, "On the
 // implementation of an interior-point filter line-search algorithm", Math. Program. 106,
 // 2006) in its monotone form, without what a landing plan rarely needs: slacks for the
-// inequality rows; bounds relaxed by 1e-10 as Ipopt's bound_relax_factor; the start pushed 1e-2
+// inequality rows; bounds relaxed by 1e-10 as Ipopt's bound_relax_factor; the start pushed 0.1
 // into its bounds, bound multipliers 1, constraint multipliers the least-squares estimate
 // where its max-norm is at most 100 (else 0, as Ipopt with constr_mult_init_max 100); the
 // Fiacco-McCormick barrier
 // update (mu held until the barrier problem is solved to 10 mu, then mu <- max(1e-11,
-// min(0.1 mu, mu^1.5)); converged once the tolerances hold with mu <= 1e-10); Ipopt's
+// min(0.1 mu, mu^1.5)); converged once the tolerances hold with mu <= 1e-10, the constraint
+// tolerance on g_l <= g(z) <= g_u itself as Ipopt's constr_viol_tol); Ipopt's
 // inertia correction (delta_w from 1e-8, x100 then x8, a third
 // of the last one first once needed; delta_c = 1e-8 mu^0.25 once a pivot was zero); the
 // fraction-to-the-boundary rule tau = max(0.99, 1 - mu); the filter line search on
-// (||c||_1, barrier objective) with Ipopt's constants, halving the step. No second-order
-// corrections and no restoration phase: where the line search finds no acceptable step the
+// (||c||_1, barrier objective) with Ipopt's constants, halving the step, with up to 4
+// second-order corrections. No restoration phase: where the line search finds no acceptable step the
 // solve stops (status kLineSearchFailed) and the planner solves the problem with Ipopt instead.
 #pragma once
 
