@@ -3,12 +3,13 @@
 // with its multipliers (warm: a new Ipopt application per solve; warm kept: one Planner
 // over all solves), and N = 200 cold; and the fixed-time
 // minimum-effort landing posed identically in PSOPT (scenarios/paper_landing_min_effort.yaml,
-// straight-line guess). Counters: Ipopt iterations, ms per iteration, and where the time goes:
+// straight-line guess), each with Ipopt alone (nlp_solver ipopt). Counters: Ipopt iterations, ms per iteration, and where the time goes:
 // our callbacks (function, Jacobian, Hessian evaluations), the KKT solves and the rest of
 // Ipopt; with the default KKT solver (ldl, planner/kkt) also factorizations, zero pivots (each
 // one costs Ipopt a regularized refactorization), factor and back-solve ms. *Mumps: the same
-// with MUMPS. *InteriorPoint: the same cold starts with nlp_solver interior_point (the
-// planner's own interior point; its callbacks_ms and kkt_solve_ms are its own timers).
+// with MUMPS. *InteriorPoint: the same cold starts with the default nlp_solver
+// interior_point (the planner's own interior point; its callbacks_ms and kkt_solve_ms are its
+// own timers).
 // Wall times on a shared machine are noisy: compare CPU medians, and callgrind.
 #include <benchmark/benchmark.h>
 
@@ -37,6 +38,7 @@ PaperCase paper_case(int segments, const char* linear_solver, Form form = std::n
   c.problem.settings.segments = segments;
   if (form) c.problem.settings.hermite_simpson_form = *form;
   c.problem.settings.linear_solver = linear_solver;
+  c.problem.settings.nlp_solver = "ipopt";
   return c;
 }
 
@@ -127,6 +129,7 @@ void run_min_effort(benchmark::State& state, const char* linear_solver,
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_effort.yaml");
   PaperCase c{scenario_plan_problem(s), {}};
   c.problem.settings.linear_solver = linear_solver;
+  c.problem.settings.nlp_solver = "ipopt";
   if (form) c.problem.settings.hermite_simpson_form = *form;
   const GuessTrajectory guess = straight_line_guess(c.problem);
   const SolverOptions options = timed_options();

@@ -22,7 +22,8 @@
 //   build/bench/planner_robustness [--draws N] [--seed S] [--objective min_time|min_effort]
 //                                  [--solvers ldl,mumps] [--csv FILE]
 //   (a solver may name the Hermite-Simpson form and the NLP solver too:
-//    --solvers ldl:separated,ldl:compressed,ldl:interior_point)
+//    --solvers ldl:separated,ldl:compressed,ldl:ipopt; ldl alone is the default interior
+//    point with Ipopt where it fails, mumps always Ipopt's)
 //                                  [--log-draw D] [--ipopt NAME=VALUE]... [--seconds S] [--from D]
 //                                  [--skip-unreachable 0|1] [--kkt-pivot-floor F]
 //
@@ -121,7 +122,7 @@ Outcome solve(const Scenario& s, const std::string& solver, const SolverOptions&
       colon = next;
       if (word == "compressed") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
       else if (word == "separated") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
-      else if (word == "interior_point") problem.settings.nlp_solver = "interior_point";
+      else if (word == "interior_point" || word == "ipopt") problem.settings.nlp_solver = word;
       else throw std::invalid_argument("unknown Hermite-Simpson form or NLP solver " + word);
     }
     const GuessTrajectory guess = scenario_guess(s, problem);

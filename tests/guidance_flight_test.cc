@@ -22,7 +22,7 @@ struct Case {
 };
 
 // The paper landing, min-time plan, with no spreads: every run flies the nominal draw.
-Case paper_case(double thrust_to_weight, PlanObjective objective) {
+Case paper_case(double thrust_to_weight, PlanObjective objective, const char* nlp_solver = "interior_point") {
   Case c;
   Vehicle v = paper_vehicle();
   v.thrust = thrust_to_weight * v.weight();
@@ -36,6 +36,7 @@ Case paper_case(double thrust_to_weight, PlanObjective objective) {
   plan->problem.settings.tf_max = objective == PlanObjective::kCentered ? 6.0 : 30.0;
   plan->problem.settings.initial_guess = InitialGuessKind::kStraightLine;
   plan->problem.settings.tf_guess = 6.0;
+  plan->problem.settings.nlp_solver = nlp_solver;
   plan->initial = solve_plan(plan->problem, straight_line_guess(plan->problem));
   EXPECT_EQ(plan->initial.status, PlanStatus::kSolved);
   const GainMatrix k = gain_matrix(hover);
@@ -65,7 +66,9 @@ RunOutcome fly_case(const Case& c, double thrust_scale, InFlightGuidance* guidan
 }
 
 // A vehicle with T/W 1.10 on its min-time plan: no thrust margin left to the feedback.
-Case margin_free_case() { return paper_case(1.10, PlanObjective::kMinTime); }
+Case margin_free_case(const char* nlp_solver = "interior_point") {
+  return paper_case(1.10, PlanObjective::kMinTime, nlp_solver);
+}
 
 TEST(GuidedFlight, ThreePercentThrustDeficitFailsOpenLoopAndLandsGuided) {
   const Case c = margin_free_case();
@@ -81,7 +84,11 @@ TEST(GuidedFlight, ThreePercentThrustDeficitFailsOpenLoopAndLandsGuided) {
 }
 
 TEST(GuidedFlight, NominalGuidedTouchesDownAsCloseToTheTargetAsOpenLoop) {
-  const Case c = margin_free_case();
+  // Ipopt's plan and re-plans. The min-time problem has several local minima, and where the
+  // flights end depends on which: the interior point's plan (2.632 s instead of Ipopt's
+  // 2.614 s) is flown open loop to px -0.038 m at 1.03 m/s, guided (its first, cold re-plan
+  // the interior point's too) to +0.017 m at 1.17 m/s.
+  const Case c = margin_free_case("ipopt");
   const RunOutcome open = fly_case(c, 1.0, nullptr);
   InFlightGuidance g(c.plan, c.setup.law, c.setup.options.step);
   const RunOutcome guided = fly_case(c, 1.0, &g);

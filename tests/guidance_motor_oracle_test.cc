@@ -59,9 +59,10 @@ OracleRun fly_oracle(double thrust_scale, double ignition_delay) {
 // The truth motor is the nominal one lit 50 ms late: the truth problem is the pre-flight
 // one, so the oracle plans the nominal landing and commands the ignition 50 ms early.
 // Measured: open loop (lit late) touches down at 2.83 m/s; the oracle at 0.5010 m/s, its
-// touchdown px, speed and time within 1.7e-8 m, 1.2e-9 m/s and 1.6e-10 s of the nominal
-// flight's (on-time motor, open loop): the warm-started solve returns the pre-flight plan
-// to the planner's tolerance (on the barrier path at 10 x the start's complementarity).
+// touchdown px, speed and time within 1.2e-7 m, 1.2e-9 m/s and 1.6e-10 s of the nominal
+// flight's (on-time motor, open loop): the warm-started solve (Ipopt's) returns the
+// pre-flight plan (the interior point's) to the planner's tolerance (on the barrier path at
+// 10 x the start's complementarity; 1.7e-8 m in px with both plans Ipopt's).
 TEST(SolidOracle, LateMotorIsCommandedEarlyAndFliesTheNominalLanding) {
   const RunOutcome nominal = fly_open(1.0, 0.0);
   const RunOutcome late = fly_open(1.0, 0.05);
@@ -75,7 +76,7 @@ TEST(SolidOracle, LateMotorIsCommandedEarlyAndFliesTheNominalLanding) {
               oracle.outcome.flight.final_state[state::kPx] - nominal.flight.final_state[state::kPx],
               oracle.outcome.speed - nominal.speed,
               oracle.outcome.flight.stop_time - nominal.flight.stop_time);
-  EXPECT_NEAR(oracle.outcome.flight.final_state[state::kPx], nominal.flight.final_state[state::kPx], 1e-7);
+  EXPECT_NEAR(oracle.outcome.flight.final_state[state::kPx], nominal.flight.final_state[state::kPx], 5e-7);
   EXPECT_NEAR(oracle.outcome.speed, nominal.speed, 1e-8);
   EXPECT_NEAR(oracle.outcome.flight.stop_time, nominal.flight.stop_time, 1e-9);
   EXPECT_EQ(oracle.outcome.draw.motor.ignition_delay, 0.05);  // runs.csv keeps the drawn delay

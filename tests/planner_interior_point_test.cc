@@ -171,7 +171,7 @@ TEST(InteriorPoint, ScenarioKeySelectsTheNlpSolver) {
   };
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("interior_point"))).settings.nlp_solver, "interior_point");
   EXPECT_EQ(scenario_plan_problem(load_scenario(with("ipopt"))).settings.nlp_solver, "ipopt");
-  testing::expect_load_error(load_scenario, with("newton"), "nlp_solver", "not one of ipopt, interior_point");
+  testing::expect_load_error(load_scenario, with("newton"), "nlp_solver", "not one of interior_point, ipopt");
   PlanProblem p = scenario_plan_problem(load_scenario(with("ipopt")));
   p.settings.nlp_solver = "newton";
   const PlanResult r = solve_plan(p, straight_line_guess(p));

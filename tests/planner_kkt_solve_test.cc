@@ -33,13 +33,15 @@ struct Pair {
   long fallbacks = 0;  ///< of the ldl solve: it must succeed on its own
 };
 
-Pair solve_both(const Case& c) {
+// ldl: the default NLP solver unless `nlp_solver` names one; mumps is always Ipopt's.
+Pair solve_both(const Case& c, const char* nlp_solver = nullptr) {
   const Scenario s = load_scenario(kSource + "/scenarios/" + c.scenario);
   PlanProblem problem = scenario_plan_problem(s);
   problem.settings.transcription = c.method;
   problem.settings.segments = c.segments;
   const GuessTrajectory guess = scenario_lqr_guess(s);
   EXPECT_EQ(problem.settings.linear_solver, "ldl");  // the default
+  if (nlp_solver) problem.settings.nlp_solver = nlp_solver;
   Pair p;
   kkt::ma27_counters() = {};
   p.ldl = solve_plan(problem, guess);
@@ -53,7 +55,7 @@ class KktAgainstMumps : public ::testing::TestWithParam<Case> {};
 
 TEST_P(KktAgainstMumps, SamePlan) {
   const Case c = GetParam();
-  const auto [ldl, mumps, fallbacks] = solve_both(c);
+  const auto [ldl, mumps, fallbacks] = solve_both(c, "ipopt");  // the KKT solvers inside Ipopt
   ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
   ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
   EXPECT_EQ(fallbacks, 0);
@@ -84,9 +86,10 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 // The vertical minimum-time descent has a flat attitude (theta, q free while delta_bar = 0),
-// and its discrete problem more than one stationary point: measured tf 6.379371 s with ldl
-// (117 iterations) and 6.379509 s with MUMPS (67), 2.2e-5 relative, both feasible to 1e-10.
-// ldl must land at least as low, feasible.
+// and its discrete problem more than one stationary point: measured tf 6.379371 s with the
+// default ldl solve (the interior point, 88 iterations; Ipopt with ldl 107) and 6.379509 s
+// with MUMPS (67), 2.2e-5 relative, both feasible to 1e-10. ldl must land at least as low,
+// feasible.
 TEST(KktSolve, VerticalLdlLandsAtLeastAsLowAsMumps) {
   const auto [ldl, mumps, fallbacks] =
       solve_both({"Vertical", "vertical.yaml", TranscriptionMethod::kHermiteSimpson, 60});
@@ -101,8 +104,9 @@ TEST(KktSolve, VerticalLdlLandsAtLeastAsLowAsMumps) {
   EXPECT_NEAR(ldl.trajectory.tf, mumps.trajectory.tf, 1e-3 * mumps.trajectory.tf);
 }
 
-// The divert: both are feasible local minima (defects and bounds hold); measured tf 6.88 s
-// with ldl and 6.72 s with MUMPS, so the ldl plan is up to 2.4 % slower here.
+// The divert: both are feasible local minima (defects and bounds hold); measured tf 6.753 s
+// with the default ldl solve (the interior point; Ipopt with ldl the same) and 6.719 s with
+// MUMPS, so the ldl plan is 0.5 % slower here.
 TEST(KktSolve, DivertIsALocalMinimumNearMumps) {
   const auto [ldl, mumps, fallbacks] =
       solve_both({"Divert", "divert.yaml", TranscriptionMethod::kHermiteSimpson, 60});

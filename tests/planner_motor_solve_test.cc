@@ -141,9 +141,11 @@ TEST(PlannerMotorSolve, VerticalConstantThrustIgnitionAltitudeMatchesClosedForm)
   EXPECT_NEAR(h_planned / h_closed, 1.0, 5e-4);
   EXPECT_NEAR(h_planned / h_from_start, 1.0, 2e-4);
   EXPECT_NEAR(r.ignition_time() / t_closed, 1.0, 1e-3);
-  // Zero oscillation: min_time keeps full thrust. What the interior-point tolerance (1e-9,
-  // barrier push-off from the bound dT <= 0) leaves: measured 2.3e-7 N against a 2.4 N range.
-  EXPECT_LT(dT_max, 1e-6);
+  // Zero oscillation: min_time keeps full thrust. What the barrier leaves (the push-off from
+  // the bound dT <= 0, mu / z at the final barrier parameter): measured 1.7e-6 N with the
+  // planner's interior point (mu down to 1e-11), 2.3e-7 N with Ipopt's adaptive barrier,
+  // against a 2.4 N range.
+  EXPECT_LT(dT_max, 5e-6);
 }
 
 // Re-integration of the planned G25 landing: the whole flight from the initial state lands

@@ -33,6 +33,7 @@ TEST(PlannerReuse, KeptApplicationGivesTheFreshSolvesResults) {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   PlanProblem problem = scenario_plan_problem(s);
   problem.settings.segments = 30;  // a few solves; the reuse does not depend on N
+  problem.settings.nlp_solver = "ipopt";  // the cold start too is Ipopt's
   const GuessTrajectory lqr = scenario_lqr_guess(s);
   Planner planner;
 

@@ -232,7 +232,10 @@ TEST(PlannerSolve, TiltedDescentBeatsTheVerticalOne) {
   EXPECT_LE(tilted.max_violation, 1e-8);
   double widest = 0.0;
   for (const State& x : tilted.trajectory.x) widest = std::max(widest, std::abs(x[state::kPx]));
-  EXPECT_GT(widest, 0.5);
+  // Which tilted minimum the solve ends in depends on its path: measured, the interior
+  // point's swings 0.419 m out (tf 4.998 s), Ipopt's 0.955 m (5.030 s); the vertical plan
+  // stays within 0.010 m.
+  EXPECT_GT(widest, 0.25);
   EXPECT_LT(tilted.trajectory.tf, vertical.trajectory.tf - 1.0);
 }
 

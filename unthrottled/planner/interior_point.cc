@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -98,6 +99,7 @@ class InteriorPoint {
   void accept_step();
   double bound_log_sum(const VectorXd& v) const;
   void finish(InteriorPointResult* r) const;
+  void log_iteration(int iteration, const Errors& e) const;
 
   const CollocationNlp& nlp_;
   InteriorPointOptions o_;
@@ -438,6 +440,17 @@ void InteriorPoint::accept_step() {
   }
 }
 
+// One line of the verbose log, Ipopt's columns: the iterate's objective and errors, the
+// barrier parameter, and what led to it (the step's size, delta_w and step lengths).
+void InteriorPoint::log_iteration(int iteration, const Errors& e) const {
+  if (iteration == 0) std::printf("iter    objective    inf_pr   inf_du lg(mu)  ||d||  lg(rg) alpha_du alpha_pr\n");
+  char rg[8] = "   -";
+  if (delta_w_last_ > 0.0) std::snprintf(rg, sizeof rg, "%5.1f", std::log10(delta_w_last_));
+  std::printf("%4d %14.7e %8.2e %8.2e %5.1f %8.2e %s %8.2e %8.2e\n", iteration, f_, e.primal, e.dual,
+              std::log10(mu_), iteration == 0 ? 0.0 : dv_.lpNorm<Eigen::Infinity>(), rg,
+              iteration == 0 ? 0.0 : alpha_z_, iteration == 0 ? 0.0 : alpha_);
+}
+
 void InteriorPoint::finish(InteriorPointResult* r) const {
   r->objective = f_;
   r->z = z_;
@@ -465,6 +478,7 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
     evaluate_derivatives();
     if (r.iterations == 0) least_squares_multipliers();
     const Errors e = errors(0.0);
+    if (o_.verbose) log_iteration(r.iterations, e);
     if (e.scaled <= o_.tolerance && e.violation <= o_.constraint_tolerance && e.dual <= kDualTolerance &&
         e.complementarity <= kComplementarityTolerance && mu_ <= kBarrierTolFactor * kMuMin) {
       r.status = InteriorPointStatus::kConverged;
@@ -487,6 +501,7 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
     accept_step();
   }
   finish(&r);
+  if (o_.verbose) std::printf("interior point: %s after %d iterations, objective %.12e\n", to_string(r.status), r.iterations, f_);
   return r;
 }
 

@@ -30,6 +30,7 @@ struct InteriorPointOptions {
   double constraint_tolerance = kConstraintViolationTolerance;  ///< max |c|
   int max_iterations = 500;
   double mu_linear_decrease = 0.1;  ///< the barrier update's linear factor
+  bool verbose = false;             ///< an iteration log on stdout, in Ipopt's columns
 };
 
 enum class InteriorPointStatus { kConverged, kIterationLimit, kLineSearchFailed, kSingular, kEvaluationFailed };

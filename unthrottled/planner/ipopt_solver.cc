@@ -178,18 +178,22 @@ void describe_iterate(const CollocationNlp& collocation, PlanResult* result) {
 constexpr int kInteriorPointIterations = 150;
 // PlanResult::ipopt_status of a plan the interior point solved without Ipopt.
 constexpr const char* kInteriorPointConverged = "INTERIOR_POINT_CONVERGED";
+constexpr const char* kInteriorPointIterationLimit = "INTERIOR_POINT_MAXITER_EXCEEDED";
 
 // The cold start of settings.nlp_solver "interior_point" (planner/interior_point_detail.h):
 // the planner's own interior point on the same NLP, start and tolerances; nullopt for a warm
-// start (Ipopt's). A result that is not kSolved carries the attempt's interior_point_status,
-// iterations and times, for the Ipopt solve that follows.
-std::optional<PlanResult> interior_point_solve(const PlanProblem& problem, const GuessTrajectory& guess) {
+// start (Ipopt's). A converged solve is kSolved, one stopped by settings.max_iterations
+// kIterationLimit; any other result is kFailed and carries the attempt's
+// interior_point_status, iterations and times, for the Ipopt solve that follows.
+std::optional<PlanResult> interior_point_solve(const PlanProblem& problem, const GuessTrajectory& guess,
+                                               bool verbose) {
   const NlpInstance instance(problem, guess);
   if (instance.has_duals()) return std::nullopt;
   const CollocationNlp& collocation = instance.nlp();
   planner_detail::InteriorPointOptions o;
   o.tolerance = problem.settings.tolerance;
   o.max_iterations = std::min(problem.settings.max_iterations, kInteriorPointIterations);
+  o.verbose = verbose;
   const Clock::time_point start = Clock::now();
   const planner_detail::InteriorPointResult ip = planner_detail::solve_interior_point(collocation, instance.start, o);
   PlanResult result;
@@ -198,9 +202,13 @@ std::optional<PlanResult> interior_point_solve(const PlanProblem& problem, const
   result.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
   result.function_time_ms = 1e3 * ip.callback_seconds;
   result.linear_solver_time_ms = 1e3 * ip.kkt_seconds;
-  if (ip.status != planner_detail::InteriorPointStatus::kConverged) return result;
-  result.status = PlanStatus::kSolved;
-  result.ipopt_status = kInteriorPointConverged;
+  const bool converged = ip.status == planner_detail::InteriorPointStatus::kConverged;
+  // The caller's own iteration limit ends the solve; the interior point's cap passes it on.
+  const bool at_callers_limit = ip.status == planner_detail::InteriorPointStatus::kIterationLimit &&
+                                o.max_iterations == problem.settings.max_iterations;
+  if (!converged && !at_callers_limit) return result;
+  result.status = converged ? PlanStatus::kSolved : PlanStatus::kIterationLimit;
+  result.ipopt_status = converged ? kInteriorPointConverged : kInteriorPointIterationLimit;
   result.nlp_solver = "interior_point";
   result.objective = ip.objective;
   result.variables = collocation.variables();
@@ -319,10 +327,14 @@ PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& gue
     invalid.ipopt_status = "INVALID_OPTION";
     return invalid;
   }
+  // What only Ipopt does: MUMPS, L-BFGS, its options and its KKT pivot floor.
+  const bool ipopt_only = linear_solver != "ldl" || problem.settings.limited_memory_hessian ||
+                          !options_.output_file.empty() || !options_.string_options.empty() ||
+                          !options_.numeric_options.empty() || !options_.integer_options.empty() ||
+                          options_.kkt_pivot_floor > 0.0;
   std::optional<PlanResult> own;
-  if (nlp_solver == "interior_point" && !problem.settings.limited_memory_hessian)
-    own = interior_point_solve(problem, guess);
-  if (own && own->status == PlanStatus::kSolved) return *std::move(own);
+  if (nlp_solver == "interior_point" && !ipopt_only) own = interior_point_solve(problem, guess, options_.verbose);
+  if (own && own->status != PlanStatus::kFailed) return *std::move(own);
   PlanResult r = solve_with_ipopt(problem, guess, linear_solver);
   if (own) {
     r.interior_point_status = own->interior_point_status;

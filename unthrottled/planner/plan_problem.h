@@ -92,10 +92,12 @@ struct PlannerSettings {
   bool thrust_modulation = true;
   /// KKT solver inside Ipopt: "ldl" (planner/kkt: AMD + sparse LDL^T) or "mumps".
   std::string linear_solver = "ldl";
-  /// "ipopt", or "interior_point": cold starts with the exact Hessian are solved first by
-  /// the planner's own interior point (Ipopt's monotone algorithm on planner/kkt's LDL^T,
-  /// without its restoration phase); a start it does not solve goes to Ipopt.
-  std::string nlp_solver = "ipopt";
+  /// "interior_point": cold starts with the exact Hessian and linear_solver "ldl" are solved
+  /// first by the planner's own interior point (Ipopt's monotone algorithm on planner/kkt's
+  /// LDL^T, without its restoration phase); a start it does not solve within its own cap of
+  /// 150 iterations goes to Ipopt; warm starts, L-BFGS and MUMPS are Ipopt's. "ipopt": Ipopt
+  /// alone.
+  std::string nlp_solver = "interior_point";
 };
 
 /// One problem instance: vehicle, thrust-factor model, start state, oscillation frequency,
@@ -171,7 +173,8 @@ const char* to_string(PlanStatus status);
 struct PlanResult {
   PlanStatus status = PlanStatus::kFailed;
   /// Ipopt's SolverReturn name, e.g. "SUCCESS"; "INTERIOR_POINT_CONVERGED" for a plan the
-  /// planner's own interior point solved (nlp_solver "interior_point") without Ipopt.
+  /// planner's own interior point solved (nlp_solver "interior_point") without Ipopt, and
+  /// "INTERIOR_POINT_MAXITER_EXCEEDED" where it ran into settings.max_iterations.
   std::string ipopt_status;
   std::string nlp_solver = "ipopt";  ///< which solver's result this is: ipopt, interior_point
   /// The interior point's status where it ran ("converged", or why Ipopt solved it instead:

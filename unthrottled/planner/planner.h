@@ -12,8 +12,11 @@
 
 namespace unthrottled {
 
-/// How Ipopt runs. Output goes to the terminal only when verbose (print_level 5; else 0
-/// and no banner); output_file additionally receives file_print_level output.
+/// How the solvers run. Output goes to the terminal only when verbose (the interior point's
+/// iteration log, Ipopt's at print_level 5; else nothing and no banner). Ipopt options
+/// (output_file, which additionally receives file_print_level output, and the extra
+/// options) and kkt_pivot_floor ask for Ipopt: with any of them set, cold starts are solved by
+/// Ipopt whatever settings.nlp_solver says.
 struct SolverOptions {
   bool verbose = false;
   std::string output_file;

@@ -139,8 +139,8 @@ void add_planner_path_and_solver(std::vector<ScenarioKey>& t) {
                .choices = {"ldl", "mumps"},
                .meaning = "KKT solves in Ipopt: ldl (sparse LDL^T) or mumps"});
   t.push_back({.section = s, .name = "nlp_solver", .type = K::kWord, .value = p.nlp_solver,
-               .choices = {"ipopt", "interior_point"},
-               .meaning = "cold starts: Ipopt, or the own interior point with Ipopt where it fails"});
+               .choices = {"interior_point", "ipopt"},
+               .meaning = "cold starts with ldl: the own interior point with Ipopt where it fails, or Ipopt alone"});
 }
 
 }  // namespace
