@@ -70,7 +70,7 @@ const CommandRegistration kFly(55, [](CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "Scenario YAML file with a planner: section")->required();
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/fly)");
   cmd->add_flag("--json", o->json, "Print compare.json instead of a table");
-  cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration log");
+  cmd->add_flag("--verbose", o->verbose, "Show the planner's iteration log (the interior point's, Ipopt's where it runs)");
   cmd->add_flag("--no-guidance", o->no_guidance, "Skip the guided flight of a guidance: section");
   cmd->add_option("--dispersed-run", o->truth.dispersed_run,
                   "Guided flight: fly this run of the dispersions instead of the nominal truth");

@@ -59,7 +59,7 @@ const CommandRegistration kPlan(50, [](CLI::App& app) {
   cmd->add_option("--warm-start", o->warm_start,
                   "Start from a previous plan's reference.csv (overrides planner.initial_guess)");
   cmd->add_flag("--json", o->json, "Print plan.json to stdout instead of a summary line");
-  cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration log");
+  cmd->add_flag("--verbose", o->verbose, "Show the planner's iteration log (the interior point's, Ipopt's where it runs)");
   cmd->callback([o] { run_plan(*o); });
 });
 

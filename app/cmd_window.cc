@@ -182,7 +182,7 @@ const CommandRegistration kWindow(58, [](CLI::App& app) {
       ->required();
   cmd->add_option("--out", o->out, "Output directory (default out/<scenario>/window)");
   cmd->add_flag("--json", o->json, "Print window.json instead of a table");
-  cmd->add_flag("--verbose", o->verbose, "Show Ipopt's iteration logs");
+  cmd->add_flag("--verbose", o->verbose, "Show the planner's iteration logs");
   cmd->add_flag("--guided", o->guided,
                 "Add the oscillatory law re-planning in flight (the scenario's guidance section)");
   cmd->add_flag("--oracle", o->oracle,

@@ -31,9 +31,11 @@
 // --from D: solve only draws D and later (the same draws as in the whole campaign);
 // --skip-unreachable 1: leave out the provably unreachable draws (for quick experiments).
 // --kkt-pivot-floor F: ldl's static pivot floor (SolverOptions::kkt_pivot_floor), e.g. 1e-8.
-// --log-draw writes Ipopt's iteration log (print level 5) of draw D to draw<D>_<solver>.log;
+// --log-draw writes Ipopt's iteration log (print level 5) of draw D to draw<D>_<solver>.log
+// (the log file asks for Ipopt: that draw is solved by Ipopt alone);
 // --ipopt sets an Ipopt option on every solve (numeric if VALUE parses as a number, else a
-// string), for experiments with the solver's path.
+// string), for experiments with Ipopt's path (an Ipopt option asks for Ipopt: every solve
+// is then Ipopt's alone).
 // Prints a summary per solver and the comparison of the first two solvers; --csv writes one
 // row per draw with every solver's columns. Deterministic: the same draws for the same seed.
 #include <algorithm>

@@ -164,6 +164,63 @@ TEST(InteriorPoint, SameProblemSameBits) {
   EXPECT_EQ(std::memcmp(a.lambda.data(), b.lambda.data(), sizeof(double) * a.lambda.size()), 0);
 }
 
+// What only Ipopt does takes the cold start to Ipopt although nlp_solver is the default.
+TEST(InteriorPoint, MumpsLbfgsAndIpoptOptionsAreIpopts) {
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
+  const PlanProblem p = scenario_plan_problem(s);
+  ASSERT_EQ(p.settings.nlp_solver, "interior_point");  // the default
+  const GuessTrajectory guess = scenario_lqr_guess(s);
+  EXPECT_EQ(solve_plan(p, guess).nlp_solver, "interior_point");
+  PlanProblem mumps = p;
+  mumps.settings.linear_solver = "mumps";
+  PlanProblem lbfgs = p;
+  lbfgs.settings.limited_memory_hessian = true;
+  lbfgs.settings.max_iterations = 5;  // which solver ran shows in the first iterations
+  SolverOptions option;
+  option.numeric_options = {{"bound_push", 0.01}};
+  SolverOptions floor;
+  floor.kkt_pivot_floor = 1e-8;
+  EXPECT_EQ(solve_plan(mumps, guess).nlp_solver, "ipopt");
+  EXPECT_EQ(solve_plan(lbfgs, guess).nlp_solver, "ipopt");
+  for (const SolverOptions& o : {option, floor}) {
+    const PlanResult r = solve_plan(p, guess, o);
+    EXPECT_EQ(r.status, PlanStatus::kSolved);
+    EXPECT_EQ(r.nlp_solver, "ipopt");
+    EXPECT_TRUE(r.interior_point_status.empty());
+  }
+}
+
+// settings.max_iterations bounds the whole solve: the interior point stopped by it reports
+// the limit and Ipopt does not run after it.
+TEST(InteriorPoint, CallersIterationLimitEndsTheSolve) {
+  PlanProblem p = problem_of("paper_landing_min_time.yaml", "interior_point");
+  p.settings.max_iterations = 7;
+  const PlanResult r = solve_plan(p, straight_line_guess(p));
+  EXPECT_EQ(r.status, PlanStatus::kIterationLimit);
+  EXPECT_EQ(r.ipopt_status, "INTERIOR_POINT_MAXITER_EXCEEDED");
+  EXPECT_EQ(r.nlp_solver, "interior_point");
+  EXPECT_EQ(r.interior_point_status, "iteration limit");
+  EXPECT_EQ(r.iterations, 7);
+  EXPECT_GT(r.max_violation, 1e-6);  // stopped on the way
+}
+
+// SolverOptions::verbose shows the interior point's iterations, one line per iterate.
+TEST(InteriorPoint, VerboseLogShowsEveryIteration) {
+  PlanProblem p = problem_of("paper_landing_min_time.yaml", "interior_point");
+  SolverOptions o;
+  o.verbose = true;
+  ::testing::internal::CaptureStdout();
+  const PlanResult r = solve_plan(p, straight_line_guess(p), o);
+  const std::string log = ::testing::internal::GetCapturedStdout();
+  ASSERT_EQ(r.nlp_solver, "interior_point");
+  EXPECT_NE(log.find("iter    objective    inf_pr   inf_du lg(mu)"), std::string::npos) << log;
+  EXPECT_NE(log.find("interior point: converged after " + std::to_string(r.iterations) + " iterations"),
+            std::string::npos) << log;
+  int lines = 0;
+  for (char c : log) lines += c == '\n';
+  EXPECT_EQ(lines, r.iterations + 3);  // header, iterates 0..N, summary
+}
+
 TEST(InteriorPoint, ScenarioKeySelectsTheNlpSolver) {
   const testing::TempDir dir;
   auto with = [&](const std::string& value) {
