@@ -44,8 +44,9 @@ void run_fly(const FlyOptions& o) {
     return;
   }
   const PlanResult& r = run.result;
+  const std::string how = r.nlp_solver == "interior_point" ? "solved by the interior point" : r.ipopt_status + " (Ipopt)";
   std::printf("plan: %s in %d iterations (%.0f ms), tf = %.3f s, touchdown px = %+.4f m, vz = %+.4f m/s\n",
-              r.ipopt_status.c_str(), r.iterations, r.solve_time_ms, r.trajectory.tf,
+              how.c_str(), r.iterations, r.solve_time_ms, r.trajectory.tf,
               r.trajectory.x.back()[state::kPx], r.trajectory.x.back()[state::kVz]);
   std::printf("%-9s %-10s %9s %10s %12s %10s %10s %10s\n", "model", "stop", "t [s]", "dt [s]",
               "dpos_td [m]", "vz [m/s]", "max dev [m]", "rms px,pz");

@@ -27,7 +27,7 @@ namespace unthrottled::planner_detail {
 
 struct InteriorPointOptions {
   double tolerance = 1e-9;         ///< scaled optimality error (Ipopt's tol)
-  double constraint_tolerance = kConstraintViolationTolerance;  ///< max |c|
+  double constraint_tolerance = kConstraintViolationTolerance;  ///< on g_l <= g(z) <= g_u, max norm
   int max_iterations = 500;
   double mu_linear_decrease = 0.1;  ///< the barrier update's linear factor
   bool verbose = false;             ///< an iteration log on stdout, in Ipopt's columns
