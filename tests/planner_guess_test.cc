@@ -8,13 +8,13 @@
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/planner/planner.h"
+#include "test_support.h"
 
 namespace unthrottled {
 namespace {
 
 PlanProblem paper_problem() {
-  PlanProblem p = scenario_plan_problem(
-      load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml"));
+  PlanProblem p = scenario_plan_problem(load_scenario(testing::kSource + "/scenarios/paper_landing_min_time.yaml"));
   p.settings.max_iterations = 200;  // bounded work for a hopeless start
   return p;
 }

@@ -32,14 +32,24 @@ double largest_state_difference(const PlannedTrajectory& a, const PlannedTraject
   return worst;
 }
 
-TEST(InteriorPoint, PaperMinTimeLandingIsIpoptsPlan) {
-  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
+// A scenario's plan from its LQR-flight guess, by Ipopt alone and by the interior point.
+struct BothSolvers {
+  PlanResult ipopt, own;
+};
+BothSolvers solve_with_both(const std::string& scenario) {
+  const Scenario s = load_scenario(kSource + "/scenarios/" + scenario);
   PlanProblem p = scenario_plan_problem(s);
   const GuessTrajectory guess = scenario_lqr_guess(s);
+  BothSolvers both;
   p.settings.nlp_solver = "ipopt";
-  const PlanResult ipopt = solve_plan(p, guess);
+  both.ipopt = solve_plan(p, guess);
   p.settings.nlp_solver = "interior_point";
-  const PlanResult own = solve_plan(p, guess);
+  both.own = solve_plan(p, guess);
+  return both;
+}
+
+TEST(InteriorPoint, PaperMinTimeLandingIsIpoptsPlan) {
+  const auto [ipopt, own] = solve_with_both("paper_landing_min_time.yaml");
   ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
   ASSERT_EQ(own.status, PlanStatus::kSolved);
   EXPECT_EQ(own.nlp_solver, "interior_point");
@@ -62,13 +72,7 @@ TEST(InteriorPoint, PaperMinTimeLandingIsIpoptsPlan) {
 // iterations (Ipopt needs 16), objective 8.7e-15 from Ipopt's, violation 1.0e-10 (measured on
 // the residual g - s, the solve ran into its iteration limit at the optimum).
 TEST(InteriorPoint, SolidMotorLandingConvergesWithItsActiveRowAtTheRelaxedBound) {
-  const Scenario s = load_scenario(kSource + "/scenarios/solid_landing.yaml");
-  PlanProblem p = scenario_plan_problem(s);
-  const GuessTrajectory guess = scenario_lqr_guess(s);
-  p.settings.nlp_solver = "ipopt";
-  const PlanResult ipopt = solve_plan(p, guess);
-  p.settings.nlp_solver = "interior_point";
-  const PlanResult own = solve_plan(p, guess);
+  const auto [ipopt, own] = solve_with_both("solid_landing.yaml");
   ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
   ASSERT_EQ(own.status, PlanStatus::kSolved);
   EXPECT_EQ(own.interior_point_status, "converged");
