@@ -83,6 +83,28 @@ TEST(InteriorPoint, SolidMotorLandingConvergesWithItsActiveRowAtTheRelaxedBound)
   EXPECT_LE(own.max_violation, 1.5e-10);
 }
 
+// Near the end of a solve tau = 1 - mu lets a step stop within mu (v - l) of a bound, below
+// the resolution of v: v - l rounds to 0 and the bound multiplier's safeguard mu / (v - l)
+// is infinite. The bound then moves out to 16 eps max(1, |v|). A min-time landing from a
+// state drawn by bench/planner_robustness (seed 1, draw 172, as its CSV prints it) ended "KKT
+// matrix singular" without it (and went to Ipopt); measured: converged in 32 iterations,
+// objective 2.4e-9 relative from Ipopt's.
+TEST(InteriorPoint, StepToTheResolutionOfABoundKeepsTheKktMatrixRegular) {
+  Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
+  s.initial_state << -1.730352, 4.056975, -1.776826, -0.144163, 1.1122 * testing::kDeg, 0.0;
+  PlanProblem p = scenario_plan_problem(s);
+  const GuessTrajectory guess = scenario_lqr_guess(s);
+  const PlanResult own = solve_plan(p, guess);
+  p.settings.nlp_solver = "ipopt";
+  const PlanResult ipopt = solve_plan(p, guess);
+  ASSERT_EQ(own.status, PlanStatus::kSolved);
+  ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
+  EXPECT_EQ(own.interior_point_status, "converged");
+  const double objective = std::abs(own.objective - ipopt.objective) / ipopt.objective;
+  std::printf("draw 172: %d iterations, objective rel. %.2e\n", own.iterations, objective);
+  EXPECT_LT(objective, 1e-7);
+}
+
 // grad J + J^T lambda - z_L + z_U = 0 over the free variables, with the multipliers the
 // interior point returns (Ipopt's convention), from the transcription's own derivatives.
 TEST(InteriorPoint, MultipliersMakeTheLagrangianStationary) {

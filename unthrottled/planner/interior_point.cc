@@ -68,6 +68,9 @@ constexpr double kKappaSoc = 0.99;
 constexpr double kFirstDeltaW = kFirstHessianPerturbation, kMinDeltaW = 1e-20, kMaxDeltaW = 1e20;
 constexpr double kDeltaWFirstIncrease = 100.0, kDeltaWIncrease = 8.0, kDeltaWDecrease = 1.0 / 3.0;
 constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
+// The smallest distance of v to a bound, relative to max(1, |v|): the float resolution (2^-52)
+// times 16.
+constexpr double kSlackFloor = 16.0 * 2.220446049250313e-16;
 
 // The optimality errors of an iterate at a barrier parameter (Ipopt's E_mu, scaled, and its
 // unscaled parts).
@@ -428,6 +431,22 @@ void InteriorPoint::accept_step() {
   y_ += alpha_ * dy_;
   zl_ += alpha_z_ * dzl_;
   zu_ += alpha_z_ * dzu_;
+  // The fraction to the boundary lets a step end within (1 - tau) s of a bound, below the
+  // resolution of v once mu < eps, so that v - l or u - v may round to zero: such a bound
+  // moves out to kSlackFloor max(1, |v|) from v (as Ipopt's slack_move keeps slacks positive).
+  bool moved = false;
+  for (int k = 0; k < layout_.vars; ++k) {
+    const double floor = kSlackFloor * std::max(1.0, std::abs(v_[k]));
+    if (layout_.has_lower[k] && v_[k] - layout_.lower[k] < floor) {
+      layout_.lower[k] = v_[k] - floor;
+      moved = true;
+    }
+    if (layout_.has_upper[k] && layout_.upper[k] - v_[k] < floor) {
+      layout_.upper[k] = v_[k] + floor;
+      moved = true;
+    }
+  }
+  if (moved) log_sum_ = bound_log_sum(v_);
   for (int k = 0; k < layout_.vars; ++k) {  // Ipopt's kappa_sigma safeguard
     if (layout_.has_lower[k]) {
       const double s = v_[k] - layout_.lower[k];

@@ -12,7 +12,9 @@
 // tolerance on g_l <= g(z) <= g_u itself as Ipopt's constr_viol_tol); Ipopt's
 // inertia correction (delta_w from 1e-8, x100 then x8, a third
 // of the last one first once needed; delta_c = 1e-8 mu^0.25 once a pivot was zero); the
-// fraction-to-the-boundary rule tau = max(0.99, 1 - mu); the filter line search on
+// fraction-to-the-boundary rule tau = max(0.99, 1 - mu), a bound that a step leaves closer
+// to v than 16 eps max(1, |v|) (v - l may round to 0 once mu < eps) moved out to that
+// distance, as Ipopt's slack_move does; the filter line search on
 // (||c||_1, barrier objective) with Ipopt's constants, halving the step, with up to 4
 // second-order corrections. No restoration phase: where the line search finds no acceptable step the
 // solve stops (status kLineSearchFailed) and the planner solves the problem with Ipopt instead.
