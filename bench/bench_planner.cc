@@ -1,15 +1,15 @@
 // Planner speed: the min-time paper landing (scenarios/paper_landing_min_time.yaml),
 // Hermite-Simpson, N = 60 from the LQR-flight guess (cold) and from the previous solution
 // with its multipliers (warm: a new Ipopt application per solve; warm kept: one Planner
-// over all solves), and N = 200 cold; and the fixed-time
-// minimum-effort landing posed identically in PSOPT (scenarios/paper_landing_min_effort.yaml,
-// straight-line guess), each with Ipopt alone (nlp_solver ipopt). Counters: Ipopt iterations, ms per iteration, and where the time goes:
-// our callbacks (function, Jacobian, Hessian evaluations), the KKT solves and the rest of
-// Ipopt; with the default KKT solver (ldl, planner/kkt) also factorizations, zero pivots (each
-// one costs Ipopt a regularized refactorization), factor and back-solve ms. *Mumps: the same
-// with MUMPS. *InteriorPoint: the same cold starts with the default nlp_solver
-// interior_point (the planner's own interior point; its callbacks_ms and kkt_solve_ms are its
-// own timers).
+// over all solves), and N = 200 cold; and the fixed-time minimum-effort landing posed
+// identically in PSOPT (scenarios/paper_landing_min_effort.yaml, straight-line guess), each
+// with Ipopt alone (nlp_solver ipopt). Counters: Ipopt iterations, ms per iteration, and
+// where the time goes: our callbacks (function, Jacobian, Hessian evaluations), the KKT
+// solves and the rest of Ipopt; with the default KKT solver (ldl, planner/kkt) also
+// factorizations, zero pivots (each one costs Ipopt a regularized refactorization), factor
+// and back-solve ms. *Mumps: the same with MUMPS. *InteriorPoint: the same cold starts with
+// the default nlp_solver interior_point (the planner's own interior point; its callbacks_ms
+// and kkt_solve_ms are its own timers).
 // Wall times on a shared machine are noisy: compare CPU medians, and callgrind.
 #include <benchmark/benchmark.h>
 
