@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -68,15 +69,14 @@ constexpr double kKappaSoc = 0.99;
 constexpr double kFirstDeltaW = kFirstHessianPerturbation, kMinDeltaW = 1e-20, kMaxDeltaW = 1e20;
 constexpr double kDeltaWFirstIncrease = 100.0, kDeltaWIncrease = 8.0, kDeltaWDecrease = 1.0 / 3.0;
 constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
-// The smallest distance of v to a bound, relative to max(1, |v|): the float resolution (2^-52)
-// times 16.
-constexpr double kSlackFloor = 16.0 * 2.220446049250313e-16;
+// The smallest distance of v to a bound, relative to max(1, |v|): 16 times the resolution of
+// a double.
+constexpr double kSlackFloor = 16.0 * std::numeric_limits<double>::epsilon();
 
 // The optimality errors of an iterate at a barrier parameter (Ipopt's E_mu, scaled, and its
 // unscaled parts).
 struct Errors {
   double scaled = 0.0, dual = 0.0, primal = 0.0, complementarity = 0.0;
-  double violation = 0.0;  // of the NLP's own rows g_l <= g(z) <= g_u, as Ipopt's constr_viol
 };
 
 class InteriorPoint {
@@ -93,6 +93,7 @@ class InteriorPoint {
   void evaluate_derivatives();
   void update_jacobian_times_y();
   Errors errors(double mu) const;
+  double constraint_violation() const;
   void update_barrier();
   bool factorize();
   void direction(const VectorXd& c);
@@ -210,17 +211,6 @@ Errors InteriorPoint::errors(double mu) const {
   Errors e;
   e.dual = (grad_ + jty_ - zl_ + zu_).lpNorm<Eigen::Infinity>();
   e.primal = c_.lpNorm<Eigen::Infinity>();
-  // An inequality row's residual g - s may stay at twice the bound relaxation (g just inside
-  // its bound, the slack at the relaxed one) while g itself holds its bound.
-  for (int r = 0; r < layout_.m; ++r) {
-    const int s = layout_.slack_of_row[r];
-    if (s < 0) {
-      e.violation = std::max(e.violation, std::abs(c_[r]));
-    } else {
-      const double g = c_[r] + v_[layout_.free + s];
-      e.violation = std::max({e.violation, layout_.g_lower[r] - g, g - layout_.g_upper[r]});
-    }
-  }
   for (int k = 0; k < layout_.vars; ++k) {
     if (layout_.has_lower[k]) e.complementarity = std::max(e.complementarity, std::abs(sl_[k] * zl_[k] - mu));
     if (layout_.has_upper[k]) e.complementarity = std::max(e.complementarity, std::abs(su_[k] * zu_[k] - mu));
@@ -230,6 +220,23 @@ Errors InteriorPoint::errors(double mu) const {
   const double s_c = std::max(kScalingMax, z_sum / std::max(1, layout_.bounds)) / kScalingMax;
   e.scaled = std::max({e.dual / s_d, e.primal, e.complementarity / s_c});
   return e;
+}
+
+// The largest violation of the NLP's own rows g_l <= g(z) <= g_u at the iterate (Ipopt's
+// constr_viol). An inequality row's residual g - s may stay at twice the bound relaxation (g
+// just inside its bound, the slack at the relaxed one) while g itself holds its bound.
+double InteriorPoint::constraint_violation() const {
+  double violation = 0.0;
+  for (int r = 0; r < layout_.m; ++r) {
+    const int s = layout_.slack_of_row[r];
+    if (s < 0) {
+      violation = std::max(violation, std::abs(c_[r]));
+    } else {
+      const double g = c_[r] + v_[layout_.free + s];
+      violation = std::max({violation, layout_.g_lower[r] - g, g - layout_.g_upper[r]});
+    }
+  }
+  return violation;
 }
 
 // Ipopt's start for the constraint multipliers: y minimizing ||grad f + J^T y - z_l + z_u||
@@ -498,8 +505,8 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
     if (r.iterations == 0) least_squares_multipliers();
     const Errors e = errors(0.0);
     if (o_.verbose) log_iteration(r.iterations, e);
-    if (e.scaled <= o_.tolerance && e.violation <= o_.constraint_tolerance && e.dual <= kDualTolerance &&
-        e.complementarity <= kComplementarityTolerance && mu_ <= kBarrierTolFactor * kMuMin) {
+    if (e.scaled <= o_.tolerance && e.dual <= kDualTolerance && e.complementarity <= kComplementarityTolerance &&
+        mu_ <= kBarrierTolFactor * kMuMin && constraint_violation() <= o_.constraint_tolerance) {
       r.status = InteriorPointStatus::kConverged;
       break;
     }
