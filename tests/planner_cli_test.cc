@@ -76,6 +76,25 @@ TEST(PlannerCli, InfeasibleExitsThreeAndLeavesNoFile) {
   EXPECT_FALSE(fs::exists(dir / "plan.json"));
 }
 
+// A plan the interior point has not solved within the scenario's max_iterations ends there
+// (Ipopt does not run after it): the one-line error names the interior point, not Ipopt.
+TEST(PlannerCli, IterationLimitOfTheInteriorPointIsNamedInTheError) {
+  const testing::TempDir temp;
+  const fs::path path = temp / "few_iterations.yaml";
+  std::string text = testing::read_file(kSource + "/scenarios/paper_landing.yaml");
+  const std::size_t planner = text.find("\nplanner:");
+  ASSERT_NE(planner, std::string::npos);
+  text.insert(text.find('\n', planner + 1) + 1, "  max_iterations: 3\n");
+  std::ofstream(path) << text;
+  const auto r = run_unthrottled("plan " + path.string() + " --out " + (temp / "out").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("the interior point stopped (iteration limit) after 3 iterations; most violated:"),
+            std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Ipopt"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  EXPECT_FALSE(fs::exists(temp / "out" / "reference.csv"));
+}
+
 // The paper scenario with its planner section replaced by `planner` (one key per line,
 // starting on the line after "planner:"); returns the file path.
 fs::path scenario_with_planner(const fs::path& dir, const std::string& name, const std::string& planner, int* first_line) {

@@ -58,9 +58,13 @@ std::string plan_failure(const Scenario& s, const PlanRun& run) {
   const PlanResult& r = run.result;
   char what[64];
   std::snprintf(what, sizeof what, "%.3g", r.max_violation);
-  return "plan: " + s.name + ": Ipopt status " + r.ipopt_status + " after " +
-         std::to_string(r.iterations) + " iterations; most violated: " + r.most_violated +
-         " (by " + what + ")";
+  // The solver whose result this is: the interior point stops only at the caller's
+  // iteration limit (any other failure of it goes on to Ipopt).
+  const std::string stopped = r.nlp_solver == "interior_point"
+                                  ? "the interior point stopped (" + r.interior_point_status + ")"
+                                  : "Ipopt status " + r.ipopt_status;
+  return "plan: " + s.name + ": " + stopped + " after " + std::to_string(r.iterations) +
+         " iterations; most violated: " + r.most_violated + " (by " + what + ")";
 }
 
 PlannedSamples planned_samples(const PlanRun& run) {
