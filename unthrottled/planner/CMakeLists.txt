@@ -13,6 +13,7 @@ unthrottled_add_library(planner
   planned_trajectory.cc
   planner.cc
   interior_point.cc
+  interior_point_step.cc
   interior_point_kkt.cc
   ipopt_solver.cc)
 # Compiled on its own: Planner's private state holds a type of the file's anonymous
