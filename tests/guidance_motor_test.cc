@@ -218,5 +218,27 @@ TEST(GuidedMotor, ShortBurnLandsWithTheBurnTimeStretchEstimateOnly) {
   EXPECT_FALSE(without.success);
 }
 
+// The scenario's guidance with a latency of 0.5 s and no time-to-go floor, nominal truth: the
+// re-plan due at 2.65 s would start from the state predicted for 3.15 s, below the ground
+// (touchdown at 3.00 s; without the guard the planner threw "the initial altitude must be
+// >= 0" out of the flight, and `fly` stopped with an internal error). Re-planning stops
+// there: 5 re-plans, the last measured at 2.40 s, and the flight touches down.
+TEST(GuidedMotor, ReplanPredictedBelowTheGroundEndsReplanningAndTheFlightLands) {
+  Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing_guided.yaml");
+  s.guidance->latency = 0.5;
+  s.guidance->min_time_to_go = 0.0;
+  MonteCarloJob late = montecarlo_job(s, std::nullopt, false);
+  ASSERT_TRUE(late.ready());
+  late.setup.dispersions = without_spreads(late.setup.dispersions);
+  const CampaignSetup& c = late.setup;
+  InFlightGuidance g(late.guidance, c.law, c.options.step, c.dispersions.touchdown.speed_max);
+  RunOutcome flown;
+  ASSERT_NO_THROW(flown = fly_motor(1.0, 0.0, &g, &c));
+  EXPECT_EQ(flown.flight.stop_reason, StopReason::kTouchdown);
+  ASSERT_FALSE(g.replans().empty());
+  std::printf("re-plans %zu, last measured at %.3f s, touchdown %.3f s\n", g.replans().size(),
+              g.replans().back().t, flown.flight.stop_time);
+}
+
 }  // namespace
 }  // namespace unthrottled

@@ -231,6 +231,12 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
     reference_vehicle = problem.vehicle;
   }
   problem.initial_state = predict(t, measured, loop, reference_vehicle, motor, r.t_active);
+  if (problem.initial_state[state::kPz] < 0.0) {
+    // Below the ground by the time a plan would take over (a latency longer than the
+    // flight's last moments): nothing left to re-plan.
+    stopped_ = true;
+    return;
+  }
   PlannerSettings& ps = problem.settings;
   ps.segments = s.segments;
   ps.max_iterations = s.max_iterations;
