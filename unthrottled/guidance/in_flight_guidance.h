@@ -7,9 +7,10 @@
 //  - at start_time + i / rate_hz, unless a re-plan is still pending or the vehicle is below
 //    min_altitude or min_time_to_go before touchdown, the state predicted for t_r + latency
 //    (the averaged closed loop with the estimated vehicle, from the measurement) is the
-//    initial state of a new plan (re-planning stops where that state is below the ground): same constraints and objective, the estimated thrust and
-//    force, N = settings.segments, touchdown within touchdown_slack of the pre-flight plan's
-//    (a shrinking horizon), warm-started from the previous plan shifted in time;
+//    initial state of a new plan (re-planning stops where that state is below the ground):
+//    same constraints and objective, the estimated thrust and force, N = settings.segments,
+//    touchdown within touchdown_slack of the pre-flight plan's (a shrinking horizon),
+//    warm-started from the previous plan shifted in time;
 //  - a solved re-plan becomes the law's reference (and the law's nominal thrust the
 //    estimated one) at the first step start >= t_r + latency; a failed one is recorded and
 //    the previous reference kept.
