@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <utility>
 
 #include <gtest/gtest.h>
+
+#include "test_support.h"
 
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/guidance/in_flight_guidance.h"
@@ -104,6 +107,42 @@ TEST(GuidedMotor, FirstReplanStartsAtTheIgnitionFit) {
   // Then every 1 / rate_hz.
   ASSERT_GT(g.replans().size(), 1u);
   EXPECT_NEAR(g.replans()[1].t - first, 1.0 / job().guidance->settings.rate_hz, 1e-9);
+}
+
+// The guidance.ignition section of a scenario file sets the fit: detection at 0.3 m/s from
+// the coast (tau = sqrt(2 x 0.3 / rise) = 40.3 ms, against 28.5 ms at the default 0.15) and
+// the fit 20 ms after it; the first re-plan starts there. Measured: 0.95 ms after that (the
+// oscillation's mean cos(delta - theta) < 1 delays the detection more at the later tau; the
+// default settings' re-plan is 18 ms later, far outside the tolerance).
+TEST(GuidedMotor, IgnitionSectionOfTheScenarioSetsDetectionAndFitDelay) {
+  std::string text = testing::read_file(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing_guided.yaml");
+  const std::string motor_file = "../data/motors/AeroTech_G25.eng";
+  text.replace(text.find(motor_file), motor_file.size(),
+               std::string(UNTHROTTLED_SOURCE_DIR) + "/data/motors/AeroTech_G25.eng");
+  const std::size_t guidance = text.find("\nguidance:");
+  ASSERT_NE(guidance, std::string::npos);
+  text.insert(text.find('\n', guidance + 1) + 1,
+              "  ignition: {detection_speed_m_s: 0.3, fit_delay_s: 0.02}\n");
+  const testing::TempDir temp;
+  const std::string path = (temp / "ignition.yaml").string();
+  std::ofstream(path) << text;
+  Scenario s = load_scenario(path);
+  EXPECT_EQ(s.guidance->ignition.detection_speed, 0.3);
+  EXPECT_EQ(s.guidance->ignition.fit_delay, 0.02);
+  EXPECT_EQ(s.guidance->ignition.search_span, IgnitionSettings{}.search_span);
+  s.guidance->design_thrust_scale = 1.0;
+  MonteCarloJob fitted = montecarlo_job(s, std::nullopt, false);
+  ASSERT_TRUE(fitted.ready());
+  fitted.setup.dispersions = without_spreads(fitted.setup.dispersions);
+  const CampaignSetup& c = fitted.setup;
+  InFlightGuidance g(fitted.guidance, c.law, c.options.step);
+  fly_motor(1.02, 0.03, &g, &c);
+  ASSERT_FALSE(g.replans().empty());
+  const double rise = 30.499 / 0.035 * 1.02 / 2.4;  // m/s^3, as above
+  const double expected = c.law.motor->ignition_time() + 0.03 + std::sqrt(2.0 * 0.3 / rise) + 0.02;
+  std::printf("first re-plan %.5f s, ignition + detection + fit delay %.5f s\n",
+              g.replans().front().t, expected);
+  EXPECT_NEAR(g.replans().front().t, expected, 2e-3);  // 2 x the measured 0.95 ms
 }
 
 // A motor stronger than planned (which the law can only partly throttle away with the

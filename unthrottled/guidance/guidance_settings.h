@@ -3,6 +3,7 @@
 // stops, and the estimator. SI units.
 #pragma once
 
+#include "unthrottled/guidance/ignition_estimator.h"
 #include "unthrottled/guidance/thrust_estimator.h"
 
 namespace unthrottled {
@@ -31,6 +32,7 @@ struct GuidanceSettings {
   /// law, the estimator and the re-plans keep the nominal motor.
   double design_thrust_scale = 1.0;
   EstimatorSettings estimator;
+  IgnitionSettings ignition;  ///< solid motors: when the motor lit, from the measured vz
 };
 
 }  // namespace unthrottled

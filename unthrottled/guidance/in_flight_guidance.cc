@@ -98,7 +98,7 @@ InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan,
   const GuidanceSettings& s = plan_->settings;
   if (plan_->problem.motor) {
     if (!nominal_law.motor) throw std::invalid_argument("guidance: a motor problem needs a law with its motor");
-    ignition_.emplace(nominal_law);
+    ignition_.emplace(nominal_law, s.ignition);
   }
   if (!(s.rate_hz > 0.0) || !(s.latency >= 0.0) || s.segments < 1 || !(step > 0.0))
     throw std::invalid_argument("guidance: rate_hz > 0, latency >= 0, segments >= 1 required");

@@ -16,6 +16,16 @@ EstimatorSettings read_estimator(YamlReader r) {
   return e;
 }
 
+IgnitionSettings read_ignition(YamlReader r) {
+  IgnitionSettings i;
+  i.search_span = r.number("search_span_s");
+  i.baseline = r.number("baseline_s");
+  i.detection_speed = r.number("detection_speed_m_s");
+  i.fit_delay = r.number("fit_delay_s");
+  r.finish();
+  return i;
+}
+
 }  // namespace
 
 GuidanceSettings read_guidance_settings(YamlReader r) {
@@ -32,6 +42,7 @@ GuidanceSettings read_guidance_settings(YamlReader r) {
   g.estimate = r.boolean("estimate");
   g.design_thrust_scale = r.number("design_thrust_scale");
   if (auto e = r.optional_section("estimator")) g.estimator = read_estimator(*e);
+  if (auto i = r.optional_section("ignition")) g.ignition = read_ignition(*i);
   r.finish();
   return g;
 }

@@ -171,6 +171,23 @@ void add_guidance(std::vector<ScenarioKey>& t) {
   t.push_back({.section = es, .name = "burn_time_stretch_sigma", .type = K::kNumber,
                .value = e.burn_time_stretch_sigma, .bound = open_closed(0.0, 0.1),
                .meaning = "solid motor: prior 1-sigma of the burn-time stretch s (as the dispersion's)"});
+  const IgnitionSettings& i = g.ignition;
+  const std::string is = s + ".ignition";
+  t.push_back({.section = s, .name = "ignition", .type = K::kSection,
+               .meaning = "solid motor: the fit of when the motor lit and its thrust scale, from the "
+                          "measured vz departing from the coast (the re-plans start at the fit)"});
+  t.push_back({.section = is, .name = "search_span_s", .type = K::kNumber, .unit = "s",
+               .value = i.search_span, .bound = open_closed(0.0, 10.0),
+               .meaning = "the ignition is searched within this of the commanded one"});
+  t.push_back({.section = is, .name = "baseline_s", .type = K::kNumber, .unit = "s",
+               .value = i.baseline, .bound = closed(0.0, 10.0),
+               .meaning = "coast before the search window in the fit"});
+  t.push_back({.section = is, .name = "detection_speed_m_s", .type = K::kNumber, .unit = "m/s",
+               .value = i.detection_speed, .bound = open_closed(0.0, 100.0),
+               .meaning = "a measured vz this far from the coast means lit (above the sensor noise)"});
+  t.push_back({.section = is, .name = "fit_delay_s", .type = K::kNumber, .unit = "s",
+               .value = i.fit_delay, .bound = closed(0.0, 10.0),
+               .meaning = "burn measured after the detection before the fit (and the first re-plan)"});
 }
 
 }  // namespace
