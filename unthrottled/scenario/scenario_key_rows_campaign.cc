@@ -108,43 +108,8 @@ void add_window(std::vector<ScenarioKey>& t) {
   add_touchdown(t, s, "a landing");
 }
 
-void add_guidance(std::vector<ScenarioKey>& t) {
-  const GuidanceSettings g;
-  const std::string s = "guidance";
-  t.push_back({.name = "guidance", .type = K::kSection,
-               .constraint = "needs a planner section; with a motor section the re-plans start after ignition",
-               .meaning = "in-flight re-planning on a shrinking horizon, with an estimate of thrust and force"});
-  t.push_back({.section = s, .name = "rate_hz", .type = K::kNumber, .unit = "Hz", .value = g.rate_hz,
-               .bound = open_closed(0.0, 100.0), .meaning = "re-plans per second"});
-  t.push_back({.section = s, .name = "start_s", .type = K::kNumber, .unit = "s", .value = g.start_time,
-               .bound = closed(0.0, 1e3),
-               .meaning = "flight time of the first re-plan (with a motor: the ignition fit's instead)"});
-  t.push_back({.section = s, .name = "latency_s", .type = K::kNumber, .unit = "s", .value = g.latency,
-               .bound = closed(0.0, 10.0),
-               .meaning = "a re-plan measured at t becomes the reference at t + latency (fixed, not the solve time)"});
-  t.push_back({.section = s, .name = "segments", .type = K::kInteger,
-               .value = static_cast<double>(g.segments), .bound = closed(2, 1000),
-               .meaning = "N, collocation segments of each re-plan"});
-  t.push_back({.section = s, .name = "max_iterations", .type = K::kInteger,
-               .value = static_cast<double>(g.max_iterations), .bound = closed(1, 10000),
-               .meaning = "Ipopt iteration limit of a re-plan (a re-plan not solved keeps the previous reference)"});
-  t.push_back({.section = s, .name = "tolerance", .type = K::kNumber, .value = g.tolerance,
-               .bound = open_closed(0.0, 1e-2), .meaning = "Ipopt tol of a re-plan"});
-  t.push_back({.section = s, .name = "min_altitude_m", .type = K::kNumber, .unit = "m",
-               .value = g.min_altitude, .bound = closed(0.0, 1e4),
-               .meaning = "no re-plan below this measured altitude"});
-  t.push_back({.section = s, .name = "min_time_to_go_s", .type = K::kNumber, .unit = "s",
-               .value = g.min_time_to_go, .bound = closed(0.0, 1e3),
-               .meaning = "no re-plan closer than this to the planned touchdown"});
-  t.push_back({.section = s, .name = "touchdown_slack_s", .type = K::kNumber, .unit = "s",
-               .value = g.touchdown_slack, .bound = closed(0.0, 1e3),
-               .meaning = "a re-plan's touchdown lies within this of the pre-flight plan's"});
-  t.push_back({.section = s, .name = "estimate", .type = K::kBoolean, .value = g.estimate,
-               .meaning = "re-plan with the estimated thrust scale and force (false: the nominal model)"});
-  t.push_back({.section = s, .name = "design_thrust_scale", .type = K::kNumber,
-               .value = g.design_thrust_scale, .bound = closed(0.8, 1.2),
-               .meaning = "motor: the pre-flight plan (the commanded ignition) is solved for T(t) "
-                          "scaled by this; the law and the re-plans keep the nominal motor"});
+// The guidance section's estimators: the thrust and force filter, a solid motor's ignition fit.
+void add_guidance_estimators(std::vector<ScenarioKey>& t, const GuidanceSettings& g, const std::string& s) {
   const EstimatorSettings& e = g.estimator;
   const std::string es = s + ".estimator";
   t.push_back({.section = s, .name = "estimator", .type = K::kSection,
@@ -188,6 +153,46 @@ void add_guidance(std::vector<ScenarioKey>& t) {
   t.push_back({.section = is, .name = "fit_delay_s", .type = K::kNumber, .unit = "s",
                .value = i.fit_delay, .bound = closed(0.0, 10.0),
                .meaning = "burn measured after the detection before the fit (and the first re-plan)"});
+}
+
+void add_guidance(std::vector<ScenarioKey>& t) {
+  const GuidanceSettings g;
+  const std::string s = "guidance";
+  t.push_back({.name = "guidance", .type = K::kSection,
+               .constraint = "needs a planner section; with a motor section the re-plans start after ignition",
+               .meaning = "in-flight re-planning on a shrinking horizon, with an estimate of thrust and force"});
+  t.push_back({.section = s, .name = "rate_hz", .type = K::kNumber, .unit = "Hz", .value = g.rate_hz,
+               .bound = open_closed(0.0, 100.0), .meaning = "re-plans per second"});
+  t.push_back({.section = s, .name = "start_s", .type = K::kNumber, .unit = "s", .value = g.start_time,
+               .bound = closed(0.0, 1e3),
+               .meaning = "flight time of the first re-plan (with a motor: the ignition fit's instead)"});
+  t.push_back({.section = s, .name = "latency_s", .type = K::kNumber, .unit = "s", .value = g.latency,
+               .bound = closed(0.0, 10.0),
+               .meaning = "a re-plan measured at t becomes the reference at t + latency (fixed, not the solve time)"});
+  t.push_back({.section = s, .name = "segments", .type = K::kInteger,
+               .value = static_cast<double>(g.segments), .bound = closed(2, 1000),
+               .meaning = "N, collocation segments of each re-plan"});
+  t.push_back({.section = s, .name = "max_iterations", .type = K::kInteger,
+               .value = static_cast<double>(g.max_iterations), .bound = closed(1, 10000),
+               .meaning = "Ipopt iteration limit of a re-plan (a re-plan not solved keeps the previous reference)"});
+  t.push_back({.section = s, .name = "tolerance", .type = K::kNumber, .value = g.tolerance,
+               .bound = open_closed(0.0, 1e-2), .meaning = "Ipopt tol of a re-plan"});
+  t.push_back({.section = s, .name = "min_altitude_m", .type = K::kNumber, .unit = "m",
+               .value = g.min_altitude, .bound = closed(0.0, 1e4),
+               .meaning = "no re-plan below this measured altitude"});
+  t.push_back({.section = s, .name = "min_time_to_go_s", .type = K::kNumber, .unit = "s",
+               .value = g.min_time_to_go, .bound = closed(0.0, 1e3),
+               .meaning = "no re-plan closer than this to the planned touchdown"});
+  t.push_back({.section = s, .name = "touchdown_slack_s", .type = K::kNumber, .unit = "s",
+               .value = g.touchdown_slack, .bound = closed(0.0, 1e3),
+               .meaning = "a re-plan's touchdown lies within this of the pre-flight plan's"});
+  t.push_back({.section = s, .name = "estimate", .type = K::kBoolean, .value = g.estimate,
+               .meaning = "re-plan with the estimated thrust scale and force (false: the nominal model)"});
+  t.push_back({.section = s, .name = "design_thrust_scale", .type = K::kNumber,
+               .value = g.design_thrust_scale, .bound = closed(0.8, 1.2),
+               .meaning = "motor: the pre-flight plan (the commanded ignition) is solved for T(t) "
+                          "scaled by this; the law and the re-plans keep the nominal motor"});
+  add_guidance_estimators(t, g, s);
 }
 
 }  // namespace
