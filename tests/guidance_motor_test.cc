@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <utility>
 
@@ -115,18 +114,10 @@ TEST(GuidedMotor, FirstReplanStartsAtTheIgnitionFit) {
 // oscillation's mean cos(delta - theta) < 1 delays the detection more at the later tau; the
 // default settings' re-plan is 18 ms later, far outside the tolerance).
 TEST(GuidedMotor, IgnitionSectionOfTheScenarioSetsDetectionAndFitDelay) {
-  std::string text = testing::read_file(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing_guided.yaml");
-  const std::string motor_file = "../data/motors/AeroTech_G25.eng";
-  text.replace(text.find(motor_file), motor_file.size(),
-               std::string(UNTHROTTLED_SOURCE_DIR) + "/data/motors/AeroTech_G25.eng");
-  const std::size_t guidance = text.find("\nguidance:");
-  ASSERT_NE(guidance, std::string::npos);
-  text.insert(text.find('\n', guidance + 1) + 1,
-              "  ignition: {detection_speed_m_s: 0.3, fit_delay_s: 0.02}\n");
   const testing::TempDir temp;
-  const std::string path = (temp / "ignition.yaml").string();
-  std::ofstream(path) << text;
-  Scenario s = load_scenario(path);
+  Scenario s = load_scenario(testing::scenario_with(temp, "solid_landing_guided.yaml", "guidance",
+                                                    "ignition: {detection_speed_m_s: 0.3, fit_delay_s: 0.02}",
+                                                    "ignition.yaml"));
   EXPECT_EQ(s.guidance->ignition.detection_speed, 0.3);
   EXPECT_EQ(s.guidance->ignition.fit_delay, 0.02);
   EXPECT_EQ(s.guidance->ignition.search_span, IgnitionSettings{}.search_span);

@@ -80,13 +80,9 @@ TEST(PlannerCli, InfeasibleExitsThreeAndLeavesNoFile) {
 // (Ipopt does not run after it): the one-line error names the interior point, not Ipopt.
 TEST(PlannerCli, IterationLimitOfTheInteriorPointIsNamedInTheError) {
   const testing::TempDir temp;
-  const fs::path path = temp / "few_iterations.yaml";
-  std::string text = testing::read_file(kSource + "/scenarios/paper_landing.yaml");
-  const std::size_t planner = text.find("\nplanner:");
-  ASSERT_NE(planner, std::string::npos);
-  text.insert(text.find('\n', planner + 1) + 1, "  max_iterations: 3\n");
-  std::ofstream(path) << text;
-  const auto r = run_unthrottled("plan " + path.string() + " --out " + (temp / "out").string());
+  const std::string path =
+      testing::scenario_with(temp, "paper_landing.yaml", "planner", "max_iterations: 3", "few_iterations.yaml");
+  const auto r = run_unthrottled("plan " + path + " --out " + (temp / "out").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("the interior point stopped (iteration limit) after 3 iterations; most violated:"),
             std::string::npos) << r.output;

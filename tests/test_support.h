@@ -103,6 +103,22 @@ inline std::string min_time_scenario_with(const TempDir& dir, const std::string&
   return path.string();
 }
 
+/// scenarios/`base` with "  `line`" added as the first key of its top-level `section` and
+/// its motor file (if any) made absolute, written into `dir` as `name`; the file's path.
+inline std::string scenario_with(const TempDir& dir, const std::string& base, const std::string& section,
+                                 const std::string& line, const std::string& name) {
+  std::string s = read_file(kSource + "/scenarios/" + base);
+  const std::string relative = "file: ../data/motors/";
+  if (const auto at = s.find(relative); at != std::string::npos)
+    s.replace(at, relative.size(), "file: " + kSource + "/data/motors/");
+  const std::size_t at = s.find("\n" + section + ":");
+  if (at == std::string::npos) throw std::runtime_error("no section '" + section + "' in " + base);
+  s.insert(s.find('\n', at + 1) + 1, "  " + line + "\n");
+  const std::filesystem::path path = dir / name;
+  std::ofstream(path) << s;
+  return path.string();
+}
+
 /// load_scenario-style `load(path)` throws, its message naming `key` and containing `says`.
 template <class Load>
 inline void expect_load_error(Load&& load, const std::string& path, const std::string& key,

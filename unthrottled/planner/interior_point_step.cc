@@ -202,30 +202,29 @@ void InteriorPoint::accept_step() {
   zu_ += alpha_z_ * dzu_;
   // The fraction to the boundary lets a step end within (1 - tau) s of a bound, below the
   // resolution of v once mu < eps, so that v - l or u - v may round to zero: such a bound
-  // moves out to kSlackFloor max(1, |v|) from v (as Ipopt's slack_move keeps slacks positive).
+  // moves out to kSlackFloor max(1, |v|) from v (as Ipopt's slack_move keeps slacks
+  // positive). Then Ipopt's kappa_sigma safeguard on the bound multipliers.
   bool moved = false;
   for (int k = 0; k < layout_.vars; ++k) {
     const double floor = kSlackFloor * std::max(1.0, std::abs(v_[k]));
-    if (layout_.has_lower[k] && v_[k] - layout_.lower[k] < floor) {
-      layout_.lower[k] = v_[k] - floor;
-      moved = true;
-    }
-    if (layout_.has_upper[k] && layout_.upper[k] - v_[k] < floor) {
-      layout_.upper[k] = v_[k] + floor;
-      moved = true;
-    }
-  }
-  if (moved) log_sum_ = bound_log_sum(v_);
-  for (int k = 0; k < layout_.vars; ++k) {  // Ipopt's kappa_sigma safeguard
     if (layout_.has_lower[k]) {
+      if (v_[k] - layout_.lower[k] < floor) {
+        layout_.lower[k] = v_[k] - floor;
+        moved = true;
+      }
       const double s = v_[k] - layout_.lower[k];
       zl_[k] = std::clamp(zl_[k], mu_ / (kKappaSigma * s), kKappaSigma * mu_ / s);
     }
     if (layout_.has_upper[k]) {
+      if (layout_.upper[k] - v_[k] < floor) {
+        layout_.upper[k] = v_[k] + floor;
+        moved = true;
+      }
       const double s = layout_.upper[k] - v_[k];
       zu_[k] = std::clamp(zu_[k], mu_ / (kKappaSigma * s), kKappaSigma * mu_ / s);
     }
   }
+  if (moved) log_sum_ = bound_log_sum(v_);
 }
 
 }  // namespace unthrottled::planner_detail
