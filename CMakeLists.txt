@@ -30,19 +30,23 @@ option(UNTHROTTLED_PRECOMPILE_HEADERS "Precompile the program's and the tests' l
 
 include(GNUInstallDirs)
 include(cmake/UnthrottledLibrary.cmake)
+# Sources include their headers as "unthrottled/<module>/x.h", the installed form; the
+# build tree's include/unthrottled/<module> links to each module's folder.
+set(UNTHROTTLED_INCLUDE_TREE ${PROJECT_BINARY_DIR}/include)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-# One library per folder, dependencies one way:
+# One library per top-level folder (the scenario library's is scenario_io/, beside the
+# scenario files in scenarios/), dependencies one way:
 # sim <- controller <- planner/analysis <- campaign <- guidance <- scenario <- mission;
 # parallel stands alone. Each module finds the packages it needs itself.
-add_subdirectory(unthrottled/sim lib/sim)
-add_subdirectory(unthrottled/controller lib/controller)
-add_subdirectory(unthrottled/parallel lib/parallel)
-add_subdirectory(unthrottled/analysis lib/analysis)
-add_subdirectory(unthrottled/planner lib/planner)
-add_subdirectory(unthrottled/campaign lib/campaign)
-add_subdirectory(unthrottled/guidance lib/guidance)
-add_subdirectory(unthrottled/scenario lib/scenario)
-add_subdirectory(unthrottled/mission lib/mission)
+add_subdirectory(sim lib/sim)
+add_subdirectory(controller lib/controller)
+add_subdirectory(parallel lib/parallel)
+add_subdirectory(analysis lib/analysis)
+add_subdirectory(planner lib/planner)
+add_subdirectory(campaign lib/campaign)
+add_subdirectory(guidance lib/guidance)
+add_subdirectory(scenario_io lib/scenario)
+add_subdirectory(mission lib/mission)
 if(UNTHROTTLED_BUILD_APP)
   add_subdirectory(app)
 endif()

@@ -4,6 +4,7 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 # Everything but main() is a library so tests can drive the commands in-process.
 add_library(app_lib OBJECT ${APP_SOURCES})
+target_include_directories(app_lib PUBLIC ${PROJECT_SOURCE_DIR})  # "app/x.h"
 target_link_libraries(app_lib PUBLIC unthrottled::mission unthrottled::scenario unthrottled::analysis
                       unthrottled::planner unthrottled::campaign unthrottled::guidance unthrottled::controller
                       unthrottled::sim unthrottled::parallel CLI11::CLI11

@@ -1,6 +1,7 @@
 # unthrottled_add_library(NAME SOURCES...): the library target unthrottled_NAME, used as
 # unthrottled::NAME inside the build and by consumers of the installed package (component
-# NAME of find_package(unthrottled), in its own export set unthrottled_NAMETargets). Its
+# NAME of find_package(unthrottled), in its own export set unthrottled_NAMETargets). In the
+# build its folder is reached as unthrottled/NAME/ through a link in UNTHROTTLED_INCLUDE_TREE. Its
 # public headers are the folder's *.h (installed under include/unthrottled/NAME/) except
 # those matching *_detail.h, the internal sub-folders named in UNTHROTTLED_INTERNAL_DIRS and
 # the internal headers named in UNTHROTTLED_INTERNAL_HEADERS.
@@ -13,8 +14,10 @@ function(unthrottled_add_library name)
   # generated once per batch. Names in one file's anonymous namespace must not repeat another's.
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME unthrottled_${name}
                         UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  file(MAKE_DIRECTORY ${UNTHROTTLED_INCLUDE_TREE}/unthrottled)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${UNTHROTTLED_INCLUDE_TREE}/unthrottled/${name} SYMBOLIC)
   target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<BUILD_INTERFACE:${UNTHROTTLED_INCLUDE_TREE}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${target} PUBLIC cxx_std_20)
   install(TARGETS ${target} EXPORT unthrottled_${name}Targets

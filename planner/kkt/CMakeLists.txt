@@ -10,7 +10,7 @@ add_library(unthrottled_kkt STATIC sparse_ldl.cc ldl_schedule.cc ma27_abi.cc)
 # operation (their tests compare L, D and x bit for bit): no multiply-add contraction, whatever a parent's flags.
 set_source_files_properties(ldl_schedule.cc sparse_ldl.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(unthrottled_kkt PROPERTIES EXPORT_NAME kkt)
-target_include_directories(unthrottled_kkt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(unthrottled_kkt PUBLIC $<BUILD_INTERFACE:${UNTHROTTLED_INCLUDE_TREE}>)
 target_include_directories(unthrottled_kkt SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(unthrottled_kkt PRIVATE ${SUITESPARSE_LDL_LIBRARY} ${SUITESPARSE_AMD_LIBRARY}
                       ${SUITESPARSE_CAMD_LIBRARY})

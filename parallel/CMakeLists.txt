@@ -20,7 +20,7 @@ target_link_libraries(unthrottled_parallel PUBLIC Threads::Threads ${CMAKE_DL_LI
 
 if(MPI_C_FOUND)
   add_library(unthrottled_mpi MODULE mpi_transport.cc)
-  target_include_directories(unthrottled_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(unthrottled_mpi PRIVATE ${UNTHROTTLED_INCLUDE_TREE})
   target_link_libraries(unthrottled_mpi PRIVATE MPI::MPI_C)
   # The C API from C++: leave out the deprecated C++ bindings that mpi.h would pull in.
   target_compile_definitions(unthrottled_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
