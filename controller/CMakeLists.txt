@@ -6,6 +6,10 @@ unthrottled_add_library(controller
   reference_trajectory.cc
   tvlqr.cc
   integral_action.cc
-  pitch_swing.cc)
+  pitch_swing.cc
+  spatial_law.cc
+  spatial_lqr.cc
+  spatial_closed_loop.cc
+  spatial_flight.cc)
 unthrottled_precompile_headers(controller <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_controller PUBLIC unthrottled::sim)

@@ -64,8 +64,9 @@ struct LoopParts {
   Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
 };
 
-/// The RK4 step of a loop `Loop` whose time dependence goes through sin(w t): the two middle
-/// stages share one evaluation of the phase (see sim/rk4.h for the step's contract).
+/// The RK4 step of a loop `Loop` whose time dependence goes through the oscillation phase
+/// (oscillation_phase(loop.law, t): sin(w t), or its sin and cos): the two middle stages
+/// share one evaluation of it (see sim/rk4.h for the step's contract).
 template <class Loop>
 struct SharedPhaseSteps {
   /// RK4 step from (t, x) with k1 = f(t, x) given.
@@ -84,8 +85,8 @@ struct SharedPhaseSteps {
   Vector step(double t, const Vector& x, double h, const Vector& k1, Vector* f_end) const {
     const Loop& loop = static_cast<const Loop&>(*this);
     const double t_mid = t + 0.5 * h, t_end = t + h;
-    const double s_mid = oscillation_phase_sin(loop.law, t_mid);
-    const double s_end = oscillation_phase_sin(loop.law, t_end);
+    const auto s_mid = oscillation_phase(loop.law, t_mid);
+    const auto s_end = oscillation_phase(loop.law, t_end);
     const Vector x_next = rk4_combine(
         x, h, k1, [&](const Vector& y) { return loop.derivative_at_phase(t_mid, s_mid, y); },
         [&](const Vector& y) { return loop.derivative_at_phase(t_end, s_end, y); });

@@ -37,4 +37,26 @@ struct FlightRecord {
 /// Throws std::invalid_argument for kActuator without an actuator.
 FlightRecord fly(const FlightSetup& setup);
 
+namespace detail {
+/// The one way a flight is recorded, for every lander model: `system` flown from x0 by the
+/// RK4 loop, each sample's body state (the first kBodyDim components) and law outputs.
+template <class Record, int kBodyDim, class System>
+Record record_flight(const System& system, const typename System::Vector& x0, PlantModel model,
+                     const SimulationOptions& options) {
+  const auto result = simulate(system, 0.0, x0, options);
+  Record out;
+  out.model = model;
+  out.stop_reason = result.stop_reason;
+  out.steps = result.steps;
+  out.t = result.t;
+  out.x.reserve(result.x.size());
+  out.control.reserve(result.x.size());
+  for (std::size_t i = 0; i < result.x.size(); ++i) {
+    out.x.push_back(result.x[i].template head<kBodyDim>());
+    out.control.push_back(system.sample(result.t[i], result.x[i]));
+  }
+  return out;
+}
+}  // namespace detail
+
 }  // namespace unthrottled

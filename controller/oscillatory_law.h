@@ -35,6 +35,19 @@ struct LawThrust {
   double thrust_increment_min = 0.0;  ///< N, <= 0 (0 without thrust modulation)
 };
 
+/// The thrust half of the law, the same for every lander model (eqs. 43-44): dT_cmd =
+/// sat(dT_raw) to [dT_min, 0] and the amplitude A(dT_cmd) that realizes it.
+struct ThrustCommand {
+  double thrust_increment = 0.0;  ///< dT_cmd, N
+  double amplitude = 0.0;         ///< A(dT_cmd), rad
+  bool saturated = false;         ///< dT_raw was outside [dT_min, 0]
+};
+
+/// ThrustCommand of a raw increment `thrust_increment` (N) at nominal thrust `thrust`.
+/// Defined below, inline: it runs in every RK4 stage.
+inline ThrustCommand thrust_command(double thrust_increment, const LawThrust& thrust,
+                                    ThrustFactorModel model);
+
 /// LawThrust at time t: the motor's T(t) when the law has one, else vehicle.thrust.
 LawThrust law_thrust_at(const OscillatoryLaw& law, double t);
 
@@ -68,6 +81,12 @@ GimbalCommand oscillatory_tvc(const OscillatoryLaw& law, double t, const State& 
 
 /// sin(w t), with w t reduced to one period first (cheaper and as accurate for long t).
 double oscillation_phase_sin(const OscillatoryLaw& law, double t);
+
+/// The phase a closed loop's RK4 stages share (controller/closed_loop.h, SharedPhaseSteps):
+/// sin(w t) for the planar law.
+inline double oscillation_phase(const OscillatoryLaw& law, double t) {
+  return oscillation_phase_sin(law, t);
+}
 
 /// The same law given sin(w t) instead of t (for integrators that share the phase), with
 /// gains K in place of law.gains (a time-varying schedule) and the nominal thrust `thrust`
@@ -106,16 +125,27 @@ double law_thrust_increment_min(const OscillatoryLaw& law);
   return std::clamp(amplitude * sin_phase + delta_bar, -limit, limit);
 }
 
+[[gnu::always_inline]] inline ThrustCommand thrust_command(double thrust_increment,
+                                                          const LawThrust& thrust,
+                                                          ThrustFactorModel model) {
+  ThrustCommand c;
+  c.thrust_increment = std::clamp(thrust_increment, thrust.thrust_increment_min, 0.0);
+  c.saturated = c.thrust_increment != thrust_increment;
+  c.amplitude = oscillation_amplitude(c.thrust_increment, thrust.thrust, model);
+  return c;
+}
+
 [[gnu::always_inline]] inline GimbalCommand oscillatory_tvc_at_phase(
     const OscillatoryLaw& law, const GainMatrix& K, double sin_phase, const State& x,
     const Reference& ref, const LawThrust& thrust) {
   const State e = ref.x - x;
   GimbalCommand c;
-  const double dT_raw = ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e);
-  c.thrust_increment = std::clamp(dT_raw, thrust.thrust_increment_min, 0.0);
-  c.thrust_increment_saturated = c.thrust_increment != dT_raw;
-  c.amplitude =
-      oscillation_amplitude(c.thrust_increment, thrust.thrust, law.thrust_factor_model);
+  const ThrustCommand tc = thrust_command(
+      ref.u[input::kThrustIncrement] + K.row(input::kThrustIncrement).dot(e), thrust,
+      law.thrust_factor_model);
+  c.thrust_increment = tc.thrust_increment;
+  c.thrust_increment_saturated = tc.saturated;
+  c.amplitude = tc.amplitude;
   c.delta_bar = ref.u[input::kDeltaBar] + K.row(input::kDeltaBar).dot(e);
   c.delta = gimbal_angle(law, c.amplitude, sin_phase, c.delta_bar);
   c.delta_limited = c.delta != c.amplitude * sin_phase + c.delta_bar;

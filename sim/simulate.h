@@ -1,8 +1,9 @@
 // The fixed-step RK4 loop of every flight: until touchdown (pz crosses 0 going down, time
 // found inside the step) or t_max. Works for any system that provides
 //   static constexpr int kDim; using Vector; Vector derivative(double t, const Vector&) const;
-// whose state starts with the layout of sim/state.h, and optionally a sample-and-hold hook
-// `begin_step(t, x)` called at each step start.
+// whose altitude is component System::kAltitude (state::kPz of sim/state.h when the system
+// does not say), and optionally a sample-and-hold hook `begin_step(t, x)` called at each
+// step start.
 #pragma once
 
 #include <cmath>
@@ -54,17 +55,26 @@ double hermite_slope(const Vector& x0, const Vector& f0, const Vector& x1, const
          (-6 * s2 + 6 * s) * x1[i] + (3 * s2 - 2 * s) * h * f1[i];
 }
 
-/// The fraction s in (0, 1] where the step's cubic Hermite interpolant of pz crosses 0, given
-/// pz(0) > 0 >= pz(1): Newton on the cubic, kept inside the bracket by bisection.
+/// The state component a system's touchdown is found on: System::kAltitude, or the planar
+/// layout's pz.
+template <class System>
+constexpr int altitude_index() {
+  if constexpr (requires { System::kAltitude; }) return System::kAltitude;
+  else return state::kPz;
+}
+
+/// The fraction s in (0, 1] where the step's cubic Hermite interpolant of the altitude
+/// (component `pz`) crosses 0, given pz(0) > 0 >= pz(1): Newton on the cubic, kept inside
+/// the bracket by bisection.
 template <class Vector>
 double touchdown_fraction(const Vector& x0, const Vector& f0, const Vector& x1,
-                          const Vector& f1, double h) {
+                          const Vector& f1, double h, int pz) {
   double lo = 0.0, hi = 1.0;
-  double s = x0[state::kPz] / (x0[state::kPz] - x1[state::kPz]);
+  double s = x0[pz] / (x0[pz] - x1[pz]);
   for (int i = 0; i < 60; ++i) {
-    const double value = hermite(x0, f0, x1, f1, h, s)[state::kPz];
+    const double value = hermite(x0, f0, x1, f1, h, s)[pz];
     if (value > 0.0) lo = s; else hi = s;
-    const double slope = hermite_slope(x0, f0, x1, f1, h, s, state::kPz);
+    const double slope = hermite_slope(x0, f0, x1, f1, h, s, pz);
     double s_new = (slope != 0.0) ? s - value / slope : 0.5 * (lo + hi);
     if (!(s_new > lo && s_new < hi)) s_new = 0.5 * (lo + hi);
     if (std::abs(s_new - s) < 1e-14) return s_new;
@@ -88,7 +98,7 @@ struct NoObserver {
 
 /// The fixed-step loop every flight runs on. Integrates `system` from (t0, x0) with RK4 steps
 /// of options.step (the last one ends at t_max exactly). Touchdown is the first step where
-/// pz goes from > 0 to <= 0; its time is the root of the step's cubic Hermite interpolant of
+/// the altitude pz (detail::altitude_index) goes from > 0 to <= 0; its time is the root of the step's cubic Hermite interpolant of
 /// pz (error O(h^4), consistent with RK4), and the state there is the interpolant's. A
 /// non-finite state stops with kDiverged (the last finite state is kept).
 ///
@@ -102,6 +112,7 @@ SimulationResult<typename std::remove_cvref_t<System>::Vector> simulate(
     const SimulationOptions& options, Observer&& observe = {}) {
   using Vector = typename std::remove_cvref_t<System>::Vector;
   constexpr bool kSampled = detail::SampledSystem<std::remove_cvref_t<System>, Vector>;
+  constexpr int kPz = detail::altitude_index<std::remove_cvref_t<System>>();
   SimulationResult<Vector> result;
   const double h = options.step;
   const long n_max = static_cast<long>(std::ceil((options.t_max - t0) / h - 1e-9));
@@ -138,12 +149,12 @@ SimulationResult<typename std::remove_cvref_t<System>::Vector> simulate(
       result.stop_reason = StopReason::kDiverged;
       break;
     }
-    if (options.stop_at_touchdown && x[state::kPz] > 0.0 && x_next[state::kPz] <= 0.0) {
+    if (options.stop_at_touchdown && x[kPz] > 0.0 && x_next[kPz] <= 0.0) {
       if constexpr (kSampled) f_next = system.derivative(t_next, x_next);
-      const double s = detail::touchdown_fraction(x, f, x_next, f_next, step);
+      const double s = detail::touchdown_fraction(x, f, x_next, f_next, step, kPz);
       t = t + s * step;
       x = detail::hermite(x, f, x_next, f_next, step, s);
-      x[state::kPz] = 0.0;
+      x[kPz] = 0.0;
       result.stop_reason = StopReason::kTouchdown;
       record(t, x);
       break;

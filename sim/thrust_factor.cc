@@ -16,11 +16,13 @@ double bessel_j1(double x) { return std::copysign(std::cyl_bessel_j(1.0, std::ab
 
 double shape_value(double x, ThrustFactorShape shape) {
   if (shape == ThrustFactorShape::kBessel) return bessel_j0(x);
+  if (shape == ThrustFactorShape::kCosine) return std::cos(x);
   return 0.5 * (1.0 + std::cos(x));
 }
 
 double shape_derivative(double x, ThrustFactorShape shape) {
   if (shape == ThrustFactorShape::kBessel) return -bessel_j1(x);  // J0' = -J1
+  if (shape == ThrustFactorShape::kCosine) return -std::sin(x);
   return -0.5 * std::sin(x);
 }
 
@@ -30,6 +32,7 @@ double shape_second_derivative(double x, ThrustFactorShape shape) {
     const double j1_over_x = std::abs(x) < kSeriesBelow ? 0.5 - x * x / 16.0 : bessel_j1(x) / x;
     return -bessel_j0(x) + j1_over_x;
   }
+  if (shape == ThrustFactorShape::kCosine) return -std::cos(x);
   return -0.5 * std::cos(x);
 }
 
@@ -57,6 +60,8 @@ double thrust_factor_second_derivative(double amplitude, ThrustFactorModel model
 double oscillation_amplitude(double thrust_increment, double thrust, ThrustFactorModel model) {
   if (thrust_increment >= 0.0) return 0.0;
   // The thrust-direction amplitude x = g A with shape(x) = 1 + dT/T.
+  if (model.shape == ThrustFactorShape::kCosine)
+    return std::acos(std::clamp(1.0 + thrust_increment / thrust, -1.0, 1.0)) / model.amplitude_gain;
   const double paper = std::acos(std::clamp(1.0 + 2.0 * thrust_increment / thrust, -1.0, 1.0));
   double x = paper;
   if (model.shape == ThrustFactorShape::kBessel) {

@@ -1,6 +1,8 @@
 // Mean-thrust factor of sinusoidal gimbal oscillation (paper eqs. 21-29).
 // Oscillating delta = A sin(w t) + delta_bar scales the mean thrust by a(A) <= 1:
-// exactly J0(A) (`kBessel`), or the paper's approximation (1 + cos A)/2 (`kPaper`).
+// exactly J0(A) (`kBessel`), or the paper's approximation (1 + cos A)/2 (`kPaper`). A
+// conical oscillation of a two-axis gimbal (sim/gimbal_oscillation.h) scales it by cos A
+// (`kCosine`) at every instant.
 //
 // Pitch swing. The paper's factor takes the thrust direction delta - theta to swing by the
 // commanded A alone. The oscillating torque (T l / J) sin(delta) also swings the body, in
@@ -13,13 +15,14 @@
 namespace unthrottled {
 
 /// The function a(.) of the thrust-direction amplitude.
-enum class ThrustFactorShape { kPaper, kBessel };
+enum class ThrustFactorShape { kPaper, kBessel, kCosine };
 
 /// A mean-thrust factor model: its shape and the amplitude gain g of the thrust direction
 /// (1: the paper's model). A bare shape converts to the model with g = 1.
 struct ThrustFactorModel {
   static constexpr ThrustFactorShape kPaper = ThrustFactorShape::kPaper;
   static constexpr ThrustFactorShape kBessel = ThrustFactorShape::kBessel;
+  static constexpr ThrustFactorShape kCosine = ThrustFactorShape::kCosine;
   constexpr ThrustFactorModel(ThrustFactorShape s = kPaper, double gain = 1.0)  // NOLINT: implicit
       : shape(s), amplitude_gain(gain) {}
   ThrustFactorShape shape;

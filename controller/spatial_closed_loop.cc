@@ -1,0 +1,76 @@
+#include "unthrottled/controller/spatial_closed_loop.h"
+
+#include "unthrottled/sim/spatial_dynamics.h"
+
+namespace unthrottled::spatial {
+namespace {
+
+template <class Loop>
+Command command(const Loop& loop, double t, const Phase& phase, const State& body) {
+  return oscillatory_tvc_at_phase(loop.law, loop.law.gains, phase, body, loop.reference,
+                                  law_thrust_at(loop.law, t));
+}
+
+ControlSample sample_of(const Command& c) {
+  return {c.delta, c.delta_bar, c.thrust_increment, c.amplitude, c.roll_torque};
+}
+
+}  // namespace
+
+// --- full ---------------------------------------------------------------------------------
+
+State FullClosedLoop::derivative_at_phase(double t, const Phase& phase, const State& x) const {
+  const Command c = command(*this, t, phase, x);
+  return full_dynamics<double>(x, c.delta, c.roll_torque, plant);
+}
+
+State FullClosedLoop::derivative(double t, const State& x) const {
+  return derivative_at_phase(t, oscillation_phase(law, t), x);
+}
+
+ControlSample FullClosedLoop::sample(double t, const State& x) const {
+  return sample_of(command(*this, t, oscillation_phase(law, t), x));
+}
+
+// --- averaged -----------------------------------------------------------------------------
+
+State AveragedClosedLoop::derivative(double t, const State& x) const {
+  return averaged_dynamics<double>(x, averaged_command(law, law.gains, t, x, reference), plant);
+}
+
+ControlSample AveragedClosedLoop::sample(double t, const State& x) const {
+  const Input u = averaged_command(law, law.gains, t, x, reference);
+  const double amplitude = oscillation_amplitude(u[input::kThrustIncrement],
+                                                 law_thrust_at(law, t).thrust, law.factor_model());
+  const Gimbal mean(u[input::kDeltaBar1], u[input::kDeltaBar2]);
+  return {mean, mean, u[input::kThrustIncrement], amplitude, u[input::kRollTorque]};
+}
+
+// --- actuator -----------------------------------------------------------------------------
+
+ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double t, const Phase& phase,
+                                                                   const Vector& x) const {
+  const State body = x.head<kStateDim>();
+  const Command c = command(*this, t, phase, body);
+  const Gimbal applied(x[state::kDelta1Act], x[state::kDelta2Act]);
+  Vector dx;
+  dx.head<kStateDim>() = full_dynamics<double>(body, applied, c.roll_torque, plant);
+  for (int i = 0; i < kGimbalDim; ++i) {
+    dx[state::kDelta1Act + i] = x[state::kDelta1ActRate + i];
+    dx[state::kDelta1ActRate + i] = actuator_acceleration(
+        actuator, c.delta[i], x[state::kDelta1Act + i], x[state::kDelta1ActRate + i]);
+  }
+  return dx;
+}
+
+ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative(double t, const Vector& x) const {
+  return derivative_at_phase(t, oscillation_phase(law, t), x);
+}
+
+ControlSample ActuatorClosedLoop::sample(double t, const Vector& x) const {
+  ControlSample s = sample_of(command(*this, t, oscillation_phase(law, t), x.head<kStateDim>()));
+  s.delta = Gimbal(x[state::kDelta1Act], x[state::kDelta2Act]);
+  return s;
+}
+
+}  // namespace unthrottled::spatial

@@ -1,0 +1,65 @@
+// Closed loops of the spatial law (controller/spatial_law.h) with the three plant models:
+// full dynamics, averaged dynamics under the averaged law, and full dynamics behind one
+// second-order actuator per gimbal axis. Each is a system for the one RK4 loop
+// (sim/simulate.h), its altitude component pz (kAltitude).
+#pragma once
+
+#include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/controller/spatial_law.h"
+#include "unthrottled/sim/actuator.h"
+#include "unthrottled/sim/spatial_state.h"
+
+namespace unthrottled::spatial {
+
+/// Logged quantities of one evaluation of a closed loop.
+struct ControlSample {
+  Gimbal delta = Gimbal::Zero();      ///< gimbal angles applied to the body, rad
+  Gimbal delta_bar = Gimbal::Zero();  ///< mean angles from the law, body gimbal axes, rad
+  double thrust_increment = 0.0;      ///< dT, N
+  double amplitude = 0.0;             ///< A, rad
+  double roll_torque = 0.0;           ///< N m
+};
+
+/// What every closed loop holds: the truth vehicle, the law and its reference.
+struct LoopParts {
+  Vehicle plant;
+  Law law;
+  Reference reference;
+};
+
+struct FullClosedLoop : LoopParts, SharedPhaseSteps<FullClosedLoop> {
+  static constexpr int kDim = kStateDim;
+  static constexpr int kAltitude = state::kPz;
+  using Vector = State;
+  using Matrix = StateMatrix;
+
+  Vector derivative(double t, const Vector& x) const;
+  Vector derivative_at_phase(double t, const Phase& phase, const Vector& x) const;
+  ControlSample sample(double t, const Vector& x) const;
+};
+
+struct AveragedClosedLoop : LoopParts {
+  static constexpr int kDim = kStateDim;
+  static constexpr int kAltitude = state::kPz;
+  using Vector = State;
+  using Matrix = StateMatrix;
+
+  Vector derivative(double t, const Vector& x) const;
+  ControlSample sample(double t, const Vector& x) const;
+};
+
+/// State [x (13), delta_1, delta_2, delta_1', delta_2'] (state::kDelta1Act ...).
+struct ActuatorClosedLoop : LoopParts, SharedPhaseSteps<ActuatorClosedLoop> {
+  static constexpr int kDim = kStateDim + 2 * kGimbalDim;
+  static constexpr int kAltitude = state::kPz;
+  using Vector = Eigen::Matrix<double, kDim, 1>;
+  using Matrix = Eigen::Matrix<double, kDim, kDim>;
+
+  Actuator actuator;
+
+  Vector derivative(double t, const Vector& x) const;
+  Vector derivative_at_phase(double t, const Phase& phase, const Vector& x) const;
+  ControlSample sample(double t, const Vector& x) const;
+};
+
+}  // namespace unthrottled::spatial

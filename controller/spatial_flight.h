@@ -1,0 +1,42 @@
+// One closed-loop flight of the spatial lander: the spatial law with a chosen plant model,
+// integrated by the one RK4 loop until touchdown or t_max, the law's outputs logged.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "unthrottled/controller/flight.h"
+#include "unthrottled/controller/spatial_closed_loop.h"
+
+namespace unthrottled::spatial {
+
+struct FlightSetup {
+  PlantModel model = PlantModel::kFull;
+  Vehicle plant;  ///< truth vehicle
+  Law law;
+  Reference reference;
+  std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator (both axes)
+  State initial_state = upright_at_rest_origin();
+  SimulationOptions options;
+
+  static State upright_at_rest_origin() {
+    State x = State::Zero();
+    x[state::kQw] = 1.0;
+    return x;
+  }
+};
+
+struct FlightRecord {
+  PlantModel model = PlantModel::kFull;
+  std::vector<double> t;               ///< s
+  std::vector<State> x;                ///< body state at t
+  std::vector<ControlSample> control;  ///< law outputs at t (applied angles for the actuator)
+  StopReason stop_reason = StopReason::kTMax;
+  long steps = 0;
+};
+
+/// Flies `setup`; the actuators start at rest at the law's first command.
+/// Throws std::invalid_argument for kActuator without an actuator.
+FlightRecord fly(const FlightSetup& setup);
+
+}  // namespace unthrottled::spatial

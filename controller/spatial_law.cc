@@ -1,0 +1,105 @@
+#include "unthrottled/controller/spatial_law.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "unthrottled/sim/attitude.h"
+#include "unthrottled/sim/propulsion.h"
+#include "unthrottled/sim/spatial_dynamics.h"
+
+namespace unthrottled::spatial {
+namespace {
+
+// The law's raw input u = u_ref + K e, and the body's roll angle (to turn the swing-frame
+// deflection into the body's gimbal axes).
+struct Feedback {
+  Input u;
+  double roll;
+};
+
+Feedback feedback(const GainMatrix& K, const State& x, const Reference& ref) {
+  const Error r = reduced_coordinates(x);
+  Error e = ref.r - r;
+  e[error::kRoll] = std::remainder(e[error::kRoll], 2.0 * std::numbers::pi);
+  return {ref.u + K * e, r[error::kRoll]};
+}
+
+// The swing-frame deflection d_s in body gimbal axes: the body's x and y axes are the swing
+// frame's turned by the roll psi about z_b, so d_b = R(-psi) d_s.
+Gimbal to_body_axes(const Input& u, double roll) {
+  const double c = std::cos(roll), s = std::sin(roll);
+  const double d1 = u[input::kDeltaBar1], d2 = u[input::kDeltaBar2];
+  return Gimbal(c * d1 + s * d2, -s * d1 + c * d2);
+}
+
+double roll_torque_of(const Vehicle& v, double raw) {
+  if (!v.roll_actuator) return 0.0;
+  return std::clamp(raw, -v.roll_torque_max, v.roll_torque_max);
+}
+
+double increment_min(const Law& law, double thrust) {
+  return thrust_increment_min(thrust, law.vehicle.delta_max, law.factor_model());
+}
+
+}  // namespace
+
+Law make_law(const Vehicle& vehicle, const GainMatrix& gains, double nu_hz, ThrustFactorModel model,
+             Oscillation oscillation) {
+  Law law;
+  law.vehicle = vehicle;
+  law.gains = gains;
+  law.omega = 2.0 * std::numbers::pi * nu_hz;
+  law.thrust_factor_model = model;
+  law.oscillation = oscillation;
+  law.thrust_increment_min = increment_min(law, vehicle.thrust);
+  return law;
+}
+
+Reference hover_reference(const Vehicle& v, const Eigen::Vector3d& position, double roll) {
+  Reference ref;
+  ref.r.segment<3>(error::kPx) = position;
+  ref.r[error::kRoll] = roll;
+  ref.u = hover_input(v);
+  return ref;
+}
+
+Phase oscillation_phase(const Law& law, double t) {
+  const double cycles = t * (law.omega / (2.0 * std::numbers::pi));
+  const double angle = (2.0 * std::numbers::pi) * (cycles - std::floor(cycles));
+  return Phase{std::sin(angle), std::cos(angle)};
+}
+
+LawThrust law_thrust_at(const Law& law, double t) {
+  const double thrust = law.motor ? law.motor->thrust(t) : law.vehicle.thrust;
+  if (!law.thrust_modulation) return {thrust, 0.0};
+  if (!law.motor && !std::isnan(law.thrust_increment_min)) return {thrust, law.thrust_increment_min};
+  return {thrust, increment_min(law, thrust)};
+}
+
+Command oscillatory_tvc_at_phase(const Law& law, const GainMatrix& K, const Phase& phase,
+                                 const State& x, const Reference& ref, const LawThrust& thrust) {
+  const Feedback f = feedback(K, x, ref);
+  const ThrustCommand tc = thrust_command(f.u[input::kThrustIncrement], thrust, law.factor_model());
+  Command c;
+  c.thrust_increment = tc.thrust_increment;
+  c.thrust_increment_saturated = tc.saturated;
+  c.amplitude = tc.amplitude;
+  c.delta_bar = to_body_axes(f.u, f.roll);
+  const Gimbal raw = oscillating_gimbal(law.oscillation, c.delta_bar, c.amplitude, phase);
+  c.delta = limit_gimbal(law.vehicle, raw);
+  c.delta_limited = c.delta != raw;
+  c.roll_torque = roll_torque_of(law.vehicle, f.u[input::kRollTorque]);
+  return c;
+}
+
+Input averaged_command(const Law& law, const GainMatrix& K, double t, const State& x,
+                       const Reference& ref) {
+  const Feedback f = feedback(K, x, ref);
+  const Gimbal mean = limit_gimbal(law.vehicle, to_body_axes(f.u, f.roll));
+  const double dT = std::clamp(f.u[input::kThrustIncrement],
+                               law_thrust_at(law, t).thrust_increment_min, 0.0);
+  return Input(mean[0], mean[1], dT, roll_torque_of(law.vehicle, f.u[input::kRollTorque]));
+}
+
+}  // namespace unthrottled::spatial

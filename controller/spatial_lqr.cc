@@ -1,0 +1,80 @@
+#include "unthrottled/controller/spatial_lqr.h"
+
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "unthrottled/sim/attitude.h"
+#include "unthrottled/sim/spatial_dynamics.h"
+
+namespace unthrottled::spatial {
+
+void hover_linearization(const Vehicle& v, ErrorMatrix* a, ErrorInputMatrix* b) {
+  const double g = v.gravity;              // mean thrust / m at hover
+  const double torque = v.lever_arm * v.weight();  // l T_mean at hover
+  a->setZero();
+  b->setZero();
+  for (int i = 0; i < 3; ++i) (*a)(error::kPx + i, error::kVx + i) = 1.0;
+  (*a)(error::kVx, error::kTiltY) = g;       // thrust tilted by s_y pushes +x
+  (*a)(error::kVx + 1, error::kTiltX) = -g;  // by s_x, -y
+  (*a)(error::kTiltX, error::kTiltRateX) = 1.0;
+  (*a)(error::kTiltY, error::kTiltRateY) = 1.0;
+  (*a)(error::kRoll, error::kRollRate) = 1.0;
+  (*b)(error::kVx, input::kDeltaBar2) = g;
+  (*b)(error::kVx + 1, input::kDeltaBar1) = -g;
+  (*b)(error::kVx + 2, input::kThrustIncrement) = 1.0 / v.mass;
+  (*b)(error::kTiltRateX, input::kDeltaBar1) = -torque / v.inertia[0];
+  (*b)(error::kTiltRateY, input::kDeltaBar2) = -torque / v.inertia[1];
+  (*b)(error::kRollRate, input::kRollTorque) = 1.0 / v.inertia[2];
+}
+
+std::vector<int> controlled_coordinates(const Vehicle& v) {
+  std::vector<int> out;
+  for (int i = 0; i < kErrorDim; ++i)
+    if (v.roll_actuator || (i != error::kRoll && i != error::kRollRate)) out.push_back(i);
+  return out;
+}
+
+std::vector<int> controlled_inputs(const Vehicle& v) {
+  std::vector<int> out;
+  for (int i = 0; i < kInputDim; ++i)
+    if (v.roll_actuator || i != input::kRollTorque) out.push_back(i);
+  return out;
+}
+
+LqrResult hover_lqr(const Vehicle& v, const Error& q_diag, const Input& r_diag) {
+  ErrorMatrix a;
+  ErrorInputMatrix b;
+  hover_linearization(v, &a, &b);
+  const std::vector<int> rows = controlled_coordinates(v), cols = controlled_inputs(v);
+  const Eigen::MatrixXd q = q_diag(rows).asDiagonal().toDenseMatrix();
+  const Eigen::MatrixXd r = r_diag(cols).asDiagonal().toDenseMatrix();
+  return linear_quadratic_regulator(a(rows, rows), b(rows, cols), q, r);
+}
+
+GainMatrix gain_matrix(const Vehicle& v, const LqrResult& lqr) {
+  const std::vector<int> rows = controlled_coordinates(v), cols = controlled_inputs(v);
+  if (lqr.K.rows() != static_cast<Eigen::Index>(cols.size()) ||
+      lqr.K.cols() != static_cast<Eigen::Index>(rows.size()))
+    throw std::invalid_argument("spatial gain_matrix: K does not match the controlled coordinates");
+  GainMatrix k = GainMatrix::Zero();
+  for (size_t i = 0; i < cols.size(); ++i)
+    for (size_t j = 0; j < rows.size(); ++j) k(cols[i], rows[j]) = lqr.K(i, j);
+  return k;
+}
+
+State state_of(const Error& r) {
+  State x = State::Zero();
+  x.segment<3>(state::kPx) = r.segment<3>(error::kPx);
+  x.segment<3>(state::kVx) = r.segment<3>(error::kVx);
+  const Eigen::Vector4d q = attitude_quaternion(Eigen::Vector2d(r[error::kTiltX], r[error::kTiltY]), r[error::kRoll]);
+  x.segment<4>(state::kQw) = q;
+  const Eigen::Matrix3d rot = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  // w = R^T Omega with Omega_x, Omega_y given and Omega_z fixed by w_z.
+  const double ox = r[error::kTiltRateX], oy = r[error::kTiltRateY];
+  const double oz = (r[error::kRollRate] - rot(0, 2) * ox - rot(1, 2) * oy) / rot(2, 2);
+  x.segment<3>(state::kWx) = rot.transpose() * Eigen::Vector3d(ox, oy, oz);
+  return x;
+}
+
+}  // namespace unthrottled::spatial
