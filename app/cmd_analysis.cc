@@ -140,7 +140,7 @@ std::string sweep_csv(const std::vector<FloquetResult>& results) {
 }
 
 void run_floquet(const FloquetCliOptions& o) {
-  Scenario s = load_scenario(o.scenario);
+  Scenario s = load_planar_scenario(o.scenario, "floquet");
   FloquetOptions options;
   if (!parse_monodromy_method(o.method, &options.method))
     throw CliError("--method: '" + o.method + "' is not one of paper, central, variational");
@@ -245,7 +245,7 @@ struct ControllabilityCliOptions {
 };
 
 void run_controllability(const ControllabilityCliOptions& o) {
-  const Scenario s = load_scenario(o.scenario);
+  const Scenario s = load_planar_scenario(o.scenario, "controllability");
   const ControllabilityReport r = controllability_report(s.vehicle, s.controller.thrust_factor_model);
   const ControllabilityPoint& hover = r.points.front();
   const bool drops = r.zero_thrust.lie_rank < hover.lie_rank;

@@ -23,7 +23,7 @@ struct FlyOptions {
 };
 
 void run_fly(const FlyOptions& o) {
-  const Scenario s = load_scenario(o.scenario);
+  const Scenario s = load_planar_scenario(o.scenario, "fly");
   const std::string dir = o.out.empty() ? "out/" + s.name + "/fly" : o.out;
   const PlanRun run = plan_scenario(s, "", o.verbose);
   require_solved(s, run, dir + "/plan");

@@ -120,7 +120,7 @@ CampaignSummary write_runs(const parallel::Records& records, const std::string& 
 void run_montecarlo(const MonteCarloOptions& o) {
   if (o.runs < 1 || o.runs > 10000000) throw CliError("--runs: must be in [1, 1e7], got " + std::to_string(o.runs));
   campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
-  const Scenario s = load_scenario(o.scenario);
+  const Scenario s = load_planar_scenario(o.scenario, "montecarlo");
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/montecarlo");
   const MonteCarloJob mc =
       montecarlo_job(s,

@@ -69,7 +69,7 @@ void run_motor(const MotorOptions& o) {
   const ThrustCurve curve = load_motor(o.file, o.name);
   const TimeInterval window = thrust_above_fraction_of_peak(curve, kBurnThresholdFraction);
   std::optional<MotorVehicleAnalysis> analysis;
-  if (!o.scenario.empty()) analysis = analyse_motor_vehicle(curve, load_scenario(o.scenario), window);
+  if (!o.scenario.empty()) analysis = analyse_motor_vehicle(curve, load_planar_scenario(o.scenario, "motor"), window);
   const MotorVehicleAnalysis* a = analysis ? &*analysis : nullptr;
   if (o.json) std::cout << json_text(motor_json(o.file, curve, window, a));
   else print_motor(o.file, curve, window, a);

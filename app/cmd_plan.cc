@@ -24,7 +24,7 @@ struct PlanOptions {
 };
 
 void run_plan(const PlanOptions& o) {
-  const Scenario s = load_scenario(o.scenario);
+  const Scenario s = load_planar_scenario(o.scenario, "plan");
   const PlanRun run = plan_scenario(s, o.warm_start, o.verbose);
   const std::string dir = o.out.empty() ? "out/" + s.name + "/plan" : o.out;
   require_solved(s, run, dir);

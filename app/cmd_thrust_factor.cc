@@ -111,7 +111,7 @@ void emit(const ThrustFactorOptions& o, const std::string& csv) {
 }
 
 void run_thrust_factor(const ThrustFactorOptions& o) {
-  const Scenario s = load_scenario(o.scenario);
+  const Scenario s = load_planar_scenario(o.scenario, "thrust-factor");
   // delta_max in degrees as the file gives it (30, not 29.999999999999996).
   const double delta_max_deg = std::round(s.vehicle.delta_max / kDeg * 1e9) / 1e9;
   if (o.waveform) {

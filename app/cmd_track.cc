@@ -33,7 +33,7 @@ struct CompareOptions {
 };
 
 void run_track(const TrackOptions& o) {
-  Scenario s = load_scenario(o.scenario);
+  Scenario s = load_planar_scenario(o.scenario, "track");
   if (o.guidance && !s.guidance)
     throw InputError(s.file + ": guidance: --guidance needs the scenario's guidance section");
   PlantModel model;

@@ -49,7 +49,7 @@ struct TuneOptions {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void run_tune(const TuneOptions& o) {
-  const Scenario s = load_scenario(o.scenario);
+  const Scenario s = load_planar_scenario(o.scenario, "tune");
   if (o.objective != "floquet" && o.objective != "floquet_rate" && o.objective != "landing")
     throw CliError("--objective: '" + o.objective + "' is not one of floquet, floquet_rate, landing");
   if (o.threads < 1) throw CliError("--threads: must be >= 1");

@@ -81,7 +81,7 @@ std::string window_csv(const std::vector<LawWindow>& laws) {
 
 void run_window(const WindowOptions& o) {
   campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
-  const Scenario s = load_scenario(o.scenario);
+  const Scenario s = load_planar_scenario(o.scenario, "window");
   const WindowSettings settings = window_settings(s);
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/window");
 

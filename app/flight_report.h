@@ -5,6 +5,7 @@
 #include <string>
 
 #include "unthrottled/controller/flight.h"
+#include "unthrottled/controller/spatial_flight.h"
 #include "unthrottled/scenario/scenario.h"
 
 namespace unthrottled {
@@ -15,5 +16,14 @@ std::string trajectory_csv(const FlightRecord& flight);
 /// Writes both files into `dir` (created if needed).
 void write_flight(const std::string& dir, const Scenario& scenario, const FlightSetup& setup,
                   const FlightRecord& flight);
+
+/// CSV of a spatial flight: t, the 13 state components (spatial/spatial_state.h names),
+/// tilt, roll (reduced attitude), delta_1, delta_2, delta_bar_1, delta_bar_2, dT, A,
+/// roll_torque (SI, angles in rad).
+std::string spatial_trajectory_csv(const spatial::FlightRecord& flight);
+
+/// Writes trajectory.csv and summary.json of a spatial flight into `dir`.
+void write_spatial_flight(const std::string& dir, const Scenario& scenario,
+                          const spatial::FlightSetup& setup, const spatial::FlightRecord& flight);
 
 }  // namespace unthrottled

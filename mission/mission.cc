@@ -18,6 +18,18 @@ std::vector<ModelFlight> simulate_scenario(const Scenario& s, std::vector<PlantM
   return flights;
 }
 
+std::vector<SpatialModelFlight> simulate_spatial_scenario(const Scenario& s,
+                                                          std::vector<PlantModel> models) {
+  if (models.empty()) models = s.models;
+  std::vector<SpatialModelFlight> flights;
+  for (PlantModel m : models) {
+    SpatialModelFlight f{scenario_spatial_flight(s, m), {}};
+    f.record = spatial::fly(f.setup);
+    flights.push_back(std::move(f));
+  }
+  return flights;
+}
+
 std::vector<FlightSetup> tracking_setups(const Scenario& s, ReferenceTrajectory reference,
                                          const std::vector<PlantModel>& models) {
   const LqrResult hover = scenario_lqr(s);

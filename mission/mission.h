@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "unthrottled/controller/flight.h"
+#include "unthrottled/controller/spatial_flight.h"
 #include "unthrottled/mission/compare.h"
 #include "unthrottled/mission/plan_run.h"
 #include "unthrottled/scenario/scenario.h"
@@ -23,6 +24,16 @@ struct ModelFlight {
 /// Setpoint regulation with the hover LQR law, one flight per model (empty: the
 /// scenario's simulation.models).
 std::vector<ModelFlight> simulate_scenario(const Scenario& s, std::vector<PlantModel> models = {});
+
+/// One flight of a spatial scenario and how it was set up.
+struct SpatialModelFlight {
+  spatial::FlightSetup setup;
+  spatial::FlightRecord record;
+};
+
+/// simulate_scenario for a spatial scenario (its spatial section): the spatial law.
+std::vector<SpatialModelFlight> simulate_spatial_scenario(const Scenario& s,
+                                                          std::vector<PlantModel> models = {});
 
 /// The flights that follow `reference` with the scenario's tracking law (constant hover
 /// gains or TVLQR, computed once and shared), one per model; with a motor the law's motor

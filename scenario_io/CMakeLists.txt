@@ -8,6 +8,8 @@ unthrottled_add_library(scenario
   scenario_key_rows.cc
   scenario_key_rows_planner.cc
   scenario_key_rows_campaign.cc
+  scenario_key_rows_spatial.cc
+  scenario_spatial.cc
   motor_file.cc
   scenario.cc
   scenario_dispersions.cc

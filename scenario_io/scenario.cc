@@ -221,8 +221,18 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   s.vehicle = read_vehicle(top.section("vehicle"), s.controller.thrust_factor_model,
                            top.has("motor"));
   if (auto motor = top.optional_section("motor")) s.motor = read_motor(*motor, &s.vehicle, &s.motor_file);
-  s.initial_state = read_state_keys(top.section("initial_state"));
-  s.setpoint = read_state_keys(top.section("setpoint"));
+  if (auto spatial = top.optional_section("spatial")) {
+    for (const char* key : {"initial_state", "setpoint"})
+      if (top.has(key))
+        top.fail(key, "is not used with a spatial section: give spatial." + std::string(key));
+    if (s.motor) top.fail("spatial", "a solid motor is not available for the spatial lander yet");
+    s.spatial = read_spatial_settings(*spatial, s.vehicle);
+  } else {
+    for (const char* key : {"initial_state", "setpoint"})
+      if (!top.has(key)) top.fail(key, "missing key (required without a spatial section)");
+    s.initial_state = read_state_keys(*top.optional_section("initial_state"));
+    s.setpoint = read_state_keys(*top.optional_section("setpoint"));
+  }
   if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
   if (s.controller.pitch_swing) set_pitch_swing(top, &s);
   read_simulation(top.section("simulation"), &s);
@@ -249,6 +259,19 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
 }  // namespace
 
 Scenario load_scenario(const std::string& file) { return read_scenario(load_yaml_file(file), file); }
+
+void require_planar(const Scenario& s, const std::string& command) {
+  if (s.spatial)
+    throw InputError(s.file + ": " + command +
+                     " flies the planar lander only; this scenario has a spatial section "
+                     "(spatial scenarios run with simulate and lqr)");
+}
+
+Scenario load_planar_scenario(const std::string& file, const std::string& command) {
+  Scenario s = load_scenario(file);
+  require_planar(s, command);
+  return s;
+}
 
 Scenario parse_scenario(const std::string& text, const std::string& source) {
   return read_scenario(load_yaml_text(text, source), source);

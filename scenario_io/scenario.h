@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "unthrottled/scenario/scenario_spatial.h"
 #include "unthrottled/scenario/scenario_window.h"
 #include "unthrottled/guidance/guidance_settings.h"
 #include "unthrottled/campaign/dispersions.h"
@@ -63,12 +64,21 @@ struct Scenario {
   std::optional<Dispersions> dispersions;  ///< the `dispersions:` section (scenario_dispersions.h)
   std::optional<WindowSettings> window;    ///< the `window:` section (scenario_window.h)
   std::optional<GuidanceSettings> guidance;  ///< the `guidance:` section (scenario_guidance.h)
+  /// The `spatial:` section (scenario_spatial.h): set, the scenario is a spatial lander's.
+  std::optional<SpatialSettings> spatial;
 
   double period() const { return 1.0 / controller.nu_hz; }
 };
 
 /// Reads and validates a scenario; throws InputError `FILE:LINE: key: what is wrong`.
 Scenario load_scenario(const std::string& file);
+
+/// Throws InputError `FILE: COMMAND: ...` for a spatial scenario: `command` flies the
+/// planar model only (the spatial lander is flown by simulate and lqr).
+void require_planar(const Scenario& s, const std::string& command);
+
+/// load_scenario, then require_planar.
+Scenario load_planar_scenario(const std::string& file, const std::string& command);
 
 /// The same from YAML (or JSON) text; `source` stands for the file in errors and in
 /// Scenario::file (a motor file named relative to it is looked up in its folder).

@@ -104,10 +104,12 @@ void add_motor_and_controller(std::vector<ScenarioKey>& t) {
 }
 
 void add_states_actuator_simulation(std::vector<ScenarioKey>& t) {
-  t.push_back({.name = "initial_state", .type = K::kSection, .required = true,
+  t.push_back({.name = "initial_state", .type = K::kSection,
+               .default_note = "required without a spatial section (which has its own)",
                .meaning = "the state at t = 0"});
   add_state(t, "initial_state", "start");
-  t.push_back({.name = "setpoint", .type = K::kSection, .required = true,
+  t.push_back({.name = "setpoint", .type = K::kSection,
+               .default_note = "required without a spatial section (which has its own)",
                .meaning = "the setpoint x_sp of regulation (simulate, montecarlo); its vz is the landing speed"});
   add_state(t, "setpoint", "setpoint");
   t.push_back({.name = "actuator", .type = K::kSection,

@@ -29,5 +29,7 @@ void add_vehicle_and_flight(std::vector<ScenarioKey>& t);
 void add_planner(std::vector<ScenarioKey>& t);
 /// dispersions, window, guidance (scenario_key_rows_campaign.cc).
 void add_campaigns(std::vector<ScenarioKey>& t);
+/// spatial (scenario_key_rows_spatial.cc).
+void add_spatial(std::vector<ScenarioKey>& t);
 
 }  // namespace unthrottled::key_rows

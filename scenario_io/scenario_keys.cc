@@ -13,6 +13,7 @@ std::vector<ScenarioKey> build_table() {
   key_rows::add_vehicle_and_flight(t);
   key_rows::add_planner(t);
   key_rows::add_campaigns(t);
+  key_rows::add_spatial(t);
   return t;
 }
 

@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "unthrottled/scenario/input_error.h"
+#include "unthrottled/controller/spatial_lqr.h"
 
 namespace unthrottled {
 
@@ -74,6 +75,31 @@ FlightSetup scenario_flight(const Scenario& s, PlantModel model, const Oscillato
     f.integral = std::make_shared<const IntegralAction>(integral_action_lqr(
         s.vehicle, s.controller.q_diag, s.controller.r_diag, *s.controller.integral_weights));
   f.initial_state = s.initial_state;
+  f.options.step = s.step;
+  f.options.t_max = s.t_max;
+  f.options.stop_at_touchdown = s.stop_at_touchdown;
+  return f;
+}
+
+LqrResult scenario_spatial_lqr(const Scenario& s) {
+  if (!s.spatial) throw InputError(s.file + ": the scenario has no spatial section");
+  return spatial::hover_lqr(s.spatial->vehicle, s.spatial->q_diag, s.spatial->r_diag);
+}
+
+spatial::FlightSetup scenario_spatial_flight(const Scenario& s, PlantModel model) {
+  if (model == PlantModel::kActuator && !s.actuator)
+    throw InputError(s.file + ": --model actuator needs an 'actuator' section in the scenario");
+  const SpatialSettings& sp = *s.spatial;  // scenario_spatial_lqr checked it
+  const spatial::GainMatrix gains = spatial::gain_matrix(sp.vehicle, scenario_spatial_lqr(s));
+  spatial::FlightSetup f;
+  f.model = model;
+  f.plant = sp.vehicle;
+  f.law = spatial::make_law(sp.vehicle, gains, s.controller.nu_hz, s.controller.thrust_factor_model,
+                            sp.oscillation);
+  f.reference = spatial::hover_reference(sp.vehicle, sp.setpoint_position, sp.setpoint_roll);
+  f.reference.r.segment<3>(spatial::error::kVx) = sp.setpoint_velocity;
+  f.actuator = s.actuator;
+  f.initial_state = sp.initial_state;
   f.options.step = s.step;
   f.options.t_max = s.t_max;
   f.options.stop_at_touchdown = s.stop_at_touchdown;

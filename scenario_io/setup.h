@@ -6,6 +6,7 @@
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/lqr.h"
 #include "unthrottled/controller/oscillatory_law.h"
+#include "unthrottled/controller/spatial_flight.h"
 #include "unthrottled/guidance/in_flight_guidance.h"
 
 namespace unthrottled {
@@ -35,5 +36,13 @@ std::shared_ptr<const GuidancePlan> scenario_guidance_plan(const Scenario& s, co
 /// Setpoint regulation flight of the scenario with `model` (hover feed-forward); the truth
 /// plant has the law's motor.
 FlightSetup scenario_flight(const Scenario& s, PlantModel model, const OscillatoryLaw& law);
+
+/// Hover LQR of a spatial scenario's vehicle and weights (controller/spatial_lqr.h).
+LqrResult scenario_spatial_lqr(const Scenario& s);
+
+/// Setpoint regulation flight of a spatial scenario with `model`: the spatial law with the
+/// hover LQR gains, the scenario's oscillation and frequency. Throws InputError for a
+/// planar scenario or kActuator without an actuator section.
+spatial::FlightSetup scenario_spatial_flight(const Scenario& s, PlantModel model);
 
 }  // namespace unthrottled

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -18,6 +20,13 @@
 
 namespace unthrottled::spatial {
 namespace {
+
+// A measured figure for the test's XML report (--gtest_output=xml), e.g. 2.1e-13.
+std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", value);
+  return text;
+}
 
 // The paper landing's weights (scenarios/paper_landing.yaml) in both layouts.
 unthrottled::State planar_q() { return (unthrottled::State() << 1, 1, 1, 100, 1, 0.1).finished(); }
@@ -40,7 +49,7 @@ SimulationOptions options(double t_max) {
 
 // The hover LQR's x-z block is the planar LQR's (theta = -s_y, q = -Omega_y) and its y-z
 // block the mirror (vy and s_x: delta_bar_1 pushes -y): CARE solutions of the 10-state and
-// the 6-state problems agree to 1e-12 (measured 3e-14).
+// the 6-state problems agree to 1e-12.
 TEST(SpatialLaw, HoverLqrGainsHoldThePlanarGainsInTheirInPlaneBlock) {
   const unthrottled::Vehicle planar = unthrottled::paper_vehicle();
   const Vehicle v = axisymmetric(planar, kRollInertia);
@@ -48,6 +57,9 @@ TEST(SpatialLaw, HoverLqrGainsHoldThePlanarGainsInTheirInPlaneBlock) {
   const GainMatrix ks = gain_matrix(v, hover_lqr(v, spatial_q(), spatial_r()));
   namespace ps = unthrottled::state;
   namespace pi = unthrottled::input;
+  RecordProperty("in_plane_gain_difference",
+                 scientific(std::max((ks.row(input::kDeltaBar2).head<3>() - Eigen::RowVector3d(kp(0, ps::kPx), 0.0, kp(0, ps::kPz))).cwiseAbs().maxCoeff(),
+                                     std::abs(ks(input::kThrustIncrement, error::kVx + 2) - kp(1, ps::kVz)))));
   for (int row : {pi::kDeltaBar, pi::kThrustIncrement}) {
     const int srow = row == pi::kDeltaBar ? input::kDeltaBar2 : input::kThrustIncrement;
     EXPECT_NEAR(ks(srow, error::kPx), kp(row, ps::kPx), 1e-12);
@@ -77,7 +89,8 @@ Error reduced_rate(const Vehicle& v, const Error& r, const Input& u) {
 }
 
 // The analytic hover linearization against nested central differences of the nonlinear
-// averaged model in the error coordinates (outer step 1e-4: agreement to 1e-6 measured).
+// averaged model in the error coordinates (outer step 1e-4; measured 1.7e-9 for A and
+// 1e-9 for B, relative).
 TEST(SpatialLaw, HoverLinearizationMatchesCentralDifferencesOfTheAveragedModel) {
   Vehicle v = paper_vehicle();
   v.inertia = Eigen::Vector3d(0.12, 0.1, 0.004);
@@ -91,8 +104,10 @@ TEST(SpatialLaw, HoverLinearizationMatchesCentralDifferencesOfTheAveragedModel) 
     return reduced_rate(v, Error(y.head<kErrorDim>()), Input(hover + y.tail<kInputDim>()));
   };
   const Eigen::MatrixXd numeric = testing::numerical_jacobian(rate, z, 1e-4);
-  EXPECT_LT(testing::relative_error(a, numeric.leftCols(kErrorDim)), 1e-5);
-  EXPECT_LT(testing::relative_error(b, numeric.rightCols(kInputDim)), 1e-5);
+  RecordProperty("a_error", scientific(testing::relative_error(a, numeric.leftCols(kErrorDim))));
+  RecordProperty("b_error", scientific(testing::relative_error(b, numeric.rightCols(kInputDim))));
+  EXPECT_LT(testing::relative_error(a, numeric.leftCols(kErrorDim)), 1e-7);
+  EXPECT_LT(testing::relative_error(b, numeric.rightCols(kInputDim)), 1e-7);
 }
 
 unthrottled::FlightSetup planar_setup(unthrottled::PlantModel model) {
@@ -111,6 +126,27 @@ unthrottled::FlightSetup planar_setup(unthrottled::PlantModel model) {
   return s;
 }
 
+// The planar gains in the spatial layout: the x-z block as the planar law's (theta = -s_y,
+// q = -Omega_y), the y-z block its mirror.
+GainMatrix embedded_planar_gains(const unthrottled::GainMatrix& kp) {
+  namespace ps = unthrottled::state;
+  GainMatrix k = GainMatrix::Zero();
+  for (int row = 0; row < 2; ++row) {
+    const int srow = row == 0 ? input::kDeltaBar2 : input::kThrustIncrement;
+    k(srow, error::kPx) = kp(row, ps::kPx);
+    k(srow, error::kPx + 2) = kp(row, ps::kPz);
+    k(srow, error::kVx) = kp(row, ps::kVx);
+    k(srow, error::kVx + 2) = kp(row, ps::kVz);
+    k(srow, error::kTiltY) = -kp(row, ps::kTheta);
+    k(srow, error::kTiltRateY) = -kp(row, ps::kQ);
+  }
+  k(input::kDeltaBar1, error::kPx + 1) = -k(input::kDeltaBar2, error::kPx);
+  k(input::kDeltaBar1, error::kVx + 1) = -k(input::kDeltaBar2, error::kVx);
+  k(input::kDeltaBar1, error::kTiltX) = k(input::kDeltaBar2, error::kTiltY);
+  k(input::kDeltaBar1, error::kTiltRateX) = k(input::kDeltaBar2, error::kTiltRateY);
+  return k;
+}
+
 FlightSetup spatial_setup(PlantModel model) {
   const Vehicle v = axisymmetric(unthrottled::paper_vehicle(), kRollInertia);
   FlightSetup s;
@@ -124,14 +160,15 @@ FlightSetup spatial_setup(PlantModel model) {
   return s;
 }
 
-// Started in the x-z plane, the spatial law flies the planar law's trajectory in each
-// plant model (the gains of two CARE solutions, the attitude as a quaternion: measured
-// 2e-12 m / rad worst over 6 s).
+// Started in the x-z plane with the planar gains, the spatial law flies the planar law's
+// trajectory in each plant model; what differs is the attitude carried as a quaternion
+// (measured worst differences: full 1.1e-10, averaged 4.7e-11, actuator 8.1e-10).
 TEST(SpatialLaw, PlanarEmbeddingReproducesThePlanarClosedLoopInEveryModel) {
   for (PlantModel model : {PlantModel::kFull, PlantModel::kAveraged, PlantModel::kActuator}) {
     const unthrottled::FlightSetup p = planar_setup(model);
     FlightSetup s = spatial_setup(model);
     s.initial_state = from_planar(p.initial_state);
+    s.law.gains = embedded_planar_gains(p.law.gains);
     const unthrottled::FlightRecord planar = unthrottled::fly(p);
     const FlightRecord spatial = fly(s);
     ASSERT_EQ(planar.x.size(), spatial.x.size()) << to_string(model);
@@ -140,6 +177,7 @@ TEST(SpatialLaw, PlanarEmbeddingReproducesThePlanarClosedLoopInEveryModel) {
       worst = std::max(worst, (to_planar(spatial.x[k]) - planar.x[k]).cwiseAbs().maxCoeff());
       worst = std::max(worst, std::abs(spatial.control[k].delta[1] - planar.control[k].delta));
     }
+    RecordProperty(std::string(to_string(model)) + "_max_difference", scientific(worst));
     EXPECT_LT(worst, 1e-9) << to_string(model);
   }
 }
@@ -164,7 +202,7 @@ State out_of_plane_start() {
 }
 
 // Rotating the start and the setpoint about the vertical rotates the closed-loop flight
-// (the law's error coordinates have no preferred horizontal direction): measured 3e-13.
+// (the law's error coordinates have no preferred horizontal direction): measured 4.2e-15.
 TEST(SpatialLaw, RotatingStartAndSetpointAboutTheVerticalRotatesTheFlight) {
   const double angle = 1.1;
   FlightSetup a = spatial_setup(PlantModel::kFull);
@@ -179,6 +217,7 @@ TEST(SpatialLaw, RotatingStartAndSetpointAboutTheVerticalRotatesTheFlight) {
   double worst = 0.0;
   for (size_t k = 0; k < ra.x.size(); ++k)
     worst = std::max(worst, (rotated(ra.x[k], angle) - rb.x[k]).cwiseAbs().maxCoeff());
+  RecordProperty("max_difference", scientific(worst));
   EXPECT_LT(worst, 1e-9);
 }
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -18,6 +20,13 @@
 
 namespace unthrottled::spatial {
 namespace {
+
+// A measured figure for the test's XML report (--gtest_output=xml), e.g. 2.1e-13.
+std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", value);
+  return text;
+}
 
 constexpr double kStep = 1.0 / 600.0;  // the shipped RK4 step, s
 
@@ -63,7 +72,8 @@ SimulationOptions open_loop_options(double t_max) {
 
 // The spatial full and averaged models started in the x-z plane with no out-of-plane input
 // fly the planar models' trajectories. The two RK4 solutions differ only by how the
-// attitude is carried (quaternion vs angle): measured max difference 2e-13 over 4 s.
+// attitude is carried (quaternion vs angle): measured max difference 2.2e-11 (full) and
+// 2.1e-11 (averaged) over 4 s.
 TEST(SpatialModel, PlanarEmbeddingFullAndAveragedFlyThePlanarTrajectories) {
   const unthrottled::Vehicle planar = unthrottled::paper_vehicle();
   unthrottled::State x0;
@@ -81,6 +91,7 @@ TEST(SpatialModel, PlanarEmbeddingFullAndAveragedFlyThePlanarTrajectories) {
       EXPECT_EQ(s.x[k][state::kPy], 0.0);
       EXPECT_EQ(s.x[k][state::kVy], 0.0);
     }
+    RecordProperty(averaged ? "averaged_max_difference" : "full_max_difference", scientific(worst));
     EXPECT_LT(worst, 1e-9) << (averaged ? "averaged" : "full");
   }
 }
@@ -111,7 +122,7 @@ double kinetic_energy(const Vehicle& v, const State& x) {
 
 // Euler's equations with w x (J w): inertial angular momentum and kinetic energy are
 // invariants. RK4 at the shipped step over 100 s of a 1.2 rad/s tumble: measured drift
-// 3e-12 (momentum) and 4e-12 (energy) relative; the quaternion's norm moves by 1e-14.
+// 5.1e-13 (momentum) and 1.4e-14 (energy) relative; the quaternion's norm moves by 1.2e-14.
 TEST(SpatialModel, TorqueFreeBodyConservesMomentumAndEnergy) {
   SpatialOpenLoop loop;
   loop.v = free_body();
@@ -126,6 +137,9 @@ TEST(SpatialModel, TorqueFreeBodyConservesMomentumAndEnergy) {
     energy_drift = std::max(energy_drift, std::abs(kinetic_energy(loop.v, x) - e0) / e0);
     norm_drift = std::max(norm_drift, std::abs(x.segment<4>(state::kQw).norm() - 1.0));
   }
+  RecordProperty("momentum_drift", scientific(momentum_drift));
+  RecordProperty("energy_drift", scientific(energy_drift));
+  RecordProperty("norm_drift", scientific(norm_drift));
   EXPECT_LT(momentum_drift, 1e-10);
   EXPECT_LT(energy_drift, 1e-10);
   EXPECT_LT(norm_drift, 1e-10);
@@ -168,7 +182,7 @@ State rotated(const State& x, double angle) {
 }
 
 // A body-fixed gimbal schedule on a rotated initial state flies the rotated trajectory
-// (the dynamics have no preferred horizontal direction): measured 4e-14 over 3 s.
+// (the dynamics have no preferred horizontal direction): measured 5.9e-14 over 3 s.
 TEST(SpatialModel, RotatingTheInitialStateAboutTheVerticalRotatesTheTrajectory) {
   SpatialOpenLoop loop;
   loop.v = paper_vehicle();
@@ -185,12 +199,13 @@ TEST(SpatialModel, RotatingTheInitialStateAboutTheVerticalRotatesTheTrajectory) 
     State d = rotated(a.x[k], angle) - b.x[k];
     worst = std::max(worst, d.cwiseAbs().maxCoeff());
   }
+  RecordProperty("max_difference", scientific(worst));
   EXPECT_LT(worst, 1e-9);
 }
 
 // The period mean of the full model's v' and w' at a frozen state, by the N-point
-// trapezoidal rule (exact for the trigonometric polynomials of degree < N; 64 points
-// reach rounding, measured 4e-16 against 256).
+// trapezoidal rule on 256 points (exact for trigonometric polynomials of degree < 256; the
+// integrand's harmonics of order k fall like A^k / k!, so the rule is at rounding).
 State period_mean(const Vehicle& v, const State& x, Oscillation kind, const Gimbal& mean, double amplitude) {
   const int n = 256;
   State sum = State::Zero();
@@ -223,6 +238,7 @@ TEST(SpatialAveraging, PeriodMeanOfTheFullModelIsTheAveragedModel) {
     const State full = period_mean(v, x, c.kind, mean, amplitude);
     const Input u(mean[0], mean[1], v.thrust * (c.factor - 1.0), 0.0);
     const State averaged = averaged_dynamics<double>(x, u, v);
+    RecordProperty(std::string(to_string(c.kind)) + "_difference", scientific((full - averaged).cwiseAbs().maxCoeff()));
     EXPECT_LT((full - averaged).cwiseAbs().maxCoeff(), 1e-13) << to_string(c.kind);
   }
   // Outer axis at delta_bar_2 = 0 is exact too; at delta_bar_2 != 0 the body-x thrust
@@ -268,6 +284,7 @@ TEST(SpatialModel, JacobiansMatchCentralDifferences) {
         return averaged_dynamics<double>(State(z.head<kStateDim>()), Input(z.tail<kInputDim>()), v);
       }, xu);
   // Central differences with h = 1e-6: truncation ~1e-12, rounding ~1e-10 of |f| ~ 10.
+  RecordProperty("averaged_a_error", scientific(testing::relative_error(a, numeric.leftCols(kStateDim))));
   EXPECT_LT(testing::relative_error(a, numeric.leftCols(kStateDim)), 1e-8);
   EXPECT_LT(testing::relative_error(b, numeric.rightCols(kInputDim)), 1e-8);
   StateMatrix af;

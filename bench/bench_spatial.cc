@@ -1,0 +1,57 @@
+// Spatial lander speed: one closed-loop RK4 step of the spatial full model (the planar
+// one is bench_core's BM_FullClosedLoopRk4Step) and the whole spatial landing per model.
+#include <benchmark/benchmark.h>
+
+#include "unthrottled/controller/spatial_flight.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/sim/rk4.h"
+
+namespace unthrottled {
+namespace {
+
+const Scenario& spatial_landing() {
+  static const Scenario s =
+      load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/spatial_landing.yaml");
+  return s;
+}
+
+// One step as the simulation loop takes it (k2, k3, k4 and f at the step's end).
+void BM_SpatialFullClosedLoopRk4Step(benchmark::State& st) {
+  const spatial::FlightSetup f = scenario_spatial_flight(spatial_landing(), PlantModel::kFull);
+  const spatial::FullClosedLoop system{{f.plant, f.law, f.reference}, {}};
+  spatial::State x = f.initial_state;
+  double t = 0.0;
+  const double h = f.options.step;
+  spatial::State k1 = system.derivative(t, x);
+  for (auto _ : st) {
+    x = rk4_step_with_end(system, t, x, h, k1, &k1);
+    t += h;
+    if (t > 5.0) {  // stay on the flight's own states
+      t = 0.0;
+      x = f.initial_state;
+      k1 = system.derivative(t, x);
+    }
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_SpatialFullClosedLoopRk4Step);
+
+void BM_SpatialLanding(benchmark::State& st) {
+  const spatial::FlightSetup f =
+      scenario_spatial_flight(spatial_landing(), static_cast<PlantModel>(st.range(0)));
+  for (auto _ : st) {
+    spatial::FlightRecord r = spatial::fly(f);
+    benchmark::DoNotOptimize(r);
+  }
+  st.SetLabel(to_string(f.model));
+}
+BENCHMARK(BM_SpatialLanding)
+    ->Arg(static_cast<int>(PlantModel::kFull))
+    ->Arg(static_cast<int>(PlantModel::kAveraged))
+    ->Arg(static_cast<int>(PlantModel::kActuator))
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace unthrottled
+

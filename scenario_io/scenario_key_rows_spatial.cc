@@ -1,0 +1,85 @@
+#include "unthrottled/scenario/scenario_key_rows_detail.h"
+
+#include "unthrottled/scenario/scenario_spatial.h"
+
+// Each row names only the fields it sets (designated initializers); the others keep the
+// defaults of ScenarioKey, which is what -Wmissing-field-initializers would flag.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
+namespace unthrottled::key_rows {
+namespace {
+
+using K = KeyType;
+
+void add_spatial_state(std::vector<ScenarioKey>& t, const std::string& section) {
+  const char* position[] = {"px", "py", "pz"};
+  const char* velocity[] = {"vx", "vy", "vz"};
+  for (int i = 0; i < 3; ++i)
+    t.push_back({.section = section, .name = position[i], .type = K::kNumber, .unit = "m",
+                 .required = true, .meaning = std::string("position, ") + "xyz"[i] + " (z up)"});
+  for (int i = 0; i < 3; ++i)
+    t.push_back({.section = section, .name = velocity[i], .type = K::kNumber, .unit = "m/s",
+                 .value = 0.0, .meaning = std::string("velocity, ") + "xyz"[i]});
+}
+
+}  // namespace
+
+void add_spatial(std::vector<ScenarioKey>& t) {
+  const SpatialSettings s;
+  const std::string sec = "spatial";
+  t.push_back({.name = sec, .type = K::kSection,
+               .meaning = "a spatial (6-DoF) lander: the vehicle section's body made 3-D, flown "
+                          "with the two-axis gimbal (docs/model.md); replaces initial_state and setpoint"});
+  t.push_back({.section = sec, .name = "roll_inertia", .type = K::kNumber, .unit = "kg m^2",
+               .required = true, .bound = above(0.0), .meaning = "Jz, about the roll (long) axis"});
+  t.push_back({.section = sec, .name = "lateral_inertia", .type = K::kNumbers, .unit = "kg m^2",
+               .default_note = "vehicle.inertia for both", .bound = above(0.0), .count = 2,
+               .meaning = "Jx, Jy about the body's lateral axes"});
+  t.push_back({.section = sec, .name = "gimbal_limit", .type = K::kWord, .value = std::string("cone"),
+               .choices = {"cone", "per_axis"},
+               .meaning = "cone: |delta|_2 <= delta_max; per_axis: each angle within +/- delta_max"});
+  t.push_back({.section = sec, .name = "oscillation", .type = K::kWord, .value = std::string("inner_axis"),
+               .choices = {"inner_axis", "outer_axis", "conical"},
+               .meaning = "inner_axis (the planar law's), outer_axis, or conical (factor cos A)"});
+  t.push_back({.section = sec, .name = "roll_torque_max_n_m", .type = K::kNumber, .unit = "N m",
+               .default_note = "none", .bound = above(0.0), .none_means = "roll free: no roll actuator",
+               .meaning = "a roll actuator (reaction wheel, vanes) and its torque limit"});
+  t.push_back({.section = sec, .name = "wind_force_n", .type = K::kNumbers, .unit = "N",
+               .value = std::vector<double>{0.0, 0.0, 0.0}, .count = 3,
+               .meaning = "a steady external force, inertial x, y, z"});
+  t.push_back({.section = sec, .name = "misalignment_deg", .type = K::kNumbers, .unit = "deg",
+               .value = std::vector<double>{0.0, 0.0}, .bound = closed(-10.0, 10.0), .count = 2,
+               .meaning = "thrust misalignment added to the outer and inner gimbal angles"});
+  t.push_back({.section = sec, .name = "roll_torque_n_m", .type = K::kNumber, .unit = "N m",
+               .value = 0.0, .meaning = "a roll-torque disturbance about the body's z axis"});
+  t.push_back({.section = sec, .name = "Q", .type = K::kNumbers,
+               .value = std::vector<double>(s.q_diag.begin(), s.q_diag.end()), .bound = at_least(0.0),
+               .count = spatial::kErrorDim,
+               .meaning = "LQR weights on px, py, pz, vx, vy, vz, tilt_x, tilt_y, roll, tilt rates x, y, roll rate (SI, rad)"});
+  t.push_back({.section = sec, .name = "R", .type = K::kNumbers,
+               .value = std::vector<double>(s.r_diag.begin(), s.r_diag.end()), .bound = above(0.0),
+               .count = spatial::kInputDim,
+               .meaning = "LQR weights on delta_bar_1, delta_bar_2 (rad), dT (N), roll torque (N m)"});
+  t.push_back({.section = sec, .name = "initial_state", .type = K::kSection, .required = true,
+               .meaning = "the state at t = 0"});
+  const std::string init = sec + ".initial_state";
+  add_spatial_state(t, init);
+  const char* angles[] = {"tilt_x_deg", "tilt_y_deg", "roll_deg"};
+  const char* angle_meanings[] = {"tilt vector, x (the body leans toward -y)",
+                                  "tilt vector, y (the body leans toward +x; the planar theta is -tilt_y)",
+                                  "roll about the body's long axis"};
+  for (int i = 0; i < 3; ++i)
+    t.push_back({.section = init, .name = angles[i], .type = K::kNumber, .unit = "deg", .value = 0.0,
+                 .constraint = i < 2 ? "tilt below 90 deg" : "", .meaning = angle_meanings[i]});
+  const char* rates[] = {"wx_deg_s", "wy_deg_s", "wz_deg_s"};
+  for (int i = 0; i < 3; ++i)
+    t.push_back({.section = init, .name = rates[i], .type = K::kNumber, .unit = "deg/s", .value = 0.0,
+                 .meaning = std::string("body rate about ") + "xyz"[i]});
+  t.push_back({.section = sec, .name = "setpoint", .type = K::kSection, .required = true,
+               .meaning = "the regulation setpoint (upright); its vz is the landing speed"});
+  add_spatial_state(t, sec + ".setpoint");
+  t.push_back({.section = sec + ".setpoint", .name = "roll_deg", .type = K::kNumber, .unit = "deg",
+               .value = 0.0, .meaning = "roll to hold (with a roll actuator)"});
+}
+
+}  // namespace unthrottled::key_rows

@@ -1,0 +1,92 @@
+// Spatial scenarios from the file to the flight: the shipped ones land (regulation law,
+// full and actuator models), `simulate` writes the 3-D trajectory, `lqr` prints the
+// spatial gains, bad spatial sections are refused at their line, and the planar-only
+// commands refuse a spatial scenario without writing anything.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "test_support.h"
+#include "unthrottled/mission/mission.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/sim/attitude.h"
+
+namespace unthrottled {
+namespace {
+
+using testing::kSource;
+
+// The shipped spatial landing touches down within 0.1 m of the pad and below 1 m/s in the
+// full and the actuator models (measured: 0.019 m at 0.34 m/s and 0.053 m at 0.40 m/s).
+TEST(SpatialScenario, ShippedLandingTouchesDownOnThePadSoftlyInTheFullAndActuatorModels) {
+  const Scenario s = load_scenario(kSource + "/scenarios/spatial_landing.yaml");
+  ASSERT_TRUE(s.spatial);
+  for (const SpatialModelFlight& f : simulate_spatial_scenario(s, {PlantModel::kFull, PlantModel::kActuator})) {
+    ASSERT_EQ(f.record.stop_reason, StopReason::kTouchdown) << to_string(f.record.model);
+    const spatial::State& x = f.record.x.back();
+    const double miss = x.head<2>().norm();
+    const double speed = x.segment<3>(spatial::state::kVx).norm();
+    EXPECT_LT(miss, 0.1) << to_string(f.record.model);
+    EXPECT_LT(speed, 1.0) << to_string(f.record.model);
+    // It started 1 m out of the plane of its 2 m approach: both axes were steered.
+    EXPECT_GT(std::abs(f.record.x.front()[spatial::state::kPy]), 0.9);
+  }
+}
+
+TEST(SpatialScenario, SimulateWritesTheSpatialTrajectoryAndSummary) {
+  const testing::TempDir dir;
+  const auto r = testing::run_unthrottled("simulate scenarios/spatial_landing.yaml --model full --out " + dir.str());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = testing::read_file((dir / "trajectory.csv").string());
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,px,py,pz,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,tilt,roll,delta_1,delta_2,delta_bar_1,delta_bar_2,dT,A,roll_torque");
+  const std::string summary = testing::read_file((dir / "summary.json").string());
+  EXPECT_NE(summary.find("\"lander\": \"spatial\""), std::string::npos);
+  EXPECT_NE(summary.find("\"miss_m\""), std::string::npos);
+  const auto lqr = testing::run_unthrottled("lqr scenarios/spatial_landing.yaml");
+  ASSERT_EQ(lqr.exit_code, 0) << lqr.output;
+  EXPECT_NE(lqr.output.find("K_delta_bar_1"), std::string::npos);
+}
+
+std::string spatial_with(const testing::TempDir& dir, const std::string& line) {
+  return testing::scenario_with(dir, "spatial_landing.yaml", "spatial", line, "bad.yaml");
+}
+
+TEST(SpatialScenario, BadSpatialSectionsAreRefusedAtTheirLine) {
+  const testing::TempDir dir;
+  auto load = [](const std::string& p) { return load_scenario(p); };
+  testing::expect_load_error(load, spatial_with(dir, "oscillation: spiral"), ":18: spatial.oscillation",
+                             "'spiral' is not one of inner_axis, outer_axis, conical");
+  testing::expect_load_error(load, spatial_with(dir, "roll_torque_max_n_m: -1"), ":18: spatial.roll_torque_max_n_m",
+                             "must be greater than 0");
+  testing::expect_load_error(load, spatial_with(dir, "misalignment_deg: [0, 20]"), ":18: spatial.misalignment_deg",
+                             "10");
+  // A planar initial_state beside the spatial section, and a tilt of 90 deg.
+  std::string text = testing::read_file(kSource + "/scenarios/spatial_landing.yaml");
+  std::ofstream(dir / "both.yaml") << text << "initial_state: {px: 0, pz: 1, vx: 0, vz: 0, theta_deg: 0, q_deg_s: 0}\n";
+  testing::expect_load_error(load, (dir / "both.yaml").string(), "initial_state",
+                             "is not used with a spatial section");
+  const std::string tilted = "{px: -2, py: 1, pz: 2, vx: 0, vy: -0.3, vz: 0, wz_deg_s: 10}";
+  text.replace(text.find(tilted), tilted.size(), "{px: -2, py: 1, pz: 2, tilt_x_deg: 70, tilt_y_deg: 70}");
+  std::ofstream(dir / "tilted.yaml") << text;
+  testing::expect_load_error(load, (dir / "tilted.yaml").string(), "spatial.initial_state.tilt_x_deg",
+                             "below 90 deg");
+}
+
+TEST(SpatialScenario, PlanarOnlyCommandsRefuseASpatialScenarioAndWriteNothing) {
+  const testing::TempDir dir;
+  for (const std::string command : {"plan", "fly", "montecarlo --runs 2", "floquet", "window"}) {
+    const auto out = dir / "out";
+    const auto r = testing::run_unthrottled(command + " scenarios/spatial_landing.yaml --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("scenarios/spatial_landing.yaml: " + command.substr(0, command.find(' ')) +
+                            " flies the planar lander only"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << command;
+  }
+}
+
+}  // namespace
+}  // namespace unthrottled
