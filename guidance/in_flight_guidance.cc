@@ -20,27 +20,15 @@ constexpr double kTimeEps = 1e-9;  // s, below any step: "at or after" on the st
 // guess, with vz >= -kSoftTouchdownSpeedFraction x speed_max, and that plan flown where it
 // solves: the widened plans touch down at the window's edge (the centered objective keeps
 // thrust to shed), 0.1 x speed_max inside the criteria, less than the burn's tail can be off
-// by (the re-plans extrapolate the early thrust ratio). Measured on 400 dispersed solid
-// landings (seed 42): 274 land against 269 without it (6 more, 1 fewer).
+// by (the re-plans extrapolate the early thrust ratio); it lands more of the solid campaign
+// (montecarlo solid_landing_guided.yaml; docs/results.md).
 constexpr double kSoftTouchdownSpeedFraction = 0.7;
 
 // While no re-plan of the flight has solved, the reference is the pre-flight plan's, made
-// for the commanded ignition and the nominal motor. A motor lit early whose landing ends on
-// the curve's falling tail is found ~80 ms into the burn; by then its re-plans may have no
-// landing even in the widened window, and every later one fails too while the stale
-// reference is flown (such window cells touched down at 1.02-6.3 m/s). A re-plan that fails
-// both windows then is solved once more from the same guess with any touchdown the criteria
-// accept, vz >= -kLastResortTouchdownSpeedFraction x speed_max (motor_replan.h), allowed
-// kLastResortIterationFactor x max_iterations, and flown where it solves. Measured on the
-// 11 x 11 window of solid_landing_guided.yaml: the 8 cells lit 20-80 ms early that the
-// after-ignition oracle lands (at 0.90 m/s, on its widened edge) and the guided law did not
-// have their first re-plan infeasible at vz >= -0.9 and feasible at -0.95 (cold, N 20);
-// 0.98 leaves 2 % of the bound for tracking (0.978-0.985 m/s flown where that plan is kept
-// to the ground, 0.90 where a later re-plan solves widened; at 1.0 they touch down at
-// 1.000-1.005), 80 iterations solve 3 of the 8 and 200 iterations 7. Guided cells
-// 45 -> 53; 400 dispersed landings (seed 42): the same 284 land. After a solved re-plan a
-// failed one keeps it (applied to every failed re-plan, the last resort lost 5 of those 400
-// landings and gained 1).
+// for the commanded ignition; a motor lit early may leave its re-plans no landing even in the
+// widened window. Such a re-plan is solved once more with any touchdown the criteria accept
+// (motor_replan.h), allowed this many times max_iterations: a cold start in that window needs
+// more than max_iterations (window --guided of solid_landing_guided.yaml; docs/results.md).
 constexpr double kLastResortIterationFactor = 2.5;
 
 // CPU time of the calling thread, ms: a re-plan's cost that other processes sharing the

@@ -133,9 +133,8 @@ class InFlightGuidance : public StepSupervisor {
   std::vector<ReplanRecord> replans_;
   /// Every re-plan has the structure of the first (same N, bounds, objective): its Ipopt
   /// application is kept and re-optimized. No MUMPS fallback for a failed re-plan (it keeps
-  /// the previous reference either way): measured on 20 solid-motor, 200 paper and 60
-  /// min-time guided landings (seed 42), the same bytes out with and without it, for 4.5 s
-  /// instead of 30.8 s, 5.3 s instead of 5.4 s and 7.1 s instead of 56.5 s of CPU.
+  /// the previous reference either way): the guided campaigns write the same bytes without
+  /// it, in a fraction of the CPU time (montecarlo of the *_guided scenarios; docs/results.md).
   Planner planner_;
 };
 

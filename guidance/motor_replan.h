@@ -48,7 +48,7 @@ PlannerSettings widened_touchdown_window(PlannerSettings settings, double speed_
 
 /// The last fallback where even the widened window has no landing: any touchdown the
 /// criteria accept with 2 % of their speed bound left for tracking, vz >=
-/// -kLastResortTouchdownSpeedFraction x speed_max (in_flight_guidance.cc: how it was chosen).
+/// -kLastResortTouchdownSpeedFraction x speed_max (docs/results.md: how it was chosen).
 inline constexpr double kLastResortTouchdownSpeedFraction = 0.98;
 
 /// `settings` with the touchdown vz window widened down to -kLastResortTouchdownSpeedFraction

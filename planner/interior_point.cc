@@ -28,18 +28,15 @@ const char* to_string(InteriorPointStatus status) {
 namespace {
 
 // The start's distance to the bounds (bound_push = bound_frac; Ipopt's default is 1e-2). A
-// tenth of the range or 0.1 max(1, |bound|): the LQR guesses of the paper landing put the
-// rate rows' slacks within 7e-4 of their bounds, and the first iterations' steps stop at
-// the boundary (alpha 0.01 - 0.2). Measured (interior point, bench_planner iterations, 1e-2
-// -> 0.1): paper HS60 34 -> 26, HS200 41 -> 33, PSOPT min-effort 52 -> 52; 1000 random
-// min-time draws (seed 1): converged 834 -> 838, iterations p95 133 -> 119, objectives lower
-// in 226 draws and higher in 165; 92 reachable min-effort draws: converged 26 -> 25.
+// tenth of the range or 0.1 max(1, |bound|): the LQR guesses put the rate rows' slacks near
+// their bounds, where the first steps stop at the boundary; 0.1 takes fewer iterations
+// (bench_planner, planner_robustness; docs/results.md).
 constexpr double kBoundPush = 0.1;
 constexpr double kBarrierTolFactor = 10.0;  // kappa_epsilon
 // The barrier parameter falls to kMuMin (nlp_settings_detail.h), and a solve ends only with
-// mu within kBarrierTolFactor of it: Ipopt's monotone floor min(tol, 1e-4) / 11 left the PSOPT problem
-// (tol 1e-6) 7.9e-6 above its optimum in the objective; down to 1e-11 it ends 8.3e-10 above,
-// in 50 iterations instead of 49 (paper HS60 and HS200: 31 and 44 either way).
+// mu within kBarrierTolFactor of it: Ipopt's monotone floor min(tol, 1e-4) / 11 stops a
+// loosely toleranced problem visibly above its optimum (bench_planner's PSOPT problem;
+// docs/results.md).
 constexpr double kMuSuperlinear = 1.5;      // theta_mu
 constexpr double kDualTolerance = 1.0, kComplementarityTolerance = 1e-4;  // Ipopt's defaults
 constexpr double kScalingMax = 100.0;       // s_max of the scaled optimality error

@@ -20,10 +20,8 @@ constexpr double kKappaSoc = 0.99;
 // Inertia correction: delta_w starts at the first_hessian_perturbation Ipopt gets with ldl.
 // Where Ipopt, after a decreased delta_w (last / 3) gave the wrong inertia, grows that one by
 // 8, this tries the last delta_w again first (it gave the right inertia on the previous
-// matrix) and grows from there. Measured over the robustness campaign's first 300 min-time
-// draws (277 reachable, seed 1): iterations p50 51 -> 42, p95 129 -> 101, solve p50 17.9 ->
-// 14.9 ms, converged 257 -> 261; min-effort, 92 reachable of the first 105: converged 24 ->
-// 26, iterations p50 132 -> 95.
+// matrix) and grows from there: fewer iterations and more draws converged
+// (planner_robustness; docs/results.md).
 constexpr double kFirstDeltaW = kFirstHessianPerturbation, kMinDeltaW = 1e-20, kMaxDeltaW = 1e20;
 constexpr double kDeltaWFirstIncrease = 100.0, kDeltaWIncrease = 8.0, kDeltaWDecrease = 1.0 / 3.0;
 // The smallest distance of v to a bound, relative to max(1, |v|): 16 times the resolution of

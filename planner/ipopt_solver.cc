@@ -24,13 +24,12 @@
 #include "unthrottled/planner/transcription.h"
 
 // Ipopt 3.11 times each of its tasks (dozens per iteration) with CpuTime() and SysTime(),
-// two getrusage system calls per start and per stop: 10.5k calls in one cold solve of the
-// paper landing, 457 in a warm re-solve (strace), about 0.3 ms of a 2.3 ms warm solve. It
-// has no option to switch this off (3.12's timing_statistics), and libipopt calls both
-// through its PLT, so these definitions replace its own. The planner reports wall times
-// only (PDSystemSolverTotal's wall clock, WallclockTime() is untouched); Ipopt's CPU time
-// (its max_cpu_time limit, the CPU columns of print_timing_statistics) becomes the
-// monotonic wall clock and its system time zero.
+// two getrusage system calls each, a share of a warm re-solve worth removing (strace -c of
+// `plan`; docs/results.md). It has no option to switch this off (3.12's timing_statistics),
+// and libipopt calls both through its PLT, so these definitions replace its own. The planner
+// reports wall times only (PDSystemSolverTotal's wall clock, WallclockTime() is untouched);
+// Ipopt's CPU time (its max_cpu_time limit, the CPU columns of print_timing_statistics)
+// becomes the monotonic wall clock and its system time zero.
 namespace Ipopt {
 Number CpuTime() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -63,11 +62,8 @@ bool sets_scaling(const SolverOptions& options) {
 }
 
 // A warm start's barrier parameter starts at this multiple of the mean complementarity of
-// its bound multipliers (NlpInstance::start_complementarity). Measured on guided campaigns
-// (seed 42; re-plans from the previous plan shifted in time): paper_landing_guided 1000
-// runs, 996 land at every factor tried; re-plan failures 102 with a cold start's adaptive
-// mu, 116 at factor 1, 104 at 10; solid_landing_guided 400 runs, 284 land and 1175 re-plans
-// fail as with adaptive mu; paper_landing_min_time_guided 200 runs, 49 land as with it.
+// its bound multipliers (NlpInstance::start_complementarity): the guided campaigns land as
+// with the adaptive barrier (docs/results.md, `montecarlo` of the *_guided scenarios).
 constexpr double kWarmStartMuFactor = 10.0;
 using planner_detail::kColdStartMu;
 using planner_detail::kMuMin;
@@ -75,8 +71,8 @@ using planner_detail::kMuMin;
 // An Ipopt application with the options that do not change between solves: for cold starts
 // the adaptive barrier parameter (Ipopt's quality-function oracle chooses mu at every
 // iteration), for warm starts the monotone one from initial_mu. A start near the central
-// path needs no search for mu: the re-solve of the converged paper landing takes 1
-// iteration either way, 9.3M instructions instead of 11.2M (the oracle's section search).
+// path needs no search for mu (the oracle's section search costs instructions and saves no
+// iteration: docs/results.md, callgrind of guided campaigns).
 Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& options,
                                                           const std::string& linear_solver,
                                                           bool limited_memory, bool warm_start) {
@@ -102,16 +98,14 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
     // Without a pivot floor the LDL^T does not pivot: a row with a zero diagonal that AMD orders before all of its
     // neighbours (defect rows, Hessian-free states) is a zero pivot, reported as singular,
     // and Ipopt refactorizes with a regularization delta_x. Any tiny one removes these
-    // structural zeros; Ipopt's first try, 1e-4, damps the steps for several iterations (a
-    // warm start took 10 instead of MUMPS's 2). A permanent delta_c (perturb_always_cd)
-    // would avoid most zero pivots but moves the solution of flat problems by up to 1e-2.
+    // structural zeros; Ipopt's first try, 1e-4, damps the steps for several iterations of a
+    // warm start (bench_planner's warm re-solves; docs/results.md). A permanent delta_c
+    // (perturb_always_cd) would avoid most zero pivots but moves the solution of flat problems.
     o.SetNumericValue("first_hessian_perturbation", planner_detail::kFirstHessianPerturbation);
     // Ipopt's least-squares estimate of the constraint multipliers (which planner/kkt
-    // factors in CAMD's order) is kept only up to this max-norm, else Ipopt starts from zero.
-    // Measured: on the nominal landings the estimate exceeds 100 and lengthens the path
-    // (iterations min-effort / paper HS60 / HS200: 53 / 33 / 53 kept, 42 / 29 / 39 dropped);
-    // over 150 random landings dropping it above 100 changes the objective agreement with
-    // MUMPS by one draw (same 76 -> 75, MUMPS lower 25 -> 26) and no status.
+    // factors in CAMD's order) is kept only up to this max-norm, else Ipopt starts from zero:
+    // on the nominal landings a larger estimate lengthens the path (bench_planner iterations,
+    // planner_robustness statuses; docs/results.md).
     o.SetNumericValue("constr_mult_init_max", planner_detail::kMultiplierStartMax);
   }
   if (linear_solver != "ldl") o.SetStringValue("linear_solver", "mumps");
@@ -136,9 +130,9 @@ void set_solve_options(Ipopt::OptionsList& o, const PlannerSettings& s, bool war
   o.SetNumericValue("tol", s.tolerance);
   o.SetStringValue("warm_start_init_point", warm_start ? "yes" : "no");
   // A warm start stays where it is: variables, the slacks of the inequality rows and the
-  // multipliers are moved at most 1e-9 inside their bounds. (Ipopt's slack push of 1e-3
-  // moved the slacks of a converged plan's active rows off their bounds, complementarity
-  // 2.6e-4 instead of 1e-11 at the restart of the paper landing: 2 iterations instead of 1.)
+  // multipliers are moved at most 1e-9 inside their bounds (Ipopt's slack push of 1e-3 moves
+  // a converged plan's active rows off their bounds and costs an iteration: bench_planner's
+  // warm re-solve, docs/results.md).
   o.SetNumericValue("warm_start_bound_push", 1e-9);
   o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
   o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
@@ -170,11 +164,8 @@ void describe_iterate(const CollocationNlp& collocation, PlanResult* result) {
 }
 
 // The interior point's iteration limit: a start it has not solved by then goes to Ipopt.
-// Measured over 1000 random min-time landings (planner_robustness, seed 1): 828 of the 906
-// that Ipopt solves are solved by the interior point within it, the other 78 by Ipopt after
-// it, with the same status as Ipopt alone in every draw. A failed attempt is cheap beside the
-// Ipopt solve after it (draw 135: line search failed after 10 iterations, 8.9 ms; Ipopt
-// then ran into its iteration limit in 10 s).
+// Most starts Ipopt solves converge within it, and a failed attempt is cheap beside the Ipopt
+// solve after it (planner_robustness min-time draws; docs/results.md).
 constexpr int kInteriorPointIterations = 150;
 // PlanResult::ipopt_status of a plan the interior point solved without Ipopt.
 constexpr const char* kInteriorPointConverged = "INTERIOR_POINT_CONVERGED";
@@ -356,10 +347,9 @@ PlanResult Planner::solve_with_ipopt(const PlanProblem& problem, const GuessTraj
       r.status != PlanStatus::kIterationLimit && r.ipopt_status != "INVALID_OPTION";
   if (!ldl_may_be_at_fault) return r;
   // Without pivoting the LDL^T can misjudge the inertia near a solution, and Ipopt then
-  // regularizes until it stalls (seen: a vertical motor descent ended at an acceptable
-  // point, inf_du 6e-9 with delta_x ~ 1e-5, where MUMPS converges with no regularization).
-  // Then MUMPS solves the problem again from the same guess; the times and iterations of
-  // both runs are reported.
+  // regularizes until it stalls at an acceptable point where MUMPS converges with no
+  // regularization. Then MUMPS solves the problem again from the same guess; the times and
+  // iterations of both runs are reported.
   ++kkt::ma27_counters().mumps_fallbacks;
   PlanResult m = kept_->solve(problem, guess, options_, "mumps");
   m.iterations += r.iterations;

@@ -56,9 +56,9 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
     const double thrust = thrust_at(time);
     const double dT_min = thrust_increment_min(thrust, v.delta_max, model);
     // Like the coupling below, the bounds on dT hold at the collocation points; between
-    // them the quadratic interpolant can overshoot (0.0225 N above 0 measured on divert.yaml;
-    // a motor plan is also optimized on T(t) with rounded knots, 0.03 N off near them).
-    // 5 % of the range still catches a reference for a vehicle with another thrust.
+    // them the quadratic interpolant can overshoot (plan divert.yaml; a motor plan is also
+    // optimized on T(t) with rounded knots; docs/results.md). 5 % of the range still catches
+    // a reference for a vehicle with another thrust.
     const double slack = kTolerance + 0.05 * dT_scale;
     if (dT < dT_min - slack || dT > slack)
       throw InputError(where + "dT = " + format_number(dT) + " N is outside [" +
@@ -71,9 +71,9 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
                      " rad for this scenario's thrust T = " + format_number(thrust) +
                      " N: the reference was planned for another vehicle or thrust-factor model");
     // The planner enforces |delta_bar| + A <= delta_max at its collocation points only; its
-    // quadratic input interpolant can exceed it a little between them (3.1e-3 rad measured
-    // on the paper landing, N = 60), and the law clips delta anyway. 0.05 rad (~3 deg) still
-    // catches a reference planned with another gimbal limit.
+    // quadratic input interpolant can exceed it a little between them (plan
+    // paper_landing.yaml; docs/results.md), and the law clips delta anyway. 0.05 rad (~3 deg)
+    // still catches a reference planned with another gimbal limit.
     constexpr double kCouplingSlack = 0.05;
     if (std::abs(delta_bar) + amplitude > v.delta_max + kCouplingSlack)
       throw InputError(where + "|delta_bar| + A = " + format_number(std::abs(delta_bar) + amplitude) +

@@ -214,8 +214,8 @@ bool is_least_squares_system(Analysis& kept, const double* triplet_values) {
 // multiplier system, D = I), the order that eliminates D's rows first and the zero block's
 // last: the Schur complement is then -J D^-1 J^T, negative definite when D > 0 and J has
 // full row rank, so every pivot is nonzero without pivoting. Null if CAMD fails or if the
-// order costs more than 4x AMD's operations (seen: 2-2.4x on the landing problems; a
-// prohibitive fill is reported as the zero pivot it was).
+// order costs more than 4x AMD's operations (the landing problems' orders cost less:
+// docs/results.md; a prohibitive fill is reported as the zero pivot it was).
 const Ordering* zero_diagonal_last_order(Analysis& kept) {
   std::vector<int> set = zero_diagonal_set(kept.pattern, kept.ax, true);
   if (kept.zero_set_tried && set == kept.zero_set) return kept.zero_last.get();

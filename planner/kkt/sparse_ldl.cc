@@ -94,9 +94,8 @@ SymbolicLdl::SymbolicLdl(const SymmetricCsc& a, const int* perm)
 // SuiteSparse LDL's ldl_perm, ldl_lsolve, ldl_dsolve, ldl_ltsolve and ldl_permt, operation for
 // operation (the same x bit for bit), with each column's x_j held in a register: ldl_lsolve
 // reads X[j] again after every store through Li, which may alias it in C, not here (Li is
-// strictly below the diagonal). Measured on the paper landing's HS60 cold solve: the
-// back-solves take 2.47 instead of 2.76 ms per solve (bench_planner backsolve_ms), 4 % fewer
-// instructions.
+// strictly below the diagonal): faster back-solves, the same bits (bench_planner
+// backsolve_ms; docs/results.md).
 void solve(int n, const int* perm, const int* lp, const int* li, const double* lx,
            const double* d, double* rhs, double* work) {
   for (int k = 0; k < n; ++k) work[k] = rhs[perm[k]];
