@@ -14,8 +14,9 @@
 //   g = (1 + s) |G| / |1 - G L|.
 // The mean thrust is then T a(g A) (first harmonic; the dT row's feedback on the vertical
 // swing at 2 w, the sensor delay and the sin nonlinearity are neglected). For the paper
-// vehicle at 3 Hz with its hover LQR: g = 1.09 with an ideal gimbal (flown hover: 1.07),
-// 1.88 behind the 50 rad/s, zeta 0.7 actuator (flown: 1.78); the paper's model is g = 1.
+// vehicle at 3 Hz g is near 1.1 with an ideal gimbal and near 1.9 behind its actuator, and
+// flown hovers agree (tests/controller_pitch_swing_test.cc; docs/results.md); the paper's
+// model is g = 1.
 #pragma once
 
 #include "unthrottled/sim/actuator.h"
