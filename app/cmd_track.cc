@@ -11,6 +11,7 @@
 #include "app/guided_report.h"
 #include "app/output.h"
 #include "app/plan_files.h"
+#include "unthrottled/mission/compare_log.h"
 #include "unthrottled/mission/flight_summary.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/mission/mission.h"
@@ -28,7 +29,7 @@ struct TrackOptions {
 };
 
 struct CompareOptions {
-  std::string planned, flown;
+  std::string planned, flown, columns, align = "touchdown", out;
   bool json = false;
 };
 
@@ -94,13 +95,48 @@ const CommandRegistration kTrack(60, [](CLI::App& app) {
   cmd->callback([o] { run_track(*o); });
 });
 
+// Planned versus a flight log: every result computed before the first file is written.
+void run_compare_log(const CompareOptions& o) {
+  const CsvTable reference = read_csv(o.planned);
+  const LogAlignOption align = parse_log_align(o.align);
+  const TrajectorySamples planned = trajectory_samples(reference);
+  const LogComparison c = compare_log(planned, planned_ignition_time(reference),
+                                      flight_log(read_csv(o.flown), o.columns), align);
+  const std::string json = json_text(comparison_json(c.comparison));
+  if (!o.out.empty()) {
+    const std::string csv = log_on_plan_csv(planned, c);
+    make_directories(o.out);
+    write_file_atomic(o.out + "/compare.json", json);
+    write_file_atomic(o.out + "/log_on_plan.csv", csv);
+  }
+  if (o.json) std::cout << json;
+  else std::cout << comparison_text(c.comparison);
+}
+
 const CommandRegistration kCompare(70, [](CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
-  CLI::App* cmd = app.add_subcommand("compare", "Planned versus flown: per-state RMS and max deviation, touchdown errors");
+  CLI::App* cmd = app.add_subcommand(
+      "compare",
+      "Planned versus flown (a trajectory.csv, or a flight log with --columns): per-state RMS "
+      "and max deviation, touchdown errors");
   cmd->add_option("planned", o->planned, "Planned reference.csv")->required();
-  cmd->add_option("flown", o->flown, "Flown trajectory.csv")->required();
+  cmd->add_option("flown", o->flown, "Flown trajectory.csv, or a flight log (CSV) with --columns")->required();
+  CLI::Option* columns = cmd->add_option("--columns", o->columns,
+                  "Flight log mode: the log's columns as states, NAME=COLUMN[*SCALE][+OFFSET|-OFFSET] "
+                  "comma-separated, NAME one of t, px, pz, vx, vz, theta, q in SI units (value = "
+                  "column * SCALE + OFFSET), t required, e.g. t=time_ms*0.001,pz=alt_m-1.5; "
+                  "unmapped states are not compared");
+  cmd->add_option("--align", o->align,
+                  "Flight log mode: put the log on the plan's clock at touchdown (pz reaching 0; "
+                  "default), at ignition (the vertical acceleration's rise; a motor plan) or by "
+                  "SECONDS (log time - plan time); the log is then linearly interpolated at the "
+                  "plan's samples")
+      ->needs("--columns");
+  cmd->add_option("--out", o->out, "Flight log mode: write compare.json and log_on_plan.csv to this directory")
+      ->needs("--columns");
   cmd->add_flag("--json", o->json, "Print JSON");
-  cmd->callback([o] {
+  cmd->callback([o, columns] {
+    if (columns->count() > 0) return run_compare_log(*o);
     const Comparison c = compare_trajectories(trajectory_samples(read_csv(o->planned)),
                                               trajectory_samples(read_csv(o->flown)));
     if (o->json) std::cout << json_text(comparison_json(c));

@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 unthrottled_add_library(mission
   plan_run.cc
   compare.cc
+  compare_log.cc
   flight_summary.cc
   mission.cc
   analysis_json.cc

@@ -15,7 +15,9 @@ std::string where(const TrajectorySamples& s, std::size_t row) {
   return s.source + ":" + std::to_string(row < s.lines.size() ? s.lines[row] : static_cast<int>(row) + 1);
 }
 
-double state_at(const TrajectorySamples& s, int k, double time) {
+}  // namespace
+
+double sample_at(const TrajectorySamples& s, int k, double time) {
   const auto it = std::upper_bound(s.t.begin(), s.t.end(), time);
   if (it == s.t.begin()) return s.x.front()[k];
   if (it == s.t.end()) return s.x.back()[k];
@@ -23,7 +25,6 @@ double state_at(const TrajectorySamples& s, int k, double time) {
   const double w = (time - s.t[i]) / (s.t[i + 1] - s.t[i]);
   return (1 - w) * s.x[i][k] + w * s.x[i + 1][k];
 }
-}  // namespace
 
 TrajectorySamples trajectory_samples(const CsvTable& table) {
   TrajectorySamples s;
@@ -49,12 +50,12 @@ TrajectorySamples trajectory_samples(const FlightRecord& flight) {
   return s;
 }
 
-Comparison compare_trajectories(const TrajectorySamples& planned, const TrajectorySamples& flown) {
+void add_deviations(const TrajectorySamples& planned, const TrajectorySamples& flown, Comparison* c) {
   if (planned.t.size() < 2) throw InputError(planned.source + ": needs at least 2 rows");
   if (flown.t.size() < 2) throw InputError(flown.source + ": needs at least 2 rows");
   const auto& tp = planned.t;
   const auto& tf = flown.t;
-  Comparison c;
+  const bool position = c->compared[state::kPx] && c->compared[state::kPz];
   std::array<double, kStateDim> sum{};
   std::size_t n = 0;
   for (std::size_t r = 0; r < tf.size(); ++r) {
@@ -62,74 +63,140 @@ Comparison compare_trajectories(const TrajectorySamples& planned, const Trajecto
     if (tf[r] < tp.front() || tf[r] > tp.back()) continue;
     double dist2 = 0.0;
     for (int k = 0; k < kStateDim; ++k) {
-      const double d = flown.x[r][k] - state_at(planned, k, tf[r]);
+      if (!c->compared[k]) continue;
+      const double d = flown.x[r][k] - sample_at(planned, k, tf[r]);
       sum[k] += d * d;
-      c.max_abs[k] = std::max(c.max_abs[k], std::abs(d));
+      c->max_abs[k] = std::max(c->max_abs[k], std::abs(d));
       if (k == state::kPx || k == state::kPz) dist2 += d * d;
     }
-    c.max_position_deviation_m = std::max(c.max_position_deviation_m, std::sqrt(dist2));
+    if (position) c->max_position_deviation_m = std::max(c->max_position_deviation_m, std::sqrt(dist2));
     ++n;
   }
   if (n == 0) throw InputError(flown.source + ": no sample inside the planned time span");
-  for (int k = 0; k < kStateDim; ++k) c.rms[k] = std::sqrt(sum[k] / n);
-  c.common_span_s = std::min(tp.back(), tf.back()) - std::max(tp.front(), tf.front());
+  for (int k = 0; k < kStateDim; ++k) c->rms[k] = std::sqrt(sum[k] / n);
+  c->common_span_s = std::min(tp.back(), tf.back()) - std::max(tp.front(), tf.front());
+}
+
+void add_touchdown(const TrajectorySamples& planned, double end_t, const State& end,
+                   const TrajectorySamples& flown, Comparison* c) {
   const State& planned_end = planned.x.back();
-  const State& flown_end = flown.x.back();
-  c.flown_touched_down = std::abs(flown_end[state::kPz]) < 1e-9;
-  c.planned_touchdown_t = tp.back();
-  c.flown_end_t = tf.back();
-  c.touchdown_time_error_s = tf.back() - tp.back();
-  c.touchdown_position_error_m = std::abs(flown_end[state::kPx] - planned_end[state::kPx]);
-  c.touchdown_vz_mps = flown_end[state::kVz];
-  c.touchdown_speed_mps = std::hypot(flown_end[state::kVx], flown_end[state::kVz]);
-  c.planned_touchdown_vz_mps = planned_end[state::kVz];
+  c->flown_touched_down = std::abs(end[state::kPz]) < 1e-9;
+  c->planned_touchdown_t = planned.t.back();
+  c->flown_end_t = end_t;
+  c->touchdown_time_error_s = end_t - planned.t.back();
+  c->touchdown_position_error_m = std::abs(end[state::kPx] - planned_end[state::kPx]);
+  c->touchdown_vz_mps = end[state::kVz];
+  c->touchdown_speed_mps = std::hypot(end[state::kVx], end[state::kVz]);
+  c->planned_touchdown_vz_mps = planned_end[state::kVz];
   for (const State& x : flown.x)
-    c.max_abs_theta_deg = std::max(c.max_abs_theta_deg, std::abs(x[state::kTheta]) * kRadToDeg);
-  for (double d : flown.delta) c.max_abs_delta_deg = std::max(c.max_abs_delta_deg, std::abs(d) * kRadToDeg);
+    c->max_abs_theta_deg = std::max(c->max_abs_theta_deg, std::abs(x[state::kTheta]) * kRadToDeg);
+  for (double d : flown.delta) c->max_abs_delta_deg = std::max(c->max_abs_delta_deg, std::abs(d) * kRadToDeg);
+}
+
+Comparison compare_trajectories(const TrajectorySamples& planned, const TrajectorySamples& flown) {
+  Comparison c;
+  add_deviations(planned, flown, &c);
+  add_touchdown(planned, flown.t.back(), flown.x.back(), flown, &c);
   return c;
 }
 
+namespace {
+
+bool covers(const Comparison& c, std::initializer_list<int> states) {
+  return std::all_of(states.begin(), states.end(), [&](int k) { return c.compared[k]; });
+}
+
+// A figure, or null when a state it is made of was not compared.
+nlohmann::ordered_json figure(const Comparison& c, double value, std::initializer_list<int> states) {
+  return covers(c, states) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json log_json(const LogAlignment& a) {
+  nlohmann::ordered_json j;
+  j["file"] = a.file;
+  j["align"] = a.align;
+  j["time_offset_s"] = a.time_offset_s;
+  j["planned_event_t"] = a.planned_event_t;
+  j["log_event_t"] = a.log_event_t;
+  j["log_samples"] = a.log_samples;
+  j["compared_samples"] = a.samples;
+  j["resampling"] = "linear interpolation of the log at the plan's samples";
+  return j;
+}
+
+// The figure printed with `format`, or "n/a" when a state it is made of was not compared.
+std::string value_text(const Comparison& c, double value, std::initializer_list<int> states,
+                       const char* format) {
+  if (!covers(c, states)) return "n/a";
+  char text[40];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+}  // namespace
+
 nlohmann::ordered_json comparison_json(const Comparison& c) {
-  nlohmann::ordered_json j, rms, max_abs;
+  using namespace state;
+  nlohmann::ordered_json j, rms, max_abs, not_compared = nlohmann::ordered_json::array();
   for (int k = 0; k < kStateDim; ++k) {
+    if (!c.compared[k]) {
+      not_compared.push_back(kStateNames[k]);
+      continue;
+    }
     rms[kStateNames[k]] = c.rms[k];
     max_abs[kStateNames[k]] = c.max_abs[k];
   }
+  if (c.log) j["log"] = log_json(*c.log);
   j["rms"] = rms;
   j["max_abs"] = max_abs;
-  j["max_position_deviation_m"] = c.max_position_deviation_m;
+  if (!not_compared.empty()) j["not_compared"] = not_compared;
+  j["max_position_deviation_m"] = figure(c, c.max_position_deviation_m, {kPx, kPz});
   j["common_span_s"] = c.common_span_s;
-  j["flown_touched_down"] = c.flown_touched_down;
+  j["flown_touched_down"] = covers(c, {kPz}) ? nlohmann::ordered_json(c.flown_touched_down) : nullptr;
   j["touchdown_time_error_s"] = c.touchdown_time_error_s;
-  j["touchdown_position_error_m"] = c.touchdown_position_error_m;
-  j["touchdown_vz_mps"] = c.touchdown_vz_mps;
-  j["touchdown_speed_mps"] = c.touchdown_speed_mps;
+  j["touchdown_position_error_m"] = figure(c, c.touchdown_position_error_m, {kPx});
+  j["touchdown_vz_mps"] = figure(c, c.touchdown_vz_mps, {kVz});
+  j["touchdown_speed_mps"] = figure(c, c.touchdown_speed_mps, {kVx, kVz});
   j["planned_touchdown_vz_mps"] = c.planned_touchdown_vz_mps;
-  j["max_abs_theta_deg"] = c.max_abs_theta_deg;
-  j["max_abs_delta_deg"] = c.max_abs_delta_deg;
+  j["max_abs_theta_deg"] = figure(c, c.max_abs_theta_deg, {kTheta});
+  // A flight log has no gimbal angle column.
+  j["max_abs_delta_deg"] = c.log ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.max_abs_delta_deg);
   return j;
 }
 
 std::string comparison_text(const Comparison& c) {
+  using namespace state;
   std::string out;
-  char line[160];
+  char line[256];
+  if (c.log) {
+    const LogAlignment& a = *c.log;
+    std::snprintf(line, sizeof line,
+                  "log %s aligned at %s: time offset %+.4f s (plan time = log time - offset); "
+                  "%zu of the plan's samples inside the log, the log linearly interpolated there\n",
+                  a.file.c_str(), a.align.c_str(), a.time_offset_s, a.samples);
+    out += line;
+  }
   std::snprintf(line, sizeof line, "%-8s %12s %12s\n", "state", "rms", "max |diff|");
   out += line;
   for (int k = 0; k < kStateDim; ++k) {
-    std::snprintf(line, sizeof line, "%-8s %12.5f %12.5f\n", kStateNames[k], c.rms[k], c.max_abs[k]);
+    if (c.compared[k]) std::snprintf(line, sizeof line, "%-8s %12.5f %12.5f\n", kStateNames[k], c.rms[k], c.max_abs[k]);
+    else std::snprintf(line, sizeof line, "%-8s %25s\n", kStateNames[k], "not compared (not mapped)");
     out += line;
   }
+  const std::string touchdown = !covers(c, {kPz}) ? "unknown (pz not mapped)"
+                                : c.flown_touched_down ? "reached" : "NOT reached";
   std::snprintf(line, sizeof line,
-                "max position deviation %.4f m; touchdown %s at t = %.3f s (planned %.3f s, "
+                "max position deviation %s m; touchdown %s at t = %.3f s (planned %.3f s, "
                 "error %+.4f s)\n",
-                c.max_position_deviation_m, c.flown_touched_down ? "reached" : "NOT reached",
-                c.flown_end_t, c.planned_touchdown_t, c.touchdown_time_error_s);
+                value_text(c, c.max_position_deviation_m, {kPx, kPz}, "%.4f").c_str(),
+                touchdown.c_str(), c.flown_end_t, c.planned_touchdown_t, c.touchdown_time_error_s);
   out += line;
   std::snprintf(line, sizeof line,
-                "touchdown position error %.4f m, vz %.4f m/s (planned %.4f); max tilt %.2f deg, "
-                "max gimbal %.2f deg\n",
-                c.touchdown_position_error_m, c.touchdown_vz_mps, c.planned_touchdown_vz_mps,
-                c.max_abs_theta_deg, c.max_abs_delta_deg);
+                "touchdown position error %s m, vz %s m/s (planned %.4f); max tilt %s deg, "
+                "max gimbal %s deg\n",
+                value_text(c, c.touchdown_position_error_m, {kPx}, "%.4f").c_str(),
+                value_text(c, c.touchdown_vz_mps, {kVz}, "%.4f").c_str(), c.planned_touchdown_vz_mps,
+                value_text(c, c.max_abs_theta_deg, {kTheta}, "%.2f").c_str(),
+                c.log ? "n/a" : value_text(c, c.max_abs_delta_deg, {}, "%.2f").c_str());
   out += line;
   return out;
 }

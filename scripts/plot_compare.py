@@ -1,13 +1,20 @@
 #!/usr/bin/python3
-"""Planned versus flown, from the folder `unthrottled fly` writes.
+"""Planned versus flown, from the folder `unthrottled fly` writes, or a flight log over the plan.
 
     scripts/plot_compare.py DIR [--out OUTDIR]
+    scripts/plot_compare.py --log LOGDIR [--out OUTDIR]
 
 DIR holds plan/reference.csv and one folder per flown model (full/, averaged/, actuator/)
 with trajectory.csv. Writes OUTDIR/path.png (the x-z path with the vehicle's attitude every
 ~0.5 s), OUTDIR/states.png and OUTDIR/inputs.png (planned mean angle vs flown gimbal angle
 with its oscillation, planned vs achieved dT). OUTDIR defaults to DIR.
+
+With --log, LOGDIR is the folder `unthrottled compare REFERENCE LOG.csv --columns ... --out
+LOGDIR` writes (compare.json, log_on_plan.csv: the log on the plan's clock at the plan's
+samples). Writes OUTDIR/log_states.png (each mapped state, log over plan) and, when px and
+pz are mapped, OUTDIR/log_path.png. OUTDIR defaults to LOGDIR.
 """
+import json
 import argparse
 import math
 import os
@@ -52,11 +59,62 @@ def draw_attitude(ax, data, style, every_s=0.5, length=0.25):
                 solid_capstyle="round")
 
 
+def plot_log(log_dir, out):
+    """Log over plan from `compare ... --out LOG_DIR`."""
+    csv_path = os.path.join(log_dir, "log_on_plan.csv")
+    json_path = os.path.join(log_dir, "compare.json")
+    for path in (csv_path, json_path):
+        if not os.path.exists(path):
+            sys.exit(f"plot_compare.py: {path}: not found (run `unthrottled compare ... --columns ... --out`)")
+    data = read(csv_path)
+    with open(json_path) as f:
+        summary = json.load(f)
+    log = summary["log"]
+    title = (f"{os.path.basename(log['file'])} over the plan, aligned at {log['align']}: "
+             f"offset {log['time_offset_s']:+.3f} s")
+    mapped = [s for s in STATES if s[0] + "_log" in data.dtype.names]
+    os.makedirs(out, exist_ok=True)
+    rows = (len(mapped) + 1) // 2
+    fig, axes = plt.subplots(rows, 2, figsize=(11, 2.7 * rows + 0.6), sharex=True, squeeze=False)
+    for a, (col, ylabel, scale) in zip(axes.flat, mapped):
+        a.plot(data["t"], data[col + "_plan"] * scale, label="planned", **PLANNED)
+        a.plot(data["t"], data[col + "_log"] * scale, label="log", color="C1", lw=1.0)
+        a.set_ylabel(ylabel)
+        a.grid(alpha=0.3)
+    for a in axes.flat[len(mapped):]:
+        a.set_visible(False)
+    for a in axes[-1]:
+        a.set_xlabel("t [s] (plan's clock)")
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    write(fig, os.path.join(out, "log_states.png"))
+    if "px_log" in data.dtype.names and "pz_log" in data.dtype.names:
+        fig, ax = plt.subplots(figsize=(10, 6))
+        ax.plot(data["px_plan"], data["pz_plan"], label="planned", **PLANNED)
+        ax.plot(data["px_log"], data["pz_log"], label="log", color="C1", lw=1.0)
+        ax.set_xlabel("p_x [m]")
+        ax.set_ylabel("p_z [m]")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        ax.set_title(title)
+        fig.tight_layout()
+        write(fig, os.path.join(out, "log_path.png"))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("dir")
+    parser.add_argument("dir", nargs="?", help="folder of `unthrottled fly`")
+    parser.add_argument("--log", help="folder of `unthrottled compare ... --columns ... --out`")
     parser.add_argument("--out")
     args = parser.parse_args()
+    if args.log:
+        if args.dir:
+            parser.error("give DIR or --log LOGDIR, not both")
+        return plot_log(args.log, args.out or args.log)
+    if not args.dir:
+        parser.error("DIR (a `fly` folder) or --log LOGDIR is required")
     ref_path = os.path.join(args.dir, "plan", "reference.csv")
     if not os.path.exists(ref_path):
         sys.exit(f"plot_compare.py: {ref_path}: not found (run `unthrottled fly` first)")
