@@ -3,12 +3,14 @@
 # slurm-wlm and munge: the one-node Slurm cluster test (tests/slurm_cluster_test.py); srun's
 # pmix plugin loads libpmix.so, from libpmix-dev, which libopenmpi-dev depends on.
 # clang and libclang-rt-dev (its sanitizer and libFuzzer runtimes): the sanitizer build.
+# python3-setuptools, python3-wheel, python3-venv: `pip install .` of the Python package
+# (pyproject.toml, docs/python.md) and its test in a temporary venv.
 set -euo pipefail
 packages=(build-essential cmake pkg-config coinor-libipopt-dev libeigen3-dev libnlopt-cxx-dev
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
           libopenblas0-serial libsuitesparse-dev python3-matplotlib libopenmpi-dev openmpi-bin
           slurm-wlm munge pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
-          clang libclang-rt-dev)
+          python3-setuptools python3-wheel python3-venv clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

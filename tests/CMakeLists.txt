@@ -78,4 +78,15 @@ if(UNTHROTTLED_BUILD_PYTHON)
   set_tests_properties(python_bindings python_examples PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;UNTHROTTLED_BINARY=$<TARGET_FILE:unthrottled>"
     TIMEOUT 600)
+  # `pip install --no-build-isolation .` into a temporary venv (pyproject.toml, setup.py),
+  # offline, then one plan through the installed module. The install reuses this build tree
+  # (its CMake step then only checks that _core is up to date and copies it, instead of
+  # configuring and building the libraries again in a fresh tree). Needs Debian's
+  # python3-venv, python3-setuptools and python3-wheel (scripts/deps.sh).
+  add_test(NAME python_pip_install
+    COMMAND ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_install_test.py
+            --binary $<TARGET_FILE:unthrottled>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_pip_install PROPERTIES
+    ENVIRONMENT "UNTHROTTLED_CMAKE_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 600)
 endif()
