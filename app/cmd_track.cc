@@ -120,7 +120,8 @@ const CommandRegistration kCompare(70, [](CLI::App& app) {
       "Planned versus flown (a trajectory.csv, or a flight log with --columns): per-state RMS "
       "and max deviation, touchdown errors");
   cmd->add_option("planned", o->planned, "Planned reference.csv")->required();
-  cmd->add_option("flown", o->flown, "Flown trajectory.csv, or a flight log (CSV) with --columns")->required();
+  cmd->add_option("flown", o->flown, "Flown trajectory.csv, or a flight log (CSV) with --columns")
+      ->required();
   CLI::Option* columns = cmd->add_option("--columns", o->columns,
                   "Flight log mode: the log's columns as states, NAME=COLUMN[*SCALE][+OFFSET|-OFFSET] "
                   "comma-separated, NAME one of t, px, pz, vx, vz, theta, q in SI units (value = "
@@ -132,7 +133,8 @@ const CommandRegistration kCompare(70, [](CLI::App& app) {
                   "SECONDS (log time - plan time); the log is then linearly interpolated at the "
                   "plan's samples")
       ->needs("--columns");
-  cmd->add_option("--out", o->out, "Flight log mode: write compare.json and log_on_plan.csv to this directory")
+  cmd->add_option("--out", o->out,
+                  "Flight log mode: write compare.json and log_on_plan.csv to this directory")
       ->needs("--columns");
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->callback([o, columns] {

@@ -119,7 +119,7 @@ nlohmann::ordered_json log_json(const LogAlignment& a) {
   j["planned_event_t"] = a.planned_event_t;
   j["log_event_t"] = a.log_event_t;
   j["log_samples"] = a.log_samples;
-  j["compared_samples"] = a.samples;
+  j["compared_samples"] = a.compared_samples;
   j["resampling"] = "linear interpolation of the log at the plan's samples";
   return j;
 }
@@ -159,7 +159,8 @@ nlohmann::ordered_json comparison_json(const Comparison& c) {
   j["planned_touchdown_vz_mps"] = c.planned_touchdown_vz_mps;
   j["max_abs_theta_deg"] = figure(c, c.max_abs_theta_deg, {kTheta});
   // A flight log has no gimbal angle column.
-  j["max_abs_delta_deg"] = c.log ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.max_abs_delta_deg);
+  j["max_abs_delta_deg"] =
+      c.log ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.max_abs_delta_deg);
   return j;
 }
 
@@ -172,13 +173,14 @@ std::string comparison_text(const Comparison& c) {
     std::snprintf(line, sizeof line,
                   "log %s aligned at %s: time offset %+.4f s (plan time = log time - offset); "
                   "%zu of the plan's samples inside the log, the log linearly interpolated there\n",
-                  a.file.c_str(), a.align.c_str(), a.time_offset_s, a.samples);
+                  a.file.c_str(), a.align.c_str(), a.time_offset_s, a.compared_samples);
     out += line;
   }
   std::snprintf(line, sizeof line, "%-8s %12s %12s\n", "state", "rms", "max |diff|");
   out += line;
   for (int k = 0; k < kStateDim; ++k) {
-    if (c.compared[k]) std::snprintf(line, sizeof line, "%-8s %12.5f %12.5f\n", kStateNames[k], c.rms[k], c.max_abs[k]);
+    if (c.compared[k])
+      std::snprintf(line, sizeof line, "%-8s %12.5f %12.5f\n", kStateNames[k], c.rms[k], c.max_abs[k]);
     else std::snprintf(line, sizeof line, "%-8s %25s\n", kStateNames[k], "not compared (not mapped)");
     out += line;
   }

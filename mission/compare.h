@@ -25,7 +25,7 @@ struct LogAlignment {
   double planned_event_t = 0.0;  ///< ignition or touchdown on the plan's clock (given: 0)
   double log_event_t = 0.0;      ///< the same event on the log's clock (given: the offset)
   std::size_t log_samples = 0;   ///< rows of the log
-  std::size_t samples = 0;       ///< plan samples inside the aligned log's span (compared)
+  std::size_t compared_samples = 0;  ///< plan samples inside the aligned log's span
 };
 
 struct Comparison {

@@ -93,12 +93,17 @@ LogColumn parse_mapping(const std::string& item, const CsvTable& log) {
   throw InputError(log.file + ":1: missing column '" + guess + "' (--columns '" + item + "')");
 }
 
+// dvz/dt between samples r and r + 1.
+double vertical_acceleration(const TrajectorySamples& s, std::size_t r) {
+  return (s.x[r + 1][state::kVz] - s.x[r][state::kVz]) / (s.t[r + 1] - s.t[r]);
+}
+
 // The time `s` crosses `level` upward, linear between the midpoints of its dvz/dt
 // differences; none if it never does. *start_above: it is above `level` from the start.
 std::optional<double> acceleration_crossing(const TrajectorySamples& s, double level, bool* start_above) {
   double previous_a = 0.0, previous_m = 0.0;
   for (std::size_t r = 0; r + 1 < s.t.size(); ++r) {
-    const double a = (s.x[r + 1][state::kVz] - s.x[r][state::kVz]) / (s.t[r + 1] - s.t[r]);
+    const double a = vertical_acceleration(s, r);
     const double m = 0.5 * (s.t[r] + s.t[r + 1]);
     if (a >= level) {
       *start_above = r == 0;
@@ -115,12 +120,12 @@ std::optional<double> acceleration_crossing(const TrajectorySamples& s, double l
 // The plan's ignition detector level: midway between its coast dvz/dt (-g) and its peak.
 double ignition_level(const TrajectorySamples& planned, double planned_ignition_t) {
   if (!(planned.t.front() < planned_ignition_t))
-    throw InputError(planned.source + ": --align ignition: the plan has no coast before its ignition at t = " +
-                     number_text(planned_ignition_t) + " s");
-  const double coast = (planned.x[1][state::kVz] - planned.x[0][state::kVz]) / (planned.t[1] - planned.t[0]);
+    throw InputError(planned.source + ": --align ignition: the plan has no coast before its "
+                     "ignition at t = " + number_text(planned_ignition_t) + " s");
+  const double coast = vertical_acceleration(planned, 0);
   double peak = coast;
   for (std::size_t r = 0; r + 1 < planned.t.size(); ++r)
-    peak = std::max(peak, (planned.x[r + 1][state::kVz] - planned.x[r][state::kVz]) / (planned.t[r + 1] - planned.t[r]));
+    peak = std::max(peak, vertical_acceleration(planned, r));
   return 0.5 * (coast + peak);
 }
 
@@ -167,16 +172,20 @@ LogAlignment alignment(const TrajectorySamples& planned, std::optional<double> p
     case LogAlign::kIgnition: {
       a.align = "ignition";
       if (!planned_ignition_t)
-        throw InputError(planned.source + ": --align ignition needs a motor plan's reference (column 'tau')");
+        throw InputError(planned.source +
+                         ": --align ignition needs a motor plan's reference (column 'tau')");
       if (!log.mapped[state::kVz]) throw InputError(file + ": --align ignition needs vz in --columns");
       const double level = ignition_level(planned, *planned_ignition_t);
-      bool start_above = false;
-      const std::optional<double> plan_cross = acceleration_crossing(planned, level, &start_above);
-      const std::optional<double> log_cross = acceleration_crossing(log.samples, level, &start_above);
+      bool plan_above = false, log_above = false;
+      const std::optional<double> plan_cross = acceleration_crossing(planned, level, &plan_above);
+      const std::optional<double> log_cross = acceleration_crossing(log.samples, level, &log_above);
       const std::string what = file + ": --align ignition: dvz/dt ";
-      if (start_above) throw InputError(what + "is above " + number_text(level) + " m/s^2 from the log's start (it starts after ignition)");
+      if (log_above)
+        throw InputError(what + "is above " + number_text(level) +
+                         " m/s^2 from the log's start (it starts after ignition)");
       if (!plan_cross || !log_cross)
-        throw InputError(what + "never rises to " + number_text(level) + " m/s^2 (midway between the plan's coast and peak)");
+        throw InputError(what + "never rises to " + number_text(level) +
+                         " m/s^2 (midway between the plan's coast and peak)");
       a.planned_event_t = *planned_ignition_t;
       a.log_event_t = *planned_ignition_t + (*log_cross - *plan_cross);
       break;
@@ -219,6 +228,7 @@ FlightLog flight_log(const CsvTable& log, const std::string& columns) {
   s.lines = log.lines;
   s.t.resize(log.rows());
   s.x.assign(log.rows(), State::Zero());
+  std::string time_column;
   for (const LogColumn& m : mapping) {
     const std::vector<double>& column = log.column(m.column);
     for (std::size_t r = 0; r < log.rows(); ++r) {
@@ -226,14 +236,14 @@ FlightLog flight_log(const CsvTable& log, const std::string& columns) {
       if (m.state < 0) s.t[r] = value;
       else s.x[r][m.state] = value;
     }
-    if (m.state >= 0) out.mapped[m.state] = true;
-    if (m.state >= 0) continue;
-    for (std::size_t r = 1; r < log.rows(); ++r)
-      if (!(s.t[r] > s.t[r - 1]))
-        throw InputError(log.file + ":" + std::to_string(log.lines[r]) + ": column '" + m.column +
-                         "': t = " + number_text(s.t[r]) + " s is not after the previous line's t = " +
-                         number_text(s.t[r - 1]) + " s");
+    if (m.state < 0) time_column = m.column;
+    else out.mapped[m.state] = true;
   }
+  for (std::size_t r = 1; r < log.rows(); ++r)
+    if (!(s.t[r] > s.t[r - 1]))
+      throw InputError(log.file + ":" + std::to_string(log.lines[r]) + ": column '" + time_column +
+                       "': t = " + number_text(s.t[r]) + " s is not after the previous line's t = " +
+                       number_text(s.t[r - 1]) + " s");
   return out;
 }
 
@@ -259,7 +269,8 @@ LogComparison compare_log(const TrajectorySamples& planned, std::optional<double
   const double offset = a.time_offset_s;
   const std::vector<double>& tl = log.samples.t;
   // The log up to its touchdown (or its end), on the plan's clock.
-  const std::optional<double> touchdown = log.mapped[state::kPz] ? touchdown_time(log.samples) : std::nullopt;
+  const std::optional<double> touchdown =
+      log.mapped[state::kPz] ? touchdown_time(log.samples) : std::nullopt;
   const double end = touchdown.value_or(tl.back());
   TrajectorySamples flown{log.samples.source, {}, {}, {}, {}};
   for (std::size_t r = 0; r < tl.size() && tl[r] <= end; ++r) {
@@ -278,8 +289,8 @@ LogComparison compare_log(const TrajectorySamples& planned, std::optional<double
     out.on_plan.x.push_back(x);
   }
   if (out.on_plan.t.size() < 2)
-    throw InputError(log.samples.source + ": with the time offset " + number_text(offset) + " s (--align " +
-                     a.align + ") " + std::to_string(out.on_plan.t.size()) +
+    throw InputError(log.samples.source + ": with the time offset " + number_text(offset) +
+                     " s (--align " + a.align + ") " + std::to_string(out.on_plan.t.size()) +
                      " of the plan's samples fall inside the log; at least 2 needed");
   Comparison& c = out.comparison;
   c.compared = log.mapped;
@@ -288,14 +299,15 @@ LogComparison compare_log(const TrajectorySamples& planned, std::optional<double
   if (touchdown) end_state[state::kPz] = 0.0;  // the event's definition; interpolation rounds
   add_touchdown(planned, end - offset, end_state, flown, &c);
   c.log = a;
-  c.log->samples = out.on_plan.t.size();
+  c.log->compared_samples = out.on_plan.t.size();
   return out;
 }
 
 std::string log_on_plan_csv(const TrajectorySamples& planned, const LogComparison& c) {
   std::string out = "t";
   for (int k = 0; k < kStateDim; ++k)
-    if (c.comparison.compared[k]) out += std::string(",") + kStateNames[k] + "_plan," + kStateNames[k] + "_log";
+    if (c.comparison.compared[k])
+      out += std::string(",") + kStateNames[k] + "_plan," + kStateNames[k] + "_log";
   out += '\n';
   for (std::size_t i = 0; i < c.on_plan.t.size(); ++i) {
     const double t = c.on_plan.t[i];

@@ -20,6 +20,7 @@
 #include "unthrottled/mission/compare_log.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/input_error.h"
+#include "compare_test_support.h"
 #include "test_support.h"
 
 namespace unthrottled::compare_log_test {
@@ -29,15 +30,7 @@ namespace fs = std::filesystem;
 using testing::run_unthrottled;
 
 CsvTable log_table(const std::vector<std::string>& names, const std::vector<std::vector<double>>& rows) {
-  CsvTable t;
-  t.file = "log.csv";
-  t.names = names;
-  t.columns.assign(names.size(), {});
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (std::size_t c = 0; c < names.size(); ++c) t.columns[c].push_back(rows[r][c]);
-    t.lines.push_back(static_cast<int>(r) + 2);
-  }
-  return t;
+  return testing::csv_table("log.csv", names, rows);
 }
 
 std::string error_of(const CsvTable& log, const std::string& columns) {
@@ -245,8 +238,8 @@ TEST(CompareLogCommand, WritesTheReportAndThePlotDrawsIt) {
   const testing::TempDir dir;
   const std::string out = (dir / "cmp").string();
   const auto r = run_unthrottled("compare '" + paper().reference + "' '" + paper().log +
-                                 "' --columns 't=time_ms*0.001,px=x_m,pz=alt_m-1.5' --align 0.37 --json --out '" +
-                                 out + "'");
+                                 "' --columns 't=time_ms*0.001,px=x_m,pz=alt_m-1.5' --align 0.37 "
+                                 "--json --out '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j, nlohmann::json::parse(testing::read_file(out + "/compare.json")));

@@ -16,6 +16,7 @@
 #include "unthrottled/mission/compare.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/input_error.h"
+#include "compare_test_support.h"
 #include "test_support.h"
 
 namespace unthrottled {
@@ -24,19 +25,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kToDeg = 180.0 / kPi;
 
-// Rows of a table; every row as long as `names`.
-CsvTable table(const std::string& file, const std::vector<std::string>& names,
-               const std::vector<std::vector<double>>& rows) {
-  CsvTable t;
-  t.file = file;
-  t.names = names;
-  t.columns.assign(names.size(), {});
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (std::size_t c = 0; c < names.size(); ++c) t.columns[c].push_back(rows[r][c]);
-    t.lines.push_back(static_cast<int>(r) + 2);
-  }
-  return t;
-}
+using testing::csv_table;
 
 const std::vector<std::string> kPlannedNames = {"t", "px", "pz", "vx", "vz", "theta", "q"};
 const std::vector<std::string> kFlownNames = {"t", "px", "pz", "vx", "vz", "theta", "q", "delta"};
@@ -58,7 +47,7 @@ CsvTable linear_plan() {
     const State x = planned_state(t);
     rows.push_back({t, x[0], x[1], x[2], x[3], x[4], x[5]});
   }
-  return table("planned.csv", kPlannedNames, rows);
+  return csv_table("planned.csv", kPlannedNames, rows);
 }
 
 // Known deviations of the flight from the plan.
@@ -82,7 +71,7 @@ CsvTable known_flight() {
     rows.push_back({t, x[0], x[1], x[2], x[3], x[4], x[5], delta});
   }
   rows.push_back({kTouchdownT, kTouchdownPx, 0.0, 5.0, kTouchdownVz, -0.1, 3.0, 0.0});
-  return table("flown.csv", kFlownNames, rows);
+  return csv_table("flown.csv", kFlownNames, rows);
 }
 
 TEST(CompareTrajectories, IdenticalTrajectoriesGiveZeros) {
@@ -148,7 +137,7 @@ TEST(CompareTrajectories, BadFlightsAreErrorsNamingTheFile) {
     EXPECT_NE(std::string(e.what()).find("flown.csv:6: time is not increasing"), std::string::npos)
         << e.what();
   }
-  const CsvTable late = table("late.csv", kFlownNames,
+  const CsvTable late = csv_table("late.csv", kFlownNames,
                               {{2.0, 0, 0, 0, 0, 0, 0, 0}, {3.0, 0, 0, 0, 0, 0, 0, 0}});
   EXPECT_THROW(compare_tables(linear_plan(), late), InputError);
   CsvTable no_theta = known_flight();
