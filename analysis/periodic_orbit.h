@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "unthrottled/sim/rk4.h"
+#include "unthrottled/sim/spatial_state.h"
 #include "unthrottled/sim/state.h"
 
 namespace unthrottled {
@@ -127,28 +128,52 @@ bool within_limits(const Vector& x, const State& setpoint, const OrbitOptions& o
          std::abs(x[state::kQ] - setpoint[state::kQ]) <= o.rate_limit;
 }
 
-template <class System>
+/// The same for a spatial state (its first 13 components) around a spatial setpoint in the
+/// law's error coordinates: position, velocity and body rates.
+template <class Vector>
+bool within_spatial_limits(const Vector& x, const spatial::Error& setpoint, const OrbitOptions& o) {
+  namespace st = spatial::state;
+  if (!x.allFinite()) return false;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(x[st::kPx + i] - setpoint[spatial::error::kPx + i]) > o.position_limit) return false;
+    if (std::abs(x[st::kVx + i] - setpoint[spatial::error::kVx + i]) > o.velocity_limit) return false;
+    if (std::abs(x[st::kWx + i]) > o.rate_limit) return false;
+  }
+  return true;
+}
+
+/// within_limits or within_spatial_limits, by the setpoint's size.
+template <class Vector, class Setpoint>
+bool within_setpoint_limits(const Vector& x, const Setpoint& setpoint, const OrbitOptions& o) {
+  if constexpr (Setpoint::RowsAtCompileTime == spatial::kErrorDim)
+    return within_spatial_limits(x, spatial::Error(setpoint), o);
+  else
+    return within_limits(x, State(setpoint), o);
+}
+
+template <class System, class Setpoint>
 bool period_within_limits(const System& system, const PeriodGrid& grid,
-                          const typename System::Vector& x, const State& setpoint,
+                          const typename System::Vector& x, const Setpoint& setpoint,
                           const OrbitOptions& o, typename System::Vector* end) {
   std::vector<typename System::Vector> samples;
   *end = stroboscopic_map(system, grid, x, &samples);
-  if (!within_limits(*end, setpoint, o)) return false;
+  if (!within_setpoint_limits(*end, setpoint, o)) return false;
   for (const auto& s : samples)
-    if (!within_limits(s, setpoint, o)) return false;
+    if (!within_setpoint_limits(s, setpoint, o)) return false;
   return true;
 }
 }  // namespace detail
 
-/// The paper's way (Sec. 3.3): from x_start at phase 0, integrate whole periods until the
+/// The paper's way (Sec. 3.3), for planar (setpoint a State) and spatial (setpoint in the
+/// law's error coordinates) loops: from x_start at phase 0, integrate whole periods until the
 /// change over one period max|P(x) - x| is below options.transient_tolerance (kFound), the
 /// motion leaves the limits (kDiverged), or options.max_transient_time passes
 /// (kNoConvergence). `iterations` counts the periods.
-template <class System>
+template <class System, class Setpoint>
 PeriodicOrbit<typename System::Vector> transient_orbit(const System& system,
                                                        const PeriodGrid& grid,
                                                        const typename System::Vector& x_start,
-                                                       const State& setpoint,
+                                                       const Setpoint& setpoint,
                                                        const OrbitOptions& options) {
   using Vector = typename System::Vector;
   PeriodicOrbit<Vector> orbit;

@@ -63,6 +63,25 @@ GainMatrix gain_matrix(const Vehicle& v, const LqrResult& lqr) {
   return k;
 }
 
+GainMatrix gains_from_planar(const unthrottled::GainMatrix& planar) {
+  namespace ps = unthrottled::state;
+  GainMatrix k = GainMatrix::Zero();
+  for (int row = 0; row < unthrottled::kInputDim; ++row) {
+    const int srow = row == unthrottled::input::kDeltaBar ? input::kDeltaBar2 : input::kThrustIncrement;
+    k(srow, error::kPx) = planar(row, ps::kPx);
+    k(srow, error::kPx + 2) = planar(row, ps::kPz);
+    k(srow, error::kVx) = planar(row, ps::kVx);
+    k(srow, error::kVx + 2) = planar(row, ps::kVz);
+    k(srow, error::kTiltY) = -planar(row, ps::kTheta);
+    k(srow, error::kTiltRateY) = -planar(row, ps::kQ);
+  }
+  k(input::kDeltaBar1, error::kPx + 1) = -k(input::kDeltaBar2, error::kPx);
+  k(input::kDeltaBar1, error::kVx + 1) = -k(input::kDeltaBar2, error::kVx);
+  k(input::kDeltaBar1, error::kTiltX) = k(input::kDeltaBar2, error::kTiltY);
+  k(input::kDeltaBar1, error::kTiltRateX) = k(input::kDeltaBar2, error::kTiltRateY);
+  return k;
+}
+
 State state_of(const Error& r) {
   State x = State::Zero();
   x.segment<3>(state::kPx) = r.segment<3>(error::kPx);

@@ -26,6 +26,10 @@ LqrResult hover_lqr(const Vehicle& v, const Error& q_diag, const Input& r_diag);
 /// The law's 4x12 gains of a hover_lqr result (zero rows and columns where not controlled).
 GainMatrix gain_matrix(const Vehicle& v, const LqrResult& lqr);
 
+/// Planar gains (2x6) in the spatial layout: the x-z block as the planar law's
+/// (theta = -s_y, q = -Omega_y), the y-z block its mirror (delta_bar_1 pushes -y), no roll.
+GainMatrix gains_from_planar(const unthrottled::GainMatrix& planar);
+
 /// The state of reduced coordinates r (the inverse of reduced_coordinates for tilts below
 /// 90 deg).
 State state_of(const Error& r);

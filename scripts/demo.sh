@@ -2,7 +2,8 @@
 # The main job on the default scenario: build, plan the paper landing, fly the plan with the
 # full, averaged and actuator models, compare planned with flown, and draw the plots into
 # out/. Also reproduces the paper's own regulation run (Fig. 6 and 7) and, with the default
-# scenario, the solid-motor landing and its landing window.
+# scenario, the solid-motor landing and its landing window, a guided landing and the
+# spatial lander's landing from out of the plane.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh unthrottled
@@ -28,4 +29,8 @@ if [ $# -eq 0 ]; then
   build/unthrottled fly scenarios/paper_landing_guided.yaml --dispersed-run 7 --seed 42 \
     --out out/paper_landing_guided/fly
   /usr/bin/python3 scripts/plot_guided.py out/paper_landing_guided/fly
+  echo
+  build/unthrottled simulate scenarios/spatial_landing.yaml --out out/spatial_landing
+  /usr/bin/python3 scripts/plot_spatial.py out/spatial_landing/full out/spatial_landing/averaged \
+    out/spatial_landing/actuator --out out/spatial_landing
 fi

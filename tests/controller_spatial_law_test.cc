@@ -126,27 +126,6 @@ unthrottled::FlightSetup planar_setup(unthrottled::PlantModel model) {
   return s;
 }
 
-// The planar gains in the spatial layout: the x-z block as the planar law's (theta = -s_y,
-// q = -Omega_y), the y-z block its mirror.
-GainMatrix embedded_planar_gains(const unthrottled::GainMatrix& kp) {
-  namespace ps = unthrottled::state;
-  GainMatrix k = GainMatrix::Zero();
-  for (int row = 0; row < 2; ++row) {
-    const int srow = row == 0 ? input::kDeltaBar2 : input::kThrustIncrement;
-    k(srow, error::kPx) = kp(row, ps::kPx);
-    k(srow, error::kPx + 2) = kp(row, ps::kPz);
-    k(srow, error::kVx) = kp(row, ps::kVx);
-    k(srow, error::kVx + 2) = kp(row, ps::kVz);
-    k(srow, error::kTiltY) = -kp(row, ps::kTheta);
-    k(srow, error::kTiltRateY) = -kp(row, ps::kQ);
-  }
-  k(input::kDeltaBar1, error::kPx + 1) = -k(input::kDeltaBar2, error::kPx);
-  k(input::kDeltaBar1, error::kVx + 1) = -k(input::kDeltaBar2, error::kVx);
-  k(input::kDeltaBar1, error::kTiltX) = k(input::kDeltaBar2, error::kTiltY);
-  k(input::kDeltaBar1, error::kTiltRateX) = k(input::kDeltaBar2, error::kTiltRateY);
-  return k;
-}
-
 FlightSetup spatial_setup(PlantModel model) {
   const Vehicle v = axisymmetric(unthrottled::paper_vehicle(), kRollInertia);
   FlightSetup s;
@@ -168,7 +147,7 @@ TEST(SpatialLaw, PlanarEmbeddingReproducesThePlanarClosedLoopInEveryModel) {
     const unthrottled::FlightSetup p = planar_setup(model);
     FlightSetup s = spatial_setup(model);
     s.initial_state = from_planar(p.initial_state);
-    s.law.gains = embedded_planar_gains(p.law.gains);
+    s.law.gains = gains_from_planar(p.law.gains);
     const unthrottled::FlightRecord planar = unthrottled::fly(p);
     const FlightRecord spatial = fly(s);
     ASSERT_EQ(planar.x.size(), spatial.x.size()) << to_string(model);
