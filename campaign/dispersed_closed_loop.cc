@@ -20,7 +20,8 @@ HeldCommand DispersedClosedLoop::command(double t, const State& measured) const 
 DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double sin_phase, const Vector& x,
                                                             const HeldCommand& c,
                                                             const Vehicle& plant_now) const {
-  const double delta_cmd = gimbal_angle(law, c.amplitude, sin_phase, c.delta_bar);
+  const double delta_cmd =
+      c.angle_held ? c.angle : gimbal_angle(law, c.amplitude, sin_phase, c.delta_bar);
   const State body = x.head<kStateDim>();
   Vector dx;
   double delta_body;
@@ -70,12 +71,12 @@ class SampledDispersedLoop {
   /// A `supervisor` edits its own copy of `loop`; `trace` receives every step start.
   SampledDispersedLoop(const DispersedClosedLoop& loop, const State& x0, const State& noise,
                        int delay_steps, RunRandom* random, StepSupervisor* supervisor,
-                       std::vector<DispersedSample>* trace)
+                       std::vector<DispersedSample>* trace, const SampleClock& clock)
       : supervisor_(supervisor), trace_(trace),
         own_(supervisor ? std::optional<DispersedClosedLoop>(loop) : std::nullopt),
         loop_(own_ ? *own_ : loop), noise_(noise), delay_(std::max(0, delay_steps)),
-        random_(random), history_(static_cast<std::size_t>(delay_) + 1, x0) {
-    held_ = command(0.0, x0);  // the first command also sets the actuator
+        random_(random), clock_(clock), history_(static_cast<std::size_t>(delay_) + 1, x0) {
+    sample(0.0, x0);  // the first command also sets the actuator
   }
 
   const HeldCommand& held() const { return held_; }
@@ -87,8 +88,10 @@ class SampledDispersedLoop {
     x[state::kDeltaAct] = 0.0;
     x[state::kDeltaActRate] = 0.0;
     if (loop_.actuator) {
-      x[state::kDeltaAct] = gimbal_angle(loop_.law, held_.amplitude,
-                                         oscillation_phase_sin(loop_.law, 0.0), held_.delta_bar);
+      x[state::kDeltaAct] = held_.angle_held
+                                ? held_.angle
+                                : gimbal_angle(loop_.law, held_.amplitude,
+                                               oscillation_phase_sin(loop_.law, 0.0), held_.delta_bar);
     }
     return x;
   }
@@ -98,7 +101,7 @@ class SampledDispersedLoop {
       first_step_ = false;
       return;
     }
-    held_ = command(t, x.head<kStateDim>());
+    sample(t, x.head<kStateDim>());
   }
   Vector derivative(double t, const Vector& x) const {
     return loop_.derivative(oscillation_phase_sin(loop_.law, t), x, held_, loop_.plant_at(t));
@@ -108,25 +111,39 @@ class SampledDispersedLoop {
   }
 
  private:
-  /// The law's command from the measurement of `body`, after the supervisor's turn.
-  HeldCommand command(double t, const State& body) {
-    const State y = measure(body);
-    if (supervisor_) supervisor_->sample(t, y, &*own_);
-    const HeldCommand c = loop_.command(t, y);
-    if (trace_) trace_->push_back({t, body, c});
-    return c;
-  }
-
-  /// y_k = x(t_k - d) + n_k: the body state `delay_` samples ago (the first one before it
-  /// exists) plus white noise of the configured 1-sigma per component.
-  State measure(const State& body) {
+  /// Step start t: the body state into the delay line; at a control sample the law's
+  /// command, at a servo update (discrete law) the servo's new angle.
+  void sample(double t, const State& body) {
     const std::size_t ring = history_.size();
     history_[static_cast<std::size_t>(k_) % ring] = body;
+    if (clock_.control_at(k_)) command(t);
+    if (loop_.sampling.discrete() && clock_.servo_at(k_)) {
+      held_.angle_held = true;
+      held_.angle = servo_angle(loop_.sampling, loop_.law.vehicle.delta_max, commanded_angle_);
+    }
+    if (trace_) trace_->push_back({t, body, held_});
+    ++k_;
+  }
+
+  /// The law's command from the measurement, after the supervisor's turn.
+  void command(double t) {
+    const State y = quantize_state(measure(), loop_.sampling.sensor_step);
+    if (supervisor_) supervisor_->sample(t, y, &*own_);
+    const HeldCommand c = loop_.command(t, y);
+    held_.amplitude = c.amplitude;
+    held_.delta_bar = c.delta_bar;
+    commanded_angle_ = gimbal_angle(loop_.law, c.amplitude, oscillation_phase_sin(loop_.law, t),
+                                    c.delta_bar);
+  }
+
+  /// y_k = x(t_k - d) + n_k: the body state `delay_` steps ago (the first one before it
+  /// exists) plus white noise of the configured 1-sigma per component.
+  State measure() {
+    const std::size_t ring = history_.size();
     const long source = std::max(0L, k_ - delay_);
     State y = history_[static_cast<std::size_t>(source) % ring];
     for (int i = 0; i < kStateDim; ++i)
       if (noise_[i] > 0.0) y[i] += noise_[i] * random_->normal();
-    ++k_;
     return y;
   }
 
@@ -137,9 +154,11 @@ class SampledDispersedLoop {
   State noise_;
   int delay_;
   RunRandom* random_;
+  SampleClock clock_;
   std::vector<State> history_;  // ring of the last delay_ + 1 body states
-  long k_ = 0;                  // samples taken
+  long k_ = 0;                  // steps sampled
   HeldCommand held_;
+  double commanded_angle_ = 0.0;  // rad, the law's last gimbal command (discrete law)
   bool first_step_ = true;
 };
 
@@ -149,7 +168,8 @@ DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,
                               const SimulationOptions& options, const State& noise,
                               int delay_steps, RunRandom* random, StepSupervisor* supervisor,
                               std::vector<DispersedSample>* trace) {
-  SampledDispersedLoop sampled(loop, x0, noise, delay_steps, random, supervisor, trace);
+  SampledDispersedLoop sampled(loop, x0, noise, delay_steps, random, supervisor, trace,
+                               sample_clock(loop.sampling, options.step));
   SimulationOptions o = options;
   o.keep_trajectory = false;
   DispersedFlight out;

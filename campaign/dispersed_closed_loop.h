@@ -4,7 +4,9 @@
 // delay. The law is a sampled-data controller at the RK4 step: at each step start t_k it
 // reads the measurement y_k = x(t_k - d) + n_k (d a whole number of steps, n_k white
 // noise), and holds its state feedback (amplitude A and mean angle delta_sf) over the step,
-// while the oscillation A sin(w t) stays continuous inside the RK4 stages. The gimbal angle
+// while the oscillation A sin(w t) stays continuous inside the RK4 stages. With a discrete
+// law (`sampling`, controller/discrete_law.h) it samples at the control rate instead, on the
+// quantized measurement, and the servo holds the commanded angle between its updates. The gimbal angle
 // acting on the body is delta_cmd + misalignment, directly or through the second-order
 // actuator. The wind is the truth vehicle's force (Vehicle::force_x, force_z), as in every
 // model. State [x (6), delta_act, delta_act'] (the last two unused without actuator).
@@ -16,6 +18,7 @@
 
 #include "unthrottled/campaign/random.h"
 #include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/controller/discrete_law.h"
 #include "unthrottled/sim/actuator.h"
 #include "unthrottled/sim/simulate.h"
 #include "unthrottled/sim/state.h"
@@ -23,10 +26,13 @@
 
 namespace unthrottled {
 
-/// The law's output held over one control step.
+/// The law's output held over one control step: A and delta_sf under the oscillation
+/// A sin(w t) of the RK4 stages, or, for a discrete law, the servo's held angle.
 struct HeldCommand {
   double amplitude = 0.0;  ///< A(dT_cmd), rad
   double delta_bar = 0.0;  ///< delta_sf, rad
+  bool angle_held = false;  ///< discrete law: the gimbal holds `angle`
+  double angle = 0.0;       ///< rad, the servo's angle (angle_held)
 };
 
 struct DispersedClosedLoop {
@@ -40,6 +46,7 @@ struct DispersedClosedLoop {
   std::optional<Actuator> actuator;          ///< truth actuator; empty: ideal gimbal
   double misalignment = 0.0;                 ///< rad, added to the commanded angle
   std::shared_ptr<const Motor> plant_motor;  ///< set: truth T(t), m(t), J(t) of a solid motor
+  DiscreteLawSettings sampling;              ///< discrete(): the law at its control rate
 
   /// The truth vehicle at time t.
   Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
@@ -83,8 +90,9 @@ struct DispersedFlight {
 /// Flies `loop` from the body state x0 (actuator at rest at the first command) with the
 /// fixed-step loop of sim/simulate.h (steps of options.step up to options.t_max, touchdown
 /// and divergence as there), the law sampling and holding at each step start.
-/// Sensor noise of 1-sigma `noise` per component is drawn from `random` at every step;
-/// `delay_steps` >= 0 delays the measurement (the first state is used before it exists).
+/// Sensor noise of 1-sigma `noise` per component is drawn from `random` at every control
+/// sample (every step for the continuous law); `delay_steps` >= 0 delays the measurement
+/// by whole RK4 steps (the first state is used before it exists).
 /// A `supervisor` (may be null) runs at every step start on a copy of `loop`; `trace`
 /// (may be null) receives every step start and the touchdown state.
 DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,

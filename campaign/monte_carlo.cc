@@ -60,6 +60,7 @@ DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w)
   if (setup.dispersions.model == DispersedModel::kActuator && setup.actuator)
     loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};
   loop.misalignment = w.misalignment;
+  loop.sampling = setup.sampling;
   return loop;
 }
 

@@ -29,6 +29,7 @@ struct CampaignSetup {
   SimulationOptions options;         ///< step, t_max, stop_at_touchdown
   Dispersions dispersions;
   double target_px = 0.0;            ///< m, where the lander should touch down
+  DiscreteLawSettings sampling;      ///< discrete(): the law at its control rate
 };
 
 /// The draws of one run.

@@ -6,6 +6,8 @@ unthrottled_add_library(controller
   reference_trajectory.cc
   tvlqr.cc
   integral_action.cc
-  pitch_swing.cc)
+  pitch_swing.cc
+  discrete_law.cc
+  sampled_loop.cc)
 unthrottled_precompile_headers(controller <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_controller PUBLIC unthrottled::sim)

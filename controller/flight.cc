@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "unthrottled/controller/sampled_loop.h"
+
 namespace unthrottled {
 namespace {
 
@@ -26,6 +28,7 @@ FlightRecord record(const System& system, const typename System::Vector& x0,
 }  // namespace
 
 FlightRecord fly(const FlightSetup& setup) {
+  if (setup.sampling.discrete()) return fly_sampled(setup);
   switch (setup.model) {
     case PlantModel::kFull:
       if (setup.integral && !setup.tracking && !setup.plant_motor) {  // integrators start at 0

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/controller/discrete_law.h"
 #include "unthrottled/controller/integral_action.h"
 #include "unthrottled/sim/simulate.h"
 
@@ -22,6 +23,7 @@ struct FlightSetup {
   std::shared_ptr<const IntegralAction> integral;  ///< set (kFull, no tracking): IntegralClosedLoop
   State initial_state = State::Zero();
   SimulationOptions options;
+  DiscreteLawSettings sampling;  ///< discrete(): the sampled law of controller/sampled_loop.h
 };
 
 struct FlightRecord {
@@ -33,7 +35,8 @@ struct FlightRecord {
   long steps = 0;
 };
 
-/// Flies `setup`; the actuator starts at rest at the law's first command.
+/// Flies `setup`; the actuator starts at rest at the law's first command. A discrete law
+/// (setup.sampling.discrete()) flies through fly_sampled (controller/sampled_loop.h).
 /// Throws std::invalid_argument for kActuator without an actuator.
 FlightRecord fly(const FlightSetup& setup);
 

@@ -44,22 +44,19 @@ ControlSample IntegralClosedLoop::sample(double t, const Vector& x) const {
   return {c.delta, c.delta_bar, c.thrust_increment, c.amplitude};
 }
 
-namespace {
-// Conditional integration: which integrators run under command c.
-bool px_integrates(const OscillatoryLaw& law, const GimbalCommand& c) {
-  return std::abs(c.delta_bar) + c.amplitude <= law.vehicle.delta_max;
+IntegratorGate integrator_gate(const OscillatoryLaw& law, const GimbalCommand& c) {
+  return {std::abs(c.delta_bar) + c.amplitude <= law.vehicle.delta_max,
+          !c.thrust_increment_saturated};
 }
-bool pz_integrates(const GimbalCommand& c) { return !c.thrust_increment_saturated; }
-}  // namespace
 
 IntegralClosedLoop::Vector IntegralClosedLoop::derivative_at_phase(double sin_phase,
                                                                    const Vector& x) const {
   const GimbalCommand c = command(sin_phase, x);
   Vector dx;
   dx.head<kStateDim>() = full_dynamics<double>(State(x.head<kStateDim>()), c.delta, plant);
-  dx[state::kIntegralPx] =
-      px_integrates(law, c) ? reference.x[state::kPx] - x[state::kPx] : 0.0;
-  dx[state::kIntegralPz] = pz_integrates(c) ? reference.x[state::kPz] - x[state::kPz] : 0.0;
+  const IntegratorGate gate = integrator_gate(law, c);
+  dx[state::kIntegralPx] = gate.px ? reference.x[state::kPx] - x[state::kPx] : 0.0;
+  dx[state::kIntegralPz] = gate.pz ? reference.x[state::kPz] - x[state::kPz] : 0.0;
   return dx;
 }
 
@@ -96,8 +93,9 @@ IntegralClosedLoop::Matrix IntegralClosedLoop::jacobian(double t, const Vector& 
   Matrix j = Matrix::Zero();
   j.topLeftCorner<kStateDim, kStateDim>() = a + b * grad_x.transpose();
   j.topRightCorner<kStateDim, kIntegralDim>() = b * grad_xi.transpose();
-  if (px_integrates(law, c)) j(state::kIntegralPx, state::kPx) = -1.0;
-  if (pz_integrates(c)) j(state::kIntegralPz, state::kPz) = -1.0;
+  const IntegratorGate gate = integrator_gate(law, c);
+  if (gate.px) j(state::kIntegralPx, state::kPx) = -1.0;
+  if (gate.pz) j(state::kIntegralPz, state::kPz) = -1.0;
   return j;
 }
 

@@ -40,6 +40,14 @@ struct IntegralAction {
 IntegralAction integral_action_lqr(const Vehicle& v, const State& q_diag, const Input& r_diag,
                                    const Eigen::Vector2d& integral_weights);
 
+/// Conditional integration under command c: xi_px runs while |delta_sf| + A <= delta_max,
+/// xi_pz while dT_cmd is not saturated.
+struct IntegratorGate {
+  bool px = true;
+  bool pz = true;
+};
+IntegratorGate integrator_gate(const OscillatoryLaw& law, const GimbalCommand& c);
+
 /// Full dynamics (eq. 12) under the law with integral action; state [x (6), xi_px, xi_pz].
 /// `law.gains` is not used (the design's state gains are).
 struct IntegralClosedLoop {

@@ -22,6 +22,8 @@ namespace unthrottled {
 namespace {
 
 
+void read_discrete_law(YamlReader& reader, DiscreteLawSettings* d);
+
 ControllerSettings read_controller(YamlReader reader) {
   ControllerSettings c;
   c.nu_hz = reader.number("nu_hz");
@@ -40,8 +42,24 @@ ControllerSettings read_controller(YamlReader reader) {
     integral->finish();
     if (enabled) c.integral_weights = Eigen::Vector2d(w[0], w[1]);
   }
+  read_discrete_law(reader, &c.sampling);
   reader.finish();
   return c;
+}
+
+// The discrete-law keys; whole RK4 steps per period are checked once h is known
+// (check_discrete_law).
+void read_discrete_law(YamlReader& reader, DiscreteLawSettings* d) {
+  d->rate_hz = reader.number("rate_hz");
+  d->servo_rate_hz = reader.number("servo_rate_hz");
+  d->servo_step = reader.number("servo_step_deg") * kDeg;
+  if (auto q = reader.optional_section("sensor_step")) {
+    d->sensor_step = read_state_keys(*q);
+    if (!d->discrete()) reader.fail("sensor_step", "needs rate_hz > 0 (the continuous law reads the exact state)");
+  }
+  for (const char* key : {"servo_rate_hz", "servo_step_deg"})
+    if (reader.has(key) && reader.number(key) > 0.0 && !d->discrete())
+      reader.fail(key, "needs rate_hz > 0 (the continuous law drives the gimbal continuously)");
 }
 
 // The vehicle's thrust bound depends on the controller's thrust-factor model (eq. 29).
@@ -174,6 +192,20 @@ TrackingSettings read_tracking(YamlReader reader) {
   return t;
 }
 
+// The control and servo periods must be whole numbers of RK4 steps (samples at step starts).
+void check_discrete_law(const YamlReader& top, const Scenario& s) {
+  const DiscreteLawSettings& d = s.controller.sampling;
+  if (!d.discrete()) return;
+  const std::pair<const char*, double> rates[] = {{"rate_hz", d.rate_hz}, {"servo_rate_hz", d.servo_rate_hz}};
+  for (const auto& [key, rate] : rates) {
+    if (rate == 0.0 || whole_steps_per_period(rate, s.step) > 0) continue;
+    top.fail("controller", std::string(key) + " = " + format_number(rate) + ": the period 1/" + key + " = " +
+                               format_number(1.0 / rate) + " s is not a whole number of RK4 steps h = " +
+                               format_number(s.step) + " s (" + format_number(1.0 / (rate * s.step)) +
+                               " steps); choose rate_hz = 1/(n h)");
+  }
+}
+
 void read_simulation(YamlReader reader, Scenario* s) {
   const double period = s->period();
   if (reader.has("step_s") && reader.has("steps_per_period"))
@@ -226,6 +258,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
   if (s.controller.pitch_swing) set_pitch_swing(top, &s);
   read_simulation(top.section("simulation"), &s);
+  check_discrete_law(top, s);
   if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);
   if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
   if (auto d = top.optional_section("dispersions")) s.dispersions = read_dispersions(*d, s);

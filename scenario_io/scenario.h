@@ -12,6 +12,7 @@
 #include "unthrottled/guidance/guidance_settings.h"
 #include "unthrottled/campaign/dispersions.h"
 #include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/controller/discrete_law.h"
 #include "unthrottled/planner/plan_problem.h"
 #include "unthrottled/sim/actuator.h"
 #include "unthrottled/sim/propulsion.h"
@@ -31,6 +32,8 @@ struct ControllerSettings {
   Input r_diag = Input(10, 1);                                   ///< LQR input weights
   /// `integral: {enabled, weights: [q_xi_px, q_xi_pz]}`: set when enabled (controller/integral_action.h)
   std::optional<Eigen::Vector2d> integral_weights;
+  /// rate_hz, servo_rate_hz, servo_step_deg, sensor_step: the discrete law (continuous by default)
+  DiscreteLawSettings sampling;
 };
 
 /// The `tracking:` section: how `track` and `fly` follow a planned reference.

@@ -86,6 +86,7 @@ CampaignSetup scenario_campaign(const Scenario& s, const GainMatrix& gains) {
   setup.options.stop_at_touchdown = s.stop_at_touchdown;
   setup.dispersions = scenario_dispersions(s);
   setup.target_px = s.setpoint[state::kPx];
+  setup.sampling = s.controller.sampling;
   return setup;
 }
 

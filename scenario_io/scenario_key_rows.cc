@@ -61,6 +61,27 @@ void add_top_and_vehicle(std::vector<ScenarioKey>& t) {
                .meaning = "gimbal limit: A + |delta_bar| <= delta_max"});
 }
 
+// The discrete-time law (controller/discrete_law.h): control rate, sensor, servo.
+void add_discrete_law(std::vector<ScenarioKey>& t) {
+  const char* const whole = "a whole number of RK4 steps per period";
+  t.push_back({.section = "controller", .name = "rate_hz", .type = K::kNumber, .unit = "Hz",
+               .value = 0.0, .bound = at_least(0.0), .constraint = whole,
+               .meaning = "control rate of the discrete law (command held between samples); 0: the continuous law"});
+  t.push_back({.section = "controller", .name = "servo_rate_hz", .type = K::kNumber, .unit = "Hz",
+               .value = 0.0, .bound = at_least(0.0), .constraint = std::string(whole) + "; needs rate_hz",
+               .meaning = "servo update rate (takes the latest command); 0: the control rate"});
+  t.push_back({.section = "controller", .name = "servo_step_deg", .type = K::kNumber, .unit = "deg",
+               .value = 0.0, .bound = at_least(0.0), .constraint = "needs rate_hz",
+               .meaning = "servo angle quantum (commands rounded to whole steps); 0: none"});
+  t.push_back({.section = "controller", .name = "sensor_step", .type = K::kSection,
+               .constraint = "needs rate_hz",
+               .meaning = "quantum of each measured state channel the discrete law reads (0: none)"});
+  for (int i = 0; i < kStateDim; ++i)
+    t.push_back({.section = "controller.sensor_step", .name = kStateKeys[i], .type = K::kNumber,
+                 .unit = kStateUnits[i], .value = 0.0, .bound = at_least(0.0),
+                 .meaning = std::string("quantum of measured ") + kStateNames[i]});
+}
+
 void add_motor_and_controller(std::vector<ScenarioKey>& t) {
   t.push_back({.name = "motor", .type = K::kSection,
                .meaning = "a solid motor: its thrust curve sets T(t), m(t), J(t)"});
@@ -101,6 +122,7 @@ void add_motor_and_controller(std::vector<ScenarioKey>& t) {
   t.push_back({.section = "controller.integral", .name = "weights", .type = K::kNumbers,
                .required = true, .bound = above(0.0), .count = kIntegralDim,
                .meaning = "LQR weights on the integrals of the px and pz errors"});
+  add_discrete_law(t);
 }
 
 void add_states_actuator_simulation(std::vector<ScenarioKey>& t) {

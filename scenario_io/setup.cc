@@ -77,6 +77,7 @@ FlightSetup scenario_flight(const Scenario& s, PlantModel model, const Oscillato
   f.options.step = s.step;
   f.options.t_max = s.t_max;
   f.options.stop_at_touchdown = s.stop_at_touchdown;
+  f.sampling = s.controller.sampling;
   return f;
 }
 
