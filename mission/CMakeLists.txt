@@ -12,7 +12,9 @@ unthrottled_add_library(mission
   window_run.cc
   montecarlo_run.cc
   tune_objectives.cc
-  number_text.cc)
+  number_text.cc
+  c_export.cc
+  c_export_text.cc)
 unthrottled_precompile_headers(mission <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector> <nlohmann/json.hpp>)
 target_link_libraries(unthrottled_mission PUBLIC unthrottled::scenario unthrottled::analysis unthrottled::planner
                       unthrottled::campaign unthrottled::parallel
