@@ -16,7 +16,7 @@ set_target_properties(unthrottled_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BA
 if(UNTHROTTLED_PRECOMPILE_HEADERS)
   target_precompile_headers(unthrottled_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>)
 endif()
-target_link_libraries(unthrottled_tests PRIVATE app_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(unthrottled_tests PRIVATE app_lib GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS})
 # planner_kkt_schedule_test.cc checks the KKT factorization against SuiteSparse LDL's own one.
 target_link_libraries(unthrottled_tests PRIVATE ${SUITESPARSE_LDL_LIBRARY})
 target_include_directories(unthrottled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
