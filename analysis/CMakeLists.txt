@@ -1,5 +1,6 @@
 unthrottled_add_library(analysis
   floquet.cc
+  discrete_floquet.cc
   controllability.cc)
 target_link_libraries(unthrottled_analysis PUBLIC unthrottled::controller unthrottled::sim
                       PRIVATE unthrottled::parallel)

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "unthrottled/analysis/discrete_floquet.h"
 #include "unthrottled/controller/closed_loop.h"
 #include "unthrottled/parallel/worker_pool.h"
 
@@ -121,6 +122,7 @@ FloquetResult floquet_analysis(const FlightSetup& setup, const FloquetOptions& o
     throw std::invalid_argument("floquet_analysis: steps_per_period must be >= 1");
   if (!(setup.law.omega > 0.0))
     throw std::invalid_argument("floquet_analysis: omega must be > 0");
+  if (setup.sampling.discrete()) return discrete_floquet_analysis(setup, options);
   const State& sp = setup.reference.x;
   switch (setup.model) {
     case PlantModel::kFull:

@@ -64,7 +64,8 @@ struct FloquetResult {
 /// setup's initial_state, simulation options and tracking are not used (no touchdown here).
 /// Never throws for numerical outcomes: no orbit is status kDiverged / kNoConvergence.
 /// Throws std::invalid_argument for kActuator without an actuator, steps_per_period < 1
-/// or a non-positive omega.
+/// or a non-positive omega. A discrete law (setup.sampling.discrete()) is analysed by
+/// discrete_floquet_analysis (analysis/discrete_floquet.h), which states its period condition.
 FloquetResult floquet_analysis(const FlightSetup& setup, const FloquetOptions& options);
 
 /// floquet_analysis at the oscillation frequency `nu_hz` (setup.law.omega replaced by

@@ -15,6 +15,7 @@
 #include "unthrottled/analysis/controllability.h"
 #include "unthrottled/analysis/floquet.h"
 #include "app/commands.h"
+#include "unthrottled/analysis/discrete_floquet.h"
 #include "app/distributed_command.h"
 #include "app/floquet_record.h"
 #include "app/perturbed_orbits.h"
@@ -167,6 +168,15 @@ void run_floquet(const FloquetCliOptions& o) {
   if (o.nu_given) s.controller.nu_hz = o.nu_hz;
   const OscillatoryLaw law = scenario_law(s, gain_matrix(scenario_lqr(s)));
   const FlightSetup setup = scenario_flight(s, model, law);
+  if (setup.sampling.discrete()) {  // the period condition, checked once for every frequency
+    for (double nu : o.sweep.empty() ? std::vector<double>{s.controller.nu_hz} : parse_sweep(o.sweep)) {
+      FlightSetup at = setup;
+      at.law.omega = 2.0 * std::numbers::pi * nu;
+      if (const std::string problem = discrete_floquet_problem(at, options.steps_per_period); !problem.empty())
+        throw CliError(s.file + ": controller.rate_hz: " + problem);
+    }
+    if (setup.integral) throw CliError(s.file + ": controller.rate_hz: floquet of the discrete law has no integral action");
+  }
 
   if (o.sweep.empty()) {
     const FloquetResult r = floquet_analysis(setup, options);
