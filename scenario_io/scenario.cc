@@ -267,6 +267,9 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
     if (!s.planner) top.fail("guidance", "needs a planner section (guidance re-plans the landing)");
     s.guidance = read_guidance_settings(*g);
   }
+  if (s.guidance && s.controller.sampling.discrete())  // its estimator models the continuous command
+    top.fail("controller", "rate_hz: the discrete law is not available with a guidance section "
+                           "(the in-flight thrust estimator models the continuous law's command)");
   if (s.motor && s.controller.integral_weights)
     top.fail("controller", "integral action is not available with a motor section");
   for (PlantModel m : s.models)

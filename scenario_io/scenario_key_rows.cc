@@ -65,7 +65,7 @@ void add_top_and_vehicle(std::vector<ScenarioKey>& t) {
 void add_discrete_law(std::vector<ScenarioKey>& t) {
   const char* const whole = "a whole number of RK4 steps per period";
   t.push_back({.section = "controller", .name = "rate_hz", .type = K::kNumber, .unit = "Hz",
-               .value = 0.0, .bound = at_least(0.0), .constraint = whole,
+               .value = 0.0, .bound = at_least(0.0), .constraint = std::string(whole) + "; not with a guidance section",
                .meaning = "control rate of the discrete law (command held between samples); 0: the continuous law"});
   t.push_back({.section = "controller", .name = "servo_rate_hz", .type = K::kNumber, .unit = "Hz",
                .value = 0.0, .bound = at_least(0.0), .constraint = std::string(whole) + "; needs rate_hz",
