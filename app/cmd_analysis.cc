@@ -176,6 +176,7 @@ void run_floquet(const FloquetCliOptions& o) {
         throw CliError(s.file + ": controller.rate_hz: " + problem);
     }
     if (setup.integral) throw CliError(s.file + ": controller.rate_hz: floquet of the discrete law has no integral action");
+    if (!o.perturbed.empty()) throw CliError("--perturbed: only for the continuous law (controller.rate_hz 0)");
   }
 
   if (o.sweep.empty()) {

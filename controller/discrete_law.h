@@ -77,8 +77,8 @@ class LawComputer final : public FlightComputer {
   Eigen::Vector2d xi_ = Eigen::Vector2d::Zero();
 };
 
-/// The angle the servo takes from a command: delta quantized to the servo step and kept
-/// within +/- delta_max (whole steps inside the limit).
+/// The angle the servo takes from a command: delta rounded to the servo step, then clipped
+/// to +/- delta_max.
 double servo_angle(const DiscreteLawSettings& settings, double delta_max, double delta);
 
 }  // namespace unthrottled

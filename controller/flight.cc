@@ -11,18 +11,8 @@ template <class System>
 FlightRecord record(const System& system, const typename System::Vector& x0,
                     const FlightSetup& setup) {
   const auto result = simulate(system, 0.0, x0, setup.options);
-  FlightRecord out;
-  out.model = setup.model;
-  out.stop_reason = result.stop_reason;
-  out.steps = result.steps;
-  out.t = result.t;
-  out.x.reserve(result.x.size());
-  out.control.reserve(result.x.size());
-  for (std::size_t i = 0; i < result.x.size(); ++i) {
-    out.x.push_back(result.x[i].template head<kStateDim>());
-    out.control.push_back(system.sample(result.t[i], result.x[i]));
-  }
-  return out;
+  return flight_record(setup.model, result,
+                       [&](std::size_t i) { return system.sample(result.t[i], result.x[i]); });
 }
 
 }  // namespace

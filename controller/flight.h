@@ -35,6 +35,25 @@ struct FlightRecord {
   long steps = 0;
 };
 
+/// The record of a flight of `model` from its simulation result: the body states, and the
+/// control of sample i from `control(i)`.
+template <class Vector, class Control>
+FlightRecord flight_record(PlantModel model, const SimulationResult<Vector>& result,
+                           Control&& control) {
+  FlightRecord out;
+  out.model = model;
+  out.stop_reason = result.stop_reason;
+  out.steps = result.steps;
+  out.t = result.t;
+  out.x.reserve(result.x.size());
+  out.control.reserve(result.x.size());
+  for (std::size_t i = 0; i < result.x.size(); ++i) {
+    out.x.push_back(result.x[i].template head<kStateDim>());
+    out.control.push_back(control(i));
+  }
+  return out;
+}
+
 /// Flies `setup`; the actuator starts at rest at the law's first command. A discrete law
 /// (setup.sampling.discrete()) flies through fly_sampled (controller/sampled_loop.h).
 /// Throws std::invalid_argument for kActuator without an actuator.

@@ -73,25 +73,13 @@ FlightRecord fly_with_computer(const FlightSetup& setup, FlightComputer* compute
                    sample_clock(setup.sampling, setup.options.step));
   const SampledLoop::Vector x0 = loop.initial_state(setup.initial_state);
   const auto result = simulate(loop, 0.0, x0, setup.options);
-  FlightRecord out;
-  out.model = setup.model;
-  out.stop_reason = result.stop_reason;
-  out.steps = result.steps;
-  out.t = result.t;
-  out.x.reserve(result.x.size());
-  out.control.reserve(result.x.size());
+  // The command held over the step from each state (the last state: the last one held).
   const std::vector<ControlSample>& held = loop.held();
-  for (std::size_t i = 0; i < result.x.size(); ++i) {
-    out.x.push_back(result.x[i].head<kStateDim>());
-    if (setup.model == PlantModel::kActuator) {
-      ControlSample c = held[std::min(i, held.size() - 1)];
-      c.delta = result.x[i][state::kDeltaAct];  // the angle applied to the body
-      out.control.push_back(c);
-    } else {
-      out.control.push_back(held[std::min(i, held.size() - 1)]);
-    }
-  }
-  return out;
+  return flight_record(setup.model, result, [&](std::size_t i) {
+    ControlSample c = held[std::min(i, held.size() - 1)];
+    if (setup.model == PlantModel::kActuator) c.delta = result.x[i][state::kDeltaAct];  // applied
+    return c;
+  });
 }
 
 FlightRecord fly_sampled(const FlightSetup& setup) {

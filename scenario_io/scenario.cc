@@ -21,8 +21,20 @@
 namespace unthrottled {
 namespace {
 
-
-void read_discrete_law(YamlReader& reader, DiscreteLawSettings* d);
+// The discrete-law keys; whole RK4 steps per period are checked once h is known
+// (check_discrete_law).
+void read_discrete_law(YamlReader& reader, DiscreteLawSettings* d) {
+  d->rate_hz = reader.number("rate_hz");
+  d->servo_rate_hz = reader.number("servo_rate_hz");
+  d->servo_step = reader.number("servo_step_deg") * kDeg;
+  if (auto q = reader.optional_section("sensor_step")) {
+    d->sensor_step = read_state_keys(*q);
+    if (!d->discrete()) reader.fail("sensor_step", "needs rate_hz > 0 (the continuous law reads the exact state)");
+  }
+  for (const char* key : {"servo_rate_hz", "servo_step_deg"})
+    if (reader.has(key) && reader.number(key) > 0.0 && !d->discrete())
+      reader.fail(key, "needs rate_hz > 0 (the continuous law drives the gimbal continuously)");
+}
 
 ControllerSettings read_controller(YamlReader reader) {
   ControllerSettings c;
@@ -45,21 +57,6 @@ ControllerSettings read_controller(YamlReader reader) {
   read_discrete_law(reader, &c.sampling);
   reader.finish();
   return c;
-}
-
-// The discrete-law keys; whole RK4 steps per period are checked once h is known
-// (check_discrete_law).
-void read_discrete_law(YamlReader& reader, DiscreteLawSettings* d) {
-  d->rate_hz = reader.number("rate_hz");
-  d->servo_rate_hz = reader.number("servo_rate_hz");
-  d->servo_step = reader.number("servo_step_deg") * kDeg;
-  if (auto q = reader.optional_section("sensor_step")) {
-    d->sensor_step = read_state_keys(*q);
-    if (!d->discrete()) reader.fail("sensor_step", "needs rate_hz > 0 (the continuous law reads the exact state)");
-  }
-  for (const char* key : {"servo_rate_hz", "servo_step_deg"})
-    if (reader.has(key) && reader.number(key) > 0.0 && !d->discrete())
-      reader.fail(key, "needs rate_hz > 0 (the continuous law drives the gimbal continuously)");
 }
 
 // The vehicle's thrust bound depends on the controller's thrust-factor model (eq. 29).

@@ -107,6 +107,16 @@ FlightSetup planned_setup(const Scenario& s) {
   return export_flight_setup(s, planned_reference(s, run));
 }
 
+// `setup` flown by its export in `precision`, compiled and loaded for the flight.
+template <class Real>
+FlightRecord fly_export(const FlightSetup& setup, const std::string& name) {
+  testing::TempDir dir;
+  const CPrecision p = sizeof(Real) == sizeof(float) ? CPrecision::kFloat : CPrecision::kDouble;
+  const CompiledLaw<Real> law(export_c_law(setup, setup.sampling.rate_hz, name, p), dir.path().string());
+  CComputer<Real> computer(law);
+  return fly_with_computer(setup, &computer);
+}
+
 // max over the flight of |x_c - x_cpp| (the same sample times required).
 double max_deviation(const FlightRecord& a, const FlightRecord& b) {
   EXPECT_EQ(a.t.size(), b.t.size());
@@ -128,11 +138,7 @@ TEST_P(ExportSil, DoubleExportFliesThePlanAsTheCppLawTo1e12) {
   const Scenario s = load_scenario(testing::kSource + "/scenarios/" + GetParam().scenario);
   const FlightSetup setup = planned_setup(s);
   const FlightRecord cpp = fly(setup);
-  testing::TempDir dir;
-  const CompiledLaw<double> law(export_c_law(setup, setup.sampling.rate_hz, s.name, CPrecision::kDouble),
-                                dir.path().string());
-  CComputer<double> computer(law);
-  const FlightRecord c = fly_with_computer(setup, &computer);
+  const FlightRecord c = fly_export<double>(setup, s.name);
   ASSERT_EQ(cpp.stop_reason, StopReason::kTouchdown);
   EXPECT_EQ(c.stop_reason, StopReason::kTouchdown);
   const double deviation = max_deviation(c, cpp);
@@ -145,11 +151,7 @@ TEST_P(ExportSil, DoubleExportFliesThePlanAsTheCppLawTo1e12) {
 TEST_P(ExportSil, FloatExportLandsWithin10CmBelow1MetrePerSecond) {
   const Scenario s = load_scenario(testing::kSource + "/scenarios/" + GetParam().scenario);
   const FlightSetup setup = planned_setup(s);
-  testing::TempDir dir;
-  const CompiledLaw<float> law(export_c_law(setup, setup.sampling.rate_hz, s.name, CPrecision::kFloat),
-                               dir.path().string());
-  CComputer<float> computer(law);
-  const FlightRecord c = fly_with_computer(setup, &computer);
+  const FlightRecord c = fly_export<float>(setup, s.name);
   const FlightRecord cpp = fly(setup);
   ASSERT_EQ(c.stop_reason, StopReason::kTouchdown);
   const State& xf = c.x.back();
@@ -173,11 +175,7 @@ TEST(ExportSilIntegral, DoubleExportHoldsTheHoverWithIntegralActionAsTheCppLaw) 
   const Scenario s = load_scenario(testing::kSource + "/scenarios/hover_integral.yaml");
   const FlightSetup setup = export_flight_setup(s, std::nullopt);
   ASSERT_TRUE(setup.integral);
-  testing::TempDir dir;
-  const CompiledLaw<double> law(export_c_law(setup, setup.sampling.rate_hz, s.name, CPrecision::kDouble),
-                                dir.path().string());
-  CComputer<double> computer(law);
-  const FlightRecord c = fly_with_computer(setup, &computer);
+  const FlightRecord c = fly_export<double>(setup, s.name);
   const FlightRecord cpp = fly(setup);
   EXPECT_LE(max_deviation(c, cpp), 1e-12);
   // The integrators remove the static pz offset: the hover ends near pz = 1 (t_max 40 s).
