@@ -135,7 +135,7 @@ const CommandRegistration kLqr(10, [](CLI::App& app) {
     const Scenario s = load_scenario(o->scenario);
     if (s.spatial) {
       const LqrResult lqr = scenario_spatial_lqr(s);
-      if (o->json) std::cout << json_text(lqr_json(lqr));
+      if (o->json) std::cout << json_text(spatial_lqr_json(s.spatial->vehicle, lqr));
       else print_spatial_lqr(s, lqr);
       return;
     }

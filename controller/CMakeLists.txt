@@ -7,6 +7,8 @@ unthrottled_add_library(controller
   tvlqr.cc
   integral_action.cc
   pitch_swing.cc
+  discrete_law.cc
+  sampled_loop.cc
   spatial_law.cc
   spatial_lqr.cc
   spatial_closed_loop.cc

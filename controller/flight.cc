@@ -2,18 +2,23 @@
 
 #include <stdexcept>
 
+#include "unthrottled/controller/sampled_loop.h"
+
 namespace unthrottled {
 namespace {
 
 template <class System>
 FlightRecord record(const System& system, const typename System::Vector& x0,
                     const FlightSetup& setup) {
-  return detail::record_flight<FlightRecord, kStateDim>(system, x0, setup.model, setup.options);
+  const auto result = simulate(system, 0.0, x0, setup.options);
+  return flight_record(setup.model, result,
+                       [&](std::size_t i) { return system.sample(result.t[i], result.x[i]); });
 }
 
 }  // namespace
 
 FlightRecord fly(const FlightSetup& setup) {
+  if (setup.sampling.discrete()) return fly_sampled(setup);
   switch (setup.model) {
     case PlantModel::kFull:
       if (setup.integral && !setup.tracking && !setup.plant_motor) {  // integrators start at 0

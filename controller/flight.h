@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "unthrottled/controller/closed_loop.h"
+#include "unthrottled/controller/discrete_law.h"
 #include "unthrottled/controller/integral_action.h"
 #include "unthrottled/sim/simulate.h"
 
@@ -22,6 +23,7 @@ struct FlightSetup {
   std::shared_ptr<const IntegralAction> integral;  ///< set (kFull, no tracking): IntegralClosedLoop
   State initial_state = State::Zero();
   SimulationOptions options;
+  DiscreteLawSettings sampling;  ///< discrete(): the sampled law of controller/sampled_loop.h
 };
 
 struct FlightRecord {
@@ -33,17 +35,11 @@ struct FlightRecord {
   long steps = 0;
 };
 
-/// Flies `setup`; the actuator starts at rest at the law's first command.
-/// Throws std::invalid_argument for kActuator without an actuator.
-FlightRecord fly(const FlightSetup& setup);
-
-namespace detail {
-/// The one way a flight is recorded, for every lander model: `system` flown from x0 by the
-/// RK4 loop, each sample's body state (the first kBodyDim components) and law outputs.
-template <class Record, int kBodyDim, class System>
-Record record_flight(const System& system, const typename System::Vector& x0, PlantModel model,
-                     const SimulationOptions& options) {
-  const auto result = simulate(system, 0.0, x0, options);
+/// The record of a flight of `model` from its simulation result, for every lander model:
+/// the body states (the first kBodyDim components) and the control of sample i from
+/// `control(i)`.
+template <class Record = FlightRecord, int kBodyDim = kStateDim, class Vector, class Control>
+Record flight_record(PlantModel model, const SimulationResult<Vector>& result, Control&& control) {
   Record out;
   out.model = model;
   out.stop_reason = result.stop_reason;
@@ -53,10 +49,15 @@ Record record_flight(const System& system, const typename System::Vector& x0, Pl
   out.control.reserve(result.x.size());
   for (std::size_t i = 0; i < result.x.size(); ++i) {
     out.x.push_back(result.x[i].template head<kBodyDim>());
-    out.control.push_back(system.sample(result.t[i], result.x[i]));
+    out.control.push_back(control(i));
   }
   return out;
 }
-}  // namespace detail
+
+/// Flies `setup`; the actuator starts at rest at the law's first command. A discrete law
+/// (setup.sampling.discrete()) flies through fly_sampled (controller/sampled_loop.h).
+/// Throws std::invalid_argument for kActuator without an actuator.
+FlightRecord fly(const FlightSetup& setup);
+
 
 }  // namespace unthrottled

@@ -7,8 +7,9 @@ namespace unthrottled::spatial {
 FlightRecord fly(const FlightSetup& setup) {
   const LoopParts parts{setup.plant, setup.law, setup.reference};
   auto record = [&](const auto& system, const auto& x0) {
-    return unthrottled::detail::record_flight<FlightRecord, kStateDim>(system, x0, setup.model,
-                                                                       setup.options);
+    const auto result = simulate(system, 0.0, x0, setup.options);
+    return flight_record<FlightRecord, kStateDim>(
+        setup.model, result, [&](std::size_t i) { return system.sample(result.t[i], result.x[i]); });
   };
   switch (setup.model) {
     case PlantModel::kFull: return record(FullClosedLoop{parts, {}}, setup.initial_state);

@@ -72,6 +72,22 @@ nlohmann::ordered_json floquet_json(const FloquetResult& r) {
   return j;
 }
 
+namespace {
+
+// The closed-loop eigenvalues (with damping and frequency) and the CARE residual.
+void add_eigenvalues(const LqrResult& lqr, nlohmann::ordered_json* j) {
+  nlohmann::ordered_json eigenvalues = nlohmann::ordered_json::array();
+  for (const auto& ev : lqr.closed_loop_eigenvalues)
+    eigenvalues.push_back({{"re", ev.real()},
+                           {"im", ev.imag()},
+                           {"damping", damping_ratio(ev)},
+                           {"frequency", natural_frequency(ev)}});
+  (*j)["eigenvalues"] = eigenvalues;
+  (*j)["care_residual"] = lqr.care_residual;
+}
+
+}  // namespace
+
 nlohmann::ordered_json lqr_json(const LqrResult& lqr) {
   nlohmann::ordered_json j;
   std::vector<double> k_delta, k_dT;
@@ -81,14 +97,18 @@ nlohmann::ordered_json lqr_json(const LqrResult& lqr) {
   }
   j["K_delta"] = k_delta;
   j["K_dT"] = k_dT;
-  nlohmann::ordered_json eigenvalues = nlohmann::ordered_json::array();
-  for (const auto& ev : lqr.closed_loop_eigenvalues)
-    eigenvalues.push_back({{"re", ev.real()},
-                           {"im", ev.imag()},
-                           {"damping", damping_ratio(ev)},
-                           {"frequency", natural_frequency(ev)}});
-  j["eigenvalues"] = eigenvalues;
-  j["care_residual"] = lqr.care_residual;
+  add_eigenvalues(lqr, &j);
+  return j;
+}
+
+nlohmann::ordered_json spatial_lqr_json(const spatial::Vehicle& v, const LqrResult& lqr) {
+  const spatial::GainMatrix k = spatial::gain_matrix(v, lqr);
+  nlohmann::ordered_json j;
+  const char* rows[] = {"K_delta_bar_1", "K_delta_bar_2", "K_dT", "K_roll_torque"};
+  for (int r = 0; r < spatial::kInputDim; ++r)
+    j[rows[r]] = std::vector<double>(k.row(r).begin(), k.row(r).end());
+  j["roll"] = v.roll_actuator ? "controlled" : "free";
+  add_eigenvalues(lqr, &j);
   return j;
 }
 

@@ -11,12 +11,18 @@
 #include "unthrottled/analysis/controllability.h"
 #include "unthrottled/analysis/floquet.h"
 #include "unthrottled/controller/lqr.h"
+#include "unthrottled/controller/spatial_lqr.h"
 #include "unthrottled/scenario/scenario.h"
 
 namespace unthrottled {
 
 /// `lqr --json`: K_delta, K_dT, eigenvalues {re, im, damping, frequency}, care_residual.
 nlohmann::ordered_json lqr_json(const LqrResult& lqr);
+
+/// The spatial hover LQR: its 4x12 gains by row (K_delta_bar_1, K_delta_bar_2, K_dT,
+/// K_roll_torque over px py pz vx vy vz tilt_x tilt_y roll rate_x rate_y roll_rate), whether
+/// roll is controlled, the eigenvalues and the CARE residual.
+nlohmann::ordered_json spatial_lqr_json(const spatial::Vehicle& v, const LqrResult& lqr);
 
 /// Name of coordinate i of an orbit of `model`: the body states, then the actuator's two
 /// states or the two integrators of the integral-action loop (full model with 8 states).

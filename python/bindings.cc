@@ -42,6 +42,22 @@ py::dict flight_result(const Scenario& s, const ModelFlight& f) {
   return d;
 }
 
+// A spatial flight: t, x (n, 13), control (n, 7) = delta_1, delta_2, delta_bar_1,
+// delta_bar_2, dT, A, roll_torque (the columns of trajectory.csv), and summary.json.
+py::dict spatial_flight_result(const Scenario& s, const SpatialModelFlight& f) {
+  std::vector<Eigen::Matrix<double, 7, 1>> control;
+  control.reserve(f.record.control.size());
+  for (const spatial::ControlSample& c : f.record.control)
+    control.push_back((Eigen::Matrix<double, 7, 1>() << c.delta, c.delta_bar, c.thrust_increment,
+                       c.amplitude, c.roll_torque).finished());
+  py::dict d;
+  d["t"] = to_numpy(f.record.t);
+  d["x"] = to_numpy<spatial::kStateDim>(f.record.x);
+  d["control"] = to_numpy<7>(std::move(control));
+  d["summary"] = to_python(spatial_flight_summary(s, f.setup, f.record));
+  return d;
+}
+
 py::array_t<double> state_array(const State& x) { return to_numpy(std::vector<double>(x.data(), x.data() + kStateDim)); }
 
 void bind_scenario(py::module_& m) {
@@ -77,6 +93,7 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("solved", &PlanRun::solved);
   m.def("plan",
         [](const Scenario& s, const std::string& warm_start, bool verbose) {
+          require_planar(s, "plan");
           py::gil_scoped_release release;
           return std::make_shared<PlanRun>(plan_scenario(s, warm_start, verbose));
         },
@@ -89,6 +106,16 @@ void bind_plan(py::module_& m) {
 void bind_flights(py::module_& m) {
   m.def("simulate",
         [](const Scenario& s, const std::vector<std::string>& models) {
+          if (s.spatial) {
+            std::vector<SpatialModelFlight> flights;
+            {
+              py::gil_scoped_release release;
+              flights = simulate_spatial_scenario(s, plant_models(models));
+            }
+            py::list out;
+            for (const SpatialModelFlight& f : flights) out.append(spatial_flight_result(s, f));
+            return out;
+          }
           std::vector<ModelFlight> flights;
           {
             py::gil_scoped_release release;
@@ -101,6 +128,7 @@ void bind_flights(py::module_& m) {
         py::arg("scenario"), py::arg("models"));
   m.def("track_plan",
         [](const Scenario& s, const PlanRun& run, const std::string& model) {
+          require_planar(s, "track");
           const PlantModel plant = plant_models({model}).front();
           ModelFlight f;
           {
@@ -111,6 +139,7 @@ void bind_flights(py::module_& m) {
         });
   m.def("track_file",
         [](const Scenario& s, const std::string& reference, const std::string& model) {
+          require_planar(s, "track");
           const PlantModel plant = plant_models({model}).front();
           ModelFlight f;
           {
@@ -120,6 +149,7 @@ void bind_flights(py::module_& m) {
           return flight_result(s, f);
         });
   m.def("fly", [](const Scenario& s, const PlanRun& run) {
+    require_planar(s, "fly");
     std::vector<TrackedFlight> flights;
     {
       py::gil_scoped_release release;

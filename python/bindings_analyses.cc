@@ -43,13 +43,18 @@ FloquetArgs floquet_args(Scenario s, double nu_hz, const std::string& method,
 }  // namespace
 
 void bind_analyses(py::module_& m) {
-  m.def("lqr", [](const Scenario& s) { return to_python(lqr_json(scenario_lqr(s))); });
+  m.def("lqr", [](const Scenario& s) {
+    if (s.spatial) return to_python(spatial_lqr_json(s.spatial->vehicle, scenario_spatial_lqr(s)));
+    return to_python(lqr_json(scenario_lqr(s)));
+  });
   m.def("controllability", [](const Scenario& s) {
+    require_planar(s, "controllability");
     return to_python(controllability_json(s, controllability_report(s.vehicle, s.controller.thrust_factor_model)));
   });
   m.def("floquet",
         [](const Scenario& s, double nu_hz, const std::string& method, const std::string& model,
            const std::string& orbit) {
+          require_planar(s, "floquet");
           const FloquetArgs a = floquet_args(s, nu_hz, method, model, orbit);
           FloquetResult r;
           {
@@ -61,6 +66,7 @@ void bind_analyses(py::module_& m) {
   m.def("floquet_sweep",
         [](const Scenario& s, const std::vector<double>& nu, const std::string& method,
            const std::string& model, const std::string& orbit, int threads) {
+          require_planar(s, "floquet");
           const FloquetArgs a = floquet_args(s, 0.0, method, model, orbit);
           for (double f : nu)
             if (!(f > 0.0 && std::isfinite(f))) throw py::value_error("nu_hz: every frequency must be > 0");

@@ -55,6 +55,7 @@ void bind_montecarlo(py::module_& m) {
   m.def("montecarlo",
         [](const Scenario& s, int runs, std::uint64_t seed, bool oracle, bool no_guidance,
            int threads, bool oracle_after_ignition) {
+          require_planar(s, "montecarlo");
           if (runs < 1 || runs > 10000000) throw py::value_error("runs: must be in [1, 1e7]");
           if (oracle && oracle_after_ignition)
             throw py::value_error("oracle and oracle_after_ignition: choose one oracle");

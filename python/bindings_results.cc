@@ -116,5 +116,7 @@ py::dict flight_dict(const FlightRecord& flight) {
 }
 
 template py::array_t<double> to_numpy<4>(std::vector<Eigen::Matrix<double, 4, 1>>);
+template py::array_t<double> to_numpy<7>(std::vector<Eigen::Matrix<double, 7, 1>>);
+template py::array_t<double> to_numpy<13>(std::vector<Eigen::Matrix<double, 13, 1>>);
 
 }  // namespace unthrottled::python

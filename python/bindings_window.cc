@@ -56,6 +56,7 @@ py::dict window_columns(const std::vector<LawWindow>& laws) {
 void bind_window(py::module_& m) {
   m.def("window",
         [](const Scenario& s, bool verbose, int threads) {
+          require_planar(s, "window");
           const WindowSettings settings = window_settings(s);
           const Scenario plain = plain_tvc_scenario(s);
           const Scenario* scenarios[2] = {&s, &plain};

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 using testing::run_unthrottled;
 
 // Line numbers below refer to this text (line 1 = "name: ...").
-const std::vector<std::string> kBase = {
+const std::vector<std::string> kMotorBase = {
     "name: solid",                                                          // 1
     "vehicle:",                                                             // 2
     "  mass: 2.4",                                                          // 3
@@ -39,9 +39,9 @@ const std::vector<std::string> kBase = {
 class MotorScenario : public ::testing::Test {
  protected:
 
-  // kBase with line `line` (1-based) replaced by `text` ("" deletes; 0 appends).
+  // kMotorBase with line `line` (1-based) replaced by `text` ("" deletes; 0 appends).
   std::string write(int line, const std::string& text) {
-    std::vector<std::string> lines = kBase;
+    std::vector<std::string> lines = kMotorBase;
     if (line == 0) lines.push_back(text);
     else if (text.empty()) lines.erase(lines.begin() + (line - 1));
     else lines[line - 1] = text;
