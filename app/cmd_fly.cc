@@ -44,7 +44,9 @@ void run_fly(const FlyOptions& o) {
     return;
   }
   const PlanResult& r = run.result;
-  const std::string how = r.nlp_solver == "interior_point" ? "solved by the interior point" : r.ipopt_status + " (Ipopt)";
+  const SolveAttempt& last = r.final_attempt();
+  const std::string how = last.solver == NlpSolver::kInteriorPoint ? "solved by the interior point"
+                                                                  : last.message + " (Ipopt)";
   std::printf("plan: %s in %d iterations (%.0f ms), tf = %.3f s, touchdown px = %+.4f m, vz = %+.4f m/s\n",
               how.c_str(), r.iterations, r.solve_time_ms, r.trajectory.tf,
               r.trajectory.x.back()[state::kPx], r.trajectory.x.back()[state::kVz]);

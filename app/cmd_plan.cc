@@ -36,7 +36,7 @@ void run_plan(const PlanOptions& o) {
     const State& x = r.trajectory.x.back();
     std::printf("%s: %s (%s) in %d iterations, %.1f ms; tf = %.4f s, objective = %.6g, "
                 "max defect = %.2e; touchdown px = %+.4f m, vz = %+.4f m/s -> %s\n",
-                s.name.c_str(), to_string(r.status), r.ipopt_status.c_str(), r.iterations,
+                s.name.c_str(), to_string(r.status), attempts_text(r).c_str(), r.iterations,
                 r.solve_time_ms, r.trajectory.tf, r.objective, r.max_defect, x[state::kPx],
                 x[state::kVz], dir.c_str());
     if (run.problem.motor) {

@@ -13,6 +13,7 @@
 // Wall times on a shared machine are noisy: compare CPU medians, and callgrind.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <optional>
 #include <stdexcept>
@@ -32,13 +33,13 @@ struct PaperCase {
 
 // form: the Hermite-Simpson form solved (none: the scenario's).
 using Form = std::optional<HermiteSimpsonForm>;
-PaperCase paper_case(int segments, const char* linear_solver, Form form = std::nullopt) {
+PaperCase paper_case(int segments, LinearSolver linear_solver, Form form = std::nullopt) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_time.yaml");
   PaperCase c{scenario_plan_problem(s), scenario_lqr_guess(s)};
   c.problem.settings.segments = segments;
   if (form) c.problem.settings.hermite_simpson_form = *form;
   c.problem.settings.linear_solver = linear_solver;
-  c.problem.settings.nlp_solver = "ipopt";
+  c.problem.settings.nlp_solver = NlpSolver::kIpopt;
   return c;
 }
 
@@ -60,13 +61,16 @@ PlanResult counted_solve(const PaperCase& c, const GuessTrajectory& guess,
 }
 
 void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counters& k) {
-  if (r.status != PlanStatus::kSolved) state.SkipWithError(("not solved: " + r.ipopt_status).c_str());
+  if (r.status != PlanStatus::kSolved) state.SkipWithError(("not solved: " + r.final_attempt().message).c_str());
   state.counters["iterations"] = r.iterations;
   state.counters["solve_ms"] = r.solve_time_ms;
   state.counters["ms_per_iter"] = r.solve_time_ms / std::max(1, r.iterations);
   state.counters["callbacks_ms"] = r.function_time_ms;
   state.counters["kkt_solve_ms"] = r.linear_solver_time_ms;
   state.counters["ipopt_other_ms"] = r.solve_time_ms - r.function_time_ms - r.linear_solver_time_ms;
+  // 0: the figures are ldl's alone (attempt_policy's MUMPS attempt did not run)
+  state.counters["mumps_fallbacks"] = static_cast<double>(std::count_if(
+      r.attempts.begin(), r.attempts.end(), [](const SolveAttempt& a) { return a.linear_solver == LinearSolver::kMumps; }));
   if (k.factorizations > 0) {
     state.counters["factorizations"] = k.factorizations;
     state.counters["zero_pivots"] = k.zero_pivots;
@@ -75,11 +79,10 @@ void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counter
     state.counters["factor_ms"] = 1e3 * k.factor_seconds;
     state.counters["backsolve_ms"] = 1e3 * k.solve_seconds;
     state.counters["L_nonzeros"] = k.factor_nonzeros;
-    state.counters["mumps_fallbacks"] = k.mumps_fallbacks;  // 0: the figures are ldl's alone
   }
 }
 
-void run_cold(benchmark::State& state, int segments, const char* linear_solver,
+void run_cold(benchmark::State& state, int segments, LinearSolver linear_solver,
               Form form = std::nullopt) {
   const PaperCase c = paper_case(segments, linear_solver, form);
   const SolverOptions options = timed_options();
@@ -92,7 +95,7 @@ void run_cold(benchmark::State& state, int segments, const char* linear_solver,
   report(state, counted_solve(c, c.lqr_guess, options, &k), k);
 }
 
-void run_warm(benchmark::State& state, const char* linear_solver) {
+void run_warm(benchmark::State& state, LinearSolver linear_solver) {
   const PaperCase c = paper_case(60, linear_solver);
   const SolverOptions options = timed_options();
   const PlanResult previous = solve_plan(c.problem, c.lqr_guess, options);
@@ -109,7 +112,7 @@ void run_warm(benchmark::State& state, const char* linear_solver) {
 // The same warm re-solve with one Planner kept over all solves (as guidance re-plans): the
 // Ipopt application, its spaces and algorithm objects are reused (ReOptimizeTNLP).
 void run_warm_kept(benchmark::State& state, Form form = std::nullopt) {
-  const PaperCase c = paper_case(60, "ldl", form);
+  const PaperCase c = paper_case(60, LinearSolver::kLdl, form);
   Planner planner(timed_options());
   const GuessTrajectory warm = warm_start_guess(planner.solve(c.problem, c.lqr_guess));
   PlanResult r;
@@ -124,12 +127,12 @@ void run_warm_kept(benchmark::State& state, Form form = std::nullopt) {
 }
 
 // The PSOPT comparison problem from its straight-line guess (PSOPT: 47 iterations, 1.13 s).
-void run_min_effort(benchmark::State& state, const char* linear_solver,
+void run_min_effort(benchmark::State& state, LinearSolver linear_solver,
                     Form form = std::nullopt) {
   const Scenario s = load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/paper_landing_min_effort.yaml");
   PaperCase c{scenario_plan_problem(s), {}};
   c.problem.settings.linear_solver = linear_solver;
-  c.problem.settings.nlp_solver = "ipopt";
+  c.problem.settings.nlp_solver = NlpSolver::kIpopt;
   if (form) c.problem.settings.hermite_simpson_form = *form;
   const GuessTrajectory guess = straight_line_guess(c.problem);
   const SolverOptions options = timed_options();
@@ -145,21 +148,21 @@ void run_min_effort(benchmark::State& state, const char* linear_solver,
 // Cold starts with nlp_solver interior_point (the planner's own interior point; Ipopt only
 // where it fails, which the counter interior_point = 0 would show).
 void run_interior_point(benchmark::State& state, PlanProblem problem, const GuessTrajectory& guess) {
-  problem.settings.nlp_solver = "interior_point";
+  problem.settings.nlp_solver = NlpSolver::kInteriorPoint;
   PlanResult r;
   for (auto _ : state) {
     r = solve_plan(problem, guess);
     benchmark::DoNotOptimize(r.objective);
   }
   report(state, r, {});
-  state.counters["interior_point"] = r.nlp_solver == "interior_point";
+  state.counters["interior_point"] = r.final_attempt().solver == NlpSolver::kInteriorPoint;
 }
 void BM_PaperLandingHS60ColdInteriorPoint(benchmark::State& state) {
-  const PaperCase c = paper_case(60, "ldl");
+  const PaperCase c = paper_case(60, LinearSolver::kLdl);
   run_interior_point(state, c.problem, c.lqr_guess);
 }
 void BM_PaperLandingHS200ColdInteriorPoint(benchmark::State& state) {
-  const PaperCase c = paper_case(200, "ldl");
+  const PaperCase c = paper_case(200, LinearSolver::kLdl);
   run_interior_point(state, c.problem, c.lqr_guess);
 }
 void BM_MinEffortHS60InteriorPoint(benchmark::State& state) {
@@ -168,26 +171,26 @@ void BM_MinEffortHS60InteriorPoint(benchmark::State& state) {
   run_interior_point(state, problem, straight_line_guess(problem));
 }
 
-void BM_PaperLandingHS60Cold(benchmark::State& state) { run_cold(state, 60, "ldl"); }
-void BM_MinEffortHS60(benchmark::State& state) { run_min_effort(state, "ldl"); }
-void BM_MinEffortHS60Mumps(benchmark::State& state) { run_min_effort(state, "mumps"); }
-void BM_PaperLandingHS60Warm(benchmark::State& state) { run_warm(state, "ldl"); }
+void BM_PaperLandingHS60Cold(benchmark::State& state) { run_cold(state, 60, LinearSolver::kLdl); }
+void BM_MinEffortHS60(benchmark::State& state) { run_min_effort(state, LinearSolver::kLdl); }
+void BM_MinEffortHS60Mumps(benchmark::State& state) { run_min_effort(state, LinearSolver::kMumps); }
+void BM_PaperLandingHS60Warm(benchmark::State& state) { run_warm(state, LinearSolver::kLdl); }
 void BM_PaperLandingHS60WarmKept(benchmark::State& state) { run_warm_kept(state); }
-void BM_PaperLandingHS200Cold(benchmark::State& state) { run_cold(state, 200, "ldl"); }
-void BM_PaperLandingHS60ColdMumps(benchmark::State& state) { run_cold(state, 60, "mumps"); }
-void BM_PaperLandingHS60WarmMumps(benchmark::State& state) { run_warm(state, "mumps"); }
-void BM_PaperLandingHS200ColdMumps(benchmark::State& state) { run_cold(state, 200, "mumps"); }
+void BM_PaperLandingHS200Cold(benchmark::State& state) { run_cold(state, 200, LinearSolver::kLdl); }
+void BM_PaperLandingHS60ColdMumps(benchmark::State& state) { run_cold(state, 60, LinearSolver::kMumps); }
+void BM_PaperLandingHS60WarmMumps(benchmark::State& state) { run_warm(state, LinearSolver::kMumps); }
+void BM_PaperLandingHS200ColdMumps(benchmark::State& state) { run_cold(state, 200, LinearSolver::kMumps); }
 // Both Hermite-Simpson forms explicitly (the cases above solve the scenarios' default form).
 constexpr HermiteSimpsonForm kSeparated = HermiteSimpsonForm::kSeparated;
 constexpr HermiteSimpsonForm kCompressed = HermiteSimpsonForm::kCompressed;
-void BM_PaperLandingHS60ColdSeparated(benchmark::State& state) { run_cold(state, 60, "ldl", kSeparated); }
-void BM_PaperLandingHS60ColdCompressed(benchmark::State& state) { run_cold(state, 60, "ldl", kCompressed); }
+void BM_PaperLandingHS60ColdSeparated(benchmark::State& state) { run_cold(state, 60, LinearSolver::kLdl, kSeparated); }
+void BM_PaperLandingHS60ColdCompressed(benchmark::State& state) { run_cold(state, 60, LinearSolver::kLdl, kCompressed); }
 void BM_PaperLandingHS60WarmKeptSeparated(benchmark::State& state) { run_warm_kept(state, kSeparated); }
 void BM_PaperLandingHS60WarmKeptCompressed(benchmark::State& state) { run_warm_kept(state, kCompressed); }
-void BM_PaperLandingHS200ColdSeparated(benchmark::State& state) { run_cold(state, 200, "ldl", kSeparated); }
-void BM_PaperLandingHS200ColdCompressed(benchmark::State& state) { run_cold(state, 200, "ldl", kCompressed); }
-void BM_MinEffortHS60Separated(benchmark::State& state) { run_min_effort(state, "ldl", kSeparated); }
-void BM_MinEffortHS60Compressed(benchmark::State& state) { run_min_effort(state, "ldl", kCompressed); }
+void BM_PaperLandingHS200ColdSeparated(benchmark::State& state) { run_cold(state, 200, LinearSolver::kLdl, kSeparated); }
+void BM_PaperLandingHS200ColdCompressed(benchmark::State& state) { run_cold(state, 200, LinearSolver::kLdl, kCompressed); }
+void BM_MinEffortHS60Separated(benchmark::State& state) { run_min_effort(state, LinearSolver::kLdl, kSeparated); }
+void BM_MinEffortHS60Compressed(benchmark::State& state) { run_min_effort(state, LinearSolver::kLdl, kCompressed); }
 
 // The LQR-flight guess itself (not part of the solve times above).
 void BM_LqrFlightGuess(benchmark::State& state) {

@@ -117,23 +117,29 @@ Outcome solve(const Scenario& s, const std::string& solver, const SolverOptions&
   try {
     PlanProblem problem = scenario_plan_problem(s);
     std::size_t colon = solver.find(':');
-    problem.settings.linear_solver = solver.substr(0, colon);
+    const std::optional<LinearSolver> linear = linear_solver_named(solver.substr(0, colon));
+    if (!linear) throw std::invalid_argument("unknown KKT solver " + solver.substr(0, colon));
+    problem.settings.linear_solver = *linear;
     while (colon != std::string::npos) {  // then forms and NLP solvers, each after a colon
       const std::size_t next = solver.find(':', colon + 1);
       const std::string word = solver.substr(colon + 1, next == std::string::npos ? next : next - colon - 1);
       colon = next;
       if (word == "compressed") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
       else if (word == "separated") problem.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
-      else if (word == "interior_point" || word == "ipopt") problem.settings.nlp_solver = word;
+      else if (const auto nlp = nlp_solver_named(word)) problem.settings.nlp_solver = *nlp;
       else throw std::invalid_argument("unknown Hermite-Simpson form or NLP solver " + word);
     }
     const GuessTrajectory guess = scenario_guess(s, problem);
-    const long fallbacks = kkt::ma27_counters().mumps_fallbacks;
     const PlanResult r = solve_plan(problem, guess, options);
-    o.fallbacks = kkt::ma27_counters().mumps_fallbacks - fallbacks;
+    o.fallbacks = problem.settings.linear_solver == LinearSolver::kLdl
+                      ? std::count_if(r.attempts.begin(), r.attempts.end(), [](const SolveAttempt& a) {
+                          return a.linear_solver == LinearSolver::kMumps;
+                        })
+                      : 0;
     o.status = to_string(r.status);
-    o.interior_point = r.nlp_solver == "interior_point";
-    o.interior_point_status = r.interior_point_status;
+    o.interior_point = r.final_attempt().solver == NlpSolver::kInteriorPoint;
+    if (r.attempts.front().solver == NlpSolver::kInteriorPoint)
+      o.interior_point_status = r.attempts.front().message;
     o.iterations = r.iterations;
     o.objective = r.objective;
     o.tf = r.trajectory.tf;

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     total_ms += ms;
     if (!quiet)
       std::printf("warm %d: %s, %d iterations, objective %.12g, %.3f ms (call %.3f ms)\n", k,
-                  r.ipopt_status.c_str(), r.iterations, r.objective, r.solve_time_ms, ms);
+                  r.final_attempt().message.c_str(), r.iterations, r.objective, r.solve_time_ms, ms);
   }
   if (solves > 0)
     std::printf("warm mean: %.3f ms per call; %d solves reused the application\n",

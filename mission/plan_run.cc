@@ -60,11 +60,36 @@ std::string plan_failure(const Scenario& s, const PlanRun& run) {
   std::snprintf(what, sizeof what, "%.3g", r.max_violation);
   // The solver whose result this is: the interior point stops only at the caller's
   // iteration limit (any other failure of it goes on to Ipopt).
-  const std::string stopped = r.nlp_solver == "interior_point"
-                                  ? "the interior point stopped (" + r.interior_point_status + ")"
-                                  : "Ipopt status " + r.ipopt_status;
+  const SolveAttempt& last = r.final_attempt();
+  const std::string stopped = last.solver == NlpSolver::kInteriorPoint
+                                  ? "the interior point stopped (" + last.message + ")"
+                                  : "Ipopt status " + last.message;
   return "plan: " + s.name + ": " + stopped + " after " + std::to_string(r.iterations) +
          " iterations; most violated: " + r.most_violated + " (by " + what + ")";
+}
+
+std::string attempts_text(const PlanSummary& summary) {
+  std::string text;
+  for (const SolveAttempt& a : summary.attempts) {
+    if (!text.empty()) text += "; ";
+    text += std::string(to_string(a.solver)) + "/" + to_string(a.linear_solver) + ": " + a.message;
+  }
+  return text;
+}
+
+nlohmann::ordered_json attempts_json(const PlanSummary& summary) {
+  nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
+  for (const SolveAttempt& a : summary.attempts) {
+    nlohmann::ordered_json j;
+    j["solver"] = to_string(a.solver);
+    j["linear_solver"] = to_string(a.linear_solver);
+    j["status"] = to_string(a.status);
+    j["message"] = a.message;
+    j["iterations"] = a.iterations;
+    j["solve_time_ms"] = a.solve_time_ms;
+    attempts.push_back(std::move(j));
+  }
+  return attempts;
 }
 
 PlannedSamples planned_samples(const PlanRun& run) {
@@ -95,9 +120,7 @@ nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run) {
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["status"] = to_string(r.status);
-  j["ipopt_status"] = r.ipopt_status;
-  j["nlp_solver"] = r.nlp_solver;
-  if (!r.interior_point_status.empty()) j["interior_point_status"] = r.interior_point_status;
+  j["attempts"] = attempts_json(r);
   j["iterations"] = r.iterations;
   j["objective"] = r.objective;
   j["objective_kind"] = to_string(problem.settings.objective);

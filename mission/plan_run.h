@@ -26,8 +26,15 @@ struct PlanRun {
 /// bad input (no planner section, unreadable guess file) throws InputError.
 PlanRun plan_scenario(const Scenario& s, const std::string& warm_start = "", bool verbose = false);
 
-/// One line naming Ipopt's status, the iterations and the constraint most violated.
+/// One line naming the last solver's status, the iterations and the constraint most violated.
 std::string plan_failure(const Scenario& s, const PlanRun& run);
+
+/// The attempts of a plan in one phrase, e.g. "interior_point/ldl: line search failed;
+/// ipopt/ldl: SUCCESS".
+std::string attempts_text(const PlanSummary& summary);
+/// The attempts as plan.json lists them: solver, linear_solver, status, message, iterations
+/// and solve_time_ms each.
+nlohmann::ordered_json attempts_json(const PlanSummary& summary);
 
 /// The reference samples (the rows of reference.csv): samples_per_segment per segment on
 /// [0, tf], from the transcription's own interpolant. With a motor, t is flight time from
@@ -44,7 +51,7 @@ struct PlannedSamples {
 };
 PlannedSamples planned_samples(const PlanRun& run);
 
-/// plan.json: status, iterations, objective, tf, timings, defects, sizes, final state; with
+/// plan.json: status, attempts, iterations, objective, tf, timings, defects, sizes, final state; with
 /// a motor also ignition_time, powered_duration, touchdown_time, burnout_time,
 /// ignition_altitude, ignition_speed, ignition_state, touchdown_thrust and touchdown_mass.
 nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run);

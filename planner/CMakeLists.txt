@@ -12,6 +12,7 @@ unthrottled_add_library(planner
   motor_phase.cc
   planned_trajectory.cc
   planner.cc
+  solve.cc
   interior_point.cc
   interior_point_step.cc
   interior_point_kkt.cc

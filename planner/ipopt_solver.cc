@@ -1,5 +1,5 @@
-// With ipopt_nlp.h the only file that knows Ipopt: the Planner's kept Ipopt applications and
-// their options, and solve_plan().
+// With ipopt_nlp_detail.h the only file that knows Ipopt: the kept Ipopt applications of
+// IpoptSolver (solvers_detail.h) and their options.
 #include <HSLLoader.h>
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
@@ -16,12 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "unthrottled/planner/interior_point_detail.h"
-#include "unthrottled/planner/ipopt_nlp.h"
+#include "unthrottled/planner/ipopt_nlp_detail.h"
 #include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/nlp_settings_detail.h"
-#include "unthrottled/planner/planner.h"
-#include "unthrottled/planner/transcription.h"
+#include "unthrottled/planner/solvers_detail.h"
 
 // Ipopt 3.11 times each of its tasks (dozens per iteration) with CpuTime() and SysTime(),
 // two getrusage system calls per start and per stop: 10.5k calls in one cold solve of the
@@ -38,10 +36,11 @@ Number CpuTime() {
 Number SysTime() { return 0.0; }
 }  // namespace Ipopt
 
-namespace unthrottled {
+namespace unthrottled::planner_detail {
 namespace {
 
-using namespace ipopt_detail;  // NOLINT: the NLP of ipopt_nlp.h
+using ipopt_detail::Clock;
+using ipopt_detail::LandingNlp;
 
 // Ipopt's MA27 interface calls MA27 through its HSL loader; give the loader the entry points
 // of planner/kkt (AMD + sparse LDL^T) instead of letting it look for a libhsl.so.
@@ -78,7 +77,7 @@ using planner_detail::kMuMin;
 // path needs no search for mu: the re-solve of the converged paper landing takes 1
 // iteration either way, 9.3M instructions instead of 11.2M (the oracle's section search).
 Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& options,
-                                                          const std::string& linear_solver,
+                                                          LinearSolver linear_solver,
                                                           bool limited_memory, bool warm_start) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(true);
@@ -93,12 +92,12 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
   o.SetNumericValue("bound_relax_factor", planner_detail::kBoundRelaxFactor);
   o.SetStringValue("mu_strategy", warm_start ? "monotone" : "adaptive");
   if (limited_memory) o.SetStringValue("hessian_approximation", "limited-memory");
-  if (linear_solver == "ldl") {
+  if (linear_solver == LinearSolver::kLdl) {
     use_kkt_ldl_as_ma27();
     o.SetStringValue("linear_solver", "ma27");
     o.SetStringValue("linear_system_scaling", "none");  // MC19 would need the HSL itself
   }
-  if (linear_solver == "ldl" && options.kkt_pivot_floor <= 0.0) {
+  if (linear_solver == LinearSolver::kLdl && options.kkt_pivot_floor <= 0.0) {
     // Without a pivot floor the LDL^T does not pivot: a row with a zero diagonal that AMD orders before all of its
     // neighbours (defect rows, Hessian-free states) is a zero pivot, reported as singular,
     // and Ipopt refactorizes with a regularization delta_x. Any tiny one removes these
@@ -114,7 +113,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
     // MUMPS by one draw (same 76 -> 75, MUMPS lower 25 -> 26) and no status.
     o.SetNumericValue("constr_mult_init_max", planner_detail::kMultiplierStartMax);
   }
-  if (linear_solver != "ldl") o.SetStringValue("linear_solver", "mumps");
+  if (linear_solver == LinearSolver::kMumps) o.SetStringValue("linear_solver", "mumps");
   return app;
 }
 
@@ -160,93 +159,33 @@ struct KeptApplication {
   bool warm_start = false;  ///< the starts it solves from (new_application)
 };
 
-// What a result says of its final iterate z: the trajectory, the largest defect and
-// violation, and everything in the plan layout.
-void describe_iterate(const CollocationNlp& collocation, PlanResult* result) {
-  result->trajectory = collocation.trajectory(result->z.data());
-  result->max_defect = collocation.max_defect(result->z.data());
-  result->max_violation = collocation.max_violation(result->z.data(), &result->most_violated);
-  collocation.to_plan_layout(result);
-}
-
-// The interior point's iteration limit: a start it has not solved by then goes to Ipopt.
-// Measured over 1000 random min-time landings (planner_robustness, seed 1): 828 of the 906
-// that Ipopt solves are solved by the interior point within it, the other 78 by Ipopt after
-// it, with the same status as Ipopt alone in every draw. A failed attempt is cheap beside the
-// Ipopt solve after it (draw 135: line search failed after 10 iterations, 8.9 ms; Ipopt
-// then ran into its iteration limit in 10 s).
-constexpr int kInteriorPointIterations = 150;
-// PlanResult::ipopt_status of a plan the interior point solved without Ipopt.
-constexpr const char* kInteriorPointConverged = "INTERIOR_POINT_CONVERGED";
-constexpr const char* kInteriorPointIterationLimit = "INTERIOR_POINT_MAXITER_EXCEEDED";
-
-// The cold start of settings.nlp_solver "interior_point" (planner/interior_point_detail.h):
-// the planner's own interior point on the same NLP, start and tolerances; nullopt for a warm
-// start (Ipopt's). A converged solve is kSolved, one stopped by settings.max_iterations
-// kIterationLimit; any other result is kFailed and carries the attempt's
-// interior_point_status, iterations and times, for the Ipopt solve that follows.
-std::optional<PlanResult> interior_point_solve(const PlanProblem& problem, const GuessTrajectory& guess,
-                                               bool verbose) {
-  const NlpInstance instance(problem, guess);
-  if (instance.has_duals()) return std::nullopt;
-  const CollocationNlp& collocation = instance.nlp();
-  planner_detail::InteriorPointOptions o;
-  o.tolerance = problem.settings.tolerance;
-  o.max_iterations = std::min(problem.settings.max_iterations, kInteriorPointIterations);
-  o.verbose = verbose;
-  const Clock::time_point start = Clock::now();
-  const planner_detail::InteriorPointResult ip = planner_detail::solve_interior_point(collocation, instance.start, o);
-  PlanResult result;
-  result.interior_point_status = planner_detail::to_string(ip.status);
-  result.iterations = ip.iterations;
-  result.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
-  result.function_time_ms = 1e3 * ip.callback_seconds;
-  result.linear_solver_time_ms = 1e3 * ip.kkt_seconds;
-  const bool converged = ip.status == planner_detail::InteriorPointStatus::kConverged;
-  // The caller's own iteration limit ends the solve; the interior point's cap passes it on.
-  const bool at_callers_limit = ip.status == planner_detail::InteriorPointStatus::kIterationLimit &&
-                                o.max_iterations == problem.settings.max_iterations;
-  if (!converged && !at_callers_limit) return result;
-  result.status = converged ? PlanStatus::kSolved : PlanStatus::kIterationLimit;
-  result.ipopt_status = converged ? kInteriorPointConverged : kInteriorPointIterationLimit;
-  result.nlp_solver = "interior_point";
-  result.objective = ip.objective;
-  result.variables = collocation.variables();
-  result.constraints = collocation.constraints();
-  result.z = ip.z;
-  result.z_lower = ip.z_lower;
-  result.z_upper = ip.z_upper;
-  result.lambda = ip.lambda;
-  describe_iterate(collocation, &result);
-  return result;
-}
-
 }  // namespace
 
-struct Planner::Kept {
-  std::vector<KeptApplication> applications;  ///< at most one per linear solver and start
-  int reused = 0;
-
-  PlanResult solve(const PlanProblem& problem, const GuessTrajectory& guess,
-                   const SolverOptions& options, const std::string& linear_solver);
+struct IpoptSolver::Applications {
+  std::vector<KeptApplication> kept;  ///< at most one per linear solver and start
 };
 
-PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajectory& guess,
-                                const SolverOptions& options, const std::string& linear_solver) {
+IpoptSolver::IpoptSolver() : applications_(std::make_unique<Applications>()) {}
+IpoptSolver::~IpoptSolver() = default;
+
+PlanResult IpoptSolver::solve(const NlpInstance& instance, const PlannerSettings& s,
+                              const SolverOptions& options, LinearSolver linear_solver) {
   // Debian's sequential MUMPS (libmumps-seq) keeps global state and is not thread-safe:
   // solves on several threads (guided campaigns) take MUMPS one at a time.
   static std::mutex mumps_mutex;
   std::unique_lock<std::mutex> mumps_lock(mumps_mutex, std::defer_lock);
-  if (linear_solver == "mumps") mumps_lock.lock();
-  const NlpInstance instance(problem, guess);
+  if (linear_solver == LinearSolver::kMumps) mumps_lock.lock();
   const CollocationNlp& collocation = instance.nlp();
   PlanResult result;
+  SolveAttempt& attempt = result.attempts.emplace_back();
+  attempt.solver = NlpSolver::kIpopt;
+  attempt.linear_solver = linear_solver;
   result.variables = collocation.variables();
   result.constraints = collocation.constraints();
-  const PlannerSettings& s = problem.settings;
   NlpStructure structure = instance.structure(linear_solver, s.limited_memory_hessian);
   const bool unscaled = !sets_scaling(options) && instance.unscaled_at_start(structure);
   const bool warm_start = instance.has_duals();
+  std::vector<KeptApplication>& applications = applications_->kept;
   auto kept = std::find_if(applications.begin(), applications.end(), [&](const KeptApplication& k) {
     return k.structure.linear_solver == linear_solver && k.warm_start == warm_start;
   });
@@ -262,7 +201,7 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
     kept->unscaled = unscaled;
     if (kept->app->Initialize() != Ipopt::Solve_Succeeded) {
       applications.erase(kept);
-      result.ipopt_status = "INVALID_OPTION";
+      attempt.message = "INVALID_OPTION";
       return result;
     }
   }
@@ -281,97 +220,32 @@ PlanResult Planner::Kept::solve(const PlanProblem& problem, const GuessTrajector
     double previous = kkt::static_pivot_floor();
     explicit PivotFloor(double floor) { kkt::set_static_pivot_floor(floor); }
     ~PivotFloor() { kkt::set_static_pivot_floor(previous); }
-  } pivot_floor{linear_solver == "ldl" ? options.kkt_pivot_floor : 0.0};
+  } pivot_floor{linear_solver == LinearSolver::kLdl ? options.kkt_pivot_floor : 0.0};
   const Clock::time_point start = Clock::now();
   const Ipopt::ApplicationReturnStatus status =
       reuse ? kept->app->ReOptimizeTNLP(kept->nlp) : kept->app->OptimizeTNLP(kept->nlp);
-  result.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
-  result.function_time_ms = 1e3 * kept->nlp->callback_seconds();
-  if (reuse) ++reused;
+  attempt.solve_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - start).count();
+  attempt.function_time_ms = 1e3 * kept->nlp->callback_seconds();
+  if (reuse) ++reused_;
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = kept->app->Statistics(); Ipopt::IsValid(stats))
-    result.iterations = stats->IterationCount();
+    attempt.iterations = stats->IterationCount();
   if (Ipopt::SmartPtr<Ipopt::IpoptData> data = kept->app->IpoptDataObject(); Ipopt::IsValid(data)) {
     Ipopt::TimingStatistics& timing = data->TimingStats();
     // The primal-dual (KKT) system solves: MUMPS factorizations, inertia corrections and
     // back solves (Ipopt 3.11 books MUMPS's numeric factorization under this task only).
-    result.linear_solver_time_ms = 1e3 * timing.PDSystemSolverTotal().TotalWallclockTime();
+    attempt.linear_solver_time_ms = 1e3 * timing.PDSystemSolverTotal().TotalWallclockTime();
   }
   kept->reusable = result.z.size() == collocation.variables();
   if (!kept->reusable) {
     // Ipopt stopped before it had an iterate (e.g. an invalid number at the start).
-    if (result.ipopt_status.empty())
-      result.ipopt_status = "application status " + std::to_string(static_cast<int>(status));
+    if (attempt.message.empty())
+      attempt.message = "application status " + std::to_string(static_cast<int>(status));
     result.status = PlanStatus::kFailed;
     result.z = instance.start;
   }
+  attempt.status = result.status;
   describe_iterate(collocation, &result);
   return result;
 }
 
-Planner::Planner(SolverOptions options)
-    : options_(std::move(options)), kept_(std::make_unique<Kept>()) {}
-Planner::~Planner() = default;
-Planner::Planner(Planner&&) noexcept = default;
-Planner& Planner::operator=(Planner&&) noexcept = default;
-
-int Planner::reused_solves() const { return kept_->reused; }
-
-PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& guess) {
-  const std::string& linear_solver = problem.settings.linear_solver;
-  // The interior point solves cold starts with the exact Hessian; what it does not solve,
-  // Ipopt solves from the same guess, and the result reports both runs' iterations and times.
-  const std::string& nlp_solver = problem.settings.nlp_solver;
-  if ((nlp_solver != "ipopt" && nlp_solver != "interior_point") ||
-      (linear_solver != "ldl" && linear_solver != "mumps")) {
-    PlanResult invalid;
-    invalid.ipopt_status = "INVALID_OPTION";
-    return invalid;
-  }
-  // What only Ipopt does: MUMPS, L-BFGS, its options and its KKT pivot floor.
-  const bool ipopt_only = linear_solver != "ldl" || problem.settings.limited_memory_hessian ||
-                          !options_.output_file.empty() || !options_.string_options.empty() ||
-                          !options_.numeric_options.empty() || !options_.integer_options.empty() ||
-                          options_.kkt_pivot_floor > 0.0;
-  std::optional<PlanResult> own;
-  if (nlp_solver == "interior_point" && !ipopt_only) own = interior_point_solve(problem, guess, options_.verbose);
-  if (own && own->status != PlanStatus::kFailed) return *std::move(own);
-  PlanResult r = solve_with_ipopt(problem, guess, linear_solver);
-  if (own) {
-    r.interior_point_status = own->interior_point_status;
-    r.iterations += own->iterations;
-    r.solve_time_ms += own->solve_time_ms;
-    r.function_time_ms += own->function_time_ms;
-    r.linear_solver_time_ms += own->linear_solver_time_ms;
-  }
-  return r;
-}
-
-PlanResult Planner::solve_with_ipopt(const PlanProblem& problem, const GuessTrajectory& guess,
-                                     const std::string& linear_solver) {
-  PlanResult r = kept_->solve(problem, guess, options_, linear_solver);
-  // Statuses the linear solver cannot have caused: success, options, the caller's own
-  // bounds on the work, and a start Ipopt could not even evaluate.
-  const bool ldl_may_be_at_fault =
-      options_.mumps_fallback && linear_solver == "ldl" && r.iterations > 0 && r.ipopt_status != "SUCCESS" &&
-      r.status != PlanStatus::kIterationLimit && r.ipopt_status != "INVALID_OPTION";
-  if (!ldl_may_be_at_fault) return r;
-  // Without pivoting the LDL^T can misjudge the inertia near a solution, and Ipopt then
-  // regularizes until it stalls (seen: a vertical motor descent ended at an acceptable
-  // point, inf_du 6e-9 with delta_x ~ 1e-5, where MUMPS converges with no regularization).
-  // Then MUMPS solves the problem again from the same guess; the times and iterations of
-  // both runs are reported.
-  ++kkt::ma27_counters().mumps_fallbacks;
-  PlanResult m = kept_->solve(problem, guess, options_, "mumps");
-  m.iterations += r.iterations;
-  m.solve_time_ms += r.solve_time_ms;
-  m.function_time_ms += r.function_time_ms;
-  m.linear_solver_time_ms += r.linear_solver_time_ms;
-  return m;
-}
-
-PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
-                      const SolverOptions& options) {
-  return Planner(options).solve(problem, guess);
-}
-
-}  // namespace unthrottled
+}  // namespace unthrottled::planner_detail

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,10 +29,19 @@ enum class TranscriptionMethod { kHermiteSimpson, kTrapezoidal };
 enum class HermiteSimpsonForm { kAuto, kSeparated, kCompressed };
 enum class PlanObjective { kMinTime, kMinEffort, kWeightedSum, kCentered };
 enum class InitialGuessKind { kLqrFlight, kStraightLine, kFile };
+/// The NLP solvers: the planner's own interior point (planner/interior_point*.cc), Ipopt.
+enum class NlpSolver { kInteriorPoint, kIpopt };
+/// The KKT factorizations: planner/kkt's LDL^T without pivoting, MUMPS (Ipopt's).
+enum class LinearSolver { kLdl, kMumps };
 
 const char* to_string(TranscriptionMethod method);
 const char* to_string(PlanObjective objective);
 const char* to_string(InitialGuessKind kind);
+const char* to_string(NlpSolver solver);          ///< "interior_point", "ipopt"
+const char* to_string(LinearSolver linear_solver);  ///< "ldl", "mumps"
+/// The solver a to_string() word names; nullopt for any other word.
+std::optional<NlpSolver> nlp_solver_named(std::string_view word);
+std::optional<LinearSolver> linear_solver_named(std::string_view word);
 
 /// Everything the `planner:` section of a scenario sets. Objective:
 ///   J = time_weight * tf
@@ -90,14 +100,12 @@ struct PlannerSettings {
   /// false: dT = 0 throughout, the plan of a plain TVC vehicle that cannot modulate thrust
   /// (the `window` command's comparison law).
   bool thrust_modulation = true;
-  /// KKT solver inside Ipopt: "ldl" (planner/kkt: AMD + sparse LDL^T) or "mumps".
-  std::string linear_solver = "ldl";
-  /// "interior_point": cold starts with the exact Hessian and linear_solver "ldl" are solved
-  /// first by the planner's own interior point (Ipopt's monotone algorithm on planner/kkt's
-  /// LDL^T, without its restoration phase); a start it does not solve within its own cap of
-  /// 150 iterations goes to Ipopt; warm starts, L-BFGS and MUMPS are Ipopt's. "ipopt": Ipopt
-  /// alone.
-  std::string nlp_solver = "interior_point";
+  /// The KKT factorization: kLdl (planner/kkt: AMD + sparse LDL^T, the interior point's and
+  /// Ipopt's through its MA27 interface) or kMumps (Ipopt only).
+  LinearSolver linear_solver = LinearSolver::kLdl;
+  /// Who solves a cold start first (attempt_policy(), planner.h): kInteriorPoint, the
+  /// planner's own interior point (Ipopt where it fails), or kIpopt alone.
+  NlpSolver nlp_solver = NlpSolver::kInteriorPoint;
 };
 
 /// One problem instance: vehicle, thrust-factor model, start state, oscillation frequency,
@@ -170,19 +178,32 @@ struct PlannedTrajectory {
 enum class PlanStatus { kSolved, kInfeasible, kIterationLimit, kFailed };
 const char* to_string(PlanStatus status);
 
-struct PlanResult {
+/// One solver run of a plan (attempt_policy(), planner.h).
+struct SolveAttempt {
+  NlpSolver solver = NlpSolver::kIpopt;
+  LinearSolver linear_solver = LinearSolver::kLdl;
   PlanStatus status = PlanStatus::kFailed;
-  /// Ipopt's SolverReturn name, e.g. "SUCCESS"; "INTERIOR_POINT_CONVERGED" for a plan the
-  /// planner's own interior point solved (nlp_solver "interior_point") without Ipopt, and
-  /// "INTERIOR_POINT_MAXITER_EXCEEDED" where it ran into settings.max_iterations.
-  std::string ipopt_status;
-  std::string nlp_solver = "ipopt";  ///< which solver's result this is: ipopt, interior_point
-  /// The interior point's status where it ran ("converged", or why Ipopt solved it instead:
-  /// "line search failed", "iteration limit", "KKT matrix singular", "evaluation failed").
-  std::string interior_point_status;
+  /// The solver's own word for how it ended: Ipopt's SolverReturn name ("SUCCESS",
+  /// "LOCAL_INFEASIBILITY", "INVALID_OPTION" for options Ipopt refused), the interior
+  /// point's status ("converged", "iteration limit", "line search failed", ...).
+  std::string message;
+  /// Whether the solver itself says it converged (Ipopt's SUCCESS; a status kSolved may also
+  /// be Ipopt's acceptable point).
+  bool converged = false;
   int iterations = 0;
+  double solve_time_ms = 0.0;          ///< wall time of the run
+  double function_time_ms = 0.0;       ///< of which inside our callbacks
+  double linear_solver_time_ms = 0.0;  ///< of which in KKT solves
+};
+
+/// How a plan ended and what it took (Ceres' Solver::Summary): the termination, every
+/// attempt in the order it ran (the last one's result is the plan), and the totals over them.
+struct PlanSummary {
+  PlanStatus status = PlanStatus::kFailed;  ///< the termination: the last attempt's status
+  std::vector<SolveAttempt> attempts;
+  int iterations = 0;              ///< over all attempts
   double objective = 0.0;
-  double solve_time_ms = 0.0;      ///< wall time of the solve (Ipopt's OptimizeTNLP, the interior point's)
+  double solve_time_ms = 0.0;      ///< wall time of all attempts
   double function_time_ms = 0.0;   ///< wall time inside our callbacks
   /// KKT solves (Ipopt's PDSystemSolverTotal timer; the interior point's assembly,
   /// factorizations and back-solves)
@@ -191,6 +212,13 @@ struct PlanResult {
   double max_violation = 0.0;      ///< max violation of any constraint or bound
   std::string most_violated;       ///< name of that constraint
   int variables = 0, constraints = 0;
+
+  /// The attempt whose result the plan is (an empty one if none ran).
+  const SolveAttempt& final_attempt() const;
+};
+
+/// A plan: its summary and its trajectory, with the final iterate for warm starts.
+struct PlanResult : PlanSummary {
   PlannedTrajectory trajectory;
   Eigen::VectorXd z, z_lower, z_upper, lambda;  ///< final iterate, for warm starts
 

@@ -27,6 +27,31 @@ const char* to_string(InitialGuessKind kind) {
   return "?";
 }
 
+const char* to_string(NlpSolver solver) {
+  return solver == NlpSolver::kInteriorPoint ? "interior_point" : "ipopt";
+}
+
+const char* to_string(LinearSolver linear_solver) {
+  return linear_solver == LinearSolver::kLdl ? "ldl" : "mumps";
+}
+
+std::optional<NlpSolver> nlp_solver_named(std::string_view word) {
+  for (NlpSolver s : {NlpSolver::kInteriorPoint, NlpSolver::kIpopt})
+    if (word == to_string(s)) return s;
+  return std::nullopt;
+}
+
+std::optional<LinearSolver> linear_solver_named(std::string_view word) {
+  for (LinearSolver s : {LinearSolver::kLdl, LinearSolver::kMumps})
+    if (word == to_string(s)) return s;
+  return std::nullopt;
+}
+
+const SolveAttempt& PlanSummary::final_attempt() const {
+  static const SolveAttempt none;
+  return attempts.empty() ? none : attempts.back();
+}
+
 const char* to_string(PlanStatus status) {
   switch (status) {
     case PlanStatus::kSolved: return "solved";

@@ -1,5 +1,6 @@
-// Solving the landing problem (plan_problem.h, transcription.h) with Ipopt, and the
-// initial guesses that do not need the controller (straight line; previous plans).
+// Solving the landing problem (plan_problem.h, transcription.h): the solver options, the
+// policy of attempts and the Planner that runs it (solve.cc), and the initial guesses that
+// do not need the controller (straight line; previous plans).
 #pragma once
 
 #include <memory>
@@ -12,11 +13,15 @@
 
 namespace unthrottled {
 
-/// How the solvers run. Output goes to the terminal only when verbose (the interior point's
-/// iteration log, Ipopt's at print_level 5; else nothing and no banner). Ipopt options
-/// (output_file, which additionally receives file_print_level output, and the extra
-/// options) and kkt_pivot_floor ask for Ipopt: with any of them set, cold starts are solved by
-/// Ipopt whatever settings.nlp_solver says.
+namespace planner_detail {
+class IpoptSolver;  // solvers_detail.h
+}
+
+/// How the solvers run, beside the problem's settings. Output goes to the terminal only when
+/// verbose (the interior point's iteration log, Ipopt's at print_level 5; else nothing and no
+/// banner). Ipopt options (output_file, which additionally receives file_print_level output,
+/// and the extra options) and kkt_pivot_floor configure Ipopt: with any of them set, cold
+/// starts are solved by Ipopt whatever settings.nlp_solver says (attempt_policy()).
 struct SolverOptions {
   bool verbose = false;
   std::string output_file;
@@ -24,21 +29,48 @@ struct SolverOptions {
   std::vector<std::pair<std::string, std::string>> string_options;  ///< extra Ipopt options
   std::vector<std::pair<std::string, double>> numeric_options;
   std::vector<std::pair<std::string, int>> integer_options;
-  /// A failed ldl solve (not at the iteration limit) is solved again with MUMPS from the
-  /// same guess, and both runs are reported as one (Planner::solve).
+  /// A failed Ipopt solve on ldl (not at the iteration limit) is solved again by Ipopt on
+  /// MUMPS from the same guess (attempt_policy()).
   bool mumps_fallback = true;
-  /// ldl's static pivot floor during the solve (kkt::set_static_pivot_floor; 0: none). With
-  /// a floor the LDL^T reports the inertia of the unregularized KKT matrices as a pivoting
-  /// solver does, and Ipopt keeps its default regularization options.
+  /// ldl's static pivot floor during Ipopt's solve (kkt::set_static_pivot_floor; 0: none).
+  /// With a floor the LDL^T reports the inertia of the unregularized KKT matrices as a
+  /// pivoting solver does, and Ipopt keeps its default regularization options.
   double kkt_pivot_floor = 0.0;
+
+  /// Whether any option above is Ipopt's own (then only Ipopt honours it).
+  bool configures_ipopt() const;
 };
 
+/// One solver on one KKT factorization.
+struct SolverChoice {
+  NlpSolver solver = NlpSolver::kIpopt;
+  LinearSolver linear_solver = LinearSolver::kLdl;
+  bool operator==(const SolverChoice&) const = default;
+};
+
+/// The solvers a plan tries, in order; each runs from the same guess while the one before
+/// it failed in a way the next may not (next_attempt_may_help()):
+///  1. the interior point on ldl, for a cold start (no multipliers in the guess) when
+///     settings.nlp_solver is kInteriorPoint, the linear solver ldl, the Hessian exact and
+///     no Ipopt option set: what the interior point does not do is Ipopt's;
+///  2. Ipopt on settings.linear_solver;
+///  3. Ipopt on MUMPS after Ipopt on ldl, if options.mumps_fallback.
+std::vector<SolverChoice> attempt_policy(const PlannerSettings& settings,
+                                         const SolverOptions& options, bool warm_start);
+
+/// Whether the next attempt of the policy runs after this one: not after a converged
+/// solve or the caller's own iteration limit; after the interior point's failures (Ipopt
+/// regularizes and restores where it cannot); after an Ipopt failure on ldl only if Ipopt
+/// got as far as an iterate (an unpivoted LDL^T can misjudge the inertia near a solution and
+/// stall Ipopt where MUMPS converges; it cannot cause a start Ipopt could not evaluate).
+bool next_attempt_may_help(const SolveAttempt& attempt);
+
 /// Solves the problem from `guess` (GuessTrajectory samples, or its raw iterate and
-/// multipliers for a warm start): with Ipopt, or for a cold start with settings.nlp_solver
-/// "interior_point" first with the planner's own interior point (PlanResult::nlp_solver
-/// says which one's result it is). Infeasibility, iteration limits and solver failures are
-/// reported in PlanResult::status, never thrown. Throws std::invalid_argument for a
-/// problem the transcription cannot build (see Transcription) or an empty guess.
+/// multipliers for a warm start) by the attempts of attempt_policy(); the result is the last
+/// attempt's, its summary lists every attempt. Infeasibility, iteration limits and solver
+/// failures are reported in PlanResult::status, never thrown. Throws
+/// std::invalid_argument for a problem the transcription cannot build (see Transcription)
+/// or an empty guess.
 PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
                       const SolverOptions& options = {});
 
@@ -68,11 +100,8 @@ class Planner {
   int reused_solves() const;
 
  private:
-  PlanResult solve_with_ipopt(const PlanProblem& problem, const GuessTrajectory& guess,
-                              const std::string& linear_solver);
-  struct Kept;  ///< the kept applications (ipopt_solver.cc)
   SolverOptions options_;
-  std::unique_ptr<Kept> kept_;
+  std::unique_ptr<planner_detail::IpoptSolver> ipopt_;
 };
 
 /// x linear in time from x(0) to the touchdown target (position), constant velocity,

@@ -135,10 +135,12 @@ void add_planner_path_and_solver(std::vector<ScenarioKey>& t) {
   t.push_back({.section = s, .name = "samples_per_segment", .type = K::kInteger,
                .value = static_cast<double>(p.samples_per_segment), .bound = closed(1, 1000),
                .meaning = "reference.csv rows per segment"});
-  t.push_back({.section = s, .name = "linear_solver", .type = K::kWord, .value = p.linear_solver,
+  t.push_back({.section = s, .name = "linear_solver", .type = K::kWord,
+               .value = std::string(to_string(p.linear_solver)),
                .choices = {"ldl", "mumps"},
                .meaning = "KKT solves in Ipopt: ldl (sparse LDL^T) or mumps"});
-  t.push_back({.section = s, .name = "nlp_solver", .type = K::kWord, .value = p.nlp_solver,
+  t.push_back({.section = s, .name = "nlp_solver", .type = K::kWord,
+               .value = std::string(to_string(p.nlp_solver)),
                .choices = {"interior_point", "ipopt"},
                .meaning = "cold starts with ldl: the own interior point with Ipopt where it fails, or Ipopt alone"});
 }

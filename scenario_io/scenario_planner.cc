@@ -150,8 +150,15 @@ void read_solver(YamlReader& reader, PlannerSettings* p) {
   else if (hessian == "limited_memory") p->limited_memory_hessian = true;
   else throw std::logic_error("planner.hessian: unhandled word " + hessian);
   p->samples_per_segment = reader.integer("samples_per_segment");
-  p->linear_solver = reader.text("linear_solver");
-  p->nlp_solver = reader.text("nlp_solver");
+  // The key table's choices (scenario_key_rows_planner.cc) refused any other word.
+  const std::string linear_solver = reader.text("linear_solver");
+  const std::string nlp_solver = reader.text("nlp_solver");
+  const auto linear = linear_solver_named(linear_solver);
+  const auto nlp = nlp_solver_named(nlp_solver);
+  if (!linear) throw std::logic_error("planner.linear_solver: unhandled word " + linear_solver);
+  if (!nlp) throw std::logic_error("planner.nlp_solver: unhandled word " + nlp_solver);
+  p->linear_solver = *linear;
+  p->nlp_solver = *nlp;
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ struct Case {
 };
 
 // The paper landing, min-time plan, with no spreads: every run flies the nominal draw.
-Case paper_case(double thrust_to_weight, PlanObjective objective, const char* nlp_solver = "interior_point") {
+Case paper_case(double thrust_to_weight, PlanObjective objective, NlpSolver nlp_solver = NlpSolver::kInteriorPoint) {
   Case c;
   Vehicle v = paper_vehicle();
   v.thrust = thrust_to_weight * v.weight();
@@ -66,7 +66,7 @@ RunOutcome fly_case(const Case& c, double thrust_scale, InFlightGuidance* guidan
 }
 
 // A vehicle with T/W 1.10 on its min-time plan: no thrust margin left to the feedback.
-Case margin_free_case(const char* nlp_solver = "interior_point") {
+Case margin_free_case(NlpSolver nlp_solver = NlpSolver::kInteriorPoint) {
   return paper_case(1.10, PlanObjective::kMinTime, nlp_solver);
 }
 
@@ -88,7 +88,7 @@ TEST(GuidedFlight, NominalGuidedTouchesDownAsCloseToTheTargetAsOpenLoop) {
   // flights end depends on which: the interior point's plan (2.632 s instead of Ipopt's
   // 2.614 s) is flown open loop to px -0.038 m at 1.03 m/s, guided (its first, cold re-plan
   // the interior point's too) to +0.017 m at 1.17 m/s.
-  const Case c = margin_free_case("ipopt");
+  const Case c = margin_free_case(NlpSolver::kIpopt);
   const RunOutcome open = fly_case(c, 1.0, nullptr);
   InFlightGuidance g(c.plan, c.setup.law, c.setup.options.step);
   const RunOutcome guided = fly_case(c, 1.0, &g);

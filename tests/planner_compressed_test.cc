@@ -145,7 +145,7 @@ TEST(CompressedHermiteSimpson, PlansAreTheSeparatedFormsPlans) {
     separated.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
     // Ipopt on both forms: the interior point's paths on the two forms part on divert.yaml
     // (two local minima 5.1 % apart in the objective).
-    separated.settings.nlp_solver = "ipopt";
+    separated.settings.nlp_solver = NlpSolver::kIpopt;
     PlanProblem compressed = separated;
     compressed.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
     const GuessTrajectory guess = scenario_guess(s, separated);
@@ -185,7 +185,7 @@ TEST(CompressedHermiteSimpson, PlanLayoutMultipliersMakeTheSeparatedLagrangianSt
   PlanProblem p = scenario_plan_problem(s);
   p.settings.segments = 20;
   p.settings.hermite_simpson_form = HermiteSimpsonForm::kCompressed;
-  p.settings.nlp_solver = "ipopt";  // Ipopt's multipliers, mapped to the plan layout
+  p.settings.nlp_solver = NlpSolver::kIpopt;  // Ipopt's multipliers, mapped to the plan layout
   const PlanResult r = solve_plan(p, straight_line_guess(p));
   ASSERT_EQ(r.status, PlanStatus::kSolved);
   PlanProblem q = p;

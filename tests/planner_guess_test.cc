@@ -32,7 +32,7 @@ TEST(PlannerGuess, ADivergedFlightAsGuessEndsAtTheIterationLimit) {
   for (std::size_t i = 0; i < g.x.size(); ++i) g.x[i] *= std::pow(10.0, 8.0 * i / g.x.size());
   const PlanResult r = solve_plan(problem, g);
   EXPECT_EQ(r.status, PlanStatus::kIterationLimit) << to_string(r.status);
-  EXPECT_EQ(r.ipopt_status, "MAXITER_EXCEEDED");
+  EXPECT_EQ(r.final_attempt().message, "MAXITER_EXCEEDED");
   EXPECT_EQ(r.iterations, problem.settings.max_iterations);
   EXPECT_GT(r.max_violation, 1e-2);
   EXPECT_NE(r.most_violated.find("defect"), std::string::npos) << r.most_violated;
@@ -45,7 +45,7 @@ TEST(PlannerGuess, ANonFiniteGuessFailsBeforeTheFirstIteration) {
   g.x[g.x.size() / 2][1] = std::numeric_limits<double>::quiet_NaN();
   const PlanResult r = solve_plan(problem, g);
   EXPECT_EQ(r.status, PlanStatus::kFailed) << to_string(r.status);
-  EXPECT_EQ(r.ipopt_status, "INVALID_NUMBER_DETECTED");
+  EXPECT_EQ(r.final_attempt().message, "INVALID_NUMBER_DETECTED");
   EXPECT_EQ(r.iterations, 0);
 }
 

@@ -20,7 +20,7 @@ namespace {
 
 using testing::kSource;
 
-PlanProblem problem_of(const std::string& scenario, const std::string& nlp_solver) {
+PlanProblem problem_of(const std::string& scenario, NlpSolver nlp_solver) {
   PlanProblem p = scenario_plan_problem(load_scenario(kSource + "/scenarios/" + scenario));
   p.settings.nlp_solver = nlp_solver;
   return p;
@@ -41,9 +41,9 @@ BothSolvers solve_with_both(const std::string& scenario) {
   PlanProblem p = scenario_plan_problem(s);
   const GuessTrajectory guess = scenario_lqr_guess(s);
   BothSolvers both;
-  p.settings.nlp_solver = "ipopt";
+  p.settings.nlp_solver = NlpSolver::kIpopt;
   both.ipopt = solve_plan(p, guess);
-  p.settings.nlp_solver = "interior_point";
+  p.settings.nlp_solver = NlpSolver::kInteriorPoint;
   both.own = solve_plan(p, guess);
   return both;
 }
@@ -52,9 +52,10 @@ TEST(InteriorPoint, PaperMinTimeLandingIsIpoptsPlan) {
   const auto [ipopt, own] = solve_with_both("paper_landing_min_time.yaml");
   ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
   ASSERT_EQ(own.status, PlanStatus::kSolved);
-  EXPECT_EQ(own.nlp_solver, "interior_point");
-  EXPECT_EQ(own.interior_point_status, "converged");
-  EXPECT_EQ(own.ipopt_status, "INTERIOR_POINT_CONVERGED");
+  ASSERT_EQ(own.attempts.size(), 1u);  // Ipopt did not run
+  EXPECT_EQ(own.final_attempt().solver, NlpSolver::kInteriorPoint);
+  EXPECT_EQ(own.final_attempt().message, "converged");
+  EXPECT_TRUE(own.final_attempt().converged);
   const double objective = std::abs(own.objective - ipopt.objective) / ipopt.objective;
   const double states = largest_state_difference(own.trajectory, ipopt.trajectory);
   std::printf("interior point: %d iterations, objective rel. %.2e, states %.2e, violation %.2e\n",
@@ -75,7 +76,7 @@ TEST(InteriorPoint, SolidMotorLandingConvergesWithItsActiveRowAtTheRelaxedBound)
   const auto [ipopt, own] = solve_with_both("solid_landing.yaml");
   ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
   ASSERT_EQ(own.status, PlanStatus::kSolved);
-  EXPECT_EQ(own.interior_point_status, "converged");
+  EXPECT_EQ(own.attempts.front().message, "converged");
   const double objective = std::abs(own.objective - ipopt.objective) / ipopt.objective;
   std::printf("G25 landing: interior point %d iterations, objective rel. %.2e, violation %.2e\n",
               own.iterations, objective, own.max_violation);
@@ -95,11 +96,11 @@ TEST(InteriorPoint, StepToTheResolutionOfABoundKeepsTheKktMatrixRegular) {
   PlanProblem p = scenario_plan_problem(s);
   const GuessTrajectory guess = scenario_lqr_guess(s);
   const PlanResult own = solve_plan(p, guess);
-  p.settings.nlp_solver = "ipopt";
+  p.settings.nlp_solver = NlpSolver::kIpopt;
   const PlanResult ipopt = solve_plan(p, guess);
   ASSERT_EQ(own.status, PlanStatus::kSolved);
   ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
-  EXPECT_EQ(own.interior_point_status, "converged");
+  EXPECT_EQ(own.attempts.front().message, "converged");
   const double objective = std::abs(own.objective - ipopt.objective) / ipopt.objective;
   std::printf("draw 172: %d iterations, objective rel. %.2e\n", own.iterations, objective);
   EXPECT_LT(objective, 1e-7);
@@ -108,11 +109,11 @@ TEST(InteriorPoint, StepToTheResolutionOfABoundKeepsTheKktMatrixRegular) {
 // grad J + J^T lambda - z_L + z_U = 0 over the free variables, with the multipliers the
 // interior point returns (Ipopt's convention), from the transcription's own derivatives.
 TEST(InteriorPoint, MultipliersMakeTheLagrangianStationary) {
-  PlanProblem p = problem_of("paper_landing_min_effort.yaml", "interior_point");
+  PlanProblem p = problem_of("paper_landing_min_effort.yaml", NlpSolver::kInteriorPoint);
   p.settings.segments = 20;
   const PlanResult r = solve_plan(p, straight_line_guess(p));
   ASSERT_EQ(r.status, PlanStatus::kSolved);
-  ASSERT_EQ(r.nlp_solver, "interior_point");
+  ASSERT_EQ(r.final_attempt().solver, NlpSolver::kInteriorPoint);
   const Transcription tr(p);
   const int n = tr.variables();
   ASSERT_EQ(r.z.size(), n);
@@ -136,16 +137,16 @@ TEST(InteriorPoint, MultipliersMakeTheLagrangianStationary) {
 
 // The PSOPT comparison problem: the interior point's optimum against Ipopt's solved to 1e-12.
 TEST(InteriorPoint, MinimumEffortLandingReachesIpoptsOptimum) {
-  PlanProblem p = problem_of("paper_landing_min_effort.yaml", "interior_point");
+  PlanProblem p = problem_of("paper_landing_min_effort.yaml", NlpSolver::kInteriorPoint);
   const GuessTrajectory guess = straight_line_guess(p);
   const PlanResult own = solve_plan(p, guess);
   PlanProblem tight = p;
-  tight.settings.nlp_solver = "ipopt";
+  tight.settings.nlp_solver = NlpSolver::kIpopt;
   tight.settings.tolerance = 1e-12;
   const PlanResult ipopt = solve_plan(tight, guess);
   ASSERT_EQ(own.status, PlanStatus::kSolved);
   ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
-  EXPECT_EQ(own.nlp_solver, "interior_point");
+  EXPECT_EQ(own.final_attempt().solver, NlpSolver::kInteriorPoint);
   const double objective = (own.objective - ipopt.objective) / ipopt.objective;
   std::printf("min effort: %d iterations, objective rel. %.2e, states %.2e, violation %.2e\n",
               own.iterations, objective, largest_state_difference(own.trajectory, ipopt.trajectory),
@@ -158,31 +159,39 @@ TEST(InteriorPoint, MinimumEffortLandingReachesIpoptsOptimum) {
 }
 
 TEST(InteriorPoint, InfeasibleProblemIsReportedByIpopt) {
-  PlanProblem p = problem_of("infeasible.yaml", "interior_point");
+  PlanProblem p = problem_of("infeasible.yaml", NlpSolver::kInteriorPoint);
   const PlanResult r = solve_plan(p, straight_line_guess(p));
   EXPECT_EQ(r.status, PlanStatus::kInfeasible);
-  EXPECT_EQ(r.nlp_solver, "ipopt");
-  EXPECT_FALSE(r.interior_point_status.empty());
-  EXPECT_NE(r.interior_point_status, "converged");
+  ASSERT_GE(r.attempts.size(), 2u);
+  EXPECT_EQ(r.attempts[0].solver, NlpSolver::kInteriorPoint);
+  EXPECT_EQ(r.attempts[0].status, PlanStatus::kFailed);
+  EXPECT_FALSE(r.attempts[0].converged);
+  EXPECT_EQ((SolverChoice{r.attempts[1].solver, r.attempts[1].linear_solver}),
+            (SolverChoice{NlpSolver::kIpopt, LinearSolver::kLdl}));
+  EXPECT_EQ(r.final_attempt().solver, NlpSolver::kIpopt);
+  EXPECT_EQ(r.final_attempt().message, "LOCAL_INFEASIBILITY");
+  int iterations = 0;
+  for (const SolveAttempt& a : r.attempts) iterations += a.iterations;
+  EXPECT_EQ(r.iterations, iterations);
 }
 
 TEST(InteriorPoint, WarmStartsAreIpopts) {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   PlanProblem p = scenario_plan_problem(s);
-  p.settings.nlp_solver = "interior_point";
+  p.settings.nlp_solver = NlpSolver::kInteriorPoint;
   const PlanResult first = solve_plan(p, scenario_lqr_guess(s));
-  ASSERT_EQ(first.nlp_solver, "interior_point");
+  ASSERT_EQ(first.final_attempt().solver, NlpSolver::kInteriorPoint);
   const PlanResult warm = solve_plan(p, warm_start_guess(first));
   EXPECT_EQ(warm.status, PlanStatus::kSolved);
-  EXPECT_EQ(warm.nlp_solver, "ipopt");
-  EXPECT_TRUE(warm.interior_point_status.empty());
+  ASSERT_EQ(warm.attempts.size(), 1u);
+  EXPECT_EQ(warm.final_attempt().solver, NlpSolver::kIpopt);
   EXPECT_LT(std::abs(warm.objective - first.objective) / first.objective, 1e-6);
 }
 
 TEST(InteriorPoint, SameProblemSameBits) {
   const Scenario s = load_scenario(kSource + "/scenarios/divert.yaml");
   PlanProblem p = scenario_plan_problem(s);
-  p.settings.nlp_solver = "interior_point";
+  p.settings.nlp_solver = NlpSolver::kInteriorPoint;
   const GuessTrajectory guess = scenario_lqr_guess(s);
   const PlanResult a = solve_plan(p, guess), b = solve_plan(p, guess);
   ASSERT_EQ(a.z.size(), b.z.size());
@@ -194,11 +203,11 @@ TEST(InteriorPoint, SameProblemSameBits) {
 TEST(InteriorPoint, MumpsLbfgsAndIpoptOptionsAreIpopts) {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   const PlanProblem p = scenario_plan_problem(s);
-  ASSERT_EQ(p.settings.nlp_solver, "interior_point");  // the default
+  ASSERT_EQ(p.settings.nlp_solver, NlpSolver::kInteriorPoint);  // the default
   const GuessTrajectory guess = scenario_lqr_guess(s);
-  EXPECT_EQ(solve_plan(p, guess).nlp_solver, "interior_point");
+  EXPECT_EQ(solve_plan(p, guess).final_attempt().solver, NlpSolver::kInteriorPoint);
   PlanProblem mumps = p;
-  mumps.settings.linear_solver = "mumps";
+  mumps.settings.linear_solver = LinearSolver::kMumps;
   PlanProblem lbfgs = p;
   lbfgs.settings.limited_memory_hessian = true;
   lbfgs.settings.max_iterations = 5;  // which solver ran shows in the first iterations
@@ -206,39 +215,40 @@ TEST(InteriorPoint, MumpsLbfgsAndIpoptOptionsAreIpopts) {
   option.numeric_options = {{"bound_push", 0.01}};
   SolverOptions floor;
   floor.kkt_pivot_floor = 1e-8;
-  EXPECT_EQ(solve_plan(mumps, guess).nlp_solver, "ipopt");
-  EXPECT_EQ(solve_plan(lbfgs, guess).nlp_solver, "ipopt");
+  EXPECT_EQ(solve_plan(mumps, guess).attempts.front().solver, NlpSolver::kIpopt);
+  EXPECT_EQ(solve_plan(lbfgs, guess).attempts.front().solver, NlpSolver::kIpopt);
   for (const SolverOptions& o : {option, floor}) {
     const PlanResult r = solve_plan(p, guess, o);
     EXPECT_EQ(r.status, PlanStatus::kSolved);
-    EXPECT_EQ(r.nlp_solver, "ipopt");
-    EXPECT_TRUE(r.interior_point_status.empty());
+    ASSERT_EQ(r.attempts.size(), 1u);
+    EXPECT_EQ(r.final_attempt().solver, NlpSolver::kIpopt);
   }
 }
 
 // settings.max_iterations bounds the whole solve: the interior point stopped by it reports
 // the limit and Ipopt does not run after it.
 TEST(InteriorPoint, CallersIterationLimitEndsTheSolve) {
-  PlanProblem p = problem_of("paper_landing_min_time.yaml", "interior_point");
+  PlanProblem p = problem_of("paper_landing_min_time.yaml", NlpSolver::kInteriorPoint);
   p.settings.max_iterations = 7;
   const PlanResult r = solve_plan(p, straight_line_guess(p));
   EXPECT_EQ(r.status, PlanStatus::kIterationLimit);
-  EXPECT_EQ(r.ipopt_status, "INTERIOR_POINT_MAXITER_EXCEEDED");
-  EXPECT_EQ(r.nlp_solver, "interior_point");
-  EXPECT_EQ(r.interior_point_status, "iteration limit");
+  ASSERT_EQ(r.attempts.size(), 1u);  // Ipopt does not run after it
+  EXPECT_EQ(r.final_attempt().solver, NlpSolver::kInteriorPoint);
+  EXPECT_EQ(r.final_attempt().status, PlanStatus::kIterationLimit);
+  EXPECT_EQ(r.final_attempt().message, "iteration limit");
   EXPECT_EQ(r.iterations, 7);
   EXPECT_GT(r.max_violation, 1e-6);  // stopped on the way
 }
 
 // SolverOptions::verbose shows the interior point's iterations, one line per iterate.
 TEST(InteriorPoint, VerboseLogShowsEveryIteration) {
-  PlanProblem p = problem_of("paper_landing_min_time.yaml", "interior_point");
+  PlanProblem p = problem_of("paper_landing_min_time.yaml", NlpSolver::kInteriorPoint);
   SolverOptions o;
   o.verbose = true;
   ::testing::internal::CaptureStdout();
   const PlanResult r = solve_plan(p, straight_line_guess(p), o);
   const std::string log = ::testing::internal::GetCapturedStdout();
-  ASSERT_EQ(r.nlp_solver, "interior_point");
+  ASSERT_EQ(r.final_attempt().solver, NlpSolver::kInteriorPoint);
   EXPECT_NE(log.find("iter    objective    inf_pr   inf_du lg(mu)"), std::string::npos) << log;
   EXPECT_NE(log.find("interior point: converged after " + std::to_string(r.iterations) + " iterations"),
             std::string::npos) << log;
@@ -252,14 +262,10 @@ TEST(InteriorPoint, ScenarioKeySelectsTheNlpSolver) {
   auto with = [&](const std::string& value) {
     return testing::min_time_scenario_with(dir, "nlp_solver.yaml", "nlp_solver: " + value);
   };
-  EXPECT_EQ(scenario_plan_problem(load_scenario(with("interior_point"))).settings.nlp_solver, "interior_point");
-  EXPECT_EQ(scenario_plan_problem(load_scenario(with("ipopt"))).settings.nlp_solver, "ipopt");
+  EXPECT_EQ(scenario_plan_problem(load_scenario(with("interior_point"))).settings.nlp_solver,
+            NlpSolver::kInteriorPoint);
+  EXPECT_EQ(scenario_plan_problem(load_scenario(with("ipopt"))).settings.nlp_solver, NlpSolver::kIpopt);
   testing::expect_load_error(load_scenario, with("newton"), "nlp_solver", "not one of interior_point, ipopt");
-  PlanProblem p = scenario_plan_problem(load_scenario(with("ipopt")));
-  p.settings.nlp_solver = "newton";
-  const PlanResult r = solve_plan(p, straight_line_guess(p));
-  EXPECT_EQ(r.status, PlanStatus::kFailed);
-  EXPECT_EQ(r.ipopt_status, "INVALID_OPTION");
 }
 
 }  // namespace

@@ -228,7 +228,7 @@ TEST(KktLdlSchedule, PlanKktMatricesFactorAsLdl) {
   const Scenario s = load_scenario(testing::kSource + "/scenarios/paper_landing.yaml");
   PlanProblem problem = scenario_plan_problem(s);
   problem.settings.segments = 30;  // the same structure as N = 60, half the size
-  problem.settings.nlp_solver = "ipopt";
+  problem.settings.nlp_solver = NlpSolver::kIpopt;
   std::vector<Triplets> matrices;
   set_factorization_observer([&](const KktMatrixView& m) {
     matrices.push_back({m.n, std::vector<int>(m.irn, m.irn + m.nz),

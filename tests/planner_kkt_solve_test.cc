@@ -4,9 +4,11 @@
 // divert have more than one local minimum, which the two solvers' iterates reach.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -28,25 +30,31 @@ struct Case {
   int segments;
 };
 
+// Ipopt runs on MUMPS after Ipopt on ldl failed (attempt_policy).
+long mumps_fallbacks(const PlanResult& r) {
+  return std::count_if(r.attempts.begin(), r.attempts.end(), [](const SolveAttempt& a) {
+    return a.linear_solver == LinearSolver::kMumps;
+  });
+}
+
 struct Pair {
   PlanResult ldl, mumps;
   long fallbacks = 0;  ///< of the ldl solve: it must succeed on its own
 };
 
 // ldl: the default NLP solver unless `nlp_solver` names one; mumps is always Ipopt's.
-Pair solve_both(const Case& c, const char* nlp_solver = nullptr) {
+Pair solve_both(const Case& c, std::optional<NlpSolver> nlp_solver = std::nullopt) {
   const Scenario s = load_scenario(kSource + "/scenarios/" + c.scenario);
   PlanProblem problem = scenario_plan_problem(s);
   problem.settings.transcription = c.method;
   problem.settings.segments = c.segments;
   const GuessTrajectory guess = scenario_lqr_guess(s);
-  EXPECT_EQ(problem.settings.linear_solver, "ldl");  // the default
-  if (nlp_solver) problem.settings.nlp_solver = nlp_solver;
+  EXPECT_EQ(problem.settings.linear_solver, LinearSolver::kLdl);  // the default
+  if (nlp_solver) problem.settings.nlp_solver = *nlp_solver;
   Pair p;
-  kkt::ma27_counters() = {};
   p.ldl = solve_plan(problem, guess);
-  p.fallbacks = kkt::ma27_counters().mumps_fallbacks;
-  problem.settings.linear_solver = "mumps";
+  p.fallbacks = mumps_fallbacks(p.ldl);
+  problem.settings.linear_solver = LinearSolver::kMumps;
   p.mumps = solve_plan(problem, guess);
   return p;
 }
@@ -55,9 +63,9 @@ class KktAgainstMumps : public ::testing::TestWithParam<Case> {};
 
 TEST_P(KktAgainstMumps, SamePlan) {
   const Case c = GetParam();
-  const auto [ldl, mumps, fallbacks] = solve_both(c, "ipopt");  // the KKT solvers inside Ipopt
-  ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
-  ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
+  const auto [ldl, mumps, fallbacks] = solve_both(c, NlpSolver::kIpopt);  // the KKT solvers inside Ipopt
+  ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.final_attempt().message;
+  ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.final_attempt().message;
   EXPECT_EQ(fallbacks, 0);
   double dx = 0.0, du = 0.0;
   for (std::size_t i = 0; i < ldl.trajectory.x.size(); ++i) {
@@ -93,8 +101,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(KktSolve, VerticalLdlLandsAtLeastAsLowAsMumps) {
   const auto [ldl, mumps, fallbacks] =
       solve_both({"Vertical", "vertical.yaml", TranscriptionMethod::kHermiteSimpson, 60});
-  ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
-  ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
+  ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.final_attempt().message;
+  ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.final_attempt().message;
   EXPECT_EQ(fallbacks, 0);
   std::printf("vertical: tf ldl %.6f s (%d iterations), mumps %.6f s (%d iterations)\n",
               ldl.trajectory.tf, ldl.iterations, mumps.trajectory.tf, mumps.iterations);
@@ -110,8 +118,8 @@ TEST(KktSolve, VerticalLdlLandsAtLeastAsLowAsMumps) {
 TEST(KktSolve, DivertIsALocalMinimumNearMumps) {
   const auto [ldl, mumps, fallbacks] =
       solve_both({"Divert", "divert.yaml", TranscriptionMethod::kHermiteSimpson, 60});
-  ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
-  ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
+  ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.final_attempt().message;
+  ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.final_attempt().message;
   EXPECT_EQ(fallbacks, 0);
   std::printf("divert: tf ldl %.6f s (%d iterations), mumps %.6f s (%d iterations)\n",
               ldl.trajectory.tf, ldl.iterations, mumps.trajectory.tf, mumps.iterations);
@@ -139,12 +147,12 @@ TEST(KktSolve, StaticPivotingFollowsMumpsIntoItsLocalMinimum) {
     kkt::ma27_counters() = {};
     const PlanResult ldl = solve_plan(problem, guess, pivoted);
     const kkt::Ma27Counters counters = kkt::ma27_counters();
+    EXPECT_EQ(mumps_fallbacks(ldl), 0);
     const PlanResult unpivoted = solve_plan(problem, guess);
-    problem.settings.linear_solver = "mumps";
+    problem.settings.linear_solver = LinearSolver::kMumps;
     const PlanResult mumps = solve_plan(problem, guess);
-    ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.ipopt_status;
-    ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.ipopt_status;
-    EXPECT_EQ(counters.mumps_fallbacks, 0);
+    ASSERT_EQ(mumps.status, PlanStatus::kSolved) << mumps.final_attempt().message;
+    ASSERT_EQ(ldl.status, PlanStatus::kSolved) << ldl.final_attempt().message;
     EXPECT_GT(counters.perturbed_pivots, 0);
     EXPECT_EQ(counters.zero_pivots, 0);  // every zero pivot was perturbed, none regularized
     std::printf("tf: ldl without a pivot floor %.6f s (%d iterations), with %.6f s (%d), "
@@ -168,22 +176,22 @@ TEST(KktSolve, FailedLdlSolveFallsBackToMumps) {
   SolverOptions unreachable;
   unreachable.numeric_options = {{"tol", 1e-30}};
   unreachable.integer_options = {{"acceptable_iter", 2}};
-  kkt::ma27_counters() = {};
   const PlanResult r = solve_plan(problem, scenario_lqr_guess(s), unreachable);
-  EXPECT_EQ(kkt::ma27_counters().mumps_fallbacks, 1);
-  EXPECT_EQ(r.ipopt_status, "STOP_AT_ACCEPTABLE_POINT");
+  ASSERT_EQ(r.attempts.size(), 2u);  // Ipopt's options: no interior point
+  EXPECT_EQ(r.attempts[0].linear_solver, LinearSolver::kLdl);
+  EXPECT_EQ(r.attempts[1].linear_solver, LinearSolver::kMumps);
+  EXPECT_EQ(r.final_attempt().message, "STOP_AT_ACCEPTABLE_POINT");
+  EXPECT_EQ(r.iterations, r.attempts[0].iterations + r.attempts[1].iterations);
   // Without the fallback the ldl run's own result is returned.
   unreachable.mumps_fallback = false;
-  kkt::ma27_counters() = {};
   const PlanResult ldl_only = solve_plan(problem, scenario_lqr_guess(s), unreachable);
-  EXPECT_EQ(kkt::ma27_counters().mumps_fallbacks, 0);
-  EXPECT_NE(ldl_only.ipopt_status, "SUCCESS");
+  EXPECT_EQ(mumps_fallbacks(ldl_only), 0);
+  EXPECT_NE(ldl_only.final_attempt().message, "SUCCESS");
   EXPECT_LT(ldl_only.iterations, r.iterations);  // r adds the MUMPS run's iterations
 
   problem.settings.max_iterations = 3;
-  kkt::ma27_counters() = {};
   const PlanResult limited = solve_plan(problem, scenario_lqr_guess(s));
-  EXPECT_EQ(kkt::ma27_counters().mumps_fallbacks, 0);
+  EXPECT_EQ(mumps_fallbacks(limited), 0);
   EXPECT_EQ(limited.status, PlanStatus::kIterationLimit);
   EXPECT_EQ(limited.iterations, 3);
 }
@@ -194,21 +202,9 @@ TEST(KktSolve, ScenarioKeySelectsTheLinearSolver) {
   auto with = [&](const std::string& value) {
     return testing::min_time_scenario_with(dir, "linear_solver.yaml", "linear_solver: " + value);
   };
-  EXPECT_EQ(scenario_plan_problem(load_scenario(with("mumps"))).settings.linear_solver, "mumps");
-  EXPECT_EQ(scenario_plan_problem(load_scenario(with("ldl"))).settings.linear_solver, "ldl");
+  EXPECT_EQ(scenario_plan_problem(load_scenario(with("mumps"))).settings.linear_solver, LinearSolver::kMumps);
+  EXPECT_EQ(scenario_plan_problem(load_scenario(with("ldl"))).settings.linear_solver, LinearSolver::kLdl);
   testing::expect_load_error(load_scenario, with("pardiso"), "linear_solver", "not one of ldl, mumps");
-}
-
-TEST(KktSolve, UnknownLinearSolverIsRejected) {
-  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
-  PlanProblem problem = scenario_plan_problem(s);
-  problem.settings.linear_solver = "ma57";
-  for (const char* nlp_solver : {"ipopt", "interior_point"}) {  // neither factors with it
-    problem.settings.nlp_solver = nlp_solver;
-    const PlanResult r = solve_plan(problem, scenario_lqr_guess(s));
-    EXPECT_EQ(r.status, PlanStatus::kFailed) << nlp_solver;
-    EXPECT_EQ(r.ipopt_status, "INVALID_OPTION") << nlp_solver;
-  }
 }
 
 }  // namespace

@@ -111,7 +111,7 @@ TEST(PlannerMotorSolve, VerticalConstantThrustIgnitionAltitudeMatchesClosedForm)
   p.settings.tf_min = 0.2;
   p.settings.tf_max = 5.0;
   const PlanResult r = solve_plan(p, ignition_guess(p));
-  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status << " " << r.most_violated;
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.final_attempt().message << " " << r.most_violated;
   EXPECT_LT(r.max_violation, 1e-8) << r.most_violated;
 
   const double g = p.vehicle.gravity;
@@ -159,7 +159,7 @@ TEST(PlannerMotorSolve, G25PlanReintegratesToItsTouchdown) {
   const PlanResult r = solve_plan(p, ignition_guess(p));
   const double wall_ms =
       1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status << " " << r.most_violated;
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.final_attempt().message << " " << r.most_violated;
   EXPECT_LT(r.max_defect, 1e-8);
   EXPECT_LT(r.max_violation, 1e-8) << r.most_violated;
   const State planned = r.trajectory.x.back();
@@ -223,7 +223,7 @@ TEST(PlannerMotorSolve, EveryObjectiveGivesASaneProfileAndCenteredKeepsAuthority
     p.settings.objective = objective;
     p.settings.time_weight = 0.1;
     const PlanResult r = solve_plan(p, ignition_guess(p));
-    ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(objective) << " " << r.ipopt_status
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(objective) << " " << r.final_attempt().message
                                              << " " << r.most_violated;
     EXPECT_LT(r.max_violation, 1e-8) << to_string(objective) << ": " << r.most_violated;
     double px_min = 1e9, px_max = -1e9, pz_max = -1e9, theta_max = 0.0;
@@ -260,7 +260,7 @@ TEST(PlannerMotorSolve, CenteredHoldsMidRangeWhereTheMotorAllows) {
   p.motor = Motor(flat_light_curve(38.0, 5.3, 0.0625), 0.0, true);
   p.settings.objective = PlanObjective::kCentered;
   const PlanResult r = solve_plan(p, ignition_guess(p));
-  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status << " " << r.most_violated;
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.final_attempt().message << " " << r.most_violated;
   const Margin margin = thrust_margin(p, r);
   std::printf("flat 38 N centered: ignition %.4f s at pz %.3f m, powered %.4f s, dT margin worst "
               "%.3f mean %.3f, %d iterations\n", r.ignition_time(),

@@ -19,7 +19,7 @@ using testing::kSource;
 // kept application must not change a single operation of Ipopt's.
 void expect_identical(const PlanResult& kept, const PlanResult& fresh) {
   EXPECT_EQ(kept.status, fresh.status);
-  EXPECT_EQ(kept.ipopt_status, fresh.ipopt_status);
+  EXPECT_EQ(kept.final_attempt().message, fresh.final_attempt().message);
   EXPECT_EQ(kept.iterations, fresh.iterations);
   EXPECT_EQ(kept.objective, fresh.objective);
   ASSERT_EQ(kept.z.size(), fresh.z.size());
@@ -33,7 +33,7 @@ TEST(PlannerReuse, KeptApplicationGivesTheFreshSolvesResults) {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   PlanProblem problem = scenario_plan_problem(s);
   problem.settings.segments = 30;  // a few solves; the reuse does not depend on N
-  problem.settings.nlp_solver = "ipopt";  // the cold start too is Ipopt's
+  problem.settings.nlp_solver = NlpSolver::kIpopt;  // the cold start too is Ipopt's
   const GuessTrajectory lqr = scenario_lqr_guess(s);
   Planner planner;
 

@@ -63,7 +63,7 @@ TEST(PlannerSolve, PaperLandingMeetsDefectsAndBounds) {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   const PlanProblem problem = scenario_plan_problem(s);
   const PlanResult r = solve_plan(problem, scenario_lqr_guess(s));
-  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status;
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.final_attempt().message;
   std::printf("paper landing HS N=60: tf = %.6f s, %d iterations, max defect %.3e, max "
               "violation %.3e (%s)\n",
               r.trajectory.tf, r.iterations, r.max_defect, r.max_violation,
@@ -94,7 +94,7 @@ TEST(PlannerSolve, ReintegrationOfTheHermiteSimpsonPlanLandsWithinMillimetres) {
     PlanProblem p = problem;
     p.settings.transcription = method;
     const PlanResult r = solve_plan(p, straight_line_guess(p));
-    ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(method) << " " << r.ipopt_status;
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(method) << " " << r.final_attempt().message;
     error[i++] = reintegrate(r, p.vehicle) - r.trajectory.x.back();
   }
   const State& hs = error[0];
@@ -121,7 +121,7 @@ TEST(PlannerSolve, EveryObjectiveGivesASaneProfile) {
     p.settings.time_weight = 0.1;
     p.settings.effort_weight = 1.0;
     const PlanResult r = solve_plan(p, straight_line_guess(p));
-    ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(objective) << " " << r.ipopt_status;
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << to_string(objective) << " " << r.final_attempt().message;
     EXPECT_LT(r.max_violation, 1e-8) << to_string(objective) << ": " << r.most_violated;
     double px_min = 1e9, px_max = -1e9, pz_max = -1e9;
     for (const State& x : r.trajectory.x) {
@@ -198,7 +198,7 @@ TEST(PlannerSolve, VerticalMinimumTimeMatchesBangBang) {
   p.settings.thrust_increment_rate_max = 1e4;
   p.settings.delta_bar_rate_max = 1e4;
   const PlanResult r = solve_plan(p, scenario_lqr_guess(s));
-  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.ipopt_status;
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.final_attempt().message;
   const Vehicle& v = p.vehicle;
   const double dT_min = thrust_increment_min(v.thrust, v.delta_max, p.thrust_factor_model);
   const double a_down = v.gravity - (v.thrust + dT_min) / v.mass;
@@ -226,8 +226,8 @@ TEST(PlannerSolve, TiltedDescentBeatsTheVerticalOne) {
   for (std::size_t i = 0; i < swing.t.size(); ++i)
     swing.x[i][state::kPx] += 0.5 * std::sin(std::numbers::pi * swing.t[i] / t_end);
   const PlanResult tilted = solve_plan(p, swing);
-  ASSERT_EQ(vertical.status, PlanStatus::kSolved) << vertical.ipopt_status;
-  ASSERT_EQ(tilted.status, PlanStatus::kSolved) << tilted.ipopt_status;
+  ASSERT_EQ(vertical.status, PlanStatus::kSolved) << vertical.final_attempt().message;
+  ASSERT_EQ(tilted.status, PlanStatus::kSolved) << tilted.final_attempt().message;
   EXPECT_LE(tilted.max_defect, 1e-8);
   EXPECT_LE(tilted.max_violation, 1e-8);
   double widest = 0.0;

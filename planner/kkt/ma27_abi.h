@@ -15,7 +15,6 @@ struct Ma27Counters {
   long perturbed_pivots = 0;          ///< pivots raised to the floor in those
   double factor_seconds = 0.0, solve_seconds = 0.0;
   long factor_nonzeros = 0;  ///< strictly lower entries of L in the last factorization
-  long mumps_fallbacks = 0;  ///< plans solve_plan solved again with MUMPS (ipopt_solver.cc)
 };
 Ma27Counters& ma27_counters();
 

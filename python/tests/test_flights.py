@@ -13,7 +13,10 @@ TIMINGS = {"solve_time_ms", "function_time_ms", "linear_solver_time_ms"}
 
 
 def without_timings(plan_fields):
-    return {k: v for k, v in plan_fields.items() if k not in TIMINGS}
+    fields = {k: v for k, v in plan_fields.items() if k not in TIMINGS}
+    if "attempts" in fields:
+        fields["attempts"] = [without_timings(a) for a in fields["attempts"]]
+    return fields
 
 
 @pytest.fixture(scope="module")
@@ -94,7 +97,13 @@ def test_a_failed_plan_is_reported_and_not_flown():
     s = u.load_scenario(u_scenarios() / "infeasible.yaml")
     plan = u.plan(s)
     assert not plan.solved and plan.status != "solved"
-    with pytest.raises(u.PlanError, match="Ipopt status"):
+    # The summary's attempts: the interior point first, Ipopt's verdict last.
+    assert plan.attempts[0]["solver"] == "interior_point"
+    assert plan.attempts[0]["status"] == "failed"
+    assert plan.attempts[-1]["solver"] == "ipopt"
+    assert plan.attempts[-1]["message"] == "LOCAL_INFEASIBILITY"
+    assert plan.iterations == sum(a["iterations"] for a in plan.attempts)
+    with pytest.raises(u.PlanError, match="Ipopt status LOCAL_INFEASIBILITY"):
         u.fly(s, plan)
 
 

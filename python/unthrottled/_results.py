@@ -37,7 +37,9 @@ class Record:
 
 
 class Plan(Record):
-    """plan.json's fields (status, iterations, objective, tf, solve_time_ms, ...) and
+    """plan.json's fields (status, attempts, iterations, objective, tf, solve_time_ms, ...;
+    attempts: the solver runs in order, each a dict of solver, linear_solver, status,
+    message, iterations and solve_time_ms) and
     reference.csv's columns: t (n,), x (n, 6) = px, pz, vx, vz, theta, q, u (n, 2) =
     delta_bar, dT, A (n,), and with a motor tau, T, m (n,)."""
 

@@ -1,0 +1,40 @@
+// Internal to the planner: the two NLP solvers as Planner::solve (solve.cc) runs them, each
+// run one SolveAttempt on one solve's NlpInstance.
+#pragma once
+
+#include <memory>
+
+#include "unthrottled/planner/nlp_instance_detail.h"
+#include "unthrottled/planner/planner.h"
+
+namespace unthrottled::planner_detail {
+
+/// A cold start solved by the planner's own interior point (interior_point_detail.h) within
+/// min(settings.max_iterations, its own cap). The result's one attempt says how it ended; a
+/// run that neither converged nor stopped at the caller's iteration limit is kFailed and
+/// carries only that attempt, for the next solver.
+PlanResult solve_with_interior_point(const NlpInstance& instance, const PlannerSettings& settings,
+                                     bool verbose);
+
+/// Ipopt, keeping between solves of the same structure an application for cold starts and
+/// one for warm starts (planner.h's Planner). The result's one attempt is Ipopt's run.
+class IpoptSolver {
+ public:
+  IpoptSolver();
+  ~IpoptSolver();
+
+  PlanResult solve(const NlpInstance& instance, const PlannerSettings& settings,
+                   const SolverOptions& options, LinearSolver linear_solver);
+  int reused_solves() const { return reused_; }
+
+ private:
+  struct Applications;  ///< the kept applications (ipopt_solver.cc)
+  std::unique_ptr<Applications> applications_;
+  int reused_ = 0;
+};
+
+/// What a result says of its final iterate z: the trajectory, the largest defect and
+/// violation, and everything in the plan layout.
+void describe_iterate(const CollocationNlp& collocation, PlanResult* result);
+
+}  // namespace unthrottled::planner_detail
