@@ -2,6 +2,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_subdirectory(kkt)
 set(UNTHROTTLED_INTERNAL_DIRS kkt)
+# The compressed transcription's and the second-order derivatives' internals (reached through
+# collocation_nlp.h's make_collocation and transcription.h); *_detail.h are internal anyway.
+set(UNTHROTTLED_INTERNAL_HEADERS compressed_transcription.h second_order.h)
 unthrottled_add_library(planner
   transcription.cc
   transcription_derivatives.cc

@@ -14,6 +14,11 @@ if find "$work/prefix/include" -path '*kkt*' -o -name '*_detail.h' -o -name comm
   echo "internal headers were installed" >&2
   exit 1
 fi
+# Ipopt is a private dependency: no installed header may include one of its headers.
+if grep -rlE '#include [<"](Ip[A-Za-z]*\.hpp|HSLLoader\.h|coin)' "$work/prefix/include"; then
+  echo "installed headers include Ipopt's" >&2
+  exit 1
+fi
 cmake -S "$here" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" "$@" > "$work/configure.log" 2>&1 \
   || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" > "$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
