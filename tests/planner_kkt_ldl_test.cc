@@ -320,12 +320,13 @@ TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
 }
 
 // A second analysis of the same pattern (the next solve of the same problem) reuses the
-// first: the same order and stamp in IKEEP, the same array lengths, and its factorization
-// of other values still solves (against a dense LU); another pattern gets its own analysis.
+// first: the same order in IKEEP, the same array lengths, and its factorization of other
+// values still solves (against a dense LU); another pattern gets its own analysis, and
+// MA27BD finds each pattern's by its triplets when the two alternate.
 TEST(KktMa27Abi, SamePatternIsAnalysedOnce) {
   std::mt19937 rng(8);
   const Triplets t = random_kkt(50, 20, 3.0, 1e-4, rng);
-  const Ma27Run first(t);
+  Ma27Run first(t);
   Triplets scaled = t;  // same triplets, other values
   for (double& v : scaled.a) v *= 2.0;
   scaled.dense *= 2.0;
@@ -333,17 +334,21 @@ TEST(KktMa27Abi, SamePatternIsAnalysedOnce) {
   EXPECT_EQ(second.ikeep, first.ikeep);
   EXPECT_EQ(second.la, first.la);
   EXPECT_EQ(second.liw, first.liw);
-  ASSERT_EQ(second.factorize(), 0);
-  Eigen::VectorXd b = Eigen::VectorXd::Random(scaled.n);
-  const Eigen::VectorXd expected = scaled.dense.fullPivLu().solve(b);
-  second.solve(b.data());
-  EXPECT_LE((b - expected).norm(), 1e-10 * (1.0 + expected.norm()));  // as the test above
+  auto solves = [](Ma27Run& run, const Triplets& triplets) {
+    ASSERT_EQ(run.factorize(), 0);
+    Eigen::VectorXd b = Eigen::VectorXd::Random(triplets.n);
+    const Eigen::VectorXd expected = triplets.dense.fullPivLu().solve(b);
+    run.solve(b.data());
+    EXPECT_LE((b - expected).norm(), 1e-10 * (1.0 + expected.norm()));  // as the test above
+  };
+  solves(second, scaled);
 
   const Triplets other = random_kkt(50, 20, 3.0, 1e-4, rng);
-  const Ma27Run third(other);
-  const int n = t.n;
-  EXPECT_NE(std::vector<int>(third.ikeep.begin() + n, third.ikeep.begin() + n + 2),
-            std::vector<int>(first.ikeep.begin() + n, first.ikeep.begin() + n + 2));
+  ASSERT_NE(other.irn, t.irn);  // another pattern
+  Ma27Run third(other);
+  solves(third, other);
+  solves(first, t);
+  solves(third, other);
 }
 
 // A zero pivot in a matrix of another form (here an indefinite H block) is never factored in

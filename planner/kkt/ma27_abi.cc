@@ -1,7 +1,6 @@
 #include "unthrottled/planner/kkt/ma27_abi.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -18,8 +17,8 @@ using unthrottled::kkt::LdlSchedule;
 using unthrottled::kkt::SymbolicLdl;
 using unthrottled::kkt::SymmetricCsc;
 
-// IKEEP after MA27AD: the order (n), then a stamp (2 ints) naming this analysis. IW after
-// MA27BD: a header, the order (n), Lp (n + 1), Li (factor nonzeros). A after MA27BD: the NZ input values, D (n), Lx (factor nonzeros).
+// IKEEP after MA27AD: the order (n). IW after MA27BD: a header, the order (n), Lp (n + 1),
+// Li (factor nonzeros). A after MA27BD: the NZ input values, D (n), Lx (factor nonzeros).
 constexpr int kMagic = 0x4c444c54;  // "LDLT"
 constexpr int kHeader = 4;          // magic, n, factor nonzeros, offset of D in A
 
@@ -44,14 +43,13 @@ struct Ordering {
 
 // The pattern and symbolic factorization of an analysis, kept per thread between MA27BD
 // calls (building them is half the cost of a factorization), with the scratch arrays of the
-// numeric step: a cache found by the stamp MA27AD leaves in IKEEP, never the only copy of
-// anything. MA27AD given a pattern it analysed before (the triplets `irn`, `icn`: the next
-// solve of the same problem, a warm re-plan) reuses its AMD order `perm` and its stamp.
+// numeric step: a cache found by the triplets' pattern (`irn`, `icn`, which MA27AD and
+// MA27BD both receive), never the only copy of anything. MA27AD given a pattern it analysed
+// before (the next solve of the same problem, a warm re-plan) reuses its AMD order `perm`.
 // `zero_last` is the constrained order (zero_diagonal_last_order) of the last matrix whose
 // AMD order met a zero pivot, for its set of zero-diagonal and dense rows; `ax` holds that
 // matrix's values (assembled only for that test).
 struct Analysis {
-  long long stamp;
   std::vector<int> irn, icn, perm;
   SymmetricCsc pattern;
   SymbolicLdl symbolic;
@@ -68,18 +66,13 @@ struct Analysis {
   std::vector<int> entry_first, entry_triplet, diagonal;
 };
 
-long long read_stamp(const int* ikeep, int n) {
-  return static_cast<long long>(static_cast<unsigned>(ikeep[n])) << 32 |
-         static_cast<unsigned>(ikeep[n + 1]);
-}
-
 std::vector<std::unique_ptr<Analysis>>& kept_analyses() {
   thread_local std::vector<std::unique_ptr<Analysis>> kept;
   return kept;
 }
 
 // Keeps the analysis of the pattern (of the triplets irn, icn) with the order in ikeep (n
-// entries, then its stamp).
+// entries).
 Analysis& keep_analysis(SymmetricCsc pattern, int nz, const int* irn, const int* icn,
                         const int* ikeep) {
   constexpr std::size_t kKept = 4;  // e.g. the main and the restoration phase's systems
@@ -89,28 +82,27 @@ Analysis& keep_analysis(SymmetricCsc pattern, int nz, const int* irn, const int*
   LdlSchedule schedule(pattern, ikeep, symbolic);
   if (kept.size() == kKept) kept.erase(kept.begin());
   kept.push_back(std::make_unique<Analysis>(Analysis{
-      read_stamp(ikeep, n), std::vector<int>(irn, irn + nz), std::vector<int>(icn, icn + nz),
+      std::vector<int>(irn, irn + nz), std::vector<int>(icn, icn + nz),
       std::vector<int>(ikeep, ikeep + n), std::move(pattern), std::move(symbolic),
       std::move(schedule), {}, {}, {}, {}, false, nullptr, -1, -1, {}, {}, {}}));
   return *kept.back();
 }
 
-Analysis& analysis(int n, int nz, const int* irn, const int* icn, const int* ikeep) {
-  const long long stamp = read_stamp(ikeep, n);
-  for (const auto& a : kept_analyses()) {
-    if (a->stamp == stamp) return *a;
-  }
-  return keep_analysis(SymmetricCsc(n, nz, irn, icn), nz, irn, icn, ikeep);
-}
-
 // The kept analysis of exactly this pattern, or null.
-const Analysis* known_pattern(int n, int nz, const int* irn, const int* icn) {
+Analysis* known_pattern(int n, int nz, const int* irn, const int* icn) {
   for (const auto& a : kept_analyses()) {
     if (a->pattern.n() == n && static_cast<int>(a->irn.size()) == nz &&
         std::equal(irn, irn + nz, a->irn.data()) && std::equal(icn, icn + nz, a->icn.data()))
       return a.get();
   }
   return nullptr;
+}
+
+// The analysis MA27AD left for these triplets; rebuilt in IKEEP's order if the cache has
+// dropped it since.
+Analysis& analysis(int n, int nz, const int* irn, const int* icn, const int* ikeep) {
+  if (Analysis* known = known_pattern(n, nz, irn, icn)) return *known;
+  return keep_analysis(SymmetricCsc(n, nz, irn, icn), nz, irn, icn, ikeep);
 }
 
 // Multiplications of a numeric factorization in an order: sum over columns of |L(:,k)|^2.
@@ -286,15 +278,9 @@ void unthrottled_ma27ad(int* n, int* nz, const int* irn, const int* icn, int*, i
       info[0] = -1;
       return;
     }
-    static std::atomic<long long> analyses{0};
-    const long long stamp = ++analyses;
-    ikeep[*n] = static_cast<int>(static_cast<unsigned long long>(stamp) >> 32);
-    ikeep[*n + 1] = static_cast<int>(stamp & 0xffffffff);
     known = &keep_analysis(std::move(a), *nz, irn, icn, ikeep);
   } else {
     std::copy(known->perm.begin(), known->perm.end(), ikeep);
-    ikeep[*n] = static_cast<int>(static_cast<unsigned long long>(known->stamp) >> 32);
-    ikeep[*n + 1] = static_cast<int>(known->stamp & 0xffffffff);
   }
   if (known->pattern.ignored() > 0) {  // MA27's warning for out-of-range indices
     info[0] = 1;
