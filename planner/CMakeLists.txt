@@ -19,7 +19,8 @@ unthrottled_add_library(planner
   interior_point.cc
   interior_point_step.cc
   interior_point_kkt.cc
-  ipopt_solver.cc)
+  ipopt_solver.cc
+  ipopt_timers.cc)
 # Compiled on its own: Planner's private state holds a type of the file's anonymous
 # namespace, which GCC reports (-Wsubobject-linkage) once the file is included in a batch.
 set_source_files_properties(ipopt_solver.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

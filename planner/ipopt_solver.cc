@@ -5,7 +5,6 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
-#include <IpUtils.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -20,21 +19,6 @@
 #include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/nlp_settings_detail.h"
 #include "unthrottled/planner/solvers_detail.h"
-
-// Ipopt 3.11 times each of its tasks (dozens per iteration) with CpuTime() and SysTime(),
-// two getrusage system calls per start and per stop: 10.5k calls in one cold solve of the
-// paper landing, 457 in a warm re-solve (strace), about 0.3 ms of a 2.3 ms warm solve. It
-// has no option to switch this off (3.12's timing_statistics), and libipopt calls both
-// through its PLT, so these definitions replace its own. The planner reports wall times
-// only (PDSystemSolverTotal's wall clock, WallclockTime() is untouched); Ipopt's CPU time
-// (its max_cpu_time limit, the CPU columns of print_timing_statistics) becomes the
-// monotonic wall clock and its system time zero.
-namespace Ipopt {
-Number CpuTime() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-Number SysTime() { return 0.0; }
-}  // namespace Ipopt
 
 namespace unthrottled::planner_detail {
 namespace {
