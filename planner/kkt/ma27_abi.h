@@ -31,7 +31,8 @@ struct KktMatrixView {
 void set_factorization_observer(std::function<void(const KktMatrixView&)> observer);
 
 /// Static pivot perturbation in MA27BD on this thread (LdlSchedule::factorize's
-/// pivot_floor). With a floor > 0 every matrix but a least-squares multiplier system
+/// pivot_floor). A per-thread setting because MA27's calling convention carries no context
+/// for Ipopt to pass on: IpoptSolver sets it for one solve and restores it after. With a floor > 0 every matrix but a least-squares multiplier system
 /// [D J^T; J 0] (factored exactly, in the order that eliminates its zero block last) is
 /// factored once, in AMD's order, with each pivot |d_k| <= floor max_i |A(i,k)| raised to
 /// +-floor max_i |A(i,k)|, and its inertia reported, instead of a zero pivot being reported
