@@ -21,7 +21,7 @@ unthrottled_add_library(planner
   interior_point_kkt.cc
   ipopt_solver.cc
   ipopt_timers.cc)
-# Compiled on its own: Planner's private state holds a type of the file's anonymous
+# Compiled on its own: IpoptSolver's private state holds a type of the file's anonymous
 # namespace, which GCC reports (-Wsubobject-linkage) once the file is included in a batch.
 set_source_files_properties(ipopt_solver.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 unthrottled_precompile_headers(planner <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)

@@ -48,8 +48,8 @@ struct SolverChoice {
   bool operator==(const SolverChoice&) const = default;
 };
 
-/// The solvers a plan tries, in order; each runs from the same guess while the one before
-/// it failed in a way the next may not (next_attempt_may_help()):
+/// The solvers a plan tries, in order, each from the same guess; the next runs only where
+/// the one before failed in a way it may mend (next_attempt_may_help()):
 ///  1. the interior point on ldl, for a cold start (no multipliers in the guess) when
 ///     settings.nlp_solver is kInteriorPoint, the linear solver ldl, the Hessian exact and
 ///     no Ipopt option set: what the interior point does not do is Ipopt's;
