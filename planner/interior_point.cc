@@ -35,6 +35,9 @@ namespace {
 // min-time draws (seed 1): converged 834 -> 838, iterations p95 133 -> 119, objectives lower
 // in 226 draws and higher in 165; 92 reachable min-effort draws: converged 26 -> 25.
 constexpr double kBoundPush = 0.1;
+// A warm start's push into the bounds and its multipliers' floor (Ipopt's
+// warm_start_bound_push and warm_start_mult_bound_push as ipopt_solver.cc sets them).
+constexpr double kWarmStartPush = 1e-9;
 constexpr double kBarrierTolFactor = 10.0;  // kappa_epsilon
 // The barrier parameter falls to kMuMin (nlp_settings_detail.h), and a solve ends only with
 // mu within kBarrierTolFactor of it: Ipopt's monotone floor min(tol, 1e-4) / 11 left the PSOPT problem
@@ -102,11 +105,12 @@ bool InteriorPoint::start_at(const VectorXd& start) {
   nlp_.evaluate_points(zt_.data(), false, &points_);
   nlp_.constraint_values(zt_.data(), g_.data(), &points_);
   for (int k = layout_.free; k < nv; ++k) v_[k] = g_[layout_.row_of_slack[k - layout_.free]];
+  const double push = o_.warm_start ? kWarmStartPush : kBoundPush;
   for (int k = 0; k < nv; ++k) {
     const double l = layout_.lower[k], u = layout_.upper[k];
-    const double pl = kBoundPush * std::max(1.0, std::abs(l)), pu = kBoundPush * std::max(1.0, std::abs(u));
+    const double pl = push * std::max(1.0, std::abs(l)), pu = push * std::max(1.0, std::abs(u));
     if (layout_.has_lower[k] && layout_.has_upper[k]) {
-      v_[k] = std::clamp(v_[k], l + std::min(pl, kBoundPush * (u - l)), u - std::min(pu, kBoundPush * (u - l)));
+      v_[k] = std::clamp(v_[k], l + std::min(pl, push * (u - l)), u - std::min(pu, push * (u - l)));
     } else if (layout_.has_lower[k]) {
       v_[k] = std::max(v_[k], l + pl);
     } else if (layout_.has_upper[k]) {
@@ -120,6 +124,7 @@ bool InteriorPoint::start_at(const VectorXd& start) {
     if (layout_.has_upper[k]) zu_[k] = 1.0;
   }
   y_ = VectorXd::Zero(layout_.m);
+  if (o_.warm_start) start_multipliers_at(*o_.warm_start);
   sl_.resize(nv);
   su_.resize(nv);
   c_.resize(layout_.m);
@@ -130,6 +135,26 @@ bool InteriorPoint::start_at(const VectorXd& start) {
   theta_max_ = 1e4 * std::max(1.0, theta);
   theta_min_ = 1e-4 * std::max(1.0, theta);
   return true;
+}
+
+// A warm start's multipliers: y = lambda; a variable's bound multipliers as given, a slack's
+// from stationarity in s (-y_r - z_l + z_u = 0 for the row's g - s), each at least
+// kWarmStartPush on a bound.
+void InteriorPoint::start_multipliers_at(const InteriorPointWarmStart& warm) {
+  y_ = *warm.lambda;
+  for (int k = 0; k < layout_.vars; ++k) {
+    double lower = 0.0, upper = 0.0;
+    if (k < layout_.free) {
+      lower = (*warm.z_lower)[layout_.z_of_v[k]];
+      upper = (*warm.z_upper)[layout_.z_of_v[k]];
+    } else {
+      const double y = y_[layout_.row_of_slack[k - layout_.free]];
+      lower = std::max(0.0, -y);
+      upper = std::max(0.0, y);
+    }
+    if (layout_.has_lower[k]) zl_[k] = std::max(lower, kWarmStartPush);
+    if (layout_.has_upper[k]) zu_[k] = std::max(upper, kWarmStartPush);
+  }
 }
 
 Errors InteriorPoint::errors(double mu) const {
@@ -225,7 +250,7 @@ void InteriorPoint::finish(InteriorPointResult* r) const {
 
 InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
   InteriorPointResult r;
-  mu_ = kColdStartMu;
+  mu_ = o_.warm_start ? o_.warm_start->mu : kColdStartMu;
   tau_ = std::max(kTauMin, 1.0 - mu_);
   if (!start_at(start)) {
     finish(&r);
@@ -233,7 +258,7 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
   }
   for (r.iterations = 0;; ++r.iterations) {
     evaluate_derivatives();
-    if (r.iterations == 0) least_squares_multipliers();
+    if (r.iterations == 0 && !o_.warm_start) least_squares_multipliers();
     const Errors e = errors(0.0);
     if (o_.verbose) log_iteration(r.iterations, e);
     if (e.scaled <= o_.tolerance && e.dual <= kDualTolerance && e.complementarity <= kComplementarityTolerance &&

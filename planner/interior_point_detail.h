@@ -1,5 +1,4 @@
-// Internal to the planner: a primal-dual interior point of our own for cold starts of the
-// collocation NLP (PlannerSettings::nlp_solver "interior_point"), solving its KKT systems with
+// Internal to the planner: a primal-dual interior point of our own for the collocation NLP (PlannerSettings::nlp_solver "interior_point"), solving its KKT systems with
 // planner/kkt's LDL^T directly. The algorithm is Ipopt's (Waechter and Biegler, "On the
 // implementation of an interior-point filter line-search algorithm", Math. Program. 106,
 // 2006) in its monotone form, without what a landing plan rarely needs: slacks for the
@@ -20,6 +19,8 @@
 // solve stops (status kLineSearchFailed) and the planner solves the problem with Ipopt instead.
 #pragma once
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "unthrottled/planner/collocation_nlp.h"
@@ -27,12 +28,25 @@
 
 namespace unthrottled::planner_detail {
 
+/// A warm start's multipliers (Ipopt's convention, the NLP's layout: InteriorPointResult)
+/// and first barrier parameter.
+struct InteriorPointWarmStart {
+  const Eigen::VectorXd* z_lower = nullptr;
+  const Eigen::VectorXd* z_upper = nullptr;
+  const Eigen::VectorXd* lambda = nullptr;
+  double mu = kColdStartMu;
+};
+
 struct InteriorPointOptions {
   double tolerance = 1e-9;         ///< scaled optimality error (Ipopt's tol)
   double constraint_tolerance = kConstraintViolationTolerance;  ///< on g_l <= g(z) <= g_u, max norm
   int max_iterations = 500;
   double mu_linear_decrease = 0.1;  ///< the barrier update's linear factor
   bool verbose = false;             ///< an iteration log on stdout, in Ipopt's columns
+  /// With a warm start the start is pushed only 1e-9 into its bounds, the multipliers start
+  /// at the given ones (at least 1e-9 on each bound; a slack's from its row's lambda) and mu
+  /// at the given one, as Ipopt's warm start (ipopt_solver.cc); none: a cold start.
+  std::optional<InteriorPointWarmStart> warm_start;
 };
 
 enum class InteriorPointStatus { kConverged, kIterationLimit, kLineSearchFailed, kSingular, kEvaluationFailed };

@@ -39,6 +39,7 @@ class InteriorPoint {
 
  private:
   bool start_at(const Eigen::VectorXd& start);
+  void start_multipliers_at(const InteriorPointWarmStart& warm);
   void least_squares_multipliers();
   bool evaluate(const Eigen::VectorXd& v, double* f, Eigen::VectorXd* c);
   void evaluate_derivatives();

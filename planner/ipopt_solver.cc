@@ -44,21 +44,13 @@ bool sets_scaling(const SolverOptions& options) {
   return false;
 }
 
-// A warm start's barrier parameter starts at this multiple of the mean complementarity of
-// its bound multipliers (NlpInstance::start_complementarity). Measured on guided campaigns
-// (seed 42; re-plans from the previous plan shifted in time): paper_landing_guided 1000
-// runs, 996 land at every factor tried; re-plan failures 102 with a cold start's adaptive
-// mu, 116 at factor 1, 104 at 10; solid_landing_guided 400 runs, 284 land and 1175 re-plans
-// fail as with adaptive mu; paper_landing_min_time_guided 200 runs, 49 land as with it.
-constexpr double kWarmStartMuFactor = 10.0;
 using planner_detail::kColdStartMu;
-using planner_detail::kMuMin;
 
 // An Ipopt application with the options that do not change between solves: for cold starts
 // the adaptive barrier parameter (Ipopt's quality-function oracle chooses mu at every
-// iteration), for warm starts the monotone one from initial_mu. A start near the central
-// path needs no search for mu: the re-solve of the converged paper landing takes 1
-// iteration either way, 9.3M instructions instead of 11.2M (the oracle's section search).
+// iteration), for warm starts the monotone one from NlpInstance::warm_start_mu(). A start
+// near the central path needs no search for mu: the re-solve of the converged paper landing
+// takes 1 iteration either way, 9.3M instructions instead of 11.2M (the oracle's section search).
 Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& options,
                                                           LinearSolver linear_solver,
                                                           bool limited_memory, bool warm_start) {
@@ -98,15 +90,6 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> new_application(const SolverOptions& op
   }
   if (linear_solver == LinearSolver::kMumps) o.SetStringValue("linear_solver", "mumps");
   return app;
-}
-
-// The barrier parameter a solve starts from: a cold start's Ipopt default, a warm start's
-// kWarmStartMuFactor x its complementarity (within [kMuMin, kColdStartMu]; a guess whose
-// multipliers give no finite complementarity starts as a cold start would).
-double initial_mu(const NlpInstance& instance, bool warm_start) {
-  if (!warm_start) return kColdStartMu;
-  const double mu = kWarmStartMuFactor * instance.start_complementarity();
-  return std::isfinite(mu) ? std::clamp(mu, kMuMin, kColdStartMu) : kColdStartMu;
 }
 
 // The options of one solve. Each is set on every solve, so a kept application carries none
@@ -188,8 +171,8 @@ PlanResult IpoptSolver::solve(const NlpInstance& instance, const PlannerSettings
       return result;
     }
   }
-  set_solve_options(*kept->app->Options(), s, warm_start, initial_mu(instance, warm_start), reuse,
-                    options);
+  const double mu_init = warm_start ? instance.warm_start_mu() : kColdStartMu;
+  set_solve_options(*kept->app->Options(), s, warm_start, mu_init, reuse, options);
   // Not reusable until this solve returns with an iterate (a callback's exception, which
   // Ipopt rethrows, leaves the application as it was mid-solve); the NLP never keeps a
   // pointer to this solve's instance beyond it.

@@ -11,9 +11,18 @@
 #include <Eigen/Core>
 
 #include "unthrottled/planner/collocation_nlp.h"
+#include "unthrottled/planner/nlp_settings_detail.h"
 #include "unthrottled/planner/plan_problem.h"
 
 namespace unthrottled::planner_detail {
+
+// A warm start's barrier parameter starts at this multiple of the mean complementarity of
+// its bound multipliers (NlpInstance::start_complementarity). Measured with Ipopt on guided
+// campaigns (seed 42; re-plans from the previous plan shifted in time): paper_landing_guided
+// 1000 runs, 996 land at every factor tried; re-plan failures 102 with a cold start's
+// adaptive mu, 116 at factor 1, 104 at 10; solid_landing_guided 400 runs, 284 land and 1175
+// re-plans fail as with adaptive mu; paper_landing_min_time_guided 200 runs, 49 land as with it.
+constexpr double kWarmStartMuFactor = 10.0;
 
 // Ipopt's bounds at or beyond +/-1e19 are infinite (nlp_lower_bound_inf, nlp_upper_bound_inf).
 constexpr double kIpoptInfinity = 1e19;
@@ -96,6 +105,13 @@ struct NlpInstance {
       }
     }
     return count > 0 ? sum / count : 0.0;
+  }
+  // A warm start's barrier parameter (Ipopt's and the interior point's):
+  // kWarmStartMuFactor x the start's complementarity within [kMuMin, kColdStartMu]; a guess
+  // whose multipliers give no finite complementarity starts as a cold start would.
+  double warm_start_mu() const {
+    const double mu = kWarmStartMuFactor * start_complementarity();
+    return std::isfinite(mu) ? std::clamp(mu, kMuMin, kColdStartMu) : kColdStartMu;
   }
   // Whether Ipopt's gradient-based scaling at the start is the identity: no objective
   // gradient entry and no Jacobian entry (in the columns of variables that are not fixed,

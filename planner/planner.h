@@ -36,6 +36,9 @@ struct SolverOptions {
   /// With a floor the LDL^T reports the inertia of the unregularized KKT matrices as a
   /// pivoting solver does, and Ipopt keeps its default regularization options.
   double kkt_pivot_floor = 0.0;
+  /// Who solves a warm start (a guess with multipliers) first: Ipopt (the default), or the
+  /// interior point from the guess's multipliers, Ipopt where it fails (attempt_policy()).
+  NlpSolver warm_start_solver = NlpSolver::kIpopt;
 
   /// Whether any option above is Ipopt's own (then only Ipopt honours it).
   bool configures_ipopt() const;
@@ -50,9 +53,10 @@ struct SolverChoice {
 
 /// The solvers a plan tries, in order, each from the same guess; the next runs only where
 /// the one before failed in a way it may mend (next_attempt_may_help()):
-///  1. the interior point on ldl, for a cold start (no multipliers in the guess) when
-///     settings.nlp_solver is kInteriorPoint, the linear solver ldl, the Hessian exact and
-///     no Ipopt option set: what the interior point does not do is Ipopt's;
+///  1. the interior point on ldl, when settings.nlp_solver (for a cold start) or
+///     options.warm_start_solver (for a warm start: multipliers in the guess) is
+///     kInteriorPoint, the linear solver ldl, the Hessian exact and no Ipopt option set:
+///     what the interior point does not do is Ipopt's;
 ///  2. Ipopt on settings.linear_solver;
 ///  3. Ipopt on MUMPS after Ipopt on ldl, if options.mumps_fallback.
 std::vector<SolverChoice> attempt_policy(const PlannerSettings& settings,

@@ -17,7 +17,8 @@ bool SolverOptions::configures_ipopt() const {
 std::vector<SolverChoice> attempt_policy(const PlannerSettings& settings,
                                          const SolverOptions& options, bool warm_start) {
   std::vector<SolverChoice> policy;
-  if (settings.nlp_solver == NlpSolver::kInteriorPoint && !warm_start &&
+  const NlpSolver first = warm_start ? options.warm_start_solver : settings.nlp_solver;
+  if (first == NlpSolver::kInteriorPoint &&
       settings.linear_solver == LinearSolver::kLdl && !settings.limited_memory_hessian &&
       !options.configures_ipopt())
     policy.push_back({NlpSolver::kInteriorPoint, LinearSolver::kLdl});
@@ -98,6 +99,9 @@ PlanResult solve_with_interior_point(const NlpInstance& instance, const PlannerS
   o.tolerance = settings.tolerance;
   o.max_iterations = std::min(settings.max_iterations, kInteriorPointIterations);
   o.verbose = verbose;
+  if (instance.has_duals())
+    o.warm_start = InteriorPointWarmStart{&instance.guess->z_lower, &instance.guess->z_upper,
+                                          &instance.guess->lambda, instance.warm_start_mu()};
   const Clock::time_point start = Clock::now();
   const InteriorPointResult ip = solve_interior_point(collocation, instance.start, o);
   PlanResult result;

@@ -22,6 +22,16 @@ TEST(AttemptPolicy, WarmStartIsIpopts) {
   EXPECT_EQ(attempt_policy({}, {}, true), (Policy{kIpoptLdl, kIpoptMumps}));
 }
 
+TEST(AttemptPolicy, WarmStartSolverOptionPutsTheInteriorPointFirst) {
+  SolverOptions o;
+  o.warm_start_solver = NlpSolver::kInteriorPoint;
+  EXPECT_EQ(attempt_policy({}, o, true), (Policy{kInteriorPointLdl, kIpoptLdl, kIpoptMumps}));
+  PlannerSettings ipopt;  // the cold starts' choice does not bind the warm starts'
+  ipopt.nlp_solver = NlpSolver::kIpopt;
+  EXPECT_EQ(attempt_policy(ipopt, o, true), (Policy{kInteriorPointLdl, kIpoptLdl, kIpoptMumps}));
+  EXPECT_EQ(attempt_policy(ipopt, o, false), (Policy{kIpoptLdl, kIpoptMumps}));
+}
+
 TEST(AttemptPolicy, WhatOnlyIpoptDoesSkipsTheInteriorPoint) {
   PlannerSettings ipopt;
   ipopt.nlp_solver = NlpSolver::kIpopt;

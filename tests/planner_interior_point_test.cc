@@ -188,6 +188,36 @@ TEST(InteriorPoint, WarmStartsAreIpopts) {
   EXPECT_LT(std::abs(warm.objective - first.objective) / first.objective, 1e-6);
 }
 
+// SolverOptions::warm_start_solver: the interior point restarts a converged plan from its
+// multipliers and lands on Ipopt's warm re-solve of the same guess.
+TEST(InteriorPoint, WarmStartFromAConvergedPlanIsIpoptsWarmPlan) {
+  const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
+  const PlanProblem p = scenario_plan_problem(s);
+  const PlanResult first = solve_plan(p, scenario_lqr_guess(s));
+  ASSERT_EQ(first.status, PlanStatus::kSolved);
+  const GuessTrajectory warm = warm_start_guess(first);
+  SolverOptions own_warm;
+  own_warm.warm_start_solver = NlpSolver::kInteriorPoint;
+  const PlanResult own = solve_plan(p, warm, own_warm);
+  const PlanResult ipopt = solve_plan(p, warm);
+  ASSERT_EQ(own.attempts.size(), 1u);  // Ipopt did not run
+  EXPECT_EQ(own.final_attempt().solver, NlpSolver::kInteriorPoint);
+  EXPECT_TRUE(own.final_attempt().converged);
+  ASSERT_EQ(ipopt.final_attempt().solver, NlpSolver::kIpopt);
+  ASSERT_EQ(ipopt.status, PlanStatus::kSolved);
+  const double objective = std::abs(own.objective - ipopt.objective) / ipopt.objective;
+  const double states = largest_state_difference(own.trajectory, ipopt.trajectory);
+  std::printf("warm start: interior point %d iterations, Ipopt %d; objective rel. %.2e, states %.2e\n",
+              own.iterations, ipopt.iterations, objective, states);
+  // Both solve to tol 1e-9 from the same point near the optimum; measured: objective 4.1e-8
+  // relative, states 7.2e-6 (2 iterations against Ipopt's 1).
+  EXPECT_LT(objective, 1e-7);
+  EXPECT_LT(states, 2e-5);
+  EXPECT_LT(own.max_violation, 1e-9);
+  // A cold start takes 26 iterations (the plan above); from the optimum a few suffice.
+  EXPECT_LE(own.iterations, 5);
+}
+
 TEST(InteriorPoint, SameProblemSameBits) {
   const Scenario s = load_scenario(kSource + "/scenarios/divert.yaml");
   PlanProblem p = scenario_plan_problem(s);
