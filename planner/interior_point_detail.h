@@ -1,4 +1,5 @@
-// Internal to the planner: a primal-dual interior point of our own for the collocation NLP (PlannerSettings::nlp_solver "interior_point"), solving its KKT systems with
+// Internal to the planner: a primal-dual interior point of our own for the collocation NLP
+// (attempt_policy() in planner.h says when it runs), solving its KKT systems with
 // planner/kkt's LDL^T directly. The algorithm is Ipopt's (Waechter and Biegler, "On the
 // implementation of an interior-point filter line-search algorithm", Math. Program. 106,
 // 2006) in its monotone form, without what a landing plan rarely needs: slacks for the
