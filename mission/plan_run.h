@@ -51,8 +51,8 @@ struct PlannedSamples {
 };
 PlannedSamples planned_samples(const PlanRun& run);
 
-/// plan.json: status, attempts, iterations, objective, tf, timings, defects, sizes, final state; with
-/// a motor also ignition_time, powered_duration, touchdown_time, burnout_time,
+/// plan.json: status, attempts, iterations, objective, tf, timings, defects, sizes, final
+/// state; with a motor also ignition_time, powered_duration, touchdown_time, burnout_time,
 /// ignition_altitude, ignition_speed, ignition_state, touchdown_thrust and touchdown_mass.
 nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run);
 
