@@ -2,6 +2,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_subdirectory(kkt)
 set(UNTHROTTLED_INTERNAL_DIRS kkt)
+# The compressed transcription's and the second-order derivatives' internals (reached through
+# collocation_nlp.h's make_collocation and transcription.h); *_detail.h are internal anyway.
+set(UNTHROTTLED_INTERNAL_HEADERS compressed_transcription.h second_order.h)
 unthrottled_add_library(planner
   transcription.cc
   transcription_derivatives.cc
@@ -12,11 +15,13 @@ unthrottled_add_library(planner
   motor_phase.cc
   planned_trajectory.cc
   planner.cc
+  solve.cc
   interior_point.cc
   interior_point_step.cc
   interior_point_kkt.cc
-  ipopt_solver.cc)
-# Compiled on its own: Planner's private state holds a type of the file's anonymous
+  ipopt_solver.cc
+  ipopt_timers.cc)
+# Compiled on its own: IpoptSolver's private state holds a type of the file's anonymous
 # namespace, which GCC reports (-Wsubobject-linkage) once the file is included in a batch.
 set_source_files_properties(ipopt_solver.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 unthrottled_precompile_headers(planner <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)

@@ -15,7 +15,6 @@ struct Ma27Counters {
   long perturbed_pivots = 0;          ///< pivots raised to the floor in those
   double factor_seconds = 0.0, solve_seconds = 0.0;
   long factor_nonzeros = 0;  ///< strictly lower entries of L in the last factorization
-  long mumps_fallbacks = 0;  ///< plans solve_plan solved again with MUMPS (ipopt_solver.cc)
 };
 Ma27Counters& ma27_counters();
 
@@ -32,7 +31,8 @@ struct KktMatrixView {
 void set_factorization_observer(std::function<void(const KktMatrixView&)> observer);
 
 /// Static pivot perturbation in MA27BD on this thread (LdlSchedule::factorize's
-/// pivot_floor). With a floor > 0 every matrix but a least-squares multiplier system
+/// pivot_floor). A per-thread setting because MA27's calling convention carries no context
+/// for Ipopt to pass on: IpoptSolver sets it for one solve and restores it after. With a floor > 0 every matrix but a least-squares multiplier system
 /// [D J^T; J 0] (factored exactly, in the order that eliminates its zero block last) is
 /// factored once, in AMD's order, with each pivot |d_k| <= floor max_i |A(i,k)| raised to
 /// +-floor max_i |A(i,k)|, and its inertia reported, instead of a zero pivot being reported
