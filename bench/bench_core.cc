@@ -5,7 +5,7 @@
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/controller/flight.h"
-#include "unthrottled/sim/rk4.h"
+#include "rk4_step_loop.h"
 
 namespace unthrottled {
 namespace {
@@ -25,21 +25,8 @@ FlightSetup paper_setup(PlantModel model) {
 // and f at the step's end, which is the next step's k1).
 void BM_FullClosedLoopRk4Step(benchmark::State& st) {
   const FlightSetup f = paper_setup(PlantModel::kFull);
-  const FullClosedLoop system{{f.plant, f.law, f.reference}, {}};
-  State x = f.initial_state;
-  double t = 0.0;
-  const double h = f.options.step;
-  State k1 = system.derivative(t, x);
-  for (auto _ : st) {
-    x = rk4_step_with_end(system, t, x, h, k1, &k1);
-    t += h;
-    if (t > 5.0) {  // stay on the flight's own states
-      t = 0.0;
-      x = f.initial_state;
-      k1 = system.derivative(t, x);
-    }
-    benchmark::DoNotOptimize(x);
-  }
+  bench::rk4_step_loop(st, FullClosedLoop{{f.plant, f.law, f.reference}, {}}, f.initial_state,
+                       f.options.step);
 }
 BENCHMARK(BM_FullClosedLoopRk4Step);
 

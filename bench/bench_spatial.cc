@@ -5,7 +5,7 @@
 #include "unthrottled/controller/spatial_flight.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
-#include "unthrottled/sim/rk4.h"
+#include "rk4_step_loop.h"
 
 namespace unthrottled {
 namespace {
@@ -19,21 +19,8 @@ const Scenario& spatial_landing() {
 // One step as the simulation loop takes it (k2, k3, k4 and f at the step's end).
 void BM_SpatialFullClosedLoopRk4Step(benchmark::State& st) {
   const spatial::FlightSetup f = scenario_spatial_flight(spatial_landing(), PlantModel::kFull);
-  const spatial::FullClosedLoop system{{f.plant, f.law, f.reference}, {}};
-  spatial::State x = f.initial_state;
-  double t = 0.0;
-  const double h = f.options.step;
-  spatial::State k1 = system.derivative(t, x);
-  for (auto _ : st) {
-    x = rk4_step_with_end(system, t, x, h, k1, &k1);
-    t += h;
-    if (t > 5.0) {  // stay on the flight's own states
-      t = 0.0;
-      x = f.initial_state;
-      k1 = system.derivative(t, x);
-    }
-    benchmark::DoNotOptimize(x);
-  }
+  bench::rk4_step_loop(st, spatial::FullClosedLoop{{f.plant, f.law, f.reference}, {}},
+                       f.initial_state, f.options.step);
 }
 BENCHMARK(BM_SpatialFullClosedLoopRk4Step);
 

@@ -15,20 +15,22 @@ namespace {
 // deflection into the body's gimbal axes).
 struct Feedback {
   Input u;
-  double roll;
+  Eigen::Vector2d roll_cos_sin;  ///< cos and sin of the body's roll
 };
 
 Feedback feedback(const GainMatrix& K, const State& x, const Reference& ref) {
-  const Error r = reduced_coordinates(x);
+  Feedback f;
+  const Error r = reduced_coordinates(x, &f.roll_cos_sin);
   Error e = ref.r - r;
   e[error::kRoll] = std::remainder(e[error::kRoll], 2.0 * std::numbers::pi);
-  return {ref.u + K * e, r[error::kRoll]};
+  f.u = ref.u + K * e;
+  return f;
 }
 
 // The swing-frame deflection d_s in body gimbal axes: the body's x and y axes are the swing
 // frame's turned by the roll psi about z_b, so d_b = R(-psi) d_s.
-Gimbal to_body_axes(const Input& u, double roll) {
-  const double c = std::cos(roll), s = std::sin(roll);
+Gimbal to_body_axes(const Input& u, const Eigen::Vector2d& roll_cos_sin) {
+  const double c = roll_cos_sin[0], s = roll_cos_sin[1];
   const double d1 = u[input::kDeltaBar1], d2 = u[input::kDeltaBar2];
   return Gimbal(c * d1 + s * d2, -s * d1 + c * d2);
 }
@@ -85,7 +87,7 @@ Command oscillatory_tvc_at_phase(const Law& law, const GainMatrix& K, const Phas
   c.thrust_increment = tc.thrust_increment;
   c.thrust_increment_saturated = tc.saturated;
   c.amplitude = tc.amplitude;
-  c.delta_bar = to_body_axes(f.u, f.roll);
+  c.delta_bar = to_body_axes(f.u, f.roll_cos_sin);
   const Gimbal raw = oscillating_gimbal(law.oscillation, c.delta_bar, c.amplitude, phase);
   c.delta = limit_gimbal(law.vehicle, raw);
   c.delta_limited = c.delta != raw;
@@ -96,7 +98,7 @@ Command oscillatory_tvc_at_phase(const Law& law, const GainMatrix& K, const Phas
 Input averaged_command(const Law& law, const GainMatrix& K, double t, const State& x,
                        const Reference& ref) {
   const Feedback f = feedback(K, x, ref);
-  const Gimbal mean = limit_gimbal(law.vehicle, to_body_axes(f.u, f.roll));
+  const Gimbal mean = limit_gimbal(law.vehicle, to_body_axes(f.u, f.roll_cos_sin));
   const double dT = std::clamp(f.u[input::kThrustIncrement],
                                law_thrust_at(law, t).thrust_increment_min, 0.0);
   return Input(mean[0], mean[1], dT, roll_torque_of(law.vehicle, f.u[input::kRollTorque]));

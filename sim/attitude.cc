@@ -28,21 +28,27 @@ struct Swing {
 };
 
 Swing swing_of(const Eigen::Vector3d& b) {
-  const double horizontal = std::hypot(b.x(), b.y());
+  // b is a unit vector: no overflow to guard against (std::hypot's care costs ~15 % of a
+  // spatial RK4 step, bench_spatial).
+  const double horizontal = std::sqrt(b.x() * b.x() + b.y() * b.y());
   const double angle = std::atan2(horizontal, b.z());
   // angle / sin(angle) with sin(angle) = horizontal; its series below 1e-6 (error < 1e-13).
   const double k = horizontal < 1e-6 ? 1.0 + horizontal * horizontal / 6.0 : angle / horizontal;
   Swing swing;
   swing.tilt = Eigen::Vector2d(-k * b.y(), k * b.x());
-  const double half = 0.5 * angle;
-  const double axis_scale = horizontal > 0.0 ? std::sin(half) / horizontal : 0.0;
-  swing.rotation = Eigen::Quaterniond(std::cos(half), -b.y() * axis_scale, b.x() * axis_scale, 0.0);
+  // cos and sin of half the angle from cos(angle) = b_z, sin(angle) = horizontal (>= 0).
+  const double cos_half = std::sqrt(std::max(0.0, 0.5 * (1.0 + b.z())));
+  const double sin_half = std::sqrt(std::max(0.0, 0.5 * (1.0 - b.z())));
+  const double axis_scale = horizontal > 0.0 ? sin_half / horizontal : 0.0;
+  swing.rotation = Eigen::Quaterniond(cos_half, -b.y() * axis_scale, b.x() * axis_scale, 0.0);
   return swing;
 }
 
 }  // namespace
 
-Error reduced_coordinates(const State& x) {
+Error reduced_coordinates(const State& x) { return reduced_coordinates(x, nullptr); }
+
+Error reduced_coordinates(const State& x, Eigen::Vector2d* roll_cos_sin) {
   const Eigen::Quaterniond q = quaternion_of(x);
   const Eigen::Matrix3d r = q.toRotationMatrix();
   const Swing swing = swing_of(r.col(2));
@@ -54,6 +60,11 @@ Error reduced_coordinates(const State& x) {
   e[error::kTiltX] = swing.tilt.x();
   e[error::kTiltY] = swing.tilt.y();
   e[error::kRoll] = wrap_angle(2.0 * std::atan2(twist.z(), twist.w()));
+  if (roll_cos_sin) {  // of psi = 2 atan2(z, w) on the unit twist quaternion
+    const double n2 = twist.w() * twist.w() + twist.z() * twist.z();
+    *roll_cos_sin = Eigen::Vector2d((twist.w() * twist.w() - twist.z() * twist.z()) / n2,
+                                    2.0 * twist.w() * twist.z() / n2);
+  }
   e[error::kTiltRateX] = rate.x();
   e[error::kTiltRateY] = rate.y();
   e[error::kRollRate] = x[state::kWz];

@@ -16,6 +16,9 @@ namespace unthrottled::spatial {
 /// angle in (-pi, pi], the inertial angular rate's horizontal components and the roll rate.
 Error reduced_coordinates(const State& x);
 
+/// The same, also giving cos and sin of the roll (from the twist quaternion, no trigonometry).
+Error reduced_coordinates(const State& x, Eigen::Vector2d* roll_cos_sin);
+
 /// The tilt angle of z_b from vertical, rad.
 double tilt_angle(const State& x);
 

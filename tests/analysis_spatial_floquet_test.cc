@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "test_support.h"
 #include "unthrottled/analysis/floquet.h"
 #include "unthrottled/analysis/spatial_floquet.h"
 #include "unthrottled/controller/lqr.h"
@@ -15,11 +16,8 @@
 namespace unthrottled {
 namespace {
 
-std::string scientific(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", value);
-  return text;
-}
+using testing::scientific;
+
 
 // The paper vehicle at hover 1 m up (scenarios/hover.yaml's weights), planar and spatial.
 FlightSetup planar_hover(PlantModel model) {

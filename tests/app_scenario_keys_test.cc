@@ -73,6 +73,8 @@ class KeyInjection : public ::testing::Test {
   static YAML::Node base_for(const ScenarioKey& k) {
     if (k.section.rfind("guidance", 0) == 0 || k.path() == "guidance")
       return YAML::LoadFile(kSource + "/scenarios/paper_landing_guided.yaml");
+    if (k.section.rfind("spatial", 0) == 0 || k.path() == "spatial")
+      return YAML::LoadFile(kSource + "/scenarios/spatial_landing.yaml");
     const bool motor = k.section == "motor" || k.section == "window" || k.section == "window.touchdown" ||
                        k.name.rfind("ignition_time_", 0) == 0 || k.name == "burnout_margin_s" ||
                        k.name == "thrust_smoothing_s";
@@ -172,7 +174,7 @@ TEST_F(KeyInjection, EveryStatedBoundIsEnforced) {
     }
     ++checked;
   }
-  EXPECT_GT(checked, 95);  // 99 keys have a bound or allowed words today
+  EXPECT_GT(checked, 95);  // every bounded or worded key of the table (more than 95)
 }
 
 TEST_F(KeyInjection, EveryAllowedWordIsUnderstood) {

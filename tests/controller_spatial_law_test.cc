@@ -21,12 +21,8 @@
 namespace unthrottled::spatial {
 namespace {
 
-// A measured figure for the test's XML report (--gtest_output=xml), e.g. 2.1e-13.
-std::string scientific(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", value);
-  return text;
-}
+using testing::scientific;
+
 
 // The paper landing's weights (scenarios/paper_landing.yaml) in both layouts.
 unthrottled::State planar_q() { return (unthrottled::State() << 1, 1, 1, 100, 1, 0.1).finished(); }

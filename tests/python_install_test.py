@@ -34,8 +34,11 @@ assert plan.solved, plan.status
 with open(plan_dir + "/plan.json") as f:
     cli = json.load(f)
 timings = {"solve_time_ms", "function_time_ms", "linear_solver_time_ms"}
-fields = {k: v for k, v in plan.to_dict().items() if k not in timings}
-assert fields == {k: v for k, v in cli.items() if k not in timings}, (fields, cli)
+def untimed(d):
+    out = {k: v for k, v in d.items() if k not in timings}
+    out["attempts"] = [{k: v for k, v in a.items() if k not in timings} for a in out.get("attempts", [])]
+    return out
+assert untimed(plan.to_dict()) == untimed(cli), (plan.to_dict(), cli)
 table = np.genfromtxt(plan_dir + "/reference.csv", delimiter=",", names=True)
 np.testing.assert_array_equal(plan.t, table["t"])
 np.testing.assert_array_equal(plan.x, np.column_stack([table[c] for c in ("px", "pz", "vx", "vz", "theta", "q")]))

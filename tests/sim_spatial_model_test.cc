@@ -21,12 +21,8 @@
 namespace unthrottled::spatial {
 namespace {
 
-// A measured figure for the test's XML report (--gtest_output=xml), e.g. 2.1e-13.
-std::string scientific(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", value);
-  return text;
-}
+using testing::scientific;
+
 
 constexpr double kStep = 1.0 / 600.0;  // the shipped RK4 step, s
 

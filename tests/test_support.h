@@ -48,6 +48,13 @@ inline double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
   return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
 }
 
+/// A measured figure for a test's XML report (RecordProperty; --gtest_output=xml), e.g. 2.1e-13.
+inline std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", value);
+  return text;
+}
+
 /// The whole content of a file (bytes as stored; empty if it cannot be read).
 inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
