@@ -34,7 +34,7 @@ struct FloquetResult {
   Eigen::VectorXcd multipliers;      ///< of the controlled coordinates, |mu| descending
   int neutral_multipliers = 0;       ///< the roll pair's (2 with roll free, else 0)
   double max_abs_multiplier = 0.0;   ///< of `multipliers`
-  bool stable = false;               ///< every |mu| of `multipliers| < 1
+  bool stable = false;               ///< every |mu| of `multipliers` < 1
   double hover_pz_offset = 0.0;      ///< mean pz over the orbit minus the setpoint's, m
 };
 

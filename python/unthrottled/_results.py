@@ -56,7 +56,9 @@ class Plan(Record):
 
 class Flight(Record):
     """summary.json's fields (model, stop_reason, touchdown, final_state, ...) and
-    trajectory.csv's columns: t (n,), x (n, 6), control (n, 4) = delta, delta_bar, dT, A.
+    trajectory.csv's columns: t (n,), x (n, 6), control (n, 4) = delta, delta_bar, dT, A;
+    for a spatial scenario x (n, 13) = px py pz vx vy vz qw qx qy qz wx wy wz and control
+    (n, 7) = delta_1, delta_2, delta_bar_1, delta_bar_2, dT, A, roll_torque.
     After fly(), ``comparison`` holds the flight's entry of compare.json."""
 
     def __init__(self, columns):
