@@ -40,6 +40,24 @@ double roll_torque_of(const Vehicle& v, double raw) {
   return std::clamp(raw, -v.roll_torque_max, v.roll_torque_max);
 }
 
+// The conical oscillation's nozzle cone about the mean must fit inside a cone gimbal limit,
+// |delta_bar| + A <= delta_max: the mean deflection first (it steers), the amplitude in
+// what is left, dT the one that amplitude realizes. Clipping the whole command instead
+// scales the mean too and can tip the body (docs/model.md, section 10).
+bool shares_the_cone(const Law& law) {
+  return law.oscillation == Oscillation::kConical && law.vehicle.gimbal_limit == GimbalLimit::kCone;
+}
+
+void share_the_cone(const Law& law, double thrust, Gimbal* mean, double* amplitude, double* dT) {
+  const double limit = law.vehicle.delta_max;
+  const double norm = mean->norm();
+  if (norm > limit) *mean *= limit / norm;
+  const double room = limit - std::min(norm, limit);
+  if (*amplitude <= room) return;
+  *amplitude = room;
+  *dT = thrust * (thrust_factor(room, law.factor_model()) - 1.0);
+}
+
 double increment_min(const Law& law, double thrust) {
   return thrust_increment_min(thrust, law.vehicle.delta_max, law.factor_model());
 }
@@ -88,6 +106,11 @@ Command oscillatory_tvc_at_phase(const Law& law, const GainMatrix& K, const Phas
   c.thrust_increment_saturated = tc.saturated;
   c.amplitude = tc.amplitude;
   c.delta_bar = to_body_axes(f.u, f.roll_cos_sin);
+  if (shares_the_cone(law)) {
+    const double commanded = c.amplitude;
+    share_the_cone(law, thrust.thrust, &c.delta_bar, &c.amplitude, &c.thrust_increment);
+    c.thrust_increment_saturated = c.thrust_increment_saturated || c.amplitude != commanded;
+  }
   const Gimbal raw = oscillating_gimbal(law.oscillation, c.delta_bar, c.amplitude, phase);
   c.delta = limit_gimbal(law.vehicle, raw);
   c.delta_limited = c.delta != raw;
@@ -98,9 +121,13 @@ Command oscillatory_tvc_at_phase(const Law& law, const GainMatrix& K, const Phas
 Input averaged_command(const Law& law, const GainMatrix& K, double t, const State& x,
                        const Reference& ref) {
   const Feedback f = feedback(K, x, ref);
-  const Gimbal mean = limit_gimbal(law.vehicle, to_body_axes(f.u, f.roll_cos_sin));
-  const double dT = std::clamp(f.u[input::kThrustIncrement],
-                               law_thrust_at(law, t).thrust_increment_min, 0.0);
+  Gimbal mean = limit_gimbal(law.vehicle, to_body_axes(f.u, f.roll_cos_sin));
+  const LawThrust thrust = law_thrust_at(law, t);
+  double dT = std::clamp(f.u[input::kThrustIncrement], thrust.thrust_increment_min, 0.0);
+  if (shares_the_cone(law)) {
+    double amplitude = oscillation_amplitude(dT, thrust.thrust, law.factor_model());
+    share_the_cone(law, thrust.thrust, &mean, &amplitude, &dT);
+  }
   return Input(mean[0], mean[1], dT, roll_torque_of(law.vehicle, f.u[input::kRollTorque]));
 }
 

@@ -34,6 +34,26 @@ TEST(SpatialScenario, ShippedLandingTouchesDownOnThePadSoftlyInTheFullAndActuato
   }
 }
 
+// The conical law shares the gimbal cone between the mean deflection and the amplitude:
+// the same landing lands in every model (measured: full 0.027 m at 0.34 m/s, actuator
+// 0.047 m at 0.39 m/s; clipping the whole command instead crashed the actuator model at
+// 1.1 m/s, 0.51 m off).
+TEST(SpatialScenario, ConicalLawLandsInEveryModel) {
+  const testing::TempDir dir;
+  std::string text = testing::read_file(kSource + "/scenarios/spatial_landing.yaml");
+  const std::string word = "oscillation: inner_axis";
+  ASSERT_NE(text.find(word), std::string::npos);
+  text.replace(text.find(word), word.size(), "oscillation: conical");
+  std::ofstream(dir / "conical.yaml") << text;
+  const Scenario s = load_scenario((dir / "conical.yaml").string());
+  for (const SpatialModelFlight& f : simulate_spatial_scenario(s)) {
+    ASSERT_EQ(f.record.stop_reason, StopReason::kTouchdown) << to_string(f.record.model);
+    const spatial::State& x = f.record.x.back();
+    EXPECT_LT(x.head<2>().norm(), 0.1) << to_string(f.record.model);
+    EXPECT_LT(x.segment<3>(spatial::state::kVx).norm(), 1.0) << to_string(f.record.model);
+  }
+}
+
 TEST(SpatialScenario, SimulateWritesTheSpatialTrajectoryAndSummary) {
   const testing::TempDir dir;
   const auto r = testing::run_unthrottled("simulate scenarios/spatial_landing.yaml --model full --out " + dir.str());
