@@ -8,17 +8,25 @@
 namespace unthrottled {
 namespace {
 
+// Three keys of `reader` as a vector (read one by one: a failing key must not leave an Eigen
+// comma initializer half filled, which asserts).
+Eigen::Vector3d read_keys(YamlReader& reader, const char* a, const char* b, const char* c, double scale = 1.0) {
+  Eigen::Vector3d v;
+  v[0] = reader.number(a) * scale;
+  v[1] = reader.number(b) * scale;
+  v[2] = reader.number(c) * scale;
+  return v;
+}
+
 spatial::State read_spatial_state(YamlReader reader) {
-  spatial::State x = spatial::upright_at_rest(
-      Eigen::Vector3d(reader.number("px"), reader.number("py"), reader.number("pz")));
+  spatial::State x = spatial::upright_at_rest(read_keys(reader, "px", "py", "pz"));
   namespace st = spatial::state;
-  x.segment<3>(st::kVx) << reader.number("vx"), reader.number("vy"), reader.number("vz");
+  x.segment<3>(st::kVx) = read_keys(reader, "vx", "vy", "vz");
   const Eigen::Vector2d tilt(reader.number("tilt_x_deg") * kDeg, reader.number("tilt_y_deg") * kDeg);
   if (!(tilt.norm() < 0.5 * 3.141592653589793))
     reader.fail("tilt_x_deg", "the tilt |(tilt_x, tilt_y)| must be below 90 deg");
   x.segment<4>(st::kQw) = spatial::attitude_quaternion(tilt, reader.number("roll_deg") * kDeg);
-  x.segment<3>(st::kWx) << reader.number("wx_deg_s") * kDeg, reader.number("wy_deg_s") * kDeg,
-      reader.number("wz_deg_s") * kDeg;
+  x.segment<3>(st::kWx) = read_keys(reader, "wx_deg_s", "wy_deg_s", "wz_deg_s", kDeg);
   reader.finish();
   return x;
 }
@@ -55,8 +63,8 @@ SpatialSettings read_spatial_settings(YamlReader reader, const Vehicle& planar) 
   for (int i = 0; i < spatial::kInputDim; ++i) s.r_diag[i] = r[i];
   s.initial_state = read_spatial_state(reader.section("initial_state"));
   YamlReader sp = reader.section("setpoint");
-  s.setpoint_position << sp.number("px"), sp.number("py"), sp.number("pz");
-  s.setpoint_velocity << sp.number("vx"), sp.number("vy"), sp.number("vz");
+  s.setpoint_position = read_keys(sp, "px", "py", "pz");
+  s.setpoint_velocity = read_keys(sp, "vx", "vy", "vz");
   s.setpoint_roll = sp.number("roll_deg") * kDeg;
   sp.finish();
   reader.finish();

@@ -92,6 +92,15 @@ TEST(SpatialScenario, BadSpatialSectionsAreRefusedAtTheirLine) {
   std::ofstream(dir / "tilted.yaml") << text;
   testing::expect_load_error(load, (dir / "tilted.yaml").string(), "spatial.initial_state.tilt_x_deg",
                              "below 90 deg");
+  // A bad value amid a state's vector components is an error, not a half-filled vector
+  // (an Eigen comma initializer left unfinished asserts; found by fuzz_loaders).
+  text.replace(text.find("tilt_x_deg: 70, tilt_y_deg: 70}"), 31, "vy: fast, wy_deg_s: 1}");
+  std::ofstream(dir / "word.yaml") << text;
+  testing::expect_load_error(load, (dir / "word.yaml").string(), "spatial.initial_state.vy", "number");
+  std::string setpoint = testing::read_file(kSource + "/scenarios/spatial_landing.yaml");
+  setpoint.replace(setpoint.find("vz: -0.3}"), 9, "vz: down}");
+  std::ofstream(dir / "setpoint.yaml") << setpoint;
+  testing::expect_load_error(load, (dir / "setpoint.yaml").string(), "spatial.setpoint.vz", "number");
 }
 
 TEST(SpatialScenario, PlanarOnlyCommandsRefuseASpatialScenarioAndWriteNothing) {
