@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "spatial_test_support.h"
 #include "test_support.h"
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/lqr.h"
@@ -22,6 +23,7 @@ namespace unthrottled::spatial {
 namespace {
 
 using testing::scientific;
+using testing::rotated_about_vertical;
 
 
 // The paper landing's weights (scenarios/paper_landing.yaml) in both layouts.
@@ -157,17 +159,6 @@ TEST(SpatialLaw, PlanarEmbeddingReproducesThePlanarClosedLoopInEveryModel) {
   }
 }
 
-State rotated(const State& x, double angle) {
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  State y = x;
-  y.segment<3>(state::kPx) = r * x.segment<3>(state::kPx);
-  y.segment<3>(state::kVx) = r * x.segment<3>(state::kVx);
-  const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())) *
-                               Eigen::Quaterniond(x[state::kQw], x[state::kQx], x[state::kQy], x[state::kQz]);
-  y.segment<4>(state::kQw) << q.w(), q.x(), q.y(), q.z();
-  return y;
-}
-
 State out_of_plane_start() {
   State x = upright_at_rest(Eigen::Vector3d(-2.0, 1.0, 2.0));
   x.segment<3>(state::kVx) << 0.4, -0.6, 0.0;
@@ -184,14 +175,14 @@ TEST(SpatialLaw, RotatingStartAndSetpointAboutTheVerticalRotatesTheFlight) {
   a.initial_state = out_of_plane_start();
   a.reference = hover_reference(a.plant, Eigen::Vector3d(0.5, -0.3, 0.5));
   FlightSetup b = a;
-  b.initial_state = rotated(a.initial_state, angle);
+  b.initial_state = rotated_about_vertical(a.initial_state, angle);
   b.reference.r.segment<3>(error::kPx) =
       Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(0.5, -0.3, 0.5);
   const FlightRecord ra = fly(a), rb = fly(b);
   ASSERT_EQ(ra.x.size(), rb.x.size());
   double worst = 0.0;
   for (size_t k = 0; k < ra.x.size(); ++k)
-    worst = std::max(worst, (rotated(ra.x[k], angle) - rb.x[k]).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (rotated_about_vertical(ra.x[k], angle) - rb.x[k]).cwiseAbs().maxCoeff());
   RecordProperty("max_difference", scientific(worst));
   EXPECT_LT(worst, 1e-9);
 }

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "spatial_test_support.h"
 #include "test_support.h"
 #include "unthrottled/sim/attitude.h"
 #include "unthrottled/sim/dynamics.h"
@@ -22,6 +23,7 @@ namespace unthrottled::spatial {
 namespace {
 
 using testing::scientific;
+using testing::rotated_about_vertical;
 
 
 constexpr double kStep = 1.0 / 600.0;  // the shipped RK4 step, s
@@ -162,21 +164,6 @@ TEST(SpatialModel, TorqueFreeBodyIntermediateAxisIsUnstableMajorAndMinorAreNot) 
   EXPECT_GT(min_along(Eigen::Vector3d(eps, eps, 1.0), 2), 0.999);
 }
 
-Eigen::Matrix3d rotation_about_vertical(double angle) {
-  return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
-
-State rotated(const State& x, double angle) {
-  const Eigen::Matrix3d r = rotation_about_vertical(angle);
-  State y = x;
-  y.segment<3>(state::kPx) = r * x.segment<3>(state::kPx);
-  y.segment<3>(state::kVx) = r * x.segment<3>(state::kVx);
-  const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())) *
-                               Eigen::Quaterniond(x[state::kQw], x[state::kQx], x[state::kQy], x[state::kQz]);
-  y.segment<4>(state::kQw) << q.w(), q.x(), q.y(), q.z();
-  return y;  // body rates are body-frame: unchanged
-}
-
 // A body-fixed gimbal schedule on a rotated initial state flies the rotated trajectory
 // (the dynamics have no preferred horizontal direction): measured 5.9e-14 over 3 s.
 TEST(SpatialModel, RotatingTheInitialStateAboutTheVerticalRotatesTheTrajectory) {
@@ -189,10 +176,10 @@ TEST(SpatialModel, RotatingTheInitialStateAboutTheVerticalRotatesTheTrajectory) 
   x0.segment<3>(state::kWx) << 0.2, -0.1, 0.5;
   const double angle = 0.7;
   const auto a = simulate(loop, 0.0, x0, open_loop_options(3.0));
-  const auto b = simulate(loop, 0.0, rotated(x0, angle), open_loop_options(3.0));
+  const auto b = simulate(loop, 0.0, rotated_about_vertical(x0, angle), open_loop_options(3.0));
   double worst = 0.0;
   for (size_t k = 0; k < a.x.size(); ++k) {
-    State d = rotated(a.x[k], angle) - b.x[k];
+    State d = rotated_about_vertical(a.x[k], angle) - b.x[k];
     worst = std::max(worst, d.cwiseAbs().maxCoeff());
   }
   RecordProperty("max_difference", scientific(worst));
