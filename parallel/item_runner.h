@@ -62,7 +62,7 @@ struct RunOptions {
   bool all_ranks = false;  ///< every rank gets the records (for a collective objective)
 };
 
-/// Measured cost of a run (rank 0), for the progress line and benchmarks.
+/// The cost of a run (rank 0), for the progress line and benchmarks.
 struct RunStats {
   int ranks = 1;
   int threads = 1;

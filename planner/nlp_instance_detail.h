@@ -17,11 +17,8 @@
 namespace unthrottled::planner_detail {
 
 // A warm start's barrier parameter starts at this multiple of the mean complementarity of
-// its bound multipliers (NlpInstance::start_complementarity). Measured with Ipopt on guided
-// campaigns (seed 42; re-plans from the previous plan shifted in time): paper_landing_guided
-// 1000 runs, 996 land at every factor tried; re-plan failures 102 with a cold start's
-// adaptive mu, 116 at factor 1, 104 at 10; solid_landing_guided 400 runs, 284 land and 1175
-// re-plans fail as with adaptive mu; paper_landing_min_time_guided 200 runs, 49 land as with it.
+// its bound multipliers (NlpInstance::start_complementarity): the guided campaigns land as
+// with a cold start's adaptive mu (`montecarlo` of the *_guided scenarios; docs/results.md).
 constexpr double kWarmStartMuFactor = 10.0;
 
 // Ipopt's bounds at or beyond +/-1e19 are infinite (nlp_lower_bound_inf, nlp_upper_bound_inf).

@@ -75,12 +75,8 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
 
 namespace planner_detail {
 namespace {
-// The interior point's iteration limit: a start it has not solved by then goes to Ipopt.
-// Measured over 1000 random min-time landings (planner_robustness, seed 1): 828 of the 906
-// that Ipopt solves are solved by the interior point within it, the other 78 by Ipopt after
-// it, with the same status as Ipopt alone in every draw. A failed attempt is cheap beside the
-// Ipopt solve after it (draw 135: line search failed after 10 iterations, 8.9 ms; Ipopt
-// then ran into its iteration limit in 10 s).
+// The interior point's iteration limit: a start it has not solved by then goes to Ipopt,
+// which ends with the status it has alone (bench planner_robustness; docs/results.md).
 constexpr int kInteriorPointIterations = 150;
 using Clock = std::chrono::steady_clock;
 }  // namespace
