@@ -7,6 +7,7 @@
 
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/spatial_closed_loop.h"
+#include "unthrottled/sim/spatial_dynamics.h"
 
 namespace unthrottled::spatial {
 
@@ -16,14 +17,8 @@ struct FlightSetup {
   Law law;
   Reference reference;
   std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator (both axes)
-  State initial_state = upright_at_rest_origin();
+  State initial_state = upright_at_rest(Eigen::Vector3d::Zero());
   SimulationOptions options;
-
-  static State upright_at_rest_origin() {
-    State x = State::Zero();
-    x[state::kQw] = 1.0;
-    return x;
-  }
 };
 
 struct FlightRecord {

@@ -46,8 +46,6 @@ Swing swing_of(const Eigen::Vector3d& b) {
 
 }  // namespace
 
-Error reduced_coordinates(const State& x) { return reduced_coordinates(x, nullptr); }
-
 Error reduced_coordinates(const State& x, Eigen::Vector2d* roll_cos_sin) {
   const Eigen::Quaterniond q = quaternion_of(x);
   const Eigen::Matrix3d r = q.toRotationMatrix();

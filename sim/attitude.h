@@ -13,11 +13,9 @@
 namespace unthrottled::spatial {
 
 /// [p, v, s_x, s_y, roll, Omega_x, Omega_y, w_z]: position, velocity, tilt vector, roll
-/// angle in (-pi, pi], the inertial angular rate's horizontal components and the roll rate.
-Error reduced_coordinates(const State& x);
-
-/// The same, also giving cos and sin of the roll (from the twist quaternion, no trigonometry).
-Error reduced_coordinates(const State& x, Eigen::Vector2d* roll_cos_sin);
+/// angle in (-pi, pi], the inertial angular rate's horizontal components and the roll rate;
+/// with `roll_cos_sin`, also cos and sin of the roll (from the twist quaternion).
+Error reduced_coordinates(const State& x, Eigen::Vector2d* roll_cos_sin = nullptr);
 
 /// The tilt angle of z_b from vertical, rad.
 double tilt_angle(const State& x);
