@@ -9,12 +9,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
-#include <tuple>
 
 #include "app/commands.h"
 #include "app/distributed_command.h"
@@ -23,10 +20,8 @@
 #include "app/plan_files.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
-#include "unthrottled/campaign/landing_window.h"
 #include "unthrottled/mission/window_run.h"
 #include "unthrottled/parallel/item_runner.h"
-#include "unthrottled/parallel/record.h"
 
 namespace unthrottled {
 namespace {
@@ -37,125 +32,36 @@ struct WindowOptions {
   CampaignFlags campaign;
 };
 
-// A cell's outcome as a record (every bit of the doubles), and back.
-std::string cell_record(const WindowCell& c) {
-  parallel::RecordWriter w;
-  w.i64(static_cast<std::int64_t>(c.stop_reason)).f64(c.stop_time);
-  for (int i = 0; i < kStateDim; ++i) w.f64(c.final_state[i]);
-  w.f64(c.position_error).f64(c.speed).f64(c.tilt).boolean(c.landed);
-  return w.take();
-}
-
-WindowCell read_cell(std::string_view record, const WindowGrid& grid, int cell) {
-  parallel::RecordReader r(record);
-  WindowCell c;
-  c.cell = cell;
-  c.ignition_error = grid.ignition_error(cell);
-  c.thrust_scale = grid.thrust_scale(cell);
-  c.stop_reason = static_cast<StopReason>(r.i64());
-  c.stop_time = r.f64();
-  for (int i = 0; i < kStateDim; ++i) c.final_state[i] = r.f64();
-  c.position_error = r.f64();
-  c.speed = r.f64();
-  c.tilt = r.f64();
-  c.landed = r.boolean();
-  return c;
-}
-
-std::string window_csv(const std::vector<LawWindow>& laws) {
-  std::ostringstream out;
-  out << "law,ignition_error_s,thrust_scale,landed,stop,t_stop,px,vx,vz,theta,position_error,"
-         "speed,tilt\n";
-  for (const LawWindow& l : laws)
-    for (const WindowCell& c : l.cells) {
-      const State& x = c.final_state;
-      out << l.name << ',' << number_text(c.ignition_error) << ',' << number_text(c.thrust_scale)
-          << ',' << (c.landed ? 1 : 0) << ',' << to_string(c.stop_reason) << ','
-          << number_text(c.stop_time) << ',' << number_text(x[state::kPx]) << ','
-          << number_text(x[state::kVx]) << ',' << number_text(x[state::kVz]) << ','
-          << number_text(x[state::kTheta]) << ',' << number_text(c.position_error) << ','
-          << number_text(c.speed) << ',' << number_text(c.tilt) << '\n';
-    }
-  return out.str();
-}
-
 void run_window(const WindowOptions& o) {
   campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
   const Scenario s = load_planar_scenario(o.scenario, "window");
-  const WindowSettings settings = window_settings(s);
+  window_settings(s);  // a scenario without a motor refused before anything is planned
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/window");
-
-  const Scenario plain_scenario = plain_tvc_scenario(s);
-  std::vector<LawWindow> laws(2);
-  laws[0].name = "oscillatory";
-  laws[0].plan = plan_scenario(s, "", o.verbose);
-  require_solved(s, laws[0].plan, dir + "/plan_oscillatory");
-  laws[0].law = window_law(s, laws[0].plan, true);
-  laws[1].name = "plain";
-  laws[1].plan = plan_scenario(plain_scenario, "", o.verbose);
-  require_solved(plain_scenario, laws[1].plan, dir + "/plan_plain");
-  laws[1].law = window_law(plain_scenario, laws[1].plan, false);
-  std::optional<GuidedWindowSetup> guided;
-  if (o.guided || o.oracle || o.after_ignition)
-    guided = guided_window_setup(s, settings, o.guided);
-  std::string law_names = "oscillatory,plain";
-  for (const auto& [wanted, name, how] :
-       {std::tuple{o.guided, "guided", RunLaw::kGuided},
-        std::tuple{o.oracle, "oracle", RunLaw::kOracle},
-        std::tuple{o.after_ignition, "oracle_after_ignition",
-                   RunLaw::kOracleAfterIgnition}}) {
-    if (!wanted) continue;
-    LawWindow& l = laws.emplace_back();
-    l.name = name;
-    l.plan = how == RunLaw::kOracle ? guided->pre_flight : guided->commanded_pre_flight;
-    l.law = laws[0].law;
-    l.guidance = how;
-    law_names += std::string(",") + name;
-  }
-
-  const WindowSetup setup = window_setup(s, settings);
-  const WindowGrid& grid = settings.grid;
-  const int cells = grid.cells();
-
-  // Items: the cells of each law in turn (oscillatory, plain, then guided and the oracles).
-  parallel::ItemJob job;
-  job.name = "window";
-  job.items = static_cast<std::int64_t>(laws.size()) * cells;
-  job.identity = {{"scenario", parallel::file_hash(o.scenario)},
-                  {"motor", parallel::file_hash(s.motor_file)}};
-  if (guided) job.identity.emplace_back("laws", law_names);  // the two-law job's identity kept
-  job.run = [&](std::int64_t item) {
-    const LawWindow& l = laws[static_cast<std::size_t>(item / cells)];
-    const int cell = static_cast<int>(item % cells);
-    if (l.guidance == RunLaw::kOpenLoop) return cell_record(fly_window_cell(setup, l.law, grid, cell));
-    // The guided law and the after-ignition oracle command the design plan's ignition.
-    const bool commanded = l.guidance != RunLaw::kOracle;
-    return cell_record(fly_guided_window_cell(
-        commanded ? guided->commanded_setup : guided->setup,
-        commanded ? guided->commanded_plan : guided->plan, l.guidance, grid, cell));
-  };
+  WindowJob job = window_job(s, {.guided = o.guided, .oracle = o.oracle,
+                                 .oracle_after_ignition = o.after_ignition}, o.verbose);
+  const char* plan_dirs[2] = {"/plan_oscillatory", "/plan_plain"};
+  if (!job.ready())
+    require_solved(job.unsolved == 0 ? s : job.plain, job.laws[job.unsolved].plan,
+                   dir + plan_dirs[job.unsolved]);
   const std::optional<parallel::Records> records =
-      parallel::run_items(job, campaign_run_options(o.campaign, dir));
+      parallel::run_items(with_file_identity(window_items(job), o.scenario, s.motor_file),
+                          campaign_run_options(o.campaign, dir));
   if (!records) return;  // rank 0 writes the files
-  for (LawWindow& l : laws) l.cells.reserve(cells);
-  records->for_each([&](std::int64_t item, std::string_view record) {
-    const int law = static_cast<int>(item / cells), cell = static_cast<int>(item % cells);
-    laws[law].cells.push_back(read_cell(record, grid, cell));
-  });
-  for (LawWindow& l : laws) l.area = window_area(grid, l.cells);
+  collect_window_cells(*records, &job);
+  const std::vector<LawWindow>& laws = job.laws;
 
   make_directories(dir);
-  write_plan(dir + "/plan_oscillatory", s, laws[0].plan);
-  write_plan(dir + "/plan_plain", plain_scenario, laws[1].plan);
+  write_plan(dir + plan_dirs[0], s, laws[0].plan);
+  write_plan(dir + plan_dirs[1], job.plain, laws[1].plan);
   write_file_atomic(dir + "/window.csv", window_csv(laws));
-  const nlohmann::ordered_json j = window_json(s, settings, laws);
+  const nlohmann::ordered_json j = window_json(s, job.settings, laws);
   write_file_atomic(dir + "/window.json", json_text(j));
   records->discard();
   if (o.json) {
     std::cout << json_text(j);
     return;
   }
-  const WindowGrid& g = settings.grid;
+  const WindowGrid& g = job.settings.grid;
   std::printf("grid: ignition error [%+.3f, %+.3f] s x %d, thrust scale [%.3f, %.3f] x %d\n",
               g.ignition_error_min, g.ignition_error_max, g.ignition_points, g.thrust_scale_min,
               g.thrust_scale_max, g.thrust_points);

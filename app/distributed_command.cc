@@ -65,6 +65,14 @@ std::string campaign_directory(const CampaignFlags& flags, const std::string& ou
   return !flags.resume.empty() ? flags.resume : out.empty() ? fallback : out;
 }
 
+parallel::ItemJob with_file_identity(parallel::ItemJob items, const std::string& scenario_file,
+                                     const std::string& motor_file) {
+  std::vector<std::pair<std::string, std::string>> files = {{"scenario", parallel::file_hash(scenario_file)}};
+  if (!motor_file.empty()) files.emplace_back("motor", parallel::file_hash(motor_file));
+  items.identity.insert(items.identity.begin(), files.begin(), files.end());
+  return items;
+}
+
 parallel::RunOptions campaign_run_options(const CampaignFlags& flags, const std::string& dir) {
   parallel::RunOptions run;
   run.threads = flags.threads;

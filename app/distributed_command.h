@@ -35,6 +35,11 @@ void add_campaign_flags(CLI::App* cmd, CampaignFlags* flags, const std::string& 
 std::string campaign_directory(const CampaignFlags& flags, const std::string& out,
                                const std::string& fallback);
 
+/// `items` with the hashes of the files the campaign read (the scenario, its motor file)
+/// first in its identity: a resume refuses a directory whose files changed.
+parallel::ItemJob with_file_identity(parallel::ItemJob items, const std::string& scenario_file,
+                                     const std::string& motor_file);
+
 /// run_items options committing chunks to `dir` (resuming there with --resume).
 parallel::RunOptions campaign_run_options(const CampaignFlags& flags, const std::string& dir);
 

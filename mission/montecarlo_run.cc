@@ -1,9 +1,12 @@
 #include "unthrottled/mission/montecarlo_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "unthrottled/guidance/motor_replan.h"
+#include "unthrottled/mission/number_text.h"
+#include "unthrottled/parallel/record.h"
 #include "unthrottled/planner/motor_phase.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/scenario_dispersions.h"
@@ -30,7 +33,122 @@ PlanRun design_plan(const Scenario& s, double speed_max) {
   return run;
 }
 
+RunRow run_row(const MonteCarloRun& r) {
+  const RunOutcome& o = r.outcome;
+  RunRow row;
+  row.run = o.run;
+  row.draws = run_draw_values(o.draw);
+  row.stop_reason = o.flight.stop_reason;
+  row.outcome = run_outcome_values(o);
+  row.success = o.success;
+  row.position_error = o.position_error;
+  row.speed = o.speed;
+  row.max_tilt = o.flight.max_tilt;
+  row.extra = r.extra;
+  return row;
+}
+
+// Every bit of a row; the extras only for a guided or oracle law.
+std::string run_record(const RunRow& row, RunLaw law) {
+  parallel::RecordWriter w;
+  w.i64(row.run);
+  for (double v : row.draws) w.f64(v);
+  w.i64(static_cast<std::int64_t>(row.stop_reason));
+  for (double v : row.outcome) w.f64(v);
+  w.boolean(row.success).f64(row.position_error).f64(row.speed).f64(row.max_tilt);
+  if (law == RunLaw::kOpenLoop) return w.take();
+  const RunExtra& e = row.extra;
+  w.i64(e.replans).i64(e.failures).i64(static_cast<std::int64_t>(e.iterations.size()));
+  for (int it : e.iterations) w.i64(it);
+  for (double ms : e.solve_ms) w.f64(ms);
+  return w.take();
+}
+
 }  // namespace
+
+std::string request_problem(const MonteCarloRequest& r) {
+  if (r.runs < 1 || r.runs > 10000000) return "runs: must be in [1, 1e7], got " + std::to_string(r.runs);
+  return "";
+}
+
+parallel::ItemJob montecarlo_items(const MonteCarloJob& job,
+                                   const MonteCarloRequest& request) {
+  parallel::ItemJob items;
+  items.name = "montecarlo";
+  items.items = request.runs;
+  items.identity = {{"seed", std::to_string(request.seed)}};
+  if (job.law != RunLaw::kOpenLoop) items.identity.emplace_back("law", to_string(job.law));
+  const std::uint64_t seed = request.seed;
+  items.run = [&job, seed](std::int64_t index) {
+    return run_record(run_row(fly_montecarlo_run(job, seed, static_cast<int>(index))), job.law);
+  };
+  return items;
+}
+
+RunRow read_run_record(std::string_view record, RunLaw law) {
+  parallel::RecordReader r(record);
+  RunRow row;
+  row.run = static_cast<int>(r.i64());
+  for (double& v : row.draws) v = r.f64();
+  row.stop_reason = static_cast<StopReason>(r.i64());
+  for (double& v : row.outcome) v = r.f64();
+  row.success = r.boolean();
+  row.position_error = r.f64();
+  row.speed = r.f64();
+  row.max_tilt = r.f64();
+  if (law == RunLaw::kOpenLoop) return row;
+  RunExtra& e = row.extra;
+  e.replans = static_cast<int>(r.i64());
+  e.failures = static_cast<int>(r.i64());
+  const std::int64_t solves = r.i64();
+  for (std::int64_t i = 0; i < solves; ++i) e.iterations.push_back(static_cast<int>(r.i64()));
+  for (std::int64_t i = 0; i < solves; ++i) e.solve_ms.push_back(r.f64());
+  return row;
+}
+
+std::string runs_csv_header(RunLaw law) {
+  std::string h = "run,";
+  for (const char* name : kRunDrawColumnNames) h += std::string(name) + ",";
+  h += "stop_reason,";
+  for (const char* name : kRunOutcomeColumnNames) h += std::string(name) + ",";
+  h += "success";
+  if (law == RunLaw::kGuided) h += ",replans,replan_failures";
+  if (oracle_knowledge(law)) h += ",oracle_plan_solved";
+  return h + "\n";
+}
+
+std::string runs_csv_row(const RunRow& row, RunLaw law) {
+  std::string csv = std::to_string(row.run) + ",";
+  for (double v : row.draws) csv += number_text(v) + ",";
+  csv += std::string(to_string(row.stop_reason)) + ",";
+  for (double v : row.outcome) csv += number_text(v) + ",";
+  csv += row.success ? "1" : "0";
+  if (law == RunLaw::kGuided)
+    csv += "," + std::to_string(row.extra.replans) + "," + std::to_string(row.extra.failures);
+  if (oracle_knowledge(law)) csv += row.extra.failures == 0 ? ",1" : ",0";
+  return csv + "\n";
+}
+
+void MonteCarloTotals::add(const RunRow& row, RunLaw law) {
+  tally.add(row.stop_reason, row.position_error, row.speed, row.max_tilt, row.success);
+  if (law == RunLaw::kOpenLoop) return;
+  extra.replans += row.extra.replans;
+  extra.failures += row.extra.failures;
+  extra.runs_with_failures += row.extra.failures > 0;
+  for (int it : row.extra.iterations) extra.iterations.push_back(it);
+  for (double ms : row.extra.solve_ms) extra.solve_ms.push_back(ms);
+}
+
+nlohmann::ordered_json replan_timing_json(const ExtraTally& extra) {
+  const std::vector<double>& ms = extra.solve_ms;
+  nlohmann::ordered_json t;
+  t["replans"] = extra.replans;
+  t["solve_ms"] = {{"p50", optional_number(percentile(ms, 50.0))},
+                   {"p95", optional_number(percentile(ms, 95.0))},
+                   {"p99", optional_number(percentile(ms, 99.0))},
+                   {"max", optional_number(ms.empty() ? NAN : *std::max_element(ms.begin(), ms.end()))}};
+  return t;
+}
 
 const char* const kRunDrawColumnNames[kRunDrawColumns] = {
     "thrust_scale", "mass_scale", "inertia_scale", "lever_arm_scale", "px0", "pz0", "vx0", "vz0",

@@ -1,7 +1,9 @@
-// The parts of the `montecarlo` job that are not the work distribution: the campaign's
-// setup (the landing planned once when the scenario has a planner), how the runs fly
-// (open loop, guided by the scenario's guidance section, or the oracle's per-run truth
-// plan), one run, the totals of the guided runs' re-plans, and summary.json.
+// The `montecarlo` job as a library call: the campaign's setup (the landing planned once
+// when the scenario has a planner), how the runs fly (open loop, guided by the scenario's
+// guidance section, or the oracle's per-run truth plan), its runs as parallel::run_items
+// items with their records, runs.csv's rows decoded from the records, the totals and
+// summary.json. The CLI and the Python module only parse their arguments into a
+// MonteCarloRequest, run the items and report the rows and totals.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,14 +12,29 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/guidance/guided_run.h"
 #include "unthrottled/mission/plan_run.h"
+#include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/scenario/scenario.h"
 
 namespace unthrottled {
+
+/// What a campaign is asked for, validated once by request_problem.
+struct MonteCarloRequest {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  std::optional<OracleKnowledge> oracle;  ///< set: each run flies its truth plan
+  bool no_guidance = false;               ///< ignore the scenario's guidance section
+};
+
+/// "" when the request holds, else one line naming the option and its bound
+/// ("runs: must be in [1, 1e7], got 0").
+std::string request_problem(const MonteCarloRequest& r);
 
 struct MonteCarloJob {
   CampaignSetup setup;
@@ -34,6 +51,9 @@ struct MonteCarloJob {
 /// a planner section, or after ignition without a motor section.
 MonteCarloJob montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle,
                              bool no_guidance);
+inline MonteCarloJob montecarlo_job(const Scenario& s, const MonteCarloRequest& r) {
+  return montecarlo_job(s, r.oracle, r.no_guidance);
+}
 
 /// What a guided or oracle run adds to its outcome: re-plans, failures, iterations of each.
 struct RunExtra {
@@ -63,12 +83,50 @@ extern const char* const kRunOutcomeColumnNames[kRunOutcomeColumns];
 std::array<double, kRunDrawColumns> run_draw_values(const RunDraw& d);
 std::array<double, kRunOutcomeColumns> run_outcome_values(const RunOutcome& o);
 
+/// One run as runs.csv holds it: its draws and outcome columns, stop reason and success,
+/// the touchdown figures the summary takes (unrounded, SI) and, guided or oracle, its extras.
+struct RunRow {
+  int run = 0;
+  std::array<double, kRunDrawColumns> draws{};
+  StopReason stop_reason = StopReason::kTMax;
+  std::array<double, kRunOutcomeColumns> outcome{};
+  bool success = false;
+  double position_error = 0.0;  ///< m
+  double speed = 0.0;           ///< m/s
+  double max_tilt = 0.0;        ///< rad
+  RunExtra extra;
+};
+
+/// The campaign's items for parallel::run_items: item i flies run i of `job` with the
+/// request's seed, its record every bit of the run's RunRow (read_run_record). The identity
+/// names the seed and the law; a caller that resumes from files adds theirs.
+parallel::ItemJob montecarlo_items(const MonteCarloJob& job, const MonteCarloRequest& request);
+
+/// A record of montecarlo_items decoded.
+RunRow read_run_record(std::string_view record, RunLaw law);
+
+/// runs.csv's header line and a run's line (guided: re-plans and failures appended; an
+/// oracle: whether its truth plan solved).
+std::string runs_csv_header(RunLaw law);
+std::string runs_csv_row(const RunRow& row, RunLaw law);
+
 /// Totals over the runs' extras: counts and iteration percentiles (deterministic) and the
 /// re-plans' wall-clock solve times (not).
 struct ExtraTally {
   long replans = 0, failures = 0, runs_with_failures = 0;
   std::vector<double> iterations, solve_ms;
 };
+
+/// The campaign's totals, one row at a time in run order.
+struct MonteCarloTotals {
+  CampaignTally tally;
+  ExtraTally extra;
+  void add(const RunRow& row, RunLaw law);
+};
+
+/// The guided re-plans' wall-clock solve times (p50, p95, p99, max): machine-dependent, so
+/// kept apart from summary.json (replan_timing.json).
+nlohmann::ordered_json replan_timing_json(const ExtraTally& extra);
 
 /// summary.json of the campaign.
 nlohmann::ordered_json montecarlo_summary_json(const Scenario& s, const MonteCarloJob& job,

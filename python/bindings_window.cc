@@ -1,6 +1,7 @@
-// The `window` command as a call: both laws planned and flown over the scenario's grid of
-// ignition-time and thrust-scale errors on `threads` threads (the cells do not depend on
-// the thread count), returning window.json's fields and window.csv's columns.
+// The `window` command as a call: the library's window job (mission/window_run.h), its laws
+// planned and flown over the scenario's grid of ignition-time and thrust-scale errors on
+// `threads` threads (the cells do not depend on the thread count), returning window.json's
+// fields and window.csv's columns.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -55,38 +56,33 @@ py::dict window_columns(const std::vector<LawWindow>& laws) {
 
 void bind_window(py::module_& m) {
   m.def("window",
-        [](const Scenario& s, bool verbose, int threads) {
+        [](const Scenario& s, bool verbose, int threads, bool guided, bool oracle,
+           bool oracle_after_ignition) {
           require_planar(s, "window");
-          const WindowSettings settings = window_settings(s);
-          const Scenario plain = plain_tvc_scenario(s);
-          const Scenario* scenarios[2] = {&s, &plain};
-          std::vector<LawWindow> laws(2);
-          laws[0].name = "oscillatory";
-          laws[1].name = "plain";
           py::dict out;
+          WindowJob job;
           {
             py::gil_scoped_release release;
-            for (int i = 0; i < 2; ++i) laws[i].plan = plan_scenario(*scenarios[i], "", verbose);
+            job = window_job(s, {.guided = guided, .oracle = oracle,
+                                 .oracle_after_ignition = oracle_after_ignition}, verbose);
           }
-          for (int i = 0; i < 2; ++i)
-            if (!laws[i].plan.solved()) {
-              out["failure"] = plan_failure(*scenarios[i], laws[i].plan);
-              return out;
-            }
+          if (!job.ready()) {
+            out["failure"] = plan_failure(job.unsolved == 0 ? s : job.plain, job.laws[job.unsolved].plan);
+            return out;
+          }
           {
             py::gil_scoped_release release;
-            const WindowSetup setup = window_setup(s, settings);
-            for (int i = 0; i < 2; ++i) {
-              laws[i].law = window_law(*scenarios[i], laws[i].plan, i == 0);
-              laws[i].cells = landing_window(setup, laws[i].law, settings.grid, threads);
-              laws[i].area = window_area(settings.grid, laws[i].cells);
-            }
+            parallel::RunOptions run;
+            run.threads = threads;
+            collect_window_cells(*parallel::run_items(window_items(job), run), &job);
           }
-          out["fields"] = to_python(window_json(s, settings, laws));
-          out["cells"] = window_columns(laws);
+          out["fields"] = to_python(window_json(s, job.settings, job.laws));
+          out["cells"] = window_columns(job.laws);
           return out;
         },
-        py::arg("scenario"), py::arg("verbose") = false, py::arg("threads") = 0);
+        py::arg("scenario"), py::arg("verbose") = false, py::arg("threads") = 0,
+        py::arg("guided") = false, py::arg("oracle") = false,
+        py::arg("oracle_after_ignition") = false);
 }
 
 }  // namespace unthrottled::python

@@ -112,7 +112,9 @@ TEST(DiscreteLaw, SensorAndServoSeeAndHoldWholeQuantizationSteps) {
   // The servo moves only every 12 steps (50 Hz), in whole 0.25 deg steps.
   for (std::size_t i = 0; i + 1 < f.control.size(); ++i) {
     ASSERT_TRUE(whole_multiple(f.control[i].delta, setup.sampling.servo_step)) << i;
-    if (i % 12 != 0) ASSERT_EQ(f.control[i].delta, f.control[i - 1].delta) << i;
+    if (i % 12 != 0) {
+      ASSERT_EQ(f.control[i].delta, f.control[i - 1].delta) << i;
+    }
   }
   EXPECT_LT(std::abs(f.x.back()[state::kPx]), 0.1);
 }

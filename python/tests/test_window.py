@@ -1,5 +1,6 @@
 """window() gives window.json's fields and window.csv's columns of the CLI's `window` for
-the same scenario (a 3 x 3 grid of the solid landing), for 1 and 2 threads alike."""
+the same scenario (a 3 x 3 grid of the solid landing), for 1 and 2 threads alike, and with
+the guided law (a 2 x 2 grid of the guided solid landing)."""
 import csv
 import json
 
@@ -50,3 +51,19 @@ def test_window_cells_do_not_depend_on_the_thread_count(small_window):
 def test_window_without_a_motor_raises_input_error():
     with pytest.raises(u.InputError, match="window needs a motor section"):
         u.window(u.load_scenario(SCENARIOS / "paper_landing.yaml"))
+
+
+def test_guided_window_equals_window_guided(tmp_path):
+    fields = u.scenario_dict(SCENARIOS / "solid_landing_guided.yaml")
+    fields["motor"]["file"] = str(ROOT / "data" / "motors" / "AeroTech_G25.eng")
+    fields["window"]["ignition_points"] = 2
+    fields["window"]["thrust_points"] = 2
+    path = tmp_path / "solid_guided_small.json"
+    path.write_text(json.dumps(fields, indent=1))
+    run_cli("window", path, "--guided", "--out", tmp_path / "out")
+    w = u.window(u.scenario(fields, source=str(path)), threads=2, guided=True)
+    assert w.to_dict() == read_json(tmp_path / "out" / "window.json")
+    assert list(w.to_dict()["laws"]) == ["oscillatory", "plain", "guided"]
+    with open(tmp_path / "out" / "window.csv") as f:
+        rows = list(csv.DictReader(f))
+    np.testing.assert_array_equal(w.cells["px"], [float(r["px"]) for r in rows])

@@ -127,12 +127,17 @@ def motor(file, name="", scenario=None):
     return Motor(_core.motor(_os.fspath(file), name, scenario))
 
 
-def window(scenario, threads=0, verbose=False):
-    """The landing window of a solid-motor scenario (the `window` command): both laws'
-    plans flown over the grid of ignition-time and thrust-scale errors on `threads`
-    threads (0: every core; the cells do not depend on it). Raises PlanError when a plan
-    does not solve."""
-    out = _core.window(scenario, verbose, int(threads))
+def window(scenario, threads=0, verbose=False, guided=False, oracle=False,
+           oracle_after_ignition=False):
+    """The landing window of a solid-motor scenario (the `window` command): the oscillatory
+    and the plain TVC law's plans flown over the grid of ignition-time and thrust-scale
+    errors on `threads` threads (0: every core; the cells do not depend on it); `guided`
+    adds the oscillatory law re-planning in flight (the scenario's guidance section),
+    `oracle` each cell planned for its truth motor, `oracle_after_ignition` the same known
+    only from the ignition on (`--guided`, `--oracle`, `--oracle-after-ignition`). Raises
+    PlanError when a plan does not solve."""
+    out = _core.window(scenario, verbose, int(threads), bool(guided), bool(oracle),
+                       bool(oracle_after_ignition))
     if "failure" in out:
         raise PlanError(out["failure"], None)
     return Window(out["fields"], out["cells"])
