@@ -2,6 +2,8 @@ find_package(NLopt REQUIRED)
 unthrottled_add_library(campaign
   random.cc
   dispersed_closed_loop.cc
+  spatial_dispersed_loop.cc
+  spatial_monte_carlo.cc
   monte_carlo.cc
   landing_window.cc
   tuner.cc)

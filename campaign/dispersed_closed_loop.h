@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "unthrottled/campaign/random.h"
+#include "unthrottled/campaign/sampled_dispersed_loop.h"
 #include "unthrottled/controller/closed_loop.h"
 #include "unthrottled/controller/discrete_law.h"
 #include "unthrottled/sim/actuator.h"
@@ -33,11 +34,21 @@ struct HeldCommand {
   double delta_bar = 0.0;  ///< delta_sf, rad
   bool angle_held = false;  ///< discrete law: the gimbal holds `angle`
   double angle = 0.0;       ///< rad, the servo's angle (angle_held)
+  double commanded_angle = 0.0;  ///< rad, the law's gimbal angle at its last sample (discrete law)
 };
+
+class StepSupervisor;
+struct DispersedSample;
 
 struct DispersedClosedLoop {
   static constexpr int kDim = 8;
+  static constexpr int kBodyDim = kStateDim;
   using Vector = Eigen::Matrix<double, kDim, 1>;
+  using Body = State;
+  using Held = HeldCommand;
+  using Noise = State;  ///< 1-sigma per state component
+  using Supervisor = StepSupervisor;
+  using Sample = DispersedSample;
 
   Vehicle plant;                  ///< truth vehicle, with the wind as its force_x, force_z
   OscillatoryLaw law;             ///< its vehicle is the nominal one
@@ -52,9 +63,20 @@ struct DispersedClosedLoop {
   Vehicle plant_at(double t) const { return plant_motor ? plant_motor->vehicle_at(plant, t) : plant; }
   /// The law's held command from the measured state at sample time t.
   HeldCommand command(double t, const State& measured) const;
+  /// The same into `held` (A, delta_sf and the commanded angle; the servo's angle kept).
+  void command(double t, const State& measured, HeldCommand* held) const;
+  /// The discrete law's servo update: it takes the commanded angle, quantized and limited.
+  void servo_update(HeldCommand* held) const;
+  /// What the law sees of the body state `delayed`: white noise of 1-sigma `noise` per
+  /// component (drawn from `random` in component order), then the sensor's quantization.
+  State measurement(const State& delayed, const State& noise, RunRandom* random) const;
+  /// The body state x0 with the actuator at rest at the held command's angle.
+  Vector at_rest(const State& x0, const HeldCommand& held) const;
+  /// x' at time t under the held command.
+  Vector derivative(double t, const Vector& x, const HeldCommand& c) const;
   /// x' with sin(w t) given, under the held command, for the truth vehicle plant_at(t).
-  Vector derivative(double sin_phase, const Vector& x, const HeldCommand& c,
-                    const Vehicle& plant_now) const;
+  Vector derivative_at_phase(double sin_phase, const Vector& x, const HeldCommand& c,
+                             const Vehicle& plant_now) const;
   /// One RK4 step of h from (t, x) under c (the oscillation phase advances inside).
   Vector step(double t, const Vector& x, double h, const HeldCommand& c) const;
   /// The same with k1 = f(t, x) under c already known.
@@ -78,14 +100,8 @@ struct DispersedSample {
   HeldCommand command;
 };
 
-/// What one dispersed flight ends with.
-struct DispersedFlight {
-  StopReason stop_reason = StopReason::kTMax;
-  double stop_time = 0.0;          ///< s (touchdown time when touched down)
-  State final_state = State::Zero();  ///< at touchdown (interpolated), t_max or divergence
-  double max_tilt = 0.0;           ///< rad, max |theta| over the flight
-  long steps = 0;
-};
+/// What one dispersed flight ends with; max_tilt is the largest |theta|.
+using DispersedFlight = DispersedFlightOf<State>;
 
 /// Flies `loop` from the body state x0 (actuator at rest at the first command) with the
 /// fixed-step loop of sim/simulate.h (steps of options.step up to options.t_max, touchdown

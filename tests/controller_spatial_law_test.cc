@@ -22,28 +22,16 @@
 namespace unthrottled::spatial {
 namespace {
 
-using testing::scientific;
+using testing::kRollInertia;
+using testing::planar_q;
+using testing::planar_r;
+using testing::planar_setup;
 using testing::rotated_about_vertical;
+using testing::scientific;
+using testing::spatial_q;
+using testing::spatial_r;
+using testing::spatial_setup;
 
-
-// The paper landing's weights (scenarios/paper_landing.yaml) in both layouts.
-unthrottled::State planar_q() { return (unthrottled::State() << 1, 1, 1, 100, 1, 0.1).finished(); }
-unthrottled::Input planar_r() { return unthrottled::Input(10, 1); }
-Error spatial_q() {
-  Error q;
-  q << 1, 1, 1, 1, 1, 100, 1, 1, 1, 0.1, 0.1, 0.1;  // p, v, tilt (2), roll, rates (2), roll rate
-  return q;
-}
-Input spatial_r() { return Input(10, 10, 1, 1); }
-
-constexpr double kRollInertia = 0.00375;  // kg m^2
-
-SimulationOptions options(double t_max) {
-  SimulationOptions o;
-  o.step = 1.0 / 600.0;
-  o.t_max = t_max;
-  return o;
-}
 
 // The hover LQR's x-z block is the planar LQR's (theta = -s_y, q = -Omega_y) and its y-z
 // block the mirror (vy and s_x: delta_bar_1 pushes -y): CARE solutions of the 10-state and
@@ -106,35 +94,6 @@ TEST(SpatialLaw, HoverLinearizationMatchesCentralDifferencesOfTheAveragedModel) 
   RecordProperty("b_error", scientific(testing::relative_error(b, numeric.rightCols(kInputDim))));
   EXPECT_LT(testing::relative_error(a, numeric.leftCols(kErrorDim)), 1e-7);
   EXPECT_LT(testing::relative_error(b, numeric.rightCols(kInputDim)), 1e-7);
-}
-
-unthrottled::FlightSetup planar_setup(unthrottled::PlantModel model) {
-  const unthrottled::Vehicle v = unthrottled::paper_vehicle();
-  unthrottled::FlightSetup s;
-  s.model = model;
-  s.plant = v;
-  s.law = make_oscillatory_law(v, unthrottled::gain_matrix(unthrottled::hover_lqr(v, planar_q(), planar_r())), 3.0,
-                               ThrustFactorModel::kPaper);
-  unthrottled::State setpoint = unthrottled::State::Zero();
-  setpoint[unthrottled::state::kPz] = 0.5;
-  s.reference = unthrottled::hover_reference(v, setpoint);
-  s.actuator = Actuator{};
-  s.initial_state << -2.0, 3.0, 0.3, -0.5, 0.1, 0.0;
-  s.options = options(6.0);
-  return s;
-}
-
-FlightSetup spatial_setup(PlantModel model) {
-  const Vehicle v = axisymmetric(unthrottled::paper_vehicle(), kRollInertia);
-  FlightSetup s;
-  s.model = model;
-  s.plant = v;
-  s.law = make_law(v, gain_matrix(v, hover_lqr(v, spatial_q(), spatial_r())), 3.0, ThrustFactorModel::kPaper,
-                   Oscillation::kInnerAxis);
-  s.reference = hover_reference(v, Eigen::Vector3d(0.0, 0.0, 0.5));
-  s.actuator = Actuator{};
-  s.options = options(6.0);
-  return s;
 }
 
 // Started in the x-z plane with the planar gains, the spatial law flies the planar law's

@@ -3,6 +3,11 @@
 
 #include <Eigen/Geometry>
 
+#include "unthrottled/controller/flight.h"
+#include "unthrottled/controller/lqr.h"
+#include "unthrottled/controller/spatial_flight.h"
+#include "unthrottled/controller/spatial_lqr.h"
+#include "unthrottled/sim/spatial_dynamics.h"
 #include "unthrottled/sim/spatial_state.h"
 
 namespace unthrottled::testing {
@@ -21,6 +26,53 @@ inline spatial::State rotated_about_vertical(const spatial::State& x, double ang
   y[spatial::state::kQy] = q.y();
   y[spatial::state::kQz] = q.z();
   return y;
+}
+
+// The paper landing's weights (scenarios/paper_landing.yaml) in both layouts.
+inline unthrottled::State planar_q() { return (unthrottled::State() << 1, 1, 1, 100, 1, 0.1).finished(); }
+inline unthrottled::Input planar_r() { return unthrottled::Input(10, 1); }
+inline spatial::Error spatial_q() {
+  spatial::Error q;
+  q << 1, 1, 1, 1, 1, 100, 1, 1, 1, 0.1, 0.1, 0.1;  // p, v, tilt (2), roll, rates (2), roll rate
+  return q;
+}
+inline spatial::Input spatial_r() { return spatial::Input(10, 10, 1, 1); }
+
+inline constexpr double kRollInertia = 0.00375;  // kg m^2
+
+/// The paper vehicle regulated to hover at 0.5 m from (-2, 3) m moving (0.3, -0.5) m/s,
+/// pitched 0.1 rad, with the paper landing's weights, for 6 s at the shipped step.
+inline unthrottled::FlightSetup planar_setup(unthrottled::PlantModel model) {
+  const unthrottled::Vehicle v = unthrottled::paper_vehicle();
+  unthrottled::FlightSetup s;
+  s.model = model;
+  s.plant = v;
+  s.law = make_oscillatory_law(v, unthrottled::gain_matrix(unthrottled::hover_lqr(v, planar_q(), planar_r())), 3.0,
+                               ThrustFactorModel::kPaper);
+  unthrottled::State setpoint = unthrottled::State::Zero();
+  setpoint[unthrottled::state::kPz] = 0.5;
+  s.reference = unthrottled::hover_reference(v, setpoint);
+  s.actuator = Actuator{};
+  s.initial_state << -2.0, 3.0, 0.3, -0.5, 0.1, 0.0;
+  s.options.step = 1.0 / 600.0;
+  s.options.t_max = 6.0;
+  return s;
+}
+
+/// The same vehicle made axisymmetric (Jz = kRollInertia) with the spatial weights,
+/// regulated to hover at (0, 0, 0.5) m; the caller sets the initial state.
+inline spatial::FlightSetup spatial_setup(PlantModel model) {
+  const spatial::Vehicle v = spatial::axisymmetric(unthrottled::paper_vehicle(), kRollInertia);
+  spatial::FlightSetup s;
+  s.model = model;
+  s.plant = v;
+  s.law = spatial::make_law(v, spatial::gain_matrix(v, spatial::hover_lqr(v, spatial_q(), spatial_r())),
+                            3.0, ThrustFactorModel::kPaper, spatial::Oscillation::kInnerAxis);
+  s.reference = spatial::hover_reference(v, Eigen::Vector3d(0.0, 0.0, 0.5));
+  s.actuator = Actuator{};
+  s.options.step = 1.0 / 600.0;
+  s.options.t_max = 6.0;
+  return s;
 }
 
 }  // namespace unthrottled::testing

@@ -1,0 +1,141 @@
+#include "unthrottled/campaign/spatial_monte_carlo.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+#include "unthrottled/parallel/worker_pool.h"
+#include "unthrottled/sim/attitude.h"
+
+namespace unthrottled::spatial {
+namespace {
+
+// The initial attitude turned by the drawn rotation about the body axes.
+void turn_attitude(const Eigen::Vector3d& turn, State* x) {
+  if (turn.squaredNorm() == 0.0) return;
+  const Eigen::Quaterniond q((*x)[state::kQw], (*x)[state::kQx], (*x)[state::kQy], (*x)[state::kQz]);
+  const Eigen::Quaterniond turned =
+      (q * Eigen::Quaterniond(Eigen::AngleAxisd(turn.norm(), turn.normalized()))).normalized();
+  x->segment<4>(state::kQw) << turned.w(), turned.x(), turned.y(), turned.z();
+}
+
+}  // namespace
+
+Dispersions matched(const unthrottled::Dispersions& p) {
+  namespace ps = unthrottled::state;
+  Dispersions d;
+  d.thrust_scale = p.thrust_scale;
+  d.mass_scale = p.mass_scale;
+  d.inertia_scale = d.roll_inertia_scale = p.inertia_scale;
+  d.lever_arm_scale = p.lever_arm_scale;
+  const unthrottled::State& planar_noise = p.sensor_noise;
+  const auto& x = p.initial_state;
+  d.position = {x[ps::kPx], x[ps::kPx], x[ps::kPz]};
+  d.velocity = {x[ps::kVx], x[ps::kVx], x[ps::kVz]};
+  d.attitude = {x[ps::kTheta], x[ps::kTheta], 0.0};
+  d.rate = {x[ps::kQ], x[ps::kQ], 0.0};
+  d.actuator_natural_frequency_scale = p.actuator_natural_frequency_scale;
+  d.actuator_damping_scale = p.actuator_damping_scale;
+  d.misalignment = {p.misalignment, p.misalignment};
+  d.wind_force = {p.wind_force[0], p.wind_force[0], p.wind_force[1]};
+  d.sensor_noise.position = {planar_noise[ps::kPx], planar_noise[ps::kPx], planar_noise[ps::kPz]};
+  d.sensor_noise.velocity = {planar_noise[ps::kVx], planar_noise[ps::kVx], planar_noise[ps::kVz]};
+  d.sensor_noise.attitude = {planar_noise[ps::kTheta], planar_noise[ps::kTheta], 0.0};
+  d.sensor_noise.rate = {planar_noise[ps::kQ], planar_noise[ps::kQ], 0.0};
+  d.delay_max = p.delay_max;
+  d.truncation_sigma = p.truncation_sigma;
+  d.model = p.model;
+  d.touchdown = p.touchdown;
+  return d;
+}
+
+RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
+  const Dispersions& d = setup.dispersions;
+  const double cut = d.truncation_sigma;
+  auto normal = [&](double sigma) { return sigma * r->truncated_normal(cut); };
+  auto relative = [&](double sigma) { return 1.0 + normal(sigma); };
+  auto vector3 = [&](const Eigen::Vector3d& sigma) {
+    return Eigen::Vector3d(normal(sigma[0]), normal(sigma[1]), normal(sigma[2]));
+  };
+  RunDraw w;
+  // Fixed draw order: every run consumes the same number of numbers before its noise.
+  w.thrust_scale = relative(d.thrust_scale);
+  w.mass_scale = relative(d.mass_scale);
+  w.inertia_scale = relative(d.inertia_scale);
+  w.roll_inertia_scale = relative(d.roll_inertia_scale);
+  w.lever_arm_scale = relative(d.lever_arm_scale);
+  w.initial_state = setup.initial_state;
+  w.initial_state.segment<3>(state::kPx) += vector3(d.position);
+  w.initial_state.segment<3>(state::kVx) += vector3(d.velocity);
+  turn_attitude(vector3(d.attitude), &w.initial_state);
+  w.initial_state.segment<3>(state::kWx) += vector3(d.rate);
+  const double wn_scale = relative(d.actuator_natural_frequency_scale);
+  const double zeta_scale = relative(d.actuator_damping_scale);
+  if (d.model == DispersedModel::kActuator && setup.actuator) {
+    w.actuator_natural_frequency = setup.actuator->natural_frequency * wn_scale;
+    w.actuator_damping = setup.actuator->damping * zeta_scale;
+  }
+  w.misalignment = {normal(d.misalignment[0]), normal(d.misalignment[1])};
+  w.wind_force = vector3(d.wind_force);
+  w.roll_torque = normal(d.roll_torque);
+  const double delay = r->uniform(0.0, d.delay_max);
+  w.delay_steps = static_cast<int>(std::lround(delay / setup.options.step));
+  w.delay = w.delay_steps * setup.options.step;
+  return w;
+}
+
+DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w) {
+  DispersedClosedLoop loop;
+  Vehicle& plant = loop.plant;
+  plant = setup.vehicle;
+  plant.thrust *= w.thrust_scale;
+  plant.mass *= w.mass_scale;
+  plant.inertia.head<2>() *= w.inertia_scale;
+  plant.inertia[2] *= w.roll_inertia_scale;
+  plant.lever_arm *= w.lever_arm_scale;
+  plant.force += w.wind_force;
+  plant.misalignment += w.misalignment;
+  plant.roll_torque += w.roll_torque;
+  loop.law = setup.law;
+  loop.reference = setup.reference;
+  if (setup.dispersions.model == DispersedModel::kActuator && setup.actuator)
+    loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};
+  return loop;
+}
+
+RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
+  RunRandom random(seed, static_cast<std::uint64_t>(run));
+  RunOutcome out;
+  out.run = run;
+  out.draw = draw_run(setup, &random);
+  out.flight = fly_dispersed(dispersed_loop(setup, out.draw), out.draw.initial_state,
+                             setup.options, setup.dispersions.sensor_noise, out.draw.delay_steps,
+                             &random);
+  const State& xf = out.flight.final_state;
+  const TouchdownCriteria& c = setup.dispersions.touchdown;
+  out.position_error = (xf.segment<2>(state::kPx) - setup.target).norm();
+  out.speed = xf.segment<3>(state::kVx).norm();
+  out.tilt = tilt_angle(xf);
+  out.success = out.flight.stop_reason == StopReason::kTouchdown &&
+                out.position_error <= c.position_error_max && out.speed <= c.speed_max &&
+                out.tilt <= c.tilt_max;
+  return out;
+}
+
+std::vector<RunOutcome> run_campaign(const CampaignSetup& setup, std::uint64_t seed, int runs,
+                                     int threads) {
+  std::vector<RunOutcome> outcomes(static_cast<std::size_t>(std::max(0, runs)));
+  parallel::for_each_item(runs, threads, [&](std::int64_t i) {
+    outcomes[static_cast<std::size_t>(i)] = fly_run(setup, seed, static_cast<int>(i));
+  });
+  return outcomes;
+}
+
+CampaignSummary summarize(const std::vector<RunOutcome>& outcomes) {
+  CampaignTally tally;
+  for (const RunOutcome& o : outcomes)
+    tally.add(o.flight.stop_reason, o.position_error, o.speed, o.flight.max_tilt, o.success);
+  return tally.summary();
+}
+
+}  // namespace unthrottled::spatial
