@@ -1,84 +1,8 @@
 #include "unthrottled/analysis/controllability.h"
 
 #include <Eigen/SVD>
-#include <unsupported/Eigen/AutoDiff>
 
-#include <type_traits>
-
-namespace unthrottled::detail {
-
-/// The constant c as Scalar: a double, or a (nested) AutoDiffScalar with zero derivatives
-/// (nested AutoDiffScalar has no converting constructor from double beyond one level).
-template <typename Scalar>
-struct Constant {
-  static Scalar make(double c) { return Scalar(c); }
-};
-template <typename Derivatives>
-struct Constant<Eigen::AutoDiffScalar<Derivatives>> {
-  static Eigen::AutoDiffScalar<Derivatives> make(double c) {
-    using Inner = typename Derivatives::Scalar;
-    Derivatives d;
-    for (Eigen::Index j = 0; j < d.size(); ++j) d[j] = Constant<Inner>::make(0.0);
-    return Eigen::AutoDiffScalar<Derivatives>(Constant<Inner>::make(c), d);
-  }
-};
-template <typename Scalar>
-Scalar constant(double c) {
-  return Constant<Scalar>::make(c);
-}
-
-/// An AutoDiffScalar nested three or more deep: its Real type is itself an AutoDiffScalar
-/// that a double does not convert to, so Eigen's double * x overloads do not apply.
-template <typename DerType>
-using PlainAutoDiff =
-    Eigen::AutoDiffScalar<typename Eigen::internal::remove_all<DerType>::type::PlainObject>;
-template <typename DerType>
-inline constexpr bool kDeepAutoDiff = !std::is_convertible_v<
-    double, typename Eigen::NumTraits<typename PlainAutoDiff<DerType>::Scalar>::Real>;
-
-}  // namespace unthrottled::detail
-
-namespace Eigen {
-// double (op) x and x (op) double for deeply nested x (third derivatives of full_dynamics, whose constant
-// coefficients are doubles): lift the double to a constant of x's type. Found by ADL.
-template <typename DerType,
-          std::enable_if_t<unthrottled::detail::kDeepAutoDiff<DerType>, int> = 0>
-unthrottled::detail::PlainAutoDiff<DerType> operator*(double a, const AutoDiffScalar<DerType>& b) {
-  using Plain = unthrottled::detail::PlainAutoDiff<DerType>;
-  return unthrottled::detail::constant<Plain>(a) * Plain(b);
-}
-template <typename DerType,
-          std::enable_if_t<unthrottled::detail::kDeepAutoDiff<DerType>, int> = 0>
-unthrottled::detail::PlainAutoDiff<DerType> operator*(const AutoDiffScalar<DerType>& a, double b) {
-  using Plain = unthrottled::detail::PlainAutoDiff<DerType>;
-  return Plain(a) * unthrottled::detail::constant<Plain>(b);
-}
-template <typename DerType,
-          std::enable_if_t<unthrottled::detail::kDeepAutoDiff<DerType>, int> = 0>
-unthrottled::detail::PlainAutoDiff<DerType> operator+(double a, const AutoDiffScalar<DerType>& b) {
-  using Plain = unthrottled::detail::PlainAutoDiff<DerType>;
-  return unthrottled::detail::constant<Plain>(a) + Plain(b);
-}
-template <typename DerType,
-          std::enable_if_t<unthrottled::detail::kDeepAutoDiff<DerType>, int> = 0>
-unthrottled::detail::PlainAutoDiff<DerType> operator+(const AutoDiffScalar<DerType>& a, double b) {
-  using Plain = unthrottled::detail::PlainAutoDiff<DerType>;
-  return Plain(a) + unthrottled::detail::constant<Plain>(b);
-}
-template <typename DerType,
-          std::enable_if_t<unthrottled::detail::kDeepAutoDiff<DerType>, int> = 0>
-unthrottled::detail::PlainAutoDiff<DerType> operator-(double a, const AutoDiffScalar<DerType>& b) {
-  using Plain = unthrottled::detail::PlainAutoDiff<DerType>;
-  return unthrottled::detail::constant<Plain>(a) - Plain(b);
-}
-template <typename DerType,
-          std::enable_if_t<unthrottled::detail::kDeepAutoDiff<DerType>, int> = 0>
-unthrottled::detail::PlainAutoDiff<DerType> operator-(const AutoDiffScalar<DerType>& a, double b) {
-  using Plain = unthrottled::detail::PlainAutoDiff<DerType>;
-  return Plain(a) - unthrottled::detail::constant<Plain>(b);
-}
-}  // namespace Eigen
-
+#include "unthrottled/analysis/lie_brackets.h"
 #include "unthrottled/sim/dynamics.h"
 #include "unthrottled/sim/units.h"
 
@@ -88,9 +12,7 @@ namespace {
 using detail::constant;
 
 template <typename Scalar>
-using Vec = Eigen::Matrix<Scalar, kExtendedDim, 1>;
-template <typename Scalar>
-using Mat = Eigen::Matrix<Scalar, kExtendedDim, kExtendedDim>;
+using Vec = lie::Vec<kExtendedDim, Scalar>;
 
 /// f(s): the rows vx, vz, theta, q of sim's full_dynamics, and 0 for delta.
 struct DriftField {
@@ -116,53 +38,7 @@ struct DriftField {
 };
 
 /// g(s) = e_5: the input delta' drives delta.
-struct InputField {
-  template <typename Scalar>
-  Vec<Scalar> operator()(const Vec<Scalar>& /*s*/) const {
-    Vec<Scalar> g;
-    for (int i = 0; i < kExtendedDim; ++i) g[i] = constant<Scalar>(i == extended::kDelta ? 1.0 : 0.0);
-    return g;
-  }
-};
-
-/// Value and Jacobian of a field at s by one level of forward AD over Scalar.
-template <class Field, typename Scalar>
-void value_and_jacobian(const Field& field, const Vec<Scalar>& s, Vec<Scalar>* value,
-                        Mat<Scalar>* jacobian) {
-  using Dual = Eigen::AutoDiffScalar<Vec<Scalar>>;
-  Vec<Dual> sd;
-  for (int i = 0; i < kExtendedDim; ++i) {
-    Vec<Scalar> seed;
-    for (int j = 0; j < kExtendedDim; ++j) seed[j] = constant<Scalar>(i == j ? 1.0 : 0.0);
-    sd[i] = Dual(s[i], seed);
-  }
-  const Vec<Dual> fd = field(sd);
-  for (int i = 0; i < kExtendedDim; ++i) {
-    (*value)[i] = fd[i].value();
-    for (int j = 0; j < kExtendedDim; ++j) (*jacobian)(i, j) = fd[i].derivatives()[j];
-  }
-}
-
-/// [a, b](s) = Db(s) a(s) - Da(s) b(s); itself a field, so brackets nest (each level adds
-/// one level of AD to the fields inside it).
-template <class A, class B>
-struct Bracket {
-  A a;
-  B b;
-  template <typename Scalar>
-  Vec<Scalar> operator()(const Vec<Scalar>& s) const {
-    Vec<Scalar> va, vb;
-    Mat<Scalar> ja, jb;
-    value_and_jacobian(a, s, &va, &ja);
-    value_and_jacobian(b, s, &vb, &jb);
-    return jb * va - ja * vb;
-  }
-};
-
-template <class A, class B>
-Bracket<A, B> bracket(const A& a, const B& b) {
-  return Bracket<A, B>{a, b};
-}
+lie::UnitField<kExtendedDim> input_field() { return {extended::kDelta}; }
 
 }  // namespace
 
@@ -171,12 +47,13 @@ ExtendedState extended_drift(const ExtendedState& s, const Vehicle& v) {
 }
 
 ExtendedMatrix lie_bracket_matrix(const ExtendedState& s, const Vehicle& v) {
+  constexpr int kN = kExtendedDim;
   const DriftField f{v};
-  const InputField g;
-  const auto fg = bracket(f, g);
-  const auto ffg = bracket(f, fg);
-  const auto fffg = bracket(f, ffg);
-  const auto fgg = bracket(fg, g);
+  const auto g = input_field();
+  const auto fg = lie::bracket<kN>(f, g);
+  const auto ffg = lie::bracket<kN>(f, fg);
+  const auto fffg = lie::bracket<kN>(f, ffg);
+  const auto fgg = lie::bracket<kN>(fg, g);
   ExtendedMatrix m;
   m.col(0) = g(s);
   m.col(1) = fg(s);
@@ -189,23 +66,33 @@ ExtendedMatrix lie_bracket_matrix(const ExtendedState& s, const Vehicle& v) {
 ExtendedMatrix kalman_matrix(const ExtendedState& s, const Vehicle& v) {
   ExtendedState value;
   ExtendedMatrix a;
-  value_and_jacobian(DriftField{v}, s, &value, &a);
-  ExtendedMatrix k;
-  ExtendedState column = InputField{}(s);
-  for (int i = 0; i < kExtendedDim; ++i) {
-    k.col(i) = column;
-    column = a * column;
-  }
-  return k;
+  lie::value_and_jacobian<kExtendedDim>(DriftField{v}, s, &value, &a);
+  return lie::kalman_matrix<kExtendedDim, 1>(a, input_field()(s));
 }
 
-Eigen::VectorXd normalized_singular_values(const Eigen::MatrixXd& m) {
+namespace {
+
+Eigen::MatrixXd column_normalized(const Eigen::MatrixXd& m) {
   Eigen::MatrixXd scaled = m;
   for (Eigen::Index j = 0; j < scaled.cols(); ++j) {
     const double n = scaled.col(j).norm();
     if (n > 0.0) scaled.col(j) /= n;
   }
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(scaled).singularValues();
+  return scaled;
+}
+
+}  // namespace
+
+Eigen::VectorXd normalized_singular_values(const Eigen::MatrixXd& m) {
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(column_normalized(m)).singularValues();
+}
+
+std::vector<int> unreached_coordinates(const Eigen::MatrixXd& m, double tolerance) {
+  const Eigen::MatrixXd scaled = column_normalized(m);
+  std::vector<int> rows;
+  for (Eigen::Index i = 0; i < scaled.rows(); ++i)
+    if (scaled.row(i).cwiseAbs().maxCoeff() <= tolerance) rows.push_back(static_cast<int>(i));
+  return rows;
 }
 
 int numerical_rank(const Eigen::MatrixXd& m, double tolerance) {

@@ -51,6 +51,10 @@ int numerical_rank(const Eigen::MatrixXd& m, double tolerance = 1e-9);
 /// Singular values of the column-normalized matrix, descending.
 Eigen::VectorXd normalized_singular_values(const Eigen::MatrixXd& m);
 
+/// The rows (state coordinates) that no column moves: every entry of the row of the
+/// column-normalized matrix at most `tolerance` in magnitude.
+std::vector<int> unreached_coordinates(const Eigen::MatrixXd& m, double tolerance = 1e-9);
+
 struct ControllabilityPoint {
   std::string label;
   ExtendedState s = ExtendedState::Zero();

@@ -40,14 +40,31 @@ Eigen::Matrix<Scalar, 3, 1> nozzle_direction(const GimbalT<Scalar>& delta) {
 
 /// The rotation body -> inertial of the attitude components of x (normalized: RK4 moves
 /// |q| off 1 by rounding only, test SpatialModel.TorqueFreeBody*).
+/// Eigen's Quaternion::toRotationMatrix, operation for operation, without its Scalar(2) and
+/// Scalar(1): a thrice-nested AutoDiffScalar (analysis/spatial_controllability.cc) cannot be
+/// made from a number.
 template <typename Scalar>
 Eigen::Matrix<Scalar, 3, 3> body_to_inertial(const StateT<Scalar>& x) {
   using std::sqrt;
   const Scalar norm = sqrt(x[state::kQw] * x[state::kQw] + x[state::kQx] * x[state::kQx] +
                            x[state::kQy] * x[state::kQy] + x[state::kQz] * x[state::kQz]);
-  const Eigen::Quaternion<Scalar> q(x[state::kQw] / norm, x[state::kQx] / norm,
-                                    x[state::kQy] / norm, x[state::kQz] / norm);
-  return q.toRotationMatrix();
+  const Scalar w = x[state::kQw] / norm, qx = x[state::kQx] / norm;
+  const Scalar qy = x[state::kQy] / norm, qz = x[state::kQz] / norm;
+  const Scalar tx = 2.0 * qx, ty = 2.0 * qy, tz = 2.0 * qz;
+  const Scalar twx = tx * w, twy = ty * w, twz = tz * w;
+  const Scalar txx = tx * qx, txy = ty * qx, txz = tz * qx;
+  const Scalar tyy = ty * qy, tyz = tz * qy, tzz = tz * qz;
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r(0, 0) = 1.0 - (tyy + tzz);
+  r(0, 1) = txy - twz;
+  r(0, 2) = txz + twy;
+  r(1, 0) = txy + twz;
+  r(1, 1) = 1.0 - (txx + tzz);
+  r(1, 2) = tyz - twx;
+  r(2, 0) = txz - twy;
+  r(2, 1) = tyz + twx;
+  r(2, 2) = 1.0 - (txx + tyy);
+  return r;
 }
 
 /// x' of the rigid body under thrust `thrust` along the nozzle direction n (body axes) at
@@ -60,7 +77,12 @@ StateT<Scalar> rigid_body_dynamics(const StateT<Scalar>& x, const Scalar& thrust
   using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
   StateT<Scalar> dx;
   dx.template segment<3>(state::kPx) = x.template segment<3>(state::kVx);
-  const Vec3 force = body_to_inertial(x) * (thrust * n) + v.force.template cast<Scalar>();
+  // R (T n) written out, in the order of Eigen's product: a thrice-nested AutoDiffScalar
+  // cannot be made from the 0 Eigen's sums start with.
+  const Eigen::Matrix<Scalar, 3, 3> r = body_to_inertial(x);
+  const Vec3 tn = thrust * n;
+  Vec3 force;
+  for (int i = 0; i < 3; ++i) force[i] = r(i, 0) * tn[0] + r(i, 1) * tn[1] + r(i, 2) * tn[2] + v.force[i];
   dx.template segment<3>(state::kVx) = force / Scalar(p.mass);
   dx[state::kVz] = dx[state::kVz] - v.gravity;
   const Scalar qw = x[state::kQw], qx = x[state::kQx], qy = x[state::kQy], qz = x[state::kQz];
@@ -85,7 +107,7 @@ template <typename Scalar, typename Param>
 StateT<Scalar> full_dynamics(const StateT<Scalar>& x, const GimbalT<Scalar>& delta,
                              const Scalar& roll_torque, const Vehicle& v,
                              const Propulsion<Param>& p) {
-  const GimbalT<Scalar> aimed = delta + v.misalignment.template cast<Scalar>();
+  const GimbalT<Scalar> aimed(delta[0] + v.misalignment[0], delta[1] + v.misalignment[1]);
   return rigid_body_dynamics<Scalar, Param>(x, Scalar(p.thrust), nozzle_direction(aimed),
                                             roll_torque, v, p);
 }
