@@ -1,5 +1,6 @@
 #include "unthrottled/analysis/spatial_floquet.h"
 
+#include <complex>
 #include <stdexcept>
 #include <vector>
 
@@ -43,12 +44,32 @@ Vector chart_plus(const Vector& x0, const Eigen::VectorXd& d) {
   return x;
 }
 
+// The multipliers of the whole chart monodromy left when each controlled one takes its
+// nearest: the roll pair (the roll direction at a tilted orbit point mixes the chart's
+// rotation components, so it is not the roll row and column alone).
+Eigen::VectorXcd neutral_multipliers(const Eigen::VectorXcd& all, const Eigen::VectorXcd& controlled) {
+  std::vector<bool> taken(all.size(), false);
+  for (Eigen::Index i = 0; i < controlled.size(); ++i) {
+    Eigen::Index nearest = -1;
+    for (Eigen::Index j = 0; j < all.size(); ++j)
+      if (!taken[j] && (nearest < 0 || std::abs(all[j] - controlled[i]) < std::abs(all[nearest] - controlled[i])))
+        nearest = j;
+    if (nearest >= 0) taken[nearest] = true;
+  }
+  std::vector<std::complex<double>> left;
+  for (Eigen::Index j = 0; j < all.size(); ++j)
+    if (!taken[j]) left.push_back(all[j]);
+  return Eigen::Map<const Eigen::VectorXcd>(left.data(), static_cast<Eigen::Index>(left.size()));
+}
+
 template <class System>
 FloquetResult analyze(const System& system, const typename System::Vector& start,
                       const FlightSetup& setup, const FloquetOptions& options) {
   using Vector = typename System::Vector;
   FloquetResult r;
   r.model = setup.model;
+  r.method = MonodromyMethod::kCentral;
+  r.orbit_search = OrbitSearch::kTransient;
   r.period = 2.0 * 3.141592653589793 / setup.law.omega;
   r.nu_hz = 1.0 / r.period;
   const PeriodGrid grid{r.period, options.steps_per_period};
@@ -76,11 +97,19 @@ FloquetResult analyze(const System& system, const typename System::Vector& start
     if (setup.law.vehicle.roll_actuator || (i != kRotation + 2 && i != state::kWz - 1)) kept.push_back(i);
   r.neutral_multipliers = n - static_cast<int>(kept.size());
   r.multipliers = floquet_multipliers(r.monodromy(kept, kept));
+  r.neutral = neutral_multipliers(floquet_multipliers(r.monodromy), r.multipliers);
+  r.exponents = floquet_exponents(r.multipliers, r.period);
   r.max_abs_multiplier = r.multipliers.cwiseAbs().maxCoeff();
   r.stable = r.max_abs_multiplier < 1.0;
-  double mean_pz = 0.0;
-  for (const Vector& s : orbit.samples) mean_pz += s[state::kPz];
-  r.hover_pz_offset = mean_pz / orbit.samples.size() - setup.reference.r[error::kPx + 2];
+  Vector low = orbit.samples.front(), high = low, sum = Vector::Zero();
+  for (const Vector& s : orbit.samples) {
+    low = low.cwiseMin(s);
+    high = high.cwiseMax(s);
+    sum += s;
+  }
+  r.peak_to_peak = high - low;
+  r.orbit_mean = sum / static_cast<double>(orbit.samples.size());
+  r.hover_pz_offset = r.orbit_mean[state::kPz] - setup.reference.r[error::kPx + 2];
   return r;
 }
 
@@ -106,6 +135,25 @@ FloquetResult floquet_analysis(const FlightSetup& setup, const FloquetOptions& o
     }
   }
   throw std::invalid_argument("spatial floquet: unknown plant model");
+}
+
+FloquetResult floquet_at_frequency(const FlightSetup& setup, double nu_hz, const FloquetOptions& options) {
+  FlightSetup at = setup;
+  at.law.omega = 2.0 * 3.141592653589793 * nu_hz;
+  FloquetResult r = floquet_analysis(at, options);
+  r.nu_hz = nu_hz;
+  return r;
+}
+
+std::string chart_coordinate_name(Eigen::Index i) {
+  static const char* const names[] = {"px", "py", "pz", "vx", "vy", "vz", "rx", "ry", "rz", "wx", "wy", "wz",
+                                      "delta_1_act", "delta_2_act", "delta_1_act_rate", "delta_2_act_rate"};
+  return i >= 0 && i < 16 ? names[i] : "x" + std::to_string(i);
+}
+
+std::string state_coordinate_name(Eigen::Index i) {
+  if (i >= 0 && i < kStateDim) return kStateNames[i];
+  return chart_coordinate_name(i - 1);
 }
 
 }  // namespace unthrottled::spatial

@@ -10,6 +10,9 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
+#include "unthrottled/analysis/floquet.h"
 #include "unthrottled/analysis/periodic_orbit.h"
 #include "unthrottled/controller/spatial_flight.h"
 
@@ -21,25 +24,26 @@ struct FloquetOptions {
   double difference_step = 1e-6;  ///< central-difference step in the chart
 };
 
-struct FloquetResult {
-  double nu_hz = 0.0;
-  double period = 0.0;  ///< s
-  PlantModel model = PlantModel::kFull;
-  OrbitStatus status = OrbitStatus::kNoConvergence;
-  bool orbit_exists = false;
-  int periods_integrated = 0;
-  double residual = 0.0;             ///< max |P(x) - x| at the orbit point
-  Eigen::VectorXd orbit_point;       ///< x_Pi(0)
-  Eigen::MatrixXd monodromy;         ///< in the chart (12 or 16 coordinates)
-  Eigen::VectorXcd multipliers;      ///< of the controlled coordinates, |mu| descending
-  int neutral_multipliers = 0;       ///< the roll pair's (2 with roll free, else 0)
-  double max_abs_multiplier = 0.0;   ///< of `multipliers`
-  bool stable = false;               ///< every |mu| of `multipliers` < 1
-  double hover_pz_offset = 0.0;      ///< mean pz over the orbit minus the setpoint's, m
+/// The planar result's fields (analysis/floquet.h; method kCentral, orbit_search
+/// kTransient, newton_iterations 0), with orbit_point, peak_to_peak and orbit_mean over the
+/// spatial state (13 or 17 components), the monodromy in the chart (12 or 16), and
+/// multipliers, exponents, max_abs_multiplier and stable of the controlled coordinates.
+struct FloquetResult : unthrottled::FloquetResult {
+  int neutral_multipliers = 0;  ///< the roll pair's (2 with roll free, else 0)
+  Eigen::VectorXcd neutral;     ///< eig of the monodromy's roll block (roll angle, roll rate)
 };
 
 /// Floquet analysis of `setup` (regulation to a hover setpoint; kFull, kAveraged or
 /// kActuator), starting at the setpoint upright at rest at phase 0.
 FloquetResult floquet_analysis(const FlightSetup& setup, const FloquetOptions& options);
+
+/// floquet_analysis with setup.law.omega = 2 pi nu and the result's nu_hz = nu: one item
+/// of a sweep.
+FloquetResult floquet_at_frequency(const FlightSetup& setup, double nu_hz, const FloquetOptions& options);
+
+/// Name of chart coordinate i of the monodromy (px .. vz, rx ry rz the body rotation
+/// vector, wx wy wz, then the actuator's angles and rates) and of state component i.
+std::string chart_coordinate_name(Eigen::Index i);
+std::string state_coordinate_name(Eigen::Index i);
 
 }  // namespace unthrottled::spatial

@@ -19,6 +19,7 @@
 #include "app/distributed_command.h"
 #include "app/floquet_record.h"
 #include "app/perturbed_orbits.h"
+#include "app/spatial_analysis.h"
 #include "unthrottled/mission/analysis_json.h"
 #include "unthrottled/controller/integral_action.h"
 #include "app/errors.h"
@@ -28,56 +29,6 @@
 #include "unthrottled/parallel/item_runner.h"
 
 namespace unthrottled {
-namespace {
-
-struct FloquetCliOptions {
-  std::string scenario;
-  double nu_hz = 0.0;
-  bool nu_given = false;
-  std::string method = "variational";
-  std::string model = "full";
-  std::string orbit = "newton";
-  bool json = false;
-  std::string sweep;
-  std::string out;
-  int threads = 0;
-  std::string perturbed;  // CSV of the perturbed orbits (Fig. 8)
-  int periods = 1;
-  double eps = 0.1;
-};
-
-void print_floquet(const Scenario& s, const FloquetResult& r, int steps) {
-  std::printf("Floquet analysis of %s (%s model) at nu = %g Hz: period %.6g s, %d RK4 steps per period\n",
-              s.name.c_str(), to_string(r.model), r.nu_hz, r.period, steps);
-  std::printf("hover setpoint: px = %g m, pz = %g m, theta = %g deg (velocities and q zero)\n",
-              s.setpoint[state::kPx], s.setpoint[state::kPz], s.setpoint[state::kTheta] * kRadToDeg);
-  if (!r.orbit_exists) {
-    std::printf("no periodic orbit: %s (%s search, %d periods integrated, last residual %.3g)\n",
-                to_string(r.status), to_string(r.orbit_search), r.periods_integrated, r.residual);
-    return;
-  }
-  if (r.orbit_search == OrbitSearch::kNewton)
-    std::printf("periodic orbit found by Newton shooting after %d periods of integration: "
-                "%d iterations, fixed-point residual %.2e\n\n",
-                r.periods_integrated, r.newton_iterations, r.residual);
-  else
-    std::printf("periodic orbit found by integrating %d periods (the paper's way): "
-                "change over the last period %.2e\n\n",
-                r.periods_integrated, r.residual);
-  std::printf("%-15s %16s %16s %16s\n", "coordinate", "x_Pi(0)", "peak-to-peak", "mean");
-  for (Eigen::Index i = 0; i < r.orbit_point.size(); ++i)
-    std::printf("%-15s %16.8g %16.8g %16.8g\n", coordinate_name(i, r.model).c_str(), r.orbit_point[i],
-                r.peak_to_peak[i], r.orbit_mean[i]);
-  std::printf("\nhover pz offset (mean pz over the orbit - setpoint): %+.6g m\n", r.hover_pz_offset);
-  std::printf("\nFloquet multipliers (monodromy by %s) and exponents ln(mu)/Pi:\n", to_string(r.method));
-  std::printf("%14s %14s %12s %14s %14s\n", "re(mu)", "im(mu)", "|mu|", "re [1/s]", "im [1/s]");
-  for (Eigen::Index i = 0; i < r.multipliers.size(); ++i)
-    std::printf("%14.8f %14.8f %12.8f %14.6f %14.6f\n", r.multipliers[i].real(),
-                r.multipliers[i].imag(), std::abs(r.multipliers[i]), r.exponents[i].real(),
-                r.exponents[i].imag());
-  std::printf("\nmax |mu| = %.8f: %s\n", r.max_abs_multiplier,
-              r.stable ? "stable (all multipliers inside the unit circle)" : "NOT stable");
-}
 
 /// LO:HI:STEP -> LO, LO + STEP, ..., up to HI (inclusive within 1e-9 STEP).
 std::vector<double> parse_sweep(const std::string& text) {
@@ -140,8 +91,113 @@ std::string sweep_csv(const std::vector<FloquetResult>& results) {
   return csv;
 }
 
+void print_sweep(const std::string& scenario_name, PlantModel model, MonodromyMethod method,
+                 int steps_per_period, const std::vector<FloquetResult>& results, const std::string& out) {
+  const FloquetSweepSummary sum = summarize_sweep(results);
+  const double lowest = sum.lowest_nu_with_orbit_hz, threshold = sum.orbit_for_all_nu_from_hz;
+  const int exists = sum.with_orbit, stable = sum.stable;
+  std::printf("Floquet sweep of %s (%s model, monodromy by %s), %zu frequencies %g..%g Hz, %d RK4 steps per period\n",
+              scenario_name.c_str(), to_string(model), to_string(method), results.size(),
+              results.front().nu_hz, results.back().nu_hz, steps_per_period);
+  std::printf("%10s %-15s %14s %8s %16s\n", "nu [Hz]", "orbit", "max |mu|", "stable", "pz offset [m]");
+  for (const auto& r : results) {
+    if (r.orbit_exists)
+      std::printf("%10.4g %-15s %14.8f %8s %+16.6g\n", r.nu_hz, "found", r.max_abs_multiplier,
+                  r.stable ? "yes" : "no", r.hover_pz_offset);
+    else
+      std::printf("%10.4g %-15s %14s %8s %16s\n", r.nu_hz, to_string(r.status), "-", "-", "-");
+  }
+  std::printf("\n%d of %zu frequencies have a periodic orbit, %d of them stable\n", exists,
+              results.size(), stable);
+  if (std::isnan(lowest)) std::printf("no swept frequency has a periodic orbit\n");
+  else std::printf("lowest nu with a periodic orbit: %g Hz\n", lowest);
+  if (!std::isnan(threshold) && threshold != lowest)
+    std::printf("every swept nu from %g Hz up has a periodic orbit\n", threshold);
+  if (!out.empty()) std::printf("wrote %s\n", out.c_str());
+}
+
+namespace {
+
+struct FloquetCliOptions {
+  std::string scenario;
+  double nu_hz = 0.0;
+  bool nu_given = false;
+  std::string method = "variational";
+  bool method_given = false;
+  std::string model = "full";
+  std::string orbit = "newton";
+  bool orbit_given = false;
+  bool json = false;
+  std::string sweep;
+  std::string out;
+  int threads = 0;
+  std::string perturbed;  // CSV of the perturbed orbits (Fig. 8)
+  int periods = 1;
+  double eps = 0.1;
+};
+
+void print_floquet(const Scenario& s, const FloquetResult& r, int steps) {
+  std::printf("Floquet analysis of %s (%s model) at nu = %g Hz: period %.6g s, %d RK4 steps per period\n",
+              s.name.c_str(), to_string(r.model), r.nu_hz, r.period, steps);
+  std::printf("hover setpoint: px = %g m, pz = %g m, theta = %g deg (velocities and q zero)\n",
+              s.setpoint[state::kPx], s.setpoint[state::kPz], s.setpoint[state::kTheta] * kRadToDeg);
+  if (!r.orbit_exists) {
+    std::printf("no periodic orbit: %s (%s search, %d periods integrated, last residual %.3g)\n",
+                to_string(r.status), to_string(r.orbit_search), r.periods_integrated, r.residual);
+    return;
+  }
+  if (r.orbit_search == OrbitSearch::kNewton)
+    std::printf("periodic orbit found by Newton shooting after %d periods of integration: "
+                "%d iterations, fixed-point residual %.2e\n\n",
+                r.periods_integrated, r.newton_iterations, r.residual);
+  else
+    std::printf("periodic orbit found by integrating %d periods (the paper's way): "
+                "change over the last period %.2e\n\n",
+                r.periods_integrated, r.residual);
+  std::printf("%-15s %16s %16s %16s\n", "coordinate", "x_Pi(0)", "peak-to-peak", "mean");
+  for (Eigen::Index i = 0; i < r.orbit_point.size(); ++i)
+    std::printf("%-15s %16.8g %16.8g %16.8g\n", coordinate_name(i, r.model).c_str(), r.orbit_point[i],
+                r.peak_to_peak[i], r.orbit_mean[i]);
+  std::printf("\nhover pz offset (mean pz over the orbit - setpoint): %+.6g m\n", r.hover_pz_offset);
+  std::printf("\nFloquet multipliers (monodromy by %s) and exponents ln(mu)/Pi:\n", to_string(r.method));
+  std::printf("%14s %14s %12s %14s %14s\n", "re(mu)", "im(mu)", "|mu|", "re [1/s]", "im [1/s]");
+  for (Eigen::Index i = 0; i < r.multipliers.size(); ++i)
+    std::printf("%14.8f %14.8f %12.8f %14.6f %14.6f\n", r.multipliers[i].real(),
+                r.multipliers[i].imag(), std::abs(r.multipliers[i]), r.exponents[i].real(),
+                r.exponents[i].imag());
+  std::printf("\nmax |mu| = %.8f: %s\n", r.max_abs_multiplier,
+              r.stable ? "stable (all multipliers inside the unit circle)" : "NOT stable");
+}
+
+// The spatial analysis has one orbit search (transient) and one monodromy (central
+// differences in the chart); the options it has no counterpart for are refused.
+void run_spatial_floquet_command(const Scenario& s, const FloquetCliOptions& o) {
+  const std::string spatial = " (" + s.file + " is a spatial scenario)";
+  if (o.method_given && o.method != "central")
+    throw CliError("--method: the spatial floquet has central differences only, not '" + o.method + "'" + spatial);
+  if (o.orbit_given && o.orbit != "transient")
+    throw CliError("--orbit: the spatial floquet finds the orbit by transient integration only, not '" + o.orbit +
+                   "'" + spatial);
+  if (!o.perturbed.empty()) throw CliError("--perturbed: not for a spatial scenario" + spatial);
+  if (o.nu_given && !(o.nu_hz > 0.0 && std::isfinite(o.nu_hz)))
+    throw CliError("--nu: must be a frequency > 0 Hz, got " + number_text(o.nu_hz));
+  if (o.nu_given && !o.sweep.empty()) throw CliError("--nu: give either --nu or --sweep, not both");
+  if (!o.out.empty() && o.sweep.empty()) throw CliError("--out: only with --sweep");
+  if (o.threads < 0) throw CliError("--threads: must be >= 0 (0: all cores)");
+  SpatialFloquetRequest request;
+  request.scenario_file = o.scenario;
+  request.nu_hz = o.nu_given ? o.nu_hz : 0.0;
+  request.model = o.model;
+  request.json = o.json;
+  request.sweep = o.sweep;
+  request.out = o.out;
+  request.threads = o.threads;
+  run_spatial_floquet(s, request);
+}
+
 void run_floquet(const FloquetCliOptions& o) {
-  Scenario s = load_planar_scenario(o.scenario, "floquet");
+  Scenario s = load_scenario(o.scenario);
+  if (s.spatial) return run_spatial_floquet_command(s, o);
   FloquetOptions options;
   if (!parse_monodromy_method(o.method, &options.method))
     throw CliError("--method: '" + o.method + "' is not one of paper, central, variational");
@@ -219,27 +275,7 @@ void run_floquet(const FloquetCliOptions& o) {
     std::cout << json_text(floquet_sweep_json(s, model, options, results));
     return;
   }
-  const FloquetSweepSummary sum = summarize_sweep(results);
-  const double lowest = sum.lowest_nu_with_orbit_hz, threshold = sum.orbit_for_all_nu_from_hz;
-  const int exists = sum.with_orbit, stable = sum.stable;
-  std::printf("Floquet sweep of %s (%s model, monodromy by %s), %zu frequencies %g..%g Hz, %d RK4 steps per period\n",
-              s.name.c_str(), to_string(model), to_string(options.method), nu.size(), nu.front(),
-              nu.back(), options.steps_per_period);
-  std::printf("%10s %-15s %14s %8s %16s\n", "nu [Hz]", "orbit", "max |mu|", "stable", "pz offset [m]");
-  for (const auto& r : results) {
-    if (r.orbit_exists)
-      std::printf("%10.4g %-15s %14.8f %8s %+16.6g\n", r.nu_hz, "found", r.max_abs_multiplier,
-                  r.stable ? "yes" : "no", r.hover_pz_offset);
-    else
-      std::printf("%10.4g %-15s %14s %8s %16s\n", r.nu_hz, to_string(r.status), "-", "-", "-");
-  }
-  std::printf("\n%d of %zu frequencies have a periodic orbit, %d of them stable\n", exists,
-              nu.size(), stable);
-  if (std::isnan(lowest)) std::printf("no swept frequency has a periodic orbit\n");
-  else std::printf("lowest nu with a periodic orbit: %g Hz\n", lowest);
-  if (!std::isnan(threshold) && threshold != lowest)
-    std::printf("every swept nu from %g Hz up has a periodic orbit\n", threshold);
-  if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
+  print_sweep(s.name, model, options.method, options.steps_per_period, results, o.out);
 }
 
 void print_point(const ControllabilityPoint& p) {
@@ -256,7 +292,8 @@ struct ControllabilityCliOptions {
 };
 
 void run_controllability(const ControllabilityCliOptions& o) {
-  const Scenario s = load_planar_scenario(o.scenario, "controllability");
+  const Scenario s = load_scenario(o.scenario);
+  if (s.spatial) return run_spatial_controllability(s, o.json);
   const ControllabilityReport r = controllability_report(s.vehicle, s.controller.thrust_factor_model);
   const ControllabilityPoint& hover = r.points.front();
   const bool drops = r.zero_thrust.lie_rank < hover.lie_rank;
@@ -285,14 +322,18 @@ void run_controllability(const ControllabilityCliOptions& o) {
 const CommandRegistration kFloquet(30, [](CLI::App& app) {
   auto o = std::make_shared<FloquetCliOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "floquet", "Floquet multipliers of the hover periodic orbit (one nu, or a sweep)");
+      "floquet", "Floquet multipliers of the hover periodic orbit (one nu, or a sweep; planar or spatial)");
   cmd->add_option("scenario", o->scenario, "Scenario YAML file (its setpoint, held at constant altitude)")
       ->required();
   CLI::Option* nu = cmd->add_option("--nu", o->nu_hz, "Oscillation frequency, Hz (default: the scenario's)");
-  cmd->add_option("--method", o->method, "Monodromy: paper | central | variational (default variational)");
+  CLI::Option* method = cmd->add_option("--method", o->method,
+                                        "Monodromy: paper | central | variational (default variational; "
+                                        "a spatial scenario: central only)");
   cmd->add_option("--model", o->model, "full | averaged | actuator (default full)");
-  cmd->add_option("--orbit", o->orbit,
-                  "Orbit search: newton (shooting, default) | transient (the paper's: integrate until the transient has gone)");
+  CLI::Option* orbit = cmd->add_option(
+      "--orbit", o->orbit,
+      "Orbit search: newton (shooting, default) | transient (the paper's: integrate until the transient has "
+      "gone; a spatial scenario: transient only)");
   cmd->add_flag("--json", o->json, "Print JSON instead of a table");
   cmd->add_option("--sweep", o->sweep, "LO:HI:STEP in Hz: sweep nu on all cores");
   cmd->add_option("--out", o->out, "With --sweep: write one CSV row per nu to FILE");
@@ -301,8 +342,10 @@ const CommandRegistration kFloquet(30, [](CLI::App& app) {
                   "Write the orbit and its perturbed orbits x_Pi(0) + eps |x_i| e_i to CSV (Fig. 8)");
   cmd->add_option("--periods", o->periods, "With --perturbed: periods to integrate (default 1)");
   cmd->add_option("--eps", o->eps, "With --perturbed: eps (default 0.1, the paper's)");
-  cmd->callback([o, nu] {
+  cmd->callback([o, nu, method, orbit] {
     o->nu_given = nu->count() > 0;
+    o->method_given = method->count() > 0;
+    o->orbit_given = orbit->count() > 0;
     run_distributed([&] { run_floquet(*o); });
   });
 });
@@ -310,7 +353,7 @@ const CommandRegistration kFloquet(30, [](CLI::App& app) {
 const CommandRegistration kControllability(40, [](CLI::App& app) {
   auto o = std::make_shared<ControllabilityCliOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "controllability", "Kalman and Lie-bracket ranks of the extended system (delta as a state)");
+      "controllability", "Kalman and Lie-bracket ranks of the extended system (gimbal angles as states)");
   cmd->add_option("scenario", o->scenario, "Scenario YAML file (its vehicle)")->required();
   cmd->add_flag("--json", o->json, "Print JSON instead of a table");
   cmd->callback([o] { run_controllability(*o); });

@@ -51,9 +51,9 @@ std::string floquet_record(const FloquetResult& r) {
   return w.take();
 }
 
-FloquetResult floquet_from_record(std::string_view record) {
-  RecordReader in(record);
-  FloquetResult r;
+namespace {
+
+void read_record(RecordReader& in, FloquetResult& r) {
   r.nu_hz = in.f64();
   r.period = in.f64();
   r.model = static_cast<PlantModel>(in.i64());
@@ -73,6 +73,31 @@ FloquetResult floquet_from_record(std::string_view record) {
   r.max_abs_multiplier = in.f64();
   r.stable = in.boolean();
   r.hover_pz_offset = in.f64();
+}
+
+}  // namespace
+
+FloquetResult floquet_from_record(std::string_view record) {
+  RecordReader in(record);
+  FloquetResult r;
+  read_record(in, r);
+  return r;
+}
+
+std::string spatial_floquet_record(const spatial::FloquetResult& r) {
+  RecordWriter w;
+  w.text(floquet_record(r)).i64(r.neutral_multipliers);
+  put_complex(w, r.neutral);
+  return w.take();
+}
+
+spatial::FloquetResult spatial_floquet_from_record(std::string_view record) {
+  RecordReader in(record);
+  spatial::FloquetResult r;
+  RecordReader planar_in(in.text());
+  read_record(planar_in, r);
+  r.neutral_multipliers = static_cast<int>(in.i64());
+  r.neutral = complex_vector(in);
   return r;
 }
 

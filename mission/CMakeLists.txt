@@ -9,6 +9,7 @@ unthrottled_add_library(mission
   flight_summary.cc
   mission.cc
   analysis_json.cc
+  spatial_analysis_json.cc
   motor_report.cc
   window_run.cc
   montecarlo_run.cc

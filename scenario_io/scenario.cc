@@ -305,7 +305,7 @@ void require_planar(const Scenario& s, const std::string& command) {
   if (s.spatial)
     throw InputError(s.file + ": " + command +
                      " flies the planar lander only; this scenario has a spatial section "
-                     "(spatial scenarios run with simulate and lqr)");
+                     "(spatial scenarios run with simulate, lqr, floquet and controllability)");
 }
 
 Scenario load_planar_scenario(const std::string& file, const std::string& command) {

@@ -77,7 +77,8 @@ struct Scenario {
 Scenario load_scenario(const std::string& file);
 
 /// Throws InputError `FILE: COMMAND: ...` for a spatial scenario: `command` flies the
-/// planar model only (the spatial lander is flown by simulate and lqr).
+/// planar model only (the spatial lander is flown by simulate, lqr, floquet and
+/// controllability).
 void require_planar(const Scenario& s, const std::string& command);
 
 /// load_scenario, then require_planar.

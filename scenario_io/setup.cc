@@ -107,4 +107,10 @@ spatial::FlightSetup scenario_spatial_flight(const Scenario& s, PlantModel model
   return f;
 }
 
+spatial::FlightSetup scenario_spatial_hover(const Scenario& s, PlantModel model) {
+  spatial::FlightSetup f = scenario_spatial_flight(s, model);
+  f.reference.r.segment<3>(spatial::error::kVx).setZero();
+  return f;
+}
+
 }  // namespace unthrottled

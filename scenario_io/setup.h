@@ -45,4 +45,8 @@ LqrResult scenario_spatial_lqr(const Scenario& s);
 /// planar scenario or kActuator without an actuator section.
 spatial::FlightSetup scenario_spatial_flight(const Scenario& s, PlantModel model);
 
+/// scenario_spatial_flight held at the setpoint as hover (its velocity 0): what `floquet`
+/// analyses.
+spatial::FlightSetup scenario_spatial_hover(const Scenario& s, PlantModel model);
+
 }  // namespace unthrottled

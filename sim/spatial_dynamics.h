@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 
@@ -38,11 +39,14 @@ Eigen::Matrix<Scalar, 3, 1> nozzle_direction(const GimbalT<Scalar>& delta) {
   return {sin(delta[1]), -sin(delta[0]) * c2, cos(delta[0]) * c2};
 }
 
+/// Whether Scalar can be made from a number (double, AutoDiffScalar nested at most twice):
+/// those take Eigen's own rotation matrix and products; a thrice-nested AutoDiffScalar
+/// (analysis/spatial_controllability.cc) cannot, and takes them written out.
+template <typename Scalar>
+inline constexpr bool kFromNumber = std::is_constructible_v<Scalar, int>;
+
 /// The rotation body -> inertial of the attitude components of x (normalized: RK4 moves
 /// |q| off 1 by rounding only, test SpatialModel.TorqueFreeBody*).
-/// Eigen's Quaternion::toRotationMatrix, operation for operation, without its Scalar(2) and
-/// Scalar(1): a thrice-nested AutoDiffScalar (analysis/spatial_controllability.cc) cannot be
-/// made from a number.
 template <typename Scalar>
 Eigen::Matrix<Scalar, 3, 3> body_to_inertial(const StateT<Scalar>& x) {
   using std::sqrt;
@@ -50,21 +54,25 @@ Eigen::Matrix<Scalar, 3, 3> body_to_inertial(const StateT<Scalar>& x) {
                            x[state::kQy] * x[state::kQy] + x[state::kQz] * x[state::kQz]);
   const Scalar w = x[state::kQw] / norm, qx = x[state::kQx] / norm;
   const Scalar qy = x[state::kQy] / norm, qz = x[state::kQz] / norm;
-  const Scalar tx = 2.0 * qx, ty = 2.0 * qy, tz = 2.0 * qz;
-  const Scalar twx = tx * w, twy = ty * w, twz = tz * w;
-  const Scalar txx = tx * qx, txy = ty * qx, txz = tz * qx;
-  const Scalar tyy = ty * qy, tyz = tz * qy, tzz = tz * qz;
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r(0, 0) = 1.0 - (tyy + tzz);
-  r(0, 1) = txy - twz;
-  r(0, 2) = txz + twy;
-  r(1, 0) = txy + twz;
-  r(1, 1) = 1.0 - (txx + tzz);
-  r(1, 2) = tyz - twx;
-  r(2, 0) = txz - twy;
-  r(2, 1) = tyz + twx;
-  r(2, 2) = 1.0 - (txx + tyy);
-  return r;
+  if constexpr (kFromNumber<Scalar>) {
+    return Eigen::Quaternion<Scalar>(w, qx, qy, qz).toRotationMatrix();
+  } else {  // Eigen's toRotationMatrix without its Scalar(2), Scalar(1)
+    const Scalar tx = 2.0 * qx, ty = 2.0 * qy, tz = 2.0 * qz;
+    const Scalar twx = tx * w, twy = ty * w, twz = tz * w;
+    const Scalar txx = tx * qx, txy = ty * qx, txz = tz * qx;
+    const Scalar tyy = ty * qy, tyz = tz * qy, tzz = tz * qz;
+    Eigen::Matrix<Scalar, 3, 3> r;
+    r(0, 0) = 1.0 - (tyy + tzz);
+    r(0, 1) = txy - twz;
+    r(0, 2) = txz + twy;
+    r(1, 0) = txy + twz;
+    r(1, 1) = 1.0 - (txx + tzz);
+    r(1, 2) = tyz - twx;
+    r(2, 0) = txz - twy;
+    r(2, 1) = tyz + twx;
+    r(2, 2) = 1.0 - (txx + tyy);
+    return r;
+  }
 }
 
 /// x' of the rigid body under thrust `thrust` along the nozzle direction n (body axes) at
@@ -77,12 +85,14 @@ StateT<Scalar> rigid_body_dynamics(const StateT<Scalar>& x, const Scalar& thrust
   using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
   StateT<Scalar> dx;
   dx.template segment<3>(state::kPx) = x.template segment<3>(state::kVx);
-  // R (T n) written out, in the order of Eigen's product: a thrice-nested AutoDiffScalar
-  // cannot be made from the 0 Eigen's sums start with.
-  const Eigen::Matrix<Scalar, 3, 3> r = body_to_inertial(x);
-  const Vec3 tn = thrust * n;
   Vec3 force;
-  for (int i = 0; i < 3; ++i) force[i] = r(i, 0) * tn[0] + r(i, 1) * tn[1] + r(i, 2) * tn[2] + v.force[i];
+  if constexpr (kFromNumber<Scalar>) {
+    force = body_to_inertial(x) * (thrust * n) + v.force.template cast<Scalar>();
+  } else {  // Eigen's sums start from a Scalar(0)
+    const Eigen::Matrix<Scalar, 3, 3> r = body_to_inertial(x);
+    const Vec3 tn = thrust * n;
+    for (int i = 0; i < 3; ++i) force[i] = r(i, 0) * tn[0] + r(i, 1) * tn[1] + r(i, 2) * tn[2] + v.force[i];
+  }
   dx.template segment<3>(state::kVx) = force / Scalar(p.mass);
   dx[state::kVz] = dx[state::kVz] - v.gravity;
   const Scalar qw = x[state::kQw], qx = x[state::kQx], qy = x[state::kQy], qz = x[state::kQz];
@@ -107,7 +117,9 @@ template <typename Scalar, typename Param>
 StateT<Scalar> full_dynamics(const StateT<Scalar>& x, const GimbalT<Scalar>& delta,
                              const Scalar& roll_torque, const Vehicle& v,
                              const Propulsion<Param>& p) {
-  const GimbalT<Scalar> aimed(delta[0] + v.misalignment[0], delta[1] + v.misalignment[1]);
+  GimbalT<Scalar> aimed;
+  if constexpr (kFromNumber<Scalar>) aimed = delta + v.misalignment.template cast<Scalar>();
+  else aimed = GimbalT<Scalar>(delta[0] + v.misalignment[0], delta[1] + v.misalignment[1]);
   return rigid_body_dynamics<Scalar, Param>(x, Scalar(p.thrust), nozzle_direction(aimed),
                                             roll_torque, v, p);
 }

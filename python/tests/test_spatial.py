@@ -1,6 +1,8 @@
 """Spatial scenarios in Python: simulate gives the CLI's trajectory.csv values (x with the
-13 state columns, control with the 7 law columns) and lands; the planar-only calls raise
-InputError."""
+13 state columns, control with the 7 law columns) and lands; floquet, floquet_sweep and
+controllability give the CLI's JSON; the planar-only calls raise InputError."""
+import json
+
 import numpy as np
 import pytest
 
@@ -29,3 +31,34 @@ def test_planar_only_calls_refuse_a_spatial_scenario():
         u.plan(s)
     gains = u.lqr(s)
     assert gains.roll == "free" and len(gains.K_delta_bar_1) == 12
+
+
+def test_spatial_floquet_and_controllability_equal_the_cli_json():
+    path = SCENARIOS / "spatial_hover.yaml"
+    s = u.load_scenario(path)
+    f = u.floquet(s)
+    assert f.to_dict() == json.loads(run_cli("floquet", path, "--json"))
+    assert f.stable and len(f.multipliers) == 10
+    assert all(abs(m["abs"] - 1.0) < 1e-6 for m in f.neutral_multipliers) and len(f.neutral_multipliers) == 2
+    c = u.controllability(s)
+    assert c.to_dict() == json.loads(run_cli("controllability", path, "--json"))
+    # Roll free, axisymmetric: the linearization misses vz, roll and roll rate; the brackets
+    # reach vz and roll (tilt-x/tilt-y bracket), the roll rate is conserved.
+    assert (c.kalman_rank, c.lie_rank) == (8, 10) and c.lie_unreached == ["wz"]
+
+
+def test_spatial_floquet_sweep_lowest_frequency_is_the_planar_one():
+    nu = [0.35, 0.36, 0.37, 0.38]
+    spatial = u.floquet_sweep(u.load_scenario(SCENARIOS / "spatial_hover.yaml"), nu, threads=2)
+    planar = u.floquet_sweep(u.load_scenario(SCENARIOS / "hover.yaml"), nu, orbit="transient", threads=2)
+    assert spatial.lowest_nu_with_orbit_hz == planar.lowest_nu_with_orbit_hz == 0.37
+    cli = json.loads(run_cli("floquet", SCENARIOS / "spatial_hover.yaml", "--sweep", "0.35:0.38:0.01", "--json"))
+    assert spatial.to_dict() == cli
+
+
+def test_spatial_floquet_refuses_the_planar_only_methods():
+    s = u.load_scenario(SCENARIOS / "spatial_hover.yaml")
+    with pytest.raises(ValueError, match="central differences only"):
+        u.floquet(s, method="variational")
+    with pytest.raises(ValueError, match="transient integration only"):
+        u.floquet_sweep(s, [3.0], orbit="newton")

@@ -107,17 +107,18 @@ def controllability(scenario):
     return Record(_core.controllability(scenario))
 
 
-def floquet(scenario, nu_hz=0.0, method="variational", model="full", orbit="newton"):
+def floquet(scenario, nu_hz=0.0, method=None, model="full", orbit=None):
     """Floquet multipliers of the hover orbit at nu_hz (0: the scenario's frequency),
-    `floquet --json`."""
-    return Record(_core.floquet(scenario, float(nu_hz), method, model, orbit))
+    `floquet --json`. method and orbit default to variational and newton (a spatial
+    scenario: central and transient, its only ones)."""
+    return Record(_core.floquet(scenario, float(nu_hz), method or "", model, orbit or ""))
 
 
-def floquet_sweep(scenario, nu_hz, method="variational", model="full", orbit="newton", threads=0):
+def floquet_sweep(scenario, nu_hz, method=None, model="full", orbit=None, threads=0):
     """Floquet multipliers at every frequency of nu_hz on `threads` threads (0: every
-    core), `floquet --sweep --json`."""
-    return Record(_core.floquet_sweep(scenario, [float(f) for f in nu_hz], method, model, orbit,
-                                      int(threads)))
+    core), `floquet --sweep --json`; method and orbit as for floquet."""
+    return Record(_core.floquet_sweep(scenario, [float(f) for f in nu_hz], method or "", model,
+                                      orbit or "", int(threads)))
 
 
 def motor(file, name="", scenario=None):
