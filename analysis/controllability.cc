@@ -106,17 +106,7 @@ int numerical_rank(const Eigen::MatrixXd& m, double tolerance) {
 
 ControllabilityPoint controllability_at(const std::string& label, const ExtendedState& s,
                                         const Vehicle& v) {
-  ControllabilityPoint p;
-  p.label = label;
-  p.s = s;
-  p.thrust = v.thrust;
-  const ExtendedMatrix k = kalman_matrix(s, v);
-  p.lie_matrix = lie_bracket_matrix(s, v);
-  p.kalman_rank = numerical_rank(k);
-  p.lie_rank = numerical_rank(p.lie_matrix);
-  p.kalman_singular_values = normalized_singular_values(k);
-  p.lie_singular_values = normalized_singular_values(p.lie_matrix);
-  return p;
+  return rank_point<ControllabilityPoint>(label, s, v.thrust, kalman_matrix(s, v), lie_bracket_matrix(s, v));
 }
 
 ControllabilityReport controllability_report(const Vehicle& v, ThrustFactorModel model) {

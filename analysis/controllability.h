@@ -55,16 +55,41 @@ Eigen::VectorXd normalized_singular_values(const Eigen::MatrixXd& m);
 /// column-normalized matrix at most `tolerance` in magnitude.
 std::vector<int> unreached_coordinates(const Eigen::MatrixXd& m, double tolerance = 1e-9);
 
-struct ControllabilityPoint {
+/// One state's ranks; State and LieMatrix the analysis's types (planar here, spatial in
+/// spatial_controllability.h).
+template <class State, class LieMatrix>
+struct ControllabilityPointT {
   std::string label;
-  ExtendedState s = ExtendedState::Zero();
+  State s = State::Zero();
   double thrust = 0.0;  ///< N, the T used at this point
   int kalman_rank = 0;
   int lie_rank = 0;
   Eigen::VectorXd kalman_singular_values;  ///< of the column-normalized matrix
   Eigen::VectorXd lie_singular_values;
-  ExtendedMatrix lie_matrix = ExtendedMatrix::Zero();
+  std::vector<int> kalman_unreached;  ///< coordinates no Kalman column moves
+  std::vector<int> lie_unreached;     ///< coordinates no bracket moves
+  LieMatrix lie_matrix;
 };
+using ControllabilityPoint = ControllabilityPointT<ExtendedState, ExtendedMatrix>;
+
+/// The point at s from its Kalman matrix k and Lie-bracket matrix: ranks, singular values
+/// and unreached coordinates by the functions above.
+template <class Point>
+Point rank_point(const std::string& label, const decltype(Point::s)& s, double thrust,
+                 const Eigen::MatrixXd& k, const decltype(Point::lie_matrix)& lie) {
+  Point p;
+  p.label = label;
+  p.s = s;
+  p.thrust = thrust;
+  p.lie_matrix = lie;
+  p.kalman_rank = numerical_rank(k);
+  p.lie_rank = numerical_rank(lie);
+  p.kalman_singular_values = normalized_singular_values(k);
+  p.lie_singular_values = normalized_singular_values(lie);
+  p.kalman_unreached = unreached_coordinates(k);
+  p.lie_unreached = unreached_coordinates(lie);
+  return p;
+}
 
 struct ControllabilityReport {
   int state_dim = kExtendedDim;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "unthrottled/analysis/controllability.h"
 #include "unthrottled/analysis/lie_brackets.h"
 #include "unthrottled/sim/spatial_dynamics.h"
 #include "unthrottled/sim/units.h"
@@ -141,19 +140,7 @@ Eigen::MatrixXd kalman_matrix(const ExtendedState& s, const Vehicle& v) {
 
 ControllabilityPoint controllability_at(const std::string& label, const ExtendedState& s,
                                         const Vehicle& v) {
-  ControllabilityPoint p;
-  p.label = label;
-  p.s = s;
-  p.thrust = v.thrust;
-  const Eigen::MatrixXd k = kalman_matrix(s, v);
-  p.lie_matrix = lie_bracket_matrix(s, v);
-  p.kalman_rank = numerical_rank(k);
-  p.lie_rank = numerical_rank(p.lie_matrix);
-  p.kalman_singular_values = normalized_singular_values(k);
-  p.lie_singular_values = normalized_singular_values(p.lie_matrix);
-  p.kalman_unreached = unreached_coordinates(k);
-  p.lie_unreached = unreached_coordinates(p.lie_matrix);
-  return p;
+  return rank_point<ControllabilityPoint>(label, s, v.thrust, kalman_matrix(s, v), lie_bracket_matrix(s, v));
 }
 
 ControllabilityReport controllability_report(const Vehicle& v) {

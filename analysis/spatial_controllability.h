@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "unthrottled/analysis/controllability.h"
 #include "unthrottled/sim/spatial_vehicle.h"
 
 namespace unthrottled::spatial {
@@ -58,18 +59,7 @@ std::vector<std::string> lie_bracket_labels(bool roll_actuator);
 /// B = [g1, g2 (, g3)] at s; column block k is A^k B).
 Eigen::MatrixXd kalman_matrix(const ExtendedState& s, const Vehicle& v);
 
-struct ControllabilityPoint {
-  std::string label;
-  ExtendedState s = ExtendedState::Zero();
-  double thrust = 0.0;  ///< N, the T used at this point
-  int kalman_rank = 0;
-  int lie_rank = 0;
-  Eigen::VectorXd kalman_singular_values;  ///< of the column-normalized matrix
-  Eigen::VectorXd lie_singular_values;
-  std::vector<int> kalman_unreached;  ///< coordinates no Kalman column moves (controllability.h)
-  std::vector<int> lie_unreached;     ///< coordinates no bracket moves
-  Eigen::MatrixXd lie_matrix;
-};
+using ControllabilityPoint = ControllabilityPointT<ExtendedState, Eigen::MatrixXd>;
 
 struct ControllabilityReport {
   int state_dim = kExtendedDim;

@@ -13,7 +13,6 @@
 #include "unthrottled/analysis/spatial_controllability.h"
 #include "unthrottled/analysis/spatial_floquet.h"
 #include "unthrottled/mission/spatial_analysis_json.h"
-#include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/sim/units.h"
 
@@ -81,28 +80,19 @@ void run_spatial_floquet(Scenario s, const SpatialFloquetRequest& o) {
     return;
   }
   const std::vector<double> nu = parse_sweep(o.sweep);
-  parallel::ItemJob job;
-  job.name = "floquet";
-  job.items = static_cast<std::int64_t>(nu.size());
-  job.identity = {{"scenario", parallel::file_hash(o.scenario_file)}, {"sweep", o.sweep},
-                  {"model", o.model}, {"method", "central"}, {"orbit", "transient"}};
-  job.run = [&](std::int64_t i) {
-    return spatial_floquet_record(spatial::floquet_at_frequency(setup, nu[static_cast<std::size_t>(i)], options));
-  };
-  parallel::RunOptions run;
-  run.threads = o.threads;
-  const std::optional<parallel::Records> records = parallel::run_items(job, run);
-  if (!records) return;  // rank 0 reports
-  std::vector<spatial::FloquetResult> results;
-  results.reserve(nu.size());
-  records->for_each([&](std::int64_t, std::string_view r) { results.push_back(spatial_floquet_from_record(r)); });
+  const SweepJob job{o.scenario_file, o.sweep, o.model, "central", "transient", o.threads};
+  const std::optional<std::vector<spatial::FloquetResult>> swept = run_sweep<spatial::FloquetResult>(
+      job, nu, [&](double f) { return spatial_floquet_record(spatial::floquet_at_frequency(setup, f, options)); },
+      spatial_floquet_from_record);
+  if (!swept) return;  // rank 0 reports
+  const std::vector<spatial::FloquetResult>& results = *swept;
   const std::vector<FloquetResult> planar = planar_parts(results);
   if (!o.out.empty()) write_file_atomic(o.out, sweep_csv(planar));
   if (o.json) {
     std::cout << json_text(spatial_floquet_sweep_json(s, model, options.steps_per_period, results));
     return;
   }
-  print_sweep(s.name + " (spatial)", model, MonodromyMethod::kCentral, options.steps_per_period, planar, o.out);
+  print_sweep(s.name, model, MonodromyMethod::kCentral, options.steps_per_period, planar, o.out);
 }
 
 namespace {

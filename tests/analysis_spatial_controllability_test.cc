@@ -77,7 +77,7 @@ TEST(SpatialLieBrackets, MatchFiniteDifferencesOfTheLowerBrackets) {
       {10, j5 * m.col(4) - j4 * m.col(5)}, {11, j5 * m.col(2) - j2 * m.col(5)},
       {13, -df * m.col(12)}};
   // Central differences (h = 1e-6) of entries up to (l T / J)^3 ~ 2e6, compounded once per
-  // bracket level; measured at most 1.4e-10 (the figures in the XML properties); bound 2e-9.
+  // bracket level; measured at most 3.2e-10 ([[f,g1],g1]; the XML properties); bound 2e-9.
   for (const auto& [k, e] : expected) {
     const double error = testing::relative_error(m.col(k), e);
     RecordProperty("column_" + std::to_string(k) + "_relative_error", testing::scientific(error));

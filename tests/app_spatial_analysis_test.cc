@@ -34,8 +34,8 @@ std::vector<std::complex<double>> multipliers(const nlohmann::json& list) {
 }
 
 // Against the planar variational monodromy (a second method): every planar multiplier is
-// among the spatial controlled ones (measured nearest distance 1.4e-8: the spatial orbit
-// point is converged to the transient tolerance); the roll pair is 1 to rounding.
+// among the spatial controlled ones (measured worst nearest distance 1.2e-9: the spatial
+// orbit point is converged to the transient tolerance only); the roll pair is 1 to 2.8e-14.
 TEST(SpatialFloquetCommand, ControlledMultipliersHoldThePlanarOnesAndRollIsNeutral) {
   const nlohmann::json s = run_json("floquet " + kSpatial + " --json");
   const nlohmann::json p = run_json("floquet " + kPlanar + " --json");
