@@ -4,8 +4,10 @@
 // fewer than the quaternion state, whose norm is not a direction of motion), and its
 // multipliers. With roll free the roll angle (symmetry about the vertical) and the roll
 // rate (conserved: no roll moment) have multiplier 1; they are reported as neutral, and
-// stability is judged on the monodromy of the other coordinates, which for an axisymmetric
-// vehicle holds exactly the remaining multipliers (the roll row and column decouple).
+// stability is judged on the monodromy of the other coordinates, whose multipliers for an
+// axisymmetric vehicle are the remaining ones of the whole monodromy: the pair left over is
+// 1 to 3e-14 (test SpatialFloquetCommand.ControlledMultipliers...), though the roll row and
+// column alone are not the roll direction at a tilted orbit point.
 #pragma once
 
 #include <Eigen/Core>
