@@ -15,7 +15,6 @@ unthrottled_add_library(scenario
   scenario_dispersions.cc
   scenario_planner.cc
   scenario_window.cc
-  scenario_guidance.cc
   setup.cc
   csv_table.cc
   reference_file.cc)

@@ -1,17 +1,14 @@
 #include "unthrottled/scenario/scenario.h"
 
 #include <cctype>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <numbers>
-#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/motor_file.h"
 #include "unthrottled/scenario/scenario_dispersions.h"
-#include "unthrottled/scenario/scenario_guidance.h"
 #include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/scenario/scenario_window.h"
 #include "unthrottled/scenario/yaml_reader.h"
 #include "unthrottled/controller/integral_action.h"
 #include "unthrottled/controller/lqr.h"
@@ -21,68 +18,42 @@
 namespace unthrottled {
 namespace {
 
-// The discrete-law keys; whole RK4 steps per period are checked once h is known
-// (check_discrete_law).
-void read_discrete_law(YamlReader& reader, DiscreteLawSettings* d) {
-  d->rate_hz = reader.number("rate_hz");
-  d->servo_rate_hz = reader.number("servo_rate_hz");
-  d->servo_step = reader.number("servo_step_deg") * kDeg;
-  if (auto q = reader.optional_section("sensor_step")) {
-    d->sensor_step = read_state_keys(*q);
-    if (!d->discrete()) reader.fail("sensor_step", "needs rate_hz > 0 (the continuous law reads the exact state)");
-  }
-  for (const char* key : {"servo_rate_hz", "servo_step_deg"})
-    if (reader.has(key) && reader.number(key) > 0.0 && !d->discrete())
-      reader.fail(key, "needs rate_hz > 0 (the continuous law drives the gimbal continuously)");
+// The discrete law's keys need rate_hz; whole RK4 steps per period are checked once h is
+// known (check_discrete_law).
+void check_sampling(YamlReader& controller, const DiscreteLawSettings& d) {
+  if (controller.has("sensor_step") && !d.discrete())
+    controller.fail("sensor_step", "needs rate_hz > 0 (the continuous law reads the exact state)");
+  const std::pair<const char*, double> servo[] = {{"servo_rate_hz", d.servo_rate_hz}, {"servo_step_deg", d.servo_step}};
+  for (const auto& [key, value] : servo)
+    if (controller.has(key) && value > 0.0 && !d.discrete())
+      controller.fail(key, "needs rate_hz > 0 (the continuous law drives the gimbal continuously)");
 }
 
-ControllerSettings read_controller(YamlReader reader) {
-  ControllerSettings c;
-  c.nu_hz = reader.number("nu_hz");
-  const std::string factor = reader.text("thrust_factor");
-  if (factor == "paper") c.thrust_factor_model = ThrustFactorModel::kPaper;
-  else if (factor == "bessel") c.thrust_factor_model = ThrustFactorModel::kBessel;
-  else throw std::logic_error("controller.thrust_factor: unhandled word " + factor);
-  c.pitch_swing = reader.boolean("pitch_swing");
-  const auto q = reader.numbers("Q");
-  for (int i = 0; i < kStateDim; ++i) c.q_diag[i] = q[i];
-  const auto r = reader.numbers("R");
-  for (int i = 0; i < kInputDim; ++i) c.r_diag[i] = r[i];
-  if (auto integral = reader.optional_section("integral")) {
-    const bool enabled = integral->boolean("enabled");
-    const auto w = integral->numbers("weights");
-    integral->finish();
-    if (enabled) c.integral_weights = Eigen::Vector2d(w[0], w[1]);
-  }
-  read_discrete_law(reader, &c.sampling);
-  reader.finish();
-  return c;
+// `integral: {enabled: false}` keeps the section's weights but flies without them.
+void check_controller(YamlReader& controller, ControllerSettings* c) {
+  if (YamlReader* integral = controller.optional_section("integral"))
+    if (!integral->boolean("enabled")) c->integral_weights.reset();
+  check_sampling(controller, c->sampling);
 }
 
-// The vehicle's thrust bound depends on the controller's thrust-factor model (eq. 29).
-// With a motor the thrust comes from the motor section (read_motor), not from here.
-Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor, bool has_motor) {
-  Vehicle v;
-  v.mass = reader.number("mass");
-  v.inertia = reader.number("inertia");
-  v.lever_arm = reader.number("lever_arm");
-  v.gravity = reader.number("gravity");
-  v.delta_max = reader.number("delta_max_deg") * kDeg;
-  const double tw_max = max_thrust_to_weight(v.delta_max, factor);
+// The constant thrust: exactly one of thrust and thrust_to_weight, T/W within the bound of
+// eq. 29 for the controller's thrust-factor model. With a motor neither: the motor section
+// sets the thrust (read_motor).
+void read_thrust(YamlReader& reader, ThrustFactorModel factor, bool has_motor, Vehicle* v) {
   if (has_motor) {
     for (const char* key : {"thrust", "thrust_to_weight"})
       if (reader.has(key))
         reader.fail(key, "is not used with a motor section: the motor's curve sets the thrust");
-    reader.finish();
-    return v;
+    return;
   }
+  const double tw_max = max_thrust_to_weight(v->delta_max, factor);
   if (reader.has("thrust") == reader.has("thrust_to_weight"))
     reader.fail("thrust_to_weight", "give exactly one of thrust (N) and thrust_to_weight");
   if (reader.has("thrust")) {
-    v.thrust = reader.number("thrust");
-    const double tw = v.thrust / v.weight();
+    v->thrust = reader.number("thrust");
+    const double tw = v->thrust / v->weight();
     if (!(tw > 1.0 && tw < tw_max))
-      reader.fail("thrust", "= " + format_number(v.thrust) + " N gives T/W = " +
+      reader.fail("thrust", "= " + format_number(v->thrust) + " N gives T/W = " +
                                 format_number(tw) + ", outside (1, " + format_number(tw_max) +
                                 ") where oscillation can hold hover (eq. 29)");
   } else {
@@ -91,40 +62,33 @@ Vehicle read_vehicle(YamlReader reader, ThrustFactorModel factor, bool has_motor
       reader.fail("thrust_to_weight", "= " + format_number(tw) + " is outside (1, " +
                                           format_number(tw_max) +
                                           ") where oscillation can hold hover (eq. 29)");
-    v.thrust = tw * v.weight();
+    v->thrust = tw * v->weight();
   }
-  reader.finish();
-  return v;
 }
 
 // The `motor:` section: a `.eng` file (relative to the scenario's folder), the motor's
 // name in it, the ignition time of flights without a plan, and whether J scales with m.
 // The vehicle's mass and inertia are the loaded values, motor included; its `thrust`
 // becomes the motor's average thrust, the design point of the constant (hover) LQR gains.
-Motor read_motor(YamlReader reader, Vehicle* v, std::string* motor_file) {
-  const std::string file = reader.text("file");
-  std::filesystem::path path(file);
-  if (path.is_relative()) path = std::filesystem::path(reader.file()).parent_path() / path;
-  if (!std::ifstream(path)) reader.fail("file", "cannot open '" + path.string() + "'");
-  *motor_file = path.string();
-  const std::string name = reader.text("name");
+Motor read_motor(YamlReader& reader, Vehicle* v, std::string* motor_file) {
+  MotorSection m;
+  read_keys(reader, m);
+  *motor_file = m.file;
   // A malformed .eng is reported at its own file and line; an unknown name here.
-  const std::vector<ThrustCurve> motors = read_motor_file(path.string());
+  const std::vector<ThrustCurve> motors = read_motor_file(m.file);
   auto lower = [](std::string w) {
     for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return w;
   };
-  const ThrustCurve* found = name.empty() ? &motors.front() : nullptr;
+  const ThrustCurve* found = m.name.empty() ? &motors.front() : nullptr;
   std::string names;
-  for (const ThrustCurve& m : motors) {
-    if (!found && lower(m.name) == lower(name)) found = &m;
-    names += (names.empty() ? "" : ", ") + m.name;
+  for (const ThrustCurve& curve : motors) {
+    if (!found && lower(curve.name) == lower(m.name)) found = &curve;
+    names += (names.empty() ? "" : ", ") + curve.name;
   }
   if (!found)
-    reader.fail("name", "no motor named '" + name + "' in " + path.string() + " (it has: " + names + ")");
+    reader.fail("name", "no motor named '" + m.name + "' in " + m.file + " (it has: " + names + ")");
   const ThrustCurve curve = *found;
-  const double ignition_time = reader.number("ignition_time_s");
-  const bool scale_inertia = reader.boolean("scale_inertia");
   if (!(v->mass > curve.propellant_mass))
     reader.fail("file", "motor " + curve.name + " burns " + format_number(curve.propellant_mass) +
                             " kg of propellant, more than vehicle.mass = " + format_number(v->mass) + " kg");
@@ -134,9 +98,8 @@ Motor read_motor(YamlReader reader, Vehicle* v, std::string* motor_file) {
     reader.fail("file", "motor " + curve.name + " gives T/W at most " + format_number(tw.max) +
                             " for vehicle.mass = " + format_number(v->mass) +
                             " kg: it can never lift or brake the vehicle (needs T/W > 1)");
-  reader.finish();
   v->thrust = average_thrust(curve);
-  return Motor(curve, ignition_time, scale_inertia);
+  return Motor(curve, m.ignition_time, m.scale_inertia);
 }
 
 // `controller.pitch_swing`: the thrust factor's amplitude gain g of the hover-LQR loop, behind
@@ -158,37 +121,6 @@ void set_pitch_swing(const YamlReader& top, Scenario* s) {
                                ") can hold hover (eq. 29)");
 }
 
-Actuator read_actuator(YamlReader reader) {
-  Actuator a;
-  a.natural_frequency = reader.number("natural_frequency_rad_s");
-  a.damping = reader.number("damping");
-  reader.finish();
-  return a;
-}
-
-std::vector<PlantModel> read_models(YamlReader& reader, const std::string& key) {
-  std::vector<PlantModel> models;
-  for (const std::string& word : reader.words(key)) {
-    PlantModel m;
-    if (!parse_plant_model(word, &m)) throw std::logic_error(reader.path(key) + ": unhandled word " + word);
-    models.push_back(m);
-  }
-  return models;
-}
-
-TrackingSettings read_tracking(YamlReader reader) {
-  TrackingSettings t;
-  const std::string gains = reader.text("gains");
-  if (gains == "constant") t.gains = TrackingSettings::Gains::kConstant;
-  else if (gains == "tvlqr") t.gains = TrackingSettings::Gains::kTvlqr;
-  else throw std::logic_error("tracking.gains: unhandled word " + gains);
-  if (reader.has("terminal_weight")) t.terminal_weight = reader.numbers("terminal_weight");
-  t.riccati_substeps = reader.integer("riccati_substeps");
-  t.models = read_models(reader, "models");
-  reader.finish();
-  return t;
-}
-
 // The control and servo periods must be whole numbers of RK4 steps (samples at step starts).
 void check_discrete_law(const YamlReader& top, const Scenario& s) {
   const DiscreteLawSettings& d = s.controller.sampling;
@@ -203,12 +135,12 @@ void check_discrete_law(const YamlReader& top, const Scenario& s) {
   }
 }
 
-void read_simulation(YamlReader reader, Scenario* s) {
+// h: step_s itself, or the period over steps_per_period (the period is the controller's).
+void read_step(YamlReader& reader, Scenario* s) {
   const double period = s->period();
   if (reader.has("step_s") && reader.has("steps_per_period"))
     reader.fail("step_s", "give at most one of step_s and steps_per_period");
   if (reader.has("step_s")) {
-    s->step = reader.number("step_s");
     if (!(s->step > 0.0 && s->step <= period / 8.0))
       reader.fail("step_s", "= " + format_number(s->step) + " is outside (0, " +
                                 format_number(period / 8.0) + "], period/8 at nu = " +
@@ -216,64 +148,35 @@ void read_simulation(YamlReader reader, Scenario* s) {
   } else {
     s->step = period / reader.integer("steps_per_period");
   }
-  s->t_max = reader.number("t_max_s");
-  s->stop_at_touchdown = reader.boolean("stop_at_touchdown");
-  s->models = read_models(reader, "models");
-  reader.finish();
 }
 
-}  // namespace
-
-State read_state_keys(YamlReader reader) {
-  State x;
-  x[state::kPx] = reader.number("px");
-  x[state::kPz] = reader.number("pz");
-  x[state::kVx] = reader.number("vx");
-  x[state::kVz] = reader.number("vz");
-  x[state::kTheta] = reader.number("theta_deg") * kDeg;
-  x[state::kQ] = reader.number("q_deg_s") * kDeg;
-  reader.finish();
-  return x;
-}
-
-namespace {
-
-Scenario read_scenario(const YAML::Node& root, const std::string& file) {
-  YamlReader top(file, root, "");
-  Scenario s;
-  s.file = file;
-  s.name = top.text("name");
-  if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
+// The name names out/ folders.
+void check_name(YamlReader& top, const std::string& name) {
+  if (name.empty() || name.find_first_of("/\\ ") != std::string::npos)
     top.fail("name", "must be a non-empty word without '/', '\\' or spaces (it names out/ folders)");
-  s.description = top.text("description");
-  s.controller = read_controller(top.section("controller"));
-  s.vehicle = read_vehicle(top.section("vehicle"), s.controller.thrust_factor_model,
-                           top.has("motor"));
-  if (auto motor = top.optional_section("motor")) s.motor = read_motor(*motor, &s.vehicle, &s.motor_file);
-  if (auto spatial = top.optional_section("spatial")) {
-    for (const char* key : {"initial_state", "setpoint"})
-      if (top.has(key))
-        top.fail(key, "is not used with a spatial section: give spatial." + std::string(key));
-    if (s.motor) top.fail("spatial", "a solid motor is not available for the spatial lander yet");
-    s.spatial = read_spatial_settings(*spatial, s.vehicle);
-  } else {
-    for (const char* key : {"initial_state", "setpoint"})
-      if (!top.has(key)) top.fail(key, "missing key (required without a spatial section)");
-    s.initial_state = read_state_keys(*top.optional_section("initial_state"));
-    s.setpoint = read_state_keys(*top.optional_section("setpoint"));
+}
+
+// initial_state and setpoint: required without a spatial section, refused with one (it has
+// its own). Checked before the keys are read: a refused section is not reported by its keys.
+void check_states_or_spatial(const YamlReader& top) {
+  const bool spatial = top.has("spatial");
+  for (const char* key : {"initial_state", "setpoint"}) {
+    if (spatial && top.has(key))
+      top.fail(key, "is not used with a spatial section: give spatial." + std::string(key));
+    if (!spatial && !top.has(key)) top.fail(key, "missing key (required without a spatial section)");
   }
-  if (auto act = top.optional_section("actuator")) s.actuator = read_actuator(*act);
-  if (s.controller.pitch_swing) set_pitch_swing(top, &s);
-  read_simulation(top.section("simulation"), &s);
-  check_discrete_law(top, s);
-  if (auto tracking = top.optional_section("tracking")) s.tracking = read_tracking(*tracking);
-  if (auto p = top.optional_section("planner")) s.planner = read_planner_settings(*p, s);
-  if (auto d = top.optional_section("dispersions")) s.dispersions = read_dispersions(*d, s);
-  if (auto w = top.optional_section("window")) s.window = read_window_settings(*w);
-  if (auto g = top.optional_section("guidance")) {
-    if (!s.planner) top.fail("guidance", "needs a planner section (guidance re-plans the landing)");
-    s.guidance = read_guidance_settings(*g);
-  }
+}
+
+// The spatial lander has no solid motor yet.
+void read_spatial(YamlReader& top, Scenario* s) {
+  YamlReader* spatial = top.optional_section("spatial");
+  if (!spatial) return;
+  if (s->motor) top.fail("spatial", "a solid motor is not available for the spatial lander yet");
+  s->spatial = read_spatial_settings(*spatial, s->vehicle);
+}
+
+// Keys refused in combination with other sections.
+void check_combinations(const YamlReader& top, const Scenario& s) {
   if (s.guidance && s.controller.sampling.discrete())  // its estimator models the continuous command
     top.fail("controller", "rate_hz: the discrete law is not available with a guidance section "
                            "(the in-flight thrust estimator models the continuous law's command)");
@@ -293,6 +196,29 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   for (PlantModel m : s.tracking.models)
     if (m == PlantModel::kActuator && !s.actuator)
       top.fail("tracking", "models lists 'actuator' but the scenario has no actuator section");
+}
+
+// Every key bound to a field is read by read_keys; then the sections' checks and derived
+// values, each where the keys it depends on are known.
+Scenario read_scenario(const YAML::Node& root, const std::string& file) {
+  YamlReader top(file, root, "");
+  Scenario s;
+  s.file = file;
+  check_states_or_spatial(top);
+  read_keys(top, s);
+  check_name(top, s.name);
+  check_controller(top.section("controller"), &s.controller);
+  read_thrust(top.section("vehicle"), s.controller.thrust_factor_model, top.has("motor"), &s.vehicle);
+  if (YamlReader* motor = top.optional_section("motor")) s.motor = read_motor(*motor, &s.vehicle, &s.motor_file);
+  read_spatial(top, &s);
+  if (s.controller.pitch_swing) set_pitch_swing(top, &s);
+  read_step(top.section("simulation"), &s);
+  check_discrete_law(top, s);
+  if (s.planner) check_planner_settings(top.section("planner"), s, &*s.planner);
+  if (s.dispersions) check_dispersions(top.section("dispersions"), s, &*s.dispersions);
+  if (s.window) check_window_settings(top.section("window"), s.window->grid);
+  if (s.guidance && !s.planner) top.fail("guidance", "needs a planner section (guidance re-plans the landing)");
+  check_combinations(top, s);
   top.finish();
   return s;
 }

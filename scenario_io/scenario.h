@@ -1,7 +1,7 @@
 // A scenario: everything a user edits to describe one flight (vehicle, controller,
 // initial state, setpoint, simulation settings, optional actuator), read from YAML and
-// validated once against the scenario key table (scenario_keys.h). Angles are degrees in
-// the file and radians here.
+// validated once against the scenario key table (scenario_keys.h), whose rows bind each
+// key to its field here. Angles are degrees in the file and radians here.
 #pragma once
 
 #include <optional>
@@ -47,6 +47,14 @@ struct TrackingSettings {
   std::vector<PlantModel> models{PlantModel::kFull, PlantModel::kAveraged};  ///< `fly` flies these
 };
 
+/// The `motor:` section's keys as read, before the motor file is loaded (scenario.cc).
+struct MotorSection {
+  std::string file;  ///< the .eng file as opened (resolved against the scenario's folder)
+  std::string name;  ///< the motor's name in it ("": the first)
+  double ignition_time = 0.0;  ///< s
+  bool scale_inertia = true;
+};
+
 struct Scenario {
   std::string file;  ///< path it was read from
   std::string name;
@@ -66,7 +74,7 @@ struct Scenario {
   std::optional<PlannerSettings> planner;  ///< the `planner:` section (scenario_planner.h)
   std::optional<Dispersions> dispersions;  ///< the `dispersions:` section (scenario_dispersions.h)
   std::optional<WindowSettings> window;    ///< the `window:` section (scenario_window.h)
-  std::optional<GuidanceSettings> guidance;  ///< the `guidance:` section (scenario_guidance.h)
+  std::optional<GuidanceSettings> guidance;  ///< the `guidance:` section (guidance/guidance_settings.h)
   /// The `spatial:` section (scenario_spatial.h): set, the scenario is a spatial lander's.
   std::optional<SpatialSettings> spatial;
 
@@ -86,9 +94,5 @@ Scenario load_planar_scenario(const std::string& file, const std::string& comman
 /// The same from YAML (or JSON) text; `source` stands for the file in errors and in
 /// Scenario::file (a motor file named relative to it is looked up in its folder).
 Scenario parse_scenario(const std::string& text, const std::string& source);
-class YamlReader;
-/// A mapping of the six state components px, pz, vx, vz, theta_deg, q_deg_s (degrees in
-/// the file, radians returned): `initial_state`, `setpoint`, or a spread of `dispersions`.
-State read_state_keys(YamlReader reader);
 
 }  // namespace unthrottled

@@ -1,27 +1,13 @@
 #include "unthrottled/scenario/scenario_dispersions.h"
 
-#include <cmath>
-#include <numbers>
-#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
-#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
-
-
-// A relative spread: >= 0 (the key table) and below 1/truncation so the parameter stays
-// positive at every draw.
-double relative(YamlReader& r, const std::string& key, double truncation) {
-  const double v = r.number(key);
-  if (!(v * truncation < 1.0))
-    r.fail(key, "= " + format_number(v) + " must stay below 1/truncation_sigma = " +
-                    format_number(1.0 / truncation) + " so the parameter stays positive");
-  return v;
-}
 
 Dispersions defaults_for(const Scenario& s) {
   Dispersions d;
@@ -31,43 +17,24 @@ Dispersions defaults_for(const Scenario& s) {
 
 }  // namespace
 
-Dispersions read_dispersions(YamlReader reader, const Scenario& s) {
-  Dispersions d = defaults_for(s);
-  const std::string model = reader.text("model", s.actuator ? "actuator" : "full");
-  if (model == "full") d.model = DispersedModel::kFull;
-  else if (model == "actuator") d.model = DispersedModel::kActuator;
-  else throw std::logic_error("dispersions.model: unhandled word " + model);
-  if (d.model == DispersedModel::kActuator && !s.actuator)
+void check_dispersions(YamlReader& reader, const Scenario& s, Dispersions* d) {
+  if (!reader.has("model")) d->model = defaults_for(s).model;
+  if (d->model == DispersedModel::kActuator && !s.actuator)
     reader.fail("model", "'actuator' needs an actuator section in the scenario");
-  d.truncation_sigma = reader.number("truncation_sigma");
-  const double cut = d.truncation_sigma;
-  d.thrust_scale = relative(reader, "thrust_scale", cut);
-  d.mass_scale = relative(reader, "mass_scale", cut);
-  d.inertia_scale = relative(reader, "inertia_scale", cut);
-  d.lever_arm_scale = relative(reader, "lever_arm_scale", cut);
-  d.actuator_natural_frequency_scale = relative(reader, "actuator_natural_frequency_scale", cut);
-  d.actuator_damping_scale = relative(reader, "actuator_damping_scale", cut);
-  d.motor_thrust_scale = relative(reader, "motor_thrust_scale", cut);
-  d.burn_time_stretch = relative(reader, "burn_time_stretch", cut);
-  d.ignition_delay = reader.number("ignition_delay_s");
-  if (auto x = reader.optional_section("initial_state")) d.initial_state = read_state_keys(*x);
-  if (auto x = reader.optional_section("sensor_noise")) d.sensor_noise = read_state_keys(*x);
-  d.misalignment = reader.number("misalignment_deg") * kDeg;
-  const auto w = reader.numbers("wind_force_n");
-  d.wind_force = Eigen::Vector2d(w[0], w[1]);
-  d.delay_max = reader.number("delay_max_s");
-  if (auto t = reader.optional_section("touchdown")) d.touchdown = read_touchdown_criteria(*t);
-  reader.finish();
-  return d;
-}
-
-TouchdownCriteria read_touchdown_criteria(YamlReader reader) {
-  TouchdownCriteria c;
-  c.position_error_max = reader.number("position_error_max_m");
-  c.speed_max = reader.number("speed_max_m_s");
-  c.tilt_max = reader.number("tilt_max_deg") * kDeg;
-  reader.finish();
-  return c;
+  // A relative spread stays below 1/truncation so the parameter stays positive at every draw.
+  const std::pair<const char*, double> relative[] = {
+      {"thrust_scale", d->thrust_scale},
+      {"mass_scale", d->mass_scale},
+      {"inertia_scale", d->inertia_scale},
+      {"lever_arm_scale", d->lever_arm_scale},
+      {"actuator_natural_frequency_scale", d->actuator_natural_frequency_scale},
+      {"actuator_damping_scale", d->actuator_damping_scale},
+      {"motor_thrust_scale", d->motor_thrust_scale},
+      {"burn_time_stretch", d->burn_time_stretch}};
+  for (const auto& [key, v] : relative)
+    if (!(v * d->truncation_sigma < 1.0))
+      reader.fail(key, "= " + format_number(v) + " must stay below 1/truncation_sigma = " +
+                           format_number(1.0 / d->truncation_sigma) + " so the parameter stays positive");
 }
 
 Dispersions scenario_dispersions(const Scenario& s) {

@@ -1,5 +1,5 @@
 // The `dispersions:` section of a scenario: the spreads of `unthrottled montecarlo` and its
-// touchdown criteria, read into Dispersions (campaign/dispersions.h). Its keys, units,
+// touchdown criteria, read into Dispersions (campaign/dispersions.h) by their key rows. Its keys, units,
 // defaults (those of Dispersions and TouchdownCriteria) and bounds are described in the
 // scenario key table (scenario_keys.h, printed as docs/scenarios.md).
 #pragma once
@@ -12,13 +12,10 @@ namespace unthrottled {
 
 struct Scenario;
 
-/// Reads the section; `s` must already hold the actuator section if any. Throws InputError
-/// `FILE:LINE: dispersions.key: what` (exit 2).
-Dispersions read_dispersions(YamlReader reader, const Scenario& s);
-
-/// A `touchdown: {position_error_max_m, speed_max_m_s, tilt_max_deg}` mapping (each > 0,
-/// defaults those of TouchdownCriteria).
-TouchdownCriteria read_touchdown_criteria(YamlReader reader);
+/// The section's checks after read_keys read its keys into `d`: an absent model follows the
+/// scenario's actuator section, the relative spreads stay below 1/truncation_sigma. Throws
+/// InputError `FILE:LINE: dispersions.key: what` (exit 2).
+void check_dispersions(YamlReader& reader, const Scenario& s, Dispersions* d);
 
 /// The scenario's dispersions, or the defaults (model as above) when it has no section.
 Dispersions scenario_dispersions(const Scenario& s);

@@ -18,9 +18,13 @@ inline KeyBound open(double lo, double hi) { return {KeyBound::Kind::kOpen, lo, 
 inline KeyBound closed(double lo, double hi) { return {KeyBound::Kind::kClosed, lo, hi}; }
 inline KeyBound open_closed(double lo, double hi) { return {KeyBound::Kind::kOpenClosed, lo, hi}; }
 
-// The keys of a state mapping (read_state_keys) and their units.
+using namespace fields;  // the rows' field bindings (key_field.h)
+
+// The keys of a state mapping and their units; the angles are degrees in the file.
 inline const char* const kStateKeys[kStateDim] = {"px", "pz", "vx", "vz", "theta_deg", "q_deg_s"};
 inline const char* const kStateUnits[kStateDim] = {"m", "m", "m/s", "m/s", "deg", "deg/s"};
+/// Entry i of the State a state mapping reads into (radians from degrees for the angles).
+inline KeyField state_entry(int i) { return element<State>(i, i >= state::kTheta ? kDeg : 1.0); }
 
 /// name, description, vehicle, motor, controller, initial_state, setpoint, actuator,
 /// simulation, tracking (scenario_key_rows.cc).

@@ -1,6 +1,7 @@
 #include "unthrottled/scenario/scenario_keys.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "unthrottled/scenario/scenario_key_rows_detail.h"
 #include "unthrottled/scenario/yaml_reader.h"
@@ -14,6 +15,11 @@ std::vector<ScenarioKey> build_table() {
   key_rows::add_planner(t);
   key_rows::add_campaigns(t);
   key_rows::add_spatial(t);
+  for (ScenarioKey& k : t) {  // a word field's words are the row's allowed words
+    if (k.field.words.empty()) continue;
+    if (!k.choices.empty()) throw std::logic_error("scenario key " + k.path() + ": words given twice");
+    k.choices = k.field.words;
+  }
   return t;
 }
 

@@ -1,15 +1,18 @@
 // The description of every key a scenario file may hold: section, name, type, unit,
-// default, bounds or allowed values, and one line of meaning. It is the single source of
-// the scenario reference: YamlReader looks every key up here before reading it (a key that
-// is not described cannot be read), takes absent keys' defaults and checks the simple
-// bounds and allowed words from it; the bounds that depend on other keys are checked by
-// the section readers and stated here in `constraint`. `unthrottled scenario-keys` prints
-// the table (docs/scenarios.md is its output).
+// default, bounds or allowed values, one line of meaning, and the struct field it reads
+// into (key_field.h). It is the single source of the scenario reader and reference: the
+// generic section reader (read_keys, yaml_reader.h) walks a section's rows, takes absent
+// keys' defaults, checks the simple bounds and allowed words and stores each value in its
+// row's field; the bounds that depend on other keys are checked by the sections' check
+// functions and stated here in `constraint`. A key that is not described cannot be read.
+// `unthrottled scenario-keys` prints the table (docs/scenarios.md is its output).
 #pragma once
 
 #include <string>
 #include <variant>
 #include <vector>
+
+#include "unthrottled/scenario/key_field.h"
 
 namespace unthrottled {
 
@@ -35,8 +38,7 @@ struct KeyBound {
 };
 
 /// What an absent key takes: nothing (required, or see `default_note`) or a value.
-using KeyDefault = std::variant<std::monostate, double, bool, std::string, std::vector<double>,
-                                std::vector<std::string>>;
+using KeyDefault = KeyValue;
 
 struct ScenarioKey {
   std::string section;  ///< dotted path of the mapping holding the key ("" at the top level)
@@ -48,10 +50,13 @@ struct ScenarioKey {
   std::string default_note; ///< what an absent key means when the default is not a plain value
   KeyBound bound;
   int count = 0;            ///< kNumbers: number of entries
-  std::vector<std::string> choices;  ///< kWord, kWords: the allowed words (empty: any text)
+  /// kWord, kWords: the allowed words (empty: any text); a word field's words when it has one
+  std::vector<std::string> choices;
   std::string constraint;   ///< further bounds, checked by the section reader in context
   std::string none_means;   ///< kNumber: the word `none` is accepted and means this ("": not)
   std::string meaning;
+  /// Where the value goes (empty: read in context by the section's check function).
+  KeyField field;
 
   /// "section.name", or "name" at the top level.
   std::string path() const;

@@ -1,5 +1,5 @@
-// The `planner:` section of a scenario: reading and validating it into PlannerSettings,
-// and the PlanProblem of a scenario. Its keys, units, defaults and bounds are described in
+// The `planner:` section of a scenario: validating it in PlannerSettings, and the
+// PlanProblem of a scenario. Its keys, units, defaults and bounds are described in
 // the scenario key table (scenario_keys.h, printed as docs/scenarios.md). With a `motor:`
 // section the plan coasts from the initial state to an ignition time it chooses, then
 // flies the powered descent; a motor plan starts from the ignition guess
@@ -13,9 +13,10 @@ namespace unthrottled {
 
 struct Scenario;
 
-/// Reads the section; `s` must already hold the vehicle, controller and initial state
-/// (used for cross-checks). Throws InputError `FILE:LINE: planner.key: what` (exit 2).
-PlannerSettings read_planner_settings(YamlReader reader, const Scenario& s);
+/// The section's checks across keys and against the scenario (its vehicle, motor and initial
+/// state), after read_keys read its keys into `p`; reads final_time_s, which fixes tf_min and
+/// tf_max. Throws InputError `FILE:LINE: planner.key: what` (exit 2).
+void check_planner_settings(YamlReader& reader, const Scenario& s, PlannerSettings* p);
 
 /// The planning problem of a scenario; throws InputError if it has no planner section.
 PlanProblem scenario_plan_problem(const Scenario& s);

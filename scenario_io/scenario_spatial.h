@@ -29,7 +29,8 @@ struct SpatialSettings {
   double setpoint_roll = 0.0;  ///< rad (used with a roll actuator)
 };
 
-/// Reads the `spatial:` section for a scenario whose planar vehicle is `planar`.
-SpatialSettings read_spatial_settings(YamlReader reader, const Vehicle& planar);
+/// Reads the `spatial:` section for a scenario whose planar vehicle is `planar`: the section's
+/// key rows, and the attitude from the initial state's tilt and roll.
+SpatialSettings read_spatial_settings(YamlReader& reader, const Vehicle& planar);
 
 }  // namespace unthrottled

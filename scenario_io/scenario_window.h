@@ -15,7 +15,8 @@ struct WindowSettings {
   TouchdownCriteria criteria;
 };
 
-/// Reads the section; throws InputError `FILE:LINE: window.key: what` (exit 2).
-WindowSettings read_window_settings(YamlReader reader);
+/// The grid's ranges after read_keys read the section: each [min, max] with floor < min <
+/// max. Throws InputError `FILE:LINE: window.key: what` (exit 2).
+void check_window_settings(YamlReader& reader, const WindowGrid& g);
 
 }  // namespace unthrottled

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -128,18 +130,6 @@ bool YamlReader::is_none(const std::string& key) {
   return value && value.IsScalar() && value.Scalar() == "none";
 }
 
-bool YamlReader::take_fallback(const std::string& key, KeyType type) {
-  const ScenarioKey& k = spec(key, type);
-  if (!std::holds_alternative<std::monostate>(k.value))
-    throw std::logic_error("scenario key " + k.path() + " has a default in the key table: read it without a fallback");
-  used_.insert(key);
-  return !node_[key];
-}
-
-double YamlReader::number(const std::string& key, double fallback) {
-  return take_fallback(key, KeyType::kNumber) ? fallback : number(key);
-}
-
 int YamlReader::integer(const std::string& key) {
   const ScenarioKey& k = spec(key, KeyType::kInteger);
   const YAML::Node value = get(k);
@@ -159,10 +149,6 @@ std::string YamlReader::text(const std::string& key) {
   if (!value.IsScalar()) fail(key, "expected a word");
   check_word(k, value.Scalar());
   return value.Scalar();
-}
-
-std::string YamlReader::text(const std::string& key, const std::string& fallback) {
-  return take_fallback(key, KeyType::kWord) ? fallback : text(key);
 }
 
 std::vector<std::string> YamlReader::words(const std::string& key) {
@@ -212,31 +198,91 @@ std::vector<double> YamlReader::numbers(const std::string& key) {
   return out;
 }
 
-YamlReader YamlReader::section(const std::string& key) {
+YamlReader& YamlReader::section(const std::string& key) {
   const ScenarioKey& k = spec(key, KeyType::kSection);
+  auto known = sections_.find(key);
+  if (known != sections_.end()) return *known->second;
   const YAML::Node value = get(k);
   if (!value) throw std::logic_error("scenario section " + k.path() + " is optional: use optional_section");
   if (!value.IsMap()) fail(key, "expected a mapping of keys");
-  return YamlReader(file_, value, path(key));
+  auto& nested = sections_[key];
+  nested = std::make_unique<YamlReader>(file_, value, path(key));
+  return *nested;
 }
 
-std::optional<YamlReader> YamlReader::optional_section(const std::string& key) {
+YamlReader* YamlReader::optional_section(const std::string& key) {
   const ScenarioKey& k = spec(key, KeyType::kSection);
   if (k.required) throw std::logic_error("scenario section " + k.path() + " is required: use section");
   if (!has(key)) {
     used_.insert(key);
-    return std::nullopt;
+    return nullptr;
   }
-  return section(key);
+  return &section(key);
+}
+
+KeyValue YamlReader::value(const ScenarioKey& k) {
+  if (!k.required && !node_[k.name] && std::holds_alternative<std::monostate>(k.value)) {
+    used_.insert(k.name);
+    return {};
+  }
+  switch (k.type) {
+    case KeyType::kNumber:
+      if (!k.none_means.empty() && is_none(k.name)) return std::numeric_limits<double>::infinity();
+      return number(k.name);
+    case KeyType::kInteger: return static_cast<double>(integer(k.name));
+    case KeyType::kBoolean: return boolean(k.name);
+    case KeyType::kWord: return text(k.name);
+    case KeyType::kNumbers: return numbers(k.name);
+    case KeyType::kWords: return words(k.name);
+    case KeyType::kSection: break;
+  }
+  throw std::logic_error("scenario key " + k.path() + ": a section has no value");
 }
 
 void YamlReader::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
-    if (!used_.count(key))
-      throw InputError(file_ + ":" + std::to_string(it->first.Mark().line + 1) + ": " + path(key) +
+    if (used_.count(key)) continue;
+    if (find_scenario_key(prefix_, key))
+      throw std::logic_error("scenario key " + path(key) + " is described but never read");
+    throw InputError(file_ + ":" + std::to_string(it->first.Mark().line + 1) + ": " + path(key) +
                      ": unknown key");
   }
+  for (const auto& [key, nested] : sections_) nested->finish();
 }
+
+void read_bound_keys(YamlReader& reader, const std::type_info& type, void* object) {
+  for (const ScenarioKey& k : scenario_keys()) {
+    if (k.section != reader.prefix() || !k.field) continue;
+    if (*k.field.target != type)
+      throw std::logic_error("scenario key " + k.path() + " binds a field of " + k.field.target->name() +
+                             ", read into a " + type.name());
+    if (k.type == KeyType::kSection) {
+      YamlReader* nested = k.required ? &reader.section(k.name) : reader.optional_section(k.name);
+      if (nested) read_bound_keys(*nested, *k.field.inner, k.field.open(object));
+      continue;
+    }
+    const KeyValue value = reader.value(k);
+    if (std::holds_alternative<std::monostate>(value)) continue;  // the struct's default stays
+    try {
+      k.field.store(object, value, reader);
+    } catch (const KeyValueError& e) {
+      reader.fail(k.name, e.message);
+    }
+  }
+}
+
+namespace fields {
+
+std::string resolve_scenario_file(const std::string& file, const std::string& scenario) {
+  std::filesystem::path path(file);
+  if (path.is_relative()) path = std::filesystem::path(scenario).parent_path() / path;
+  if (!std::ifstream(path)) throw KeyValueError{"cannot open '" + path.string() + "'"};
+  return path.string();
+}
+
+const std::string& scenario_path(const YamlReader& reader) { return reader.file(); }
+
+}  // namespace fields
 
 }  // namespace unthrottled

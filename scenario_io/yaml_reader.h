@@ -4,13 +4,17 @@
 // (std::logic_error). From the table the reader takes the defaults of absent keys and
 // checks the simple bounds and allowed words; unknown keys in the file are rejected. Each
 // failure of the file is `FILE:LINE: key: what is wrong` (an InputError, exit code 2).
+// read_keys reads every key of a section that its row binds to a field (key_field.h); the
+// typed getters read the rest, the keys a section's check function reads in context.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
-#include <optional>
+#include <map>
+#include <memory>
 #include <set>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "unthrottled/scenario/scenario_keys.h"
@@ -34,20 +38,22 @@ class YamlReader {
   /// True when `key` holds the word `none`, which the table must allow for it
   /// (ScenarioKey::none_means; logic_error otherwise). Read the number only when false.
   bool is_none(const std::string& key);
-  /// For keys whose default depends on the rest of the scenario (the table has none).
-  double number(const std::string& key, double fallback);
-  std::string text(const std::string& key, const std::string& fallback);
-  /// A nested mapping; `finish()` it when done.
-  YamlReader section(const std::string& key);
-  std::optional<YamlReader> optional_section(const std::string& key);
+  /// The value of `key` as its row's type: the file's (checked), else the table's default,
+  /// else (absent, no default) monostate; `none` is +infinity.
+  KeyValue value(const ScenarioKey& key);
+  /// A nested mapping, the same reader each time it is asked for (it remembers the keys read).
+  YamlReader& section(const std::string& key);
+  /// nullptr when the optional section is absent.
+  YamlReader* optional_section(const std::string& key);
 
-  /// Fails if the mapping has a key none of the getters asked for.
+  /// Fails if this mapping or a nested one read has a key none of the getters asked for.
   void finish() const;
 
   /// Fails with `FILE:LINE: key: message` at the line of `key` (or of this mapping).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
   const std::string& file() const { return file_; }
+  const std::string& prefix() const { return prefix_; }
   std::string path(const std::string& key) const;
   int line_of(const std::string& key) const;
 
@@ -60,15 +66,25 @@ class YamlReader {
   template <class T>
   T table_default(const ScenarioKey& spec) const;
   double checked_number(const ScenarioKey& spec, const YAML::Node& value) const;
-  /// For the fallback getters: true when `key` is absent (the key must have no default).
-  bool take_fallback(const std::string& key, KeyType type);
   void check_word(const ScenarioKey& spec, const std::string& word) const;
 
   std::string file_;
   YAML::Node node_;
   std::string prefix_;
   std::set<std::string> used_;
+  std::map<std::string, std::unique_ptr<YamlReader>> sections_;
 };
+
+/// Reads every key of `reader`'s section whose row has a field into `object`, a `type`
+/// (the rows' target; logic_error otherwise): each present key checked and converted, each
+/// absent one its default, nested sections with fields recursively. Rows without a field
+/// are left to the section's check function.
+void read_bound_keys(YamlReader& reader, const std::type_info& type, void* object);
+
+template <class S>
+void read_keys(YamlReader& reader, S& object) {
+  read_bound_keys(reader, typeid(S), &object);
+}
 
 /// Loads a YAML file's top mapping, turning parse errors into `FILE:LINE: ...`.
 YAML::Node load_yaml_file(const std::string& file);

@@ -310,7 +310,6 @@ TEST(ScenarioKeys, AKeyTheTableDoesNotDescribeCannotBeRead) {
   EXPECT_THROW(vehicle.number("wingspan"), std::logic_error);
   EXPECT_THROW(vehicle.has("wingspan"), std::logic_error);
   EXPECT_THROW(vehicle.text("mass"), std::logic_error);           // described as a number
-  EXPECT_THROW(vehicle.number("gravity", 9.8), std::logic_error);  // the table has its default
   EXPECT_EQ(vehicle.number("mass"), 3.0);
   EXPECT_EQ(vehicle.number("gravity"), 9.81);  // the table's default
   try {
