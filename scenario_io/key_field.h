@@ -90,8 +90,10 @@ void assign(T& to, const KeyValue& value, double scale) {
     to = std::get<double>(value) * scale;
   } else if constexpr (std::is_same_v<T, int>) {
     to = static_cast<int>(std::get<double>(value));
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    to = std::get<T>(value);
+    for (double& x : to) x *= scale;
   } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string> ||
-                       std::is_same_v<T, std::vector<double>> ||
                        std::is_same_v<T, std::vector<std::string>>) {
     to = std::get<T>(value);
   } else if constexpr (IsOptional<T>::value) {

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <nlohmann/json.hpp>
@@ -318,6 +319,35 @@ TEST(ScenarioKeys, AKeyTheTableDoesNotDescribeCannotBeRead) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("v.yaml:1: vehicle.wingspan: unknown key"), std::string::npos) << e.what();
   }
+}
+
+// Every row stores its key in a struct field, but for the few a section's check function
+// reads in context (their rows state the constraint); a new row without a field shows here.
+TEST(ScenarioKeys, EveryKeyIsBoundToAFieldOrReadInContext) {
+  const std::set<std::string> in_context = {
+      "vehicle.thrust_to_weight", "vehicle.thrust", "motor", "controller.integral.enabled",
+      "simulation.steps_per_period", "planner.final_time_s", "spatial",
+      "spatial.initial_state.tilt_x_deg", "spatial.initial_state.tilt_y_deg", "spatial.initial_state.roll_deg"};
+  std::set<std::string> unbound;
+  for (const ScenarioKey& k : scenario_keys())
+    if (!k.field) unbound.insert(k.path());
+  EXPECT_EQ(unbound, in_context);
+}
+
+TEST(ScenarioKeys, ASectionReadsIntoItsRowsStructOnly) {
+  YamlReader vehicle("v.yaml", YAML::Load("{mass: 3, inertia: 0.2, lever_arm: 0.5, delta_max_deg: 30}"),
+                     "vehicle");
+  ControllerSettings wrong;
+  EXPECT_THROW(read_keys(vehicle, wrong), std::logic_error);
+  Vehicle v;
+  v.thrust = 40.0;  // thrust is read in context: the generic read leaves it
+  read_keys(vehicle, v);
+  EXPECT_EQ(v.mass, 3.0);
+  EXPECT_EQ(v.inertia, 0.2);
+  EXPECT_DOUBLE_EQ(v.delta_max, std::numbers::pi / 6.0);  // 30 deg in the file, rad in the struct
+  EXPECT_EQ(v.gravity, 9.81);                             // the table's default
+  EXPECT_EQ(v.thrust, 40.0);
+  EXPECT_NO_THROW(vehicle.finish());
 }
 
 }  // namespace
