@@ -5,10 +5,15 @@
 // it (units, a word to an enum) and stores it. A row without a field is read in context by
 // its section's check function (the cross-key constraints its `constraint` states).
 //
-// The fields: field (a member, scaled for units), element (an entry of the vector the
-// section reads into), choice / choices (words to values), range ([min, max] into two
-// members), setter (a value landing in several fields), scenario_file (a file named
-// relative to the scenario), section / same_section (a nested mapping).
+// The fields: field (a member, scaled for units), element (an entry of a vector), choice /
+// choices (words to values; their words become the row's allowed words), range ([min, max]
+// into two members), setter (a value landing in several fields), scenario_file (a file
+// named relative to the scenario), section / same_section (a nested mapping).
+//
+// A new key is one row with its field; a new section a row with `section(&Parent::member)`
+// (or same_section) and the rows of its keys, whose fields name the member's struct. A
+// section whose struct needs the rest of the scenario first has a row without a field and
+// is read by its check function with read_keys (motor, spatial: scenario.cc).
 #pragma once
 
 #include <Eigen/Core>

@@ -239,15 +239,18 @@ KeyValue YamlReader::value(const ScenarioKey& k) {
   throw std::logic_error("scenario key " + k.path() + ": a section has no value");
 }
 
+void YamlReader::refuse_unknown() const {
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (!find_scenario_key(prefix_, it->first.Scalar()))
+      throw InputError(file_ + ":" + std::to_string(it->first.Mark().line + 1) + ": " +
+                       path(it->first.Scalar()) + ": unknown key");
+}
+
 void YamlReader::finish() const {
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    if (used_.count(key)) continue;
-    if (find_scenario_key(prefix_, key))
-      throw std::logic_error("scenario key " + path(key) + " is described but never read");
-    throw InputError(file_ + ":" + std::to_string(it->first.Mark().line + 1) + ": " + path(key) +
-                     ": unknown key");
-  }
+  refuse_unknown();
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (!used_.count(it->first.Scalar()))
+      throw std::logic_error("scenario key " + path(it->first.Scalar()) + " is described but never read");
   for (const auto& [key, nested] : sections_) nested->finish();
 }
 
@@ -270,6 +273,7 @@ void read_bound_keys(YamlReader& reader, const std::type_info& type, void* objec
       reader.fail(k.name, e.message);
     }
   }
+  reader.refuse_unknown();  // a misspelt key first, before the checks its absence may fail
 }
 
 namespace fields {

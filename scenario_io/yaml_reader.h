@@ -46,7 +46,10 @@ class YamlReader {
   /// nullptr when the optional section is absent.
   YamlReader* optional_section(const std::string& key);
 
-  /// Fails if this mapping or a nested one read has a key none of the getters asked for.
+  /// Fails (`FILE:LINE: key: unknown key`) if the mapping has a key the table does not describe.
+  void refuse_unknown() const;
+  /// refuse_unknown for this mapping and each nested one read; a described key present but
+  /// not read is a logic_error.
   void finish() const;
 
   /// Fails with `FILE:LINE: key: message` at the line of `key` (or of this mapping).
