@@ -1,7 +1,6 @@
 #include "unthrottled/scenario/scenario_dispersions.h"
 
 #include <string>
-#include <utility>
 
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
@@ -15,26 +14,25 @@ Dispersions defaults_for(const Scenario& s) {
   return d;
 }
 
+// The keys of `reader`'s section whose rows state kBelowTruncation: each relative spread
+// stays below 1/truncation so the parameter stays positive at every draw.
+void check_relative_spreads(YamlReader& reader, double truncation) {
+  for (const ScenarioKey& k : scenario_keys()) {
+    if (k.section != reader.prefix() || k.constraint != kBelowTruncation) continue;
+    const double v = reader.number(k.name);
+    if (!(v * truncation < 1.0))
+      reader.fail(k.name, "= " + format_number(v) + " must stay below 1/truncation_sigma = " +
+                              format_number(1.0 / truncation) + " so the parameter stays positive");
+  }
+}
+
 }  // namespace
 
 void check_dispersions(YamlReader& reader, const Scenario& s, Dispersions* d) {
   if (!reader.has("model")) d->model = defaults_for(s).model;
   if (d->model == DispersedModel::kActuator && !s.actuator)
     reader.fail("model", "'actuator' needs an actuator section in the scenario");
-  // A relative spread stays below 1/truncation so the parameter stays positive at every draw.
-  const std::pair<const char*, double> relative[] = {
-      {"thrust_scale", d->thrust_scale},
-      {"mass_scale", d->mass_scale},
-      {"inertia_scale", d->inertia_scale},
-      {"lever_arm_scale", d->lever_arm_scale},
-      {"actuator_natural_frequency_scale", d->actuator_natural_frequency_scale},
-      {"actuator_damping_scale", d->actuator_damping_scale},
-      {"motor_thrust_scale", d->motor_thrust_scale},
-      {"burn_time_stretch", d->burn_time_stretch}};
-  for (const auto& [key, v] : relative)
-    if (!(v * d->truncation_sigma < 1.0))
-      reader.fail(key, "= " + format_number(v) + " must stay below 1/truncation_sigma = " +
-                           format_number(1.0 / d->truncation_sigma) + " so the parameter stays positive");
+  check_relative_spreads(reader, d->truncation_sigma);
 }
 
 Dispersions scenario_dispersions(const Scenario& s) {

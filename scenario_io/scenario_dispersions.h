@@ -12,6 +12,9 @@ namespace unthrottled {
 
 struct Scenario;
 
+/// The constraint of the relative spreads' rows: check_dispersions checks it for each of them.
+inline constexpr const char* kBelowTruncation = "below 1/truncation_sigma";
+
 /// The section's checks after read_keys read its keys into `d`: an absent model follows the
 /// scenario's actuator section, the relative spreads stay below 1/truncation_sigma. Throws
 /// InputError `FILE:LINE: dispersions.key: what` (exit 2).

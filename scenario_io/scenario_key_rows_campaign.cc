@@ -4,6 +4,7 @@
 #include "unthrottled/campaign/landing_window.h"
 #include "unthrottled/guidance/guidance_settings.h"
 #include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_dispersions.h"
 
 // Each row names only the fields it sets (designated initializers); the others keep the
 // defaults of ScenarioKey, which is what -Wmissing-field-initializers would flag.
@@ -52,7 +53,6 @@ void add_touchdown(std::vector<ScenarioKey>& t, const std::string& section, cons
 void add_dispersions(std::vector<ScenarioKey>& t) {
   const Dispersions d;
   const std::string s = "dispersions";
-  const std::string below = "below 1/truncation_sigma";
   t.push_back({.name = "dispersions", .type = K::kSection,
                .meaning = "1-sigma spreads of `montecarlo` (normal draws truncated at truncation_sigma)",
                .field = section(&Scenario::dispersions)});
@@ -78,7 +78,7 @@ void add_dispersions(std::vector<ScenarioKey>& t) {
   };
   for (const Relative& r : relative)
     t.push_back({.section = s, .name = r.name, .type = K::kNumber, .value = d.*r.member,
-                 .bound = at_least(0.0), .constraint = below, .meaning = r.meaning,
+                 .bound = at_least(0.0), .constraint = kBelowTruncation, .meaning = r.meaning,
                  .field = field(r.member)});
   t.push_back({.section = s, .name = "ignition_delay_s", .type = K::kNumber, .unit = "s",
                .value = d.ignition_delay, .bound = at_least(0.0),
