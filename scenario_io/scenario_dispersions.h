@@ -1,7 +1,7 @@
 // The `dispersions:` section of a scenario: the spreads of `unthrottled montecarlo` and its
-// touchdown criteria, read into Dispersions (campaign/dispersions.h) by their key rows. Its keys, units,
-// defaults (those of Dispersions and TouchdownCriteria) and bounds are described in the
-// scenario key table (scenario_keys.h, printed as docs/scenarios.md).
+// touchdown criteria, read into Dispersions (campaign/dispersions.h) by their key rows. Its
+// keys, units, defaults (those of Dispersions and TouchdownCriteria) and bounds are described
+// in the scenario key table (scenario_keys.h, printed as docs/scenarios.md).
 #pragma once
 
 #include "unthrottled/scenario/yaml_reader.h"

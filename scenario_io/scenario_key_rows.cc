@@ -58,6 +58,7 @@ void add_top_and_vehicle(std::vector<ScenarioKey>& t) {
   t.push_back({.section = "vehicle", .name = "lever_arm", .type = K::kNumber, .unit = "m",
                .required = true, .bound = above(0.0), .meaning = "l, gimbal to CG",
                .field = field(&Vehicle::lever_arm)});
+  // thrust_to_weight, thrust: no field, read in context (read_thrust, scenario.cc).
   t.push_back({.section = "vehicle", .name = "thrust_to_weight", .type = K::kNumber,
                .default_note = "give exactly one of thrust, thrust_to_weight (neither with a motor)",
                .constraint = "in (1, 1/a(delta_max)) where oscillation can hold hover (eq. 29)",
@@ -102,6 +103,7 @@ void add_discrete_law(std::vector<ScenarioKey>& t) {
 }
 
 void add_motor_and_controller(std::vector<ScenarioKey>& t) {
+  // No field: read by read_motor (scenario.cc) into a MotorSection, then its file loaded.
   t.push_back({.name = "motor", .type = K::kSection,
                .meaning = "a solid motor: its thrust curve sets T(t), m(t), J(t)"});
   t.push_back({.section = "motor", .name = "file", .type = K::kWord, .required = true,
@@ -147,6 +149,7 @@ void add_motor_and_controller(std::vector<ScenarioKey>& t) {
                .constraint = "not with a motor section",
                .meaning = "integral action on px, pz against the full model's static hover offset",
                .field = same_section<ControllerSettings>()});
+  // No field: check_controller (scenario.cc) drops the weights when false.
   t.push_back({.section = "controller.integral", .name = "enabled", .type = K::kBoolean,
                .value = true, .meaning = "false keeps the section but flies without it"});
   t.push_back({.section = "controller.integral", .name = "weights", .type = K::kNumbers,
@@ -180,6 +183,7 @@ void add_states_actuator_simulation(std::vector<ScenarioKey>& t) {
   t.push_back({.name = "simulation", .type = K::kSection, .required = true,
                .meaning = "RK4 integration of the closed loops",
                .field = same_section<Scenario>()});
+  // No field: with the controller's nu it sets step (read_step, scenario.cc).
   t.push_back({.section = "simulation", .name = "steps_per_period", .type = K::kInteger,
                .value = 200.0, .bound = closed(8, 1e6),
                .meaning = "RK4 steps per oscillation period: h = 1/(nu steps_per_period)"});

@@ -90,6 +90,7 @@ void add_planner_objective(std::vector<ScenarioKey>& t) {
 void add_planner_times_and_touchdown(std::vector<ScenarioKey>& t) {
   const PlannerSettings p;
   const std::string s = "planner";
+  // No field: it fixes tf_min = tf_max (read_times, scenario_planner.cc).
   t.push_back({.section = s, .name = "final_time_s", .type = K::kNumber, .unit = "s",
                .default_note = "free in [tf_min_s, tf_max_s]", .bound = open(0.0, 1e4),
                .constraint = "not with tf_min_s, tf_max_s", .meaning = "fixes the final time"});

@@ -50,6 +50,7 @@ void add_spatial_state(std::vector<ScenarioKey>& t, const std::string& section,
 void add_spatial(std::vector<ScenarioKey>& t) {
   const S s;
   const std::string sec = "spatial";
+  // No field: read by read_spatial_settings (scenario_spatial.cc), from the planar vehicle.
   t.push_back({.name = sec, .type = K::kSection,
                .meaning = "a spatial (6-DoF) lander: the vehicle section's body made 3-D, flown "
                           "with the two-axis gimbal (docs/model.md); replaces initial_state and setpoint"});
