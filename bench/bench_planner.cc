@@ -20,7 +20,6 @@
 
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
-#include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/planner.h"
 
 namespace unthrottled {
@@ -51,16 +50,15 @@ SolverOptions timed_options() {
   return o;
 }
 
-// Solves once more, counting what the MA27 entry points of planner/kkt do (ldl only).
-PlanResult counted_solve(const PaperCase& c, const GuessTrajectory& guess,
-                         const SolverOptions& options, kkt::Ma27Counters* counters) {
-  kkt::ma27_counters() = {};
-  PlanResult r = solve_plan(c.problem, guess, options);
-  *counters = kkt::ma27_counters();
-  return r;
+// What the MA27 entry points of planner/kkt did in the plan's Ipopt attempt on ldl (none: zero).
+KktCounters ldl_counters(const PlanResult& r) {
+  for (const SolveAttempt& a : r.attempts)
+    if (a.solver == NlpSolver::kIpopt && a.linear_solver == LinearSolver::kLdl) return a.kkt;
+  return {};
 }
 
-void report(benchmark::State& state, const PlanResult& r, const kkt::Ma27Counters& k) {
+void report(benchmark::State& state, const PlanResult& r) {
+  const KktCounters k = ldl_counters(r);
   if (r.status != PlanStatus::kSolved) state.SkipWithError(("not solved: " + r.final_attempt().message).c_str());
   state.counters["iterations"] = r.iterations;
   state.counters["solve_ms"] = r.solve_time_ms;
@@ -91,8 +89,7 @@ void run_cold(benchmark::State& state, int segments, LinearSolver linear_solver,
     r = solve_plan(c.problem, c.lqr_guess, options);
     benchmark::DoNotOptimize(r.objective);
   }
-  kkt::Ma27Counters k;
-  report(state, counted_solve(c, c.lqr_guess, options, &k), k);
+  report(state, r);
 }
 
 void run_warm(benchmark::State& state, LinearSolver linear_solver) {
@@ -105,8 +102,7 @@ void run_warm(benchmark::State& state, LinearSolver linear_solver) {
     r = solve_plan(c.problem, warm, options);
     benchmark::DoNotOptimize(r.objective);
   }
-  kkt::Ma27Counters k;
-  report(state, counted_solve(c, warm, options, &k), k);
+  report(state, r);
 }
 
 // The same warm re-solve with one Planner kept over all solves (as guidance re-plans): the
@@ -120,9 +116,7 @@ void run_warm_kept(benchmark::State& state, Form form = std::nullopt) {
     r = planner.solve(c.problem, warm);
     benchmark::DoNotOptimize(r.objective);
   }
-  kkt::ma27_counters() = {};
-  r = planner.solve(c.problem, warm);
-  report(state, r, kkt::ma27_counters());
+  report(state, r);
   state.counters["reused_solves"] = planner.reused_solves();
 }
 
@@ -141,8 +135,7 @@ void run_min_effort(benchmark::State& state, LinearSolver linear_solver,
     r = solve_plan(c.problem, guess, options);
     benchmark::DoNotOptimize(r.objective);
   }
-  kkt::Ma27Counters k;
-  report(state, counted_solve(c, guess, options, &k), k);
+  report(state, r);
 }
 
 // Cold starts with nlp_solver interior_point (the planner's own interior point; Ipopt only
@@ -154,7 +147,7 @@ void run_interior_point(benchmark::State& state, PlanProblem problem, const Gues
     r = solve_plan(problem, guess);
     benchmark::DoNotOptimize(r.objective);
   }
-  report(state, r, {});
+  report(state, r);
   state.counters["interior_point"] = r.final_attempt().solver == NlpSolver::kInteriorPoint;
 }
 void BM_PaperLandingHS60ColdInteriorPoint(benchmark::State& state) {

@@ -8,13 +8,14 @@
 
 namespace unthrottled {
 
-std::unique_ptr<CollocationNlp> make_collocation(const PlanProblem& problem) {
+std::unique_ptr<CollocationNlp> make_collocation(const PlanProblem& problem,
+                                                 CompressedScheduleCache* schedules) {
   const PlannerSettings& s = problem.settings;
   const bool compressed =
       s.transcription == TranscriptionMethod::kHermiteSimpson &&
       (s.hermite_simpson_form == HermiteSimpsonForm::kCompressed ||
        (s.hermite_simpson_form == HermiteSimpsonForm::kAuto && !problem.motor));
-  if (compressed) return std::make_unique<CompressedTranscription>(problem);
+  if (compressed) return std::make_unique<CompressedTranscription>(problem, schedules);
   return std::make_unique<Transcription>(problem);
 }
 

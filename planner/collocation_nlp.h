@@ -89,9 +89,14 @@ class CollocationNlp {
   virtual void to_plan_layout(PlanResult* /*result*/) const {}
 };
 
+class CompressedScheduleCache;  // compressed_transcription.h
+
 /// The collocation the settings choose: Transcription, or CompressedTranscription for
-/// Hermite-Simpson in the compressed form (planner/compressed_transcription.h). Throws
-/// std::invalid_argument for settings that cannot define a problem.
-std::unique_ptr<CollocationNlp> make_collocation(const PlanProblem& problem);
+/// Hermite-Simpson in the compressed form (planner/compressed_transcription.h), its
+/// derivative schedules from `schedules` (the caller's, kept over the problems it builds;
+/// null: built for this one). Throws std::invalid_argument for settings that cannot define
+/// a problem.
+std::unique_ptr<CollocationNlp> make_collocation(const PlanProblem& problem,
+                                                 CompressedScheduleCache* schedules = nullptr);
 
 }  // namespace unthrottled

@@ -69,13 +69,12 @@ std::vector<int> CompressedTranscription::schedule_key() const {
 }
 
 std::shared_ptr<const CompressedTranscription::Schedules> CompressedTranscription::shared_schedules(
-    const std::vector<int>& key, const std::function<std::shared_ptr<const Schedules>()>& build) {
-  struct Entry {
-    std::vector<int> key;
-    std::shared_ptr<const Schedules> schedules;
-  };
+    CompressedScheduleCache* cache, const std::vector<int>& key,
+    const std::function<std::shared_ptr<const Schedules>()>& build) {
+  if (cache == nullptr) return build();
+  using Entry = CompressedScheduleCache::Entry;
   constexpr std::size_t kKept = 4;
-  thread_local std::vector<Entry> kept;  // most recently used last
+  std::vector<Entry>& kept = cache->kept_;
   const auto hit = std::find_if(kept.begin(), kept.end(), [&](const Entry& e) { return e.key == key; });
   if (hit != kept.end()) {
     std::rotate(hit, hit + 1, kept.end());

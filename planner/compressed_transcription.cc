@@ -30,7 +30,8 @@ PlanProblem separated_problem(const PlanProblem& problem) {
 
 }  // namespace
 
-CompressedTranscription::CompressedTranscription(const PlanProblem& problem)
+CompressedTranscription::CompressedTranscription(const PlanProblem& problem,
+                                                 CompressedScheduleCache* schedules)
     : separated_(separated_problem(problem)), segments_(separated_.segments()) {
   separated_of_.resize(variables());
   for (int k = 0; k <= segments_; ++k) {
@@ -57,7 +58,7 @@ CompressedTranscription::CompressedTranscription(const PlanProblem& problem)
       if (lower[s] > -Transcription::kInfinity || upper[s] < Transcription::kInfinity)
         midpoint_bounds_.push_back({k, c, lower[s], upper[s]});
     }
-  schedules_ = shared_schedules(schedule_key(), [this] {
+  schedules_ = shared_schedules(schedules, schedule_key(), [this] {
     auto built = std::make_shared<Schedules>();
     build_chain_structure(*built);
     build_jacobian_schedule(*built);

@@ -39,7 +39,9 @@ class CompressedTranscription final : public CollocationNlp {
   static constexpr int kSegmentStride = Transcription::kStride + kInputDim;  ///< x_k, u_k, u_m
 
   /// Throws std::invalid_argument for a motor problem or settings Transcription rejects.
-  explicit CompressedTranscription(const PlanProblem& problem);
+  /// The derivative schedules come from `schedules` (null: built for this transcription).
+  explicit CompressedTranscription(const PlanProblem& problem,
+                                   CompressedScheduleCache* schedules = nullptr);
 
   /// The separated form of the same problem (the one this form's values come from).
   const Transcription& separated() const { return separated_; }
@@ -100,8 +102,9 @@ class CompressedTranscription final : public CollocationNlp {
     int segment, component;  // the bounded state of x_m
     double lower, upper;
   };
+  friend class CompressedScheduleCache;
   // D = dz/dy, and the schedules of J_c = J_s D and D^T H_s D: built from the patterns
-  // alone, so solves of one pattern (re-plans) share them (a cache per thread).
+  // alone, so solves of one pattern (re-plans) share them (CompressedScheduleCache).
   struct Schedules {
     // Separated variable s has the entries [chain_begin[s], chain_begin[s + 1]) of D, in y
     // columns chain_columns; pass-through entries are 1 (chain_constant).
@@ -123,9 +126,10 @@ class CompressedTranscription final : public CollocationNlp {
   /// What the schedules depend on: sizes, the separated patterns, the midpoint rows and the
   /// dynamics' Jacobian pattern.
   std::vector<int> schedule_key() const;
-  /// The schedules of this key built earlier on this thread (the last few kept), or built.
+  /// The schedules of this key kept in `cache`, or built (and kept there, if any).
   static std::shared_ptr<const Schedules> shared_schedules(
-      const std::vector<int>& key, const std::function<std::shared_ptr<const Schedules>()>& build);
+      CompressedScheduleCache* cache, const std::vector<int>& key,
+      const std::function<std::shared_ptr<const Schedules>()>& build);
   void build_chain_structure(Schedules& sch) const;
   void build_jacobian_schedule(Schedules& sch) const;
   void build_hessian_schedule(Schedules& sch) const;
@@ -151,6 +155,19 @@ class CompressedTranscription final : public CollocationNlp {
   std::vector<int> compressed_row_of_;  ///< per separated row: its row here, -1 (Hermite)
   std::vector<MidpointBound> midpoint_bounds_;
   std::shared_ptr<const Schedules> schedules_;
+};
+
+/// The derivative schedules of the last few compressed patterns built (schedule_key()),
+/// owned by whoever builds transcriptions in turn (a Planner, over its re-plans): each
+/// pattern's are built once.
+class CompressedScheduleCache {
+ private:
+  friend class CompressedTranscription;
+  struct Entry {
+    std::vector<int> key;
+    std::shared_ptr<const CompressedTranscription::Schedules> schedules;
+  };
+  std::vector<Entry> kept_;  ///< most recently used last
 };
 
 }  // namespace unthrottled

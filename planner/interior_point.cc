@@ -285,10 +285,12 @@ InteriorPointResult InteriorPoint::solve(const VectorXd& start) {
 }
 
 InteriorPointResult solve_interior_point(const CollocationNlp& nlp, const Eigen::VectorXd& start,
-                                         const InteriorPointOptions& options) {
+                                         const InteriorPointOptions& options,
+                                         kkt::LdlAnalyses* analyses) {
+  kkt::LdlAnalyses own;  // for this solve only
   std::unique_ptr<InteriorPoint> solver;
   try {
-    solver = std::make_unique<InteriorPoint>(nlp, options);
+    solver = std::make_unique<InteriorPoint>(nlp, options, analyses != nullptr ? *analyses : own);
   } catch (const KktAnalysisError&) {  // no order for the KKT pattern: Ipopt's problem
     InteriorPointResult r;
     r.status = InteriorPointStatus::kSingular;

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "unthrottled/planner/collocation_nlp.h"
+#include "unthrottled/planner/kkt/sparse_ldl.h"
 #include "unthrottled/planner/nlp_settings_detail.h"
 
 namespace unthrottled::planner_detail {
@@ -65,8 +66,10 @@ struct InteriorPointResult {
   double kkt_seconds = 0.0;       ///< assembling, factorizing and solving the KKT systems
 };
 
-/// Solves the NLP from `start` (inside its bounds).
+/// Solves the NLP from `start` (inside its bounds), its KKT pattern analysed by `analyses`
+/// (the caller's, kept over its solves; null: for this solve only).
 InteriorPointResult solve_interior_point(const CollocationNlp& nlp, const Eigen::VectorXd& start,
-                                         const InteriorPointOptions& options);
+                                         const InteriorPointOptions& options,
+                                         kkt::LdlAnalyses* analyses = nullptr);
 
 }  // namespace unthrottled::planner_detail

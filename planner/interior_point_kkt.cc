@@ -45,7 +45,8 @@ InteriorPointLayout::InteriorPointLayout(const CollocationNlp& nlp) : n(nlp.vari
   }
 }
 
-InteriorPointKkt::InteriorPointKkt(const CollocationNlp& nlp, const InteriorPointLayout& layout)
+InteriorPointKkt::InteriorPointKkt(const CollocationNlp& nlp, const InteriorPointLayout& layout,
+                                   kkt::LdlAnalyses& analyses)
     : nv_(layout.vars), m_(layout.m), size_(layout.vars + layout.m) {
   jacobian_rows_.resize(nlp.jacobian_nonzeros());
   std::vector<int> jacobian_cols(nlp.jacobian_nonzeros());
@@ -76,7 +77,7 @@ InteriorPointKkt::InteriorPointKkt(const CollocationNlp& nlp, const InteriorPoin
   values_.assign(irn.size(), 0.0);
   std::fill(values_.begin() + slack_first_, values_.begin() + diagonal_first_, -1.0);  // the slacks' -1
   try {
-    analysis_ = kkt::shared_analysis(size_, static_cast<int>(irn.size()), irn.data(), jcn.data());
+    analysis_ = analyses.analysis(size_, static_cast<int>(irn.size()), irn.data(), jcn.data());
   } catch (const std::runtime_error&) {
     throw KktAnalysisError("interior point: AMD ordering failed");
   }

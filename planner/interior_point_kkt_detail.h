@@ -3,7 +3,7 @@
 //   [W + Sigma + delta_w I   J^T      ]
 //   [J                      -delta_c I]
 // assembled from the NLP's Hessian and Jacobian triplets and factored by planner/kkt's LDL^T
-// in AMD's order, analysed once per pattern and thread (kkt::shared_analysis).
+// in AMD's order, analysed once per pattern by the caller's kkt::LdlAnalyses.
 #pragma once
 
 #include <Eigen/Core>
@@ -39,7 +39,8 @@ struct KktAnalysisError : std::runtime_error {
 /// The constructor throws KktAnalysisError if AMD fails.
 class InteriorPointKkt {
  public:
-  InteriorPointKkt(const CollocationNlp& nlp, const InteriorPointLayout& layout);
+  InteriorPointKkt(const CollocationNlp& nlp, const InteriorPointLayout& layout,
+                   kkt::LdlAnalyses& analyses);
 
   const std::vector<int>& jacobian_rows() const { return jacobian_rows_; }
   /// Per Jacobian entry: its column in v (-1: a fixed variable's).

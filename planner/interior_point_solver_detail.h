@@ -32,8 +32,9 @@ struct Errors {
 
 class InteriorPoint {
  public:
-  InteriorPoint(const CollocationNlp& nlp, const InteriorPointOptions& options)
-      : nlp_(nlp), o_(options), layout_(nlp), kkt_(nlp, layout_) {}
+  InteriorPoint(const CollocationNlp& nlp, const InteriorPointOptions& options,
+                kkt::LdlAnalyses& analyses)
+      : nlp_(nlp), o_(options), layout_(nlp), kkt_(nlp, layout_, analyses) {}
 
   InteriorPointResult solve(const Eigen::VectorXd& start);
 

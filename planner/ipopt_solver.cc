@@ -127,6 +127,7 @@ struct KeptApplication {
 
 struct IpoptSolver::Applications {
   std::vector<KeptApplication> kept;  ///< at most one per linear solver and start
+  kkt::Ma27Analyses ldl_analyses;     ///< of their KKT patterns, for ldl's MA27 calls
 };
 
 IpoptSolver::IpoptSolver() : applications_(std::make_unique<Applications>()) {}
@@ -180,11 +181,9 @@ PlanResult IpoptSolver::solve(const NlpInstance& instance, const PlannerSettings
     ~Detach() { nlp->set_instance(nullptr, nullptr); }
   } detach{Ipopt::GetRawPtr(kept->nlp)};
   kept->nlp->set_instance(&instance, &result);
-  struct PivotFloor {  // this solve's, on this thread, for MA27BD
-    double previous = kkt::static_pivot_floor();
-    explicit PivotFloor(double floor) { kkt::set_static_pivot_floor(floor); }
-    ~PivotFloor() { kkt::set_static_pivot_floor(previous); }
-  } pivot_floor{linear_solver == LinearSolver::kLdl ? options.kkt_pivot_floor : 0.0};
+  const kkt::Ma27Scope ldl_context(
+      {&applications_->ldl_analyses, linear_solver == LinearSolver::kLdl ? options.kkt_pivot_floor : 0.0,
+       &options.kkt_observer, &attempt.kkt});
   const Clock::time_point start = Clock::now();
   const Ipopt::ApplicationReturnStatus status =
       reuse ? kept->app->ReOptimizeTNLP(kept->nlp) : kept->app->OptimizeTNLP(kept->nlp);

@@ -51,8 +51,9 @@ struct NlpStructure {
 // One solve's problem as Ipopt sees it: the collocation, its bounds and starting point, and
 // the guess with its iterate and multipliers in the collocation's layout.
 struct NlpInstance {
-  NlpInstance(const PlanProblem& problem, const GuessTrajectory& plan_guess)
-      : collocation(make_collocation(problem)),
+  NlpInstance(const PlanProblem& problem, const GuessTrajectory& plan_guess,
+              CompressedScheduleCache* schedules = nullptr)
+      : collocation(make_collocation(problem, schedules)),
         guess(&collocation->nlp_guess(plan_guess, &converted_guess)) {
     start = nlp().initial_point(plan_guess);
     nlp().variable_bounds(&z_lower, &z_upper);

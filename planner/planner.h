@@ -14,7 +14,8 @@
 namespace unthrottled {
 
 namespace planner_detail {
-class IpoptSolver;  // solvers_detail.h
+class IpoptSolver;       // solvers_detail.h
+struct PlannerWorkspace;
 }
 
 /// How the solvers run, beside the problem's settings. Output goes to the terminal only when
@@ -32,10 +33,12 @@ struct SolverOptions {
   /// A failed Ipopt solve on ldl (not at the iteration limit) is solved again by Ipopt on
   /// MUMPS from the same guess (attempt_policy()).
   bool mumps_fallback = true;
-  /// ldl's static pivot floor during Ipopt's solve (kkt::set_static_pivot_floor; 0: none).
+  /// ldl's static pivot floor during Ipopt's solve (kkt::Ma27Context; 0: none).
   /// With a floor the LDL^T reports the inertia of the unregularized KKT matrices as a
   /// pivoting solver does, and Ipopt keeps its default regularization options.
   double kkt_pivot_floor = 0.0;
+  /// Called with every KKT matrix ldl factors for Ipopt (kkt_report.h); configures nothing.
+  KktObserver kkt_observer;
   /// Who solves a warm start (a guess with multipliers) first: Ipopt (the default), or the
   /// interior point from the guess's multipliers, Ipopt where it fails (attempt_policy()).
   NlpSolver warm_start_solver = NlpSolver::kIpopt;
@@ -106,6 +109,7 @@ class Planner {
  private:
   SolverOptions options_;
   std::unique_ptr<planner_detail::IpoptSolver> ipopt_;
+  std::unique_ptr<planner_detail::PlannerWorkspace> workspace_;
 };
 
 /// x linear in time from x(0) to the touchdown target (position), constant velocity,

@@ -34,7 +34,9 @@ bool next_attempt_may_help(const SolveAttempt& attempt) {
 }
 
 Planner::Planner(SolverOptions options)
-    : options_(std::move(options)), ipopt_(std::make_unique<planner_detail::IpoptSolver>()) {}
+    : options_(std::move(options)),
+      ipopt_(std::make_unique<planner_detail::IpoptSolver>()),
+      workspace_(std::make_unique<planner_detail::PlannerWorkspace>()) {}
 Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
@@ -42,7 +44,7 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 int Planner::reused_solves() const { return ipopt_->reused_solves(); }
 
 PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& guess) {
-  const planner_detail::NlpInstance instance(problem, guess);
+  const planner_detail::NlpInstance instance(problem, guess, &workspace_->schedules);
   const std::vector<SolverChoice> policy =
       attempt_policy(problem.settings, options_, instance.has_duals());
   PlanResult result;
@@ -50,7 +52,8 @@ PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& gue
   for (const SolverChoice& choice : policy) {
     result = choice.solver == NlpSolver::kInteriorPoint
                  ? planner_detail::solve_with_interior_point(instance, problem.settings,
-                                                             options_.verbose)
+                                                             options_.verbose,
+                                                             workspace_->interior_point_kkt)
                  : ipopt_->solve(instance, problem.settings, options_, choice.linear_solver);
     attempts.push_back(result.final_attempt());
     if (!next_attempt_may_help(attempts.back())) break;
@@ -89,7 +92,7 @@ void describe_iterate(const CollocationNlp& collocation, PlanResult* result) {
 }
 
 PlanResult solve_with_interior_point(const NlpInstance& instance, const PlannerSettings& settings,
-                                     bool verbose) {
+                                     bool verbose, kkt::LdlAnalyses& analyses) {
   const CollocationNlp& collocation = instance.nlp();
   InteriorPointOptions o;
   o.tolerance = settings.tolerance;
@@ -99,7 +102,7 @@ PlanResult solve_with_interior_point(const NlpInstance& instance, const PlannerS
     o.warm_start = InteriorPointWarmStart{&instance.guess->z_lower, &instance.guess->z_upper,
                                           &instance.guess->lambda, instance.warm_start_mu()};
   const Clock::time_point start = Clock::now();
-  const InteriorPointResult ip = solve_interior_point(collocation, instance.start, o);
+  const InteriorPointResult ip = solve_interior_point(collocation, instance.start, o, &analyses);
   PlanResult result;
   SolveAttempt& attempt = result.attempts.emplace_back();
   attempt.solver = NlpSolver::kInteriorPoint;

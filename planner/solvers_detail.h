@@ -4,17 +4,26 @@
 
 #include <memory>
 
+#include "unthrottled/planner/compressed_transcription.h"
+#include "unthrottled/planner/kkt/sparse_ldl.h"
 #include "unthrottled/planner/nlp_instance_detail.h"
 #include "unthrottled/planner/planner.h"
 
 namespace unthrottled::planner_detail {
 
+/// What a Planner keeps over its solves besides Ipopt's applications: the analyses of the
+/// interior point's KKT patterns and the compressed transcription's derivative schedules.
+struct PlannerWorkspace {
+  kkt::LdlAnalyses interior_point_kkt;
+  CompressedScheduleCache schedules;
+};
+
 /// A cold start solved by the planner's own interior point (interior_point_detail.h) within
-/// min(settings.max_iterations, its own cap). The result's one attempt says how it ended; a
-/// run that neither converged nor stopped at the caller's iteration limit is kFailed and
-/// carries only that attempt, for the next solver.
+/// min(settings.max_iterations, its own cap), its KKT patterns analysed by `analyses`. The
+/// result's one attempt says how it ended; a run that neither converged nor stopped at the
+/// caller's iteration limit is kFailed and carries only that attempt, for the next solver.
 PlanResult solve_with_interior_point(const NlpInstance& instance, const PlannerSettings& settings,
-                                     bool verbose);
+                                     bool verbose, kkt::LdlAnalyses& analyses);
 
 /// Ipopt, keeping between solves of the same structure an application for cold starts and
 /// one for warm starts (planner.h's Planner). The result's one attempt is Ipopt's run.

@@ -186,8 +186,12 @@ TEST(KktLdl, PerturbedZeroPivotsKeepInertiaAndRefineToTheSolution) {
 
 // Calls the MA27 entry points the way Ipopt's Ma27TSolverInterface does: MA27AD with IKEEP
 // of 3N, then arrays sized from INFO(5)/INFO(6), MA27BD, and MA27CD per right-hand side.
+// MA27's calls on one matrix as Ipopt makes them, each in a Ma27Scope of the run's analyses
+// (its own unless given), pivot floor and counters.
 struct Ma27Run {
-  explicit Ma27Run(const Triplets& t, double size_factor = 1.0) : t_(t) {
+  explicit Ma27Run(const Triplets& t, double size_factor = 1.0, Ma27Analyses* shared = nullptr)
+      : t_(t), analyses(shared != nullptr ? shared : &own_analyses) {
+    const Ma27Scope scope(context());
     unthrottled_ma27id(icntl, cntl);
     int n = t.n, nz = t.nz(), liw0 = 2 * (2 * nz + 3 * n + 1), iflag = 0;
     std::vector<int> iw0(liw0), iw1(2 * n);
@@ -198,7 +202,9 @@ struct Ma27Run {
     liw = static_cast<int>(size_factor * info[5]);
     la = std::max(nz, static_cast<int>(size_factor * info[4]));
   }
+  Ma27Context context() { return {analyses, pivot_floor, nullptr, &counters}; }
   int factorize() {
+    const Ma27Scope scope(context());
     int n = t_.n, nz = t_.nz();
     iw.assign(liw, 0);
     a.assign(la, 0.0);
@@ -209,6 +215,7 @@ struct Ma27Run {
     return info[0];
   }
   void solve(double* rhs) {
+    const Ma27Scope scope(context());
     int n = t_.n;
     std::vector<double> w(maxfrt);
     std::vector<int> iw1(nsteps);
@@ -216,6 +223,10 @@ struct Ma27Run {
                        &nsteps, icntl, cntl);
   }
   const Triplets& t_;
+  Ma27Analyses own_analyses;
+  Ma27Analyses* analyses;
+  double pivot_floor = 0.0;
+  KktCounters counters;
   int icntl[30], info[20], nsteps = 0, maxfrt = 0, liw = 0, la = 0;
   double cntl[5];
   std::vector<int> ikeep, iw;
@@ -260,9 +271,8 @@ TEST(KktMa27Abi, AsksForLongerArraysAndZeroPivotsAsMa27Does) {
   swap.a = {0.0, 1.0, 0.0};
   Ma27Run singular(swap);
   EXPECT_EQ(singular.factorize(), -5);  // Ipopt's Ma27TSolverInterface: SYMSOLVER_SINGULAR
-  set_static_pivot_floor(kStaticPivotFloor);
+  singular.pivot_floor = kStaticPivotFloor;
   EXPECT_EQ(singular.factorize(), 0);  // perturbed: [1e-8 1; 1 0], eigenvalues ~ +-1
-  set_static_pivot_floor(0.0);
   EXPECT_EQ(singular.info[14], 1);
   double x[2] = {1.0, 2.0};
   singular.solve(x);
@@ -326,11 +336,12 @@ TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
 TEST(KktMa27Abi, SamePatternIsAnalysedOnce) {
   std::mt19937 rng(8);
   const Triplets t = random_kkt(50, 20, 3.0, 1e-4, rng);
-  Ma27Run first(t);
+  Ma27Analyses analyses;  // one solver's, as IpoptSolver keeps them
+  Ma27Run first(t, 1.0, &analyses);
   Triplets scaled = t;  // same triplets, other values
   for (double& v : scaled.a) v *= 2.0;
   scaled.dense *= 2.0;
-  Ma27Run second(scaled);
+  Ma27Run second(scaled, 1.0, &analyses);
   EXPECT_EQ(second.ikeep, first.ikeep);
   EXPECT_EQ(second.la, first.la);
   EXPECT_EQ(second.liw, first.liw);
@@ -345,7 +356,7 @@ TEST(KktMa27Abi, SamePatternIsAnalysedOnce) {
 
   const Triplets other = random_kkt(50, 20, 3.0, 1e-4, rng);
   ASSERT_NE(other.irn, t.irn);  // another pattern
-  Ma27Run third(other);
+  Ma27Run third(other, 1.0, &analyses);
   solves(third, other);
   solves(first, t);
   solves(third, other);
@@ -369,12 +380,10 @@ TEST(KktMa27Abi, ZeroPivotOutsideTheSaddlePointFormIsReportedOrPerturbed) {
   SparseLdl amd_only(t.n, t.nz(), t.irn.data(), t.jcn.data());
   if (amd_only.factorize(t.a.data()).ok) GTEST_SKIP() << "AMD's order has no zero pivot here";
   EXPECT_EQ(run.factorize(), -5);  // no pivot floor by default
-  set_static_pivot_floor(kStaticPivotFloor);
-  const long perturbed = ma27_counters().perturbed_factorizations;
-  const int info = run.factorize();
-  set_static_pivot_floor(0.0);
-  ASSERT_EQ(info, 0);
-  EXPECT_EQ(ma27_counters().perturbed_factorizations, perturbed + 1);
+  run.pivot_floor = kStaticPivotFloor;
+  const long perturbed = run.counters.perturbed_factorizations;
+  ASSERT_EQ(run.factorize(), 0);
+  EXPECT_EQ(run.counters.perturbed_factorizations, perturbed + 1);
   EXPECT_EQ(run.info[14], dense_negative_eigenvalues(t.dense));
   const Eigen::Vector3d b(1.0, -2.0, 0.5);
   const Eigen::Vector3d expected = t.dense.fullPivLu().solve(b);

@@ -230,13 +230,13 @@ TEST(KktLdlSchedule, PlanKktMatricesFactorAsLdl) {
   problem.settings.segments = 30;  // the same structure as N = 60, half the size
   problem.settings.nlp_solver = NlpSolver::kIpopt;
   std::vector<Triplets> matrices;
-  set_factorization_observer([&](const KktMatrixView& m) {
+  SolverOptions options;
+  options.kkt_observer = [&](const KktMatrixView& m) {
     matrices.push_back({m.n, std::vector<int>(m.irn, m.irn + m.nz),
                         std::vector<int>(m.icn, m.icn + m.nz),
                         std::vector<double>(m.values, m.values + m.nz), Eigen::MatrixXd()});
-  });
-  const PlanResult plan = solve_plan(problem, scenario_lqr_guess(s));
-  set_factorization_observer({});
+  };
+  const PlanResult plan = solve_plan(problem, scenario_lqr_guess(s), options);
   ASSERT_EQ(plan.status, PlanStatus::kSolved);
   int factored = 0, zero_pivots = 0;
   Exercised exercised;

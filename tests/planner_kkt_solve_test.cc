@@ -144,9 +144,8 @@ TEST(KktSolve, StaticPivotingFollowsMumpsIntoItsLocalMinimum) {
     const GuessTrajectory guess = scenario_lqr_guess(s);
     SolverOptions pivoted;
     pivoted.kkt_pivot_floor = kkt::kStaticPivotFloor;
-    kkt::ma27_counters() = {};
     const PlanResult ldl = solve_plan(problem, guess, pivoted);
-    const kkt::Ma27Counters counters = kkt::ma27_counters();
+    const KktCounters counters = ldl.final_attempt().kkt;
     EXPECT_EQ(mumps_fallbacks(ldl), 0);
     const PlanResult unpivoted = solve_plan(problem, guess);
     problem.settings.linear_solver = LinearSolver::kMumps;

@@ -41,11 +41,9 @@ struct Ordering {
   LdlSchedule schedule;
 };
 
-// The pattern and symbolic factorization of an analysis, kept per thread between MA27BD
-// calls (building them is half the cost of a factorization), with the scratch arrays of the
-// numeric step: a cache found by the triplets' pattern (`irn`, `icn`, which MA27AD and
-// MA27BD both receive), never the only copy of anything. MA27AD given a pattern it analysed
-// before (the next solve of the same problem, a warm re-plan) reuses its AMD order `perm`.
+// The pattern and symbolic factorization of an analysis (Ma27Analyses), with the scratch
+// arrays of the numeric step, found by the triplets' pattern (`irn`, `icn`, which MA27AD and
+// MA27BD both receive). MA27AD given a pattern it analysed before reuses its AMD order `perm`.
 // `zero_last` is the constrained order (zero_diagonal_last_order) of the last matrix whose
 // AMD order met a zero pivot, for its set of zero-diagonal and dense rows; `ax` holds that
 // matrix's values (assembled only for that test).
@@ -66,17 +64,21 @@ struct Analysis {
   std::vector<int> entry_first, entry_triplet, diagonal;
 };
 
-std::vector<std::unique_ptr<Analysis>>& kept_analyses() {
-  thread_local std::vector<std::unique_ptr<Analysis>> kept;
-  return kept;
-}
+using AnalysisList = std::vector<std::unique_ptr<Analysis>>;  // most recently made last
+
+}  // namespace
+
+struct unthrottled::kkt::Ma27Analyses::Kept {
+  AnalysisList analyses;
+};
+
+namespace {
 
 // Keeps the analysis of the pattern (of the triplets irn, icn) with the order in ikeep (n
 // entries).
-Analysis& keep_analysis(SymmetricCsc pattern, int nz, const int* irn, const int* icn,
-                        const int* ikeep) {
+Analysis& keep_analysis(AnalysisList& kept, SymmetricCsc pattern, int nz, const int* irn,
+                        const int* icn, const int* ikeep) {
   constexpr std::size_t kKept = 4;  // e.g. the main and the restoration phase's systems
-  std::vector<std::unique_ptr<Analysis>>& kept = kept_analyses();
   const int n = pattern.n();
   SymbolicLdl symbolic(pattern, ikeep);
   LdlSchedule schedule(pattern, ikeep, symbolic);
@@ -89,8 +91,8 @@ Analysis& keep_analysis(SymmetricCsc pattern, int nz, const int* irn, const int*
 }
 
 // The kept analysis of exactly this pattern, or null.
-Analysis* known_pattern(int n, int nz, const int* irn, const int* icn) {
-  for (const auto& a : kept_analyses()) {
+Analysis* known_pattern(const AnalysisList& kept, int n, int nz, const int* irn, const int* icn) {
+  for (const auto& a : kept) {
     if (a->pattern.n() == n && static_cast<int>(a->irn.size()) == nz &&
         std::equal(irn, irn + nz, a->irn.data()) && std::equal(icn, icn + nz, a->icn.data()))
       return a.get();
@@ -100,9 +102,9 @@ Analysis* known_pattern(int n, int nz, const int* irn, const int* icn) {
 
 // The analysis MA27AD left for these triplets; rebuilt in IKEEP's order if the cache has
 // dropped it since.
-Analysis& analysis(int n, int nz, const int* irn, const int* icn, const int* ikeep) {
-  if (Analysis* known = known_pattern(n, nz, irn, icn)) return *known;
-  return keep_analysis(SymmetricCsc(n, nz, irn, icn), nz, irn, icn, ikeep);
+Analysis& analysis(AnalysisList& kept, int n, int nz, const int* irn, const int* icn, const int* ikeep) {
+  if (Analysis* known = known_pattern(kept, n, nz, irn, icn)) return *known;
+  return keep_analysis(kept, SymmetricCsc(n, nz, irn, icn), nz, irn, icn, ikeep);
 }
 
 // Multiplications of a numeric factorization in an order: sum over columns of |L(:,k)|^2.
@@ -229,32 +231,40 @@ const Ordering* zero_diagonal_last_order(Analysis& kept) {
 }  // namespace
 
 namespace unthrottled::kkt {
-Ma27Counters& ma27_counters() {
-  thread_local Ma27Counters counters;
-  return counters;
-}
+Ma27Analyses::Ma27Analyses() : kept_(std::make_unique<Kept>()) {}
+Ma27Analyses::~Ma27Analyses() = default;
+Ma27Analyses::Ma27Analyses(Ma27Analyses&&) noexcept = default;
+Ma27Analyses& Ma27Analyses::operator=(Ma27Analyses&&) noexcept = default;
 
 namespace {
-std::function<void(const KktMatrixView&)>& factorization_observer() {
-  thread_local std::function<void(const KktMatrixView&)> observer;
-  return observer;
+const Ma27Context*& bound_context() {
+  thread_local const Ma27Context* context = nullptr;  // Ma27Scope: why per thread
+  return context;
 }
 }  // namespace
 
-void set_factorization_observer(std::function<void(const KktMatrixView&)> observer) {
-  factorization_observer() = std::move(observer);
+Ma27Scope::Ma27Scope(const Ma27Context& context)
+    : context_(context), previous_(bound_context()) {
+  bound_context() = &context_;
 }
-
-namespace {
-double& pivot_floor_setting() {
-  thread_local double floor = 0.0;
-  return floor;
-}
-}  // namespace
-
-void set_static_pivot_floor(double floor) { pivot_floor_setting() = floor; }
-double static_pivot_floor() { return pivot_floor_setting(); }
+Ma27Scope::~Ma27Scope() { bound_context() = previous_; }
 }  // namespace unthrottled::kkt
+
+namespace {
+// What an entry point works with: the bound context's, or (no Ma27Scope) its own for the
+// call: a fresh analysis cache, no floor, no observer, counters nobody reads.
+struct Call {
+  Call() {
+    if (const unthrottled::kkt::Ma27Context* bound = unthrottled::kkt::bound_context()) context = *bound;
+    if (context.analyses == nullptr) context.analyses = &own_analyses.emplace();
+    if (context.counters == nullptr) context.counters = &own_counters;
+  }
+  AnalysisList& kept() { return context.analyses->kept().analyses; }
+  unthrottled::kkt::Ma27Context context;
+  std::optional<unthrottled::kkt::Ma27Analyses> own_analyses;
+  unthrottled::KktCounters own_counters;
+};
+}  // namespace
 
 extern "C" {
 
@@ -269,16 +279,17 @@ void unthrottled_ma27id(int* icntl, double* cntl) {
 
 void unthrottled_ma27ad(int* n, int* nz, const int* irn, const int* icn, int*, int*, int* ikeep,
                         int*, int* nsteps, int*, int*, double*, int* info, double* ops) {
-  ++unthrottled::kkt::ma27_counters().analyses;
+  Call call;
+  ++call.context.counters->analyses;
   std::fill_n(info, 20, 0);
-  const Analysis* known = known_pattern(*n, *nz, irn, icn);
+  const Analysis* known = known_pattern(call.kept(), *n, *nz, irn, icn);
   if (known == nullptr) {
     SymmetricCsc a(*n, *nz, irn, icn);
     if (!unthrottled::kkt::amd_order(a, ikeep)) {
       info[0] = -1;
       return;
     }
-    known = &keep_analysis(std::move(a), *nz, irn, icn, ikeep);
+    known = &keep_analysis(call.kept(), std::move(a), *nz, irn, icn, ikeep);
   } else {
     std::copy(known->perm.begin(), known->perm.end(), ikeep);
   }
@@ -299,13 +310,14 @@ void unthrottled_ma27ad(int* n, int* nz, const int* irn, const int* icn, int*, i
 void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la,
                         int* iw, int* liw, int* ikeep, int*, int* maxfrt, int*, int*, double*,
                         int* info) {
-  unthrottled::kkt::Ma27Counters& counters = unthrottled::kkt::ma27_counters();
+  Call call;
+  unthrottled::KktCounters& counters = *call.context.counters;
   ++counters.factorizations;
   const Timer timer(&counters.factor_seconds);
   std::fill_n(info, 20, 0);
-  if (const auto& observer = unthrottled::kkt::factorization_observer(); observer)
-    observer(unthrottled::kkt::KktMatrixView{*n, *nz, irn, icn, a});
-  Analysis& kept = analysis(*n, *nz, irn, icn, ikeep);
+  if (const unthrottled::KktObserver* observer = call.context.observer; observer && *observer)
+    (*observer)(unthrottled::KktMatrixView{*n, *nz, irn, icn, a});
+  Analysis& kept = analysis(call.kept(), *n, *nz, irn, icn, ikeep);
   iw[0] = 0;  // no usable factor unless this call succeeds
   // AMD's order first; if it meets a zero pivot in a least-squares multiplier system, the
   // order that eliminates its zero block last (any other zero pivot is reported as singular).
@@ -314,7 +326,7 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
   const int* perm = ikeep;
   const SymbolicLdl* symbolic = &kept.symbolic;
   const LdlSchedule* schedule = &kept.schedule;
-  const double floor = unthrottled::kkt::static_pivot_floor();
+  const double floor = call.context.pivot_floor;
   const bool perturb = floor > 0.0 && !is_least_squares_system(kept, a);
   if (perturb) ++counters.perturbed_factorizations;
   unthrottled::kkt::FactorStatus status;
@@ -373,7 +385,9 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
 void unthrottled_ma27cd(int* n, double* a, int*, int* iw, int*, double* w, int*, double* rhs,
                         int*, int*, int*, double*) {
   if (iw[0] != kMagic || iw[1] != *n) return;  // no factor: leave RHS as it is
-  unthrottled::kkt::Ma27Counters& counters = unthrottled::kkt::ma27_counters();
+  unthrottled::KktCounters own;
+  const unthrottled::kkt::Ma27Context* bound = unthrottled::kkt::bound_context();
+  unthrottled::KktCounters& counters = bound && bound->counters ? *bound->counters : own;
   ++counters.solves;
   const Timer timer(&counters.solve_seconds);
   const int* perm = iw + kHeader;

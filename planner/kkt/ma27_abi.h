@@ -1,46 +1,68 @@
 // MA27's Fortran calling convention (MA27ID/AD/BD/CD) over the sparse LDL^T of sparse_ldl.h,
 // so Ipopt's MA27 interface (linear_solver ma27, fed through its HSL loader) factors its KKT
-// systems with it. The state lives in the caller's IKEEP, IW and A arrays, as with MA27
-// (a per-thread cache spares MA27BD rebuilding the pattern it analysed).
+// systems with it. The factors live in the caller's IKEEP, IW and A arrays, as with MA27;
+// the settings, counters and kept analyses of a solve come from the Ma27Scope it runs in.
 #pragma once
 
-#include <functional>
+#include <memory>
+
+#include "unthrottled/planner/kkt_report.h"
 
 namespace unthrottled::kkt {
-/// What the MA27 entry points did on this thread since the last reset (for benchmarks).
-struct Ma27Counters {
-  long analyses = 0, factorizations = 0, zero_pivots = 0, solves = 0;
-  long reorderings = 0;  ///< factorizations retried in the zero-diagonal-last order
-  long perturbed_factorizations = 0;  ///< factorizations run with a static pivot floor
-  long perturbed_pivots = 0;          ///< pivots raised to the floor in those
-  double factor_seconds = 0.0, solve_seconds = 0.0;
-  long factor_nonzeros = 0;  ///< strictly lower entries of L in the last factorization
-};
-Ma27Counters& ma27_counters();
 
-/// A matrix as MA27BD receives it: order n, nz triplets (1-based rows irn, columns icn,
-/// either triangle, duplicates summed) and their values.
-struct KktMatrixView {
-  int n = 0, nz = 0;
-  const int* irn = nullptr;
-  const int* icn = nullptr;
-  const double* values = nullptr;
-};
-/// Called with every matrix MA27BD is about to factorize on this thread (tests and tools
-/// that need Ipopt's KKT matrices); an empty function (the default) for none.
-void set_factorization_observer(std::function<void(const KktMatrixView&)> observer);
+/// The analyses MA27AD made (pattern, symbolic factorization, numeric schedule), found by
+/// the triplets' pattern, for MA27BD (building them is half the cost of a factorization)
+/// and for the next solve of the same pattern (a warm re-plan): a cache of the last few,
+/// never the only copy of anything (MA27BD rebuilds a dropped one in IKEEP's order). Owned
+/// by whoever calls Ipopt (planner_detail::IpoptSolver, kept over a Planner's solves).
+class Ma27Analyses {
+ public:
+  Ma27Analyses();
+  ~Ma27Analyses();
+  Ma27Analyses(Ma27Analyses&&) noexcept;
+  Ma27Analyses& operator=(Ma27Analyses&&) noexcept;
 
-/// Static pivot perturbation in MA27BD on this thread (LdlSchedule::factorize's
-/// pivot_floor). A per-thread setting because MA27's calling convention carries no context
-/// for Ipopt to pass on: IpoptSolver sets it for one solve and restores it after. With a floor > 0 every matrix but a least-squares multiplier system
+  struct Kept;  ///< the analyses (ma27_abi.cc)
+  Kept& kept() { return *kept_; }
+
+ private:
+  std::unique_ptr<Kept> kept_;
+};
+
+/// What the MA27 entry points work with during one solve: the caller's analyses, the
+/// static pivot floor (LdlSchedule::factorize's pivot_floor), an observer and the counters
+/// they add to. With a floor > 0 every matrix but a least-squares multiplier system
 /// [D J^T; J 0] (factored exactly, in the order that eliminates its zero block last) is
 /// factored once, in AMD's order, with each pivot |d_k| <= floor max_i |A(i,k)| raised to
 /// +-floor max_i |A(i,k)|, and its inertia reported, instead of a zero pivot being reported
 /// singular for Ipopt to regularize; Ipopt's iterative refinement against the unperturbed
-/// matrix removes the perturbation's error. 0 (the default): no perturbation, and the
-/// factors are SuiteSparse ldl_numeric's bit for bit.
-void set_static_pivot_floor(double floor);
-double static_pivot_floor();
+/// matrix removes the perturbation's error. 0: no perturbation, and the factors are
+/// SuiteSparse ldl_numeric's bit for bit.
+struct Ma27Context {
+  Ma27Analyses* analyses = nullptr;
+  double pivot_floor = 0.0;
+  const KktObserver* observer = nullptr;  ///< null or empty: none
+  KktCounters* counters = nullptr;        ///< null: not counted
+};
+
+/// Binds `context` to the MA27 entry points called on this thread while the scope lives
+/// (the binding before it is restored after). The one per-thread state of planner/kkt:
+/// Ipopt 3.11 hands MA27 only arrays, and its public headers (the Debian package's
+/// /usr/include/coin) declare no class through which a solver could be given context.
+/// Without a scope the entry points keep nothing: no floor, no observer, no counters, and
+/// each MA27BD rebuilds its analysis in IKEEP's order.
+class Ma27Scope {
+ public:
+  explicit Ma27Scope(const Ma27Context& context);
+  ~Ma27Scope();
+  Ma27Scope(const Ma27Scope&) = delete;
+  Ma27Scope& operator=(const Ma27Scope&) = delete;
+
+ private:
+  Ma27Context context_;
+  const Ma27Context* previous_;
+};
+
 /// The floor to set: sqrt of the machine epsilon (PARDISO's choice: the perturbation's
 /// error and the round-off of L's 1/floor growth are then both ~1e-8 relative).
 inline constexpr double kStaticPivotFloor = 1e-8;

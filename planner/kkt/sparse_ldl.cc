@@ -130,9 +130,10 @@ LdlAnalysis::LdlAnalysis(int n, int nz, const int* irn, const int* jcn)
       symbolic(pattern, perm.data()),
       schedule(pattern, perm.data(), symbolic) {}
 
-std::shared_ptr<const LdlAnalysis> shared_analysis(int n, int nz, const int* irn, const int* jcn) {
+std::shared_ptr<const LdlAnalysis> LdlAnalyses::analysis(int n, int nz, const int* irn,
+                                                         const int* jcn) {
   constexpr std::size_t kKept = 4;  // e.g. a few problems solved in turn (both Hermite-Simpson forms)
-  thread_local std::vector<std::shared_ptr<const LdlAnalysis>> kept;
+  std::vector<std::shared_ptr<const LdlAnalysis>>& kept = kept_;
   for (const auto& a : kept) {
     if (a->pattern.n() == n && static_cast<int>(a->irn.size()) == nz &&
         std::equal(irn, irn + nz, a->irn.data()) && std::equal(jcn, jcn + nz, a->jcn.data()))

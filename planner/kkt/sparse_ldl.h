@@ -129,10 +129,17 @@ struct LdlAnalysis {
   LdlSchedule schedule;
 };
 
-/// The analysis of these triplets, shared with this thread's earlier calls for the same
-/// triplets among the last few patterns it analysed (the next solve of the same problem
-/// skips AMD and the schedule); throws as LdlAnalysis does.
-std::shared_ptr<const LdlAnalysis> shared_analysis(int n, int nz, const int* irn, const int* jcn);
+/// The last few triplet patterns analysed, owned by whoever solves them in turn (the
+/// Planner, over its interior point solves): the next solve of the same pattern skips AMD
+/// and the schedule.
+class LdlAnalyses {
+ public:
+  /// The analysis of these triplets, kept or made (then kept); throws as LdlAnalysis does.
+  std::shared_ptr<const LdlAnalysis> analysis(int n, int nz, const int* irn, const int* jcn);
+
+ private:
+  std::vector<std::shared_ptr<const LdlAnalysis>> kept_;  ///< most recently made last
+};
 
 /// An owning factorization for direct use (tests, tools): analyze once, factorize, solve.
 class SparseLdl {
