@@ -127,14 +127,14 @@ struct KeptApplication {
 
 struct IpoptSolver::Applications {
   std::vector<KeptApplication> kept;  ///< at most one per linear solver and start
-  kkt::Ma27Analyses ldl_analyses;     ///< of their KKT patterns, for ldl's MA27 calls
 };
 
 IpoptSolver::IpoptSolver() : applications_(std::make_unique<Applications>()) {}
 IpoptSolver::~IpoptSolver() = default;
 
 PlanResult IpoptSolver::solve(const NlpInstance& instance, const PlannerSettings& s,
-                              const SolverOptions& options, LinearSolver linear_solver) {
+                              const SolverOptions& options, LinearSolver linear_solver,
+                              kkt::Ma27Analyses& analyses) {
   // Debian's sequential MUMPS (libmumps-seq) keeps global state and is not thread-safe:
   // solves on several threads (guided campaigns) take MUMPS one at a time.
   static std::mutex mumps_mutex;
@@ -182,7 +182,7 @@ PlanResult IpoptSolver::solve(const NlpInstance& instance, const PlannerSettings
   } detach{Ipopt::GetRawPtr(kept->nlp)};
   kept->nlp->set_instance(&instance, &result);
   const kkt::Ma27Scope ldl_context(
-      {&applications_->ldl_analyses, linear_solver == LinearSolver::kLdl ? options.kkt_pivot_floor : 0.0,
+      {&analyses, linear_solver == LinearSolver::kLdl ? options.kkt_pivot_floor : 0.0,
        &options.kkt_observer, &attempt.kkt});
   const Clock::time_point start = Clock::now();
   const Ipopt::ApplicationReturnStatus status =

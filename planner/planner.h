@@ -74,7 +74,8 @@ bool next_attempt_may_help(const SolveAttempt& attempt);
 
 /// Solves the problem from `guess` (GuessTrajectory samples, or its raw iterate and
 /// multipliers for a warm start) by the attempts of attempt_policy(); the result is the last
-/// attempt's, its summary lists every attempt. Infeasibility, iteration limits and solver
+/// attempt's, its summary lists every attempt. A Planner for this solve alone, with this
+/// thread's memo of pattern analyses (the same plan as with none: Planner). Infeasibility, iteration limits and solver
 /// failures are reported in PlanResult::status, never thrown. Throws
 /// std::invalid_argument for a problem the transcription cannot build (see Transcription)
 /// or an empty guess.
@@ -93,7 +94,8 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
 /// computed once per application, so only identity scaling can be carried over). Any other
 /// problem gets a new application. Each result is the one solve_plan() gives for the same
 /// problem and guess: every iterate of Ipopt depends only on the problem, the guess and the
-/// options. Not thread-safe: one Planner per thread.
+/// options. Not thread-safe: one thread at a time solves on a Planner (any thread: its
+/// options, caches and counters are its own: test PlannerConcurrency).
 class Planner {
  public:
   explicit Planner(SolverOptions options = {});
@@ -107,9 +109,14 @@ class Planner {
   int reused_solves() const;
 
  private:
+  friend PlanResult solve_plan(const PlanProblem&, const GuessTrajectory&, const SolverOptions&);
+  /// A Planner whose pattern analyses are `workspace`'s (solve_plan's).
+  Planner(SolverOptions options, planner_detail::PlannerWorkspace* workspace);
+
   SolverOptions options_;
   std::unique_ptr<planner_detail::IpoptSolver> ipopt_;
-  std::unique_ptr<planner_detail::PlannerWorkspace> workspace_;
+  std::unique_ptr<planner_detail::PlannerWorkspace> own_workspace_;  ///< null: not its own
+  planner_detail::PlannerWorkspace* workspace_;
 };
 
 /// x linear in time from x(0) to the touchdown target (position), constant velocity,

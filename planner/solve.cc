@@ -36,7 +36,12 @@ bool next_attempt_may_help(const SolveAttempt& attempt) {
 Planner::Planner(SolverOptions options)
     : options_(std::move(options)),
       ipopt_(std::make_unique<planner_detail::IpoptSolver>()),
-      workspace_(std::make_unique<planner_detail::PlannerWorkspace>()) {}
+      own_workspace_(std::make_unique<planner_detail::PlannerWorkspace>()),
+      workspace_(own_workspace_.get()) {}
+Planner::Planner(SolverOptions options, planner_detail::PlannerWorkspace* workspace)
+    : options_(std::move(options)),
+      ipopt_(std::make_unique<planner_detail::IpoptSolver>()),
+      workspace_(workspace) {}
 Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
@@ -54,7 +59,8 @@ PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& gue
                  ? planner_detail::solve_with_interior_point(instance, problem.settings,
                                                              options_.verbose,
                                                              workspace_->interior_point_kkt)
-                 : ipopt_->solve(instance, problem.settings, options_, choice.linear_solver);
+                 : ipopt_->solve(instance, problem.settings, options_, choice.linear_solver,
+                                 workspace_->ipopt_kkt);
     attempts.push_back(result.final_attempt());
     if (!next_attempt_may_help(attempts.back())) break;
   }
@@ -73,7 +79,10 @@ PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& gue
 
 PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
                       const SolverOptions& options) {
-  return Planner(options).solve(problem, guess);
+  // Per thread because no caller owns solve_plan's Planner: without it each cold solve of a
+  // pattern solved before costs ~9 % more instructions (bench_planner HS60Cold, callgrind).
+  thread_local planner_detail::PlannerWorkspace workspace;
+  return Planner(options, &workspace).solve(problem, guess);
 }
 
 namespace planner_detail {

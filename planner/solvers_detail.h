@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "unthrottled/planner/compressed_transcription.h"
+#include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/kkt/sparse_ldl.h"
 #include "unthrottled/planner/nlp_instance_detail.h"
 #include "unthrottled/planner/planner.h"
@@ -12,8 +13,10 @@
 namespace unthrottled::planner_detail {
 
 /// What a Planner keeps over its solves besides Ipopt's applications: the analyses of the
-/// interior point's KKT patterns and the compressed transcription's derivative schedules.
+/// KKT patterns (Ipopt's, through MA27, and the interior point's) and the compressed
+/// transcription's derivative schedules; memos of the patterns alone, no setting.
 struct PlannerWorkspace {
+  kkt::Ma27Analyses ipopt_kkt;
   kkt::LdlAnalyses interior_point_kkt;
   CompressedScheduleCache schedules;
 };
@@ -32,8 +35,10 @@ class IpoptSolver {
   IpoptSolver();
   ~IpoptSolver();
 
+  /// ldl's KKT patterns are analysed by `analyses` (the Planner's workspace).
   PlanResult solve(const NlpInstance& instance, const PlannerSettings& settings,
-                   const SolverOptions& options, LinearSolver linear_solver);
+                   const SolverOptions& options, LinearSolver linear_solver,
+                   kkt::Ma27Analyses& analyses);
   int reused_solves() const { return reused_; }
 
  private:

@@ -385,9 +385,8 @@ void unthrottled_ma27bd(int* n, int* nz, const int* irn, const int* icn, double*
 void unthrottled_ma27cd(int* n, double* a, int*, int* iw, int*, double* w, int*, double* rhs,
                         int*, int*, int*, double*) {
   if (iw[0] != kMagic || iw[1] != *n) return;  // no factor: leave RHS as it is
-  unthrottled::KktCounters own;
-  const unthrottled::kkt::Ma27Context* bound = unthrottled::kkt::bound_context();
-  unthrottled::KktCounters& counters = bound && bound->counters ? *bound->counters : own;
+  Call call;
+  unthrottled::KktCounters& counters = *call.context.counters;
   ++counters.solves;
   const Timer timer(&counters.solve_seconds);
   const int* perm = iw + kHeader;

@@ -133,15 +133,14 @@ LdlAnalysis::LdlAnalysis(int n, int nz, const int* irn, const int* jcn)
 std::shared_ptr<const LdlAnalysis> LdlAnalyses::analysis(int n, int nz, const int* irn,
                                                          const int* jcn) {
   constexpr std::size_t kKept = 4;  // e.g. a few problems solved in turn (both Hermite-Simpson forms)
-  std::vector<std::shared_ptr<const LdlAnalysis>>& kept = kept_;
-  for (const auto& a : kept) {
+  for (const auto& a : kept_) {
     if (a->pattern.n() == n && static_cast<int>(a->irn.size()) == nz &&
         std::equal(irn, irn + nz, a->irn.data()) && std::equal(jcn, jcn + nz, a->jcn.data()))
       return a;
   }
   auto analysis = std::make_shared<const LdlAnalysis>(n, nz, irn, jcn);
-  if (kept.size() == kKept) kept.erase(kept.begin());
-  kept.push_back(analysis);
+  if (kept_.size() == kKept) kept_.erase(kept_.begin());
+  kept_.push_back(analysis);
   return analysis;
 }
 
