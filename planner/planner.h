@@ -74,11 +74,11 @@ bool next_attempt_may_help(const SolveAttempt& attempt);
 
 /// Solves the problem from `guess` (GuessTrajectory samples, or its raw iterate and
 /// multipliers for a warm start) by the attempts of attempt_policy(); the result is the last
-/// attempt's, its summary lists every attempt. A Planner for this solve alone, with this
-/// thread's memo of pattern analyses (the same plan as with none: Planner). Infeasibility, iteration limits and solver
-/// failures are reported in PlanResult::status, never thrown. Throws
-/// std::invalid_argument for a problem the transcription cannot build (see Transcription)
-/// or an empty guess.
+/// attempt's, its summary lists every attempt: a Planner for this solve alone, with this
+/// thread's memo of pattern analyses (the plan is the same without). Infeasibility,
+/// iteration limits and solver failures are reported in PlanResult::status, never thrown.
+/// Throws std::invalid_argument for a problem the transcription cannot build (see
+/// Transcription) or an empty guess.
 PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
                       const SolverOptions& options = {});
 

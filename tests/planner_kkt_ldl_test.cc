@@ -185,9 +185,8 @@ TEST(KktLdl, PerturbedZeroPivotsKeepInertiaAndRefineToTheSolution) {
 }
 
 // Calls the MA27 entry points the way Ipopt's Ma27TSolverInterface does: MA27AD with IKEEP
-// of 3N, then arrays sized from INFO(5)/INFO(6), MA27BD, and MA27CD per right-hand side.
-// MA27's calls on one matrix as Ipopt makes them, each in a Ma27Scope of the run's analyses
-// (its own unless given), pivot floor and counters.
+// of 3N, then arrays sized from INFO(5)/INFO(6), MA27BD, and MA27CD per right-hand side;
+// each call in a Ma27Scope of the run's analyses (its own unless given), floor and counters.
 struct Ma27Run {
   explicit Ma27Run(const Triplets& t, double size_factor = 1.0, Ma27Analyses* shared = nullptr)
       : t_(t), analyses(shared != nullptr ? shared : &own_analyses) {
@@ -336,7 +335,7 @@ TEST(KktMa27Abi, LeastSquaresMultiplierSystemIsFactoredIdentityFirst) {
 TEST(KktMa27Abi, SamePatternIsAnalysedOnce) {
   std::mt19937 rng(8);
   const Triplets t = random_kkt(50, 20, 3.0, 1e-4, rng);
-  Ma27Analyses analyses;  // one solver's, as IpoptSolver keeps them
+  Ma27Analyses analyses;  // one solver's, as a Planner's workspace keeps them
   Ma27Run first(t, 1.0, &analyses);
   Triplets scaled = t;  // same triplets, other values
   for (double& v : scaled.a) v *= 2.0;

@@ -14,7 +14,7 @@ namespace unthrottled::kkt {
 /// the triplets' pattern, for MA27BD (building them is half the cost of a factorization)
 /// and for the next solve of the same pattern (a warm re-plan): a cache of the last few,
 /// never the only copy of anything (MA27BD rebuilds a dropped one in IKEEP's order). Owned
-/// by whoever calls Ipopt (planner_detail::IpoptSolver, kept over a Planner's solves).
+/// by whoever calls Ipopt (a Planner's workspace, kept over its solves).
 class Ma27Analyses {
  public:
   Ma27Analyses();
