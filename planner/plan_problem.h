@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "unthrottled/planner/kkt_report.h"
+#include "unthrottled/planner/ldl_report.h"
 #include "unthrottled/sim/propulsion.h"
 #include "unthrottled/sim/state.h"
 #include "unthrottled/sim/thrust_factor.h"
@@ -195,7 +195,7 @@ struct SolveAttempt {
   double solve_time_ms = 0.0;          ///< wall time of the run
   double function_time_ms = 0.0;       ///< of which inside our callbacks
   double linear_solver_time_ms = 0.0;  ///< of which in KKT solves
-  KktCounters kkt;  ///< what ldl's LDL^T did for Ipopt (kkt_report.h)
+  KktCounters kkt;  ///< what ldl's LDL^T did for Ipopt (ldl_report.h)
 };
 
 /// How a plan ended and what it took (Ceres' Solver::Summary): the termination, every

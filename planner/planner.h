@@ -37,7 +37,7 @@ struct SolverOptions {
   /// With a floor the LDL^T reports the inertia of the unregularized KKT matrices as a
   /// pivoting solver does, and Ipopt keeps its default regularization options.
   double kkt_pivot_floor = 0.0;
-  /// Called with every KKT matrix ldl factors for Ipopt (kkt_report.h); configures nothing.
+  /// Called with every KKT matrix ldl factors for Ipopt (ldl_report.h); configures nothing.
   KktObserver kkt_observer;
   /// Who solves a warm start (a guess with multipliers) first: Ipopt (the default), or the
   /// interior point from the guess's multipliers, Ipopt where it fails (attempt_policy()).

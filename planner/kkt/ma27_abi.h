@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "unthrottled/planner/kkt_report.h"
+#include "unthrottled/planner/ldl_report.h"
 
 namespace unthrottled::kkt {
 
