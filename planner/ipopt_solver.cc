@@ -133,7 +133,8 @@ IpoptSolver::IpoptSolver() : applications_(std::make_unique<Applications>()) {}
 IpoptSolver::~IpoptSolver() = default;
 
 PlanResult IpoptSolver::solve(const NlpInstance& instance, const PlannerSettings& s,
-                              const SolverOptions& options, LinearSolver linear_solver) {
+                              const SolverOptions& options, LinearSolver linear_solver,
+                              kkt::Ma27Analyses& analyses) {
   // Debian's sequential MUMPS (libmumps-seq) keeps global state and is not thread-safe:
   // solves on several threads (guided campaigns) take MUMPS one at a time.
   static std::mutex mumps_mutex;
@@ -180,11 +181,9 @@ PlanResult IpoptSolver::solve(const NlpInstance& instance, const PlannerSettings
     ~Detach() { nlp->set_instance(nullptr, nullptr); }
   } detach{Ipopt::GetRawPtr(kept->nlp)};
   kept->nlp->set_instance(&instance, &result);
-  struct PivotFloor {  // this solve's, on this thread, for MA27BD
-    double previous = kkt::static_pivot_floor();
-    explicit PivotFloor(double floor) { kkt::set_static_pivot_floor(floor); }
-    ~PivotFloor() { kkt::set_static_pivot_floor(previous); }
-  } pivot_floor{linear_solver == LinearSolver::kLdl ? options.kkt_pivot_floor : 0.0};
+  const kkt::Ma27Scope ldl_context(
+      {&analyses, linear_solver == LinearSolver::kLdl ? options.kkt_pivot_floor : 0.0,
+       &options.kkt_observer, &attempt.kkt});
   const Clock::time_point start = Clock::now();
   const Ipopt::ApplicationReturnStatus status =
       reuse ? kept->app->ReOptimizeTNLP(kept->nlp) : kept->app->OptimizeTNLP(kept->nlp);

@@ -14,7 +14,8 @@
 namespace unthrottled {
 
 namespace planner_detail {
-class IpoptSolver;  // solvers_detail.h
+class IpoptSolver;       // solvers_detail.h
+struct PlannerWorkspace;
 }
 
 /// How the solvers run, beside the problem's settings. Output goes to the terminal only when
@@ -32,10 +33,12 @@ struct SolverOptions {
   /// A failed Ipopt solve on ldl (not at the iteration limit) is solved again by Ipopt on
   /// MUMPS from the same guess (attempt_policy()).
   bool mumps_fallback = true;
-  /// ldl's static pivot floor during Ipopt's solve (kkt::set_static_pivot_floor; 0: none).
+  /// ldl's static pivot floor during Ipopt's solve (kkt::Ma27Context; 0: none).
   /// With a floor the LDL^T reports the inertia of the unregularized KKT matrices as a
   /// pivoting solver does, and Ipopt keeps its default regularization options.
   double kkt_pivot_floor = 0.0;
+  /// Called with every KKT matrix ldl factors for Ipopt (ldl_report.h); configures nothing.
+  KktObserver kkt_observer;
   /// Who solves a warm start (a guess with multipliers) first: Ipopt (the default), or the
   /// interior point from the guess's multipliers, Ipopt where it fails (attempt_policy()).
   NlpSolver warm_start_solver = NlpSolver::kIpopt;
@@ -71,10 +74,11 @@ bool next_attempt_may_help(const SolveAttempt& attempt);
 
 /// Solves the problem from `guess` (GuessTrajectory samples, or its raw iterate and
 /// multipliers for a warm start) by the attempts of attempt_policy(); the result is the last
-/// attempt's, its summary lists every attempt. Infeasibility, iteration limits and solver
-/// failures are reported in PlanResult::status, never thrown. Throws
-/// std::invalid_argument for a problem the transcription cannot build (see Transcription)
-/// or an empty guess.
+/// attempt's, its summary lists every attempt: a Planner for this solve alone, with this
+/// thread's memo of pattern analyses (the plan is the same without). Infeasibility,
+/// iteration limits and solver failures are reported in PlanResult::status, never thrown.
+/// Throws std::invalid_argument for a problem the transcription cannot build (see
+/// Transcription) or an empty guess.
 PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
                       const SolverOptions& options = {});
 
@@ -90,7 +94,8 @@ PlanResult solve_plan(const PlanProblem& problem, const GuessTrajectory& guess,
 /// computed once per application, so only identity scaling can be carried over). Any other
 /// problem gets a new application. Each result is the one solve_plan() gives for the same
 /// problem and guess: every iterate of Ipopt depends only on the problem, the guess and the
-/// options. Not thread-safe: one Planner per thread.
+/// options. Not thread-safe: one thread at a time solves on a Planner (any thread: its
+/// options, caches and counters are its own: test PlannerConcurrency).
 class Planner {
  public:
   explicit Planner(SolverOptions options = {});
@@ -104,8 +109,14 @@ class Planner {
   int reused_solves() const;
 
  private:
+  friend PlanResult solve_plan(const PlanProblem&, const GuessTrajectory&, const SolverOptions&);
+  /// A Planner whose pattern analyses are `workspace`'s (solve_plan's).
+  Planner(SolverOptions options, planner_detail::PlannerWorkspace* workspace);
+
   SolverOptions options_;
   std::unique_ptr<planner_detail::IpoptSolver> ipopt_;
+  std::unique_ptr<planner_detail::PlannerWorkspace> own_workspace_;  ///< null: not its own
+  planner_detail::PlannerWorkspace* workspace_;
 };
 
 /// x linear in time from x(0) to the touchdown target (position), constant velocity,
