@@ -11,7 +11,7 @@ foreach(source ${BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE app_lib)
   endif()
   target_compile_definitions(${name} PRIVATE UNTHROTTLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # The independent plan checker (plan_feasibility.h) is the tests' and planner_robustness's.
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  # The independent plan checker, tests/support/plan_feasibility.h, for planner_robustness.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

@@ -51,7 +51,7 @@
 #include <string>
 #include <vector>
 
-#include "plan_feasibility.h"  // tests/
+#include "plan_feasibility.h"  // tests/support/
 #include "unthrottled/planner/kkt/ma27_abi.h"
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/scenario/scenario.h"

@@ -15,7 +15,7 @@
 // The mean thrust is then T a(g A) (first harmonic; the dT row's feedback on the vertical
 // swing at 2 w, the sensor delay and the sin nonlinearity are neglected). For the paper
 // vehicle at 3 Hz g is near 1.1 with an ideal gimbal and near 1.9 behind its actuator, and
-// flown hovers agree (tests/controller_pitch_swing_test.cc; docs/results.md); the paper's
+// flown hovers agree (tests/controller/pitch_swing_test.cc; docs/results.md); the paper's
 // model is g = 1.
 #pragma once
 

@@ -5,7 +5,7 @@
 // interpolation of controller/reference_trajectory.h and controller/tvlqr.h, A(dT) of
 // sim/thrust_factor.h, the saturations of eqs. 43-46, the oscillation phase of
 // oscillation_phase_sin, the motor's T(t) and m(t) of sim/propulsion.h, and the discrete
-// integral action of controller/discrete_law.h. The SIL test (tests/export_sil_test.cc)
+// integral action of controller/discrete_law.h. The SIL test (tests/mission/export_sil_test.cc)
 // flies it against the C++ law.
 #pragma once
 

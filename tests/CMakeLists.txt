@@ -1,35 +1,49 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program for every tests/*_test.cc, linked against every library of the project:
-# one link instead of one per file (each sanitizer link takes seconds). ctest still runs each
-# test in its own process (gtest_discover_tests), in parallel.
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# Two test programs: tests/<module>/*_test.cc (the libraries, called directly) and
+# tests/cli/*_test.cc (tests that start the program), each linked against every library of
+# the project: one link per program instead of one per file (each sanitizer link takes
+# seconds). ctest runs each test in its own process (gtest_discover_tests), in parallel;
+# `ctest -L unit` or `ctest -L cli` runs one kind. Shared helpers are in tests/support/.
+file(GLOB_RECURSE UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+list(FILTER UNIT_TEST_SOURCES EXCLUDE REGEX "/tests/(cli|consumer)/")
+file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cc)
 if(NOT TARGET unthrottled_mpi)  # built without MPI: no mpirun campaigns to test
-  list(REMOVE_ITEM TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi_test.cc)
+  list(REMOVE_ITEM UNIT_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/campaign/mpi_test.cc)
 endif()
-add_executable(unthrottled_tests ${TEST_SOURCES})
-# Compiled eight files at a time (a unity build): GoogleTest's, Eigen's and the JSON library's
-# inline code is generated once per batch instead of once per file (6 small test files: 24.6 s
-# CPU apart, 7.6 s as one). Names in one file's anonymous namespace must not repeat another's.
-set_target_properties(unthrottled_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-if(UNTHROTTLED_PRECOMPILE_HEADERS)
-  target_precompile_headers(unthrottled_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>)
-endif()
-target_link_libraries(unthrottled_tests PRIVATE app_lib GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS})
-# planner_kkt_schedule_test.cc checks the KKT factorization against SuiteSparse LDL's own one.
+foreach(kind unit cli)
+  if(kind STREQUAL "unit")
+    set(program unthrottled_tests)
+    set(sources ${UNIT_TEST_SOURCES})
+  else()
+    set(program unthrottled_cli_tests)
+    set(sources ${CLI_TEST_SOURCES})
+  endif()
+  add_executable(${program} ${sources})
+  # Compiled eight files at a time (a unity build): GoogleTest's, Eigen's and the JSON
+  # library's inline code is generated once per batch instead of once per file. Names in
+  # one file's anonymous namespace must not repeat another's.
+  set_target_properties(${program} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  if(UNTHROTTLED_PRECOMPILE_HEADERS)
+    target_precompile_headers(${program} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>)
+  endif()
+  target_link_libraries(${program} PRIVATE app_lib GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS})
+  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${program} PRIVATE
+    UNTHROTTLED_BINARY="$<TARGET_FILE:unthrottled>"
+    UNTHROTTLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${program} unthrottled)
+  gtest_discover_tests(${program} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${kind})
+endforeach()
+# planner/kkt_schedule_test.cc checks the KKT factorization against SuiteSparse LDL's own one.
 target_link_libraries(unthrottled_tests PRIVATE ${SUITESPARSE_LDL_LIBRARY})
-target_include_directories(unthrottled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(unthrottled_tests PRIVATE
-  UNTHROTTLED_BINARY="$<TARGET_FILE:unthrottled>"
-  UNTHROTTLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(unthrottled_tests unthrottled)
-gtest_discover_tests(unthrottled_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Campaigns on a private one-node Slurm cluster (srun --mpi=pmix, the sbatch script, stop and
 # resume); skipped where Slurm or munge is not installed. Release builds only: it passes with
 # a sanitizer build too (tests/lsan_openmpi.supp in LSAN_OPTIONS) but takes six times the CPU,
-# and there the same runner code is checked through mpirun (campaign_mpi_test.cc).
+# and there the same runner code is checked through mpirun (tests/campaign/mpi_test.cc).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME SlurmCluster.SrunAndSbatchCampaigns

@@ -1,5 +1,5 @@
 // Flying the plan through the program: plan, track with each model, compare (the
-// comparison itself is checked on known answers in app_compare_test.cc); the --gains flag
+// comparison itself is checked on known answers in tests/mission/compare_test.cc); the --gains flag
 // (TVLQR against constant gains), and bad references.
 #include <gtest/gtest.h>
 

@@ -1,8 +1,6 @@
-// compare_trajectories on trajectories whose answers are known in closed form: a linear plan
-// (which linear interpolation reproduces exactly at any time) flown with a constant offset
-// in px, a sinusoidal deviation in pz (its RMS over whole periods of uniform samples is
-// a / sqrt(2), its largest value a), samples outside the planned span, and a touchdown at
-// a known place, speed and time; then the same files through `unthrottled compare --json`.
+// compare_trajectories on the plan and flight whose answers are known in closed form
+// (compare_test_support.h): constant and sinusoidal deviations, samples outside the
+// planned span, a touchdown at a known place, speed and time, and bad flights.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,57 +19,13 @@
 
 namespace unthrottled {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kToDeg = 180.0 / kPi;
-
 using testing::csv_table;
 
-const std::vector<std::string> kPlannedNames = {"t", "px", "pz", "vx", "vz", "theta", "q"};
-const std::vector<std::string> kFlownNames = {"t", "px", "pz", "vx", "vz", "theta", "q", "delta"};
-
-// The plan: t in [0, 1] every 0.01 s, each state linear in t.
-State planned_state(double t) {
-  return (State() << -2.0 + 2.0 * t, 1.0 - t, 2.0, -1.0, 0.02 * t, -0.01).finished();
-}
+using namespace testing::known;
 
 // The comparison of two tables as compare reads them from files.
 Comparison compare_tables(const CsvTable& planned, const CsvTable& flown) {
   return compare_trajectories(trajectory_samples(planned), trajectory_samples(flown));
-}
-
-CsvTable linear_plan() {
-  std::vector<std::vector<double>> rows;
-  for (int k = 0; k <= 100; ++k) {
-    const double t = 0.01 * k;
-    const State x = planned_state(t);
-    rows.push_back({t, x[0], x[1], x[2], x[3], x[4], x[5]});
-  }
-  return csv_table("planned.csv", kPlannedNames, rows);
-}
-
-// Known deviations of the flight from the plan.
-constexpr double kPxOffset = 0.3;   // m, constant
-constexpr double kPzAmplitude = 0.4;  // m, of a sine over one period
-constexpr int kSamples = 40;        // flown samples inside the plan, a multiple of 4
-constexpr double kTouchdownT = 1.05, kTouchdownPx = 0.25, kTouchdownVz = -0.4;
-
-// The flight: kSamples samples at t_k = (k + 0.5) / kSamples (between the plan's samples, so
-// the plan is interpolated), px off by kPxOffset, pz off by a sin(2 pi k / kSamples), the
-// other states as planned; then a touchdown after the plan's end, far from it (ignored by the
-// RMS and maxima, used by the touchdown figures). theta and delta peak at known values.
-CsvTable known_flight() {
-  std::vector<std::vector<double>> rows;
-  for (int k = 0; k < kSamples; ++k) {
-    const double t = (k + 0.5) / kSamples;
-    State x = planned_state(t);
-    x[state::kPx] += kPxOffset;
-    x[state::kPz] += kPzAmplitude * std::sin(2.0 * kPi * k / kSamples);
-    const double delta = k == 7 ? -0.2 : 0.01;
-    rows.push_back({t, x[0], x[1], x[2], x[3], x[4], x[5], delta});
-  }
-  rows.push_back({kTouchdownT, kTouchdownPx, 0.0, 5.0, kTouchdownVz, -0.1, 3.0, 0.0});
-  return csv_table("flown.csv", kFlownNames, rows);
 }
 
 TEST(CompareTrajectories, IdenticalTrajectoriesGiveZeros) {
@@ -143,39 +97,6 @@ TEST(CompareTrajectories, BadFlightsAreErrorsNamingTheFile) {
   CsvTable no_theta = known_flight();
   no_theta.names[5] = "pitch";
   EXPECT_THROW(compare_tables(linear_plan(), no_theta), InputError);
-}
-
-void write_csv(const std::string& path, const CsvTable& t) {
-  std::ofstream out(path);
-  out.precision(17);
-  for (std::size_t c = 0; c < t.names.size(); ++c) out << (c ? "," : "") << t.names[c];
-  out << "\n";
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    for (std::size_t c = 0; c < t.names.size(); ++c) out << (c ? "," : "") << t.columns[c][r];
-    out << "\n";
-  }
-}
-
-// The program reads the files and prints the same known figures (17 digits written, so the
-// values round-trip; the JSON keeps them to 1e-14).
-TEST(CompareCommand, JsonGivesTheKnownFigures) {
-  const testing::TempDir dir;
-  const std::string planned = (dir / "planned.csv").string(), flown = (dir / "flown.csv").string();
-  write_csv(planned, linear_plan());
-  write_csv(flown, known_flight());
-  const auto r = testing::run_unthrottled("compare '" + planned + "' '" + flown + "' --json");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto j = nlohmann::json::parse(r.output);
-  EXPECT_NEAR(j["rms"]["px"].get<double>(), kPxOffset, 1e-14);
-  EXPECT_NEAR(j["rms"]["pz"].get<double>(), kPzAmplitude / std::sqrt(2.0), 1e-14);
-  EXPECT_NEAR(j["max_abs"]["pz"].get<double>(), kPzAmplitude, 1e-14);
-  EXPECT_NEAR(j["rms"]["vx"].get<double>(), 0.0, 1e-14);
-  EXPECT_NEAR(j["max_position_deviation_m"].get<double>(), std::hypot(kPxOffset, kPzAmplitude), 1e-14);
-  EXPECT_NEAR(j["touchdown_position_error_m"].get<double>(), kTouchdownPx, 1e-14);  // plan ends at px 0
-  EXPECT_NEAR(j["touchdown_time_error_s"].get<double>(), 0.05, 1e-14);
-  EXPECT_EQ(j["touchdown_vz_mps"].get<double>(), kTouchdownVz);
-  EXPECT_TRUE(j["flown_touched_down"].get<bool>());
-  EXPECT_NEAR(j["max_abs_delta_deg"].get<double>(), 0.2 * kToDeg, 1e-12);
 }
 
 }  // namespace

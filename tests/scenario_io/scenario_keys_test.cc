@@ -1,8 +1,8 @@
-// The scenario key table against the loader and the docs: docs/scenarios.md is what
-// `scenario-keys` prints; every bound the table states is enforced (a value just outside
-// it is refused, naming the key and the value); every allowed word is understood; absent
-// keys take the defaults of the library structs; a key the table does not describe
-// cannot be read.
+// The scenario key table against the loader: every bound the table states is enforced (a
+// value just outside it is refused, naming the key and the value); every allowed word is
+// understood; absent keys take the defaults of the library structs; a key the table does
+// not describe cannot be read; every key is bound to a field or read in context (the docs
+// against `scenario-keys`: tests/cli/scenario_keys_test.cc).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -27,37 +27,9 @@
 
 namespace unthrottled {
 namespace {
-
 namespace fs = std::filesystem;
 
 using testing::kSource;
-
-TEST(ScenarioKeys, DocsScenariosMdIsWhatTheProgramPrints) {
-  const auto r = testing::run_unthrottled("scenario-keys");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string committed = testing::read_file(kSource + "/docs/scenarios.md");
-  EXPECT_TRUE(r.output == committed)
-      << "docs/scenarios.md differs from the program's key table; regenerate it with\n"
-         "  build/unthrottled scenario-keys > docs/scenarios.md";
-}
-
-TEST(ScenarioKeys, JsonListsEveryKeyOnce) {
-  const auto r = testing::run_unthrottled("scenario-keys --json");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto j = nlohmann::json::parse(r.output);
-  ASSERT_EQ(j["keys"].size(), scenario_keys().size());
-  std::set<std::string> paths;
-  for (const auto& k : j["keys"]) EXPECT_TRUE(paths.insert(k["path"].get<std::string>()).second) << k["path"];
-  EXPECT_EQ(j["keys"][0]["path"], "name");
-  // Spot checks against the paper and the library defaults.
-  std::map<std::string, nlohmann::json> by_path;
-  for (const auto& k : j["keys"]) by_path[k["path"].get<std::string>()] = k;
-  EXPECT_EQ(by_path["vehicle.delta_max_deg"]["bound"], (nlohmann::json{{"greater_than", 0}, {"less_than", 90}}));
-  EXPECT_EQ(by_path["controller.Q"]["default"], (std::vector<double>{1, 1, 1, 100, 1, 0.1}));  // eq. (51)
-  EXPECT_EQ(by_path["controller.R"]["default"], (std::vector<double>{10, 1}));                // eq. (52)
-  EXPECT_EQ(by_path["planner.segments"]["default"], 60);
-  EXPECT_EQ(by_path["simulation.t_max_s"]["required"], true);
-}
 
 // A scenario file built from a shipped one with some keys set (dotted paths) or removed.
 class KeyInjection : public ::testing::Test {

@@ -3,7 +3,7 @@
 // plane): the controlled multipliers hold the planar ones and the roll pair is neutral, the
 // sweep's lowest frequency with an orbit is the planar sweep's, the sweep's bytes do not
 // depend on the thread count, the ranks are those of the analytic argument
-// (analysis_spatial_controllability_test.cc), and the options without a spatial
+// (tests/analysis/spatial_controllability_test.cc), and the options without a spatial
 // counterpart are refused.
 #include <gtest/gtest.h>
 

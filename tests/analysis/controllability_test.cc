@@ -1,7 +1,7 @@
 // Controllability of the extended system s = [vx, vz, theta, q, delta] (paper Sec. 2.2):
 // the automatic-differentiation brackets against finite differences of the lower brackets,
 // the ranks the paper states (Kalman 4, Lie 5 at hover), the drop at T = 0, the admissible
-// T/W interval, and the `controllability` command.
+// T/W interval (the command: tests/cli/controllability_test.cc).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +13,6 @@
 
 namespace unthrottled {
 namespace {
-
 using testing::kDeg;
 
 ExtendedState generic_state() {
@@ -103,25 +102,6 @@ TEST(Controllability, NumericalRankScalesColumns) {
   m.col(2) = 1e6 * m.col(0);
   EXPECT_EQ(numerical_rank(m), 2);
   EXPECT_EQ(numerical_rank(Eigen::MatrixXd::Zero(3, 3)), 0);
-}
-
-TEST(ControllabilityCommand, JsonGivesTheRanksAndTheThrustToWeightInterval) {
-  const auto r = testing::run_unthrottled("controllability scenarios/paper_landing.yaml --json");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto j = nlohmann::json::parse(r.output);
-  EXPECT_EQ(j["state_dim"].get<int>(), 5);
-  EXPECT_EQ(j["kalman_rank"].get<int>(), 4);
-  EXPECT_EQ(j["lie_rank"].get<int>(), 5);
-  EXPECT_EQ(j["zero_thrust"]["lie_rank"].get<int>(), 1);
-  EXPECT_TRUE(j["rank_drops_at_zero_thrust"].get<bool>());
-  EXPECT_NEAR(j["admissible_thrust_to_weight"]["max"].get<double>(), 1.0718, 1e-4);
-}
-
-TEST(ControllabilityCommand, TextReportSaysTheRankDrops) {
-  const auto r = testing::run_unthrottled("controllability scenarios/paper_landing.yaml");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("at T = 0: Lie rank 1: the rank drops"), std::string::npos) << r.output;
-  EXPECT_EQ(testing::run_unthrottled("controllability scenarios/missing.yaml").exit_code, 2);
 }
 
 }  // namespace

@@ -17,14 +17,14 @@ namespace {
 
 using testing::kSource;
 
-struct Case {
+struct SolveCase {
   PlanProblem problem;
   GuessTrajectory guess;
 };
 
-Case min_time_case() {
+SolveCase min_time_case() {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
-  Case c{scenario_plan_problem(s), scenario_lqr_guess(s)};
+  SolveCase c{scenario_plan_problem(s), scenario_lqr_guess(s)};
   c.problem.settings.segments = 30;
   c.problem.settings.nlp_solver = NlpSolver::kIpopt;  // every solve through ldl's MA27 calls
   return c;
@@ -46,7 +46,7 @@ SolverOptions options_counting(double pivot_floor, long* observed) {
 }
 
 // A cold solve, then re-plans warm-started from the plan before.
-void solve_run(const Case& c, Planner& planner, PlannerRun* run) {
+void solve_run(const SolveCase& c, Planner& planner, PlannerRun* run) {
   GuessTrajectory guess = c.guess;
   for (int i = 0; i < kSolves; ++i) {
     run->plans.push_back(planner.solve(c.problem, guess));
@@ -86,7 +86,7 @@ void expect_same_plans(const PlannerRun& expected, const PlannerRun& actual, con
 // observer shared between planners would show in the other's counters, one kept per thread
 // would not reach the solving threads at all.
 TEST(PlannerConcurrency, PlannersOnTwoThreadsKeepTheirOwnPivotFloorAndObserver) {
-  const Case c = min_time_case();
+  const SolveCase c = min_time_case();
   PlannerRun floored_alone, plain_alone;
   {
     Planner floored(options_counting(kkt::kStaticPivotFloor, &floored_alone.observed));

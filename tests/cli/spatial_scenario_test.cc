@@ -1,0 +1,48 @@
+// Spatial scenarios through the program: `simulate` writes the 3-D trajectory and its
+// summary, and the planar-only commands refuse a spatial scenario without writing anything
+// (loading and landing: tests/scenario_io/spatial_scenario_test.cc).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "test_support.h"
+#include "unthrottled/mission/mission.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/sim/attitude.h"
+
+namespace unthrottled {
+namespace {
+using testing::kSource;
+
+TEST(SpatialScenario, SimulateWritesTheSpatialTrajectoryAndSummary) {
+  const testing::TempDir dir;
+  const auto r = testing::run_unthrottled("simulate scenarios/spatial_landing.yaml --model full --out " + dir.str());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = testing::read_file((dir / "trajectory.csv").string());
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,px,py,pz,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,tilt,roll,delta_1,delta_2,delta_bar_1,delta_bar_2,dT,A,roll_torque");
+  const std::string summary = testing::read_file((dir / "summary.json").string());
+  EXPECT_NE(summary.find("\"lander\": \"spatial\""), std::string::npos);
+  EXPECT_NE(summary.find("\"miss_m\""), std::string::npos);
+  const auto lqr = testing::run_unthrottled("lqr scenarios/spatial_landing.yaml");
+  ASSERT_EQ(lqr.exit_code, 0) << lqr.output;
+  EXPECT_NE(lqr.output.find("K_delta_bar_1"), std::string::npos);
+}
+
+TEST(SpatialScenario, PlanarOnlyCommandsRefuseASpatialScenarioAndWriteNothing) {
+  const testing::TempDir dir;
+  for (const std::string command : {"plan", "fly", "montecarlo --runs 2", "window"}) {
+    const auto out = dir / "out";
+    const auto r = testing::run_unthrottled(command + " scenarios/spatial_landing.yaml --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("scenarios/spatial_landing.yaml: " + command.substr(0, command.find(' ')) +
+                            " flies the planar lander only"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << command;
+  }
+}
+
+}  // namespace
+}  // namespace unthrottled
