@@ -44,14 +44,16 @@ struct MonteCarloOptions {
 };
 
 // Streams runs.csv through a temporary file and a rename (the campaign may not fit in memory).
-MonteCarloTotals write_runs(const parallel::Records& records, const std::string& path, RunLaw law) {
+MonteCarloTotals write_runs(const parallel::Records& records, const std::string& path,
+                            const MonteCarloJob& job) {
+  const RunLaw law = job.law;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   MonteCarloTotals totals;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << runs_csv_header(law);
+    out << runs_csv_header(job);
     records.for_each([&](std::int64_t, std::string_view record) {
-      const RunRow row = read_run_record(record, law);
+      const RunRow row = read_run_record(record, job);
       out << runs_csv_row(row, law);
       totals.add(row, law);
     });
@@ -78,7 +80,7 @@ void run_montecarlo(const MonteCarloOptions& o) {
   if (const std::string problem = request_problem(request); !problem.empty())
     throw CliError("--" + problem);
   campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
-  const Scenario s = load_planar_scenario(o.scenario, "montecarlo");
+  const Scenario s = load_scenario(o.scenario);
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/montecarlo");
   const MonteCarloJob mc = montecarlo_job(s, request);
   if (!mc.ready()) require_solved(s, *mc.plan, dir + "/plan");
@@ -89,7 +91,7 @@ void run_montecarlo(const MonteCarloOptions& o) {
                           campaign_run_options(o.campaign, dir));
   if (!records) return;  // rank 0 writes the files
   make_directories(dir);
-  const MonteCarloTotals totals = write_runs(*records, dir + "/runs.csv", law);
+  const MonteCarloTotals totals = write_runs(*records, dir + "/runs.csv", mc);
   const CampaignSummary c = totals.tally.summary();
   const ExtraTally& extra = totals.extra;
   const nlohmann::ordered_json j = montecarlo_summary_json(s, mc, o.seed, c, extra);

@@ -3,8 +3,11 @@
 // 0.3 m/s with the hover LQR of the paper landing's weights, on T threads, wall time and
 // success each. The spatial campaign's spreads are the planar campaign's on every axis
 // (campaign/spatial_monte_carlo.h `matched`); `--roll` adds an initial roll rate of 10 deg/s
-// and a roll-torque disturbance of 1e-4 N m (1-sigma), `--py` starts out of the plane.
+// and a roll-torque disturbance of 1e-4 N m (1-sigma), `--py` starts out of the plane,
+// `--actuator` flies the truth behind the dispersed actuator (50 rad/s, 0.7; one per axis),
+// `--in-plane` keeps the spatial spreads to the x-z plane (y, tilt x, wx, gimbal 1 zero).
 //   build/bench/spatial_campaign [--runs 10000] [--threads 2] [--seed 1] [--roll] [--py 1]
+//                                [--actuator] [--in-plane]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,13 +28,13 @@ namespace {
 struct Options {
   int runs = 10000, threads = 2;
   unsigned long long seed = 1;
-  bool roll = false;
+  bool roll = false, actuator = false, in_plane = false;
   double py = 0.0;
 };
 
 constexpr double kDescent = -0.3;  // m/s, the setpoint's vz
 
-u::CampaignSetup planar_campaign() {
+u::CampaignSetup planar_campaign(const Options& o) {
   const u::Vehicle v = u::paper_vehicle();
   const u::State q = (u::State() << 1, 1, 1, 100, 1, 0.1).finished();
   u::CampaignSetup c;
@@ -43,6 +46,10 @@ u::CampaignSetup planar_campaign() {
   c.reference = u::hover_reference(v, setpoint);
   c.initial_state << -2.0, 2.0, 0.0, 0.0, 0.0, 0.0;
   c.options.t_max = 20.0;
+  if (o.actuator) {
+    c.actuator = u::Actuator{50.0, 0.7};
+    c.dispersions.model = u::DispersedModel::kActuator;
+  }
   return c;
 }
 
@@ -63,6 +70,13 @@ u::spatial::CampaignSetup spatial_campaign(const Options& o, const u::Dispersion
   if (o.roll) {
     c.dispersions.rate[2] = 10.0 * u::kDeg;
     c.dispersions.roll_torque = 1e-4;
+  }
+  if (o.actuator) c.actuator = u::Actuator{50.0, 0.7};
+  if (o.in_plane) {  // the y channel: py, vy, the tilt about x, wx, gimbal 1, wind y
+    s::Dispersions& d = c.dispersions;
+    d.position[1] = d.velocity[1] = d.attitude[0] = d.rate[0] = d.misalignment[0] = d.wind_force[1] = 0.0;
+    d.sensor_noise.position[1] = d.sensor_noise.velocity[1] = 0.0;
+    d.sensor_noise.attitude[0] = d.sensor_noise.rate[0] = 0.0;
   }
   return c;
 }
@@ -93,9 +107,11 @@ int main(int argc, char** argv) {
     else if (a == "--seed") o.seed = std::stoull(value());
     else if (a == "--roll") o.roll = true;
     else if (a == "--py") o.py = std::stod(value());
+    else if (a == "--actuator") o.actuator = true;
+    else if (a == "--in-plane") o.in_plane = true;
     else { std::fprintf(stderr, "unknown argument %s\n", a.c_str()); return 2; }
   }
-  const u::CampaignSetup planar = planar_campaign();
+  const u::CampaignSetup planar = planar_campaign(o);
   report("planar", o, [&] { return u::summarize(u::run_campaign(planar, o.seed, o.runs, o.threads)); });
   const u::spatial::CampaignSetup spatial = spatial_campaign(o, planar.dispersions);
   report("spatial", o, [&] {

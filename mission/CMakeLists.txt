@@ -13,6 +13,7 @@ unthrottled_add_library(mission
   motor_report.cc
   window_run.cc
   montecarlo_run.cc
+  spatial_montecarlo_run.cc
   tune_objectives.cc
   number_text.cc
   c_export.cc

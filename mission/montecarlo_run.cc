@@ -6,6 +6,7 @@
 
 #include "unthrottled/guidance/motor_replan.h"
 #include "unthrottled/mission/number_text.h"
+#include "unthrottled/mission/spatial_montecarlo_run.h"
 #include "unthrottled/parallel/record.h"
 #include "unthrottled/planner/motor_phase.h"
 #include "unthrottled/scenario/input_error.h"
@@ -37,9 +38,11 @@ RunRow run_row(const MonteCarloRun& r) {
   const RunOutcome& o = r.outcome;
   RunRow row;
   row.run = o.run;
-  row.draws = run_draw_values(o.draw);
+  const auto draws = run_draw_values(o.draw);
+  const auto outcome = run_outcome_values(o);
+  row.draws.assign(draws.begin(), draws.end());
   row.stop_reason = o.flight.stop_reason;
-  row.outcome = run_outcome_values(o);
+  row.outcome.assign(outcome.begin(), outcome.end());
   row.success = o.success;
   row.position_error = o.position_error;
   row.speed = o.speed;
@@ -66,6 +69,18 @@ std::string run_record(const RunRow& row, RunLaw law) {
 
 }  // namespace
 
+const RunColumns& run_columns(const MonteCarloJob& job) {
+  static const RunColumns planar{
+      std::vector<std::string>(std::begin(kRunDrawColumnNames), std::end(kRunDrawColumnNames)),
+      std::vector<std::string>(std::begin(kRunOutcomeColumnNames), std::end(kRunOutcomeColumnNames))};
+  return job.spatial ? spatial_run_columns() : planar;
+}
+
+RunRow fly_montecarlo_row(const MonteCarloJob& job, std::uint64_t seed, int run) {
+  if (job.spatial) return spatial_run_row(spatial::fly_run(*job.spatial, seed, run));
+  return run_row(fly_montecarlo_run(job, seed, run));
+}
+
 std::string request_problem(const MonteCarloRequest& r) {
   if (r.runs < 1 || r.runs > 10000000) return "runs: must be in [1, 1e7], got " + std::to_string(r.runs);
   return "";
@@ -80,17 +95,21 @@ parallel::ItemJob montecarlo_items(const MonteCarloJob& job,
   if (job.law != RunLaw::kOpenLoop) items.identity.emplace_back("law", to_string(job.law));
   const std::uint64_t seed = request.seed;
   items.run = [&job, seed](std::int64_t index) {
-    return run_record(run_row(fly_montecarlo_run(job, seed, static_cast<int>(index))), job.law);
+    return run_record(fly_montecarlo_row(job, seed, static_cast<int>(index)), job.law);
   };
   return items;
 }
 
-RunRow read_run_record(std::string_view record, RunLaw law) {
+RunRow read_run_record(std::string_view record, const MonteCarloJob& job) {
+  const RunLaw law = job.law;
+  const RunColumns& columns = run_columns(job);
   parallel::RecordReader r(record);
   RunRow row;
   row.run = static_cast<int>(r.i64());
+  row.draws.resize(columns.draws.size());
   for (double& v : row.draws) v = r.f64();
   row.stop_reason = static_cast<StopReason>(r.i64());
+  row.outcome.resize(columns.outcome.size());
   for (double& v : row.outcome) v = r.f64();
   row.success = r.boolean();
   row.position_error = r.f64();
@@ -106,11 +125,13 @@ RunRow read_run_record(std::string_view record, RunLaw law) {
   return row;
 }
 
-std::string runs_csv_header(RunLaw law) {
+std::string runs_csv_header(const MonteCarloJob& job) {
+  const RunLaw law = job.law;
+  const RunColumns& columns = run_columns(job);
   std::string h = "run,";
-  for (const char* name : kRunDrawColumnNames) h += std::string(name) + ",";
+  for (const std::string& name : columns.draws) h += name + ",";
   h += "stop_reason,";
-  for (const char* name : kRunOutcomeColumnNames) h += std::string(name) + ",";
+  for (const std::string& name : columns.outcome) h += name + ",";
   h += "success";
   if (law == RunLaw::kGuided) h += ",replans,replan_failures";
   if (oracle_knowledge(law)) h += ",oracle_plan_solved";
@@ -200,6 +221,11 @@ nlohmann::ordered_json optional_number(double v) {
 MonteCarloJob montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle,
                              bool no_guidance) {
   MonteCarloJob job;
+  if (s.spatial) {
+    if (oracle) throw InputError("--oracle: " + s.file + " is spatial: its campaign regulates to the setpoint, without a plan");
+    job.spatial = scenario_spatial_campaign(s);
+    return job;
+  }
   const LqrResult hover = scenario_lqr(s);
   job.setup = scenario_campaign(s, gain_matrix(hover));
   if (oracle && !s.planner) throw InputError("--oracle: " + s.file + " has no planner section");
@@ -262,19 +288,22 @@ MonteCarloRun fly_montecarlo_run(const MonteCarloJob& job, std::uint64_t seed, i
 nlohmann::ordered_json montecarlo_summary_json(const Scenario& s, const MonteCarloJob& job,
                                                std::uint64_t seed, const CampaignSummary& c,
                                                const ExtraTally& extra) {
-  const Dispersions& d = job.setup.dispersions;
   const RunLaw law = job.law;
   const bool planned = static_cast<bool>(s.planner);
+  const DispersedModel model = job.spatial ? job.spatial->dispersions.model : job.setup.dispersions.model;
+  const TouchdownCriteria& touchdown =
+      job.spatial ? job.spatial->dispersions.touchdown : job.setup.dispersions.touchdown;
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["runs"] = c.runs;
   j["seed"] = seed;
-  j["model"] = d.model == DispersedModel::kActuator ? "actuator" : "full";
+  j["model"] = model == DispersedModel::kActuator ? "actuator" : "full";
   j["reference"] = planned ? "planned" : "setpoint";
-  j["target_px_m"] = job.setup.target_px;
-  j["criteria"] = {{"position_error_max_m", d.touchdown.position_error_max},
-                   {"speed_max_m_s", d.touchdown.speed_max},
-                   {"tilt_max_deg", d.touchdown.tilt_max * kRadToDeg}};
+  if (job.spatial) j["target_m"] = {job.spatial->target[0], job.spatial->target[1]};
+  else j["target_px_m"] = job.setup.target_px;
+  j["criteria"] = {{"position_error_max_m", touchdown.position_error_max},
+                   {"speed_max_m_s", touchdown.speed_max},
+                   {"tilt_max_deg", touchdown.tilt_max * kRadToDeg}};
   j["success_rate"] = c.success_rate;
   j["successes"] = c.successes;
   j["touchdowns"] = c.touchdowns;

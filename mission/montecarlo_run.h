@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "unthrottled/campaign/monte_carlo.h"
+#include "unthrottled/campaign/spatial_monte_carlo.h"
 #include "unthrottled/guidance/guided_run.h"
 #include "unthrottled/mission/plan_run.h"
 #include "unthrottled/parallel/item_runner.h"
@@ -37,7 +38,9 @@ struct MonteCarloRequest {
 std::string request_problem(const MonteCarloRequest& r);
 
 struct MonteCarloJob {
-  CampaignSetup setup;
+  CampaignSetup setup;  ///< the planar campaign (unused with `spatial`)
+  /// Set for a spatial scenario: its campaign (regulation to the setpoint, open loop).
+  std::optional<spatial::CampaignSetup> spatial;
   RunLaw law = RunLaw::kOpenLoop;  ///< how the runs fly (guided_run.h)
   std::shared_ptr<const GuidancePlan> guidance;  ///< kGuided and the oracles
   std::optional<PlanRun> plan;                   ///< with a planner section
@@ -47,8 +50,9 @@ struct MonteCarloJob {
 
 /// The job of a scenario: its dispersions and law; with a planner section the landing
 /// planned once (every run tracks it), guided when the scenario has a guidance section
-/// (unless no_guidance) or by the oracle knowing `oracle`. InputError for an oracle without
-/// a planner section, or after ignition without a motor section.
+/// (unless no_guidance) or by the oracle knowing `oracle`. A spatial scenario's job is its
+/// spatial campaign (scenario_spatial_campaign). InputError for an oracle without a planner
+/// section, or after ignition without a motor section.
 MonteCarloJob montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle,
                              bool no_guidance);
 inline MonteCarloJob montecarlo_job(const Scenario& s, const MonteCarloRequest& r) {
@@ -83,13 +87,14 @@ extern const char* const kRunOutcomeColumnNames[kRunOutcomeColumns];
 std::array<double, kRunDrawColumns> run_draw_values(const RunDraw& d);
 std::array<double, kRunOutcomeColumns> run_outcome_values(const RunOutcome& o);
 
-/// One run as runs.csv holds it: its draws and outcome columns, stop reason and success,
-/// the touchdown figures the summary takes (unrounded, SI) and, guided or oracle, its extras.
+/// One run as runs.csv holds it: its draws and outcome columns (the job's run_columns),
+/// stop reason and success, the touchdown figures the summary takes (unrounded, SI) and,
+/// guided or oracle, its extras.
 struct RunRow {
   int run = 0;
-  std::array<double, kRunDrawColumns> draws{};
+  std::vector<double> draws;
   StopReason stop_reason = StopReason::kTMax;
-  std::array<double, kRunOutcomeColumns> outcome{};
+  std::vector<double> outcome;
   bool success = false;
   double position_error = 0.0;  ///< m
   double speed = 0.0;           ///< m/s
@@ -102,12 +107,24 @@ struct RunRow {
 /// names the seed and the law; a caller that resumes from files adds theirs.
 parallel::ItemJob montecarlo_items(const MonteCarloJob& job, const MonteCarloRequest& request);
 
+/// runs.csv's draw and outcome columns of the job's model (the spatial draws: the scales,
+/// the initial p, v, tilt and roll in degrees, body rates in deg/s, the actuator, the
+/// misalignment per axis, the wind 3-vector, the roll torque and the delay; its outcome:
+/// stop time, final p and v, tilt, position error, speed, tilt and largest tilt).
+struct RunColumns {
+  std::vector<std::string> draws, outcome;
+};
+const RunColumns& run_columns(const MonteCarloJob& job);
+
+/// Run `run` of the job with `seed` as its runs.csv row.
+RunRow fly_montecarlo_row(const MonteCarloJob& job, std::uint64_t seed, int run);
+
 /// A record of montecarlo_items decoded.
-RunRow read_run_record(std::string_view record, RunLaw law);
+RunRow read_run_record(std::string_view record, const MonteCarloJob& job);
 
 /// runs.csv's header line and a run's line (guided: re-plans and failures appended; an
 /// oracle: whether its truth plan solved).
-std::string runs_csv_header(RunLaw law);
+std::string runs_csv_header(const MonteCarloJob& job);
 std::string runs_csv_row(const RunRow& row, RunLaw law);
 
 /// Totals over the runs' extras: counts and iteration percentiles (deterministic) and the

@@ -15,13 +15,16 @@ namespace unthrottled::python {
 namespace {
 
 // runs.csv's columns (angles in degrees, as there).
-py::dict run_columns(const std::vector<RunRow>& rows, RunLaw law) {
-  std::vector<std::vector<double>> draws(kRunDrawColumns), outcome(kRunOutcomeColumns);
+py::dict runs_columns(const std::vector<RunRow>& rows, const MonteCarloJob& job) {
+  const RunLaw law = job.law;
+  const RunColumns& names = run_columns(job);
+  const std::size_t n_draws = names.draws.size(), n_outcome = names.outcome.size();
+  std::vector<std::vector<double>> draws(n_draws), outcome(n_outcome);
   std::vector<double> run_index, success, replans, failures;
   std::vector<std::string> stop;
   for (const RunRow& r : rows) {
-    for (int k = 0; k < kRunDrawColumns; ++k) draws[k].push_back(r.draws[k]);
-    for (int k = 0; k < kRunOutcomeColumns; ++k) outcome[k].push_back(r.outcome[k]);
+    for (std::size_t k = 0; k < n_draws; ++k) draws[k].push_back(r.draws[k]);
+    for (std::size_t k = 0; k < n_outcome; ++k) outcome[k].push_back(r.outcome[k]);
     run_index.push_back(r.run);
     success.push_back(r.success ? 1.0 : 0.0);
     stop.push_back(to_string(r.stop_reason));
@@ -30,10 +33,10 @@ py::dict run_columns(const std::vector<RunRow>& rows, RunLaw law) {
   }
   py::dict out;
   out["run"] = to_numpy(std::move(run_index));
-  for (int k = 0; k < kRunDrawColumns; ++k) out[kRunDrawColumnNames[k]] = to_numpy(std::move(draws[k]));
+  for (std::size_t k = 0; k < n_draws; ++k) out[names.draws[k].c_str()] = to_numpy(std::move(draws[k]));
   out["stop_reason"] = stop;
-  for (int k = 0; k < kRunOutcomeColumns; ++k)
-    out[kRunOutcomeColumnNames[k]] = to_numpy(std::move(outcome[k]));
+  for (std::size_t k = 0; k < n_outcome; ++k)
+    out[names.outcome[k].c_str()] = to_numpy(std::move(outcome[k]));
   out["success"] = to_numpy(std::move(success));
   if (law == RunLaw::kGuided) {
     out["replans"] = to_numpy(std::move(replans));
@@ -52,7 +55,6 @@ void bind_montecarlo(py::module_& m) {
   m.def("montecarlo",
         [](const Scenario& s, int runs, std::uint64_t seed, bool oracle, bool no_guidance,
            int threads, bool oracle_after_ignition) {
-          require_planar(s, "montecarlo");
           if (oracle && oracle_after_ignition)
             throw py::value_error("oracle and oracle_after_ignition: choose one oracle");
           const MonteCarloRequest request{
@@ -83,12 +85,12 @@ void bind_montecarlo(py::module_& m) {
             const std::optional<parallel::Records> records =
                 parallel::run_items(montecarlo_items(job, request), run);
             records->for_each([&](std::int64_t, std::string_view record) {
-              rows.push_back(read_run_record(record, job.law));
+              rows.push_back(read_run_record(record, job));
               totals.add(rows.back(), job.law);
             });
           }
           out["fields"] = to_python(montecarlo_summary_json(s, job, seed, totals.tally.summary(), totals.extra));
-          out["runs"] = run_columns(rows, job.law);
+          out["runs"] = runs_columns(rows, job);
           return out;
         },
         py::arg("scenario"), py::arg("runs"), py::arg("seed") = 1, py::arg("oracle") = false,

@@ -119,6 +119,20 @@ void add_spatial(std::vector<ScenarioKey>& t) {
   t.push_back({.section = sec + ".setpoint", .name = "roll_deg", .type = K::kNumber, .unit = "deg",
                .value = 0.0, .meaning = "roll to hold (with a roll actuator)",
                .field = field(&S::setpoint_roll, kDeg)});
+  t.push_back({.section = sec, .name = "dispersions", .type = K::kSection,
+               .meaning = "`montecarlo`'s roll spreads; the dispersions section's apply to every axis alike",
+               .field = section(&S::spreads)});
+  const std::string disp = sec + ".dispersions";
+  t.push_back({.section = disp, .name = "roll_deg", .type = K::kNumber, .unit = "deg", .value = 0.0,
+               .bound = at_least(0.0), .meaning = "1-sigma of the initial roll",
+               .field = field(&SpatialSpreads::roll, kDeg)});
+  t.push_back({.section = disp, .name = "roll_rate_deg_s", .type = K::kNumber, .unit = "deg/s",
+               .value = 0.0, .bound = at_least(0.0), .meaning = "1-sigma of the initial roll rate",
+               .field = field(&SpatialSpreads::roll_rate, kDeg)});
+  t.push_back({.section = disp, .name = "roll_torque_n_m", .type = K::kNumber, .unit = "N m",
+               .value = 0.0, .bound = at_least(0.0),
+               .meaning = "1-sigma of a constant roll-torque disturbance",
+               .field = field(&SpatialSpreads::roll_torque)});
 }
 
 }  // namespace unthrottled::key_rows

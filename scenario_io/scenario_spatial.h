@@ -16,6 +16,14 @@ namespace unthrottled {
 
 class YamlReader;
 
+/// What a spatial campaign draws besides the `dispersions:` section's spreads (which it
+/// applies to every axis alike, campaign/spatial_monte_carlo.h `matched`): 1-sigma, SI.
+struct SpatialSpreads {
+  double roll = 0.0;         ///< rad, of the initial roll
+  double roll_rate = 0.0;    ///< rad/s, of the initial roll rate
+  double roll_torque = 0.0;  ///< N m, of a constant roll-torque disturbance
+};
+
 struct SpatialSettings {
   spatial::Vehicle vehicle;
   spatial::Oscillation oscillation = spatial::Oscillation::kInnerAxis;
@@ -27,6 +35,7 @@ struct SpatialSettings {
   Eigen::Vector3d setpoint_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d setpoint_velocity = Eigen::Vector3d::Zero();  ///< feeds the law's error
   double setpoint_roll = 0.0;  ///< rad (used with a roll actuator)
+  SpatialSpreads spreads;      ///< `spatial.dispersions`
 };
 
 /// Reads the `spatial:` section for a scenario whose planar vehicle is `planar`: the section's

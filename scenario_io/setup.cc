@@ -1,5 +1,7 @@
 #include "unthrottled/scenario/setup.h"
 
+#include "unthrottled/scenario/scenario_dispersions.h"
+
 #include <numbers>
 
 #include "unthrottled/scenario/input_error.h"
@@ -111,6 +113,24 @@ spatial::FlightSetup scenario_spatial_hover(const Scenario& s, PlantModel model)
   spatial::FlightSetup f = scenario_spatial_flight(s, model);
   f.reference.r.segment<3>(spatial::error::kVx).setZero();
   return f;
+}
+
+spatial::CampaignSetup scenario_spatial_campaign(const Scenario& s) {
+  const spatial::FlightSetup f = scenario_spatial_flight(s, PlantModel::kFull);
+  const SpatialSettings& sp = *s.spatial;
+  spatial::CampaignSetup c;
+  c.vehicle = f.plant;
+  c.law = f.law;
+  c.reference = f.reference;
+  c.actuator = s.actuator;
+  c.initial_state = f.initial_state;
+  c.options = f.options;
+  c.dispersions = spatial::matched(scenario_dispersions(s));
+  c.dispersions.attitude[2] = sp.spreads.roll;
+  c.dispersions.rate[2] = sp.spreads.roll_rate;
+  c.dispersions.roll_torque = sp.spreads.roll_torque;
+  c.target = sp.setpoint_position.head<2>();
+  return c;
 }
 
 }  // namespace unthrottled

@@ -6,6 +6,7 @@
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/lqr.h"
 #include "unthrottled/controller/oscillatory_law.h"
+#include "unthrottled/campaign/spatial_monte_carlo.h"
 #include "unthrottled/controller/spatial_flight.h"
 #include "unthrottled/guidance/in_flight_guidance.h"
 
@@ -44,6 +45,12 @@ LqrResult scenario_spatial_lqr(const Scenario& s);
 /// hover LQR gains, the scenario's oscillation and frequency. Throws InputError for a
 /// planar scenario or kActuator without an actuator section.
 spatial::FlightSetup scenario_spatial_flight(const Scenario& s, PlantModel model);
+
+/// The Monte Carlo campaign of a spatial scenario: its regulation law to the setpoint (the
+/// full model's flight setup), the `dispersions:` section's spreads on every axis alike
+/// (spatial::matched) with the `spatial.dispersions` roll spreads, the setpoint's px, py as
+/// the target.
+spatial::CampaignSetup scenario_spatial_campaign(const Scenario& s);
 
 /// scenario_spatial_flight held at the setpoint as hover (its velocity 0): what `floquet`
 /// analyses.

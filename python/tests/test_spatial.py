@@ -62,3 +62,17 @@ def test_spatial_floquet_refuses_the_planar_only_methods():
         u.floquet(s, method="variational")
     with pytest.raises(ValueError, match="transient integration only"):
         u.floquet_sweep(s, [3.0], orbit="newton")
+
+
+def test_spatial_montecarlo_equals_the_cli_files(tmp_path):
+    path = SCENARIOS / "spatial_landing_dispersed.yaml"
+    run_cli("montecarlo", path, "--runs", "6", "--seed", "3", "--out", tmp_path / "mc")
+    mc = u.montecarlo(u.load_scenario(path), runs=6, seed=3, threads=2)
+    assert mc.to_dict() == read_json(tmp_path / "mc" / "summary.json")
+    with open(tmp_path / "mc" / "runs.csv") as f:
+        import csv
+        rows = list(csv.DictReader(f))
+    for column in ("py0", "tilt_x0_deg", "wind_y_n", "py", "vy", "roll_deg", "success"):
+        np.testing.assert_array_equal(mc.runs[column], [float(r[column]) for r in rows])
+    with pytest.raises(u.InputError, match="is spatial"):
+        u.montecarlo(u.load_scenario(path), runs=2, oracle=True)

@@ -81,5 +81,66 @@ TEST(MonteCarloCli, BadDispersionKeyNamesFileAndLine) {
   EXPECT_NE(runs.output.find("--runs"), std::string::npos) << runs.output;
 }
 
+// runs.csv's rows as text cells, the header first.
+std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string>& row = rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(cell);
+  }
+  return rows;
+}
+
+// A spatial scenario's campaign: runs.csv with the 3-D draws and final state, the same bytes
+// for any thread count, and each run's success recomputed from its row: the horizontal
+// distance to the setpoint's (0, 0), the speed |(vx, vy, vz)| and the tilt |(tilt_x, tilt_y)|
+// (the swing's angle) against the scenario's criteria.
+TEST(MonteCarloCli, SpatialScenarioWritesTheSpatialRunsOnAnyThreadCount) {
+  const testing::TempDir temp("spatial");
+  const std::string base = temp.str() + "/";
+  for (int threads : {1, 2}) {
+    const auto r = testing::run_unthrottled(
+        "montecarlo scenarios/spatial_landing_dispersed.yaml --runs 8 --seed 5 --threads " +
+        std::to_string(threads) + " --out '" + base + std::to_string(threads) + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  for (const char* file : {"/runs.csv", "/summary.json"})
+    EXPECT_EQ(testing::read_file(base + "1" + file), testing::read_file(base + "2" + file)) << file;
+  const auto runs = csv_cells(testing::read_file(base + "1/runs.csv"));
+  ASSERT_EQ(runs.size(), 9u);
+  const std::vector<std::string>& header = runs[0];
+  auto index = [&](const std::string& c) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), c) - header.begin());
+  };
+  for (const char* column : {"py0", "vy0", "tilt_x0_deg", "wz0_deg_s", "misalignment_1_deg",
+                             "wind_y_n", "roll_torque_n_m", "py", "vy", "roll_deg"})
+    EXPECT_LT(index(column), header.size()) << column;
+  constexpr double kDegree = 3.141592653589793 / 180.0;
+  int successes = 0;
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    ASSERT_EQ(runs[k].size(), header.size()) << k;
+    auto at = [&](const char* c) { return std::stod(runs[k].at(index(c))); };
+    const double position = std::hypot(at("px"), at("py"));
+    const double speed = std::sqrt(at("vx") * at("vx") + at("vy") * at("vy") + at("vz") * at("vz"));
+    const double tilt = std::hypot(at("tilt_x_deg"), at("tilt_y_deg"));
+    EXPECT_NEAR(position, at("position_error_m"), 1e-12) << k;
+    EXPECT_NEAR(speed, at("speed_m_s"), 1e-12) << k;
+    EXPECT_NEAR(tilt, at("tilt_deg"), 1e-9) << k;
+    const bool within = position <= 0.5 && speed <= 1.0 && tilt * kDegree <= 10.0 * kDegree;
+    EXPECT_EQ(at("success") == 1.0, within) << k;
+    successes += within;
+  }
+  const std::string summary = testing::read_file(base + "1/summary.json");
+  EXPECT_NE(summary.find("\"target_m\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"successes\": " + std::to_string(successes)), std::string::npos) << summary;
+  const auto oracle = testing::run_unthrottled(
+      "montecarlo scenarios/spatial_landing_dispersed.yaml --runs 2 --oracle --out '" + base + "o'");
+  EXPECT_EQ(oracle.exit_code, 2) << oracle.output;
+  EXPECT_NE(oracle.output.find("is spatial"), std::string::npos) << oracle.output;
+  EXPECT_FALSE(std::filesystem::exists(base + "o"));
+}
+
 }  // namespace
 }  // namespace unthrottled

@@ -1,0 +1,59 @@
+#include "unthrottled/mission/spatial_montecarlo_run.h"
+
+#include "unthrottled/sim/attitude.h"
+#include "unthrottled/sim/units.h"
+
+namespace unthrottled {
+namespace {
+
+namespace st = spatial::state;
+
+// tilt_x, tilt_y and roll of the attitude (swing-twist), degrees.
+void push_attitude(const spatial::State& x, std::vector<double>* v) {
+  const spatial::Error r = spatial::reduced_coordinates(x);
+  v->push_back(r[spatial::error::kTiltX] * kRadToDeg);
+  v->push_back(r[spatial::error::kTiltY] * kRadToDeg);
+  v->push_back(r[spatial::error::kRoll] * kRadToDeg);
+}
+
+}  // namespace
+
+const RunColumns& spatial_run_columns() {
+  static const RunColumns columns{
+      {"thrust_scale", "mass_scale", "inertia_scale", "roll_inertia_scale", "lever_arm_scale",
+       "px0", "py0", "pz0", "vx0", "vy0", "vz0", "tilt_x0_deg", "tilt_y0_deg", "roll0_deg",
+       "wx0_deg_s", "wy0_deg_s", "wz0_deg_s", "actuator_wn_rad_s", "actuator_damping",
+       "misalignment_1_deg", "misalignment_2_deg", "wind_x_n", "wind_y_n", "wind_z_n",
+       "roll_torque_n_m", "delay_s"},
+      {"stop_time_s", "px", "py", "pz", "vx", "vy", "vz", "tilt_x_deg", "tilt_y_deg", "roll_deg",
+       "position_error_m", "speed_m_s", "tilt_deg", "max_tilt_deg"}};
+  return columns;
+}
+
+RunRow spatial_run_row(const spatial::RunOutcome& o) {
+  const spatial::RunDraw& d = o.draw;
+  RunRow row;
+  row.run = o.run;
+  std::vector<double>& v = row.draws;
+  v = {d.thrust_scale, d.mass_scale, d.inertia_scale, d.roll_inertia_scale, d.lever_arm_scale};
+  for (int i = 0; i < 6; ++i) v.push_back(d.initial_state[st::kPx + i]);
+  push_attitude(d.initial_state, &v);
+  for (int i = 0; i < 3; ++i) v.push_back(d.initial_state[st::kWx + i] * kRadToDeg);
+  v.insert(v.end(), {d.actuator_natural_frequency, d.actuator_damping,
+                     d.misalignment[0] * kRadToDeg, d.misalignment[1] * kRadToDeg,
+                     d.wind_force[0], d.wind_force[1], d.wind_force[2], d.roll_torque, d.delay});
+  row.stop_reason = o.flight.stop_reason;
+  const spatial::State& x = o.flight.final_state;
+  std::vector<double>& w = row.outcome;
+  w.push_back(o.flight.stop_time);
+  for (int i = 0; i < 6; ++i) w.push_back(x[st::kPx + i]);
+  push_attitude(x, &w);
+  w.insert(w.end(), {o.position_error, o.speed, o.tilt * kRadToDeg, o.flight.max_tilt * kRadToDeg});
+  row.success = o.success;
+  row.position_error = o.position_error;
+  row.speed = o.speed;
+  row.max_tilt = o.flight.max_tilt;
+  return row;
+}
+
+}  // namespace unthrottled
