@@ -148,7 +148,7 @@ def montecarlo(scenario, runs, seed=1, threads=0, oracle=False, no_guidance=Fals
                oracle_after_ignition=False):
     """`runs` dispersed landings (the `montecarlo` command) drawn from the scenario's
     dispersions with `seed`, on `threads` threads (0: every core; the result does not
-    depend on it). Guided when the scenario has a guidance section (unless no_guidance);
+    depend on it); a spatial scenario's runs have the 3-D columns of its runs.csv. Guided when the scenario has a guidance section (unless no_guidance);
     oracle plans each run for its truth vehicle; oracle_after_ignition (solid motors) knows
     that truth only from the motor's ignition on, commanded at the pre-flight plan's ignition
     (the limit of a causal guidance). Raises PlanError when the plan does not solve, and
