@@ -51,22 +51,28 @@ void DispersedClosedLoop::command(double t, const State& measured, HeldCommand* 
   held->roll_torque = c.roll_torque;
 }
 
-Gimbal DispersedClosedLoop::commanded_gimbal(double t, const HeldCommand& held) const {
-  return limit_gimbal(law.vehicle, oscillating_gimbal(law.oscillation, held.delta_bar,
-                                                      held.amplitude, oscillation_phase(law, t)));
+Gimbal DispersedClosedLoop::commanded_gimbal(const Phase& phase, const HeldCommand& held) const {
+  return limit_gimbal(law.vehicle,
+                      oscillating_gimbal(law.oscillation, held.delta_bar, held.amplitude, phase));
 }
 
 DispersedClosedLoop::Vector DispersedClosedLoop::at_rest(const State& x0,
                                                          const HeldCommand& held) const {
   Vector x = Vector::Zero();
   x.head<kStateDim>() = x0;
-  if (actuator) x.segment<kGimbalDim>(state::kDelta1Act) = commanded_gimbal(0.0, held);
+  if (actuator) x.segment<kGimbalDim>(state::kDelta1Act) = commanded_gimbal(oscillation_phase(law, 0.0), held);
   return x;
 }
 
 DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double t, const Vector& x,
                                                             const HeldCommand& held) const {
-  const Gimbal commanded = commanded_gimbal(t, held);
+  return derivative_at_phase(oscillation_phase(law, t), x, held);
+}
+
+DispersedClosedLoop::Vector DispersedClosedLoop::derivative_at_phase(const Phase& phase,
+                                                                     const Vector& x,
+                                                                     const HeldCommand& held) const {
+  const Gimbal commanded = commanded_gimbal(phase, held);
   const State body = x.head<kStateDim>();
   Vector dx = Vector::Zero();
   if (!actuator) {
@@ -86,9 +92,10 @@ DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double t, const Vect
 DispersedClosedLoop::Vector DispersedClosedLoop::step(double t, const Vector& x, double h,
                                                       const HeldCommand& held,
                                                       const Vector& k1) const {
+  const Phase mid = oscillation_phase(law, t + 0.5 * h), end = oscillation_phase(law, t + h);
   return rk4_combine(
-      x, h, k1, [&](const Vector& y) { return derivative(t + 0.5 * h, y, held); },
-      [&](const Vector& y) { return derivative(t + h, y, held); });
+      x, h, k1, [&](const Vector& y) { return derivative_at_phase(mid, y, held); },
+      [&](const Vector& y) { return derivative_at_phase(end, y, held); });
 }
 
 DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,

@@ -80,9 +80,12 @@ struct DispersedClosedLoop {
   void servo_update(HeldCommand*) const {}  ///< no servo of its own (continuous law)
   /// The body state x0 with each actuator at rest at the held command's angle.
   Vector at_rest(const State& x0, const HeldCommand& held) const;
-  /// The gimbal angles the law commands at time t under the held command, limited.
-  Gimbal commanded_gimbal(double t, const HeldCommand& held) const;
+  /// The gimbal angles the law commands at oscillation phase `phase` under the held
+  /// command, limited.
+  Gimbal commanded_gimbal(const Phase& phase, const HeldCommand& held) const;
   Vector derivative(double t, const Vector& x, const HeldCommand& held) const;
+  /// x' with the oscillation's phase at t given (the two middle RK4 stages share it).
+  Vector derivative_at_phase(const Phase& phase, const Vector& x, const HeldCommand& held) const;
   Vector step(double t, const Vector& x, double h, const HeldCommand& held, const Vector& k1) const;
 };
 
