@@ -82,6 +82,29 @@ GainMatrix gains_from_planar(const unthrottled::GainMatrix& planar) {
   return k;
 }
 
+unthrottled::GainMatrix planar_gains(const GainMatrix& k, Oscillation oscillation) {
+  namespace ps = unthrottled::state;
+  if (oscillation == Oscillation::kConical)
+    throw std::logic_error("planar_gains: the conical oscillation swings the body in both planes");
+  const bool inner = oscillation == Oscillation::kInnerAxis;
+  // The outer axis's plane: py plays -px (delta_bar_1 pushes -y), tilt_x plays -theta.
+  const int y = inner ? 0 : 1;
+  const double side = inner ? 1.0 : -1.0;
+  unthrottled::GainMatrix planar;
+  for (int row = 0; row < unthrottled::kInputDim; ++row) {
+    const bool delta = row == unthrottled::input::kDeltaBar;
+    const int srow = delta ? (inner ? input::kDeltaBar2 : input::kDeltaBar1) : input::kThrustIncrement;
+    const double lateral = delta ? side : 1.0;  // the dT row sees y with the sign of x
+    planar(row, ps::kPx) = lateral * k(srow, error::kPx + y);
+    planar(row, ps::kPz) = k(srow, error::kPx + 2);
+    planar(row, ps::kVx) = lateral * k(srow, error::kVx + y);
+    planar(row, ps::kVz) = k(srow, error::kVx + 2);
+    planar(row, ps::kTheta) = -k(srow, inner ? error::kTiltY : error::kTiltX);
+    planar(row, ps::kQ) = -k(srow, inner ? error::kTiltRateY : error::kTiltRateX);
+  }
+  return planar;
+}
+
 State state_of(const Error& r) {
   State x = State::Zero();
   x.segment<3>(state::kPx) = r.segment<3>(error::kPx);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "unthrottled/controller/lqr.h"
+#include "unthrottled/sim/gimbal_oscillation.h"
 #include "unthrottled/sim/spatial_state.h"
 #include "unthrottled/sim/spatial_vehicle.h"
 
@@ -29,6 +30,12 @@ GainMatrix gain_matrix(const Vehicle& v, const LqrResult& lqr);
 /// Planar gains (2x6) in the spatial layout: the x-z block as the planar law's
 /// (theta = -s_y, q = -Omega_y), the y-z block its mirror (delta_bar_1 pushes -y), no roll.
 GainMatrix gains_from_planar(const unthrottled::GainMatrix& planar);
+
+/// The planar law's gains (2x6) of the plane a single-axis oscillation swings the body in:
+/// the x-z block (delta_bar_2, the inner axis; the inverse of gains_from_planar) or the
+/// y-z block read as a planar one (delta_bar_1, the outer axis: py as -px, tilt_x as
+/// -theta). The conical oscillation swings both: logic_error.
+unthrottled::GainMatrix planar_gains(const GainMatrix& k, Oscillation oscillation);
 
 /// The state of reduced coordinates r (the inverse of reduced_coordinates for tilts below
 /// 90 deg).

@@ -13,6 +13,7 @@
 #include "unthrottled/controller/integral_action.h"
 #include "unthrottled/controller/lqr.h"
 #include "unthrottled/controller/pitch_swing.h"
+#include "unthrottled/controller/spatial_lqr.h"
 #include "unthrottled/sim/units.h"
 
 namespace unthrottled {
@@ -106,11 +107,26 @@ Motor read_motor(YamlReader& reader, Vehicle* v, std::string* motor_file) {
 // the scenario's actuator where it has one (controller/pitch_swing.h; for a motor at its
 // average thrust, the design point of the hover gains). The thrust bound of eq. 29 then
 // follows the model with g.
+// A spatial single-axis oscillation swings the body in one plane: g of the planar loop of
+// that plane (its gains of the spatial hover LQR, the inertia about the oscillation's axis).
 void set_pitch_swing(const YamlReader& top, Scenario* s) {
   ControllerSettings& c = s->controller;
-  const GainMatrix K = gain_matrix(hover_lqr(s->vehicle, c.q_diag, c.r_diag));
   const Actuator* actuator = s->actuator ? &*s->actuator : nullptr;
-  c.thrust_factor_model.amplitude_gain = thrust_direction_gain(s->vehicle, c.nu_hz, K, actuator);
+  if (s->spatial) {
+    const SpatialSettings& sp = *s->spatial;
+    if (sp.oscillation == spatial::Oscillation::kConical)
+      top.fail("controller", "pitch_swing: not available with the conical oscillation (the body "
+                             "swings in both planes at once)");
+    const spatial::GainMatrix k =
+        spatial::gain_matrix(sp.vehicle, spatial::hover_lqr(sp.vehicle, sp.q_diag, sp.r_diag));
+    Vehicle plane = s->vehicle;
+    plane.inertia = sp.vehicle.inertia[sp.oscillation == spatial::Oscillation::kInnerAxis ? 1 : 0];
+    c.thrust_factor_model.amplitude_gain =
+        thrust_direction_gain(plane, c.nu_hz, spatial::planar_gains(k, sp.oscillation), actuator);
+  } else {
+    const GainMatrix K = gain_matrix(hover_lqr(s->vehicle, c.q_diag, c.r_diag));
+    c.thrust_factor_model.amplitude_gain = thrust_direction_gain(s->vehicle, c.nu_hz, K, actuator);
+  }
   if (s->motor) return;
   const double tw_max = max_thrust_to_weight(s->vehicle.delta_max, c.thrust_factor_model);
   if (!(s->vehicle.thrust_to_weight() < tw_max))
@@ -182,13 +198,11 @@ void check_combinations(const YamlReader& top, const Scenario& s) {
                            "(the in-flight thrust estimator models the continuous law's command)");
   if (s.motor && s.controller.integral_weights)
     top.fail("controller", "integral action is not available with a motor section");
-  if (s.spatial) {  // the spatial law is the continuous one, without integral action or pitch swing
+  if (s.spatial) {  // the spatial law is the continuous one, without integral action
     if (s.controller.sampling.discrete())
       top.fail("controller", "rate_hz: the discrete law is not available for the spatial lander yet");
     if (s.controller.integral_weights)
       top.fail("controller", "integral action is not available for the spatial lander yet");
-    if (s.controller.pitch_swing)
-      top.fail("controller", "pitch_swing is not available for the spatial lander yet");
   }
   for (PlantModel m : s.models)
     if (m == PlantModel::kActuator && !s.actuator)
@@ -231,7 +245,7 @@ void require_planar(const Scenario& s, const std::string& command) {
   if (s.spatial)
     throw InputError(s.file + ": " + command +
                      " flies the planar lander only; this scenario has a spatial section "
-                     "(spatial scenarios run with simulate, lqr, floquet and controllability)");
+                     "(spatial scenarios run with simulate, lqr, floquet, controllability and montecarlo)");
 }
 
 Scenario load_planar_scenario(const std::string& file, const std::string& command) {

@@ -13,6 +13,7 @@ vehicle:
   gravity: 9.81
   delta_max_deg: 30
 controller:
+  pitch_swing: true      # a(g A): the body's swing behind the actuator in the oscillation's plane
   nu_hz: 3
   thrust_factor: paper
 spatial:

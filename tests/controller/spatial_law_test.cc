@@ -146,5 +146,21 @@ TEST(SpatialLaw, RotatingStartAndSetpointAboutTheVerticalRotatesTheFlight) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// planar_gains reads back the planar law's gains from their spatial layout: exactly for the
+// inner axis (x-z block), and for the outer axis the delta_bar row's lateral and attitude
+// gains (px, vx, theta, q) from the mirrored y-z block (gains_from_planar leaves its pz, vz
+// columns to delta_bar_2).
+TEST(SpatialLaw, PlanarGainsOfAnOscillationsPlaneReadBackThePlanarGains) {
+  const unthrottled::GainMatrix planar = unthrottled::gain_matrix(
+      unthrottled::hover_lqr(unthrottled::paper_vehicle(), planar_q(), planar_r()));
+  const GainMatrix spatial = gains_from_planar(planar);
+  EXPECT_EQ(planar_gains(spatial, Oscillation::kInnerAxis), planar);
+  const unthrottled::GainMatrix outer = planar_gains(spatial, Oscillation::kOuterAxis);
+  namespace ps = unthrottled::state;
+  for (int column : {ps::kPx, ps::kVx, ps::kTheta, ps::kQ})
+    EXPECT_EQ(outer(unthrottled::input::kDeltaBar, column), planar(unthrottled::input::kDeltaBar, column)) << column;
+  EXPECT_THROW(planar_gains(spatial, Oscillation::kConical), std::logic_error);
+}
+
 }  // namespace
 }  // namespace unthrottled::spatial

@@ -86,5 +86,33 @@ TEST(SpatialScenario, BadSpatialSectionsAreRefusedAtTheirLine) {
   testing::expect_load_error(load, (dir / "setpoint.yaml").string(), "spatial.setpoint.vz", "number");
 }
 
+// controller.pitch_swing on a spatial scenario: the single-axis oscillation swings the body in
+// one plane, so g is the planar loop's of that plane. The axisymmetric vehicle's g equals the
+// planar paper vehicle's from its own 6-state LQR (paper_landing_dispersed.yaml: the same
+// vehicle, weights and actuator) for the inner axis, and for the outer axis by the mirror
+// symmetry of the y-z plane; the conical oscillation is refused.
+TEST(SpatialScenario, PitchSwingGainIsThePlanarLoopsOfTheOscillationsPlane) {
+  const testing::TempDir dir;
+  const double planar = load_scenario(kSource + "/scenarios/paper_landing_dispersed.yaml")
+                            .controller.thrust_factor_model.amplitude_gain;
+  ASSERT_GT(planar, 1.5);  // behind the 50 rad/s actuator (controller/pitch_swing.h)
+  std::string text = testing::read_file(kSource + "/scenarios/spatial_landing.yaml");
+  text.replace(text.find("controller:\n"), 12, "controller:\n  pitch_swing: true\n");
+  for (const char* oscillation : {"inner_axis", "outer_axis"}) {
+    std::string variant = text;
+    variant.replace(variant.find("oscillation: inner_axis"), 23, std::string("oscillation: ") + oscillation);
+    const std::string path = (dir / (std::string(oscillation) + ".yaml")).string();
+    std::ofstream(path) << variant;
+    const double g = load_scenario(path).controller.thrust_factor_model.amplitude_gain;
+    RecordProperty(std::string(oscillation) + "_gain", std::to_string(g));
+    EXPECT_NEAR(g, planar, 1e-9) << oscillation;
+  }
+  text.replace(text.find("oscillation: inner_axis"), 23, "oscillation: conical");
+  std::ofstream(dir / "conical.yaml") << text;
+  testing::expect_load_error([](const std::string& p) { return load_scenario(p); },
+                             (dir / "conical.yaml").string(), "controller",
+                             "not available with the conical oscillation");
+}
+
 }  // namespace
 }  // namespace unthrottled
