@@ -5,12 +5,8 @@
 // Writes DIR/runs.csv (draws and outcome per run) and DIR/summary.json; the bytes depend
 // only on the scenario, N and the seed, not on --threads or the number of MPI ranks (runs
 // are parallel::run_items items; chunks are committed to DIR/chunks, --resume DIR goes on).
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <string>
@@ -43,29 +39,18 @@ struct MonteCarloOptions {
   CampaignFlags campaign;
 };
 
-// Streams runs.csv through a temporary file and a rename (the campaign may not fit in memory).
+// Streams runs.csv (the campaign may not fit in memory) and totals the runs on the way.
 MonteCarloTotals write_runs(const parallel::Records& records, const std::string& path,
                             const MonteCarloJob& job) {
-  const RunLaw law = job.law;
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   MonteCarloTotals totals;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  write_file_atomic(path, [&](std::ostream& out) {
     out << runs_csv_header(job);
     records.for_each([&](std::int64_t, std::string_view record) {
       const RunRow row = read_run_record(record, job);
-      out << runs_csv_row(row, law);
-      totals.add(row, law);
+      out << runs_csv_row(row, job.law);
+      totals.add(row, job.law);
     });
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw CliError(path + ": cannot write output file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw CliError(path + ": cannot rename temporary file: " + ec.message());
+  });
   return totals;
 }
 

@@ -21,6 +21,14 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   }
 }
 
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  try {
+    parallel::write_file_atomic(path, write);
+  } catch (const parallel::FileWriteError& e) {
+    throw CliError(e.what());
+  }
+}
+
 std::string json_text(const nlohmann::ordered_json& j) { return j.dump(2) + "\n"; }
 
 }  // namespace unthrottled

@@ -80,7 +80,7 @@ class SampledDispersedLoop {
     const std::size_t ring = history_.size();
     history_[static_cast<std::size_t>(k_) % ring] = body;
     if (clock_.control_at(k_)) {
-      // y_k: the body state `delay_` steps ago (the first one before it exists), measured.
+      // y_k: what the law reads of the body state `delay_` steps ago (the first one before it exists).
       const long source = std::max(0L, k_ - delay_);
       const Body y = loop_.measurement(history_[static_cast<std::size_t>(source) % ring], noise_, random_);
       if (supervisor_) supervisor_->sample(t, y, &*own_);

@@ -1,7 +1,5 @@
 #include "unthrottled/campaign/spatial_dispersed_loop.h"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 
@@ -33,13 +31,7 @@ State DispersedClosedLoop::measurement(const State& delayed, const SensorNoise& 
   y.segment<3>(state::kPx) = p;
   y.segment<3>(state::kVx) = v;
   y.segment<3>(state::kWx) = w;
-  if (turn.squaredNorm() > 0.0) {  // the body turned by `turn` about its own axes
-    const Eigen::Quaterniond q(y[state::kQw], y[state::kQx], y[state::kQy], y[state::kQz]);
-    const Eigen::Quaterniond seen =
-        (q * Eigen::Quaterniond(Eigen::AngleAxisd(turn.norm(), turn.normalized()))).normalized();
-    y.segment<4>(state::kQw) << seen.w(), seen.x(), seen.y(), seen.z();
-  }
-  return y;
+  return turned_in_body(y, turn);  // the attitude seen turned by `turn` about the body axes
 }
 
 void DispersedClosedLoop::command(double t, const State& measured, HeldCommand* held) const {

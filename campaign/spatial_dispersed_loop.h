@@ -75,7 +75,7 @@ struct DispersedClosedLoop {
   /// y = x + noise: position, velocity, rates additive, the attitude q (x) exp(n/2)
   /// (normals drawn in that order, components with 1-sigma 0 skipped).
   State measurement(const State& delayed, const SensorNoise& noise, RunRandom* random) const;
-  /// The law's held command from the measured state at sample time t.
+  /// The law's held command from the state it reads at sample time t.
   void command(double t, const State& measured, HeldCommand* held) const;
   void servo_update(HeldCommand*) const {}  ///< no servo of its own (continuous law)
   /// The body state x0 with each actuator at rest at the held command's angle.

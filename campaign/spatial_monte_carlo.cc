@@ -1,25 +1,11 @@
 #include "unthrottled/campaign/spatial_monte_carlo.h"
 
-#include <Eigen/Geometry>
-
 #include <cmath>
 
 #include "unthrottled/parallel/worker_pool.h"
 #include "unthrottled/sim/attitude.h"
 
 namespace unthrottled::spatial {
-namespace {
-
-// The initial attitude turned by the drawn rotation about the body axes.
-void turn_attitude(const Eigen::Vector3d& turn, State* x) {
-  if (turn.squaredNorm() == 0.0) return;
-  const Eigen::Quaterniond q((*x)[state::kQw], (*x)[state::kQx], (*x)[state::kQy], (*x)[state::kQz]);
-  const Eigen::Quaterniond turned =
-      (q * Eigen::Quaterniond(Eigen::AngleAxisd(turn.norm(), turn.normalized()))).normalized();
-  x->segment<4>(state::kQw) << turned.w(), turned.x(), turned.y(), turned.z();
-}
-
-}  // namespace
 
 Dispersions matched(const unthrottled::Dispersions& p) {
   namespace ps = unthrottled::state;
@@ -67,7 +53,7 @@ RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
   w.initial_state = setup.initial_state;
   w.initial_state.segment<3>(state::kPx) += vector3(d.position);
   w.initial_state.segment<3>(state::kVx) += vector3(d.velocity);
-  turn_attitude(vector3(d.attitude), &w.initial_state);
+  w.initial_state = turned_in_body(w.initial_state, vector3(d.attitude));
   w.initial_state.segment<3>(state::kWx) += vector3(d.rate);
   const double wn_scale = relative(d.actuator_natural_frequency_scale);
   const double zeta_scale = relative(d.actuator_damping_scale);

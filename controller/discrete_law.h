@@ -48,7 +48,7 @@ double quantize(double value, double quantum);
 /// Each channel of x quantized by its own quantum.
 State quantize_state(const State& x, const State& quantum);
 
-/// What runs on board at each control sample: the measured state in, the command out.
+/// What runs on board at each control sample: the sensed state in, the command out.
 class FlightComputer {
  public:
   virtual ~FlightComputer() = default;

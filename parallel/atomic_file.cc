@@ -8,12 +8,25 @@
 namespace unthrottled::parallel {
 
 void write_file_atomic(const std::string& path, std::string_view bytes) {
+  write_file_atomic(path, [&](std::ostream& out) {
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  });
+}
+
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
   namespace fs = std::filesystem;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw FileWriteError(path + ": cannot write output file");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    try {
+      write(out);
+    } catch (...) {  // no partial file when the writer fails
+      out.close();
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw;
+    }
     out.flush();
     if (!out) {
       std::error_code ignored;

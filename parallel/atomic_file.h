@@ -2,6 +2,8 @@
 // are renamed over `path`, so an interrupted or failed run leaves no partial file.
 #pragma once
 
+#include <functional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -17,5 +19,8 @@ class FileWriteError : public std::runtime_error {
 /// Writes `bytes` to `path` through a temporary file and a rename; throws FileWriteError
 /// (after removing the temporary file) when either fails.
 void write_file_atomic(const std::string& path, std::string_view bytes);
+
+/// The same for a file too large to hold: `write` streams its bytes into the temporary file.
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 }  // namespace unthrottled::parallel

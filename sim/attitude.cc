@@ -126,4 +126,14 @@ Error reduced_from_planar(const unthrottled::State& planar) {
   return e;
 }
 
+State turned_in_body(const State& x, const Eigen::Vector3d& turn) {
+  if (turn.squaredNorm() == 0.0) return x;
+  const Eigen::Quaterniond q(x[state::kQw], x[state::kQx], x[state::kQy], x[state::kQz]);
+  const Eigen::Quaterniond turned =
+      (q * Eigen::Quaterniond(Eigen::AngleAxisd(turn.norm(), turn.normalized()))).normalized();
+  State y = x;
+  y.segment<4>(state::kQw) << turned.w(), turned.x(), turned.y(), turned.z();
+  return y;
+}
+
 }  // namespace unthrottled::spatial

@@ -27,6 +27,10 @@ Error tracking_error(const Error& reference, const State& x);
 /// [qw, qx, qy, qz].
 Eigen::Vector4d attitude_quaternion(const Eigen::Vector2d& tilt, double roll);
 
+/// x with its attitude turned by the rotation vector `turn` (rad) about its own body axes:
+/// q (x) exp(turn / 2), normalized; x itself when turn is zero.
+State turned_in_body(const State& x, const Eigen::Vector3d& turn);
+
 /// The spatial state of a planar state (the x-z plane): p = (px, 0, pz), v = (vx, 0, vz),
 /// q the rotation by -theta about y, w = (0, -q, 0).
 State from_planar(const unthrottled::State& planar);
