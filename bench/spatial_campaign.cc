@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   report("planar", o, [&] { return u::summarize(u::run_campaign(planar, o.seed, o.runs, o.threads)); });
   const u::spatial::CampaignSetup spatial = spatial_campaign(o, planar.dispersions);
   report("spatial", o, [&] {
-    return u::spatial::summarize(u::spatial::run_campaign(spatial, o.seed, o.runs, o.threads));
+    return u::summarize(u::spatial::run_campaign(spatial, o.seed, o.runs, o.threads));
   });
   return 0;
 }

@@ -136,10 +136,4 @@ CampaignSummary CampaignTally::summary() const {
   return s;
 }
 
-CampaignSummary summarize(const std::vector<RunOutcome>& outcomes) {
-  CampaignTally tally;
-  for (const RunOutcome& o : outcomes) tally.add(o);
-  return tally.summary();
-}
-
 }  // namespace unthrottled

@@ -95,14 +95,14 @@ struct CampaignSummary {
   double max_tilt_p99 = 0.0;    ///< rad, p99 over runs of each run's max tilt
 };
 
-CampaignSummary summarize(const std::vector<RunOutcome>& outcomes);
-
-/// The same summary built one run at a time (a campaign too large to hold its outcomes):
+/// A campaign's summary built one run at a time (a campaign too large to hold its outcomes):
 /// add every run, in any order, then summary() equals summarize() of all of them.
 class CampaignTally {
  public:
   void add(StopReason stop, double position_error, double speed, double max_tilt, bool success);
-  void add(const RunOutcome& o) {
+  /// A run's outcome, planar or spatial (spatial_monte_carlo.h): the same figures.
+  template <class Outcome>
+  void add(const Outcome& o) {
     add(o.flight.stop_reason, o.position_error, o.speed, o.flight.max_tilt, o.success);
   }
   CampaignSummary summary() const;
@@ -111,5 +111,13 @@ class CampaignTally {
   CampaignSummary s_;
   std::vector<double> position_, speed_, tilt_;
 };
+
+/// The summary of a campaign's outcomes, planar or spatial.
+template <class Outcome>
+CampaignSummary summarize(const std::vector<Outcome>& outcomes) {
+  CampaignTally tally;
+  for (const Outcome& o : outcomes) tally.add(o);
+  return tally.summary();
+}
 
 }  // namespace unthrottled

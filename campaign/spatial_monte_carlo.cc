@@ -117,11 +117,4 @@ std::vector<RunOutcome> run_campaign(const CampaignSetup& setup, std::uint64_t s
   return outcomes;
 }
 
-CampaignSummary summarize(const std::vector<RunOutcome>& outcomes) {
-  CampaignTally tally;
-  for (const RunOutcome& o : outcomes)
-    tally.add(o.flight.stop_reason, o.position_error, o.speed, o.flight.max_tilt, o.success);
-  return tally.summary();
-}
-
 }  // namespace unthrottled::spatial

@@ -96,7 +96,5 @@ RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run);
 std::vector<RunOutcome> run_campaign(const CampaignSetup& setup, std::uint64_t seed, int runs,
                                      int threads);
 
-/// The campaign summary of the outcomes (the planar campaign's figures).
-CampaignSummary summarize(const std::vector<RunOutcome>& outcomes);
 
 }  // namespace unthrottled::spatial
