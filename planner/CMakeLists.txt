@@ -4,7 +4,7 @@ add_subdirectory(kkt)
 set(UNTHROTTLED_INTERNAL_DIRS kkt)
 # The compressed transcription's and the second-order derivatives' internals (reached through
 # collocation_nlp.h's make_collocation and transcription.h); *_detail.h are internal anyway.
-set(UNTHROTTLED_INTERNAL_HEADERS compressed_transcription.h second_order.h)
+set(UNTHROTTLED_INTERNAL_HEADERS compressed_transcription.h second_order.h spatial_transcription.h)
 unthrottled_add_library(planner
   transcription.cc
   transcription_derivatives.cc
@@ -14,6 +14,9 @@ unthrottled_add_library(planner
   collocation_nlp.cc
   motor_phase.cc
   planned_trajectory.cc
+  spatial_plan.cc
+  spatial_transcription.cc
+  spatial_transcription_derivatives.cc
   planner.cc
   solve.cc
   interior_point.cc

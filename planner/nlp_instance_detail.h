@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,7 +54,10 @@ struct NlpStructure {
 struct NlpInstance {
   NlpInstance(const PlanProblem& problem, const GuessTrajectory& plan_guess,
               CompressedScheduleCache* schedules = nullptr)
-      : collocation(make_collocation(problem, schedules)),
+      : NlpInstance(make_collocation(problem, schedules), plan_guess) {}
+  // Any collocation (the spatial one): `plan_guess` in the plan layout, or only a raw iterate.
+  NlpInstance(std::unique_ptr<const CollocationNlp> nlp_of_problem, const GuessTrajectory& plan_guess)
+      : collocation(std::move(nlp_of_problem)),
         guess(&collocation->nlp_guess(plan_guess, &converted_guess)) {
     start = nlp().initial_point(plan_guess);
     nlp().variable_bounds(&z_lower, &z_upper);

@@ -10,12 +10,14 @@
 
 #include "unthrottled/planner/motor_phase.h"
 #include "unthrottled/planner/plan_problem.h"
+#include "unthrottled/planner/spatial_plan.h"
 
 namespace unthrottled {
 
 namespace planner_detail {
 class IpoptSolver;       // solvers_detail.h
 struct PlannerWorkspace;
+struct NlpInstance;      // nlp_instance_detail.h
 }
 
 /// How the solvers run, beside the problem's settings. Output goes to the terminal only when
@@ -105,6 +107,9 @@ class Planner {
 
   /// As solve_plan(problem, guess, options).
   PlanResult solve(const PlanProblem& problem, const GuessTrajectory& guess);
+  /// The spatial lander's problem (spatial_plan.h, spatial_transcription.h) by the same
+  /// attempts on the same solvers.
+  spatial::PlanResult solve(const spatial::PlanProblem& problem, const spatial::GuessTrajectory& guess);
   /// Solves that reused a kept application (for tests and benchmarks).
   int reused_solves() const;
 
@@ -112,12 +117,18 @@ class Planner {
   friend PlanResult solve_plan(const PlanProblem&, const GuessTrajectory&, const SolverOptions&);
   /// A Planner whose pattern analyses are `workspace`'s (solve_plan's).
   Planner(SolverOptions options, planner_detail::PlannerWorkspace* workspace);
+  /// The attempts of attempt_policy() on one instance; the summary totals over them.
+  PlanResult solve_instance(const planner_detail::NlpInstance& instance, const PlannerSettings& settings);
 
   SolverOptions options_;
   std::unique_ptr<planner_detail::IpoptSolver> ipopt_;
   std::unique_ptr<planner_detail::PlannerWorkspace> own_workspace_;  ///< null: not its own
   planner_detail::PlannerWorkspace* workspace_;
 };
+
+/// As solve_plan for the spatial lander.
+spatial::PlanResult solve_plan(const spatial::PlanProblem& problem, const spatial::GuessTrajectory& guess,
+                               const SolverOptions& options = {});
 
 /// x linear in time from x(0) to the touchdown target (position), constant velocity,
 /// hover inputs; duration settings.tf_guess, or the middle of [tf_min, tf_max] if 0.

@@ -1,5 +1,6 @@
 // A forward-mode second-order scalar (value, gradient and Hessian over Dim seeds), just
-// enough for sim's templated averaged_dynamics: +, -, *, / with doubles and jets, sin, cos.
+// enough for sim's templated averaged_dynamics: +, -, *, / with doubles and jets, sin, cos,
+// sqrt (the spatial model's quaternion normalization).
 // The planner uses it for the exact Hessian of the Lagrangian, so the dynamics are written
 // once (in sim/) and differentiated here rather than re-derived by hand. Jet2 seeds x and u;
 // MotorJet adds the time since ignition, through which a motor's T, m, J vary.
@@ -122,6 +123,11 @@ template <int D>
 inline Jet<D> sin(const Jet<D>& a) { return chain(a, std::sin(a.v), std::cos(a.v), -std::sin(a.v)); }
 template <int D>
 inline Jet<D> cos(const Jet<D>& a) { return chain(a, std::cos(a.v), -std::sin(a.v), -std::cos(a.v)); }
+template <int D>
+inline Jet<D> sqrt(const Jet<D>& a) {
+  const double r = std::sqrt(a.v);
+  return chain(a, r, 0.5 / r, -0.25 / (r * a.v));
+}
 
 }  // namespace unthrottled::planner_detail
 

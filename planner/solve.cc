@@ -50,16 +50,20 @@ int Planner::reused_solves() const { return ipopt_->reused_solves(); }
 
 PlanResult Planner::solve(const PlanProblem& problem, const GuessTrajectory& guess) {
   const planner_detail::NlpInstance instance(problem, guess, &workspace_->schedules);
-  const std::vector<SolverChoice> policy =
-      attempt_policy(problem.settings, options_, instance.has_duals());
+  return solve_instance(instance, problem.settings);
+}
+
+PlanResult Planner::solve_instance(const planner_detail::NlpInstance& instance,
+                                   const PlannerSettings& settings) {
+  const std::vector<SolverChoice> policy = attempt_policy(settings, options_, instance.has_duals());
   PlanResult result;
   std::vector<SolveAttempt> attempts;
   for (const SolverChoice& choice : policy) {
     result = choice.solver == NlpSolver::kInteriorPoint
-                 ? planner_detail::solve_with_interior_point(instance, problem.settings,
+                 ? planner_detail::solve_with_interior_point(instance, settings,
                                                              options_.verbose,
                                                              workspace_->interior_point_kkt)
-                 : ipopt_->solve(instance, problem.settings, options_, choice.linear_solver,
+                 : ipopt_->solve(instance, settings, options_, choice.linear_solver,
                                  workspace_->ipopt_kkt);
     attempts.push_back(result.final_attempt());
     if (!next_attempt_may_help(attempts.back())) break;

@@ -1,0 +1,334 @@
+#include "unthrottled/planner/spatial_transcription.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "unthrottled/planner/spatial_transcription_detail.h"
+
+namespace unthrottled::spatial {
+
+using namespace planner_detail;  // NOLINT: the per-point functions of the detail header
+
+namespace {
+
+std::string format(const char* pattern, double a, double b = 0.0) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, pattern, a, b);
+  return buffer;
+}
+
+// A generic point (no special values) at which the sparsity of df/dz is read off.
+PointVariables<CurvedJet> generic_point_jets() {
+  double b[Transcription::kStride] = {0.31, -0.27, 0.72, 0.23, 0.19, -0.41, 0.11, -0.21,
+                                      0.17, 0.27, -0.13, 0.08, 0.07, -0.05, 0.09};
+  return point_jets(b, 0);
+}
+
+}  // namespace
+
+Transcription::Transcription(const PlanProblem& problem, GuessTrajectory guess)
+    : problem_(problem), guess_(std::move(guess)), factor_(problem.factor_model()) {
+  const PlannerSettings& s = problem_.settings;
+  if (s.segments < 1) throw std::invalid_argument("planner: segments must be >= 1");
+  if (!(s.tf_min > 0.0 && s.tf_min <= s.tf_max))
+    throw std::invalid_argument("planner: need 0 < tf_min <= tf_max");
+  if (s.glide_slope) throw std::invalid_argument("planner: the spatial planner has no glide slope");
+  if (s.objective == PlanObjective::kCentered)
+    throw std::invalid_argument("planner: the spatial planner has no centered objective");
+  hermite_simpson_ = s.transcription == TranscriptionMethod::kHermiteSimpson;
+  segments_ = s.segments;
+  points_ = hermite_simpson_ ? 2 * segments_ + 1 : segments_ + 1;
+  tilt_bound_ = s.theta_max * s.theta_max;
+  initial_state_ = plan_state_of(problem_.initial_state);
+  double roll = initial_state_[plan_state::kRoll];
+  for (const State& x : guess_.x) {
+    guess_states_.push_back(plan_state_of(x, roll));
+    roll = guess_states_.back()[plan_state::kRoll];
+  }
+  rate_max_ = Eigen::Vector3d(problem_.delta_bar_rate_max(), problem_.delta_bar_rate_max(),
+                              problem_.thrust_increment_rate_max());
+  for (int i = 0; i < 3; ++i)
+    if (std::isfinite(rate_max_[i])) rated_inputs_.push_back(i);
+  path_row0_ = segments_ * (hermite_simpson_ ? 2 : 1) * kPlanStateDim;
+  rate_row0_ = path_row0_ + kPathRows * points_;
+  touchdown_row0_ = rate_row0_ + static_cast<int>(rated_inputs_.size()) * (points_ - 1);
+  touchdown_ = {{plan_state::kPx, plan_state::kPy, s.target_px, problem_.target_py, s.px_tolerance},
+                {plan_state::kVx, plan_state::kVy, 0.0, 0.0, s.vx_tolerance},
+                {plan_state::kSx, plan_state::kSy, 0.0, 0.0, s.theta_tolerance},
+                {plan_state::kWx, plan_state::kWy, 0.0, 0.0, s.q_tolerance}};
+  for (int k = 0; k < static_cast<int>(touchdown_.size()); ++k)
+    if (touchdown_[k].tolerance > 0.0) touchdown_rows_.push_back(k);
+  constraints_ = touchdown_row0_ + static_cast<int>(touchdown_rows_.size());
+
+  // df/dz's columns per row at a generic point, and the check that the jets' seeds hold
+  // every curved variable: no row may depend on p or v except p' = v.
+  const PlanStateT<CurvedJet> f = point_dynamics(generic_point_jets(), problem_, factor_);
+  for (int i = 0; i < kPlanStateDim; ++i) {
+    row_columns_[i].clear();
+    if (i < plan_state::kVx) row_columns_[i].push_back(plan_state::kVx + i);
+    for (int c = 0; c < kCurvedCount; ++c)
+      if (f[i].g[c] != 0.0) row_columns_[i].push_back(kCurvedFirst + c);
+    if (i < plan_state::kVx && !row_columns_[i].empty() && row_columns_[i].size() != 1)
+      throw std::logic_error("planner: p' depends on more than v");
+  }
+  jacobian_nonzeros_ = 0;
+  walk_jacobian(nullptr, [this](int, int, double) { ++jacobian_nonzeros_; });
+  hessian_nonzeros_ = 0;
+  walk_hessian(nullptr, 0.0, nullptr, [this](int, int, double) { ++hessian_nonzeros_; });
+}
+
+double PlanProblem::delta_bar_rate_max() const {
+  if (settings.delta_bar_rate_max) return *settings.delta_bar_rate_max;
+  return 2.0 * vehicle.delta_max * nu_hz;
+}
+
+double PlanProblem::thrust_increment_rate_max() const {
+  if (settings.thrust_increment_rate_max) return *settings.thrust_increment_rate_max;
+  return -unthrottled::thrust_increment_min(vehicle.thrust, vehicle.delta_max, factor_model()) * nu_hz;
+}
+
+double Transcription::time_weight() const {
+  const PlannerSettings& s = problem_.settings;
+  switch (s.objective) {
+    case PlanObjective::kMinTime: return 1.0;
+    case PlanObjective::kWeightedSum: return s.time_weight;
+    case PlanObjective::kMinEffort:
+    case PlanObjective::kCentered: return 0.0;
+  }
+  return 1.0;
+}
+
+double Transcription::effort_weight() const {
+  const PlannerSettings& s = problem_.settings;
+  switch (s.objective) {
+    case PlanObjective::kMinTime: return s.regularization;
+    case PlanObjective::kWeightedSum: return s.effort_weight;
+    case PlanObjective::kMinEffort:
+    case PlanObjective::kCentered: return 1.0;
+  }
+  return 0.0;
+}
+
+double Transcription::quadrature_weight(int j) const {
+  if (hermite_simpson_) {
+    if (j % 2 == 1) return 4.0 / 6.0;
+    return (j == 0 || j == points_ - 1) ? 1.0 / 6.0 : 2.0 / 6.0;
+  }
+  return (j == 0 || j == points_ - 1) ? 0.5 : 1.0;
+}
+
+double Transcription::point_time(const double* z, int j) const {
+  return z ? z[tf_index()] * j / (points_ - 1.0) : 0.0;
+}
+
+void Transcription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+  const PlannerSettings& s = problem_.settings;
+  const double dmax = problem_.vehicle.delta_max;
+  lower->setConstant(variables(), -kInfinity);
+  upper->setConstant(variables(), kInfinity);
+  for (int j = 0; j < points_; ++j) {
+    const int o = kStride * j;
+    (*lower)[o + plan_state::kPz] = 0.0;
+    for (int c : {kDeltaBar1, kDeltaBar2}) (*lower)[o + c] = -dmax, (*upper)[o + c] = dmax;
+    (*lower)[o + kAmplitudeSquared] = 0.0;
+    (*upper)[o + kAmplitudeSquared] = s.thrust_modulation ? dmax * dmax : 0.0;
+  }
+  for (int i = 0; i < kPlanStateDim; ++i) (*lower)[i] = (*upper)[i] = initial_state_[i];
+  const int f = kStride * (points_ - 1);
+  (*lower)[f + plan_state::kPz] = (*upper)[f + plan_state::kPz] = 0.0;
+  (*lower)[f + plan_state::kVz] = s.touchdown_vz_min;
+  (*upper)[f + plan_state::kVz] = s.touchdown_vz_max;
+  for (const Touchdown& t : touchdown_) {
+    if (t.tolerance > 0.0) continue;
+    (*lower)[f + t.a] = (*upper)[f + t.a] = t.center_a;
+    (*lower)[f + t.b] = (*upper)[f + t.b] = t.center_b;
+  }
+  (*lower)[tf_index()] = s.tf_min;
+  (*upper)[tf_index()] = s.tf_max;
+}
+
+void Transcription::constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+  const PlannerSettings& s = problem_.settings;
+  lower->setZero(constraints_);
+  upper->setZero(constraints_);
+  for (int r = path_row0_; r < rate_row0_; ++r) (*lower)[r] = -kInfinity;
+  for (int j = 0; j + 1 < points_; ++j)
+    for (std::size_t k = 0; k < rated_inputs_.size(); ++k) {
+      const double bound = rate_max_[rated_inputs_[k]] / (points_ - 1);
+      (*lower)[rate_row(j, static_cast<int>(k))] = -bound;
+      (*upper)[rate_row(j, static_cast<int>(k))] = bound;
+    }
+  for (std::size_t k = 0; k < touchdown_rows_.size(); ++k) {
+    const double tolerance = touchdown_[touchdown_rows_[k]].tolerance;
+    (*lower)[touchdown_row0_ + k] = -kInfinity;
+    (*upper)[touchdown_row0_ + k] = tolerance * tolerance;
+  }
+}
+
+double Transcription::objective(const double* z) const {
+  const double tf = z[tf_index()];
+  const double we = effort_weight();
+  double effort = 0.0;
+  if (we != 0.0) {
+    for (int j = 0; j < points_; ++j)
+      effort += quadrature_weight(j) * effort_integrand(point_values(z, j), problem_, factor_);
+    effort *= tf / segments_;
+  }
+  return time_weight() * tf + we * effort;
+}
+
+void Transcription::objective_gradient(const double* z, double* gradient, const PointValues*) const {
+  std::fill(gradient, gradient + variables(), 0.0);
+  const double tf = z[tf_index()];
+  const double we = effort_weight();
+  double d_tf = time_weight();
+  if (we != 0.0) {
+    for (int j = 0; j < points_; ++j) {
+      const CurvedJet l = effort_integrand(point_jets(z, j), problem_, factor_);
+      const double c = quadrature_weight(j) / segments_;
+      d_tf += we * c * l.v;
+      for (int a = 0; a < kCurvedCount; ++a) gradient[kStride * j + kCurvedFirst + a] = we * c * tf * l.g[a];
+    }
+  }
+  gradient[tf_index()] = d_tf;
+}
+
+void Transcription::constraint_values(const double* z, double* g, const PointValues*) const {
+  std::vector<PlanState> f(points_);
+  for (int j = 0; j < points_; ++j) f[j] = point_dynamics(point_values(z, j), problem_, factor_);
+  auto x = [&](int j) { return Eigen::Map<const PlanState>(z + kStride * j); };
+  const double tf = z[tf_index()];
+  const double h = tf / segments_;
+  for (int k = 0; k < segments_; ++k) {
+    if (hermite_simpson_) {
+      const int a = 2 * k, m = a + 1, b = a + 2;
+      Eigen::Map<PlanState>(g + 2 * kPlanStateDim * k) = x(b) - x(a) - h / 6.0 * (f[a] + 4.0 * f[m] + f[b]);
+      Eigen::Map<PlanState>(g + 2 * kPlanStateDim * k + kPlanStateDim) =
+          x(m) - 0.5 * (x(a) + x(b)) - h / 8.0 * (f[a] - f[b]);
+    } else {
+      Eigen::Map<PlanState>(g + kPlanStateDim * k) = x(k + 1) - x(k) - h / 2.0 * (f[k] + f[k + 1]);
+    }
+  }
+  const double dmax = problem_.vehicle.delta_max;
+  for (int j = 0; j < points_; ++j) {
+    const PointVariables<double> p = point_values(z, j);
+    g[path_row0_ + kPathRows * j] = mean_row(p, dmax);
+    g[path_row0_ + kPathRows * j + 1] = coupling_row(p, dmax);
+    g[path_row0_ + kPathRows * j + 2] = tilt_row(p.x, tilt_bound_);
+  }
+  for (int j = 0; j + 1 < points_; ++j) {
+    const double* a = z + kStride * j;
+    const double* b = a + kStride;
+    const double du[3] = {b[kDeltaBar1] - a[kDeltaBar1], b[kDeltaBar2] - a[kDeltaBar2],
+                          thrust_increment(b[kAmplitudeSquared], problem_, factor_) -
+                              thrust_increment(a[kAmplitudeSquared], problem_, factor_)};
+    for (std::size_t k = 0; k < rated_inputs_.size(); ++k)
+      g[rate_row(j, static_cast<int>(k))] = du[rated_inputs_[k]] / tf;
+  }
+  const PlanState xf = x(points_ - 1);
+  for (std::size_t k = 0; k < touchdown_rows_.size(); ++k) {
+    const Touchdown& t = touchdown_[touchdown_rows_[k]];
+    const double ea = xf[t.a] - t.center_a, eb = xf[t.b] - t.center_b;
+    g[touchdown_row0_ + k] = ea * ea + eb * eb;
+  }
+}
+
+double Transcription::max_defect(const double* z) const {
+  std::vector<double> g(constraints_);
+  constraint_values(z, g.data());
+  double worst = 0.0;
+  for (int r = 0; r < path_row0_; ++r) worst = std::max(worst, std::abs(g[r]));
+  return worst;
+}
+
+Eigen::VectorXd Transcription::initial_point(const unthrottled::GuessTrajectory& raw) const {
+  if (raw.z.size() == variables()) return raw.z;
+  if (guess_.z.size() == variables()) return guess_.z;
+  const PlannerSettings& s = problem_.settings;
+  if (guess_.t.size() < 2 || guess_.x.size() != guess_.t.size() || guess_.u.size() != guess_.t.size())
+    throw std::invalid_argument("planner: the initial guess needs at least 2 samples of x and u");
+  const double duration = guess_.t.back();
+  const double tf = std::clamp(duration, s.tf_min, s.tf_max);
+  const double dmax = problem_.vehicle.delta_max;
+  Eigen::VectorXd z(variables());
+  for (int j = 0; j < points_; ++j) {
+    const double t = duration * j / (points_ - 1.0);
+    const std::size_t k = std::min<std::size_t>(
+        std::upper_bound(guess_.t.begin(), guess_.t.end(), t) - guess_.t.begin(), guess_.t.size() - 1);
+    const std::size_t a = k == 0 ? 0 : k - 1;
+    const double span = guess_.t[k] - guess_.t[a];
+    const double w = span > 0.0 ? std::clamp((t - guess_.t[a]) / span, 0.0, 1.0) : 0.0;
+    const PlanState x = (1.0 - w) * guess_states_[a] + w * guess_states_[k];
+    const Input u = (1.0 - w) * guess_.u[a] + w * guess_.u[k];
+    double* b = z.data() + kStride * j;
+    Eigen::Map<PlanState>{b} = x;
+    b[kDeltaBar1] = std::clamp(u[input::kDeltaBar1], -dmax, dmax);
+    b[kDeltaBar2] = std::clamp(u[input::kDeltaBar2], -dmax, dmax);
+    const double amplitude =
+        std::min(oscillation_amplitude(u[input::kThrustIncrement], problem_.vehicle.thrust, factor_), dmax);
+    b[kAmplitudeSquared] = s.thrust_modulation ? amplitude * amplitude : 0.0;
+  }
+  z[tf_index()] = tf;
+  return z;
+}
+
+PlannedTrajectory Transcription::spatial_trajectory(const double* z) const {
+  PlannedTrajectory p;
+  p.transcription = problem_.settings.transcription;
+  p.segments = segments_;
+  p.tf = z[tf_index()];
+  p.thrust = problem_.vehicle.thrust;
+  p.delta_max = problem_.vehicle.delta_max;
+  p.thrust_factor_model = factor_;
+  for (int j = 0; j < points_; ++j) {
+    const PointVariables<double> v = point_values(z, j);
+    const Input u(v.delta_bar_1, v.delta_bar_2, thrust_increment(v.amplitude_squared, problem_, factor_), 0.0);
+    p.t.push_back(point_time(z, j));
+    p.plan_x.push_back(v.x);
+    p.plan_xdot.push_back(point_dynamics(v, problem_, factor_));
+    p.x.push_back(spatial_state_of(v.x));
+    p.u.push_back(u);
+    p.amplitude.push_back(std::sqrt(std::max(v.amplitude_squared, 0.0)));
+    p.xdot.push_back(averaged_dynamics<double>(p.x.back(), u, problem_.vehicle));
+  }
+  return p;
+}
+
+std::string Transcription::variable_name(int index, const double* z) const {
+  if (index == tf_index()) return "tf";
+  static const char* const kInputs[] = {"delta_bar_1", "delta_bar_2", "A^2"};
+  const int j = index / kStride, c = index % kStride;
+  const char* name = c < kPlanStateDim ? plan_state::kNames[c] : kInputs[c - kPlanStateDim];
+  return std::string(name) + " at point " + std::to_string(j) +
+         (z ? format(" (t = %.3f s)", point_time(z, j)) : "");
+}
+
+std::string Transcription::constraint_name(int row, const double* z) const {
+  if (row < path_row0_) {
+    const int per_segment = (hermite_simpson_ ? 2 : 1) * kPlanStateDim;
+    const int k = row / per_segment, i = row % per_segment;
+    const char* kind = !hermite_simpson_ ? "trapezoid" : (i < kPlanStateDim ? "simpson" : "hermite");
+    return std::string(kind) + " defect of " + plan_state::kNames[i % kPlanStateDim] + " in segment " + std::to_string(k);
+  }
+  if (row < rate_row0_) {
+    static const char* const kPath[kPathRows] = {"mean gimbal angle within the cone |delta_bar| <= delta_max",
+                                                 "gimbal coupling |delta_bar| + A <= delta_max", "tilt cone"};
+    const int j = (row - path_row0_) / kPathRows;
+    const std::string what = kPath[(row - path_row0_) % kPathRows];
+    return what + " at point " + std::to_string(j) + (z ? format(" (t = %.3f s)", point_time(z, j)) : "");
+  }
+  if (row < touchdown_row0_) {
+    static const char* const kRated[] = {"delta_bar_1", "delta_bar_2", "dT"};
+    const int pair = (row - rate_row0_) / static_cast<int>(rated_inputs_.size());
+    const int k = (row - rate_row0_) % static_cast<int>(rated_inputs_.size());
+    return std::string("rate of ") + kRated[rated_inputs_[k]] + " between points " + std::to_string(pair) +
+           " and " + std::to_string(pair + 1);
+  }
+  static const char* const kTouchdown[] = {"touchdown distance from the target", "touchdown horizontal speed",
+                                           "touchdown tilt", "touchdown tilt rate"};
+  return kTouchdown[touchdown_rows_[row - touchdown_row0_]];
+}
+
+}  // namespace unthrottled::spatial

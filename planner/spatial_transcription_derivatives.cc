@@ -1,0 +1,247 @@
+// The exact sparse Jacobian of the constraints and Hessian of the Lagrangian of the spatial
+// transcription (planner/spatial_transcription.h), walked in a fixed order for structure
+// and values.
+#include <vector>
+
+#include "unthrottled/planner/spatial_transcription.h"
+#include "unthrottled/planner/spatial_transcription_detail.h"
+
+namespace unthrottled::spatial {
+
+using namespace planner_detail;  // NOLINT: the per-point functions of the detail header
+
+namespace {
+
+using JacobianBlock = Eigen::Matrix<double, kPlanStateDim, Transcription::kStride>;
+
+// df/dz_j (p' = v, and the jets' gradients on the curved columns).
+JacobianBlock dynamics_jacobian(const PlanStateT<CurvedJet>& f) {
+  JacobianBlock j = JacobianBlock::Zero();
+  for (int i = 0; i < plan_state::kVx; ++i) j(i, plan_state::kVx + i) = 1.0;
+  for (int i = plan_state::kVx; i < kPlanStateDim; ++i)
+    for (int c = 0; c < kCurvedCount; ++c) j(i, kCurvedFirst + c) = f[i].g[c];
+  return j;
+}
+
+}  // namespace
+
+// Visits every Jacobian entry in a fixed order, emit(row, col, value); with z == nullptr
+// only the structure is wanted and the values are 0.
+template <class Emit>
+void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
+  const bool values = z != nullptr;
+  std::vector<JacobianBlock> jac(values ? points_ : 0);
+  std::vector<PlanState> f(values ? points_ : 0);
+  for (int j = 0; values && j < points_; ++j) {
+    const PlanStateT<CurvedJet> fj = point_dynamics(point_jets(z, j), problem_, factor_);
+    jac[j] = dynamics_jacobian(fj);
+    for (int i = 0; i < kPlanStateDim; ++i) f[j][i] = fj[i].v;
+  }
+  const double tf = values ? z[tf_index()] : 1.0;
+  const double h = tf / segments_, n = segments_;
+  struct Term {
+    int point;
+    double f_coefficient;  // times h df/dz_p
+    double identity;       // coefficient of x_p itself
+  };
+  auto defect_row = [&](int row, int i, const Term* terms, int count, double tf_derivative) {
+    for (int t = 0; t < count; ++t) {
+      const Term& term = terms[t];
+      const int col0 = kStride * term.point;
+      if (term.f_coefficient == 0.0) {
+        if (term.identity != 0.0) emit(row, col0 + i, term.identity);
+        continue;
+      }
+      const double scale = term.f_coefficient * h;
+      bool identity_done = term.identity == 0.0;
+      for (int c : row_columns_[i]) {
+        if (!identity_done && i < c) emit(row, col0 + i, term.identity), identity_done = true;
+        emit(row, col0 + c, (values ? scale * jac[term.point](i, c) : 0.0) + (c == i ? term.identity : 0.0));
+        if (c == i) identity_done = true;
+      }
+      if (!identity_done) emit(row, col0 + i, term.identity);
+    }
+    emit(row, tf_index(), tf_derivative);
+  };
+  for (int k = 0; k < segments_; ++k) {
+    if (hermite_simpson_) {
+      const int a = 2 * k, m = a + 1, b = a + 2;
+      const Term simpson[3] = {{a, -1.0 / 6.0, -1.0}, {m, -4.0 / 6.0, 0.0}, {b, -1.0 / 6.0, 1.0}};
+      const Term hermite[3] = {{a, -1.0 / 8.0, -0.5}, {m, 0.0, 1.0}, {b, 1.0 / 8.0, -0.5}};
+      for (int i = 0; i < kPlanStateDim; ++i)
+        defect_row(2 * kPlanStateDim * k + i, i, simpson, 3,
+                   values ? -(f[a][i] + 4.0 * f[m][i] + f[b][i]) / (6.0 * n) : 0.0);
+      for (int i = 0; i < kPlanStateDim; ++i)
+        defect_row(2 * kPlanStateDim * k + kPlanStateDim + i, i, hermite, 3,
+                   values ? -(f[a][i] - f[b][i]) / (8.0 * n) : 0.0);
+    } else {
+      const Term trapezoid[2] = {{k, -0.5, -1.0}, {k + 1, -0.5, 1.0}};
+      for (int i = 0; i < kPlanStateDim; ++i)
+        defect_row(kPlanStateDim * k + i, i, trapezoid, 2, values ? -(f[k][i] + f[k + 1][i]) / (2.0 * n) : 0.0);
+    }
+  }
+  const double dmax = problem_.vehicle.delta_max;
+  for (int j = 0; j < points_; ++j) {
+    const int o = kStride * j;
+    CurvedJet mean, coupling, tilt;
+    if (values) {
+      const PointVariables<CurvedJet> p = point_jets(z, j);
+      mean = mean_row(p, dmax);
+      coupling = coupling_row(p, dmax);
+      tilt = tilt_row(p.x, tilt_bound_);
+    }
+    const int r = path_row0_ + kPathRows * j;
+    for (int c : {kDeltaBar1, kDeltaBar2}) emit(r, o + c, mean.g[c - kCurvedFirst]);
+    for (int c : {kDeltaBar1, kDeltaBar2, kAmplitudeSquared}) emit(r + 1, o + c, coupling.g[c - kCurvedFirst]);
+    for (int c : {plan_state::kSx, plan_state::kSy}) emit(r + 2, o + c, tilt.g[c - kCurvedFirst]);
+  }
+  const double thrust = problem_.vehicle.thrust;
+  for (int j = 0; j + 1 < points_; ++j) {
+    const double* a = values ? z + kStride * j : nullptr;
+    const double* b = values ? a + kStride : nullptr;
+    for (std::size_t k = 0; k < rated_inputs_.size(); ++k) {
+      const int r = rate_row(j, static_cast<int>(k));
+      const int input = rated_inputs_[k];
+      const int col = kPlanStateDim + input;
+      double slope_a = 1.0, slope_b = 1.0, du = 0.0;
+      if (values && input < 2) {
+        du = b[col] - a[col];
+      } else if (values) {  // dT = T (a(A) - 1)
+        slope_a = thrust * factor_of_square(a[kAmplitudeSquared], factor_).slope;
+        slope_b = thrust * factor_of_square(b[kAmplitudeSquared], factor_).slope;
+        du = thrust_increment(b[kAmplitudeSquared], problem_, factor_) - thrust_increment(a[kAmplitudeSquared], problem_, factor_);
+      }
+      emit(r, kStride * j + col, -slope_a / tf);
+      emit(r, kStride * (j + 1) + col, slope_b / tf);
+      emit(r, tf_index(), -du / (tf * tf));
+    }
+  }
+  const int last = kStride * (points_ - 1);
+  for (std::size_t k = 0; k < touchdown_rows_.size(); ++k) {
+    const Touchdown& t = touchdown_[touchdown_rows_[k]];
+    emit(touchdown_row0_ + k, last + t.a, values ? 2.0 * (z[last + t.a] - t.center_a) : 0.0);
+    emit(touchdown_row0_ + k, last + t.b, values ? 2.0 * (z[last + t.b] - t.center_b) : 0.0);
+  }
+}
+
+void Transcription::jacobian_structure(int* rows, int* cols) const {
+  int k = 0;
+  walk_jacobian(nullptr, [&](int r, int c, double) {
+    rows[k] = r;
+    cols[k] = c;
+    ++k;
+  });
+}
+
+void Transcription::jacobian_values(const double* z, double* values, const PointValues*) const {
+  int k = 0;
+  walk_jacobian(z, [&](int, int, double value) { values[k++] = value; });
+}
+
+// Per point: the Lagrangian's dynamics part is tf W_j . f(z_j) with W_j gathered from the
+// defect multipliers, so its block is tf d2(W_j . f) on the curved variables and its tf row
+// is W_j^T df/dz_j; the path rows, the effort, the dT rates and the touchdown rows add theirs.
+template <class Emit>
+void Transcription::walk_hessian(const double* z, double sigma, const double* lambda, Emit&& emit) const {
+  const bool values = z != nullptr;
+  const double n = segments_;
+  std::vector<PlanState> weights(values ? points_ : 0, PlanState::Zero());
+  for (int k = 0; values && k < segments_; ++k) {
+    if (hermite_simpson_) {
+      const int a = 2 * k, m = a + 1, b = a + 2;
+      const Eigen::Map<const PlanState> ls(lambda + 2 * kPlanStateDim * k), lh(lambda + 2 * kPlanStateDim * k + kPlanStateDim);
+      weights[a] += -ls / (6.0 * n) - lh / (8.0 * n);
+      weights[m] += -4.0 * ls / (6.0 * n);
+      weights[b] += -ls / (6.0 * n) + lh / (8.0 * n);
+    } else {
+      const Eigen::Map<const PlanState> l(lambda + kPlanStateDim * k);
+      weights[k] += -l / (2.0 * n);
+      weights[k + 1] += -l / (2.0 * n);
+    }
+  }
+  const double tf = values ? z[tf_index()] : 1.0;
+  const double we = effort_weight() * sigma;
+  const double thrust = problem_.vehicle.thrust;
+  const double dmax = problem_.vehicle.delta_max;
+  using Block = Eigen::Matrix<double, kStride, kStride>;
+  using Row = Eigen::Matrix<double, kStride, 1>;
+  double tf_tf = 0.0;
+  for (int j = 0; j < points_; ++j) {
+    Block block = Block::Zero();
+    Row tf_row = Row::Zero();
+    const bool last = j == points_ - 1;
+    if (values) {
+      const PointVariables<CurvedJet> p = point_jets(z, j);
+      const PlanStateT<CurvedJet> f = point_dynamics(p, problem_, factor_);
+      CurvedJet wf;
+      for (int i = 0; i < kPlanStateDim; ++i)
+        if (weights[j][i] != 0.0) wf = wf + f[i] * weights[j][i];
+      Eigen::Matrix<double, kCurvedCount, kCurvedCount> curved = tf * wf.h;
+      tf_row = dynamics_jacobian(f).transpose() * weights[j];
+      const double* mu_path = lambda + path_row0_ + kPathRows * j;
+      curved += mu_path[0] * mean_row(p, dmax).h + mu_path[1] * coupling_row(p, dmax).h +
+                mu_path[2] * tilt_row(p.x, tilt_bound_).h;
+      if (we != 0.0) {
+        const double c = quadrature_weight(j) / n;
+        const CurvedJet l = effort_integrand(p, problem_, factor_);
+        curved += we * c * tf * l.h;
+        for (int a = 0; a < kCurvedCount; ++a) tf_row[kCurvedFirst + a] += we * c * l.g[a];
+      }
+      // Rate rows mu (u_{j+1} - u_j) / tf, with this point as the pair's second (j - 1) or first (j).
+      for (int pair : {j - 1, j}) {
+        if (pair < 0 || pair + 1 >= points_) continue;
+        const double sign = pair == j ? -1.0 : 1.0;
+        const double* a = z + kStride * pair;
+        const double* b = a + kStride;
+        for (std::size_t k = 0; k < rated_inputs_.size(); ++k) {
+          const double mu = lambda[rate_row(pair, static_cast<int>(k))];
+          const int input = rated_inputs_[k];
+          if (input < 2) {
+            tf_row[kPlanStateDim + input] += -sign * mu / (tf * tf);
+            if (pair == j) tf_tf += 2.0 * mu * (b[kPlanStateDim + input] - a[kPlanStateDim + input]) / (tf * tf * tf);
+          } else {
+            const double sigma = z[kStride * j + kAmplitudeSquared];
+            curved(kAmplitudeSquared - kCurvedFirst, kAmplitudeSquared - kCurvedFirst) +=
+                sign * mu * thrust * factor_of_square(sigma, factor_).curvature / tf;
+            tf_row[kAmplitudeSquared] += -sign * mu * thrust * factor_of_square(sigma, factor_).slope / (tf * tf);
+            if (pair == j) {
+              const double du = thrust_increment(b[kAmplitudeSquared], problem_, factor_) -
+                                thrust_increment(a[kAmplitudeSquared], problem_, factor_);
+              tf_tf += 2.0 * mu * du / (tf * tf * tf);
+            }
+          }
+        }
+      }
+      block.bottomRightCorner<kCurvedCount, kCurvedCount>() = curved;
+      for (std::size_t k = 0; last && k < touchdown_rows_.size(); ++k) {  // 2 mu on both diagonals
+        const Touchdown& t = touchdown_[touchdown_rows_[k]];
+        block(t.a, t.a) += 2.0 * lambda[touchdown_row0_ + k];
+        block(t.b, t.b) += 2.0 * lambda[touchdown_row0_ + k];
+      }
+    }
+    const int o = kStride * j;
+    for (int a = kCurvedFirst; a < kStride; ++a)
+      for (int b = kCurvedFirst; b <= a; ++b) emit(o + a, o + b, block(a, b));
+    if (last)
+      for (int c : {plan_state::kPx, plan_state::kPy, plan_state::kVx, plan_state::kVy}) emit(o + c, o + c, block(c, c));
+    for (int c = 0; c < kStride; ++c) emit(tf_index(), o + c, tf_row[c]);
+  }
+  emit(tf_index(), tf_index(), tf_tf);
+}
+
+void Transcription::hessian_structure(int* rows, int* cols) const {
+  int k = 0;
+  walk_hessian(nullptr, 0.0, nullptr, [&](int r, int c, double) {
+    rows[k] = r;
+    cols[k] = c;
+    ++k;
+  });
+}
+
+void Transcription::hessian_values(const double* z, double sigma, const double* lambda, double* values,
+                                   const PointValues*) const {
+  int k = 0;
+  walk_hessian(z, sigma, lambda, [&](int, int, double value) { values[k++] = value; });
+}
+
+}  // namespace unthrottled::spatial

@@ -1,0 +1,219 @@
+// Internal to the spatial planner: the per-point functions of spatial_transcription.h,
+// written once on a scalar type so the values (double) and the exact first and second
+// derivatives (second-order jets over a point's curved variables) come from one text.
+#pragma once
+
+#include <cmath>
+#include <type_traits>
+
+#include "unthrottled/planner/second_order.h"
+#include "unthrottled/planner/spatial_transcription.h"
+#include "unthrottled/sim/spatial_dynamics.h"
+#include "unthrottled/sim/thrust_factor.h"
+
+namespace unthrottled::spatial::planner_detail {
+
+using unthrottled::planner_detail::Jet;
+using unthrottled::planner_detail::chain;
+
+// A point's variables enter nonlinearly only from the attitude on: p' = v is linear and
+// nothing else depends on p or v. The jets seed the 9 curved ones, local indices 6..14 (s,
+// psi, w, delta_bar_1, delta_bar_2, sigma); Transcription's constructor checks this at a
+// generic point.
+inline constexpr int kCurvedFirst = plan_state::kSx;
+inline constexpr int kCurvedCount = Transcription::kStride - kCurvedFirst;
+using CurvedJet = Jet<kCurvedCount>;
+
+// a(A) as a function of sigma = A^2, with its slope and curvature in sigma: analytic at
+// sigma = 0 (a is even), where d a / d sigma = a''(0) / 2 is not 0, so full thrust is a
+// strictly active bound in sigma where it is a flat one in A. Below g^2 sigma = 1e-4 the
+// Taylor series to sigma^3 (the closed form's curvature (a'' - a'/A) / (4 A^2) cancels there;
+// the series' first omitted terms are below 1e-12 of each value).
+struct FactorOfSquare {
+  double value, slope, curvature;
+};
+inline FactorOfSquare factor_of_square(double sigma, ThrustFactorModel model) {
+  const double g2 = model.amplitude_gain * model.amplitude_gain;
+  if (g2 * sigma < 1e-4) {
+    // shape(x) = 1 + c1 x^2 + c2 x^4 + c3 x^6 + ..., x^2 = g^2 sigma
+    double c1 = -0.25, c2 = 1.0 / 48.0, c3 = -1.0 / 1440.0;  // (1 + cos x) / 2
+    if (model.shape == ThrustFactorShape::kBessel) c2 = 1.0 / 64.0, c3 = -1.0 / 2304.0;
+    if (model.shape == ThrustFactorShape::kCosine) c1 = -0.5, c2 = 1.0 / 24.0, c3 = -1.0 / 720.0;
+    const double x2 = g2 * sigma;
+    return {1.0 + x2 * (c1 + x2 * (c2 + x2 * c3)), g2 * (c1 + x2 * (2.0 * c2 + 3.0 * x2 * c3)),
+            g2 * g2 * (2.0 * c2 + 6.0 * x2 * c3)};
+  }
+  const double a = std::sqrt(sigma);
+  const double d1 = thrust_factor_derivative(a, model), d2 = thrust_factor_second_derivative(a, model);
+  return {thrust_factor(a, model), d1 / (2.0 * a), (d2 - d1 / a) / (4.0 * sigma)};
+}
+
+// a(sqrt(sigma)) on a scalar.
+template <class S>
+S factor_of(const S& sigma, ThrustFactorModel model) {
+  if constexpr (std::is_same_v<S, double>) {
+    return factor_of_square(sigma, model).value;
+  } else {
+    const FactorOfSquare f = factor_of_square(sigma.v, model);
+    return chain(sigma, f.value, f.slope, f.curvature);
+  }
+}
+
+// Even functions of the tilt angle theta = |s| as functions of t = theta^2 (analytic there,
+// so the jets stay exact upright, at theta = 0): Taylor series below t = 1e-3 (the first
+// omitted terms are below 1e-18 of each value and 1e-13 of its second derivative), where
+// the closed forms lose digits to cancellation; the closed forms through sqrt(t) above.
+//   c = cos(theta / 2), s = sin(theta / 2) / theta        (the swing's quaternion)
+//   gamma = theta / sin(theta), delta = (1 - gamma) / t    (the tilt vector's kinematics)
+//   kappa = tan(theta / 2) / theta                         (the roll's kinematics)
+template <class T>
+struct TiltFunctions {
+  T c, s, gamma, delta, kappa;
+};
+template <class T>
+TiltFunctions<T> tilt_functions(const T& t) {
+  double value;
+  if constexpr (std::is_same_v<T, double>) value = t;
+  else value = t.v;
+  if (value < 1e-3) {
+    const T t2 = t * t, t3 = t2 * t, t4 = t2 * t2;
+    return {1.0 - t / 8.0 + t2 / 384.0 - t3 / 46080.0 + t4 / 10321920.0,
+            0.5 - t / 48.0 + t2 / 3840.0 - t3 / 645120.0 + t4 / 185794560.0,
+            1.0 + t / 6.0 + 7.0 * t2 / 360.0 + 31.0 * t3 / 15120.0 + 127.0 * t4 / 604800.0,
+            -(1.0 / 6.0 + 7.0 * t / 360.0 + 31.0 * t2 / 15120.0 + 127.0 * t3 / 604800.0 + 73.0 * t4 / 3421440.0),
+            0.5 + t / 24.0 + t2 / 240.0 + 17.0 * t3 / 40320.0 + 31.0 * t4 / 725760.0};
+  }
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T theta = sqrt(t);
+  const T half_sin = sin(0.5 * theta), half_cos = cos(0.5 * theta);
+  const T gamma = theta / sin(theta);
+  return {half_cos, half_sin / theta, gamma, (1.0 - gamma) / t, half_sin / (half_cos * theta)};
+}
+
+// One point's variables on a scalar type.
+template <class S>
+struct PointVariables {
+  PlanStateT<S> x;
+  S delta_bar_1, delta_bar_2, amplitude_squared;  ///< rad, rad, rad^2
+};
+
+inline PointVariables<double> point_values(const double* z, int point) {
+  const double* b = z + Transcription::kStride * point;
+  PointVariables<double> v;
+  v.x = Eigen::Map<const PlanState>(b);
+  v.delta_bar_1 = b[Transcription::kDeltaBar1];
+  v.delta_bar_2 = b[Transcription::kDeltaBar2];
+  v.amplitude_squared = b[Transcription::kAmplitudeSquared];
+  return v;
+}
+
+inline PointVariables<CurvedJet> point_jets(const double* z, int point) {
+  const double* b = z + Transcription::kStride * point;
+  PointVariables<CurvedJet> v;
+  for (int i = 0; i < kPlanStateDim; ++i)
+    v.x[i] = i < kCurvedFirst ? CurvedJet(b[i]) : CurvedJet::variable(b[i], i - kCurvedFirst);
+  v.delta_bar_1 = CurvedJet::variable(b[Transcription::kDeltaBar1], Transcription::kDeltaBar1 - kCurvedFirst);
+  v.delta_bar_2 = CurvedJet::variable(b[Transcription::kDeltaBar2], Transcription::kDeltaBar2 - kCurvedFirst);
+  v.amplitude_squared =
+      CurvedJet::variable(b[Transcription::kAmplitudeSquared], Transcription::kAmplitudeSquared - kCurvedFirst);
+  return v;
+}
+
+// dT = T (a(A) - 1) of sigma = A^2.
+template <class S>
+S thrust_increment(const S& amplitude_squared, const PlanProblem& problem, ThrustFactorModel factor) {
+  return problem.vehicle.thrust * (factor_of(amplitude_squared, factor) - 1.0);
+}
+
+// The spatial state (quaternion attitude) of a planner state: q = q_swing(s) (x) q_twist(psi)
+// (sim/attitude.h's attitude_quaternion).
+template <class S>
+StateT<S> spatial_state(const PlanStateT<S>& x) {
+  using std::cos;
+  using std::sin;
+  const TiltFunctions<S> f =
+      tilt_functions(x[plan_state::kSx] * x[plan_state::kSx] + x[plan_state::kSy] * x[plan_state::kSy]);
+  const S a0 = f.c, a1 = f.s * x[plan_state::kSx], a2 = f.s * x[plan_state::kSy];
+  const S b0 = cos(0.5 * x[plan_state::kRoll]), b3 = sin(0.5 * x[plan_state::kRoll]);
+  StateT<S> y;
+  for (int i = 0; i < 6; ++i) y[i] = x[i];  // p, v
+  y[state::kQw] = a0 * b0;
+  y[state::kQx] = a1 * b0 + a2 * b3;
+  y[state::kQy] = a2 * b0 - a1 * b3;
+  y[state::kQz] = a0 * b3;
+  for (int i = 0; i < 3; ++i) y[state::kWx + i] = x[plan_state::kWx + i];
+  return y;
+}
+
+// x' of the planner state under [delta_bar, dT(sigma), 0]: p', v' and w' from sim's spatial
+// averaged dynamics; the attitude's from the body rates turned by the roll into the swing
+// frame, w~ = R_z(psi) w: s' = gamma w~_h + delta s (s . w~_h), psi' = w_z + kappa (s x w~_h)_z
+// (docs/model.md, "Planning in 3-D"; test SpatialPlanner.PlanStateKinematicsMatchTheQuaternion).
+template <class S>
+PlanStateT<S> point_dynamics(const PointVariables<S>& p, const PlanProblem& problem, ThrustFactorModel factor) {
+  using std::cos;
+  using std::sin;
+  InputT<S> u;
+  u[input::kDeltaBar1] = p.delta_bar_1;
+  u[input::kDeltaBar2] = p.delta_bar_2;
+  u[input::kThrustIncrement] = thrust_increment(p.amplitude_squared, problem, factor);
+  u[input::kRollTorque] = S(0.0);
+  const StateT<S> f = averaged_dynamics<S, double>(spatial_state(p.x), u, problem.vehicle,
+                                                   constant_propulsion(problem.vehicle));
+  PlanStateT<S> dx;
+  for (int i = 0; i < 6; ++i) dx[i] = f[i];
+  for (int i = 0; i < 3; ++i) dx[plan_state::kWx + i] = f[state::kWx + i];
+  const S sx = p.x[plan_state::kSx], sy = p.x[plan_state::kSy], roll = p.x[plan_state::kRoll];
+  const S cr = cos(roll), sr = sin(roll);
+  const S wx = p.x[plan_state::kWx], wy = p.x[plan_state::kWy];
+  const S tx = cr * wx - sr * wy, ty = sr * wx + cr * wy;  // w~_h
+  const TiltFunctions<S> g = tilt_functions(sx * sx + sy * sy);
+  const S radial = g.delta * (sx * tx + sy * ty);
+  dx[plan_state::kSx] = g.gamma * tx + radial * sx;
+  dx[plan_state::kSy] = g.gamma * ty + radial * sy;
+  dx[plan_state::kRoll] = p.x[plan_state::kWz] + g.kappa * (sx * ty - sy * tx);
+  return dx;
+}
+
+// |s|^2 - bound <= 0: the tilt of z_b from vertical, |s|, within sqrt(bound).
+template <class S>
+S tilt_row(const PlanStateT<S>& x, double bound) {
+  return x[plan_state::kSx] * x[plan_state::kSx] + x[plan_state::kSy] * x[plan_state::kSy] - bound;
+}
+
+// The mean within the gimbal cone, |delta_bar|^2 - delta_max^2 <= 0.
+template <class S>
+S mean_row(const PointVariables<S>& p, double delta_max) {
+  return p.delta_bar_1 * p.delta_bar_1 + p.delta_bar_2 * p.delta_bar_2 - delta_max * delta_max;
+}
+
+// A + |delta_bar| <= delta_max as a polynomial in sigma = A^2 and delta_bar: with the mean in
+// the cone, |delta_bar|^2 <= (delta_max - A)^2 is 2 delta_max A <= P = delta_max^2 + sigma -
+// |delta_bar|^2 (P >= 0), squared: 4 delta_max^2 sigma - P^2 <= 0. Its gradient vanishes only
+// at the cone's apex (A = delta_max, delta_bar = 0), where no smooth row can have one.
+template <class S>
+S coupling_row(const PointVariables<S>& p, double delta_max) {
+  const double d2 = delta_max * delta_max;
+  const S room = d2 + p.amplitude_squared - (p.delta_bar_1 * p.delta_bar_1 + p.delta_bar_2 * p.delta_bar_2);
+  return 4.0 * d2 * p.amplitude_squared - room * room;
+}
+
+// wx^2 + wy^2.
+template <class S>
+S tilt_rate_squared(const PlanStateT<S>& x) {
+  return x[plan_state::kWx] * x[plan_state::kWx] + x[plan_state::kWy] * x[plan_state::kWy];
+}
+
+// The effort integrand w_db |delta_bar|^2 + w_dT (dT - (m g - T))^2 + w_theta |s|^2.
+template <class S>
+S effort_integrand(const PointVariables<S>& p, const PlanProblem& problem, ThrustFactorModel factor) {
+  const PlannerSettings& s = problem.settings;
+  const Vehicle& v = problem.vehicle;
+  const S thrust_error = thrust_increment(p.amplitude_squared, problem, factor) - (v.mass * v.gravity - v.thrust);
+  return s.effort_weights[0] * (p.delta_bar_1 * p.delta_bar_1 + p.delta_bar_2 * p.delta_bar_2) +
+         s.effort_weights[1] * (thrust_error * thrust_error) + s.attitude_weight * (tilt_row(p.x, 0.0));
+}
+
+}  // namespace unthrottled::spatial::planner_detail
