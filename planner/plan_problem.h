@@ -78,6 +78,7 @@ struct PlannerSettings {
   double burnout_margin = 0.2;       ///< s, motor only: touch down at least this before burnout
   double thrust_smoothing = 0.02;    ///< s, motor only: knots of T(t) rounded over +/- this
   double target_px = 0.0;            ///< m
+  double target_py = 0.0;            ///< m, the spatial planner's (spatial_plan.h)
   double touchdown_vz_min = -0.5;    ///< m/s, final vz window
   double touchdown_vz_max = -0.1;    ///< m/s
   double px_tolerance = 0.01;        ///< m, |px(tf) - target_px|

@@ -135,7 +135,7 @@ GuessTrajectory straight_line_guess(const PlanProblem& problem) {
   const PlannerSettings& s = problem.settings;
   const double duration = s.tf_guess > 0.0 ? s.tf_guess : 0.5 * (s.tf_min + s.tf_max);
   const Eigen::Vector3d start = problem.initial_state.segment<3>(state::kPx);
-  const Eigen::Vector3d target(s.target_px, problem.target_py, 0.0);
+  const Eigen::Vector3d target(s.target_px, problem.settings.target_py, 0.0);
   const Eigen::Vector3d velocity = (target - start) / duration;
   GuessTrajectory g;
   constexpr int kSamples = 11;

@@ -48,7 +48,6 @@ struct PlanProblem {
   Oscillation oscillation = Oscillation::kInnerAxis;
   double nu_hz = 3.0;  ///< oscillation frequency; sets the default input-rate bounds
   State initial_state = State::Zero();
-  double target_py = 0.0;  ///< m; settings.target_px is the target's x
   PlannerSettings settings;
 
   /// The factor model the planner uses (that of the oscillation).

@@ -54,7 +54,7 @@ Transcription::Transcription(const PlanProblem& problem, GuessTrajectory guess)
   path_row0_ = segments_ * (hermite_simpson_ ? 2 : 1) * kPlanStateDim;
   rate_row0_ = path_row0_ + kPathRows * points_;
   touchdown_row0_ = rate_row0_ + static_cast<int>(rated_inputs_.size()) * (points_ - 1);
-  touchdown_ = {{plan_state::kPx, plan_state::kPy, s.target_px, problem_.target_py, s.px_tolerance},
+  touchdown_ = {{plan_state::kPx, plan_state::kPy, s.target_px, problem_.settings.target_py, s.px_tolerance},
                 {plan_state::kVx, plan_state::kVy, 0.0, 0.0, s.vx_tolerance},
                 {plan_state::kSx, plan_state::kSy, 0.0, 0.0, s.theta_tolerance},
                 {plan_state::kWx, plan_state::kWy, 0.0, 0.0, s.q_tolerance}};
