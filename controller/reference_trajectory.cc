@@ -10,13 +10,7 @@ namespace unthrottled {
 ReferenceTrajectory make_reference_trajectory(std::vector<double> t, std::vector<State> x,
                                               std::vector<Input> u, const Vehicle& vehicle,
                                               std::shared_ptr<const Motor> motor) {
-  if (t.size() != x.size() || t.size() != u.size())
-    throw std::invalid_argument("reference: t, x and u have different lengths");
-  if (t.size() < 2) throw std::invalid_argument("reference: needs at least 2 samples");
-  for (std::size_t k = 1; k < t.size(); ++k)
-    if (!(t[k] > t[k - 1]))
-      throw std::invalid_argument("reference: time is not strictly increasing at sample " +
-                                  std::to_string(k));
+  check_reference_samples(t, x.size(), u.size());
   ReferenceTrajectory r;
   r.t = std::move(t);
   r.x = std::move(x);
@@ -35,17 +29,29 @@ std::size_t segment_index(const std::vector<double>& t, double time) {
   return std::min(k, t.size() - 2);
 }
 
+SegmentPosition segment_position(const std::vector<double>& t, double time) {
+  SegmentPosition p;
+  p.k = segment_index(t, time);
+  p.h = t[p.k + 1] - t[p.k];
+  p.s = (time - t[p.k]) / p.h;
+  return p;
+}
+
+void check_reference_samples(const std::vector<double>& t, std::size_t states, std::size_t inputs) {
+  if (t.size() != states || t.size() != inputs)
+    throw std::invalid_argument("reference: t, x and u have different lengths");
+  if (t.size() < 2) throw std::invalid_argument("reference: needs at least 2 samples");
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1]))
+      throw std::invalid_argument("reference: time is not strictly increasing at sample " +
+                                  std::to_string(k));
+}
+
 Reference reference_at(const ReferenceTrajectory& ref, double time) {
   if (time <= ref.t.front()) return Reference{ref.x.front(), ref.u.front()};
   if (time >= ref.t.back()) return hover_reference(ref.vehicle_at(time), ref.x.back());
-  const std::size_t k = segment_index(ref.t, time);
-  const double h = ref.t[k + 1] - ref.t[k];
-  const double s = (time - ref.t[k]) / h, s2 = s * s, s3 = s2 * s;
-  Reference r;
-  r.x = (2 * s3 - 3 * s2 + 1) * ref.x[k] + (s3 - 2 * s2 + s) * h * ref.xdot[k] +
-        (-2 * s3 + 3 * s2) * ref.x[k + 1] + (s3 - s2) * h * ref.xdot[k + 1];
-  r.u = (1 - s) * ref.u[k] + s * ref.u[k + 1];
-  return r;
+  const SegmentPosition p = segment_position(ref.t, time);
+  return Reference{cubic_hermite(ref.x, ref.xdot, p), linear_between(ref.u, p)};
 }
 
 }  // namespace unthrottled

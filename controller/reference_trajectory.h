@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "unthrottled/controller/interpolation.h"
 #include "unthrottled/controller/oscillatory_law.h"
 #include "unthrottled/sim/state.h"
 #include "unthrottled/sim/vehicle.h"
@@ -32,9 +33,6 @@ struct ReferenceTrajectory {
 ReferenceTrajectory make_reference_trajectory(std::vector<double> t, std::vector<State> x,
                                               std::vector<Input> u, const Vehicle& vehicle,
                                               std::shared_ptr<const Motor> motor = nullptr);
-
-/// Index k of the segment [t_k, t_k+1] holding `time` (clamped to the first/last segment).
-std::size_t segment_index(const std::vector<double>& t, double time);
 
 /// The reference at `time`. Before the start it holds the first sample; after the final
 /// time it holds the final state as a setpoint with the hover feed-forward u = [0, m g - T]

@@ -3,12 +3,26 @@
 #include "unthrottled/sim/spatial_dynamics.h"
 
 namespace unthrottled::spatial {
+
+Guidance guidance_at(const Law& law, const Reference& reference, const Tracking* tracking, double t) {
+  if (!tracking) return Guidance{reference, law.gains};
+  return Guidance{reference_at(tracking->reference, t), gains_at(tracking->gains, t)};
+}
+
 namespace {
 
 template <class Loop>
 Command command(const Loop& loop, double t, const Phase& phase, const State& body) {
-  return oscillatory_tvc_at_phase(loop.law, loop.law.gains, phase, body, loop.reference,
-                                  law_thrust_at(loop.law, t));
+  if (!loop.tracking)  // the regulation path, kept free of interpolation
+    return oscillatory_tvc_at_phase(loop.law, loop.law.gains, phase, body, loop.reference,
+                                    law_thrust_at(loop.law, t));
+  const Guidance g = guidance_at(loop.law, loop.reference, loop.tracking.get(), t);
+  return oscillatory_tvc_at_phase(loop.law, g.gains, phase, body, g.reference, law_thrust_at(loop.law, t));
+}
+
+Input averaged_input(const AveragedClosedLoop& loop, double t, const State& x) {
+  const Guidance g = guidance_at(loop.law, loop.reference, loop.tracking.get(), t);
+  return averaged_command(loop.law, g.gains, t, x, g.reference);
 }
 
 ControlSample sample_of(const Command& c) {
@@ -35,11 +49,11 @@ ControlSample FullClosedLoop::sample(double t, const State& x) const {
 // --- averaged -----------------------------------------------------------------------------
 
 State AveragedClosedLoop::derivative(double t, const State& x) const {
-  return averaged_dynamics<double>(x, averaged_command(law, law.gains, t, x, reference), plant);
+  return averaged_dynamics<double>(x, averaged_input(*this, t, x), plant);
 }
 
 ControlSample AveragedClosedLoop::sample(double t, const State& x) const {
-  const Input u = averaged_command(law, law.gains, t, x, reference);
+  const Input u = averaged_input(*this, t, x);
   const double amplitude = oscillation_amplitude(u[input::kThrustIncrement],
                                                  law_thrust_at(law, t).thrust, law.factor_model());
   const Gimbal mean(u[input::kDeltaBar1], u[input::kDeltaBar2]);

@@ -1,11 +1,17 @@
 // Closed loops of the spatial law (controller/spatial_law.h) with the three plant models:
 // full dynamics, averaged dynamics under the averaged law, and full dynamics behind one
 // second-order actuator per gimbal axis. Each is a system for the one RK4 loop
-// (sim/simulate.h), its altitude component pz (kAltitude).
+// (sim/simulate.h), its altitude component pz (kAltitude). The law regulates to `reference`
+// with law.gains or, when `tracking` is set, follows a planned reference with a gain
+// schedule (as the planar loops, controller/closed_loop.h).
 #pragma once
+
+#include <memory>
 
 #include "unthrottled/controller/closed_loop.h"
 #include "unthrottled/controller/spatial_law.h"
+#include "unthrottled/controller/spatial_reference.h"
+#include "unthrottled/controller/spatial_tvlqr.h"
 #include "unthrottled/sim/actuator.h"
 #include "unthrottled/sim/spatial_state.h"
 
@@ -20,11 +26,27 @@ struct ControlSample {
   double roll_torque = 0.0;           ///< N m
 };
 
-/// What every closed loop holds: the truth vehicle, the law and its reference.
+/// A planned reference with its gain schedule, for tracking.
+struct Tracking {
+  ReferenceTrajectory reference;
+  GainSchedule gains;
+};
+
+/// What the law follows at time t: the reference and the gains.
+struct Guidance {
+  Reference reference;
+  GainMatrix gains;
+};
+
+/// Guidance at t: `tracking` when set, else (reference, law.gains).
+Guidance guidance_at(const Law& law, const Reference& reference, const Tracking* tracking, double t);
+
+/// What every closed loop holds: the truth vehicle, the law and what it follows.
 struct LoopParts {
   Vehicle plant;
   Law law;
   Reference reference;
+  std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
 };
 
 struct FullClosedLoop : LoopParts, SharedPhaseSteps<FullClosedLoop> {

@@ -5,7 +5,7 @@
 namespace unthrottled::spatial {
 
 FlightRecord fly(const FlightSetup& setup) {
-  const LoopParts parts{setup.plant, setup.law, setup.reference};
+  const LoopParts parts{setup.plant, setup.law, setup.reference, setup.tracking};
   auto record = [&](const auto& system, const auto& x0) {
     const auto result = simulate(system, 0.0, x0, setup.options);
     return flight_record<FlightRecord, kStateDim>(
@@ -19,9 +19,9 @@ FlightRecord fly(const FlightSetup& setup) {
       const ActuatorClosedLoop system{parts, {}, *setup.actuator};
       ActuatorClosedLoop::Vector x0 = ActuatorClosedLoop::Vector::Zero();
       x0.head<kStateDim>() = setup.initial_state;
-      const Command c = oscillatory_tvc_at_phase(setup.law, setup.law.gains,
-                                                 oscillation_phase(setup.law, 0.0),
-                                                 setup.initial_state, setup.reference,
+      const Guidance g = guidance_at(setup.law, setup.reference, setup.tracking.get(), 0.0);
+      const Command c = oscillatory_tvc_at_phase(setup.law, g.gains, oscillation_phase(setup.law, 0.0),
+                                                 setup.initial_state, g.reference,
                                                  law_thrust_at(setup.law, 0.0));
       x0[state::kDelta1Act] = c.delta[0];
       x0[state::kDelta2Act] = c.delta[1];

@@ -17,6 +17,7 @@ struct FlightSetup {
   Law law;
   Reference reference;
   std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator (both axes)
+  std::shared_ptr<const Tracking> tracking;  ///< set: follow a planned reference
   State initial_state = upright_at_rest(Eigen::Vector3d::Zero());
   SimulationOptions options;
 };

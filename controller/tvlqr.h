@@ -1,26 +1,21 @@
 // Gain schedules for the tracking law: constant (the hover LQR) or time-varying LQR from
 // the finite-horizon Riccati equation of the averaged model linearized along a reference,
-//   -P' = A(t)^T P + P A(t) - P B(t) R^-1 B(t)^T P + Q,  P(tf) = Qf,  K(t) = R^-1 B(t)^T P(t).
+//   -P' = A(t)^T P + P A(t) - P B(t) R^-1 B(t)^T P + Q,  P(tf) = Qf,  K(t) = R^-1 B(t)^T P(t)
+// (controller/riccati_sweep.h).
 #pragma once
 
 #include <vector>
 
+#include "unthrottled/controller/gain_schedule.h"
 #include "unthrottled/controller/reference_trajectory.h"
 #include "unthrottled/sim/state.h"
 
 namespace unthrottled {
 
-struct GainSchedule {
-  std::vector<double> t;       ///< knot times, s (one knot: constant gains)
-  std::vector<GainMatrix> K;   ///< gains at the knots
-  std::vector<StateMatrix> P;  ///< Riccati solution at the knots (empty for constant gains)
-};
+using GainSchedule = GainScheduleOf<GainMatrix, StateMatrix>;
 
 /// A schedule that is K at all times.
 GainSchedule constant_gain_schedule(const GainMatrix& K);
-
-/// Gains at `time`: linear between knots, held outside them.
-GainMatrix gains_at(const GainSchedule& schedule, double time);
 
 /// TVLQR along `ref`: the Riccati equation above integrated backward from P(tf) =
 /// terminal_weight with classical RK4, at least `substeps` steps per reference segment (more
