@@ -205,9 +205,9 @@ TEST(SpatialTvlqr, EqualsTheHoverCareSolutionOnAHoverReference) {
 // The planar TVLQR along the plan (the paper landing's weights, the hover CARE solution as
 // terminal weight), and the spatial one along the lifted plan (the same weights mirrored).
 // The sweep takes more RK4 steps where |A| + |B R^-1 B^T P| is large, and the spatial
-// matrices' norms are larger by their out-of-plane block; at least 64 steps a segment makes
-// both sweeps take the same steps (the stiffness bound stays below 64 along this plan), so
-// they differ by rounding, not by RK4's truncation (measured 1.6e-7 with 4).
+// matrices' norms are larger by their out-of-plane block; with at least 64 steps a segment
+// the two sweeps' RK4 truncation no longer sets their gap (gains apart by 1.6e-7 relative
+// with 4, 1.1e-9 with 64: measured).
 constexpr int kLandingSubsteps = 64;
 
 struct LandingGains {
