@@ -117,6 +117,7 @@ FloquetResult analyze(const System& system, const typename System::Vector& start
 
 FloquetResult floquet_analysis(const FlightSetup& setup, const FloquetOptions& options) {
   if (options.steps_per_period < 1) throw std::invalid_argument("spatial floquet: steps_per_period < 1");
+  if (setup.integral) throw std::invalid_argument("spatial floquet: the law with integral action is not analysed");
   const LoopParts parts{setup.plant, setup.law, setup.reference};
   State start = upright_at_rest(setup.reference.r.segment<3>(error::kPx));
   switch (setup.model) {

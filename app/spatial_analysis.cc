@@ -70,6 +70,8 @@ void run_spatial_floquet(Scenario s, const SpatialFloquetRequest& o) {
   options.steps_per_period = std::max(8, static_cast<int>(std::lround(s.period() / s.step)));
   if (o.nu_hz > 0.0) s.controller.nu_hz = o.nu_hz;
   const spatial::FlightSetup setup = scenario_spatial_hover(s, model);
+  if (setup.integral)
+    throw CliError(s.file + ": controller.integral: floquet of the spatial law has no integral action yet");
   if (o.sweep.empty()) {
     const spatial::FloquetResult r = spatial::floquet_analysis(setup, options);
     if (o.json) std::cout << json_text(spatial_floquet_json(r));

@@ -35,12 +35,18 @@ State DispersedClosedLoop::measurement(const State& delayed, const SensorNoise& 
 }
 
 void DispersedClosedLoop::command(double t, const State& measured, HeldCommand* held) const {
-  // The mean angles, amplitude and roll torque do not depend on the phase.
-  const Command c = oscillatory_tvc_at_phase(law, law.gains, Phase{}, measured, reference,
-                                             law_thrust_at(law, t));
+  // The mean angles, amplitude and roll torque do not depend on the phase (nor the gate).
+  const Command c =
+      integral ? oscillatory_tvc_at_phase(law, integral->state_gains, Phase{}, measured,
+                                          shifted_reference(reference, *integral, held->integrals),
+                                          law_thrust_at(law, t))
+               : oscillatory_tvc_at_phase(law, law.gains, Phase{}, measured, reference,
+                                          law_thrust_at(law, t));
   held->delta_bar = c.delta_bar;
   held->amplitude = c.amplitude;
   held->roll_torque = c.roll_torque;
+  if (integral)
+    held->integrals += control_period * integrator_rate(integrator_gate(law, c), reference, measured);
 }
 
 Gimbal DispersedClosedLoop::commanded_gimbal(const Phase& phase, const HeldCommand& held) const {

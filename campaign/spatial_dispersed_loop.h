@@ -6,17 +6,22 @@
 // amplitude and roll torque over each RK4 step (sampled_dispersed_loop.h), the oscillation
 // continuous inside the stages. State [x (13), delta_1, delta_2, delta_1', delta_2'] (the
 // actuator part unused without an actuator). The spatial law here is continuous: a discrete
-// law (rate_hz > 0) is refused where a scenario is read.
+// law (rate_hz > 0) is refused where a scenario is read. With integral action the
+// integrators are the law's own state, integrated from the measured position by forward
+// Euler over each control step (the held command's sample-and-hold; the discrete planar
+// law's LawComputer integrates the same way), held in the HeldCommand.
 #pragma once
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "unthrottled/campaign/random.h"
 #include "unthrottled/campaign/sampled_dispersed_loop.h"
 #include "unthrottled/controller/discrete_law.h"
+#include "unthrottled/controller/spatial_integral_action.h"
 #include "unthrottled/controller/spatial_law.h"
 #include "unthrottled/sim/actuator.h"
 #include "unthrottled/sim/simulate.h"
@@ -30,6 +35,7 @@ struct HeldCommand {
   Gimbal delta_bar = Gimbal::Zero();  ///< mean gimbal angles, body gimbal axes, rad
   double amplitude = 0.0;             ///< A(dT_cmd), rad
   double roll_torque = 0.0;           ///< N m (0 without a roll actuator)
+  Integrals integrals = Integrals::Zero();  ///< xi after the sample (integral action), m s
 };
 
 /// 1-sigma white noise on what the law measures, drawn anew at every control sample.
@@ -71,11 +77,14 @@ struct DispersedClosedLoop {
   Reference reference;
   std::optional<Actuator> actuator;  ///< truth actuator of each axis; empty: ideal gimbal
   DiscreteLawSettings sampling;      ///< continuous (the spatial law has no discrete form)
+  std::shared_ptr<const IntegralAction> integral;  ///< set: the law with integral action
+  double control_period = 0.0;       ///< s, between the law's samples (the RK4 step)
 
   /// y = x + noise: position, velocity, rates additive, the attitude q (x) exp(n/2)
   /// (normals drawn in that order, components with 1-sigma 0 skipped).
   State measurement(const State& delayed, const SensorNoise& noise, RunRandom* random) const;
-  /// The law's held command from the state it reads at sample time t.
+  /// The law's held command from the state it reads at sample time t; with integral action
+  /// from held->integrals, which it then advances by control_period under the gate.
   void command(double t, const State& measured, HeldCommand* held) const;
   void servo_update(HeldCommand*) const {}  ///< no servo of its own (continuous law)
   /// The body state x0 with each actuator at rest at the held command's angle.

@@ -84,6 +84,8 @@ DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w)
   plant.roll_torque += w.roll_torque;
   loop.law = setup.law;
   loop.reference = setup.reference;
+  loop.integral = setup.integral;
+  loop.control_period = setup.options.step;
   if (setup.dispersions.model == DispersedModel::kActuator && setup.actuator)
     loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};
   return loop;

@@ -53,6 +53,7 @@ struct CampaignSetup {
   Vehicle vehicle;                   ///< nominal (the law's)
   Law law;
   Reference reference;
+  std::shared_ptr<const IntegralAction> integral;  ///< set: the law with integral action
   std::optional<Actuator> actuator;  ///< nominal actuator (DispersedModel::kActuator)
   State initial_state = State::Zero();
   SimulationOptions options;

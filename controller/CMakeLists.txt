@@ -12,6 +12,7 @@ unthrottled_add_library(controller
   spatial_law.cc
   spatial_lqr.cc
   spatial_closed_loop.cc
+  spatial_integral_action.cc
   spatial_flight.cc)
 unthrottled_precompile_headers(controller <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_controller PUBLIC unthrottled::sim)

@@ -16,17 +16,8 @@ IntegralAction integral_action_lqr(const Vehicle& v, const State& q_diag, const 
   StateMatrix a0;
   InputMatrix b0;
   hover_linearization(v, &a0, &b0);
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(kAugmentedDim, kAugmentedDim);
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(kAugmentedDim, kInputDim);
-  a.topLeftCorner<kStateDim, kStateDim>() = a0;
-  a(state::kIntegralPx, state::kPx) = -1.0;
-  a(state::kIntegralPz, state::kPz) = -1.0;
-  b.topRows<kStateDim>() = b0;
-  Eigen::VectorXd q(kAugmentedDim);
-  q << q_diag, integral_weights;
   IntegralAction out;
-  out.lqr = linear_quadratic_regulator(a, b, q.asDiagonal().toDenseMatrix(),
-                                       r_diag.asDiagonal().toDenseMatrix());
+  out.lqr = augmented_lqr(a0, b0, {state::kPx, state::kPz}, q_diag, integral_weights, r_diag);
   out.state_gains = out.lqr.K.leftCols<kStateDim>();
   out.integral_gains = out.lqr.K.rightCols<kIntegralDim>();
   return out;

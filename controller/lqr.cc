@@ -63,7 +63,9 @@ LqrResult linear_quadratic_regulator(const Eigen::MatrixXd& A, const Eigen::Matr
   Eigen::MatrixXcd X(2 * n, n);
   for (Eigen::Index k = 0; k < n; ++k) X.col(k) = eig.eigenvectors().col(stable[k]);
   const Eigen::PartialPivLU<Eigen::MatrixXcd> x1(X.topRows(n));
-  if (!(std::abs(x1.determinant()) > 1e-12 * std::pow(X.topRows(n).norm(), double(n))))
+  // X1 singular (in relative terms: its reciprocal condition number, independent of the
+  // dimension, unlike the determinant) means no stabilizing P.
+  if (!(x1.rcond() > 1e-12))
     throw std::runtime_error(
         "linear_quadratic_regulator: no stabilizing solution ((A, B) not stabilizable)");
   const Eigen::MatrixXcd Pc = X.bottomRows(n) * x1.inverse();
@@ -106,6 +108,30 @@ LqrResult hover_lqr(const Vehicle& v, const State& q_diag, const Input& r_diag) 
   InputMatrix b;
   hover_linearization(v, &a, &b);
   return linear_quadratic_regulator(a, b, q_diag.asDiagonal().toDenseMatrix(),
+                                    r_diag.asDiagonal().toDenseMatrix());
+}
+
+LqrResult augmented_lqr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                        const std::vector<int>& integrated, const Eigen::VectorXd& q_diag,
+                        const Eigen::VectorXd& integral_weights, const Eigen::VectorXd& r_diag) {
+  const Eigen::Index n = a.rows(), m = b.cols(), ni = static_cast<Eigen::Index>(integrated.size());
+  if (a.cols() != n || b.rows() != n || q_diag.size() != n || r_diag.size() != m ||
+      integral_weights.size() != ni)
+    throw std::invalid_argument("augmented_lqr: mismatched sizes");
+  if (!(integral_weights.array() >= 0.0).all())
+    throw std::invalid_argument("augmented_lqr: integral weights must be >= 0");
+  Eigen::MatrixXd aa = Eigen::MatrixXd::Zero(n + ni, n + ni);
+  Eigen::MatrixXd bb = Eigen::MatrixXd::Zero(n + ni, m);
+  aa.topLeftCorner(n, n) = a;
+  for (Eigen::Index i = 0; i < ni; ++i) {
+    if (integrated[i] < 0 || integrated[i] >= n)
+      throw std::invalid_argument("augmented_lqr: an integrated component is out of range");
+    aa(n + i, integrated[i]) = -1.0;
+  }
+  bb.topRows(n) = b;
+  Eigen::VectorXd q(n + ni);
+  q << q_diag, integral_weights;
+  return linear_quadratic_regulator(aa, bb, q.asDiagonal().toDenseMatrix(),
                                     r_diag.asDiagonal().toDenseMatrix());
 }
 

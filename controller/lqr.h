@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "unthrottled/sim/state.h"
 #include "unthrottled/sim/vehicle.h"
 
@@ -24,6 +26,16 @@ struct LqrResult {
 /// not stabilizable (the Hamiltonian has eigenvalues on the imaginary axis).
 LqrResult linear_quadratic_regulator(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                      const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+
+/// LQR with integral action: (A, B) augmented with integrators xi' = -x[i] of the state
+/// components `integrated` (the error e = x_sp - x integrated, x = x - x_sp), i.e.
+///   s = [x, xi],  s' = [A 0; -C 0] s + [B; 0] u,  C the rows `integrated` of I,
+/// with Q = diag(q_diag, integral_weights) and R = diag(r_diag); K = [K_x, K_xi]. Shared by
+/// the planar and the spatial integral action. Throws std::invalid_argument for negative
+/// integral weights or mismatched sizes; std::runtime_error if not stabilizable.
+LqrResult augmented_lqr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                        const std::vector<int>& integrated, const Eigen::VectorXd& q_diag,
+                        const Eigen::VectorXd& integral_weights, const Eigen::VectorXd& r_diag);
 
 /// Linearization of the averaged dynamics at hover x = 0, u = [0, m g - T] (eq. 50).
 void hover_linearization(const Vehicle& v, StateMatrix* a, InputMatrix* b);

@@ -19,9 +19,14 @@ ControlSample sample_of(const Command& c) {
 
 // --- full ---------------------------------------------------------------------------------
 
-State FullClosedLoop::derivative_at_phase(double t, const Phase& phase, const State& x) const {
-  const Command c = command(*this, t, phase, x);
+State FullClosedLoop::derivative_under(const Command& c, const State& x) const {
   return full_dynamics<double>(x, c.delta, c.roll_torque, plant);
+}
+
+ControlSample FullClosedLoop::sample_under(const Command& c, const State&) const { return sample_of(c); }
+
+State FullClosedLoop::derivative_at_phase(double t, const Phase& phase, const State& x) const {
+  return derivative_under(command(*this, t, phase, x), x);
 }
 
 State FullClosedLoop::derivative(double t, const State& x) const {
@@ -34,24 +39,30 @@ ControlSample FullClosedLoop::sample(double t, const State& x) const {
 
 // --- averaged -----------------------------------------------------------------------------
 
-State AveragedClosedLoop::derivative(double t, const State& x) const {
-  return averaged_dynamics<double>(x, averaged_command(law, law.gains, t, x, reference), plant);
+State AveragedClosedLoop::derivative_under(const Input& u, const State& x) const {
+  return averaged_dynamics<double>(x, u, plant);
 }
 
-ControlSample AveragedClosedLoop::sample(double t, const State& x) const {
-  const Input u = averaged_command(law, law.gains, t, x, reference);
+ControlSample AveragedClosedLoop::sample_under(double t, const Input& u) const {
   const double amplitude = oscillation_amplitude(u[input::kThrustIncrement],
                                                  law_thrust_at(law, t).thrust, law.factor_model());
   const Gimbal mean(u[input::kDeltaBar1], u[input::kDeltaBar2]);
   return {mean, mean, u[input::kThrustIncrement], amplitude, u[input::kRollTorque]};
 }
 
+State AveragedClosedLoop::derivative(double t, const State& x) const {
+  return derivative_under(averaged_command(law, law.gains, t, x, reference), x);
+}
+
+ControlSample AveragedClosedLoop::sample(double t, const State& x) const {
+  return sample_under(t, averaged_command(law, law.gains, t, x, reference));
+}
+
 // --- actuator -----------------------------------------------------------------------------
 
-ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double t, const Phase& phase,
-                                                                   const Vector& x) const {
+ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_under(const Command& c,
+                                                                const Vector& x) const {
   const State body = x.head<kStateDim>();
-  const Command c = command(*this, t, phase, body);
   const Gimbal applied(x[state::kDelta1Act], x[state::kDelta2Act]);
   Vector dx;
   dx.head<kStateDim>() = full_dynamics<double>(body, applied, c.roll_torque, plant);
@@ -63,14 +74,23 @@ ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double t, con
   return dx;
 }
 
+ControlSample ActuatorClosedLoop::sample_under(const Command& c, const Vector& x) const {
+  ControlSample s = sample_of(c);
+  s.delta = Gimbal(x[state::kDelta1Act], x[state::kDelta2Act]);  // the applied angles
+  return s;
+}
+
+ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double t, const Phase& phase,
+                                                                   const Vector& x) const {
+  return derivative_under(command(*this, t, phase, x.head<kStateDim>()), x);
+}
+
 ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative(double t, const Vector& x) const {
   return derivative_at_phase(t, oscillation_phase(law, t), x);
 }
 
 ControlSample ActuatorClosedLoop::sample(double t, const Vector& x) const {
-  ControlSample s = sample_of(command(*this, t, oscillation_phase(law, t), x.head<kStateDim>()));
-  s.delta = Gimbal(x[state::kDelta1Act], x[state::kDelta2Act]);
-  return s;
+  return sample_under(command(*this, t, oscillation_phase(law, t), x.head<kStateDim>()), x);
 }
 
 }  // namespace unthrottled::spatial

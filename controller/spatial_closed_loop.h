@@ -36,6 +36,9 @@ struct FullClosedLoop : LoopParts, SharedPhaseSteps<FullClosedLoop> {
   Vector derivative(double t, const Vector& x) const;
   Vector derivative_at_phase(double t, const Phase& phase, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
+  /// x' and the logged sample under the law's command c (the integral loop's too).
+  Vector derivative_under(const Command& c, const Vector& x) const;
+  ControlSample sample_under(const Command& c, const Vector& x) const;
 };
 
 struct AveragedClosedLoop : LoopParts {
@@ -46,6 +49,9 @@ struct AveragedClosedLoop : LoopParts {
 
   Vector derivative(double t, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
+  /// x' and the logged sample at t under the averaged input u.
+  Vector derivative_under(const Input& u, const Vector& x) const;
+  ControlSample sample_under(double t, const Input& u) const;
 };
 
 /// State [x (13), delta_1, delta_2, delta_1', delta_2'] (state::kDelta1Act ...).
@@ -60,6 +66,8 @@ struct ActuatorClosedLoop : LoopParts, SharedPhaseSteps<ActuatorClosedLoop> {
   Vector derivative(double t, const Vector& x) const;
   Vector derivative_at_phase(double t, const Phase& phase, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
+  Vector derivative_under(const Command& c, const Vector& x) const;
+  ControlSample sample_under(const Command& c, const Vector& x) const;
 };
 
 }  // namespace unthrottled::spatial

@@ -2,11 +2,13 @@
 // integrated by the one RK4 loop until touchdown or t_max, the law's outputs logged.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/spatial_closed_loop.h"
+#include "unthrottled/controller/spatial_integral_action.h"
 #include "unthrottled/sim/spatial_dynamics.h"
 
 namespace unthrottled::spatial {
@@ -17,6 +19,8 @@ struct FlightSetup {
   Law law;
   Reference reference;
   std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator (both axes)
+  /// set: the law with integral action (every model), its integrators starting at 0
+  std::shared_ptr<const IntegralAction> integral;
   State initial_state = upright_at_rest(Eigen::Vector3d::Zero());
   SimulationOptions options;
 };
@@ -30,7 +34,8 @@ struct FlightRecord {
   long steps = 0;
 };
 
-/// Flies `setup`; the actuators start at rest at the law's first command.
+/// Flies `setup`; the actuators start at rest at the law's first command. The record holds
+/// the body states (the integrators are not logged, as in the planar flight).
 /// Throws std::invalid_argument for kActuator without an actuator.
 FlightRecord fly(const FlightSetup& setup);
 

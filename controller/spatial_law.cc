@@ -48,14 +48,17 @@ bool shares_the_cone(const Law& law) {
   return law.oscillation == Oscillation::kConical && law.vehicle.gimbal_limit == GimbalLimit::kCone;
 }
 
-void share_the_cone(const Law& law, double thrust, Gimbal* mean, double* amplitude, double* dT) {
+// Returns whether the mean was scaled back onto the cone.
+bool share_the_cone(const Law& law, double thrust, Gimbal* mean, double* amplitude, double* dT) {
   const double limit = law.vehicle.delta_max;
   const double norm = mean->norm();
   if (norm > limit) *mean *= limit / norm;
   const double room = limit - std::min(norm, limit);
-  if (*amplitude <= room) return;
-  *amplitude = room;
-  *dT = thrust * (thrust_factor(room, law.factor_model()) - 1.0);
+  if (*amplitude > room) {
+    *amplitude = room;
+    *dT = thrust * (thrust_factor(room, law.factor_model()) - 1.0);
+  }
+  return norm > limit;
 }
 
 double increment_min(const Law& law, double thrust) {
@@ -108,7 +111,7 @@ Command oscillatory_tvc_at_phase(const Law& law, const GainMatrix& K, const Phas
   c.delta_bar = to_body_axes(f.u, f.roll_cos_sin);
   if (shares_the_cone(law)) {
     const double commanded = c.amplitude;
-    share_the_cone(law, thrust.thrust, &c.delta_bar, &c.amplitude, &c.thrust_increment);
+    c.mean_clipped = share_the_cone(law, thrust.thrust, &c.delta_bar, &c.amplitude, &c.thrust_increment);
     c.thrust_increment_saturated = c.thrust_increment_saturated || c.amplitude != commanded;
   }
   const Gimbal raw = oscillating_gimbal(law.oscillation, c.delta_bar, c.amplitude, phase);
@@ -120,15 +123,39 @@ Command oscillatory_tvc_at_phase(const Law& law, const GainMatrix& K, const Phas
 
 Input averaged_command(const Law& law, const GainMatrix& K, double t, const State& x,
                        const Reference& ref) {
+  return averaged_law(law, K, t, x, ref).u;
+}
+
+AveragedCommand averaged_law(const Law& law, const GainMatrix& K, double t, const State& x,
+                             const Reference& ref) {
   const Feedback f = feedback(K, x, ref);
-  Gimbal mean = limit_gimbal(law.vehicle, to_body_axes(f.u, f.roll_cos_sin));
+  AveragedCommand a;
+  a.mean = to_body_axes(f.u, f.roll_cos_sin);
+  Gimbal mean = limit_gimbal(law.vehicle, a.mean);
   const LawThrust thrust = law_thrust_at(law, t);
-  double dT = std::clamp(f.u[input::kThrustIncrement], thrust.thrust_increment_min, 0.0);
+  const double raw = f.u[input::kThrustIncrement];
+  double dT = std::clamp(raw, thrust.thrust_increment_min, 0.0);
+  a.thrust_increment_saturated = dT != raw;
+  a.amplitude = oscillation_amplitude(dT, thrust.thrust, law.factor_model());
   if (shares_the_cone(law)) {
-    double amplitude = oscillation_amplitude(dT, thrust.thrust, law.factor_model());
-    share_the_cone(law, thrust.thrust, &mean, &amplitude, &dT);
+    const double commanded = a.amplitude;
+    a.mean_clipped = share_the_cone(law, thrust.thrust, &mean, &a.amplitude, &dT);
+    a.mean = mean;
+    a.thrust_increment_saturated = a.thrust_increment_saturated || a.amplitude != commanded;
   }
-  return Input(mean[0], mean[1], dT, roll_torque_of(law.vehicle, f.u[input::kRollTorque]));
+  a.u = Input(mean[0], mean[1], dT, roll_torque_of(law.vehicle, f.u[input::kRollTorque]));
+  return a;
+}
+
+bool oscillation_fits(const Law& law, const Gimbal& mean, double amplitude) {
+  if (shares_the_cone(law)) return true;
+  const Vehicle& v = law.vehicle;
+  if (law.oscillation == Oscillation::kConical)  // only the per-axis limit is left here
+    return (mean.cwiseAbs().array() + amplitude <= v.delta_max).all();
+  const int axis = law.oscillation == Oscillation::kInnerAxis ? 1 : 0;
+  Gimbal far = mean;
+  far[axis] = std::abs(mean[axis]) + amplitude;
+  return limit_gimbal(v, far) == far;
 }
 
 }  // namespace unthrottled::spatial

@@ -55,6 +55,7 @@ struct Command {
   double roll_torque = 0.0;           ///< N m (0 without a roll actuator)
   bool delta_limited = false;
   bool thrust_increment_saturated = false;
+  bool mean_clipped = false;  ///< the conical oscillation's share scaled the mean onto the cone
 };
 
 /// sin and cos of w t, w t reduced to one period first.
@@ -70,5 +71,25 @@ Command oscillatory_tvc_at_phase(const Law& law, const GainMatrix& K, const Phas
 /// The averaged law: u = [the mean gimbal angles in body axes, limited; sat(dT); tau_roll].
 Input averaged_command(const Law& law, const GainMatrix& K, double t, const State& x,
                        const Reference& ref);
+
+/// The averaged law's input with what the conditional integration of integral action
+/// judges (controller/spatial_integral_action.h): the mean angles before the gimbal limit,
+/// A of sat(dT), and the saturations.
+struct AveragedCommand {
+  Input u = Input::Zero();
+  Gimbal mean = Gimbal::Zero();  ///< body gimbal axes, rad, before the gimbal limit
+  double amplitude = 0.0;        ///< A(sat(dT)), rad
+  bool thrust_increment_saturated = false;
+  bool mean_clipped = false;     ///< as Command::mean_clipped
+};
+AveragedCommand averaged_law(const Law& law, const GainMatrix& K, double t, const State& x,
+                             const Reference& ref);
+
+/// Whether the oscillation about `mean` (body gimbal axes) with amplitude A stays inside
+/// the gimbal limit at every phase: the single-axis ones at their far extreme
+/// mean + (|mean_i| + A) e_i (exact: both limits are convex and symmetric), the conical one
+/// as the circle of radius A about the mean in gimbal angles (its first order in A), always
+/// when it shares the cone (A is fitted to the room the mean leaves).
+bool oscillation_fits(const Law& law, const Gimbal& mean, double amplitude);
 
 }  // namespace unthrottled::spatial

@@ -62,6 +62,8 @@ SpatialFloquetArgs spatial_floquet_args(Scenario s, double nu_hz, const std::str
   a.options.steps_per_period = std::max(8, static_cast<int>(std::lround(s.period() / s.step)));
   if (nu_hz > 0.0) s.controller.nu_hz = nu_hz;
   a.setup = scenario_spatial_hover(s, a.model);
+  if (a.setup.integral)
+    throw py::value_error(s.file + ": controller.integral: floquet of the spatial law has no integral action yet");
   return a;
 }
 

@@ -198,12 +198,8 @@ void check_combinations(const YamlReader& top, const Scenario& s) {
                            "(the in-flight thrust estimator models the continuous law's command)");
   if (s.motor && s.controller.integral_weights)
     top.fail("controller", "integral action is not available with a motor section");
-  if (s.spatial) {  // the spatial law is the continuous one, without integral action
-    if (s.controller.sampling.discrete())
-      top.fail("controller", "rate_hz: the discrete law is not available for the spatial lander yet");
-    if (s.controller.integral_weights)
-      top.fail("controller", "integral action is not available for the spatial lander yet");
-  }
+  if (s.spatial && s.controller.sampling.discrete())  // the spatial law is the continuous one
+    top.fail("controller", "rate_hz: the discrete law is not available for the spatial lander yet");
   for (PlantModel m : s.models)
     if (m == PlantModel::kActuator && !s.actuator)
       top.fail("simulation", "models lists 'actuator' but the scenario has no actuator section");

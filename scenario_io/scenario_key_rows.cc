@@ -147,14 +147,16 @@ void add_motor_and_controller(std::vector<ScenarioKey>& t) {
                .field = field(&ControllerSettings::r_diag)});
   t.push_back({.section = "controller", .name = "integral", .type = K::kSection,
                .constraint = "not with a motor section",
-               .meaning = "integral action on px, pz against the full model's static hover offset",
+               .meaning = "integral action on px, pz (spatial: px, py, pz) against static offsets: "
+                          "the full model's hover offset, wind, misalignment",
                .field = same_section<ControllerSettings>()});
   // No field: check_controller (scenario.cc) drops the weights when false.
   t.push_back({.section = "controller.integral", .name = "enabled", .type = K::kBoolean,
                .value = true, .meaning = "false keeps the section but flies without it"});
   t.push_back({.section = "controller.integral", .name = "weights", .type = K::kNumbers,
                .required = true, .bound = above(0.0), .count = kIntegralDim,
-               .meaning = "LQR weights on the integrals of the px and pz errors",
+               .meaning = "LQR weights on the integrals of the px and pz errors (spatial: the px "
+                          "weight on py's too)",
                .field = field(&ControllerSettings::integral_weights)});
   add_discrete_law(t);
 }

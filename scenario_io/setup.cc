@@ -101,6 +101,11 @@ spatial::FlightSetup scenario_spatial_flight(const Scenario& s, PlantModel model
                             sp.oscillation);
   f.reference = spatial::hover_reference(sp.vehicle, sp.setpoint_position, sp.setpoint_roll);
   f.reference.r.segment<3>(spatial::error::kVx) = sp.setpoint_velocity;
+  if (s.controller.integral_weights) {  // the horizontal weight on px and py alike
+    const Eigen::Vector2d& w = *s.controller.integral_weights;
+    f.integral = std::make_shared<const spatial::IntegralAction>(spatial::integral_action_lqr(
+        sp.vehicle, sp.q_diag, sp.r_diag, spatial::Integrals(w[0], w[0], w[1])));
+  }
   f.actuator = s.actuator;
   f.initial_state = sp.initial_state;
   f.options.step = s.step;
@@ -122,6 +127,7 @@ spatial::CampaignSetup scenario_spatial_campaign(const Scenario& s) {
   c.vehicle = f.plant;
   c.law = f.law;
   c.reference = f.reference;
+  c.integral = f.integral;
   c.actuator = s.actuator;
   c.initial_state = f.initial_state;
   c.options = f.options;
