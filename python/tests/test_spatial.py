@@ -76,3 +76,19 @@ def test_spatial_montecarlo_equals_the_cli_files(tmp_path):
         np.testing.assert_array_equal(mc.runs[column], [float(r[column]) for r in rows])
     with pytest.raises(u.InputError, match="is spatial"):
         u.montecarlo(u.load_scenario(path), runs=2, oracle=True)
+
+
+def test_spatial_integral_action_simulates_as_the_cli_and_floquet_refuses_it(tmp_path):
+    text = (SCENARIOS / "spatial_hover.yaml").read_text()
+    key = "  thrust_factor: paper\n"
+    path = tmp_path / "spatial_hover_integral.yaml"
+    path.write_text(text.replace(key, key + "  integral:\n    enabled: true\n    weights: [0.1, 1]\n"))
+    s = u.load_scenario(path)
+    flight = u.simulate(s, ["actuator"])["actuator"]
+    run_cli("simulate", path, "--model", "actuator", "--out", tmp_path / "o")
+    csv = read_csv(tmp_path / "o" / "trajectory.csv")
+    np.testing.assert_array_equal(flight.x, np.column_stack([csv[c] for c in SPATIAL_STATE]))
+    plain = u.simulate(u.load_scenario(SCENARIOS / "spatial_hover.yaml"), ["actuator"])["actuator"]
+    assert not np.array_equal(flight.x, plain.x)  # the integrators act
+    with pytest.raises(ValueError, match="no integral action"):
+        u.floquet(s)

@@ -44,5 +44,35 @@ TEST(SpatialScenario, PlanarOnlyCommandsRefuseASpatialScenarioAndWriteNothing) {
   }
 }
 
+// scenarios/spatial_hover.yaml with integral action: `weights` on the line after `integral:`.
+std::string spatial_hover_with_integral(const std::string& weights) {
+  std::string yaml = testing::read_file(kSource + "/scenarios/spatial_hover.yaml");
+  const std::string key = "  thrust_factor: paper\n";
+  yaml.replace(yaml.find(key), key.size(), key + "  integral:\n    enabled: true\n    weights: " + weights + "\n");
+  return yaml;
+}
+
+TEST(SpatialScenario, IntegralActionFliesInSimulateAndBadWeightsAreRefusedAtTheirLine) {
+  const testing::TempDir dir;
+  const auto good = dir / "integral.yaml";
+  std::ofstream(good) << spatial_hover_with_integral("[0.1, 1]");
+  const auto r = testing::run_unthrottled("simulate '" + good.string() + "' --model actuator --out '" + dir.str() + "/o'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "o" / "trajectory.csv"));
+  const auto floquet = testing::run_unthrottled("floquet '" + good.string() + "'");
+  EXPECT_EQ(floquet.exit_code, 2) << floquet.output;
+  EXPECT_NE(floquet.output.find("floquet of the spatial law has no integral action"), std::string::npos) << floquet.output;
+  // The weights sit on line 18 of the edited file.
+  for (const std::string bad : {"[0, 1]", "[0.1, -1]", "[0.1]"}) {
+    const auto path = dir / "bad.yaml";
+    std::ofstream(path) << spatial_hover_with_integral(bad);
+    const auto out = dir / "bad_out";
+    const auto b = testing::run_unthrottled("simulate '" + path.string() + "' --out '" + out.string() + "'");
+    EXPECT_EQ(b.exit_code, 2) << bad << ": " << b.output;
+    EXPECT_NE(b.output.find(path.string() + ":18: controller.integral.weights"), std::string::npos) << bad << ": " << b.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace unthrottled

@@ -43,7 +43,7 @@ unthrottled::IntegralAction planar_design() {
 
 // The augmented CARE of the spatial hover model splits like the plain one: its x-z block
 // (with xi_px, xi_pz) is the planar augmented problem, so the in-plane gains are the planar
-// integral action's; the y-z block mirrors it. Measured worst difference 2.3e-13.
+// integral action's; the y-z block mirrors it. Measured worst difference 1.8e-15.
 TEST(SpatialIntegralAction, GainsHoldThePlanarAugmentedGainsInTheirInPlaneBlock) {
   const Vehicle v = axisymmetric(unthrottled::paper_vehicle(), kRollInertia);
   const IntegralAction s = spatial_design(v);
@@ -66,7 +66,7 @@ TEST(SpatialIntegralAction, GainsHoldThePlanarAugmentedGainsInTheirInPlaneBlock)
       s.integral_gains(input::kDeltaBar1, 0), s.integral_gains(dbar, 1), s.integral_gains(dT, 1)};
   for (double d : integral_differences) worst = std::max(worst, std::abs(d));
   RecordProperty("in_plane_gain_difference", scientific(worst));
-  EXPECT_LT(worst, 1e-11);
+  EXPECT_LT(worst, 1e-12);
   EXPECT_GT(std::abs(s.integral_gains(dbar, 0)), 0.01);  // the gains are not all 0
   EXPECT_GT(std::abs(s.integral_gains(dT, 2)), 0.1);
   EXPECT_EQ(s.integral_gains.row(input::kRollTorque).norm(), 0.0);
@@ -79,8 +79,8 @@ Eigen::Vector3d in_plane_wind() { return Eigen::Vector3d(0.4, 0.0, 0.3); }
 
 // Started in the x-z plane under an in-plane wind, the spatial law with integral action
 // flies the planar integral-action flight (controller/integral_action.h) at every step.
-// The spatial design's gains differ from the planar's by 2.3e-13 (above); measured worst
-// state difference 1.5e-10.
+// The spatial design's gains differ from the planar's by 1.8e-15 (above); measured worst
+// difference 3.6e-10 (states, applied angle, dT) over 12 s.
 TEST(SpatialIntegralAction, PlanarEmbeddingReproducesThePlanarIntegralActionFlight) {
   unthrottled::FlightSetup p = testing::planar_setup(PlantModel::kFull);
   p.plant.force_x = in_plane_wind()[0];
@@ -156,8 +156,8 @@ Eigen::Vector3d final_offset(const FlightSetup& s, const FlightRecord& r) {
 }
 
 // In the averaged model the plain law settles on the analytic offset (measured difference
-// 3.1e-12 m after 40 s, from an offset of 0.31 m); with integral action the offset is
-// gone (measured 2.0e-10 m; the slowest closed-loop pole, -0.62 1/s, leaves e^-25 of it).
+// 3.0e-12 m after 250 s, from an offset of 0.20 m in pz); with integral action the offset
+// is gone (measured 8.4e-16 m).
 TEST(SpatialIntegralAction, AveragedModelWindOffsetIsTheAnalyticEquilibriumAndIntegralActionRemovesIt) {
   const FlightSetup plain = windy_hover(PlantModel::kAveraged, false);
   const Eigen::Vector3d expected = analytic_offset(plain.plant, plain.law.gains, wind());
@@ -168,7 +168,7 @@ TEST(SpatialIntegralAction, AveragedModelWindOffsetIsTheAnalyticEquilibriumAndIn
   const FlightSetup with = windy_hover(PlantModel::kAveraged, true);
   const Eigen::Vector3d removed = final_offset(with, fly(with));
   RecordProperty("integral_offset", scientific(removed.cwiseAbs().maxCoeff()));
-  EXPECT_LT(removed.cwiseAbs().maxCoeff(), 1e-8) << removed.transpose();
+  EXPECT_LT(removed.cwiseAbs().maxCoeff(), 1e-10) << removed.transpose();
 }
 
 // The full and actuator models: with integral action the period-mean offset is gone in pz
@@ -187,7 +187,8 @@ TEST(SpatialIntegralAction, FullAndActuatorModelsLoseTheWindOffset) {
     ASSERT_EQ(r.stop_reason, StopReason::kTMax) << to_string(model);
     const Eigen::Vector3d removed = final_offset(with, r);
     RecordProperty(std::string(to_string(model)) + "_plain_offset", scientific(offset.head<2>().cwiseAbs().minCoeff()));
-    RecordProperty(std::string(to_string(model)) + "_integral_offset", scientific(removed.cwiseAbs().maxCoeff()));
+    RecordProperty(std::string(to_string(model)) + "_integral_offset", scientific(removed.head<2>().cwiseAbs().maxCoeff()));
+    RecordProperty(std::string(to_string(model)) + "_integral_offset_pz", scientific(std::abs(removed[2])));
     EXPECT_GT(offset.cwiseAbs().minCoeff(), 0.02) << to_string(model) << ": " << offset.transpose();
     EXPECT_LT(removed.head<2>().cwiseAbs().maxCoeff(), 1e-3) << to_string(model) << ": " << removed.transpose();
     EXPECT_LT(std::abs(removed[2]), 1e-6) << to_string(model) << ": " << removed.transpose();
@@ -195,7 +196,7 @@ TEST(SpatialIntegralAction, FullAndActuatorModelsLoseTheWindOffset) {
 }
 
 // Rotating the wind about the vertical rotates the flight with integral action (the
-// integrators are inertial, the design has no preferred horizontal axis): measured 3.0e-15.
+// integrators are inertial, the design has no preferred horizontal axis): measured 4.9e-15.
 TEST(SpatialIntegralAction, RotatingTheWindAboutTheVerticalRotatesTheFlight) {
   const double angle = 1.1;
   FlightSetup a = windy_hover(PlantModel::kFull, true);
@@ -207,9 +208,7 @@ TEST(SpatialIntegralAction, RotatingTheWindAboutTheVerticalRotatesTheFlight) {
   b.initial_state = rotated_about_vertical(a.initial_state, angle);
   const FlightRecord ra = fly(a), rb = fly(b);
   ASSERT_EQ(ra.x.size(), rb.x.size());
-  double worst = 0.0;
-  for (size_t k = 0; k < ra.x.size(); ++k)
-    worst = std::max(worst, (rotated_about_vertical(ra.x[k], angle) - rb.x[k]).cwiseAbs().maxCoeff());
+  const double worst = testing::rotated_flight_difference(ra, rb, angle);
   RecordProperty("max_difference", scientific(worst));
   EXPECT_LT(worst, 1e-9);
 }

@@ -139,9 +139,7 @@ TEST(SpatialLaw, RotatingStartAndSetpointAboutTheVerticalRotatesTheFlight) {
       Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(0.5, -0.3, 0.5);
   const FlightRecord ra = fly(a), rb = fly(b);
   ASSERT_EQ(ra.x.size(), rb.x.size());
-  double worst = 0.0;
-  for (size_t k = 0; k < ra.x.size(); ++k)
-    worst = std::max(worst, (rotated_about_vertical(ra.x[k], angle) - rb.x[k]).cwiseAbs().maxCoeff());
+  const double worst = testing::rotated_flight_difference(ra, rb, angle);
   RecordProperty("max_difference", scientific(worst));
   EXPECT_LT(worst, 1e-9);
 }

@@ -1,6 +1,8 @@
 // Shared helpers of the spatial lander's tests.
 #pragma once
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 #include "unthrottled/controller/flight.h"
@@ -26,6 +28,16 @@ inline spatial::State rotated_about_vertical(const spatial::State& x, double ang
   y[spatial::state::kQy] = q.y();
   y[spatial::state::kQz] = q.z();
   return y;
+}
+
+/// The largest difference between flight b and flight a rotated by `angle` about the
+/// vertical, over every state of both (their lengths must agree: checked by the caller).
+inline double rotated_flight_difference(const spatial::FlightRecord& a, const spatial::FlightRecord& b,
+                                        double angle) {
+  double worst = 0.0;
+  for (size_t k = 0; k < a.x.size() && k < b.x.size(); ++k)
+    worst = std::max(worst, (rotated_about_vertical(a.x[k], angle) - b.x[k]).cwiseAbs().maxCoeff());
+  return worst;
 }
 
 // The paper landing's weights (scenarios/paper_landing.yaml) in both layouts.
