@@ -5,11 +5,13 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/errors.h"
 #include "app/flight_report.h"
 #include "app/guided_report.h"
 #include "app/output.h"
 #include "app/plan_files.h"
 #include "unthrottled/mission/mission.h"
+#include "unthrottled/mission/spatial_fly.h"
 #include "unthrottled/scenario/scenario.h"
 
 namespace unthrottled {
@@ -22,9 +24,42 @@ struct FlyOptions {
   GuidedTruth truth;
 };
 
+void run_spatial_fly(const Scenario& s, const FlyOptions& o, const std::string& dir) {
+  if (s.guidance && !o.no_guidance)
+    throw CliError("fly: " + s.file + ": guidance: in-flight re-planning is not available for a spatial scenario "
+                   "(fly it with --no-guidance)");
+  const SpatialPlanRun run = plan_spatial_scenario(s, o.verbose);
+  require_solved(s, run, dir + "/plan");
+  const std::vector<SpatialTrackedFlight> flights = fly_spatial_plan(s, run);
+  write_plan(dir + "/plan", s, run);
+  for (const SpatialTrackedFlight& f : flights)
+    write_spatial_flight(dir + "/" + to_string(f.flight.record.model), s, f.flight.setup, f.flight.record);
+  const nlohmann::ordered_json summary = spatial_fly_json(s, run, flights);
+  write_file_atomic(dir + "/compare.json", json_text(summary));
+  if (o.json) {
+    std::cout << json_text(summary);
+    return;
+  }
+  const spatial::PlanResult& r = run.result;
+  const spatial::State& xf = r.trajectory.x.back();
+  std::printf("plan: %s in %d iterations (%.0f ms), tf = %.3f s, touchdown p = (%+.4f, %+.4f) m, vz = %+.4f m/s\n",
+              to_string(r.status), r.iterations, r.solve_time_ms, r.trajectory.tf, xf[spatial::state::kPx],
+              xf[spatial::state::kPy], xf[spatial::state::kVz]);
+  std::printf("%-9s %-10s %9s %10s %12s %10s %10s %9s\n", "model", "stop", "t [s]", "dt [s]", "dpos_td [m]",
+              "vz [m/s]", "max dev [m]", "tilt [deg]");
+  for (const SpatialTrackedFlight& f : flights) {
+    const SpatialComparison& c = f.comparison;
+    std::printf("%-9s %-10s %9.3f %+10.4f %12.4f %+10.4f %10.4f %9.2f\n", to_string(f.flight.record.model),
+                to_string(f.flight.record.stop_reason), f.flight.record.t.back(), c.touchdown_time_error_s,
+                c.touchdown_position_error_m, c.touchdown_vz_mps, c.max_position_deviation_m, c.max_tilt_deg);
+  }
+  std::printf("-> %s (plan/, one folder per model, compare.json)\n", dir.c_str());
+}
+
 void run_fly(const FlyOptions& o) {
-  const Scenario s = load_planar_scenario(o.scenario, "fly");
+  const Scenario s = load_scenario(o.scenario);
   const std::string dir = o.out.empty() ? "out/" + s.name + "/fly" : o.out;
+  if (s.spatial) return run_spatial_fly(s, o, dir);
   const PlanRun run = plan_scenario(s, "", o.verbose);
   require_solved(s, run, dir + "/plan");
   const std::vector<TrackedFlight> flights = fly_plan(s, run);

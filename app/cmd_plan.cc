@@ -23,8 +23,28 @@ struct PlanOptions {
   bool verbose = false;
 };
 
+void run_spatial_plan(const Scenario& s, const PlanOptions& o) {
+  if (!o.warm_start.empty()) throw CliError("--warm-start: not available for a spatial scenario (" + s.file + ")");
+  const SpatialPlanRun run = plan_spatial_scenario(s, o.verbose);
+  const std::string dir = o.out.empty() ? "out/" + s.name + "/plan" : o.out;
+  require_solved(s, run, dir);
+  write_plan(dir, s, run);
+  const spatial::PlanResult& r = run.result;
+  if (o.json) {
+    std::cout << json_text(spatial_plan_json(s, run));
+    return;
+  }
+  const spatial::State& x = r.trajectory.x.back();
+  namespace st = spatial::state;
+  std::printf("%s: %s (%s) in %d iterations, %.1f ms; tf = %.4f s, objective = %.6g, "
+              "max defect = %.2e; touchdown p = (%+.4f, %+.4f) m, vz = %+.4f m/s -> %s\n",
+              s.name.c_str(), to_string(r.status), attempts_text(r).c_str(), r.iterations, r.solve_time_ms,
+              r.trajectory.tf, r.objective, r.max_defect, x[st::kPx], x[st::kPy], x[st::kVz], dir.c_str());
+}
+
 void run_plan(const PlanOptions& o) {
-  const Scenario s = load_planar_scenario(o.scenario, "plan");
+  const Scenario s = load_scenario(o.scenario);
+  if (s.spatial) return run_spatial_plan(s, o);
   const PlanRun run = plan_scenario(s, o.warm_start, o.verbose);
   const std::string dir = o.out.empty() ? "out/" + s.name + "/plan" : o.out;
   require_solved(s, run, dir);

@@ -7,13 +7,31 @@
 
 namespace unthrottled {
 
-void require_solved(const Scenario& s, const PlanRun& run, const std::string& dir) {
-  if (run.solved()) return;
+namespace {
+
+void refuse_unsolved(const Scenario& s, const PlanSummary& summary, const std::string& dir) {
+  if (summary.status == PlanStatus::kSolved) return;
   // No reference may survive a failed solve, not even one from an earlier run.
   std::error_code ec;
   std::filesystem::remove(dir + "/reference.csv", ec);
   std::filesystem::remove(dir + "/plan.json", ec);
-  throw CliError(plan_failure(s, run), 3);
+  throw CliError(plan_failure(s, summary), 3);
+}
+
+void write_plan_files(const std::string& dir, const std::string& csv, const std::string& summary) {
+  make_directories(dir);
+  write_file_atomic(dir + "/reference.csv", csv);
+  write_file_atomic(dir + "/plan.json", summary);
+}
+
+}  // namespace
+
+void require_solved(const Scenario& s, const PlanRun& run, const std::string& dir) {
+  refuse_unsolved(s, run.result, dir);
+}
+
+void require_solved(const Scenario& s, const SpatialPlanRun& run, const std::string& dir) {
+  refuse_unsolved(s, run.result, dir);
 }
 
 std::string reference_csv(const PlanRun& run) {
@@ -37,11 +55,11 @@ std::string reference_csv(const PlanRun& run) {
 }
 
 void write_plan(const std::string& dir, const Scenario& s, const PlanRun& run) {
-  const std::string csv = reference_csv(run);
-  const std::string summary = json_text(plan_json(s, run));
-  make_directories(dir);
-  write_file_atomic(dir + "/reference.csv", csv);
-  write_file_atomic(dir + "/plan.json", summary);
+  write_plan_files(dir, reference_csv(run), json_text(plan_json(s, run)));
+}
+
+void write_plan(const std::string& dir, const Scenario& s, const SpatialPlanRun& run) {
+  write_plan_files(dir, spatial_reference_csv(run), json_text(spatial_plan_json(s, run)));
 }
 
 }  // namespace unthrottled

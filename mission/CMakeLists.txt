@@ -14,6 +14,8 @@ unthrottled_add_library(mission
   window_run.cc
   montecarlo_run.cc
   spatial_montecarlo_run.cc
+  spatial_plan_run.cc
+  spatial_fly.cc
   tune_objectives.cc
   number_text.cc
   c_export.cc

@@ -54,8 +54,9 @@ PlanRun plan_scenario(const Scenario& s, const std::string& warm_start, bool ver
   return run;
 }
 
-std::string plan_failure(const Scenario& s, const PlanRun& run) {
-  const PlanResult& r = run.result;
+std::string plan_failure(const Scenario& s, const PlanRun& run) { return plan_failure(s, run.result); }
+
+std::string plan_failure(const Scenario& s, const PlanSummary& r) {
   char what[64];
   std::snprintf(what, sizeof what, "%.3g", r.max_violation);
   // The solver whose result this is: the interior point stops only at the caller's
@@ -114,31 +115,39 @@ PlannedSamples planned_samples(const PlanRun& run) {
   return out;
 }
 
-nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run) {
-  const PlanProblem& problem = run.problem;
-  const PlanResult& r = run.result;
+nlohmann::ordered_json plan_summary_json(const Scenario& s, const PlanSummary& r, const PlannerSettings& settings,
+                                         ThrustFactorModel model, InitialGuessKind guess, double tf,
+                                         std::size_t points) {
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["status"] = to_string(r.status);
   j["attempts"] = attempts_json(r);
   j["iterations"] = r.iterations;
   j["objective"] = r.objective;
-  j["objective_kind"] = to_string(problem.settings.objective);
-  j["tf"] = r.trajectory.tf;
+  j["objective_kind"] = to_string(settings.objective);
+  j["tf"] = tf;
   j["solve_time_ms"] = r.solve_time_ms;
   j["function_time_ms"] = r.function_time_ms;
   j["linear_solver_time_ms"] = r.linear_solver_time_ms;
   j["max_defect"] = r.max_defect;
   j["max_violation"] = r.max_violation;
-  j["transcription"] = to_string(problem.settings.transcription);
-  j["segments"] = problem.settings.segments;
-  j["nodes"] = problem.settings.segments + 1;
-  j["collocation_points"] = r.trajectory.t.size();
+  j["transcription"] = to_string(settings.transcription);
+  j["segments"] = settings.segments;
+  j["nodes"] = settings.segments + 1;
+  j["collocation_points"] = points;
   j["variables"] = r.variables;
   j["constraints"] = r.constraints;
-  j["initial_guess"] = to_string(run.guess);
-  j["thrust_factor"] = problem.thrust_factor_model.shape == ThrustFactorShape::kBessel ? "bessel" : "paper";
-  j["thrust_factor_amplitude_gain"] = problem.thrust_factor_model.amplitude_gain;
+  j["initial_guess"] = to_string(guess);
+  j["thrust_factor"] = model.shape == ThrustFactorShape::kBessel ? "bessel" : "paper";
+  j["thrust_factor_amplitude_gain"] = model.amplitude_gain;
+  return j;
+}
+
+nlohmann::ordered_json plan_json(const Scenario& s, const PlanRun& run) {
+  const PlanProblem& problem = run.problem;
+  const PlanResult& r = run.result;
+  nlohmann::ordered_json j = plan_summary_json(s, r, problem.settings, problem.thrust_factor_model, run.guess,
+                                               r.trajectory.tf, r.trajectory.t.size());
   nlohmann::ordered_json final_state;
   for (int k = 0; k < kStateDim; ++k) final_state[kStateNames[k]] = r.trajectory.x.back()[k];
   j["final_state"] = final_state;

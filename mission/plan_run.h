@@ -28,6 +28,7 @@ PlanRun plan_scenario(const Scenario& s, const std::string& warm_start = "", boo
 
 /// One line naming the last solver's status, the iterations and the constraint most violated.
 std::string plan_failure(const Scenario& s, const PlanRun& run);
+std::string plan_failure(const Scenario& s, const PlanSummary& summary);
 
 /// The attempts of a plan in one phrase, e.g. "interior_point/ldl: line search failed;
 /// ipopt/ldl: SUCCESS".
@@ -50,6 +51,12 @@ struct PlannedSamples {
   std::vector<double> tau, thrust, mass;  ///< with a motor only
 };
 PlannedSamples planned_samples(const PlanRun& run);
+
+/// The fields every plan.json starts with, planar or spatial: scenario, status, attempts,
+/// iterations, objective, tf, timings, defects, transcription and sizes, initial guess, a(A).
+nlohmann::ordered_json plan_summary_json(const Scenario& s, const PlanSummary& summary,
+                                         const PlannerSettings& settings, ThrustFactorModel model,
+                                         InitialGuessKind guess, double tf, std::size_t points);
 
 /// plan.json: status, attempts, iterations, objective, tf, timings, defects, sizes, final
 /// state; with a motor also ignition_time, powered_duration, touchdown_time, burnout_time,

@@ -100,7 +100,7 @@ void bind_plan(py::module_& m) {
         py::arg("scenario"), py::arg("warm_start") = "", py::arg("verbose") = false);
   m.def("plan_json", [](const Scenario& s, const PlanRun& run) { return to_python(plan_json(s, run)); });
   m.def("plan_samples", [](const PlanRun& run) { return samples_dict(planned_samples(run)); });
-  m.def("plan_failure", &plan_failure);
+  m.def("plan_failure", static_cast<std::string (*)(const Scenario&, const PlanRun&)>(&plan_failure));
 }
 
 void bind_flights(py::module_& m) {

@@ -125,23 +125,27 @@ void add_planner_times_and_touchdown(std::vector<ScenarioKey>& t) {
   t.push_back({.section = s, .name = "target_px_m", .type = K::kNumber, .unit = "m",
                .value = p.target_px, .meaning = "where to touch down",
                .field = field(&P::target_px)});
+  t.push_back({.section = s, .name = "target_py_m", .type = K::kNumber, .unit = "m",
+               .value = p.target_py, .meaning = "y of the touchdown point (spatial scenarios)",
+               .field = field(&P::target_py)});
   t.push_back({.section = s, .name = "touchdown_vz_m_s", .type = K::kNumbers, .unit = "m/s",
                .value = std::vector<double>{p.touchdown_vz_min, p.touchdown_vz_max}, .count = 2,
                .constraint = "[min, max] with min <= max <= 0", .meaning = "window of vz at touchdown",
                .field = range(at(&P::touchdown_vz_min), at(&P::touchdown_vz_max))});
   t.push_back({.section = s, .name = "px_tolerance_m", .type = K::kNumber, .unit = "m",
                .value = p.px_tolerance, .bound = at_least(0.0),
-               .meaning = "|px(tf) - target_px_m| allowed",
+               .meaning = "|px(tf) - target_px_m| allowed (spatial: the horizontal distance)",
                .field = field(&P::px_tolerance)});
   t.push_back({.section = s, .name = "vx_tolerance_m_s", .type = K::kNumber, .unit = "m/s",
-               .value = p.vx_tolerance, .bound = at_least(0.0), .meaning = "|vx(tf)| allowed",
+               .value = p.vx_tolerance, .bound = at_least(0.0), .meaning = "|vx(tf)| allowed (spatial: the horizontal speed)",
                .field = field(&P::vx_tolerance)});
   t.push_back({.section = s, .name = "theta_tolerance_deg", .type = K::kNumber, .unit = "deg",
                .value = p.theta_tolerance / kDeg, .bound = at_least(0.0),
-               .meaning = "|theta(tf)| allowed",
+               .meaning = "|theta(tf)| allowed (spatial: the tilt)",
                .field = field(&P::theta_tolerance, kDeg)});
   t.push_back({.section = s, .name = "q_tolerance_deg_s", .type = K::kNumber, .unit = "deg/s",
-               .value = p.q_tolerance / kDeg, .bound = at_least(0.0), .meaning = "|q(tf)| allowed",
+               .value = p.q_tolerance / kDeg, .bound = at_least(0.0),
+               .meaning = "|q(tf)| allowed (spatial: |(wx, wy)|)",
                .field = field(&P::q_tolerance, kDeg)});
 }
 
@@ -151,7 +155,7 @@ void add_planner_path_and_solver(std::vector<ScenarioKey>& t) {
   t.push_back({.section = s, .name = "theta_max_deg", .type = K::kNumber, .unit = "deg",
                .value = p.theta_max / kDeg, .bound = open(0.0, 90.0),
                .constraint = "the initial pitch must lie within +/- theta_max_deg",
-               .meaning = "|theta| on the whole path",
+               .meaning = "|theta| on the whole path (spatial: the tilt)",
                .field = field(&P::theta_max, kDeg)});
   t.push_back({.section = s, .name = "glide_slope_deg", .type = K::kNumber, .unit = "deg",
                .default_note = "no cone", .bound = open(0.0, 90.0),

@@ -6,6 +6,7 @@
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/controller/flight.h"
+#include "unthrottled/sim/attitude.h"
 #include "unthrottled/sim/units.h"
 
 namespace unthrottled {
@@ -78,12 +79,55 @@ void check_touchdown_and_path(YamlReader& reader, const Scenario& s, const Plann
     reader.fail("initial_guess_file", "is only used with initial_guess: file");
 }
 
+// What the spatial planner has and has not (planner/spatial_transcription.h).
+void check_spatial(YamlReader& reader, const Scenario& s, const PlannerSettings& p) {
+  if (!s.spatial) {
+    if (reader.has("target_py_m")) reader.fail("target_py_m", "is only used with a spatial section");
+    return;
+  }
+  if (p.glide_slope) reader.fail("glide_slope_deg", "the spatial planner has no glide slope");
+  if (p.objective == PlanObjective::kCentered)
+    reader.fail("objective", "the spatial planner has no centered objective");
+  if (p.initial_guess == InitialGuessKind::kFile)
+    reader.fail("initial_guess", "file: a spatial plan starts from lqr or straight_line");
+  const double tilt = spatial::tilt_angle(s.spatial->initial_state);
+  if (tilt > p.theta_max)
+    reader.fail("theta_max_deg", "the initial tilt " + format_number(tilt / kDeg) + " deg exceeds theta_max_deg");
+}
+
 }  // namespace
 
 void check_planner_settings(YamlReader& reader, const Scenario& s, PlannerSettings* p) {
   check_objective(reader, s, *p);
   read_times(reader, s, p);
   check_touchdown_and_path(reader, s, *p);
+  check_spatial(reader, s, *p);
+}
+
+spatial::PlanProblem scenario_spatial_plan_problem(const Scenario& s) {
+  if (!s.planner) throw InputError(s.file + ": the scenario has no 'planner' section");
+  if (!s.spatial) throw InputError(s.file + ": the scenario has no 'spatial' section");
+  spatial::PlanProblem p;
+  p.vehicle = s.spatial->vehicle;
+  p.thrust_factor_model = s.controller.thrust_factor_model;
+  p.oscillation = s.spatial->oscillation;
+  p.nu_hz = s.controller.nu_hz;
+  p.initial_state = s.spatial->initial_state;
+  p.settings = *s.planner;
+  return p;
+}
+
+spatial::GuessTrajectory scenario_spatial_lqr_guess(const Scenario& s) {
+  const spatial::FlightRecord flight = spatial::fly(scenario_spatial_flight(s, PlantModel::kAveraged));
+  spatial::GuessTrajectory g;
+  for (std::size_t i = 0; i < flight.t.size(); ++i) {
+    if (!g.t.empty() && !(flight.t[i] - flight.t.front() > g.t.back())) continue;
+    g.t.push_back(flight.t[i] - flight.t.front());
+    g.x.push_back(flight.x[i]);
+    const spatial::ControlSample& c = flight.control[i];
+    g.u.push_back(spatial::Input(c.delta_bar[0], c.delta_bar[1], c.thrust_increment, c.roll_torque));
+  }
+  return g;
 }
 
 PlanProblem scenario_plan_problem(const Scenario& s) {

@@ -8,6 +8,7 @@
 
 #include "unthrottled/scenario/yaml_reader.h"
 #include "unthrottled/planner/plan_problem.h"
+#include "unthrottled/planner/spatial_plan.h"
 
 namespace unthrottled {
 
@@ -25,5 +26,12 @@ PlanProblem scenario_plan_problem(const Scenario& s);
 /// regulation, PlantModel::kAveraged) from the scenario's start; it lands, so it is a
 /// nearly feasible guess. Samples at the RK4 steps, t from 0.
 GuessTrajectory scenario_lqr_guess(const Scenario& s);
+
+/// The planning problem of a spatial scenario (planner/spatial_plan.h): its spatial vehicle,
+/// oscillation and initial state with the planner section; throws InputError without either.
+spatial::PlanProblem scenario_spatial_plan_problem(const Scenario& s);
+
+/// The spatial LQR guess: the averaged regulation flight of scenario_spatial_flight.
+spatial::GuessTrajectory scenario_spatial_lqr_guess(const Scenario& s);
 
 }  // namespace unthrottled

@@ -32,7 +32,7 @@ TEST(SpatialScenario, SimulateWritesTheSpatialTrajectoryAndSummary) {
 
 TEST(SpatialScenario, PlanarOnlyCommandsRefuseASpatialScenarioAndWriteNothing) {
   const testing::TempDir dir;
-  for (const std::string command : {"plan", "fly", "window"}) {
+  for (const std::string command : {"window", "export"}) {
     const auto out = dir / "out";
     const auto r = testing::run_unthrottled(command + " scenarios/spatial_landing.yaml --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;

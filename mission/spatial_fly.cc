@@ -1,0 +1,127 @@
+#include "unthrottled/mission/spatial_fly.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "unthrottled/controller/spatial_lqr.h"
+#include "unthrottled/controller/spatial_tvlqr.h"
+#include "unthrottled/scenario/setup.h"
+#include "unthrottled/sim/attitude.h"
+#include "unthrottled/sim/units.h"
+
+namespace unthrottled {
+namespace {
+
+// The compared components of a spatial state: p, v and the tilt vector.
+std::array<double, SpatialComparison::kCompared> compared(const spatial::State& x) {
+  const spatial::Error r = spatial::reduced_coordinates(x);
+  return {x[0], x[1], x[2], x[3], x[4], x[5], r[spatial::error::kTiltX], r[spatial::error::kTiltY]};
+}
+
+}  // namespace
+
+SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const spatial::FlightRecord& flown) {
+  SpatialComparison c;
+  const std::vector<double>& t = planned.t;
+  int count = 0;
+  for (std::size_t i = 0; i < flown.t.size(); ++i) {
+    const double time = flown.t[i];
+    if (time > t.back()) break;
+    const std::size_t b = std::min<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin(), t.size() - 1);
+    const std::size_t a = b == 0 ? 0 : b - 1;
+    const double w = t[b] > t[a] ? std::clamp((time - t[a]) / (t[b] - t[a]), 0.0, 1.0) : 0.0;
+    const auto pa = compared(planned.x[a]), pb = compared(planned.x[b]), f = compared(flown.x[i]);
+    double distance2 = 0.0;
+    for (int k = 0; k < SpatialComparison::kCompared; ++k) {
+      const double d = f[k] - ((1.0 - w) * pa[k] + w * pb[k]);
+      c.rms[k] += d * d;
+      c.max_abs[k] = std::max(c.max_abs[k], std::abs(d));
+      if (k < 3) distance2 += d * d;
+    }
+    c.max_position_deviation_m = std::max(c.max_position_deviation_m, std::sqrt(distance2));
+    ++count;
+  }
+  for (double& v : c.rms) v = count > 0 ? std::sqrt(v / count) : 0.0;
+  const spatial::State& end = flown.x.back();
+  const spatial::State& target = planned.x.back();
+  namespace st = spatial::state;
+  c.flown_touched_down = flown.stop_reason == StopReason::kTouchdown;
+  c.touchdown_time_error_s = flown.t.back() - t.back();
+  c.touchdown_position_error_m = std::hypot(end[st::kPx] - target[st::kPx], end[st::kPy] - target[st::kPy]);
+  c.touchdown_vz_mps = end[st::kVz];
+  c.touchdown_horizontal_speed_mps = std::hypot(end[st::kVx], end[st::kVy]);
+  c.touchdown_speed_mps = end.segment<3>(st::kVx).norm();
+  for (std::size_t i = 0; i < flown.x.size(); ++i) {
+    c.max_tilt_deg = std::max(c.max_tilt_deg, spatial::tilt_angle(flown.x[i]) / kDeg);
+    c.max_gimbal_deg = std::max(c.max_gimbal_deg, flown.control[i].delta.norm() / kDeg);
+  }
+  return c;
+}
+
+std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spatial::ReferenceTrajectory reference,
+                                                          const std::vector<PlantModel>& models) {
+  const SpatialSettings& sp = *s.spatial;
+  const LqrResult hover = scenario_spatial_lqr(s);
+  auto tracking = std::make_shared<spatial::Tracking>();
+  if (s.tracking.gains == TrackingSettings::Gains::kConstant)
+    tracking->gains = spatial::constant_gain_schedule(spatial::gain_matrix(sp.vehicle, hover));
+  else
+    tracking->gains = spatial::time_varying_lqr(reference, sp.q_diag, sp.r_diag,
+                                                spatial::riccati_matrix(sp.vehicle, hover), s.tracking.riccati_substeps);
+  tracking->reference = std::move(reference);
+  std::vector<spatial::FlightSetup> setups;
+  for (PlantModel model : models) {
+    spatial::FlightSetup setup = scenario_spatial_flight(s, model);
+    setup.integral = nullptr;  // the tracking law follows the plan; integral action regulates
+    setup.tracking = tracking;
+    setups.push_back(std::move(setup));
+  }
+  return setups;
+}
+
+std::vector<SpatialTrackedFlight> fly_spatial_plan(const Scenario& s, const SpatialPlanRun& run) {
+  const SpatialPlannedSamples planned = spatial_planned_samples(run);
+  std::vector<SpatialTrackedFlight> out;
+  for (spatial::FlightSetup& setup :
+       spatial_tracking_setups(s, spatial_planned_reference(s, run), s.tracking.models)) {
+    SpatialTrackedFlight f{{std::move(setup), {}}, {}};
+    f.flight.record = spatial::fly(f.flight.setup);
+    f.comparison = compare_spatial(planned, f.flight.record);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+nlohmann::ordered_json spatial_fly_json(const Scenario& s, const SpatialPlanRun& run,
+                                        const std::vector<SpatialTrackedFlight>& flights) {
+  nlohmann::ordered_json comparisons;
+  for (const SpatialTrackedFlight& f : flights) {
+    const SpatialComparison& c = f.comparison;
+    nlohmann::ordered_json j;
+    nlohmann::ordered_json rms, max_abs;
+    for (int k = 0; k < SpatialComparison::kCompared; ++k) {
+      rms[kSpatialComparedNames[k]] = c.rms[k];
+      max_abs[kSpatialComparedNames[k]] = c.max_abs[k];
+    }
+    j["rms"] = rms;
+    j["max_abs"] = max_abs;
+    j["max_position_deviation_m"] = c.max_position_deviation_m;
+    j["flown_touched_down"] = c.flown_touched_down;
+    j["touchdown_time_error_s"] = c.touchdown_time_error_s;
+    j["touchdown_position_error_m"] = c.touchdown_position_error_m;
+    j["touchdown_vz_mps"] = c.touchdown_vz_mps;
+    j["touchdown_horizontal_speed_mps"] = c.touchdown_horizontal_speed_mps;
+    j["touchdown_speed_mps"] = c.touchdown_speed_mps;
+    j["max_tilt_deg"] = c.max_tilt_deg;
+    j["max_gimbal_deg"] = c.max_gimbal_deg;
+    comparisons[to_string(f.flight.record.model)] = j;
+  }
+  nlohmann::ordered_json summary;
+  summary["scenario"] = s.name;
+  summary["plan"] = spatial_plan_json(s, run);
+  summary["gains"] = s.tracking.gains == TrackingSettings::Gains::kTvlqr ? "tvlqr" : "constant";
+  summary["compare"] = comparisons;
+  return summary;
+}
+
+}  // namespace unthrottled

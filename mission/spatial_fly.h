@@ -1,0 +1,55 @@
+// Flying a spatial plan: the tracking law along the planned reference in each model of the
+// scenario's tracking section, and planned versus flown in 3-D (compare.json of `fly` on a
+// spatial scenario).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "unthrottled/mission/mission.h"
+#include "unthrottled/mission/spatial_plan_run.h"
+
+namespace unthrottled {
+
+/// Planned versus flown in 3-D: per component over the common time span (position,
+/// velocity, tilt vector), the largest 3-D position deviation, and the touchdown.
+struct SpatialComparison {
+  static constexpr int kCompared = 8;  ///< px, py, pz, vx, vy, vz, sx, sy
+  std::array<double, kCompared> rms{}, max_abs{};
+  double max_position_deviation_m = 0.0;    ///< max over time of the 3-D distance
+  bool flown_touched_down = false;
+  double touchdown_time_error_s = 0.0;      ///< flown end - planned final time
+  double touchdown_position_error_m = 0.0;  ///< horizontal distance from the planned final point
+  double touchdown_vz_mps = 0.0;
+  double touchdown_horizontal_speed_mps = 0.0;
+  double touchdown_speed_mps = 0.0;         ///< flown |v| at its end
+  double max_tilt_deg = 0.0;                ///< flown
+  double max_gimbal_deg = 0.0;              ///< flown |delta|
+};
+inline constexpr const char* kSpatialComparedNames[SpatialComparison::kCompared] = {"px", "py", "pz", "vx",
+                                                                                      "vy", "vz", "sx", "sy"};
+
+/// The flight against the planned samples: the plan interpolated linearly at each flown
+/// step within the planned span.
+SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const spatial::FlightRecord& flown);
+
+struct SpatialTrackedFlight {
+  SpatialModelFlight flight;
+  SpatialComparison comparison;
+};
+
+/// The flights that follow `reference` with the scenario's tracking law (constant hover gains
+/// or TVLQR from the hover CARE solution, computed once and shared), one per model.
+std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spatial::ReferenceTrajectory reference,
+                                                          const std::vector<PlantModel>& models);
+
+/// Flies the plan with every model of tracking.models and compares each flight with it.
+std::vector<SpatialTrackedFlight> fly_spatial_plan(const Scenario& s, const SpatialPlanRun& run);
+
+/// compare.json: scenario, plan, gains, compare {model: comparison}.
+nlohmann::ordered_json spatial_fly_json(const Scenario& s, const SpatialPlanRun& run,
+                                        const std::vector<SpatialTrackedFlight>& flights);
+
+}  // namespace unthrottled

@@ -1,0 +1,87 @@
+#include "unthrottled/mission/spatial_plan_run.h"
+
+#include <cmath>
+
+#include "unthrottled/mission/number_text.h"
+#include "unthrottled/mission/plan_run.h"
+#include "unthrottled/scenario/input_error.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/sim/spatial_dynamics.h"
+
+namespace unthrottled {
+
+SpatialPlanRun plan_spatial_scenario(const Scenario& s, bool verbose) {
+  SpatialPlanRun run;
+  run.problem = scenario_spatial_plan_problem(s);
+  run.guess = run.problem.settings.initial_guess;
+  spatial::GuessTrajectory guess;
+  switch (run.guess) {
+    case InitialGuessKind::kLqrFlight: guess = scenario_spatial_lqr_guess(s); break;
+    case InitialGuessKind::kStraightLine: guess = spatial::straight_line_guess(run.problem); break;
+    case InitialGuessKind::kFile: throw InputError(s.file + ": planner.initial_guess: file is not available for a spatial plan");
+  }
+  SolverOptions solver;
+  solver.verbose = verbose;
+  run.result = solve_plan(run.problem, guess, solver);
+  return run;
+}
+
+SpatialPlannedSamples spatial_planned_samples(const SpatialPlanRun& run) {
+  const spatial::PlannedTrajectory& p = run.result.trajectory;
+  const int per_segment = run.problem.settings.samples_per_segment;
+  const int rows = p.segments * per_segment + 1;
+  SpatialPlannedSamples out;
+  for (int i = 0; i < rows; ++i) {
+    const double t = i + 1 == rows ? p.tf : p.tf * i / (rows - 1.0);
+    const spatial::Input u = p.input_at(t);
+    out.t.push_back(t);
+    out.plan_x.push_back(p.plan_state_at(t));
+    out.x.push_back(spatial::spatial_state_of(out.plan_x.back()));
+    out.u.push_back(u);
+    out.amplitude.push_back(oscillation_amplitude(u[spatial::input::kThrustIncrement], p.thrust, p.thrust_factor_model));
+  }
+  return out;
+}
+
+std::string spatial_reference_csv(const SpatialPlanRun& run) {
+  const SpatialPlannedSamples p = spatial_planned_samples(run);
+  std::string out = "t";
+  for (const char* name : spatial::kStateNames) out += std::string(",") + name;
+  out += ",sx,sy,roll,delta_bar_1,delta_bar_2,dT,A\n";
+  namespace ps = spatial::plan_state;
+  for (std::size_t i = 0; i < p.t.size(); ++i) {
+    out += number_text(p.t[i]);
+    for (int k = 0; k < spatial::kStateDim; ++k) out += "," + number_text(p.x[i][k]);
+    for (int k : {ps::kSx, ps::kSy, ps::kRoll}) out += "," + number_text(p.plan_x[i][k]);
+    for (int k = 0; k < 3; ++k) out += "," + number_text(p.u[i][k]);
+    out += "," + number_text(p.amplitude[i]) + "\n";
+  }
+  return out;
+}
+
+nlohmann::ordered_json spatial_plan_json(const Scenario& s, const SpatialPlanRun& run) {
+  const spatial::PlanResult& r = run.result;
+  const spatial::PlannedTrajectory& p = r.trajectory;
+  nlohmann::ordered_json j = plan_summary_json(s, r, run.problem.settings, run.problem.factor_model(), run.guess,
+                                               p.tf, p.t.size());
+  j["model"] = "spatial";
+  j["oscillation"] = to_string(run.problem.oscillation);
+  nlohmann::ordered_json final_state;
+  for (int k = 0; k < spatial::kStateDim; ++k) final_state[spatial::kStateNames[k]] = p.x.back()[k];
+  j["final_state"] = final_state;
+  const spatial::PlanState& f = p.plan_x.back();
+  namespace ps = spatial::plan_state;
+  j["touchdown_distance"] = std::hypot(f[ps::kPx] - run.problem.settings.target_px,
+                                       f[ps::kPy] - run.problem.settings.target_py);
+  j["touchdown_tilt"] = std::hypot(f[ps::kSx], f[ps::kSy]);
+  j["roll_change"] = f[ps::kRoll] - p.plan_x.front()[ps::kRoll];
+  return j;
+}
+
+spatial::ReferenceTrajectory spatial_planned_reference(const Scenario& s, const SpatialPlanRun& run) {
+  SpatialPlannedSamples p = spatial_planned_samples(run);
+  for (spatial::Input& u : p.u) u[spatial::input::kThrustIncrement] = std::min(u[spatial::input::kThrustIncrement], 0.0);
+  return spatial::make_reference_trajectory(std::move(p.t), std::move(p.x), std::move(p.u), s.spatial->vehicle);
+}
+
+}  // namespace unthrottled

@@ -1,0 +1,111 @@
+// `plan` and `fly` on a spatial scenario: the 3-D plan's files, the flights that track it
+// in every model and their comparison, the refusal of what the spatial planner has not (at
+// the key's line, nothing written), and exit 3 with no files for an infeasible plan
+// (the planner itself: tests/planner/spatial_planner_test.cc).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+using nlohmann::json;
+using testing::kSource;
+
+TEST(SpatialPlanCommand, WritesThe3dReferenceAndPlanJson) {
+  const testing::TempDir dir;
+  const auto r = testing::run_unthrottled("plan scenarios/spatial_divert.yaml --out " + dir.str());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = testing::read_file((dir / "reference.csv").string());
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,px,py,pz,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz,sx,sy,roll,delta_bar_1,delta_bar_2,dT,A");
+  std::ifstream in(dir / "plan.json");
+  const json plan = json::parse(in);
+  EXPECT_EQ(plan["status"], "solved");
+  EXPECT_EQ(plan["model"], "spatial");
+  // The planner's touchdown conditions: within px_tolerance_m (default 0.01 m) of (0, 3).
+  EXPECT_LE(plan["touchdown_distance"].get<double>(), 0.01 + 1e-8);
+  EXPECT_NEAR(plan["final_state"]["py"].get<double>(), 3.0, 0.01 + 1e-8);
+  EXPECT_NEAR(plan["final_state"]["pz"].get<double>(), 0.0, 1e-9);
+}
+
+TEST(SpatialPlanCommand, FlyTracksThePlanInEveryModelAndComparesIn3d) {
+  const testing::TempDir dir;
+  const auto r = testing::run_unthrottled("fly scenarios/spatial_divert.yaml --out " + dir.str());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "compare.json");
+  const json summary = json::parse(in);
+  EXPECT_EQ(summary["gains"], "tvlqr");
+  for (const char* model : {"full", "averaged", "actuator"}) {
+    ASSERT_TRUE(summary["compare"].contains(model)) << model;
+    EXPECT_TRUE(std::filesystem::exists(dir / model / "trajectory.csv")) << model;
+    const json& c = summary["compare"][model];
+    EXPECT_TRUE(c["flown_touched_down"].get<bool>()) << model;
+    EXPECT_TRUE(c["rms"].contains("py")) << model;
+  }
+  // The averaged model is the plan's own model: the law follows it to the planner's
+  // accuracy (measured 2.2e-3 m over the 9.9 s divert, 1e-4 s at touchdown).
+  EXPECT_LT(summary["compare"]["averaged"]["max_position_deviation_m"].get<double>(), 1e-2);
+  EXPECT_LT(std::abs(summary["compare"]["averaged"]["touchdown_time_error_s"].get<double>()), 1e-2);
+}
+
+// scenarios/spatial_divert.yaml with `line` added to its planner section.
+std::string divert_with(const std::string& line) {
+  std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
+  const std::string key = "planner:\n";
+  yaml.replace(yaml.find(key), key.size(), key + "  " + line + "\n");
+  return yaml;
+}
+
+TEST(SpatialPlanCommand, RefusesWhatTheSpatialPlannerHasNotAtTheKeysLine) {
+  const testing::TempDir dir;
+  const int planner_line = [] {
+    const std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
+    return static_cast<int>(std::count(yaml.begin(), yaml.begin() + yaml.find("planner:\n"), '\n')) + 2;
+  }();
+  const struct {
+    std::string line, message;
+  } cases[] = {{"glide_slope_deg: 20", "planner.glide_slope_deg: the spatial planner has no glide slope"},
+               {"initial_guess_file: x.csv", "planner.initial_guess_file: is only used with initial_guess: file"}};
+  for (const auto& c : cases) {
+    const auto file = dir / "bad.yaml";
+    std::ofstream(file) << divert_with(c.line);
+    const auto out = dir / "out";
+    const auto r = testing::run_unthrottled("plan '" + file.string() + "' --out '" + out.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("bad.yaml:" + std::to_string(planner_line) + ": " + c.message), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  // target_py_m belongs to spatial scenarios.
+  std::string planar = testing::read_file(kSource + "/scenarios/paper_landing.yaml");
+  planar.replace(planar.find("planner:"), 8, "planner:\n  target_py_m: 1");
+  std::ofstream(dir / "planar.yaml") << planar;
+  const auto r = testing::run_unthrottled("plan '" + (dir / "planar.yaml").string() + "' --out '" + dir.str() + "/o'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("planner.target_py_m: is only used with a spatial section"), std::string::npos) << r.output;
+}
+
+TEST(SpatialPlanCommand, AnInfeasiblePlanExits3AndWritesNothing) {
+  const testing::TempDir dir;
+  const auto file = dir / "short.yaml";
+  // 1.5 s to fall 6 m and divert 5 m: no thrust history lands that (10 segments: quicker).
+  std::string yaml = divert_with("final_time_s: 1.5");
+  for (const char* key : {"  tf_min_s: 1\n", "  tf_max_s: 30\n", "  segments: 60\n"})
+    yaml.erase(yaml.find(key), std::string(key).size());
+  yaml.replace(yaml.find("planner:\n"), 9, "planner:\n  segments: 10\n");
+  std::ofstream(file) << yaml;
+  const auto out = dir / "out";
+  const auto r = testing::run_unthrottled("plan '" + file.string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("most violated"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "reference.csv"));
+  EXPECT_FALSE(std::filesystem::exists(out / "plan.json"));
+}
+
+}  // namespace
+}  // namespace unthrottled
