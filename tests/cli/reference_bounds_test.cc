@@ -1,8 +1,9 @@
 // Every planned reference keeps, at every sample, the input bounds the plan holds at its
 // collocation points: dT in [dT_min(T), 0] and A(dT) + |delta_bar| <= delta_max, for the
 // nominal thrust T at the sample (a motor's T(t), written in the T column). Checked on the
-// reference.csv that `plan` writes for every shipped scenario with a planner section (the
-// one meant to be infeasible must fail instead). A(dT) is the amplitude the oscillatory law
+// reference.csv that `plan` writes for every shipped scenario with a planner section, planar
+// or spatial (|delta_bar| the 2-norm of the two mean angles; the one meant to be infeasible
+// must fail instead). A(dT) is the amplitude the oscillatory law
 // commands for dT (sim/thrust_factor.h), the definition of the coupling itself.
 #include <gtest/gtest.h>
 
@@ -77,6 +78,10 @@ TEST(PlannerReferenceBounds, EverySampleOfEveryShippedPlanKeepsTheInputBounds) {
     const ThrustFactorModel model = s.controller.thrust_factor_model;
     auto columns = read_columns(testing::read_file((dir / "reference.csv").string()));
     const std::vector<double>& t = columns["t"];
+    // A spatial plan's mean deflection is |(delta_bar_1, delta_bar_2)| (the cone's coupling).
+    if (columns.count("delta_bar_1"))
+      for (std::size_t i = 0; i < columns["t"].size(); ++i)
+        columns["delta_bar"].push_back(std::hypot(columns["delta_bar_1"][i], columns["delta_bar_2"][i]));
     const std::vector<double>& delta_bar = columns["delta_bar"];
     const std::vector<double>& dT = columns["dT"];
     const std::vector<double>& amplitude = columns["A"];
