@@ -13,6 +13,8 @@
 #include "unthrottled/mission/flight_summary.h"
 #include "unthrottled/mission/mission.h"
 #include "unthrottled/mission/plan_run.h"
+#include "unthrottled/mission/spatial_fly.h"
+#include "unthrottled/mission/spatial_plan_run.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/reference_file.h"
@@ -76,6 +78,7 @@ void bind_scenario(py::module_& m) {
       .def_property_readonly("has_motor", [](const Scenario& s) { return s.motor.has_value(); })
       .def_property_readonly("has_dispersions", [](const Scenario& s) { return s.dispersions.has_value(); })
       .def_property_readonly("has_window", [](const Scenario& s) { return s.window.has_value(); })
+      .def_property_readonly("is_spatial", [](const Scenario& s) { return s.spatial.has_value(); })
       .def("__repr__", [](const Scenario& s) { return "<unthrottled.Scenario " + s.name + " from " + s.file + ">"; });
   m.def("load_scenario", [](const std::string& path) { return std::make_shared<Scenario>(load_scenario(path)); },
         py::arg("path"));
@@ -101,6 +104,38 @@ void bind_plan(py::module_& m) {
   m.def("plan_json", [](const Scenario& s, const PlanRun& run) { return to_python(plan_json(s, run)); });
   m.def("plan_samples", [](const PlanRun& run) { return samples_dict(planned_samples(run)); });
   m.def("plan_failure", static_cast<std::string (*)(const Scenario&, const PlanRun&)>(&plan_failure));
+
+  py::class_<SpatialPlanRun, std::shared_ptr<SpatialPlanRun>>(m, "SpatialPlanRun")
+      .def_property_readonly("solved", &SpatialPlanRun::solved);
+  m.def("plan_spatial",
+        [](const Scenario& s, bool verbose) {
+          py::gil_scoped_release release;
+          return std::make_shared<SpatialPlanRun>(plan_spatial_scenario(s, verbose));
+        },
+        py::arg("scenario"), py::arg("verbose") = false);
+  m.def("spatial_plan_json", [](const Scenario& s, const SpatialPlanRun& run) { return to_python(spatial_plan_json(s, run)); });
+  // reference.csv's columns: t, x (n, 13), sx, sy, roll, u (n, 3) = delta_bar_1, delta_bar_2, dT, A.
+  m.def("spatial_plan_samples", [](const SpatialPlanRun& run) {
+    SpatialPlannedSamples p = spatial_planned_samples(run);
+    std::vector<double> sx, sy, roll;
+    std::vector<Eigen::Matrix<double, 3, 1>> u;
+    for (std::size_t i = 0; i < p.t.size(); ++i) {
+      sx.push_back(p.plan_x[i][spatial::plan_state::kSx]);
+      sy.push_back(p.plan_x[i][spatial::plan_state::kSy]);
+      roll.push_back(p.plan_x[i][spatial::plan_state::kRoll]);
+      u.push_back(p.u[i].head<3>());
+    }
+    py::dict d;
+    d["t"] = to_numpy(std::move(p.t));
+    d["x"] = to_numpy<spatial::kStateDim>(std::move(p.x));
+    d["sx"] = to_numpy(std::move(sx));
+    d["sy"] = to_numpy(std::move(sy));
+    d["roll"] = to_numpy(std::move(roll));
+    d["u"] = to_numpy<3>(std::move(u));
+    d["A"] = to_numpy(std::move(p.amplitude));
+    return d;
+  });
+  m.def("spatial_plan_failure", [](const Scenario& s, const SpatialPlanRun& run) { return plan_failure(s, run.result); });
 }
 
 void bind_flights(py::module_& m) {
@@ -148,6 +183,22 @@ void bind_flights(py::module_& m) {
           }
           return flight_result(s, f);
         });
+  m.def("fly_spatial", [](const Scenario& s, const SpatialPlanRun& run) {
+    std::vector<SpatialTrackedFlight> flights;
+    {
+      py::gil_scoped_release release;
+      flights = fly_spatial_plan(s, run);
+    }
+    const nlohmann::ordered_json fields = spatial_fly_json(s, run, flights);
+    py::dict out;
+    for (const SpatialTrackedFlight& f : flights) {
+      py::dict d = spatial_flight_result(s, f.flight);
+      const std::string model = to_string(f.flight.record.model);
+      d["comparison"] = to_python(fields["compare"][model]);
+      out[model.c_str()] = d;
+    }
+    return py::make_tuple(out, to_python(fields));
+  });
   m.def("fly", [](const Scenario& s, const PlanRun& run) {
     require_planar(s, "fly");
     std::vector<TrackedFlight> flights;

@@ -115,6 +115,7 @@ py::dict flight_dict(const FlightRecord& flight) {
   return d;
 }
 
+template py::array_t<double> to_numpy<3>(std::vector<Eigen::Matrix<double, 3, 1>>);
 template py::array_t<double> to_numpy<4>(std::vector<Eigen::Matrix<double, 4, 1>>);
 template py::array_t<double> to_numpy<7>(std::vector<Eigen::Matrix<double, 7, 1>>);
 template py::array_t<double> to_numpy<13>(std::vector<Eigen::Matrix<double, 13, 1>>);

@@ -25,9 +25,42 @@ def test_spatial_simulate_equals_the_cli_files_and_lands(tmp_path):
     assert flight.touchdown["miss_m"] < 0.1 and flight.touchdown["speed_m_s"] < 1.0
 
 
+TIMINGS = {"solve_time_ms", "function_time_ms", "linear_solver_time_ms"}
+
+
+def without_timings(fields):
+    out = {k: v for k, v in fields.items() if k not in TIMINGS}
+    if "attempts" in out:
+        out["attempts"] = [without_timings(a) for a in out["attempts"]]
+    if "plan" in out:
+        out["plan"] = without_timings(out["plan"])
+    return out
+
+
+def test_spatial_plan_and_fly_equal_the_cli_files(tmp_path):
+    scenario = SCENARIOS / "spatial_divert.yaml"
+    flown = u.fly(u.load_scenario(scenario))
+    run_cli("fly", scenario, "--out", tmp_path)
+    plan = flown.plan
+    assert plan.solved and plan.x.shape[1] == 13 and plan.u.shape[1] == 3
+    assert without_timings(plan.to_dict()) == without_timings(read_json(tmp_path / "plan" / "plan.json"))
+    csv = read_csv(tmp_path / "plan" / "reference.csv")
+    np.testing.assert_array_equal(plan.x, np.column_stack([csv[c] for c in SPATIAL_STATE]))
+    np.testing.assert_array_equal(plan.u, np.column_stack([csv[c] for c in ["delta_bar_1", "delta_bar_2", "dT"]]))
+    for name in ["t", "sx", "sy", "roll", "A"]:
+        np.testing.assert_array_equal(getattr(plan, name), csv[name])
+    cli = read_json(tmp_path / "compare.json")
+    assert sorted(flown.flights) == sorted(cli["compare"]) == ["actuator", "averaged", "full"]
+    for model, flight in flown.flights.items():
+        assert flight.comparison.to_dict() == cli["compare"][model]
+        trajectory = read_csv(tmp_path / model / "trajectory.csv")
+        np.testing.assert_array_equal(flight.x, np.column_stack([trajectory[c] for c in SPATIAL_STATE]))
+        assert flight.comparison.touchdown_position_error_m < 0.1
+
+
 def test_planar_only_calls_refuse_a_spatial_scenario():
     s = u.load_scenario(SCENARIOS / "spatial_landing.yaml")
-    with pytest.raises(u.InputError, match="plan flies the planar lander only"):
+    with pytest.raises(u.InputError, match="has no 'planner' section"):
         u.plan(s)
     gains = u.lqr(s)
     assert gains.roll == "free" and len(gains.K_delta_bar_1) == 12

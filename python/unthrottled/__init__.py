@@ -47,13 +47,19 @@ def scenario(fields, source="<dict>"):
 def plan(scenario, warm_start=None, verbose=False):
     """Plans the landing (the `plan` command). A failed solve is a Plan with solved False
     and its status; fly() refuses it."""
+    if scenario.is_spatial:
+        if warm_start:
+            raise ValueError(f"{scenario.file}: warm_start: not available for a spatial scenario")
+        run = _core.plan_spatial(scenario, verbose)
+        return Plan(scenario, run, _core.spatial_plan_json(scenario, run), _core.spatial_plan_samples(run))
     run = _core.plan(scenario, _os.fspath(warm_start) if warm_start else "", verbose)
     return Plan(scenario, run, _core.plan_json(scenario, run), _core.plan_samples(run))
 
 
 def _require_solved(p):
     if not p.solved:
-        raise PlanError(_core.plan_failure(p.scenario, p._run), p)
+        failure = _core.spatial_plan_failure if p.scenario.is_spatial else _core.plan_failure
+        raise PlanError(failure(p.scenario, p._run), p)
 
 
 def simulate(scenario, models=None):
@@ -77,7 +83,7 @@ def fly(scenario, plan_result=None):
     compares (the `fly` command). Raises PlanError when the plan did not solve."""
     p = plan_result if plan_result is not None else plan(scenario)
     _require_solved(p)
-    flights, fields = _core.fly(scenario, p._run)
+    flights, fields = (_core.fly_spatial if scenario.is_spatial else _core.fly)(scenario, p._run)
     return Fly(p, {name: Flight(f) for name, f in flights.items()}, fields)
 
 

@@ -41,7 +41,9 @@ class Plan(Record):
     attempts: the solver runs in order, each a dict of solver, linear_solver, status,
     message, iterations and solve_time_ms) and
     reference.csv's columns: t (n,), x (n, 6) = px, pz, vx, vz, theta, q, u (n, 2) =
-    delta_bar, dT, A (n,), and with a motor tau, T, m (n,)."""
+    delta_bar, dT, A (n,), and with a motor tau, T, m (n,); for a spatial scenario x (n, 13) =
+    px py pz vx vy vz qw qx qy qz wx wy wz, sx, sy, roll (n,) (tilt vector and unwrapped
+    roll), u (n, 3) = delta_bar_1, delta_bar_2, dT, A (n,)."""
 
     def __init__(self, scenario, run, fields, samples):
         super().__init__(fields)
