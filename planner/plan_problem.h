@@ -110,6 +110,11 @@ struct PlannerSettings {
   NlpSolver nlp_solver = NlpSolver::kInteriorPoint;
 };
 
+/// The objective's (time_weight, effort_weight) pair the settings choose (the table above
+/// PlannerSettings).
+double objective_time_weight(const PlannerSettings& settings);
+double objective_effort_weight(const PlannerSettings& settings);
+
 /// One problem instance: vehicle, thrust-factor model, start state, oscillation frequency,
 /// and optionally a solid motor. With a motor, `vehicle` holds the loaded mass and inertia
 /// at ignition (its thrust is only the reference for defaults), and the motor's own

@@ -8,6 +8,26 @@ const char* to_string(TranscriptionMethod method) {
   return method == TranscriptionMethod::kHermiteSimpson ? "hermite_simpson" : "trapezoidal";
 }
 
+double objective_time_weight(const PlannerSettings& s) {
+  switch (s.objective) {
+    case PlanObjective::kMinTime: return 1.0;
+    case PlanObjective::kMinEffort: return 0.0;
+    case PlanObjective::kWeightedSum: return s.time_weight;
+    case PlanObjective::kCentered: return 0.0;
+  }
+  return 1.0;
+}
+
+double objective_effort_weight(const PlannerSettings& s) {
+  switch (s.objective) {
+    case PlanObjective::kMinTime: return s.regularization;
+    case PlanObjective::kMinEffort: return 1.0;
+    case PlanObjective::kWeightedSum: return s.effort_weight;
+    case PlanObjective::kCentered: return 1.0;
+  }
+  return 0.0;
+}
+
 const char* to_string(PlanObjective objective) {
   switch (objective) {
     case PlanObjective::kMinTime: return "min_time";

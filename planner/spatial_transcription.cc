@@ -89,27 +89,9 @@ double PlanProblem::thrust_increment_rate_max() const {
   return -unthrottled::thrust_increment_min(vehicle.thrust, vehicle.delta_max, factor_model()) * nu_hz;
 }
 
-double Transcription::time_weight() const {
-  const PlannerSettings& s = problem_.settings;
-  switch (s.objective) {
-    case PlanObjective::kMinTime: return 1.0;
-    case PlanObjective::kWeightedSum: return s.time_weight;
-    case PlanObjective::kMinEffort:
-    case PlanObjective::kCentered: return 0.0;
-  }
-  return 1.0;
-}
+double Transcription::time_weight() const { return objective_time_weight(problem_.settings); }
 
-double Transcription::effort_weight() const {
-  const PlannerSettings& s = problem_.settings;
-  switch (s.objective) {
-    case PlanObjective::kMinTime: return s.regularization;
-    case PlanObjective::kWeightedSum: return s.effort_weight;
-    case PlanObjective::kMinEffort:
-    case PlanObjective::kCentered: return 1.0;
-  }
-  return 0.0;
-}
+double Transcription::effort_weight() const { return objective_effort_weight(problem_.settings); }
 
 double Transcription::quadrature_weight(int j) const {
   if (hermite_simpson_) {

@@ -39,28 +39,11 @@ void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
   }
   const double tf = values ? z[tf_index()] : 1.0;
   const double h = tf / segments_, n = segments_;
-  struct Term {
-    int point;
-    double f_coefficient;  // times h df/dz_p
-    double identity;       // coefficient of x_p itself
-  };
+  using Term = DefectTerm;
   auto defect_row = [&](int row, int i, const Term* terms, int count, double tf_derivative) {
-    for (int t = 0; t < count; ++t) {
-      const Term& term = terms[t];
-      const int col0 = kStride * term.point;
-      if (term.f_coefficient == 0.0) {
-        if (term.identity != 0.0) emit(row, col0 + i, term.identity);
-        continue;
-      }
-      const double scale = term.f_coefficient * h;
-      bool identity_done = term.identity == 0.0;
-      for (int c : row_columns_[i]) {
-        if (!identity_done && i < c) emit(row, col0 + i, term.identity), identity_done = true;
-        emit(row, col0 + c, (values ? scale * jac[term.point](i, c) : 0.0) + (c == i ? term.identity : 0.0));
-        if (c == i) identity_done = true;
-      }
-      if (!identity_done) emit(row, col0 + i, term.identity);
-    }
+    emit_defect_columns(
+        row, i, terms, count, h, kStride, row_columns_[i],
+        [&](int point, int c) { return values ? jac[point](i, c) : 0.0; }, emit);
     emit(row, tf_index(), tf_derivative);
   };
   for (int k = 0; k < segments_; ++k) {
@@ -145,20 +128,8 @@ template <class Emit>
 void Transcription::walk_hessian(const double* z, double sigma, const double* lambda, Emit&& emit) const {
   const bool values = z != nullptr;
   const double n = segments_;
-  std::vector<PlanState> weights(values ? points_ : 0, PlanState::Zero());
-  for (int k = 0; values && k < segments_; ++k) {
-    if (hermite_simpson_) {
-      const int a = 2 * k, m = a + 1, b = a + 2;
-      const Eigen::Map<const PlanState> ls(lambda + 2 * kPlanStateDim * k), lh(lambda + 2 * kPlanStateDim * k + kPlanStateDim);
-      weights[a] += -ls / (6.0 * n) - lh / (8.0 * n);
-      weights[m] += -4.0 * ls / (6.0 * n);
-      weights[b] += -ls / (6.0 * n) + lh / (8.0 * n);
-    } else {
-      const Eigen::Map<const PlanState> l(lambda + kPlanStateDim * k);
-      weights[k] += -l / (2.0 * n);
-      weights[k + 1] += -l / (2.0 * n);
-    }
-  }
+  const std::vector<PlanState> weights =
+      values ? defect_weights<PlanState>(lambda, segments_, hermite_simpson_, points_) : std::vector<PlanState>();
   const double tf = values ? z[tf_index()] : 1.0;
   const double we = effort_weight() * sigma;
   const double thrust = problem_.vehicle.thrust;

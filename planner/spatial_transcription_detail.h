@@ -6,6 +6,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "unthrottled/planner/collocation_scheme_detail.h"
 #include "unthrottled/planner/second_order.h"
 #include "unthrottled/planner/spatial_transcription.h"
 #include "unthrottled/sim/spatial_dynamics.h"
@@ -15,6 +16,9 @@ namespace unthrottled::spatial::planner_detail {
 
 using unthrottled::planner_detail::Jet;
 using unthrottled::planner_detail::chain;
+using unthrottled::planner_detail::DefectTerm;
+using unthrottled::planner_detail::defect_weights;
+using unthrottled::planner_detail::emit_defect_columns;
 
 // A point's variables enter nonlinearly only from the attitude on: p' = v is linear and
 // nothing else depends on p or v. The jets seed the 9 curved ones, local indices 6..14 (s,

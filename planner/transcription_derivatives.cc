@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "unthrottled/planner/transcription.h"
+#include "unthrottled/planner/collocation_scheme_detail.h"
 #include "unthrottled/planner/transcription_detail.h"
 
 namespace unthrottled {
@@ -72,29 +73,11 @@ void Transcription::walk_jacobian(const double* z, const PointValues* points, Em
   const double tf = values ? z[tf_index()] : 1.0;
   const double h = tf / segments_;
   const int n_tf = tf_index();
-  struct Term {
-    int point;
-    double f_coefficient;  // times h J_p
-    double identity;       // coefficient of x_p itself
-  };
+  using Term = DefectTerm;
   auto defect_row = [&](int row, int i, const Term* terms, int count, double tf_derivative) {
-    for (int t = 0; t < count; ++t) {
-      const Term& term = terms[t];
-      const int col0 = kStride * term.point;
-      if (term.f_coefficient == 0.0) {
-        if (term.identity != 0.0) emit(row, col0 + i, term.identity);
-        continue;
-      }
-      const double scale = term.f_coefficient * h;
-      const JacobianBlock& jp = jac(term.point);
-      bool identity_done = term.identity == 0.0;
-      for (int j : jacobian_columns_[i]) {
-        if (!identity_done && i < j) emit(row, col0 + i, term.identity), identity_done = true;
-        emit(row, col0 + j, scale * jp(i, j) + (j == i ? term.identity : 0.0));
-        if (j == i) identity_done = true;
-      }
-      if (!identity_done) emit(row, col0 + i, term.identity);
-    }
+    emit_defect_columns(
+        row, i, terms, count, h, kStride, jacobian_columns_[i],
+        [&](int point, int c) { return jac(point)(i, c); }, emit);
     if (motor_ && values) {  // f_p depends on tf through tau_p = tf s_p
       for (int t = 0; t < count; ++t)
         tf_derivative += terms[t].f_coefficient * h * point_fraction(terms[t].point) *
@@ -191,22 +174,8 @@ void Transcription::walk_hessian(const double* z, const PointValues* points, dou
     points = &own;
   }
   const double n = segments_;
-  std::vector<State> weights(values ? points_ : 0, State::Zero());
-  if (values) {
-    for (int k = 0; k < segments_; ++k) {
-      if (hermite_simpson_) {
-        const int a = 2 * k, m = a + 1, b = a + 2;
-        const Eigen::Map<const State> ls(lambda + 12 * k), lh(lambda + 12 * k + 6);
-        weights[a] += -ls / (6.0 * n) - lh / (8.0 * n);
-        weights[m] += -4.0 * ls / (6.0 * n);
-        weights[b] += -ls / (6.0 * n) + lh / (8.0 * n);
-      } else {
-        const Eigen::Map<const State> l(lambda + 6 * k);
-        weights[k] += -l / (2.0 * n);
-        weights[k + 1] += -l / (2.0 * n);
-      }
-    }
-  }
+  const std::vector<State> weights =
+      values ? defect_weights<State>(lambda, segments_, hermite_simpson_, points_) : std::vector<State>();
   const Vehicle& v = problem_.vehicle;
   const ThrustFactorModel model = problem_.thrust_factor_model;
   const double tf = values ? z[tf_index()] : 1.0;
