@@ -3,7 +3,7 @@
 # full, averaged and actuator models, compare planned with flown, and draw the plots into
 # out/. Also reproduces the paper's own regulation run (Fig. 6 and 7) and, with the default
 # scenario, the solid-motor landing and its landing window, a guided landing and the
-# spatial lander's landing from out of the plane.
+# spatial lander's landing from out of the plane and its planned divert out of the plane.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh unthrottled
@@ -33,4 +33,8 @@ if [ $# -eq 0 ]; then
   build/unthrottled simulate scenarios/spatial_landing.yaml --out out/spatial_landing
   /usr/bin/python3 scripts/plot_spatial.py out/spatial_landing/full out/spatial_landing/averaged \
     out/spatial_landing/actuator --out out/spatial_landing
+  echo
+  build/unthrottled fly scenarios/spatial_divert.yaml --out out/spatial_divert/fly
+  /usr/bin/python3 scripts/plot_spatial.py out/spatial_divert/fly/full out/spatial_divert/fly/averaged \
+    out/spatial_divert/fly/actuator --plan out/spatial_divert/fly/plan/reference.csv --out out/spatial_divert/fly
 fi

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Plot spatial closed-loop runs written by `unthrottled simulate` on a spatial scenario.
 
-    scripts/plot_spatial.py DIR [DIR ...] [--out OUTDIR]
+    scripts/plot_spatial.py DIR [DIR ...] [--plan REFERENCE.csv] [--out OUTDIR]
 
-Each DIR holds trajectory.csv and summary.json of one model. Writes OUTDIR/path.png (the 3-D
-path and the ground track, setpoint marked) and OUTDIR/attitude.png (tilt and roll, both
-gimbal angles with their means, the thrust increment and the amplitude against time).
+Each DIR holds trajectory.csv and summary.json of one model (`simulate`, or a model's folder
+of `fly`). Writes OUTDIR/path.png (the 3-D path and the ground track, setpoint marked) and
+OUTDIR/attitude.png (tilt and roll, both gimbal angles with their means, the thrust
+increment and the amplitude against time). With --plan (a spatial `plan`'s reference.csv,
+e.g. fly's DIR/plan/reference.csv) the planned path, tilt and mean angles are drawn too.
 OUTDIR defaults to the first DIR.
 """
 import argparse
@@ -40,9 +42,16 @@ def load(directory):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("dirs", nargs="+")
+    parser.add_argument("--plan", help="a spatial plan's reference.csv")
     parser.add_argument("--out")
     args = parser.parse_args()
     runs = [load(d) for d in args.dirs]
+    plan = None
+    if args.plan:
+        plan = np.genfromtxt(args.plan, delimiter=",", names=True)
+        if "delta_bar_1" not in plan.dtype.names:
+            sys.exit(f"plot_spatial.py: {args.plan}: not a spatial plan's reference.csv")
+    planned = dict(color="g", lw=1.6, alpha=0.6, label="plan")
     out = args.out or args.dirs[0]
     os.makedirs(out, exist_ok=True)
 
@@ -53,6 +62,9 @@ def main():
         style = STYLES.get(meta["model"], {})
         ax3.plot(data["px"], data["py"], data["pz"], label=meta["model"], **style)
         ground.plot(data["px"], data["py"], label=meta["model"], **style)
+    if plan is not None:
+        ax3.plot(plan["px"], plan["py"], plan["pz"], **planned)
+        ground.plot(plan["px"], plan["py"], **planned)
     setpoint = runs[0][1]["law"]["reference"][:3]
     ax3.scatter([setpoint[0]], [setpoint[1]], [setpoint[2]], marker="x", color="g", label="setpoint")
     ground.plot([setpoint[0]], [setpoint[1]], "gx", ms=10, label="setpoint")
@@ -82,6 +94,11 @@ def main():
         axes[2].plot(data["t"], data["delta_bar_2"] * DEG, label=f"mean ({m})", **dict(style, lw=2, alpha=0.5))
         axes[3].plot(data["t"], data["dT"], label=f"dT ({m})", **style)
         axes[3].plot(data["t"], data["A"] * DEG, label=f"A [deg] ({m})", **dict(style, ls=":"))
+    if plan is not None:
+        axes[0].plot(plan["t"], np.hypot(plan["sx"], plan["sy"]) * DEG, **dict(planned, label="tilt (plan)"))
+        axes[1].plot(plan["t"], plan["delta_bar_1"] * DEG, **dict(planned, label="mean (plan)"))
+        axes[2].plot(plan["t"], plan["delta_bar_2"] * DEG, **dict(planned, label="mean (plan)"))
+        axes[3].plot(plan["t"], plan["dT"], **dict(planned, label="dT (plan)"))
     labels = ["tilt, roll [deg]", "delta_1 (outer, about x) [deg]", "delta_2 (inner, about y) [deg]",
               "dT [N], A [deg]"]
     for ax, label in zip(axes, labels):
