@@ -70,6 +70,8 @@ TEST(SpatialPlanCommand, RefusesWhatTheSpatialPlannerHasNotAtTheKeysLine) {
   const struct {
     std::string line, message;
   } cases[] = {{"glide_slope_deg: 20", "planner.glide_slope_deg: the spatial planner has no glide slope"},
+               {"transcription: hermite_simpson_compressed",
+                "planner.transcription: hermite_simpson_compressed: the spatial planner has the separated form only"},
                {"initial_guess_file: x.csv", "planner.initial_guess_file: is only used with initial_guess: file"}};
   for (const auto& c : cases) {
     const auto file = dir / "bad.yaml";
