@@ -15,6 +15,7 @@
 #include "unthrottled/mission/flight_summary.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/mission/mission.h"
+#include "unthrottled/mission/spatial_fly.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/reference_file.h"
 #include "unthrottled/scenario/scenario.h"
@@ -33,8 +34,24 @@ struct CompareOptions {
   bool json = false;
 };
 
+// A spatial scenario's reference (a spatial plan's reference.csv) flown with one model.
+void run_spatial_track(const Scenario& s, const TrackOptions& o, PlantModel model) {
+  if (o.guidance || (s.guidance && !o.no_guidance))
+    throw CliError("track: " + s.file + ": guidance: in-flight re-planning is not available for a spatial "
+                   "scenario (track it with --no-guidance)");
+  spatial::ReferenceTrajectory reference = load_spatial_reference(o.reference, s);
+  SpatialModelFlight f{std::move(spatial_tracking_setups(s, std::move(reference), {model}).front()), {}};
+  f.record = spatial::fly(f.setup);
+  const std::string dir = o.out.empty() ? "out/" + s.name + "/track/" + to_string(model) : o.out;
+  write_spatial_flight(dir, s, f.setup, f.record);
+  const spatial::State& x = f.record.x.back();
+  namespace st = spatial::state;
+  std::printf("%-8s %-9s t = %7.3f s  p = (%+.4f, %+.4f) m  vz = %+.4f m/s  -> %s\n", to_string(model),
+              to_string(f.record.stop_reason), f.record.t.back(), x[st::kPx], x[st::kPy], x[st::kVz], dir.c_str());
+}
+
 void run_track(const TrackOptions& o) {
-  Scenario s = load_planar_scenario(o.scenario, "track");
+  Scenario s = load_scenario(o.scenario);
   if (o.guidance && !s.guidance)
     throw InputError(s.file + ": guidance: --guidance needs the scenario's guidance section");
   PlantModel model;
@@ -43,6 +60,7 @@ void run_track(const TrackOptions& o) {
   if (o.gains == "constant") s.tracking.gains = TrackingSettings::Gains::kConstant;
   else if (o.gains == "tvlqr") s.tracking.gains = TrackingSettings::Gains::kTvlqr;
   else if (!o.gains.empty()) throw CliError("--gains: '" + o.gains + "' is not one of constant, tvlqr");
+  if (s.spatial) return run_spatial_track(s, o, model);
   ReferenceTrajectory reference = load_reference(o.reference, s);
   if ((reference.x.front() - s.initial_state).norm() > 1e-6)
     std::fprintf(stderr, "unthrottled: note: %s starts away from the scenario's initial_state; "

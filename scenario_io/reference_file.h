@@ -6,6 +6,7 @@
 
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/controller/reference_trajectory.h"
+#include "unthrottled/controller/spatial_reference.h"
 #include "unthrottled/planner/plan_problem.h"
 
 namespace unthrottled {
@@ -18,6 +19,12 @@ namespace unthrottled {
 /// a motor in the scenario the file must have the motor plan's `tau` column (t - t_ign):
 /// the reference gets the motor lit at that ignition time, and T(t) replaces T above.
 ReferenceTrajectory load_reference(const std::string& file, const Scenario& scenario);
+
+/// A spatial plan's reference.csv (columns t, px, py, pz, vx, vy, vz, qw, qx, qy, qz, wx, wy,
+/// wz, delta_bar_1, delta_bar_2, dT, A; more are ignored) for the spatial scenario's vehicle,
+/// with the same checks (|delta_bar| the 2-norm) and unit quaternions. InputError
+/// `FILE:LINE: what`.
+spatial::ReferenceTrajectory load_spatial_reference(const std::string& file, const Scenario& scenario);
 
 /// A previous plan's reference.csv as an initial guess (columns t,px,pz,vx,vz,theta,q,
 /// delta_bar,dT; t starts at 0 and increases). A motor plan's `tau` column gives its

@@ -241,7 +241,7 @@ void require_planar(const Scenario& s, const std::string& command) {
   if (s.spatial)
     throw InputError(s.file + ": " + command +
                      " flies the planar lander only; this scenario has a spatial section "
-                     "(spatial scenarios run with simulate, lqr, plan, fly, floquet, controllability and montecarlo)");
+                     "(spatial scenarios run with simulate, lqr, plan, track, fly, floquet, controllability and montecarlo)");
 }
 
 Scenario load_planar_scenario(const std::string& file, const std::string& command) {

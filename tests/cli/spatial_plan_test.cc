@@ -53,6 +53,32 @@ TEST(SpatialPlanCommand, FlyTracksThePlanInEveryModelAndComparesIn3d) {
   EXPECT_LT(std::abs(summary["compare"]["averaged"]["touchdown_time_error_s"].get<double>()), 1e-2);
 }
 
+// track flies a spatial plan's reference.csv as fly does (the same bytes), and refuses a
+// reference whose quaternion is not unit at the row's line.
+TEST(SpatialPlanCommand, TrackFliesThePlansReferenceAsFlyDoesAndChecksItsRows) {
+  const testing::TempDir dir;
+  ASSERT_EQ(testing::run_unthrottled("fly scenarios/spatial_divert.yaml --out " + dir.str() + "/fly").exit_code, 0);
+  const std::string reference = (dir / "fly" / "plan" / "reference.csv").string();
+  const auto r = testing::run_unthrottled("track scenarios/spatial_divert.yaml --reference " + reference +
+                                          " --model actuator --out " + dir.str() + "/track");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(testing::read_file((dir / "track" / "trajectory.csv").string()),
+            testing::read_file((dir / "fly" / "actuator" / "trajectory.csv").string()));
+  std::string csv = testing::read_file(reference);
+  const std::size_t row3 = csv.find('\n', csv.find('\n', csv.find('\n') + 1) + 1) + 1;  // line 4
+  std::size_t qw = row3;
+  for (int comma = 0; comma < 7; ++comma) qw = csv.find(',', qw) + 1;  // t, p (3), v (3) before qw
+  csv.replace(qw, csv.find(',', qw) - qw, "0.9");
+  const auto bad = dir / "bad.csv";
+  std::ofstream(bad) << csv;
+  const auto refused = testing::run_unthrottled("track scenarios/spatial_divert.yaml --reference '" + bad.string() +
+                                                "' --out '" + dir.str() + "/bad'");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("bad.csv:4: the quaternion (qw, qx, qy, qz) has norm"), std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}
+
 // scenarios/spatial_divert.yaml with `line` added to its planner section.
 std::string divert_with(const std::string& line) {
   std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
