@@ -36,6 +36,14 @@ State DispersedClosedLoop::measurement(const State& delayed, const SensorNoise& 
 
 void DispersedClosedLoop::command(double t, const State& measured, HeldCommand* held) const {
   // The mean angles, amplitude and roll torque do not depend on the phase (nor the gate).
+  if (tracking) {
+    const Guidance g = guidance_at(law, reference, tracking.get(), t);
+    const Command c = oscillatory_tvc_at_phase(law, g.gains, Phase{}, measured, g.reference, law_thrust_at(law, t));
+    held->delta_bar = c.delta_bar;
+    held->amplitude = c.amplitude;
+    held->roll_torque = c.roll_torque;
+    return;
+  }
   const Command c =
       integral ? oscillatory_tvc_at_phase(law, integral->state_gains, Phase{}, measured,
                                           shifted_reference(reference, *integral, held->integrals),

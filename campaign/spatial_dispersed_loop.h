@@ -9,7 +9,8 @@
 // law (rate_hz > 0) is refused where a scenario is read. With integral action the
 // integrators are the law's own state, integrated from the measured position by forward
 // Euler over each control step (the held command's sample-and-hold; the discrete planar
-// law's LawComputer integrates the same way), held in the HeldCommand.
+// law's LawComputer integrates the same way), held in the HeldCommand. With a planned
+// reference (`tracking`, what in-flight guidance replaces) the law tracks it instead.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +22,7 @@
 #include "unthrottled/campaign/random.h"
 #include "unthrottled/campaign/sampled_dispersed_loop.h"
 #include "unthrottled/controller/discrete_law.h"
+#include "unthrottled/controller/spatial_closed_loop.h"
 #include "unthrottled/controller/spatial_integral_action.h"
 #include "unthrottled/controller/spatial_law.h"
 #include "unthrottled/sim/actuator.h"
@@ -78,6 +80,8 @@ struct DispersedClosedLoop {
   std::optional<Actuator> actuator;  ///< truth actuator of each axis; empty: ideal gimbal
   DiscreteLawSettings sampling;      ///< continuous (the spatial law has no discrete form)
   std::shared_ptr<const IntegralAction> integral;  ///< set: the law with integral action
+  /// set: the tracking law follows this plan (integral action, which regulates, is then off)
+  std::shared_ptr<const Tracking> tracking;
   double control_period = 0.0;       ///< s, between the law's samples (the RK4 step)
 
   /// y = x + noise: position, velocity, rates additive, the attitude q (x) exp(n/2)

@@ -1,6 +1,8 @@
 unthrottled_add_library(guidance
   planned_reference.cc
   thrust_estimator.cc
+  spatial_thrust_estimator.cc
+  spatial_guidance.cc
   ignition_estimator.cc
   motor_replan.cc
   in_flight_guidance.cc

@@ -7,14 +7,13 @@
 
 #include "unthrottled/guidance/motor_replan.h"
 #include "unthrottled/guidance/planned_reference.h"
+#include "unthrottled/guidance/replan_schedule.h"
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/planner/transcription.h"
 #include "unthrottled/sim/simulate.h"
 
 namespace unthrottled {
 namespace {
-
-constexpr double kTimeEps = 1e-9;  // s, below any step: "at or after" on the step grid
 
 // A re-plan solved in the widened touchdown vz window is tried once more, from the same
 // guess, with vz >= -kSoftTouchdownSpeedFraction x speed_max, and that plan flown where it
@@ -118,20 +117,20 @@ void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLo
       next_replan_ = t;
     }
   }
-  if (pending_ && t + kTimeEps >= pending_->t_active) {
+  if (pending_ && t + kReplanTimeEps >= pending_->t_active) {
     loop->tracking = pending_->tracking;
     loop->law = pending_->law;
     pending_.reset();
     replans_.back().applied = true;
   }
   const GuidanceSettings& s = plan_->settings;
-  if (!stopped_ && !pending_ && (!ignition_ || lit_) && t + kTimeEps >= next_replan_) {
-    if (measured[state::kPz] < s.min_altitude || touchdown_time_ - t < s.min_time_to_go) {
+  if (!stopped_ && !pending_ && (!ignition_ || lit_) && t + kReplanTimeEps >= next_replan_) {
+    if (replanning_ends(s, measured[state::kPz], touchdown_time_, t)) {
       stopped_ = true;
     } else {
       replan(t, measured, *loop);
     }
-    while (next_replan_ <= t + kTimeEps) next_replan_ += 1.0 / s.rate_hz;
+    next_replan_ = next_replan_time(next_replan_, t, s.rate_hz);
   }
   // The command the flight holds over this step (the loop computes the same one next).
   const HeldCommand c = loop->command(t, measured);
@@ -229,10 +228,11 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   ps.segments = s.segments;
   ps.max_iterations = s.max_iterations;
   ps.tolerance = s.tolerance;
-  ps.tf_min = std::max(step_, touchdown_time_ - s.touchdown_slack - r.t_active);
-  ps.tf_max = std::max(ps.tf_min, touchdown_time_ + s.touchdown_slack - r.t_active);
-  const double previous_touchdown = current_start_ + current_.trajectory.tf;
-  ps.tf_guess = std::clamp(previous_touchdown - r.t_active, ps.tf_min, ps.tf_max);
+  const ReplanHorizon horizon =
+      replan_horizon(s, step_, touchdown_time_, r.t_active, current_start_ + current_.trajectory.tf);
+  ps.tf_min = horizon.tf_min;
+  ps.tf_max = horizon.tf_max;
+  ps.tf_guess = horizon.tf_guess;
   const bool can_widen = motor && touchdown_speed_max_.has_value();
   if (can_widen && widened_) ps = widened_touchdown_window(ps, *touchdown_speed_max_);
   const double cpu_start = thread_cpu_ms();

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/LU>
-
+#include "unthrottled/guidance/velocity_kalman.h"
 #include "unthrottled/sim/rk4.h"
 
 namespace unthrottled {
@@ -33,28 +32,6 @@ double stretched_time(const Motor& motor, double t, double stretch) {
 // Bounds of the stretch state (10 sigma of the default dispersion's 2 %): a guard against
 // a diverging linearization (the curve and its mass stay defined), not a prior.
 constexpr double kStretchMin = 0.8, kStretchMax = 1.25;
-
-// One window of the filter: the mean propagated with f (and gravity's dv on vz), the
-// covariance with the Jacobian and the process noise q (already times the window's
-// duration), then the correction with the velocity measurement v (H = [I2 0], variance r2).
-template <int N>
-void kalman_window_update(const Eigen::Matrix<double, N, N>& f,
-                          const Eigen::Matrix<double, N, N>& jacobian,
-                          const Eigen::Matrix<double, N, 1>& q, double gravity_dv,
-                          const Eigen::Vector2d& v, double r2, Eigen::Matrix<double, N, 1>* s,
-                          Eigen::Matrix<double, N, N>* p) {
-  using Matrix = Eigen::Matrix<double, N, N>;
-  *s = f * *s;
-  (*s)[kVz] -= gravity_dv;
-  *p = jacobian * *p * jacobian.transpose();
-  p->diagonal() += q;
-  // The gain is P H^T (H P H^T + R)^-1.
-  const Eigen::Matrix2d innovation_cov = p->template topLeftCorner<2, 2>() + r2 * Eigen::Matrix2d::Identity();
-  const Eigen::Matrix<double, N, 2> gain = p->template leftCols<2>() * innovation_cov.inverse();
-  *s += gain * (v - s->template head<2>());
-  const Matrix ikh = Matrix::Identity() - gain * Eigen::Matrix<double, 2, N>::Identity();
-  *p = ikh * *p * ikh.transpose() + r2 * gain * gain.transpose();  // Joseph form
-}
 
 }  // namespace
 
@@ -176,7 +153,7 @@ void ThrustEstimator::measure(double t, const State& y) {
   q *= window_h_;
   const double gravity_dv = law_.vehicle.gravity * window_h_;
   if (law_.motor) {
-    kalman_window_update<kDim>(f, jacobian, q, gravity_dv, v, r2, &s_, &p_);
+    detail::kalman_window_update<kDim, 2>(f, jacobian, q, gravity_dv, v, r2, &s_, &p_);
   } else {
     // Without a motor s is not observed: the filter of the other five states alone (the
     // same arithmetic as without the stretch state, so these flights keep their bytes).
@@ -184,7 +161,7 @@ void ThrustEstimator::measure(double t, const State& y) {
     Eigen::Matrix<double, n, 1> s5 = s_.head<n>();
     Eigen::Matrix<double, n, n> p5 = p_.topLeftCorner<n, n>();
     const Eigen::Matrix<double, n, n> f5 = f.topLeftCorner<n, n>();
-    kalman_window_update<n>(f5, f5, q.head<n>(), gravity_dv, v, r2, &s5, &p5);
+    detail::kalman_window_update<n, 2>(f5, f5, q.head<n>(), gravity_dv, v, r2, &s5, &p5);
     s_.head<n>() = s5;
     p_.topLeftCorner<n, n>() = p5;
   }

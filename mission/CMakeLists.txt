@@ -16,6 +16,7 @@ unthrottled_add_library(mission
   spatial_montecarlo_run.cc
   spatial_plan_run.cc
   spatial_fly.cc
+  spatial_guided_fly.cc
   tune_objectives.cc
   number_text.cc
   c_export.cc

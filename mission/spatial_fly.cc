@@ -58,8 +58,7 @@ SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const sp
   return c;
 }
 
-std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spatial::ReferenceTrajectory reference,
-                                                          const std::vector<PlantModel>& models) {
+std::shared_ptr<const spatial::Tracking> spatial_tracking(const Scenario& s, spatial::ReferenceTrajectory reference) {
   const SpatialSettings& sp = *s.spatial;
   const LqrResult hover = scenario_spatial_lqr(s);
   auto tracking = std::make_shared<spatial::Tracking>();
@@ -69,6 +68,12 @@ std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spa
     tracking->gains = spatial::time_varying_lqr(reference, sp.q_diag, sp.r_diag,
                                                 spatial::riccati_matrix(sp.vehicle, hover), s.tracking.riccati_substeps);
   tracking->reference = std::move(reference);
+  return tracking;
+}
+
+std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spatial::ReferenceTrajectory reference,
+                                                          const std::vector<PlantModel>& models) {
+  const std::shared_ptr<const spatial::Tracking> tracking = spatial_tracking(s, std::move(reference));
   std::vector<spatial::FlightSetup> setups;
   for (PlantModel model : models) {
     spatial::FlightSetup setup = scenario_spatial_flight(s, model);

@@ -40,6 +40,10 @@ struct SpatialTrackedFlight {
   SpatialComparison comparison;
 };
 
+/// The scenario's tracking law along `reference`: constant hover gains or TVLQR from the
+/// hover CARE solution (tracking.gains).
+std::shared_ptr<const spatial::Tracking> spatial_tracking(const Scenario& s, spatial::ReferenceTrajectory reference);
+
 /// The flights that follow `reference` with the scenario's tracking law (constant hover gains
 /// or TVLQR from the hover CARE solution, computed once and shared), one per model.
 std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spatial::ReferenceTrajectory reference,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "unthrottled/guidance/spatial_guidance.h"
 #include "unthrottled/mission/number_text.h"
 #include "unthrottled/mission/plan_run.h"
 #include "unthrottled/scenario/input_error.h"
@@ -79,9 +80,7 @@ nlohmann::ordered_json spatial_plan_json(const Scenario& s, const SpatialPlanRun
 }
 
 spatial::ReferenceTrajectory spatial_planned_reference(const Scenario& s, const SpatialPlanRun& run) {
-  SpatialPlannedSamples p = spatial_planned_samples(run);
-  for (spatial::Input& u : p.u) u[spatial::input::kThrustIncrement] = std::min(u[spatial::input::kThrustIncrement], 0.0);
-  return spatial::make_reference_trajectory(std::move(p.t), std::move(p.x), std::move(p.u), s.spatial->vehicle);
+  return spatial::planned_reference(run.result.trajectory, run.problem.settings.samples_per_segment, s.spatial->vehicle);
 }
 
 }  // namespace unthrottled

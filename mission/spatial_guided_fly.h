@@ -1,0 +1,43 @@
+// Guided flights of the spatial lander: the pre-flight spatial plan flown on the spatial
+// dispersed loop (campaign/spatial_dispersed_loop.h) against a truth vehicle, tracked open
+// loop or re-planned in flight (guidance/spatial_guidance.h) with the scenario's
+// `guidance:` settings (the defaults where it has none).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "unthrottled/guidance/spatial_guidance.h"
+#include "unthrottled/mission/spatial_plan_run.h"
+#include "unthrottled/scenario/scenario.h"
+
+namespace unthrottled {
+
+/// What every guided flight of the scenario shares: its guidance settings, the pre-flight
+/// problem and solved plan, the scenario's tracking law. Throws InputError where the plan
+/// did not solve.
+std::shared_ptr<const spatial::GuidancePlan> spatial_guidance_plan(const Scenario& s, const SpatialPlanRun& run);
+
+struct SpatialGuidedFlight {
+  spatial::DispersedFlight flight;
+  std::vector<spatial::ReplanRecord> replans;  ///< empty when flown open loop
+  spatial::ForceEstimate estimate;             ///< the estimator's at touchdown (guided)
+  double position_error = 0.0;  ///< m, horizontal distance from the plan's target at the end
+  double speed = 0.0;           ///< m/s, |v| at the end
+};
+
+/// The scenario's full model (ideal gimbal) with the truth vehicle `truth`, the nominal law
+/// tracking the pre-flight plan of `plan`, the law sampling at every RK4 step.
+spatial::DispersedClosedLoop spatial_guided_loop(const Scenario& s, const spatial::GuidancePlan& plan,
+                                                 const spatial::Vehicle& truth);
+
+/// The plan of `plan` flown by the scenario's full model (ideal gimbal, no noise or delay)
+/// against the truth vehicle `truth` from the scenario's initial state: with `guided`
+/// re-planned in flight (a re-plan the touchdown vz window leaves no landing widened for
+/// `touchdown_speed_max`, m/s, where given), else tracking the pre-flight plan.
+SpatialGuidedFlight fly_spatial_guided(const Scenario& s, std::shared_ptr<const spatial::GuidancePlan> plan,
+                                       const spatial::Vehicle& truth, bool guided,
+                                       std::optional<double> touchdown_speed_max = std::nullopt);
+
+}  // namespace unthrottled
