@@ -21,9 +21,12 @@
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/planner/planner.h"
+#include "plan_counters.h"
 
 namespace unthrottled {
 namespace {
+
+using bench::report;
 
 struct PaperCase {
   PlanProblem problem;
@@ -48,36 +51,6 @@ SolverOptions timed_options() {
   o.string_options = {{"print_timing_statistics", "yes"}};
   if (const char* floor = std::getenv("KKT_PIVOT_FLOOR")) o.kkt_pivot_floor = std::atof(floor);
   return o;
-}
-
-// What the MA27 entry points of planner/kkt did in the plan's Ipopt attempt on ldl (none: zero).
-KktCounters ldl_counters(const PlanResult& r) {
-  for (const SolveAttempt& a : r.attempts)
-    if (a.solver == NlpSolver::kIpopt && a.linear_solver == LinearSolver::kLdl) return a.kkt;
-  return {};
-}
-
-void report(benchmark::State& state, const PlanResult& r) {
-  const KktCounters k = ldl_counters(r);
-  if (r.status != PlanStatus::kSolved) state.SkipWithError(("not solved: " + r.final_attempt().message).c_str());
-  state.counters["iterations"] = r.iterations;
-  state.counters["solve_ms"] = r.solve_time_ms;
-  state.counters["ms_per_iter"] = r.solve_time_ms / std::max(1, r.iterations);
-  state.counters["callbacks_ms"] = r.function_time_ms;
-  state.counters["kkt_solve_ms"] = r.linear_solver_time_ms;
-  state.counters["ipopt_other_ms"] = r.solve_time_ms - r.function_time_ms - r.linear_solver_time_ms;
-  // 0: the figures are ldl's alone (attempt_policy's MUMPS attempt did not run)
-  state.counters["mumps_fallbacks"] = static_cast<double>(std::count_if(
-      r.attempts.begin(), r.attempts.end(), [](const SolveAttempt& a) { return a.linear_solver == LinearSolver::kMumps; }));
-  if (k.factorizations > 0) {
-    state.counters["factorizations"] = k.factorizations;
-    state.counters["zero_pivots"] = k.zero_pivots;
-    state.counters["reorderings"] = k.reorderings;
-    state.counters["perturbed_pivots"] = k.perturbed_pivots;
-    state.counters["factor_ms"] = 1e3 * k.factor_seconds;
-    state.counters["backsolve_ms"] = 1e3 * k.solve_seconds;
-    state.counters["L_nonzeros"] = k.factor_nonzeros;
-  }
 }
 
 void run_cold(benchmark::State& state, int segments, LinearSolver linear_solver,

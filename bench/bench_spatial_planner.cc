@@ -1,0 +1,78 @@
+// Spatial planner speed (planner/spatial_transcription.h) on the 3-D divert of
+// spatial_divert.h: cold solves from the straight-line guess and from the planar LQR flight
+// lifted (its lateral offset taken out linearly in time); warm re-plans from the cold plan's
+// iterate with the initial state moved as a guidance re-plan moves it (replan_problem), by a
+// new Planner per solve (Warm) and by one Planner kept over the solves (WarmKept). Counters
+// as bench_planner's (plan_counters.h): callbacks_ms is our transcription, kkt_solve_ms the
+// KKT solves. Wall times on a shared machine are noisy: compare CPU medians, and callgrind
+// (spatial_plan_driver).
+#include <benchmark/benchmark.h>
+
+#include "unthrottled/planner/planner.h"
+#include "unthrottled/planner/spatial_plan.h"
+#include "plan_counters.h"
+#include "spatial_divert.h"
+
+namespace unthrottled::spatial {
+namespace {
+
+using bench::divert_case;
+using bench::replan_problem;
+using unthrottled::bench::report;
+
+// The default attempts (the interior point for a cold start, Ipopt for a warm one: the
+// path guidance takes); interior_point = 1 where the plan is the interior point's.
+void report_spatial(benchmark::State& state, const PlanResult& r) {
+  report(state, r);
+  state.counters["interior_point"] = r.final_attempt().solver == NlpSolver::kInteriorPoint;
+  state.counters["tf_s"] = r.trajectory.tf;
+}
+
+void run_cold(benchmark::State& state, const GuessTrajectory& guess) {
+  PlanResult r;
+  for (auto _ : state) {
+    r = solve_plan(divert_case().problem, guess);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report_spatial(state, r);
+}
+
+void BM_SpatialDivertHS60ColdStraightLine(benchmark::State& state) {
+  run_cold(state, straight_line_guess(divert_case().problem));
+}
+void BM_SpatialDivertHS60ColdLqr(benchmark::State& state) { run_cold(state, divert_case().lqr_guess); }
+
+void BM_SpatialDivertHS60Warm(benchmark::State& state) {
+  const PlanProblem& p = divert_case().problem;
+  const GuessTrajectory warm = warm_start_guess(solve_plan(p, straight_line_guess(p)));
+  const PlanProblem q = replan_problem();
+  PlanResult r;
+  for (auto _ : state) {
+    r = solve_plan(q, warm);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report_spatial(state, r);
+}
+
+// One Planner over all solves, as guidance re-plans (its kept Ipopt application reused).
+void BM_SpatialDivertHS60WarmKept(benchmark::State& state) {
+  Planner planner;
+  const PlanProblem& p = divert_case().problem;
+  const GuessTrajectory warm = warm_start_guess(planner.solve(p, straight_line_guess(p)));
+  const PlanProblem q = replan_problem();
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.solve(q, warm);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report_spatial(state, r);
+  state.counters["reused_solves"] = planner.reused_solves();
+}
+
+BENCHMARK(BM_SpatialDivertHS60ColdStraightLine)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SpatialDivertHS60ColdLqr)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SpatialDivertHS60Warm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SpatialDivertHS60WarmKept)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+}  // namespace
+}  // namespace unthrottled::spatial
