@@ -32,6 +32,9 @@ struct PointValues {
   /// nodes), and with the Jacobian the separated form's Jacobian values there and the
   /// derivatives of the separated iterate by the compressed one.
   std::vector<double> separated_z, separated_jacobian, chain;
+  /// A model's own per-z values in its own layout (the spatial transcription's dynamics
+  /// and their jets: spatial_transcription.h, evaluate_points).
+  std::vector<double> model;
 };
 
 class CollocationNlp {

@@ -74,9 +74,9 @@ Transcription::Transcription(const PlanProblem& problem, GuessTrajectory guess)
       throw std::logic_error("planner: p' depends on more than v");
   }
   jacobian_nonzeros_ = 0;
-  walk_jacobian(nullptr, [this](int, int, double) { ++jacobian_nonzeros_; });
+  walk_jacobian(nullptr, nullptr, [this](int, int, double) { ++jacobian_nonzeros_; });
   hessian_nonzeros_ = 0;
-  walk_hessian(nullptr, 0.0, nullptr, [this](int, int, double) { ++hessian_nonzeros_; });
+  walk_hessian(nullptr, 0.0, nullptr, nullptr, [this](int, int, double) { ++hessian_nonzeros_; });
 }
 
 double PlanProblem::delta_bar_rate_max() const {
@@ -195,20 +195,21 @@ void Transcription::objective_gradient(const double* z, double* gradient, const 
   gradient[tf_index()] = d_tf;
 }
 
-void Transcription::constraint_values(const double* z, double* g, const PointValues*) const {
-  std::vector<PlanState> f(points_);
-  for (int j = 0; j < points_; ++j) f[j] = point_dynamics(point_values(z, j), problem_, factor_);
+void Transcription::constraint_values(const double* z, double* g, const PointValues* points) const {
+  PointValues local;
+  const double* cached_f = cached_points(z, points, false, &local).f;
+  auto f = [&](int j) { return Eigen::Map<const PlanState>(cached_f + kPlanStateDim * j); };
   auto x = [&](int j) { return Eigen::Map<const PlanState>(z + kStride * j); };
   const double tf = z[tf_index()];
   const double h = tf / segments_;
   for (int k = 0; k < segments_; ++k) {
     if (hermite_simpson_) {
       const int a = 2 * k, m = a + 1, b = a + 2;
-      Eigen::Map<PlanState>(g + 2 * kPlanStateDim * k) = x(b) - x(a) - h / 6.0 * (f[a] + 4.0 * f[m] + f[b]);
+      Eigen::Map<PlanState>(g + 2 * kPlanStateDim * k) = x(b) - x(a) - h / 6.0 * (f(a) + 4.0 * f(m) + f(b));
       Eigen::Map<PlanState>(g + 2 * kPlanStateDim * k + kPlanStateDim) =
-          x(m) - 0.5 * (x(a) + x(b)) - h / 8.0 * (f[a] - f[b]);
+          x(m) - 0.5 * (x(a) + x(b)) - h / 8.0 * (f(a) - f(b));
     } else {
-      Eigen::Map<PlanState>(g + kPlanStateDim * k) = x(k + 1) - x(k) - h / 2.0 * (f[k] + f[k + 1]);
+      Eigen::Map<PlanState>(g + kPlanStateDim * k) = x(k + 1) - x(k) - h / 2.0 * (f(k) + f(k + 1));
     }
   }
   const double dmax = problem_.vehicle.delta_max;

@@ -74,8 +74,11 @@ class Transcription final : public CollocationNlp {
   double objective(const double* z) const override;
   void objective_gradient(const double* z, double* gradient,
                           const PointValues* points = nullptr) const override;
-  /// Nothing is shared between the calls at one z: each evaluates what it needs.
-  void evaluate_points(const double*, bool, PointValues*) const override {}
+  /// The dynamics at every point into points->model with the z they are at: f, and with
+  /// `jacobian` its value, gradient and Hessian over the curved variables (one second-order
+  /// jet pass shared by the Jacobian and the Hessian at that z). The calls below use them
+  /// when they are at their z, else evaluate their own.
+  void evaluate_points(const double* z, bool jacobian, PointValues* points) const override;
   void constraint_values(const double* z, double* g, const PointValues* points = nullptr) const override;
   int jacobian_nonzeros() const override { return jacobian_nonzeros_; }
   void jacobian_structure(int* rows, int* cols) const override;
@@ -95,10 +98,22 @@ class Transcription final : public CollocationNlp {
   std::string constraint_name(int row, const double* z) const override;
 
  private:
+  /// What points->model holds for z (evaluate_points): f at the points, and the jets'
+  /// value, gradient and Hessian lower triangle per point and row if evaluated.
+  struct CachedPoints {
+    const double* f = nullptr;
+    const double* jets = nullptr;
+  };
+  /// Whether points.model is this transcription's at z (with the jets if `jets`).
+  bool holds(const PointValues& points, const double* z, bool jets) const;
+  /// The cache of `points` if it is at z (and holds the jets if `jets`), else one evaluated
+  /// into *local.
+  CachedPoints cached_points(const double* z, const PointValues* points, bool jets, PointValues* local) const;
   template <class Emit>
-  void walk_jacobian(const double* z, Emit&& emit) const;
+  void walk_jacobian(const double* z, const PointValues* points, Emit&& emit) const;
   template <class Emit>
-  void walk_hessian(const double* z, double sigma, const double* lambda, Emit&& emit) const;
+  void walk_hessian(const double* z, double sigma, const double* lambda, const PointValues* points,
+                    Emit&& emit) const;
   double quadrature_weight(int point) const;
   double time_weight() const;
   double effort_weight() const;

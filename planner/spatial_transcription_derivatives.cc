@@ -1,6 +1,7 @@
 // The exact sparse Jacobian of the constraints and Hessian of the Lagrangian of the spatial
 // transcription (planner/spatial_transcription.h), walked in a fixed order for structure
 // and values.
+#include <algorithm>
 #include <vector>
 
 #include "unthrottled/planner/spatial_transcription.h"
@@ -13,29 +14,100 @@ using namespace planner_detail;  // NOLINT: the per-point functions of the detai
 namespace {
 
 using JacobianBlock = Eigen::Matrix<double, kPlanStateDim, Transcription::kStride>;
+using CurvedMatrix = Eigen::Matrix<double, kCurvedCount, kCurvedCount>;
 
-// df/dz_j (p' = v, and the jets' gradients on the curved columns).
-JacobianBlock dynamics_jacobian(const PlanStateT<CurvedJet>& f) {
+// PointValues::model of this transcription: z (n), 1 if the jets follow, f per point (12),
+// then per point and row of f its jet: value, gradient (9) and Hessian's lower triangle
+// (45, column by column).
+constexpr int kTriangle = kCurvedCount * (kCurvedCount + 1) / 2;
+constexpr int kJetRecord = 1 + kCurvedCount + kTriangle;
+constexpr int kPointRecord = kPlanStateDim * kJetRecord;
+
+// df/dz_j (p' = v, and the jets' gradients on the curved columns) of a point's record.
+JacobianBlock dynamics_jacobian(const double* record) {
   JacobianBlock j = JacobianBlock::Zero();
   for (int i = 0; i < plan_state::kVx; ++i) j(i, plan_state::kVx + i) = 1.0;
   for (int i = plan_state::kVx; i < kPlanStateDim; ++i)
-    for (int c = 0; c < kCurvedCount; ++c) j(i, kCurvedFirst + c) = f[i].g[c];
+    for (int c = 0; c < kCurvedCount; ++c) j(i, kCurvedFirst + c) = record[kJetRecord * i + 1 + c];
   return j;
+}
+
+// sum_i w_i d2 f_i of a point's record, on the lower triangle (the upper is 0).
+CurvedMatrix weighted_hessian(const double* record, const PlanState& w) {
+  CurvedMatrix h = CurvedMatrix::Zero();
+  for (int i = 0; i < kPlanStateDim; ++i) {
+    if (w[i] == 0.0) continue;
+    const double* t = record + kJetRecord * i + 1 + kCurvedCount;
+    for (int b = 0; b < kCurvedCount; ++b)
+      for (int a = b; a < kCurvedCount; ++a) h(a, b) = h(a, b) + *t++ * w[i];
+  }
+  return h;
 }
 
 }  // namespace
 
+void Transcription::evaluate_points(const double* z, bool jacobian, PointValues* points) const {
+  // The solvers ask again at the same z (Ipopt's adapter for each of the gradient, the
+  // Jacobian and the Hessian): what is there already is kept.
+  const bool here = holds(*points, z, false);
+  if (here && (!jacobian || holds(*points, z, true))) return;
+  const int n = variables();
+  std::vector<double>& c = points->model;
+  c.resize(n + 1 + kPlanStateDim * points_ + (jacobian ? kPointRecord * points_ : 0));
+  c[n] = jacobian ? 1.0 : 0.0;
+  double* f = c.data() + n + 1;
+  if (!here) {
+    std::copy(z, z + n, c.begin());
+    for (int j = 0; j < points_; ++j)
+      Eigen::Map<PlanState>(f + kPlanStateDim * j) = point_dynamics(point_values(z, j), problem_, factor_);
+  }
+  if (!jacobian) return;
+  double* record = f + kPlanStateDim * points_;
+  for (int j = 0; j < points_; ++j) {
+    const PlanStateT<CurvedJet> fj = point_dynamics(point_jets(z, j), problem_, factor_);
+    for (int i = 0; i < kPlanStateDim; ++i) {
+      *record++ = fj[i].v;
+      for (int a = 0; a < kCurvedCount; ++a) *record++ = fj[i].g[a];
+      for (int b = 0; b < kCurvedCount; ++b)
+        for (int a = b; a < kCurvedCount; ++a) *record++ = fj[i].h(a, b);
+    }
+  }
+}
+
+bool Transcription::holds(const PointValues& points, const double* z, bool jets) const {
+  const std::size_t n = variables(), values = n + 1 + kPlanStateDim * points_;
+  const std::vector<double>& c = points.model;
+  if (c.size() < values) return false;
+  const bool has_jets = c[n] != 0.0;
+  return (has_jets || !jets) && c.size() == values + (has_jets ? kPointRecord * points_ : 0) &&
+         std::equal(z, z + n, c.begin());
+}
+
+Transcription::CachedPoints Transcription::cached_points(const double* z, const PointValues* points, bool jets,
+                                                         PointValues* local) const {
+  const int n = variables();
+  const PointValues* source = points;
+  if (source == nullptr || !holds(*source, z, jets)) {
+    evaluate_points(z, jets, local);
+    source = local;
+  }
+  const double* f = source->model.data() + n + 1;
+  return {f, source->model[n] != 0.0 ? f + kPlanStateDim * points_ : nullptr};
+}
+
 // Visits every Jacobian entry in a fixed order, emit(row, col, value); with z == nullptr
 // only the structure is wanted and the values are 0.
 template <class Emit>
-void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
+void Transcription::walk_jacobian(const double* z, const PointValues* points, Emit&& emit) const {
   const bool values = z != nullptr;
+  PointValues local;
+  const CachedPoints cache = values ? cached_points(z, points, true, &local) : CachedPoints{};
   std::vector<JacobianBlock> jac(values ? points_ : 0);
   std::vector<PlanState> f(values ? points_ : 0);
   for (int j = 0; values && j < points_; ++j) {
-    const PlanStateT<CurvedJet> fj = point_dynamics(point_jets(z, j), problem_, factor_);
-    jac[j] = dynamics_jacobian(fj);
-    for (int i = 0; i < kPlanStateDim; ++i) f[j][i] = fj[i].v;
+    const double* record = cache.jets + kPointRecord * j;
+    jac[j] = dynamics_jacobian(record);
+    for (int i = 0; i < kPlanStateDim; ++i) f[j][i] = record[kJetRecord * i];
   }
   const double tf = values ? z[tf_index()] : 1.0;
   const double h = tf / segments_, n = segments_;
@@ -126,24 +198,27 @@ void Transcription::walk_jacobian(const double* z, Emit&& emit) const {
 
 void Transcription::jacobian_structure(int* rows, int* cols) const {
   int k = 0;
-  walk_jacobian(nullptr, [&](int r, int c, double) {
+  walk_jacobian(nullptr, nullptr, [&](int r, int c, double) {
     rows[k] = r;
     cols[k] = c;
     ++k;
   });
 }
 
-void Transcription::jacobian_values(const double* z, double* values, const PointValues*) const {
+void Transcription::jacobian_values(const double* z, double* values, const PointValues* points) const {
   int k = 0;
-  walk_jacobian(z, [&](int, int, double value) { values[k++] = value; });
+  walk_jacobian(z, points, [&](int, int, double value) { values[k++] = value; });
 }
 
 // Per point: the Lagrangian's dynamics part is tf W_j . f(z_j) with W_j gathered from the
 // defect multipliers, so its block is tf d2(W_j . f) on the curved variables and its tf row
 // is W_j^T df/dz_j; the path rows, the effort, the dT rates and the touchdown rows add theirs.
 template <class Emit>
-void Transcription::walk_hessian(const double* z, double sigma, const double* lambda, Emit&& emit) const {
+void Transcription::walk_hessian(const double* z, double sigma, const double* lambda, const PointValues* points,
+                                 Emit&& emit) const {
   const bool values = z != nullptr;
+  PointValues local;
+  const CachedPoints cache = values ? cached_points(z, points, true, &local) : CachedPoints{};
   const double n = segments_;
   std::vector<PlanState> weights(values ? points_ : 0, PlanState::Zero());
   for (int k = 0; values && k < segments_; ++k) {
@@ -172,12 +247,9 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
     const bool last = j == points_ - 1;
     if (values) {
       const PointVariables<CurvedJet> p = point_jets(z, j);
-      const PlanStateT<CurvedJet> f = point_dynamics(p, problem_, factor_);
-      CurvedJet wf;
-      for (int i = 0; i < kPlanStateDim; ++i)
-        if (weights[j][i] != 0.0) wf = wf + f[i] * weights[j][i];
-      Eigen::Matrix<double, kCurvedCount, kCurvedCount> curved = tf * wf.h;
-      tf_row = dynamics_jacobian(f).transpose() * weights[j];
+      const double* record = cache.jets + kPointRecord * j;
+      CurvedMatrix curved = tf * weighted_hessian(record, weights[j]);
+      tf_row = dynamics_jacobian(record).transpose() * weights[j];
       const double* mu_path = lambda + path_row0_ + kPathRows * j;
       curved += mu_path[0] * mean_row(p, dmax).h + mu_path[1] * coupling_row(p, dmax).h +
                 mu_path[2] * tilt_row(p.x, tilt_bound_).h;
@@ -231,7 +303,7 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
 
 void Transcription::hessian_structure(int* rows, int* cols) const {
   int k = 0;
-  walk_hessian(nullptr, 0.0, nullptr, [&](int r, int c, double) {
+  walk_hessian(nullptr, 0.0, nullptr, nullptr, [&](int r, int c, double) {
     rows[k] = r;
     cols[k] = c;
     ++k;
@@ -239,9 +311,9 @@ void Transcription::hessian_structure(int* rows, int* cols) const {
 }
 
 void Transcription::hessian_values(const double* z, double sigma, const double* lambda, double* values,
-                                   const PointValues*) const {
+                                   const PointValues* points) const {
   int k = 0;
-  walk_hessian(z, sigma, lambda, [&](int, int, double value) { values[k++] = value; });
+  walk_hessian(z, sigma, lambda, points, [&](int, int, double value) { values[k++] = value; });
 }
 
 }  // namespace unthrottled::spatial
