@@ -129,12 +129,11 @@ S thrust_increment(const S& amplitude_squared, const PlanProblem& problem, Thrus
 
 // The spatial state (quaternion attitude) of a planner state: q = q_swing(s) (x) q_twist(psi)
 // (sim/attitude.h's attitude_quaternion).
+// f: the tilt functions of |s|^2 (tilt_functions), which point_dynamics shares.
 template <class S>
-StateT<S> spatial_state(const PlanStateT<S>& x) {
+StateT<S> spatial_state(const PlanStateT<S>& x, const TiltFunctions<S>& f) {
   using std::cos;
   using std::sin;
-  const TiltFunctions<S> f =
-      tilt_functions(x[plan_state::kSx] * x[plan_state::kSx] + x[plan_state::kSy] * x[plan_state::kSy]);
   const S a0 = f.c, a1 = f.s * x[plan_state::kSx], a2 = f.s * x[plan_state::kSy];
   const S b0 = cos(0.5 * x[plan_state::kRoll]), b3 = sin(0.5 * x[plan_state::kRoll]);
   StateT<S> y;
@@ -145,6 +144,11 @@ StateT<S> spatial_state(const PlanStateT<S>& x) {
   y[state::kQz] = a0 * b3;
   for (int i = 0; i < 3; ++i) y[state::kWx + i] = x[plan_state::kWx + i];
   return y;
+}
+template <class S>
+StateT<S> spatial_state(const PlanStateT<S>& x) {
+  return spatial_state(
+      x, tilt_functions(x[plan_state::kSx] * x[plan_state::kSx] + x[plan_state::kSy] * x[plan_state::kSy]));
 }
 
 // x' of the planner state under [delta_bar, dT(sigma), 0]: p', v' and w' from sim's spatial
@@ -160,16 +164,16 @@ PlanStateT<S> point_dynamics(const PointVariables<S>& p, const PlanProblem& prob
   u[input::kDeltaBar2] = p.delta_bar_2;
   u[input::kThrustIncrement] = thrust_increment(p.amplitude_squared, problem, factor);
   u[input::kRollTorque] = S(0.0);
-  const StateT<S> f = averaged_dynamics<S, double>(spatial_state(p.x), u, problem.vehicle,
+  const S sx = p.x[plan_state::kSx], sy = p.x[plan_state::kSy], roll = p.x[plan_state::kRoll];
+  const TiltFunctions<S> g = tilt_functions(sx * sx + sy * sy);  // once for q and s'
+  const StateT<S> f = averaged_dynamics<S, double>(spatial_state(p.x, g), u, problem.vehicle,
                                                    constant_propulsion(problem.vehicle));
   PlanStateT<S> dx;
   for (int i = 0; i < 6; ++i) dx[i] = f[i];
   for (int i = 0; i < 3; ++i) dx[plan_state::kWx + i] = f[state::kWx + i];
-  const S sx = p.x[plan_state::kSx], sy = p.x[plan_state::kSy], roll = p.x[plan_state::kRoll];
   const S cr = cos(roll), sr = sin(roll);
   const S wx = p.x[plan_state::kWx], wy = p.x[plan_state::kWy];
   const S tx = cr * wx - sr * wy, ty = sr * wx + cr * wy;  // w~_h
-  const TiltFunctions<S> g = tilt_functions(sx * sx + sy * sy);
   const S radial = g.delta * (sx * tx + sy * ty);
   dx[plan_state::kSx] = g.gamma * tx + radial * sx;
   dx[plan_state::kSy] = g.gamma * ty + radial * sy;
