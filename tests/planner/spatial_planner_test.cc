@@ -132,6 +132,52 @@ TEST(SpatialPlanner, SparseJacobianAndHessianMatchCentralDifferences) {
   }
 }
 
+// The solvers pass evaluate_points' values (PointValues::model) to the calls at the same z:
+// constraints, Jacobian and Hessian from them are those each call evaluates alone, bit for
+// bit, and values of another z, or without the jets where the jets are needed, are not used.
+TEST(SpatialPlanner, PointValuesServeOnlyTheirOwnIterate) {
+  const PlanarCase c = planar_case();
+  PlanProblem p = lifted(c.problem);
+  p.settings.segments = 3;
+  p.settings.objective = PlanObjective::kWeightedSum;
+  p.initial_state[state::kPy] = 0.5;  // out of the plane: every curved variable in play
+  p.initial_state[state::kWz] = 0.2;
+  const Transcription tr(p, lifted(c.guess));
+  const Eigen::VectorXd z = tr.initial_point(unthrottled::GuessTrajectory{});
+  Eigen::VectorXd other = z;
+  for (int j = 1; j < tr.points(); ++j) other[Transcription::kStride * j + plan_state::kSx] += 0.01;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd lambda(tr.constraints());
+  for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
+  struct Values {
+    std::vector<double> g, jacobian, hessian;
+  };
+  auto values = [&](const Eigen::VectorXd& at, const PointValues* points) {
+    Values v{std::vector<double>(tr.constraints()), std::vector<double>(tr.jacobian_nonzeros()),
+             std::vector<double>(tr.hessian_nonzeros())};
+    tr.constraint_values(at.data(), v.g.data(), points);
+    tr.jacobian_values(at.data(), v.jacobian.data(), points);
+    tr.hessian_values(at.data(), 0.7, lambda.data(), v.hessian.data(), points);
+    return v;
+  };
+  const Values alone = values(z, nullptr), alone_other = values(other, nullptr);
+  ASSERT_NE(alone.jacobian, alone_other.jacobian);  // the stale values would show
+  ASSERT_NE(alone.hessian, alone_other.hessian);
+  PointValues at_z, at_other, without_jets;
+  tr.evaluate_points(z.data(), true, &at_z);
+  tr.evaluate_points(other.data(), true, &at_other);
+  tr.evaluate_points(z.data(), false, &without_jets);
+  for (const PointValues* points : {&at_z, &at_other, &without_jets}) {
+    const Values v = values(z, points);
+    EXPECT_EQ(v.g, alone.g);
+    EXPECT_EQ(v.jacobian, alone.jacobian);
+    EXPECT_EQ(v.hessian, alone.hessian);
+  }
+  tr.evaluate_points(z.data(), true, &without_jets);  // the jets added to values at z
+  EXPECT_EQ(values(z, &without_jets).hessian, alone.hessian);
+}
+
 // The embedding's figures: objective and state differences (nodes), out-of-plane size.
 struct Embedding {
   double objective = 0.0, states = 0.0, out_of_plane = 0.0;
