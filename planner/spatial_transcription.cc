@@ -186,10 +186,10 @@ void Transcription::objective_gradient(const double* z, double* gradient, const 
   double d_tf = time_weight();
   if (we != 0.0) {
     for (int j = 0; j < points_; ++j) {
-      const CurvedJet l = effort_integrand(point_jets(z, j), problem_, factor_);
+      const InputJet l = effort_integrand(point_input_jets(z, j), problem_, factor_);
       const double c = quadrature_weight(j) / segments_;
       d_tf += we * c * l.v;
-      for (int a = 0; a < kCurvedCount; ++a) gradient[kStride * j + kCurvedFirst + a] = we * c * tf * l.g[a];
+      for (int k = 0; k < kInputJetCount; ++k) gradient[kStride * j + kInputJetColumns[k]] = we * c * tf * l.g[k];
     }
   }
   gradient[tf_index()] = d_tf;

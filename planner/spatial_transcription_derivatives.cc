@@ -44,6 +44,13 @@ CurvedMatrix weighted_hessian(const double* record, const PlanState& w) {
   return h;
 }
 
+// curved += m on the InputJet's seeds (an InputJet's Hessian is 0 elsewhere).
+void add_on_inputs(const InputJet::Hessian& m, CurvedMatrix* curved) {
+  for (int b = 0; b < kInputJetCount; ++b)
+    for (int a = 0; a < kInputJetCount; ++a)
+      (*curved)(kInputJetColumns[a] - kCurvedFirst, kInputJetColumns[b] - kCurvedFirst) += m(a, b);
+}
+
 }  // namespace
 
 void Transcription::evaluate_points(const double* z, bool jacobian, PointValues* points) const {
@@ -155,17 +162,17 @@ void Transcription::walk_jacobian(const double* z, const PointValues* points, Em
   const double dmax = problem_.vehicle.delta_max;
   for (int j = 0; j < points_; ++j) {
     const int o = kStride * j;
-    CurvedJet mean, coupling, tilt;
+    InputJet mean, coupling, tilt;
     if (values) {
-      const PointVariables<CurvedJet> p = point_jets(z, j);
+      const PointVariables<InputJet> p = point_input_jets(z, j);
       mean = mean_row(p, dmax);
       coupling = coupling_row(p, dmax);
       tilt = tilt_row(p.x, tilt_bound_);
     }
     const int r = path_row0_ + kPathRows * j;
-    for (int c : {kDeltaBar1, kDeltaBar2}) emit(r, o + c, mean.g[c - kCurvedFirst]);
-    for (int c : {kDeltaBar1, kDeltaBar2, kAmplitudeSquared}) emit(r + 1, o + c, coupling.g[c - kCurvedFirst]);
-    for (int c : {plan_state::kSx, plan_state::kSy}) emit(r + 2, o + c, tilt.g[c - kCurvedFirst]);
+    for (int c : {kDeltaBar1, kDeltaBar2}) emit(r, o + c, mean.g[input_seed(c)]);
+    for (int c : {kDeltaBar1, kDeltaBar2, kAmplitudeSquared}) emit(r + 1, o + c, coupling.g[input_seed(c)]);
+    for (int c : {plan_state::kSx, plan_state::kSy}) emit(r + 2, o + c, tilt.g[input_seed(c)]);
   }
   const double thrust = problem_.vehicle.thrust;
   for (int j = 0; j + 1 < points_; ++j) {
@@ -246,18 +253,19 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
     Row tf_row = Row::Zero();
     const bool last = j == points_ - 1;
     if (values) {
-      const PointVariables<CurvedJet> p = point_jets(z, j);
+      const PointVariables<InputJet> p = point_input_jets(z, j);
       const double* record = cache.jets + kPointRecord * j;
       CurvedMatrix curved = tf * weighted_hessian(record, weights[j]);
       tf_row = dynamics_jacobian(record).transpose() * weights[j];
       const double* mu_path = lambda + path_row0_ + kPathRows * j;
-      curved += mu_path[0] * mean_row(p, dmax).h + mu_path[1] * coupling_row(p, dmax).h +
-                mu_path[2] * tilt_row(p.x, tilt_bound_).h;
+      add_on_inputs(mu_path[0] * mean_row(p, dmax).h + mu_path[1] * coupling_row(p, dmax).h +
+                        mu_path[2] * tilt_row(p.x, tilt_bound_).h,
+                    &curved);
       if (we != 0.0) {
         const double c = quadrature_weight(j) / n;
-        const CurvedJet l = effort_integrand(p, problem_, factor_);
-        curved += we * c * tf * l.h;
-        for (int a = 0; a < kCurvedCount; ++a) tf_row[kCurvedFirst + a] += we * c * l.g[a];
+        const InputJet l = effort_integrand(p, problem_, factor_);
+        add_on_inputs(we * c * tf * l.h, &curved);
+        for (int k = 0; k < kInputJetCount; ++k) tf_row[kInputJetColumns[k]] += we * c * l.g[k];
       }
       // Rate rows mu (u_{j+1} - u_j) / tf, with this point as the pair's second (j - 1) or first (j).
       for (int pair : {j - 1, j}) {

@@ -121,6 +121,32 @@ inline PointVariables<CurvedJet> point_jets(const double* z, int point) {
   return v;
 }
 
+// The path rows and the effort depend on a point's variables through s and the inputs only:
+// their jets seed those 5 (local columns kInputJetColumns), a third of a CurvedJet's size.
+inline constexpr int kInputJetCount = 5;
+inline constexpr int kInputJetColumns[kInputJetCount] = {plan_state::kSx, plan_state::kSy, Transcription::kDeltaBar1,
+                                                         Transcription::kDeltaBar2, Transcription::kAmplitudeSquared};
+using InputJet = Jet<kInputJetCount>;
+// The seed of local column c in an InputJet (-1: not seeded).
+constexpr int input_seed(int column) {
+  for (int k = 0; k < kInputJetCount; ++k)
+    if (kInputJetColumns[k] == column) return k;
+  return -1;
+}
+
+inline PointVariables<InputJet> point_input_jets(const double* z, int point) {
+  const double* b = z + Transcription::kStride * point;
+  PointVariables<InputJet> v;
+  for (int i = 0; i < kPlanStateDim; ++i) v.x[i] = InputJet(b[i]);
+  v.x[plan_state::kSx] = InputJet::variable(b[plan_state::kSx], input_seed(plan_state::kSx));
+  v.x[plan_state::kSy] = InputJet::variable(b[plan_state::kSy], input_seed(plan_state::kSy));
+  v.delta_bar_1 = InputJet::variable(b[Transcription::kDeltaBar1], input_seed(Transcription::kDeltaBar1));
+  v.delta_bar_2 = InputJet::variable(b[Transcription::kDeltaBar2], input_seed(Transcription::kDeltaBar2));
+  v.amplitude_squared =
+      InputJet::variable(b[Transcription::kAmplitudeSquared], input_seed(Transcription::kAmplitudeSquared));
+  return v;
+}
+
 // dT = T (a(A) - 1) of sigma = A^2.
 template <class S>
 S thrust_increment(const S& amplitude_squared, const PlanProblem& problem, ThrustFactorModel factor) {
