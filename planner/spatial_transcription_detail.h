@@ -177,33 +177,76 @@ StateT<S> spatial_state(const PlanStateT<S>& x) {
       x, tilt_functions(x[plan_state::kSx] * x[plan_state::kSx] + x[plan_state::kSy] * x[plan_state::kSy]));
 }
 
-// x' of the planner state under [delta_bar, dT(sigma), 0]: p', v' and w' from sim's spatial
-// averaged dynamics; the attitude's from the body rates turned by the roll into the swing
-// frame, w~ = R_z(psi) w: s' = gamma w~_h + delta s (s . w~_h), psi' = w_z + kappa (s x w~_h)_z
+// The attitude's share of x': the spatial state (quaternion) of x and the kinematics of the
+// tilt vector and the roll, from the body rates turned by the roll into the swing frame,
+// w~ = R_z(psi) w: s' = gamma w~_h + delta s (s . w~_h), psi' = w_z + kappa (s x w~_h)_z
 // (docs/model.md, "Planning in 3-D"; test SpatialPlanner.PlanStateKinematicsMatchTheQuaternion).
 template <class S>
-PlanStateT<S> point_dynamics(const PointVariables<S>& p, const PlanProblem& problem, ThrustFactorModel factor) {
+struct AttitudePart {
+  StateT<S> y;
+  S sx_rate, sy_rate, roll_rate;
+};
+template <class S>
+AttitudePart<S> attitude_part(const PlanStateT<S>& x) {
   using std::cos;
   using std::sin;
+  const S sx = x[plan_state::kSx], sy = x[plan_state::kSy], roll = x[plan_state::kRoll];
+  const TiltFunctions<S> g = tilt_functions(sx * sx + sy * sy);  // once for q and s'
+  AttitudePart<S> a;
+  a.y = spatial_state(x, g);
+  const S cr = cos(roll), sr = sin(roll);
+  const S wx = x[plan_state::kWx], wy = x[plan_state::kWy];
+  const S tx = cr * wx - sr * wy, ty = sr * wx + cr * wy;  // w~_h
+  const S radial = g.delta * (sx * tx + sy * ty);
+  a.sx_rate = g.gamma * tx + radial * sx;
+  a.sy_rate = g.gamma * ty + radial * sy;
+  a.roll_rate = x[plan_state::kWz] + g.kappa * (sx * ty - sy * tx);
+  return a;
+}
+
+// The attitude's share depends on s, psi and w alone, the curved variables 0..5: on a
+// CurvedJet it is evaluated on jets over those 6 and lifted (a jet over 6 is half the size).
+inline constexpr int kAttitudeJetCount = plan_state::kWz - kCurvedFirst + 1;
+using AttitudeJet = Jet<kAttitudeJetCount>;
+inline CurvedJet lifted(const AttitudeJet& a) {
+  CurvedJet j(a.v);
+  j.g.head<kAttitudeJetCount>() = a.g;
+  j.h.topLeftCorner<kAttitudeJetCount, kAttitudeJetCount>() = a.h;
+  return j;
+}
+inline AttitudePart<CurvedJet> attitude_part(const PlanStateT<CurvedJet>& x) {
+  PlanStateT<AttitudeJet> seeded;
+  for (int i = 0; i < kPlanStateDim; ++i)
+    seeded[i] = i < kCurvedFirst ? AttitudeJet(x[i].v) : AttitudeJet::variable(x[i].v, i - kCurvedFirst);
+  const AttitudePart<AttitudeJet> a = attitude_part(seeded);
+  AttitudePart<CurvedJet> r;
+  for (int i = 0; i < 6; ++i) r.y[i] = x[i];  // p, v
+  for (int i : {state::kQw, state::kQx, state::kQy, state::kQz}) r.y[i] = lifted(a.y[i]);
+  for (int i = 0; i < 3; ++i) r.y[state::kWx + i] = x[plan_state::kWx + i];
+  r.sx_rate = lifted(a.sx_rate);
+  r.sy_rate = lifted(a.sy_rate);
+  r.roll_rate = lifted(a.roll_rate);
+  return r;
+}
+
+// x' of the planner state under [delta_bar, dT(sigma), 0]: p', v' and w' from sim's spatial
+// averaged dynamics, s' and psi' from attitude_part.
+template <class S>
+PlanStateT<S> point_dynamics(const PointVariables<S>& p, const PlanProblem& problem, ThrustFactorModel factor) {
   InputT<S> u;
   u[input::kDeltaBar1] = p.delta_bar_1;
   u[input::kDeltaBar2] = p.delta_bar_2;
   u[input::kThrustIncrement] = thrust_increment(p.amplitude_squared, problem, factor);
   u[input::kRollTorque] = S(0.0);
-  const S sx = p.x[plan_state::kSx], sy = p.x[plan_state::kSy], roll = p.x[plan_state::kRoll];
-  const TiltFunctions<S> g = tilt_functions(sx * sx + sy * sy);  // once for q and s'
-  const StateT<S> f = averaged_dynamics<S, double>(spatial_state(p.x, g), u, problem.vehicle,
-                                                   constant_propulsion(problem.vehicle));
+  const AttitudePart<S> a = attitude_part(p.x);
+  const StateT<S> f =
+      averaged_dynamics<S, double>(a.y, u, problem.vehicle, constant_propulsion(problem.vehicle));
   PlanStateT<S> dx;
   for (int i = 0; i < 6; ++i) dx[i] = f[i];
   for (int i = 0; i < 3; ++i) dx[plan_state::kWx + i] = f[state::kWx + i];
-  const S cr = cos(roll), sr = sin(roll);
-  const S wx = p.x[plan_state::kWx], wy = p.x[plan_state::kWy];
-  const S tx = cr * wx - sr * wy, ty = sr * wx + cr * wy;  // w~_h
-  const S radial = g.delta * (sx * tx + sy * ty);
-  dx[plan_state::kSx] = g.gamma * tx + radial * sx;
-  dx[plan_state::kSy] = g.gamma * ty + radial * sy;
-  dx[plan_state::kRoll] = p.x[plan_state::kWz] + g.kappa * (sx * ty - sy * tx);
+  dx[plan_state::kSx] = a.sx_rate;
+  dx[plan_state::kSy] = a.sy_rate;
+  dx[plan_state::kRoll] = a.roll_rate;
   return dx;
 }
 
