@@ -132,7 +132,6 @@ void Transcription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upp
 }
 
 void Transcription::constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
-  const PlannerSettings& s = problem_.settings;
   lower->setZero(constraints_);
   upper->setZero(constraints_);
   for (int r = path_row0_; r < rate_row0_; ++r) (*lower)[r] = -kInfinity;

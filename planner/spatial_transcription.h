@@ -8,8 +8,8 @@
 // body rates. In the x-z plane s = (0, -theta), psi = 0, w = (0, -q, 0): the planar state
 // up to signs, so the collocation is the planar one term for term (a quaternion state would
 // be a different discretization of the same problem, its plans apart by the
-// transcription's error, 3e-6 relative in paper_landing's objective at 10 segments); the tilt is |s|
-// exactly, and the roll winds freely (a rotation vector would be singular at 2 pi).
+// transcription's error); the tilt is |s| exactly, and the roll winds freely (a rotation
+// vector would be singular at 2 pi).
 //
 // Decision vector z (n = 15 M + 1): per collocation point j = 0..M-1 in time order
 // [x (12), delta_bar_1, delta_bar_2, sigma], then tf; M = 2N + 1 (Hermite-Simpson,
