@@ -12,6 +12,7 @@
 #include "app/plan_files.h"
 #include "unthrottled/mission/mission.h"
 #include "unthrottled/mission/spatial_fly.h"
+#include "unthrottled/mission/spatial_guided_fly.h"
 #include "unthrottled/scenario/scenario.h"
 
 namespace unthrottled {
@@ -25,16 +26,16 @@ struct FlyOptions {
 };
 
 void run_spatial_fly(const Scenario& s, const FlyOptions& o, const std::string& dir) {
-  if (s.guidance && !o.no_guidance)
-    throw CliError("fly: " + s.file + ": guidance: in-flight re-planning is not available for a spatial scenario "
-                   "(fly it with --no-guidance)");
+  if (o.truth.dispersed_run >= 0 && s.guidance && !o.no_guidance)
+    throw CliError("--dispersed-run: a spatial guided flight flies the nominal truth only (" + s.file + ")");
   const SpatialPlanRun run = plan_spatial_scenario(s, o.verbose);
   require_solved(s, run, dir + "/plan");
   const std::vector<SpatialTrackedFlight> flights = fly_spatial_plan(s, run);
   write_plan(dir + "/plan", s, run);
   for (const SpatialTrackedFlight& f : flights)
     write_spatial_flight(dir + "/" + to_string(f.flight.record.model), s, f.flight.setup, f.flight.record);
-  const nlohmann::ordered_json summary = spatial_fly_json(s, run, flights);
+  nlohmann::ordered_json summary = spatial_fly_json(s, run, flights);
+  if (s.guidance && !o.no_guidance) summary["guidance"] = spatial_guided_json(s, run);
   write_file_atomic(dir + "/compare.json", json_text(summary));
   if (o.json) {
     std::cout << json_text(summary);
@@ -52,6 +53,13 @@ void run_spatial_fly(const Scenario& s, const FlyOptions& o, const std::string& 
     std::printf("%-9s %-10s %9.3f %+10.4f %12.4f %+10.4f %10.4f %9.2f\n", to_string(f.flight.record.model),
                 to_string(f.flight.record.stop_reason), f.flight.record.t.back(), c.touchdown_time_error_s,
                 c.touchdown_position_error_m, c.touchdown_vz_mps, c.max_position_deviation_m, c.max_tilt_deg);
+  }
+  if (summary.contains("guidance")) {
+    const nlohmann::ordered_json& g = summary["guidance"];
+    std::printf("guided   %-10s %9.3f %10s %12.4f  speed %.4f m/s, %zu re-plans\n",
+                g["stop_reason"].get<std::string>().c_str(), g["stop_time_s"].get<double>(), "",
+                g["touchdown_position_error_m"].get<double>(), g["touchdown_speed_mps"].get<double>(),
+                g["replans"].size());
   }
   std::printf("-> %s (plan/, one folder per model, compare.json)\n", dir.c_str());
 }

@@ -57,4 +57,25 @@ SpatialGuidedFlight fly_spatial_guided(const Scenario& s, std::shared_ptr<const 
   return out;
 }
 
+nlohmann::ordered_json spatial_guided_json(const Scenario& s, const SpatialPlanRun& run) {
+  std::optional<double> speed_max;
+  if (s.dispersions) speed_max = s.dispersions->touchdown.speed_max;
+  const SpatialGuidedFlight g = fly_spatial_guided(s, spatial_guidance_plan(s, run), s.spatial->vehicle, true, speed_max);
+  nlohmann::ordered_json j;
+  j["truth"] = "nominal";
+  j["stop_reason"] = to_string(g.flight.stop_reason);
+  j["stop_time_s"] = g.flight.stop_time;
+  j["touchdown_position_error_m"] = g.position_error;
+  j["touchdown_speed_mps"] = g.speed;
+  nlohmann::ordered_json replans = nlohmann::ordered_json::array();
+  for (const spatial::ReplanRecord& r : g.replans)
+    replans.push_back({{"t", r.t}, {"status", to_string(r.status)}, {"applied", r.applied},
+                       {"warm_iterate", r.warm_iterate}, {"widened", r.widened},
+                       {"iterations", r.iterations}, {"horizon_s", r.horizon}});
+  j["replans"] = replans;
+  j["estimate"] = {{"thrust_scale", g.estimate.thrust_scale},
+                   {"force_n", {g.estimate.force[0], g.estimate.force[1], g.estimate.force[2]}}};
+  return j;
+}
+
 }  // namespace unthrottled

@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "unthrottled/guidance/spatial_guidance.h"
 #include "unthrottled/mission/spatial_plan_run.h"
 #include "unthrottled/scenario/scenario.h"
@@ -39,5 +41,12 @@ spatial::DispersedClosedLoop spatial_guided_loop(const Scenario& s, const spatia
 SpatialGuidedFlight fly_spatial_guided(const Scenario& s, std::shared_ptr<const spatial::GuidancePlan> plan,
                                        const spatial::Vehicle& truth, bool guided,
                                        std::optional<double> touchdown_speed_max = std::nullopt);
+
+/// The guided flight of `fly` on a spatial scenario with a guidance section: the nominal
+/// truth (the scenario's vehicle) re-planned in flight, the speed bound of the scenario's
+/// touchdown criteria (its dispersions section) for widened re-plans. As JSON: the stop,
+/// the touchdown's horizontal distance and speed, the re-plans (each t, status, applied,
+/// warm, widened, iterations, horizon) and the final estimate.
+nlohmann::ordered_json spatial_guided_json(const Scenario& s, const SpatialPlanRun& run);
 
 }  // namespace unthrottled

@@ -79,6 +79,34 @@ TEST(SpatialPlanCommand, TrackFliesThePlansReferenceAsFlyDoesAndChecksItsRows) {
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }
 
+// With a guidance section fly also flies the nominal truth re-planned in flight (the
+// spatial guidance: tests/guidance/spatial_guidance_test.cc) and reports it in compare.json;
+// --dispersed-run is refused for it.
+TEST(SpatialPlanCommand, FlyWithAGuidanceSectionReportsTheGuidedFlight) {
+  const testing::TempDir dir;
+  std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
+  yaml.replace(yaml.find("tracking:\n"), 10, "guidance:\n  rate_hz: 2\ntracking:\n");
+  const auto file = dir / "guided.yaml";
+  std::ofstream(file) << yaml;
+  const auto r = testing::run_unthrottled("fly '" + file.string() + "' --out '" + dir.str() + "/fly'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "fly" / "compare.json");
+  const json summary = json::parse(in);
+  ASSERT_TRUE(summary.contains("guidance"));
+  const json& g = summary["guidance"];
+  EXPECT_EQ(g["stop_reason"], "touchdown");
+  EXPECT_LT(g["touchdown_position_error_m"].get<double>(), 0.1);
+  EXPECT_LT(g["touchdown_speed_mps"].get<double>(), 1.0);
+  EXPECT_GE(g["replans"].size(), 10u);
+  const auto refused = testing::run_unthrottled("fly '" + file.string() + "' --dispersed-run 3 --out '" +
+                                                dir.str() + "/no'");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--dispersed-run: a spatial guided flight flies the nominal truth only"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+}
+
 // scenarios/spatial_divert.yaml with `line` added to its planner section.
 std::string divert_with(const std::string& line) {
   std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
