@@ -156,6 +156,22 @@ const CommandRegistration kCompare(70, [](CLI::App& app) {
       ->needs("--columns");
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->callback([o, columns] {
+    if (read_csv(o->planned).has("py")) {  // a spatial plan
+      if (columns->count() > 0) throw CliError("--columns: a flight log is compared with a planar plan only");
+      const SpatialComparison c = compare_spatial(spatial_trajectory(read_csv(o->planned)),
+                                                  spatial_trajectory(read_csv(o->flown)));
+      const nlohmann::ordered_json j = spatial_comparison_json(c);
+      if (o->json) {
+        std::cout << json_text(j);
+        return;
+      }
+      std::printf("largest 3-D position deviation %.4f m; touchdown %s, %.4f m from the planned point, "
+                  "vz %+.4f m/s, speed %.4f m/s, %+.4f s after the plan; max tilt %.2f deg\n",
+                  c.max_position_deviation_m, c.flown_touched_down ? "on the ground" : "not on the ground",
+                  c.touchdown_position_error_m, c.touchdown_vz_mps, c.touchdown_speed_mps, c.touchdown_time_error_s,
+                  c.max_tilt_deg);
+      return;
+    }
     if (columns->count() > 0) return run_compare_log(*o);
     const Comparison c = compare_trajectories(trajectory_samples(read_csv(o->planned)),
                                               trajectory_samples(read_csv(o->flown)));

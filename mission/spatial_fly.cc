@@ -5,6 +5,7 @@
 
 #include "unthrottled/controller/spatial_lqr.h"
 #include "unthrottled/controller/spatial_tvlqr.h"
+#include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/sim/attitude.h"
 #include "unthrottled/sim/units.h"
@@ -20,7 +21,7 @@ std::array<double, SpatialComparison::kCompared> compared(const spatial::State& 
 
 }  // namespace
 
-SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const spatial::FlightRecord& flown) {
+SpatialComparison compare_spatial(const SpatialTrajectory& planned, const SpatialTrajectory& flown) {
   SpatialComparison c;
   const std::vector<double>& t = planned.t;
   int count = 0;
@@ -45,17 +46,62 @@ SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const sp
   const spatial::State& end = flown.x.back();
   const spatial::State& target = planned.x.back();
   namespace st = spatial::state;
-  c.flown_touched_down = flown.stop_reason == StopReason::kTouchdown;
+  c.flown_touched_down = flown.touched_down;
   c.touchdown_time_error_s = flown.t.back() - t.back();
   c.touchdown_position_error_m = std::hypot(end[st::kPx] - target[st::kPx], end[st::kPy] - target[st::kPy]);
   c.touchdown_vz_mps = end[st::kVz];
   c.touchdown_horizontal_speed_mps = std::hypot(end[st::kVx], end[st::kVy]);
   c.touchdown_speed_mps = end.segment<3>(st::kVx).norm();
-  for (std::size_t i = 0; i < flown.x.size(); ++i) {
-    c.max_tilt_deg = std::max(c.max_tilt_deg, spatial::tilt_angle(flown.x[i]) / kDeg);
-    c.max_gimbal_deg = std::max(c.max_gimbal_deg, flown.control[i].delta.norm() / kDeg);
-  }
+  for (const spatial::State& x : flown.x) c.max_tilt_deg = std::max(c.max_tilt_deg, spatial::tilt_angle(x) / kDeg);
+  for (double g : flown.gimbal) c.max_gimbal_deg = std::max(c.max_gimbal_deg, g / kDeg);
   return c;
+}
+
+SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const spatial::FlightRecord& flown) {
+  SpatialTrajectory flight{flown.t, flown.x, {}, flown.stop_reason == StopReason::kTouchdown};
+  for (const spatial::ControlSample& c : flown.control) flight.gimbal.push_back(std::hypot(c.delta[0], c.delta[1]));
+  return compare_spatial(SpatialTrajectory{planned.t, planned.x, {}, true}, flight);
+}
+
+SpatialTrajectory spatial_trajectory(const CsvTable& table) {
+  SpatialTrajectory out;
+  std::vector<const std::vector<double>*> columns;
+  for (const char* name : spatial::kStateNames) columns.push_back(&table.column(name));
+  if (table.rows() < 2) throw InputError(table.file + ": needs at least 2 rows of samples");
+  out.t = table.column("t");
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    if (r > 0 && !(out.t[r] > out.t[r - 1]))
+      throw InputError(table.file + ":" + std::to_string(table.lines[r]) + ": t is not after the previous row's");
+    spatial::State x;
+    for (int k = 0; k < spatial::kStateDim; ++k) x[k] = (*columns[k])[r];
+    out.x.push_back(x);
+  }
+  if (table.has("delta_1"))
+    for (std::size_t r = 0; r < table.rows(); ++r)
+      out.gimbal.push_back(std::hypot(table.column("delta_1")[r], table.column("delta_2")[r]));
+  out.touched_down = std::abs(out.x.back()[spatial::state::kPz]) < 1e-9;
+  return out;
+}
+
+nlohmann::ordered_json spatial_comparison_json(const SpatialComparison& c) {
+  nlohmann::ordered_json j;
+  nlohmann::ordered_json rms, max_abs;
+  for (int k = 0; k < SpatialComparison::kCompared; ++k) {
+    rms[kSpatialComparedNames[k]] = c.rms[k];
+    max_abs[kSpatialComparedNames[k]] = c.max_abs[k];
+  }
+  j["rms"] = rms;
+  j["max_abs"] = max_abs;
+  j["max_position_deviation_m"] = c.max_position_deviation_m;
+  j["flown_touched_down"] = c.flown_touched_down;
+  j["touchdown_time_error_s"] = c.touchdown_time_error_s;
+  j["touchdown_position_error_m"] = c.touchdown_position_error_m;
+  j["touchdown_vz_mps"] = c.touchdown_vz_mps;
+  j["touchdown_horizontal_speed_mps"] = c.touchdown_horizontal_speed_mps;
+  j["touchdown_speed_mps"] = c.touchdown_speed_mps;
+  j["max_tilt_deg"] = c.max_tilt_deg;
+  j["max_gimbal_deg"] = c.max_gimbal_deg;
+  return j;
 }
 
 std::shared_ptr<const spatial::Tracking> spatial_tracking(const Scenario& s, spatial::ReferenceTrajectory reference) {
@@ -100,27 +146,8 @@ std::vector<SpatialTrackedFlight> fly_spatial_plan(const Scenario& s, const Spat
 nlohmann::ordered_json spatial_fly_json(const Scenario& s, const SpatialPlanRun& run,
                                         const std::vector<SpatialTrackedFlight>& flights) {
   nlohmann::ordered_json comparisons;
-  for (const SpatialTrackedFlight& f : flights) {
-    const SpatialComparison& c = f.comparison;
-    nlohmann::ordered_json j;
-    nlohmann::ordered_json rms, max_abs;
-    for (int k = 0; k < SpatialComparison::kCompared; ++k) {
-      rms[kSpatialComparedNames[k]] = c.rms[k];
-      max_abs[kSpatialComparedNames[k]] = c.max_abs[k];
-    }
-    j["rms"] = rms;
-    j["max_abs"] = max_abs;
-    j["max_position_deviation_m"] = c.max_position_deviation_m;
-    j["flown_touched_down"] = c.flown_touched_down;
-    j["touchdown_time_error_s"] = c.touchdown_time_error_s;
-    j["touchdown_position_error_m"] = c.touchdown_position_error_m;
-    j["touchdown_vz_mps"] = c.touchdown_vz_mps;
-    j["touchdown_horizontal_speed_mps"] = c.touchdown_horizontal_speed_mps;
-    j["touchdown_speed_mps"] = c.touchdown_speed_mps;
-    j["max_tilt_deg"] = c.max_tilt_deg;
-    j["max_gimbal_deg"] = c.max_gimbal_deg;
-    comparisons[to_string(f.flight.record.model)] = j;
-  }
+  for (const SpatialTrackedFlight& f : flights)
+    comparisons[to_string(f.flight.record.model)] = spatial_comparison_json(f.comparison);
   nlohmann::ordered_json summary;
   summary["scenario"] = s.name;
   summary["plan"] = spatial_plan_json(s, run);

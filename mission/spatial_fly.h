@@ -10,6 +10,7 @@
 
 #include "unthrottled/mission/mission.h"
 #include "unthrottled/mission/spatial_plan_run.h"
+#include "unthrottled/scenario/csv_table.h"
 
 namespace unthrottled {
 
@@ -31,9 +32,27 @@ struct SpatialComparison {
 inline constexpr const char* kSpatialComparedNames[SpatialComparison::kCompared] = {"px", "py", "pz", "vx",
                                                                                       "vy", "vz", "sx", "sy"};
 
-/// The flight against the planned samples: the plan interpolated linearly at each flown
-/// step within the planned span.
+/// A spatial trajectory to compare: times, states, the gimbal's |delta| (flown; may be
+/// empty) and whether it ends on the ground.
+struct SpatialTrajectory {
+  std::vector<double> t;
+  std::vector<spatial::State> x;
+  std::vector<double> gimbal;
+  bool touched_down = false;
+};
+
+/// The flight against the plan: the plan interpolated linearly at each flown sample within
+/// the planned span.
+SpatialComparison compare_spatial(const SpatialTrajectory& planned, const SpatialTrajectory& flown);
 SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const spatial::FlightRecord& flown);
+
+/// A spatial reference.csv or trajectory.csv (columns t and the 13 state names; a
+/// trajectory's delta_1, delta_2 when present); InputError `FILE:LINE: what`. It touched down
+/// when its last pz is 0.
+SpatialTrajectory spatial_trajectory(const CsvTable& table);
+
+/// A comparison as compare.json lists it.
+nlohmann::ordered_json spatial_comparison_json(const SpatialComparison& c);
 
 struct SpatialTrackedFlight {
   SpatialModelFlight flight;

@@ -51,6 +51,11 @@ TEST(SpatialPlanCommand, FlyTracksThePlanInEveryModelAndComparesIn3d) {
   // accuracy (measured 2.2e-3 m over the 9.9 s divert, 1e-4 s at touchdown).
   EXPECT_LT(summary["compare"]["averaged"]["max_position_deviation_m"].get<double>(), 1e-2);
   EXPECT_LT(std::abs(summary["compare"]["averaged"]["touchdown_time_error_s"].get<double>()), 1e-2);
+  // compare on the files gives fly's comparison (the CSVs hold every value round-trip).
+  const auto c = testing::run_unthrottled("compare " + (dir / "plan" / "reference.csv").string() + " " +
+                                          (dir / "full" / "trajectory.csv").string() + " --json");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(json::parse(c.output), summary["compare"]["full"]);
 }
 
 // track flies a spatial plan's reference.csv as fly does (the same bytes), and refuses a
