@@ -1,4 +1,4 @@
-// Campaigns under mpirun: Monte Carlo (open-loop and guided), a Floquet sweep and a
+// Campaigns under mpirun: Monte Carlo (open-loop, guided and spatial), a Floquet sweep and a
 // landing-window grid give the same bytes for 1, 2, 3 ranks (any --threads) as the plain
 // single-thread run; a
 // campaign stopped by SIGTERM part-way (plain, and every rank of an MPI job) resumes to the
@@ -139,6 +139,16 @@ TEST(CampaignMpi, MonteCarloSameBytesForAnyRankAndThreadCount) {
   expect_same_montecarlo_files(dir, args, {1, 2, 3}, [](int ranks) { return ranks == 3 ? 2 : 1; });
   EXPECT_NE(testing::read_file(dir + "/plain/runs.csv").find("\n239,"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir + "/plain/chunks"));  // removed once the files are in place
+}
+
+// The spatial campaign (its draws and flights the spatial model's) on any rank count.
+TEST(CampaignMpi, SpatialMonteCarloSameBytesForAnyRankCount) {
+  const testing::TempDir temp("spatial");
+  const std::string dir = temp.str();
+  const std::string args =
+      " montecarlo scenarios/spatial_landing_dispersed.yaml --runs 24 --seed 4 --chunk 4 --out ";
+  expect_same_montecarlo_files(dir, args, {2, 3}, [](int) { return 1; });
+  EXPECT_NE(testing::read_file(dir + "/plain/runs.csv").find(",py,"), std::string::npos);
 }
 
 TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
