@@ -15,8 +15,10 @@ namespace {
 
 // The compared components of a spatial state: p, v and the tilt vector.
 std::array<double, SpatialComparison::kCompared> compared(const spatial::State& x) {
+  namespace st = spatial::state;
   const spatial::Error r = spatial::reduced_coordinates(x);
-  return {x[0], x[1], x[2], x[3], x[4], x[5], r[spatial::error::kTiltX], r[spatial::error::kTiltY]};
+  return {x[st::kPx], x[st::kPy], x[st::kPz], x[st::kVx], x[st::kVy], x[st::kVz],
+          r[spatial::error::kTiltX], r[spatial::error::kTiltY]};
 }
 
 }  // namespace

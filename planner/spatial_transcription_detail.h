@@ -167,7 +167,7 @@ StateT<S> spatial_state(const PlanStateT<S>& x, const TiltFunctions<S>& f) {
   const S a0 = f.c, a1 = f.s * x[plan_state::kSx], a2 = f.s * x[plan_state::kSy];
   const S b0 = cos(0.5 * x[plan_state::kRoll]), b3 = sin(0.5 * x[plan_state::kRoll]);
   StateT<S> y;
-  for (int i = 0; i < 6; ++i) y[i] = x[i];  // p, v
+  for (int i = 0; i < 6; ++i) y[state::kPx + i] = x[plan_state::kPx + i];  // p, v
   y[state::kQw] = a0 * b0;
   y[state::kQx] = a1 * b0 + a2 * b3;
   y[state::kQy] = a2 * b0 - a1 * b3;
@@ -224,7 +224,7 @@ inline AttitudePart<CurvedJet> attitude_part(const PlanStateT<CurvedJet>& x) {
     seeded[i] = i < kCurvedFirst ? AttitudeJet(x[i].v) : AttitudeJet::variable(x[i].v, i - kCurvedFirst);
   const AttitudePart<AttitudeJet> a = attitude_part(seeded);
   AttitudePart<CurvedJet> r;
-  for (int i = 0; i < 6; ++i) r.y[i] = x[i];  // p, v
+  for (int i = 0; i < 6; ++i) r.y[state::kPx + i] = x[plan_state::kPx + i];  // p, v
   for (int i : {state::kQw, state::kQx, state::kQy, state::kQz}) r.y[i] = lifted(a.y[i]);
   for (int i = 0; i < 3; ++i) r.y[state::kWx + i] = x[plan_state::kWx + i];
   r.sx_rate = lifted(a.sx_rate);
@@ -246,7 +246,7 @@ PlanStateT<S> point_dynamics(const PointVariables<S>& p, const PlanProblem& prob
   const StateT<S> f =
       averaged_dynamics<S, double>(a.y, u, problem.vehicle, constant_propulsion(problem.vehicle));
   PlanStateT<S> dx;
-  for (int i = 0; i < 6; ++i) dx[i] = f[i];
+  for (int i = 0; i < 6; ++i) dx[plan_state::kPx + i] = f[state::kPx + i];  // p', v'
   for (int i = 0; i < 3; ++i) dx[plan_state::kWx + i] = f[state::kWx + i];
   dx[plan_state::kSx] = a.sx_rate;
   dx[plan_state::kSy] = a.sy_rate;
