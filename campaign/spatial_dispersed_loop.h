@@ -7,7 +7,7 @@
 // continuous inside the stages. State [x (13), delta_1, delta_2, delta_1', delta_2'] (the
 // actuator part unused without an actuator). The spatial law here is continuous: a discrete
 // law (rate_hz > 0) is refused where a scenario is read. With integral action the
-// integrators are the law's own state, integrated from the measured position by forward
+// integrators are the law's own state, integrated from the sensed position by forward
 // Euler over each control step (the held command's sample-and-hold; the discrete planar
 // law's LawComputer integrates the same way), held in the HeldCommand. With a planned
 // reference (`tracking`, what in-flight guidance replaces) the law tracks it instead.

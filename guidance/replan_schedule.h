@@ -16,7 +16,7 @@ inline double next_replan_time(double next, double t, double rate_hz) {
   return next;
 }
 
-/// Re-planning ends below min_altitude (m, measured) or within min_time_to_go of the
+/// Re-planning ends below min_altitude (m, as sensed) or within min_time_to_go of the
 /// pre-flight plan's touchdown.
 inline bool replanning_ends(const GuidanceSettings& s, double altitude, double touchdown_time, double t) {
   return altitude < s.min_altitude || touchdown_time - t < s.min_time_to_go;

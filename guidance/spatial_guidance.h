@@ -20,7 +20,7 @@
 //  - a solved re-plan becomes the law's tracking reference (and the law's nominal thrust
 //    the estimated one) at the first step start >= t_r + latency; a failed one is recorded
 //    and the previous reference kept.
-// The flight depends on the configured latency, never on the measured solve time.
+// The flight depends on the configured latency, never on the solve's wall time.
 #pragma once
 
 #include <functional>

@@ -1,11 +1,11 @@
 // The thrust and external force estimate of the spatial lander: the planar estimator's
 // filter (thrust_estimator.h) on [vx, vy, vz, k, ax, ay, az], updated once per oscillation
-// period Pi from the measured velocities and the held commands:
+// period Pi from the sensed velocities and the held commands:
 //   v(t_j + Pi) = v(t_j) + k Phi_j + Pi a - g Pi e_z,   Phi_j = sum over its steps of phi_k,
 //   phi_k = integral over [t_k, t_k + h] of (T_nom / m_nom) R(q(t)) n(delta(t)) dt,
 //   delta(t) = limit(oscillating_gimbal(delta_bar_k, A_k, w t)),  q(t) = q_k (x) exp(w_k (t - t_k) / 2),
-// phi_k by Simpson's rule at the RK4 stage times (n the nozzle direction, R the measured
-// attitude turned by the measured body rates). k and F = m_nom a mean what the planar ones
+// phi_k by Simpson's rule at the RK4 stage times (n the nozzle direction, R the sensed
+// attitude turned by the sensed body rates). k and F = m_nom a mean what the planar ones
 // do. Constant thrust and an ideal gimbal only: no motor, no actuator model (a gimbal behind
 // an actuator lags its command, which the planar estimator models and this one does not).
 #pragma once

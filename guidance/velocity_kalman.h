@@ -1,8 +1,8 @@
 // The one Kalman window update of the thrust estimators (planar thrust_estimator.h, spatial
-// spatial_thrust_estimator.h): a filter whose first M states are the measured velocities,
+// spatial_thrust_estimator.h): a filter whose first M states are the sensed velocities,
 // the last of them vertical (gravity acts there), the rest parameters (k, the force per
 // mass, a motor's stretch), propagated over one oscillation period and corrected with the
-// velocities measured at its end.
+// velocities sensed at its end.
 #pragma once
 
 #include <Eigen/Core>
