@@ -69,4 +69,18 @@ std::vector<Vector> defect_weights(const double* lambda, int segments, bool herm
   return weights;
 }
 
+/// The input-rate rows' ranged bounds: (u_{j+1} - u_j) / tf within +/- rate_max[i] / (M - 1)
+/// for each pair j of neighbouring points and each rated input i (`rated`, the row of the
+/// pair's k-th rated input is row(j, k)).
+template <class RateMax, class Row>
+void set_rate_bounds(int points, const std::vector<int>& rated, const RateMax& rate_max, Row&& row,
+                     Eigen::VectorXd* lower, Eigen::VectorXd* upper) {
+  for (int j = 0; j + 1 < points; ++j)
+    for (std::size_t k = 0; k < rated.size(); ++k) {
+      const double bound = rate_max[rated[k]] / (points - 1);
+      (*lower)[row(j, static_cast<int>(k))] = -bound;
+      (*upper)[row(j, static_cast<int>(k))] = bound;
+    }
+}
+
 }  // namespace unthrottled::planner_detail

@@ -135,12 +135,8 @@ void Transcription::constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* u
   lower->setZero(constraints_);
   upper->setZero(constraints_);
   for (int r = path_row0_; r < rate_row0_; ++r) (*lower)[r] = -kInfinity;
-  for (int j = 0; j + 1 < points_; ++j)
-    for (std::size_t k = 0; k < rated_inputs_.size(); ++k) {
-      const double bound = rate_max_[rated_inputs_[k]] / (points_ - 1);
-      (*lower)[rate_row(j, static_cast<int>(k))] = -bound;
-      (*upper)[rate_row(j, static_cast<int>(k))] = bound;
-    }
+  set_rate_bounds(points_, rated_inputs_, rate_max_, [this](int pair, int k) { return rate_row(pair, k); },
+                  lower, upper);
   for (std::size_t k = 0; k < touchdown_rows_.size(); ++k) {
     const double tolerance = touchdown_[touchdown_rows_[k]].tolerance;
     (*lower)[touchdown_row0_ + k] = -kInfinity;

@@ -19,6 +19,7 @@ using unthrottled::planner_detail::chain;
 using unthrottled::planner_detail::DefectTerm;
 using unthrottled::planner_detail::defect_weights;
 using unthrottled::planner_detail::emit_defect_columns;
+using unthrottled::planner_detail::set_rate_bounds;
 
 // A point's variables enter nonlinearly only from the attitude on: p' = v is linear and
 // nothing else depends on p or v. The jets seed the 9 curved ones, local indices 6..14 (s,
