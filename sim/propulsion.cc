@@ -48,4 +48,16 @@ Motor Motor::with_ignition_time(double ignition_time) const {
   return m;
 }
 
+spatial::Vehicle spatial::vehicle_at(const Motor& motor, const spatial::Vehicle& loaded, double t) {
+  unthrottled::Vehicle planar;  // the planar sample needs only the loaded mass and one inertia
+  planar.mass = loaded.mass;
+  planar.inertia = loaded.inertia[0];
+  const MotorSample s = motor.sample(planar, t);
+  spatial::Vehicle v = loaded;
+  v.thrust = s.thrust;
+  v.mass = s.mass;
+  if (motor.scale_inertia()) v.inertia *= s.mass / loaded.mass;
+  return v;
+}
+
 }  // namespace unthrottled

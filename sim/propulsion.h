@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "unthrottled/sim/motor.h"
+#include "unthrottled/sim/spatial_vehicle.h"
 #include "unthrottled/sim/vehicle.h"
 
 namespace unthrottled {
@@ -53,5 +54,12 @@ class Motor {
   double ignition_time_ = 0.0;
   bool scale_inertia_ = true;
 };
+
+namespace spatial {
+/// The spatial vehicle at flight time t: `loaded` (motor included, before ignition) with
+/// thrust T(t), mass m(t) and, where the motor scales inertia, each of Jx, Jy, Jz in
+/// proportion to m(t) (J / m held, as the planar J(t)).
+Vehicle vehicle_at(const Motor& motor, const Vehicle& loaded, double t);
+}  // namespace spatial
 
 }  // namespace unthrottled

@@ -112,5 +112,24 @@ TEST(Motor, AveragedDynamicsWithInstantPropulsionEqualTheVehicleForm) {
   EXPECT_EQ((a - b).norm(), 0.0);
 }
 
+TEST(Motor, SpatialVehicleAtTimeIsThePlanarOneWithEachInertiaScaledByTheMass) {
+  // The axisymmetric vehicle of the planar one: T(t) and m(t) the planar motor's, Jx = Jy the
+  // planar J(t), and Jz / m held; without inertia scaling the inertia stays the loaded one.
+  const spatial::Vehicle loaded = spatial::axisymmetric(loaded_vehicle(), 0.004);
+  for (bool scale : {true, false}) {
+    const Motor motor(g_like(), 0.4, scale);
+    for (double t : {0.0, 0.5, 2.9, 6.0}) {
+      const Vehicle planar = motor.vehicle_at(loaded_vehicle(), t);
+      const spatial::Vehicle v = spatial::vehicle_at(motor, loaded, t);
+      EXPECT_EQ(v.thrust, planar.thrust) << t;
+      EXPECT_EQ(v.mass, planar.mass) << t;
+      EXPECT_NEAR(v.inertia[0], planar.inertia, 1e-16) << t;
+      EXPECT_EQ(v.inertia[1], v.inertia[0]) << t;
+      const double roll_per_mass = scale ? 0.004 / loaded.mass : 0.004 / v.mass;
+      EXPECT_NEAR(v.inertia[2] / v.mass, roll_per_mass, 1e-16) << t;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace unthrottled
