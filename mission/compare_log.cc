@@ -1,4 +1,5 @@
 #include "unthrottled/mission/compare_log.h"
+#include "unthrottled/mission/compare_log_detail.h"
 
 #include <algorithm>
 #include <charconv>
@@ -52,22 +53,22 @@ bool parse_scale_offset(const std::string& tail, LogColumn* m) {
   return pos == tail.size();
 }
 
-int state_index(const std::string& name) {
+int state_index(const std::string& name, const LogStateNames& states) {
   if (name == "t") return -1;
-  for (int k = 0; k < kStateDim; ++k)
-    if (name == kStateNames[k]) return k;
+  for (std::size_t k = 0; k < states.names.size(); ++k)
+    if (name == states.names[k]) return static_cast<int>(k);
   return -2;
 }
 
-LogColumn parse_mapping(const std::string& item, const CsvTable& log) {
+LogColumn parse_mapping(const std::string& item, const CsvTable& log, const LogStateNames& states) {
   const std::string where = log.file + ": --columns '" + item + "': ";
   const std::size_t eq = item.find('=');
   if (eq == std::string::npos) throw InputError(where + kMappingForm);
   LogColumn m;
   const std::string name = trimmed(item.substr(0, eq)), value = trimmed(item.substr(eq + 1));
-  m.state = state_index(name);
+  m.state = state_index(name, states);
   if (m.state == -2)
-    throw InputError(where + "'" + name + "' is not a state name (one of " + kStateList + ")");
+    throw InputError(where + "'" + name + "' is not a state name (one of " + states.list + ")");
   if (value.empty()) throw InputError(where + kMappingForm);
   // The longest header name the value starts with whose remainder is a scale and offset.
   std::size_t best = 0;
@@ -94,17 +95,18 @@ LogColumn parse_mapping(const std::string& item, const CsvTable& log) {
 }
 
 // dvz/dt between samples r and r + 1.
-double vertical_acceleration(const TrajectorySamples& s, std::size_t r) {
-  return (s.x[r + 1][state::kVz] - s.x[r][state::kVz]) / (s.t[r + 1] - s.t[r]);
+double vertical_acceleration(const LogSeries& s, std::size_t r) {
+  return (s.vz[r + 1] - s.vz[r]) / ((*s.t)[r + 1] - (*s.t)[r]);
 }
 
 // The time `s` crosses `level` upward, linear between the midpoints of its dvz/dt
 // differences; none if it never does. *start_above: it is above `level` from the start.
-std::optional<double> acceleration_crossing(const TrajectorySamples& s, double level, bool* start_above) {
+std::optional<double> acceleration_crossing(const LogSeries& s, double level, bool* start_above) {
+  const std::vector<double>& t = *s.t;
   double previous_a = 0.0, previous_m = 0.0;
-  for (std::size_t r = 0; r + 1 < s.t.size(); ++r) {
+  for (std::size_t r = 0; r + 1 < t.size(); ++r) {
     const double a = vertical_acceleration(s, r);
-    const double m = 0.5 * (s.t[r] + s.t[r + 1]);
+    const double m = 0.5 * (t[r] + t[r + 1]);
     if (a >= level) {
       *start_above = r == 0;
       if (r == 0) return std::nullopt;
@@ -118,27 +120,15 @@ std::optional<double> acceleration_crossing(const TrajectorySamples& s, double l
 }
 
 // The plan's ignition detector level: midway between its coast dvz/dt (-g) and its peak.
-double ignition_level(const TrajectorySamples& planned, double planned_ignition_t) {
-  if (!(planned.t.front() < planned_ignition_t))
+double ignition_level(const LogSeries& planned, double planned_ignition_t) {
+  if (!(planned.t->front() < planned_ignition_t))
     throw InputError(planned.source + ": --align ignition: the plan has no coast before its "
                      "ignition at t = " + number_text(planned_ignition_t) + " s");
   const double coast = vertical_acceleration(planned, 0);
   double peak = coast;
-  for (std::size_t r = 0; r + 1 < planned.t.size(); ++r)
+  for (std::size_t r = 0; r + 1 < planned.t->size(); ++r)
     peak = std::max(peak, vertical_acceleration(planned, r));
   return 0.5 * (coast + peak);
-}
-
-// The first time pz comes down to 0 from above (linear between samples); none if never.
-std::optional<double> touchdown_time(const TrajectorySamples& s) {
-  for (std::size_t r = 1; r < s.t.size(); ++r) {
-    const double above = s.x[r - 1][state::kPz], below = s.x[r][state::kPz];
-    if (above > 0.0 && below <= 0.0) {
-      if (below == 0.0) return s.t[r];
-      return s.t[r - 1] + above / (above - below) * (s.t[r] - s.t[r - 1]);
-    }
-  }
-  return std::nullopt;
 }
 
 State log_state_at(const FlightLog& log, double time) {
@@ -147,13 +137,71 @@ State log_state_at(const FlightLog& log, double time) {
   return x;
 }
 
-// The offset (log time - plan time) and the events it was found from.
-LogAlignment alignment(const TrajectorySamples& planned, std::optional<double> planned_ignition_t,
-                       const FlightLog& log, const LogAlignOption& option) {
-  const std::string& file = log.samples.source;
+LogSeries planar_series(const TrajectorySamples& s, const std::array<bool, kStateDim>& mapped) {
+  LogSeries out{s.source, &s.t, {}, {}, mapped[state::kPz], mapped[state::kVz]};
+  for (const State& x : s.x) {
+    out.pz.push_back(x[state::kPz]);
+    out.vz.push_back(x[state::kVz]);
+  }
+  return out;
+}
+
+}  // namespace
+
+namespace compare_log_detail {
+
+std::vector<LogColumn> parse_columns(const std::string& spec, const CsvTable& log, const LogStateNames& states) {
+  std::vector<LogColumn> out;
+  bool time = false;
+  std::size_t start = 0;
+  while (start <= spec.size()) {
+    const std::size_t comma = std::min(spec.find(',', start), spec.size());
+    const std::string item = trimmed(spec.substr(start, comma - start));
+    start = comma + 1;
+    LogColumn m = parse_mapping(item, log, states);
+    for (const LogColumn& other : out)
+      if (other.state == m.state)
+        throw InputError(log.file + ": --columns '" + item + "': '" + item.substr(0, item.find('=')) +
+                         "' is mapped twice");
+    time = time || m.state == -1;
+    out.push_back(m);
+  }
+  if (!time) throw InputError(log.file + ": --columns '" + spec + "': needs the time, t=COLUMN");
+  if (out.size() < 2) throw InputError(log.file + ": --columns '" + spec + "': maps no state");
+  return out;
+}
+
+void check_log_times(const CsvTable& log, const std::vector<double>& t, const std::vector<LogColumn>& mapping) {
+  if (log.rows() == 0) throw InputError(log.file + ":2: empty log: a header and no samples");
+  if (log.rows() < 2) throw InputError(log.file + ": needs at least 2 samples, has 1");
+  std::string time_column;
+  for (const LogColumn& m : mapping)
+    if (m.state < 0) time_column = m.column;
+  for (std::size_t r = 1; r < t.size(); ++r)
+    if (!(t[r] > t[r - 1]))
+      throw InputError(log.file + ":" + std::to_string(log.lines[r]) + ": column '" + time_column +
+                       "': t = " + number_text(t[r]) + " s is not after the previous line's t = " +
+                       number_text(t[r - 1]) + " s");
+}
+
+std::optional<double> touchdown_time(const LogSeries& s) {
+  const std::vector<double>& t = *s.t;
+  for (std::size_t r = 1; r < t.size(); ++r) {
+    const double above = s.pz[r - 1], below = s.pz[r];
+    if (above > 0.0 && below <= 0.0) {
+      if (below == 0.0) return t[r];
+      return t[r - 1] + above / (above - below) * (t[r] - t[r - 1]);
+    }
+  }
+  return std::nullopt;
+}
+
+LogAlignment alignment(const LogSeries& planned, std::optional<double> planned_ignition_t,
+                       const LogSeries& log, const LogAlignOption& option) {
+  const std::string& file = log.source;
   LogAlignment a;
   a.file = file;
-  a.log_samples = log.samples.t.size();
+  a.log_samples = log.t->size();
   switch (option.mode) {
     case LogAlign::kGiven:
       a.align = "given";
@@ -162,10 +210,10 @@ LogAlignment alignment(const TrajectorySamples& planned, std::optional<double> p
       return a;
     case LogAlign::kTouchdown: {
       a.align = "touchdown";
-      if (!log.mapped[state::kPz]) throw InputError(file + ": --align touchdown needs pz in --columns");
-      const std::optional<double> t = touchdown_time(log.samples);
+      if (!log.has_pz) throw InputError(file + ": --align touchdown needs pz in --columns");
+      const std::optional<double> t = touchdown_time(log);
       if (!t) throw InputError(file + ": --align touchdown: pz never comes down to 0");
-      a.planned_event_t = planned.t.back();
+      a.planned_event_t = planned.t->back();
       a.log_event_t = *t;
       break;
     }
@@ -174,11 +222,11 @@ LogAlignment alignment(const TrajectorySamples& planned, std::optional<double> p
       if (!planned_ignition_t)
         throw InputError(planned.source +
                          ": --align ignition needs a motor plan's reference (column 'tau')");
-      if (!log.mapped[state::kVz]) throw InputError(file + ": --align ignition needs vz in --columns");
+      if (!log.has_vz) throw InputError(file + ": --align ignition needs vz in --columns");
       const double level = ignition_level(planned, *planned_ignition_t);
       bool plan_above = false, log_above = false;
       const std::optional<double> plan_cross = acceleration_crossing(planned, level, &plan_above);
-      const std::optional<double> log_cross = acceleration_crossing(log.samples, level, &log_above);
+      const std::optional<double> log_cross = acceleration_crossing(log, level, &log_above);
       const std::string what = file + ": --align ignition: dvz/dt ";
       if (log_above)
         throw InputError(what + "is above " + number_text(level) +
@@ -195,40 +243,23 @@ LogAlignment alignment(const TrajectorySamples& planned, std::optional<double> p
   return a;
 }
 
-}  // namespace
+}  // namespace compare_log_detail
+
+using namespace compare_log_detail;  // NOLINT: this file's own shared pieces
 
 std::vector<LogColumn> parse_log_columns(const std::string& spec, const CsvTable& log) {
-  std::vector<LogColumn> out;
-  bool time = false;
-  std::size_t start = 0;
-  while (start <= spec.size()) {
-    const std::size_t comma = std::min(spec.find(',', start), spec.size());
-    const std::string item = trimmed(spec.substr(start, comma - start));
-    start = comma + 1;
-    LogColumn m = parse_mapping(item, log);
-    for (const LogColumn& other : out)
-      if (other.state == m.state)
-        throw InputError(log.file + ": --columns '" + item + "': '" + item.substr(0, item.find('=')) +
-                         "' is mapped twice");
-    time = time || m.state == -1;
-    out.push_back(m);
-  }
-  if (!time) throw InputError(log.file + ": --columns '" + spec + "': needs the time, t=COLUMN");
-  if (out.size() < 2) throw InputError(log.file + ": --columns '" + spec + "': maps no state");
-  return out;
+  static constexpr LogStateNames kPlanar{kStateNames, kStateList};
+  return parse_columns(spec, log, kPlanar);
 }
 
 FlightLog flight_log(const CsvTable& log, const std::string& columns) {
   const std::vector<LogColumn> mapping = parse_log_columns(columns, log);
-  if (log.rows() == 0) throw InputError(log.file + ":2: empty log: a header and no samples");
-  if (log.rows() < 2) throw InputError(log.file + ": needs at least 2 samples, has 1");
   FlightLog out;
   TrajectorySamples& s = out.samples;
   s.source = log.file;
   s.lines = log.lines;
   s.t.resize(log.rows());
   s.x.assign(log.rows(), State::Zero());
-  std::string time_column;
   for (const LogColumn& m : mapping) {
     const std::vector<double>& column = log.column(m.column);
     for (std::size_t r = 0; r < log.rows(); ++r) {
@@ -236,14 +267,9 @@ FlightLog flight_log(const CsvTable& log, const std::string& columns) {
       if (m.state < 0) s.t[r] = value;
       else s.x[r][m.state] = value;
     }
-    if (m.state < 0) time_column = m.column;
-    else out.mapped[m.state] = true;
+    if (m.state >= 0) out.mapped[m.state] = true;
   }
-  for (std::size_t r = 1; r < log.rows(); ++r)
-    if (!(s.t[r] > s.t[r - 1]))
-      throw InputError(log.file + ":" + std::to_string(log.lines[r]) + ": column '" + time_column +
-                       "': t = " + number_text(s.t[r]) + " s is not after the previous line's t = " +
-                       number_text(s.t[r - 1]) + " s");
+  check_log_times(log, s.t, mapping);
   return out;
 }
 
@@ -265,12 +291,13 @@ std::optional<double> planned_ignition_time(const CsvTable& reference) {
 LogComparison compare_log(const TrajectorySamples& planned, std::optional<double> planned_ignition_t,
                           const FlightLog& log, const LogAlignOption& align) {
   if (planned.t.size() < 2) throw InputError(planned.source + ": needs at least 2 rows");
-  const LogAlignment a = alignment(planned, planned_ignition_t, log, align);
+  const LogSeries log_series = planar_series(log.samples, log.mapped);
+  const LogAlignment a = alignment(planar_series(planned, {true, true, true, true, true, true}),
+                                   planned_ignition_t, log_series, align);
   const double offset = a.time_offset_s;
   const std::vector<double>& tl = log.samples.t;
   // The log up to its touchdown (or its end), on the plan's clock.
-  const std::optional<double> touchdown =
-      log.mapped[state::kPz] ? touchdown_time(log.samples) : std::nullopt;
+  const std::optional<double> touchdown = log.mapped[state::kPz] ? touchdown_time(log_series) : std::nullopt;
   const double end = touchdown.value_or(tl.back());
   TrajectorySamples flown{log.samples.source, {}, {}, {}, {}};
   for (std::size_t r = 0; r < tl.size() && tl[r] <= end; ++r) {
