@@ -15,6 +15,7 @@
 #include "unthrottled/mission/flight_summary.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/mission/mission.h"
+#include "unthrottled/mission/spatial_compare_log.h"
 #include "unthrottled/mission/spatial_fly.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/reference_file.h"
@@ -131,6 +132,23 @@ void run_compare_log(const CompareOptions& o) {
   else std::cout << comparison_text(c.comparison);
 }
 
+// A flight log against a spatial plan: every result computed before the first file is written.
+void run_spatial_compare_log(const CompareOptions& o, const CsvTable& reference) {
+  const LogAlignOption align = parse_log_align(o.align);
+  const SpatialTrajectory planned = spatial_trajectory(reference);
+  const SpatialLogComparison c = compare_spatial_log(planned, planned_ignition_time(reference),
+                                                     spatial_flight_log(read_csv(o.flown), o.columns), align);
+  const std::string json = json_text(spatial_comparison_json(c.comparison));
+  if (!o.out.empty()) {
+    const std::string csv = spatial_log_on_plan_csv(planned, c);
+    make_directories(o.out);
+    write_file_atomic(o.out + "/compare.json", json);
+    write_file_atomic(o.out + "/log_on_plan.csv", csv);
+  }
+  if (o.json) std::cout << json;
+  else std::cout << spatial_comparison_text(c.comparison);
+}
+
 const CommandRegistration kCompare(70, [](CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
@@ -142,9 +160,11 @@ const CommandRegistration kCompare(70, [](CLI::App& app) {
       ->required();
   CLI::Option* columns = cmd->add_option("--columns", o->columns,
                   "Flight log mode: the log's columns as states, NAME=COLUMN[*SCALE][+OFFSET|-OFFSET] "
-                  "comma-separated, NAME one of t, px, pz, vx, vz, theta, q in SI units (value = "
-                  "column * SCALE + OFFSET), t required, e.g. t=time_ms*0.001,pz=alt_m-1.5; "
-                  "unmapped states are not compared");
+                  "comma-separated, NAME one of t, px, pz, vx, vz, theta, q in SI units (a spatial "
+                  "plan: t, px, py, pz, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz, the quaternion "
+                  "scalar first, body to inertial, all four or none) (value = column * SCALE + "
+                  "OFFSET), t required, e.g. t=time_ms*0.001,pz=alt_m-1.5; unmapped states are "
+                  "not compared");
   cmd->add_option("--align", o->align,
                   "Flight log mode: put the log on the plan's clock at touchdown (pz reaching 0; "
                   "default), at ignition (the vertical acceleration's rise; a motor plan) or by "
@@ -156,20 +176,12 @@ const CommandRegistration kCompare(70, [](CLI::App& app) {
       ->needs("--columns");
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->callback([o, columns] {
-    if (read_csv(o->planned).has("py")) {  // a spatial plan
-      if (columns->count() > 0) throw CliError("--columns: a flight log is compared with a planar plan only");
-      const SpatialComparison c = compare_spatial(spatial_trajectory(read_csv(o->planned)),
-                                                  spatial_trajectory(read_csv(o->flown)));
-      const nlohmann::ordered_json j = spatial_comparison_json(c);
-      if (o->json) {
-        std::cout << json_text(j);
-        return;
-      }
-      std::printf("largest 3-D position deviation %.4f m; touchdown %s, %.4f m from the planned point, "
-                  "vz %+.4f m/s, speed %.4f m/s, %+.4f s after the plan; max tilt %.2f deg\n",
-                  c.max_position_deviation_m, c.flown_touched_down ? "on the ground" : "not on the ground",
-                  c.touchdown_position_error_m, c.touchdown_vz_mps, c.touchdown_speed_mps, c.touchdown_time_error_s,
-                  c.max_tilt_deg);
+    const CsvTable planned = read_csv(o->planned);
+    if (planned.has("py")) {  // a spatial plan
+      if (columns->count() > 0) return run_spatial_compare_log(*o, planned);
+      const SpatialComparison c = compare_spatial(spatial_trajectory(planned), spatial_trajectory(read_csv(o->flown)));
+      if (o->json) std::cout << json_text(spatial_comparison_json(c));
+      else std::cout << spatial_comparison_text(c);
       return;
     }
     if (columns->count() > 0) return run_compare_log(*o);

@@ -6,6 +6,7 @@ unthrottled_add_library(mission
   plan_run.cc
   compare.cc
   compare_log.cc
+  spatial_compare_log.cc
   flight_summary.cc
   mission.cc
   analysis_json.cc

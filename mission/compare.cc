@@ -111,7 +111,9 @@ nlohmann::ordered_json figure(const Comparison& c, double value, std::initialize
   return covers(c, states) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
 }
 
-nlohmann::ordered_json log_json(const LogAlignment& a) {
+}  // namespace
+
+nlohmann::ordered_json log_alignment_json(const LogAlignment& a) {
   nlohmann::ordered_json j;
   j["file"] = a.file;
   j["align"] = a.align;
@@ -123,6 +125,8 @@ nlohmann::ordered_json log_json(const LogAlignment& a) {
   j["resampling"] = "linear interpolation of the log at the plan's samples";
   return j;
 }
+
+namespace {
 
 // The figure printed with `format`, or "n/a" when a state it is made of was not compared.
 std::string value_text(const Comparison& c, double value, std::initializer_list<int> states,
@@ -145,7 +149,7 @@ nlohmann::ordered_json comparison_json(const Comparison& c) {
     rms[kStateNames[k]] = c.rms[k];
     max_abs[kStateNames[k]] = c.max_abs[k];
   }
-  if (c.log) j["log"] = log_json(*c.log);
+  if (c.log) j["log"] = log_alignment_json(*c.log);
   j["rms"] = rms;
   j["max_abs"] = max_abs;
   if (!not_compared.empty()) j["not_compared"] = not_compared;

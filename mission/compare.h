@@ -83,6 +83,8 @@ void add_touchdown(const TrajectorySamples& planned, double end_t, const State& 
                    const TrajectorySamples& flown, Comparison* c);
 
 nlohmann::ordered_json comparison_json(const Comparison& c);
+/// A flight log's alignment as compare.json's "log" lists it.
+nlohmann::ordered_json log_alignment_json(const LogAlignment& a);
 
 /// A short human-readable table.
 std::string comparison_text(const Comparison& c);

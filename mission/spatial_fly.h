@@ -4,10 +4,13 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "unthrottled/mission/compare.h"
 #include "unthrottled/mission/mission.h"
 #include "unthrottled/mission/spatial_plan_run.h"
 #include "unthrottled/scenario/csv_table.h"
@@ -18,6 +21,10 @@ namespace unthrottled {
 /// velocity, tilt vector), the largest 3-D position deviation, and the touchdown.
 struct SpatialComparison {
   static constexpr int kCompared = 8;  ///< px, py, pz, vx, vy, vz, sx, sy
+  /// Components the comparison covers (a flight log may map only some); the figures made of
+  /// the others are left out of the report (null in JSON).
+  std::array<bool, kCompared> compared{true, true, true, true, true, true, true, true};
+  std::optional<LogAlignment> log;  ///< set when the flown side is a flight log
   std::array<double, kCompared> rms{}, max_abs{};
   double max_position_deviation_m = 0.0;    ///< max over time of the 3-D distance
   bool flown_touched_down = false;
@@ -32,6 +39,9 @@ struct SpatialComparison {
 inline constexpr const char* kSpatialComparedNames[SpatialComparison::kCompared] = {"px", "py", "pz", "vx",
                                                                                       "vy", "vz", "sx", "sy"};
 
+/// The compared components of a state: p, v and the tilt vector (sim/attitude.h).
+std::array<double, SpatialComparison::kCompared> compared_components(const spatial::State& x);
+
 /// A spatial trajectory to compare: times, states, the gimbal's |delta| (flown; may be
 /// empty) and whether it ends on the ground.
 struct SpatialTrajectory {
@@ -39,11 +49,19 @@ struct SpatialTrajectory {
   std::vector<spatial::State> x;
   std::vector<double> gimbal;
   bool touched_down = false;
+  std::string source;  ///< the file it was read from (names it in errors; may be empty)
 };
 
 /// The flight against the plan: the plan interpolated linearly at each flown sample within
 /// the planned span.
 SpatialComparison compare_spatial(const SpatialTrajectory& planned, const SpatialTrajectory& flown);
+/// Its two halves, for a flown side that is not one file's samples (a flight log,
+/// spatial_compare_log.h): the deviations of the components c->compared marks, and the
+/// touchdown figures of a flight ending at (end_t, end) with its tilt and gimbal maxima over
+/// `flown`'s samples.
+void add_spatial_deviations(const SpatialTrajectory& planned, const SpatialTrajectory& flown, SpatialComparison* c);
+void add_spatial_touchdown(const SpatialTrajectory& planned, double end_t, const spatial::State& end,
+                           bool touched_down, const SpatialTrajectory& flown, SpatialComparison* c);
 SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const spatial::FlightRecord& flown);
 
 /// A spatial reference.csv or trajectory.csv (columns t and the 13 state names; a
@@ -51,8 +69,11 @@ SpatialComparison compare_spatial(const SpatialPlannedSamples& planned, const sp
 /// when its last pz is 0.
 SpatialTrajectory spatial_trajectory(const CsvTable& table);
 
-/// A comparison as compare.json lists it.
+/// A comparison as compare.json lists it (a flight log's: its alignment under "log", the
+/// components not mapped under "not_compared").
 nlohmann::ordered_json spatial_comparison_json(const SpatialComparison& c);
+/// One line: the largest 3-D deviation and the touchdown ("n/a" for what was not compared).
+std::string spatial_comparison_text(const SpatialComparison& c);
 
 struct SpatialTrackedFlight {
   SpatialModelFlight flight;

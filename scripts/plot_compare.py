@@ -11,8 +11,9 @@ with its oscillation, planned vs achieved dT). OUTDIR defaults to DIR.
 
 With --log, LOGDIR is the folder `unthrottled compare REFERENCE LOG.csv --columns ... --out
 LOGDIR` writes (compare.json, log_on_plan.csv: the log on the plan's clock at the plan's
-samples). Writes OUTDIR/log_states.png (each mapped state, log over plan) and, when px and
-pz are mapped, OUTDIR/log_path.png. OUTDIR defaults to LOGDIR.
+samples). Writes OUTDIR/log_states.png (each mapped state, log over plan), when px and pz
+are mapped OUTDIR/log_path.png and, for a spatial plan's log with px and py,
+OUTDIR/log_ground_track.png. OUTDIR defaults to LOGDIR.
 """
 import json
 import argparse
@@ -29,6 +30,10 @@ import numpy as np  # noqa: E402
 DEG = 180 / math.pi
 STATES = [("px", "p_x [m]", 1.0), ("pz", "p_z [m]", 1.0), ("vx", "v_x [m/s]", 1.0),
           ("vz", "v_z [m/s]", 1.0), ("theta", "theta [deg]", DEG), ("q", "q [deg/s]", DEG)]
+# A spatial log's compared components besides the planar names (sx, sy: the tilt vector).
+SPATIAL_STATES = [("px", "p_x [m]", 1.0), ("py", "p_y [m]", 1.0), ("pz", "p_z [m]", 1.0),
+                  ("vx", "v_x [m/s]", 1.0), ("vy", "v_y [m/s]", 1.0), ("vz", "v_z [m/s]", 1.0),
+                  ("sx", "tilt s_x [deg]", DEG), ("sy", "tilt s_y [deg]", DEG)]
 MODELS = [("full", dict(color="C0", lw=1.0)), ("averaged", dict(color="C2", lw=1.0, ls="--")),
           ("actuator", dict(color="C3", lw=0.9, alpha=0.8))]
 PLANNED = dict(color="k", lw=2.0, alpha=0.6)
@@ -72,7 +77,8 @@ def plot_log(log_dir, out):
     log = summary["log"]
     title = (f"{os.path.basename(log['file'])} over the plan, aligned at {log['align']}: "
              f"offset {log['time_offset_s']:+.3f} s")
-    mapped = [s for s in STATES if s[0] + "_log" in data.dtype.names]
+    spatial = any(name in data.dtype.names for name in ("py_log", "vy_log", "sx_log"))
+    mapped = [s for s in (SPATIAL_STATES if spatial else STATES) if s[0] + "_log" in data.dtype.names]
     os.makedirs(out, exist_ok=True)
     rows = (len(mapped) + 1) // 2
     fig, axes = plt.subplots(rows, 2, figsize=(11, 2.7 * rows + 0.6), sharex=True, squeeze=False)
@@ -101,6 +107,18 @@ def plot_log(log_dir, out):
         ax.set_title(title)
         fig.tight_layout()
         write(fig, os.path.join(out, "log_path.png"))
+    if "px_log" in data.dtype.names and "py_log" in data.dtype.names:
+        fig, ax = plt.subplots(figsize=(8, 7))
+        ax.plot(data["px_plan"], data["py_plan"], label="planned", **PLANNED)
+        ax.plot(data["px_log"], data["py_log"], label="log", color="C1", lw=1.0)
+        ax.set_xlabel("p_x [m]")
+        ax.set_ylabel("p_y [m]")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        ax.set_title(title + " (ground track)")
+        fig.tight_layout()
+        write(fig, os.path.join(out, "log_ground_track.png"))
 
 
 def main():
