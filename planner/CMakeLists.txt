@@ -4,19 +4,20 @@ add_subdirectory(kkt)
 set(UNTHROTTLED_INTERNAL_DIRS kkt)
 # The compressed transcription's and the second-order derivatives' internals (reached through
 # collocation_nlp.h's make_collocation and transcription.h); *_detail.h are internal anyway.
-set(UNTHROTTLED_INTERNAL_HEADERS compressed_transcription.h second_order.h spatial_transcription.h)
+set(UNTHROTTLED_INTERNAL_HEADERS compressed_transcription.h compressed_form_impl.h second_order.h
+    spatial_transcription.h spatial_compressed.h)
 unthrottled_add_library(planner
   transcription.cc
   transcription_derivatives.cc
   transcription_solution.cc
   compressed_transcription.cc
-  compressed_derivatives.cc
   collocation_nlp.cc
   motor_phase.cc
   planned_trajectory.cc
   spatial_plan.cc
   spatial_transcription.cc
   spatial_transcription_derivatives.cc
+  spatial_compressed.cc
   planner.cc
   solve.cc
   interior_point.cc

@@ -9,7 +9,12 @@
 // every other row (amplitude coupling and glide slope at every point, input rates between
 // neighbouring points) and the objective are the separated form's at the separated iterate.
 //
-// Decision vector y (n = 10 N + 9): per segment k = 0..N-1 [x_k (6), u_k (2), u_m (2)],
+// The form is one template over the separated transcription it compresses: the planar one
+// (Transcription, x 6 states, u 2 inputs) and the spatial one (spatial::Transcription, x 12
+// states, u 3 inputs; spatial_transcription.h); CompressionModel<Separated> holds what
+// differs (the dynamics at a node and their Jacobian, the problem check, the state names).
+//
+// Decision vector y (planar n = 10 N + 9): per segment k = 0..N-1 [x_k, u_k, u_m],
 // then [x_N, u_N], then tf. Rows: the separated form's rows but the Hermite ones, in their
 // order (Simpson defects, coupling, rates, glide slope), then per segment the midpoint
 // rows pz_m >= 0 and (theta_max finite) -theta_max <= theta_m <= theta_max.
@@ -34,21 +39,102 @@
 
 namespace unthrottled {
 
-class CompressedTranscription final : public CollocationNlp {
- public:
-  static constexpr int kSegmentStride = Transcription::kStride + kInputDim;  ///< x_k, u_k, u_m
+/// What the compressed form needs of a separated transcription's model (specialized next
+/// to each: compressed_transcription.cc, spatial_compressed.cc):
+///   using Problem;  static constexpr int kState, kInputs;
+///   static Problem separated_problem(const Problem&);  (throws std::invalid_argument)
+///   static std::vector<int> dynamics_columns(const Separated&, int row);  (nonzero columns of
+///       row `row` of df/d[x, u] at a generic point, ascending)
+///   static void begin_points(const Separated&, const double* y, int node_stride, bool jacobian,
+///                            PointValues*, std::vector<double>* f_nodes);  (f at the nodes)
+///   static void finish_points(const Separated&, const std::vector<double>& z, bool jacobian,
+///                             PointValues*);  (what the separated form's calls read at z)
+///   static double node_jacobian(const Separated&, const PointValues&, int point, int row, int col);
+///   static const char* state_name(int component);
+template <class Separated>
+struct CompressionModel;
 
-  /// Throws std::invalid_argument for a motor problem or settings Transcription rejects.
+/// D = dz/dy, and the schedules of J_c = J_s D and D^T H_s D: built from the patterns
+/// alone, so solves of one pattern (re-plans) share them (CompressedScheduleCache).
+struct CompressedSchedules {
+  // A term of a sparse product kept as a schedule: out[target] += factor * a[left] * b[right].
+  struct JacobianTerm {
+    int target, separated, chain;  // J_c[target] += J_s[separated] * D[chain]
+  };
+  struct HessianTerm {
+    int target, separated, chain_a, chain_b;
+    double factor;  // H_c[target] += factor * H_s[separated] * D[chain_a] * D[chain_b]
+  };
+  // Separated variable s has the entries [chain_begin[s], chain_begin[s + 1]) of D, in y
+  // columns chain_columns; pass-through entries are 1 (chain_constant).
+  std::vector<int> chain_begin, chain_columns;
+  std::vector<double> chain_constant;
+  /// Per state row i: the [x, u] columns of x_m,i's dependence on a node: those of row i of
+  /// df/d[x, u], and i.
+  std::vector<std::vector<int>> dynamics_columns;
+  int separated_jacobian_nonzeros = 0;
+  std::vector<int> jacobian_rows, jacobian_cols;
+  std::vector<JacobianTerm> jacobian_terms;
+  // mu from J_s^T lambda: the separated Jacobian's entries on midpoint states.
+  struct MidpointTerm {
+    int separated, row, slot;  // mu[slot] += J_s[separated] * lambda[row]; slot = kState k + i
+  };
+  std::vector<MidpointTerm> midpoint_terms;
+  std::vector<int> hessian_rows, hessian_cols;
+  std::vector<HessianTerm> hessian_terms;
+};
+
+/// The derivative schedules of the last few compressed patterns built (schedule_key()),
+/// owned by whoever builds transcriptions in turn (a Planner, over its re-plans): each
+/// pattern's are built once.
+class CompressedScheduleCache {
+ public:
+  /// The schedules of this key kept here, or built (and kept).
+  std::shared_ptr<const CompressedSchedules> find_or_build(
+      const std::vector<int>& key, const std::function<std::shared_ptr<const CompressedSchedules>()>& build);
+
+ private:
+  struct Entry {
+    std::vector<int> key;
+    std::shared_ptr<const CompressedSchedules> schedules;
+  };
+  std::vector<Entry> kept_;  ///< most recently used last
+};
+
+namespace planner_detail {
+/// Numbers the distinct (row, col) keys in (row, col) order, writes that pattern and returns
+/// each key's number.
+std::vector<int> number_keys(const std::vector<std::pair<int, int>>& keys, std::vector<int>* rows,
+                             std::vector<int>* cols);
+}  // namespace planner_detail
+
+template <class Separated>
+class CompressedForm final : public CollocationNlp {
+ public:
+  using Model = CompressionModel<Separated>;
+  using Problem = typename Model::Problem;
+  static constexpr int kState = Model::kState;
+  static constexpr int kInputs = Model::kInputs;
+  static constexpr int kPointStride = kState + kInputs;            ///< of the separated form
+  static constexpr int kSegmentStride = kPointStride + kInputs;   ///< x_k, u_k, u_m
+
+  /// Throws std::invalid_argument for a motor problem or settings Separated rejects.
   /// The derivative schedules come from `schedules` (null: built for this transcription).
-  explicit CompressedTranscription(const PlanProblem& problem,
-                                   CompressedScheduleCache* schedules = nullptr);
+  template <class P = Problem>  // a template: the spatial form has no one-argument constructor
+  explicit CompressedForm(const P& problem) : CompressedForm(problem, static_cast<CompressedScheduleCache*>(nullptr)) {}
+  template <class... Args>
+  CompressedForm(const Problem& problem, CompressedScheduleCache* schedules, Args&&... separated_args)
+      : separated_(Model::separated_problem(problem), std::forward<Args>(separated_args)...),
+        segments_(separated_.segments()) {
+    construct(schedules);
+  }
 
   /// The separated form of the same problem (the one this form's values come from).
-  const Transcription& separated() const { return separated_; }
+  const Separated& separated() const { return separated_; }
   int segments() const { return segments_; }
   int node_index(int k) const { return kSegmentStride * k; }  ///< x_k, then u_k
-  int midpoint_input_index(int k) const { return kSegmentStride * k + Transcription::kStride; }
-  int tf_index() const { return kSegmentStride * segments_ + Transcription::kStride; }
+  int midpoint_input_index(int k) const { return kSegmentStride * k + kPointStride; }
+  int tf_index() const { return kSegmentStride * segments_ + kPointStride; }
   int midpoint_rows() const { return static_cast<int>(midpoint_bounds_.size()); }
 
   int variables() const override { return tf_index() + 1; }
@@ -90,46 +176,15 @@ class CompressedTranscription final : public CollocationNlp {
   Eigen::VectorXd compressed_point(const Eigen::VectorXd& z) const;
 
  private:
-  // A term of a sparse product kept as a schedule: out[target] += factor * a[left] * b[right].
-  struct JacobianTerm {
-    int target, separated, chain;  // J_c[target] += J_s[separated] * D[chain]
-  };
-  struct HessianTerm {
-    int target, separated, chain_a, chain_b;
-    double factor;  // H_c[target] += factor * H_s[separated] * D[chain_a] * D[chain_b]
-  };
+  using Schedules = CompressedSchedules;
   struct MidpointBound {
     int segment, component;  // the bounded state of x_m
     double lower, upper;
   };
-  friend class CompressedScheduleCache;
-  // D = dz/dy, and the schedules of J_c = J_s D and D^T H_s D: built from the patterns
-  // alone, so solves of one pattern (re-plans) share them (CompressedScheduleCache).
-  struct Schedules {
-    // Separated variable s has the entries [chain_begin[s], chain_begin[s + 1]) of D, in y
-    // columns chain_columns; pass-through entries are 1 (chain_constant).
-    std::vector<int> chain_begin, chain_columns;
-    std::vector<double> chain_constant;
-    /// [x, u] columns of x_m,i's dependence on a node: those of row i of df/d[x, u], and i.
-    std::vector<int> dynamics_columns[kStateDim];
-    int separated_jacobian_nonzeros = 0;
-    std::vector<int> jacobian_rows, jacobian_cols;
-    std::vector<JacobianTerm> jacobian_terms;
-    // mu from J_s^T lambda: the separated Jacobian's entries on midpoint states.
-    struct MidpointTerm {
-      int separated, row, slot;  // mu[slot] += J_s[separated] * lambda[row]; slot = 6 k + i
-    };
-    std::vector<MidpointTerm> midpoint_terms;
-    std::vector<int> hessian_rows, hessian_cols;
-    std::vector<HessianTerm> hessian_terms;
-  };
+  void construct(CompressedScheduleCache* schedules);
   /// What the schedules depend on: sizes, the separated patterns, the midpoint rows and the
   /// dynamics' Jacobian pattern.
   std::vector<int> schedule_key() const;
-  /// The schedules of this key kept in `cache`, or built (and kept there, if any).
-  static std::shared_ptr<const Schedules> shared_schedules(
-      CompressedScheduleCache* cache, const std::vector<int>& key,
-      const std::function<std::shared_ptr<const Schedules>()>& build);
   void build_chain_structure(Schedules& sch) const;
   void build_jacobian_schedule(Schedules& sch) const;
   void build_hessian_schedule(Schedules& sch) const;
@@ -145,10 +200,10 @@ class CompressedTranscription final : public CollocationNlp {
   std::vector<double> separated_multipliers(const double* lambda, double sigma,
                                             const PointValues& points) const;
   int midpoint_state_index(int k, int component) const {  ///< in the separated iterate
-    return Transcription::kStride * (2 * k + 1) + component;
+    return kPointStride * (2 * k + 1) + component;
   }
 
-  Transcription separated_;
+  Separated separated_;
   int segments_ = 0;
   std::vector<int> separated_of_;   ///< per y index: the separated variable it is
   std::vector<int> kept_rows_;      ///< per row < kept: the separated row
@@ -157,17 +212,25 @@ class CompressedTranscription final : public CollocationNlp {
   std::shared_ptr<const Schedules> schedules_;
 };
 
-/// The derivative schedules of the last few compressed patterns built (schedule_key()),
-/// owned by whoever builds transcriptions in turn (a Planner, over its re-plans): each
-/// pattern's are built once.
-class CompressedScheduleCache {
- private:
-  friend class CompressedTranscription;
-  struct Entry {
-    std::vector<int> key;
-    std::shared_ptr<const CompressedTranscription::Schedules> schedules;
-  };
-  std::vector<Entry> kept_;  ///< most recently used last
+template <>
+struct CompressionModel<Transcription> {
+  using Problem = PlanProblem;
+  static constexpr int kState = kStateDim;
+  static constexpr int kInputs = kInputDim;
+  static PlanProblem separated_problem(const PlanProblem& problem);
+  static std::vector<int> dynamics_columns(const Transcription& separated, int row);
+  static void begin_points(const Transcription& separated, const double* y, int node_stride, bool jacobian,
+                           PointValues* points, std::vector<double>* f_nodes);
+  static void finish_points(const Transcription& separated, const std::vector<double>& z, bool jacobian,
+                            PointValues* points);
+  static double node_jacobian(const Transcription&, const PointValues& points, int point, int row, int col) {
+    return points.jacobian[point](row, col);
+  }
+  static const char* state_name(int component) { return kStateNames[component]; }
 };
+
+/// The planar compressed form.
+using CompressedTranscription = CompressedForm<Transcription>;
+extern template class CompressedForm<Transcription>;
 
 }  // namespace unthrottled

@@ -10,6 +10,7 @@
 #include "unthrottled/planner/nlp_instance_detail.h"
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/planner/solvers_detail.h"
+#include "unthrottled/planner/spatial_compressed.h"
 #include "unthrottled/planner/spatial_transcription.h"
 #include "unthrottled/sim/attitude.h"
 #include "unthrottled/sim/spatial_dynamics.h"
@@ -18,8 +19,21 @@ namespace unthrottled {
 
 spatial::PlanResult Planner::solve(const spatial::PlanProblem& problem,
                                    const spatial::GuessTrajectory& guess) {
-  auto owned = std::make_unique<spatial::Transcription>(problem, guess);
-  const spatial::Transcription& transcription = *owned;
+  // The compressed Hermite-Simpson form where asked for; kAuto is the separated one.
+  const bool compressed = problem.settings.transcription == TranscriptionMethod::kHermiteSimpson &&
+                          problem.settings.hermite_simpson_form == HermiteSimpsonForm::kCompressed;
+  std::unique_ptr<CollocationNlp> owned;
+  const spatial::Transcription* separated = nullptr;
+  if (compressed) {
+    auto form = std::make_unique<spatial::CompressedTranscription>(problem, nullptr, guess);
+    separated = &form->separated();
+    owned = std::move(form);
+  } else {
+    auto form = std::make_unique<spatial::Transcription>(problem, guess);
+    separated = form.get();
+    owned = std::move(form);
+  }
+  const spatial::Transcription& transcription = *separated;  // the plan layout's
   GuessTrajectory raw;  // the solvers see only the raw iterate; the samples are the transcription's
   raw.z = guess.z;
   raw.z_lower = guess.z_lower;

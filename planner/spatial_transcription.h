@@ -67,6 +67,7 @@ class Transcription final : public CollocationNlp {
   int variables() const override { return kStride * points_ + 1; }
   int constraints() const override { return constraints_; }
   int tf_index() const { return kStride * points_; }
+  int defect_rows() const { return path_row0_; }  ///< the defects come first
   const PlanProblem& problem() const { return problem_; }
 
   void variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
@@ -96,6 +97,14 @@ class Transcription final : public CollocationNlp {
   double max_defect(const double* z) const override;
   std::string variable_name(int index, const double* z) const override;
   std::string constraint_name(int row, const double* z) const override;
+
+  /// What the compressed form (compressed_transcription.h) reads of the dynamics: f at a
+  /// point's block [x, u] of z; d f_row / d(block entry col) at point `point` from
+  /// `points` evaluated with the Jacobian at the z it was evaluated at; the nonzero columns
+  /// of a row of df/d[x, u] at a generic point, ascending.
+  PlanState point_rate(const double* block) const;
+  double dynamics_derivative(const PointValues& points, int point, int row, int col) const;
+  const std::vector<int>& dynamics_columns(int row) const { return row_columns_[row]; }
 
  private:
   /// What points->model holds for z (evaluate_points): f at the points, and the jets'

@@ -81,6 +81,17 @@ void Transcription::evaluate_points(const double* z, bool jacobian, PointValues*
   }
 }
 
+PlanState Transcription::point_rate(const double* block) const {
+  return point_dynamics(point_values(block, 0), problem_, factor_);
+}
+
+double Transcription::dynamics_derivative(const PointValues& points, int point, int row, int col) const {
+  if (row < plan_state::kVx) return col == plan_state::kVx + row ? 1.0 : 0.0;
+  if (col < kCurvedFirst || col >= kCurvedFirst + kCurvedCount) return 0.0;
+  const double* record = points.model.data() + variables() + 1 + kPlanStateDim * points_ + kPointRecord * point;
+  return record[kJetRecord * row + 1 + (col - kCurvedFirst)];
+}
+
 bool Transcription::holds(const PointValues& points, const double* z, bool jets) const {
   const std::size_t n = variables(), values = n + 1 + kPlanStateDim * points_;
   const std::vector<double>& c = points.model;

@@ -86,8 +86,6 @@ void check_spatial(YamlReader& reader, const Scenario& s, const PlannerSettings&
     return;
   }
   if (p.glide_slope) reader.fail("glide_slope_deg", "the spatial planner has no glide slope");
-  if (p.transcription == TranscriptionMethod::kHermiteSimpson && p.hermite_simpson_form == HermiteSimpsonForm::kCompressed)
-    reader.fail("transcription", "hermite_simpson_compressed: the spatial planner has the separated form only");
   if (p.objective == PlanObjective::kCentered)
     reader.fail("objective", "the spatial planner has no centered objective");
   if (p.initial_guess == InitialGuessKind::kFile)

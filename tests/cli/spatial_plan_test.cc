@@ -112,33 +112,35 @@ TEST(SpatialPlanCommand, FlyWithAGuidanceSectionReportsTheGuidedFlight) {
   EXPECT_FALSE(std::filesystem::exists(dir / "no"));
 }
 
-// scenarios/spatial_divert.yaml with `line` added to its planner section.
+// scenarios/spatial_divert.yaml with `line` in its planner section: in place of the line of
+// the same key, or added first.
 std::string divert_with(const std::string& line) {
   std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
-  const std::string key = "planner:\n";
-  yaml.replace(yaml.find(key), key.size(), key + "  " + line + "\n");
+  const std::string section = "planner:\n";
+  const std::size_t planner = yaml.find(section);
+  const std::size_t same = yaml.find("\n  " + line.substr(0, line.find(':') + 1), planner);
+  if (same != std::string::npos) yaml.replace(same + 3, yaml.find('\n', same + 1) - same - 3, line);
+  else yaml.replace(planner, section.size(), section + "  " + line + "\n");
   return yaml;
 }
 
 TEST(SpatialPlanCommand, RefusesWhatTheSpatialPlannerHasNotAtTheKeysLine) {
   const testing::TempDir dir;
-  const int planner_line = [] {
-    const std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
-    return static_cast<int>(std::count(yaml.begin(), yaml.begin() + yaml.find("planner:\n"), '\n')) + 2;
-  }();
   const struct {
     std::string line, message;
   } cases[] = {{"glide_slope_deg: 20", "planner.glide_slope_deg: the spatial planner has no glide slope"},
-               {"transcription: hermite_simpson_compressed",
-                "planner.transcription: hermite_simpson_compressed: the spatial planner has the separated form only"},
+               {"initial_guess: file\n  initial_guess_file: x.csv",
+                "planner.initial_guess: file: a spatial plan starts from lqr or straight_line"},
                {"initial_guess_file: x.csv", "planner.initial_guess_file: is only used with initial_guess: file"}};
   for (const auto& c : cases) {
     const auto file = dir / "bad.yaml";
-    std::ofstream(file) << divert_with(c.line);
+    const std::string yaml = divert_with(c.line);
+    std::ofstream(file) << yaml;
+    const int line = static_cast<int>(std::count(yaml.begin(), yaml.begin() + yaml.find(c.line), '\n')) + 1;
     const auto out = dir / "out";
     const auto r = testing::run_unthrottled("plan '" + file.string() + "' --out '" + out.string() + "'");
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("bad.yaml:" + std::to_string(planner_line) + ": " + c.message), std::string::npos)
+    EXPECT_NE(r.output.find("bad.yaml:" + std::to_string(line) + ": " + c.message), std::string::npos)
         << r.output;
     EXPECT_FALSE(std::filesystem::exists(out));
   }
@@ -166,6 +168,23 @@ TEST(SpatialPlanCommand, AnInfeasiblePlanExits3AndWritesNothing) {
   EXPECT_NE(r.output.find("most violated"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out / "reference.csv"));
   EXPECT_FALSE(std::filesystem::exists(out / "plan.json"));
+}
+
+// The compressed form on the command line: 12 variables fewer per segment, the same
+// touchdown conditions (its optimum against the separated form's: tests/planner/
+// spatial_compressed_test.cc).
+TEST(SpatialPlanCommand, TheCompressedFormPlansTheLandingWithFewerVariables) {
+  const testing::TempDir dir;
+  std::ofstream(dir / "compressed.yaml") << divert_with("transcription: hermite_simpson_compressed");
+  const auto r = testing::run_unthrottled("plan '" + (dir / "compressed.yaml").string() + "' --out " + dir.str());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "plan.json");
+  const json plan = json::parse(in);
+  EXPECT_EQ(plan["status"], "solved");
+  const int segments = plan["segments"].get<int>();
+  EXPECT_EQ(plan["variables"].get<int>(), 15 * (2 * segments + 1) + 1 - 12 * segments);
+  EXPECT_LE(plan["touchdown_distance"].get<double>(), 0.01 + 1e-8);
+  EXPECT_NEAR(plan["final_state"]["pz"].get<double>(), 0.0, 1e-9);
 }
 
 }  // namespace
