@@ -5,7 +5,8 @@
 // new Planner per solve (Warm) and by one Planner kept over the solves (WarmKept). Counters
 // as bench_planner's (plan_counters.h): callbacks_ms is our transcription, kkt_solve_ms the
 // KKT solves. Wall times on a shared machine are noisy: compare CPU medians, and callgrind
-// (spatial_plan_driver).
+// (spatial_plan_driver). The *Compressed cases solve the compressed Hermite-Simpson form
+// (spatial_compressed.h) of the same problem.
 #include <benchmark/benchmark.h>
 
 #include "unthrottled/planner/planner.h"
@@ -28,10 +29,17 @@ void report_spatial(benchmark::State& state, const PlanResult& r) {
   state.counters["tf_s"] = r.trajectory.tf;
 }
 
-void run_cold(benchmark::State& state, const GuessTrajectory& guess) {
+PlanProblem in_form(PlanProblem p, HermiteSimpsonForm form) {
+  p.settings.hermite_simpson_form = form;
+  return p;
+}
+constexpr HermiteSimpsonForm kCompressed = HermiteSimpsonForm::kCompressed;
+
+void run_cold(benchmark::State& state, const GuessTrajectory& guess, HermiteSimpsonForm form = HermiteSimpsonForm::kAuto) {
+  const PlanProblem p = in_form(divert_case().problem, form);
   PlanResult r;
   for (auto _ : state) {
-    r = solve_plan(divert_case().problem, guess);
+    r = solve_plan(p, guess);
     benchmark::DoNotOptimize(r.objective);
   }
   report_spatial(state, r);
@@ -55,11 +63,11 @@ void BM_SpatialDivertHS60Warm(benchmark::State& state) {
 }
 
 // One Planner over all solves, as guidance re-plans (its kept Ipopt application reused).
-void BM_SpatialDivertHS60WarmKept(benchmark::State& state) {
+void run_warm_kept(benchmark::State& state, HermiteSimpsonForm form) {
   Planner planner;
-  const PlanProblem& p = divert_case().problem;
+  const PlanProblem p = in_form(divert_case().problem, form);
   const GuessTrajectory warm = warm_start_guess(planner.solve(p, straight_line_guess(p)));
-  const PlanProblem q = replan_problem();
+  const PlanProblem q = in_form(replan_problem(), form);
   PlanResult r;
   for (auto _ : state) {
     r = planner.solve(q, warm);
@@ -68,11 +76,23 @@ void BM_SpatialDivertHS60WarmKept(benchmark::State& state) {
   report_spatial(state, r);
   state.counters["reused_solves"] = planner.reused_solves();
 }
+void BM_SpatialDivertHS60WarmKept(benchmark::State& state) { run_warm_kept(state, HermiteSimpsonForm::kAuto); }
+
+void BM_SpatialDivertHS60ColdStraightLineCompressed(benchmark::State& state) {
+  run_cold(state, straight_line_guess(divert_case().problem), kCompressed);
+}
+void BM_SpatialDivertHS60ColdLqrCompressed(benchmark::State& state) {
+  run_cold(state, divert_case().lqr_guess, kCompressed);
+}
+void BM_SpatialDivertHS60WarmKeptCompressed(benchmark::State& state) { run_warm_kept(state, kCompressed); }
 
 BENCHMARK(BM_SpatialDivertHS60ColdStraightLine)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SpatialDivertHS60ColdLqr)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SpatialDivertHS60Warm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SpatialDivertHS60WarmKept)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SpatialDivertHS60ColdStraightLineCompressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SpatialDivertHS60ColdLqrCompressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SpatialDivertHS60WarmKeptCompressed)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace unthrottled::spatial
