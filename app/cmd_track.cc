@@ -114,39 +114,34 @@ const CommandRegistration kTrack(60, [](CLI::App& app) {
   cmd->callback([o] { run_track(*o); });
 });
 
-// Planned versus a flight log: every result computed before the first file is written.
-void run_compare_log(const CompareOptions& o) {
-  const CsvTable reference = read_csv(o.planned);
-  const LogAlignOption align = parse_log_align(o.align);
-  const TrajectorySamples planned = trajectory_samples(reference);
-  const LogComparison c = compare_log(planned, planned_ignition_time(reference),
-                                      flight_log(read_csv(o.flown), o.columns), align);
-  const std::string json = json_text(comparison_json(c.comparison));
+// A flight log's report: compare.json and log_on_plan.csv under --out, the JSON or the text
+// on stdout; called once every result is computed, so a refused log writes nothing.
+void report_compare_log(const CompareOptions& o, const std::string& json, const std::string& csv,
+                        const std::string& text) {
   if (!o.out.empty()) {
-    const std::string csv = log_on_plan_csv(planned, c);
     make_directories(o.out);
     write_file_atomic(o.out + "/compare.json", json);
     write_file_atomic(o.out + "/log_on_plan.csv", csv);
   }
-  if (o.json) std::cout << json;
-  else std::cout << comparison_text(c.comparison);
+  std::cout << (o.json ? json : text);
 }
 
-// A flight log against a spatial plan: every result computed before the first file is written.
+void run_compare_log(const CompareOptions& o, const CsvTable& reference) {
+  const LogAlignOption align = parse_log_align(o.align);
+  const TrajectorySamples planned = trajectory_samples(reference);
+  const LogComparison c = compare_log(planned, planned_ignition_time(reference),
+                                      flight_log(read_csv(o.flown), o.columns), align);
+  report_compare_log(o, json_text(comparison_json(c.comparison)), log_on_plan_csv(planned, c),
+                     comparison_text(c.comparison));
+}
+
 void run_spatial_compare_log(const CompareOptions& o, const CsvTable& reference) {
   const LogAlignOption align = parse_log_align(o.align);
   const SpatialTrajectory planned = spatial_trajectory(reference);
   const SpatialLogComparison c = compare_spatial_log(planned, planned_ignition_time(reference),
                                                      spatial_flight_log(read_csv(o.flown), o.columns), align);
-  const std::string json = json_text(spatial_comparison_json(c.comparison));
-  if (!o.out.empty()) {
-    const std::string csv = spatial_log_on_plan_csv(planned, c);
-    make_directories(o.out);
-    write_file_atomic(o.out + "/compare.json", json);
-    write_file_atomic(o.out + "/log_on_plan.csv", csv);
-  }
-  if (o.json) std::cout << json;
-  else std::cout << spatial_comparison_text(c.comparison);
+  report_compare_log(o, json_text(spatial_comparison_json(c.comparison)), spatial_log_on_plan_csv(planned, c),
+                     spatial_comparison_text(c.comparison));
 }
 
 const CommandRegistration kCompare(70, [](CLI::App& app) {
@@ -184,7 +179,7 @@ const CommandRegistration kCompare(70, [](CLI::App& app) {
       else std::cout << spatial_comparison_text(c);
       return;
     }
-    if (columns->count() > 0) return run_compare_log(*o);
+    if (columns->count() > 0) return run_compare_log(*o, planned);
     const Comparison c = compare_trajectories(trajectory_samples(read_csv(o->planned)),
                                               trajectory_samples(read_csv(o->flown)));
     if (o->json) std::cout << json_text(comparison_json(c));

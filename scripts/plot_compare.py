@@ -96,29 +96,25 @@ def plot_log(log_dir, out):
     fig.tight_layout()
     write(fig, os.path.join(out, "log_states.png"))
     if "px_log" in data.dtype.names and "pz_log" in data.dtype.names:
-        fig, ax = plt.subplots(figsize=(10, 6))
-        ax.plot(data["px_plan"], data["pz_plan"], label="planned", **PLANNED)
-        ax.plot(data["px_log"], data["pz_log"], label="log", color="C1", lw=1.0)
-        ax.set_xlabel("p_x [m]")
-        ax.set_ylabel("p_z [m]")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.grid(alpha=0.3)
-        ax.legend()
-        ax.set_title(title)
-        fig.tight_layout()
-        write(fig, os.path.join(out, "log_path.png"))
+        plot_pair(data, ("px", "p_x [m]"), ("pz", "p_z [m]"), (10, 6), title, os.path.join(out, "log_path.png"))
     if "px_log" in data.dtype.names and "py_log" in data.dtype.names:
-        fig, ax = plt.subplots(figsize=(8, 7))
-        ax.plot(data["px_plan"], data["py_plan"], label="planned", **PLANNED)
-        ax.plot(data["px_log"], data["py_log"], label="log", color="C1", lw=1.0)
-        ax.set_xlabel("p_x [m]")
-        ax.set_ylabel("p_y [m]")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.grid(alpha=0.3)
-        ax.legend()
-        ax.set_title(title + " (ground track)")
-        fig.tight_layout()
-        write(fig, os.path.join(out, "log_ground_track.png"))
+        plot_pair(data, ("px", "p_x [m]"), ("py", "p_y [m]"), (8, 7), title + " (ground track)",
+                  os.path.join(out, "log_ground_track.png"))
+
+
+def plot_pair(data, x, y, size, title, path):
+    """The log over the plan in the plane of two components, to scale."""
+    fig, ax = plt.subplots(figsize=size)
+    ax.plot(data[x[0] + "_plan"], data[y[0] + "_plan"], label="planned", **PLANNED)
+    ax.plot(data[x[0] + "_log"], data[y[0] + "_log"], label="log", color="C1", lw=1.0)
+    ax.set_xlabel(x[1])
+    ax.set_ylabel(y[1])
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title(title)
+    fig.tight_layout()
+    write(fig, path)
 
 
 def main():
