@@ -69,6 +69,8 @@ void run_spatial_floquet(Scenario s, const SpatialFloquetRequest& o) {
   spatial::FloquetOptions options;
   options.steps_per_period = std::max(8, static_cast<int>(std::lround(s.period() / s.step)));
   if (o.nu_hz > 0.0) s.controller.nu_hz = o.nu_hz;
+  if (s.motor)  // a periodic hover orbit needs a constant thrust
+    throw CliError(s.file + ": motor: floquet of the spatial hover orbit needs a constant thrust, not a motor's T(t)");
   const spatial::FlightSetup setup = scenario_spatial_hover(s, model);
   if (setup.integral)
     throw CliError(s.file + ": controller.integral: floquet of the spatial law has no integral action yet");

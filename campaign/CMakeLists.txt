@@ -1,6 +1,7 @@
 find_package(NLopt REQUIRED)
 unthrottled_add_library(campaign
   random.cc
+  motor_dispersion.cc
   dispersed_closed_loop.cc
   spatial_dispersed_loop.cc
   spatial_monte_carlo.cc

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "unthrottled/campaign/motor_dispersion.h"
 #include "unthrottled/sim/state.h"
 
 namespace unthrottled {
@@ -69,6 +70,11 @@ struct Dispersions {
   DispersedModel model = DispersedModel::kFull;  ///< kActuator needs the scenario's actuator
   TouchdownCriteria touchdown;
 };
+
+/// The motor's three spreads of `d`.
+inline MotorSpreads motor_spreads(const Dispersions& d) {
+  return {d.motor_thrust_scale, d.burn_time_stretch, d.ignition_delay};
+}
 
 /// `d` with every spread zero (nominal truth, ideal gimbal, no noise or delay), its
 /// truncation and touchdown criteria kept: a campaign run then flies the nominal draw.

@@ -33,11 +33,8 @@ RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
   const double delay = r->uniform(0.0, d.delay_max);
   w.delay_steps = static_cast<int>(std::lround(delay / setup.options.step));
   w.delay = w.delay_steps * setup.options.step;
-  if (setup.law.motor) {  // after every other draw, so campaigns without a motor are unchanged
-    w.motor.thrust_scale = relative(d.motor_thrust_scale);
-    w.motor.burn_time_stretch = relative(d.burn_time_stretch);
-    w.motor.ignition_delay = d.ignition_delay * r->truncated_normal(cut);
-  }
+  // After every other draw, so campaigns without a motor are unchanged.
+  if (setup.law.motor) w.motor = draw_motor_dispersion(motor_spreads(d), cut, r);
   return w;
 }
 
@@ -52,10 +49,7 @@ DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w)
   loop.plant.force_z = w.wind_force[1];
   loop.law = setup.law;
   loop.reference = setup.reference;
-  if (const auto& nominal = setup.law.motor)
-    loop.plant_motor = std::make_shared<const Motor>(
-        disperse(nominal->curve(), w.motor), nominal->ignition_time() + w.motor.ignition_delay,
-        nominal->scale_inertia());
+  if (setup.law.motor) loop.plant_motor = dispersed_motor(*setup.law.motor, w.motor);
   loop.tracking = setup.tracking;
   if (setup.dispersions.model == DispersedModel::kActuator && setup.actuator)
     loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};

@@ -72,21 +72,23 @@ DispersedClosedLoop::Vector DispersedClosedLoop::at_rest(const State& x0,
 
 DispersedClosedLoop::Vector DispersedClosedLoop::derivative(double t, const Vector& x,
                                                             const HeldCommand& held) const {
-  return derivative_at_phase(oscillation_phase(law, t), x, held);
+  if (plant_motor) return derivative_at_phase(oscillation_phase(law, t), x, held, plant_at(t));
+  return derivative_at_phase(oscillation_phase(law, t), x, held, plant);
 }
 
 DispersedClosedLoop::Vector DispersedClosedLoop::derivative_at_phase(const Phase& phase,
                                                                      const Vector& x,
-                                                                     const HeldCommand& held) const {
+                                                                     const HeldCommand& held,
+                                                                     const Vehicle& truth) const {
   const Gimbal commanded = commanded_gimbal(phase, held);
   const State body = x.head<kStateDim>();
   Vector dx = Vector::Zero();
   if (!actuator) {
-    dx.head<kStateDim>() = full_dynamics<double>(body, commanded, held.roll_torque, plant);
+    dx.head<kStateDim>() = full_dynamics<double>(body, commanded, held.roll_torque, truth);
     return dx;
   }
   const Gimbal applied = x.segment<kGimbalDim>(state::kDelta1Act);
-  dx.head<kStateDim>() = full_dynamics<double>(body, applied, held.roll_torque, plant);
+  dx.head<kStateDim>() = full_dynamics<double>(body, applied, held.roll_torque, truth);
   for (int i = 0; i < kGimbalDim; ++i) {
     dx[state::kDelta1Act + i] = x[state::kDelta1ActRate + i];
     dx[state::kDelta1ActRate + i] = actuator_acceleration(
@@ -99,9 +101,14 @@ DispersedClosedLoop::Vector DispersedClosedLoop::step(double t, const Vector& x,
                                                       const HeldCommand& held,
                                                       const Vector& k1) const {
   const Phase mid = oscillation_phase(law, t + 0.5 * h), end = oscillation_phase(law, t + h);
+  if (!plant_motor)
+    return rk4_combine(
+        x, h, k1, [&](const Vector& y) { return derivative_at_phase(mid, y, held, plant); },
+        [&](const Vector& y) { return derivative_at_phase(end, y, held, plant); });
+  const Vehicle v_mid = plant_at(t + 0.5 * h), v_end = plant_at(t + h);
   return rk4_combine(
-      x, h, k1, [&](const Vector& y) { return derivative_at_phase(mid, y, held); },
-      [&](const Vector& y) { return derivative_at_phase(end, y, held); });
+      x, h, k1, [&](const Vector& y) { return derivative_at_phase(mid, y, held, v_mid); },
+      [&](const Vector& y) { return derivative_at_phase(end, y, held, v_end); });
 }
 
 DispersedFlight fly_dispersed(const DispersedClosedLoop& loop, const State& x0,

@@ -26,6 +26,7 @@
 #include "unthrottled/controller/spatial_integral_action.h"
 #include "unthrottled/controller/spatial_law.h"
 #include "unthrottled/sim/actuator.h"
+#include "unthrottled/sim/propulsion.h"
 #include "unthrottled/sim/simulate.h"
 #include "unthrottled/sim/spatial_state.h"
 #include "unthrottled/sim/spatial_vehicle.h"
@@ -75,6 +76,7 @@ struct DispersedClosedLoop {
   using Sample = DispersedSample;
 
   Vehicle plant;                     ///< truth vehicle: wind, misalignment, roll torque
+  std::shared_ptr<const Motor> plant_motor;  ///< set: truth T(t), m(t), J(t) of a solid motor
   Law law;                           ///< its vehicle is the nominal one
   Reference reference;
   std::optional<Actuator> actuator;  ///< truth actuator of each axis; empty: ideal gimbal
@@ -96,9 +98,13 @@ struct DispersedClosedLoop {
   /// The gimbal angles the law commands at oscillation phase `phase` under the held
   /// command, limited.
   Gimbal commanded_gimbal(const Phase& phase, const HeldCommand& held) const;
+  /// The truth vehicle at time t (loaded `plant` with the motor's T, m, J).
+  Vehicle plant_at(double t) const { return plant_motor ? vehicle_at(*plant_motor, plant, t) : plant; }
   Vector derivative(double t, const Vector& x, const HeldCommand& held) const;
-  /// x' with the oscillation's phase at t given (the two middle RK4 stages share it).
-  Vector derivative_at_phase(const Phase& phase, const Vector& x, const HeldCommand& held) const;
+  /// x' of the truth vehicle `truth` with the oscillation's phase at t given (the two
+  /// middle RK4 stages share both).
+  Vector derivative_at_phase(const Phase& phase, const Vector& x, const HeldCommand& held,
+                             const Vehicle& truth) const;
   Vector step(double t, const Vector& x, double h, const HeldCommand& held, const Vector& k1) const;
 };
 

@@ -30,6 +30,7 @@ Dispersions matched(const unthrottled::Dispersions& p) {
   d.sensor_noise.rate = {planar_noise[ps::kQ], planar_noise[ps::kQ], 0.0};
   d.delay_max = p.delay_max;
   d.truncation_sigma = p.truncation_sigma;
+  d.motor = motor_spreads(p);
   d.model = p.model;
   d.touchdown = p.touchdown;
   return d;
@@ -67,6 +68,7 @@ RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
   const double delay = r->uniform(0.0, d.delay_max);
   w.delay_steps = static_cast<int>(std::lround(delay / setup.options.step));
   w.delay = w.delay_steps * setup.options.step;
+  if (setup.law.motor) w.motor = draw_motor_dispersion(d.motor, cut, r);
   return w;
 }
 
@@ -82,6 +84,7 @@ DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w)
   plant.force += w.wind_force;
   plant.misalignment += w.misalignment;
   plant.roll_torque += w.roll_torque;
+  if (setup.law.motor) loop.plant_motor = dispersed_motor(*setup.law.motor, w.motor);
   loop.law = setup.law;
   loop.reference = setup.reference;
   loop.integral = setup.integral;

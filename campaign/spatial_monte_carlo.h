@@ -3,7 +3,8 @@
 // velocity, attitude as a small body rotation, body rates with the roll rate apart), sensor
 // noise and delay, flies the nominal spatial law against it (spatial_dispersed_loop.h) and
 // is judged at touchdown: horizontal distance to the target, speed |v|, and the tilt of z_b
-// from vertical. The draws depend only on (seed, run) and are taken in a fixed order.
+// from vertical. The draws depend only on (seed, run) and are taken in a fixed order; a
+// solid motor's (campaign/motor_dispersion.h) after all the others, as the planar ones.
 // `matched` gives the spreads of a planar campaign applied to each axis alike, so the two
 // campaigns can be set beside each other.
 #pragma once
@@ -40,18 +41,20 @@ struct Dispersions {
   SensorNoise sensor_noise;        ///< 1-sigma per component, every control sample
   double delay_max = 0.01;         ///< s, control delay uniform in [0, delay_max]
   double truncation_sigma = 3.0;   ///< normal draws clipped to +/- this many sigma
+  /// A solid motor's (drawn only when the law has a motor, campaign/motor_dispersion.h).
+  MotorSpreads motor{0.02, 0.02, 0.02};
   DispersedModel model = DispersedModel::kFull;
   TouchdownCriteria touchdown;     ///< position error: the horizontal distance to the target
 };
 
 /// The planar campaign's spreads on every axis alike: px's for px and py, vx's for vx and
 /// vy, theta's and q's for both tilt axes and rates, its misalignment on both gimbal axes,
-/// its x wind for x and y, its sensor noise likewise; no roll spreads, Jz as J.
+/// its x wind for x and y, its sensor noise likewise; no roll spreads, Jz as J; its motor's.
 Dispersions matched(const unthrottled::Dispersions& planar);
 
 struct CampaignSetup {
-  Vehicle vehicle;                   ///< nominal (the law's)
-  Law law;
+  Vehicle vehicle;                   ///< nominal (the law's; loaded with a motor)
+  Law law;                           ///< law.motor set: the nominal motor, dispersed per run
   Reference reference;
   std::shared_ptr<const IntegralAction> integral;  ///< set: the law with integral action
   std::optional<Actuator> actuator;  ///< nominal actuator (DispersedModel::kActuator)
@@ -72,6 +75,7 @@ struct RunDraw {
   double roll_torque = 0.0;  ///< N m
   double delay = 0.0;        ///< s, as flown (whole steps)
   int delay_steps = 0;
+  MotorDispersion motor;     ///< drawn only when the law has a motor
 };
 
 struct RunOutcome {

@@ -33,14 +33,16 @@ ControlSample sample_of(const Command& c) {
 
 // --- full ---------------------------------------------------------------------------------
 
-State FullClosedLoop::derivative_under(const Command& c, const State& x) const {
+// The motor's vehicle only where there is one: the constant-thrust loops keep `plant`.
+State FullClosedLoop::derivative_under(double t, const Command& c, const State& x) const {
+  if (plant_motor) return full_dynamics<double>(x, c.delta, c.roll_torque, plant_at(t));
   return full_dynamics<double>(x, c.delta, c.roll_torque, plant);
 }
 
 ControlSample FullClosedLoop::sample_under(const Command& c, const State&) const { return sample_of(c); }
 
 State FullClosedLoop::derivative_at_phase(double t, const Phase& phase, const State& x) const {
-  return derivative_under(command(*this, t, phase, x), x);
+  return derivative_under(t, command(*this, t, phase, x), x);
 }
 
 State FullClosedLoop::derivative(double t, const State& x) const {
@@ -53,7 +55,8 @@ ControlSample FullClosedLoop::sample(double t, const State& x) const {
 
 // --- averaged -----------------------------------------------------------------------------
 
-State AveragedClosedLoop::derivative_under(const Input& u, const State& x) const {
+State AveragedClosedLoop::derivative_under(double t, const Input& u, const State& x) const {
+  if (plant_motor) return averaged_dynamics<double>(x, u, plant_at(t));
   return averaged_dynamics<double>(x, u, plant);
 }
 
@@ -65,7 +68,7 @@ ControlSample AveragedClosedLoop::sample_under(double t, const Input& u) const {
 }
 
 State AveragedClosedLoop::derivative(double t, const State& x) const {
-  return derivative_under(averaged_input(*this, t, x), x);
+  return derivative_under(t, averaged_input(*this, t, x), x);
 }
 
 ControlSample AveragedClosedLoop::sample(double t, const State& x) const {
@@ -74,12 +77,13 @@ ControlSample AveragedClosedLoop::sample(double t, const State& x) const {
 
 // --- actuator -----------------------------------------------------------------------------
 
-ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_under(const Command& c,
+ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_under(double t, const Command& c,
                                                                 const Vector& x) const {
   const State body = x.head<kStateDim>();
   const Gimbal applied(x[state::kDelta1Act], x[state::kDelta2Act]);
   Vector dx;
-  dx.head<kStateDim>() = full_dynamics<double>(body, applied, c.roll_torque, plant);
+  dx.head<kStateDim>() = plant_motor ? full_dynamics<double>(body, applied, c.roll_torque, plant_at(t))
+                                     : full_dynamics<double>(body, applied, c.roll_torque, plant);
   for (int i = 0; i < kGimbalDim; ++i) {
     dx[state::kDelta1Act + i] = x[state::kDelta1ActRate + i];
     dx[state::kDelta1ActRate + i] = actuator_acceleration(
@@ -96,7 +100,7 @@ ControlSample ActuatorClosedLoop::sample_under(const Command& c, const Vector& x
 
 ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative_at_phase(double t, const Phase& phase,
                                                                    const Vector& x) const {
-  return derivative_under(command(*this, t, phase, x.head<kStateDim>()), x);
+  return derivative_under(t, command(*this, t, phase, x.head<kStateDim>()), x);
 }
 
 ActuatorClosedLoop::Vector ActuatorClosedLoop::derivative(double t, const Vector& x) const {

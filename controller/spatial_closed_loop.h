@@ -3,7 +3,9 @@
 // second-order actuator per gimbal axis. Each is a system for the one RK4 loop
 // (sim/simulate.h), its altitude component pz (kAltitude). The law regulates to `reference`
 // with law.gains or, when `tracking` is set, follows a planned reference with a gain
-// schedule (as the planar loops, controller/closed_loop.h).
+// schedule (as the planar loops, controller/closed_loop.h). With `plant_motor` the truth
+// thrust, mass and inertia (Jx, Jy, Jz alike) follow a solid motor at each stage's time
+// (sim/propulsion.h spatial::vehicle_at; `plant` holds the loaded vehicle).
 #pragma once
 
 #include <memory>
@@ -13,6 +15,7 @@
 #include "unthrottled/controller/spatial_reference.h"
 #include "unthrottled/controller/spatial_tvlqr.h"
 #include "unthrottled/sim/actuator.h"
+#include "unthrottled/sim/propulsion.h"
 #include "unthrottled/sim/spatial_state.h"
 
 namespace unthrottled::spatial {
@@ -41,12 +44,17 @@ struct Guidance {
 /// Guidance at t: `tracking` when set, else (reference, law.gains).
 Guidance guidance_at(const Law& law, const Reference& reference, const Tracking* tracking, double t);
 
-/// What every closed loop holds: the truth vehicle, the law and what it follows.
+/// What every closed loop holds: the truth vehicle (with its motor, when it has one), the
+/// law and what it follows.
 struct LoopParts {
   Vehicle plant;
   Law law;
   Reference reference;
   std::shared_ptr<const Tracking> tracking = nullptr;  ///< set: follow a planned reference
+  std::shared_ptr<const Motor> plant_motor = nullptr;  ///< set: truth T(t), m(t), J(t)
+
+  /// The truth vehicle at time t.
+  Vehicle plant_at(double t) const { return plant_motor ? vehicle_at(*plant_motor, plant, t) : plant; }
 };
 
 struct FullClosedLoop : LoopParts, SharedPhaseSteps<FullClosedLoop> {
@@ -58,8 +66,8 @@ struct FullClosedLoop : LoopParts, SharedPhaseSteps<FullClosedLoop> {
   Vector derivative(double t, const Vector& x) const;
   Vector derivative_at_phase(double t, const Phase& phase, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
-  /// x' and the logged sample under the law's command c (the integral loop's too).
-  Vector derivative_under(const Command& c, const Vector& x) const;
+  /// x' at time t and the logged sample under the law's command c (the integral loop's too).
+  Vector derivative_under(double t, const Command& c, const Vector& x) const;
   ControlSample sample_under(const Command& c, const Vector& x) const;
 };
 
@@ -72,7 +80,7 @@ struct AveragedClosedLoop : LoopParts {
   Vector derivative(double t, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
   /// x' and the logged sample at t under the averaged input u.
-  Vector derivative_under(const Input& u, const Vector& x) const;
+  Vector derivative_under(double t, const Input& u, const Vector& x) const;
   ControlSample sample_under(double t, const Input& u) const;
 };
 
@@ -88,7 +96,7 @@ struct ActuatorClosedLoop : LoopParts, SharedPhaseSteps<ActuatorClosedLoop> {
   Vector derivative(double t, const Vector& x) const;
   Vector derivative_at_phase(double t, const Phase& phase, const Vector& x) const;
   ControlSample sample(double t, const Vector& x) const;
-  Vector derivative_under(const Command& c, const Vector& x) const;
+  Vector derivative_under(double t, const Command& c, const Vector& x) const;
   ControlSample sample_under(const Command& c, const Vector& x) const;
 };
 

@@ -18,7 +18,7 @@ typename System::Vector extended(const Body& body) {
 FlightRecord fly(const FlightSetup& setup) {
   if (setup.integral && setup.tracking)
     throw std::invalid_argument("fly: integral action regulates to a setpoint; it has no tracking form");
-  const LoopParts parts{setup.plant, setup.law, setup.reference, setup.tracking};
+  const LoopParts parts{setup.plant, setup.law, setup.reference, setup.tracking, setup.plant_motor};
   auto record = [&](const auto& system, const auto& x0) {
     const auto result = simulate(system, 0.0, x0, setup.options);
     return flight_record<FlightRecord, kStateDim>(

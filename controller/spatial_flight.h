@@ -15,8 +15,9 @@ namespace unthrottled::spatial {
 
 struct FlightSetup {
   PlantModel model = PlantModel::kFull;
-  Vehicle plant;  ///< truth vehicle
-  Law law;
+  Vehicle plant;  ///< truth vehicle (loaded, with a plant_motor)
+  std::shared_ptr<const Motor> plant_motor;  ///< set: truth T(t), m(t), J(t) of a solid motor
+  Law law;  ///< law.motor: its nominal T(t)
   Reference reference;
   std::optional<Actuator> actuator;  ///< required for PlantModel::kActuator (both axes)
   std::shared_ptr<const Tracking> tracking;  ///< set: follow a planned reference

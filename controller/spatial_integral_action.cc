@@ -58,7 +58,7 @@ AveragedIntegralClosedLoop::Vector AveragedIntegralClosedLoop::derivative(double
                                                                           const Vector& x) const {
   const AveragedCommand a = command(t, x);
   Vector dx;
-  dx.head<kStateDim>() = derivative_under(a.u, x.head<kStateDim>());
+  dx.head<kStateDim>() = derivative_under(t, a.u, x.head<kStateDim>());
   dx.tail<kIntegralDim>() = integrator_rate(integrator_gate(law, a), reference, x.head<kStateDim>());
   return dx;
 }

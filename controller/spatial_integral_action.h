@@ -75,7 +75,7 @@ struct IntegralClosedLoop : Base, SharedPhaseSteps<IntegralClosedLoop<Base>> {
   Vector derivative_at_phase(double t, const Phase& phase, const Vector& x) const {
     const Command c = command_at_phase(t, phase, x);
     Vector dx;
-    dx.template head<kBodyDim>() = Base::derivative_under(c, x.template head<kBodyDim>());
+    dx.template head<kBodyDim>() = Base::derivative_under(t, c, x.template head<kBodyDim>());
     dx.template tail<kIntegralDim>() =
         integrator_rate(integrator_gate(this->law, c), this->reference, x.template head<kStateDim>());
     return dx;

@@ -27,7 +27,10 @@ struct Law {
   ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;
   Oscillation oscillation = Oscillation::kInnerAxis;
   double thrust_increment_min = std::numeric_limits<double>::quiet_NaN();  ///< cached dT_min
-  std::shared_ptr<const Motor> motor;  ///< set: nominal thrust T(t) of a solid motor
+  /// set: nominal thrust T(t) of a solid motor, so A(dT) and dT_min = T(t) (a(A_max) - 1)
+  /// follow it; before ignition and after burnout T = 0 leaves dT = 0 and A = 0 (the mean
+  /// deflection is still commanded, with no thrust to steer by), as the planar law.
+  std::shared_ptr<const Motor> motor;
   bool thrust_modulation = true;       ///< false: plain TVC (A = 0, dT = 0)
 
   /// The factor model the oscillation realizes (cos A for the conical one).

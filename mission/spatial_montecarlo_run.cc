@@ -24,7 +24,7 @@ const RunColumns& spatial_run_columns() {
        "px0", "py0", "pz0", "vx0", "vy0", "vz0", "tilt_x0_deg", "tilt_y0_deg", "roll0_deg",
        "wx0_deg_s", "wy0_deg_s", "wz0_deg_s", "actuator_wn_rad_s", "actuator_damping",
        "misalignment_1_deg", "misalignment_2_deg", "wind_x_n", "wind_y_n", "wind_z_n",
-       "roll_torque_n_m", "delay_s"},
+       "roll_torque_n_m", "delay_s", "motor_thrust_scale", "burn_time_stretch", "ignition_delay_s"},
       {"stop_time_s", "px", "py", "pz", "vx", "vy", "vz", "tilt_x_deg", "tilt_y_deg", "roll_deg",
        "position_error_m", "speed_m_s", "tilt_deg", "max_tilt_deg"}};
   return columns;
@@ -41,7 +41,8 @@ RunRow spatial_run_row(const spatial::RunOutcome& o) {
   for (int i = 0; i < 3; ++i) v.push_back(d.initial_state[st::kWx + i] * kRadToDeg);
   v.insert(v.end(), {d.actuator_natural_frequency, d.actuator_damping,
                      d.misalignment[0] * kRadToDeg, d.misalignment[1] * kRadToDeg,
-                     d.wind_force[0], d.wind_force[1], d.wind_force[2], d.roll_torque, d.delay});
+                     d.wind_force[0], d.wind_force[1], d.wind_force[2], d.roll_torque, d.delay,
+                     d.motor.thrust_scale, d.motor.burn_time_stretch, d.motor.ignition_delay});
   row.stop_reason = o.flight.stop_reason;
   const spatial::State& x = o.flight.final_state;
   std::vector<double>& w = row.outcome;

@@ -8,8 +8,10 @@
 namespace unthrottled {
 
 /// The draws (scales, initial state with angles in degrees, actuator, misalignment in
-/// degrees, wind, roll torque, delay) and the outcome (stop time, final p, v, tilt and roll
-/// in degrees, position error, speed, tilt and largest tilt in degrees) of a spatial run.
+/// degrees, wind, roll torque, delay, and the motor's thrust scale, burn-time stretch and
+/// ignition delay as the planar columns: 1, 1, 0 without a motor) and the outcome (stop
+/// time, final p, v, tilt and roll in degrees, position error, speed, tilt and largest tilt
+/// in degrees) of a spatial run.
 const RunColumns& spatial_run_columns();
 
 RunRow spatial_run_row(const spatial::RunOutcome& o);

@@ -100,6 +100,8 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
 
 spatial::ReferenceTrajectory load_spatial_reference(const std::string& file, const Scenario& s) {
   if (!s.spatial) throw InputError(s.file + ": the scenario has no 'spatial' section");
+  if (s.motor)  // a spatial plan is at constant thrust; the law would fly it with T(t)
+    throw InputError(s.file + ": motor: a spatial scenario with a motor has no motor plan to track yet");
   const CsvTable table = read_csv(file);
   std::vector<const std::vector<double>*> state;
   for (const char* name : spatial::kStateNames) state.push_back(&table.column(name));

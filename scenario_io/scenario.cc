@@ -183,11 +183,15 @@ void check_states_or_spatial(const YamlReader& top) {
   }
 }
 
-// The spatial lander has no solid motor yet.
+// The spatial vehicle is built from the planar one, so with a motor it is the loaded one at
+// the motor's average thrust (read_motor). Its motor is flown (simulate, lqr, montecarlo),
+// not yet planned: the spatial planner has no motor phase.
 void read_spatial(YamlReader& top, Scenario* s) {
   YamlReader* spatial = top.optional_section("spatial");
   if (!spatial) return;
-  if (s->motor) top.fail("spatial", "a solid motor is not available for the spatial lander yet");
+  if (s->motor && s->planner)
+    top.fail("planner", "the spatial planner has no motor phase yet: a spatial scenario with a motor: "
+                        "section runs simulate, lqr and montecarlo (regulation to the setpoint)");
   s->spatial = read_spatial_settings(*spatial, s->vehicle);
 }
 

@@ -105,7 +105,8 @@ void add_discrete_law(std::vector<ScenarioKey>& t) {
 void add_motor_and_controller(std::vector<ScenarioKey>& t) {
   // No field: read by read_motor (scenario.cc) into a MotorSection, then its file loaded.
   t.push_back({.name = "motor", .type = K::kSection,
-               .meaning = "a solid motor: its thrust curve sets T(t), m(t), J(t)"});
+               .meaning = "a solid motor: its thrust curve sets T(t), m(t), J(t) (a spatial lander's Jx, Jy, Jz "
+                          "alike; flown by simulate, lqr and montecarlo, not yet planned)"});
   t.push_back({.section = "motor", .name = "file", .type = K::kWord, .required = true,
                .constraint = "a readable RASP .eng file whose motor gives T/W > 1 and burns less than vehicle.mass",
                .meaning = "the .eng file, relative to the scenario's folder",
@@ -118,7 +119,7 @@ void add_motor_and_controller(std::vector<ScenarioKey>& t) {
                .meaning = "ignition time of flights without a plan (a plan chooses its own)",
                .field = field(&MotorSection::ignition_time)});
   t.push_back({.section = "motor", .name = "scale_inertia", .type = K::kBoolean, .value = true,
-               .meaning = "J scales with m(t) as the propellant burns",
+               .meaning = "J scales with m(t) as the propellant burns (spatial: Jx, Jy and Jz)",
                .field = field(&MotorSection::scale_inertia)});
   const ControllerSettings c;
   t.push_back({.name = "controller", .type = K::kSection, .required = true,

@@ -55,11 +55,11 @@ void add_spatial(std::vector<ScenarioKey>& t) {
                .meaning = "a spatial (6-DoF) lander: the vehicle section's body made 3-D, flown "
                           "with the two-axis gimbal (docs/model.md); replaces initial_state and setpoint"});
   t.push_back({.section = sec, .name = "roll_inertia", .type = K::kNumber, .unit = "kg m^2",
-               .required = true, .bound = above(0.0), .meaning = "Jz, about the roll (long) axis",
+               .required = true, .bound = above(0.0), .meaning = "Jz, about the roll (long) axis (loaded, with a motor)",
                .field = element(at(&S::vehicle, &spatial::Vehicle::inertia), 2)});
   t.push_back({.section = sec, .name = "lateral_inertia", .type = K::kNumbers, .unit = "kg m^2",
                .default_note = "vehicle.inertia for both", .bound = above(0.0), .count = 2,
-               .meaning = "Jx, Jy about the body's lateral axes",
+               .meaning = "Jx, Jy about the body's lateral axes (loaded, with a motor)",
                .field = setter(&set_lateral_inertia)});
   t.push_back({.section = sec, .name = "gimbal_limit", .type = K::kWord, .value = std::string("cone"),
                .meaning = "cone: |delta|_2 <= delta_max; per_axis: each angle within +/- delta_max",

@@ -99,6 +99,8 @@ spatial::FlightSetup scenario_spatial_flight(const Scenario& s, PlantModel model
   f.plant = sp.vehicle;
   f.law = spatial::make_law(sp.vehicle, gains, s.controller.nu_hz, s.controller.thrust_factor_model,
                             sp.oscillation);
+  f.law.motor = scenario_motor(s);  // nominal T(t); the truth flies the same motor
+  f.plant_motor = f.law.motor;
   f.reference = spatial::hover_reference(sp.vehicle, sp.setpoint_position, sp.setpoint_roll);
   f.reference.r.segment<3>(spatial::error::kVx) = sp.setpoint_velocity;
   if (s.controller.integral_weights) {  // the horizontal weight on px and py alike

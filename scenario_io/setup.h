@@ -42,14 +42,15 @@ FlightSetup scenario_flight(const Scenario& s, PlantModel model, const Oscillato
 LqrResult scenario_spatial_lqr(const Scenario& s);
 
 /// Setpoint regulation flight of a spatial scenario with `model`: the spatial law with the
-/// hover LQR gains, the scenario's oscillation and frequency. Throws InputError for a
+/// hover LQR gains, the scenario's oscillation and frequency; with a motor, the law's nominal
+/// and the plant's truth T(t), m(t), J(t) are the scenario's motor. Throws InputError for a
 /// planar scenario or kActuator without an actuator section.
 spatial::FlightSetup scenario_spatial_flight(const Scenario& s, PlantModel model);
 
 /// The Monte Carlo campaign of a spatial scenario: its regulation law to the setpoint (the
 /// full model's flight setup), the `dispersions:` section's spreads on every axis alike
-/// (spatial::matched) with the `spatial.dispersions` roll spreads, the setpoint's px, py as
-/// the target.
+/// (spatial::matched, the motor's included) with the `spatial.dispersions` roll spreads, the
+/// setpoint's px, py as the target.
 spatial::CampaignSetup scenario_spatial_campaign(const Scenario& s);
 
 /// scenario_spatial_flight held at the setpoint as hover (its velocity 0): what `floquet`

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "motor_test_support.h"
 #include "unthrottled/controller/closed_loop.h"
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/lqr.h"
@@ -18,17 +19,9 @@
 namespace unthrottled {
 namespace {
 
+using testing::g_like;
 using testing::kQ;
 using testing::kR;
-
-ThrustCurve g_like() {
-  ThrustCurve c;
-  c.name = "G-LIKE";
-  c.propellant_mass = 0.0625;
-  c.loaded_mass = 0.1197;
-  c.points = {{0.035, 30.5}, {0.13, 40.7}, {1.8, 35.3}, {2.6, 24.3}, {3.8, 7.6}, {4.8, 0.0}};
-  return c;
-}
 
 ThrustCurve flat(double thrust, double propellant) {
   ThrustCurve c;

@@ -9,20 +9,14 @@
 
 #include <cmath>
 
+#include "motor_test_support.h"
 #include "unthrottled/sim/dynamics.h"
 #include "unthrottled/sim/propulsion.h"
 
 namespace unthrottled {
 namespace {
 
-ThrustCurve g_like() {
-  ThrustCurve c;
-  c.name = "G-LIKE";
-  c.propellant_mass = 0.0625;
-  c.loaded_mass = 0.1197;
-  c.points = {{0.035, 30.5}, {0.13, 40.7}, {1.8, 35.3}, {2.6, 24.3}, {3.8, 7.6}, {4.8, 0.0}};
-  return c;
-}
+using testing::g_like;
 
 Vehicle loaded_vehicle() {
   Vehicle v = paper_vehicle();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -85,6 +86,36 @@ inline spatial::FlightSetup spatial_setup(PlantModel model) {
   s.options.step = 1.0 / 600.0;
   s.options.t_max = 6.0;
   return s;
+}
+
+/// A spatial scenario with solid_landing.yaml's lander and motor (the G25 lit at 0.3 s,
+/// falling at 2 m/s from 20 m, 2 m and 1 m off in x and y), regulated to a 0.3 m/s descent
+/// onto the origin, with the planar campaign's spreads; `extra` is appended (a section).
+/// Without a plan it does not land: T/W stays above 1/a(delta_max) for most of the burn, so
+/// it climbs, then falls after burnout. Line 7 is `motor:`, line 11 `controller:`.
+inline std::string spatial_motor_scenario_yaml(const std::string& extra = "") {
+  return "name: spatial_solid\n"                                                   // 1
+         "vehicle:\n"                                                              // 2
+         "  mass: 2.4\n"                                                           // 3
+         "  inertia: 0.096\n"                                                      // 4
+         "  lever_arm: 0.45\n"                                                     // 5
+         "  delta_max_deg: 30\n"                                                   // 6
+         "motor:\n"                                                                // 7
+         "  file: " UNTHROTTLED_SOURCE_DIR "/data/motors/AeroTech_G25.eng\n"       // 8
+         "  name: G25\n"                                                           // 9
+         "  ignition_time_s: 0.3\n"                                                // 10
+         "controller:\n"                                                           // 11
+         "  nu_hz: 8\n"                                                            // 12
+         "  thrust_factor: paper\n"                                                // 13
+         "spatial:\n"                                                              // 14
+         "  roll_inertia: 0.003\n"                                                 // 15
+         "  gimbal_limit: cone\n"                                                  // 16
+         "  initial_state: {px: -2, py: 1, pz: 20, vx: 1, vy: -0.5, vz: -2}\n"    // 17
+         "  setpoint: {px: 0, py: 0, pz: 0, vz: -0.3}\n"                           // 18
+         "actuator: {natural_frequency_rad_s: 50, damping: 0.7}\n"                 // 19
+         "simulation: {steps_per_period: 200, t_max_s: 8, models: [full, averaged, actuator]}\n"  // 20
+         "dispersions: {model: full}\n" +                                          // 21
+         extra;
 }
 
 }  // namespace unthrottled::testing

@@ -1,0 +1,126 @@
+// A spatial scenario with a motor: section through the program: `simulate` flies the motor
+// (no thrust to modulate before the file's ignition time), `montecarlo` writes the motor's
+// draws beside the spatial ones with the same bytes on 1 and 2 threads, and the commands
+// with no motor form yet refuse it in one line without writing anything.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "spatial_test_support.h"
+#include "test_support.h"
+
+namespace unthrottled {
+namespace {
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) rows.push_back(cells(line));
+  return rows;
+}
+
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+}
+
+std::string write_scenario(const testing::TempDir& dir, const std::string& extra = "") {
+  const std::string path = (dir / "s.yaml").string();
+  std::ofstream(path) << testing::spatial_motor_scenario_yaml(extra);
+  return path;
+}
+
+// The law's dT and A are 0 until the motor lights at ignition_time_s = 0.3 s (T = 0 leaves
+// nothing to modulate), and the oscillation runs once the motor burns.
+TEST(SpatialMotorCli, SimulateFliesTheMotorInEveryModel) {
+  const testing::TempDir dir;
+  const std::string scenario = write_scenario(dir);
+  const auto r = testing::run_unthrottled("simulate '" + scenario + "' --out '" + dir.str() + "/o'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* model : {"full", "averaged", "actuator"}) {
+    const auto rows = csv_rows(testing::read_file(dir.str() + "/o/" + model + "/trajectory.csv"));
+    ASSERT_GT(rows.size(), 2u) << model;
+    const std::size_t t = column(rows[0], "t"), dT = column(rows[0], "dT"), A = column(rows[0], "A");
+    ASSERT_LT(A, rows[0].size()) << model;
+    double largest_amplitude = 0.0;
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      if (std::stod(rows[k][t]) < 0.3) {
+        EXPECT_EQ(std::stod(rows[k][dT]), 0.0) << model << " row " << k;
+        EXPECT_EQ(std::stod(rows[k][A]), 0.0) << model << " row " << k;
+      } else {
+        largest_amplitude = std::max(largest_amplitude, std::stod(rows[k][A]));
+      }
+    }
+    EXPECT_GT(largest_amplitude, 0.0) << model;
+  }
+  const auto lqr = testing::run_unthrottled("lqr '" + scenario + "'");
+  ASSERT_EQ(lqr.exit_code, 0) << lqr.output;
+  EXPECT_NE(lqr.output.find("K_delta_bar_1"), std::string::npos) << lqr.output;
+}
+
+// The motor's three draws follow the spatial draws in runs.csv, spread around 1, 1, 0.
+TEST(SpatialMotorCli, MontecarloWritesTheMotorDrawsWithTheSameBytesOnAnyThreadCount) {
+  const testing::TempDir dir;
+  const std::string scenario = write_scenario(dir);
+  for (int threads : {1, 2}) {
+    const auto r = testing::run_unthrottled("montecarlo '" + scenario + "' --runs 4 --seed 3 --threads " +
+                                            std::to_string(threads) + " --out '" + dir.str() + "/" +
+                                            std::to_string(threads) + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  for (const char* file : {"/runs.csv", "/summary.json"})
+    EXPECT_EQ(testing::read_file(dir.str() + "/1" + file), testing::read_file(dir.str() + "/2" + file)) << file;
+  const auto rows = csv_rows(testing::read_file(dir.str() + "/1/runs.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  const std::vector<std::string>& header = rows[0];
+  const std::size_t delay = column(header, "delay_s");
+  ASSERT_LT(delay + 3, header.size());
+  EXPECT_EQ(header[delay + 1], "motor_thrust_scale");
+  EXPECT_EQ(header[delay + 2], "burn_time_stretch");
+  EXPECT_EQ(header[delay + 3], "ignition_delay_s");
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_NE(std::stod(rows[k][delay + 1]), 1.0) << k;
+    EXPECT_NE(std::stod(rows[k][delay + 2]), 1.0) << k;
+    EXPECT_NE(std::stod(rows[k][delay + 3]), 0.0) << k;
+  }
+}
+
+TEST(SpatialMotorCli, CommandsWithoutAMotorFormRefuseItInOneLineAndWriteNothing) {
+  const testing::TempDir dir;
+  const std::string scenario = write_scenario(dir);
+  const auto floquet = testing::run_unthrottled("floquet '" + scenario + "'");
+  EXPECT_EQ(floquet.exit_code, 2) << floquet.output;
+  EXPECT_NE(floquet.output.find("s.yaml: motor: floquet of the spatial hover orbit needs a constant thrust"),
+            std::string::npos)
+      << floquet.output;
+  const std::string reference = (dir / "reference.csv").string();
+  std::ofstream(reference) << "t,px\n0,0\n";
+  const auto track = testing::run_unthrottled("track '" + scenario + "' --reference '" + reference + "' --out '" +
+                                              dir.str() + "/t'");
+  EXPECT_NE(track.exit_code, 0) << track.output;
+  EXPECT_NE(track.output.find("s.yaml: motor: a spatial scenario with a motor has no motor plan to track yet"),
+            std::string::npos)
+      << track.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "t"));
+  const std::string planned = (dir / "p.yaml").string();
+  std::ofstream(planned) << testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\n");
+  const auto plan = testing::run_unthrottled("plan '" + planned + "' --out '" + dir.str() + "/p'");
+  EXPECT_EQ(plan.exit_code, 2) << plan.output;
+  EXPECT_NE(plan.output.find("p.yaml:22: planner: the spatial planner has no motor phase yet"), std::string::npos)
+      << plan.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "p"));
+}
+
+}  // namespace
+}  // namespace unthrottled
