@@ -5,6 +5,7 @@
 #include "unthrottled/guidance/spatial_guidance.h"
 #include "unthrottled/mission/number_text.h"
 #include "unthrottled/mission/plan_run.h"
+#include "unthrottled/planner/spatial_motor_phase.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/sim/spatial_dynamics.h"
@@ -17,7 +18,9 @@ SpatialPlanRun plan_spatial_scenario(const Scenario& s, bool verbose) {
   run.guess = run.problem.settings.initial_guess;
   spatial::GuessTrajectory guess;
   switch (run.guess) {
-    case InitialGuessKind::kLqrFlight: guess = scenario_spatial_lqr_guess(s); break;
+    case InitialGuessKind::kLqrFlight:  // a motor plan starts from the ignition guess, as planar
+      guess = run.problem.motor ? spatial::ignition_guess(run.problem) : scenario_spatial_lqr_guess(s);
+      break;
     case InitialGuessKind::kStraightLine: guess = spatial::straight_line_guess(run.problem); break;
     case InitialGuessKind::kFile: throw InputError(s.file + ": planner.initial_guess: file is not available for a spatial plan");
   }
@@ -39,7 +42,9 @@ SpatialPlannedSamples spatial_planned_samples(const SpatialPlanRun& run) {
     out.plan_x.push_back(p.plan_state_at(t));
     out.x.push_back(spatial::spatial_state_of(out.plan_x.back()));
     out.u.push_back(u);
-    out.amplitude.push_back(oscillation_amplitude(u[spatial::input::kThrustIncrement], p.thrust, p.thrust_factor_model));
+    const double thrust = p.thrust_at(t);  // 0 on a motor's coast: no oscillation there
+    out.amplitude.push_back(
+        thrust > 0.0 ? oscillation_amplitude(u[spatial::input::kThrustIncrement], thrust, p.thrust_factor_model) : 0.0);
   }
   return out;
 }
@@ -76,6 +81,18 @@ nlohmann::ordered_json spatial_plan_json(const Scenario& s, const SpatialPlanRun
                                        f[ps::kPy] - run.problem.settings.target_py);
   j["touchdown_tilt"] = std::hypot(f[ps::kSx], f[ps::kSy]);
   j["roll_change"] = f[ps::kRoll] - p.plan_x.front()[ps::kRoll];
+  if (run.problem.motor) {  // as the planar plan.json's motor fields
+    const spatial::State& ignition = p.x.front();
+    j["motor"] = run.problem.motor->curve().name;
+    j["ignition_time"] = p.ignition_time;
+    j["powered_duration"] = p.powered_duration();
+    j["touchdown_time"] = p.tf;
+    j["burnout_time"] = p.ignition_time + run.problem.motor->burn_time();
+    j["ignition_altitude"] = ignition[spatial::state::kPz];
+    j["ignition_speed"] = ignition.segment<3>(spatial::state::kVx).norm();
+    j["touchdown_thrust"] = p.point_thrust.back();
+    j["touchdown_mass"] = p.point_mass.back();
+  }
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include "unthrottled/planner/nlp_instance_detail.h"
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/planner/solvers_detail.h"
+#include "unthrottled/planner/spatial_motor_phase.h"
 #include "unthrottled/planner/spatial_transcription.h"
 #include "unthrottled/sim/attitude.h"
 #include "unthrottled/sim/spatial_dynamics.h"
@@ -48,20 +49,35 @@ spatial::PlanResult solve_plan(const spatial::PlanProblem& problem, const spatia
 namespace unthrottled::spatial {
 namespace {
 
-// Segment index k and fraction s in [0, 1] of time t.
+// Segment index k and fraction s in [0, 1] of flight time t (from ignition with a motor).
 void locate(const PlannedTrajectory& p, double t, int* k, double* s) {
-  const double h = p.tf / p.segments;
-  *k = std::clamp(static_cast<int>(std::floor(t / h)), 0, p.segments - 1);
-  *s = std::clamp((t - *k * h) / h, 0.0, 1.0);
+  const double h = p.powered_duration() / p.segments;
+  const double tau = t - p.ignition_time;
+  *k = std::clamp(static_cast<int>(std::floor(tau / h)), 0, p.segments - 1);
+  *s = std::clamp((tau - *k * h) / h, 0.0, 1.0);
 }
 
 }  // namespace
 
+double PlannedTrajectory::thrust_at(double time) const {
+  if (!motor || point_thrust.size() < 2) return thrust;
+  if (time < ignition_time) return 0.0;
+  const double position = std::clamp((time - ignition_time) / powered_duration(), 0.0, 1.0) * (point_thrust.size() - 1.0);
+  const std::size_t k = std::min(static_cast<std::size_t>(position), point_thrust.size() - 2);
+  const double f = position - k;
+  return (1.0 - f) * point_thrust[k] + f * point_thrust[k + 1];
+}
+
 PlanState PlannedTrajectory::plan_state_at(double time) const {
+  if (time < ignition_time) {  // the coast that ends in the first point
+    const double dt = time - ignition_time;
+    const State x = coast_state(spatial_state_of(plan_x.front()), dt, coast_acceleration);
+    return plan_state_of(x, plan_x.front()[plan_state::kRoll] + dt * plan_x.front()[plan_state::kWz]);
+  }
   int k;
   double s;
   locate(*this, time, &k, &s);
-  const double h = tf / segments;
+  const double h = powered_duration() / segments;
   const std::vector<PlanState>& x = plan_x;
   const std::vector<PlanState>& xdot = plan_xdot;
   if (transcription == TranscriptionMethod::kHermiteSimpson) {
@@ -91,12 +107,13 @@ Eigen::Vector3d PlannedTrajectory::input_polynomial_at(double time) const {
 }
 
 Input PlannedTrajectory::input_at(double time) const {
+  if (time < ignition_time) return Input::Zero();
   const Eigen::Vector3d v = input_polynomial_at(time);
   // The mean first (it steers), the amplitude within what is left of the limit.
   Gimbal mean(v[0], v[1]);
   if (mean.norm() > delta_max) mean *= delta_max / mean.norm();
   const double amplitude = std::clamp(std::sqrt(std::max(v[2], 0.0)), 0.0, std::max(0.0, delta_max - mean.norm()));
-  return Input(mean[0], mean[1], thrust * (thrust_factor(amplitude, thrust_factor_model) - 1.0), 0.0);
+  return Input(mean[0], mean[1], thrust_at(time) * (thrust_factor(amplitude, thrust_factor_model) - 1.0), 0.0);
 }
 
 PlanState plan_state_of(const State& x, double roll_near) {
@@ -122,6 +139,7 @@ State spatial_state_of(const PlanState& p) {
 GuessTrajectory warm_start_guess(const PlanResult& previous) {
   GuessTrajectory g;
   g.t = previous.trajectory.t;
+  g.ignition_time = previous.trajectory.ignition_time;
   g.x = previous.trajectory.x;
   g.u = previous.trajectory.u;
   g.z = previous.z;
@@ -132,6 +150,7 @@ GuessTrajectory warm_start_guess(const PlanResult& previous) {
 }
 
 GuessTrajectory straight_line_guess(const PlanProblem& problem) {
+  if (problem.motor) return ignition_guess(problem);
   const PlannerSettings& s = problem.settings;
   const double duration = s.tf_guess > 0.0 ? s.tf_guess : 0.5 * (s.tf_min + s.tf_max);
   const Eigen::Vector3d start = problem.initial_state.segment<3>(state::kPx);

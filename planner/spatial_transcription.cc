@@ -20,10 +20,20 @@ std::string format(const char* pattern, double a, double b = 0.0) {
 }
 
 // A generic point (no special values) at which the sparsity of df/dz is read off.
-PointVariables<CurvedJet> generic_point_jets() {
+template <class J>
+PointVariables<J> generic_point_jets() {
   double b[Transcription::kStride] = {0.31, -0.27, 0.72, 0.23, 0.19, -0.41, 0.11, -0.21,
                                       0.17, 0.27, -0.13, 0.08, 0.07, -0.05, 0.09};
-  return point_jets(b, 0);
+  return point_jets<J>(b, 0);
+}
+
+// Generic propulsion values (no special zeros) for the sparsity with a motor.
+PropulsionDerivatives generic_motor_propulsion() {
+  PropulsionDerivatives p;
+  p.thrust = 30.7, p.thrust_rate = -1.3, p.thrust_curvature = 0.7;
+  p.mass = 2.9, p.mass_rate = -0.011, p.mass_curvature = 0.003;
+  p.inertia = 0.97, p.inertia_rate = -0.004, p.inertia_curvature = 0.001;
+  return p;
 }
 
 }  // namespace
@@ -35,12 +45,16 @@ Transcription::Transcription(const PlanProblem& problem, GuessTrajectory guess)
   if (!(s.tf_min > 0.0 && s.tf_min <= s.tf_max))
     throw std::invalid_argument("planner: need 0 < tf_min <= tf_max");
   if (s.glide_slope) throw std::invalid_argument("planner: the spatial planner has no glide slope");
-  if (s.objective == PlanObjective::kCentered)
-    throw std::invalid_argument("planner: the spatial planner has no centered objective");
   hermite_simpson_ = s.transcription == TranscriptionMethod::kHermiteSimpson;
   segments_ = s.segments;
   points_ = hermite_simpson_ ? 2 * segments_ + 1 : segments_ + 1;
   tilt_bound_ = s.theta_max * s.theta_max;
+  thrust_term_ = thrust_term(problem_, factor_);
+  if (!(thrust_term_.weight >= 0.0 && std::isfinite(thrust_term_.weight)))
+    throw std::invalid_argument("planner: the centered objective needs a positive thrust");
+  duration_min_ = s.tf_min;
+  duration_max_ = s.tf_max;
+  if (problem_.motor) check_motor_problem();
   initial_state_ = plan_state_of(problem_.initial_state);
   double roll = initial_state_[plan_state::kRoll];
   for (const State& x : guess_.x) {
@@ -60,18 +74,27 @@ Transcription::Transcription(const PlanProblem& problem, GuessTrajectory guess)
                 {plan_state::kWx, plan_state::kWy, 0.0, 0.0, s.q_tolerance}};
   for (int k = 0; k < static_cast<int>(touchdown_.size()); ++k)
     if (touchdown_[k].tolerance > 0.0) touchdown_rows_.push_back(k);
-  constraints_ = touchdown_row0_ + static_cast<int>(touchdown_rows_.size());
+  coast_row0_ = touchdown_row0_ + static_cast<int>(touchdown_rows_.size());
+  constraints_ = coast_row0_ + (motor_ ? kPlanStateDim : 0);
 
   // df/dz's columns per row at a generic point, and the check that the jets' seeds hold
   // every curved variable: no row may depend on p or v except p' = v.
-  const PlanStateT<CurvedJet> f = point_dynamics(generic_point_jets(), problem_, factor_);
-  for (int i = 0; i < kPlanStateDim; ++i) {
-    row_columns_[i].clear();
-    if (i < plan_state::kVx) row_columns_[i].push_back(plan_state::kVx + i);
-    for (int c = 0; c < kCurvedCount; ++c)
-      if (f[i].g[c] != 0.0) row_columns_[i].push_back(kCurvedFirst + c);
-    if (i < plan_state::kVx && !row_columns_[i].empty() && row_columns_[i].size() != 1)
-      throw std::logic_error("planner: p' depends on more than v");
+  const auto columns = [this](const auto& f) {
+    for (int i = 0; i < kPlanStateDim; ++i) {
+      row_columns_[i].clear();
+      if (i < plan_state::kVx) row_columns_[i].push_back(plan_state::kVx + i);
+      for (int c = 0; c < kCurvedCount; ++c)
+        if (f[i].g[c] != 0.0) row_columns_[i].push_back(kCurvedFirst + c);
+      if (i < plan_state::kVx && !row_columns_[i].empty() && row_columns_[i].size() != 1)
+        throw std::logic_error("planner: p' depends on more than v");
+    }
+  };
+  if (motor_) {
+    columns(point_dynamics(generic_point_jets<MotorCurvedJet>(),
+                           propulsion_jets<MotorCurvedJet>(generic_motor_propulsion(), problem_.vehicle.inertia, kTauSlot),
+                           problem_, factor_));
+  } else {
+    columns(point_dynamics(generic_point_jets<CurvedJet>(), problem_, factor_));
   }
   jacobian_nonzeros_ = 0;
   walk_jacobian(nullptr, nullptr, [this](int, int, double) { ++jacobian_nonzeros_; });
@@ -86,7 +109,69 @@ double PlanProblem::delta_bar_rate_max() const {
 
 double PlanProblem::thrust_increment_rate_max() const {
   if (settings.thrust_increment_rate_max) return *settings.thrust_increment_rate_max;
-  return -unthrottled::thrust_increment_min(vehicle.thrust, vehicle.delta_max, factor_model()) * nu_hz;
+  const double thrust = motor ? motor->total_impulse() / motor->burn_time() : vehicle.thrust;
+  return -unthrottled::thrust_increment_min(thrust, vehicle.delta_max, factor_model()) * nu_hz;
+}
+
+void Transcription::check_motor_problem() {
+  const PlannerSettings& s = problem_.settings;
+  if (!(s.burnout_margin >= 0.0)) throw std::invalid_argument("planner: burnout_margin must be >= 0");
+  if (!(s.thrust_smoothing >= 0.0)) throw std::invalid_argument("planner: thrust_smoothing must be >= 0");
+  const std::string coast = coast_problem(problem_);
+  if (!coast.empty()) throw std::invalid_argument("planner: " + coast);
+  motor_.emplace(planning_motor(problem_));
+  duration_max_ = powered_duration_max(problem_);
+  if (!(duration_min_ <= duration_max_))
+    throw std::invalid_argument(format("planner: the motor burns %.3f s: no powered duration >= tf_min ends "
+                                       "burnout_margin before burnout (latest %.3f s)",
+                                       motor_->burn_time(), duration_max_));
+  if (!(problem_.initial_state[state::kPz] >= 0.0))
+    throw std::invalid_argument("planner: the initial altitude must be >= 0");
+  ignition_window_ = ignition_window(problem_);
+  if (!(ignition_window_.lower >= 0.0 && ignition_window_.lower <= ignition_window_.upper))
+    throw std::invalid_argument(format("planner: no ignition time in [%.3f, %.3f] s (the coast reaches the ground "
+                                       "at the upper end)",
+                                       ignition_window_.lower, ignition_window_.upper));
+}
+
+int Transcription::jet_dim() const { return motor_ ? kCurvedCount + 1 : kCurvedCount; }
+
+std::vector<PropulsionDerivatives> Transcription::point_propulsion(double tf) const {
+  std::vector<PropulsionDerivatives> p(points_);
+  for (int j = 0; j < points_; ++j) {
+    if (motor_) {
+      p[j] = motor_->at(tf * point_fraction(j));
+    } else {
+      p[j].thrust = problem_.vehicle.thrust;
+      p[j].mass = problem_.vehicle.mass;
+      p[j].inertia = 1.0;
+    }
+  }
+  return p;
+}
+
+Propulsion<double> Transcription::values_of(const PropulsionDerivatives& p) const {
+  return propulsion_values(p, problem_.vehicle.inertia);
+}
+
+InputJet Transcription::effort_jet(const double* z, int j, const PropulsionDerivatives& p) const {
+  const PointVariables<InputJet> v = point_input_jets(z, j);
+  if (!motor_) return effort_integrand(v, constant_propulsion(problem_.vehicle), problem_, factor_, thrust_term_);
+  return effort_integrand(v, propulsion_jets<InputJet>(p, problem_.vehicle.inertia, kInputTauSlot), problem_, factor_,
+                          thrust_term_);
+}
+
+Jet<3> Transcription::thrust_rate_jet(const double* z, int pair, const std::vector<PropulsionDerivatives>& propulsion) const {
+  using J3 = Jet<3>;
+  J3 increment[2];
+  for (int e = 0; e < 2; ++e) {  // tau_j = t_p s_j: T' s_j, T'' s_j^2 in t_p
+    const int j = pair + e;
+    const double s = point_fraction(j);
+    const PropulsionDerivatives& p = propulsion[j];
+    const J3 thrust = J3::of_seed(2, p.thrust, p.thrust_rate * s, p.thrust_curvature * s * s);
+    increment[e] = thrust_increment(J3::variable(z[kStride * j + kAmplitudeSquared], e), thrust, factor_);
+  }
+  return (increment[1] - increment[0]) / J3::variable(z[tf_index()], 2);
 }
 
 double Transcription::time_weight() const { return objective_time_weight(problem_.settings); }
@@ -102,7 +187,8 @@ double Transcription::quadrature_weight(int j) const {
 }
 
 double Transcription::point_time(const double* z, int j) const {
-  return z ? z[tf_index()] * j / (points_ - 1.0) : 0.0;
+  if (!z) return 0.0;
+  return (motor_ ? z[ignition_index()] : 0.0) + z[tf_index()] * j / (points_ - 1.0);
 }
 
 void Transcription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -117,7 +203,9 @@ void Transcription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upp
     (*lower)[o + kAmplitudeSquared] = 0.0;
     (*upper)[o + kAmplitudeSquared] = s.thrust_modulation ? dmax * dmax : 0.0;
   }
-  for (int i = 0; i < kPlanStateDim; ++i) (*lower)[i] = (*upper)[i] = initial_state_[i];
+  // Without a motor x(0) is the initial state; with one it is the end of the coast (rows).
+  if (!motor_)
+    for (int i = 0; i < kPlanStateDim; ++i) (*lower)[i] = (*upper)[i] = initial_state_[i];
   const int f = kStride * (points_ - 1);
   (*lower)[f + plan_state::kPz] = (*upper)[f + plan_state::kPz] = 0.0;
   (*lower)[f + plan_state::kVz] = s.touchdown_vz_min;
@@ -127,8 +215,12 @@ void Transcription::variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upp
     (*lower)[f + t.a] = (*upper)[f + t.a] = t.center_a;
     (*lower)[f + t.b] = (*upper)[f + t.b] = t.center_b;
   }
-  (*lower)[tf_index()] = s.tf_min;
-  (*upper)[tf_index()] = s.tf_max;
+  (*lower)[tf_index()] = duration_min_;
+  (*upper)[tf_index()] = duration_max_;
+  if (motor_) {
+    (*lower)[ignition_index()] = ignition_window_.lower;
+    (*upper)[ignition_index()] = ignition_window_.upper;
+  }
 }
 
 void Transcription::constraint_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -149,11 +241,13 @@ double Transcription::objective(const double* z) const {
   const double we = effort_weight();
   double effort = 0.0;
   if (we != 0.0) {
+    const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
     for (int j = 0; j < points_; ++j)
-      effort += quadrature_weight(j) * effort_integrand(point_values(z, j), problem_, factor_);
+      effort += quadrature_weight(j) * effort_integrand(point_values(z, j), values_of(propulsion[j]), problem_, factor_, thrust_term_);
     effort *= tf / segments_;
   }
-  return time_weight() * tf + we * effort;
+  const double touchdown_time = motor_ ? z[ignition_index()] + tf : tf;
+  return time_weight() * touchdown_time + we * effort;
 }
 
 void Transcription::objective_gradient(const double* z, double* gradient, const PointValues*) const {
@@ -162,14 +256,18 @@ void Transcription::objective_gradient(const double* z, double* gradient, const 
   const double we = effort_weight();
   double d_tf = time_weight();
   if (we != 0.0) {
+    const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
     for (int j = 0; j < points_; ++j) {
-      const InputJet l = effort_integrand(point_input_jets(z, j), problem_, factor_);
+      const InputJet l = effort_jet(z, j, propulsion[j]);
       const double c = quadrature_weight(j) / segments_;
       d_tf += we * c * l.v;
+      // The integrand moves with tau_j = tf s_j.
+      if (motor_) d_tf += we * c * tf * point_fraction(j) * l.g[kInputTauSlot];
       for (int k = 0; k < kInputJetCount; ++k) gradient[kStride * j + kInputJetColumns[k]] = we * c * tf * l.g[k];
     }
   }
   gradient[tf_index()] = d_tf;
+  if (motor_) gradient[ignition_index()] = time_weight();
 }
 
 void Transcription::constraint_values(const double* z, double* g, const PointValues* points) const {
@@ -196,12 +294,13 @@ void Transcription::constraint_values(const double* z, double* g, const PointVal
     g[path_row0_ + kPathRows * j + 1] = coupling_row(p, dmax);
     g[path_row0_ + kPathRows * j + 2] = tilt_row(p.x, tilt_bound_);
   }
+  const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
   for (int j = 0; j + 1 < points_; ++j) {
     const double* a = z + kStride * j;
     const double* b = a + kStride;
     const double du[3] = {b[kDeltaBar1] - a[kDeltaBar1], b[kDeltaBar2] - a[kDeltaBar2],
-                          thrust_increment(b[kAmplitudeSquared], problem_, factor_) -
-                              thrust_increment(a[kAmplitudeSquared], problem_, factor_)};
+                          thrust_increment(b[kAmplitudeSquared], propulsion[j + 1].thrust, factor_) -
+                              thrust_increment(a[kAmplitudeSquared], propulsion[j].thrust, factor_)};
     for (std::size_t k = 0; k < rated_inputs_.size(); ++k)
       g[rate_row(j, static_cast<int>(k))] = du[rated_inputs_[k]] / tf;
   }
@@ -211,6 +310,7 @@ void Transcription::constraint_values(const double* z, double* g, const PointVal
     const double ea = xf[t.a] - t.center_a, eb = xf[t.b] - t.center_b;
     g[touchdown_row0_ + k] = ea * ea + eb * eb;
   }
+  if (motor_) Eigen::Map<PlanState>(g + coast_row0_) = x(0) - coast_point(problem_, z[ignition_index()]).x;
 }
 
 double Transcription::max_defect(const double* z) const {
@@ -227,12 +327,15 @@ Eigen::VectorXd Transcription::initial_point(const unthrottled::GuessTrajectory&
   const PlannerSettings& s = problem_.settings;
   if (guess_.t.size() < 2 || guess_.x.size() != guess_.t.size() || guess_.u.size() != guess_.t.size())
     throw std::invalid_argument("planner: the initial guess needs at least 2 samples of x and u");
-  const double duration = guess_.t.back();
-  const double tf = std::clamp(duration, s.tf_min, s.tf_max);
+  // With a motor the guess's powered phase starts at its ignition time.
+  const double start = motor_ ? std::clamp(guess_.ignition_time, guess_.t.front(), guess_.t.back()) : 0.0;
+  const double duration = guess_.t.back() - start;
+  const double tf = std::clamp(duration, duration_min_, duration_max_);
   const double dmax = problem_.vehicle.delta_max;
+  const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
   Eigen::VectorXd z(variables());
   for (int j = 0; j < points_; ++j) {
-    const double t = duration * j / (points_ - 1.0);
+    const double t = start + duration * j / (points_ - 1.0);
     const std::size_t k = std::min<std::size_t>(
         std::upper_bound(guess_.t.begin(), guess_.t.end(), t) - guess_.t.begin(), guess_.t.size() - 1);
     const std::size_t a = k == 0 ? 0 : k - 1;
@@ -245,10 +348,15 @@ Eigen::VectorXd Transcription::initial_point(const unthrottled::GuessTrajectory&
     b[kDeltaBar1] = std::clamp(u[input::kDeltaBar1], -dmax, dmax);
     b[kDeltaBar2] = std::clamp(u[input::kDeltaBar2], -dmax, dmax);
     const double amplitude =
-        std::min(oscillation_amplitude(u[input::kThrustIncrement], problem_.vehicle.thrust, factor_), dmax);
+        std::min(oscillation_amplitude(u[input::kThrustIncrement], propulsion[j].thrust, factor_), dmax);
     b[kAmplitudeSquared] = s.thrust_modulation ? amplitude * amplitude : 0.0;
   }
   z[tf_index()] = tf;
+  if (motor_) {
+    const double t_ign = std::clamp(guess_.ignition_time, ignition_window_.lower, ignition_window_.upper);
+    z[ignition_index()] = t_ign;
+    z.head<kPlanStateDim>() = coast_point(problem_, t_ign).x;
+  }
   return z;
 }
 
@@ -256,26 +364,37 @@ PlannedTrajectory Transcription::spatial_trajectory(const double* z) const {
   PlannedTrajectory p;
   p.transcription = problem_.settings.transcription;
   p.segments = segments_;
-  p.tf = z[tf_index()];
+  p.motor = motor_.has_value();
+  p.ignition_time = motor_ ? z[ignition_index()] : 0.0;
+  p.tf = p.ignition_time + z[tf_index()];
+  p.coast_acceleration = coast_acceleration(problem_.vehicle);
   p.thrust = problem_.vehicle.thrust;
   p.delta_max = problem_.vehicle.delta_max;
   p.thrust_factor_model = factor_;
+  const std::vector<PropulsionDerivatives> propulsion = point_propulsion(z[tf_index()]);
   for (int j = 0; j < points_; ++j) {
     const PointVariables<double> v = point_values(z, j);
-    const Input u(v.delta_bar_1, v.delta_bar_2, thrust_increment(v.amplitude_squared, problem_, factor_), 0.0);
+    const Propulsion<double> at = motor_ ? values_of(propulsion[j]) : constant_propulsion(problem_.vehicle);
+    const Input u(v.delta_bar_1, v.delta_bar_2, thrust_increment(v.amplitude_squared, at.thrust, factor_), 0.0);
     p.t.push_back(point_time(z, j));
     p.plan_x.push_back(v.x);
-    p.plan_xdot.push_back(point_dynamics(v, problem_, factor_));
+    p.plan_xdot.push_back(point_dynamics(v, at, problem_, factor_));
     p.x.push_back(spatial_state_of(v.x));
     p.u.push_back(u);
     p.amplitude.push_back(std::sqrt(std::max(v.amplitude_squared, 0.0)));
-    p.xdot.push_back(averaged_dynamics<double>(p.x.back(), u, problem_.vehicle));
+    p.xdot.push_back(averaged_dynamics<double, double>(p.x.back(), u, problem_.vehicle, at));
+    p.point_thrust.push_back(at.thrust);
+    p.point_mass.push_back(at.mass);
   }
   return p;
 }
 
 std::string Transcription::variable_name(int index, const double* z) const {
-  if (index == tf_index()) return "tf";
+  if (index == tf_index())
+    return motor_ ? "powered duration in [tf_min, min(tf_max, burn time - burnout_margin)]"
+                  : "tf";
+  if (motor_ && index == ignition_index())
+    return "ignition time in [ignition_time_min, ignition_time_max] before the coast lands";
   static const char* const kInputs[] = {"delta_bar_1", "delta_bar_2", "A^2"};
   const int j = index / kStride, c = index % kStride;
   const char* name = c < kPlanStateDim ? plan_state::kNames[c] : kInputs[c - kPlanStateDim];
@@ -304,6 +423,9 @@ std::string Transcription::constraint_name(int row, const double* z) const {
     return std::string("rate of ") + kRated[rated_inputs_[k]] + " between points " + std::to_string(pair) +
            " and " + std::to_string(pair + 1);
   }
+  if (row >= coast_row0_)
+    return std::string("ignition state on ") + plan_state::kNames[row - coast_row0_] +
+           " = the coast from the initial state";
   static const char* const kTouchdown[] = {"touchdown distance from the target", "touchdown horizontal speed",
                                            "touchdown tilt", "touchdown tilt rate"};
   return kTouchdown[touchdown_rows_[row - touchdown_row0_]];

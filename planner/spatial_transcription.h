@@ -34,8 +34,17 @@
 // modulation), x(0) fixed, pz(tf) = 0, vz(tf) in the window, tf in [tf_min, tf_max].
 // Derivatives are exact: second-order jets (second_order.h) through sim's templated
 // spatial dynamics.
+//
+// With a motor (spatial_motor_phase.h), as the planar transcription (transcription.h): z
+// gains t_ign (n = 15 M + 2) and the tf variable is the powered duration t_p, point j lying
+// tau_j = t_p j / (M - 1) after ignition, where the dynamics, dT = T (a - 1) and the effort
+// use T(tau_j), m(tau_j), J(tau_j) (the jets seed tau). The first point is no longer fixed:
+// 12 rows at the end, x_0 - coast(t_ign) = 0. t_p <= burn time - burnout_margin; t_ign in
+// [ignition_time_min, ignition_time_max], cut at the coast's ground contact. The coupling
+// and the amplitude's bounds are in A, so they hold at every thrust unchanged.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,10 +52,19 @@
 #include <Eigen/Core>
 
 #include "unthrottled/planner/collocation_nlp.h"
+#include "unthrottled/planner/second_order.h"
+#include "unthrottled/planner/spatial_motor_phase.h"
 #include "unthrottled/planner/spatial_plan.h"
 #include "unthrottled/sim/spatial_state.h"
 
 namespace unthrottled::spatial {
+/// The effort's thrust term w (dT - r)^2 (plan_problem.h, PlannerSettings): r = m g - T, the
+/// hover increment, or for the centered objective r = dT_min / 2 = -k T / 2 with
+/// w = centering_weight / (k T_ref / 2)^2, T_ref the vehicle's thrust or the motor's average.
+struct ThrustTerm {
+  double weight = 0.0;
+  double half_range = 0.0;  ///< k / 2 (centered), 0 for the hover target
+};
 
 class Transcription final : public CollocationNlp {
  public:
@@ -64,9 +82,12 @@ class Transcription final : public CollocationNlp {
 
   int segments() const { return segments_; }
   int points() const { return points_; }
-  int variables() const override { return kStride * points_ + 1; }
+  int variables() const override { return kStride * points_ + (motor_ ? 2 : 1); }
   int constraints() const override { return constraints_; }
+  /// tf, or with a motor the powered duration t_p.
   int tf_index() const { return kStride * points_; }
+  int ignition_index() const { return kStride * points_ + 1; }  ///< motor problems only
+  bool has_motor() const { return motor_.has_value(); }
   const PlanProblem& problem() const { return problem_; }
 
   void variable_bounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
@@ -117,7 +138,20 @@ class Transcription final : public CollocationNlp {
   double quadrature_weight(int point) const;
   double time_weight() const;
   double effort_weight() const;
-  double point_time(const double* z, int point) const;
+  double point_time(const double* z, int point) const;  ///< flight time of a point
+  double point_fraction(int point) const { return point / (points_ - 1.0); }  ///< tau_j / t_p
+  /// T, m, J (inertia as the scale of J_loaded) at the points for duration tf; constant
+  /// without a motor.
+  std::vector<PropulsionDerivatives> point_propulsion(double tf) const;
+  Propulsion<double> values_of(const PropulsionDerivatives& p) const;
+  /// The effort integrand at point j as a jet over the InputJet seeds and tau.
+  unthrottled::planner_detail::Jet<6> effort_jet(const double* z, int point, const PropulsionDerivatives& p) const;
+  /// A motor's dT rate row (dT_{j+1} - dT_j) / t_p of `pair` as a jet over (sigma_j,
+  /// sigma_{j+1}, t_p), T(t_p s_j) moving with t_p.
+  unthrottled::planner_detail::Jet<3> thrust_rate_jet(const double* z, int pair,
+                                                      const std::vector<PropulsionDerivatives>& propulsion) const;
+  void check_motor_problem();  ///< the motor's settings and window; sets motor_ and the bounds
+  int jet_dim() const;  ///< seeds of the dynamics' jets: the curved variables, and tau with a motor
   /// A touchdown condition on two components of the last point: (x_a - c_a)^2 + (x_b - c_b)^2
   /// <= tolerance^2 as a row, or with tolerance 0 both fixed by their bounds.
   struct Touchdown {
@@ -133,7 +167,11 @@ class Transcription final : public CollocationNlp {
   ThrustFactorModel factor_;
   bool hermite_simpson_ = true;
   int segments_ = 0, points_ = 0, constraints_ = 0;
-  int path_row0_ = 0, rate_row0_ = 0, touchdown_row0_ = 0;
+  int path_row0_ = 0, rate_row0_ = 0, touchdown_row0_ = 0, coast_row0_ = 0;
+  std::optional<PlanningMotor> motor_;  ///< T, m, J scale at the time since ignition
+  double duration_min_ = 0.0, duration_max_ = 0.0;  ///< bounds of tf (t_p)
+  IgnitionWindow ignition_window_;
+  ThrustTerm thrust_term_;
   double tilt_bound_ = 0.0;        ///< theta_max^2
   PlanState initial_state_;
   std::vector<PlanState> guess_states_;  ///< the guess's states, the roll unwrapped

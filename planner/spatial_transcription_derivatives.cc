@@ -15,33 +15,53 @@ namespace {
 
 using JacobianBlock = Eigen::Matrix<double, kPlanStateDim, Transcription::kStride>;
 using CurvedMatrix = Eigen::Matrix<double, kCurvedCount, kCurvedCount>;
+using MotorMatrix = Eigen::Matrix<double, kCurvedCount + 1, kCurvedCount + 1>;  // and tau
 
 // PointValues::model of this transcription: z (n), 1 if the jets follow, f per point (12),
-// then per point and row of f its jet: value, gradient (9) and Hessian's lower triangle
-// (45, column by column).
-constexpr int kTriangle = kCurvedCount * (kCurvedCount + 1) / 2;
-constexpr int kJetRecord = 1 + kCurvedCount + kTriangle;
-constexpr int kPointRecord = kPlanStateDim * kJetRecord;
+// then per point and row of f its jet over d seeds (the 9 curved variables, and tau with a
+// motor): value, gradient (d) and Hessian's lower triangle (d (d + 1) / 2, column by column).
+constexpr int jet_record(int d) { return 1 + d + d * (d + 1) / 2; }
+constexpr int point_record(int d) { return kPlanStateDim * jet_record(d); }
 
 // df/dz_j (p' = v, and the jets' gradients on the curved columns) of a point's record.
-JacobianBlock dynamics_jacobian(const double* record) {
+JacobianBlock dynamics_jacobian(const double* record, int d) {
   JacobianBlock j = JacobianBlock::Zero();
   for (int i = 0; i < plan_state::kVx; ++i) j(i, plan_state::kVx + i) = 1.0;
   for (int i = plan_state::kVx; i < kPlanStateDim; ++i)
-    for (int c = 0; c < kCurvedCount; ++c) j(i, kCurvedFirst + c) = record[kJetRecord * i + 1 + c];
+    for (int c = 0; c < kCurvedCount; ++c) j(i, kCurvedFirst + c) = record[jet_record(d) * i + 1 + c];
   return j;
 }
 
-// sum_i w_i d2 f_i of a point's record, on the lower triangle (the upper is 0).
-CurvedMatrix weighted_hessian(const double* record, const PlanState& w) {
-  CurvedMatrix h = CurvedMatrix::Zero();
+// df/dtau of a motor point's record.
+PlanState dynamics_tau_rate(const double* record, int d) {
+  PlanState f;
+  for (int i = 0; i < kPlanStateDim; ++i) f[i] = record[jet_record(d) * i + 1 + kTauSlot];
+  return f;
+}
+
+// sum_i w_i d2 f_i of a point's record, on the lower triangle (the upper is 0); the last
+// row and column (tau) are 0 without a motor.
+MotorMatrix weighted_hessian(const double* record, const PlanState& w, int d) {
+  MotorMatrix h = MotorMatrix::Zero();
   for (int i = 0; i < kPlanStateDim; ++i) {
     if (w[i] == 0.0) continue;
-    const double* t = record + kJetRecord * i + 1 + kCurvedCount;
-    for (int b = 0; b < kCurvedCount; ++b)
-      for (int a = b; a < kCurvedCount; ++a) h(a, b) = h(a, b) + *t++ * w[i];
+    const double* t = record + jet_record(d) * i + 1 + d;
+    for (int b = 0; b < d; ++b)
+      for (int a = b; a < d; ++a) h(a, b) = h(a, b) + *t++ * w[i];
   }
   return h;
+}
+
+// Appends a point's jets (value, gradient, Hessian's lower triangle per row) to *record.
+template <class J>
+void append_record(const PlanStateT<J>& f, double** record) {
+  constexpr int d = static_cast<int>(J::Gradient::RowsAtCompileTime);
+  for (int i = 0; i < kPlanStateDim; ++i) {
+    *(*record)++ = f[i].v;
+    for (int a = 0; a < d; ++a) *(*record)++ = f[i].g[a];
+    for (int b = 0; b < d; ++b)
+      for (int a = b; a < d; ++a) *(*record)++ = f[i].h(a, b);
+  }
 }
 
 // curved += m on the InputJet's seeds (an InputJet's Hessian is 0 elsewhere).
@@ -60,23 +80,27 @@ void Transcription::evaluate_points(const double* z, bool jacobian, PointValues*
   if (here && (!jacobian || holds(*points, z, true))) return;
   const int n = variables();
   std::vector<double>& c = points->model;
-  c.resize(n + 1 + kPlanStateDim * points_ + (jacobian ? kPointRecord * points_ : 0));
+  c.resize(n + 1 + kPlanStateDim * points_ + (jacobian ? point_record(jet_dim()) * points_ : 0));
   c[n] = jacobian ? 1.0 : 0.0;
   double* f = c.data() + n + 1;
+  const std::vector<PropulsionDerivatives> propulsion = point_propulsion(z[tf_index()]);
   if (!here) {
     std::copy(z, z + n, c.begin());
     for (int j = 0; j < points_; ++j)
-      Eigen::Map<PlanState>(f + kPlanStateDim * j) = point_dynamics(point_values(z, j), problem_, factor_);
+      Eigen::Map<PlanState>(f + kPlanStateDim * j) =
+          motor_ ? point_dynamics(point_values(z, j), values_of(propulsion[j]), problem_, factor_)
+                 : point_dynamics(point_values(z, j), problem_, factor_);
   }
   if (!jacobian) return;
   double* record = f + kPlanStateDim * points_;
   for (int j = 0; j < points_; ++j) {
-    const PlanStateT<CurvedJet> fj = point_dynamics(point_jets(z, j), problem_, factor_);
-    for (int i = 0; i < kPlanStateDim; ++i) {
-      *record++ = fj[i].v;
-      for (int a = 0; a < kCurvedCount; ++a) *record++ = fj[i].g[a];
-      for (int b = 0; b < kCurvedCount; ++b)
-        for (int a = b; a < kCurvedCount; ++a) *record++ = fj[i].h(a, b);
+    if (motor_) {
+      append_record(point_dynamics(point_jets<MotorCurvedJet>(z, j),
+                                   propulsion_jets<MotorCurvedJet>(propulsion[j], problem_.vehicle.inertia, kTauSlot),
+                                   problem_, factor_),
+                    &record);
+    } else {
+      append_record(point_dynamics(point_jets<CurvedJet>(z, j), problem_, factor_), &record);
     }
   }
 }
@@ -86,7 +110,7 @@ bool Transcription::holds(const PointValues& points, const double* z, bool jets)
   const std::vector<double>& c = points.model;
   if (c.size() < values) return false;
   const bool has_jets = c[n] != 0.0;
-  return (has_jets || !jets) && c.size() == values + (has_jets ? kPointRecord * points_ : 0) &&
+  return (has_jets || !jets) && c.size() == values + (has_jets ? point_record(jet_dim()) * points_ : 0) &&
          std::equal(z, z + n, c.begin());
 }
 
@@ -109,20 +133,26 @@ void Transcription::walk_jacobian(const double* z, const PointValues* points, Em
   const bool values = z != nullptr;
   PointValues local;
   const CachedPoints cache = values ? cached_points(z, points, true, &local) : CachedPoints{};
+  const int d = jet_dim();
   std::vector<JacobianBlock> jac(values ? points_ : 0);
-  std::vector<PlanState> f(values ? points_ : 0);
+  std::vector<PlanState> f(values ? points_ : 0), f_tau(values && motor_ ? points_ : 0);
   for (int j = 0; values && j < points_; ++j) {
-    const double* record = cache.jets + kPointRecord * j;
-    jac[j] = dynamics_jacobian(record);
-    for (int i = 0; i < kPlanStateDim; ++i) f[j][i] = record[kJetRecord * i];
+    const double* record = cache.jets + point_record(d) * j;
+    jac[j] = dynamics_jacobian(record, d);
+    for (int i = 0; i < kPlanStateDim; ++i) f[j][i] = record[jet_record(d) * i];
+    if (motor_) f_tau[j] = dynamics_tau_rate(record, d);
   }
   const double tf = values ? z[tf_index()] : 1.0;
   const double h = tf / segments_, n = segments_;
+  const std::vector<PropulsionDerivatives> propulsion = values ? point_propulsion(tf) : std::vector<PropulsionDerivatives>();
   using Term = DefectTerm;
   auto defect_row = [&](int row, int i, const Term* terms, int count, double tf_derivative) {
     emit_defect_columns(
         row, i, terms, count, h, kStride, row_columns_[i],
         [&](int point, int c) { return values ? jac[point](i, c) : 0.0; }, emit);
+    if (motor_ && values)  // f_p depends on tf through tau_p = tf s_p
+      for (int t = 0; t < count; ++t)
+        tf_derivative += terms[t].f_coefficient * h * point_fraction(terms[t].point) * f_tau[terms[t].point][i];
     emit(row, tf_index(), tf_derivative);
   };
   for (int k = 0; k < segments_; ++k) {
@@ -166,6 +196,13 @@ void Transcription::walk_jacobian(const double* z, const PointValues* points, Em
       const int input = rated_inputs_[k];
       const int col = kPlanStateDim + input;
       double slope_a = 1.0, slope_b = 1.0, du = 0.0;
+      if (values && input == 2 && motor_) {  // dT = T(t_p s) (a(A) - 1)
+        const Jet<3> rate = thrust_rate_jet(z, j, propulsion);
+        emit(r, kStride * j + col, rate.g[0]);
+        emit(r, kStride * (j + 1) + col, rate.g[1]);
+        emit(r, tf_index(), rate.g[2]);
+        continue;
+      }
       if (values && input < 2) {
         du = b[col] - a[col];
       } else if (values) {  // dT = T (a(A) - 1)
@@ -183,6 +220,13 @@ void Transcription::walk_jacobian(const double* z, const PointValues* points, Em
     const Touchdown& t = touchdown_[touchdown_rows_[k]];
     emit(touchdown_row0_ + k, last + t.a, values ? 2.0 * (z[last + t.a] - t.center_a) : 0.0);
     emit(touchdown_row0_ + k, last + t.b, values ? 2.0 * (z[last + t.b] - t.center_b) : 0.0);
+  }
+  if (motor_) {  // x_0 - coast(t_ign); w is constant on the coast
+    const PlanState rate = values ? coast_point(problem_, z[ignition_index()]).rate : PlanState::Zero();
+    for (int i = 0; i < kPlanStateDim; ++i) {
+      emit(coast_row0_ + i, i, 1.0);
+      if (i < plan_state::kWx) emit(coast_row0_ + i, ignition_index(), -rate[i]);
+    }
   }
 }
 
@@ -203,6 +247,9 @@ void Transcription::jacobian_values(const double* z, double* values, const Point
 // Per point: the Lagrangian's dynamics part is tf W_j . f(z_j) with W_j gathered from the
 // defect multipliers, so its block is tf d2(W_j . f) on the curved variables and its tf row
 // is W_j^T df/dz_j; the path rows, the effort, the dT rates and the touchdown rows add theirs.
+// With a motor f_j is f(z_j, P(tf s_j)): d2/dz dtf gains tf s H_z,tau and d2/dtf2 is
+// 2 s g_tau + tf s^2 H_tau,tau, for the dynamics and the effort alike; the coast rows add
+// -lambda . coast'' on t_ign.
 template <class Emit>
 void Transcription::walk_hessian(const double* z, double sigma, const double* lambda, const PointValues* points,
                                  Emit&& emit) const {
@@ -216,6 +263,8 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
   const double we = effort_weight() * sigma;
   const double thrust = problem_.vehicle.thrust;
   const double dmax = problem_.vehicle.delta_max;
+  const int d = jet_dim();
+  const std::vector<PropulsionDerivatives> propulsion = values ? point_propulsion(tf) : std::vector<PropulsionDerivatives>();
   using Block = Eigen::Matrix<double, kStride, kStride>;
   using Row = Eigen::Matrix<double, kStride, 1>;
   double tf_tf = 0.0;
@@ -225,18 +274,29 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
     const bool last = j == points_ - 1;
     if (values) {
       const PointVariables<InputJet> p = point_input_jets(z, j);
-      const double* record = cache.jets + kPointRecord * j;
-      CurvedMatrix curved = tf * weighted_hessian(record, weights[j]);
-      tf_row = dynamics_jacobian(record).transpose() * weights[j];
+      const double* record = cache.jets + point_record(d) * j;
+      const double s = point_fraction(j);  // tau_j = tf s
+      const MotorMatrix wh = weighted_hessian(record, weights[j], d);
+      CurvedMatrix curved = tf * wh.topLeftCorner<kCurvedCount, kCurvedCount>();
+      tf_row = dynamics_jacobian(record, d).transpose() * weights[j];
+      if (motor_) {
+        for (int c = 0; c < kCurvedCount; ++c) tf_row[kCurvedFirst + c] += tf * s * wh(kTauSlot, c);
+        tf_tf += 2.0 * s * weights[j].dot(dynamics_tau_rate(record, d)) + tf * s * s * wh(kTauSlot, kTauSlot);
+      }
       const double* mu_path = lambda + path_row0_ + kPathRows * j;
       add_on_inputs(mu_path[0] * mean_row(p, dmax).h + mu_path[1] * coupling_row(p, dmax).h +
                         mu_path[2] * tilt_row(p.x, tilt_bound_).h,
                     &curved);
       if (we != 0.0) {
         const double c = quadrature_weight(j) / n;
-        const InputJet l = effort_integrand(p, problem_, factor_);
+        const InputJet l = effort_jet(z, j, propulsion[j]);
         add_on_inputs(we * c * tf * l.h, &curved);
         for (int k = 0; k < kInputJetCount; ++k) tf_row[kInputJetColumns[k]] += we * c * l.g[k];
+        if (motor_) {
+          for (int k = 0; k < kInputJetCount; ++k)
+            tf_row[kInputJetColumns[k]] += we * c * tf * s * l.h(kInputTauSlot, k);
+          tf_tf += we * c * (2.0 * s * l.g[kInputTauSlot] + tf * s * s * l.h(kInputTauSlot, kInputTauSlot));
+        }
       }
       // Rate rows mu (u_{j+1} - u_j) / tf, with this point as the pair's second (j - 1) or first (j).
       for (int pair : {j - 1, j}) {
@@ -247,7 +307,13 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
         for (std::size_t k = 0; k < rated_inputs_.size(); ++k) {
           const double mu = lambda[rate_row(pair, static_cast<int>(k))];
           const int input = rated_inputs_[k];
-          if (input < 2) {
+          if (input == 2 && motor_) {  // this point is the pair's first (slot 0) or second (1)
+            const Jet<3> rate = thrust_rate_jet(z, pair, propulsion);
+            const int e = pair == j ? 0 : 1;
+            curved(kAmplitudeSquared - kCurvedFirst, kAmplitudeSquared - kCurvedFirst) += mu * rate.h(e, e);
+            tf_row[kAmplitudeSquared] += mu * rate.h(2, e);
+            if (pair == j) tf_tf += mu * rate.h(2, 2);
+          } else if (input < 2) {
             tf_row[kPlanStateDim + input] += -sign * mu / (tf * tf);
             if (pair == j) tf_tf += 2.0 * mu * (b[kPlanStateDim + input] - a[kPlanStateDim + input]) / (tf * tf * tf);
           } else {
@@ -278,6 +344,11 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
     for (int c = 0; c < kStride; ++c) emit(tf_index(), o + c, tf_row[c]);
   }
   emit(tf_index(), tf_index(), tf_tf);
+  if (motor_) {
+    const PlanState curvature = values ? coast_point(problem_, z[ignition_index()]).curvature : PlanState::Zero();
+    emit(ignition_index(), ignition_index(),
+         values ? -Eigen::Map<const PlanState>(lambda + coast_row0_).dot(curvature) : 0.0);
+  }
 }
 
 void Transcription::hessian_structure(int* rows, int* cols) const {

@@ -28,6 +28,9 @@ using unthrottled::planner_detail::set_rate_bounds;
 inline constexpr int kCurvedFirst = plan_state::kSx;
 inline constexpr int kCurvedCount = Transcription::kStride - kCurvedFirst;
 using CurvedJet = Jet<kCurvedCount>;
+// With a motor the jets also seed tau, the time since ignition, through T, m, J.
+inline constexpr int kTauSlot = kCurvedCount;
+using MotorCurvedJet = Jet<kCurvedCount + 1>;
 
 // a(A) as a function of sigma = A^2, with its slope and curvature in sigma: analytic at
 // sigma = 0 (a is even), where d a / d sigma = a''(0) / 2 is not 0, so full thrust is a
@@ -114,24 +117,27 @@ inline PointVariables<double> point_values(const double* z, int point) {
   return v;
 }
 
-inline PointVariables<CurvedJet> point_jets(const double* z, int point) {
+// A point's variables as jets J (CurvedJet, or MotorCurvedJet whose tau slot the
+// propulsion seeds) over the curved ones.
+template <class J = CurvedJet>
+PointVariables<J> point_jets(const double* z, int point) {
   const double* b = z + Transcription::kStride * point;
-  PointVariables<CurvedJet> v;
-  for (int i = 0; i < kPlanStateDim; ++i)
-    v.x[i] = i < kCurvedFirst ? CurvedJet(b[i]) : CurvedJet::variable(b[i], i - kCurvedFirst);
-  v.delta_bar_1 = CurvedJet::variable(b[Transcription::kDeltaBar1], Transcription::kDeltaBar1 - kCurvedFirst);
-  v.delta_bar_2 = CurvedJet::variable(b[Transcription::kDeltaBar2], Transcription::kDeltaBar2 - kCurvedFirst);
-  v.amplitude_squared =
-      CurvedJet::variable(b[Transcription::kAmplitudeSquared], Transcription::kAmplitudeSquared - kCurvedFirst);
+  PointVariables<J> v;
+  for (int i = 0; i < kPlanStateDim; ++i) v.x[i] = i < kCurvedFirst ? J(b[i]) : J::variable(b[i], i - kCurvedFirst);
+  v.delta_bar_1 = J::variable(b[Transcription::kDeltaBar1], Transcription::kDeltaBar1 - kCurvedFirst);
+  v.delta_bar_2 = J::variable(b[Transcription::kDeltaBar2], Transcription::kDeltaBar2 - kCurvedFirst);
+  v.amplitude_squared = J::variable(b[Transcription::kAmplitudeSquared], Transcription::kAmplitudeSquared - kCurvedFirst);
   return v;
 }
 
 // The path rows and the effort depend on a point's variables through s and the inputs only:
-// their jets seed those 5 (local columns kInputJetColumns), a third of a CurvedJet's size.
+// their jets seed those 5 (local columns kInputJetColumns), a third of a CurvedJet's size,
+// and tau (slot kInputTauSlot, through a motor's T and m in the effort; unseeded without).
 inline constexpr int kInputJetCount = 5;
 inline constexpr int kInputJetColumns[kInputJetCount] = {plan_state::kSx, plan_state::kSy, Transcription::kDeltaBar1,
                                                          Transcription::kDeltaBar2, Transcription::kAmplitudeSquared};
-using InputJet = Jet<kInputJetCount>;
+inline constexpr int kInputTauSlot = kInputJetCount;
+using InputJet = Jet<kInputJetCount + 1>;
 // The seed of local column c in an InputJet (-1: not seeded).
 constexpr int input_seed(int column) {
   for (int k = 0; k < kInputJetCount; ++k)
@@ -152,10 +158,29 @@ inline PointVariables<InputJet> point_input_jets(const double* z, int point) {
   return v;
 }
 
-// dT = T (a(A) - 1) of sigma = A^2.
+// dT = T (a(A) - 1) of sigma = A^2 at thrust T (a double or a jet of the same type).
+template <class S, class P>
+S thrust_increment(const S& amplitude_squared, const P& thrust, ThrustFactorModel factor) {
+  return thrust * (factor_of(amplitude_squared, factor) - 1.0);
+}
 template <class S>
 S thrust_increment(const S& amplitude_squared, const PlanProblem& problem, ThrustFactorModel factor) {
-  return problem.vehicle.thrust * (factor_of(amplitude_squared, factor) - 1.0);
+  return thrust_increment(amplitude_squared, problem.vehicle.thrust, factor);
+}
+
+// T, m, J at tau after ignition for the loaded inertia (the motor's inertia fields are the
+// scale of J: spatial_motor_phase.h's planning_motor), as values or as jets J of seed `slot`.
+inline Propulsion<double> propulsion_values(const PropulsionDerivatives& p, const Eigen::Vector3d& loaded_inertia) {
+  return {p.thrust, p.mass, p.inertia * loaded_inertia};
+}
+template <class J>
+Propulsion<J> propulsion_jets(const PropulsionDerivatives& p, const Eigen::Vector3d& loaded_inertia, int slot) {
+  Propulsion<J> r{J::of_seed(slot, p.thrust, p.thrust_rate, p.thrust_curvature),
+                  J::of_seed(slot, p.mass, p.mass_rate, p.mass_curvature), {}};
+  for (int i = 0; i < 3; ++i)
+    r.inertia[i] = J::of_seed(slot, p.inertia * loaded_inertia[i], p.inertia_rate * loaded_inertia[i],
+                              p.inertia_curvature * loaded_inertia[i]);
+  return r;
 }
 
 // The spatial state (quaternion attitude) of a planner state: q = q_swing(s) (x) q_twist(psi)
@@ -213,39 +238,44 @@ AttitudePart<S> attitude_part(const PlanStateT<S>& x) {
 // CurvedJet it is evaluated on jets over those 6 and lifted (a jet over 6 is half the size).
 inline constexpr int kAttitudeJetCount = plan_state::kWz - kCurvedFirst + 1;
 using AttitudeJet = Jet<kAttitudeJetCount>;
-inline CurvedJet lifted(const AttitudeJet& a) {
-  CurvedJet j(a.v);
-  j.g.head<kAttitudeJetCount>() = a.g;
-  j.h.topLeftCorner<kAttitudeJetCount, kAttitudeJetCount>() = a.h;
+template <int D>
+Jet<D> lifted(const AttitudeJet& a) {
+  Jet<D> j(a.v);
+  j.g.template head<kAttitudeJetCount>() = a.g;
+  j.h.template topLeftCorner<kAttitudeJetCount, kAttitudeJetCount>() = a.h;
   return j;
 }
-inline AttitudePart<CurvedJet> attitude_part(const PlanStateT<CurvedJet>& x) {
+template <int D>
+  requires(D > kAttitudeJetCount)
+AttitudePart<Jet<D>> attitude_part(const PlanStateT<Jet<D>>& x) {
+  using CurvedJet = Jet<D>;
   PlanStateT<AttitudeJet> seeded;
   for (int i = 0; i < kPlanStateDim; ++i)
     seeded[i] = i < kCurvedFirst ? AttitudeJet(x[i].v) : AttitudeJet::variable(x[i].v, i - kCurvedFirst);
   const AttitudePart<AttitudeJet> a = attitude_part(seeded);
   AttitudePart<CurvedJet> r;
   for (int i = 0; i < 6; ++i) r.y[state::kPx + i] = x[plan_state::kPx + i];  // p, v
-  for (int i : {state::kQw, state::kQx, state::kQy, state::kQz}) r.y[i] = lifted(a.y[i]);
+  for (int i : {state::kQw, state::kQx, state::kQy, state::kQz}) r.y[i] = lifted<D>(a.y[i]);
   for (int i = 0; i < 3; ++i) r.y[state::kWx + i] = x[plan_state::kWx + i];
-  r.sx_rate = lifted(a.sx_rate);
-  r.sy_rate = lifted(a.sy_rate);
-  r.roll_rate = lifted(a.roll_rate);
+  r.sx_rate = lifted<D>(a.sx_rate);
+  r.sy_rate = lifted<D>(a.sy_rate);
+  r.roll_rate = lifted<D>(a.roll_rate);
   return r;
 }
 
-// x' of the planner state under [delta_bar, dT(sigma), 0]: p', v' and w' from sim's spatial
-// averaged dynamics, s' and psi' from attitude_part.
-template <class S>
-PlanStateT<S> point_dynamics(const PointVariables<S>& p, const PlanProblem& problem, ThrustFactorModel factor) {
+// x' of the planner state under [delta_bar, dT(sigma), 0] at thrust, mass and inertia
+// `propulsion` (doubles, or jets of the same type): p', v' and w' from sim's spatial averaged
+// dynamics, s' and psi' from attitude_part.
+template <class S, class P>
+PlanStateT<S> point_dynamics(const PointVariables<S>& p, const Propulsion<P>& propulsion, const PlanProblem& problem,
+                             ThrustFactorModel factor) {
   InputT<S> u;
   u[input::kDeltaBar1] = p.delta_bar_1;
   u[input::kDeltaBar2] = p.delta_bar_2;
-  u[input::kThrustIncrement] = thrust_increment(p.amplitude_squared, problem, factor);
+  u[input::kThrustIncrement] = thrust_increment(p.amplitude_squared, propulsion.thrust, factor);
   u[input::kRollTorque] = S(0.0);
   const AttitudePart<S> a = attitude_part(p.x);
-  const StateT<S> f =
-      averaged_dynamics<S, double>(a.y, u, problem.vehicle, constant_propulsion(problem.vehicle));
+  const StateT<S> f = averaged_dynamics<S, P>(a.y, u, problem.vehicle, propulsion);
   PlanStateT<S> dx;
   for (int i = 0; i < 6; ++i) dx[plan_state::kPx + i] = f[state::kPx + i];  // p', v'
   for (int i = 0; i < 3; ++i) dx[plan_state::kWx + i] = f[state::kWx + i];
@@ -253,6 +283,11 @@ PlanStateT<S> point_dynamics(const PointVariables<S>& p, const PlanProblem& prob
   dx[plan_state::kSy] = a.sy_rate;
   dx[plan_state::kRoll] = a.roll_rate;
   return dx;
+}
+// With the vehicle's constant thrust.
+template <class S>
+PlanStateT<S> point_dynamics(const PointVariables<S>& p, const PlanProblem& problem, ThrustFactorModel factor) {
+  return point_dynamics<S, double>(p, constant_propulsion(problem.vehicle), problem, factor);
 }
 
 // |s|^2 - bound <= 0: the tilt of z_b from vertical, |s|, within sqrt(bound).
@@ -284,14 +319,29 @@ S tilt_rate_squared(const PlanStateT<S>& x) {
   return x[plan_state::kWx] * x[plan_state::kWx] + x[plan_state::kWy] * x[plan_state::kWy];
 }
 
-// The effort integrand w_db |delta_bar|^2 + w_dT (dT - (m g - T))^2 + w_theta |s|^2.
-template <class S>
-S effort_integrand(const PointVariables<S>& p, const PlanProblem& problem, ThrustFactorModel factor) {
+// The effort's thrust term of the problem (spatial_transcription.h, ThrustTerm).
+inline ThrustTerm thrust_term(const PlanProblem& problem, ThrustFactorModel factor) {
   const PlannerSettings& s = problem.settings;
-  const Vehicle& v = problem.vehicle;
-  const S thrust_error = thrust_increment(p.amplitude_squared, problem, factor) - (v.mass * v.gravity - v.thrust);
+  if (s.objective != PlanObjective::kCentered) return {s.effort_weights[1], 0.0};
+  const double k = -unthrottled::thrust_increment_min(1.0, problem.vehicle.delta_max, factor);
+  const double reference = problem.motor ? problem.motor->total_impulse() / problem.motor->burn_time()
+                                         : problem.vehicle.thrust;
+  const double scale = 0.5 * k * reference;
+  return {s.centering_weight / (scale * scale), 0.5 * k};
+}
+
+// The effort integrand w_db |delta_bar|^2 + w (dT - r)^2 + w_theta |s|^2 at T, m of
+// `propulsion` (doubles, or jets of the same type).
+template <class S, class P>
+S effort_integrand(const PointVariables<S>& p, const Propulsion<P>& propulsion, const PlanProblem& problem,
+                   ThrustFactorModel factor, const ThrustTerm& term) {
+  const PlannerSettings& s = problem.settings;
+  const double g = problem.vehicle.gravity;
+  const S increment = thrust_increment(p.amplitude_squared, propulsion.thrust, factor);
+  const S thrust_error = term.half_range > 0.0 ? increment + term.half_range * propulsion.thrust
+                                               : increment - (propulsion.mass * g - propulsion.thrust);
   return s.effort_weights[0] * (p.delta_bar_1 * p.delta_bar_1 + p.delta_bar_2 * p.delta_bar_2) +
-         s.effort_weights[1] * (thrust_error * thrust_error) + s.attitude_weight * (tilt_row(p.x, 0.0));
+         term.weight * (thrust_error * thrust_error) + s.attitude_weight * (tilt_row(p.x, 0.0));
 }
 
 }  // namespace unthrottled::spatial::planner_detail

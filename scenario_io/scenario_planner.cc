@@ -88,8 +88,6 @@ void check_spatial(YamlReader& reader, const Scenario& s, const PlannerSettings&
   if (p.glide_slope) reader.fail("glide_slope_deg", "the spatial planner has no glide slope");
   if (p.transcription == TranscriptionMethod::kHermiteSimpson && p.hermite_simpson_form == HermiteSimpsonForm::kCompressed)
     reader.fail("transcription", "hermite_simpson_compressed: the spatial planner has the separated form only");
-  if (p.objective == PlanObjective::kCentered)
-    reader.fail("objective", "the spatial planner has no centered objective");
   if (p.initial_guess == InitialGuessKind::kFile)
     reader.fail("initial_guess", "file: a spatial plan starts from lqr or straight_line");
   const double tilt = spatial::tilt_angle(s.spatial->initial_state);
@@ -111,6 +109,7 @@ spatial::PlanProblem scenario_spatial_plan_problem(const Scenario& s) {
   if (!s.spatial) throw InputError(s.file + ": the scenario has no 'spatial' section");
   spatial::PlanProblem p;
   p.vehicle = s.spatial->vehicle;
+  p.motor = s.motor;
   p.thrust_factor_model = s.controller.thrust_factor_model;
   p.oscillation = s.spatial->oscillation;
   p.nu_hz = s.controller.nu_hz;

@@ -28,7 +28,8 @@ PlanProblem scenario_plan_problem(const Scenario& s);
 GuessTrajectory scenario_lqr_guess(const Scenario& s);
 
 /// The planning problem of a spatial scenario (planner/spatial_plan.h): its spatial vehicle,
-/// oscillation and initial state with the planner section; throws InputError without either.
+/// oscillation and initial state with the planner section, and its motor if it has one (the
+/// spatial vehicle then holds the loaded mass and inertia); throws InputError without either.
 spatial::PlanProblem scenario_spatial_plan_problem(const Scenario& s);
 
 /// The spatial LQR guess: the averaged regulation flight of scenario_spatial_flight.

@@ -19,12 +19,14 @@
 #include "unthrottled/sim/simulate.h"
 #include "unthrottled/sim/spatial_dynamics.h"
 #include "planner_test_support.h"
+#include "spatial_planner_test_support.h"
 #include "spatial_test_support.h"
 
 namespace unthrottled::spatial {
 namespace {
 
 using testing::kSource;
+using testing::lifted;
 using testing::scientific;
 
 // The paper's minimum-time landing (scenarios/paper_landing_min_time.yaml) and its LQR guess.
@@ -35,27 +37,6 @@ struct PlanarCase {
 PlanarCase planar_case() {
   const Scenario s = load_scenario(kSource + "/scenarios/paper_landing_min_time.yaml");
   return {scenario_plan_problem(s), scenario_lqr_guess(s)};
-}
-
-// The same problem for the axisymmetric vehicle in the x-z plane (the inner gimbal axis is
-// the planar one), and the guess lifted.
-PlanProblem lifted(const unthrottled::PlanProblem& planar) {
-  PlanProblem p;
-  p.vehicle = axisymmetric(planar.vehicle, testing::kRollInertia);
-  p.thrust_factor_model = planar.thrust_factor_model;
-  p.nu_hz = planar.nu_hz;
-  p.initial_state = from_planar(planar.initial_state);
-  p.settings = planar.settings;
-  return p;
-}
-GuessTrajectory lifted(const unthrottled::GuessTrajectory& planar) {
-  GuessTrajectory g;
-  g.t = planar.t;
-  for (std::size_t i = 0; i < planar.t.size(); ++i) {
-    g.x.push_back(from_planar(planar.x[i]));
-    g.u.push_back(Input(0.0, planar.u[i][unthrottled::input::kDeltaBar], planar.u[i][unthrottled::input::kThrustIncrement], 0.0));
-  }
-  return g;
 }
 
 // The planner's attitude (tilt vector s, roll psi) moves as the quaternion it stands for:
