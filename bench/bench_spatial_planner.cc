@@ -5,11 +5,20 @@
 // new Planner per solve (Warm) and by one Planner kept over the solves (WarmKept). Counters
 // as bench_planner's (plan_counters.h): callbacks_ms is our transcription, kkt_solve_ms the
 // KKT solves. Wall times on a shared machine are noisy: compare CPU medians, and callgrind
-// (spatial_plan_driver).
+// (spatial_plan_driver). The solid-motor landing (scenarios/solid_landing.yaml, its centered
+// objective) is solved cold from the ignition guess by both planners: the planar problem and
+// the same problem lifted into the x-z plane (the spatial planner's coast, ignition and
+// powered phase).
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "unthrottled/planner/planner.h"
+#include "unthrottled/planner/spatial_motor_phase.h"
 #include "unthrottled/planner/spatial_plan.h"
+#include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_planner.h"
+#include "unthrottled/sim/attitude.h"
 #include "plan_counters.h"
 #include "spatial_divert.h"
 
@@ -69,10 +78,59 @@ void BM_SpatialDivertHS60WarmKept(benchmark::State& state) {
   state.counters["reused_solves"] = planner.reused_solves();
 }
 
+// solid_landing's planar problem, separated Hermite-Simpson (60 segments), and lifted.
+const unthrottled::PlanProblem& solid_planar() {
+  static const unthrottled::PlanProblem p = [] {
+    unthrottled::PlanProblem q =
+        scenario_plan_problem(load_scenario(std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing.yaml"));
+    q.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
+    return q;
+  }();
+  return p;
+}
+const PlanProblem& solid_lifted() {
+  static const PlanProblem p = [] {
+    const unthrottled::PlanProblem& planar = solid_planar();
+    PlanProblem q;
+    q.vehicle = axisymmetric(planar.vehicle, 0.00375);
+    q.motor = planar.motor;
+    q.thrust_factor_model = planar.thrust_factor_model;
+    q.nu_hz = planar.nu_hz;
+    q.initial_state = from_planar(planar.initial_state);
+    q.settings = planar.settings;
+    return q;
+  }();
+  return p;
+}
+
+void BM_SolidLandingPlanarHS60Cold(benchmark::State& state) {
+  const unthrottled::GuessTrajectory guess = unthrottled::ignition_guess(solid_planar());
+  unthrottled::PlanResult r;
+  for (auto _ : state) {
+    r = unthrottled::solve_plan(solid_planar(), guess);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r);
+  state.counters["ignition_s"] = r.ignition_time();
+}
+
+void BM_SpatialSolidLandingHS60Cold(benchmark::State& state) {
+  const GuessTrajectory guess = ignition_guess(solid_lifted());
+  PlanResult r;
+  for (auto _ : state) {
+    r = solve_plan(solid_lifted(), guess);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report_spatial(state, r);
+  state.counters["ignition_s"] = r.trajectory.ignition_time;
+}
+
 BENCHMARK(BM_SpatialDivertHS60ColdStraightLine)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SpatialDivertHS60ColdLqr)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SpatialDivertHS60Warm)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SpatialDivertHS60WarmKept)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SolidLandingPlanarHS60Cold)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SpatialSolidLandingHS60Cold)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace unthrottled::spatial
