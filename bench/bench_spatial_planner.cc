@@ -18,7 +18,6 @@
 #include "unthrottled/planner/spatial_plan.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/scenario_planner.h"
-#include "unthrottled/sim/attitude.h"
 #include "plan_counters.h"
 #include "spatial_divert.h"
 
@@ -89,17 +88,7 @@ const unthrottled::PlanProblem& solid_planar() {
   return p;
 }
 const PlanProblem& solid_lifted() {
-  static const PlanProblem p = [] {
-    const unthrottled::PlanProblem& planar = solid_planar();
-    PlanProblem q;
-    q.vehicle = axisymmetric(planar.vehicle, 0.00375);
-    q.motor = planar.motor;
-    q.thrust_factor_model = planar.thrust_factor_model;
-    q.nu_hz = planar.nu_hz;
-    q.initial_state = from_planar(planar.initial_state);
-    q.settings = planar.settings;
-    return q;
-  }();
+  static const PlanProblem p = in_plane_problem(solid_planar(), 0.00375);  // Jz of paper_vehicle()
   return p;
 }
 

@@ -17,6 +17,7 @@ unthrottled_add_library(planner
   spatial_plan.cc
   spatial_transcription.cc
   spatial_transcription_derivatives.cc
+  spatial_transcription_solution.cc
   spatial_motor_phase.cc
   planner.cc
   solve.cc

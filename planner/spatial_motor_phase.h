@@ -51,8 +51,9 @@ IgnitionWindow ignition_window(const PlanProblem& problem);
 double powered_duration_max(const PlanProblem& problem);
 
 /// Initial guess for a motor problem: the planar ignition guess (motor_phase.h) of the
-/// vertical channel (the ignition time at which a vertical descent at mid-range thrust from
-/// the coast reaches the middle of the touchdown vz window at pz = 0), the coast before it,
+/// vertical channel without the wind (the ignition time at which a vertical descent at
+/// mid-range thrust from the coast reaches the middle of the touchdown vz window at pz = 0),
+/// the coast before it (with the wind),
 /// and the horizontal position along a cubic per axis from the ignition point to the target;
 /// the tilt vector from its ignition value linearly to 0 at the ignition roll, w = 0.
 GuessTrajectory ignition_guess(const PlanProblem& problem);

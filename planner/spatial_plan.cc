@@ -136,6 +136,17 @@ State spatial_state_of(const PlanState& p) {
   return x;
 }
 
+PlanProblem in_plane_problem(const unthrottled::PlanProblem& planar, double roll_inertia) {
+  PlanProblem p;
+  p.vehicle = axisymmetric(planar.vehicle, roll_inertia);
+  p.motor = planar.motor;
+  p.thrust_factor_model = planar.thrust_factor_model;
+  p.nu_hz = planar.nu_hz;
+  p.initial_state = from_planar(planar.initial_state);
+  p.settings = planar.settings;
+  return p;
+}
+
 GuessTrajectory warm_start_guess(const PlanResult& previous) {
   GuessTrajectory g;
   g.t = previous.trajectory.t;

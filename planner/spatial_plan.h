@@ -119,6 +119,11 @@ struct PlanResult : unthrottled::PlanSummary {
   Eigen::VectorXd z, z_lower, z_upper, lambda;  ///< final iterate, for warm starts
 };
 
+/// The planar problem posed for the axisymmetric vehicle in the x-z plane (Jx = Jy = the
+/// planar J, Jz = roll_inertia, the inner gimbal axis the planar one), its motor and settings
+/// kept: the spatial problem whose plan is the planar plan.
+PlanProblem in_plane_problem(const unthrottled::PlanProblem& planar, double roll_inertia);
+
 /// A previous result as a warm start (its samples at the points and its raw iterate).
 GuessTrajectory warm_start_guess(const PlanResult& previous);
 

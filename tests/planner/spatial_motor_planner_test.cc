@@ -178,26 +178,6 @@ TEST(SpatialMotorPlanner, SparseJacobianAndHessianMatchCentralDifferences) {
   EXPECT_LT(worst[4], 5e-9);  // and of the Hessian
 }
 
-// The embedding's figures: objective, node states and ignition time against the planar plan,
-// and the size of the out-of-plane part.
-struct MotorEmbedding {
-  double objective = 0.0, states = 0.0, ignition = 0.0, out_of_plane = 0.0;
-};
-MotorEmbedding compare_motor_plans(const PlanResult& r, const unthrottled::PlanResult& expected) {
-  MotorEmbedding e;
-  e.objective = std::abs(r.objective - expected.objective) / std::abs(expected.objective);
-  e.ignition = std::abs(r.trajectory.ignition_time - expected.ignition_time());
-  EXPECT_EQ(r.trajectory.x.size(), expected.trajectory.x.size());
-  for (std::size_t j = 0; j < std::min(r.trajectory.x.size(), expected.trajectory.x.size()); ++j) {
-    const PlanState& x = r.trajectory.plan_x[j];
-    e.states = std::max(e.states, (to_planar(r.trajectory.x[j]) - expected.trajectory.x[j]).cwiseAbs().maxCoeff());
-    e.out_of_plane = std::max({e.out_of_plane, std::abs(x[plan_state::kPy]), std::abs(x[plan_state::kVy]),
-                               std::abs(x[plan_state::kSx]), std::abs(x[plan_state::kRoll]),
-                               std::abs(x[plan_state::kWx]), std::abs(x[plan_state::kWz])});
-  }
-  return e;
-}
-
 // In the x-z plane the spatial motor problem is the planar one (same collocation, coast and
 // feasible set): solid_landing.yaml's problem (its centered objective) solved by both
 // planners from the planar ignition guess gives the planar plan. Measured: objective 3.0e-9
@@ -215,7 +195,8 @@ TEST(SpatialMotorPlanner, PlanarEmbeddingReturnsThePlanarMotorPlan) {
       ASSERT_EQ(expected.status, PlanStatus::kSolved) << tag << " " << expected.most_violated;
       const PlanResult r = solve_plan(lifted(planar), lifted(guess));
       ASSERT_EQ(r.status, PlanStatus::kSolved) << tag << " " << r.final_attempt().message << " " << r.most_violated;
-      const MotorEmbedding e = compare_motor_plans(r, expected);
+      EXPECT_EQ(r.trajectory.x.size(), expected.trajectory.x.size());
+      const testing::EmbeddingDifferences e = testing::embedding_differences(r, expected);
       RecordProperty(tag, scientific(e.objective) + " " + scientific(e.states) + " " + scientific(e.ignition) + " " +
                               scientific(e.out_of_plane));
       EXPECT_LT(e.objective, 1e-8) << tag;
@@ -240,23 +221,9 @@ PlanResult plan_from_ignition_guess(const PlanProblem& p) {
 TEST(SpatialMotorPlanner, RotatingAMotorProblemAboutTheVerticalRotatesThePlan) {
   const PlanProblem p = out_of_plane_solid(PlanObjective::kCentered, 30);
   const double alpha = 0.7;
-  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(alpha).toRotationMatrix();
-  PlanProblem q = p;
-  q.initial_state = testing::rotated_about_vertical(p.initial_state, alpha);
-  q.vehicle.force.head<2>() = turn * p.vehicle.force.head<2>();
-  q.settings.target_px = std::cos(alpha) * p.settings.target_px - std::sin(alpha) * p.settings.target_py;
-  q.settings.target_py = std::sin(alpha) * p.settings.target_px + std::cos(alpha) * p.settings.target_py;
-  const PlanResult a = plan_from_ignition_guess(p), b = plan_from_ignition_guess(q);
+  const PlanResult a = plan_from_ignition_guess(p), b = plan_from_ignition_guess(testing::rotated_problem(p, alpha));
   ASSERT_EQ(a.trajectory.plan_x.size(), b.trajectory.plan_x.size());
-  double states = 0.0, inputs = 0.0;
-  for (std::size_t j = 0; j < a.trajectory.plan_x.size(); ++j) {
-    PlanState expected = a.trajectory.plan_x[j];
-    for (int first : {plan_state::kPx, plan_state::kVx, plan_state::kSx})
-      expected.segment<2>(first) = turn * expected.segment<2>(first);
-    expected[plan_state::kRoll] += alpha;
-    states = std::max(states, (b.trajectory.plan_x[j] - expected).cwiseAbs().maxCoeff());
-    inputs = std::max(inputs, (b.trajectory.u[j] - a.trajectory.u[j]).cwiseAbs().maxCoeff());
-  }
+  const auto [states, inputs] = testing::rotation_differences(a.trajectory, b.trajectory, alpha);
   const double ignition = std::abs(a.trajectory.ignition_time - b.trajectory.ignition_time);
   RecordProperty("rotation_differences", scientific(states) + " " + scientific(inputs) + " " + scientific(ignition));
   EXPECT_LT(states, 1e-7);

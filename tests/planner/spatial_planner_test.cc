@@ -159,24 +159,6 @@ TEST(SpatialPlanner, PointValuesServeOnlyTheirOwnIterate) {
   EXPECT_EQ(values(z, &without_jets).hessian, alone.hessian);
 }
 
-// The embedding's figures: objective and state differences (nodes), out-of-plane size.
-struct Embedding {
-  double objective = 0.0, states = 0.0, out_of_plane = 0.0;
-};
-Embedding compare(const PlanResult& r, const unthrottled::PlanResult& expected) {
-  Embedding e;
-  e.objective = std::abs(r.objective - expected.objective) / std::abs(expected.objective);
-  EXPECT_EQ(r.trajectory.x.size(), expected.trajectory.x.size());
-  for (std::size_t j = 0; j < std::min(r.trajectory.x.size(), expected.trajectory.x.size()); ++j) {
-    const PlanState& x = r.trajectory.plan_x[j];
-    e.states = std::max(e.states, (to_planar(r.trajectory.x[j]) - expected.trajectory.x[j]).cwiseAbs().maxCoeff());
-    e.out_of_plane = std::max({e.out_of_plane, std::abs(x[plan_state::kPy]), std::abs(x[plan_state::kVy]),
-                               std::abs(x[plan_state::kSx]), std::abs(x[plan_state::kRoll]),
-                               std::abs(x[plan_state::kWx]), std::abs(x[plan_state::kWz])});
-  }
-  return e;
-}
-
 unthrottled::PlanProblem planar_problem(const std::string& scenario, TranscriptionMethod method) {
   unthrottled::PlanProblem p = scenario_plan_problem(load_scenario(kSource + "/scenarios/" + scenario));
   p.settings.transcription = method;
@@ -198,7 +180,8 @@ TEST(SpatialPlanner, PlanarEmbeddingReturnsThePlanarPlan) {
       ASSERT_EQ(expected.status, PlanStatus::kSolved);
       const PlanResult r = solve_plan(lifted(planar), lifted(guess));
       ASSERT_EQ(r.status, PlanStatus::kSolved) << scenario << " " << r.final_attempt().message;
-      const Embedding e = compare(r, expected);
+      EXPECT_EQ(r.trajectory.x.size(), expected.trajectory.x.size());
+      const testing::EmbeddingDifferences e = testing::embedding_differences(r, expected);
       const std::string tag = std::string(scenario) + " " + to_string(method);
       RecordProperty(tag, scientific(e.objective) + " " + scientific(e.states) + " " + scientific(e.out_of_plane));
       EXPECT_LT(e.objective, 1e-8) << tag;
@@ -232,22 +215,9 @@ PlanResult plan_out_of_plane(const PlanProblem& p) {
 TEST(SpatialPlanner, RotatingTheProblemAboutTheVerticalRotatesThePlan) {
   const PlanProblem p = out_of_plane_problem(30);
   const double alpha = 0.7;
-  PlanProblem q = p;
-  q.initial_state = testing::rotated_about_vertical(p.initial_state, alpha);
-  q.settings.target_px = std::cos(alpha) * p.settings.target_px - std::sin(alpha) * p.settings.target_py;
-  q.settings.target_py = std::sin(alpha) * p.settings.target_px + std::cos(alpha) * p.settings.target_py;
-  const PlanResult a = plan_out_of_plane(p), b = plan_out_of_plane(q);
+  const PlanResult a = plan_out_of_plane(p), b = plan_out_of_plane(testing::rotated_problem(p, alpha));
   ASSERT_EQ(a.trajectory.plan_x.size(), b.trajectory.plan_x.size());
-  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(alpha).toRotationMatrix();
-  double states = 0.0, inputs = 0.0;
-  for (std::size_t j = 0; j < a.trajectory.plan_x.size(); ++j) {
-    PlanState expected = a.trajectory.plan_x[j];
-    for (int first : {plan_state::kPx, plan_state::kVx, plan_state::kSx})
-      expected.segment<2>(first) = turn * expected.segment<2>(first);
-    expected[plan_state::kRoll] += alpha;
-    states = std::max(states, (b.trajectory.plan_x[j] - expected).cwiseAbs().maxCoeff());
-    inputs = std::max(inputs, (b.trajectory.u[j] - a.trajectory.u[j]).cwiseAbs().maxCoeff());
-  }
+  const auto [states, inputs] = testing::rotation_differences(a.trajectory, b.trajectory, alpha);
   RecordProperty("rotation_differences", scientific(states) + " " + scientific(inputs));
   EXPECT_LT(states, 1e-7);
   EXPECT_LT(inputs, 1e-7);
