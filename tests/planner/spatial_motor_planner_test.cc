@@ -319,5 +319,24 @@ TEST(SpatialMotorPlanner, ReintegratedMotorSegmentsEndWithinTheTranscriptionErro
   EXPECT_GT(errors[0] / errors[1], 8.0);  // 16 for a fourth-order local error
 }
 
+// A motor problem that cannot land (ignition no earlier than 0.3 s before the coast meets
+// the ground, from 10 m/s down) is reported as not solved, with its worst row named; the
+// motor's own rows and variables have names that say what they are.
+TEST(SpatialMotorPlanner, InfeasibleMotorProblemNamesTheMostViolatedRow) {
+  PlanProblem p = out_of_plane_solid(PlanObjective::kCentered, 20);
+  const double contact = ignition_window(p).upper;
+  p.settings.ignition_time_min = contact - 0.3;
+  const PlanResult r = solve_plan(p, ignition_guess(p));
+  EXPECT_NE(r.status, PlanStatus::kSolved);
+  EXPECT_GT(r.max_violation, 1e-3);
+  EXPECT_FALSE(r.most_violated.empty());
+  RecordProperty("most_violated", r.most_violated + " " + scientific(r.max_violation));
+  const Transcription tr(p, ignition_guess(p));
+  EXPECT_EQ(tr.constraint_name(tr.constraints() - kPlanStateDim + plan_state::kPz, nullptr),
+            "ignition state on pz = the coast from the initial state");
+  EXPECT_NE(tr.variable_name(tr.ignition_index(), nullptr).find("ignition time"), std::string::npos);
+  EXPECT_NE(tr.variable_name(tr.tf_index(), nullptr).find("powered duration"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace unthrottled::spatial
