@@ -52,6 +52,12 @@ class PlanningMotor {
   double inertia_per_mass_ = 0.0;  ///< 0 without inertia scaling
 };
 
+/// What the transcriptions call a motor problem's time variables in their reports.
+inline constexpr const char* kPoweredDurationName =
+    "powered duration in [tf_min, min(tf_max, burn time - burnout_margin)]";
+inline constexpr const char* kIgnitionTimeName =
+    "ignition time in [ignition_time_min, ignition_time_max] before the coast lands";
+
 /// Constant thrust: the vehicle's T, m, J with zero derivatives.
 PropulsionDerivatives constant_propulsion(const Vehicle& vehicle);
 

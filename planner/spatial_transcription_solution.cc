@@ -91,11 +91,8 @@ PlannedTrajectory Transcription::spatial_trajectory(const double* z) const {
 }
 
 std::string Transcription::variable_name(int index, const double* z) const {
-  if (index == tf_index())
-    return motor_ ? "powered duration in [tf_min, min(tf_max, burn time - burnout_margin)]"
-                  : "tf";
-  if (motor_ && index == ignition_index())
-    return "ignition time in [ignition_time_min, ignition_time_max] before the coast lands";
+  if (index == tf_index()) return motor_ ? kPoweredDurationName : "tf";
+  if (motor_ && index == ignition_index()) return kIgnitionTimeName;
   static const char* const kInputs[] = {"delta_bar_1", "delta_bar_2", "A^2"};
   const int j = index / kStride, c = index % kStride;
   const char* name = c < kPlanStateDim ? plan_state::kNames[c] : kInputs[c - kPlanStateDim];

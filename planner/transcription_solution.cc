@@ -87,10 +87,8 @@ double Transcription::max_defect(const double* z) const {
 
 std::string Transcription::variable_name(int index, const double* z) const {
   if (index == tf_index())
-    return motor_ ? "powered duration in [tf_min, min(tf_max, burn time - burnout_margin)]"
-                  : "final time tf in [tf_min, tf_max]";
-  if (motor_ && index == ignition_index())
-    return "ignition time in [ignition_time_min, ignition_time_max] before the coast lands";
+    return motor_ ? kPoweredDurationName : "final time tf in [tf_min, tf_max]";
+  if (motor_ && index == ignition_index()) return kIgnitionTimeName;
   static const char* kInputNames[kInputDim] = {"delta_bar", "dT"};
   const int j = index / kStride, c = index % kStride;
   const std::string what = c < kStateDim ? kStateNames[c] : kInputNames[c - kStateDim];
