@@ -149,11 +149,18 @@ Propulsion<double> Transcription::values_of(const PropulsionDerivatives& p) cons
   return propulsion_values(p, problem_.vehicle.inertia);
 }
 
-InputJet Transcription::effort_jet(const double* z, int j, const PropulsionDerivatives& p) const {
-  const PointVariables<InputJet> v = point_input_jets(z, j);
-  if (!motor_) return effort_integrand(v, constant_propulsion(problem_.vehicle), problem_, factor_, thrust_term_);
-  return effort_integrand(v, propulsion_jets<InputJet>(p, problem_.vehicle.inertia, kInputTauSlot), problem_, factor_,
-                          thrust_term_);
+MotorInputJet Transcription::effort_jet(const double* z, int j, const PropulsionDerivatives& p) const {
+  if (motor_)
+    return effort_integrand(point_input_jets<MotorInputJet>(z, j),
+                            propulsion_jets<MotorInputJet>(p, problem_.vehicle.inertia, kInputTauSlot), problem_, factor_,
+                            thrust_term_);
+  // Without a motor on the smaller jet, its tau slot left 0.
+  const InputJet l = effort_integrand(point_input_jets(z, j), constant_propulsion(problem_.vehicle), problem_, factor_,
+                                      thrust_term_);
+  MotorInputJet lifted(l.v);
+  lifted.g.head<kInputJetCount>() = l.g;
+  lifted.h.topLeftCorner<kInputJetCount, kInputJetCount>() = l.h;
+  return lifted;
 }
 
 Jet<3> Transcription::thrust_rate_jet(const double* z, int pair, const std::vector<PropulsionDerivatives>& propulsion) const {
@@ -253,7 +260,7 @@ void Transcription::objective_gradient(const double* z, double* gradient, const 
   if (we != 0.0) {
     const std::vector<PropulsionDerivatives> propulsion = point_propulsion(tf);
     for (int j = 0; j < points_; ++j) {
-      const InputJet l = effort_jet(z, j, propulsion[j]);
+      const MotorInputJet l = effort_jet(z, j, propulsion[j]);
       const double c = quadrature_weight(j) / segments_;
       d_tf += we * c * l.v;
       // The integrand moves with tau_j = tf s_j.

@@ -144,7 +144,8 @@ class Transcription final : public CollocationNlp {
   /// without a motor.
   std::vector<PropulsionDerivatives> point_propulsion(double tf) const;
   Propulsion<double> values_of(const PropulsionDerivatives& p) const;
-  /// The effort integrand at point j as a jet over the InputJet seeds and tau.
+  /// The effort integrand at point j as a jet over the InputJet seeds and tau (0 without a
+  /// motor).
   unthrottled::planner_detail::Jet<6> effort_jet(const double* z, int point, const PropulsionDerivatives& p) const;
   /// A motor's dT rate row (dT_{j+1} - dT_j) / t_p of `pair` as a jet over (sigma_j,
   /// sigma_{j+1}, t_p), T(t_p s_j) moving with t_p.

@@ -64,8 +64,10 @@ void append_record(const PlanStateT<J>& f, double** record) {
   }
 }
 
-// curved += m on the InputJet's seeds (an InputJet's Hessian is 0 elsewhere).
-void add_on_inputs(const InputJet::Hessian& m, CurvedMatrix* curved) {
+// curved += m on the InputJet's seeds (an InputJet's Hessian is 0 elsewhere; a
+// MotorInputJet's tau row and column are left to the caller).
+template <class Hessian>
+void add_on_inputs(const Hessian& m, CurvedMatrix* curved) {
   for (int b = 0; b < kInputJetCount; ++b)
     for (int a = 0; a < kInputJetCount; ++a)
       (*curved)(kInputJetColumns[a] - kCurvedFirst, kInputJetColumns[b] - kCurvedFirst) += m(a, b);
@@ -289,7 +291,7 @@ void Transcription::walk_hessian(const double* z, double sigma, const double* la
                     &curved);
       if (we != 0.0) {
         const double c = quadrature_weight(j) / n;
-        const InputJet l = effort_jet(z, j, propulsion[j]);
+        const MotorInputJet l = effort_jet(z, j, propulsion[j]);
         add_on_inputs(we * c * tf * l.h, &curved);
         for (int k = 0; k < kInputJetCount; ++k) tf_row[kInputJetColumns[k]] += we * c * l.g[k];
         if (motor_) {

@@ -131,13 +131,14 @@ PointVariables<J> point_jets(const double* z, int point) {
 }
 
 // The path rows and the effort depend on a point's variables through s and the inputs only:
-// their jets seed those 5 (local columns kInputJetColumns), a third of a CurvedJet's size,
-// and tau (slot kInputTauSlot, through a motor's T and m in the effort; unseeded without).
+// their jets seed those 5 (local columns kInputJetColumns), a third of a CurvedJet's size;
+// with a motor the effort's jets also seed tau (slot kInputTauSlot, through T and m).
 inline constexpr int kInputJetCount = 5;
 inline constexpr int kInputJetColumns[kInputJetCount] = {plan_state::kSx, plan_state::kSy, Transcription::kDeltaBar1,
                                                          Transcription::kDeltaBar2, Transcription::kAmplitudeSquared};
 inline constexpr int kInputTauSlot = kInputJetCount;
-using InputJet = Jet<kInputJetCount + 1>;
+using InputJet = Jet<kInputJetCount>;
+using MotorInputJet = Jet<kInputJetCount + 1>;
 // The seed of local column c in an InputJet (-1: not seeded).
 constexpr int input_seed(int column) {
   for (int k = 0; k < kInputJetCount; ++k)
@@ -145,16 +146,16 @@ constexpr int input_seed(int column) {
   return -1;
 }
 
-inline PointVariables<InputJet> point_input_jets(const double* z, int point) {
+template <class J = InputJet>
+PointVariables<J> point_input_jets(const double* z, int point) {
   const double* b = z + Transcription::kStride * point;
-  PointVariables<InputJet> v;
-  for (int i = 0; i < kPlanStateDim; ++i) v.x[i] = InputJet(b[i]);
-  v.x[plan_state::kSx] = InputJet::variable(b[plan_state::kSx], input_seed(plan_state::kSx));
-  v.x[plan_state::kSy] = InputJet::variable(b[plan_state::kSy], input_seed(plan_state::kSy));
-  v.delta_bar_1 = InputJet::variable(b[Transcription::kDeltaBar1], input_seed(Transcription::kDeltaBar1));
-  v.delta_bar_2 = InputJet::variable(b[Transcription::kDeltaBar2], input_seed(Transcription::kDeltaBar2));
-  v.amplitude_squared =
-      InputJet::variable(b[Transcription::kAmplitudeSquared], input_seed(Transcription::kAmplitudeSquared));
+  PointVariables<J> v;
+  for (int i = 0; i < kPlanStateDim; ++i) v.x[i] = J(b[i]);
+  v.x[plan_state::kSx] = J::variable(b[plan_state::kSx], input_seed(plan_state::kSx));
+  v.x[plan_state::kSy] = J::variable(b[plan_state::kSy], input_seed(plan_state::kSy));
+  v.delta_bar_1 = J::variable(b[Transcription::kDeltaBar1], input_seed(Transcription::kDeltaBar1));
+  v.delta_bar_2 = J::variable(b[Transcription::kDeltaBar2], input_seed(Transcription::kDeltaBar2));
+  v.amplitude_squared = J::variable(b[Transcription::kAmplitudeSquared], input_seed(Transcription::kAmplitudeSquared));
   return v;
 }
 
