@@ -18,6 +18,8 @@ unthrottled_add_library(planner
   spatial_transcription.cc
   spatial_transcription_derivatives.cc
   spatial_compressed.cc
+  spatial_transcription_solution.cc
+  spatial_motor_phase.cc
   planner.cc
   solve.cc
   interior_point.cc

@@ -8,6 +8,9 @@ namespace unthrottled {
 spatial::PlanProblem CompressionModel<spatial::Transcription>::separated_problem(const spatial::PlanProblem& problem) {
   if (problem.settings.transcription != TranscriptionMethod::kHermiteSimpson)
     throw std::invalid_argument("planner: the compressed form is a Hermite-Simpson form");
+  if (problem.motor)
+    throw std::invalid_argument(
+        "planner: the compressed Hermite-Simpson form has no motor phase (use hermite_simpson with a motor)");
   spatial::PlanProblem p = problem;
   p.settings.hermite_simpson_form = HermiteSimpsonForm::kSeparated;
   return p;
