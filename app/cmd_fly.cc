@@ -26,8 +26,6 @@ struct FlyOptions {
 };
 
 void run_spatial_fly(const Scenario& s, const FlyOptions& o, const std::string& dir) {
-  if (o.truth.dispersed_run >= 0 && s.guidance && !o.no_guidance)
-    throw CliError("--dispersed-run: a spatial guided flight flies the nominal truth only (" + s.file + ")");
   const SpatialPlanRun run = plan_spatial_scenario(s, o.verbose);
   require_solved(s, run, dir + "/plan");
   const std::vector<SpatialTrackedFlight> flights = fly_spatial_plan(s, run);
@@ -35,7 +33,11 @@ void run_spatial_fly(const Scenario& s, const FlyOptions& o, const std::string& 
   for (const SpatialTrackedFlight& f : flights)
     write_spatial_flight(dir + "/" + to_string(f.flight.record.model), s, f.flight.setup, f.flight.record);
   nlohmann::ordered_json summary = spatial_fly_json(s, run, flights);
-  if (s.guidance && !o.no_guidance) summary["guidance"] = spatial_guided_json(s, run);
+  const bool dispersed = o.truth.dispersed_run >= 0;
+  if (s.guidance && !o.no_guidance)
+    summary["guidance"] = dispersed ? fly_spatial_dispersed_guided(s, run, o.truth.dispersed_run, o.truth.seed,
+                                                                   dir + "/guided")
+                                    : spatial_guided_json(s, run);
   write_file_atomic(dir + "/compare.json", json_text(summary));
   if (o.json) {
     std::cout << json_text(summary);
@@ -54,14 +56,17 @@ void run_spatial_fly(const Scenario& s, const FlyOptions& o, const std::string& 
                 to_string(f.flight.record.stop_reason), f.flight.record.t.back(), c.touchdown_time_error_s,
                 c.touchdown_position_error_m, c.touchdown_vz_mps, c.max_position_deviation_m, c.max_tilt_deg);
   }
-  if (summary.contains("guidance")) {
+  if (summary.contains("guidance") && dispersed) {
+    print_guided_summary(summary["guidance"]);
+  } else if (summary.contains("guidance")) {
     const nlohmann::ordered_json& g = summary["guidance"];
     std::printf("guided   %-10s %9.3f %10s %12.4f  speed %.4f m/s, %zu re-plans\n",
                 g["stop_reason"].get<std::string>().c_str(), g["stop_time_s"].get<double>(), "",
                 g["touchdown_position_error_m"].get<double>(), g["touchdown_speed_mps"].get<double>(),
                 g["replans"].size());
   }
-  std::printf("-> %s (plan/, one folder per model, compare.json)\n", dir.c_str());
+  std::printf("-> %s (plan/, one folder per model, %scompare.json)\n", dir.c_str(),
+              summary.contains("guidance") && dispersed ? "guided/, " : "");
 }
 
 void run_fly(const FlyOptions& o) {

@@ -1,7 +1,8 @@
 // `montecarlo`: N dispersed closed-loop landings of a scenario. The truth vehicle,
 // actuator, disturbances, sensor noise and delay are drawn from the scenario's
 // `dispersions:` section (unthrottled/scenario/scenario_dispersions.h); the law keeps the nominal vehicle.
-// With a planner section the landing is planned once and every run flies that reference.
+// With a planner section the landing is planned once and every run flies that reference
+// (planar and spatial alike: tracked open loop, guided, or by the oracle).
 // Writes DIR/runs.csv (draws and outcome per run) and DIR/summary.json; the bytes depend
 // only on the scenario, N and the seed, not on --threads or the number of MPI ranks (runs
 // are parallel::run_items items; chunks are committed to DIR/chunks, --resume DIR goes on).
@@ -68,7 +69,10 @@ void run_montecarlo(const MonteCarloOptions& o) {
   const Scenario s = load_scenario(o.scenario);
   const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/montecarlo");
   const MonteCarloJob mc = montecarlo_job(s, request);
-  if (!mc.ready()) require_solved(s, *mc.plan, dir + "/plan");
+  if (!mc.ready()) {
+    if (mc.spatial_plan) require_solved(s, *mc.spatial_plan, dir + "/plan");
+    require_solved(s, *mc.plan, dir + "/plan");
+  }
   const RunLaw law = mc.law;
   const std::optional<parallel::Records> records =
       parallel::run_items(with_file_identity(montecarlo_items(mc, request), o.scenario,

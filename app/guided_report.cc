@@ -47,28 +47,12 @@ std::string guided_trajectory_csv(const std::vector<DispersedSample>& trace, con
 }
 
 nlohmann::ordered_json replans_json(const std::vector<ReplanRecord>& replans) {
-  std::vector<double> iterations, solve_ms;
   int failures = 0, applied = 0;
   for (const ReplanRecord& r : replans) {
-    iterations.push_back(r.iterations);
-    solve_ms.push_back(r.solve_ms);
     failures += r.status != PlanStatus::kSolved;
     applied += r.applied;
   }
-  auto number = [](double v) {
-    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-  };
-  nlohmann::ordered_json j;
-  j["replans"] = replans.size();
-  j["replan_failures"] = failures;
-  j["applied"] = applied;
-  j["iterations"] = {{"p50", number(percentile(iterations, 50))},
-                     {"p95", number(percentile(iterations, 95))},
-                     {"max", number(iterations.empty() ? NAN : *std::max_element(iterations.begin(), iterations.end()))}};
-  j["solve_ms"] = {{"p50", number(percentile(solve_ms, 50))},
-                   {"p95", number(percentile(solve_ms, 95))},
-                   {"p99", number(percentile(solve_ms, 99))}};
-  return j;
+  return replans_summary_json(replan_extra(replans, failures), applied);
 }
 
 namespace {

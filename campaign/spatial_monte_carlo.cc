@@ -70,21 +70,26 @@ RunDraw draw_run(const CampaignSetup& setup, RunRandom* r) {
   return w;
 }
 
+Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& w) {
+  Vehicle v = setup.vehicle;
+  v.thrust *= w.thrust_scale;
+  v.mass *= w.mass_scale;
+  v.inertia.head<2>() *= w.inertia_scale;
+  v.inertia[2] *= w.roll_inertia_scale;
+  v.lever_arm *= w.lever_arm_scale;
+  v.force += w.wind_force;
+  return v;
+}
+
 DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w) {
   DispersedClosedLoop loop;
-  Vehicle& plant = loop.plant;
-  plant = setup.vehicle;
-  plant.thrust *= w.thrust_scale;
-  plant.mass *= w.mass_scale;
-  plant.inertia.head<2>() *= w.inertia_scale;
-  plant.inertia[2] *= w.roll_inertia_scale;
-  plant.lever_arm *= w.lever_arm_scale;
-  plant.force += w.wind_force;
-  plant.misalignment += w.misalignment;
-  plant.roll_torque += w.roll_torque;
+  loop.plant = truth_vehicle(setup, w);
+  loop.plant.misalignment += w.misalignment;
+  loop.plant.roll_torque += w.roll_torque;
   loop.law = setup.law;
   loop.reference = setup.reference;
   loop.integral = setup.integral;
+  loop.tracking = setup.tracking;
   loop.control_period = setup.options.step;
   if (setup.dispersions.model == DispersedModel::kActuator && setup.actuator)
     loop.actuator = Actuator{w.actuator_natural_frequency, w.actuator_damping};
@@ -93,12 +98,18 @@ DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w)
 
 RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
   RunRandom random(seed, static_cast<std::uint64_t>(run));
+  const RunDraw draw = draw_run(setup, &random);
+  return fly_drawn(setup, run, draw, &random);
+}
+
+RunOutcome fly_drawn(const CampaignSetup& setup, int run, const RunDraw& draw, RunRandom* random,
+                     StepSupervisor* supervisor, std::vector<DispersedSample>* trace) {
   RunOutcome out;
   out.run = run;
-  out.draw = draw_run(setup, &random);
-  out.flight = fly_dispersed(dispersed_loop(setup, out.draw), out.draw.initial_state,
-                             setup.options, setup.dispersions.sensor_noise, out.draw.delay_steps,
-                             &random);
+  out.draw = draw;
+  out.flight = fly_dispersed(dispersed_loop(setup, draw), draw.initial_state, setup.options,
+                             setup.dispersions.sensor_noise, draw.delay_steps, random, supervisor,
+                             trace);
   const State& xf = out.flight.final_state;
   const TouchdownCriteria& c = setup.dispersions.touchdown;
   out.position_error = (xf.segment<2>(state::kPx) - setup.target).norm();

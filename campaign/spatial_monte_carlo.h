@@ -54,6 +54,7 @@ struct CampaignSetup {
   Law law;
   Reference reference;
   std::shared_ptr<const IntegralAction> integral;  ///< set: the law with integral action
+  std::shared_ptr<const Tracking> tracking;  ///< set: every run tracks this plan
   std::optional<Actuator> actuator;  ///< nominal actuator (DispersedModel::kActuator)
   State initial_state = State::Zero();
   SimulationOptions options;
@@ -87,11 +88,23 @@ struct RunOutcome {
 /// The draws of one run, from `random` in a fixed order (its sensor noise follows).
 RunDraw draw_run(const CampaignSetup& setup, RunRandom* random);
 
+/// The vehicle of a run's draws an oracle knows: the nominal one with the drawn thrust,
+/// mass, inertia and lever-arm scales and the drawn wind force (no misalignment or roll
+/// torque: dispersed_loop's plant adds them).
+Vehicle truth_vehicle(const CampaignSetup& setup, const RunDraw& draw);
+
 /// The truth vehicle, actuator and disturbances of `draw` around the nominal law.
 DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& draw);
 
-/// Draws and flies run `run` with `seed` and judges its touchdown.
+/// Draws and flies run `run` with `seed` and judges its touchdown: draw_run, then fly_drawn.
 RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run);
+
+/// Flies `draw` (sensor noise from `random`, positioned after the draws) with `supervisor`
+/// at every control sample (may be null) and judges the touchdown; `trace` as in
+/// fly_dispersed (may be null).
+RunOutcome fly_drawn(const CampaignSetup& setup, int run, const RunDraw& draw, RunRandom* random,
+                     StepSupervisor* supervisor = nullptr,
+                     std::vector<DispersedSample>* trace = nullptr);
 
 /// Runs 0..runs-1 on `threads` threads; results in run order (independent of threads).
 std::vector<RunOutcome> run_campaign(const CampaignSetup& setup, std::uint64_t seed, int runs,

@@ -7,6 +7,7 @@ unthrottled_add_library(guidance
   motor_replan.cc
   in_flight_guidance.cc
   guided_run.cc
+  spatial_guided_run.cc
   guided_window.cc)
 unthrottled_precompile_headers(guidance <Eigen/Core> <algorithm> <cmath> <functional> <memory> <string> <vector>)
 target_link_libraries(unthrottled_guidance PUBLIC unthrottled::campaign unthrottled::planner

@@ -54,6 +54,13 @@ PlanProblem estimated_problem(PlanProblem problem, const ForceEstimate& estimate
   return problem;
 }
 
+Law with_thrust(Law law, double thrust) {
+  law.vehicle.thrust = thrust;
+  law.thrust_increment_min =
+      law.thrust_modulation ? thrust_increment_min(thrust, law.vehicle.delta_max, law.factor_model()) : 0.0;
+  return law;
+}
+
 InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan, const Law& nominal_law,
                                    double step, std::optional<double> touchdown_speed_max)
     : plan_(std::move(plan)),
@@ -201,11 +208,7 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   p.t_active = r.t_active;
   p.tracking = plan_->make_tracking(
       planned_reference(result.trajectory, problem.settings.samples_per_segment, problem.vehicle, r.t_active));
-  p.law = loop.law;
-  p.law.vehicle.thrust = problem.vehicle.thrust;
-  p.law.thrust_increment_min =
-      p.law.thrust_modulation ? thrust_increment_min(p.law.vehicle.thrust, p.law.vehicle.delta_max, p.law.factor_model())
-                              : 0.0;
+  p.law = with_thrust(loop.law, problem.vehicle.thrust);
   pending_ = std::move(p);
   current_ = std::move(result);
   current_start_ = r.t_active;

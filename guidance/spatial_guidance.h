@@ -72,6 +72,9 @@ std::shared_ptr<const Tracking> initial_tracking(const GuidancePlan& plan);
 /// The problem with the estimate applied: thrust k T, external force F.
 PlanProblem estimated_problem(PlanProblem problem, const ForceEstimate& estimate);
 
+/// `law` with the nominal thrust `thrust` (N) and its dT_min for it.
+Law with_thrust(Law law, double thrust);
+
 class InFlightGuidance : public StepSupervisor {
  public:
   /// `nominal_law` the law the flight starts with; `step` the control step, s;

@@ -77,7 +77,7 @@ const RunColumns& run_columns(const MonteCarloJob& job) {
 }
 
 RunRow fly_montecarlo_row(const MonteCarloJob& job, std::uint64_t seed, int run) {
-  if (job.spatial) return spatial_run_row(spatial::fly_run(*job.spatial, seed, run));
+  if (job.spatial) return fly_spatial_montecarlo_row(job, seed, run);
   return run_row(fly_montecarlo_run(job, seed, run));
 }
 
@@ -160,6 +160,22 @@ void MonteCarloTotals::add(const RunRow& row, RunLaw law) {
   for (double ms : row.extra.solve_ms) extra.solve_ms.push_back(ms);
 }
 
+nlohmann::ordered_json replans_summary_json(const RunExtra& extra, int applied) {
+  const std::vector<double> iterations(extra.iterations.begin(), extra.iterations.end());
+  const std::vector<double>& ms = extra.solve_ms;
+  nlohmann::ordered_json j;
+  j["replans"] = extra.replans;
+  j["replan_failures"] = extra.failures;
+  j["applied"] = applied;
+  j["iterations"] = {{"p50", optional_number(percentile(iterations, 50))},
+                     {"p95", optional_number(percentile(iterations, 95))},
+                     {"max", optional_number(iterations.empty() ? NAN : *std::max_element(iterations.begin(), iterations.end()))}};
+  j["solve_ms"] = {{"p50", optional_number(percentile(ms, 50))},
+                   {"p95", optional_number(percentile(ms, 95))},
+                   {"p99", optional_number(percentile(ms, 99))}};
+  return j;
+}
+
 nlohmann::ordered_json replan_timing_json(const ExtraTally& extra) {
   const std::vector<double>& ms = extra.solve_ms;
   nlohmann::ordered_json t;
@@ -221,18 +237,14 @@ nlohmann::ordered_json optional_number(double v) {
 MonteCarloJob montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle,
                              bool no_guidance) {
   MonteCarloJob job;
-  if (s.spatial) {
-    if (oracle) throw InputError("--oracle: " + s.file + " is spatial: its campaign regulates to the setpoint, without a plan");
-    job.spatial = scenario_spatial_campaign(s);
-    return job;
-  }
-  const LqrResult hover = scenario_lqr(s);
-  job.setup = scenario_campaign(s, gain_matrix(hover));
   if (oracle && !s.planner) throw InputError("--oracle: " + s.file + " has no planner section");
   const bool after_ignition = oracle == OracleKnowledge::kAfterIgnition;
   if (after_ignition && !s.motor)
     throw InputError("--oracle-after-ignition: " + s.file +
                      " has no motor section (only a solid motor lights after the command)");
+  if (s.spatial) return spatial_montecarlo_job(s, oracle, no_guidance);
+  const LqrResult hover = scenario_lqr(s);
+  job.setup = scenario_campaign(s, gain_matrix(hover));
   if (!s.planner) return job;
   // The flights that command their ignition from the guidance section's design motor: the
   // guided ones and the oracle that keeps the commanded ignition.
@@ -269,12 +281,7 @@ MonteCarloRun fly_montecarlo_run(const MonteCarloJob& job, std::uint64_t seed, i
   if (job.law == RunLaw::kGuided) {
     const GuidedRun g = fly_guided_run(job.setup, job.guidance, seed, run);
     r.outcome = g.outcome;
-    r.extra.replans = static_cast<int>(g.replans.size());
-    r.extra.failures = g.failures;
-    for (const ReplanRecord& p : g.replans) {
-      r.extra.iterations.push_back(p.iterations);
-      r.extra.solve_ms.push_back(p.solve_ms);
-    }
+    r.extra = replan_extra(g.replans, g.failures);
   } else if (const std::optional<OracleKnowledge> knows = oracle_knowledge(job.law)) {
     const OracleRun oracle = fly_oracle_run(job.setup, *job.guidance, seed, run, *knows);
     r.outcome = oracle.outcome;

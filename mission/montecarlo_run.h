@@ -19,7 +19,9 @@
 #include "unthrottled/campaign/monte_carlo.h"
 #include "unthrottled/campaign/spatial_monte_carlo.h"
 #include "unthrottled/guidance/guided_run.h"
+#include "unthrottled/guidance/spatial_guidance.h"
 #include "unthrottled/mission/plan_run.h"
+#include "unthrottled/mission/spatial_plan_run.h"
 #include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/scenario/scenario.h"
 
@@ -39,19 +41,22 @@ std::string request_problem(const MonteCarloRequest& r);
 
 struct MonteCarloJob {
   CampaignSetup setup;  ///< the planar campaign (unused with `spatial`)
-  /// Set for a spatial scenario: its campaign (regulation to the setpoint, open loop).
+  /// Set for a spatial scenario: its campaign (regulation to the setpoint, or with a
+  /// planner section tracking the plan).
   std::optional<spatial::CampaignSetup> spatial;
   RunLaw law = RunLaw::kOpenLoop;  ///< how the runs fly (guided_run.h)
   std::shared_ptr<const GuidancePlan> guidance;  ///< kGuided and the oracles
   std::optional<PlanRun> plan;                   ///< with a planner section
+  std::shared_ptr<const spatial::GuidancePlan> spatial_guidance;  ///< spatial: guided, oracle
+  std::optional<SpatialPlanRun> spatial_plan;    ///< spatial, with a planner section
   /// False when the plan did not solve: the job cannot fly (report plan_failure).
-  bool ready() const { return !plan || plan->solved(); }
+  bool ready() const { return (!plan || plan->solved()) && (!spatial_plan || spatial_plan->solved()); }
 };
 
 /// The job of a scenario: its dispersions and law; with a planner section the landing
 /// planned once (every run tracks it), guided when the scenario has a guidance section
 /// (unless no_guidance) or by the oracle knowing `oracle`. A spatial scenario's job is its
-/// spatial campaign (scenario_spatial_campaign). InputError for an oracle without a planner
+/// spatial campaign (spatial_montecarlo_job). InputError for an oracle without a planner
 /// section, or after ignition without a motor section.
 MonteCarloJob montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle,
                              bool no_guidance);
@@ -66,6 +71,23 @@ struct RunExtra {
   std::vector<int> iterations;
   std::vector<double> solve_ms;  ///< wall time: reported apart, never in the deterministic files
 };
+
+/// The extras of a guided run's re-plans (planar or spatial ReplanRecords).
+template <class Replans>
+RunExtra replan_extra(const Replans& replans, int failures) {
+  RunExtra e;
+  e.replans = static_cast<int>(replans.size());
+  e.failures = failures;
+  for (const auto& p : replans) {
+    e.iterations.push_back(p.iterations);
+    e.solve_ms.push_back(p.solve_ms);
+  }
+  return e;
+}
+
+/// A flight's re-plans summarized: replans, replan_failures, `applied`, iterations
+/// p50/p95/max and solve_ms (wall) p50/p95/p99.
+nlohmann::ordered_json replans_summary_json(const RunExtra& extra, int applied);
 
 struct MonteCarloRun {
   RunOutcome outcome;

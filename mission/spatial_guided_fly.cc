@@ -1,9 +1,16 @@
 #include "unthrottled/mission/spatial_guided_fly.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include "unthrottled/campaign/random.h"
+#include "unthrottled/guidance/spatial_guided_run.h"
+#include "unthrottled/mission/number_text.h"
 #include "unthrottled/mission/spatial_fly.h"
+#include "unthrottled/mission/spatial_montecarlo_run.h"
+#include "unthrottled/parallel/atomic_file.h"
+#include "unthrottled/sim/attitude.h"
+#include "unthrottled/sim/units.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/setup.h"
 
@@ -75,6 +82,90 @@ nlohmann::ordered_json spatial_guided_json(const Scenario& s, const SpatialPlanR
   j["replans"] = replans;
   j["estimate"] = {{"thrust_scale", g.estimate.thrust_scale},
                    {"force_n", {g.estimate.force[0], g.estimate.force[1], g.estimate.force[2]}}};
+  return j;
+}
+
+std::string spatial_replans_csv(const std::vector<spatial::ReplanRecord>& replans) {
+  std::string out =
+      "t,t_active,status,applied,warm_iterate,widened,iterations,solve_ms,horizon_s,touchdown_time_s,"
+      "thrust_scale,thrust_scale_sigma,force_x_n,force_y_n,force_z_n\n";
+  for (const spatial::ReplanRecord& r : replans) {
+    out += number_text(r.t) + "," + number_text(r.t_active) + "," + to_string(r.status) + "," +
+           (r.applied ? "1" : "0") + "," + (r.warm_iterate ? "1" : "0") + "," + (r.widened ? "1" : "0") + "," +
+           std::to_string(r.iterations) + "," + number_text(r.solve_ms) + "," + number_text(r.horizon) + "," +
+           number_text(r.touchdown_time) + "," + number_text(r.estimate.thrust_scale) + "," +
+           number_text(r.estimate.thrust_scale_sigma);
+    for (int i = 0; i < 3; ++i) out += "," + number_text(r.estimate.force[i]);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string spatial_dispersed_trajectory_csv(const std::vector<spatial::DispersedSample>& trace,
+                                             const spatial::DispersedClosedLoop& loop) {
+  std::string out = "t";
+  for (const char* name : spatial::kStateNames) out += std::string(",") + name;
+  out += ",delta_bar_1,delta_bar_2,A,delta_1,delta_2,roll_torque\n";
+  for (const spatial::DispersedSample& d : trace) {
+    out += number_text(d.t);
+    for (int k = 0; k < spatial::kStateDim; ++k) out += "," + number_text(d.x[k]);
+    const spatial::Gimbal delta = loop.commanded_gimbal(spatial::oscillation_phase(loop.law, d.t), d.command);
+    for (double v : {d.command.delta_bar[0], d.command.delta_bar[1], d.command.amplitude, delta[0], delta[1],
+                     d.command.roll_torque})
+      out += "," + number_text(v);
+    out += "\n";
+  }
+  return out;
+}
+
+namespace {
+
+nlohmann::ordered_json outcome_json(const spatial::RunOutcome& o) {
+  return {{"stop_reason", to_string(o.flight.stop_reason)}, {"stop_time_s", o.flight.stop_time},
+          {"position_error_m", o.position_error}, {"speed_m_s", o.speed},
+          {"tilt_deg", o.tilt * kRadToDeg}, {"success", o.success}};
+}
+
+SpatialTrajectory traced(const std::vector<spatial::DispersedSample>& trace, const spatial::DispersedFlight& flight,
+                         const spatial::DispersedClosedLoop& loop) {
+  SpatialTrajectory out;
+  for (const spatial::DispersedSample& d : trace) {
+    out.t.push_back(d.t);
+    out.x.push_back(d.x);
+    out.gimbal.push_back(loop.commanded_gimbal(spatial::oscillation_phase(loop.law, d.t), d.command).norm());
+  }
+  out.touched_down = flight.stop_reason == StopReason::kTouchdown;
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json fly_spatial_dispersed_guided(const Scenario& s, const SpatialPlanRun& plan, int run,
+                                                    std::uint64_t seed, const std::string& dir) {
+  const spatial::CampaignSetup setup = spatial_tracking_campaign(s, plan);
+  std::vector<spatial::DispersedSample> guided_trace, open_trace;
+  const spatial::GuidedRun guided =
+      spatial::fly_guided_run(setup, spatial_guidance_plan(s, plan), seed, run, &guided_trace);
+  RunRandom random(seed, static_cast<std::uint64_t>(run));
+  const spatial::RunDraw draw = spatial::draw_run(setup, &random);
+  const spatial::RunOutcome open = spatial::fly_drawn(setup, run, draw, &random, nullptr, &open_trace);
+  const spatial::DispersedClosedLoop loop = spatial::dispersed_loop(setup, draw);
+  std::filesystem::create_directories(dir);
+  parallel::write_file_atomic(dir + "/trajectory.csv", spatial_dispersed_trajectory_csv(guided_trace, loop));
+  parallel::write_file_atomic(dir + "/open_loop_trajectory.csv", spatial_dispersed_trajectory_csv(open_trace, loop));
+  parallel::write_file_atomic(dir + "/replans.csv", spatial_replans_csv(guided.replans));
+  int applied = 0;
+  for (const spatial::ReplanRecord& r : guided.replans) applied += r.applied;
+  const SpatialPlannedSamples planned = spatial_planned_samples(plan);
+  nlohmann::ordered_json j;
+  j["truth"] = "dispersed";
+  j["run"] = run;
+  j["seed"] = seed;
+  j["guided"] = outcome_json(guided.outcome);
+  j["open_loop"] = outcome_json(open);
+  j["replans"] = replans_summary_json(replan_extra(guided.replans, guided.failures), applied);
+  j["compare"] = spatial_comparison_json(compare_spatial(SpatialTrajectory{planned.t, planned.x, {}, true},
+                                                         traced(guided_trace, guided.outcome.flight, loop)));
   return j;
 }
 

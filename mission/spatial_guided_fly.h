@@ -4,8 +4,10 @@
 // `guidance:` settings (the defaults where it has none).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -48,5 +50,28 @@ SpatialGuidedFlight fly_spatial_guided(const Scenario& s, std::shared_ptr<const 
 /// the touchdown's horizontal distance and speed, the re-plans (each t, status, applied,
 /// warm, widened, iterations, horizon) and the final estimate.
 nlohmann::ordered_json spatial_guided_json(const Scenario& s, const SpatialPlanRun& run);
+
+/// replans.csv of a spatial guided flight: t,t_active,status,applied,warm_iterate,widened,
+/// iterations,solve_ms,horizon_s,touchdown_time_s,thrust_scale,thrust_scale_sigma,force_x_n,
+/// force_y_n,force_z_n. solve_ms is the wall time (the only column that differs between two
+/// runs of the same flight).
+std::string spatial_replans_csv(const std::vector<spatial::ReplanRecord>& replans);
+
+/// trajectory.csv of a dispersed spatial flight: t, the 13 state names, delta_bar_1,
+/// delta_bar_2, A, delta_1, delta_2 (the gimbal `loop` commands at the step start) and
+/// roll_torque: the truth at every step start with the held command, and the touchdown.
+std::string spatial_dispersed_trajectory_csv(const std::vector<spatial::DispersedSample>& trace,
+                                             const spatial::DispersedClosedLoop& loop);
+
+/// The guided flight of `fly --dispersed-run run --seed seed`: run `run` of the scenario's
+/// campaign (montecarlo's draws, sensor noise and delay; the default spreads without a
+/// dispersions section, as the planar one) flown guided from the solved plan
+/// `plan` and, on the same truth, tracking it open loop. Writes trajectory.csv (guided),
+/// open_loop_trajectory.csv and replans.csv into `dir` (atomically). As JSON: truth, run,
+/// seed, the guided and open_loop outcomes (stop, time, position error, speed, tilt,
+/// success), the re-plans' summary (replans_summary_json) and the guided trajectory against
+/// the plan (spatial_comparison_json).
+nlohmann::ordered_json fly_spatial_dispersed_guided(const Scenario& s, const SpatialPlanRun& plan, int run,
+                                                    std::uint64_t seed, const std::string& dir);
 
 }  // namespace unthrottled

@@ -1,5 +1,10 @@
 #include "unthrottled/mission/spatial_montecarlo_run.h"
 
+#include "unthrottled/guidance/spatial_guided_run.h"
+#include "unthrottled/mission/spatial_fly.h"
+#include "unthrottled/mission/spatial_guided_fly.h"
+#include "unthrottled/scenario/input_error.h"
+#include "unthrottled/scenario/setup.h"
 #include "unthrottled/sim/attitude.h"
 #include "unthrottled/sim/units.h"
 
@@ -54,6 +59,49 @@ RunRow spatial_run_row(const spatial::RunOutcome& o) {
   row.speed = o.speed;
   row.max_tilt = o.flight.max_tilt;
   return row;
+}
+
+spatial::CampaignSetup spatial_tracking_campaign(const Scenario& s, const SpatialPlanRun& plan) {
+  spatial::CampaignSetup setup = scenario_spatial_campaign(s);
+  setup.integral = nullptr;  // the tracking law follows the plan; integral action regulates
+  setup.tracking = spatial_tracking(s, spatial_planned_reference(s, plan));
+  setup.target = {plan.problem.settings.target_px, plan.problem.settings.target_py};
+  return setup;
+}
+
+MonteCarloJob spatial_montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle, bool no_guidance) {
+  if (oracle == OracleKnowledge::kAfterIgnition)
+    throw InputError("--oracle-after-ignition: " + s.file + " is spatial: its campaigns fly constant thrust only");
+  MonteCarloJob job;
+  job.spatial = scenario_spatial_campaign(s);
+  if (!s.planner) return job;
+  job.spatial_plan = plan_spatial_scenario(s);
+  const SpatialPlanRun& plan = *job.spatial_plan;
+  if (!plan.solved()) return job;
+  job.spatial = spatial_tracking_campaign(s, plan);
+  const bool guided = !oracle && s.guidance && !no_guidance;
+  if (oracle || guided) {
+    job.spatial_guidance = spatial_guidance_plan(s, plan);
+    job.law = oracle ? oracle_law(*oracle) : RunLaw::kGuided;
+  }
+  return job;
+}
+
+RunRow fly_spatial_montecarlo_row(const MonteCarloJob& job, std::uint64_t seed, int run) {
+  const spatial::CampaignSetup& setup = *job.spatial;
+  if (job.law == RunLaw::kGuided) {
+    const spatial::GuidedRun g = spatial::fly_guided_run(setup, job.spatial_guidance, seed, run);
+    RunRow row = spatial_run_row(g.outcome);
+    row.extra = replan_extra(g.replans, g.failures);
+    return row;
+  }
+  if (job.law == RunLaw::kOracle) {
+    const spatial::OracleRun o = spatial::fly_oracle_run(setup, *job.spatial_guidance, seed, run);
+    RunRow row = spatial_run_row(o.outcome);
+    row.extra.failures = o.plan_solved ? 0 : 1;
+    return row;
+  }
+  return spatial_run_row(spatial::fly_run(setup, seed, run));
 }
 
 }  // namespace unthrottled

@@ -1,6 +1,11 @@
-// runs.csv's columns of a spatial campaign and a spatial run as its row
-// (mission/montecarlo_run.h holds the job, the records and the files).
+// The spatial campaign's job and runs: regulation to the setpoint, or with a planner
+// section the plan tracked open loop, guided in flight (guidance/spatial_guidance.h) or by
+// the oracle's truth plan (guidance/spatial_guided_run.h); runs.csv's spatial columns and a
+// spatial run as its row (mission/montecarlo_run.h holds the records and the files).
 #pragma once
+
+#include <cstdint>
+#include <optional>
 
 #include "unthrottled/campaign/spatial_monte_carlo.h"
 #include "unthrottled/mission/montecarlo_run.h"
@@ -13,5 +18,20 @@ namespace unthrottled {
 const RunColumns& spatial_run_columns();
 
 RunRow spatial_run_row(const spatial::RunOutcome& o);
+
+/// The scenario's campaign tracking the solved plan `plan` with the scenario's tracking
+/// gains (spatial_tracking, as `fly` flies it; integral action off) and judged against the
+/// planner's target.
+spatial::CampaignSetup spatial_tracking_campaign(const Scenario& s, const SpatialPlanRun& plan);
+
+/// The job of a spatial scenario (montecarlo_job checks the oracle flags first): its
+/// campaign; with a planner section the landing planned once (plan_spatial_scenario), every
+/// run tracking it with the scenario's tracking gains and judged against the planner's
+/// target, guided when the scenario has a guidance section (unless no_guidance) or flown by
+/// the oracle. InputError for the oracle after ignition (constant thrust only).
+MonteCarloJob spatial_montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle, bool no_guidance);
+
+/// Run `run` of the spatial job with `seed` as its runs.csv row (with its extras).
+RunRow fly_spatial_montecarlo_row(const MonteCarloJob& job, std::uint64_t seed, int run);
 
 }  // namespace unthrottled

@@ -73,7 +73,7 @@ void bind_montecarlo(py::module_& m) {
             job = montecarlo_job(s, request);
           }
           if (!job.ready()) {
-            out["failure"] = plan_failure(s, *job.plan);
+            out["failure"] = job.spatial_plan ? plan_failure(s, job.spatial_plan->result) : plan_failure(s, *job.plan);
             return out;
           }
           std::vector<RunRow> rows;

@@ -107,7 +107,7 @@ def test_spatial_montecarlo_equals_the_cli_files(tmp_path):
         rows = list(csv.DictReader(f))
     for column in ("py0", "tilt_x0_deg", "wind_y_n", "py", "vy", "roll_deg", "success"):
         np.testing.assert_array_equal(mc.runs[column], [float(r[column]) for r in rows])
-    with pytest.raises(u.InputError, match="is spatial"):
+    with pytest.raises(u.InputError, match="has no planner section"):
         u.montecarlo(u.load_scenario(path), runs=2, oracle=True)
 
 
@@ -125,3 +125,21 @@ def test_spatial_integral_action_simulates_as_the_cli_and_floquet_refuses_it(tmp
     assert not np.array_equal(flight.x, plain.x)  # the integrators act
     with pytest.raises(ValueError, match="no integral action"):
         u.floquet(s)
+
+
+@pytest.mark.parametrize("law", ["guided", "oracle", "no_guidance"])
+def test_spatial_planned_montecarlo_equals_the_cli_runs_csv(tmp_path, law):
+    path = SCENARIOS / "spatial_landing_guided.yaml"
+    flags = {"guided": [], "oracle": ["--oracle"], "no_guidance": ["--no-guidance"]}[law]
+    run_cli("montecarlo", path, "--runs", "2", "--seed", "3", *flags, "--out", tmp_path / "mc")
+    mc = u.montecarlo(u.load_scenario(path), runs=2, seed=3, threads=2,
+                      oracle=law == "oracle", no_guidance=law == "no_guidance")
+    assert mc.to_dict() == read_json(tmp_path / "mc" / "summary.json")
+    with open(tmp_path / "mc" / "runs.csv") as f:
+        import csv
+        rows = list(csv.DictReader(f))
+    assert set(mc.runs) == set(rows[0])
+    assert mc.runs["stop_reason"] == [r["stop_reason"] for r in rows]
+    for column, values in mc.runs.items():
+        if column != "stop_reason":
+            np.testing.assert_array_equal(values, [float(r[column]) for r in rows], err_msg=column)

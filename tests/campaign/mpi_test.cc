@@ -151,6 +151,17 @@ TEST(CampaignMpi, SpatialMonteCarloSameBytesForAnyRankCount) {
   EXPECT_NE(testing::read_file(dir + "/plain/runs.csv").find(",py,"), std::string::npos);
 }
 
+// The spatial guided campaign: each run's re-plans on whichever rank flies it.
+TEST(CampaignMpi, SpatialGuidedMonteCarloSameBytesForAnyRankCount) {
+  const testing::TempDir temp("spatial_guided");
+  const std::string dir = temp.str();
+  const std::string args =
+      " montecarlo scenarios/spatial_landing_guided.yaml --runs 4 --seed 4 --chunk 1 --out ";
+  expect_same_montecarlo_files(dir, args, {2}, [](int) { return 1; });
+  EXPECT_NE(testing::read_file(dir + "/plain/runs.csv").find(",py,"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir + "/plain/summary.json").find("\"law\": \"guided\""), std::string::npos);
+}
+
 TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
   const testing::TempDir temp("sweep");
   const std::string dir = temp.str();

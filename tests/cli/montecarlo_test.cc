@@ -138,7 +138,7 @@ TEST(MonteCarloCli, SpatialScenarioWritesTheSpatialRunsOnAnyThreadCount) {
   const auto oracle = testing::run_unthrottled(
       "montecarlo scenarios/spatial_landing_dispersed.yaml --runs 2 --oracle --out '" + base + "o'");
   EXPECT_EQ(oracle.exit_code, 2) << oracle.output;
-  EXPECT_NE(oracle.output.find("is spatial"), std::string::npos) << oracle.output;
+  EXPECT_NE(oracle.output.find("has no planner section"), std::string::npos) << oracle.output;
   EXPECT_FALSE(std::filesystem::exists(base + "o"));
 }
 

@@ -85,8 +85,8 @@ TEST(SpatialPlanCommand, TrackFliesThePlansReferenceAsFlyDoesAndChecksItsRows) {
 }
 
 // With a guidance section fly also flies the nominal truth re-planned in flight (the
-// spatial guidance: tests/guidance/spatial_guidance_test.cc) and reports it in compare.json;
-// --dispersed-run is refused for it.
+// spatial guidance: tests/guidance/spatial_guidance_test.cc) and reports it in compare.json
+// (--dispersed-run: tests/cli/spatial_montecarlo_test.cc).
 TEST(SpatialPlanCommand, FlyWithAGuidanceSectionReportsTheGuidedFlight) {
   const testing::TempDir dir;
   std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
@@ -103,13 +103,6 @@ TEST(SpatialPlanCommand, FlyWithAGuidanceSectionReportsTheGuidedFlight) {
   EXPECT_LT(g["touchdown_position_error_m"].get<double>(), 0.1);
   EXPECT_LT(g["touchdown_speed_mps"].get<double>(), 1.0);
   EXPECT_GE(g["replans"].size(), 10u);
-  const auto refused = testing::run_unthrottled("fly '" + file.string() + "' --dispersed-run 3 --out '" +
-                                                dir.str() + "/no'");
-  EXPECT_EQ(refused.exit_code, 2) << refused.output;
-  EXPECT_NE(refused.output.find("--dispersed-run: a spatial guided flight flies the nominal truth only"),
-            std::string::npos)
-      << refused.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
 }
 
 // scenarios/spatial_divert.yaml with `line` added to its planner section.
