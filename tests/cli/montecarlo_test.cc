@@ -81,18 +81,6 @@ TEST(MonteCarloCli, BadDispersionKeyNamesFileAndLine) {
   EXPECT_NE(runs.output.find("--runs"), std::string::npos) << runs.output;
 }
 
-// runs.csv's rows as text cells, the header first.
-std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    std::vector<std::string>& row = rows.emplace_back();
-    std::istringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(cell);
-  }
-  return rows;
-}
-
 // A spatial scenario's campaign: runs.csv with the 3-D draws and final state, the same bytes
 // for any thread count, and each run's success recomputed from its row: the horizontal
 // distance to the setpoint's (0, 0), the speed |(vx, vy, vz)| and the tilt |(tilt_x, tilt_y)|
@@ -108,7 +96,7 @@ TEST(MonteCarloCli, SpatialScenarioWritesTheSpatialRunsOnAnyThreadCount) {
   }
   for (const char* file : {"/runs.csv", "/summary.json"})
     EXPECT_EQ(testing::read_file(base + "1" + file), testing::read_file(base + "2" + file)) << file;
-  const auto runs = csv_cells(testing::read_file(base + "1/runs.csv"));
+  const auto runs = testing::csv_cells(testing::read_file(base + "1/runs.csv"));
   ASSERT_EQ(runs.size(), 9u);
   const std::vector<std::string>& header = runs[0];
   auto index = [&](const std::string& c) {

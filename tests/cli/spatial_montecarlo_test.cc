@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,17 +19,6 @@ namespace unthrottled {
 namespace {
 
 const std::string kGuided = "scenarios/spatial_landing_guided.yaml";
-
-std::vector<std::vector<std::string>> cells(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    std::vector<std::string>& row = rows.emplace_back();
-    std::istringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) row.push_back(cell);
-  }
-  return rows;
-}
 
 std::size_t column(const std::vector<std::string>& header, const std::string& name) {
   return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
@@ -49,9 +37,9 @@ TEST(SpatialMonteCarloCli, GuidedCampaignSameBytesOnOneAndTwoThreadsAndTheLawsDr
   }
   for (const char* file : {"/runs.csv", "/summary.json"})
     EXPECT_EQ(testing::read_file(base + "--threads 1" + file), testing::read_file(base + "--threads 2" + file)) << file;
-  const auto guided = cells(testing::read_file(base + "--threads 1/runs.csv"));
-  const auto oracle = cells(testing::read_file(base + "--oracle/runs.csv"));
-  const auto open = cells(testing::read_file(base + "--no-guidance/runs.csv"));
+  const auto guided = testing::csv_cells(testing::read_file(base + "--threads 1/runs.csv"));
+  const auto oracle = testing::csv_cells(testing::read_file(base + "--oracle/runs.csv"));
+  const auto open = testing::csv_cells(testing::read_file(base + "--no-guidance/runs.csv"));
   ASSERT_EQ(guided.size(), 4u);
   ASSERT_EQ(oracle.size(), 4u);
   ASSERT_EQ(open.size(), 4u);
@@ -99,7 +87,7 @@ TEST(SpatialMonteCarloCli, FlyDispersedRunFliesThatRunOfTheCampaign) {
   EXPECT_EQ(g["truth"], "dispersed");
   EXPECT_EQ(g["run"], 2);
   for (const char* law : {"guided", "open"}) {
-    const auto rows = cells(testing::read_file(base + law + "/runs.csv"));
+    const auto rows = testing::csv_cells(testing::read_file(base + law + "/runs.csv"));
     const std::vector<std::string>& h = rows[0];
     const std::vector<std::string>& row = rows[3];
     const nlohmann::json& flown = g[std::string(law) == "open" ? "open_loop" : "guided"];
@@ -110,8 +98,8 @@ TEST(SpatialMonteCarloCli, FlyDispersedRunFliesThatRunOfTheCampaign) {
     if (std::string(law) != "guided") continue;
     const int replans = std::stoi(row[column(h, "replans")]);
     EXPECT_EQ(g["replans"]["replans"], replans);
-    EXPECT_EQ(cells(testing::read_file(base + "fly/guided/replans.csv")).size(), replans + 1u);
-    const auto trajectory = cells(testing::read_file(base + "fly/guided/trajectory.csv"));
+    EXPECT_EQ(testing::csv_cells(testing::read_file(base + "fly/guided/replans.csv")).size(), replans + 1u);
+    const auto trajectory = testing::csv_cells(testing::read_file(base + "fly/guided/trajectory.csv"));
     for (const char* c : {"px", "py", "pz"})
       EXPECT_DOUBLE_EQ(std::stod(trajectory.back()[column(trajectory[0], c)]), std::stod(row[column(h, c)])) << c;
   }
