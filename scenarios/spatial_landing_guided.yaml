@@ -4,8 +4,10 @@
 # re-planned in flight with the estimated thrust and wind 3-vector:
 # `unthrottled montecarlo scenarios/spatial_landing_guided.yaml --runs 1000` (add --oracle
 # for the physical limit, --no-guidance for open-loop tracking of the pre-flight plan),
-# `unthrottled fly scenarios/spatial_landing_guided.yaml --dispersed-run 7` for one landing.
-# The plan is weighted_sum as spatial_divert.yaml's (min_time is not reliable in 3-D).
+# `unthrottled fly scenarios/spatial_landing_guided.yaml --dispersed-run 7` for one landing
+# (figures: docs/results.md, the spatial lander). The plan is weighted_sum as
+# spatial_divert.yaml's (min_time is not reliable in 3-D); the tracking gains are the hover
+# LQR's and the guidance section is tuned as its comments say.
 name: spatial_landing_guided
 description: spatial landing from [-2, 1, 2] m drifting in y, plan re-planned in flight, truth and disturbances dispersed on every axis
 vehicle:
@@ -46,19 +48,20 @@ planner:
 tracking:
   gains: constant        # hover LQR gains: with TVLQR along this plan 31 of 40 dispersed runs land, 40 of 40 with these
   models: [actuator, averaged]  # the gimbal the thrust factor models (pitch_swing)
-guidance:                # re-plan in flight (every key optional)
-  rate_hz: 1             # re-plans per second
-  start_s: 0.5           # first re-plan (the estimator needs some flight first)
+guidance:                # re-plan in flight (every key optional); figures: montecarlo --runs 200 --seed 42
+  rate_hz: 1             # re-plans per second (2 Hz: 12 re-plans a run instead of 6)
+  start_s: 1.0           # first re-plan: at 0.5 s the estimate is the first transient's (run 3: F_x -1.1 N
+                         # against 0.01 N drawn) and runs sank short of the pad: 97.5 % with either slack
   latency_s: 0.05        # a re-plan takes over this long after its measurement
   segments: 20
-  max_iterations: 25     # more: the re-plan fails and the previous plan is kept
+  max_iterations: 25     # more: the re-plan fails and the previous plan is kept (40: the same landings, seed 7)
   tolerance: 1.0e-6
   min_altitude_m: 0.5    # no re-plan below this altitude
-  min_time_to_go_s: 1.5  # ... or this close to touchdown
-  touchdown_slack_s: 0.5 # touchdown within this of the pre-flight plan's
-  estimator:             # priors of the dispersions' spreads: k = (T/m)/(T_nom/m_nom) 1.4 %, wind 0.1 N
-    thrust_scale_sigma: 0.02
-    force_sigma_n: 0.15
+  min_time_to_go_s: 1.5  # ... or this close to touchdown (0.5 s and 0.3 m: 94.5 %)
+  touchdown_slack_s: 2.0 # touchdown within this of the pre-flight plan's (with start_s 1: 100 %; seed 7: 99.0 %)
+  estimator:             # priors of the dispersions' spreads (k = (T/m)/(T_nom/m_nom): 1.4 %; wind 0.1 N):
+    thrust_scale_sigma: 0.02   # with the defaults (0.05, 0.5 N) k and F_z trade along the thrust axis
+    force_sigma_n: 0.15        # and 170 of 221 re-plans failed (20 runs at 2 Hz), with these 12 of 234
 actuator:
   natural_frequency_rad_s: 50
   damping: 0.7
