@@ -9,7 +9,6 @@
 #include "unthrottled/mission/spatial_fly.h"
 #include "unthrottled/mission/spatial_montecarlo_run.h"
 #include "unthrottled/parallel/atomic_file.h"
-#include "unthrottled/sim/attitude.h"
 #include "unthrottled/sim/units.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/setup.h"
