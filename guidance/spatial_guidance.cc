@@ -20,6 +20,15 @@ SolverOptions replan_solver_options() {
   return options;
 }
 
+// The widened touchdown vz window (motor_replan.h) of a vehicle that cannot hover: it cannot
+// hold the touchdown time either, so the horizon's lower bound is released down to the
+// pre-flight problem's tf_min (docs/results.md, guided spatial landings).
+PlannerSettings widened_replan(PlannerSettings ps, double speed_max, double tf_min) {
+  ps = widened_touchdown_window(ps, speed_max);
+  ps.tf_min = std::min(ps.tf_min, tf_min);
+  return ps;
+}
+
 int points_of(const PlannerSettings& s) {
   return s.transcription == TranscriptionMethod::kHermiteSimpson ? 2 * s.segments + 1 : s.segments + 1;
 }
@@ -185,14 +194,15 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   ps.tf_min = h.tf_min;
   ps.tf_max = h.tf_max;
   ps.tf_guess = h.tf_guess;
-  if (widened_) ps = widened_touchdown_window(ps, *touchdown_speed_max_);
+  const double tf_min = plan_->problem.settings.tf_min;
+  if (widened_) ps = widened_replan(ps, *touchdown_speed_max_, tf_min);
   const GuessTrajectory guess = shifted_guess(problem, r.t_active);
   r.warm_iterate = guess.z.size() > 0;
   PlanResult result = planner_.solve(problem, guess);
   r.iterations = result.iterations;
   r.solve_ms = result.solve_time_ms;
   if (result.status != PlanStatus::kSolved && touchdown_speed_max_ && !widened_) {
-    ps = widened_touchdown_window(ps, *touchdown_speed_max_);
+    ps = widened_replan(ps, *touchdown_speed_max_, tf_min);
     result = planner_.solve(problem, guess);
     widened_ = result.status == PlanStatus::kSolved;
     r.iterations += result.iterations;

@@ -15,8 +15,10 @@
 //  - where the planned touchdown vz window leaves a re-plan no solution (a thrust deficit
 //    cannot be throttled up) and the touchdown criteria's speed bound is given, the re-plan
 //    is solved again with the window widened as the planar motor re-plans' is
-//    (widened_touchdown_window, motor_replan.h); once one solves so, the later re-plans start
-//    in the widened window;
+//    (widened_touchdown_window, motor_replan.h) and the touchdown free to come before the
+//    horizon's lower bound, down to the pre-flight problem's tf_min (a vehicle that cannot
+//    hover cannot hold its touchdown time either); once one solves so, the later re-plans
+//    start so;
 //  - a solved re-plan becomes the law's tracking reference (and the law's nominal thrust
 //    the estimated one) at the first step start >= t_r + latency; a failed one is recorded
 //    and the previous reference kept.

@@ -48,17 +48,19 @@ planner:
 tracking:
   gains: constant        # hover LQR gains: with TVLQR along this plan 31 of 40 dispersed runs land, 40 of 40 with these
   models: [actuator, averaged]  # the gimbal the thrust factor models (pitch_swing)
-guidance:                # re-plan in flight (every key optional); figures: montecarlo --runs 200 --seed 42
+guidance:                # re-plan in flight (every key optional); figures: montecarlo --runs 200 --seed 42,
+                         # at max_iterations 25 where a comment does not say otherwise
   rate_hz: 1             # re-plans per second (2 Hz: 12 re-plans a run instead of 6)
   start_s: 1.0           # first re-plan: at 0.5 s the estimate is the first transient's (run 3: F_x -1.1 N
                          # against 0.01 N drawn) and runs sank short of the pad: 97.5 % with either slack
   latency_s: 0.05        # a re-plan takes over this long after its measurement
   segments: 20
-  max_iterations: 25     # more: the re-plan fails and the previous plan is kept (40: the same landings, seed 7)
+  max_iterations: 60     # more: the re-plan fails and the previous plan is kept (25: 98.9 % of 1000
+                         # at seed 1, 158 of 4590 re-plans failed; 60: 99.4 %, 15 failed)
   tolerance: 1.0e-6
   min_altitude_m: 0.5    # no re-plan below this altitude
   min_time_to_go_s: 1.5  # ... or this close to touchdown (0.5 s and 0.3 m: 94.5 %)
-  touchdown_slack_s: 2.0 # touchdown within this of the pre-flight plan's (with start_s 1: 100 %; seed 7: 99.0 %)
+  touchdown_slack_s: 2.0 # touchdown within this of the pre-flight plan's (with start_s 1: 100 %; seed 7: 99.5 %)
   estimator:             # priors of the dispersions' spreads (k = (T/m)/(T_nom/m_nom): 1.4 %; wind 0.1 N):
     thrust_scale_sigma: 0.02   # with the defaults (0.05, 0.5 N) k and F_z trade along the thrust axis
     force_sigma_n: 0.15        # and 170 of 221 re-plans failed (20 runs at 2 Hz), with these 12 of 234

@@ -80,12 +80,12 @@ TEST(SpatialGuidedRun, OracleLandsATruthThatCannotHoverWhereOpenLoopTrackingDoes
 
 // The same (seed, run) draws the same vehicle for the three laws; on runs 0..7 at seed 1
 // the oracle lands every run, and the guided landings touch down within kGuidedDistance of
-// the oracle's distance from the pad (measured: at most 0.20 m, run 1: 0.25 against 0.05 m;
-// the others within 0.04 m) and land but for run 3, which touches down 0.04 m from the pad
-// tilted 11.8 deg (the one guided failure of the 1000-run campaign that open loop and the
-// oracle land: docs/results.md).
+// the oracle's distance from the pad (measured: at most 0.034 m, run 7: 0.044 against
+// 0.010 m) and land but for run 3, which touches down 0.04 m from the pad tilted 11.8 deg
+// (a guided failure of the 1000-run campaign that open loop and the oracle land:
+// docs/results.md).
 TEST(SpatialGuidedRun, GuidedLandsWithinABoundOfTheOracleOnTheSameDraws) {
-  constexpr double kGuidedDistance = 0.25;  // m
+  constexpr double kGuidedDistance = 0.05;  // m
   int guided_landings = 0;
   for (int run = 0; run < 8; ++run) {
     const RunRow guided = fly_spatial_montecarlo_row(job(RunLaw::kGuided), 1, run);
