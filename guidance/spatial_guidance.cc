@@ -20,6 +20,15 @@ SolverOptions replan_solver_options() {
   return options;
 }
 
+// The widened touchdown vz window (motor_replan.h) of a vehicle that cannot hover: it cannot
+// hold the touchdown time either, so the horizon's lower bound is released down to the
+// pre-flight problem's tf_min (docs/results.md, guided spatial landings).
+PlannerSettings widened_replan(PlannerSettings ps, double speed_max, double tf_min) {
+  ps = widened_touchdown_window(ps, speed_max);
+  ps.tf_min = std::min(ps.tf_min, tf_min);
+  return ps;
+}
+
 int points_of(const PlannerSettings& s) {
   return s.transcription == TranscriptionMethod::kHermiteSimpson ? 2 * s.segments + 1 : s.segments + 1;
 }
@@ -52,6 +61,13 @@ PlanProblem estimated_problem(PlanProblem problem, const ForceEstimate& estimate
   problem.vehicle.thrust *= estimate.thrust_scale;
   problem.vehicle.force = estimate.force;
   return problem;
+}
+
+Law with_thrust(Law law, double thrust) {
+  law.vehicle.thrust = thrust;
+  law.thrust_increment_min =
+      law.thrust_modulation ? thrust_increment_min(thrust, law.vehicle.delta_max, law.factor_model()) : 0.0;
+  return law;
 }
 
 InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan, const Law& nominal_law,
@@ -178,14 +194,15 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   ps.tf_min = h.tf_min;
   ps.tf_max = h.tf_max;
   ps.tf_guess = h.tf_guess;
-  if (widened_) ps = widened_touchdown_window(ps, *touchdown_speed_max_);
+  const double tf_min = plan_->problem.settings.tf_min;
+  if (widened_) ps = widened_replan(ps, *touchdown_speed_max_, tf_min);
   const GuessTrajectory guess = shifted_guess(problem, r.t_active);
   r.warm_iterate = guess.z.size() > 0;
   PlanResult result = planner_.solve(problem, guess);
   r.iterations = result.iterations;
   r.solve_ms = result.solve_time_ms;
   if (result.status != PlanStatus::kSolved && touchdown_speed_max_ && !widened_) {
-    ps = widened_touchdown_window(ps, *touchdown_speed_max_);
+    ps = widened_replan(ps, *touchdown_speed_max_, tf_min);
     result = planner_.solve(problem, guess);
     widened_ = result.status == PlanStatus::kSolved;
     r.iterations += result.iterations;
@@ -201,11 +218,7 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   p.t_active = r.t_active;
   p.tracking = plan_->make_tracking(
       planned_reference(result.trajectory, problem.settings.samples_per_segment, problem.vehicle, r.t_active));
-  p.law = loop.law;
-  p.law.vehicle.thrust = problem.vehicle.thrust;
-  p.law.thrust_increment_min =
-      p.law.thrust_modulation ? thrust_increment_min(p.law.vehicle.thrust, p.law.vehicle.delta_max, p.law.factor_model())
-                              : 0.0;
+  p.law = with_thrust(loop.law, problem.vehicle.thrust);
   pending_ = std::move(p);
   current_ = std::move(result);
   current_start_ = r.t_active;

@@ -17,23 +17,7 @@
 namespace unthrottled {
 namespace {
 
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
-  return out;
-}
 
-std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::stringstream in(text);
-  for (std::string line; std::getline(in, line);) rows.push_back(cells(line));
-  return rows;
-}
-
-std::size_t column(const std::vector<std::string>& header, const std::string& name) {
-  return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-}
 
 std::string write_scenario(const testing::TempDir& dir, const std::string& extra = "") {
   const std::string path = (dir / "s.yaml").string();
@@ -49,9 +33,9 @@ TEST(SpatialMotorCli, SimulateFliesTheMotorInEveryModel) {
   const auto r = testing::run_unthrottled("simulate '" + scenario + "' --out '" + dir.str() + "/o'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* model : {"full", "averaged", "actuator"}) {
-    const auto rows = csv_rows(testing::read_file(dir.str() + "/o/" + model + "/trajectory.csv"));
+    const auto rows = testing::csv_cells(testing::read_file(dir.str() + "/o/" + model + "/trajectory.csv"));
     ASSERT_GT(rows.size(), 2u) << model;
-    const std::size_t t = column(rows[0], "t"), dT = column(rows[0], "dT"), A = column(rows[0], "A");
+    const std::size_t t = testing::csv_column(rows[0], "t"), dT = testing::csv_column(rows[0], "dT"), A = testing::csv_column(rows[0], "A");
     ASSERT_LT(A, rows[0].size()) << model;
     double largest_amplitude = 0.0;
     for (std::size_t k = 1; k < rows.size(); ++k) {
@@ -81,10 +65,10 @@ TEST(SpatialMotorCli, MontecarloWritesTheMotorDrawsWithTheSameBytesOnAnyThreadCo
   }
   for (const char* file : {"/runs.csv", "/summary.json"})
     EXPECT_EQ(testing::read_file(dir.str() + "/1" + file), testing::read_file(dir.str() + "/2" + file)) << file;
-  const auto rows = csv_rows(testing::read_file(dir.str() + "/1/runs.csv"));
+  const auto rows = testing::csv_cells(testing::read_file(dir.str() + "/1/runs.csv"));
   ASSERT_EQ(rows.size(), 5u);
   const std::vector<std::string>& header = rows[0];
-  const std::size_t delay = column(header, "delay_s");
+  const std::size_t delay = testing::csv_column(header, "delay_s");
   ASSERT_LT(delay + 3, header.size());
   EXPECT_EQ(header[delay + 1], "motor_thrust_scale");
   EXPECT_EQ(header[delay + 2], "burn_time_stretch");

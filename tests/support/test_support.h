@@ -15,9 +15,11 @@
 #include <fstream>
 #include <functional>
 #include <numbers>
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace unthrottled::testing {
 
@@ -61,6 +63,23 @@ inline std::string read_file(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// A CSV file's rows as text cells, the header first (no quoting: the program's files).
+inline std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string>& row = rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(cell);
+  }
+  return rows;
+}
+
+/// The index of `name` in a CSV header row (header.size() when absent).
+inline std::size_t csv_column(const std::vector<std::string>& header, const std::string& name) {
+  return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
 }
 
 /// A new, empty folder under the system temporary directory, made by mkdtemp (so unique
