@@ -188,7 +188,14 @@ std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spa
   return setups;
 }
 
+void require_tracked_plan(const Scenario& s) {
+  if (s.motor)
+    throw InputError(s.file + ": motor: a spatial solid-motor plan is not tracked yet (`plan` plans it; fly, "
+                              "track and montecarlo with a planner section need its tracking in 3-D)");
+}
+
 std::vector<SpatialTrackedFlight> fly_spatial_plan(const Scenario& s, const SpatialPlanRun& run) {
+  require_tracked_plan(s);
   const SpatialPlannedSamples planned = spatial_planned_samples(run);
   std::vector<SpatialTrackedFlight> out;
   for (spatial::FlightSetup& setup :

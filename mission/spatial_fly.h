@@ -89,6 +89,9 @@ std::shared_ptr<const spatial::Tracking> spatial_tracking(const Scenario& s, spa
 std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spatial::ReferenceTrajectory reference,
                                                           const std::vector<PlantModel>& models);
 
+/// InputError where the scenario's plan cannot be tracked in 3-D yet (a solid motor).
+void require_tracked_plan(const Scenario& s);
+
 /// Flies the plan with every model of tracking.models and compares each flight with it.
 std::vector<SpatialTrackedFlight> fly_spatial_plan(const Scenario& s, const SpatialPlanRun& run);
 

@@ -76,6 +76,7 @@ MonteCarloJob spatial_montecarlo_job(const Scenario& s, std::optional<OracleKnow
   MonteCarloJob job;
   job.spatial = scenario_spatial_campaign(s);
   if (!s.planner) return job;
+  require_tracked_plan(s);
   job.spatial_plan = plan_spatial_scenario(s);
   const SpatialPlanRun& plan = *job.spatial_plan;
   if (!plan.solved()) return job;

@@ -184,14 +184,17 @@ void check_states_or_spatial(const YamlReader& top) {
 }
 
 // The spatial vehicle is built from the planar one, so with a motor it is the loaded one at
-// the motor's average thrust (read_motor). Its motor is flown (simulate, lqr, montecarlo),
-// not yet planned: the spatial planner has no motor phase.
+// the motor's average thrust (read_motor). Its motor is flown (simulate, lqr, montecarlo)
+// and planned (plan); a motor plan is not yet tracked in 3-D, so the sections that fly one
+// (guidance, window) are refused.
 void read_spatial(YamlReader& top, Scenario* s) {
   YamlReader* spatial = top.optional_section("spatial");
   if (!spatial) return;
-  if (s->motor && s->planner)
-    top.fail("planner", "the spatial planner has no motor phase yet: a spatial scenario with a motor: "
-                        "section runs simulate, lqr and montecarlo (regulation to the setpoint)");
+  if (s->motor)
+    for (const char* section : {"guidance", "window"})
+      if (top.has(section))
+        top.fail(section, "a spatial solid-motor plan is not tracked yet: a spatial scenario with a motor: "
+                          "section runs simulate, lqr, montecarlo (regulation to the setpoint) and plan");
   s->spatial = read_spatial_settings(*spatial, s->vehicle);
 }
 

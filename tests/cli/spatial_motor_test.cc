@@ -1,7 +1,7 @@
 // A spatial scenario with a motor: section through the program: `simulate` flies the motor
 // (no thrust to modulate before the file's ignition time), `montecarlo` writes the motor's
 // draws beside the spatial ones with the same bytes on 1 and 2 threads, and the commands
-// with no motor form yet refuse it in one line without writing anything.
+// with no motor form yet refuse it in one line without writing anything; `plan` plans it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -97,13 +97,33 @@ TEST(SpatialMotorCli, CommandsWithoutAMotorFormRefuseItInOneLineAndWriteNothing)
             std::string::npos)
       << track.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "t"));
+  // A planner section: `plan` plans the coast, the ignition and the burn (the planner's own
+  // tests: tests/planner/spatial_motor_planner_test.cc); fly and montecarlo, which would track
+  // it, refuse; a guidance section is refused at its line.
   const std::string planned = (dir / "p.yaml").string();
-  std::ofstream(planned) << testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\n");
+  std::ofstream(planned) << testing::spatial_motor_scenario_yaml(
+      "planner:\n  segments: 30\n  objective: centered\n  tf_min_s: 0.5\n  tf_max_s: 5\n"
+      "  touchdown_vz_m_s: [-0.5, -0.1]\n");
   const auto plan = testing::run_unthrottled("plan '" + planned + "' --out '" + dir.str() + "/p'");
-  EXPECT_EQ(plan.exit_code, 2) << plan.output;
-  EXPECT_NE(plan.output.find("p.yaml:22: planner: the spatial planner has no motor phase yet"), std::string::npos)
-      << plan.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "p"));
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  const std::string plan_json = testing::read_file(dir.str() + "/p/plan.json");
+  EXPECT_NE(plan_json.find("\"ignition_time\""), std::string::npos);
+  EXPECT_NE(plan_json.find("\"status\": \"solved\""), std::string::npos);
+  for (const std::string command : {"fly", "montecarlo"}) {
+    const std::string runs = command == "montecarlo" ? " --runs 2" : "";
+    const auto r = testing::run_unthrottled(command + " '" + planned + "'" + runs + " --out '" + dir.str() + "/f'");
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("p.yaml: motor: a spatial solid-motor plan is not tracked yet"), std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "f"));
+  std::ofstream(planned) << testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\nguidance:\n  rate_hz: 2\n");
+  const auto guided = testing::run_unthrottled("plan '" + planned + "' --out '" + dir.str() + "/g'");
+  EXPECT_EQ(guided.exit_code, 2) << guided.output;
+  EXPECT_NE(guided.output.find("p.yaml:24: guidance: a spatial solid-motor plan is not tracked yet"), std::string::npos)
+      << guided.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "g"));
 }
 
 }  // namespace
