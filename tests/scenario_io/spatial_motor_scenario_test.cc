@@ -1,12 +1,14 @@
 // A spatial scenario with a motor: section: the loaded vehicle at the motor's average thrust
 // in all three axes, the hover LQR designed there, the law and the truth plant flying the
-// file's motor, and the planner refused at its line (the spatial planner has no motor phase).
+// file's motor; a planner section read into the spatial motor problem, the sections that
+// would track a motor plan in 3-D (guidance, window) refused at their line.
 #include <gtest/gtest.h>
 
 #include "spatial_test_support.h"
 #include "test_support.h"
 #include "unthrottled/controller/spatial_lqr.h"
 #include "unthrottled/scenario/scenario.h"
+#include "unthrottled/scenario/scenario_planner.h"
 #include "unthrottled/scenario/setup.h"
 
 namespace unthrottled {
@@ -41,10 +43,15 @@ TEST(SpatialMotorScenario, LoadedVehicleAtTheAverageThrustCarriesTheMotorToLawAn
   EXPECT_TRUE(scenario_spatial_campaign(s).law.motor);
 }
 
-TEST(SpatialMotorScenario, PlannerSectionIsRefusedAtItsLine) {
-  const std::string yaml = testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\n");
-  testing::expect_load_error([&](const std::string&) { return parse_scenario(yaml, "s.yaml"); }, "",
-                             "s.yaml:22: planner", "the spatial planner has no motor phase yet");
+TEST(SpatialMotorScenario, PlannerSectionPlansTheMotorAndGuidanceIsRefusedAtItsLine) {
+  const Scenario s = parse_scenario(testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\n"), "s.yaml");
+  const spatial::PlanProblem p = scenario_spatial_plan_problem(s);
+  ASSERT_TRUE(p.motor);
+  EXPECT_EQ(p.motor->curve().name, "G25");
+  const std::string guided =
+      testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\nguidance:\n  rate_hz: 2\n");
+  testing::expect_load_error([&](const std::string&) { return parse_scenario(guided, "s.yaml"); }, "",
+                             "s.yaml:24: guidance", "a spatial solid-motor plan is not tracked yet");
 }
 
 }  // namespace
