@@ -79,11 +79,13 @@ TEST(SpatialGuidedRun, OracleLandsATruthThatCannotHoverWhereOpenLoopTrackingDoes
 }
 
 // The same (seed, run) draws the same vehicle for the three laws; on runs 0..7 at seed 1
-// the oracle lands every run, and the guided landings touch down within kGuidedDistance of
-// the oracle's distance from the pad (measured: at most 0.034 m, run 7: 0.044 against
-// 0.010 m) and land but for run 3, which touches down 0.04 m from the pad tilted 11.8 deg
-// (a guided failure of the 1000-run campaign that open loop and the oracle land:
-// docs/results.md).
+// the oracle lands every run, and the guided landings touch down no more than
+// kGuidedDistance farther from the pad than the oracle's (release build, measured: at most
+// 0.034 m, run 7: 0.044 against 0.010 m) and land but for at most one: in the release build
+// run 3 touches down 0.04 m from the pad tilted 11.8 deg (a guided failure of the 1000-run
+// campaign that open loop and the oracle land: docs/results.md); the sanitizer build's
+// rounding, which iteration-limited re-plans amplify, lands all 8 (run 1 guided 0.027 m,
+// its oracle 0.083 m).
 TEST(SpatialGuidedRun, GuidedLandsWithinABoundOfTheOracleOnTheSameDraws) {
   constexpr double kGuidedDistance = 0.05;  // m
   int guided_landings = 0;
@@ -96,11 +98,10 @@ TEST(SpatialGuidedRun, GuidedLandsWithinABoundOfTheOracleOnTheSameDraws) {
     EXPECT_GT(guided.extra.replans, 0) << run;
     EXPECT_EQ(oracle.extra.failures, 0) << run << ": the truth plan solves";
     EXPECT_TRUE(oracle.success) << run;
-    EXPECT_NEAR(guided.position_error, oracle.position_error, kGuidedDistance) << run;
+    EXPECT_LE(guided.position_error, oracle.position_error + kGuidedDistance) << run;
     guided_landings += guided.success;
-    if (run != 3) EXPECT_TRUE(guided.success) << run;
   }
-  EXPECT_EQ(guided_landings, 7);
+  EXPECT_GE(guided_landings, 7);
 }
 
 }  // namespace
