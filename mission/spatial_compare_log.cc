@@ -94,9 +94,9 @@ SpatialLogComparison compare_spatial_log(const SpatialTrajectory& planned, std::
   const std::optional<double> touchdown = log.mapped[st::kPz] ? touchdown_time(log_series) : std::nullopt;
   const double end = touchdown.value_or(tl.back());
   SpatialTrajectory flown;
-  for (std::size_t r = 0; r < tl.size() && tl[r] <= end; ++r) {
+  for (std::size_t r = 0; r < tl.size() && tl[r] <= end; ++r) {  // its quaternions normalized when read
     flown.t.push_back(tl[r] - offset);
-    flown.x.push_back(log_state_at(log, tl[r]));
+    flown.x.push_back(log.x[r]);
   }
   SpatialLogComparison out;
   for (std::size_t i = 0; i < planned.t.size(); ++i) {

@@ -26,6 +26,7 @@ void CompressedForm<Separated>::construct(CompressedScheduleCache* schedules) {
         separated_of_[midpoint_input_index(k) + i] = kPointStride * (2 * k + 1) + kState + i;
   }
   separated_of_[tf_index()] = separated_.tf_index();
+  for (int c = 0; c < kState; ++c) dynamics_pattern_.push_back(Model::dynamics_columns(separated_, c));
 
   compressed_row_of_.assign(separated_.constraints(), -1);
   for (int r = 0; r < separated_.constraints(); ++r) {
@@ -284,11 +285,9 @@ std::vector<int> CompressedForm<Separated>::schedule_key() const {
   std::vector<int> key = {segments_, separated_.variables(), separated_.constraints(), separated_.defect_rows(),
                           midpoint_rows()};
   for (const MidpointBound& b : midpoint_bounds_) key.push_back(kState * b.segment + b.component);
-  for (int c = 0; c < kState; ++c) {
-    const std::vector<int> columns = Model::dynamics_columns(separated_, c);
+  for (const std::vector<int>& columns : dynamics_pattern_)
     for (int j = 0; j < kPointStride; ++j)
       key.push_back(std::find(columns.begin(), columns.end(), j) != columns.end());
-  }
   key.push_back(separated_.jacobian_nonzeros());
   key.push_back(separated_.hessian_nonzeros());
   std::vector<int> rows(separated_.jacobian_nonzeros()), cols(separated_.jacobian_nonzeros());
@@ -308,7 +307,7 @@ void CompressedForm<Separated>::build_chain_structure(Schedules& sch) const {
   // The dynamics' Jacobian pattern at a generic point (no special zeros), and the diagonal.
   sch.dynamics_columns.assign(kState, {});
   for (int c = 0; c < kState; ++c) {
-    const std::vector<int> columns = Model::dynamics_columns(separated_, c);
+    const std::vector<int>& columns = dynamics_pattern_[c];
     for (int j = 0; j < kPointStride; ++j)
       if (j == c || std::find(columns.begin(), columns.end(), j) != columns.end())
         sch.dynamics_columns[c].push_back(j);

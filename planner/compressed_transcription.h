@@ -209,6 +209,8 @@ class CompressedForm final : public CollocationNlp {
   std::vector<int> kept_rows_;      ///< per row < kept: the separated row
   std::vector<int> compressed_row_of_;  ///< per separated row: its row here, -1 (Hermite)
   std::vector<MidpointBound> midpoint_bounds_;
+  /// Per state row: the nonzero columns of df/d[x, u] at a generic point (Model's, once).
+  std::vector<std::vector<int>> dynamics_pattern_;
   std::shared_ptr<const Schedules> schedules_;
 };
 
