@@ -26,7 +26,6 @@ struct FlyOptions {
 };
 
 void run_spatial_fly(const Scenario& s, const FlyOptions& o, const std::string& dir) {
-  require_tracked_plan(s);  // before the plan's solve
   const SpatialPlanRun run = plan_spatial_scenario(s, o.verbose);
   require_solved(s, run, dir + "/plan");
   const std::vector<SpatialTrackedFlight> flights = fly_spatial_plan(s, run);

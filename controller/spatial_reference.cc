@@ -10,7 +10,8 @@
 namespace unthrottled::spatial {
 
 ReferenceTrajectory make_reference_trajectory(std::vector<double> t, std::vector<State> x,
-                                              std::vector<Input> u, const Vehicle& vehicle) {
+                                              std::vector<Input> u, const Vehicle& vehicle,
+                                              std::shared_ptr<const Motor> motor) {
   check_reference_samples(t, x.size(), u.size());
   for (std::size_t k = 0; k < x.size(); ++k)
     if (std::abs(x[k].segment<4>(state::kQw).norm() - 1.0) > 1e-6)
@@ -21,9 +22,10 @@ ReferenceTrajectory make_reference_trajectory(std::vector<double> t, std::vector
   r.x = std::move(x);
   r.u = std::move(u);
   r.vehicle = vehicle;
+  r.motor = std::move(motor);
   r.xdot.reserve(r.t.size());
   for (std::size_t k = 0; k < r.t.size(); ++k)
-    r.xdot.push_back(averaged_dynamics<double>(r.x[k], r.u[k], r.vehicle));
+    r.xdot.push_back(averaged_dynamics<double>(r.x[k], r.u[k], r.vehicle_at(r.t[k])));
   return r;
 }
 
@@ -49,7 +51,7 @@ Reference law_reference(const State& x, const Input& u) {
 }
 
 Reference reference_at(const ReferenceTrajectory& ref, double time) {
-  if (time >= ref.t.back()) return Reference{reduced_coordinates(ref.x.back()), hover_input(ref.vehicle)};
+  if (time >= ref.t.back()) return Reference{reduced_coordinates(ref.x.back()), hover_input(ref.vehicle_at(time))};
   const ReferencePoint p = reference_point_at(ref, time);
   return law_reference(p.x, p.u);
 }

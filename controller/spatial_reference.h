@@ -4,10 +4,12 @@
 // interpolated quaternion renormalized. The law sees it in its reduced coordinates.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "unthrottled/controller/interpolation.h"
 #include "unthrottled/controller/spatial_law.h"
+#include "unthrottled/sim/propulsion.h"
 #include "unthrottled/sim/spatial_state.h"
 #include "unthrottled/sim/spatial_vehicle.h"
 
@@ -20,17 +22,22 @@ struct ReferenceTrajectory {
   /// angles in the body's gimbal axes (as averaged_dynamics takes them).
   std::vector<Input> u;
   std::vector<State> xdot;   ///< averaged dynamics at (x, u), filled by make_reference_trajectory
-  Vehicle vehicle;           ///< the vehicle the derivatives were taken for
+  Vehicle vehicle;           ///< the vehicle the derivatives were taken for (loaded, with a motor)
+  std::shared_ptr<const Motor> motor;  ///< set: the plan's motor, T(t), m(t), J(t)
 
+  /// The vehicle the reference assumes at time t.
+  Vehicle vehicle_at(double time) const { return motor ? spatial::vehicle_at(*motor, vehicle, time) : vehicle; }
   double start_time() const { return t.front(); }
   double final_time() const { return t.back(); }
 };
 
-/// Builds the trajectory and its interpolation data. Throws std::invalid_argument when
+/// Builds the trajectory and its interpolation data (derivatives with `motor`'s T(t), m(t),
+/// J(t) when set). Throws std::invalid_argument when
 /// sizes differ, there are fewer than 2 samples, time is not strictly increasing, or a
 /// sample's quaternion is not of unit norm (within 1e-6).
 ReferenceTrajectory make_reference_trajectory(std::vector<double> t, std::vector<State> x,
-                                              std::vector<Input> u, const Vehicle& vehicle);
+                                              std::vector<Input> u, const Vehicle& vehicle,
+                                              std::shared_ptr<const Motor> motor = nullptr);
 
 /// The interpolated state (quaternion renormalized) and input, both in the sample's layout,
 /// held at the first sample before the start and at the last after the final time.
@@ -47,7 +54,7 @@ Reference law_reference(const State& x, const Input& u);
 
 /// The reference at `time`: law_reference of reference_point_at. After the final time it
 /// holds the final state (its reduced coordinates) as a setpoint with the hover
-/// feed-forward hover_input, as the planar reference does.
+/// feed-forward hover_input (of the vehicle at that time), as the planar reference does.
 Reference reference_at(const ReferenceTrajectory& ref, double time);
 
 /// law_reference of sample k.

@@ -108,15 +108,17 @@ GainSchedule controlled_sweep(const ReferenceTrajectory& ref, const Error& q_dia
   using Square = Eigen::Matrix<double, N, N>;
   using Inputs = Eigen::Matrix<double, N, M>;
   const std::vector<int> rows = controlled_coordinates(ref.vehicle), cols = controlled_inputs(ref.vehicle);
-  auto restricted = [&](const Reference& at, Square* A, Inputs* B) {
+  auto restricted = [&](const Reference& at, double t, Square* A, Inputs* B) {
     ErrorMatrix a;
     ErrorInputMatrix b;
-    reduced_linearization(ref.vehicle, at.r, at.u, &a, &b);
+    reduced_linearization(ref.vehicle_at(t), at.r, at.u, &a, &b);
     *A = a(rows, rows);
     *B = b(rows, cols);
   };
-  auto along = [&](double t, Square* A, Inputs* B) { restricted(reference_at(ref, t), A, B); };
-  auto at_knot = [&](std::size_t k, Square* A, Inputs* B) { restricted(sample_reference(ref, k), A, B); };
+  auto along = [&](double t, Square* A, Inputs* B) { restricted(reference_at(ref, t), t, A, B); };
+  auto at_knot = [&](std::size_t k, Square* A, Inputs* B) {
+    restricted(sample_reference(ref, k), ref.t[k], A, B);
+  };
   const Eigen::Matrix<double, N, 1> q = q_diag(rows);
   const Eigen::Matrix<double, M, 1> r_inv = r_diag(cols).cwiseInverse();
   const Square Q = q.asDiagonal();

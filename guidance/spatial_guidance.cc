@@ -36,25 +36,30 @@ int points_of(const PlannerSettings& s) {
 }  // namespace
 
 ReferenceTrajectory planned_reference(const PlannedTrajectory& p, int samples_per_segment,
-                                      const Vehicle& vehicle, double start_time) {
-  const int rows = p.segments * samples_per_segment + 1;
-  std::vector<double> t;
+                                      const Vehicle& vehicle, std::shared_ptr<const Motor> motor,
+                                      double start_time) {
+  std::vector<double> t = p.sample_times(samples_per_segment);
   std::vector<State> x;
   std::vector<Input> u;
-  for (int i = 0; i < rows; ++i) {
-    const double tau = i + 1 == rows ? p.tf : p.tf * i / (rows - 1.0);
-    Input ui = p.input_at(tau);
+  for (double& tau : t) {
+    Input ui = motor ? p.input_at(tau, motor->thrust(start_time + tau)) : p.input_at(tau);
     ui[input::kThrustIncrement] = std::min(ui[input::kThrustIncrement], 0.0);
-    t.push_back(start_time + tau);
     x.push_back(spatial_state_of(p.plan_state_at(tau)));
     u.push_back(ui);
+    tau += start_time;
   }
-  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), vehicle);
+  return make_reference_trajectory(std::move(t), std::move(x), std::move(u), vehicle, std::move(motor));
+}
+
+std::shared_ptr<const Motor> planned_motor(const PlanProblem& problem, const PlannedTrajectory& plan,
+                                           double start_time) {
+  if (!problem.motor) return nullptr;
+  return std::make_shared<const Motor>(problem.motor->with_ignition_time(start_time + plan.ignition_time));
 }
 
 std::shared_ptr<const Tracking> initial_tracking(const GuidancePlan& plan) {
   return plan.make_tracking(planned_reference(plan.initial.trajectory, plan.problem.settings.samples_per_segment,
-                                              plan.problem.vehicle));
+                                              plan.problem.vehicle, planned_motor(plan.problem, plan.initial.trajectory)));
 }
 
 PlanProblem estimated_problem(PlanProblem problem, const ForceEstimate& estimate) {
@@ -217,7 +222,7 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   Pending p;
   p.t_active = r.t_active;
   p.tracking = plan_->make_tracking(
-      planned_reference(result.trajectory, problem.settings.samples_per_segment, problem.vehicle, r.t_active));
+      planned_reference(result.trajectory, problem.settings.samples_per_segment, problem.vehicle, nullptr, r.t_active));
   p.law = with_thrust(loop.law, problem.vehicle.thrust);
   pending_ = std::move(p);
   current_ = std::move(result);

@@ -63,10 +63,17 @@ struct GuidancePlan {
   std::function<std::shared_ptr<const Tracking>(ReferenceTrajectory)> make_tracking;
 };
 
-/// A plan as the law's reference for `vehicle`: samples_per_segment rows per segment of the
-/// plan's interpolants (dT held <= 0), times shifted by `start_time`.
+/// A plan as the law's reference for `vehicle` (and `motor`, lit in flight time where the
+/// plan says; null without one): the plan's interpolants at its sample_times (dT held <= 0),
+/// times shifted by `start_time`.
 ReferenceTrajectory planned_reference(const PlannedTrajectory& plan, int samples_per_segment,
-                                      const Vehicle& vehicle, double start_time = 0.0);
+                                      const Vehicle& vehicle, std::shared_ptr<const Motor> motor,
+                                      double start_time = 0.0);
+
+/// The problem's motor lit at the plan's ignition time (shifted by `start_time`), or null
+/// without a motor.
+std::shared_ptr<const Motor> planned_motor(const PlanProblem& problem, const PlannedTrajectory& plan,
+                                           double start_time = 0.0);
 
 /// The pre-flight plan's tracking for the plan's vehicle.
 std::shared_ptr<const Tracking> initial_tracking(const GuidancePlan& plan);

@@ -57,7 +57,7 @@ OracleRun fly_oracle_drawn(const CampaignSetup& setup, const GuidancePlan& plan,
     // The reference, its gains (make_tracking designs them for the reference's vehicle)
     // and the law's thrust, dT_min, mass, inertia and lever arm are the truth vehicle's.
     own.tracking = plan.make_tracking(
-        planned_reference(result.trajectory, problem.settings.samples_per_segment, problem.vehicle));
+        planned_reference(result.trajectory, problem.settings.samples_per_segment, problem.vehicle, nullptr));
     own.law = with_thrust(own.law, problem.vehicle.thrust);
     own.law.vehicle.mass = problem.vehicle.mass;
     own.law.vehicle.inertia = problem.vehicle.inertia;

@@ -183,19 +183,20 @@ std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spa
     spatial::FlightSetup setup = scenario_spatial_flight(s, model);
     setup.integral = nullptr;  // the tracking law follows the plan; integral action regulates
     setup.tracking = tracking;
+    setup.law.motor = tracking->reference.motor;  // lit at the planned ignition time
+    setup.plant_motor = setup.law.motor;
     setups.push_back(std::move(setup));
   }
   return setups;
 }
 
-void require_tracked_plan(const Scenario& s) {
+void require_constant_thrust_replans(const Scenario& s, const std::string& option) {
   if (s.motor)
-    throw InputError(s.file + ": motor: a spatial solid-motor plan is not tracked yet (`plan` plans it; fly, "
-                              "track and montecarlo with a planner section need its tracking in 3-D)");
+    throw InputError(s.file + ": motor: " + option + ": re-planning a spatial solid-motor landing in flight is not "
+                              "available yet (fly, track and montecarlo fly its plan open loop)");
 }
 
 std::vector<SpatialTrackedFlight> fly_spatial_plan(const Scenario& s, const SpatialPlanRun& run) {
-  require_tracked_plan(s);
   const SpatialPlannedSamples planned = spatial_planned_samples(run);
   std::vector<SpatialTrackedFlight> out;
   for (spatial::FlightSetup& setup :

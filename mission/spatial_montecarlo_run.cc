@@ -66,6 +66,7 @@ spatial::CampaignSetup spatial_tracking_campaign(const Scenario& s, const Spatia
   spatial::CampaignSetup setup = scenario_spatial_campaign(s);
   setup.integral = nullptr;  // the tracking law follows the plan; integral action regulates
   setup.tracking = spatial_tracking(s, spatial_planned_reference(s, plan));
+  setup.law.motor = setup.tracking->reference.motor;  // lit at the planned ignition; dispersed per run
   setup.target = {plan.problem.settings.target_px, plan.problem.settings.target_py};
   return setup;
 }
@@ -76,7 +77,7 @@ MonteCarloJob spatial_montecarlo_job(const Scenario& s, std::optional<OracleKnow
   MonteCarloJob job;
   job.spatial = scenario_spatial_campaign(s);
   if (!s.planner) return job;
-  require_tracked_plan(s);
+  if (oracle) require_constant_thrust_replans(s, "--oracle");
   job.spatial_plan = plan_spatial_scenario(s);
   const SpatialPlanRun& plan = *job.spatial_plan;
   if (!plan.solved()) return job;

@@ -32,19 +32,25 @@ SpatialPlanRun plan_spatial_scenario(const Scenario& s, bool verbose) {
 
 SpatialPlannedSamples spatial_planned_samples(const SpatialPlanRun& run) {
   const spatial::PlannedTrajectory& p = run.result.trajectory;
-  const int per_segment = run.problem.settings.samples_per_segment;
-  const int rows = p.segments * per_segment + 1;
+  const std::shared_ptr<const Motor> motor = spatial::planned_motor(run.problem, p);
   SpatialPlannedSamples out;
-  for (int i = 0; i < rows; ++i) {
-    const double t = i + 1 == rows ? p.tf : p.tf * i / (rows - 1.0);
-    const spatial::Input u = p.input_at(t);
+  out.motor = motor != nullptr;
+  for (double t : p.sample_times(run.problem.settings.samples_per_segment)) {
+    // The nominal T(t) (the motor's between the points), 0 on a motor's coast: no oscillation there.
+    const spatial::Vehicle v = motor ? spatial::vehicle_at(*motor, run.problem.vehicle, t) : run.problem.vehicle;
+    const spatial::Input u = motor ? p.input_at(t, v.thrust) : p.input_at(t);
+    const double thrust = motor ? v.thrust : p.thrust_at(t);
     out.t.push_back(t);
     out.plan_x.push_back(p.plan_state_at(t));
     out.x.push_back(spatial::spatial_state_of(out.plan_x.back()));
     out.u.push_back(u);
-    const double thrust = p.thrust_at(t);  // 0 on a motor's coast: no oscillation there
     out.amplitude.push_back(
         thrust > 0.0 ? oscillation_amplitude(u[spatial::input::kThrustIncrement], thrust, p.thrust_factor_model) : 0.0);
+    if (motor) {
+      out.tau.push_back(t - motor->ignition_time());
+      out.thrust.push_back(v.thrust);
+      out.mass.push_back(v.mass);
+    }
   }
   return out;
 }
@@ -53,14 +59,17 @@ std::string spatial_reference_csv(const SpatialPlanRun& run) {
   const SpatialPlannedSamples p = spatial_planned_samples(run);
   std::string out = "t";
   for (const char* name : spatial::kStateNames) out += std::string(",") + name;
-  out += ",sx,sy,roll,delta_bar_1,delta_bar_2,dT,A\n";
+  out += ",sx,sy,roll,delta_bar_1,delta_bar_2,dT,A";
+  out += p.motor ? ",tau,T,m\n" : "\n";
   namespace ps = spatial::plan_state;
   for (std::size_t i = 0; i < p.t.size(); ++i) {
     out += number_text(p.t[i]);
     for (int k = 0; k < spatial::kStateDim; ++k) out += "," + number_text(p.x[i][k]);
     for (int k : {ps::kSx, ps::kSy, ps::kRoll}) out += "," + number_text(p.plan_x[i][k]);
     for (int k = 0; k < 3; ++k) out += "," + number_text(p.u[i][k]);
-    out += "," + number_text(p.amplitude[i]) + "\n";
+    out += "," + number_text(p.amplitude[i]);
+    if (p.motor) out += "," + number_text(p.tau[i]) + "," + number_text(p.thrust[i]) + "," + number_text(p.mass[i]);
+    out += "\n";
   }
   return out;
 }
@@ -97,7 +106,8 @@ nlohmann::ordered_json spatial_plan_json(const Scenario& s, const SpatialPlanRun
 }
 
 spatial::ReferenceTrajectory spatial_planned_reference(const Scenario& s, const SpatialPlanRun& run) {
-  return spatial::planned_reference(run.result.trajectory, run.problem.settings.samples_per_segment, s.spatial->vehicle);
+  return spatial::planned_reference(run.result.trajectory, run.problem.settings.samples_per_segment, s.spatial->vehicle,
+                                    spatial::planned_motor(run.problem, run.result.trajectory));
 }
 
 }  // namespace unthrottled

@@ -25,8 +25,8 @@ struct SpatialPlanRun {
 /// failed solve is reported in result.status, not thrown; bad input throws InputError.
 SpatialPlanRun plan_spatial_scenario(const Scenario& s, bool verbose = false);
 
-/// The reference samples (the rows of reference.csv): samples_per_segment per segment on
-/// [0, tf] from the transcription's own interpolants; the attitude also as tilt vector and
+/// The reference samples (the rows of reference.csv) at the plan's sample_times, from the
+/// transcription's own interpolants (with a motor, its inputs for the motor's T(t)); the attitude also as tilt vector and
 /// roll (the planner's own state, the roll unwrapped).
 struct SpatialPlannedSamples {
   std::vector<double> t;
@@ -34,10 +34,14 @@ struct SpatialPlannedSamples {
   std::vector<spatial::PlanState> plan_x;
   std::vector<spatial::Input> u;      ///< delta_bar_1, delta_bar_2 (rad), dT (N), 0
   std::vector<double> amplitude;      ///< A, rad
+  bool motor = false;                 ///< with a motor, per row:
+  std::vector<double> tau;            ///< s, t - t_ign
+  std::vector<double> thrust, mass;   ///< nominal T(t) (N) and m(t) (kg)
 };
 SpatialPlannedSamples spatial_planned_samples(const SpatialPlanRun& run);
 
-/// reference.csv: t, the 13 state components, sx, sy, roll, delta_bar_1, delta_bar_2, dT, A.
+/// reference.csv: t, the 13 state components, sx, sy, roll, delta_bar_1, delta_bar_2, dT, A;
+/// with a motor also tau (t - t_ign), T and m, as the planar reference.csv.
 std::string spatial_reference_csv(const SpatialPlanRun& run);
 
 /// plan.json: as the planar plan's (status, attempts, objective, tf, timings, defects,

@@ -73,6 +73,19 @@ void locate(const PlannedTrajectory& p, double t, int* k, double* s) {
 
 }  // namespace
 
+std::vector<double> PlannedTrajectory::sample_times(int samples_per_segment) const {
+  const int rows = segments * samples_per_segment;
+  std::vector<double> t;
+  if (ignition_time == 0.0) {
+    for (int i = 0; i <= rows; ++i) t.push_back(i == rows ? tf : tf * i / static_cast<double>(rows));
+    return t;
+  }
+  const int coast_rows = static_cast<int>(std::ceil(ignition_time / (powered_duration() / rows)));
+  for (int i = 0; i < coast_rows; ++i) t.push_back(ignition_time * i / coast_rows);
+  for (int i = 0; i <= rows; ++i) t.push_back(i == rows ? tf : ignition_time + powered_duration() * i / rows);
+  return t;
+}
+
 double PlannedTrajectory::thrust_at(double time) const {
   if (!motor || point_thrust.size() < 2) return thrust;
   if (time < ignition_time) return 0.0;
@@ -120,14 +133,16 @@ Eigen::Vector3d PlannedTrajectory::input_polynomial_at(double time) const {
   return (1.0 - s) * at(k) + s * at(k + 1);
 }
 
-Input PlannedTrajectory::input_at(double time) const {
+Input PlannedTrajectory::input_at(double time) const { return input_at(time, thrust_at(time)); }
+
+Input PlannedTrajectory::input_at(double time, double nominal_thrust) const {
   if (time < ignition_time) return Input::Zero();
   const Eigen::Vector3d v = input_polynomial_at(time);
   // The mean first (it steers), the amplitude within what is left of the limit.
   Gimbal mean(v[0], v[1]);
   if (mean.norm() > delta_max) mean *= delta_max / mean.norm();
   const double amplitude = std::clamp(std::sqrt(std::max(v[2], 0.0)), 0.0, std::max(0.0, delta_max - mean.norm()));
-  return Input(mean[0], mean[1], thrust_at(time) * (thrust_factor(amplitude, thrust_factor_model) - 1.0), 0.0);
+  return Input(mean[0], mean[1], nominal_thrust * (thrust_factor(amplitude, thrust_factor_model) - 1.0), 0.0);
 }
 
 PlanState plan_state_of(const State& x, double roll_near) {

@@ -97,6 +97,10 @@ struct PlannedTrajectory {
   ThrustFactorModel thrust_factor_model = ThrustFactorModel::kPaper;  ///< the planner's a(A)
 
   double powered_duration() const { return tf - ignition_time; }
+  /// The times a reference samples the plan at: samples_per_segment per segment on [0, tf]
+  /// without a motor; with one per segment of the powered phase, preceded by the coast from
+  /// t = 0 at about the same spacing, so that ignition (where T and the inputs jump) is a sample.
+  std::vector<double> sample_times(int samples_per_segment) const;
   /// T at flight time t: `thrust` without a motor; with one 0 before ignition and linear
   /// between the points (the nominal T(t) is what the plan was made for at the points).
   double thrust_at(double t) const;
@@ -112,6 +116,8 @@ struct PlannedTrajectory {
   /// delta_max - A (the mean kept, the amplitude giving way), dT = T (a(A) - 1) with
   /// T = thrust_at(t); zero before ignition.
   Input input_at(double t) const;
+  /// The same with T = `nominal_thrust` (a motor's T(t) between the points).
+  Input input_at(double t, double nominal_thrust) const;
 };
 
 struct PlanResult : unthrottled::PlanSummary {

@@ -41,6 +41,21 @@ void check_thrust_input(const std::string& where, double dT, double amplitude, d
                    " rad exceeds delta_max = " + format_number(delta_max) + " rad");
 }
 
+// A motor plan says when it lights the motor: tau = t - t_ign in every row. Null without a
+// motor in the scenario.
+std::shared_ptr<const Motor> planned_motor(const CsvTable& table, const Scenario& s) {
+  if (!s.motor) return nullptr;
+  if (!table.has("tau"))
+    throw InputError(table.file + ":1: missing column 'tau' (time since ignition): the scenario has a "
+                                  "motor, so the reference must come from a motor plan");
+  const double ignition = table.column("t")[0] - table.column("tau")[0];
+  for (std::size_t r = 0; r < table.rows(); ++r)
+    if (std::abs(table.column("t")[r] - table.column("tau")[r] - ignition) > kTolerance)
+      throw InputError(table.file + ":" + std::to_string(table.lines[r]) +
+                       ": t - tau differs from the first row's ignition time " + format_number(ignition, 10) + " s");
+  return std::make_shared<const Motor>(s.motor->with_ignition_time(ignition));
+}
+
 }  // namespace
 
 ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
@@ -52,20 +67,7 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
                                        std::to_string(table.rows()));
   const Vehicle& v = s.vehicle;
   const ThrustFactorModel model = s.controller.thrust_factor_model;
-  // A motor plan says when it lights the motor: tau = t - t_ign in every row.
-  std::shared_ptr<const Motor> motor;
-  if (s.motor) {
-    if (!table.has("tau"))
-      throw InputError(file + ":1: missing column 'tau' (time since ignition): the scenario has a "
-                            "motor, so the reference must come from a motor plan");
-    const double ignition = table.column("t")[0] - table.column("tau")[0];
-    for (std::size_t r = 0; r < table.rows(); ++r)
-      if (std::abs(table.column("t")[r] - table.column("tau")[r] - ignition) > kTolerance)
-        throw InputError(file + ":" + std::to_string(table.lines[r]) +
-                       ": t - tau differs from the first row's ignition time " +
-                       format_number(ignition, 10) + " s");
-    motor = std::make_shared<const Motor>(s.motor->with_ignition_time(ignition));
-  }
+  const std::shared_ptr<const Motor> motor = planned_motor(table, s);
   // The nominal thrust at a row: the motor's T(t), or the constant thrust.
   auto thrust_at = [&](double time) { return motor ? motor->thrust(time) : v.thrust; };
   // dT's scale for the slack below: the largest range it has.
@@ -100,8 +102,6 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& s) {
 
 spatial::ReferenceTrajectory load_spatial_reference(const std::string& file, const Scenario& s) {
   if (!s.spatial) throw InputError(s.file + ": the scenario has no 'spatial' section");
-  if (s.motor)  // a spatial plan is at constant thrust; the law would fly it with T(t)
-    throw InputError(s.file + ": motor: a spatial scenario with a motor has no motor plan to track yet");
   const CsvTable table = read_csv(file);
   std::vector<const std::vector<double>*> state;
   for (const char* name : spatial::kStateNames) state.push_back(&table.column(name));
@@ -113,7 +113,11 @@ spatial::ReferenceTrajectory load_spatial_reference(const std::string& file, con
                                        std::to_string(table.rows()));
   const spatial::Vehicle& v = s.spatial->vehicle;
   const ThrustFactorModel model = spatial::thrust_factor_of(s.spatial->oscillation, s.controller.thrust_factor_model);
-  const double slack = kTolerance + 0.05 * std::abs(thrust_increment_min(v.thrust, v.delta_max, model));
+  const std::shared_ptr<const Motor> motor = planned_motor(table, s);
+  auto thrust_at = [&](double time) { return motor ? motor->thrust(time) : v.thrust; };
+  // As the planar slack: 5 % of dT's largest range.
+  const double slack = kTolerance + 0.05 * std::abs(thrust_increment_min(
+                                               motor ? peak_thrust(motor->curve()).thrust : v.thrust, v.delta_max, model));
   std::vector<double> t;
   std::vector<spatial::State> x;
   std::vector<spatial::Input> u;
@@ -129,12 +133,13 @@ spatial::ReferenceTrajectory load_spatial_reference(const std::string& file, con
       throw InputError(where + "the quaternion (qw, qx, qy, qz) has norm " + format_number(norm) +
                      ", not 1 (scalar first, body to inertial)");
     const double db1 = (*input[0])[r], db2 = (*input[1])[r], dT = (*input[2])[r];
-    check_thrust_input(where, dT, (*input[3])[r], std::hypot(db1, db2), v.thrust, v.delta_max, model, slack);
+    check_thrust_input(where, dT, (*input[3])[r], std::hypot(db1, db2), thrust_at(times[r]), v.delta_max, model,
+                       slack);
     t.push_back(times[r]);
     x.push_back(xs);
     u.push_back(spatial::Input(db1, db2, std::min(dT, 0.0), 0.0));
   }
-  return spatial::make_reference_trajectory(std::move(t), std::move(x), std::move(u), v);
+  return spatial::make_reference_trajectory(std::move(t), std::move(x), std::move(u), v, motor);
 }
 
 GuessTrajectory load_guess(const std::string& path) {

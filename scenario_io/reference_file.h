@@ -22,8 +22,8 @@ ReferenceTrajectory load_reference(const std::string& file, const Scenario& scen
 
 /// A spatial plan's reference.csv (columns t, px, py, pz, vx, vy, vz, qw, qx, qy, qz, wx, wy,
 /// wz, delta_bar_1, delta_bar_2, dT, A; more are ignored) for the spatial scenario's vehicle,
-/// with the same checks (|delta_bar| the 2-norm) and unit quaternions. InputError
-/// `FILE:LINE: what`.
+/// with the same checks (|delta_bar| the 2-norm), unit quaternions and, with a motor, the
+/// `tau` column as above. InputError `FILE:LINE: what`.
 spatial::ReferenceTrajectory load_spatial_reference(const std::string& file, const Scenario& scenario);
 
 /// A previous plan's reference.csv as an initial guess (columns t,px,pz,vx,vz,theta,q,

@@ -184,17 +184,17 @@ void check_states_or_spatial(const YamlReader& top) {
 }
 
 // The spatial vehicle is built from the planar one, so with a motor it is the loaded one at
-// the motor's average thrust (read_motor). Its motor is flown (simulate, lqr, montecarlo)
-// and planned (plan); a motor plan is not yet tracked in 3-D, so the sections that fly one
-// (guidance, window) are refused.
+// the motor's average thrust (read_motor). Its motor is flown (simulate, lqr, montecarlo),
+// planned and its plan tracked (plan, fly, track); the sections that re-plan it in flight or
+// fly it over a window of motor errors (guidance, window) are refused.
 void read_spatial(YamlReader& top, Scenario* s) {
   YamlReader* spatial = top.optional_section("spatial");
   if (!spatial) return;
   if (s->motor)
     for (const char* section : {"guidance", "window"})
       if (top.has(section))
-        top.fail(section, "a spatial solid-motor plan is not tracked yet: a spatial scenario with a motor: "
-                          "section runs simulate, lqr, montecarlo (regulation to the setpoint) and plan");
+        top.fail(section, "is not available yet for a spatial scenario with a motor (simulate, lqr, plan, "
+                          "fly, track and montecarlo fly it)");
   s->spatial = read_spatial_settings(*spatial, s->vehicle);
 }
 

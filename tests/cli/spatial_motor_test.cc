@@ -88,18 +88,10 @@ TEST(SpatialMotorCli, CommandsWithoutAMotorFormRefuseItInOneLineAndWriteNothing)
   EXPECT_NE(floquet.output.find("s.yaml: motor: floquet of the spatial hover orbit needs a constant thrust"),
             std::string::npos)
       << floquet.output;
-  const std::string reference = (dir / "reference.csv").string();
-  std::ofstream(reference) << "t,px\n0,0\n";
-  const auto track = testing::run_unthrottled("track '" + scenario + "' --reference '" + reference + "' --out '" +
-                                              dir.str() + "/t'");
-  EXPECT_NE(track.exit_code, 0) << track.output;
-  EXPECT_NE(track.output.find("s.yaml: motor: a spatial scenario with a motor has no motor plan to track yet"),
-            std::string::npos)
-      << track.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "t"));
   // A planner section: `plan` plans the coast, the ignition and the burn (the planner's own
-  // tests: tests/planner/spatial_motor_planner_test.cc); fly and montecarlo, which would track
-  // it, refuse; a guidance section is refused at its line.
+  // tests: tests/planner/spatial_motor_planner_test.cc), `fly` and `montecarlo` fly the plan
+  // (tests/cli/spatial_solid_landing_test.cc); the oracles, which re-plan per run, refuse,
+  // and a guidance section is refused at its line.
   const std::string planned = (dir / "p.yaml").string();
   std::ofstream(planned) << testing::spatial_motor_scenario_yaml(
       "planner:\n  segments: 30\n  objective: centered\n  tf_min_s: 0.5\n  tf_max_s: 5\n"
@@ -109,19 +101,19 @@ TEST(SpatialMotorCli, CommandsWithoutAMotorFormRefuseItInOneLineAndWriteNothing)
   const std::string plan_json = testing::read_file(dir.str() + "/p/plan.json");
   EXPECT_NE(plan_json.find("\"ignition_time\""), std::string::npos);
   EXPECT_NE(plan_json.find("\"status\": \"solved\""), std::string::npos);
-  for (const std::string command : {"fly", "montecarlo"}) {
-    const std::string runs = command == "montecarlo" ? " --runs 2" : "";
-    const auto r = testing::run_unthrottled(command + " '" + planned + "'" + runs + " --out '" + dir.str() + "/f'");
-    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
-    EXPECT_NE(r.output.find("p.yaml: motor: a spatial solid-motor plan is not tracked yet"), std::string::npos)
-        << r.output;
-    EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;
-  }
+  const auto oracle = testing::run_unthrottled("montecarlo '" + planned + "' --runs 2 --oracle --out '" + dir.str() + "/f'");
+  EXPECT_EQ(oracle.exit_code, 2) << oracle.output;
+  EXPECT_NE(oracle.output.find("p.yaml: motor: --oracle: re-planning a spatial solid-motor landing in flight is not "
+                               "available yet"),
+            std::string::npos)
+      << oracle.output;
+  EXPECT_EQ(oracle.output.find('\n'), oracle.output.size() - 1) << oracle.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "f"));
   std::ofstream(planned) << testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\nguidance:\n  rate_hz: 2\n");
   const auto guided = testing::run_unthrottled("plan '" + planned + "' --out '" + dir.str() + "/g'");
   EXPECT_EQ(guided.exit_code, 2) << guided.output;
-  EXPECT_NE(guided.output.find("p.yaml:24: guidance: a spatial solid-motor plan is not tracked yet"), std::string::npos)
+  EXPECT_NE(guided.output.find("p.yaml:24: guidance: is not available yet for a spatial scenario with a motor"),
+            std::string::npos)
       << guided.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "g"));
 }

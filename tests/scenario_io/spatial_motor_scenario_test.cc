@@ -1,7 +1,8 @@
 // A spatial scenario with a motor: section: the loaded vehicle at the motor's average thrust
 // in all three axes, the hover LQR designed there, the law and the truth plant flying the
 // file's motor; a planner section read into the spatial motor problem, the sections that
-// would track a motor plan in 3-D (guidance, window) refused at their line.
+// would re-plan a motor landing in 3-D or fly it over motor errors (guidance, window)
+// refused at their line.
 #include <gtest/gtest.h>
 
 #include "spatial_test_support.h"
@@ -51,7 +52,7 @@ TEST(SpatialMotorScenario, PlannerSectionPlansTheMotorAndGuidanceIsRefusedAtItsL
   const std::string guided =
       testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\nguidance:\n  rate_hz: 2\n");
   testing::expect_load_error([&](const std::string&) { return parse_scenario(guided, "s.yaml"); }, "",
-                             "s.yaml:24: guidance", "a spatial solid-motor plan is not tracked yet");
+                             "s.yaml:24: guidance", "is not available yet for a spatial scenario with a motor");
 }
 
 }  // namespace
