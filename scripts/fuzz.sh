@@ -13,7 +13,8 @@ fuzz=build-sanitize/fuzz
 
 corpus=$fuzz/corpus
 mkdir -p "$corpus" "$fuzz/findings"
-# Seeds: first byte 0 = scenario YAML, 1 = reference.csv (see fuzz/fuzz_loaders.cc).
+# Seeds: first byte 0 = scenario YAML, 1 = reference.csv, 2 = a spatial reference.csv (see
+# fuzz/fuzz_loaders.cc).
 for f in scenarios/*.yaml; do
   { printf '\0'; cat "$f"; } > "$corpus/scenario_$(basename "$f" .yaml)"
 done
@@ -22,6 +23,9 @@ if [ -x build/unthrottled ] && build/unthrottled plan scenarios/paper_landing.ya
 else  # a small hand-made reference: hover at 1 m for one second
   { printf '\1'; echo "t,px,pz,vx,vz,theta,q,delta_bar,dT,A";
     echo "0,0,1,0,0,0,0,0,-0.8826,0.34296"; echo "1,0,1,0,0,0,0,0,-0.8826,0.34296"; } > "$corpus/reference_hover"
+fi
+if [ -x build/unthrottled ] && build/unthrottled plan scenarios/spatial_solid_landing.yaml --out "$fuzz/spatial_plan" > /dev/null 2>&1; then
+  { printf '\2'; head -c 60000 "$fuzz/spatial_plan/reference.csv"; } > "$corpus/reference_spatial_solid_landing"
 fi
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
