@@ -114,7 +114,8 @@ void bind_plan(py::module_& m) {
         },
         py::arg("scenario"), py::arg("verbose") = false);
   m.def("spatial_plan_json", [](const Scenario& s, const SpatialPlanRun& run) { return to_python(spatial_plan_json(s, run)); });
-  // reference.csv's columns: t, x (n, 13), sx, sy, roll, u (n, 3) = delta_bar_1, delta_bar_2, dT, A.
+  // reference.csv's columns: t, x (n, 13), sx, sy, roll, u (n, 3) = delta_bar_1, delta_bar_2, dT, A;
+  // with a motor tau, T, m.
   m.def("spatial_plan_samples", [](const SpatialPlanRun& run) {
     SpatialPlannedSamples p = spatial_planned_samples(run);
     std::vector<double> sx, sy, roll;
@@ -133,6 +134,11 @@ void bind_plan(py::module_& m) {
     d["roll"] = to_numpy(std::move(roll));
     d["u"] = to_numpy<3>(std::move(u));
     d["A"] = to_numpy(std::move(p.amplitude));
+    if (p.motor) {
+      d["tau"] = to_numpy(std::move(p.tau));
+      d["T"] = to_numpy(std::move(p.thrust));
+      d["m"] = to_numpy(std::move(p.mass));
+    }
     return d;
   });
   m.def("spatial_plan_failure", [](const Scenario& s, const SpatialPlanRun& run) { return plan_failure(s, run.result); });

@@ -37,8 +37,9 @@ def without_timings(fields):
     return out
 
 
-def test_spatial_plan_and_fly_equal_the_cli_files(tmp_path):
-    scenario = SCENARIOS / "spatial_divert.yaml"
+@pytest.mark.parametrize("name", ["spatial_divert", "spatial_solid_landing"])
+def test_spatial_plan_and_fly_equal_the_cli_files(tmp_path, name):
+    scenario = SCENARIOS / f"{name}.yaml"
     flown = u.fly(u.load_scenario(scenario))
     run_cli("fly", scenario, "--out", tmp_path)
     plan = flown.plan
@@ -47,8 +48,9 @@ def test_spatial_plan_and_fly_equal_the_cli_files(tmp_path):
     csv = read_csv(tmp_path / "plan" / "reference.csv")
     np.testing.assert_array_equal(plan.x, np.column_stack([csv[c] for c in SPATIAL_STATE]))
     np.testing.assert_array_equal(plan.u, np.column_stack([csv[c] for c in ["delta_bar_1", "delta_bar_2", "dT"]]))
-    for name in ["t", "sx", "sy", "roll", "A"]:
-        np.testing.assert_array_equal(getattr(plan, name), csv[name])
+    motor = ["tau", "T", "m"] if name == "spatial_solid_landing" else []
+    for column in ["t", "sx", "sy", "roll", "A"] + motor:
+        np.testing.assert_array_equal(getattr(plan, column), csv[column])
     cli = read_json(tmp_path / "compare.json")
     assert sorted(flown.flights) == sorted(cli["compare"]) == ["actuator", "averaged", "full"]
     for model, flight in flown.flights.items():

@@ -43,7 +43,7 @@ class Plan(Record):
     reference.csv's columns: t (n,), x (n, 6) = px, pz, vx, vz, theta, q, u (n, 2) =
     delta_bar, dT, A (n,), and with a motor tau, T, m (n,); for a spatial scenario x (n, 13) =
     px py pz vx vy vz qw qx qy qz wx wy wz, sx, sy, roll (n,) (tilt vector and unwrapped
-    roll), u (n, 3) = delta_bar_1, delta_bar_2, dT, A (n,)."""
+    roll), u (n, 3) = delta_bar_1, delta_bar_2, dT, A (n,), and with a motor tau, T, m (n,)."""
 
     def __init__(self, scenario, run, fields, samples):
         super().__init__(fields)
