@@ -1,8 +1,8 @@
 // scenarios/spatial_solid_landing.yaml through the program: `fly` plans the coast and the
 // burn and writes them in reference.csv (a row at ignition, tau = t - t_ign, the motor's T
 // and m), `track` reading that file flies the same flight byte for byte, a reference without
-// tau is refused in one line, and `montecarlo` flies the plan open loop with the motor's
-// draws, the same bytes on 1 and 2 threads.
+// tau is refused in one line, a flight log aligns at ignition, and `montecarlo` flies the
+// plan open loop with the motor's draws, the same bytes on 1 and 2 threads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,6 +76,38 @@ TEST(SpatialSolidLanding, FlyWritesCoastAndBurnAndTrackFliesTheSameFlightFromThe
       << refused.output;
   EXPECT_EQ(refused.output.find('\n'), refused.output.size() - 1) << refused.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "n"));
+}
+
+// A flight log of the full-model flight (milliseconds, every RK4 step, 0.37 s later on the
+// log's clock, the altitude 1.5 m up) aligned at ignition: the same acceleration detector on
+// the plan and on the log finds the shift within one sample (0.625 ms; measured -0.41 ms,
+// the law's thrust-axis ripple), the planned ignition plan.json's.
+TEST(SpatialSolidLanding, LogAlignedAtIgnitionFindsTheShiftWithinOneSample) {
+  const testing::TempDir dir;
+  const auto fly = testing::run_unthrottled("fly " + kScenario + " --out '" + dir.str() + "/f'");
+  ASSERT_EQ(fly.exit_code, 0) << fly.output;
+  const auto rows = testing::csv_cells(testing::read_file(dir.str() + "/f/full/trajectory.csv"));
+  ASSERT_GT(rows.size(), 100u);
+  const double shift = 0.37, step = 0.000625;
+  {
+    std::ofstream log(dir / "log.csv");
+    log.precision(17);
+    log << "time_ms,x,y,alt,vx,vy,vz\n";
+    const auto c = [&](const char* name) { return testing::csv_column(rows[0], name); };
+    for (std::size_t r = 1; r < rows.size(); ++r)
+      log << (std::stod(rows[r][c("t")]) + shift) * 1000.0 << "," << rows[r][c("px")] << "," << rows[r][c("py")] << ","
+          << std::stod(rows[r][c("pz")]) + 1.5 << "," << rows[r][c("vx")] << "," << rows[r][c("vy")] << ","
+          << rows[r][c("vz")] << "\n";
+  }
+  const auto r = testing::run_unthrottled("compare '" + dir.str() + "/f/plan/reference.csv' '" + dir.str() +
+                                          "/log.csv' --columns 't=time_ms*0.001,px=x,py=y,pz=alt-1.5,vx=vx,vy=vy,"
+                                          "vz=vz' --align ignition --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json c = nlohmann::json::parse(r.output);
+  const nlohmann::json plan = nlohmann::json::parse(testing::read_file(dir.str() + "/f/plan/plan.json"));
+  EXPECT_EQ(c["log"]["align"], "ignition");
+  EXPECT_NEAR(c["log"]["time_offset_s"].get<double>(), shift, step);
+  EXPECT_NEAR(c["log"]["planned_event_t"].get<double>(), plan["ignition_time"].get<double>(), 1e-12);
 }
 
 TEST(SpatialSolidLanding, MontecarloFliesThePlanOpenLoopWithTheSameBytesOnAnyThreadCount) {
