@@ -2,8 +2,10 @@ unthrottled_add_library(guidance
   planned_reference.cc
   thrust_estimator.cc
   spatial_thrust_estimator.cc
+  spatial_motor_replan.cc
   spatial_guidance.cc
   ignition_estimator.cc
+  stretched_motor.cc
   motor_replan.cc
   in_flight_guidance.cc
   guided_run.cc

@@ -7,23 +7,41 @@
 
 namespace unthrottled {
 
+namespace {
+const Motor& law_motor(const OscillatoryLaw& law) {
+  if (!law.motor) throw std::invalid_argument("ignition estimator: the law has no motor");
+  return *law.motor;
+}
+}  // namespace
+
 IgnitionEstimator::IgnitionEstimator(const OscillatoryLaw& law, const IgnitionSettings& settings)
-    : law_(law), settings_(settings) {
-  if (!law_.motor) throw std::invalid_argument("ignition estimator: the law has no motor");
+    : IgnitionEstimator(law_motor(law), law.vehicle, settings) {
+  law_ = law;
+}
+
+IgnitionEstimator::IgnitionEstimator(const Motor& motor, const Vehicle& loaded,
+                                     const IgnitionSettings& settings)
+    : motor_(motor), vehicle_(loaded), settings_(settings) {
   if (!(settings_.search_span > 0.0) || !(settings_.baseline >= 0.0) ||
       !(settings_.detection_speed > 0.0) || !(settings_.fit_delay >= 0.0))
     throw std::invalid_argument("ignition estimator: search_span, detection_speed > 0 required");
-  commanded_ = law_.motor->ignition_time();
+  commanded_ = motor_.ignition_time();
 }
 
 void IgnitionEstimator::measure(double t, const State& y) {
   if (fitted_) return;
-  if (!have_last_) t0_ = t;
   last_ = y;
+  measure(t, y[state::kVz]);
+}
+
+void IgnitionEstimator::measure(double t, double vz) {
+  if (fitted_) return;
+  if (!have_last_) t0_ = t;
+  last_vz_ = vz;
   last_t_ = t;
   have_last_ = true;
   const double search_start = commanded_ - settings_.search_span;
-  const double coast = y[state::kVz] + law_.vehicle.gravity * (t - t0_);
+  const double coast = vz + vehicle_.gravity * (t - t0_);
   if (t < search_start || baseline_count_ == 0) {
     baseline_sum_ += coast;
     ++baseline_count_;
@@ -39,10 +57,17 @@ void IgnitionEstimator::measure(double t, const State& y) {
 void IgnitionEstimator::command(double h, double amplitude, double delta_bar) {
   if (fitted_ || !have_last_) return;
   if (last_t_ < commanded_ - settings_.search_span - settings_.baseline) return;
+  if (!law_) throw std::logic_error("ignition estimator: command needs the planar law");
   const double mid = last_t_ + 0.5 * h;
-  const double delta = gimbal_angle(law_, amplitude, oscillation_phase_sin(law_, mid), delta_bar);
+  const double delta = gimbal_angle(*law_, amplitude, oscillation_phase_sin(*law_, mid), delta_bar);
   const double angle = delta - (last_[state::kTheta] + last_[state::kQ] * 0.5 * h);
-  steps_.push_back({last_t_, h, last_[state::kVz], std::cos(angle)});
+  record_step(h, std::cos(angle));
+}
+
+void IgnitionEstimator::record_step(double h, double vertical) {
+  if (fitted_ || !have_last_) return;
+  if (last_t_ < commanded_ - settings_.search_span - settings_.baseline) return;
+  steps_.push_back({last_t_, h, last_vz_, vertical});
 }
 
 double IgnitionEstimator::residual(double t_ign, double* kappa) const {
@@ -50,7 +75,7 @@ double IgnitionEstimator::residual(double t_ign, double* kappa) const {
   const double t0 = t0_;
   double n = 0.0, sp = 0.0, spp = 0.0, sy = 0.0, syp = 0.0, syy = 0.0, phi = 0.0;
   for (const Step& s : steps_) {
-    const double y = s.vz + law_.vehicle.gravity * (s.t - t0);
+    const double y = s.vz + vehicle_.gravity * (s.t - t0);
     n += 1.0;
     sp += phi;
     spp += phi * phi;
@@ -60,7 +85,7 @@ double IgnitionEstimator::residual(double t_ign, double* kappa) const {
     if (s.h > 0.0) {
       // The nominal motor lit at t_ign: its state at flight time t is the law's motor's at
       // t - t_ign + t_commanded.
-      const Vehicle v = law_.motor->vehicle_at(law_.vehicle, s.t + 0.5 * s.h - t_ign + commanded_);
+      const Vehicle v = motor_.vehicle_at(vehicle_, s.t + 0.5 * s.h - t_ign + commanded_);
       phi += s.h * v.thrust / v.mass * s.cosine;
     }
   }
@@ -76,7 +101,7 @@ double IgnitionEstimator::residual(double t_ign, double* kappa) const {
 }
 
 void IgnitionEstimator::fit(double t) {
-  steps_.push_back({last_t_, 0.0, last_[state::kVz], 1.0});  // the measurement at t itself
+  steps_.push_back({last_t_, 0.0, last_vz_, 1.0});  // the measurement at t itself
   const double grid = 2.0 * steps_.front().h;
   const double lower = commanded_ - settings_.search_span;
   const double upper = std::min(t, commanded_ + settings_.search_span);

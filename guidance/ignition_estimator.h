@@ -10,9 +10,12 @@
 // [t_nom - search_span, t_fit], refined by the parabola through the grid minimum and its
 // neighbours. The fit runs once, fit_delay after the first measurement that departs from
 // the coast by detection_speed (or at t_nom + search_span + fit_delay at the latest).
-// kappa is the thrust scale k = (T / m) / (T_nom / m_nom) of the burn's start.
+// kappa is the thrust scale k = (T / m) / (T_nom / m_nom) of the burn's start. Only the
+// vertical component of the thrust direction enters (cos(delta - theta) in the plane): the
+// spatial guidance feeds it through measure(t, vz) and record_step (spatial_guidance.h).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "unthrottled/controller/oscillatory_law.h"
@@ -31,11 +34,19 @@ class IgnitionEstimator {
  public:
   /// `law.motor` is the nominal motor lit at the commanded ignition time (required).
   IgnitionEstimator(const OscillatoryLaw& law, const IgnitionSettings& settings = {});
+  /// Any model's: `motor` the nominal motor lit at the commanded ignition time, `loaded`
+  /// the vehicle at ignition (its mass and gravity are used).
+  IgnitionEstimator(const Motor& motor, const Vehicle& loaded, const IgnitionSettings& settings = {});
 
   /// The measurement at step start t (the fit runs here once its time has come).
   void measure(double t, const State& y);
-  /// The command held from the last measurement over the next step of h.
+  /// The same from the sensed vertical velocity alone (m/s).
+  void measure(double t, double vz);
+  /// The command held from the last measurement over the next step of h (planar law).
   void command(double h, double amplitude, double delta_bar);
+  /// The step of h flown from the last measurement, with `vertical` the vertical component
+  /// of the thrust's unit direction at its midpoint.
+  void record_step(double h, double vertical);
 
   bool fitted() const { return fitted_; }
   double ignition_time() const { return ignition_time_; }  ///< s, flight time (once fitted)
@@ -51,11 +62,14 @@ class IgnitionEstimator {
   double residual(double t_ign, double* kappa) const;
   void fit(double t);
 
-  OscillatoryLaw law_;
+  std::optional<OscillatoryLaw> law_;  ///< the planar law (command)
+  Motor motor_;
+  Vehicle vehicle_;  ///< loaded, at ignition
   IgnitionSettings settings_;
   double commanded_ = 0.0;  ///< s, the nominal motor's ignition time
   std::vector<Step> steps_;
-  State last_ = State::Zero();
+  State last_ = State::Zero();  ///< planar measurements: the last one
+  double last_vz_ = 0.0;
   double last_t_ = 0.0;
   bool have_last_ = false;
   double t0_ = 0.0;  ///< s, the first measurement's time

@@ -15,21 +15,6 @@
 namespace unthrottled {
 namespace {
 
-// A re-plan solved in the widened touchdown vz window is tried once more, from the same
-// guess, with vz >= -kSoftTouchdownSpeedFraction x speed_max, and that plan flown where it
-// solves: the widened plans touch down at the window's edge (the centered objective keeps
-// thrust to shed), 0.1 x speed_max inside the criteria, less than the burn's tail can be off
-// by (the re-plans extrapolate the early thrust ratio); it lands more of the solid campaign
-// (montecarlo solid_landing_guided.yaml; docs/results.md).
-constexpr double kSoftTouchdownSpeedFraction = 0.7;
-
-// While no re-plan of the flight has solved, the reference is the pre-flight plan's, made
-// for the commanded ignition; a motor lit early may leave its re-plans no landing even in the
-// widened window. Such a re-plan is solved once more with any touchdown the criteria accept
-// (motor_replan.h), allowed this many times max_iterations: a cold start in that window needs
-// more than max_iterations (window --guided of solid_landing_guided.yaml; docs/results.md).
-constexpr double kLastResortIterationFactor = 2.5;
-
 // CPU time of the calling thread, ms: a re-plan's cost that other processes sharing the
 // machine do not inflate (the wall time does).
 double thread_cpu_ms() {
@@ -240,46 +225,17 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   PlanResult result = planner_.solve(problem, guess);
   r.iterations = result.iterations;
   r.solve_ms = result.solve_time_ms;
-  if (result.status != PlanStatus::kSolved && can_widen && !widened_) {
-    // The weak motor's fallback: the same re-plan with the widened window, from the same
-    // guess; once it solves, the later re-plans of this flight start there (the motor will
-    // not get stronger).
-    ps = widened_touchdown_window(ps, *touchdown_speed_max_);
-    result = planner_.solve(problem, guess);
-    widened_ = result.status == PlanStatus::kSolved;
-    r.iterations += result.iterations;
-    r.solve_ms += result.solve_time_ms;
+  bool widened = false;
+  if (can_widen) {
+    MotorReplanFallbacks f;
+    f.speed_max = *touchdown_speed_max_;
+    f.plan_vz_min = plan_->problem.settings.touchdown_vz_min;
+    f.on_pre_flight_plan = std::none_of(replans_.begin(), replans_.end(), [](const ReplanRecord& p) {
+      return p.status == PlanStatus::kSolved;
+    });
+    widened = solve_motor_fallbacks(&problem, &result, [&] { return planner_.solve(problem, guess); }, f,
+                                    &widened_, &r.iterations, &r.solve_ms);
   }
-  // The re-plan solved once more with the touchdown bound vz >= vz_min and `iterations`:
-  // that plan is taken where it solves (the bound stays), else the bound is restored.
-  auto solve_again = [&](double vz_min, int iterations) {
-    const double kept_vz_min = ps.touchdown_vz_min;
-    const int kept_iterations = ps.max_iterations;
-    ps.touchdown_vz_min = vz_min;
-    ps.max_iterations = iterations;
-    PlanResult again = planner_.solve(problem, guess);
-    r.iterations += again.iterations;
-    r.solve_ms += again.solve_time_ms;
-    ps.max_iterations = kept_iterations;
-    if (again.status != PlanStatus::kSolved) {
-      ps.touchdown_vz_min = kept_vz_min;
-      return false;
-    }
-    result = std::move(again);
-    return true;
-  };
-  bool last_resort = false;
-  const bool on_pre_flight_plan =
-      std::none_of(replans_.begin(), replans_.end(),
-                   [](const ReplanRecord& p) { return p.status == PlanStatus::kSolved; });
-  if (result.status != PlanStatus::kSolved && can_widen && on_pre_flight_plan)
-    last_resort = solve_again(
-        last_resort_touchdown_window(ps, *touchdown_speed_max_).touchdown_vz_min,
-        static_cast<int>(std::lround(kLastResortIterationFactor * ps.max_iterations)));
-  const bool widened = can_widen && ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
-  if (widened && !last_resort && result.status == PlanStatus::kSolved)
-    solve_again(std::max(ps.touchdown_vz_min, -kSoftTouchdownSpeedFraction * *touchdown_speed_max_),
-                ps.max_iterations);
   r.widened = widened;
   r.status = result.status;
   r.solve_cpu_ms = thread_cpu_ms() - cpu_start;

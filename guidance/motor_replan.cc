@@ -23,11 +23,16 @@ ThrustCurve remaining_curve(const ThrustCurve& curve, double tau0) {
   return out;
 }
 
-std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, const ModelEstimate& estimate,
-                                             double ignition_time) {
-  const MotorDispersion drawn{estimate.thrust_scale, estimate.burn_time_stretch, 0.0};
+std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, double thrust_scale,
+                                             double burn_time_stretch, double ignition_time) {
+  const MotorDispersion drawn{thrust_scale, burn_time_stretch, 0.0};
   return std::make_shared<const Motor>(disperse(nominal.curve(), drawn), ignition_time,
                                        nominal.scale_inertia());
+}
+
+std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, const ModelEstimate& estimate,
+                                             double ignition_time) {
+  return estimated_motor(nominal, estimate.thrust_scale, estimate.burn_time_stretch, ignition_time);
 }
 
 PlanProblem remaining_motor_problem(const PlanProblem& problem, const ModelEstimate& estimate,

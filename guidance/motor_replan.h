@@ -5,6 +5,8 @@
 // own t = 0 (the coast is over; the ignition time is fixed there).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "unthrottled/guidance/thrust_estimator.h"
@@ -24,6 +26,8 @@ ThrustCurve remaining_curve(const ThrustCurve& curve, double tau0);
 /// The motor the estimate describes in flight time: `nominal`'s curve scaled by k and
 /// stretched in time by s as the dispersion draws a motor (disperse, sim/motor.h), lit at
 /// `ignition_time`.
+std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, double thrust_scale,
+                                             double burn_time_stretch, double ignition_time);
 std::shared_ptr<const Motor> estimated_motor(const Motor& nominal, const ModelEstimate& estimate,
                                              double ignition_time);
 
@@ -54,5 +58,77 @@ inline constexpr double kLastResortTouchdownSpeedFraction = 0.98;
 /// `settings` with the touchdown vz window widened down to -kLastResortTouchdownSpeedFraction
 /// x speed_max (a window already wider is kept).
 PlannerSettings last_resort_touchdown_window(PlannerSettings settings, double speed_max);
+
+/// A re-plan solved in the widened touchdown vz window is tried once more, from the same
+/// guess, with vz >= -kSoftTouchdownSpeedFraction x speed_max, and that plan flown where it
+/// solves: the widened plans touch down at the window's edge (the centered objective keeps
+/// thrust to shed), 0.1 x speed_max inside the criteria, less than the burn's tail can be off
+/// by (the re-plans extrapolate the early thrust ratio); it lands more of the solid campaign
+/// (montecarlo solid_landing_guided.yaml; docs/results.md).
+inline constexpr double kSoftTouchdownSpeedFraction = 0.7;
+
+/// While no re-plan of the flight has solved, the reference is the pre-flight plan's, made
+/// for the commanded ignition; a motor lit early may leave its re-plans no landing even in
+/// the widened window. Such a re-plan is solved once more with any touchdown the criteria
+/// accept (last_resort_touchdown_window), allowed this many times max_iterations: a cold
+/// start in that window needs more than max_iterations (window --guided of
+/// solid_landing_guided.yaml; docs/results.md).
+inline constexpr double kLastResortIterationFactor = 2.5;
+
+/// What a motor re-plan's fallbacks need from the flight.
+struct MotorReplanFallbacks {
+  double speed_max = 0.0;           ///< m/s, the touchdown criteria's speed bound
+  double plan_vz_min = 0.0;         ///< m/s, the pre-flight plan's touchdown vz_min
+  bool on_pre_flight_plan = false;  ///< no re-plan of the flight has solved yet
+};
+
+/// The fallbacks of a solid-motor re-plan whose first solve gave `result` (planar
+/// in_flight_guidance.h, spatial spatial_guidance.h; one copy for both models): where it did
+/// not solve and the flight has not widened yet (*widened_flight), the widened window from
+/// the same guess (*widened_flight set where that solves); where it still does not solve on
+/// the pre-flight plan, the last resort with kLastResortIterationFactor x the iterations; a
+/// widened solution (not the last resort's) once more in the soft window. `solve()` solves
+/// *problem as it stands; iterations and solve times add to *iterations and *solve_ms.
+/// Returns whether the re-plan's window is wider than the plan's.
+template <class Problem, class Result, class Solve>
+bool solve_motor_fallbacks(Problem* problem, Result* result, const Solve& solve, const MotorReplanFallbacks& f,
+                           bool* widened_flight, int* iterations, double* solve_ms) {
+  PlannerSettings& ps = problem->settings;
+  if (result->status != PlanStatus::kSolved && !*widened_flight) {
+    // The weak motor's fallback: once it solves, the later re-plans of this flight start in
+    // the widened window (the motor will not get stronger).
+    ps = widened_touchdown_window(ps, f.speed_max);
+    *result = solve();
+    *widened_flight = result->status == PlanStatus::kSolved;
+    *iterations += result->iterations;
+    *solve_ms += result->solve_time_ms;
+  }
+  // Solved once more with vz >= vz_min and `max_iterations`: taken where it solves (the
+  // bound stays), else the bound is restored.
+  auto solve_again = [&](double vz_min, int max_iterations) {
+    const double kept_vz_min = ps.touchdown_vz_min;
+    const int kept_iterations = ps.max_iterations;
+    ps.touchdown_vz_min = vz_min;
+    ps.max_iterations = max_iterations;
+    Result again = solve();
+    *iterations += again.iterations;
+    *solve_ms += again.solve_time_ms;
+    ps.max_iterations = kept_iterations;
+    if (again.status != PlanStatus::kSolved) {
+      ps.touchdown_vz_min = kept_vz_min;
+      return false;
+    }
+    *result = std::move(again);
+    return true;
+  };
+  bool last_resort = false;
+  if (result->status != PlanStatus::kSolved && f.on_pre_flight_plan)
+    last_resort = solve_again(last_resort_touchdown_window(ps, f.speed_max).touchdown_vz_min,
+                              static_cast<int>(std::lround(kLastResortIterationFactor * ps.max_iterations)));
+  const bool widened = ps.touchdown_vz_min != f.plan_vz_min;
+  if (widened && !last_resort && result->status == PlanStatus::kSolved)
+    solve_again(std::max(ps.touchdown_vz_min, -kSoftTouchdownSpeedFraction * f.speed_max), ps.max_iterations);
+  return widened;
+}
 
 }  // namespace unthrottled

@@ -7,6 +7,7 @@
 
 #include "unthrottled/guidance/motor_replan.h"
 #include "unthrottled/guidance/replan_schedule.h"
+#include "unthrottled/guidance/spatial_motor_replan.h"
 #include "unthrottled/planner/spatial_transcription.h"
 #include "unthrottled/sim/simulate.h"
 #include "unthrottled/sim/thrust_factor.h"
@@ -78,12 +79,21 @@ Law with_thrust(Law law, double thrust) {
 InFlightGuidance::InFlightGuidance(std::shared_ptr<const GuidancePlan> plan, const Law& nominal_law,
                                    double step, std::optional<double> touchdown_speed_max)
     : plan_(std::move(plan)),
+      nominal_law_(nominal_law),
       step_(step),
       estimator_(plan_->settings.estimator, nominal_law),
       touchdown_speed_max_(touchdown_speed_max),
       planner_(replan_solver_options()) {
   const GuidanceSettings& s = plan_->settings;
-  if (nominal_law.motor) throw std::invalid_argument("spatial guidance: constant thrust only (no solid motor)");
+  if (static_cast<bool>(nominal_law.motor) != plan_->problem.motor.has_value())
+    throw std::invalid_argument("spatial guidance: the plan and the law disagree on the motor");
+  if (nominal_law.motor) {
+    unthrottled::Vehicle loaded;  // the ignition fit needs the loaded mass and gravity
+    loaded.mass = nominal_law.vehicle.mass;
+    loaded.inertia = nominal_law.vehicle.inertia[1];
+    loaded.gravity = nominal_law.vehicle.gravity;
+    ignition_.emplace(*nominal_law.motor, loaded, s.ignition);
+  }
   if (!(s.rate_hz > 0.0) || !(s.latency >= 0.0) || s.segments < 1 || !(step > 0.0))
     throw std::invalid_argument("guidance: rate_hz > 0, latency >= 0, segments >= 1 required");
   current_ = plan_->initial;
@@ -99,6 +109,17 @@ int InFlightGuidance::failures() const {
 
 void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLoop* loop) {
   estimator_.measure(t, measured);
+  if (ignition_ && !lit_) {
+    ignition_->measure(t, measured[state::kVz]);
+    if (ignition_->fitted()) {
+      // As the planar guidance: the filter restarts here with the motor lit where it was
+      // found, and the landing is re-planned from this measurement at once.
+      lit_ = true;
+      estimator_.relight(ignition_->ignition_time(), ignition_->thrust_scale());
+      estimator_.measure(t, measured);
+      next_replan_ = t;
+    }
+  }
   if (pending_ && t + kReplanTimeEps >= pending_->t_active) {
     loop->tracking = pending_->tracking;
     loop->law = pending_->law;
@@ -106,7 +127,7 @@ void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLo
     replans_.back().applied = true;
   }
   const GuidanceSettings& s = plan_->settings;
-  if (!stopped_ && !pending_ && t + kReplanTimeEps >= next_replan_) {
+  if (!stopped_ && !pending_ && (!ignition_ || lit_) && t + kReplanTimeEps >= next_replan_) {
     if (replanning_ends(s, measured[state::kPz], touchdown_time_, t))
       stopped_ = true;
     else
@@ -117,15 +138,19 @@ void InFlightGuidance::sample(double t, const State& measured, DispersedClosedLo
   HeldCommand held;
   loop->command(t, measured, &held);
   estimator_.command(step_, held);
+  if (ignition_ && !lit_)
+    ignition_->record_step(step_, thrust_direction(nominal_law_, t, measured, 0.5 * step_, held)[2]);
 }
 
 State InFlightGuidance::predict(double t, const State& measured, const DispersedClosedLoop& loop,
-                                const Vehicle& estimated, double t_active) const {
+                                const Vehicle& estimated, std::shared_ptr<const Motor> motor,
+                                double t_active) const {
   State x = measured;
   if (estimator_.started()) x.segment<3>(state::kVx) = estimator_.velocity();
   if (t_active <= t) return x;
   AveragedClosedLoop model;
   model.plant = estimated;
+  model.plant_motor = std::move(motor);
   model.law = loop.law;
   model.reference = loop.reference;
   model.tracking = loop.tracking;
@@ -149,7 +174,9 @@ GuessTrajectory InFlightGuidance::shifted_guess(const PlanProblem& problem, doub
     g.x.push_back(j == 0 ? problem.initial_state : prev.state_at(prev_tau));
     g.u.push_back(prev.input_at(prev_tau));
   }
-  const int n = Transcription::kStride * points + 1;
+  const bool motor = problem.motor.has_value();
+  if (motor) g.ignition_time = 0.0;  // a motor re-plan starts lit
+  const int n = Transcription::kStride * points + (motor ? 2 : 1);
   if (current_.z.size() != n || prev.segments != problem.settings.segments ||
       prev.transcription != problem.settings.transcription)
     return g;  // another layout: the transcription interpolates the samples
@@ -172,10 +199,30 @@ GuessTrajectory InFlightGuidance::shifted_guess(const PlanProblem& problem, doub
     b[Transcription::kAmplitudeSquared] = std::clamp(u[2], 0.0, dmax * dmax);
   }
   g.z[Transcription::kStride * points] = duration;
+  if (motor) g.z[n - 1] = 0.0;  // the ignition time
   g.z_lower = current_.z_lower;
   g.z_upper = current_.z_upper;
   g.lambda = current_.lambda;
   return g;
+}
+
+bool InFlightGuidance::solve_motor_replan(PlanProblem* problem, const GuessTrajectory& guess, PlanResult* result,
+                                          ReplanRecord* r) {
+  PlannerSettings& ps = problem->settings;
+  const bool can_widen = touchdown_speed_max_.has_value();
+  if (can_widen && widened_) ps = widened_touchdown_window(ps, *touchdown_speed_max_);
+  *result = planner_.solve(*problem, guess);
+  r->iterations = result->iterations;
+  r->solve_ms = result->solve_time_ms;
+  if (!can_widen) return false;
+  MotorReplanFallbacks f;
+  f.speed_max = *touchdown_speed_max_;
+  f.plan_vz_min = plan_->problem.settings.touchdown_vz_min;
+  f.on_pre_flight_plan = std::none_of(replans_.begin(), replans_.end(), [](const ReplanRecord& p) {
+    return p.status == PlanStatus::kSolved;
+  });
+  return solve_motor_fallbacks(problem, result, [&] { return planner_.solve(*problem, guess); }, f, &widened_,
+                               &r->iterations, &r->solve_ms);
 }
 
 void InFlightGuidance::replan(double t, const State& measured, const DispersedClosedLoop& loop) {
@@ -184,8 +231,25 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   r.t = t;
   r.t_active = t + s.latency;
   r.estimate = s.estimate ? estimator_.estimate() : ForceEstimate{};
-  PlanProblem problem = estimated_problem(plan_->problem, r.estimate);
-  problem.initial_state = predict(t, measured, loop, problem.vehicle, r.t_active);
+  // With a motor: the rest of the burn, the motor lit where it was found.
+  std::shared_ptr<const Motor> motor;
+  PlanProblem problem;
+  Vehicle reference_vehicle;
+  if (ignition_) {
+    const double ignition_time = ignition_->ignition_time();
+    motor = estimated_motor(*plan_->problem.motor, r.estimate, ignition_time);
+    if (r.t_active - ignition_time >= motor->burn_time()) {
+      stopped_ = true;
+      return;
+    }
+    problem = remaining_motor_problem(plan_->problem, r.estimate, ignition_time, r.t_active);
+    reference_vehicle = plan_->problem.vehicle;
+    reference_vehicle.force = r.estimate.force;
+  } else {
+    problem = estimated_problem(plan_->problem, r.estimate);
+    reference_vehicle = problem.vehicle;
+  }
+  problem.initial_state = predict(t, measured, loop, reference_vehicle, motor, r.t_active);
   if (problem.initial_state[state::kPz] < 0.0) {  // below the ground by the time it would take over
     stopped_ = true;
     return;
@@ -199,21 +263,26 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   ps.tf_min = h.tf_min;
   ps.tf_max = h.tf_max;
   ps.tf_guess = h.tf_guess;
-  const double tf_min = plan_->problem.settings.tf_min;
-  if (widened_) ps = widened_replan(ps, *touchdown_speed_max_, tf_min);
   const GuessTrajectory guess = shifted_guess(problem, r.t_active);
   r.warm_iterate = guess.z.size() > 0;
-  PlanResult result = planner_.solve(problem, guess);
-  r.iterations = result.iterations;
-  r.solve_ms = result.solve_time_ms;
-  if (result.status != PlanStatus::kSolved && touchdown_speed_max_ && !widened_) {
-    ps = widened_replan(ps, *touchdown_speed_max_, tf_min);
+  PlanResult result;
+  if (motor) {
+    r.widened = solve_motor_replan(&problem, guess, &result, &r);
+  } else {
+    const double tf_min = plan_->problem.settings.tf_min;
+    if (widened_) ps = widened_replan(ps, *touchdown_speed_max_, tf_min);
     result = planner_.solve(problem, guess);
-    widened_ = result.status == PlanStatus::kSolved;
-    r.iterations += result.iterations;
-    r.solve_ms += result.solve_time_ms;
+    r.iterations = result.iterations;
+    r.solve_ms = result.solve_time_ms;
+    if (result.status != PlanStatus::kSolved && touchdown_speed_max_ && !widened_) {
+      ps = widened_replan(ps, *touchdown_speed_max_, tf_min);
+      result = planner_.solve(problem, guess);
+      widened_ = result.status == PlanStatus::kSolved;
+      r.iterations += result.iterations;
+      r.solve_ms += result.solve_time_ms;
+    }
+    r.widened = ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
   }
-  r.widened = ps.touchdown_vz_min != plan_->problem.settings.touchdown_vz_min;
   r.status = result.status;
   r.horizon = result.trajectory.tf;
   r.touchdown_time = r.t_active + result.trajectory.tf;
@@ -222,8 +291,13 @@ void InFlightGuidance::replan(double t, const State& measured, const DispersedCl
   Pending p;
   p.t_active = r.t_active;
   p.tracking = plan_->make_tracking(
-      planned_reference(result.trajectory, problem.settings.samples_per_segment, problem.vehicle, nullptr, r.t_active));
-  p.law = with_thrust(loop.law, problem.vehicle.thrust);
+      planned_reference(result.trajectory, problem.settings.samples_per_segment, reference_vehicle, motor, r.t_active));
+  if (motor) {
+    p.law = loop.law;
+    p.law.motor = motor;  // T(t) of the estimated motor
+  } else {
+    p.law = with_thrust(loop.law, problem.vehicle.thrust);
+  }
   pending_ = std::move(p);
   current_ = std::move(result);
   current_start_ = r.t_active;

@@ -22,6 +22,15 @@
 //  - a solved re-plan becomes the law's tracking reference (and the law's nominal thrust
 //    the estimated one) at the first step start >= t_r + latency; a failed one is recorded
 //    and the previous reference kept.
+// With a solid motor the re-plans start after ignition, as the planar motor guidance's
+// (in_flight_guidance.h): the ignition estimator (ignition_estimator.h, fed the sensed vz
+// and the thrust direction's vertical component) finds when the motor lit and its thrust
+// scale; from then on the thrust estimator models the motor lit there (and its burn-time
+// stretch s), the first re-plan starts from the measurement the fit ran at, the later ones
+// every 1 / rate_hz after it, each the rest of the burn (spatial_motor_replan.h) with the
+// curve scaled by k and stretched by s, touchdown within touchdown_slack of the pre-flight
+// plan's; the widened, last-resort and soft touchdown windows are the planar motor
+// re-plans' (solve_motor_fallbacks, motor_replan.h), the horizon not released.
 // The flight depends on the configured latency, never on the solve's wall time.
 #pragma once
 
@@ -33,6 +42,7 @@
 #include "unthrottled/campaign/spatial_dispersed_loop.h"
 #include "unthrottled/controller/spatial_closed_loop.h"
 #include "unthrottled/guidance/guidance_settings.h"
+#include "unthrottled/guidance/ignition_estimator.h"
 #include "unthrottled/guidance/spatial_thrust_estimator.h"
 #include "unthrottled/planner/planner.h"
 #include "unthrottled/planner/spatial_plan.h"
@@ -86,10 +96,11 @@ Law with_thrust(Law law, double thrust);
 
 class InFlightGuidance : public StepSupervisor {
  public:
-  /// `nominal_law` the law the flight starts with; `step` the control step, s;
-  /// `touchdown_speed_max` (m/s) the criteria's speed bound the widened window derives from
-  /// (none: no widening). Throws std::invalid_argument for settings out of range or a law
-  /// with a solid motor.
+  /// `nominal_law` the law the flight starts with (with a motor problem: its motor, lit at
+  /// the commanded ignition); `step` the control step, s; `touchdown_speed_max` (m/s) the
+  /// criteria's speed bound the widened window derives from (none: no widening). Throws
+  /// std::invalid_argument for settings out of range, or a law and a plan that disagree on
+  /// having a motor.
   InFlightGuidance(std::shared_ptr<const GuidancePlan> plan, const Law& nominal_law, double step,
                    std::optional<double> touchdown_speed_max = std::nullopt);
 
@@ -98,6 +109,8 @@ class InFlightGuidance : public StepSupervisor {
   const std::vector<ReplanRecord>& replans() const { return replans_; }
   int failures() const;
   ForceEstimate estimate() const { return estimator_.estimate(); }
+  /// Motor problems: the ignition estimator (its fit, once the motor was found lit).
+  const std::optional<IgnitionEstimator>& ignition() const { return ignition_; }
 
  private:
   struct Pending {
@@ -107,12 +120,18 @@ class InFlightGuidance : public StepSupervisor {
   };
   void replan(double t, const State& measured, const DispersedClosedLoop& loop);
   State predict(double t, const State& measured, const DispersedClosedLoop& loop,
-                const Vehicle& estimated, double t_active) const;
+                const Vehicle& estimated, std::shared_ptr<const Motor> motor, double t_active) const;
+  /// The solve of a motor re-plan and its fallbacks; returns whether widened.
+  bool solve_motor_replan(PlanProblem* problem, const GuessTrajectory& guess, PlanResult* result,
+                          ReplanRecord* r);
   GuessTrajectory shifted_guess(const PlanProblem& problem, double t_active) const;
 
   std::shared_ptr<const GuidancePlan> plan_;
+  Law nominal_law_;
   double step_ = 0.0;
   ThrustEstimator estimator_;
+  std::optional<IgnitionEstimator> ignition_;  ///< motor problems only
+  bool lit_ = false;                           ///< motor problems: ignition estimated
   PlanResult current_;          ///< the plan being flown, in its own time
   double current_start_ = 0.0;  ///< its flight time at t = 0
   double touchdown_time_ = 0.0; ///< s, the pre-flight plan's touchdown

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "unthrottled/guidance/stretched_motor.h"
 #include "unthrottled/guidance/velocity_kalman.h"
 #include "unthrottled/sim/rk4.h"
 
@@ -23,16 +24,6 @@ struct CommandedActuator {
   }
 };
 
-// The motor's time t_ign + tau / s that a stretched motor's flight time t = t_ign + tau
-// corresponds to on the nominal curve.
-double stretched_time(const Motor& motor, double t, double stretch) {
-  return motor.ignition_time() + (t - motor.ignition_time()) / stretch;
-}
-
-// Bounds of the stretch state (10 sigma of the default dispersion's 2 %): a guard against
-// a diverging linearization (the curve and its mass stay defined), not a prior.
-constexpr double kStretchMin = 0.8, kStretchMax = 1.25;
-
 }  // namespace
 
 ThrustEstimator::ThrustEstimator(const EstimatorSettings& settings, const OscillatoryLaw& law,
@@ -41,17 +32,13 @@ ThrustEstimator::ThrustEstimator(const EstimatorSettings& settings, const Oscill
 
 double ThrustEstimator::nominal_mass(double t) const {
   if (!law_.motor) return law_.vehicle.mass;
-  return law_.motor->vehicle_at(law_.vehicle, stretched_time(*law_.motor, t, s_[kStretch])).mass;
+  return stretched_mass(*law_.motor, law_.vehicle, t, s_[kStretch]);
 }
 
 ThrustEstimator::ThrustAcceleration ThrustEstimator::thrust_acceleration(double t) const {
   if (!law_.motor) return {law_thrust_at(law_, t).thrust / law_.vehicle.mass, 0.0};
-  const double s = s_[kStretch];
-  const double tau = t - law_.motor->ignition_time();
-  const MotorSample m = law_.motor->sample(law_.vehicle, stretched_time(*law_.motor, t, s));
-  const double g = m.thrust / m.mass;
-  const double g_rate = (m.thrust_rate * m.mass - m.thrust * m.mass_rate) / (m.mass * m.mass);
-  return {g / s, -(g + g_rate * tau / s) / (s * s)};
+  const StretchedThrust a = stretched_thrust(*law_.motor, law_.vehicle, t, s_[kStretch]);
+  return {a.accel, a.accel_ds};
 }
 
 Eigen::Vector2d ThrustEstimator::regressor(double t, double h, double amplitude,
@@ -111,15 +98,7 @@ void ThrustEstimator::measure(double t, const State& y) {
     p_(kAx, kAx) = p_(kAz, kAz) = a_sigma * a_sigma;
     const double stretch_var = settings_.burn_time_stretch_sigma * settings_.burn_time_stretch_sigma;
     p_(kStretch, kStretch) = stretch_var;
-    if (law_.motor) {
-      // The prior of k is that of r s, with the thrust ratio r = k / s (what the first
-      // instants of a burn measure, and what a flat stretch of the curve pins) and s
-      // independent: var k = var r + r^2 var s, cov(k, s) = r var s. With independent k and
-      // s instead, each correction of r would move s by var s / (var k + var s) of it
-      // (14 % with the default sigmas), a stretch read from no change of the curve's shape.
-      p_(kScale, kScale) += initial_scale_ * initial_scale_ * stretch_var;
-      p_(kScale, kStretch) = p_(kStretch, kScale) = initial_scale_ * stretch_var;
-    }
+    if (law_.motor) couple_scale_and_stretch(&p_, kScale, kStretch, initial_scale_, stretch_var);
     started_ = true;
     t_ = t;
     y_ = y;

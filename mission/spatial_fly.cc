@@ -190,12 +190,6 @@ std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spa
   return setups;
 }
 
-void require_constant_thrust_replans(const Scenario& s, const std::string& option) {
-  if (s.motor)
-    throw InputError(s.file + ": motor: " + option + ": re-planning a spatial solid-motor landing in flight is not "
-                              "available yet (fly, track and montecarlo fly its plan open loop)");
-}
-
 std::vector<SpatialTrackedFlight> fly_spatial_plan(const Scenario& s, const SpatialPlanRun& run) {
   const SpatialPlannedSamples planned = spatial_planned_samples(run);
   std::vector<SpatialTrackedFlight> out;

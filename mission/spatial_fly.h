@@ -89,10 +89,6 @@ std::shared_ptr<const spatial::Tracking> spatial_tracking(const Scenario& s, spa
 std::vector<spatial::FlightSetup> spatial_tracking_setups(const Scenario& s, spatial::ReferenceTrajectory reference,
                                                           const std::vector<PlantModel>& models);
 
-/// InputError for a solid-motor scenario, whose plan the spatial in-flight guidance and
-/// oracles cannot re-plan yet; `option` names what asked for it.
-void require_constant_thrust_replans(const Scenario& s, const std::string& option);
-
 /// Flies the plan with every model of tracking.models and compares each flight with it.
 std::vector<SpatialTrackedFlight> fly_spatial_plan(const Scenario& s, const SpatialPlanRun& run);
 

@@ -21,6 +21,12 @@ std::shared_ptr<const spatial::GuidancePlan> spatial_guidance_plan(const Scenari
   plan->settings = s.guidance.value_or(GuidanceSettings{});
   plan->problem = run.problem;
   plan->initial = run.result;
+  if (s.motor) {
+    // A design motor's plan (spatial_design_plan): the estimator and the re-plans scale the
+    // nominal motor, in the scenario's touchdown window.
+    plan->problem.motor = Motor(s.motor->curve(), run.problem.motor->ignition_time(), s.motor->scale_inertia());
+    plan->problem.settings.touchdown_vz_min = s.planner->touchdown_vz_min;
+  }
   // The hover LQR and the scenario are copied into the closure: one CARE solve per flight.
   plan->make_tracking = [s](spatial::ReferenceTrajectory reference) {
     return spatial_tracking(s, std::move(reference));
@@ -36,6 +42,9 @@ spatial::DispersedClosedLoop spatial_guided_loop(const Scenario& s, const spatia
   loop.law = setup.law;
   loop.reference = setup.reference;
   loop.tracking = spatial::initial_tracking(plan);
+  // With a motor: law and (nominal) plant lit at the plan's ignition.
+  loop.law.motor = spatial::planned_motor(plan.problem, plan.initial.trajectory);
+  loop.plant_motor = loop.law.motor;
   loop.control_period = setup.options.step;
   return loop;
 }
@@ -48,7 +57,7 @@ SpatialGuidedFlight fly_spatial_guided(const Scenario& s, std::shared_ptr<const 
   RunRandom random(0, 0);  // no sensor noise: nothing is drawn
   SpatialGuidedFlight out;
   std::optional<spatial::InFlightGuidance> guidance;
-  if (guided) guidance.emplace(plan, setup.law, setup.options.step, touchdown_speed_max);
+  if (guided) guidance.emplace(plan, loop.law, setup.options.step, touchdown_speed_max);
   out.flight = spatial::fly_dispersed(loop, setup.initial_state, setup.options, spatial::SensorNoise{}, 0, &random,
                                       guidance ? &*guidance : nullptr);
   if (guidance) {
@@ -142,9 +151,19 @@ SpatialTrajectory traced(const std::vector<spatial::DispersedSample>& trace, con
 nlohmann::ordered_json fly_spatial_dispersed_guided(const Scenario& s, const SpatialPlanRun& plan, int run,
                                                     std::uint64_t seed, const std::string& dir) {
   const spatial::CampaignSetup setup = spatial_tracking_campaign(s, plan);
+  spatial::CampaignSetup guided_setup = setup;
+  std::shared_ptr<const spatial::GuidancePlan> guidance = spatial_guidance_plan(s, plan);
+  if (s.motor && s.guidance->design_thrust_scale != 1.0) {
+    // The guided flight commands the ignition of the design motor's plan (the campaign's
+    // job plans it so); the open-loop one flies `plan`.
+    const MonteCarloJob job = spatial_montecarlo_job(s, std::nullopt, false);
+    if (!job.spatial_plan || !job.spatial_plan->solved())
+      throw InputError(s.file + ": guidance: the design motor's plan did not solve");
+    guided_setup = *job.spatial;
+    guidance = job.spatial_guidance;
+  }
   std::vector<spatial::DispersedSample> guided_trace, open_trace;
-  const spatial::GuidedRun guided =
-      spatial::fly_guided_run(setup, spatial_guidance_plan(s, plan), seed, run, &guided_trace);
+  const spatial::GuidedRun guided = spatial::fly_guided_run(guided_setup, guidance, seed, run, &guided_trace);
   RunRandom random(seed, static_cast<std::uint64_t>(run));
   const spatial::RunDraw draw = spatial::draw_run(setup, &random);
   const spatial::RunOutcome open = spatial::fly_drawn(setup, run, draw, &random, nullptr, &open_trace);
@@ -163,6 +182,11 @@ nlohmann::ordered_json fly_spatial_dispersed_guided(const Scenario& s, const Spa
   j["guided"] = outcome_json(guided.outcome);
   j["open_loop"] = outcome_json(open);
   j["replans"] = replans_summary_json(replan_extra(guided.replans, guided.failures), applied);
+  if (s.motor)
+    j["ignition"] = {{"planned_s", guided_setup.law.motor->ignition_time()},
+                     {"estimated_s", guided.ignition_time ? nlohmann::ordered_json(*guided.ignition_time) : nullptr},
+                     {"thrust_scale",
+                      guided.ignition_thrust_scale ? nlohmann::ordered_json(*guided.ignition_thrust_scale) : nullptr}};
   j["compare"] = spatial_comparison_json(compare_spatial(SpatialTrajectory{planned.t, planned.x, {}, true},
                                                          traced(guided_trace, guided.outcome.flight, loop)));
   return j;

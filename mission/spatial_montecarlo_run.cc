@@ -1,6 +1,8 @@
 #include "unthrottled/mission/spatial_montecarlo_run.h"
 
+#include "unthrottled/guidance/motor_replan.h"
 #include "unthrottled/guidance/spatial_guided_run.h"
+#include "unthrottled/planner/spatial_motor_phase.h"
 #include "unthrottled/mission/spatial_fly.h"
 #include "unthrottled/mission/spatial_guided_fly.h"
 #include "unthrottled/scenario/input_error.h"
@@ -62,27 +64,43 @@ RunRow spatial_run_row(const spatial::RunOutcome& o) {
   return row;
 }
 
+SpatialPlanRun spatial_design_plan(const Scenario& s, double speed_max) {
+  Scenario d = s;
+  d.motor = Motor(scale_thrust(s.motor->curve(), s.guidance->design_thrust_scale), s.motor->ignition_time(),
+                  s.motor->scale_inertia());
+  SpatialPlanRun run = plan_spatial_scenario(d);
+  if (run.solved()) return run;
+  run.problem.settings = widened_touchdown_window(run.problem.settings, speed_max);
+  run.result = solve_plan(run.problem, spatial::ignition_guess(run.problem));
+  return run;
+}
+
 spatial::CampaignSetup spatial_tracking_campaign(const Scenario& s, const SpatialPlanRun& plan) {
   spatial::CampaignSetup setup = scenario_spatial_campaign(s);
   setup.integral = nullptr;  // the tracking law follows the plan; integral action regulates
   setup.tracking = spatial_tracking(s, spatial_planned_reference(s, plan));
-  setup.law.motor = setup.tracking->reference.motor;  // lit at the planned ignition; dispersed per run
+  // The scenario's motor lit at the planned ignition (a design motor's plan: the nominal
+  // motor commanded there); dispersed per run.
+  if (s.motor)
+    setup.law.motor = std::make_shared<const Motor>(s.motor->with_ignition_time(plan.result.trajectory.ignition_time));
   setup.target = {plan.problem.settings.target_px, plan.problem.settings.target_py};
   return setup;
 }
 
 MonteCarloJob spatial_montecarlo_job(const Scenario& s, std::optional<OracleKnowledge> oracle, bool no_guidance) {
-  if (oracle == OracleKnowledge::kAfterIgnition)
-    throw InputError("--oracle-after-ignition: " + s.file + " is spatial: its campaigns fly constant thrust only");
   MonteCarloJob job;
   job.spatial = scenario_spatial_campaign(s);
   if (!s.planner) return job;
-  if (oracle) require_constant_thrust_replans(s, "--oracle");
-  job.spatial_plan = plan_spatial_scenario(s);
+  // The flights that command their ignition from the guidance section's design motor: the
+  // guided ones and the oracle that keeps the commanded ignition (as the planar job).
+  const bool guided = !oracle && s.guidance && !no_guidance;
+  const bool design = (guided || oracle == OracleKnowledge::kAfterIgnition) && s.motor && s.guidance &&
+                      s.guidance->design_thrust_scale != 1.0;
+  job.spatial_plan = design ? spatial_design_plan(s, job.spatial->dispersions.touchdown.speed_max)
+                            : plan_spatial_scenario(s);
   const SpatialPlanRun& plan = *job.spatial_plan;
   if (!plan.solved()) return job;
   job.spatial = spatial_tracking_campaign(s, plan);
-  const bool guided = !oracle && s.guidance && !no_guidance;
   if (oracle || guided) {
     job.spatial_guidance = spatial_guidance_plan(s, plan);
     job.law = oracle ? oracle_law(*oracle) : RunLaw::kGuided;
@@ -98,8 +116,8 @@ RunRow fly_spatial_montecarlo_row(const MonteCarloJob& job, std::uint64_t seed, 
     row.extra = replan_extra(g.replans, g.failures);
     return row;
   }
-  if (job.law == RunLaw::kOracle) {
-    const spatial::OracleRun o = spatial::fly_oracle_run(setup, *job.spatial_guidance, seed, run);
+  if (const std::optional<OracleKnowledge> knows = oracle_knowledge(job.law)) {
+    const spatial::OracleRun o = spatial::fly_oracle_run(setup, *job.spatial_guidance, seed, run, *knows);
     RunRow row = spatial_run_row(o.outcome);
     row.extra.failures = o.plan_solved ? 0 : 1;
     return row;

@@ -22,6 +22,8 @@ State coast_state(const State& x, double dt, const Eigen::Vector3d& acceleration
 }
 
 std::string coast_problem(const PlanProblem& problem) {
+  // Ignition fixed at t = 0 (a re-plan of the rest of a burn): no coast to model.
+  if (problem.settings.ignition_time_max <= 0.0) return {};
   const Vehicle& v = problem.vehicle;
   if (v.roll_torque != 0.0) return "the coast before ignition is planned without a roll-torque disturbance";
   const Eigen::Vector3d w = problem.initial_state.segment<3>(state::kWx);

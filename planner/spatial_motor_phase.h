@@ -27,8 +27,9 @@ Eigen::Vector3d coast_acceleration(const Vehicle& vehicle);
 /// turned by w dt about the body axes, w.
 State coast_state(const State& x, double dt, const Eigen::Vector3d& acceleration);
 
-/// Why the problem's coast is not the exact one above (empty if it is): the body rates of
-/// the initial state not along a principal axis, or a roll-torque disturbance.
+/// Why the problem's coast is not the exact one above (empty if it is, or if the ignition
+/// is fixed at t = 0: no coast): the body rates of the initial state not along a principal
+/// axis, or a roll-torque disturbance.
 std::string coast_problem(const PlanProblem& problem);
 
 /// The planner's state on the coast from the initial state at flight time t, with its first

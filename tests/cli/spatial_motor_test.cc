@@ -1,7 +1,8 @@
 // A spatial scenario with a motor: section through the program: `simulate` flies the motor
 // (no thrust to modulate before the file's ignition time), `montecarlo` writes the motor's
 // draws beside the spatial ones with the same bytes on 1 and 2 threads, and the commands
-// with no motor form yet refuse it in one line without writing anything; `plan` plans it.
+// with no motor form yet refuse it in one line without writing anything; `plan` plans it,
+// `montecarlo --oracle` plans each run for its truth motor, and a guidance section is read.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -90,8 +91,8 @@ TEST(SpatialMotorCli, CommandsWithoutAMotorFormRefuseItInOneLineAndWriteNothing)
       << floquet.output;
   // A planner section: `plan` plans the coast, the ignition and the burn (the planner's own
   // tests: tests/planner/spatial_motor_planner_test.cc), `fly` and `montecarlo` fly the plan
-  // (tests/cli/spatial_solid_landing_test.cc); the oracles, which re-plan per run, refuse,
-  // and a guidance section is refused at its line.
+  // (tests/cli/spatial_solid_landing_test.cc); the oracles plan each run's truth motor and
+  // a guidance section re-plans it in flight (tests/cli/spatial_solid_guided_test.cc).
   const std::string planned = (dir / "p.yaml").string();
   std::ofstream(planned) << testing::spatial_motor_scenario_yaml(
       "planner:\n  segments: 30\n  objective: centered\n  tf_min_s: 0.5\n  tf_max_s: 5\n"
@@ -102,20 +103,13 @@ TEST(SpatialMotorCli, CommandsWithoutAMotorFormRefuseItInOneLineAndWriteNothing)
   EXPECT_NE(plan_json.find("\"ignition_time\""), std::string::npos);
   EXPECT_NE(plan_json.find("\"status\": \"solved\""), std::string::npos);
   const auto oracle = testing::run_unthrottled("montecarlo '" + planned + "' --runs 2 --oracle --out '" + dir.str() + "/f'");
-  EXPECT_EQ(oracle.exit_code, 2) << oracle.output;
-  EXPECT_NE(oracle.output.find("p.yaml: motor: --oracle: re-planning a spatial solid-motor landing in flight is not "
-                               "available yet"),
-            std::string::npos)
-      << oracle.output;
-  EXPECT_EQ(oracle.output.find('\n'), oracle.output.size() - 1) << oracle.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "f"));
-  std::ofstream(planned) << testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\nguidance:\n  rate_hz: 2\n");
+  EXPECT_EQ(oracle.exit_code, 0) << oracle.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "f" / "runs.csv"));
+  std::ofstream(planned) << testing::spatial_motor_scenario_yaml(
+      "planner:\n  segments: 30\n  objective: centered\n  tf_min_s: 0.5\n  tf_max_s: 5\n"
+      "  touchdown_vz_m_s: [-0.5, -0.1]\nguidance:\n  rate_hz: 2\n");
   const auto guided = testing::run_unthrottled("plan '" + planned + "' --out '" + dir.str() + "/g'");
-  EXPECT_EQ(guided.exit_code, 2) << guided.output;
-  EXPECT_NE(guided.output.find("p.yaml:24: guidance: is not available yet for a spatial scenario with a motor"),
-            std::string::npos)
-      << guided.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "g"));
+  EXPECT_EQ(guided.exit_code, 0) << guided.output;
 }
 
 }  // namespace

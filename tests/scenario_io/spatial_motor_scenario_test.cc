@@ -1,8 +1,7 @@
 // A spatial scenario with a motor: section: the loaded vehicle at the motor's average thrust
 // in all three axes, the hover LQR designed there, the law and the truth plant flying the
-// file's motor; a planner section read into the spatial motor problem, the sections that
-// would re-plan a motor landing in 3-D or fly it over motor errors (guidance, window)
-// refused at their line.
+// file's motor; a planner section read into the spatial motor problem, and a guidance
+// section read (the spatial guidance re-plans the burn in flight).
 #include <gtest/gtest.h>
 
 #include "spatial_test_support.h"
@@ -44,15 +43,16 @@ TEST(SpatialMotorScenario, LoadedVehicleAtTheAverageThrustCarriesTheMotorToLawAn
   EXPECT_TRUE(scenario_spatial_campaign(s).law.motor);
 }
 
-TEST(SpatialMotorScenario, PlannerSectionPlansTheMotorAndGuidanceIsRefusedAtItsLine) {
+TEST(SpatialMotorScenario, PlannerSectionPlansTheMotorAndGuidanceSectionIsRead) {
   const Scenario s = parse_scenario(testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\n"), "s.yaml");
   const spatial::PlanProblem p = scenario_spatial_plan_problem(s);
   ASSERT_TRUE(p.motor);
   EXPECT_EQ(p.motor->curve().name, "G25");
   const std::string guided =
       testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\nguidance:\n  rate_hz: 2\n");
-  testing::expect_load_error([&](const std::string&) { return parse_scenario(guided, "s.yaml"); }, "",
-                             "s.yaml:24: guidance", "is not available yet for a spatial scenario with a motor");
+  const Scenario g = parse_scenario(guided, "s.yaml");
+  ASSERT_TRUE(g.guidance);
+  EXPECT_EQ(g.guidance->rate_hz, 2.0);
 }
 
 }  // namespace
