@@ -79,7 +79,9 @@ GuessTrajectory nominal_guess(const GuidancePlan& plan, const State& first, doub
 
 // The truth problem solved from `guess`; where the plan's touchdown vz window leaves the
 // truth no landing (a thrust deficit cannot be throttled up), the widened window, then the
-// last resort (the guided re-plans' fallbacks), from `fallback_guess`.
+// last resort (the guided re-plans' fallbacks), from `fallback_guess` (with a motor the
+// planner's ignition guess, as the planar oracle: the window's solutions differ from the
+// nominal one).
 PlanResult solve_with_windows(PlanProblem* problem, const GuessTrajectory& guess,
                               const GuessTrajectory& fallback_guess, double speed_max) {
   PlanResult result = solve_plan(*problem, guess);
@@ -134,7 +136,7 @@ MotorTruthPlan motor_truth_plan(const CampaignSetup& setup, const GuidancePlan& 
   problem.initial_state = coast_flight(draw.initial_state, out.ignition_time, problem.vehicle, setup.options.step);
   problem.settings.ignition_time_min = problem.settings.ignition_time_max = 0.0;
   const GuessTrajectory guess = nominal_guess(plan, problem.initial_state, 0.0);
-  PlanResult result = solve_with_windows(&problem, guess, guess, speed_max);
+  PlanResult result = solve_with_windows(&problem, guess, ignition_guess(problem), speed_max);
   result.trajectory = lit_later(std::move(result.trajectory), out.ignition_time, a);
   out.problem = std::move(problem);
   out.result = std::move(result);

@@ -162,6 +162,18 @@ TEST(CampaignMpi, SpatialGuidedMonteCarloSameBytesForAnyRankCount) {
   EXPECT_NE(testing::read_file(dir + "/plain/summary.json").find("\"law\": \"guided\""), std::string::npos);
 }
 
+// The spatial solid-motor guided campaign: each run's ignition fit and re-plans of the burn
+// on whichever rank flies it.
+TEST(CampaignMpi, SpatialSolidGuidedMonteCarloSameBytesForAnyRankCount) {
+  const testing::TempDir temp("spatial_solid_guided");
+  const std::string dir = temp.str();
+  const std::string args =
+      " montecarlo scenarios/spatial_solid_landing_guided.yaml --runs 2 --seed 4 --chunk 1 --out ";
+  expect_same_montecarlo_files(dir, args, {2}, [](int) { return 1; });
+  EXPECT_NE(testing::read_file(dir + "/plain/runs.csv").find(",ignition_delay_s,"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir + "/plain/summary.json").find("\"law\": \"guided\""), std::string::npos);
+}
+
 TEST(CampaignMpi, FloquetSweepSameBytesForAnyRankCount) {
   const testing::TempDir temp("sweep");
   const std::string dir = temp.str();
