@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "app/errors.h"
@@ -17,6 +18,7 @@
 #include "unthrottled/mission/mission.h"
 #include "unthrottled/mission/spatial_compare_log.h"
 #include "unthrottled/mission/spatial_fly.h"
+#include "unthrottled/mission/spatial_guided_fly.h"
 #include "unthrottled/scenario/csv_table.h"
 #include "unthrottled/scenario/reference_file.h"
 #include "unthrottled/scenario/scenario.h"
@@ -35,20 +37,30 @@ struct CompareOptions {
   bool json = false;
 };
 
-// A spatial scenario's reference (a spatial plan's reference.csv) flown with one model.
+// A spatial scenario's reference (a spatial plan's reference.csv) flown with one model, and
+// with a guidance section the guided flight that starts on it (re-planned from the
+// scenario's own plan, as `fly` re-plans).
 void run_spatial_track(const Scenario& s, const TrackOptions& o, PlantModel model) {
-  if (o.guidance || (s.guidance && !o.no_guidance))
-    throw CliError("track: " + s.file + ": guidance: in-flight re-planning is not available for a spatial "
-                   "scenario (track it with --no-guidance)");
   spatial::ReferenceTrajectory reference = load_spatial_reference(o.reference, s);
   SpatialModelFlight f{std::move(spatial_tracking_setups(s, std::move(reference), {model}).front()), {}};
   f.record = spatial::fly(f.setup);
   const std::string dir = o.out.empty() ? "out/" + s.name + "/track/" + to_string(model) : o.out;
-  write_spatial_flight(dir, s, f.setup, f.record);
+  std::optional<nlohmann::ordered_json> guidance;
+  if (o.guidance || (s.guidance && !o.no_guidance)) {
+    const SpatialPlanRun run = plan_spatial_scenario(s);
+    require_solved(s, run, dir);
+    guidance = spatial_guided_json(s, run, f.setup.tracking);
+  }
+  write_spatial_flight(dir, s, f.setup, f.record, guidance ? &*guidance : nullptr);
   const spatial::State& x = f.record.x.back();
   namespace st = spatial::state;
   std::printf("%-8s %-9s t = %7.3f s  p = (%+.4f, %+.4f) m  vz = %+.4f m/s  -> %s\n", to_string(model),
               to_string(f.record.stop_reason), f.record.t.back(), x[st::kPx], x[st::kPy], x[st::kVz], dir.c_str());
+  if (guidance)
+    std::printf("guided: %s at t = %.3f s, %.4f m from the target, %.4f m/s, %zu re-plans\n",
+                (*guidance)["stop_reason"].get<std::string>().c_str(), (*guidance)["stop_time_s"].get<double>(),
+                (*guidance)["touchdown_position_error_m"].get<double>(), (*guidance)["touchdown_speed_mps"].get<double>(),
+                (*guidance)["replans"].size());
 }
 
 void run_track(const TrackOptions& o) {

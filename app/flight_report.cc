@@ -64,9 +64,12 @@ std::string spatial_trajectory_csv(const spatial::FlightRecord& flight) {
 }
 
 void write_spatial_flight(const std::string& dir, const Scenario& scenario,
-                          const spatial::FlightSetup& setup, const spatial::FlightRecord& flight) {
+                          const spatial::FlightSetup& setup, const spatial::FlightRecord& flight,
+                          const nlohmann::ordered_json* guidance) {
   const std::string csv = spatial_trajectory_csv(flight);
-  const std::string summary = json_text(spatial_flight_summary(scenario, setup, flight));
+  nlohmann::ordered_json fields = spatial_flight_summary(scenario, setup, flight);
+  if (guidance) fields["guidance"] = *guidance;
+  const std::string summary = json_text(fields);
   make_directories(dir);
   write_file_atomic(dir + "/trajectory.csv", csv);
   write_file_atomic(dir + "/summary.json", summary);

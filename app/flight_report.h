@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/spatial_flight.h"
 #include "unthrottled/scenario/scenario.h"
@@ -22,8 +24,10 @@ void write_flight(const std::string& dir, const Scenario& scenario, const Flight
 /// roll_torque (SI, angles in rad).
 std::string spatial_trajectory_csv(const spatial::FlightRecord& flight);
 
-/// Writes trajectory.csv and summary.json of a spatial flight into `dir`.
+/// Writes trajectory.csv and summary.json of a spatial flight into `dir`; `guidance`, where
+/// given, is summary.json's "guidance" (the guided flight of `track`).
 void write_spatial_flight(const std::string& dir, const Scenario& scenario,
-                          const spatial::FlightSetup& setup, const spatial::FlightRecord& flight);
+                          const spatial::FlightSetup& setup, const spatial::FlightRecord& flight,
+                          const nlohmann::ordered_json* guidance = nullptr);
 
 }  // namespace unthrottled

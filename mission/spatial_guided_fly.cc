@@ -35,13 +35,14 @@ std::shared_ptr<const spatial::GuidancePlan> spatial_guidance_plan(const Scenari
 }
 
 spatial::DispersedClosedLoop spatial_guided_loop(const Scenario& s, const spatial::GuidancePlan& plan,
-                                                 const spatial::Vehicle& truth) {
+                                                 const spatial::Vehicle& truth,
+                                                 std::shared_ptr<const spatial::Tracking> initial) {
   const spatial::FlightSetup setup = scenario_spatial_flight(s, PlantModel::kFull);
   spatial::DispersedClosedLoop loop;
   loop.plant = truth;
   loop.law = setup.law;
   loop.reference = setup.reference;
-  loop.tracking = spatial::initial_tracking(plan);
+  loop.tracking = initial ? std::move(initial) : spatial::initial_tracking(plan);
   // With a motor: law and (nominal) plant lit at the plan's ignition.
   loop.law.motor = spatial::planned_motor(plan.problem, plan.initial.trajectory);
   loop.plant_motor = loop.law.motor;
@@ -51,9 +52,10 @@ spatial::DispersedClosedLoop spatial_guided_loop(const Scenario& s, const spatia
 
 SpatialGuidedFlight fly_spatial_guided(const Scenario& s, std::shared_ptr<const spatial::GuidancePlan> plan,
                                        const spatial::Vehicle& truth, bool guided,
-                                       std::optional<double> touchdown_speed_max) {
+                                       std::optional<double> touchdown_speed_max,
+                                       std::shared_ptr<const spatial::Tracking> initial) {
   const spatial::FlightSetup setup = scenario_spatial_flight(s, PlantModel::kFull);
-  const spatial::DispersedClosedLoop loop = spatial_guided_loop(s, *plan, truth);
+  const spatial::DispersedClosedLoop loop = spatial_guided_loop(s, *plan, truth, std::move(initial));
   RunRandom random(0, 0);  // no sensor noise: nothing is drawn
   SpatialGuidedFlight out;
   std::optional<spatial::InFlightGuidance> guidance;
@@ -72,10 +74,12 @@ SpatialGuidedFlight fly_spatial_guided(const Scenario& s, std::shared_ptr<const 
   return out;
 }
 
-nlohmann::ordered_json spatial_guided_json(const Scenario& s, const SpatialPlanRun& run) {
+nlohmann::ordered_json spatial_guided_json(const Scenario& s, const SpatialPlanRun& run,
+                                           std::shared_ptr<const spatial::Tracking> initial) {
   std::optional<double> speed_max;
   if (s.dispersions) speed_max = s.dispersions->touchdown.speed_max;
-  const SpatialGuidedFlight g = fly_spatial_guided(s, spatial_guidance_plan(s, run), s.spatial->vehicle, true, speed_max);
+  const SpatialGuidedFlight g =
+      fly_spatial_guided(s, spatial_guidance_plan(s, run), s.spatial->vehicle, true, speed_max, std::move(initial));
   nlohmann::ordered_json j;
   j["truth"] = "nominal";
   j["stop_reason"] = to_string(g.flight.stop_reason);

@@ -32,24 +32,29 @@ struct SpatialGuidedFlight {
 };
 
 /// The scenario's full model (ideal gimbal) with the truth vehicle `truth`, the nominal law
-/// tracking the pre-flight plan of `plan`, the law sampling at every RK4 step.
+/// tracking `initial` (null: the pre-flight plan of `plan`), the law sampling at every RK4 step.
 spatial::DispersedClosedLoop spatial_guided_loop(const Scenario& s, const spatial::GuidancePlan& plan,
-                                                 const spatial::Vehicle& truth);
+                                                 const spatial::Vehicle& truth,
+                                                 std::shared_ptr<const spatial::Tracking> initial = nullptr);
 
 /// The plan of `plan` flown by the scenario's full model (ideal gimbal, no noise or delay)
 /// against the truth vehicle `truth` from the scenario's initial state: with `guided`
 /// re-planned in flight (a re-plan the touchdown vz window leaves no landing widened for
-/// `touchdown_speed_max`, m/s, where given), else tracking the pre-flight plan.
+/// `touchdown_speed_max`, m/s, where given), else tracking the pre-flight plan; the flight
+/// starts on `initial` where given (a reference read from a file).
 SpatialGuidedFlight fly_spatial_guided(const Scenario& s, std::shared_ptr<const spatial::GuidancePlan> plan,
                                        const spatial::Vehicle& truth, bool guided,
-                                       std::optional<double> touchdown_speed_max = std::nullopt);
+                                       std::optional<double> touchdown_speed_max = std::nullopt,
+                                       std::shared_ptr<const spatial::Tracking> initial = nullptr);
 
 /// The guided flight of `fly` on a spatial scenario with a guidance section: the nominal
 /// truth (the scenario's vehicle) re-planned in flight, the speed bound of the scenario's
 /// touchdown criteria (its dispersions section) for widened re-plans. As JSON: the stop,
 /// the touchdown's horizontal distance and speed, the re-plans (each t, status, applied,
-/// warm, widened, iterations, horizon) and the final estimate.
-nlohmann::ordered_json spatial_guided_json(const Scenario& s, const SpatialPlanRun& run);
+/// warm, widened, iterations, horizon) and the final estimate. `initial`: the tracking the
+/// flight starts on (null: the plan's; `track` gives its reference's).
+nlohmann::ordered_json spatial_guided_json(const Scenario& s, const SpatialPlanRun& run,
+                                           std::shared_ptr<const spatial::Tracking> initial = nullptr);
 
 /// replans.csv of a spatial guided flight: t,t_active,status,applied,warm_iterate,widened,
 /// iterations,solve_ms,horizon_s,touchdown_time_s,thrust_scale,thrust_scale_sigma,force_x_n,

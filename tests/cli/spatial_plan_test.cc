@@ -1,5 +1,5 @@
 // `plan` and `fly` on a spatial scenario: the 3-D plan's files, the flights that track it
-// in every model and their comparison, the refusal of what the spatial planner has not (at
+// in every model and their comparison, the guided flight of fly and of track, the refusal of what the spatial planner has not (at
 // the key's line, nothing written), and exit 3 with no files for an infeasible plan
 // (the planner itself: tests/planner/spatial_planner_test.cc).
 #include <gtest/gtest.h>
@@ -87,7 +87,7 @@ TEST(SpatialPlanCommand, TrackFliesThePlansReferenceAsFlyDoesAndChecksItsRows) {
 // With a guidance section fly also flies the nominal truth re-planned in flight (the
 // spatial guidance: tests/guidance/spatial_guidance_test.cc) and reports it in compare.json
 // (--dispersed-run: tests/cli/spatial_montecarlo_test.cc).
-TEST(SpatialPlanCommand, FlyWithAGuidanceSectionReportsTheGuidedFlight) {
+TEST(SpatialPlanCommand, FlyAndTrackWithAGuidanceSectionReportTheSameGuidedFlight) {
   const testing::TempDir dir;
   std::string yaml = testing::read_file(kSource + "/scenarios/spatial_divert.yaml");
   yaml.replace(yaml.find("tracking:\n"), 10, "guidance:\n  rate_hz: 2\ntracking:\n");
@@ -103,6 +103,20 @@ TEST(SpatialPlanCommand, FlyWithAGuidanceSectionReportsTheGuidedFlight) {
   EXPECT_LT(g["touchdown_position_error_m"].get<double>(), 0.1);
   EXPECT_LT(g["touchdown_speed_mps"].get<double>(), 1.0);
   EXPECT_GE(g["replans"].size(), 10u);
+
+  // `track` of the plan's reference.csv flies the same guided flight: it starts on the
+  // reference read back (the plan's samples, round-trip digits) and re-plans from the
+  // scenario's plan, so its summary's guidance is fly's, every re-plan alike.
+  const std::string track = "track '" + file.string() + "' --reference '" + dir.str() + "/fly/plan/reference.csv'";
+  const auto t = testing::run_unthrottled(track + " --out '" + dir.str() + "/track'");
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const json tracked = json::parse(testing::read_file(dir / "track" / "summary.json"));
+  ASSERT_TRUE(tracked.contains("guidance"));
+  EXPECT_EQ(tracked["guidance"], g);
+  const auto plain = testing::run_unthrottled(track + " --no-guidance --out '" + dir.str() + "/plain'");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_FALSE(json::parse(testing::read_file(dir / "plain" / "summary.json")).contains("guidance"));
+  EXPECT_EQ(testing::read_file(dir / "plain" / "trajectory.csv"), testing::read_file(dir / "track" / "trajectory.csv"));
 }
 
 // scenarios/spatial_divert.yaml with `line` in its planner section: in place of the line of
