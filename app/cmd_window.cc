@@ -5,7 +5,9 @@
 // oscillatory law re-planning in flight (the scenario's guidance section), --oracle the
 // landing planned for each cell's truth motor, --oracle-after-ignition the same planned only
 // from the motor's actual ignition (the commanded one kept: the causal limit). The cells of
-// every law are parallel::run_items items (MPI ranks x threads, chunked, resumable).
+// every law are parallel::run_items items (MPI ranks x threads, chunked, resumable). A spatial
+// scenario flies its two plans with the full spatial model (mission/spatial_window_run.h);
+// its guided and oracle laws are refused for now.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -20,6 +22,7 @@
 #include "app/plan_files.h"
 #include "unthrottled/scenario/scenario.h"
 #include "unthrottled/scenario/setup.h"
+#include "unthrottled/mission/spatial_window_run.h"
 #include "unthrottled/mission/window_run.h"
 #include "unthrottled/parallel/item_runner.h"
 
@@ -32,13 +35,9 @@ struct WindowOptions {
   CampaignFlags campaign;
 };
 
-void run_window(const WindowOptions& o) {
-  campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
-  const Scenario s = load_planar_scenario(o.scenario, "window");
-  window_settings(s);  // a scenario without a motor refused before anything is planned
-  const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/window");
-  WindowJob job = window_job(s, {.guided = o.guided, .oracle = o.oracle,
-                                 .oracle_after_ignition = o.after_ignition}, o.verbose);
+// A planar WindowJob or a SpatialWindowJob: planned, flown and written alike.
+template <class Job>
+void run_window_job(const WindowOptions& o, const Scenario& s, const std::string& dir, Job& job) {
   const char* plan_dirs[2] = {"/plan_oscillatory", "/plan_plain"};
   if (!job.ready())
     require_solved(job.unsolved == 0 ? s : job.plain, job.laws[job.unsolved].plan,
@@ -48,7 +47,7 @@ void run_window(const WindowOptions& o) {
                           campaign_run_options(o.campaign, dir));
   if (!records) return;  // rank 0 writes the files
   collect_window_cells(*records, &job);
-  const std::vector<LawWindow>& laws = job.laws;
+  const auto& laws = job.laws;
 
   make_directories(dir);
   write_plan(dir + plan_dirs[0], s, laws[0].plan);
@@ -65,7 +64,7 @@ void run_window(const WindowOptions& o) {
   std::printf("grid: ignition error [%+.3f, %+.3f] s x %d, thrust scale [%.3f, %.3f] x %d\n",
               g.ignition_error_min, g.ignition_error_max, g.ignition_points, g.thrust_scale_min,
               g.thrust_scale_max, g.thrust_points);
-  for (const LawWindow& l : laws)
+  for (const auto& l : laws)
     std::printf("%-12s plan ignition t = %.3f s: lands in %4d of %d cells, area %.5f s\n", l.name,
                 l.plan.result.trajectory.ignition_time, l.area.landed, g.cells(), l.area.area);
   if (laws[1].area.area > 0.0)
@@ -75,8 +74,24 @@ void run_window(const WindowOptions& o) {
   if (j.contains("guided_cells_ratio"))
     for (const auto& [key, value] : j["guided_cells_ratio"].items())
       if (value.is_number())
-        std::printf("landed cells guided / %s = %.2f\n", key.c_str(), value.get<double>());
+        std::printf("landed cells guided / %s = %.2f\n", key.c_str(), value.template get<double>());
   std::printf("-> %s (window.csv, window.json, plan_oscillatory/, plan_plain/)\n", dir.c_str());
+}
+
+void run_window(const WindowOptions& o) {
+  campaign_directory(o.campaign, o.out, "");  // the flags' checks, before reading the scenario
+  const Scenario s = load_scenario(o.scenario);
+  window_settings(s);  // a scenario without a motor refused before anything is planned
+  const WindowLaws which{.guided = o.guided, .oracle = o.oracle,
+                         .oracle_after_ignition = o.after_ignition};
+  if (s.spatial) require_spatial_window_laws(s, which);  // refused before anything is planned
+  const std::string dir = campaign_directory(o.campaign, o.out, "out/" + s.name + "/window");
+  if (s.spatial) {
+    SpatialWindowJob job = spatial_window_job(s, which, o.verbose);
+    return run_window_job(o, s, dir, job);
+  }
+  WindowJob job = window_job(s, which, o.verbose);
+  run_window_job(o, s, dir, job);
 }
 
 const CommandRegistration kWindow(58, [](CLI::App& app) {

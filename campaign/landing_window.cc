@@ -30,6 +30,11 @@ double WindowGrid::cell_area() const {
          ((thrust_scale_max - thrust_scale_min) / (thrust_points - 1));
 }
 
+Motor window_truth_motor(const Motor& nominal, const WindowGrid& grid, int cell) {
+  return Motor(scale_thrust(nominal.curve(), grid.thrust_scale(cell)),
+               nominal.ignition_time() + grid.ignition_error(cell), nominal.scale_inertia());
+}
+
 WindowCell fly_window_cell(const WindowSetup& setup, const WindowLaw& law, const WindowGrid& grid,
                            int cell) {
   if (!law.law.motor) throw std::invalid_argument("landing window: the law has no motor");
@@ -37,12 +42,9 @@ WindowCell fly_window_cell(const WindowSetup& setup, const WindowLaw& law, const
   out.cell = cell;
   out.ignition_error = grid.ignition_error(cell);
   out.thrust_scale = grid.thrust_scale(cell);
-  const Motor& nominal = *law.law.motor;
   FullClosedLoop loop;
   loop.plant = setup.vehicle;
-  loop.plant_motor = std::make_shared<const Motor>(
-      scale_thrust(nominal.curve(), out.thrust_scale),
-      nominal.ignition_time() + out.ignition_error, nominal.scale_inertia());
+  loop.plant_motor = std::make_shared<const Motor>(window_truth_motor(*law.law.motor, grid, cell));
   loop.law = law.law;
   loop.tracking = law.tracking;
   SimulationOptions options = setup.options;
@@ -68,13 +70,6 @@ std::vector<WindowCell> landing_window(const WindowSetup& setup, const WindowLaw
     cells[i] = fly_window_cell(setup, law, grid, static_cast<int>(i));
   });
   return cells;
-}
-
-WindowArea window_area(const WindowGrid& grid, const std::vector<WindowCell>& cells) {
-  WindowArea a;
-  for (const WindowCell& c : cells) a.landed += c.landed;
-  a.area = a.landed * grid.cell_area();
-  return a;
 }
 
 }  // namespace unthrottled

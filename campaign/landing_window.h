@@ -46,18 +46,27 @@ struct WindowSetup {
   double target_px = 0.0;  ///< m
 };
 
-struct WindowCell {
+/// One cell's outcome for a lander whose state is `StateVector` (the planar State here,
+/// spatial::State in campaign/spatial_landing_window.h); the judged figures are the
+/// lander's own (planar |px - target|, |(vx, vz)|, |theta|; spatial their 3-D forms).
+template <class StateVector>
+struct WindowCellOf {
   int cell = 0;
   double ignition_error = 0.0;  ///< s
   double thrust_scale = 1.0;
   StopReason stop_reason = StopReason::kTMax;
   double stop_time = 0.0;       ///< s
-  State final_state = State::Zero();
-  double position_error = 0.0;  ///< m, |px - target|
-  double speed = 0.0;           ///< m/s, |(vx, vz)|
-  double tilt = 0.0;            ///< rad, |theta|
+  StateVector final_state = StateVector::Zero();
+  double position_error = 0.0;  ///< m, horizontal distance to the target
+  double speed = 0.0;           ///< m/s, |v|
+  double tilt = 0.0;            ///< rad, of the body axis from vertical
   bool landed = false;          ///< touched down within every criterion
 };
+using WindowCell = WindowCellOf<State>;
+
+/// The truth motor of cell `cell`: `nominal` with its thrust scaled and its ignition shifted
+/// by the cell's errors (both landers' cells fly it).
+Motor window_truth_motor(const Motor& nominal, const WindowGrid& grid, int cell);
 
 /// Flies cell `cell` of `grid` with `law` in the full model: truth motor = the law's nominal
 /// motor with its thrust scaled and its ignition shifted by the cell's errors.
@@ -74,6 +83,12 @@ struct WindowArea {
   int landed = 0;
   double area = 0.0;
 };
-WindowArea window_area(const WindowGrid& grid, const std::vector<WindowCell>& cells);
+template <class Cell>
+WindowArea window_area(const WindowGrid& grid, const std::vector<Cell>& cells) {
+  WindowArea a;
+  for (const Cell& c : cells) a.landed += c.landed;
+  a.area = a.landed * grid.cell_area();
+  return a;
+}
 
 }  // namespace unthrottled

@@ -99,6 +99,15 @@ DispersedClosedLoop dispersed_loop(const CampaignSetup& setup, const RunDraw& w)
   return loop;
 }
 
+TouchdownJudgement judge_touchdown(const State& xf, const Eigen::Vector2d& target, const TouchdownCriteria& c) {
+  TouchdownJudgement j;
+  j.position_error = (xf.segment<2>(state::kPx) - target).norm();
+  j.speed = xf.segment<3>(state::kVx).norm();
+  j.tilt = tilt_angle(xf);
+  j.within = j.position_error <= c.position_error_max && j.speed <= c.speed_max && j.tilt <= c.tilt_max;
+  return j;
+}
+
 RunOutcome fly_run(const CampaignSetup& setup, std::uint64_t seed, int run) {
   RunRandom random(seed, static_cast<std::uint64_t>(run));
   const RunDraw draw = draw_run(setup, &random);
@@ -113,14 +122,11 @@ RunOutcome fly_drawn(const CampaignSetup& setup, int run, const RunDraw& draw, R
   out.flight = fly_dispersed(dispersed_loop(setup, draw), draw.initial_state, setup.options,
                              setup.dispersions.sensor_noise, draw.delay_steps, random, supervisor,
                              trace);
-  const State& xf = out.flight.final_state;
-  const TouchdownCriteria& c = setup.dispersions.touchdown;
-  out.position_error = (xf.segment<2>(state::kPx) - setup.target).norm();
-  out.speed = xf.segment<3>(state::kVx).norm();
-  out.tilt = tilt_angle(xf);
-  out.success = out.flight.stop_reason == StopReason::kTouchdown &&
-                out.position_error <= c.position_error_max && out.speed <= c.speed_max &&
-                out.tilt <= c.tilt_max;
+  const TouchdownJudgement j = judge_touchdown(out.flight.final_state, setup.target, setup.dispersions.touchdown);
+  out.position_error = j.position_error;
+  out.speed = j.speed;
+  out.tilt = j.tilt;
+  out.success = out.flight.stop_reason == StopReason::kTouchdown && j.within;
   return out;
 }
 

@@ -89,6 +89,11 @@ struct RunOutcome {
   bool success = false;         ///< touched down within every criterion
 };
 
+/// A final state against the criteria: the horizontal distance to `target`, |v|, the tilt
+/// of z_b from vertical and whether all three are within their bounds (a success when the
+/// flight also stopped at touchdown); the runs' and the landing window's cells' judgement.
+TouchdownJudgement judge_touchdown(const State& xf, const Eigen::Vector2d& target, const TouchdownCriteria& c);
+
 /// The draws of one run, from `random` in a fixed order (its sensor noise follows).
 RunDraw draw_run(const CampaignSetup& setup, RunRandom* random);
 

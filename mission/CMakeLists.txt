@@ -12,7 +12,9 @@ unthrottled_add_library(mission
   analysis_json.cc
   spatial_analysis_json.cc
   motor_report.cc
+  window_tables.cc
   window_run.cc
+  spatial_window_run.cc
   montecarlo_run.cc
   spatial_montecarlo_run.cc
   spatial_plan_run.cc

@@ -1,45 +1,18 @@
 #include "unthrottled/mission/window_run.h"
 
+#include <array>
 #include <cmath>
-#include <sstream>
 #include <tuple>
 #include <stdexcept>
 #include <utility>
 
 #include "unthrottled/mission/montecarlo_run.h"
-#include "unthrottled/mission/number_text.h"
-#include "unthrottled/parallel/record.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/setup.h"
 #include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
-
-// A cell's outcome as a record (every bit of the doubles), and back.
-std::string cell_record(const WindowCell& c) {
-  parallel::RecordWriter w;
-  w.i64(static_cast<std::int64_t>(c.stop_reason)).f64(c.stop_time);
-  for (int i = 0; i < kStateDim; ++i) w.f64(c.final_state[i]);
-  w.f64(c.position_error).f64(c.speed).f64(c.tilt).boolean(c.landed);
-  return w.take();
-}
-
-WindowCell read_cell(std::string_view record, const WindowGrid& grid, int cell) {
-  parallel::RecordReader r(record);
-  WindowCell c;
-  c.cell = cell;
-  c.ignition_error = grid.ignition_error(cell);
-  c.thrust_scale = grid.thrust_scale(cell);
-  c.stop_reason = static_cast<StopReason>(r.i64());
-  c.stop_time = r.f64();
-  for (int i = 0; i < kStateDim; ++i) c.final_state[i] = r.f64();
-  c.position_error = r.f64();
-  c.speed = r.f64();
-  c.tilt = r.f64();
-  c.landed = r.boolean();
-  return c;
-}
 
 std::string law_names(const WindowJob& job) {
   std::string names;
@@ -84,55 +57,28 @@ WindowJob window_job(const Scenario& s, const WindowLaws& which, bool verbose) {
 }
 
 parallel::ItemJob window_items(const WindowJob& job) {
-  const int cells = job.settings.grid.cells();
-  parallel::ItemJob items;
-  items.name = "window";
-  items.items = static_cast<std::int64_t>(job.laws.size()) * cells;
-  if (job.guided) items.identity.emplace_back("laws", law_names(job));
-  items.run = [&job, cells](std::int64_t item) {
-    const LawWindow& l = job.laws[static_cast<std::size_t>(item / cells)];
-    const int cell = static_cast<int>(item % cells);
+  return window_item_job(static_cast<int>(job.laws.size()), job.settings.grid.cells(),
+                         job.guided ? law_names(job) : "", [&job](int law, int cell) {
+    const LawWindow& l = job.laws[static_cast<std::size_t>(law)];
     if (l.guidance == RunLaw::kOpenLoop)
-      return cell_record(fly_window_cell(job.setup, l.law, job.settings.grid, cell));
+      return window_cell_record(fly_window_cell(job.setup, l.law, job.settings.grid, cell));
     // The guided law and the after-ignition oracle command the design plan's ignition.
     const GuidedWindowSetup& g = *job.guided;
     const bool commanded = l.guidance != RunLaw::kOracle;
-    return cell_record(fly_guided_window_cell(commanded ? g.commanded_setup : g.setup,
-                                              commanded ? g.commanded_plan : g.plan, l.guidance,
-                                              job.settings.grid, cell));
-  };
-  return items;
+    return window_cell_record(fly_guided_window_cell(commanded ? g.commanded_setup : g.setup,
+                                                     commanded ? g.commanded_plan : g.plan, l.guidance,
+                                                     job.settings.grid, cell));
+  });
 }
 
 void collect_window_cells(const parallel::Records& records, WindowJob* job) {
-  const WindowGrid& grid = job->settings.grid;
-  const int cells = grid.cells();
-  for (LawWindow& l : job->laws) {
-    l.cells.clear();
-    l.cells.reserve(cells);
-  }
-  records.for_each([&](std::int64_t item, std::string_view record) {
-    const int law = static_cast<int>(item / cells), cell = static_cast<int>(item % cells);
-    job->laws[law].cells.push_back(read_cell(record, grid, cell));
-  });
-  for (LawWindow& l : job->laws) l.area = window_area(grid, l.cells);
+  collect_window_laws(records, job->settings.grid, &job->laws);
 }
 
 std::string window_csv(const std::vector<LawWindow>& laws) {
-  std::ostringstream out;
-  out << "law,ignition_error_s,thrust_scale,landed,stop,t_stop,px,vx,vz,theta,position_error,"
-         "speed,tilt\n";
-  for (const LawWindow& l : laws)
-    for (const WindowCell& c : l.cells) {
-      const State& x = c.final_state;
-      out << l.name << ',' << number_text(c.ignition_error) << ',' << number_text(c.thrust_scale)
-          << ',' << (c.landed ? 1 : 0) << ',' << to_string(c.stop_reason) << ','
-          << number_text(c.stop_time) << ',' << number_text(x[state::kPx]) << ','
-          << number_text(x[state::kVx]) << ',' << number_text(x[state::kVz]) << ','
-          << number_text(x[state::kTheta]) << ',' << number_text(c.position_error) << ','
-          << number_text(c.speed) << ',' << number_text(c.tilt) << '\n';
-    }
-  return out.str();
+  return window_csv_rows(laws, "px,vx,vz,theta", [](const State& x) {
+    return std::array{x[state::kPx], x[state::kVx], x[state::kVz], x[state::kTheta]};
+  });
 }
 
 WindowSettings window_settings(const Scenario& s) {
@@ -197,49 +143,7 @@ GuidedWindowSetup guided_window_setup(const Scenario& s, const WindowSettings& s
 
 nlohmann::ordered_json window_json(const Scenario& s, const WindowSettings& w,
                                    const std::vector<LawWindow>& laws) {
-  nlohmann::ordered_json j;
-  j["scenario"] = s.name;
-  j["motor"] = s.motor->curve().name;
-  const WindowGrid& g = w.grid;
-  j["grid"] = {{"ignition_error_s", {g.ignition_error_min, g.ignition_error_max}},
-               {"ignition_points", g.ignition_points},
-               {"thrust_scale", {g.thrust_scale_min, g.thrust_scale_max}},
-               {"thrust_points", g.thrust_points},
-               {"cell_area_s", g.cell_area()}};
-  j["touchdown"] = {{"position_error_max_m", w.criteria.position_error_max},
-                    {"speed_max_m_s", w.criteria.speed_max},
-                    {"tilt_max_deg", w.criteria.tilt_max * kRadToDeg}};
-  for (const LawWindow& l : laws) {
-    const PlannedTrajectory& p = l.plan.result.trajectory;
-    j["laws"][l.name] = {{"plan_ignition_time_s", p.ignition_time},
-                         {"plan_touchdown_time_s", p.t.back()},
-                         {"plan_objective", l.plan.result.objective},
-                         {"landed_cells", l.area.landed},
-                         {"cells", g.cells()},
-                         {"area_s", l.area.area}};
-  }
-  const double plain = laws[1].area.area, osc = laws[0].area.area;
-  if (plain > 0.0) j["area_ratio"] = osc / plain;
-  else j["area_ratio"] = nullptr;  // the plain law lands nowhere on the grid
-  const LawWindow* guided = nullptr;
-  const LawWindow* oracle = nullptr;
-  const LawWindow* after_ignition = nullptr;
-  for (const LawWindow& l : laws) {
-    if (l.guidance == RunLaw::kGuided) guided = &l;
-    if (l.guidance == RunLaw::kOracle) oracle = &l;
-    if (l.guidance == RunLaw::kOracleAfterIgnition) after_ignition = &l;
-  }
-  auto ratio = [](int a, int b) {
-    return b > 0 ? nlohmann::ordered_json(static_cast<double>(a) / b) : nlohmann::ordered_json(nullptr);
-  };
-  if (guided) {
-    j["guided_cells_ratio"]["oscillatory"] = ratio(guided->area.landed, laws[0].area.landed);
-    if (oracle) j["guided_cells_ratio"]["oracle"] = ratio(guided->area.landed, oracle->area.landed);
-    if (after_ignition)
-      j["guided_cells_ratio"]["oracle_after_ignition"] =
-          ratio(guided->area.landed, after_ignition->area.landed);
-  }
-  return j;
+  return window_json(s, w, window_law_figures(laws));
 }
 
 }  // namespace unthrottled

@@ -18,20 +18,14 @@
 #include "unthrottled/campaign/landing_window.h"
 #include "unthrottled/guidance/guided_window.h"
 #include "unthrottled/mission/plan_run.h"
+#include "unthrottled/mission/window_tables.h"
 #include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/scenario/scenario.h"
 
 namespace unthrottled {
 
-/// One law of the window: its plan, its law with tracking, its cells and their area.
-struct LawWindow {
-  const char* name = "";
-  PlanRun plan;
-  WindowLaw law;                         ///< the open-loop laws'
-  RunLaw guidance = RunLaw::kOpenLoop;   ///< otherwise the cells fly guided or by an oracle
-  std::vector<WindowCell> cells;
-  WindowArea area;
-};
+/// One law of the planar window (window_tables.h).
+using LawWindow = LawWindowOf<PlanRun, WindowLaw, WindowCell>;
 
 /// The scenario's window section or the defaults; InputError without a motor section.
 WindowSettings window_settings(const Scenario& s);

@@ -185,16 +185,16 @@ void check_states_or_spatial(const YamlReader& top) {
 
 // The spatial vehicle is built from the planar one, so with a motor it is the loaded one at
 // the motor's average thrust (read_motor). Its motor is flown (simulate, lqr, montecarlo),
-// planned and its plan tracked (plan, fly, track); the sections that re-plan it in flight or
-// fly it over a window of motor errors (guidance, window) are refused.
+// planned, its plan tracked (plan, fly, track) and flown over a window of motor errors
+// (window); the section that re-plans it in flight (guidance) is refused.
 void read_spatial(YamlReader& top, Scenario* s) {
   YamlReader* spatial = top.optional_section("spatial");
   if (!spatial) return;
   if (s->motor)
-    for (const char* section : {"guidance", "window"})
+    for (const char* section : {"guidance"})
       if (top.has(section))
         top.fail(section, "is not available yet for a spatial scenario with a motor (simulate, lqr, plan, "
-                          "fly, track and montecarlo fly it)");
+                          "fly, track, montecarlo and window fly it)");
   s->spatial = read_spatial_settings(*spatial, s->vehicle);
 }
 
@@ -248,7 +248,7 @@ void require_planar(const Scenario& s, const std::string& command) {
   if (s.spatial)
     throw InputError(s.file + ": " + command +
                      " flies the planar lander only; this scenario has a spatial section "
-                     "(spatial scenarios run with simulate, lqr, plan, track, fly, floquet, controllability and montecarlo)");
+                     "(spatial scenarios run with simulate, lqr, plan, track, fly, floquet, controllability, montecarlo and window)");
 }
 
 Scenario load_planar_scenario(const std::string& file, const std::string& command) {

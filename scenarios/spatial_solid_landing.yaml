@@ -3,7 +3,8 @@
 # 10 m/s from 20 m, 2 m behind and 1.5 m to the side of the pad and drifting sideways, with
 # a slow roll. It coasts, lights the motor at the planned time and touches down before the
 # thrust tails off; the oscillation's 6.7 % of mean thrust (paper model) is all the thrust
-# authority the law has. Roll is free. Angles in degrees; everything else SI.
+# authority the law has (`unthrottled window` maps it). Roll is free. Angles in degrees;
+# everything else SI.
 name: spatial_solid_landing
 description: spatial G25 lander falling at 10 m/s from 20 m, x0 = [-2, 1.5, 20] m, drifting sideways; planned ignition
 vehicle:
@@ -46,3 +47,9 @@ planner:
 tracking:
   gains: tvlqr           # the motor's T(t), m(t) make the linearization time-varying
   models: [full, averaged, actuator]
+window:                  # `unthrottled window`: fly the plan over motor errors (as solid_landing.yaml)
+  ignition_error_s: [-0.1, 0.1]   # truth ignition minus planned
+  ignition_points: 41
+  thrust_scale: [0.96, 1.04]      # truth thrust / nominal (impulse scales with it)
+  thrust_points: 41
+  touchdown: {position_error_max_m: 0.5, speed_max_m_s: 1.0, tilt_max_deg: 10}  # horizontal distance, |v|, tilt

@@ -141,8 +141,9 @@ def window(scenario, threads=0, verbose=False, guided=False, oracle=False,
     errors on `threads` threads (0: every core; the cells do not depend on it); `guided`
     adds the oscillatory law re-planning in flight (the scenario's guidance section),
     `oracle` each cell planned for its truth motor, `oracle_after_ignition` the same known
-    only from the ignition on (`--guided`, `--oracle`, `--oracle-after-ignition`). Raises
-    PlanError when a plan does not solve."""
+    only from the ignition on (`--guided`, `--oracle`, `--oracle-after-ignition`). A spatial
+    scenario flies its two plans with the full spatial model (its guided and oracle laws
+    raise InputError for now). Raises PlanError when a plan does not solve."""
     out = _core.window(scenario, verbose, int(threads), bool(guided), bool(oracle),
                        bool(oracle_after_ignition))
     if "failure" in out:

@@ -104,7 +104,8 @@ class Window(Record):
     ignition and touchdown, landed_cells, area_s; area_ratio). ``cells`` holds window.csv's
     columns, the oscillatory law's cells then the plain law's: law and stop as lists of
     words, the rest (ignition_error_s, thrust_scale, landed 1/0, t_stop, px, vx, vz, theta,
-    position_error, speed, tilt) as float64 arrays."""
+    position_error, speed, tilt; a spatial window's px, py, vx, vy, vz, sx, sy in place of
+    px, vx, vz, theta, and "model": "spatial" among the fields) as float64 arrays."""
 
     def __init__(self, fields, cells):
         super().__init__(fields)
