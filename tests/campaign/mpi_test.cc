@@ -1,9 +1,8 @@
 // Campaigns under mpirun: Monte Carlo (open-loop, guided and spatial), a Floquet sweep and a
-// landing-window grid give the same bytes for 1, 2, 3 ranks (any --threads) as the plain
-// single-thread run; a
-// campaign stopped by SIGTERM part-way (plain, and every rank of an MPI job) resumes to the
-// same files with no chunk lost or counted twice; a failing rank ends the job non-zero with
-// its message, no hang.
+// landing-window grid (planar and spatial) give the same bytes for 1, 2, 3 ranks (any
+// --threads) as the plain single-thread run; a campaign stopped by SIGTERM part-way (plain,
+// and every rank of an MPI job) resumes to the same files with no chunk lost or counted
+// twice; a failing rank ends the job non-zero with its message, no hang.
 // Every mpirun is bounded by `timeout`, so a hang fails the test instead of blocking CI.
 #include <gtest/gtest.h>
 
@@ -193,11 +192,13 @@ TEST(CampaignMpi, GuidedMonteCarloSameBytesForAnyRankCount) {
   EXPECT_NE(summary.find("\"law\": \"guided\""), std::string::npos) << summary;
 }
 
-TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
+// The window of `scenario` (a solid-motor scenario file in scenarios/) on a 5 x 5 grid: the
+// same window.csv and window.json for 2 and 3 ranks as for a plain run.
+void expect_window_same_bytes_for_any_rank_count(const std::string& scenario) {
   const testing::TempDir temp("window");
   const std::string dir = temp.str();
-  // The solid-motor scenario on a 5 x 5 grid, its motor file named absolutely.
-  std::string yaml = testing::read_file(UNTHROTTLED_SOURCE_DIR "/scenarios/solid_landing.yaml");
+  // The scenario on a 5 x 5 grid, its motor file named absolutely.
+  std::string yaml = testing::read_file(UNTHROTTLED_SOURCE_DIR "/scenarios/" + scenario);
   auto set = [&yaml](const std::string& from, const std::string& to) {
     const std::size_t at = yaml.find(from);
     ASSERT_NE(at, std::string::npos) << from;
@@ -221,6 +222,14 @@ TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
     EXPECT_EQ(testing::read_file(out + "/window.csv"), csv) << ranks << " ranks";
     EXPECT_EQ(testing::read_file(out + "/window.json"), json) << ranks << " ranks";
   }
+}
+
+TEST(CampaignMpi, WindowGridSameBytesForAnyRankCount) {
+  expect_window_same_bytes_for_any_rank_count("solid_landing.yaml");
+}
+
+TEST(CampaignMpi, SpatialWindowGridSameBytesForAnyRankCount) {
+  expect_window_same_bytes_for_any_rank_count("spatial_solid_landing.yaml");
 }
 
 // Kills a campaign after a few chunks, resumes it, compares with the uninterrupted files.

@@ -32,7 +32,7 @@ TEST(SpatialScenario, SimulateWritesTheSpatialTrajectoryAndSummary) {
 
 TEST(SpatialScenario, PlanarOnlyCommandsRefuseASpatialScenarioAndWriteNothing) {
   const testing::TempDir dir;
-  for (const std::string command : {"window", "export"}) {
+  for (const std::string command : {"export"}) {
     const auto out = dir / "out";
     const auto r = testing::run_unthrottled(command + " scenarios/spatial_landing.yaml --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
@@ -42,6 +42,18 @@ TEST(SpatialScenario, PlanarOnlyCommandsRefuseASpatialScenarioAndWriteNothing) {
         << r.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << command;
   }
+}
+
+// `window` takes a spatial scenario with a motor (SpatialWindowCli.*); one without is
+// refused as a planar one is, before anything is written.
+TEST(SpatialScenario, WindowRefusesASpatialScenarioWithoutAMotorAndWritesNothing) {
+  const testing::TempDir dir;
+  const auto out = dir / "out";
+  const auto r = testing::run_unthrottled("window scenarios/spatial_landing.yaml --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("scenarios/spatial_landing.yaml: window needs a motor section"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 // scenarios/spatial_hover.yaml with integral action: `weights` on the line after `integral:`.

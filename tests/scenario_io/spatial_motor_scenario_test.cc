@@ -1,8 +1,8 @@
 // A spatial scenario with a motor: section: the loaded vehicle at the motor's average thrust
 // in all three axes, the hover LQR designed there, the law and the truth plant flying the
-// file's motor; a planner section read into the spatial motor problem, the sections that
-// would re-plan a motor landing in 3-D or fly it over motor errors (guidance, window)
-// refused at their line.
+// file's motor; a planner section read into the spatial motor problem, a window section
+// read as a planar scenario's (its bad ranges refused at their line), the section that
+// would re-plan a motor landing in 3-D (guidance) refused at its line.
 #include <gtest/gtest.h>
 
 #include "spatial_test_support.h"
@@ -53,6 +53,32 @@ TEST(SpatialMotorScenario, PlannerSectionPlansTheMotorAndGuidanceIsRefusedAtItsL
       testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\nguidance:\n  rate_hz: 2\n");
   testing::expect_load_error([&](const std::string&) { return parse_scenario(guided, "s.yaml"); }, "",
                              "s.yaml:24: guidance", "is not available yet for a spatial scenario with a motor");
+}
+
+// The window section beside a motor and a spatial section: its grid and criteria as given
+// (the degree key converted to rad), and a range given backwards refused at its line.
+TEST(SpatialMotorScenario, WindowSectionIsReadAndABackwardsRangeIsRefusedAtItsLine) {
+  const Scenario s = parse_scenario(
+      testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\n"
+                                           "window:\n  ignition_error_s: [-0.05, 0.1]\n  ignition_points: 3\n"
+                                           "  thrust_scale: [0.97, 1.02]\n  thrust_points: 4\n"
+                                           "  touchdown: {position_error_max_m: 0.4, speed_max_m_s: 0.8, tilt_max_deg: 5}\n"),
+      "s.yaml");
+  ASSERT_TRUE(s.window);
+  const WindowGrid& g = s.window->grid;
+  EXPECT_EQ(g.ignition_error_min, -0.05);
+  EXPECT_EQ(g.ignition_error_max, 0.1);
+  EXPECT_EQ(g.ignition_points, 3);
+  EXPECT_EQ(g.thrust_scale_min, 0.97);
+  EXPECT_EQ(g.thrust_scale_max, 1.02);
+  EXPECT_EQ(g.thrust_points, 4);
+  EXPECT_EQ(s.window->criteria.position_error_max, 0.4);
+  EXPECT_EQ(s.window->criteria.speed_max, 0.8);
+  EXPECT_NEAR(s.window->criteria.tilt_max, 5.0 * testing::kDeg, 1e-15);
+  const std::string backwards =
+      testing::spatial_motor_scenario_yaml("planner:\n  segments: 30\nwindow:\n  thrust_scale: [1.02, 0.97]\n");
+  testing::expect_load_error([&](const std::string&) { return parse_scenario(backwards, "s.yaml"); }, "",
+                             "s.yaml:25: window.thrust_scale", "the first below the second");
 }
 
 }  // namespace
