@@ -5,7 +5,9 @@ Reads DIR/window.csv and DIR/window.json written by `unthrottled window` and dra
 oscillatory law and for the plain TVC law side by side (and for the guided law and the
 oracle when the window has them, `unthrottled window --guided --oracle`), a heat map over ignition-time error
 (x) and thrust scale (y) of the touchdown speed, with the cells that land within the
-scenario's criteria outlined. Writes DIR/window.png unless --out is given.
+scenario's criteria outlined. A spatial window (`"model": "spatial"` in window.json) is
+drawn alike: its speed is |v| in 3-D, its criteria the horizontal distance, |v| and the tilt.
+Writes DIR/window.png unless --out is given.
 """
 import argparse
 import csv
@@ -70,7 +72,8 @@ def main():
         ax.set_ylabel("thrust scale (truth / nominal)")
     fig.colorbar(im, ax=axes, label=f"touchdown speed [m/s] (white: lands, speed <= {speed_max})")
     ratio = summary["area_ratio"]
-    title = (f"{summary['scenario']} ({summary['motor']}): landing window, area ratio "
+    lander = ", 3-D" if summary.get("model") == "spatial" else ""
+    title = (f"{summary['scenario']} ({summary['motor']}{lander}): landing window, area ratio "
              + (f"{ratio:.2f}" if ratio is not None else "inf (plain lands nowhere)"))
     for other, value in summary.get("guided_cells_ratio", {}).items():
         if value is not None:

@@ -76,19 +76,22 @@ for model, r in c.items():
 EOF
 echo
 
-echo "## Landing window of solid_landing.yaml"
+for name in solid_landing spatial_solid_landing; do
+echo "## Landing window of $name.yaml"
 echo
-$ut window scenarios/solid_landing.yaml --threads 0 --json --out "$out/window" > "$out/window.json"
-$py - "$out/window.json" <<'EOF'
+$ut window "scenarios/$name.yaml" --threads 0 --json --out "$out/window_$name" > "$out/window_$name.json"
+$py - "$out/window_$name.json" <<'EOF'
 import json, sys
 w = json.load(open(sys.argv[1]))
-print("| law | plan ignition [s] | landed cells |")
-print("|---|---|---|")
+print("| law | plan ignition [s] | landed cells | area [s] |")
+print("|---|---|---|---|")
 for law, r in w["laws"].items():
-    print(f"| {law} | {r['plan_ignition_time_s']:.4f} | {r['landed_cells']} of {r['cells']} |")
-print(f"\narea ratio oscillatory / plain = {w['area_ratio']}")
+    print(f"| {law} | {r['plan_ignition_time_s']:.4f} | {r['landed_cells']} of {r['cells']} | {r['area_s']:.5f} |")
+ratio = w["area_ratio"]
+print(f"\narea ratio oscillatory / plain = " + (f"{ratio:.2f}" if ratio is not None else "none (plain lands nowhere)"))
 EOF
 echo
+done
 
 echo "## Monte Carlo campaigns (seed 42)"
 echo
