@@ -1,6 +1,7 @@
 """window() gives window.json's fields and window.csv's columns of the CLI's `window` for
 the same scenario (a 3 x 3 grid of the solid landing), for 1 and 2 threads alike, and with
-the guided law (a 2 x 2 grid of the guided solid landing)."""
+the guided law (a 2 x 2 grid of the guided solid landing); a spatial solid-motor scenario's
+window (a 3 x 3 grid of the spatial solid landing) likewise, its guided law refused."""
 import csv
 import json
 
@@ -67,3 +68,38 @@ def test_guided_window_equals_window_guided(tmp_path):
     with open(tmp_path / "out" / "window.csv") as f:
         rows = list(csv.DictReader(f))
     np.testing.assert_array_equal(w.cells["px"], [float(r["px"]) for r in rows])
+
+
+@pytest.fixture(scope="module")
+def small_spatial_window(tmp_path_factory):
+    fields = u.scenario_dict(SCENARIOS / "spatial_solid_landing.yaml")
+    fields["motor"]["file"] = str(ROOT / "data" / "motors" / "AeroTech_G25.eng")
+    fields["window"]["ignition_points"] = 3
+    fields["window"]["thrust_points"] = 3
+    folder = tmp_path_factory.mktemp("spatial_window")
+    path = folder / "spatial_small.json"
+    path.write_text(json.dumps(fields, indent=1))
+    run_cli("window", path, "--out", folder / "out")
+    return u.scenario(fields, source=str(path)), folder / "out"
+
+
+def test_spatial_window_equals_window_json_and_csv(small_spatial_window):
+    s, out = small_spatial_window
+    w = u.window(s, threads=2)
+    assert w.to_dict() == read_json(out / "window.json")
+    assert w.to_dict()["model"] == "spatial"
+    with open(out / "window.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert list(w.cells) == list(rows[0])
+    assert w.cells["law"] == [r["law"] for r in rows]
+    for column, values in w.cells.items():
+        if column in ("law", "stop"):
+            continue
+        np.testing.assert_array_equal(values, [float(r[column]) for r in rows])
+    assert len(rows) == 18
+
+
+def test_spatial_window_guided_raises_input_error(small_spatial_window):
+    s, _ = small_spatial_window
+    with pytest.raises(u.InputError, match="window --guided: the guided and oracle laws are not available yet"):
+        u.window(s, guided=True)
