@@ -106,7 +106,8 @@ void add_motor_and_controller(std::vector<ScenarioKey>& t) {
   // No field: read by read_motor (scenario.cc) into a MotorSection, then its file loaded.
   t.push_back({.name = "motor", .type = K::kSection,
                .meaning = "a solid motor: its thrust curve sets T(t), m(t), J(t) (a spatial lander's Jx, Jy, Jz "
-                          "alike; flown by simulate, lqr and montecarlo, not yet planned)"});
+                          "alike; in 3-D flown by simulate, lqr and montecarlo, planned and tracked by plan, fly and track, "
+                          "flown over its errors by window)"});
   t.push_back({.section = "motor", .name = "file", .type = K::kWord, .required = true,
                .constraint = "a readable RASP .eng file whose motor gives T/W > 1 and burns less than vehicle.mass",
                .meaning = "the .eng file, relative to the scenario's folder",

@@ -40,13 +40,15 @@ void add_touchdown(std::vector<ScenarioKey>& t, const std::string& section, cons
   const std::string s = section + ".touchdown";
   t.push_back({.section = s, .name = "position_error_max_m", .type = K::kNumber, .unit = "m",
                .value = c.position_error_max, .bound = above(0.0),
-               .meaning = "largest |px - target px|",
+               .meaning = "largest |px - target px| (spatial: the horizontal distance to the target)",
                .field = field(&TouchdownCriteria::position_error_max)});
   t.push_back({.section = s, .name = "speed_max_m_s", .type = K::kNumber, .unit = "m/s",
-               .value = c.speed_max, .bound = above(0.0), .meaning = "largest speed |(vx, vz)|",
+               .value = c.speed_max, .bound = above(0.0),
+               .meaning = "largest speed |(vx, vz)| (spatial: |v|)",
                .field = field(&TouchdownCriteria::speed_max)});
   t.push_back({.section = s, .name = "tilt_max_deg", .type = K::kNumber, .unit = "deg",
-               .value = c.tilt_max / kDeg, .bound = above(0.0), .meaning = "largest |theta|",
+               .value = c.tilt_max / kDeg, .bound = above(0.0),
+               .meaning = "largest |theta| (spatial: the tilt of z_b from vertical)",
                .field = field(&TouchdownCriteria::tilt_max, kDeg)});
 }
 
