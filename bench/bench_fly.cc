@@ -59,9 +59,10 @@ void BM_FlySolidLanding(benchmark::State& st) {
 }
 BENCHMARK(BM_FlySolidLanding)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-void BM_WindowSolidLanding(benchmark::State& st) {
+// `window` of a solid-motor scenario file in scenarios/ on st.range(0) threads.
+void window_bench(benchmark::State& st, const std::string& file) {
   const std::string out = (std::filesystem::temp_directory_path() / "unthrottled_bench_window").string();
-  const std::string scenario = std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/solid_landing.yaml";
+  const std::string scenario = std::string(UNTHROTTLED_SOURCE_DIR) + "/scenarios/" + file;
   const std::string threads = std::to_string(st.range(0));
   for (auto _ : st) {
     if (run_quietly({"unthrottled", "window", scenario, "--threads", threads, "--out", out}) != 0)
@@ -70,6 +71,12 @@ void BM_WindowSolidLanding(benchmark::State& st) {
   st.counters["cells_per_s"] = benchmark::Counter(2 * 1681.0 * st.iterations(), benchmark::Counter::kIsRate);
   std::filesystem::remove_all(out);
 }
+
+void BM_WindowSolidLanding(benchmark::State& st) { window_bench(st, "solid_landing.yaml"); }
 BENCHMARK(BM_WindowSolidLanding)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same grid in 3-D: spatial plans, 2 x 1681 full spatial-model flights.
+void BM_WindowSpatialSolidLanding(benchmark::State& st) { window_bench(st, "spatial_solid_landing.yaml"); }
+BENCHMARK(BM_WindowSpatialSolidLanding)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
