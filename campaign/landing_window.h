@@ -68,6 +68,31 @@ using WindowCell = WindowCellOf<State>;
 /// by the cell's errors (both landers' cells fly it).
 Motor window_truth_motor(const Motor& nominal, const WindowGrid& grid, int cell);
 
+/// Cell `cell` of `grid` flown: `loop` from `initial_state` with `options` until touchdown
+/// (or t_max, no trajectory kept), its end judged by `judge(final_state)` (a
+/// TouchdownJudgement); it lands when it touched down within every criterion.
+template <class Loop, class StateVector, class Judge>
+WindowCellOf<StateVector> fly_cell_loop(const Loop& loop, const StateVector& initial_state,
+                                        SimulationOptions options, const WindowGrid& grid, int cell,
+                                        Judge judge) {
+  WindowCellOf<StateVector> out;
+  out.cell = cell;
+  out.ignition_error = grid.ignition_error(cell);
+  out.thrust_scale = grid.thrust_scale(cell);
+  options.stop_at_touchdown = true;
+  options.keep_trajectory = false;
+  const auto r = simulate(loop, 0.0, initial_state, options);
+  out.stop_reason = r.stop_reason;
+  out.stop_time = r.stop_time;
+  out.final_state = r.final_state;
+  const TouchdownJudgement j = judge(out.final_state);
+  out.position_error = j.position_error;
+  out.speed = j.speed;
+  out.tilt = j.tilt;
+  out.landed = r.stop_reason == StopReason::kTouchdown && j.within;
+  return out;
+}
+
 /// Flies cell `cell` of `grid` with `law` in the full model: truth motor = the law's nominal
 /// motor with its thrust scaled and its ignition shifted by the cell's errors.
 WindowCell fly_window_cell(const WindowSetup& setup, const WindowLaw& law, const WindowGrid& grid,

@@ -12,17 +12,22 @@ import unthrottled as u
 from conftest import ROOT, SCENARIOS, read_json, run_cli
 
 
-@pytest.fixture(scope="module")
-def small_window(tmp_path_factory):
-    fields = u.scenario_dict(SCENARIOS / "solid_landing.yaml")
+def small_window_of(folder, file):
+    """`file` (in scenarios/) on a 3 x 3 window grid, its motor file named absolutely, written
+    into `folder` and run by the CLI's `window`: the scenario and the output folder."""
+    fields = u.scenario_dict(SCENARIOS / file)
     fields["motor"]["file"] = str(ROOT / "data" / "motors" / "AeroTech_G25.eng")
     fields["window"]["ignition_points"] = 3
     fields["window"]["thrust_points"] = 3
-    folder = tmp_path_factory.mktemp("window")
-    path = folder / "solid_small.json"
+    path = folder / "small.json"
     path.write_text(json.dumps(fields, indent=1))
     run_cli("window", path, "--out", folder / "out")
     return u.scenario(fields, source=str(path)), folder / "out"
+
+
+@pytest.fixture(scope="module")
+def small_window(tmp_path_factory):
+    return small_window_of(tmp_path_factory.mktemp("window"), "solid_landing.yaml")
 
 
 def test_window_equals_window_json_and_csv(small_window):
@@ -72,15 +77,7 @@ def test_guided_window_equals_window_guided(tmp_path):
 
 @pytest.fixture(scope="module")
 def small_spatial_window(tmp_path_factory):
-    fields = u.scenario_dict(SCENARIOS / "spatial_solid_landing.yaml")
-    fields["motor"]["file"] = str(ROOT / "data" / "motors" / "AeroTech_G25.eng")
-    fields["window"]["ignition_points"] = 3
-    fields["window"]["thrust_points"] = 3
-    folder = tmp_path_factory.mktemp("spatial_window")
-    path = folder / "spatial_small.json"
-    path.write_text(json.dumps(fields, indent=1))
-    run_cli("window", path, "--out", folder / "out")
-    return u.scenario(fields, source=str(path)), folder / "out"
+    return small_window_of(tmp_path_factory.mktemp("spatial_window"), "spatial_solid_landing.yaml")
 
 
 def test_spatial_window_equals_window_json_and_csv(small_spatial_window):
