@@ -30,12 +30,20 @@ def small_window(tmp_path_factory):
     return small_window_of(tmp_path_factory.mktemp("window"), "solid_landing.yaml")
 
 
-def test_window_equals_window_json_and_csv(small_window):
-    s, out = small_window
+@pytest.fixture(scope="module")
+def small_spatial_window(tmp_path_factory):
+    return small_window_of(tmp_path_factory.mktemp("spatial_window"), "spatial_solid_landing.yaml")
+
+
+@pytest.mark.parametrize("window, model", [("small_window", None), ("small_spatial_window", "spatial")])
+def test_window_equals_window_json_and_csv(request, window, model):
+    s, out = request.getfixturevalue(window)
     w = u.window(s, threads=1)
     assert w.to_dict() == read_json(out / "window.json")
+    assert w.to_dict().get("model") == model
     with open(out / "window.csv") as f:
         rows = list(csv.DictReader(f))
+    assert list(w.cells) == list(rows[0])
     assert w.cells["law"] == [r["law"] for r in rows]
     assert w.cells["stop"] == [r["stop"] for r in rows]
     for column, values in w.cells.items():
@@ -73,27 +81,6 @@ def test_guided_window_equals_window_guided(tmp_path):
     with open(tmp_path / "out" / "window.csv") as f:
         rows = list(csv.DictReader(f))
     np.testing.assert_array_equal(w.cells["px"], [float(r["px"]) for r in rows])
-
-
-@pytest.fixture(scope="module")
-def small_spatial_window(tmp_path_factory):
-    return small_window_of(tmp_path_factory.mktemp("spatial_window"), "spatial_solid_landing.yaml")
-
-
-def test_spatial_window_equals_window_json_and_csv(small_spatial_window):
-    s, out = small_spatial_window
-    w = u.window(s, threads=2)
-    assert w.to_dict() == read_json(out / "window.json")
-    assert w.to_dict()["model"] == "spatial"
-    with open(out / "window.csv") as f:
-        rows = list(csv.DictReader(f))
-    assert list(w.cells) == list(rows[0])
-    assert w.cells["law"] == [r["law"] for r in rows]
-    for column, values in w.cells.items():
-        if column in ("law", "stop"):
-            continue
-        np.testing.assert_array_equal(values, [float(r[column]) for r in rows])
-    assert len(rows) == 18
 
 
 def test_spatial_window_guided_raises_input_error(small_spatial_window):
