@@ -1,7 +1,5 @@
 #include "unthrottled/mission/window_run.h"
 
-#include <array>
-#include <cmath>
 #include <tuple>
 #include <stdexcept>
 #include <utility>
@@ -9,7 +7,6 @@
 #include "unthrottled/mission/montecarlo_run.h"
 #include "unthrottled/scenario/input_error.h"
 #include "unthrottled/scenario/setup.h"
-#include "unthrottled/sim/units.h"
 
 namespace unthrottled {
 namespace {
@@ -75,10 +72,12 @@ void collect_window_cells(const parallel::Records& records, WindowJob* job) {
   collect_window_laws(records, job->settings.grid, &job->laws);
 }
 
+std::array<double, 4> planar_window_state_columns(const State& x) {
+  return {x[state::kPx], x[state::kVx], x[state::kVz], x[state::kTheta]};
+}
+
 std::string window_csv(const std::vector<LawWindow>& laws) {
-  return window_csv_rows(laws, "px,vx,vz,theta", [](const State& x) {
-    return std::array{x[state::kPx], x[state::kVx], x[state::kVz], x[state::kTheta]};
-  });
+  return window_csv_rows(laws, kPlanarWindowStateColumns, planar_window_state_columns);
 }
 
 WindowSettings window_settings(const Scenario& s) {

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -89,6 +90,10 @@ parallel::ItemJob window_items(const WindowJob& job);
 
 /// The records of window_items into each law's cells and area.
 void collect_window_cells(const parallel::Records& records, WindowJob* job);
+
+/// The final-state columns of a planar window.csv row.
+inline constexpr const char* kPlanarWindowStateColumns = "px,vx,vz,theta";
+std::array<double, 4> planar_window_state_columns(const State& x);
 
 /// window.csv: a row per law and cell (final px, vx, vz, theta and the judged figures).
 std::string window_csv(const std::vector<LawWindow>& laws);

@@ -1,13 +1,12 @@
-// The `window` command as a call: the library's window job (mission/window_run.h, on a
-// spatial scenario mission/spatial_window_run.h), its laws
-// planned and flown over the scenario's grid of ignition-time and thrust-scale errors on
-// `threads` threads (the cells do not depend on the thread count), returning window.json's
-// fields and window.csv's columns.
+// The `window` command as a call: the library's window job (mission/window_run.h; on a
+// spatial scenario mission/spatial_window_run.h), its laws planned and flown over the
+// scenario's grid of ignition-time and thrust-scale errors on `threads` threads (the cells
+// do not depend on the thread count), returning window.json's fields and window.csv's
+// columns.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <array>
 #include <string>
 #include <vector>
 
@@ -59,9 +58,7 @@ py::dict window_columns(const std::vector<LawWindow>& laws, const std::string& s
 }
 
 py::dict planar_columns(const std::vector<LawWindow>& laws) {
-  return window_columns(laws, "px,vx,vz,theta", [](const State& x) {
-    return std::array{x[state::kPx], x[state::kVx], x[state::kVz], x[state::kTheta]};
-  });
+  return window_columns(laws, kPlanarWindowStateColumns, planar_window_state_columns);
 }
 
 py::dict spatial_columns(const std::vector<SpatialLawWindow>& laws) {
