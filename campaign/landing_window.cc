@@ -30,34 +30,22 @@ double WindowGrid::cell_area() const {
          ((thrust_scale_max - thrust_scale_min) / (thrust_points - 1));
 }
 
+Motor window_truth_motor(const Motor& nominal, const WindowGrid& grid, int cell) {
+  return Motor(scale_thrust(nominal.curve(), grid.thrust_scale(cell)),
+               nominal.ignition_time() + grid.ignition_error(cell), nominal.scale_inertia());
+}
+
 WindowCell fly_window_cell(const WindowSetup& setup, const WindowLaw& law, const WindowGrid& grid,
                            int cell) {
   if (!law.law.motor) throw std::invalid_argument("landing window: the law has no motor");
-  WindowCell out;
-  out.cell = cell;
-  out.ignition_error = grid.ignition_error(cell);
-  out.thrust_scale = grid.thrust_scale(cell);
-  const Motor& nominal = *law.law.motor;
   FullClosedLoop loop;
   loop.plant = setup.vehicle;
-  loop.plant_motor = std::make_shared<const Motor>(
-      scale_thrust(nominal.curve(), out.thrust_scale),
-      nominal.ignition_time() + out.ignition_error, nominal.scale_inertia());
+  loop.plant_motor = std::make_shared<const Motor>(window_truth_motor(*law.law.motor, grid, cell));
   loop.law = law.law;
   loop.tracking = law.tracking;
-  SimulationOptions options = setup.options;
-  options.stop_at_touchdown = true;
-  options.keep_trajectory = false;
-  const auto r = simulate(loop, 0.0, setup.initial_state, options);
-  out.stop_reason = r.stop_reason;
-  out.stop_time = r.stop_time;
-  out.final_state = r.final_state;
-  const TouchdownJudgement j = judge_touchdown(out.final_state, setup.target_px, setup.criteria);
-  out.position_error = j.position_error;
-  out.speed = j.speed;
-  out.tilt = j.tilt;
-  out.landed = r.stop_reason == StopReason::kTouchdown && j.within;
-  return out;
+  return fly_cell_loop(loop, setup.initial_state, setup.options, grid, cell, [&](const State& x) {
+    return judge_touchdown(x, setup.target_px, setup.criteria);
+  });
 }
 
 std::vector<WindowCell> landing_window(const WindowSetup& setup, const WindowLaw& law,
@@ -68,13 +56,6 @@ std::vector<WindowCell> landing_window(const WindowSetup& setup, const WindowLaw
     cells[i] = fly_window_cell(setup, law, grid, static_cast<int>(i));
   });
   return cells;
-}
-
-WindowArea window_area(const WindowGrid& grid, const std::vector<WindowCell>& cells) {
-  WindowArea a;
-  for (const WindowCell& c : cells) a.landed += c.landed;
-  a.area = a.landed * grid.cell_area();
-  return a;
 }
 
 }  // namespace unthrottled

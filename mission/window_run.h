@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,20 +19,14 @@
 #include "unthrottled/campaign/landing_window.h"
 #include "unthrottled/guidance/guided_window.h"
 #include "unthrottled/mission/plan_run.h"
+#include "unthrottled/mission/window_tables.h"
 #include "unthrottled/parallel/item_runner.h"
 #include "unthrottled/scenario/scenario.h"
 
 namespace unthrottled {
 
-/// One law of the window: its plan, its law with tracking, its cells and their area.
-struct LawWindow {
-  const char* name = "";
-  PlanRun plan;
-  WindowLaw law;                         ///< the open-loop laws'
-  RunLaw guidance = RunLaw::kOpenLoop;   ///< otherwise the cells fly guided or by an oracle
-  std::vector<WindowCell> cells;
-  WindowArea area;
-};
+/// One law of the planar window (window_tables.h).
+using LawWindow = LawWindowOf<PlanRun, WindowLaw, WindowCell>;
 
 /// The scenario's window section or the defaults; InputError without a motor section.
 WindowSettings window_settings(const Scenario& s);
@@ -95,6 +90,10 @@ parallel::ItemJob window_items(const WindowJob& job);
 
 /// The records of window_items into each law's cells and area.
 void collect_window_cells(const parallel::Records& records, WindowJob* job);
+
+/// The final-state columns of a planar window.csv row.
+inline constexpr const char* kPlanarWindowStateColumns = "px,vx,vz,theta";
+std::array<double, 4> planar_window_state_columns(const State& x);
 
 /// window.csv: a row per law and cell (final px, vx, vz, theta and the judged figures).
 std::string window_csv(const std::vector<LawWindow>& laws);
