@@ -143,3 +143,21 @@ def test_spatial_planned_montecarlo_equals_the_cli_runs_csv(tmp_path, law):
     for column, values in mc.runs.items():
         if column != "stop_reason":
             np.testing.assert_array_equal(values, [float(r[column]) for r in rows], err_msg=column)
+
+
+@pytest.mark.parametrize("law", ["guided", "oracle_after_ignition"])
+def test_spatial_solid_montecarlo_equals_the_cli_runs_csv(tmp_path, law):
+    path = SCENARIOS / "spatial_solid_landing_guided.yaml"
+    flags = {"guided": [], "oracle_after_ignition": ["--oracle-after-ignition"]}[law]
+    run_cli("montecarlo", path, "--runs", "1", "--seed", "3", *flags, "--out", tmp_path / "mc")
+    mc = u.montecarlo(u.load_scenario(path), runs=1, seed=3, threads=2,
+                      oracle_after_ignition=law == "oracle_after_ignition")
+    assert mc.to_dict() == read_json(tmp_path / "mc" / "summary.json")
+    with open(tmp_path / "mc" / "runs.csv") as f:
+        import csv
+        rows = list(csv.DictReader(f))
+    assert set(mc.runs) == set(rows[0])
+    for column, values in mc.runs.items():
+        if column != "stop_reason":
+            np.testing.assert_array_equal(values, [float(r[column]) for r in rows], err_msg=column)
+    assert mc.runs["motor_thrust_scale"][0] != 1.0  # the motor's draws

@@ -75,8 +75,8 @@ spatial::InFlightGuidance guidance_of(const MonteCarloJob& job) {
 }
 
 // Ideal sensors, truth thrust +2 %, ignition 30 ms late: the planar fit's figures
-// (tests/guidance/motor_test.cc). Measured: ignition error 2.3e-5 s, kappa 1.01975, the
-// filter's k at the last re-plan 1.01999.
+// (tests/guidance/motor_test.cc). Measured: ignition error -6.9e-6 s, kappa 1.01982, the
+// filter's k at the last re-plan 1.02000 (the planar fit's 6.8e-6 s, 1.01981, 1.01999).
 TEST(SpatialGuidedMotor, EstimatesTheIgnitionTimeAndTheThrustScale) {
   spatial::InFlightGuidance g = guidance_of(guided_job());
   fly_motor(*guided_job().spatial, motor_draw(*guided_job().spatial, 1.02, 0.03), &g);
@@ -86,10 +86,11 @@ TEST(SpatialGuidedMotor, EstimatesTheIgnitionTimeAndTheThrustScale) {
               g.ignition()->ignition_time() - (planned_ignition() + 0.03), g.ignition()->thrust_scale(),
               g.replans().back().estimate.thrust_scale, g.replans().back().estimate.burn_time_stretch,
               g.replans().size());
-  EXPECT_NEAR(g.ignition()->ignition_time(), planned_ignition() + 0.03, 1e-4);
-  EXPECT_NEAR(g.ignition()->thrust_scale(), 1.02, 2e-3);
+  EXPECT_NEAR(g.ignition()->ignition_time(), planned_ignition() + 0.03, 3e-5);
+  EXPECT_NEAR(g.ignition()->thrust_scale(), 1.02, 1e-3);
   EXPECT_GT(g.replans().front().t, planned_ignition() + 0.03);  // no re-plan before ignition
-  EXPECT_NEAR(g.replans().back().estimate.thrust_scale, 1.02, 1e-3);
+  EXPECT_NEAR(g.replans().back().estimate.thrust_scale, 1.02, 1e-4);
+  EXPECT_NEAR(g.replans().back().estimate.burn_time_stretch, 1.0, 1e-3);  // the truth burns unstretched
 }
 
 // The spatial estimator on the planar stretch test's synthetic vertical burn
@@ -209,7 +210,12 @@ TEST(SpatialGuidedMotor, CoastFlightIsTheExactCoastAlongAPrincipalAxis) {
 // The planar embedding: the spatial scenario started in the x-z plane (py = vy = 0, no roll
 // rate) is the planar solid_landing_guided.yaml problem (same vehicle, motor, Q and R on the
 // in-plane axes, planner and guidance settings); its guided flight on the weak motor lit
-// early of the tests above (2 %, 20 ms) reproduces the planar guided flight of the same motor.
+// early of the tests above (2 %, 20 ms) reproduces the planar guided flight of the same motor:
+// the same plan and ignition fit (to rounding: 6e-11 s measured), the same 10 re-plans, and a
+// touchdown 2.0e-5 s, 8.8e-6 m (px) and 2.5e-7 m/s (vz) from the planar one (measured). The
+// touchdown differs by more than rounding because each re-plan is solved to Ipopt's tol of
+// 1e-6 by two transcriptions (12 states against 6), so the flown references differ at that
+// level; the bounds are 5 x the measured differences.
 TEST(SpatialGuidedMotor, InPlaneGuidedFlightIsThePlanarOne) {
   std::string text = scenario_text();
   const std::string from = "initial_state: {px: -2, py: 1.5, pz: 20, vx: 1, vy: -0.5, vz: -10, wz_deg_s: 10}";
@@ -243,12 +249,13 @@ TEST(SpatialGuidedMotor, InPlaneGuidedFlightIsThePlanarOne) {
               sg.ignition()->ignition_time() - pg.ignition()->ignition_time(), so.flight.stop_time - po.flight.stop_time,
               xs[st::kPx] - xp[state::kPx], xs[st::kVz] - xp[state::kVz], std::abs(xs[st::kPy]), sg.replans().size(),
               pg.replans().size(), xs[st::kVz]);
-  EXPECT_NEAR(c.law.motor->ignition_time(), pj.setup.law.motor->ignition_time(), 1e-6);
-  EXPECT_NEAR(sg.ignition()->ignition_time(), pg.ignition()->ignition_time(), 1e-6);
+  EXPECT_NEAR(c.law.motor->ignition_time(), pj.setup.law.motor->ignition_time(), 1e-9);
+  EXPECT_NEAR(sg.ignition()->ignition_time(), pg.ignition()->ignition_time(), 1e-9);
   EXPECT_EQ(sg.replans().size(), pg.replans().size());
-  EXPECT_NEAR(so.flight.stop_time, po.flight.stop_time, 1e-3);
-  EXPECT_NEAR(xs[st::kPx], xp[state::kPx], 1e-3);
-  EXPECT_NEAR(xs[st::kVz], xp[state::kVz], 1e-3);
+  EXPECT_TRUE(so.success && po.success);
+  EXPECT_NEAR(so.flight.stop_time, po.flight.stop_time, 1e-4);
+  EXPECT_NEAR(xs[st::kPx], xp[state::kPx], 5e-5);
+  EXPECT_NEAR(xs[st::kVz], xp[state::kVz], 2e-6);
   EXPECT_LT(std::abs(xs[st::kPy]), 1e-9);
 }
 
