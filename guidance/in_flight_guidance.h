@@ -30,7 +30,8 @@
 // speed bound), which is flown where it solves. While no re-plan of the flight has solved
 // (the reference is still the pre-flight plan's, made for the commanded ignition), one that
 // the widened window leaves no solution either is solved once more with vz >= -0.98 x the
-// speed bound and more iterations, and flown where it solves (in_flight_guidance.cc).
+// speed bound and more iterations, and flown where it solves (solve_motor_fallbacks,
+// motor_replan.h: the one copy the spatial motor guidance shares).
 // Everything depends on the configured latency, never on the measured solve time (which is
 // only reported).
 #pragma once

@@ -27,7 +27,8 @@
 // thrust k T_nom and the force F on the nominal mass, which gives the same accelerations.
 //
 // With a solid motor the filter also estimates the burn-time stretch s of its curve (an
-// extended Kalman filter, state [vx, vz, k, ax, az, s]): the motor as the dispersion draws
+// extended Kalman filter, state [vx, vz, k, ax, az, s]; the motor model in
+// stretched_motor.h, shared with the spatial estimator): the motor as the dispersion draws
 // it (sim/motor.h `disperse`), T(tau) = (k / s) T_nom(tau / s), m(tau) = m_nom(tau / s),
 // tau = t - t_ign, so the thrust acceleration is
 //   a(t; k, s) = k g(t_ign + tau / s) / s,   g = T_nom / m_nom,
