@@ -9,7 +9,8 @@
 # `unthrottled montecarlo scenarios/spatial_solid_landing_guided.yaml --runs 1000 --seed 1`
 # (--no-guidance for open-loop tracking, --oracle / --oracle-after-ignition for the bounds),
 # `unthrottled fly scenarios/spatial_solid_landing_guided.yaml --dispersed-run 3` for one
-# landing; figures: docs/results.md.
+# landing. Measured (1000 runs, seed 1; docs/results.md): open loop 55.7 %, guided 74.4 %;
+# the oracles on their first runs only (after ignition 47 of runs 0-55, guided 45 of them).
 name: spatial_solid_landing_guided
 description: spatial G25 lander falling at 10 m/s from 20 m, planned ignition, re-planned in flight after ignition
 vehicle:
@@ -49,7 +50,7 @@ planner:
 tracking:
   gains: tvlqr           # the motor's T(t), m(t) make the linearization time-varying
   models: [full]
-guidance:                # re-plan in flight after ignition (every key optional)
+guidance:                # solid_landing_guided.yaml's section, not re-tuned in 3-D (every key optional)
   rate_hz: 4             # re-plans per second
   latency_s: 0.05        # a re-plan takes over this long after its measurement
   segments: 20
