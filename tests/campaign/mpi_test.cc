@@ -166,8 +166,15 @@ TEST(CampaignMpi, SpatialGuidedMonteCarloSameBytesForAnyRankCount) {
 TEST(CampaignMpi, SpatialSolidGuidedMonteCarloSameBytesForAnyRankCount) {
   const testing::TempDir temp("spatial_solid_guided");
   const std::string dir = temp.str();
-  const std::string args =
-      " montecarlo scenarios/spatial_solid_landing_guided.yaml --runs 2 --seed 4 --chunk 1 --out ";
+  // The shipped scenario made cheap to fly (its runs cost ~12 s each): 20 planner segments,
+  // re-plans at 2 Hz on 10 segments within 30 iterations; seed 7's runs re-plan 4 and 5 times.
+  const std::string scenario = testing::scenario_edited(
+      temp, "spatial_solid_landing_guided.yaml",
+      {{"  segments: 60", "  segments: 20"},
+       {"  rate_hz: 4 ", "  rate_hz: 2 "},
+       {"  segments: 20\n  max_iterations: 80", "  segments: 10\n  max_iterations: 30"}},
+      "solid_guided.yaml");
+  const std::string args = " montecarlo '" + scenario + "' --runs 2 --seed 7 --chunk 1 --out ";
   expect_same_montecarlo_files(dir, args, {2}, [](int) { return 1; });
   EXPECT_NE(testing::read_file(dir + "/plain/runs.csv").find(",ignition_delay_s,"), std::string::npos);
   EXPECT_NE(testing::read_file(dir + "/plain/summary.json").find("\"law\": \"guided\""), std::string::npos);

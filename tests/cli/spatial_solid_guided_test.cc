@@ -1,5 +1,5 @@
 // `montecarlo` and `fly --dispersed-run` on the spatial solid-motor landing re-planned in
-// flight (scenarios/spatial_solid_landing_guided.yaml): the guided and the after-ignition
+// flight (scenarios/spatial_solid_landing_guided.yaml, made cheap): the guided and the after-ignition
 // oracle's campaigns write the same bytes on one and two threads, the four laws draw the same
 // vehicles and motors, and `fly --dispersed-run N` flies run N of the guided campaign with
 // its ignition fit reported (the runs themselves: tests/guidance/spatial_motor_guidance_test.cc).
@@ -15,20 +15,31 @@
 namespace unthrottled {
 namespace {
 
-const std::string kSolid = "scenarios/spatial_solid_landing_guided.yaml";
+// spatial_solid_landing_guided.yaml made cheap to fly: 20 planner segments, re-plans at 2 Hz
+// on 10 segments within 30 iterations (the shipped section's runs cost ~12 s each, its
+// after-ignition oracle's ~35 s); seed 7's two runs re-plan 4 and 5 times and light 26 and
+// 23 ms late.
+std::string cheap_solid(const testing::TempDir& dir) {
+  return testing::scenario_edited(dir, "spatial_solid_landing_guided.yaml",
+                                  {{"  segments: 60", "  segments: 20"},
+                                   {"  rate_hz: 4 ", "  rate_hz: 2 "},
+                                   {"  segments: 20\n  max_iterations: 80", "  segments: 10\n  max_iterations: 30"}},
+                                  "solid_guided.yaml");
+}
 
-testing::CommandResult solid_montecarlo(const std::string& flags, const std::string& out) {
-  return testing::run_unthrottled("montecarlo " + kSolid + " --runs 2 --seed 3 " + flags + " --out '" + out + "'");
+testing::CommandResult solid_montecarlo(const std::string& scenario, const std::string& flags, const std::string& out) {
+  return testing::run_unthrottled("montecarlo '" + scenario + "' --runs 2 --seed 7 " + flags + " --out '" + out + "'");
 }
 
 TEST(SpatialSolidGuidedCli, CampaignsSameBytesOnOneAndTwoThreadsAndTheLawsDrawTheSameMotors) {
   const testing::TempDir temp("spatial_solid_guided");
   const std::string base = temp.str() + "/";
+  const std::string scenario = cheap_solid(temp);
   const std::vector<std::string> laws = {"--threads 1", "--threads 2", "--oracle",
                                          "--oracle-after-ignition --threads 1",
                                          "--oracle-after-ignition --threads 2", "--no-guidance"};
   for (const std::string& flags : laws) {
-    const auto r = solid_montecarlo(flags, base + flags);
+    const auto r = solid_montecarlo(scenario, flags, base + flags);
     ASSERT_EQ(r.exit_code, 0) << flags << "\n" << r.output;
   }
   for (const char* file : {"/runs.csv", "/summary.json"}) {
@@ -59,8 +70,9 @@ TEST(SpatialSolidGuidedCli, CampaignsSameBytesOnOneAndTwoThreadsAndTheLawsDrawTh
 TEST(SpatialSolidGuidedCli, FlyDispersedRunFliesThatRunWithItsIgnitionFit) {
   const testing::TempDir temp("spatial_solid_fly");
   const std::string base = temp.str() + "/";
-  ASSERT_EQ(solid_montecarlo("--threads 2", base + "guided").exit_code, 0);
-  const auto r = testing::run_unthrottled("fly " + kSolid + " --dispersed-run 1 --seed 3 --out '" + base + "fly'");
+  const std::string scenario = cheap_solid(temp);
+  ASSERT_EQ(solid_montecarlo(scenario, "--threads 2", base + "guided").exit_code, 0);
+  const auto r = testing::run_unthrottled("fly '" + scenario + "' --dispersed-run 1 --seed 7 --out '" + base + "fly'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json g = nlohmann::json::parse(testing::read_file(base + "fly/compare.json"))["guidance"];
   const auto rows = testing::csv_cells(testing::read_file(base + "guided/runs.csv"));

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace unthrottled::testing {
@@ -140,6 +141,25 @@ inline std::string scenario_with(const TempDir& dir, const std::string& base, co
   const std::size_t at = s.find("\n" + section + ":");
   if (at == std::string::npos) throw std::runtime_error("no section '" + section + "' in " + base);
   s.insert(s.find('\n', at + 1) + 1, "  " + line + "\n");
+  const std::filesystem::path path = dir / name;
+  std::ofstream(path) << s;
+  return path.string();
+}
+
+/// scenarios/`base` with each `edits` pair's first text replaced by its second (each must
+/// occur) and its motor file (if any) made absolute, written into `dir` as `name`; the path.
+inline std::string scenario_edited(const TempDir& dir, const std::string& base,
+                                   const std::vector<std::pair<std::string, std::string>>& edits,
+                                   const std::string& name) {
+  std::string s = read_file(kSource + "/scenarios/" + base);
+  const std::string relative = "file: ../data/motors/";
+  if (const auto at = s.find(relative); at != std::string::npos)
+    s.replace(at, relative.size(), "file: " + kSource + "/data/motors/");
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = s.find(from);
+    if (at == std::string::npos) throw std::runtime_error("no '" + from + "' in " + base);
+    s.replace(at, from.size(), to);
+  }
   const std::filesystem::path path = dir / name;
   std::ofstream(path) << s;
   return path.string();
