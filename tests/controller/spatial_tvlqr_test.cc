@@ -45,17 +45,9 @@ const unthrottled::ReferenceTrajectory& planned_landing() {
   return ref;
 }
 
-// A planar reference in the x-z plane: x from_planar, u = [0, delta_bar, dT, 0], the
-// vehicle made axisymmetric.
+// A planar reference in the x-z plane, the vehicle made axisymmetric.
 ReferenceTrajectory lifted(const unthrottled::ReferenceTrajectory& planar) {
-  std::vector<State> x;
-  std::vector<Input> u;
-  for (std::size_t k = 0; k < planar.t.size(); ++k) {
-    x.push_back(from_planar(planar.x[k]));
-    u.push_back(Input(0.0, planar.u[k][unthrottled::input::kDeltaBar],
-                      planar.u[k][unthrottled::input::kThrustIncrement], 0.0));
-  }
-  return make_reference_trajectory(planar.t, x, u, axisymmetric(planar.vehicle, kRollInertia));
+  return testing::lifted_reference(planar, axisymmetric(planar.vehicle, kRollInertia));
 }
 
 // A state off the x-z plane: tilted, rolled, spinning and moving.

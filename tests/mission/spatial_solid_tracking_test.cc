@@ -51,17 +51,6 @@ const PlanRun& planar_plan() {
   return run;
 }
 
-// A planar reference in the x-z plane with its motor: x from_planar, u = [0, delta_bar, dT, 0].
-spatial::ReferenceTrajectory lifted(const ReferenceTrajectory& planar, const spatial::Vehicle& vehicle) {
-  std::vector<spatial::State> x;
-  std::vector<spatial::Input> u;
-  for (std::size_t k = 0; k < planar.t.size(); ++k) {
-    x.push_back(spatial::from_planar(planar.x[k]));
-    u.push_back(spatial::Input(0.0, planar.u[k][input::kDeltaBar], planar.u[k][input::kThrustIncrement], 0.0));
-  }
-  return spatial::make_reference_trajectory(planar.t, x, u, vehicle, planar.motor);
-}
-
 // The lifted plan's reference (the coast, ignition, the burn with T(t), m(t), J(t)) with its
 // TVLQR gains flies the planar tracked flight step for step in every model: measured full
 // 1.9e-13, averaged 9.9e-14, actuator 3.8e-12 (m, m/s, rad, rad/s); bound 1e-10. (Tighter
@@ -75,7 +64,8 @@ TEST(SpatialSolidTracking, PlanarEmbeddingOfTheMotorPlanIsThePlanarTrackedFlight
   const std::vector<PlantModel> models(std::begin(kModels), std::end(kModels));
   std::vector<FlightSetup> planar_setups = tracking_setups(planar, reference, models);
   std::vector<spatial::FlightSetup> spatial_setups =
-      spatial_tracking_setups(spatial_scenario, lifted(reference, spatial_scenario.spatial->vehicle), models);
+      spatial_tracking_setups(spatial_scenario, testing::lifted_reference(reference, spatial_scenario.spatial->vehicle),
+                              models);
   for (std::size_t m = 0; m < models.size(); ++m) {
     const std::string model = to_string(models[m]);
     ASSERT_TRUE(spatial_setups[m].law.motor && spatial_setups[m].plant_motor) << model;

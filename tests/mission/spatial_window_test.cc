@@ -106,18 +106,6 @@ CellDifferences cell_differences(const std::vector<WindowCell>& planar,
   return d;
 }
 
-// The planar plan in the x-z plane: x from_planar, u = [0, delta_bar, dT, 0], the spatial
-// vehicle and the plan's motor.
-spatial::ReferenceTrajectory lifted(const ReferenceTrajectory& planar, const spatial::Vehicle& vehicle) {
-  std::vector<spatial::State> x;
-  std::vector<spatial::Input> u;
-  for (std::size_t k = 0; k < planar.t.size(); ++k) {
-    x.push_back(spatial::from_planar(planar.x[k]));
-    u.push_back(spatial::Input(0.0, planar.u[k][input::kDeltaBar], planar.u[k][input::kThrustIncrement], 0.0));
-  }
-  return spatial::make_reference_trajectory(planar.t, x, u, vehicle, planar.motor);
-}
-
 // The spatial cell (spatial::fly_window_cell with the scenario's spatial TVLQR gains along
 // the planar plan lifted) flies each planar window cell of both laws: the same stop and
 // landing, the final state within 1e-9 (m, m/s, rad), py and vy within 1e-20, the stop time
@@ -131,7 +119,8 @@ TEST(SpatialWindow, SpatialCellAlongTheLiftedPlanarPlanFliesThePlanarCell) {
   for (int law = 0; law < 2; ++law) {
     const LawWindow& p = w.planar.laws[law];
     spatial::FlightSetup f = spatial_tracking_setups(
-        w.scenario, lifted(p.law.tracking->reference, w.scenario.spatial->vehicle), {PlantModel::kFull}).front();
+        w.scenario, testing::lifted_reference(p.law.tracking->reference, w.scenario.spatial->vehicle),
+        {PlantModel::kFull}).front();
     const spatial::WindowLaw spatial_law{f.law, f.tracking};
     ASSERT_EQ(spatial_law.law.motor->ignition_time(), p.law.law.motor->ignition_time());
     spatial::WindowLaw flown = spatial_law;

@@ -8,8 +8,11 @@
 
 #include "unthrottled/controller/flight.h"
 #include "unthrottled/controller/lqr.h"
+#include "unthrottled/controller/reference_trajectory.h"
+#include "unthrottled/controller/spatial_reference.h"
 #include "unthrottled/controller/spatial_flight.h"
 #include "unthrottled/controller/spatial_lqr.h"
+#include "unthrottled/sim/attitude.h"
 #include "unthrottled/sim/spatial_dynamics.h"
 #include "unthrottled/sim/spatial_state.h"
 
@@ -39,6 +42,20 @@ inline double rotated_flight_difference(const spatial::FlightRecord& a, const sp
   for (size_t k = 0; k < a.x.size() && k < b.x.size(); ++k)
     worst = std::max(worst, (rotated_about_vertical(a.x[k], angle) - b.x[k]).cwiseAbs().maxCoeff());
   return worst;
+}
+
+// A planar reference in the x-z plane: x from_planar, u = [0, delta_bar, dT, 0], for the
+// spatial `vehicle`, with the planar reference's motor (if any).
+inline spatial::ReferenceTrajectory lifted_reference(const unthrottled::ReferenceTrajectory& planar,
+                                                     const spatial::Vehicle& vehicle) {
+  std::vector<spatial::State> x;
+  std::vector<spatial::Input> u;
+  for (std::size_t k = 0; k < planar.t.size(); ++k) {
+    x.push_back(spatial::from_planar(planar.x[k]));
+    u.push_back(spatial::Input(0.0, planar.u[k][unthrottled::input::kDeltaBar],
+                               planar.u[k][unthrottled::input::kThrustIncrement], 0.0));
+  }
+  return spatial::make_reference_trajectory(planar.t, x, u, vehicle, planar.motor);
 }
 
 // The paper landing's weights (scenarios/paper_landing.yaml) in both layouts.
