@@ -147,12 +147,26 @@ def test_spatial_planned_montecarlo_equals_the_cli_runs_csv(tmp_path, law):
             np.testing.assert_array_equal(values, [float(r[column]) for r in rows], err_msg=column)
 
 
+def cheap_solid_guided(tmp_path):
+    """spatial_solid_landing_guided.yaml made cheap to fly (its runs cost ~30 s each): 20
+    planner segments, re-plans at 2 Hz on 10 segments within 30 iterations."""
+    text = (SCENARIOS / "spatial_solid_landing_guided.yaml").read_text()
+    for old, new in [("file: ../data/motors/", f"file: {SCENARIOS.parent}/data/motors/"),
+                     ("  segments: 60", "  segments: 20"), ("  rate_hz: 4 ", "  rate_hz: 2 "),
+                     ("  segments: 20\n  max_iterations: 80", "  segments: 10\n  max_iterations: 30")]:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    path = tmp_path / "solid_guided.yaml"
+    path.write_text(text)
+    return path
+
+
 @pytest.mark.parametrize("law", ["guided", "oracle_after_ignition"])
 def test_spatial_solid_montecarlo_equals_the_cli_runs_csv(tmp_path, law):
-    path = SCENARIOS / "spatial_solid_landing_guided.yaml"
+    path = cheap_solid_guided(tmp_path)
     flags = {"guided": [], "oracle_after_ignition": ["--oracle-after-ignition"]}[law]
-    run_cli("montecarlo", path, "--runs", "1", "--seed", "3", *flags, "--out", tmp_path / "mc")
-    mc = u.montecarlo(u.load_scenario(path), runs=1, seed=3, threads=2,
+    run_cli("montecarlo", path, "--runs", "1", "--seed", "7", *flags, "--out", tmp_path / "mc")
+    mc = u.montecarlo(u.load_scenario(path), runs=1, seed=7, threads=2,
                       oracle_after_ignition=law == "oracle_after_ignition")
     assert mc.to_dict() == read_json(tmp_path / "mc" / "summary.json")
     with open(tmp_path / "mc" / "runs.csv") as f:
