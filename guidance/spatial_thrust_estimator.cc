@@ -93,22 +93,13 @@ void ThrustEstimator::measure(double t, const State& y) {
   q << vw, vw, vw, settings_.thrust_scale_walk * settings_.thrust_scale_walk, fw, fw, fw, 0.0;
   q *= window_h_;
   const double gravity_dv = law_.vehicle.gravity * window_h_;
-  if (law_.motor) {
-    // The Jacobian in s of v += k Phi(s) (the mean with f is exact at the current s).
-    Matrix jacobian = f;
-    jacobian.block<3, 1>(kV, kStretch) = s_[kScale] * window_phi_ds_;
-    unthrottled::detail::kalman_window_update<kDim, 3>(f, jacobian, q, gravity_dv, v, r2, &s_, &p_);
-    s_[kStretch] = std::clamp(s_[kStretch], kStretchMin, kStretchMax);
-  } else {
-    // Without a motor s is not observed: the other seven states alone.
-    constexpr int n = kDim - 1;
-    Eigen::Matrix<double, n, 1> s7 = s_.head<n>();
-    Eigen::Matrix<double, n, n> p7 = p_.topLeftCorner<n, n>();
-    const Eigen::Matrix<double, n, n> f7 = f.topLeftCorner<n, n>();
-    unthrottled::detail::kalman_window_update<n, 3>(f7, f7, q.head<n>(), gravity_dv, v, r2, &s7, &p7);
-    s_.head<n>() = s7;
-    p_.topLeftCorner<n, n>() = p7;
-  }
+  // The Jacobian in s of v += k Phi(s) (the mean with f is exact at the current s); without a
+  // motor s is not observed and the other seven states are updated alone.
+  Matrix jacobian = f;
+  jacobian.block<3, 1>(kV, kStretch) = s_[kScale] * window_phi_ds_;
+  unthrottled::detail::kalman_window_update_last_optional<kDim, 3>(f, jacobian, q, gravity_dv, v, r2,
+                                                                  law_.motor != nullptr, &s_, &p_);
+  if (law_.motor) s_[kStretch] = std::clamp(s_[kStretch], kStretchMin, kStretchMax);
   window_phi_.setZero();
   window_phi_ds_.setZero();
   window_h_ = 0.0;

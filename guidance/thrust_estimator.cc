@@ -131,19 +131,10 @@ void ThrustEstimator::measure(double t, const State& y) {
       std::pow(settings_.force_walk / m, 2), std::pow(settings_.force_walk / m, 2), 0.0;
   q *= window_h_;
   const double gravity_dv = law_.vehicle.gravity * window_h_;
-  if (law_.motor) {
-    detail::kalman_window_update<kDim, 2>(f, jacobian, q, gravity_dv, v, r2, &s_, &p_);
-  } else {
-    // Without a motor s is not observed: the filter of the other five states alone (the
-    // same arithmetic as without the stretch state, so these flights keep their bytes).
-    constexpr int n = kDim - 1;
-    Eigen::Matrix<double, n, 1> s5 = s_.head<n>();
-    Eigen::Matrix<double, n, n> p5 = p_.topLeftCorner<n, n>();
-    const Eigen::Matrix<double, n, n> f5 = f.topLeftCorner<n, n>();
-    detail::kalman_window_update<n, 2>(f5, f5, q.head<n>(), gravity_dv, v, r2, &s5, &p5);
-    s_.head<n>() = s5;
-    p_.topLeftCorner<n, n>() = p5;
-  }
+  // Without a motor s is not observed: the filter of the other five states alone (the same
+  // arithmetic as without the stretch state, so these flights keep their bytes).
+  detail::kalman_window_update_last_optional<kDim, 2>(f, jacobian, q, gravity_dv, v, r2, law_.motor != nullptr,
+                                                      &s_, &p_);
   window_phi_.setZero();
   window_phi_ds_.setZero();
   window_h_ = 0.0;

@@ -34,4 +34,26 @@ void kalman_window_update(const Eigen::Matrix<double, N, N>& f,
   *p = ikh * *p * ikh.transpose() + r2 * gain * gain.transpose();  // Joseph form
 }
 
+/// The same window for a filter whose last state (a motor's burn-time stretch) is observed
+/// only with `observe_last`: otherwise the first N - 1 states are updated alone and the last
+/// one, and its covariance, keep their values (the arithmetic of a filter without it).
+template <int N, int M>
+void kalman_window_update_last_optional(const Eigen::Matrix<double, N, N>& f,
+                                        const Eigen::Matrix<double, N, N>& jacobian,
+                                        const Eigen::Matrix<double, N, 1>& q, double gravity_dv,
+                                        const Eigen::Matrix<double, M, 1>& v, double r2, bool observe_last,
+                                        Eigen::Matrix<double, N, 1>* s, Eigen::Matrix<double, N, N>* p) {
+  if (observe_last) {
+    kalman_window_update<N, M>(f, jacobian, q, gravity_dv, v, r2, s, p);
+    return;
+  }
+  constexpr int n = N - 1;
+  Eigen::Matrix<double, n, 1> head = s->template head<n>();
+  Eigen::Matrix<double, n, n> corner = p->template topLeftCorner<n, n>();
+  const Eigen::Matrix<double, n, n> f_head = f.template topLeftCorner<n, n>();
+  kalman_window_update<n, M>(f_head, f_head, q.template head<n>(), gravity_dv, v, r2, &head, &corner);
+  s->template head<n>() = head;
+  p->template topLeftCorner<n, n>() = corner;
+}
+
 }  // namespace unthrottled::detail
